@@ -1,0 +1,111 @@
+cmake_minimum_required(VERSION 3.18)
+project(cellclutch VERSION 0.1.0 LANGUAGES C)
+
+# One build: the core library, the `cellclutch` executable, every plugin as
+# its own shared object (and again in a static table for tests), the tests.
+
+option(CELLCLUTCH_WERROR "Treat warnings as errors" OFF)
+option(CELLCLUTCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CELLCLUTCH_TESTS "Build the tests" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
+
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+if(CELLCLUTCH_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CELLCLUTCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+if(CELLCLUTCH_TESTS)
+  pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+endif()
+
+set(CC_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
+set(CC_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/cellclutch/plugins)
+
+# ---- plugins: plugins/KIND/NAME.c -> plugins/KIND/NAME.so ----------------
+file(GLOB CC_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/plugins/*/*.c)
+set(CC_STATIC_DECLS "")
+set(CC_STATIC_ROWS "")
+set(CC_STATIC_SOURCES "")
+foreach(src ${CC_PLUGIN_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(dir ${src} DIRECTORY)
+  get_filename_component(kind ${dir} NAME)
+  set(target plugin_${kind}_${name})
+  add_library(${target} MODULE ${src})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY ${CC_PLUGIN_BUILD_DIR}/${kind}
+    C_VISIBILITY_PRESET hidden)
+  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  target_link_libraries(${target} PRIVATE m)
+  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cellclutch/plugins/${kind})
+  # The same source, compiled into the static table under a unique entry name.
+  set(entry cc_plugin_entry_${kind}_${name})
+  set_property(SOURCE ${src} APPEND PROPERTY OBJECT_DEPENDS "")
+  string(APPEND CC_STATIC_DECLS "const cc_plugin_descriptor *${entry}(unsigned index);\n")
+  string(APPEND CC_STATIC_ROWS "    {\"${kind}\", \"${name}\", ${entry}},\n")
+  list(APPEND CC_STATIC_SOURCES ${src})
+  list(APPEND CC_STATIC_ENTRIES "${src}|${entry}")
+endforeach()
+configure_file(${CMAKE_SOURCE_DIR}/core/static_plugins.c.in ${CMAKE_BINARY_DIR}/generated/static_plugins.c @ONLY)
+add_library(cellclutch_static_plugins STATIC ${CMAKE_BINARY_DIR}/generated/static_plugins.c)
+target_include_directories(cellclutch_static_plugins PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
+foreach(row ${CC_STATIC_ENTRIES})
+  string(REPLACE "|" ";" parts ${row})
+  list(GET parts 0 src)
+  list(GET parts 1 entry)
+  set(obj static_${entry})
+  add_library(${obj} OBJECT ${src})
+  target_include_directories(${obj} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  target_compile_definitions(${obj} PRIVATE CC_PLUGIN_STATIC_ENTRY=${entry})
+  set_target_properties(${obj} PROPERTIES C_VISIBILITY_PRESET hidden)
+  target_sources(cellclutch_static_plugins PRIVATE $<TARGET_OBJECTS:${obj}>)
+endforeach()
+target_link_libraries(cellclutch_static_plugins PUBLIC m)
+
+# ---- the embedded default model -------------------------------------------
+set(CC_DEFAULT_MODEL ${CMAKE_SOURCE_DIR}/models/cluster50_random.yaml)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/default_model.c
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CC_DEFAULT_MODEL} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/default_model.c
+          -P ${CMAKE_SOURCE_DIR}/core/embed.cmake
+  DEPENDS ${CC_DEFAULT_MODEL} ${CMAKE_SOURCE_DIR}/core/embed.cmake
+  COMMENT "Embedding the default model")
+
+# ---- core library and executable -----------------------------------------
+file(GLOB CC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.c)
+list(REMOVE_ITEM CC_CORE_SOURCES ${CMAKE_SOURCE_DIR}/core/main.c)
+add_library(cellclutch_core STATIC ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c)
+target_include_directories(cellclutch_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
+target_compile_definitions(cellclutch_core PRIVATE
+  CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
+  CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}")
+target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 ${CMAKE_DL_LIBS} m)
+
+add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/main.c)
+target_link_libraries(cellclutch PRIVATE cellclutch_core)
+install(TARGETS cellclutch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/cellclutch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# ---- tests ----------------------------------------------------------------
+if(CELLCLUTCH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

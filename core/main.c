@@ -1,0 +1,8 @@
+/* cellclutch command-line entry point. */
+#include <stdio.h>
+
+int main(void)
+{
+    fprintf(stderr, "cellclutch: not built yet\n");
+    return 1;
+}

@@ -1,0 +1,77 @@
+/* A validated model: everything a run needs, read from YAML (MODEL.md,
+ * README "Model files"). Loading checks every key, type and range before
+ * anything runs; each problem is reported as FILE:LINE:COL in a cc_diag. */
+#ifndef CC_MODEL_H
+#define CC_MODEL_H
+
+#include <stddef.h>
+
+#include "cellclutch/plugin.h"
+#include "diag.h"
+#include "plugin_registry.h"
+
+typedef enum {
+    CC_POLARITY_RANDOM = 0, /* each cell +-1 with probability 1/2 */
+    CC_POLARITY_SPLIT,      /* left floor(N/2) cells -1, the rest +1 */
+    CC_POLARITY_ALL_LEFT,
+    CC_POLARITY_ALL_RIGHT,
+    CC_POLARITY_LIST /* explicit list, one +1/-1 per cell */
+} cc_polarity_rule;
+
+typedef enum {
+    CC_PROBABILITY_LINEAR = 0, /* P = min(1, k dt), the paper's */
+    CC_PROBABILITY_EXACT = 1   /* P = 1 - exp(-k dt) */
+} cc_probability_form;
+
+/* output.observables */
+#define CC_OBS_CELLS 0x1u   /* per-cell arrays */
+#define CC_OBS_SPRINGS 0x2u /* per-spring tension */
+#define CC_OBS_EVENTS 0x4u  /* protrusions, flips, divisions, boundary events */
+#define CC_OBS_ALL (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
+
+typedef struct cc_mechanism {
+    const cc_plugin_descriptor *descriptor;
+    const char *path; /* where it was loaded from (owned by the registry) */
+    void *config;     /* descriptor->config_size bytes, every field filled */
+} cc_mechanism;
+
+typedef struct cc_model {
+    char *source; /* file name as given, or "<embedded>" */
+    char *text;   /* YAML text as read */
+    char *sets;   /* the --set overrides applied, "KEY=VALUE" joined by '\n'; "" if none */
+    char *name;   /* `name:` or the file's base name */
+
+    cc_params params;
+
+    long n_cells;
+    double spacing; /* initial midpoint spacing, µm (2 L0 + l0 when not given) */
+    cc_polarity_rule polarity;
+    int *polarity_list; /* n_cells entries when CC_POLARITY_LIST, else NULL */
+
+    cc_mechanism mechanism[CC_KIND_COUNT];
+
+    long steps;
+    double dt;
+    unsigned long long seed;
+    long samples;
+    cc_probability_form probability;
+
+    char *output_path; /* NULL when the model names none */
+    long record_every; /* record after every this many steps (>= 1) */
+    unsigned observables;
+} cc_model;
+
+/* Load and validate. `sets` are "KEY=VALUE" strings applied on top of the
+ * file (by dotted path, validated the same way; errors name the option as
+ * "--set KEY=VALUE"). Returns 0 on success; on failure returns -1, with
+ * every problem found in diag, and leaves *model zeroed. */
+int cc_model_load_file(cc_model *model, const char *path, const char *const *sets, size_t n_sets,
+                       cc_plugin_registry *reg, cc_diag *diag);
+int cc_model_load_text(cc_model *model, const char *source, const char *text,
+                       const char *const *sets, size_t n_sets, cc_plugin_registry *reg,
+                       cc_diag *diag);
+/* The embedded default model's YAML (models/cluster50_random.yaml). */
+const char *cc_model_default_text(void);
+void cc_model_free(cc_model *model);
+
+#endif
