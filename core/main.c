@@ -1,8 +1,43 @@
-/* cellclutch command-line entry point. */
+/* cellclutch: the command-line entry point; dispatches to a subcommand. */
 #include <stdio.h>
+#include <string.h>
 
-int main(void)
+#include "cellclutch/cellclutch.h"
+#include "cli.h"
+
+static const char usage[] =
+    "usage: cellclutch COMMAND [ARGS]\n"
+    "\n"
+    "  run [MODEL.yaml] [--set KEY=VALUE]... [--seed N] [--samples N]\n"
+    "      [-o OUT.h5 | --no-output] [--summary OUT.json] [--check-invariants] [--quiet]\n"
+    "        run a model (without MODEL: the embedded 50-cell default)\n"
+    "  check MODEL.yaml [--set KEY=VALUE]...   validate a model, run nothing\n"
+    "  plugins [KIND]                          list plugins with their parameters\n"
+    "  --version, --help\n"
+    "\n"
+    "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";
+
+int main(int argc, char **argv)
 {
-    fprintf(stderr, "cellclutch: not built yet\n");
-    return 1;
+    if (argc < 2) {
+        fputs(usage, stderr);
+        return CC_EXIT_USAGE;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+        fputs(usage, stdout);
+        return CC_EXIT_OK;
+    }
+    if (!strcmp(cmd, "--version")) {
+        printf("cellclutch %s (plugin ABI %d)\n", CELLCLUTCH_VERSION, CC_ABI_MAJOR);
+        return CC_EXIT_OK;
+    }
+    if (!strcmp(cmd, "run"))
+        return cc_cli_run(argc - 2, argv + 2);
+    if (!strcmp(cmd, "check"))
+        return cc_cli_check(argc - 2, argv + 2);
+    if (!strcmp(cmd, "plugins"))
+        return cc_cli_plugins(argc - 2, argv + 2);
+    fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
+    return CC_EXIT_USAGE;
 }

@@ -1,0 +1,85 @@
+/* Cell-substrate adhesions: placement at the start of a contraction cycle
+ * (Eq 3), detachment (Eq 4) and attachment (MODEL.md §6 stages 2-3). The
+ * detach and attach loops are the hot loops of the model: flat arrays, one
+ * inlined uniform variate per adhesion, no indirect calls. */
+#include <math.h>
+
+#include "rng.h"
+#include "sim.h"
+#include "truncnorm.h"
+
+void cc_place_adhesions(cc_sim *sim, size_t j)
+{
+    cc_state *st = &sim->st;
+    int nb = sim->P->N_back, nf = sim->P->N_front;
+    size_t A = st->A, base = j * A, slot = 0;
+    double *r = st->r + base;
+    /* Eq 3: r = -1 and r = +1 exactly; back i = -N_back+1 .. -1 at
+     * TN(i/N_back, 1/(4 N_back)); front i = 1 .. N_front-1 at
+     * TN(i/N_front, 1/(4 N_front)); TN truncated to [-1, 1]. */
+    r[slot++] = -1.0;
+    for (int i = -nb + 1; i <= -1; i++)
+        r[slot++] = cc_truncnorm(sim->rng, (double)i / nb, 1.0 / (4.0 * nb), -1.0, 1.0);
+    for (int i = 1; i <= nf - 1; i++)
+        r[slot++] = cc_truncnorm(sim->rng, (double)i / nf, 1.0 / (4.0 * nf), -1.0, 1.0);
+    r[slot++] = 1.0;
+    double x = st->x[j], pL = st->p[j] * st->L[j];
+    for (size_t i = 0; i < A; i++) {
+        st->s[base + i] = x + pL * r[i]; /* at rest */
+        st->att[base + i] = 1;
+    }
+    st->attached[j] = (int)A;
+}
+
+int cc_stage_detach(cc_sim *sim)
+{
+    cc_state *st = &sim->st;
+    cc_rng *rng = cc_rng_of(sim->rng);
+    size_t A = st->A;
+    double K = sim->P->K, dt = sim->dt;
+    int linear = sim->form == CC_PROBABILITY_LINEAR;
+    int changed = 0;
+    for (size_t j = 0; j < st->n; j++) {
+        double x = st->x[j], pL = st->p[j] * st->L[j], kj = st->k[j];
+        double inv_Fd = 1.0 / st->F_d[j];
+        const double *r = st->r + j * A, *s = st->s + j * A;
+        unsigned char *att = st->att + j * A;
+        for (size_t i = 0; i < A; i++) {
+            if (!att[i])
+                continue;
+            double f = kj * (s[i] - (x + pL * r[i]));
+            double q = K * exp(fabs(f) * inv_Fd) * dt; /* Eq 4: k_off dt */
+            double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
+            if (cc_rng_uniform(rng) < P) {
+                att[i] = 0;
+                changed = 1;
+            }
+        }
+    }
+    return changed;
+}
+
+void cc_stage_attach(cc_sim *sim)
+{
+    cc_state *st = &sim->st;
+    cc_rng *rng = cc_rng_of(sim->rng);
+    size_t A = st->A;
+    double P = cc_probability(sim->form, sim->P->K, sim->dt);
+    for (size_t j = 0; j < st->n; j++) {
+        double x = st->x[j], pL = st->p[j] * st->L[j];
+        const double *r = st->r + j * A;
+        double *s = st->s + j * A;
+        unsigned char *att = st->att + j * A;
+        int attached = 0;
+        for (size_t i = 0; i < A; i++) {
+            if (att[i])
+                continue;
+            if (cc_rng_uniform(rng) < P) {
+                att[i] = 1;
+                s[i] = x + pL * r[i]; /* anchored where it is: no force */
+                attached++;
+            }
+        }
+        st->attached[j] += attached;
+    }
+}

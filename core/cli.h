@@ -1,0 +1,33 @@
+/* The command-line interface (README "Command line"): one function per
+ * subcommand, each returning the process exit code (0 success, 1 runtime
+ * failure, 2 bad input). */
+#ifndef CC_CLI_H
+#define CC_CLI_H
+
+#include <stddef.h>
+
+enum { CC_EXIT_OK = 0, CC_EXIT_FAILURE = 1, CC_EXIT_USAGE = 2 };
+
+/* Options shared by run and check. */
+typedef struct cc_cli_options {
+    const char *model_path; /* NULL: the embedded default */
+    const char **sets;
+    size_t n_sets;
+    const char *output_path;
+    int no_output;
+    const char *summary_path;
+    long long seed; /* < 0: the model's */
+    long samples;   /* <= 0: the model's */
+    int check_invariants;
+    int quiet;
+} cc_cli_options;
+
+/* Parse argv (after the subcommand) into o; returns 0, or CC_EXIT_USAGE with
+ * a message printed. o->sets points into a new array the caller frees. */
+int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o);
+
+int cc_cli_run(int argc, char **argv);
+int cc_cli_check(int argc, char **argv);
+int cc_cli_plugins(int argc, char **argv);
+
+#endif

@@ -1,0 +1,87 @@
+/* Parsing of the options that run and check share. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static int parse_long(const char *option, const char *text, long long min, long long *out)
+{
+    char *end;
+    errno = 0;
+    long long v = strtoll(text, &end, 10);
+    if (errno || end == text || *end || v < min) {
+        fprintf(stderr, "cellclutch: %s %s: expected an integer >= %lld\n", option, text, min);
+        return CC_EXIT_USAGE;
+    }
+    *out = v;
+    return 0;
+}
+
+int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->seed = -1;
+    o->sets = calloc((size_t)argc + 1, sizeof *o->sets);
+    if (!o->sets) {
+        fprintf(stderr, "cellclutch: out of memory\n");
+        return CC_EXIT_FAILURE;
+    }
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        const char *value = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEEDS_VALUE                                                                                \
+    if (!value) {                                                                                  \
+        fprintf(stderr, "cellclutch: %s needs a value\n", a);                                      \
+        return CC_EXIT_USAGE;                                                                      \
+    }                                                                                              \
+    i++;
+        if (!strcmp(a, "--set")) {
+            NEEDS_VALUE
+            if (!strchr(value, '=')) {
+                fprintf(stderr, "cellclutch: --set %s: expected KEY=VALUE (e.g. params.k=2)\n",
+                        value);
+                return CC_EXIT_USAGE;
+            }
+            o->sets[o->n_sets++] = value;
+        } else if (!strncmp(a, "--set=", 6)) {
+            o->sets[o->n_sets++] = a + 6;
+        } else if (allow_run_options && !strcmp(a, "--seed")) {
+            NEEDS_VALUE
+            long long v;
+            if (parse_long(a, value, 0, &v))
+                return CC_EXIT_USAGE;
+            o->seed = v;
+        } else if (allow_run_options && !strcmp(a, "--samples")) {
+            NEEDS_VALUE
+            long long v;
+            if (parse_long(a, value, 1, &v))
+                return CC_EXIT_USAGE;
+            o->samples = (long)v;
+        } else if (allow_run_options && (!strcmp(a, "-o") || !strcmp(a, "--output"))) {
+            NEEDS_VALUE
+            o->output_path = value;
+        } else if (allow_run_options && !strcmp(a, "--no-output")) {
+            o->no_output = 1;
+        } else if (allow_run_options && !strcmp(a, "--summary")) {
+            NEEDS_VALUE
+            o->summary_path = value;
+        } else if (allow_run_options && !strcmp(a, "--check-invariants")) {
+            o->check_invariants = 1;
+        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
+            o->quiet = 1;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "cellclutch: unknown option '%s' (see cellclutch --help)\n", a);
+            return CC_EXIT_USAGE;
+        } else if (!o->model_path) {
+            o->model_path = a;
+        } else {
+            fprintf(stderr, "cellclutch: more than one model file given ('%s', '%s')\n",
+                    o->model_path, a);
+            return CC_EXIT_USAGE;
+        }
+#undef NEEDS_VALUE
+    }
+    return 0;
+}

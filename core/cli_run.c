@@ -1,0 +1,146 @@
+/* `cellclutch run` and `cellclutch check`. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "model.h"
+#include "plugin_registry.h"
+#include "run.h"
+
+/* Load the model named by o (or the embedded default); prints diagnostics.
+ * Returns 0 or the exit code. */
+static int load(const cc_cli_options *o, cc_plugin_registry *reg, cc_model *m)
+{
+    cc_diag diag = {0};
+    int status = o->model_path
+                     ? cc_model_load_file(m, o->model_path, o->sets, o->n_sets, reg, &diag)
+                     : cc_model_load_text(m, "<embedded>", cc_model_default_text(), o->sets,
+                                          o->n_sets, reg, &diag);
+    fputs(cc_diag_text(&diag), stderr);
+    cc_diag_free(&diag);
+    return status == 0 ? 0 : CC_EXIT_USAGE;
+}
+
+static int make_parent_folder(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return 0;
+    char dir[4096];
+    size_t len = (size_t)(slash - path);
+    if (len == 0 || len >= sizeof dir)
+        return 0;
+    memcpy(dir, path, len);
+    dir[len] = '\0';
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST)
+        return -1;
+    return 0;
+}
+
+int cc_cli_run(int argc, char **argv)
+{
+    cc_cli_options o;
+    int code = cc_cli_parse(argc, argv, 1, &o);
+    if (code) {
+        free(o.sets);
+        return code;
+    }
+    cc_plugin_registry *reg = cc_registry_new(NULL);
+    cc_model m;
+    if ((code = load(&o, reg, &m)) != 0) {
+        cc_registry_free(reg);
+        free(o.sets);
+        return code;
+    }
+    char default_path[4096];
+    cc_run_options ro = {
+        .seed = o.seed >= 0 ? (unsigned long long)o.seed : m.seed,
+        .samples = o.samples > 0 ? o.samples : m.samples,
+        .check_invariants = o.check_invariants,
+        .progress = !o.quiet && isatty(STDERR_FILENO),
+        .summary_path = o.summary_path,
+    };
+    if (!o.no_output) {
+        if (o.output_path) {
+            ro.output_path = o.output_path;
+        } else if (m.output_path) {
+            ro.output_path = m.output_path;
+        } else {
+            snprintf(default_path, sizeof default_path, "cellclutch-out/%s.h5", m.name);
+            ro.output_path = default_path;
+            if (make_parent_folder(default_path) != 0) {
+                fprintf(stderr, "cellclutch: cannot create the folder for %s: %s\n",
+                        default_path, strerror(errno));
+                cc_model_free(&m);
+                cc_registry_free(reg);
+                free(o.sets);
+                return CC_EXIT_FAILURE;
+            }
+        }
+    }
+    cc_run_result result;
+    cc_error err = {{0}};
+    if (cc_run(&m, &ro, &result, &err) != 0) {
+        fprintf(stderr, "cellclutch: %s\n", err.message);
+        code = CC_EXIT_FAILURE;
+    } else {
+        if (!o.quiet) {
+            double com_shift = 0;
+            long cells = 0, flips = 0, divisions = 0;
+            for (long s = 0; s < result.n_samples; s++) {
+                com_shift += result.samples[s].com_final - result.samples[s].com_initial;
+                cells += result.samples[s].cells_final;
+                flips += result.samples[s].flips;
+                divisions += result.samples[s].divisions;
+            }
+            double ns = (double)result.n_samples;
+            printf("%s: %ld sample(s) x %ld steps (dt = %g min) in %.2f s, %.0f steps/s\n",
+                   m.name, result.n_samples, m.steps, m.dt, result.wall_seconds,
+                   result.steps_per_second);
+            printf("  mean per sample: centre-of-mass shift %.3f um, %.1f cells at the end, %.1f "
+                   "flips, %.1f divisions\n",
+                   com_shift / ns, (double)cells / ns, (double)flips / ns,
+                   (double)divisions / ns);
+            if (ro.output_path)
+                printf("  output: %s\n", ro.output_path);
+            if (ro.summary_path)
+                printf("  summary: %s\n", ro.summary_path);
+        }
+        free(result.samples);
+    }
+    cc_model_free(&m);
+    cc_registry_free(reg);
+    free(o.sets);
+    return code;
+}
+
+int cc_cli_check(int argc, char **argv)
+{
+    cc_cli_options o;
+    int code = cc_cli_parse(argc, argv, 0, &o);
+    if (code) {
+        free(o.sets);
+        return code;
+    }
+    cc_plugin_registry *reg = cc_registry_new(NULL);
+    cc_model m;
+    if ((code = load(&o, reg, &m)) == 0) {
+        if (!o.quiet) {
+            printf("%s: ok\n", o.model_path ? o.model_path : "<embedded>");
+            printf("  %ld cells, %ld steps of %g min, %ld sample(s), seed %llu, %s probabilities\n",
+                   m.n_cells, m.steps, m.dt, m.samples, m.seed,
+                   m.probability == CC_PROBABILITY_LINEAR ? "linear" : "exact");
+            for (int k = 0; k < CC_KIND_COUNT; k++)
+                printf("  %-10s %s (%s)\n", cc_kind_name((cc_kind)k),
+                       m.mechanism[k].descriptor->name, m.mechanism[k].path);
+        }
+        cc_model_free(&m);
+    }
+    cc_registry_free(reg);
+    free(o.sets);
+    return code;
+}

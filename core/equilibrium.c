@@ -1,0 +1,318 @@
+/* Exact equilibrium: assemble the symmetric (cyclic) tridiagonal system of
+ * MODEL.md §3 and solve it with GSL.
+ *
+ * Cell j feels k_j (S_j - n_j x_j - p_j L_j R_j) from its attached adhesions
+ * (S = sum of anchors, R = sum of ratios), and each spring between a left
+ * cell u and a right cell v pulls with k_cc (x_v - x_u - c), c = L_u + L_v +
+ * l0 (minus C for the ring's closing spring). */
+#include "equilibrium.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+
+void cc_eq_work_free(cc_eq_work *w)
+{
+    free(w->diag);
+    free(w->off);
+    free(w->rhs);
+    free(w->sol);
+    free(w->S);
+    free(w->R);
+    *w = (cc_eq_work){0};
+}
+
+static int work_reserve(cc_eq_work *w, size_t n)
+{
+    if (n <= w->cap)
+        return 0;
+    size_t cap = n * 2;
+    double **arrays[] = {&w->diag, &w->off, &w->rhs, &w->sol, &w->S, &w->R};
+    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
+        double *q = realloc(*arrays[i], cap * sizeof(double));
+        if (!q)
+            return -1;
+        *arrays[i] = q;
+    }
+    w->cap = cap;
+    return 0;
+}
+
+double cc_wall_force_left(const cc_state *st)
+{
+    if (!st->boundary.wall_left || st->n == 0)
+        return 0.0;
+    double depth = st->boundary.wall_left_x - cc_left_end(st, 0);
+    return depth > 0 ? st->boundary.wall_stiffness * depth : 0.0;
+}
+
+double cc_wall_force_right(const cc_state *st)
+{
+    if (!st->boundary.wall_right || st->n == 0)
+        return 0.0;
+    double depth = cc_right_end(st, st->n - 1) - st->boundary.wall_right_x;
+    return depth > 0 ? -st->boundary.wall_stiffness * depth : 0.0;
+}
+
+/* Rest offset of the closing spring: e = x_0 - x_{N-1} - c. */
+static double closing_offset(const cc_state *st, const cc_params *P)
+{
+    size_t u = st->n - 1;
+    return st->L[u] + st->L[0] + P->l0 - st->boundary.circumference;
+}
+
+static void adhesion_sums(const cc_state *st, cc_eq_work *w, size_t *total_attached)
+{
+    size_t A = st->A, total = 0;
+    for (size_t j = 0; j < st->n; j++) {
+        const double *r = st->r + j * A, *s = st->s + j * A;
+        const unsigned char *att = st->att + j * A;
+        double S = 0, R = 0;
+        int n = 0;
+        for (size_t i = 0; i < A; i++) {
+            if (att[i]) {
+                S += s[i];
+                R += r[i];
+                n++;
+            }
+        }
+        w->S[j] = S;
+        w->R[j] = R;
+        st->attached[j] = n;
+        total += (size_t)n;
+    }
+    *total_attached = total;
+}
+
+/* Solve with cell 0 held where it is, then shift every cell so that the mean
+ * position is kept: the equilibrium of a group that nothing anchors. */
+static int solve_floating(cc_state *st, cc_eq_work *w, size_t n, int cyclic, double corner)
+{
+    double mean_before = 0, mean_after = 0;
+    for (size_t j = 0; j < n; j++)
+        mean_before += st->x[j];
+    mean_before /= (double)n;
+    double x0 = st->x[0];
+    /* Row 0 becomes x_0 = x0; its couplings move to the right-hand sides. */
+    w->rhs[1] -= w->off[0] * x0;
+    if (cyclic)
+        w->rhs[n - 1] -= corner * x0;
+    w->sol[0] = x0;
+    size_t m = n - 1;
+    if (m == 1) {
+        w->sol[1] = w->rhs[1] / w->diag[1];
+    } else {
+        gsl_vector_view d = gsl_vector_view_array(w->diag + 1, m);
+        gsl_vector_view e = gsl_vector_view_array(w->off + 1, m - 1);
+        gsl_vector_view b = gsl_vector_view_array(w->rhs + 1, m);
+        gsl_vector_view xs = gsl_vector_view_array(w->sol + 1, m);
+        if (gsl_linalg_solve_symm_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector) != 0)
+            return -1;
+    }
+    for (size_t j = 0; j < n; j++)
+        mean_after += w->sol[j];
+    mean_after /= (double)n;
+    for (size_t j = 0; j < n; j++)
+        w->sol[j] += mean_before - mean_after;
+    return 0;
+}
+
+/* Assemble and solve once for a given wall contact set. */
+static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int contact_left,
+                      int contact_right, size_t total_attached)
+{
+    size_t n = st->n;
+    double kcc = P->k_cc;
+    for (size_t j = 0; j < n; j++) {
+        w->diag[j] = st->attached[j] * st->k[j];
+        w->rhs[j] = st->k[j] * (w->S[j] - st->p[j] * st->L[j] * w->R[j]);
+        w->off[j] = 0;
+    }
+    for (size_t j = 0; j + 1 < n; j++) {
+        double c = st->L[j] + st->L[j + 1] + P->l0;
+        w->diag[j] += kcc;
+        w->diag[j + 1] += kcc;
+        w->off[j] = -kcc;
+        w->rhs[j] -= kcc * c;
+        w->rhs[j + 1] += kcc * c;
+    }
+    int cyclic = 0;
+    double corner = 0;
+    if (cc_ring_closed(st) && n >= 2) {
+        /* Closing spring: left cell u = N-1, right cell v = 0. */
+        double c = closing_offset(st, P);
+        w->diag[n - 1] += kcc;
+        w->diag[0] += kcc;
+        w->rhs[n - 1] -= kcc * c;
+        w->rhs[0] += kcc * c;
+        if (n == 2) {
+            w->off[0] -= kcc;
+        } else {
+            cyclic = 1;
+            corner = -kcc;
+        }
+    }
+    if (contact_left) {
+        w->diag[0] += st->boundary.wall_stiffness;
+        w->rhs[0] += st->boundary.wall_stiffness * (st->boundary.wall_left_x + st->L[0]);
+    }
+    if (contact_right) {
+        w->diag[n - 1] += st->boundary.wall_stiffness;
+        w->rhs[n - 1] += st->boundary.wall_stiffness * (st->boundary.wall_right_x - st->L[n - 1]);
+    }
+
+    if (total_attached == 0 && !contact_left && !contact_right) {
+        if (n == 1) {
+            w->sol[0] = st->x[0];
+            return 0;
+        }
+        return solve_floating(st, w, n, cyclic, corner);
+    }
+    if (n == 1) {
+        w->sol[0] = w->rhs[0] / w->diag[0];
+        return 0;
+    }
+    gsl_vector_view d = gsl_vector_view_array(w->diag, n);
+    gsl_vector_view b = gsl_vector_view_array(w->rhs, n);
+    gsl_vector_view xs = gsl_vector_view_array(w->sol, n);
+    int status;
+    if (cyclic) {
+        w->off[n - 1] = corner;
+        gsl_vector_view e = gsl_vector_view_array(w->off, n);
+        status = gsl_linalg_solve_symm_cyc_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector);
+    } else {
+        gsl_vector_view e = gsl_vector_view_array(w->off, n - 1);
+        status = gsl_linalg_solve_symm_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector);
+    }
+    return status == 0 ? 0 : -1;
+}
+
+int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err)
+{
+    size_t n = st->n;
+    if (n == 0)
+        return 0;
+    if (work_reserve(w, n) != 0)
+        return cc_error_set(err, "equilibrium: out of memory for %zu cells", n);
+    size_t total_attached;
+    adhesion_sums(st, w, &total_attached);
+
+    const cc_boundary_state *b = &st->boundary;
+    int left = b->wall_left && cc_wall_force_left(st) > 0;
+    int right = b->wall_right && cc_wall_force_right(st) < 0;
+    /* Active set: at most one change per wall can be needed after the first
+     * guess, but allow a few rounds for safety. */
+    for (int round = 0; round < 8; round++) {
+        if (solve_once(st, P, w, left, right, total_attached) != 0)
+            return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
+        int new_left = left, new_right = right;
+        if (b->wall_left) {
+            double depth = b->wall_left_x - (w->sol[0] - st->L[0]);
+            new_left = depth > 0;
+        }
+        if (b->wall_right) {
+            double depth = (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x;
+            new_right = depth > 0;
+        }
+        if (new_left == left && new_right == right) {
+            for (size_t j = 0; j < n; j++)
+                st->x[j] = w->sol[j];
+            cc_update_derived(st, P);
+            return 0;
+        }
+        left = new_left;
+        right = new_right;
+    }
+    return cc_error_set(err, "equilibrium: wall contact set did not settle");
+}
+
+void cc_update_derived(cc_state *st, const cc_params *P)
+{
+    size_t n = st->n, A = st->A;
+    if (n == 0)
+        return;
+    double kcc = P->k_cc;
+    for (size_t j = 0; j + 1 < n; j++)
+        st->spring[j] = kcc * (cc_left_end(st, j + 1) - cc_right_end(st, j) - P->l0);
+    int closed = cc_ring_closed(st);
+    if (closed)
+        st->spring[n - 1] =
+            kcc * (cc_left_end(st, 0) + st->boundary.circumference - cc_right_end(st, n - 1) -
+                   P->l0);
+    double wall_left = cc_wall_force_left(st), wall_right = cc_wall_force_right(st);
+
+    for (size_t j = 0; j < n; j++) {
+        /* Forces on the two ends. */
+        double right_end = 0, left_end = 0;
+        if (j + 1 < n)
+            right_end += st->spring[j];
+        else if (closed)
+            right_end += st->spring[n - 1];
+        if (j > 0)
+            left_end -= st->spring[j - 1];
+        else if (closed)
+            left_end -= st->spring[n - 1];
+        if (j == 0)
+            left_end += wall_left;
+        if (j == n - 1)
+            right_end += wall_right;
+
+        const double *r = st->r + j * A, *s = st->s + j * A;
+        const unsigned char *att = st->att + j * A;
+        double x = st->x[j], pL = st->p[j] * st->L[j], kj = st->k[j];
+        double traction = 0, front = 0;
+        int count = 0;
+        for (size_t i = 0; i < A; i++) {
+            if (!att[i])
+                continue;
+            double f = kj * (s[i] - (x + pL * r[i]));
+            traction += f;
+            if (r[i] > 0)
+                front += f;
+            count++;
+        }
+        double front_end = st->p[j] > 0 ? right_end : left_end;
+        st->traction[j] = traction;
+        st->attached[j] = count;
+        st->head_force[j] = st->p[j] * front_end;            /* Eq 6 */
+        st->tension[j] = st->p[j] * (front + front_end);      /* Eq 5 */
+    }
+}
+
+double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *scale)
+{
+    (void)P;
+    size_t n = st->n, A = st->A;
+    int closed = cc_ring_closed(st);
+    double net = 0, biggest = 0;
+#define ADD(force)                                                                                 \
+    do {                                                                                           \
+        double f_ = (force);                                                                       \
+        net += f_;                                                                                 \
+        if (fabs(f_) > biggest)                                                                    \
+            biggest = fabs(f_);                                                                    \
+    } while (0)
+    if (j + 1 < n)
+        ADD(st->spring[j]);
+    else if (closed)
+        ADD(st->spring[n - 1]);
+    if (j > 0)
+        ADD(-st->spring[j - 1]);
+    else if (closed)
+        ADD(-st->spring[n - 1]);
+    if (j == 0)
+        ADD(cc_wall_force_left(st));
+    if (j == n - 1)
+        ADD(cc_wall_force_right(st));
+    const double *r = st->r + j * A, *s = st->s + j * A;
+    const unsigned char *att = st->att + j * A;
+    for (size_t i = 0; i < A; i++)
+        if (att[i])
+            ADD(st->k[j] * (s[i] - (st->x[j] + st->p[j] * st->L[j] * r[i])));
+#undef ADD
+    if (scale)
+        *scale = biggest;
+    return net;
+}

@@ -1,0 +1,39 @@
+/* Mechanical equilibrium (MODEL.md §3) and the derived forces (§4).
+ *
+ * With every L, p, r and anchor held, the energy is quadratic in the
+ * midpoints, so equilibrium is one symmetric tridiagonal solve (cyclic on a
+ * closed ring), exact to rounding, O(N). One-sided walls are handled by an
+ * active set; a cluster with no attached adhesion and no wall in contact
+ * keeps its mean position [choice]. */
+#ifndef CC_EQUILIBRIUM_H
+#define CC_EQUILIBRIUM_H
+
+#include "cellclutch/error.h"
+#include "cellclutch/params.h"
+#include "state.h"
+
+typedef struct cc_eq_work {
+    size_t cap;
+    double *diag, *off, *rhs, *sol; /* the linear system */
+    double *S, *R;                  /* per cell: sums of anchors and ratios of attached adhesions */
+} cc_eq_work;
+
+void cc_eq_work_free(cc_eq_work *w);
+
+/* Move every midpoint to equilibrium, then update the derived quantities.
+ * Returns 0, or -1 with a message when the system cannot be solved. */
+int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err);
+
+/* Recompute spring tensions, T, F_h, traction and attached counts from the
+ * current positions (no solve). Used after changes that move no force. */
+void cc_update_derived(cc_state *st, const cc_params *P);
+
+/* Wall force on cell 0's left end and cell N-1's right end (signed, +x). */
+double cc_wall_force_left(const cc_state *st);
+double cc_wall_force_right(const cc_state *st);
+
+/* Net force on cell j at the current positions (for invariant checks), and
+ * the largest magnitude of any single force on it (its force scale). */
+double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *scale);
+
+#endif

@@ -1,0 +1,67 @@
+/* The --check-invariants debug mode: after every stage, force balance, no
+ * overlap, ordering, lengths within the cycle's bounds and finite values. A
+ * broken invariant stops the run naming the step, stage and cell. */
+#include <math.h>
+
+#include "sim.h"
+
+#define BALANCE_TOLERANCE 1e-9 /* relative to the force scale */
+#define GEOMETRY_TOLERANCE 1e-9 /* µm */
+
+int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
+{
+    const cc_state *st = &sim->st;
+    const cc_params *P = sim->P;
+    size_t n = st->n, A = st->A;
+    double floor_L = (1.0 - P->r_contr) * P->L0;
+    /* Force scale: the stall tension, or the largest single force present. */
+    double scale = P->T_s;
+    for (size_t j = 0; j < n; j++) {
+        double s;
+        cc_net_force(st, P, j, &s);
+        if (s > scale)
+            scale = s;
+    }
+#define FAIL(j, ...)                                                                               \
+    do {                                                                                           \
+        char what_[512];                                                                           \
+        snprintf(what_, sizeof what_, __VA_ARGS__);                                                \
+        return cc_error_set(err, "invariant broken at step %ld after stage '%s', cell %zu (id %ld): %s", \
+                            sim->step, stage, (size_t)(j), st->id[j], what_);                      \
+    } while (0)
+    for (size_t j = 0; j < n; j++) {
+        if (!isfinite(st->x[j]) || !isfinite(st->L[j]) || !isfinite(st->tension[j]) ||
+            !isfinite(st->head_force[j]) || !isfinite(st->traction[j]))
+            FAIL(j, "a value is not finite (x = %g, L = %g, T = %g, F_h = %g)", st->x[j], st->L[j],
+                 st->tension[j], st->head_force[j]);
+        if (st->p[j] != 1 && st->p[j] != -1)
+            FAIL(j, "polarity %d is not +1 or -1", st->p[j]);
+        if (st->L[j] < floor_L - GEOMETRY_TOLERANCE || st->L[j] > P->L0 + GEOMETRY_TOLERANCE)
+            FAIL(j, "half-length %.17g outside [%g, %g]", st->L[j], floor_L, P->L0);
+        for (size_t i = 0; i < A; i++) {
+            double r = st->r[j * A + i];
+            if (!(r >= -1.0 && r <= 1.0))
+                FAIL(j, "adhesion %zu has ratio %g outside [-1, 1]", i, r);
+            if (st->att[j * A + i] && !isfinite(st->s[j * A + i]))
+                FAIL(j, "adhesion %zu has a non-finite anchor", i);
+        }
+        double net = cc_net_force(st, P, j, NULL);
+        if (fabs(net) > BALANCE_TOLERANCE * scale)
+            FAIL(j, "net force %.3g nN exceeds %.1g x force scale %.3g nN", net, BALANCE_TOLERANCE,
+                 scale);
+        if (j + 1 < n) {
+            if (!(st->x[j] < st->x[j + 1]))
+                FAIL(j, "midpoint %.17g not left of the next cell's %.17g", st->x[j],
+                     st->x[j + 1]);
+            if (cc_right_end(st, j) > cc_left_end(st, j + 1) + GEOMETRY_TOLERANCE)
+                FAIL(j, "overlaps the next cell by %.3g um",
+                     cc_right_end(st, j) - cc_left_end(st, j + 1));
+        }
+    }
+    if (cc_ring_closed(st) && n >= 1 &&
+        cc_right_end(st, n - 1) > cc_left_end(st, 0) + st->boundary.circumference +
+                                      GEOMETRY_TOLERANCE)
+        FAIL(n - 1, "overlaps cell 0 across the ring's closing spring");
+#undef FAIL
+    return 0;
+}

@@ -1,0 +1,337 @@
+/* One sample: creation of the initial state and plugin instances, the run
+ * plan, and the step loop (MODEL.md §6). */
+#include "sim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plugin_registry.h"
+#include "rng.h"
+
+static void host_log(void *context, int level, const char *message)
+{
+    const cc_sim *sim = context;
+    (void)sim;
+    fprintf(stderr, "cellclutch: %s: %s\n", level >= CC_LOG_WARNING ? "warning" : "note", message);
+}
+
+int cc_sim_reserve(cc_sim *sim)
+{
+    size_t cap = sim->st.cap;
+    if (cap <= sim->scratch_cap)
+        return 0;
+    double **d[] = {&sim->speed, &sim->g,      &sim->rate,  &sim->old_L, &sim->new_L,
+                    &sim->new_x, &sim->sub_k, &sim->sub_F_d, &sim->pair_compression,
+                    &sim->pair_rate};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
+        double *q = realloc(*d[i], cap * sizeof(double));
+        if (!q)
+            return -1;
+        *d[i] = q;
+    }
+    unsigned char *f = realloc(sim->at_floor, cap);
+    if (!f)
+        return -1;
+    sim->at_floor = f;
+    size_t *pc = realloc(sim->pair_cell, cap * sizeof *pc);
+    if (!pc)
+        return -1;
+    sim->pair_cell = pc;
+    sim->scratch_cap = cap;
+    return 0;
+}
+
+void cc_sim_event(cc_sim *sim, int kind, long cell, long other, double time)
+{
+    if (sim->n_events == sim->cap_events) {
+        size_t cap = sim->cap_events ? 2 * sim->cap_events : 64;
+        cc_event *e = realloc(sim->events, cap * sizeof *e);
+        if (!e)
+            return; /* an event lost to memory exhaustion; counts stay right */
+        sim->events = e;
+        sim->cap_events = cap;
+    }
+    sim->events[sim->n_events++] =
+        (cc_event){.step = sim->step, .time = time, .kind = kind, .cell = cell, .other = other};
+}
+
+static int create_instances(cc_sim *sim, cc_error *err)
+{
+    const cc_model *m = sim->model;
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        const cc_mechanism *mech = &m->mechanism[k];
+        const cc_plugin_descriptor *d = mech->descriptor;
+        if (!d)
+            return cc_error_set(err, "no %s plugin in the model", cc_kind_name((cc_kind)k));
+        sim->mech[k].descriptor = d;
+        if (d->create) {
+            cc_error perr = {{0}};
+            void *inst = NULL;
+            if (d->create(mech->config, &m->params, &sim->host,
+                          &inst, &perr) != 0)
+                return cc_error_set(err, "%s plugin '%s' (%s): create failed: %s",
+                                    cc_kind_name((cc_kind)k), d->name, mech->path ? mech->path : "",
+                                    perr.message[0] ? perr.message : "no reason given");
+            sim->mech[k].instance = inst;
+            sim->mech[k].created = 1;
+        } else {
+            sim->mech[k].instance = mech->config;
+        }
+    }
+    sim->speed_load = sim->mech[CC_KIND_SPEED_LOAD].descriptor->ops;
+    sim->cil = sim->mech[CC_KIND_CIL].descriptor->ops;
+    sim->division = sim->mech[CC_KIND_DIVISION].descriptor->ops;
+    sim->boundary = sim->mech[CC_KIND_BOUNDARY].descriptor->ops;
+    sim->substrate = sim->mech[CC_KIND_SUBSTRATE].descriptor->ops;
+    if (!sim->speed_load->speed)
+        return cc_error_set(err, "speed_load plugin '%s' has no speed operation",
+                            sim->mech[CC_KIND_SPEED_LOAD].descriptor->name);
+    if (!sim->substrate->evaluate)
+        return cc_error_set(err, "substrate plugin '%s' has no evaluate operation",
+                            sim->mech[CC_KIND_SUBSTRATE].descriptor->name);
+    sim->plan.head_factor = sim->cil->head_factor != NULL;
+    sim->plan.cil_stage = sim->cil->relocation_rate != NULL;
+    sim->plan.division_stage = sim->division->rate != NULL;
+    sim->plan.substrate_dynamic = !(sim->substrate->flags & CC_SUBSTRATE_UNIFORM);
+    sim->plan.boundary_dynamic = sim->boundary->begin_step != NULL;
+    return 0;
+}
+
+static void lay_out_cells(cc_sim *sim)
+{
+    const cc_model *m = sim->model;
+    cc_state *st = &sim->st;
+    size_t n = st->n;
+    cc_rng *stream = cc_rng_of(sim->rng);
+    for (size_t j = 0; j < n; j++) {
+        st->x[j] = ((double)j - 0.5 * (double)(n - 1)) * m->spacing; /* centred on x = 0 */
+        st->L[j] = sim->P->L0;
+        st->id[j] = (long)j;
+        st->parent[j] = -1;
+        st->last_protrusion[j] = NAN;
+        switch (m->polarity) {
+        case CC_POLARITY_RANDOM:
+            st->p[j] = cc_rng_uniform(stream) < 0.5 ? -1 : 1;
+            break;
+        case CC_POLARITY_SPLIT:
+            st->p[j] = j < n / 2 ? -1 : 1;
+            break;
+        case CC_POLARITY_ALL_LEFT:
+            st->p[j] = -1;
+            break;
+        case CC_POLARITY_ALL_RIGHT:
+            st->p[j] = 1;
+            break;
+        case CC_POLARITY_LIST:
+            st->p[j] = m->polarity_list[j];
+            break;
+        }
+    }
+    st->next_id = (long)n;
+    for (size_t j = 0; j < n; j++)
+        cc_place_adhesions(sim, j);
+}
+
+cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sample,
+                      int check_invariants, cc_error *err)
+{
+    cc_sim *sim = calloc(1, sizeof *sim);
+    if (!sim) {
+        cc_error_set(err, "out of memory");
+        return NULL;
+    }
+    sim->model = model;
+    sim->P = &model->params;
+    sim->dt = model->dt;
+    sim->form = model->probability;
+    sim->sample = sample;
+    sim->check_invariants = check_invariants;
+    sim->host = (cc_host){.size = sizeof(cc_host), .context = sim, .log = host_log};
+    sim->totals.first_flip_time = NAN;
+    size_t A = (size_t)(model->params.N_back + model->params.N_front);
+    sim->rng = cc_rng_alloc(seed, (uint64_t)sample);
+    if (!sim->rng || cc_state_init(&sim->st, (size_t)model->n_cells, A) != 0 ||
+        cc_sim_reserve(sim) != 0 || !(sim->back_ratios = malloc((A + 1) * sizeof(double)))) {
+        cc_error_set(err, "out of memory for %ld cells", model->n_cells);
+        cc_sim_free(sim);
+        return NULL;
+    }
+    if (create_instances(sim, err) != 0) {
+        cc_sim_free(sim);
+        return NULL;
+    }
+    cc_state *st = &sim->st;
+    st->boundary.wall_stiffness = model->params.k_w;
+    lay_out_cells(sim);
+    sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, st->k, st->F_d);
+    cc_update_derived(st, sim->P);
+    if (sim->boundary->init) {
+        cc_cells_view view = cc_state_view(st, 0, 0.0, sim->dt);
+        cc_error perr = {{0}};
+        if (sim->boundary->init(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary,
+                                &perr) != 0) {
+            cc_error_set(err, "boundary plugin '%s': %s",
+                         sim->mech[CC_KIND_BOUNDARY].descriptor->name, perr.message);
+            cc_sim_free(sim);
+            return NULL;
+        }
+    }
+    if (cc_equilibrate(st, sim->P, &sim->eq, err) != 0 ||
+        (check_invariants && cc_check_invariants(sim, "initial state", err) != 0)) {
+        cc_sim_free(sim);
+        return NULL;
+    }
+    sim->totals.sample = sample;
+    sim->totals.cells_initial = (long)st->n;
+    double com = 0;
+    for (size_t j = 0; j < st->n; j++)
+        com += st->x[j];
+    sim->totals.com_initial = st->n ? com / (double)st->n : 0;
+    return sim;
+}
+
+void cc_sim_free(cc_sim *sim)
+{
+    if (!sim)
+        return;
+    for (int k = 0; k < CC_KIND_COUNT; k++)
+        if (sim->mech[k].created && sim->mech[k].descriptor->destroy)
+            sim->mech[k].descriptor->destroy(sim->mech[k].instance);
+    cc_state_free(&sim->st);
+    cc_eq_work_free(&sim->eq);
+    if (sim->rng)
+        gsl_rng_free(sim->rng);
+    free(sim->speed);
+    free(sim->g);
+    free(sim->rate);
+    free(sim->old_L);
+    free(sim->new_L);
+    free(sim->new_x);
+    free(sim->sub_k);
+    free(sim->sub_F_d);
+    free(sim->pair_compression);
+    free(sim->pair_rate);
+    free(sim->at_floor);
+    free(sim->pair_cell);
+    free(sim->back_ratios);
+    free(sim->events);
+    free(sim);
+}
+
+/* Equilibrate after a stage that changed a force, then check. */
+static int settle(cc_sim *sim, int changed, const char *stage, cc_error *err)
+{
+    if (changed < 0)
+        return -1;
+    if (changed && cc_equilibrate(&sim->st, sim->P, &sim->eq, err) != 0)
+        return -1;
+    if (sim->check_invariants)
+        return cc_check_invariants(sim, stage, err);
+    return 0;
+}
+
+static int begin_step(cc_sim *sim, cc_error *err)
+{
+    cc_state *st = &sim->st;
+    if (sim->plan.boundary_dynamic) {
+        cc_cells_view view = cc_state_view(st, sim->step, sim->time, sim->dt);
+        cc_boundary_event ev =
+            sim->boundary->begin_step(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary);
+        if (ev != CC_BOUNDARY_NONE) {
+            cc_sim_event(sim,
+                         ev == CC_BOUNDARY_WALLS_RELEASED ? CC_EVENT_WALL_RELEASE
+                                                          : CC_EVENT_RING_CLOSURE,
+                         -1, -1, sim->time);
+            if (settle(sim, 1, "boundary event", err) != 0)
+                return -1;
+        }
+    }
+    if (sim->plan.substrate_dynamic) {
+        sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, sim->sub_k,
+                                 sim->sub_F_d);
+        int stiffness_changed = 0;
+        for (size_t j = 0; j < st->n; j++) {
+            if (!(sim->sub_k[j] > 0 && isfinite(sim->sub_k[j]) && sim->sub_F_d[j] > 0 &&
+                  isfinite(sim->sub_F_d[j])))
+                return cc_error_set(err,
+                                    "substrate plugin '%s' returned k = %g, F_d = %g at x = %g "
+                                    "(cell %zu, step %ld); expected finite values > 0",
+                                    sim->mech[CC_KIND_SUBSTRATE].descriptor->name, sim->sub_k[j],
+                                    sim->sub_F_d[j], st->x[j], j, sim->step);
+            stiffness_changed |= sim->sub_k[j] != st->k[j];
+            st->k[j] = sim->sub_k[j];
+            st->F_d[j] = sim->sub_F_d[j];
+        }
+        if (settle(sim, stiffness_changed, "substrate refresh", err) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+int cc_sim_step(cc_sim *sim, cc_error *err)
+{
+    sim->n_events = 0;
+    if (begin_step(sim, err) != 0)
+        return -1;
+    if (settle(sim, cc_stage_contract(sim, err), "contract and protrude", err) != 0)
+        return -1;
+    if (settle(sim, cc_stage_detach(sim), "detach", err) != 0)
+        return -1;
+    cc_stage_attach(sim);
+    if (sim->check_invariants && cc_check_invariants(sim, "attach", err) != 0)
+        return -1;
+    if (sim->plan.cil_stage) {
+        int flipped = cc_stage_cil(sim);
+        if (flipped < 0)
+            return cc_error_set(err, "cil plugin '%s' returned a relocation rate that is not "
+                                     "finite and >= 0 at step %ld",
+                                sim->mech[CC_KIND_CIL].descriptor->name, sim->step);
+        if (flipped)
+            cc_update_derived(&sim->st, sim->P); /* T and F_h are measured along p */
+        if (settle(sim, 0, "cil", err) != 0)
+            return -1;
+    }
+    if (sim->plan.division_stage &&
+        settle(sim, cc_stage_divide(sim, err), "divide", err) != 0)
+        return -1;
+    sim->step++;
+    sim->time = (double)sim->step * sim->dt;
+    return 0;
+}
+
+void cc_sim_frame(const cc_sim *sim, cc_frame *frame)
+{
+    const cc_state *st = &sim->st;
+    *frame = (cc_frame){
+        .step = sim->step,
+        .time = sim->time,
+        .n = st->n,
+        .id = st->id,
+        .parent = st->parent,
+        .x = st->x,
+        .half_length = st->L,
+        .polarity = st->p,
+        .tension = st->tension,
+        .traction = st->traction,
+        .head_force = st->head_force,
+        .attached = st->attached,
+        .n_springs = cc_spring_count(st),
+        .spring_tension = st->spring,
+    };
+}
+
+void cc_sim_summary(const cc_sim *sim, cc_sample_summary *s)
+{
+    const cc_state *st = &sim->st;
+    *s = sim->totals;
+    s->steps = sim->step;
+    s->time_final = sim->time;
+    s->cells_final = (long)st->n;
+    double com = 0;
+    for (size_t j = 0; j < st->n; j++)
+        com += st->x[j];
+    s->com_final = st->n ? com / (double)st->n : 0;
+    s->mean_cycle_time = sim->cycle_count ? sim->cycle_sum / (double)sim->cycle_count : NAN;
+}

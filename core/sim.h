@@ -1,0 +1,114 @@
+/* One simulated sample: its state, its plugin instances, its random stream
+ * and the run plan, advanced one step at a time (MODEL.md §6). */
+#ifndef CC_SIM_H
+#define CC_SIM_H
+
+#include <gsl/gsl_rng.h>
+
+#include "cellclutch/cellclutch.h"
+#include "equilibrium.h"
+#include "model.h"
+#include "record.h"
+#include "state.h"
+
+/* Which stages and lookups this model needs; the loop skips the rest. */
+typedef struct cc_plan {
+    int head_factor;       /* CIL gives g(F_h); else g == 1 */
+    int cil_stage;         /* CIL relocates adhesions */
+    int division_stage;    /* a division plugin with a rate */
+    int substrate_dynamic; /* substrate values depend on position */
+    int boundary_dynamic;  /* boundary has scheduled events */
+} cc_plan;
+
+typedef struct cc_instance {
+    const cc_plugin_descriptor *descriptor;
+    void *instance;
+    int created; /* 1 when create made the instance (destroy it) */
+} cc_instance;
+
+typedef struct cc_sim {
+    const cc_model *model;
+    const cc_params *P;
+    double dt;
+    cc_probability_form form;
+    long sample;
+
+    cc_state st;
+    cc_eq_work eq;
+    gsl_rng *rng;
+    cc_host host;
+    cc_instance mech[CC_KIND_COUNT];
+    const cc_speed_load_ops *speed_load;
+    const cc_cil_ops *cil;
+    const cc_division_ops *division;
+    const cc_boundary_ops *boundary;
+    const cc_substrate_ops *substrate;
+    cc_plan plan;
+
+    long step;   /* steps completed */
+    double time; /* = step * dt */
+
+    /* scratch, one entry per cell (grown with the state) */
+    size_t scratch_cap;
+    double *speed, *g, *rate, *old_L, *new_L, *new_x, *sub_k, *sub_F_d;
+    unsigned char *at_floor;
+    size_t *pair_cell; /* left cell of each head-to-head pair */
+    double *pair_compression, *pair_rate;
+    double *back_ratios; /* A entries: sorted back-half ratios of one cell */
+
+    /* events of the current step, drained by the runner */
+    cc_event *events;
+    size_t n_events, cap_events;
+
+    /* running totals for the summary */
+    cc_sample_summary totals;
+    double cycle_sum;
+    long cycle_count;
+
+    int check_invariants;
+} cc_sim;
+
+/* Lay out the initial state for `sample` (its stream from (seed, sample)),
+ * create the plugin instances, and equilibrate. Returns NULL with a message
+ * on failure. */
+cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sample,
+                      int check_invariants, cc_error *err);
+void cc_sim_free(cc_sim *sim);
+
+/* Advance one step. Returns 0, or -1 with a message (a plugin failure, an
+ * invariant broken under check_invariants). */
+int cc_sim_step(cc_sim *sim, cc_error *err);
+
+/* The current state as a frame (valid until the next step). */
+void cc_sim_frame(const cc_sim *sim, cc_frame *frame);
+
+/* The summary so far. */
+void cc_sim_summary(const cc_sim *sim, cc_sample_summary *summary);
+
+/* Probability of an event of rate `rate` within dt, in the run's form (§6). */
+static inline double cc_probability(cc_probability_form form, double rate, double dt)
+{
+    double q = rate * dt;
+    if (form == CC_PROBABILITY_LINEAR)
+        return q < 1 ? q : 1;
+    return -__builtin_expm1(-q);
+}
+
+/* Stages (each in its own file). They return 1 when a force changed (the
+ * caller equilibrates), 0 when not, -1 on failure. */
+int cc_stage_contract(cc_sim *sim, cc_error *err);
+int cc_stage_detach(cc_sim *sim);
+void cc_stage_attach(cc_sim *sim);
+int cc_stage_cil(cc_sim *sim);
+int cc_stage_divide(cc_sim *sim, cc_error *err);
+
+/* Eq 3: a new contraction cycle for cell j: adhesions at rest, all attached. */
+void cc_place_adhesions(cc_sim *sim, size_t j);
+/* Grow the per-cell scratch arrays to the state's capacity. */
+int cc_sim_reserve(cc_sim *sim);
+/* Append an event of the current step. */
+void cc_sim_event(cc_sim *sim, int kind, long cell, long other, double time);
+/* Verify the invariants after `stage`; -1 with the step, stage and cell at fault. */
+int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err);
+
+#endif

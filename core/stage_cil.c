@@ -1,0 +1,118 @@
+/* Stage 4: contact inhibition of locomotion by relocation (Eq 7, MODEL.md
+ * §6 stage 4).
+ *
+ * A head-to-head pair is a cell with p = +1 whose right neighbour (across
+ * the closing spring too) has p = -1, joined by a compressed spring. In both
+ * cells every detached front-half adhesion but the front-end one relocates
+ * with probability P(k_r, dt) into the back half: an interval between
+ * consecutive stage-start back-half ratios (closed by r = 0) is chosen with
+ * probability proportional to its length l, and the new ratio drawn from
+ * TN(centre, l/8) on [-1, 1]. A cell whose back half then holds more
+ * adhesions than its front half flips. World places do not change, so no
+ * force does. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "rng.h"
+#include "sim.h"
+#include "truncnorm.h"
+
+static int compare_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Relocate the eligible adhesions of cell j; returns 1 if the cell flipped. */
+static int relocate_cell(cc_sim *sim, size_t j, double rate)
+{
+    cc_state *st = &sim->st;
+    size_t A = st->A;
+    double *r = st->r + j * A;
+    const unsigned char *att = st->att + j * A;
+    double P = cc_probability(sim->form, rate, sim->dt);
+    cc_rng *stream = cc_rng_of(sim->rng);
+
+    /* The back-half intervals, as they are at stage start. */
+    double *back = sim->back_ratios;
+    size_t m = 0;
+    for (size_t i = 0; i < A; i++)
+        if (r[i] <= 0)
+            back[m++] = r[i];
+    qsort(back, m, sizeof *back, compare_double);
+    back[m] = 0.0; /* the midpoint closes the last interval */
+    double span = back[m] - back[0];
+
+    int moved = 0;
+    for (size_t i = 0; i < A; i++) {
+        if (att[i] || !(r[i] > 0) || r[i] == 1.0)
+            continue; /* attached, back half, or the front-end adhesion */
+        if (!(cc_rng_uniform(stream) < P))
+            continue;
+        double u = cc_rng_uniform(stream) * span, acc = 0;
+        size_t q = 0;
+        for (; q + 1 < m + 1; q++) {
+            double l = back[q + 1] - back[q];
+            if (u < acc + l)
+                break;
+            acc += l;
+        }
+        if (q >= m)
+            q = m - 1;
+        double l = back[q + 1] - back[q];
+        r[i] = cc_truncnorm(sim->rng, back[q] + 0.5 * l, l / 8.0, -1.0, 1.0);
+        moved = 1;
+    }
+    if (!moved)
+        return 0;
+    size_t n_back = 0;
+    for (size_t i = 0; i < A; i++)
+        n_back += r[i] <= 0;
+    if (n_back <= A - n_back)
+        return 0;
+    st->p[j] = -st->p[j];
+    for (size_t i = 0; i < A; i++)
+        r[i] = -r[i];
+    return 1;
+}
+
+int cc_stage_cil(cc_sim *sim)
+{
+    cc_state *st = &sim->st;
+    size_t n = st->n, pairs = 0;
+    for (size_t j = 0; j + 1 < n; j++) {
+        if (st->p[j] > 0 && st->p[j + 1] < 0 && st->spring[j] < 0) {
+            sim->pair_cell[pairs] = j;
+            sim->pair_compression[pairs++] = -st->spring[j];
+        }
+    }
+    if (cc_ring_closed(st) && n >= 2 && st->p[n - 1] > 0 && st->p[0] < 0 &&
+        st->spring[n - 1] < 0) {
+        sim->pair_cell[pairs] = n - 1;
+        sim->pair_compression[pairs++] = -st->spring[n - 1];
+    }
+    if (pairs == 0)
+        return 0;
+    sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, pairs, sim->pair_compression,
+                              sim->pair_rate);
+    int flipped = 0;
+    for (size_t q = 0; q < pairs; q++) {
+        size_t left = sim->pair_cell[q], right = (left + 1) % n;
+        double rate = sim->pair_rate[q];
+        if (!(rate >= 0) || !isfinite(rate))
+            return -1;
+        size_t cells[2] = {left, right};
+        for (int c = 0; c < 2; c++) {
+            size_t j = cells[c];
+            if (relocate_cell(sim, j, rate)) {
+                flipped = 1;
+                sim->totals.flips++;
+                double t_end = sim->time + sim->dt;
+                if (isnan(sim->totals.first_flip_time))
+                    sim->totals.first_flip_time = t_end;
+                cc_sim_event(sim, CC_EVENT_FLIP, st->id[j], st->p[j], t_end);
+            }
+        }
+    }
+    return flipped;
+}

@@ -1,0 +1,135 @@
+/* Stage 1: contract and protrude (Eq 1, MODEL.md §6 stage 1).
+ *
+ * Every decision uses the stage-start state: speeds from the stage-start
+ * tension and head force, protrusion limits from the stage-start ends. */
+#include <math.h>
+
+#include "sim.h"
+
+#define BLOCKED_MARGIN 1e-9 /* µm: a protrusion must gain more than this */
+
+/* Ratio of the rear-most attached adhesion of cell j. */
+static double rear_ratio(const cc_state *st, size_t j)
+{
+    const double *r = st->r + j * st->A;
+    const unsigned char *att = st->att + j * st->A;
+    double rear = 2.0;
+    for (size_t i = 0; i < st->A; i++)
+        if (att[i] && r[i] < rear)
+            rear = r[i];
+    return rear;
+}
+
+static int check_plugin_output(const cc_sim *sim, cc_kind kind, const double *v, size_t n,
+                               double lo, double hi, const char *what, cc_error *err)
+{
+    for (size_t j = 0; j < n; j++) {
+        if (!(v[j] >= lo && v[j] <= hi))
+            return cc_error_set(err,
+                                "%s plugin '%s' returned %s = %g for cell %zu (id %ld) at step "
+                                "%ld; expected a finite value in [%g, %g]",
+                                kind == CC_KIND_SPEED_LOAD ? "speed_load" : "cil",
+                                sim->mech[kind].descriptor->name, what, v[j], j,
+                                sim->st.id[j], sim->step, lo, hi);
+    }
+    return 0;
+}
+
+/* Where the front of protruding cell j may reach (MODEL.md §6 stage 1). */
+static double protrusion_front(const cc_sim *sim, size_t j, double target)
+{
+    const cc_state *st = &sim->st;
+    int p = st->p[j];
+    double front = target;
+    size_t nb;
+    double facing;
+    int across;
+    if (cc_neighbour(st, j, p, &nb, &facing, &across)) {
+        double limit = facing;
+        /* Two fronts facing across one gap, both at the floor: each reaches
+         * at most the middle of the gap between the stage-start fronts. */
+        if (st->p[nb] == -p && sim->at_floor[nb]) {
+            double own_front = st->x[j] + p * sim->old_L[j];
+            limit = 0.5 * (own_front + facing);
+        }
+        front = p > 0 ? fmin(front, limit) : fmax(front, limit);
+    }
+    /* Into a wall only as deep as F_hs / k_w, where the wall head-stops it. */
+    const cc_boundary_state *b = &st->boundary;
+    double depth = sim->P->F_hs / b->wall_stiffness;
+    if (p > 0 && j == st->n - 1 && b->wall_right)
+        front = fmin(front, b->wall_right_x + depth);
+    if (p < 0 && j == 0 && b->wall_left)
+        front = fmax(front, b->wall_left_x - depth);
+    return front;
+}
+
+int cc_stage_contract(cc_sim *sim, cc_error *err)
+{
+    cc_state *st = &sim->st;
+    size_t n = st->n;
+    const cc_params *P = sim->P;
+    double floor_L = (1.0 - P->r_contr) * P->L0, dt = sim->dt;
+
+    sim->speed_load->speed(sim->mech[CC_KIND_SPEED_LOAD].instance, n, st->tension, sim->speed);
+    if (check_plugin_output(sim, CC_KIND_SPEED_LOAD, sim->speed, n, 0, HUGE_VAL, "f(T)", err))
+        return -1;
+    if (sim->plan.head_factor) {
+        sim->cil->head_factor(sim->mech[CC_KIND_CIL].instance, n, st->head_force, sim->g);
+        if (check_plugin_output(sim, CC_KIND_CIL, sim->g, n, 0, 1, "g(F_h)", err))
+            return -1;
+    }
+
+    int changed = 0;
+    for (size_t j = 0; j < n; j++) {
+        sim->old_L[j] = st->L[j];
+        sim->new_x[j] = st->x[j];
+        sim->at_floor[j] = 0;
+        if (st->attached[j] == 0) { /* a cell with no attached adhesion waits */
+            sim->new_L[j] = st->L[j];
+            continue;
+        }
+        double g = sim->plan.head_factor ? sim->g[j] : 1.0;
+        double L = st->L[j] - dt * sim->speed[j] * g; /* Eq 1 */
+        if (L <= floor_L) {
+            L = floor_L;
+            sim->at_floor[j] = 1;
+        }
+        sim->new_L[j] = L;
+        if (L != st->L[j])
+            changed = 1;
+    }
+
+    /* Protrusion: back end to the rear-most attached adhesion, front 2 L0
+     * ahead, within the limits. Marks protruding cells with at_floor = 2. */
+    for (size_t j = 0; j < n; j++) {
+        if (!sim->at_floor[j])
+            continue;
+        int p = st->p[j];
+        double back = st->x[j] + p * rear_ratio(st, j) * sim->new_L[j];
+        double front = protrusion_front(sim, j, back + p * 2.0 * P->L0);
+        double half = 0.5 * p * (front - back);
+        if (half <= floor_L + BLOCKED_MARGIN)
+            continue; /* blocked: keep place, floor length and adhesions */
+        sim->new_x[j] = 0.5 * (back + front);
+        sim->new_L[j] = half;
+        sim->at_floor[j] = 2;
+    }
+    for (size_t j = 0; j < n; j++) {
+        st->L[j] = sim->new_L[j];
+        if (sim->at_floor[j] != 2)
+            continue;
+        st->x[j] = sim->new_x[j];
+        cc_place_adhesions(sim, j); /* a new contraction cycle */
+        double t_end = sim->time + dt;
+        if (!isnan(st->last_protrusion[j])) {
+            sim->cycle_sum += t_end - st->last_protrusion[j];
+            sim->cycle_count++;
+        }
+        st->last_protrusion[j] = t_end;
+        sim->totals.protrusions++;
+        cc_sim_event(sim, CC_EVENT_PROTRUSION, st->id[j], -1, t_end);
+        changed = 1;
+    }
+    return changed;
+}

@@ -1,0 +1,111 @@
+/* Allocation and growth of the flat state arrays. */
+#include "state.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CELL_ARRAYS(X)                                                                             \
+    X(double, x)                                                                                   \
+    X(double, L)                                                                                   \
+    X(int, p)                                                                                      \
+    X(long, id)                                                                                    \
+    X(long, parent)                                                                                \
+    X(double, k)                                                                                   \
+    X(double, F_d)                                                                                 \
+    X(double, tension)                                                                             \
+    X(double, head_force)                                                                          \
+    X(double, traction)                                                                            \
+    X(int, attached)                                                                               \
+    X(double, spring)                                                                              \
+    X(double, last_protrusion)
+
+int cc_state_reserve(cc_state *st, size_t n)
+{
+    if (n <= st->cap)
+        return 0;
+    size_t cap = st->cap ? st->cap : 4;
+    while (cap < n)
+        cap *= 2;
+#define GROW(type, name)                                                                           \
+    {                                                                                              \
+        type *q = realloc(st->name, cap * sizeof(type));                                           \
+        if (!q)                                                                                    \
+            return -1;                                                                             \
+        st->name = q;                                                                              \
+    }
+    CELL_ARRAYS(GROW)
+#undef GROW
+    double *r = realloc(st->r, cap * st->A * sizeof *r);
+    if (!r)
+        return -1;
+    st->r = r;
+    double *s = realloc(st->s, cap * st->A * sizeof *s);
+    if (!s)
+        return -1;
+    st->s = s;
+    unsigned char *att = realloc(st->att, cap * st->A);
+    if (!att)
+        return -1;
+    st->att = att;
+    st->cap = cap;
+    return 0;
+}
+
+int cc_state_init(cc_state *st, size_t n, size_t A)
+{
+    memset(st, 0, sizeof *st);
+    st->A = A;
+    st->boundary.circumference = NAN;
+    if (cc_state_reserve(st, n ? n : 1) != 0) {
+        cc_state_free(st);
+        return -1;
+    }
+    st->n = n;
+    return 0;
+}
+
+void cc_state_free(cc_state *st)
+{
+#define FREE(type, name) free(st->name);
+    CELL_ARRAYS(FREE)
+#undef FREE
+    free(st->r);
+    free(st->s);
+    free(st->att);
+    memset(st, 0, sizeof *st);
+}
+
+void cc_state_insert_gap(cc_state *st, size_t j)
+{
+    size_t tail = st->n - j;
+#define SHIFT(type, name) memmove(st->name + j + 1, st->name + j, tail * sizeof(type));
+    CELL_ARRAYS(SHIFT)
+#undef SHIFT
+    size_t A = st->A;
+    memmove(st->r + (j + 1) * A, st->r + j * A, tail * A * sizeof *st->r);
+    memmove(st->s + (j + 1) * A, st->s + j * A, tail * A * sizeof *st->s);
+    memmove(st->att + (j + 1) * A, st->att + j * A, tail * A);
+    st->n++;
+}
+
+cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt)
+{
+    cc_cells_view v = {
+        .n = st->n,
+        .step = step,
+        .time = time,
+        .dt = dt,
+        .x = st->x,
+        .half_length = st->L,
+        .polarity = st->p,
+        .tension = st->tension,
+        .head_force = st->head_force,
+        .traction = st->traction,
+        .attached = st->attached,
+        .k = st->k,
+        .F_d = st->F_d,
+        .id = st->id,
+    };
+    return v;
+}

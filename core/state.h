@@ -1,0 +1,105 @@
+/* The state of one cluster, as flat arrays: a structure of arrays over cells
+ * (index j = 0 .. n-1, left to right) and one flat adhesion array with A =
+ * N_back + N_front slots per cell (cell j owns slots j*A .. j*A + A-1). Cell
+ * ids are stable across divisions; parent is -1 for an initial cell. */
+#ifndef CC_STATE_H
+#define CC_STATE_H
+
+#include <stddef.h>
+
+#include "cellclutch/kinds.h"
+
+typedef struct cc_state {
+    size_t n;   /* cells */
+    size_t cap; /* allocated cells */
+    size_t A;   /* adhesions per cell */
+
+    /* per cell */
+    double *x;         /* midpoint, µm */
+    double *L;         /* half-length, µm */
+    int *p;            /* polarity +1 / -1 */
+    long *id, *parent; /* stable ids; parent id or -1 */
+    double *k, *F_d;   /* substrate values where the cell is (lagged, §8) */
+
+    /* derived at the last equilibrium (§4) */
+    double *tension;    /* T_j (Eq 5) */
+    double *head_force; /* F_h,j (Eq 6) */
+    double *traction;   /* sum of adhesion forces */
+    int *attached;      /* attached adhesion count */
+    double *spring;     /* tension of spring j (cell j to j+1); index n-1: the ring's closing spring */
+
+    double *last_protrusion; /* time of the cell's last protrusion, NAN before its first */
+
+    /* per adhesion, n*A used */
+    double *r;          /* ratio towards the front, [-1, 1] */
+    double *s;          /* substrate anchor when attached */
+    unsigned char *att; /* 1 attached, 0 detached */
+
+    cc_boundary_state boundary;
+    long next_id;
+} cc_state;
+
+int cc_state_init(cc_state *st, size_t n, size_t A);
+void cc_state_free(cc_state *st);
+/* Make room for one more cell; returns 0 or -1 when out of memory. */
+int cc_state_reserve(cc_state *st, size_t n);
+/* Open slot j (shifting cells j.. right by one); the new cell's fields are
+ * left for the caller to fill. Capacity must already suffice. */
+void cc_state_insert_gap(cc_state *st, size_t j);
+
+/* Left and right ends. */
+static inline double cc_left_end(const cc_state *st, size_t j) { return st->x[j] - st->L[j]; }
+static inline double cc_right_end(const cc_state *st, size_t j) { return st->x[j] + st->L[j]; }
+
+/* Whether the ring's closing spring exists (N-1 joined to 0). */
+static inline int cc_ring_closed(const cc_state *st) { return st->boundary.ring_closed; }
+
+/* Number of springs: n-1 open, n on a closed ring (n >= 2), 1 for a closed ring of one cell. */
+static inline size_t cc_spring_count(const cc_state *st)
+{
+    if (st->n == 0)
+        return 0;
+    return cc_ring_closed(st) ? st->n : st->n - 1;
+}
+
+/* A read-only view for plugins. */
+cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt);
+
+
+
+/* The neighbour of cell j on `side` (+1 right, -1 left) and the end of it
+ * that faces j, in j's coordinates: the next cell, or across the ring's seam
+ * once the circumference is known (closed, or given). Returns 0 when there is
+ * none. `across_seam` tells whether it was found across the seam. */
+static inline int cc_neighbour(const cc_state *st, size_t j, int side, size_t *nb, double *facing,
+                               int *across_seam)
+{
+    size_t n = st->n;
+    int seam = st->boundary.ring && st->boundary.circumference == st->boundary.circumference;
+    double C = st->boundary.circumference;
+    *across_seam = 0;
+    if (side > 0) {
+        if (j + 1 < n) {
+            *nb = j + 1;
+            *facing = cc_left_end(st, j + 1);
+            return 1;
+        }
+        if (!seam)
+            return 0;
+        *nb = 0;
+        *facing = cc_left_end(st, 0) + C;
+    } else {
+        if (j > 0) {
+            *nb = j - 1;
+            *facing = cc_right_end(st, j - 1);
+            return 1;
+        }
+        if (!seam)
+            return 0;
+        *nb = n - 1;
+        *facing = cc_right_end(st, n - 1) - C;
+    }
+    *across_seam = 1;
+    return 1;
+}
+#endif

@@ -1,0 +1,252 @@
+/* The exact equilibrium solve (MODEL.md §3) against an independent dense
+ * solve on random systems: open chains, walls and closed rings, and the
+ * floating cluster that keeps its mean. */
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_rng.h>
+
+#include "equilibrium.h"
+#include "state.h"
+#include "test_util.h"
+
+static const cc_params params = {.L0 = 5, .l0 = 5, .k_cc = 1, .k = 1, .T_s = 10, .r_contr = 0.2};
+
+/* A random cluster of n cells, each with A adhesions, about a fraction
+ * `attached` of them attached, anchors scattered around the cell. */
+static void random_state(cc_state *st, gsl_rng *rng, size_t n, double attached)
+{
+    size_t A = 18;
+    ck_assert_int_eq(cc_state_init(st, n, A), 0);
+    double x = 0;
+    for (size_t j = 0; j < n; j++) {
+        st->L[j] = 4 + gsl_rng_uniform(rng);
+        x += st->L[j] + (j ? 3 + 4 * gsl_rng_uniform(rng) : 0);
+        st->x[j] = x;
+        x += st->L[j];
+        st->p[j] = gsl_rng_uniform(rng) < 0.5 ? -1 : 1;
+        st->k[j] = 0.2 + 2 * gsl_rng_uniform(rng);
+        st->F_d[j] = 0.75;
+        st->id[j] = (long)j;
+        for (size_t i = 0; i < A; i++) {
+            st->r[j * A + i] = 2 * gsl_rng_uniform(rng) - 1;
+            st->s[j * A + i] = st->x[j] + st->p[j] * st->L[j] * st->r[j * A + i] +
+                               (gsl_rng_uniform(rng) - 0.5);
+            st->att[j * A + i] = gsl_rng_uniform(rng) < attached;
+        }
+    }
+}
+
+/* Forces are affine in the midpoints: recover A and b of F(x) = b - A x by
+ * probing, solve densely with LU, and return the largest |x_dense - x|. */
+static double dense_difference(cc_state *st)
+{
+    size_t n = st->n;
+    gsl_matrix *M = gsl_matrix_alloc(n, n);
+    gsl_vector *b = gsl_vector_alloc(n), *xd = gsl_vector_alloc(n);
+    gsl_permutation *perm = gsl_permutation_alloc(n);
+    double *saved = malloc(n * sizeof *saved);
+    for (size_t j = 0; j < n; j++)
+        saved[j] = st->x[j];
+    for (size_t j = 0; j < n; j++)
+        st->x[j] = 0;
+    cc_update_derived(st, &params);
+    for (size_t i = 0; i < n; i++)
+        gsl_vector_set(b, i, cc_net_force(st, &params, i, NULL));
+    for (size_t j = 0; j < n; j++) {
+        st->x[j] = 1;
+        cc_update_derived(st, &params);
+        for (size_t i = 0; i < n; i++)
+            gsl_matrix_set(M, i, j, gsl_vector_get(b, i) - cc_net_force(st, &params, i, NULL));
+        st->x[j] = 0;
+    }
+    int sign;
+    gsl_linalg_LU_decomp(M, perm, &sign);
+    gsl_linalg_LU_solve(M, perm, b, xd);
+    double worst = 0;
+    for (size_t j = 0; j < n; j++) {
+        st->x[j] = saved[j];
+        double d = fabs(gsl_vector_get(xd, j) - saved[j]);
+        if (d > worst)
+            worst = d;
+    }
+    cc_update_derived(st, &params);
+    free(saved);
+    gsl_permutation_free(perm);
+    gsl_vector_free(b);
+    gsl_vector_free(xd);
+    gsl_matrix_free(M);
+    return worst;
+}
+
+static double worst_net_force(const cc_state *st)
+{
+    double worst = 0;
+    for (size_t j = 0; j < st->n; j++) {
+        double f = fabs(cc_net_force(st, &params, j, NULL));
+        if (f > worst)
+            worst = f;
+    }
+    return worst;
+}
+
+START_TEST(test_open_chain_matches_dense)
+{
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 11 + (unsigned long)_i);
+    size_t sizes[] = {1, 2, 3, 7, 50, 200};
+    cc_state st;
+    cc_eq_work w = {0};
+    cc_error err;
+    random_state(&st, rng, sizes[_i], 0.6);
+    ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
+    ck_assert_double_le(worst_net_force(&st), 1e-10);
+    ck_assert_double_le(dense_difference(&st), 1e-10);
+    cc_state_free(&st);
+    cc_eq_work_free(&w);
+    gsl_rng_free(rng);
+}
+END_TEST
+
+START_TEST(test_closed_ring_matches_dense)
+{
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 101 + (unsigned long)_i);
+    size_t sizes[] = {1, 2, 3, 4, 30};
+    cc_state st;
+    cc_eq_work w = {0};
+    cc_error err;
+    random_state(&st, rng, sizes[_i], 0.5);
+    st.boundary.ring = 1;
+    st.boundary.ring_closed = 1;
+    /* closing spring somewhat stretched */
+    st.boundary.circumference = cc_right_end(&st, st.n - 1) - cc_left_end(&st, 0) + 8;
+    ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
+    ck_assert_double_le(worst_net_force(&st), 1e-10);
+    ck_assert_double_le(dense_difference(&st), 1e-10);
+    /* The closing spring really acts: its tension is k_cc times its extension. */
+    double e = cc_left_end(&st, 0) + st.boundary.circumference - cc_right_end(&st, st.n - 1) -
+               params.l0;
+    ck_assert_double_eq_tol(st.spring[st.n - 1], params.k_cc * e, 1e-12);
+    cc_state_free(&st);
+    cc_eq_work_free(&w);
+    gsl_rng_free(rng);
+}
+END_TEST
+
+START_TEST(test_walls_active_set)
+{
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 7 + (unsigned long)_i);
+    cc_state st;
+    cc_eq_work w = {0};
+    cc_error err;
+    random_state(&st, rng, 10, 0.5);
+    st.boundary.wall_stiffness = 10;
+    st.boundary.wall_left = st.boundary.wall_right = 1;
+    /* _i = 0: both walls press in; 1: walls far away (no contact); 2: one in contact */
+    double a0 = cc_left_end(&st, 0), b = cc_right_end(&st, st.n - 1);
+    double in[] = {3, -30, 3}, in_right[] = {3, -30, -30};
+    st.boundary.wall_left_x = a0 + in[_i];
+    st.boundary.wall_right_x = b - in_right[_i];
+    ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
+    ck_assert_double_le(worst_net_force(&st), 1e-10);
+    double fl = cc_wall_force_left(&st), fr = cc_wall_force_right(&st);
+    ck_assert_double_ge(fl, 0);
+    ck_assert_double_le(fr, 0);
+    if (_i == 0) {
+        ck_assert_double_gt(fl, 0);
+        ck_assert_double_lt(fr, 0);
+    }
+    if (_i >= 1)
+        ck_assert_double_eq(fr, 0);
+    if (_i == 1)
+        ck_assert_double_eq(fl, 0);
+    /* With the contact set fixed, the solution is the linear one. */
+    ck_assert_double_le(dense_difference(&st), 1e-10);
+    cc_state_free(&st);
+    cc_eq_work_free(&w);
+    gsl_rng_free(rng);
+}
+END_TEST
+
+START_TEST(test_floating_cluster_keeps_mean)
+{
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 5);
+    size_t sizes[] = {1, 2, 5, 40};
+    cc_state st;
+    cc_eq_work w = {0};
+    cc_error err;
+    random_state(&st, rng, sizes[_i], 0.0); /* nothing attached */
+    double mean = 0;
+    for (size_t j = 0; j < st.n; j++)
+        mean += st.x[j];
+    mean /= (double)st.n;
+    ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
+    double after = 0;
+    for (size_t j = 0; j < st.n; j++)
+        after += st.x[j];
+    after /= (double)st.n;
+    ck_assert_double_eq_tol(after, mean, 1e-10);
+    ck_assert_double_le(worst_net_force(&st), 1e-10);
+    /* every spring at rest */
+    for (size_t j = 0; j + 1 < st.n; j++)
+        ck_assert_double_eq_tol(st.spring[j], 0, 1e-10);
+    cc_state_free(&st);
+    cc_eq_work_free(&w);
+    gsl_rng_free(rng);
+}
+END_TEST
+
+START_TEST(test_derived_tension_single_cell)
+{
+    /* One cell, p = +1, two attached adhesions: front (r = 0.5) anchored 1 um
+     * ahead of its place, back (r = -0.5) at rest. T is p times the front-half
+     * force; F_h is 0 for a free front. */
+    cc_state st;
+    ck_assert_int_eq(cc_state_init(&st, 1, 2), 0);
+    st.x[0] = 0;
+    st.L[0] = 4;
+    st.p[0] = 1;
+    st.k[0] = 2;
+    st.r[0] = -0.5;
+    st.s[0] = -2;
+    st.att[0] = 1;
+    st.r[1] = 0.5;
+    st.s[1] = 3;
+    st.att[1] = 1;
+    cc_eq_work w = {0};
+    cc_error err;
+    ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
+    /* equilibrium: 2 (-2 - x + 2) + 2 (3 - x - 2) = 0 -> x = 0.5 */
+    ck_assert_double_eq_tol(st.x[0], 0.5, 1e-14);
+    ck_assert_double_eq_tol(st.tension[0], 2 * (3 - 0.5 - 2), 1e-14);
+    ck_assert_double_eq_tol(st.traction[0], 0, 1e-14);
+    ck_assert_double_eq(st.head_force[0], 0);
+    /* flipped polarity: the front half is now r > 0 measured the other way */
+    st.p[0] = -1;
+    st.r[0] = 0.5;
+    st.r[1] = -0.5;
+    cc_update_derived(&st, &params);
+    ck_assert_double_eq_tol(st.tension[0], -1 * 2 * (-2 - 0.5 + 2), 1e-14);
+    cc_state_free(&st);
+    cc_eq_work_free(&w);
+}
+END_TEST
+
+static Suite *equilibrium_suite(void)
+{
+    Suite *s = suite_create("equilibrium");
+    TCase *tc = tcase_create("solve");
+    tcase_add_loop_test(tc, test_open_chain_matches_dense, 0, 6);
+    tcase_add_loop_test(tc, test_closed_ring_matches_dense, 0, 5);
+    tcase_add_loop_test(tc, test_walls_active_set, 0, 3);
+    tcase_add_loop_test(tc, test_floating_cluster_keeps_mean, 0, 4);
+    tcase_add_test(tc, test_derived_tension_single_cell);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+CC_TEST_MAIN(equilibrium_suite)
