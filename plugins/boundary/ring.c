@@ -1,0 +1,158 @@
+/* ring: a cluster that closes into a ring (MODEL.md §2, §7; the paper closes
+ * it at step 5000). The ring is open until it closes, then periodic: a
+ * closing spring joins the right end of cell N-1 to the left end of cell 0
+ * shifted by the circumference C, with extension (a_0 + C) - b_{N-1} - l0.
+ * It closes either at the start of step `close_step`, with C chosen so that
+ * the closing spring starts at rest, or, with a `circumference` given, at the
+ * start of the first step whose seam gap (a_0 + C) - b_{N-1} is at most l0.
+ * Exactly one of the two must be given. It never reopens. l0 comes from the
+ * model parameters; the instance is read-only after create (whether the ring
+ * is closed is read from the state the host keeps). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "cellclutch/cellclutch.h"
+
+typedef struct ring_config {
+    long close_step;      /* CC_PARAM_UNSET_INT: close by the seam gap */
+    double circumference; /* C, um; NAN: chosen at close_step */
+} ring_config;
+
+static const cc_param_spec ring_params[] = {
+    {
+        .name = "close_step",
+        .type = CC_PARAM_INT,
+        .offset = offsetof(ring_config, close_step),
+        .default_value = 0,
+        .min = 0,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_OPTIONAL,
+        .unit = "",
+        .help = "Close the ring at the start of this step, with the circumference that puts the "
+                "closing spring at rest; give this or `circumference`, not both.",
+    },
+    {
+        .name = "circumference",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(ring_config, circumference),
+        .default_value = NAN,
+        .min = 0,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_OPTIONAL | CC_PARAM_MIN_EXCLUSIVE | CC_PARAM_MAX_EXCLUSIVE,
+        .unit = "um",
+        .help = "Circumference C of the ring, which closes at the first step whose seam gap "
+                "(a_0 + C) - b_{N-1} is at most l0; give this or `close_step`, not both.",
+    },
+};
+
+typedef struct ring_instance {
+    long close_step;      /* CC_PARAM_UNSET_INT when circumference is given */
+    double circumference; /* NAN when close_step is given */
+    double l0;            /* rest length of the springs, um */
+} ring_instance;
+
+static int ring_create(const void *config, const cc_params *model, const cc_host *host,
+                       void **instance, cc_error *err)
+{
+    const ring_config *cfg = config;
+    (void)host;
+    if (!model) return cc_error_set(err, "no model parameters given");
+    if (!(isfinite(model->l0) && model->l0 >= 0))
+        return cc_error_set(err, "params.l0 must be finite and >= 0 (got %g)", model->l0);
+    int by_step = cfg->close_step != CC_PARAM_UNSET_INT;
+    int by_circumference = !isnan(cfg->circumference);
+    if (by_step == by_circumference)
+        return cc_error_set(err, "give exactly one of `close_step` and `circumference` (%s)",
+                            by_step ? "both are given" : "neither is given");
+    if (by_circumference && !(isfinite(cfg->circumference) && cfg->circumference > 0))
+        return cc_error_set(err, "`circumference` must be finite and > 0 (got %g um)",
+                            cfg->circumference);
+    if (by_step && cfg->close_step < 0)
+        return cc_error_set(err, "`close_step` must be >= 0 (got %ld)", cfg->close_step);
+    ring_instance *self = malloc(sizeof *self);
+    if (!self) return cc_error_set(err, "out of memory");
+    self->close_step = cfg->close_step;
+    self->circumference = by_circumference ? cfg->circumference : NAN;
+    self->l0 = model->l0;
+    *instance = self;
+    return 0;
+}
+
+static void ring_destroy(void *instance)
+{
+    free(instance);
+}
+
+/* The cluster's outer ends a_0 = x_0 - L_0 and b_{N-1} = x_{N-1} + L_{N-1}. */
+static double ring_left_end(const cc_cells_view *cells)
+{
+    return cells->x[0] - cells->half_length[0];
+}
+
+static double ring_right_end(const cc_cells_view *cells)
+{
+    return cells->x[cells->n - 1] + cells->half_length[cells->n - 1];
+}
+
+/* A given circumference must hold the cluster: a negative seam gap would put
+ * cell N-1 past cell 0 across the seam. A gap in [0, l0] is allowed: the
+ * ring then closes at step 0 with its closing spring compressed. */
+static int ring_init(void *instance, const cc_cells_view *cells, cc_boundary_state *state,
+                     cc_error *err)
+{
+    const ring_instance *self = instance;
+    if (!isnan(self->circumference) && cells->n > 0) {
+        double extent = ring_right_end(cells) - ring_left_end(cells);
+        if (self->circumference < extent)
+            return cc_error_set(err,
+                                "`circumference` (%g um) is shorter than the cluster's extent "
+                                "b_{N-1} - a_0 = %g um",
+                                self->circumference, extent);
+    }
+    state->ring = 1;
+    state->ring_closed = 0;
+    state->circumference = self->circumference;
+    return 0;
+}
+
+static cc_boundary_event ring_begin_step(void *instance, const cc_cells_view *cells,
+                                         cc_boundary_state *state)
+{
+    const ring_instance *self = instance;
+    if (state->ring_closed || cells->n == 0) return CC_BOUNDARY_NONE;
+    double a0 = ring_left_end(cells), b_last = ring_right_end(cells);
+    if (isnan(self->circumference)) {
+        if (cells->step < self->close_step) return CC_BOUNDARY_NONE;
+        /* C such that (a_0 + C) - b_{N-1} - l0 = 0: the closing spring at rest. */
+        state->circumference = b_last + self->l0 - a0;
+    } else {
+        if ((a0 + self->circumference) - b_last > self->l0) return CC_BOUNDARY_NONE;
+        state->circumference = self->circumference;
+    }
+    state->ring = 1;
+    state->ring_closed = 1;
+    return CC_BOUNDARY_RING_CLOSED;
+}
+
+static const cc_boundary_ops ring_ops = {
+    .size = sizeof(cc_boundary_ops),
+    .init = ring_init,
+    .begin_step = ring_begin_step,
+};
+
+static const cc_plugin_descriptor ring_descriptor = {
+    .abi_major = CC_ABI_MAJOR,
+    .size = sizeof(cc_plugin_descriptor),
+    .kind = CC_KIND_BOUNDARY,
+    .name = "ring",
+    .summary = "Open until it closes into a periodic ring, at close_step or when the seam gap "
+               "<= l0",
+    .params = ring_params,
+    .n_params = sizeof ring_params / sizeof ring_params[0],
+    .config_size = sizeof(ring_config),
+    .create = ring_create,
+    .destroy = ring_destroy,
+    .ops = &ring_ops,
+};
+
+CC_PLUGIN_EXPORT(&ring_descriptor)

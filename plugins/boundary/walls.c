@@ -1,0 +1,148 @@
+/* walls: pre-confinement between two one-sided harmonic walls (MODEL.md §2,
+ * §7; the paper's Fig 4). The left wall at W_L pushes cell 0 by
+ * k_w max(0, W_L - a_0), the right wall at W_R pushes cell N-1 by
+ * -k_w max(0, b_{N-1} - W_R). Unless given, each wall starts touching the
+ * outer end of the cluster at t = 0; both walls go at the start of step
+ * `release_step`, or never. The stiffness k_w comes from the model
+ * parameters. The instance is read-only after create: whether the walls are
+ * still there is read from the state the host keeps. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "cellclutch/cellclutch.h"
+
+typedef struct walls_config {
+    double left;       /* W_L, um; NAN: a_0 at t = 0 */
+    double right;      /* W_R, um; NAN: b_{N-1} at t = 0 */
+    long release_step; /* CC_PARAM_UNSET_INT: never */
+} walls_config;
+
+static const cc_param_spec walls_params[] = {
+    {
+        .name = "left",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(walls_config, left),
+        .default_value = NAN,
+        .min = -HUGE_VAL,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_OPTIONAL | CC_PARAM_MIN_EXCLUSIVE | CC_PARAM_MAX_EXCLUSIVE,
+        .unit = "um",
+        .help = "Position W_L of the left wall; unset: touching the left end a_0 of cell 0 at "
+                "t = 0. A wall inside the cluster compresses it.",
+    },
+    {
+        .name = "right",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(walls_config, right),
+        .default_value = NAN,
+        .min = -HUGE_VAL,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_OPTIONAL | CC_PARAM_MIN_EXCLUSIVE | CC_PARAM_MAX_EXCLUSIVE,
+        .unit = "um",
+        .help = "Position W_R of the right wall (> left); unset: touching the right end b_{N-1} "
+                "of the last cell at t = 0. A wall inside the cluster compresses it.",
+    },
+    {
+        .name = "release_step",
+        .type = CC_PARAM_INT,
+        .offset = offsetof(walls_config, release_step),
+        .default_value = 0,
+        .min = 0,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_OPTIONAL,
+        .unit = "",
+        .help = "Both walls are removed at the start of this step (counting from 0); unset: "
+                "never.",
+    },
+};
+
+typedef struct walls_instance {
+    double left, right; /* NAN: from the cells at init */
+    long release_step;  /* CC_PARAM_UNSET_INT: never */
+    double k_w;         /* wall stiffness, nN/um */
+} walls_instance;
+
+static int walls_create(const void *config, const cc_params *model, const cc_host *host,
+                        void **instance, cc_error *err)
+{
+    const walls_config *cfg = config;
+    (void)host;
+    if (!model) return cc_error_set(err, "no model parameters given");
+    if (!(isfinite(model->k_w) && model->k_w >= 0))
+        return cc_error_set(err, "params.k_w must be finite and >= 0 (got %g)", model->k_w);
+    if (!isnan(cfg->left) && !isnan(cfg->right) && !(cfg->left < cfg->right))
+        return cc_error_set(err, "`left` (%g um) must be < `right` (%g um)", cfg->left, cfg->right);
+    walls_instance *self = malloc(sizeof *self);
+    if (!self) return cc_error_set(err, "out of memory");
+    self->left = cfg->left;
+    self->right = cfg->right;
+    self->release_step = cfg->release_step;
+    self->k_w = model->k_w;
+    *instance = self;
+    return 0;
+}
+
+static void walls_destroy(void *instance)
+{
+    free(instance);
+}
+
+static int walls_init(void *instance, const cc_cells_view *cells, cc_boundary_state *state,
+                      cc_error *err)
+{
+    const walls_instance *self = instance;
+    double left = self->left, right = self->right;
+    if (isnan(left) || isnan(right)) {
+        if (cells->n == 0)
+            return cc_error_set(err, "no cells to place the walls at: give `left` and `right`");
+        if (isnan(left)) left = cells->x[0] - cells->half_length[0];
+        if (isnan(right)) right = cells->x[cells->n - 1] + cells->half_length[cells->n - 1];
+    }
+    if (!(left < right))
+        return cc_error_set(err,
+                            "the left wall (`left`, %g um) must be left of the right wall "
+                            "(`right`, %g um)",
+                            left, right);
+    state->wall_left = 1;
+    state->wall_right = 1;
+    state->wall_left_x = left;
+    state->wall_right_x = right;
+    state->wall_stiffness = self->k_w;
+    return 0;
+}
+
+/* The walls go at the start of step release_step (once: the state says
+ * whether they are still there). */
+static cc_boundary_event walls_begin_step(void *instance, const cc_cells_view *cells,
+                                          cc_boundary_state *state)
+{
+    const walls_instance *self = instance;
+    if (self->release_step == CC_PARAM_UNSET_INT) return CC_BOUNDARY_NONE;
+    if (cells->step < self->release_step) return CC_BOUNDARY_NONE;
+    if (!state->wall_left && !state->wall_right) return CC_BOUNDARY_NONE;
+    state->wall_left = 0;
+    state->wall_right = 0;
+    return CC_BOUNDARY_WALLS_RELEASED;
+}
+
+static const cc_boundary_ops walls_ops = {
+    .size = sizeof(cc_boundary_ops),
+    .init = walls_init,
+    .begin_step = walls_begin_step,
+};
+
+static const cc_plugin_descriptor walls_descriptor = {
+    .abi_major = CC_ABI_MAJOR,
+    .size = sizeof(cc_plugin_descriptor),
+    .kind = CC_KIND_BOUNDARY,
+    .name = "walls",
+    .summary = "One-sided harmonic walls of stiffness k_w, removed at release_step",
+    .params = walls_params,
+    .n_params = sizeof walls_params / sizeof walls_params[0],
+    .config_size = sizeof(walls_config),
+    .create = walls_create,
+    .destroy = walls_destroy,
+    .ops = &walls_ops,
+};
+
+CC_PLUGIN_EXPORT(&walls_descriptor)
