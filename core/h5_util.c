@@ -1,0 +1,304 @@
+/* HDF5 attribute and buffered-column helpers (h5_util.h). */
+#include "h5_util.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void cc_h5u_quiet(void)
+{
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+}
+
+typedef struct {
+    char text[384];
+} innermost;
+
+static herr_t take_first(unsigned n, const H5E_error2_t *e, void *data)
+{
+    innermost *in = data;
+    if (n == 0 && e->desc) snprintf(in->text, sizeof in->text, "%s", e->desc);
+    return 0;
+}
+
+int cc_h5u_fail(cc_error *err, const char *fmt, ...)
+{
+    if (!err) return -1;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+    innermost in = {{0}};
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_first, &in);
+    if (in.text[0]) {
+        size_t used = strlen(err->message);
+        snprintf(err->message + used, sizeof err->message - used, ": HDF5: %s", in.text);
+    }
+    H5Eclear2(H5E_DEFAULT);
+    return -1;
+}
+
+/* The name of loc for messages ("/" for the file). */
+static void loc_name(hid_t loc, char *buf, size_t size)
+{
+    ssize_t n = H5Iget_name(loc, buf, size);
+    if (n <= 0) snprintf(buf, size, "?");
+}
+
+static int write_attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
+                      const void *value, cc_error *err)
+{
+    htri_t exists = H5Aexists(loc, name);
+    if (exists > 0 && H5Adelete(loc, name) < 0) exists = -1;
+    hid_t space = exists < 0 ? H5I_INVALID_HID : H5Screate(H5S_SCALAR);
+    hid_t attr = space < 0 ? H5I_INVALID_HID
+                           : H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t w = attr < 0 ? -1 : H5Awrite(attr, mem_type, value);
+    herr_t c = attr < 0 ? 0 : H5Aclose(attr);
+    if (space >= 0) H5Sclose(space);
+    if (w < 0 || c < 0) {
+        char where[256];
+        loc_name(loc, where, sizeof where);
+        return cc_h5u_fail(err, "cannot write attribute '%s' of '%s'", name, where);
+    }
+    return 0;
+}
+
+int cc_h5u_attr_string(hid_t loc, const char *name, const char *value, cc_error *err)
+{
+    hid_t type = H5Tcopy(H5T_C_S1);
+    if (type < 0 || H5Tset_size(type, H5T_VARIABLE) < 0 || H5Tset_cset(type, H5T_CSET_UTF8) < 0) {
+        if (type >= 0) H5Tclose(type);
+        return cc_h5u_fail(err, "cannot make a string type for attribute '%s'", name);
+    }
+    const char *v = value ? value : "";
+    int rc = write_attr(loc, name, type, type, &v, err);
+    H5Tclose(type);
+    return rc;
+}
+
+int cc_h5u_attr_double(hid_t loc, const char *name, double value, cc_error *err)
+{
+    return write_attr(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, err);
+}
+
+int cc_h5u_attr_int(hid_t loc, const char *name, int value, cc_error *err)
+{
+    return write_attr(loc, name, H5T_STD_I32LE, H5T_NATIVE_INT, &value, err);
+}
+
+int cc_h5u_attr_int64(hid_t loc, const char *name, int64_t value, cc_error *err)
+{
+    return write_attr(loc, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value, err);
+}
+
+int cc_h5u_attr_uint64(hid_t loc, const char *name, uint64_t value, cc_error *err)
+{
+    return write_attr(loc, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &value, err);
+}
+
+int cc_h5u_compression_available(void)
+{
+    unsigned info;
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0 || H5Zfilter_avail(H5Z_FILTER_SHUFFLE) <= 0)
+        return 0;
+    if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &info) < 0 ||
+        !(info & H5Z_FILTER_CONFIG_ENCODE_ENABLED))
+        return 0;
+    if (H5Zget_filter_info(H5Z_FILTER_SHUFFLE, &info) < 0 ||
+        !(info & H5Z_FILTER_CONFIG_ENCODE_ENABLED))
+        return 0;
+    return 1;
+}
+
+static size_t type_size(cc_h5u_type t)
+{
+    switch (t) {
+    case CC_H5U_I8:
+        return sizeof(int8_t);
+    case CC_H5U_I32:
+        return sizeof(int32_t);
+    case CC_H5U_I64:
+        return sizeof(int64_t);
+    case CC_H5U_F64:
+        return sizeof(double);
+    }
+    return 1;
+}
+
+static hid_t file_type(cc_h5u_type t)
+{
+    switch (t) {
+    case CC_H5U_I8:
+        return H5T_STD_I8LE;
+    case CC_H5U_I32:
+        return H5T_STD_I32LE;
+    case CC_H5U_I64:
+        return H5T_STD_I64LE;
+    case CC_H5U_F64:
+        return H5T_IEEE_F64LE;
+    }
+    return H5I_INVALID_HID;
+}
+
+static hid_t mem_type(cc_h5u_type t)
+{
+    switch (t) {
+    case CC_H5U_I8:
+        return H5T_NATIVE_INT8;
+    case CC_H5U_I32:
+        return H5T_NATIVE_INT32;
+    case CC_H5U_I64:
+        return H5T_NATIVE_INT64;
+    case CC_H5U_F64:
+        return H5T_NATIVE_DOUBLE;
+    }
+    return H5I_INVALID_HID;
+}
+
+int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const char *path,
+                         cc_h5u_type type, const char *unit, int compress, cc_error *err)
+{
+    memset(c, 0, sizeof *c);
+    c->dset = H5I_INVALID_HID;
+    c->type = type;
+    c->elem_size = type_size(type);
+    c->cap = CC_H5U_BLOCK_BYTES / c->elem_size;
+    snprintf(c->path, sizeof c->path, "%s", path);
+    c->buf = malloc(c->cap * c->elem_size);
+    if (!c->buf) return cc_error_set(err, "cannot buffer dataset '%s': out of memory", path);
+
+    /* Chunks of 32 KiB compress well; without compression smaller chunks
+     * keep the padding of short datasets small. Either divides a block. */
+    hsize_t chunk = (compress ? 32768 : 8192) / c->elem_size;
+    hsize_t zero = 0, unlimited = H5S_UNLIMITED;
+    hid_t space = H5Screate_simple(1, &zero, &unlimited);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    int ok = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, 1, &chunk) >= 0;
+    if (ok && compress) ok = H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, 1) >= 0;
+    if (ok)
+        c->dset = H5Dcreate2(group, name, file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    if (dcpl >= 0) H5Pclose(dcpl);
+    if (space >= 0) H5Sclose(space);
+    if (c->dset < 0) {
+        free(c->buf);
+        c->buf = NULL;
+        return cc_h5u_fail(err, "cannot create dataset '%s'", path);
+    }
+    if (unit && cc_h5u_attr_string(c->dset, "unit", unit, err) != 0) {
+        cc_h5u_column_discard(c);
+        return -1;
+    }
+    return 0;
+}
+
+int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
+{
+    if (c->n_buf == 0) return 0;
+    hsize_t start = c->n_file, count = c->n_buf, size = c->n_file + c->n_buf;
+    if (H5Dset_extent(c->dset, &size) < 0)
+        return cc_h5u_fail(err, "cannot extend dataset '%s' to %llu rows", c->path,
+                           (unsigned long long)size);
+    hid_t fspace = H5Dget_space(c->dset);
+    hid_t mspace = H5Screate_simple(1, &count, NULL);
+    herr_t rc = fspace < 0 || mspace < 0
+                    ? -1
+                    : H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, NULL, &count, NULL);
+    if (rc >= 0) rc = H5Dwrite(c->dset, mem_type(c->type), mspace, fspace, H5P_DEFAULT, c->buf);
+    if (mspace >= 0) H5Sclose(mspace);
+    if (fspace >= 0) H5Sclose(fspace);
+    if (rc < 0)
+        return cc_h5u_fail(err, "cannot write %llu rows to dataset '%s'", (unsigned long long)count,
+                           c->path);
+    c->n_file = size;
+    c->n_buf = 0;
+    return 0;
+}
+
+/* Room for at least one row: flush when the buffer is full. Returns the
+ * number of free rows, 0 on failure. */
+static size_t room(cc_h5u_column *c, cc_error *err)
+{
+    if (c->n_buf == c->cap && cc_h5u_column_flush(c, err) != 0) return 0;
+    return c->cap - c->n_buf;
+}
+
+int cc_h5u_column_f64(cc_h5u_column *c, const double *v, size_t n, cc_error *err)
+{
+    while (n > 0) {
+        size_t m = room(c, err);
+        if (m == 0) return -1;
+        if (m > n) m = n;
+        memcpy(c->buf + c->n_buf * sizeof(double), v, m * sizeof(double));
+        c->n_buf += m;
+        v += m;
+        n -= m;
+    }
+    return 0;
+}
+
+int cc_h5u_column_long(cc_h5u_column *c, const long *v, size_t n, cc_error *err)
+{
+    while (n > 0) {
+        size_t m = room(c, err);
+        if (m == 0) return -1;
+        if (m > n) m = n;
+        int64_t *dst = (int64_t *)(void *)c->buf + c->n_buf;
+        for (size_t i = 0; i < m; i++)
+            dst[i] = (int64_t)v[i];
+        c->n_buf += m;
+        v += m;
+        n -= m;
+    }
+    return 0;
+}
+
+int cc_h5u_column_int(cc_h5u_column *c, const int *v, size_t n, cc_error *err)
+{
+    while (n > 0) {
+        size_t m = room(c, err);
+        if (m == 0) return -1;
+        if (m > n) m = n;
+        if (c->type == CC_H5U_I8) {
+            int8_t *dst = (int8_t *)(void *)c->buf + c->n_buf;
+            for (size_t i = 0; i < m; i++)
+                dst[i] = (int8_t)v[i];
+        } else {
+            int32_t *dst = (int32_t *)(void *)c->buf + c->n_buf;
+            for (size_t i = 0; i < m; i++)
+                dst[i] = (int32_t)v[i];
+        }
+        c->n_buf += m;
+        v += m;
+        n -= m;
+    }
+    return 0;
+}
+
+int cc_h5u_column_one_i64(cc_h5u_column *c, int64_t v, cc_error *err)
+{
+    if (room(c, err) == 0) return -1;
+    ((int64_t *)(void *)c->buf)[c->n_buf++] = v;
+    return 0;
+}
+
+int cc_h5u_column_close(cc_h5u_column *c, cc_error *err)
+{
+    if (c->dset < 0) return 0;
+    int rc = cc_h5u_column_flush(c, err);
+    if (H5Dclose(c->dset) < 0 && rc == 0) rc = cc_h5u_fail(err, "cannot close '%s'", c->path);
+    c->dset = H5I_INVALID_HID;
+    free(c->buf);
+    c->buf = NULL;
+    return rc;
+}
+
+void cc_h5u_column_discard(cc_h5u_column *c)
+{
+    if (c->dset >= 0) H5Dclose(c->dset);
+    c->dset = H5I_INVALID_HID;
+    free(c->buf);
+    c->buf = NULL;
+    c->n_buf = 0;
+}

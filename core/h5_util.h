@@ -1,0 +1,67 @@
+/* Small HDF5 helpers for the output file: attributes of the scalar types
+ * the layout uses, and buffered extendible 1-D datasets ("columns") that
+ * collect rows in memory and write them in blocks. Every helper reports a
+ * failure as -1 with a message naming the object and the operation, followed
+ * by the innermost HDF5 error description. */
+#ifndef CC_H5_UTIL_H
+#define CC_H5_UTIL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include <hdf5.h>
+
+#include "cellclutch/error.h"
+
+/* Bytes of rows a column holds in memory before it writes them. */
+#define CC_H5U_BLOCK_BYTES 65536
+
+/* Silence HDF5's automatic error printing; failures are reported through
+ * cc_error instead. */
+void cc_h5u_quiet(void);
+
+/* Set err to the formatted message plus ": HDF5: <innermost description>"
+ * when HDF5 has one; returns -1. */
+int cc_h5u_fail(cc_error *err, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* Scalar attributes on loc (a file, group or dataset), replacing any of the
+ * same name. Strings are variable-length UTF-8; NULL writes "". */
+int cc_h5u_attr_string(hid_t loc, const char *name, const char *value, cc_error *err);
+int cc_h5u_attr_double(hid_t loc, const char *name, double value, cc_error *err);
+int cc_h5u_attr_int(hid_t loc, const char *name, int value, cc_error *err);
+int cc_h5u_attr_int64(hid_t loc, const char *name, int64_t value, cc_error *err);
+int cc_h5u_attr_uint64(hid_t loc, const char *name, uint64_t value, cc_error *err);
+
+typedef enum { CC_H5U_I8, CC_H5U_I32, CC_H5U_I64, CC_H5U_F64 } cc_h5u_type;
+
+typedef struct cc_h5u_column {
+    hid_t dset; /* H5I_INVALID_HID when not open */
+    cc_h5u_type type;
+    size_t elem_size;
+    char path[96];      /* for messages, e.g. "/samples/000001/cells/x" */
+    unsigned char *buf; /* cap rows */
+    size_t n_buf, cap;  /* rows held, rows that fit */
+    hsize_t n_file;     /* rows already in the file */
+} cc_h5u_column;
+
+/* Create the empty dataset `name` in `group` (chunked, unlimited, with
+ * shuffle + deflate level 1 when `compress`), with a `unit` attribute when
+ * unit is not NULL. `path` names it in messages. */
+int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const char *path,
+                         cc_h5u_type type, const char *unit, int compress, cc_error *err);
+/* Append n rows converted from the caller's type. */
+int cc_h5u_column_f64(cc_h5u_column *c, const double *v, size_t n, cc_error *err);
+int cc_h5u_column_long(cc_h5u_column *c, const long *v, size_t n, cc_error *err); /* I64 */
+int cc_h5u_column_int(cc_h5u_column *c, const int *v, size_t n, cc_error *err);   /* I8, I32 */
+int cc_h5u_column_one_i64(cc_h5u_column *c, int64_t v, cc_error *err);
+/* Write the rows held in memory. */
+int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err);
+/* Flush and close; closes even when the flush fails. */
+int cc_h5u_column_close(cc_h5u_column *c, cc_error *err);
+/* Close without writing what is held (after a failure). */
+void cc_h5u_column_discard(cc_h5u_column *c);
+
+/* Whether shuffle and deflate can both encode in this HDF5 library. */
+int cc_h5u_compression_available(void);
+
+#endif

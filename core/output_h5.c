@@ -1,0 +1,492 @@
+/* The HDF5 output file (output_h5.h; layout in README "Output").
+ *
+ * The file is created as PATH.tmp.PID. Per sample, every dataset is a
+ * buffered column (h5_util.h) that writes one block at a time, so a long
+ * sample never holds its frames in memory. cc_h5_commit flushes, writes the
+ * root attribute complete = 1 last, closes, fsyncs and renames. After any
+ * failed write the handle refuses further use: the file is then only fit to
+ * be aborted. */
+#include "output_h5.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "cellclutch/cellclutch.h"
+#include "h5_util.h"
+#include "temp_file.h"
+
+/* Columns of one sample, by group. */
+enum {
+    COL_FRAME_STEP,
+    COL_FRAME_TIME,
+    COL_CELL_OFFSET,
+    COL_SPRING_OFFSET,
+    COL_CELL_ID,
+    COL_CELL_PARENT,
+    COL_CELL_X,
+    COL_CELL_HALF_LENGTH,
+    COL_CELL_TENSION,
+    COL_CELL_TRACTION,
+    COL_CELL_HEAD_FORCE,
+    COL_CELL_POLARITY,
+    COL_CELL_ATTACHED,
+    COL_SPRING_TENSION,
+    COL_EVENT_STEP,
+    COL_EVENT_TIME,
+    COL_EVENT_KIND,
+    COL_EVENT_CELL,
+    COL_EVENT_OTHER,
+    COL_COUNT
+};
+
+enum { GROUP_FRAMES, GROUP_CELLS, GROUP_SPRINGS, GROUP_EVENTS, GROUP_COUNT };
+
+static const char *const group_names[GROUP_COUNT] = {"frames", "cells", "springs", "events"};
+
+static const struct {
+    int group;
+    const char *name;
+    cc_h5u_type type;
+    const char *unit;
+} columns[COL_COUNT] = {
+    [COL_FRAME_STEP] = {GROUP_FRAMES, "step", CC_H5U_I64, NULL},
+    [COL_FRAME_TIME] = {GROUP_FRAMES, "time", CC_H5U_F64, "min"},
+    [COL_CELL_OFFSET] = {GROUP_FRAMES, "cell_offset", CC_H5U_I64, NULL},
+    [COL_SPRING_OFFSET] = {GROUP_FRAMES, "spring_offset", CC_H5U_I64, NULL},
+    [COL_CELL_ID] = {GROUP_CELLS, "id", CC_H5U_I64, NULL},
+    [COL_CELL_PARENT] = {GROUP_CELLS, "parent", CC_H5U_I64, NULL},
+    [COL_CELL_X] = {GROUP_CELLS, "x", CC_H5U_F64, "um"},
+    [COL_CELL_HALF_LENGTH] = {GROUP_CELLS, "half_length", CC_H5U_F64, "um"},
+    [COL_CELL_TENSION] = {GROUP_CELLS, "tension", CC_H5U_F64, "nN"},
+    [COL_CELL_TRACTION] = {GROUP_CELLS, "traction", CC_H5U_F64, "nN"},
+    [COL_CELL_HEAD_FORCE] = {GROUP_CELLS, "head_force", CC_H5U_F64, "nN"},
+    [COL_CELL_POLARITY] = {GROUP_CELLS, "polarity", CC_H5U_I8, NULL},
+    [COL_CELL_ATTACHED] = {GROUP_CELLS, "attached", CC_H5U_I32, NULL},
+    [COL_SPRING_TENSION] = {GROUP_SPRINGS, "tension", CC_H5U_F64, "nN"},
+    [COL_EVENT_STEP] = {GROUP_EVENTS, "step", CC_H5U_I64, NULL},
+    [COL_EVENT_TIME] = {GROUP_EVENTS, "time", CC_H5U_F64, "min"},
+    [COL_EVENT_KIND] = {GROUP_EVENTS, "kind", CC_H5U_I32, NULL},
+    [COL_EVENT_CELL] = {GROUP_EVENTS, "cell", CC_H5U_I64, NULL},
+    [COL_EVENT_OTHER] = {GROUP_EVENTS, "other", CC_H5U_I64, NULL},
+};
+
+#define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
+
+static const char *const kind_names[CC_KIND_COUNT] = {"speed_load", "cil", "division", "boundary",
+                                                      "substrate"};
+
+struct cc_h5 {
+    hid_t file;
+    char *path, *tmp_path;
+    unsigned observables;
+    int compress;
+    int broken;      /* a write failed: only abort is possible */
+    long n_samples;  /* samples ended */
+    int sample_open; /* between begin_sample and end_sample */
+    long sample;
+    char sample_path[32];
+    hid_t sample_group;
+    int have[COL_COUNT];
+    cc_h5u_column col[COL_COUNT];
+    int64_t cell_rows, spring_rows; /* rows so far in this sample */
+};
+
+/* ---- the file-level attributes ------------------------------------------ */
+
+static const struct {
+    const char *name;
+    size_t offset;
+    int is_int;
+} param_fields[] = {
+#define REAL(f)                                                                                    \
+    {                                                                                              \
+#f, offsetof(cc_params, f), 0                                                              \
+    }
+#define INT(f)                                                                                     \
+    {                                                                                              \
+#f, offsetof(cc_params, f), 1                                                              \
+    }
+    REAL(L0),    REAL(v_f),    REAL(r_contr), REAL(T_s),   REAL(F_hs),  REAL(l0),
+    REAL(k_cc),  REAL(k),      REAL(K),       REAL(F_d),   REAL(T_div), REAL(k_div),
+    INT(N_back), INT(N_front), REAL(K_prime), REAL(F_CIL), REAL(k_w),
+#undef REAL
+#undef INT
+};
+
+static int write_parameters(hid_t file, const cc_params *p, cc_error *err)
+{
+    hid_t g = H5Gcreate2(file, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) return cc_h5u_fail(err, "cannot create group '/parameters'");
+    int rc = 0;
+    for (size_t i = 0; rc == 0 && i < sizeof param_fields / sizeof param_fields[0]; i++) {
+        const char *field = (const char *)p + param_fields[i].offset;
+        if (param_fields[i].is_int)
+            rc = cc_h5u_attr_int(g, param_fields[i].name, *(const int *)(const void *)field, err);
+        else
+            rc = cc_h5u_attr_double(g, param_fields[i].name, *(const double *)(const void *)field,
+                                    err);
+    }
+    H5Gclose(g);
+    return rc;
+}
+
+/* One mechanism's group: plugin, path and every schema parameter. */
+static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_error *err)
+{
+    const cc_plugin_descriptor *d = m->descriptor;
+    hid_t g = H5Gcreate2(parent, kind_names[kind], H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0)
+        return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms/%s'",
+                           kind_names[kind]);
+    int rc = cc_h5u_attr_string(g, "plugin", d->name, err);
+    if (rc == 0) rc = cc_h5u_attr_string(g, "path", m->path, err);
+    for (size_t i = 0; rc == 0 && i < d->n_params && m->config; i++) {
+        const cc_param_spec *s = &d->params[i];
+        const char *field = (const char *)m->config + s->offset;
+        int optional = (s->flags & CC_PARAM_OPTIONAL) != 0;
+        if (!strcmp(s->name, "plugin") || !strcmp(s->name, "path")) {
+            rc = cc_error_set(err, "mechanism %s: parameter name '%s' clashes with an attribute",
+                              kind_names[kind], s->name);
+        } else if (s->type == CC_PARAM_REAL) {
+            rc = cc_h5u_attr_double(g, s->name, *(const double *)(const void *)field, err);
+        } else if (s->type == CC_PARAM_INT) {
+            long v = *(const long *)(const void *)field;
+            if (!(optional && v == CC_PARAM_UNSET_INT)) rc = cc_h5u_attr_int64(g, s->name, v, err);
+        } else if (s->type == CC_PARAM_BOOL) {
+            int v = *(const int *)(const void *)field;
+            if (!(optional && (long)v == CC_PARAM_UNSET_INT))
+                rc = cc_h5u_attr_int(g, s->name, v, err);
+        } else {
+            rc = cc_error_set(err, "mechanism %s: parameter '%s' has unknown type %d",
+                              kind_names[kind], s->name, (int)s->type);
+        }
+    }
+    H5Gclose(g);
+    return rc;
+}
+
+static int write_mechanisms(hid_t file, const cc_model *model, cc_error *err)
+{
+    hid_t g = H5Gcreate2(file, "parameters/mechanisms", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms'");
+    int rc = 0;
+    for (int k = 0; rc == 0 && k < CC_KIND_COUNT; k++)
+        if (model->mechanism[k].descriptor) rc = write_mechanism(g, k, &model->mechanism[k], err);
+    H5Gclose(g);
+    return rc;
+}
+
+static int write_root(hid_t file, const cc_model *model, unsigned long long seed, cc_error *err)
+{
+    int rc = cc_h5u_attr_string(file, "creator", "cellclutch", err);
+    if (rc == 0) rc = cc_h5u_attr_string(file, "version", CELLCLUTCH_VERSION, err);
+    if (rc == 0) rc = cc_h5u_attr_string(file, "model_name", model->name, err);
+    if (rc == 0) rc = cc_h5u_attr_string(file, "model_source", model->source, err);
+    if (rc == 0) rc = cc_h5u_attr_string(file, "model_text", model->text, err);
+    if (rc == 0) rc = cc_h5u_attr_string(file, "model_sets", model->sets, err);
+    if (rc == 0) rc = cc_h5u_attr_uint64(file, "seed", (uint64_t)seed, err);
+    if (rc == 0)
+        rc = cc_h5u_attr_string(file, "detach_probability",
+                                model->probability == CC_PROBABILITY_EXACT ? "exact" : "linear",
+                                err);
+    if (rc == 0) rc = cc_h5u_attr_double(file, "dt", model->dt, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(file, "steps", model->steps, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(file, "record_every", model->record_every, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(file, "n_cells", model->n_cells, err);
+    if (rc == 0) rc = write_parameters(file, &model->params, err);
+    if (rc == 0) rc = write_mechanisms(file, model, err);
+    if (rc == 0) {
+        hid_t g = H5Gcreate2(file, "samples", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        if (g < 0) return cc_h5u_fail(err, "cannot create group '/samples'");
+        H5Gclose(g);
+    }
+    return rc;
+}
+
+/* ---- lifecycle -------------------------------------------------------------- */
+
+static void free_handle(cc_h5 *h)
+{
+    free(h->path);
+    free(h->tmp_path);
+    free(h);
+}
+
+/* Close every open object without writing more. */
+static void close_quietly(cc_h5 *h)
+{
+    for (int c = 0; c < COL_COUNT; c++)
+        if (h->have[c]) {
+            cc_h5u_column_discard(&h->col[c]);
+            h->have[c] = 0;
+        }
+    if (h->sample_group >= 0) H5Gclose(h->sample_group);
+    h->sample_group = H5I_INVALID_HID;
+    if (h->file >= 0) H5Fclose(h->file);
+    h->file = H5I_INVALID_HID;
+}
+
+cc_h5 *cc_h5_create(const char *path, const cc_model *model, unsigned long long seed, cc_error *err)
+{
+    if (!path || !model) {
+        cc_error_set(err, "output: missing path or model");
+        return NULL;
+    }
+    cc_h5u_quiet();
+    cc_h5 *h = calloc(1, sizeof *h);
+    if (!h || !(h->path = strdup(path)) || !(h->tmp_path = cc_temp_name(path))) {
+        if (h) free_handle(h);
+        cc_error_set(err, "output '%s': out of memory", path);
+        return NULL;
+    }
+    h->file = H5I_INVALID_HID;
+    h->sample_group = H5I_INVALID_HID;
+    h->observables = model->observables;
+    h->compress = cc_h5u_compression_available();
+    if (cc_temp_create(path, h->tmp_path, err) != 0) {
+        free_handle(h);
+        return NULL;
+    }
+    h->file = H5Fcreate(h->tmp_path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (h->file < 0) {
+        cc_h5u_fail(err, "cannot create HDF5 file '%s'", h->tmp_path);
+        unlink(h->tmp_path);
+        free_handle(h);
+        return NULL;
+    }
+    if (write_root(h->file, model, seed, err) != 0) {
+        cc_h5_abort(h);
+        return NULL;
+    }
+    return h;
+}
+
+/* Refuse use of a NULL or broken handle, or (need_sample) one with no open
+ * sample. */
+static int usable(const cc_h5 *h, int need_sample, const char *what, cc_error *err)
+{
+    if (!h) return cc_error_set(err, "output: %s on no open output", what);
+    if (h->broken)
+        return cc_error_set(err, "output '%s': %s after an earlier write error", h->path, what);
+    if (need_sample && !h->sample_open)
+        return cc_error_set(err, "output '%s': %s outside a sample (call begin_sample first)",
+                            h->path, what);
+    return 0;
+}
+
+static int fail(cc_h5 *h)
+{
+    h->broken = 1;
+    return -1;
+}
+
+static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
+{
+    int want[GROUP_COUNT] = {1, (h->observables & CC_OBS_CELLS) != 0,
+                             (h->observables & CC_OBS_SPRINGS) != 0,
+                             (h->observables & CC_OBS_EVENTS) != 0};
+    for (int g = 0; g < GROUP_COUNT; g++) {
+        groups[g] = H5I_INVALID_HID;
+        if (!want[g]) continue;
+        groups[g] =
+            H5Gcreate2(h->sample_group, group_names[g], H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        if (groups[g] < 0)
+            return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path, group_names[g]);
+    }
+    for (int c = 0; c < COL_COUNT; c++) {
+        hid_t g = groups[columns[c].group];
+        if (g < 0) continue;
+        char full[96];
+        snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, group_names[columns[c].group],
+                 columns[c].name);
+        if (cc_h5u_column_create(&h->col[c], g, columns[c].name, full, columns[c].type,
+                                 columns[c].unit, h->compress, err) != 0)
+            return -1;
+        h->have[c] = 1;
+    }
+    if (h->have[COL_EVENT_KIND] &&
+        cc_h5u_attr_string(h->col[COL_EVENT_KIND].dset, "names", CC_EVENT_KIND_NAMES, err) != 0)
+        return -1;
+    /* Offsets start with the row of frame 0. */
+    if (cc_h5u_column_one_i64(&h->col[COL_CELL_OFFSET], 0, err) != 0 ||
+        cc_h5u_column_one_i64(&h->col[COL_SPRING_OFFSET], 0, err) != 0)
+        return -1;
+    return 0;
+}
+
+int cc_h5_begin_sample(cc_h5 *h, long sample, cc_error *err)
+{
+    if (usable(h, 0, "begin_sample", err) != 0) return -1;
+    if (h->sample_open)
+        return cc_error_set(err, "output '%s': begin_sample %ld while sample %ld is still open",
+                            h->path, sample, h->sample);
+    if (sample < 0)
+        return cc_error_set(err, "output '%s': sample index %ld is negative", h->path, sample);
+    snprintf(h->sample_path, sizeof h->sample_path, "/samples/%06ld", sample);
+    htri_t exists = H5Lexists(h->file, h->sample_path, H5P_DEFAULT);
+    if (exists < 0) return cc_h5u_fail(err, "cannot look up '%s'", h->sample_path);
+    if (exists > 0)
+        return cc_error_set(err, "output '%s': sample %ld was already written", h->path, sample);
+
+    h->sample_group = H5Gcreate2(h->file, h->sample_path, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (h->sample_group < 0) {
+        cc_h5u_fail(err, "cannot create group '%s'", h->sample_path);
+        return fail(h);
+    }
+    h->sample = sample;
+    h->sample_open = 1;
+    h->cell_rows = h->spring_rows = 0;
+    hid_t groups[GROUP_COUNT] = {H5I_INVALID_HID, H5I_INVALID_HID, H5I_INVALID_HID,
+                                 H5I_INVALID_HID};
+    int rc = cc_h5u_attr_int64(h->sample_group, "sample", sample, err);
+    if (rc == 0) rc = open_groups(h, groups, err);
+    for (int g = 0; g < GROUP_COUNT; g++)
+        if (groups[g] >= 0) H5Gclose(groups[g]);
+    return rc == 0 ? 0 : fail(h);
+}
+
+int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
+{
+    if (usable(h, 1, "frame", err) != 0) return -1;
+    if (!f) return cc_error_set(err, "output '%s': frame is NULL", h->path);
+    int cells = h->have[COL_CELL_ID], springs = h->have[COL_SPRING_TENSION];
+    if (cells && f->n > 0 &&
+        (!f->id || !f->parent || !f->x || !f->half_length || !f->polarity || !f->tension ||
+         !f->traction || !f->head_force || !f->attached))
+        return cc_error_set(err, "output '%s': frame at step %ld lacks a per-cell array", h->path,
+                            f->step);
+    if (springs && f->n_springs > 0 && !f->spring_tension)
+        return cc_error_set(err, "output '%s': frame at step %ld lacks spring tensions", h->path,
+                            f->step);
+    if (f->n_springs > f->n)
+        return cc_error_set(err, "output '%s': frame at step %ld has %zu springs for %zu cells",
+                            h->path, f->step, f->n_springs, f->n);
+
+    cc_h5u_column *c = h->col;
+    long step = f->step;
+    h->cell_rows += (int64_t)f->n;
+    h->spring_rows += (int64_t)f->n_springs;
+    int rc = cc_h5u_column_long(&c[COL_FRAME_STEP], &step, 1, err);
+    if (rc == 0) rc = cc_h5u_column_f64(&c[COL_FRAME_TIME], &f->time, 1, err);
+    if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_CELL_OFFSET], h->cell_rows, err);
+    if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_SPRING_OFFSET], h->spring_rows, err);
+    if (cells && f->n > 0) {
+        if (rc == 0) rc = cc_h5u_column_long(&c[COL_CELL_ID], f->id, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_long(&c[COL_CELL_PARENT], f->parent, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_X], f->x, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_HALF_LENGTH], f->half_length, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_TENSION], f->tension, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_TRACTION], f->traction, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_HEAD_FORCE], f->head_force, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_int(&c[COL_CELL_POLARITY], f->polarity, f->n, err);
+        if (rc == 0) rc = cc_h5u_column_int(&c[COL_CELL_ATTACHED], f->attached, f->n, err);
+    }
+    if (springs && f->n_springs > 0 && rc == 0)
+        rc = cc_h5u_column_f64(&c[COL_SPRING_TENSION], f->spring_tension, f->n_springs, err);
+    return rc == 0 ? 0 : fail(h);
+}
+
+int cc_h5_event(cc_h5 *h, const cc_event *e, cc_error *err)
+{
+    if (usable(h, 1, "event", err) != 0) return -1;
+    if (!e) return cc_error_set(err, "output '%s': event is NULL", h->path);
+    if (!h->have[COL_EVENT_KIND]) return 0; /* events are not recorded */
+    cc_h5u_column *c = h->col;
+    int kind = e->kind;
+    int rc = cc_h5u_column_long(&c[COL_EVENT_STEP], &e->step, 1, err);
+    if (rc == 0) rc = cc_h5u_column_f64(&c[COL_EVENT_TIME], &e->time, 1, err);
+    if (rc == 0) rc = cc_h5u_column_int(&c[COL_EVENT_KIND], &kind, 1, err);
+    if (rc == 0) rc = cc_h5u_column_long(&c[COL_EVENT_CELL], &e->cell, 1, err);
+    if (rc == 0) rc = cc_h5u_column_long(&c[COL_EVENT_OTHER], &e->other, 1, err);
+    return rc == 0 ? 0 : fail(h);
+}
+
+static int write_summary(hid_t g, const cc_sample_summary *s, cc_error *err)
+{
+    int rc = cc_h5u_attr_int64(g, "steps", s->steps, err);
+    if (rc == 0) rc = cc_h5u_attr_double(g, "time_final", s->time_final, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(g, "cells_initial", s->cells_initial, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(g, "cells_final", s->cells_final, err);
+    if (rc == 0) rc = cc_h5u_attr_double(g, "com_initial", s->com_initial, err);
+    if (rc == 0) rc = cc_h5u_attr_double(g, "com_final", s->com_final, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(g, "protrusions", s->protrusions, err);
+    if (rc == 0) rc = cc_h5u_attr_double(g, "mean_cycle_time", s->mean_cycle_time, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(g, "flips", s->flips, err);
+    if (rc == 0) rc = cc_h5u_attr_double(g, "first_flip_time", s->first_flip_time, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(g, "divisions", s->divisions, err);
+    return rc;
+}
+
+int cc_h5_end_sample(cc_h5 *h, const cc_sample_summary *s, cc_error *err)
+{
+    if (usable(h, 1, "end_sample", err) != 0) return -1;
+    if (!s) return cc_error_set(err, "output '%s': summary is NULL", h->path);
+    if (s->sample != h->sample)
+        return cc_error_set(err,
+                            "output '%s': end_sample with the summary of sample %ld in sample %ld",
+                            h->path, s->sample, h->sample);
+    int rc = 0;
+    for (int c = 0; c < COL_COUNT; c++)
+        if (h->have[c]) {
+            if (rc == 0)
+                rc = cc_h5u_column_close(&h->col[c], err);
+            else
+                cc_h5u_column_discard(&h->col[c]);
+            h->have[c] = 0;
+        }
+    if (rc == 0) rc = write_summary(h->sample_group, s, err);
+    if (H5Gclose(h->sample_group) < 0 && rc == 0)
+        rc = cc_h5u_fail(err, "cannot close group '%s'", h->sample_path);
+    h->sample_group = H5I_INVALID_HID;
+    h->sample_open = 0;
+    if (rc != 0) return fail(h);
+    h->n_samples++;
+    return 0;
+}
+
+int cc_h5_commit(cc_h5 *h, cc_error *err)
+{
+    if (usable(h, 0, "commit", err) != 0) {
+        if (h) cc_h5_abort(h);
+        return -1;
+    }
+    if (h->sample_open) {
+        cc_error_set(err, "output '%s': commit while sample %ld is still open", h->path, h->sample);
+        cc_h5_abort(h);
+        return -1;
+    }
+    int rc = cc_h5u_attr_int64(h->file, "samples", h->n_samples, err);
+    if (rc == 0 && H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
+        rc = cc_h5u_fail(err, "cannot flush '%s'", h->tmp_path);
+    if (rc == 0) rc = cc_h5u_attr_int(h->file, "complete", 1, err);
+    if (rc != 0) {
+        cc_h5_abort(h);
+        return -1;
+    }
+    herr_t closed = H5Fclose(h->file);
+    h->file = H5I_INVALID_HID;
+    if (closed < 0) {
+        cc_h5u_fail(err, "cannot close '%s'", h->tmp_path);
+        cc_h5_abort(h);
+        return -1;
+    }
+    rc = cc_temp_publish(h->tmp_path, h->path, err);
+    if (rc != 0) unlink(h->tmp_path);
+    free_handle(h);
+    return rc;
+}
+
+void cc_h5_abort(cc_h5 *h)
+{
+    if (!h) return;
+    close_quietly(h);
+    unlink(h->tmp_path);
+    free_handle(h);
+}

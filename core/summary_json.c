@@ -1,0 +1,223 @@
+/* The --summary JSON file (summary_json.h; keys in README "Summary"): the
+ * run's identity, every sample's scalars, and their mean and standard error
+ * over samples. */
+#include "summary_json.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cellclutch/cellclutch.h"
+#include "json_writer.h"
+#include "temp_file.h"
+
+/* The scalars averaged over samples, in the order they are written. */
+enum {
+    STAT_COM_SHIFT,
+    STAT_MEAN_SPEED,
+    STAT_CELLS_FINAL,
+    STAT_PROTRUSIONS,
+    STAT_MEAN_CYCLE_TIME,
+    STAT_FLIPS,
+    STAT_FIRST_FLIP_TIME,
+    STAT_DIVISIONS,
+    STAT_COUNT
+};
+
+static const char *const stat_names[STAT_COUNT] = {
+    "com_shift",       "mean_speed", "cells_final",     "protrusions",
+    "mean_cycle_time", "flips",      "first_flip_time", "divisions"};
+
+/* Sample s's value of each statistic; NAN where it has none. */
+static void sample_stats(const cc_sample_summary *s, double v[STAT_COUNT])
+{
+    double shift = s->com_final - s->com_initial;
+    v[STAT_COM_SHIFT] = shift;
+    v[STAT_MEAN_SPEED] = s->time_final > 0 ? shift / s->time_final : NAN;
+    v[STAT_CELLS_FINAL] = (double)s->cells_final;
+    v[STAT_PROTRUSIONS] = (double)s->protrusions;
+    v[STAT_MEAN_CYCLE_TIME] = s->mean_cycle_time;
+    v[STAT_FLIPS] = (double)s->flips;
+    v[STAT_FIRST_FLIP_TIME] = s->first_flip_time;
+    v[STAT_DIVISIONS] = (double)s->divisions;
+}
+
+/* Mean, standard error of the mean and count of the finite values of each
+ * statistic over all samples (two passes, for accuracy). Mean is NAN when
+ * no sample has a value; sem is NAN when fewer than two do. */
+static void aggregate(const cc_sample_summary *samples, size_t n_samples, double mean[STAT_COUNT],
+                      double sem[STAT_COUNT], long count[STAT_COUNT])
+{
+    double sum[STAT_COUNT] = {0}, ss[STAT_COUNT] = {0};
+    for (int k = 0; k < STAT_COUNT; k++)
+        count[k] = 0;
+    for (size_t i = 0; i < n_samples; i++) {
+        double v[STAT_COUNT];
+        sample_stats(&samples[i], v);
+        for (int k = 0; k < STAT_COUNT; k++)
+            if (isfinite(v[k])) {
+                sum[k] += v[k];
+                count[k]++;
+            }
+    }
+    for (int k = 0; k < STAT_COUNT; k++)
+        mean[k] = count[k] > 0 ? sum[k] / (double)count[k] : NAN;
+    for (size_t i = 0; i < n_samples; i++) {
+        double v[STAT_COUNT];
+        sample_stats(&samples[i], v);
+        for (int k = 0; k < STAT_COUNT; k++)
+            if (isfinite(v[k])) ss[k] += (v[k] - mean[k]) * (v[k] - mean[k]);
+    }
+    for (int k = 0; k < STAT_COUNT; k++)
+        sem[k] = count[k] >= 2 ? sqrt(ss[k] / (double)(count[k] - 1) / (double)count[k]) : NAN;
+}
+
+static void write_sets(cc_json *j, const char *sets)
+{
+    cc_json_begin_array(j);
+    if (sets) {
+        const char *p = sets;
+        while (*p) {
+            const char *nl = strchr(p, '\n');
+            size_t n = nl ? (size_t)(nl - p) : strlen(p);
+            if (n > 0) {
+                char *one = malloc(n + 1);
+                if (!one) {
+                    j->failed = 1;
+                    break;
+                }
+                memcpy(one, p, n);
+                one[n] = '\0';
+                cc_json_string(j, one);
+                free(one);
+            }
+            p += n;
+            if (*p == '\n') p++;
+        }
+    }
+    cc_json_end_array(j);
+}
+
+static void write_sample(cc_json *j, const cc_sample_summary *s)
+{
+    double v[STAT_COUNT];
+    sample_stats(s, v);
+    cc_json_begin_object(j);
+    cc_json_key(j, "sample");
+    cc_json_long(j, s->sample);
+    cc_json_key(j, "steps");
+    cc_json_long(j, s->steps);
+    cc_json_key(j, "time_final");
+    cc_json_double(j, s->time_final);
+    cc_json_key(j, "cells_initial");
+    cc_json_long(j, s->cells_initial);
+    cc_json_key(j, "cells_final");
+    cc_json_long(j, s->cells_final);
+    cc_json_key(j, "com_initial");
+    cc_json_double(j, s->com_initial);
+    cc_json_key(j, "com_final");
+    cc_json_double(j, s->com_final);
+    cc_json_key(j, "com_shift");
+    cc_json_double(j, v[STAT_COM_SHIFT]);
+    cc_json_key(j, "mean_speed");
+    cc_json_double(j, v[STAT_MEAN_SPEED]);
+    cc_json_key(j, "protrusions");
+    cc_json_long(j, s->protrusions);
+    cc_json_key(j, "mean_cycle_time");
+    cc_json_double(j, s->mean_cycle_time);
+    cc_json_key(j, "flips");
+    cc_json_long(j, s->flips);
+    cc_json_key(j, "first_flip_time");
+    cc_json_double(j, s->first_flip_time);
+    cc_json_key(j, "divisions");
+    cc_json_long(j, s->divisions);
+    cc_json_end_object(j);
+}
+
+static void write_stats(cc_json *j, const char *key, const double *v)
+{
+    cc_json_key(j, key);
+    cc_json_begin_object(j);
+    for (int k = 0; k < STAT_COUNT; k++) {
+        cc_json_key(j, stat_names[k]);
+        cc_json_double(j, v[k]);
+    }
+    cc_json_end_object(j);
+}
+
+int cc_summary_write(const char *path, const cc_model *model, unsigned long long seed,
+                     double wall_seconds, const cc_sample_summary *samples, size_t n_samples,
+                     cc_error *err)
+{
+    if (!path || !model || (n_samples > 0 && !samples))
+        return cc_error_set(err, "summary: missing path, model or samples");
+    char *tmp = cc_temp_name(path);
+    if (!tmp) return cc_error_set(err, "summary '%s': out of memory", path);
+    if (cc_temp_create(path, tmp, err) != 0) {
+        free(tmp);
+        return -1;
+    }
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        int e = errno;
+        unlink(tmp);
+        free(tmp);
+        return cc_error_set(err, "cannot open '%s' for writing: %s", path, strerror(e));
+    }
+
+    double mean[STAT_COUNT], sem[STAT_COUNT];
+    long count[STAT_COUNT];
+    aggregate(samples, n_samples, mean, sem, count);
+
+    cc_json j;
+    cc_json_init(&j, f);
+    cc_json_begin_object(&j);
+    cc_json_key(&j, "cellclutch_version");
+    cc_json_string(&j, CELLCLUTCH_VERSION);
+    cc_json_key(&j, "model");
+    cc_json_string(&j, model->name);
+    cc_json_key(&j, "source");
+    cc_json_string(&j, model->source);
+    cc_json_key(&j, "sets");
+    write_sets(&j, model->sets);
+    cc_json_key(&j, "seed");
+    cc_json_ulong(&j, seed);
+    cc_json_key(&j, "wall_seconds");
+    cc_json_double(&j, wall_seconds);
+    cc_json_key(&j, "n_samples");
+    cc_json_long(&j, (long long)n_samples);
+    cc_json_key(&j, "samples");
+    cc_json_begin_array(&j);
+    for (size_t i = 0; i < n_samples; i++)
+        write_sample(&j, &samples[i]);
+    cc_json_end_array(&j);
+    write_stats(&j, "mean", mean);
+    write_stats(&j, "sem", sem);
+    cc_json_key(&j, "n");
+    cc_json_begin_object(&j);
+    for (int k = 0; k < STAT_COUNT; k++) {
+        cc_json_key(&j, stat_names[k]);
+        cc_json_long(&j, count[k]);
+    }
+    cc_json_end_object(&j);
+    cc_json_end_object(&j);
+
+    int failed = cc_json_failed(&j);
+    int e = errno;
+    if (fclose(f) != 0 && !failed) {
+        failed = 1;
+        e = errno;
+    }
+    if (failed) {
+        unlink(tmp);
+        free(tmp);
+        return cc_error_set(err, "cannot write summary '%s': %s", path, strerror(e));
+    }
+    int rc = cc_temp_publish(tmp, path, err);
+    if (rc != 0) unlink(tmp);
+    free(tmp);
+    return rc;
+}
