@@ -1,0 +1,1038 @@
+/* Tests of the HDF5 output (output_h5.h) and the JSON summary
+ * (summary_json.h): everything written reads back exactly with the plain
+ * HDF5 C API, files appear only on commit, misuse is refused, and the
+ * summary's statistics match values computed here by hand. */
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "cellclutch/cellclutch.h"
+#include "h5_util.h"
+#include "json_writer.h"
+#include "model.h"
+#include "output_h5.h"
+#include "summary_json.h"
+#include "temp_file.h"
+#include "test_util.h"
+
+/* ---- a hand-made model ------------------------------------------------------ */
+
+typedef struct toy_config {
+    double gain;  /* REAL */
+    long count;   /* INT */
+    double limit; /* OPTIONAL REAL, left unset */
+    long cap;     /* OPTIONAL INT, left unset */
+    int enabled;  /* BOOL */
+} toy_config;
+
+static const cc_param_spec toy_params[] = {
+    {"gain", CC_PARAM_REAL, offsetof(toy_config, gain), 1.5, 0, HUGE_VAL, 0, "nN", "a gain"},
+    {"count", CC_PARAM_INT, offsetof(toy_config, count), 3, 0, 100, 0, "", "a count"},
+    {"limit", CC_PARAM_REAL, offsetof(toy_config, limit), 0, 0, HUGE_VAL, CC_PARAM_OPTIONAL, "um",
+     "an optional limit"},
+    {"cap", CC_PARAM_INT, offsetof(toy_config, cap), 0, 0, 100, CC_PARAM_OPTIONAL, "",
+     "an optional cap"},
+    {"enabled", CC_PARAM_BOOL, offsetof(toy_config, enabled), 1, 0, 1, 0, "", "a switch"},
+};
+
+static const cc_plugin_descriptor toy_descriptor = {
+    .abi_major = CC_ABI_MAJOR,
+    .size = sizeof(cc_plugin_descriptor),
+    .kind = CC_KIND_CIL,
+    .name = "toy_cil",
+    .summary = "a plugin that exists only in this test",
+    .params = toy_params,
+    .n_params = sizeof toy_params / sizeof toy_params[0],
+    .config_size = sizeof(toy_config),
+};
+
+static const cc_plugin_descriptor bare_descriptor = {
+    .abi_major = CC_ABI_MAJOR,
+    .size = sizeof(cc_plugin_descriptor),
+    .kind = CC_KIND_SPEED_LOAD,
+    .name = "bare",
+    .summary = "no parameters",
+};
+
+static toy_config toy = {
+    .gain = 2.25, .count = 7, .limit = NAN, .cap = CC_PARAM_UNSET_INT, .enabled = 1};
+
+static const char model_text[] = "name: toy\n"
+                                 "params: {L0: 12.5, N_back: 4}\n"
+                                 "note: \"quoted\" and 'single' and a tab\there\n";
+
+static cc_model make_model(void)
+{
+    cc_model m;
+    memset(&m, 0, sizeof m);
+    m.source = (char *)"models/toy.yaml";
+    m.text = (char *)model_text;
+    m.sets = (char *)"params.dt=0.005\nmechanisms.division.plugin=none";
+    m.name = (char *)"toy \"model\"";
+    m.params.L0 = 12.5;
+    m.params.v_f = 1.0 / 3.0;
+    m.params.T_s = 4;
+    m.params.N_back = 4;
+    m.params.N_front = 5;
+    m.params.k_w = 1e-300;
+    m.n_cells = 3;
+    m.mechanism[CC_KIND_CIL].descriptor = &toy_descriptor;
+    m.mechanism[CC_KIND_CIL].path = "(built in)";
+    m.mechanism[CC_KIND_CIL].config = &toy;
+    m.mechanism[CC_KIND_SPEED_LOAD].descriptor = &bare_descriptor;
+    m.mechanism[CC_KIND_SPEED_LOAD].path = "/some/where/bare.so";
+    m.steps = 1000;
+    m.dt = 0.01;
+    m.seed = 42;
+    m.samples = 2;
+    m.probability = CC_PROBABILITY_EXACT;
+    m.record_every = 10;
+    m.observables = CC_OBS_ALL;
+    return m;
+}
+
+/* A fresh folder for this test's files. */
+static char *scratch_dir(void)
+{
+    char *dir = strdup("/tmp/check_output_XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    return dir;
+}
+
+static char *join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+static int exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+/* ---- synthetic frames ------------------------------------------------------ */
+
+/* Value of a per-cell field for (sample, frame, cell): distinct everywhere and
+ * not exactly representable in few digits, so a lossy write would show. */
+static double cell_value(long sample, long frame, long cell, int field)
+{
+    return (double)sample * 1000.0 + (double)frame + (double)cell / 7.0 + (double)field / 3.0;
+}
+
+/* Cells in frame f of the round-trip samples: 3, then 4 after a division. */
+static size_t cells_in_frame(long f)
+{
+    return f < 2 ? 3 : 4;
+}
+
+#define MAXC 64
+
+typedef struct frame_store {
+    long id[MAXC], parent[MAXC];
+    double x[MAXC], half[MAXC], tension[MAXC], traction[MAXC], head[MAXC], spring[MAXC];
+    int polarity[MAXC], attached[MAXC];
+    cc_frame frame;
+} frame_store;
+
+static void fill_frame(frame_store *s, long sample, long f, size_t n, size_t n_springs)
+{
+    for (size_t j = 0; j < n; j++) {
+        s->id[j] = (long)j < 3 ? (long)j : 100 + (long)j;
+        s->parent[j] = (long)j < 3 ? -1 : 1;
+        s->x[j] = cell_value(sample, f, (long)j, 0);
+        s->half[j] = cell_value(sample, f, (long)j, 1);
+        s->tension[j] = -cell_value(sample, f, (long)j, 2);
+        s->traction[j] = cell_value(sample, f, (long)j, 3);
+        s->head[j] = cell_value(sample, f, (long)j, 4);
+        s->polarity[j] = ((j + (size_t)f) % 2) ? 1 : -1;
+        s->attached[j] = (int)((j * 3 + (size_t)f) % 10);
+    }
+    for (size_t j = 0; j < n_springs; j++)
+        s->spring[j] = cell_value(sample, f, (long)j, 5);
+    s->frame = (cc_frame){.step = f * 10,
+                          .time = (double)f * 0.1,
+                          .n = n,
+                          .id = s->id,
+                          .parent = s->parent,
+                          .x = s->x,
+                          .half_length = s->half,
+                          .polarity = s->polarity,
+                          .tension = s->tension,
+                          .traction = s->traction,
+                          .head_force = s->head,
+                          .attached = s->attached,
+                          .n_springs = n_springs,
+                          .spring_tension = s->spring};
+}
+
+static cc_sample_summary summary_of(long sample)
+{
+    return (cc_sample_summary){.sample = sample,
+                               .steps = 40,
+                               .time_final = 0.4,
+                               .cells_initial = 3,
+                               .cells_final = 4,
+                               .com_initial = 1.0 / 3.0,
+                               .com_final = 2.0 + sample,
+                               .protrusions = 5 + sample,
+                               .mean_cycle_time = sample == 0 ? NAN : 0.71,
+                               .flips = 1,
+                               .first_flip_time = 0.2,
+                               .divisions = 1};
+}
+
+#define N_FRAMES 5
+#define N_EVENTS 3
+
+static cc_event event_of(long sample, int i)
+{
+    static const int kinds[N_EVENTS] = {CC_EVENT_PROTRUSION, CC_EVENT_FLIP, CC_EVENT_DIVISION};
+    static const long others[N_EVENTS] = {-1, 1, 103};
+    return (cc_event){.step = 10 * i + 5 + sample,
+                      .time = 0.1 * i + 0.05,
+                      .kind = kinds[i],
+                      .cell = i == 2 ? 1 : (long)i,
+                      .other = others[i]};
+}
+
+static void write_sample(cc_h5 *h, long sample)
+{
+    cc_error err = {{0}};
+    frame_store s;
+    ck_assert_int_eq(cc_h5_begin_sample(h, sample, &err), 0);
+    for (long f = 0; f < N_FRAMES; f++) {
+        size_t n = cells_in_frame(f);
+        fill_frame(&s, sample, f, n, n - 1);
+        ck_assert_msg(cc_h5_frame(h, &s.frame, &err) == 0, "%s", err.message);
+        if (f < N_EVENTS) {
+            cc_event e = event_of(sample, (int)f);
+            ck_assert_int_eq(cc_h5_event(h, &e, &err), 0);
+        }
+    }
+    cc_sample_summary sum = summary_of(sample);
+    ck_assert_msg(cc_h5_end_sample(h, &sum, &err) == 0, "%s", err.message);
+}
+
+/* ---- reading back ------------------------------------------------------------ */
+
+static void *read_all(hid_t file, const char *path, hid_t mem_type, size_t elem, hsize_t *n)
+{
+    hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+    ck_assert_msg(d >= 0, "dataset %s missing", path);
+    hid_t sp = H5Dget_space(d);
+    ck_assert_int_eq(H5Sget_simple_extent_ndims(sp), 1);
+    H5Sget_simple_extent_dims(sp, n, NULL);
+    void *buf = malloc(*n * elem + 1);
+    ck_assert(H5Dread(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0);
+    H5Sclose(sp);
+    H5Dclose(d);
+    return buf;
+}
+
+static int64_t *read_i64(hid_t f, const char *p, hsize_t *n)
+{
+    return read_all(f, p, H5T_NATIVE_INT64, 8, n);
+}
+static double *read_f64(hid_t f, const char *p, hsize_t *n)
+{
+    return read_all(f, p, H5T_NATIVE_DOUBLE, 8, n);
+}
+
+/* The stored file type of a dataset: class, size and signedness. */
+static void assert_dataset_type(hid_t file, const char *path, H5T_class_t cls, size_t size)
+{
+    hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+    ck_assert(d >= 0);
+    hid_t t = H5Dget_type(d);
+    ck_assert_int_eq(H5Tget_class(t), cls);
+    ck_assert_uint_eq(H5Tget_size(t), size);
+    H5Tclose(t);
+    H5Dclose(d);
+}
+
+static char *attr_string(hid_t loc, const char *obj, const char *name)
+{
+    hid_t a = H5Aopen_by_name(loc, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert_msg(a >= 0, "attribute %s of %s missing", name, obj);
+    hid_t t = H5Aget_type(a);
+    ck_assert_int_eq(H5Tget_class(t), H5T_STRING);
+    ck_assert(H5Tis_variable_str(t) > 0);
+    char *v = NULL;
+    ck_assert(H5Aread(a, t, &v) >= 0);
+    char *copy = strdup(v);
+    H5free_memory(v);
+    H5Tclose(t);
+    H5Aclose(a);
+    return copy;
+}
+
+static void assert_attr_string(hid_t loc, const char *obj, const char *name, const char *want)
+{
+    char *got = attr_string(loc, obj, name);
+    ck_assert_str_eq(got, want);
+    free(got);
+}
+
+static double attr_double(hid_t loc, const char *obj, const char *name)
+{
+    double v = -12345;
+    hid_t a = H5Aopen_by_name(loc, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert_msg(a >= 0, "attribute %s of %s missing", name, obj);
+    hid_t t = H5Aget_type(a);
+    ck_assert_int_eq(H5Tget_class(t), H5T_FLOAT);
+    H5Tclose(t);
+    ck_assert(H5Aread(a, H5T_NATIVE_DOUBLE, &v) >= 0);
+    H5Aclose(a);
+    return v;
+}
+
+/* An integer attribute, with its stored size checked. */
+static long long attr_int(hid_t loc, const char *obj, const char *name, size_t size)
+{
+    long long v = -12345;
+    hid_t a = H5Aopen_by_name(loc, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert_msg(a >= 0, "attribute %s of %s missing", name, obj);
+    hid_t t = H5Aget_type(a);
+    ck_assert_int_eq(H5Tget_class(t), H5T_INTEGER);
+    ck_assert_uint_eq(H5Tget_size(t), size);
+    H5Tclose(t);
+    ck_assert(H5Aread(a, H5T_NATIVE_LLONG, &v) >= 0);
+    H5Aclose(a);
+    return v;
+}
+
+static int attr_exists(hid_t loc, const char *obj, const char *name)
+{
+    return H5Aexists_by_name(loc, obj, name, H5P_DEFAULT) > 0;
+}
+
+static void check_sample(hid_t file, long sample)
+{
+    char p[128];
+    hsize_t n;
+#define P(rel) (snprintf(p, sizeof p, "/samples/%06ld/%s", sample, rel), p)
+
+    /* Frames and offsets. */
+    int64_t *step = read_i64(file, P("frames/step"), &n);
+    ck_assert_uint_eq(n, N_FRAMES);
+    double *time = read_f64(file, P("frames/time"), &n);
+    ck_assert_uint_eq(n, N_FRAMES);
+    int64_t *coff = read_i64(file, P("frames/cell_offset"), &n);
+    ck_assert_uint_eq(n, N_FRAMES + 1);
+    int64_t *soff = read_i64(file, P("frames/spring_offset"), &n);
+    ck_assert_uint_eq(n, N_FRAMES + 1);
+    ck_assert_int_eq(coff[0], 0);
+    ck_assert_int_eq(soff[0], 0);
+    for (long f = 0; f < N_FRAMES; f++) {
+        ck_assert_int_eq(step[f], f * 10);
+        ck_assert(time[f] == (double)f * 0.1);
+        ck_assert_int_eq(coff[f + 1] - coff[f], (long)cells_in_frame(f));
+        ck_assert_int_eq(soff[f + 1] - soff[f], (long)cells_in_frame(f) - 1);
+    }
+    ck_assert_int_eq(coff[N_FRAMES], 3 + 3 + 4 + 4 + 4);
+
+    /* Per-cell rows. */
+    hsize_t rows = (hsize_t)coff[N_FRAMES];
+    int64_t *id = read_i64(file, P("cells/id"), &n);
+    ck_assert_uint_eq(n, rows);
+    int64_t *parent = read_i64(file, P("cells/parent"), &n);
+    ck_assert_uint_eq(n, rows);
+    const char *fields[5] = {"cells/x", "cells/half_length", "cells/tension", "cells/traction",
+                             "cells/head_force"};
+    double *val[5];
+    for (int k = 0; k < 5; k++) {
+        val[k] = read_f64(file, P(fields[k]), &n);
+        ck_assert_uint_eq(n, rows);
+    }
+    int8_t *pol = read_all(file, P("cells/polarity"), H5T_NATIVE_INT8, 1, &n);
+    ck_assert_uint_eq(n, rows);
+    int32_t *att = read_all(file, P("cells/attached"), H5T_NATIVE_INT32, 4, &n);
+    ck_assert_uint_eq(n, rows);
+    double *spring = read_f64(file, P("springs/tension"), &n);
+    ck_assert_uint_eq(n, (hsize_t)soff[N_FRAMES]);
+    for (long f = 0; f < N_FRAMES; f++) {
+        frame_store s;
+        size_t nc = cells_in_frame(f);
+        fill_frame(&s, sample, f, nc, nc - 1);
+        for (size_t j = 0; j < nc; j++) {
+            int64_t r = coff[f] + (int64_t)j;
+            ck_assert_int_eq(id[r], s.id[j]);
+            ck_assert_int_eq(parent[r], s.parent[j]);
+            ck_assert(val[0][r] == s.x[j]);
+            ck_assert(val[1][r] == s.half[j]);
+            ck_assert(val[2][r] == s.tension[j]);
+            ck_assert(val[3][r] == s.traction[j]);
+            ck_assert(val[4][r] == s.head[j]);
+            ck_assert_int_eq(pol[r], s.polarity[j]);
+            ck_assert_int_eq(att[r], s.attached[j]);
+        }
+        for (size_t j = 0; j + 1 < nc; j++)
+            ck_assert(spring[soff[f] + (int64_t)j] == s.spring[j]);
+    }
+
+    /* Events. */
+    int64_t *es = read_i64(file, P("events/step"), &n);
+    ck_assert_uint_eq(n, N_EVENTS);
+    double *et = read_f64(file, P("events/time"), &n);
+    int32_t *ek = read_all(file, P("events/kind"), H5T_NATIVE_INT32, 4, &n);
+    int64_t *ec = read_i64(file, P("events/cell"), &n);
+    int64_t *eo = read_i64(file, P("events/other"), &n);
+    ck_assert_uint_eq(n, N_EVENTS);
+    for (int i = 0; i < N_EVENTS; i++) {
+        cc_event e = event_of(sample, i);
+        ck_assert_int_eq(es[i], e.step);
+        ck_assert(et[i] == e.time);
+        ck_assert_int_eq(ek[i], e.kind);
+        ck_assert_int_eq(ec[i], e.cell);
+        ck_assert_int_eq(eo[i], e.other);
+    }
+    assert_attr_string(file, P("events/kind"), "names",
+                       "protrusion,flip,division,wall_release,ring_closure");
+
+    /* Stored types and units. */
+    assert_dataset_type(file, P("cells/polarity"), H5T_INTEGER, 1);
+    assert_dataset_type(file, P("cells/attached"), H5T_INTEGER, 4);
+    assert_dataset_type(file, P("cells/id"), H5T_INTEGER, 8);
+    assert_dataset_type(file, P("cells/x"), H5T_FLOAT, 8);
+    assert_dataset_type(file, P("events/kind"), H5T_INTEGER, 4);
+    assert_attr_string(file, P("cells/x"), "unit", "um");
+    assert_attr_string(file, P("cells/half_length"), "unit", "um");
+    assert_attr_string(file, P("cells/tension"), "unit", "nN");
+    assert_attr_string(file, P("cells/traction"), "unit", "nN");
+    assert_attr_string(file, P("cells/head_force"), "unit", "nN");
+    assert_attr_string(file, P("springs/tension"), "unit", "nN");
+    assert_attr_string(file, P("frames/time"), "unit", "min");
+    assert_attr_string(file, P("events/time"), "unit", "min");
+    ck_assert(!attr_exists(file, P("cells/id"), "unit"));
+
+    /* Summary attributes. */
+    snprintf(p, sizeof p, "/samples/%06ld", sample);
+    cc_sample_summary want = summary_of(sample);
+    ck_assert_int_eq(attr_int(file, p, "sample", 8), sample);
+    ck_assert_int_eq(attr_int(file, p, "steps", 8), want.steps);
+    ck_assert_int_eq(attr_int(file, p, "cells_final", 8), 4);
+    ck_assert_int_eq(attr_int(file, p, "protrusions", 8), want.protrusions);
+    ck_assert(attr_double(file, p, "com_initial") == want.com_initial);
+    ck_assert(attr_double(file, p, "com_final") == want.com_final);
+    if (sample == 0)
+        ck_assert(isnan(attr_double(file, p, "mean_cycle_time")));
+    else
+        ck_assert(attr_double(file, p, "mean_cycle_time") == 0.71);
+    ck_assert(attr_double(file, p, "first_flip_time") == 0.2);
+    ck_assert_int_eq(attr_int(file, p, "divisions", 8), 1);
+#undef P
+    free(step), free(time), free(coff), free(soff), free(id), free(parent), free(pol), free(att),
+        free(spring), free(es), free(et), free(ek), free(ec), free(eo);
+    for (int k = 0; k < 5; k++)
+        free(val[k]);
+}
+
+START_TEST(test_roundtrip)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "out.h5");
+    char *tmp = cc_temp_name(path);
+    cc_model m = make_model();
+    cc_error err = {{0}};
+    cc_h5 *h = cc_h5_create(path, &m, 123456789012345ULL, &err);
+    ck_assert_msg(h != NULL, "%s", err.message);
+    ck_assert(exists(tmp));
+    ck_assert(!exists(path));
+    /* Out of index order on purpose. */
+    write_sample(h, 1);
+    write_sample(h, 0);
+    ck_assert(!exists(path));
+    ck_assert_msg(cc_h5_commit(h, &err) == 0, "%s", err.message);
+    ck_assert(exists(path));
+    ck_assert(!exists(tmp));
+
+    hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert(file >= 0);
+    assert_attr_string(file, "/", "creator", "cellclutch");
+    assert_attr_string(file, "/", "version", CELLCLUTCH_VERSION);
+    assert_attr_string(file, "/", "model_name", "toy \"model\"");
+    assert_attr_string(file, "/", "model_source", "models/toy.yaml");
+    assert_attr_string(file, "/", "model_text", model_text);
+    assert_attr_string(file, "/", "model_sets", m.sets);
+    assert_attr_string(file, "/", "detach_probability", "exact");
+    {
+        uint64_t seed = 0;
+        hid_t a = H5Aopen(file, "seed", H5P_DEFAULT);
+        hid_t t = H5Aget_type(a);
+        ck_assert_int_eq(H5Tget_sign(t), H5T_SGN_NONE);
+        ck_assert_uint_eq(H5Tget_size(t), 8);
+        H5Aread(a, H5T_NATIVE_UINT64, &seed);
+        ck_assert_uint_eq(seed, 123456789012345ULL);
+        H5Tclose(t);
+        H5Aclose(a);
+    }
+    ck_assert_int_eq(attr_int(file, "/", "samples", 8), 2);
+    ck_assert_int_eq(attr_int(file, "/", "complete", 4), 1);
+    ck_assert(attr_double(file, "/", "dt") == 0.01);
+    ck_assert_int_eq(attr_int(file, "/", "steps", 8), 1000);
+    ck_assert_int_eq(attr_int(file, "/", "record_every", 8), 10);
+
+    ck_assert(attr_double(file, "/parameters", "L0") == 12.5);
+    ck_assert(attr_double(file, "/parameters", "v_f") == 1.0 / 3.0);
+    ck_assert(attr_double(file, "/parameters", "k_w") == 1e-300);
+    ck_assert_int_eq(attr_int(file, "/parameters", "N_back", 4), 4);
+    ck_assert_int_eq(attr_int(file, "/parameters", "N_front", 4), 5);
+    ck_assert(attr_exists(file, "/parameters", "F_CIL"));
+
+    const char *cil = "/parameters/mechanisms/cil";
+    assert_attr_string(file, cil, "plugin", "toy_cil");
+    assert_attr_string(file, cil, "path", "(built in)");
+    ck_assert(attr_double(file, cil, "gain") == 2.25);
+    ck_assert_int_eq(attr_int(file, cil, "count", 8), 7);
+    ck_assert(isnan(attr_double(file, cil, "limit")));
+    ck_assert(!attr_exists(file, cil, "cap"));
+    ck_assert_int_eq(attr_int(file, cil, "enabled", 4), 1);
+    assert_attr_string(file, "/parameters/mechanisms/speed_load", "plugin", "bare");
+    assert_attr_string(file, "/parameters/mechanisms/speed_load", "path", "/some/where/bare.so");
+    ck_assert(H5Lexists(file, "/parameters/mechanisms/division", H5P_DEFAULT) == 0);
+
+    check_sample(file, 0);
+    check_sample(file, 1);
+
+    /* Datasets are chunked and extendible, compressed when the library can. */
+    hid_t d = H5Dopen2(file, "/samples/000000/cells/x", H5P_DEFAULT);
+    hid_t sp = H5Dget_space(d);
+    hsize_t dims, maxdims;
+    H5Sget_simple_extent_dims(sp, &dims, &maxdims);
+    ck_assert(maxdims == H5S_UNLIMITED);
+    hid_t dcpl = H5Dget_create_plist(d);
+    ck_assert_int_eq(H5Pget_layout(dcpl), H5D_CHUNKED);
+    if (cc_h5u_compression_available()) {
+        ck_assert_int_eq(H5Pget_nfilters(dcpl), 2);
+        unsigned flags, cd[4];
+        size_t ncd = 4;
+        ck_assert_int_eq(H5Pget_filter2(dcpl, 0, &flags, &ncd, cd, 0, NULL, NULL),
+                         H5Z_FILTER_SHUFFLE);
+        ncd = 4;
+        ck_assert_int_eq(H5Pget_filter2(dcpl, 1, &flags, &ncd, cd, 0, NULL, NULL),
+                         H5Z_FILTER_DEFLATE);
+        ck_assert_uint_eq(cd[0], 1);
+    }
+    H5Pclose(dcpl);
+    H5Sclose(sp);
+    H5Dclose(d);
+    H5Fclose(file);
+
+    unlink(path);
+    rmdir(dir);
+    free(tmp);
+    free(path);
+    free(dir);
+}
+END_TEST
+
+START_TEST(test_abort_leaves_nothing)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "out.h5");
+    char *tmp = cc_temp_name(path);
+    cc_model m = make_model();
+    cc_error err = {{0}};
+    cc_h5 *h = cc_h5_create(path, &m, 1, &err);
+    ck_assert_ptr_nonnull(h);
+    ck_assert_int_eq(cc_h5_begin_sample(h, 0, &err), 0);
+    frame_store s;
+    fill_frame(&s, 0, 0, 3, 2);
+    ck_assert_int_eq(cc_h5_frame(h, &s.frame, &err), 0);
+    ck_assert(exists(tmp));
+    cc_h5_abort(h);
+    ck_assert(!exists(tmp));
+    ck_assert(!exists(path));
+    ck_assert_int_eq(rmdir(dir), 0); /* empty: nothing else was left either */
+    free(tmp);
+    free(path);
+    free(dir);
+}
+END_TEST
+
+START_TEST(test_create_in_missing_folder)
+{
+    char *dir = scratch_dir();
+    char *missing = join(dir, "no_such_folder");
+    char *path = join(missing, "out.h5");
+    cc_model m = make_model();
+    cc_error err = {{0}};
+    cc_h5 *h = cc_h5_create(path, &m, 1, &err);
+    ck_assert_ptr_null(h);
+    ck_assert_msg(strstr(err.message, missing) != NULL, "message: %s", err.message);
+    ck_assert_msg(strstr(err.message, strerror(ENOENT)) != NULL, "message: %s", err.message);
+    ck_assert(!exists(missing));
+
+    /* A plain file where the folder should be. */
+    char *file = join(dir, "plain");
+    FILE *f = fopen(file, "w");
+    fclose(f);
+    char *under = join(file, "out.h5");
+    memset(&err, 0, sizeof err);
+    ck_assert_ptr_null(cc_h5_create(under, &m, 1, &err));
+    ck_assert_msg(strstr(err.message, file) != NULL, "message: %s", err.message);
+
+    /* A folder without write permission (meaningless for root). */
+    if (geteuid() != 0) {
+        char *ro = join(dir, "ro");
+        ck_assert_int_eq(mkdir(ro, 0555), 0);
+        char *inro = join(ro, "out.h5");
+        memset(&err, 0, sizeof err);
+        ck_assert_ptr_null(cc_h5_create(inro, &m, 1, &err));
+        ck_assert_msg(strstr(err.message, ro) != NULL, "message: %s", err.message);
+        ck_assert_msg(strstr(err.message, strerror(EACCES)) != NULL, "message: %s", err.message);
+        rmdir(ro);
+        free(inro);
+        free(ro);
+    }
+    unlink(file);
+    rmdir(dir);
+    free(under);
+    free(file);
+    free(path);
+    free(missing);
+    free(dir);
+}
+END_TEST
+
+START_TEST(test_misuse_is_refused)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "out.h5");
+    char *tmp = cc_temp_name(path);
+    cc_model m = make_model();
+    cc_error err = {{0}};
+    frame_store s;
+    fill_frame(&s, 0, 0, 3, 2);
+    cc_event e = event_of(0, 0);
+    cc_sample_summary sum = summary_of(0);
+
+    cc_h5 *h = cc_h5_create(path, &m, 1, &err);
+    ck_assert_ptr_nonnull(h);
+    /* Outside a sample. */
+    ck_assert_int_ne(cc_h5_frame(h, &s.frame, &err), 0);
+    ck_assert_ptr_nonnull(strstr(err.message, "outside a sample"));
+    ck_assert_int_ne(cc_h5_event(h, &e, &err), 0);
+    ck_assert_int_ne(cc_h5_end_sample(h, &sum, &err), 0);
+    ck_assert_int_ne(cc_h5_begin_sample(h, -1, &err), 0);
+
+    ck_assert_int_eq(cc_h5_begin_sample(h, 0, &err), 0);
+    /* One sample at a time. */
+    ck_assert_int_ne(cc_h5_begin_sample(h, 1, &err), 0);
+    ck_assert_ptr_nonnull(strstr(err.message, "still open"));
+    /* Inconsistent frames. */
+    cc_frame bad = s.frame;
+    bad.x = NULL;
+    ck_assert_int_ne(cc_h5_frame(h, &bad, &err), 0);
+    bad = s.frame;
+    bad.n_springs = 4;
+    ck_assert_int_ne(cc_h5_frame(h, &bad, &err), 0);
+    ck_assert_int_ne(cc_h5_frame(h, NULL, &err), 0);
+    ck_assert_int_eq(cc_h5_frame(h, &s.frame, &err), 0);
+    /* The summary must be of the open sample. */
+    cc_sample_summary other = summary_of(5);
+    ck_assert_int_ne(cc_h5_end_sample(h, &other, &err), 0);
+    ck_assert_int_eq(cc_h5_end_sample(h, &sum, &err), 0);
+    /* An index already written. */
+    ck_assert_int_ne(cc_h5_begin_sample(h, 0, &err), 0);
+    ck_assert_ptr_nonnull(strstr(err.message, "already written"));
+    ck_assert_int_eq(cc_h5_begin_sample(h, 1, &err), 0);
+    /* Commit with a sample open fails, and leaves no file at either name. */
+    ck_assert_int_ne(cc_h5_commit(h, &err), 0);
+    ck_assert_ptr_nonnull(strstr(err.message, "still open"));
+    ck_assert(!exists(path));
+    ck_assert(!exists(tmp));
+
+    /* After a commit the handle is gone: every call on it is refused. */
+    h = cc_h5_create(path, &m, 1, &err);
+    ck_assert_ptr_nonnull(h);
+    ck_assert_int_eq(cc_h5_commit(h, &err), 0);
+    h = NULL;
+    ck_assert_int_ne(cc_h5_frame(h, &s.frame, &err), 0);
+    ck_assert_ptr_nonnull(strstr(err.message, "no open output"));
+    ck_assert_int_ne(cc_h5_event(h, &e, &err), 0);
+    ck_assert_int_ne(cc_h5_begin_sample(h, 0, &err), 0);
+    ck_assert_int_ne(cc_h5_end_sample(h, &sum, &err), 0);
+    ck_assert_int_ne(cc_h5_commit(h, &err), 0);
+    cc_h5_abort(h);
+    /* The committed file has no samples. */
+    hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert(file >= 0);
+    ck_assert_int_eq(attr_int(file, "/", "samples", 8), 0);
+    H5Fclose(file);
+
+    unlink(path);
+    rmdir(dir);
+    free(tmp);
+    free(path);
+    free(dir);
+}
+END_TEST
+
+/* An HDF5 call that fails (an attribute with an empty name) is reported with
+ * the object it concerned, and the half-made file is removed. */
+static const cc_param_spec nameless_params[] = {
+    {"", CC_PARAM_REAL, 0, 1, 0, HUGE_VAL, 0, "", "no name"},
+};
+static const cc_plugin_descriptor nameless_descriptor = {
+    .abi_major = CC_ABI_MAJOR,
+    .size = sizeof(cc_plugin_descriptor),
+    .kind = CC_KIND_DIVISION,
+    .name = "nameless",
+    .summary = "a parameter without a name",
+    .params = nameless_params,
+    .n_params = 1,
+    .config_size = sizeof(double),
+};
+
+START_TEST(test_hdf5_failure_reported)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "out.h5");
+    cc_model m = make_model();
+    double value = 1;
+    m.mechanism[CC_KIND_DIVISION].descriptor = &nameless_descriptor;
+    m.mechanism[CC_KIND_DIVISION].path = "(built in)";
+    m.mechanism[CC_KIND_DIVISION].config = &value;
+    cc_error err = {{0}};
+    ck_assert_ptr_null(cc_h5_create(path, &m, 1, &err));
+    ck_assert_msg(strstr(err.message, "/parameters/mechanisms/division") != NULL, "message: %s",
+                  err.message);
+    ck_assert_int_eq(rmdir(dir), 0); /* nothing left behind */
+    free(path);
+    free(dir);
+}
+END_TEST
+
+/* More frames than one block: rows are written while the sample runs, and
+ * every row arrives. */
+#define BIG_FRAMES 10000
+#define BIG_CELLS  50
+
+START_TEST(test_block_flushing)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "big.h5");
+    char *tmp = cc_temp_name(path);
+    cc_model m = make_model();
+    m.observables = CC_OBS_CELLS | CC_OBS_SPRINGS; /* no events: their group is absent */
+    cc_error err = {{0}};
+    cc_h5 *h = cc_h5_create(path, &m, 7, &err);
+    ck_assert_ptr_nonnull(h);
+    ck_assert_int_eq(cc_h5_begin_sample(h, 3, &err), 0);
+    frame_store s;
+    for (long f = 0; f < BIG_FRAMES; f++) {
+        fill_frame(&s, 3, f, BIG_CELLS, BIG_CELLS - 1);
+        ck_assert(cc_h5_frame(h, &s.frame, &err) == 0);
+    }
+    cc_event e = event_of(3, 0);
+    ck_assert_int_eq(cc_h5_event(h, &e, &err), 0); /* accepted and dropped */
+
+    /* Mid-sample, the file already holds all but at most one block of x. */
+    {
+        hid_t file = H5Fopen(tmp, H5F_ACC_RDONLY, H5P_DEFAULT);
+        ck_assert(file >= 0);
+        hid_t d = H5Dopen2(file, "/samples/000003/cells/x", H5P_DEFAULT);
+        ck_assert(d >= 0);
+        hid_t sp = H5Dget_space(d);
+        hsize_t dims;
+        H5Sget_simple_extent_dims(sp, &dims, NULL);
+        hsize_t block = CC_H5U_BLOCK_BYTES / sizeof(double);
+        ck_assert_uint_lt(dims, (hsize_t)BIG_FRAMES * BIG_CELLS);
+        ck_assert_uint_ge(dims + block, (hsize_t)BIG_FRAMES * BIG_CELLS);
+        ck_assert_uint_eq(dims % block, 0);
+        H5Sclose(sp);
+        H5Dclose(d);
+        H5Fclose(file);
+    }
+
+    cc_sample_summary sum = summary_of(3);
+    ck_assert_int_eq(cc_h5_end_sample(h, &sum, &err), 0);
+    ck_assert_msg(cc_h5_commit(h, &err) == 0, "%s", err.message);
+
+    hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert(file >= 0);
+    hsize_t n;
+    int64_t *step = read_i64(file, "/samples/000003/frames/step", &n);
+    ck_assert_uint_eq(n, BIG_FRAMES);
+    int64_t *coff = read_i64(file, "/samples/000003/frames/cell_offset", &n);
+    ck_assert_uint_eq(n, BIG_FRAMES + 1);
+    int64_t *soff = read_i64(file, "/samples/000003/frames/spring_offset", &n);
+    ck_assert_uint_eq(n, BIG_FRAMES + 1);
+    double *x = read_f64(file, "/samples/000003/cells/x", &n);
+    ck_assert_uint_eq(n, (hsize_t)BIG_FRAMES * BIG_CELLS);
+    int8_t *pol = read_all(file, "/samples/000003/cells/polarity", H5T_NATIVE_INT8, 1, &n);
+    ck_assert_uint_eq(n, (hsize_t)BIG_FRAMES * BIG_CELLS);
+    double *spring = read_f64(file, "/samples/000003/springs/tension", &n);
+    ck_assert_uint_eq(n, (hsize_t)BIG_FRAMES * (BIG_CELLS - 1));
+    ck_assert_int_eq(coff[BIG_FRAMES], (int64_t)BIG_FRAMES * BIG_CELLS);
+    ck_assert_int_eq(soff[BIG_FRAMES], (int64_t)BIG_FRAMES * (BIG_CELLS - 1));
+    const long probe[] = {0, 1, 163, 164, 4999, 9999};
+    for (size_t i = 0; i < sizeof probe / sizeof probe[0]; i++) {
+        long f = probe[i];
+        ck_assert_int_eq(step[f], f * 10);
+        ck_assert_int_eq(coff[f], (int64_t)f * BIG_CELLS);
+        for (long j = 0; j < BIG_CELLS; j += 7) {
+            ck_assert(x[f * BIG_CELLS + j] == cell_value(3, f, j, 0));
+            ck_assert_int_eq(pol[f * BIG_CELLS + j], ((j + f) % 2) ? 1 : -1);
+        }
+        ck_assert(spring[f * (BIG_CELLS - 1) + 48] == cell_value(3, f, 48, 5));
+    }
+    ck_assert(H5Lexists(file, "/samples/000003/events", H5P_DEFAULT) == 0);
+    H5Fclose(file);
+    free(step), free(coff), free(soff), free(x), free(pol), free(spring);
+    unlink(path);
+    rmdir(dir);
+    free(tmp);
+    free(path);
+    free(dir);
+}
+END_TEST
+
+/* ---- summary JSON -------------------------------------------------------------- */
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    ck_assert_ptr_nonnull(f);
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *buf = malloc((size_t)n + 1);
+    ck_assert_uint_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
+    buf[n] = '\0';
+    fclose(f);
+    return buf;
+}
+
+/* The text of the object after `"key": ` (from its '{' to the matching '}'). */
+static char *object_of(const char *json, const char *key)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "\"%s\": {", key);
+    const char *start = strstr(json, pat);
+    ck_assert_msg(start != NULL, "no object %s", key);
+    start = strchr(start, '{');
+    const char *end = strchr(start, '}');
+    ck_assert_ptr_nonnull(end);
+    return strndup(start, (size_t)(end - start + 1));
+}
+
+/* The number after `"key": ` in obj; NAN when the value is null. */
+static double number_of(const char *obj, const char *key)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    const char *p = strstr(obj, pat);
+    ck_assert_msg(p != NULL, "no key %s in %s", key, obj);
+    p += strlen(pat);
+    if (!strncmp(p, "null", 4)) return NAN;
+    char *end;
+    double v = strtod(p, &end);
+    ck_assert_msg(end != p, "no number for %s", key);
+    return v;
+}
+
+static void assert_close(double got, double want)
+{
+    ck_assert_msg(fabs(got - want) <= 1e-12 * fmax(1.0, fabs(want)), "got %.17g want %.17g", got,
+                  want);
+}
+
+START_TEST(test_summary_json)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "summary.json");
+    char *tmp = cc_temp_name(path);
+    cc_model m = make_model();
+    m.source = (char *)"dir\\with \"quotes\"\n.yaml";
+    cc_sample_summary s[3] = {
+        {.sample = 0,
+         .steps = 20000,
+         .time_final = 200.0,
+         .cells_initial = 50,
+         .cells_final = 50,
+         .com_initial = 0.0,
+         .com_final = 1.5,
+         .protrusions = 1234,
+         .mean_cycle_time = 0.71,
+         .flips = 12,
+         .first_flip_time = 1.05,
+         .divisions = 0},
+        {.sample = 1,
+         .steps = 20000,
+         .time_final = 200.0,
+         .cells_initial = 50,
+         .cells_final = 52,
+         .com_initial = 1.0,
+         .com_final = -2.0,
+         .protrusions = 1000,
+         .mean_cycle_time = NAN,
+         .flips = 0,
+         .first_flip_time = NAN,
+         .divisions = 2},
+        {.sample = 2,
+         .steps = 20000,
+         .time_final = 200.0,
+         .cells_initial = 50,
+         .cells_final = 57,
+         .com_initial = -0.5,
+         .com_final = 4.0,
+         .protrusions = 1099,
+         .mean_cycle_time = 0.8,
+         .flips = 3,
+         .first_flip_time = 2.5,
+         .divisions = 7},
+    };
+    cc_error err = {{0}};
+    ck_assert_msg(cc_summary_write(path, &m, 99, 1.25, s, 3, &err) == 0, "%s", err.message);
+    ck_assert(!exists(tmp));
+    char *json = slurp(path);
+
+    ck_assert_ptr_nonnull(strstr(json, "\"cellclutch_version\": \"" CELLCLUTCH_VERSION "\""));
+    ck_assert_ptr_nonnull(strstr(json, "\"model\": \"toy \\\"model\\\"\""));
+    ck_assert_ptr_nonnull(strstr(json, "\"source\": \"dir\\\\with \\\"quotes\\\"\\n.yaml\""));
+    ck_assert_ptr_nonnull(strstr(json, "\"params.dt=0.005\""));
+    ck_assert_ptr_nonnull(strstr(json, "\"mechanisms.division.plugin=none\""));
+    ck_assert_ptr_nonnull(strstr(json, "\"seed\": 99,"));
+    ck_assert_ptr_nonnull(strstr(json, "\"wall_seconds\": 1.25,"));
+    ck_assert_ptr_nonnull(strstr(json, "\"n_samples\": 3,"));
+    ck_assert_ptr_nonnull(strstr(json, "\"protrusions\": 1234,"));
+    ck_assert_ptr_nonnull(strstr(json, "\"first_flip_time\": 1.05,"));
+    ck_assert_ptr_nonnull(strstr(json, "\"first_flip_time\": null,"));
+    ck_assert_ptr_nonnull(strstr(json, "\"mean_cycle_time\": null,"));
+    ck_assert_ptr_nonnull(strstr(json, "\"com_shift\": -3,"));
+    ck_assert_ptr_null(strstr(json, "nan"));
+    ck_assert_ptr_null(strstr(json, "NaN"));
+
+    /* Hand-computed mean and sem. */
+    char *mean = object_of(json, "mean");
+    char *sem = object_of(json, "sem");
+    char *count = object_of(json, "n");
+    /* com_shift: 1.5, -3.0, 4.5 */
+    double shift_mean = 1.0;
+    double shift_sem = sqrt(((0.25 + 16.0 + 12.25) / 2.0) / 3.0);
+    assert_close(number_of(mean, "com_shift"), shift_mean);
+    assert_close(number_of(sem, "com_shift"), shift_sem);
+    assert_close(number_of(mean, "mean_speed"), shift_mean / 200.0);
+    /* cells_final: 50, 52, 57 -> mean 53, deviations -3, -1, 4 */
+    assert_close(number_of(mean, "cells_final"), 53.0);
+    assert_close(number_of(sem, "cells_final"), sqrt((9.0 + 1.0 + 16.0) / 2.0 / 3.0));
+    /* protrusions: 1234, 1000, 1099 -> 1111 */
+    assert_close(number_of(mean, "protrusions"), 1111.0);
+    assert_close(number_of(sem, "protrusions"),
+                 sqrt((123.0 * 123.0 + 111.0 * 111.0 + 12.0 * 12.0) / 2.0 / 3.0));
+    /* mean_cycle_time over the two samples that have one: 0.71, 0.8 */
+    assert_close(number_of(mean, "mean_cycle_time"), 0.755);
+    assert_close(number_of(sem, "mean_cycle_time"), sqrt(2 * 0.045 * 0.045 / 1.0 / 2.0));
+    /* flips: 12, 0, 3 -> 5 */
+    assert_close(number_of(mean, "flips"), 5.0);
+    assert_close(number_of(sem, "flips"), sqrt((49.0 + 25.0 + 4.0) / 2.0 / 3.0));
+    /* first_flip_time: 1.05, 2.5 */
+    assert_close(number_of(mean, "first_flip_time"), 1.775);
+    assert_close(number_of(sem, "first_flip_time"), sqrt(2 * 0.725 * 0.725 / 1.0 / 2.0));
+    /* divisions: 0, 2, 7 -> 3 */
+    assert_close(number_of(mean, "divisions"), 3.0);
+    assert_close(number_of(sem, "divisions"), sqrt((9.0 + 1.0 + 16.0) / 2.0 / 3.0));
+    /* The test helper agrees with the formula used above. */
+    assert_close(number_of(sem, "divisions"), cc_test_sem(9.0, 53.0, 3));
+    ck_assert(number_of(count, "com_shift") == 3);
+    ck_assert(number_of(count, "mean_cycle_time") == 2);
+    ck_assert(number_of(count, "first_flip_time") == 2);
+    free(mean), free(sem), free(count), free(json);
+
+    /* One sample with no flip: its mean is null, and so is every sem. */
+    s[1].sample = 0;
+    ck_assert_int_eq(cc_summary_write(path, &m, 99, 0.5, &s[1], 1, &err), 0);
+    json = slurp(path);
+    mean = object_of(json, "mean");
+    sem = object_of(json, "sem");
+    ck_assert(isnan(number_of(mean, "first_flip_time")));
+    ck_assert(number_of(mean, "com_shift") == -3.0);
+    ck_assert(isnan(number_of(sem, "com_shift")));
+    free(mean), free(sem), free(json);
+
+    /* A missing folder is named in the message. */
+    char *missing = join(dir, "nope");
+    char *bad = join(missing, "s.json");
+    ck_assert_int_ne(cc_summary_write(bad, &m, 1, 0, s, 3, &err), 0);
+    ck_assert_ptr_nonnull(strstr(err.message, missing));
+
+    unlink(path);
+    ck_assert_int_eq(rmdir(dir), 0);
+    free(bad), free(missing), free(tmp), free(path), free(dir);
+}
+END_TEST
+
+START_TEST(test_json_numbers_round_trip)
+{
+    const double values[] = {0.1,
+                             1.0 / 3.0,
+                             200.0,
+                             -0.0,
+                             1e-300,
+                             6.02214076e23,
+                             0.71,
+                             4.9406564584124654e-324,
+                             1.7976931348623157e308};
+    char buf[40];
+    for (size_t i = 0; i < sizeof values / sizeof values[0]; i++) {
+        cc_json_format_double(buf, sizeof buf, values[i]);
+        ck_assert_msg(strtod(buf, NULL) == values[i], "%s", buf);
+    }
+    cc_json_format_double(buf, sizeof buf, 0.1);
+    ck_assert_str_eq(buf, "0.1"); /* the shortest form, not 0.10000000000000001 */
+    cc_json_format_double(buf, sizeof buf, NAN);
+    ck_assert_str_eq(buf, "null");
+    cc_json_format_double(buf, sizeof buf, -HUGE_VAL);
+    ck_assert_str_eq(buf, "null");
+
+    /* Control characters are escaped; nesting misuse is reported. */
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    cc_json j;
+    cc_json_init(&j, f);
+    cc_json_begin_array(&j);
+    cc_json_string(&j, "a\x01z\x7f");
+    cc_json_end_array(&j);
+    ck_assert(!cc_json_failed(&j));
+    cc_json_end_array(&j);
+    ck_assert(cc_json_failed(&j));
+    fclose(f);
+    ck_assert_ptr_nonnull(strstr(text, "\"a\\u0001z\\u007f\""));
+    free(text);
+}
+END_TEST
+
+static Suite *output_suite(void)
+{
+    Suite *s = suite_create("output");
+    TCase *tc = tcase_create("h5");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, test_roundtrip);
+    tcase_add_test(tc, test_abort_leaves_nothing);
+    tcase_add_test(tc, test_create_in_missing_folder);
+    tcase_add_test(tc, test_misuse_is_refused);
+    tcase_add_test(tc, test_hdf5_failure_reported);
+    tcase_add_test(tc, test_block_flushing);
+    suite_add_tcase(s, tc);
+    TCase *tj = tcase_create("summary");
+    tcase_add_test(tj, test_summary_json);
+    tcase_add_test(tj, test_json_numbers_round_trip);
+    suite_add_tcase(s, tj);
+    return s;
+}
+
+CC_TEST_MAIN(output_suite)
