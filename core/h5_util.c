@@ -49,20 +49,26 @@ static void loc_name(hid_t loc, char *buf, size_t size)
 static int write_attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
                       const void *value, cc_error *err)
 {
+    char where[256]; /* named first: any HDF5 call clears the error stack */
+    loc_name(loc, where, sizeof where);
+    hid_t space = H5I_INVALID_HID, attr = H5I_INVALID_HID;
     htri_t exists = H5Aexists(loc, name);
-    if (exists > 0 && H5Adelete(loc, name) < 0) exists = -1;
-    hid_t space = exists < 0 ? H5I_INVALID_HID : H5Screate(H5S_SCALAR);
-    hid_t attr = space < 0 ? H5I_INVALID_HID
-                           : H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t w = attr < 0 ? -1 : H5Awrite(attr, mem_type, value);
-    herr_t c = attr < 0 ? 0 : H5Aclose(attr);
-    if (space >= 0) H5Sclose(space);
-    if (w < 0 || c < 0) {
-        char where[256];
-        loc_name(loc, where, sizeof where);
-        return cc_h5u_fail(err, "cannot write attribute '%s' of '%s'", name, where);
+    int ok = exists >= 0 && (exists == 0 || H5Adelete(loc, name) >= 0);
+    if (ok) ok = (space = H5Screate(H5S_SCALAR)) >= 0;
+    if (ok) ok = (attr = H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0;
+    if (ok) ok = H5Awrite(attr, mem_type, value) >= 0;
+    if (ok && H5Aclose(attr) < 0)
+        ok = 0;
+    else if (ok)
+        attr = H5I_INVALID_HID;
+    int rc = 0;
+    if (!ok) {
+        /* Report before cleaning up, for the same reason. */
+        rc = cc_h5u_fail(err, "cannot write attribute '%s' of '%s'", name, where);
     }
-    return 0;
+    if (attr >= 0) H5Aclose(attr);
+    if (space >= 0) H5Sclose(space);
+    return rc;
 }
 
 int cc_h5u_attr_string(hid_t loc, const char *name, const char *value, cc_error *err)
@@ -179,12 +185,13 @@ int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const 
     if (ok && compress) ok = H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, 1) >= 0;
     if (ok)
         c->dset = H5Dcreate2(group, name, file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    int rc = c->dset < 0 ? cc_h5u_fail(err, "cannot create dataset '%s'", path) : 0;
     if (dcpl >= 0) H5Pclose(dcpl);
     if (space >= 0) H5Sclose(space);
-    if (c->dset < 0) {
+    if (rc != 0) {
         free(c->buf);
         c->buf = NULL;
-        return cc_h5u_fail(err, "cannot create dataset '%s'", path);
+        return -1;
     }
     if (unit && cc_h5u_attr_string(c->dset, "unit", unit, err) != 0) {
         cc_h5u_column_discard(c);
@@ -206,11 +213,12 @@ int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
                     ? -1
                     : H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, NULL, &count, NULL);
     if (rc >= 0) rc = H5Dwrite(c->dset, mem_type(c->type), mspace, fspace, H5P_DEFAULT, c->buf);
+    if (rc < 0)
+        cc_h5u_fail(err, "cannot write %llu rows to dataset '%s'", (unsigned long long)count,
+                    c->path);
     if (mspace >= 0) H5Sclose(mspace);
     if (fspace >= 0) H5Sclose(fspace);
-    if (rc < 0)
-        return cc_h5u_fail(err, "cannot write %llu rows to dataset '%s'", (unsigned long long)count,
-                           c->path);
+    if (rc < 0) return -1;
     c->n_file = size;
     c->n_buf = 0;
     return 0;
