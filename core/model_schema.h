@@ -1,0 +1,59 @@
+/* The keys a model file may hold: the blocks, their fields with types,
+ * defaults and ranges, and help for unknown keys (did-you-mean by edit
+ * distance, keys that belong in another block). One table is the truth for
+ * loading, printing and documentation. */
+#ifndef CC_MODEL_SCHEMA_H
+#define CC_MODEL_SCHEMA_H
+
+#include <stddef.h>
+
+#include "model.h"
+
+typedef enum {
+    CC_FIELD_REAL = 1, /* double */
+    CC_FIELD_INT,      /* int */
+    CC_FIELD_LONG,     /* long */
+    CC_FIELD_U64,      /* unsigned long long */
+    CC_FIELD_SPECIAL   /* read by hand in model.c (strings, enums, lists) */
+} cc_field_type;
+
+#define CC_FIELD_MIN_EXCLUSIVE 0x1u
+#define CC_FIELD_MAX_EXCLUSIVE 0x2u
+#define CC_FIELD_COMPUTED 0x4u /* default depends on other values (see help) */
+
+typedef struct cc_field {
+    const char *name;
+    cc_field_type type;
+    size_t offset; /* into cc_params for params:, into cc_model for other blocks */
+    double default_value;
+    double min, max;
+    unsigned flags;
+    const char *unit;
+    const char *help;
+} cc_field;
+
+typedef struct cc_block {
+    const char *name; /* "params", "cells", "run", "output"; "" for the top level */
+    const cc_field *fields;
+    size_t n_fields;
+} cc_block;
+
+/* The top level and every block with fixed keys (mechanisms is not one). */
+extern const cc_block cc_model_blocks[];
+extern const size_t cc_model_n_blocks;
+
+const cc_block *cc_model_block(const char *name);
+const cc_field *cc_block_field(const cc_block *b, const char *key);
+
+/* Levenshtein distance between a and b. */
+size_t cc_edit_distance(const char *a, const char *b);
+/* The candidate closest to `key` when close enough to be a likely typo, else NULL. */
+const char *cc_suggest(const char *key, const char *const *candidates, size_t n);
+/* The block (other than `block`) holding a field named key, or NULL. */
+const char *cc_key_home(const char *key, const char *block);
+
+/* "> 0", ">= 1", "in (0, 1)", "in [1, 10000000]"; "" when unbounded. */
+void cc_range_text(char *buf, size_t size, double min, double max, int min_exclusive,
+                   int max_exclusive);
+
+#endif
