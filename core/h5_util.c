@@ -181,7 +181,9 @@ int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const 
     hsize_t zero = 0, unlimited = H5S_UNLIMITED;
     hid_t space = H5Screate_simple(1, &zero, &unlimited);
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    int ok = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, 1, &chunk) >= 0;
+    /* No modification times: the same run must give the same bytes. */
+    int ok = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, 1, &chunk) >= 0 &&
+             H5Pset_obj_track_times(dcpl, 0) >= 0;
     if (ok && compress) ok = H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, 1) >= 0;
     if (ok)
         c->dset = H5Dcreate2(group, name, file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
@@ -309,4 +311,15 @@ void cc_h5u_column_discard(cc_h5u_column *c)
     free(c->buf);
     c->buf = NULL;
     c->n_buf = 0;
+}
+
+hid_t cc_h5u_group_create(hid_t loc, const char *name)
+{
+    hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+    if (gcpl < 0) return H5I_INVALID_HID;
+    hid_t g = H5I_INVALID_HID;
+    if (H5Pset_obj_track_times(gcpl, 0) >= 0)
+        g = H5Gcreate2(loc, name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+    H5Pclose(gcpl);
+    return g;
 }

@@ -26,6 +26,9 @@ int cc_h5u_fail(cc_error *err, const char *fmt, ...) __attribute__((format(print
 
 /* Scalar attributes on loc (a file, group or dataset), replacing any of the
  * same name. Strings are variable-length UTF-8; NULL writes "". */
+/* H5Gcreate2 without modification times (reproducible bytes); < 0 on failure. */
+hid_t cc_h5u_group_create(hid_t loc, const char *name);
+
 int cc_h5u_attr_string(hid_t loc, const char *name, const char *value, cc_error *err);
 int cc_h5u_attr_double(hid_t loc, const char *name, double value, cc_error *err);
 int cc_h5u_attr_int(hid_t loc, const char *name, int value, cc_error *err);

@@ -122,7 +122,7 @@ static const struct {
 
 static int write_parameters(hid_t file, const cc_params *p, cc_error *err)
 {
-    hid_t g = H5Gcreate2(file, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t g = cc_h5u_group_create(file, "parameters");
     if (g < 0) return cc_h5u_fail(err, "cannot create group '/parameters'");
     int rc = 0;
     for (size_t i = 0; rc == 0 && i < sizeof param_fields / sizeof param_fields[0]; i++) {
@@ -141,7 +141,7 @@ static int write_parameters(hid_t file, const cc_params *p, cc_error *err)
 static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_error *err)
 {
     const cc_plugin_descriptor *d = m->descriptor;
-    hid_t g = H5Gcreate2(parent, kind_names[kind], H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t g = cc_h5u_group_create(parent, kind_names[kind]);
     if (g < 0)
         return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms/%s'",
                            kind_names[kind]);
@@ -174,7 +174,7 @@ static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_err
 
 static int write_mechanisms(hid_t file, const cc_model *model, cc_error *err)
 {
-    hid_t g = H5Gcreate2(file, "parameters/mechanisms", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t g = cc_h5u_group_create(file, "parameters/mechanisms");
     if (g < 0) return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms'");
     int rc = 0;
     for (int k = 0; rc == 0 && k < CC_KIND_COUNT; k++)
@@ -203,7 +203,7 @@ static int write_root(hid_t file, const cc_model *model, unsigned long long seed
     if (rc == 0) rc = write_parameters(file, &model->params, err);
     if (rc == 0) rc = write_mechanisms(file, model, err);
     if (rc == 0) {
-        hid_t g = H5Gcreate2(file, "samples", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        hid_t g = cc_h5u_group_create(file, "samples");
         if (g < 0) return cc_h5u_fail(err, "cannot create group '/samples'");
         H5Gclose(g);
     }
@@ -296,7 +296,7 @@ static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
         groups[g] = H5I_INVALID_HID;
         if (!want[g]) continue;
         groups[g] =
-            H5Gcreate2(h->sample_group, group_names[g], H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            cc_h5u_group_create(h->sample_group, group_names[g]);
         if (groups[g] < 0)
             return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path, group_names[g]);
     }
@@ -335,7 +335,7 @@ int cc_h5_begin_sample(cc_h5 *h, long sample, cc_error *err)
     if (exists > 0)
         return cc_error_set(err, "output '%s': sample %ld was already written", h->path, sample);
 
-    h->sample_group = H5Gcreate2(h->file, h->sample_path, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    h->sample_group = cc_h5u_group_create(h->file, h->sample_path);
     if (h->sample_group < 0) {
         cc_h5u_fail(err, "cannot create group '%s'", h->sample_path);
         return fail(h);
