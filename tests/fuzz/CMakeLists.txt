@@ -1,0 +1,10 @@
+# The loader fuzzer (-DCELLCLUTCH_FUZZ=ON, clang only): see README "Fuzzing".
+add_executable(fuzz_model fuzz_model.c)
+target_link_libraries(fuzz_model PRIVATE cellclutch_core cellclutch_static_plugins)
+target_compile_options(fuzz_model PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_model PRIVATE -fsanitize=fuzzer)
+# A short pass over the seed corpus and whatever it finds in 20 s, as a test.
+add_test(NAME fuzz_model_short
+  COMMAND fuzz_model -max_total_time=20 -max_len=4096 -timeout=10
+          ${CMAKE_CURRENT_BINARY_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus)
