@@ -1,0 +1,104 @@
+/* Speed of the time step against cluster size, and against a floor.
+ *
+ * For N = 10 ... 1e5 cells (the default model's mechanics, no division,
+ * --set cells.count=N), time enough steps for about BUDGET adhesion-steps
+ * and report ns per adhesion-step and steps/s on one thread. The floor is a
+ * loop over the same flat adhesion arrays that does only the unavoidable
+ * work of a step: one uniform variate per adhesion (detach or attach test)
+ * and one exp per attached adhesion (Eq 4), with the same attached fraction
+ * as the real run. Usage: bench_step [BUDGET] (default 2e7). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "model.h"
+#include "plugin_registry.h"
+#include "rng.h"
+#include "sim.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The unavoidable work of `steps` steps over n_adh adhesions, of which a
+ * fraction `attached` is attached. Returns ns per adhesion-step. */
+static double floor_ns(size_t n_adh, double attached, long steps)
+{
+    double *f = malloc(n_adh * sizeof *f);
+    unsigned char *att = malloc(n_adh);
+    cc_rng rng;
+    cc_rng_seed(&rng, 7, 0);
+    for (size_t i = 0; i < n_adh; i++) {
+        f[i] = 0.5 * cc_rng_uniform(&rng);
+        att[i] = cc_rng_uniform(&rng) < attached;
+    }
+    const double K_dt = 0.1, inv_Fd = 1.0 / 0.75;
+    long flips = 0;
+    double t0 = now();
+    for (long s = 0; s < steps; s++)
+        for (size_t i = 0; i < n_adh; i++) {
+            double u = cc_rng_uniform(&rng);
+            double P = att[i] ? K_dt * exp(f[i] * inv_Fd) : K_dt;
+            flips += u < P; /* the state is left as it is: the same work every step */
+        }
+    double t = now() - t0;
+    free(f);
+    free(att);
+    if (flips < 0) puts(""); /* keep the loop */
+    return 1e9 * t / ((double)steps * (double)n_adh);
+}
+
+int main(int argc, char **argv)
+{
+    double budget = argc > 1 ? atof(argv[1]) : 2e7;
+    static const long sizes[] = {10, 30, 50, 100, 300, 1000, 3000, 10000, 30000, 100000};
+    cc_plugin_registry *reg = cc_registry_new(cc_static_plugins);
+    printf("# cells  adhesions  steps  steps/s  ns/adhesion-step  floor_ns  ratio\n");
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        char count[64];
+        snprintf(count, sizeof count, "cells.count=%ld", sizes[k]);
+        const char *sets[] = {count, "mechanisms.division.plugin=none"};
+        cc_model m;
+        cc_diag d = {0};
+        if (cc_model_load_text(&m, "<embedded>", cc_model_default_text(), sets, 2, reg, &d) != 0) {
+            fprintf(stderr, "%s", cc_diag_text(&d));
+            return 1;
+        }
+        cc_error err = {{0}};
+        cc_sim *sim = cc_sim_create(&m, 1, 0, 0, &err);
+        if (!sim) {
+            fprintf(stderr, "%s\n", err.message);
+            return 1;
+        }
+        size_t n_adh = (size_t)sizes[k] * sim->st.A;
+        long steps = (long)(budget / (double)n_adh);
+        if (steps < 20) steps = 20;
+        for (long s = 0; s < steps / 10; s++) /* past the first cycles */
+            cc_sim_step(sim, &err);
+        long attached = 0;
+        double t0 = now();
+        for (long s = 0; s < steps; s++) {
+            if (cc_sim_step(sim, &err) != 0) {
+                fprintf(stderr, "%s\n", err.message);
+                return 1;
+            }
+        }
+        double t = now() - t0;
+        for (size_t j = 0; j < sim->st.n; j++)
+            attached += sim->st.attached[j];
+        double ns = 1e9 * t / ((double)steps * (double)n_adh);
+        double fl = floor_ns(n_adh, (double)attached / (double)n_adh, steps);
+        printf("%7ld  %9zu  %6ld  %8.0f  %16.2f  %8.2f  %5.2f\n", sizes[k], n_adh, steps,
+               (double)steps / t, ns, fl, ns / fl);
+        fflush(stdout);
+        cc_sim_free(sim);
+        cc_model_free(&m);
+        cc_diag_free(&d);
+    }
+    cc_registry_free(reg);
+    return 0;
+}
