@@ -112,6 +112,19 @@ static int name_is_valid(const char *name)
     return 1;
 }
 
+/* A parameter name is a YAML key: model parameters are written as in the
+ * paper (F_d, T_s), so upper case is allowed there, unlike in plugin names. */
+static int param_name_is_valid(const char *name)
+{
+    if (!name || !*name)
+        return 0;
+    for (const char *p = name; *p; p++)
+        if (!((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
+              *p == '_'))
+            return 0;
+    return 1;
+}
+
 static int ends_with(const char *s, const char *suffix)
 {
     size_t n = strlen(s), m = strlen(suffix);
@@ -285,10 +298,10 @@ int cc_descriptor_validate(const cc_plugin_descriptor *d, cc_error *err)
     for (size_t i = 0; i < d->n_params; i++) {
         const cc_param_spec *p = &d->params[i];
         const char *pn = p->name ? p->name : "(unnamed)";
-        if (!name_is_valid(p->name))
+        if (!param_name_is_valid(p->name))
             return cc_error_set(err,
                                 "%s plugin '%s': parameter %zu name '%s' is not valid: use "
-                                "[a-z0-9_]+",
+                                "[A-Za-z0-9_]+",
                                 kn, nm, i, pn);
         if (strcmp(p->name, "plugin") == 0)
             return cc_error_set(err, "%s plugin '%s': 'plugin' is reserved and cannot be a parameter",
