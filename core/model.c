@@ -187,11 +187,23 @@ static void read_field(loader *ld, const cc_field *f, const cc_ynode *v, char *b
     double x;
     int integer = f->type != CC_FIELD_REAL;
     if (f->type == CC_FIELD_U64) {
-        /* Seeds use the full 64 bits: parse the digits exactly. */
+        /* Seeds use the full 64 bits: parse the digits exactly, with the
+         * YAML 1.2 integer forms (decimal, 0x hex, 0o octal; a leading zero
+         * is still decimal, as cc_yaml_number reads it). */
         char *end = NULL;
         errno = 0;
         if (v->type == CC_YNODE_SCALAR && v->plain && v->value[0] >= '0' && v->value[0] <= '9') {
-            unsigned long long u = strtoull(v->value, &end, 0);
+            const char *digits = v->value;
+            int radix = 10;
+            if (digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'o')) {
+                radix = digits[1] == 'x' ? 16 : 8;
+                digits += 2;
+            }
+            size_t n = strspn(digits, radix == 16  ? "0123456789abcdefABCDEF"
+                                      : radix == 8 ? "01234567"
+                                                   : "0123456789");
+            unsigned long long u = 0;
+            if (n > 0 && digits[n] == '\0') u = strtoull(digits, &end, radix);
             if (errno == 0 && end && *end == '\0') {
                 *(unsigned long long *)p = u;
                 return;
