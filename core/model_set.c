@@ -136,6 +136,22 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
                 }
             }
             child = fresh;
+        } else if (child->type == CC_YNODE_SCALAR && depth == 1 && first_len == 10 &&
+                   strncmp(first_seg, "mechanisms", 10) == 0) {
+            /* `KIND: NAME` is short for `KIND: {plugin: NAME}`: expand it in
+             * place so that mechanisms.KIND.plugin or a parameter applies. */
+            cc_ynode *expanded = cc_ynode_new(CC_YNODE_MAP, child->origin, child->line, child->col);
+            cc_ynode *key =
+                cc_ynode_new_scalar("plugin", 1, child->origin, child->line, child->col);
+            if (!expanded || !key || cc_ynode_append(expanded, key, child) != 0) {
+                cc_ynode_free(expanded);
+                cc_ynode_free(key);
+                free(name);
+                cc_ynode_free(value);
+                return -1;
+            }
+            map->items[at] = expanded;
+            child = expanded;
         } else if (child->type != CC_YNODE_MAP) {
             cc_diag_error(d, label, 1, col,
                           "cannot set '%.*s': '%.*s' is %s (%s:%ld:%ld), not a mapping",
