@@ -221,6 +221,8 @@ int cc_yaml_bool(const char *text, int *value)
 
 typedef struct parse_ctx {
     yaml_parser_t parser;
+    const char *text;
+    size_t len;
     const char *origin;
     long col_offset;
     cc_diag *d;
@@ -235,6 +237,25 @@ static long mark_col(const parse_ctx *c, const yaml_mark_t *m)
     return (long)m->column + 1 + (m->line == 0 ? c->col_offset : 0);
 }
 
+/* Where a syntax error is. libyaml places an error at the end of the input
+ * on the line after the last one even when the text has no final newline
+ * (a --set value): put it just past the last character instead, so that
+ * the position stays inside the text it names. */
+static void error_pos(const parse_ctx *c, const yaml_mark_t *m, long *line, long *col)
+{
+    size_t newlines = 0, last_start = 0;
+    for (size_t i = 0; i < c->len; i++)
+        if (c->text[i] == '\n') {
+            newlines++;
+            last_start = i + 1;
+        }
+    yaml_mark_t end = {.index = c->len, .line = newlines, .column = c->len - last_start};
+    if (m->line > newlines)
+        m = &end;
+    *line = mark_line(m);
+    *col = mark_col(c, m);
+}
+
 static void syntax_error(parse_ctx *c)
 {
     yaml_parser_t *p = &c->parser;
@@ -246,13 +267,15 @@ static void syntax_error(parse_ctx *c)
                       p->problem_offset);
         return;
     }
+    long line, col, context_line, context_col;
+    error_pos(c, &p->problem_mark, &line, &col);
+    error_pos(c, &p->context_mark, &context_line, &context_col);
     if (p->context)
-        cc_diag_error(c->d, c->origin, mark_line(&p->problem_mark), mark_col(c, &p->problem_mark),
+        cc_diag_error(c->d, c->origin, line, col,
                       "YAML syntax error: %s (%s at line %ld, column %ld)", problem, p->context,
-                      mark_line(&p->context_mark), mark_col(c, &p->context_mark));
+                      context_line, context_col);
     else
-        cc_diag_error(c->d, c->origin, mark_line(&p->problem_mark), mark_col(c, &p->problem_mark),
-                      "YAML syntax error: %s", problem);
+        cc_diag_error(c->d, c->origin, line, col, "YAML syntax error: %s", problem);
 }
 
 /* Next event into *e; 0 on success. */
@@ -367,7 +390,7 @@ static cc_ynode *parse_node(parse_ctx *c, yaml_event_t *e, int depth)
 int cc_yaml_parse(const char *text, size_t len, const char *origin, long col_offset, cc_diag *d,
                   cc_ynode **root)
 {
-    parse_ctx c = {.origin = origin, .col_offset = col_offset, .d = d};
+    parse_ctx c = {.text = text, .len = len, .origin = origin, .col_offset = col_offset, .d = d};
     *root = NULL;
     if (!yaml_parser_initialize(&c.parser)) {
         cc_diag_error(d, origin, 0, 0, "cannot start the YAML parser");
