@@ -10,6 +10,7 @@
 #include "model.h"
 #include "plugin_registry.h"
 #include "run.h"
+#include "sim.h"
 
 /* Load the model named by o (or the embedded default); prints diagnostics.
  * Returns 0 or the exit code. */
@@ -23,6 +24,22 @@ static int load(const cc_cli_options *o, cc_plugin_registry *reg, cc_model *m)
     fputs(cc_diag_text(&diag), stderr);
     cc_diag_free(&diag);
     return status == 0 ? 0 : CC_EXIT_USAGE;
+}
+
+/* Plugins check their cross-field rules when an instance is made (create),
+ * after the model loaded: make sample 0 once so that such a refusal is bad
+ * input (exit 2), found by check and before a run writes anything. Returns
+ * 0 or the exit code. */
+static int probe(const cc_model *m, unsigned long long seed)
+{
+    cc_error err = {{0}};
+    cc_sim *sim = cc_sim_create(m, seed, 0, 0, &err);
+    if (!sim) {
+        fprintf(stderr, "%s: error: %s\n", m->source, err.message);
+        return CC_EXIT_USAGE;
+    }
+    cc_sim_free(sim);
+    return 0;
 }
 
 static int make_parent_folder(const char *path)
@@ -56,9 +73,16 @@ int cc_cli_run(int argc, char **argv)
         free(o.sets);
         return code;
     }
+    unsigned long long seed = o.seed >= 0 ? (unsigned long long)o.seed : m.seed;
+    if ((code = probe(&m, seed)) != 0) {
+        cc_model_free(&m);
+        cc_registry_free(reg);
+        free(o.sets);
+        return code;
+    }
     char default_path[4096];
     cc_run_options ro = {
-        .seed = o.seed >= 0 ? (unsigned long long)o.seed : m.seed,
+        .seed = seed,
         .samples = o.samples > 0 ? o.samples : m.samples,
         .check_invariants = o.check_invariants,
         .progress = !o.quiet && isatty(STDERR_FILENO),
@@ -129,7 +153,8 @@ int cc_cli_check(int argc, char **argv)
     cc_plugin_registry *reg = cc_registry_new(NULL);
     cc_model m;
     if ((code = load(&o, reg, &m)) == 0) {
-        if (!o.quiet) {
+        code = probe(&m, m.seed);
+        if (code == 0 && !o.quiet) {
             printf("%s: ok\n", o.model_path ? o.model_path : "<embedded>");
             printf("  %ld cells, %ld steps of %g min, %ld sample(s), seed %llu, %s probabilities\n",
                    m.n_cells, m.steps, m.dt, m.samples, m.seed,
