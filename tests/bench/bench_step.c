@@ -57,7 +57,7 @@ int main(int argc, char **argv)
     double budget = argc > 1 ? atof(argv[1]) : 2e7;
     static const long sizes[] = {10, 30, 50, 100, 300, 1000, 3000, 10000, 30000, 100000};
     cc_plugin_registry *reg = cc_registry_new(cc_static_plugins);
-    printf("# cells  adhesions  steps  steps/s  ns/adhesion-step  floor_ns  ratio\n");
+    printf("# cells  adhesions  attached  steps  steps/s  ns/adhesion-step  floor_ns  ratio\n");
     for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
         char count[64];
         snprintf(count, sizeof count, "cells.count=%ld", sizes[k]);
@@ -92,7 +92,8 @@ int main(int argc, char **argv)
             attached += sim->st.attached[j];
         double ns = 1e9 * t / ((double)steps * (double)n_adh);
         double fl = floor_ns(n_adh, (double)attached / (double)n_adh, steps);
-        printf("%7ld  %9zu  %6ld  %8.0f  %16.2f  %8.2f  %5.2f\n", sizes[k], n_adh, steps,
+        printf("%7ld  %9zu  %8.2f  %6ld  %8.0f  %16.2f  %8.2f  %5.2f\n", sizes[k], n_adh,
+               (double)attached / (double)n_adh, steps,
                (double)steps / t, ns, fl, ns / fl);
         fflush(stdout);
         cc_sim_free(sim);
