@@ -28,7 +28,7 @@ void cc_place_adhesions(cc_sim *sim, size_t j)
         st->s[base + i] = x + pL * r[i]; /* at rest */
         st->att[base + i] = 1;
     }
-    st->attached[j] = (int)A;
+    cc_sums_refresh(st, j);
 }
 
 int cc_stage_detach(cc_sim *sim)
@@ -52,6 +52,7 @@ int cc_stage_detach(cc_sim *sim)
             double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
             if (cc_rng_uniform(rng) < P) {
                 att[i] = 0;
+                cc_sums_change(st, j, j * A + i, -1);
                 changed = 1;
             }
         }
@@ -70,16 +71,14 @@ void cc_stage_attach(cc_sim *sim)
         const double *r = st->r + j * A;
         double *s = st->s + j * A;
         unsigned char *att = st->att + j * A;
-        int attached = 0;
         for (size_t i = 0; i < A; i++) {
             if (att[i])
                 continue;
             if (cc_rng_uniform(rng) < P) {
                 att[i] = 1;
                 s[i] = x + pL * r[i]; /* anchored where it is: no force */
-                attached++;
+                cc_sums_change(st, j, j * A + i, +1);
             }
         }
-        st->attached[j] += attached;
     }
 }

@@ -19,8 +19,6 @@ void cc_eq_work_free(cc_eq_work *w)
     free(w->off);
     free(w->rhs);
     free(w->sol);
-    free(w->S);
-    free(w->R);
     *w = (cc_eq_work){0};
 }
 
@@ -29,7 +27,7 @@ static int work_reserve(cc_eq_work *w, size_t n)
     if (n <= w->cap)
         return 0;
     size_t cap = n * 2;
-    double **arrays[] = {&w->diag, &w->off, &w->rhs, &w->sol, &w->S, &w->R};
+    double **arrays[] = {&w->diag, &w->off, &w->rhs, &w->sol};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
         double *q = realloc(*arrays[i], cap * sizeof(double));
         if (!q)
@@ -61,29 +59,6 @@ static double closing_offset(const cc_state *st, const cc_params *P)
 {
     size_t u = st->n - 1;
     return st->L[u] + st->L[0] + P->l0 - st->boundary.circumference;
-}
-
-static void adhesion_sums(const cc_state *st, cc_eq_work *w, size_t *total_attached)
-{
-    size_t A = st->A, total = 0;
-    for (size_t j = 0; j < st->n; j++) {
-        const double *r = st->r + j * A, *s = st->s + j * A;
-        const unsigned char *att = st->att + j * A;
-        double S = 0, R = 0;
-        int n = 0;
-        for (size_t i = 0; i < A; i++) {
-            if (att[i]) {
-                S += s[i];
-                R += r[i];
-                n++;
-            }
-        }
-        w->S[j] = S;
-        w->R[j] = R;
-        st->attached[j] = n;
-        total += (size_t)n;
-    }
-    *total_attached = total;
 }
 
 /* Solve with cell 0 held where it is, then shift every cell so that the mean
@@ -126,8 +101,10 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int conta
     size_t n = st->n;
     double kcc = P->k_cc;
     for (size_t j = 0; j < n; j++) {
+        /* sum of anchors = n ref + sum_s */
+        double S = st->attached[j] * st->sum_ref[j] + st->sum_s[j];
         w->diag[j] = st->attached[j] * st->k[j];
-        w->rhs[j] = st->k[j] * (w->S[j] - st->p[j] * st->L[j] * w->R[j]);
+        w->rhs[j] = st->k[j] * (S - st->p[j] * st->L[j] * st->sum_r[j]);
         w->off[j] = 0;
     }
     for (size_t j = 0; j + 1 < n; j++) {
@@ -196,8 +173,9 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
         return 0;
     if (work_reserve(w, n) != 0)
         return cc_error_set(err, "equilibrium: out of memory for %zu cells", n);
-    size_t total_attached;
-    adhesion_sums(st, w, &total_attached);
+    size_t total_attached = 0;
+    for (size_t j = 0; j < n; j++)
+        total_attached += (size_t)st->attached[j];
 
     const cc_boundary_state *b = &st->boundary;
     int left = b->wall_left && cc_wall_force_left(st) > 0;
@@ -230,7 +208,7 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
 
 void cc_update_derived(cc_state *st, const cc_params *P)
 {
-    size_t n = st->n, A = st->A;
+    size_t n = st->n;
     if (n == 0)
         return;
     double kcc = P->k_cc;
@@ -259,23 +237,12 @@ void cc_update_derived(cc_state *st, const cc_params *P)
         if (j == n - 1)
             right_end += wall_right;
 
-        const double *r = st->r + j * A, *s = st->s + j * A;
-        const unsigned char *att = st->att + j * A;
-        double x = st->x[j], pL = st->p[j] * st->L[j], kj = st->k[j];
-        double traction = 0, front = 0;
-        int count = 0;
-        for (size_t i = 0; i < A; i++) {
-            if (!att[i])
-                continue;
-            double f = kj * (s[i] - (x + pL * r[i]));
-            traction += f;
-            if (r[i] > 0)
-                front += f;
-            count++;
-        }
+        /* Adhesion forces k (s - x - p L r), summed through the cell's sums. */
+        double dx = st->x[j] - st->sum_ref[j], pL = st->p[j] * st->L[j], kj = st->k[j];
+        double traction = kj * (st->sum_s[j] - st->attached[j] * dx - pL * st->sum_r[j]);
+        double front = kj * (st->front_s[j] - st->front_n[j] * dx - pL * st->front_r[j]);
         double front_end = st->p[j] > 0 ? right_end : left_end;
         st->traction[j] = traction;
-        st->attached[j] = count;
         st->head_force[j] = st->p[j] * front_end;            /* Eq 6 */
         st->tension[j] = st->p[j] * (front + front_end);      /* Eq 5 */
     }

@@ -15,7 +15,6 @@
 typedef struct cc_eq_work {
     size_t cap;
     double *diag, *off, *rhs, *sol; /* the linear system */
-    double *S, *R;                  /* per cell: sums of anchors and ratios of attached adhesions */
 } cc_eq_work;
 
 void cc_eq_work_free(cc_eq_work *w);

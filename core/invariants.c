@@ -38,6 +38,21 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
             FAIL(j, "polarity %d is not +1 or -1", st->p[j]);
         if (st->L[j] < floor_L - GEOMETRY_TOLERANCE || st->L[j] > P->L0 + GEOMETRY_TOLERANCE)
             FAIL(j, "half-length %.17g outside [%g, %g]", st->L[j], floor_L, P->L0);
+        /* The maintained adhesion sums against a recount (state.h). */
+        int attached = 0;
+        double traction = 0;
+        for (size_t i = 0; i < A; i++) {
+            size_t a = j * A + i;
+            if (st->att[a]) {
+                attached++;
+                traction += st->k[j] * (st->s[a] - (st->x[j] + st->p[j] * st->L[j] * st->r[a]));
+            }
+        }
+        if (attached != st->attached[j])
+            FAIL(j, "attached count %d, but %d adhesions are attached", st->attached[j], attached);
+        if (fabs(traction - st->traction[j]) > BALANCE_TOLERANCE * scale)
+            FAIL(j, "traction %.17g nN from the adhesion sums, %.17g nN adhesion by adhesion",
+                 st->traction[j], traction);
         for (size_t i = 0; i < A; i++) {
             double r = st->r[j * A + i];
             if (!(r >= -1.0 && r <= 1.0))

@@ -73,6 +73,7 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
     st->p[j] = -st->p[j];
     for (size_t i = 0; i < A; i++)
         r[i] = -r[i];
+    cc_sums_refresh(st, j); /* front and back swap */
     return 1;
 }
 

@@ -18,7 +18,13 @@
     X(double, traction)                                                                            \
     X(int, attached)                                                                               \
     X(double, spring)                                                                              \
-    X(double, last_protrusion)
+    X(double, last_protrusion)                                                                     \
+    X(double, sum_ref)                                                                             \
+    X(double, sum_s)                                                                               \
+    X(double, sum_r)                                                                               \
+    X(double, front_s)                                                                             \
+    X(double, front_r)                                                                             \
+    X(int, front_n)
 
 int cc_state_reserve(cc_state *st, size_t n)
 {
@@ -87,6 +93,41 @@ void cc_state_insert_gap(cc_state *st, size_t j)
     memmove(st->s + (j + 1) * A, st->s + j * A, tail * A * sizeof *st->s);
     memmove(st->att + (j + 1) * A, st->att + j * A, tail * A);
     st->n++;
+}
+
+void cc_sums_refresh(cc_state *st, size_t j)
+{
+    size_t A = st->A;
+    const double *r = st->r + j * A, *s = st->s + j * A;
+    const unsigned char *att = st->att + j * A;
+    double ref = st->x[j], S = 0, R = 0, FS = 0, FR = 0;
+    int n = 0, nf = 0;
+    for (size_t i = 0; i < A; i++) {
+        if (!att[i])
+            continue;
+        double ds = s[i] - ref;
+        S += ds;
+        R += r[i];
+        n++;
+        if (r[i] > 0) {
+            FS += ds;
+            FR += r[i];
+            nf++;
+        }
+    }
+    st->sum_ref[j] = ref;
+    st->sum_s[j] = S;
+    st->sum_r[j] = R;
+    st->front_s[j] = FS;
+    st->front_r[j] = FR;
+    st->attached[j] = n;
+    st->front_n[j] = nf;
+}
+
+void cc_sums_refresh_all(cc_state *st)
+{
+    for (size_t j = 0; j < st->n; j++)
+        cc_sums_refresh(st, j);
 }
 
 cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt)

@@ -30,6 +30,17 @@ typedef struct cc_state {
 
     double *last_protrusion; /* time of the cell's last protrusion, NAN before its first */
 
+    /* Per cell: sums over its attached adhesions, kept current by every change
+     * of att, r or s (cc_sums_change, cc_sums_refresh), so that equilibrium
+     * and the derived forces cost O(N) per step, not O(N A). Anchors enter
+     * relative to the cell's reference place sum_ref (its midpoint when the
+     * sums were last rebuilt), which keeps them exact to rounding however
+     * far the cluster travels. */
+    double *sum_ref;            /* reference place of the anchor sums, µm */
+    double *sum_s, *sum_r;      /* attached: sum of (s - sum_ref), sum of r */
+    double *front_s, *front_r;  /* the same over attached adhesions with r > 0 */
+    int *front_n;               /* attached adhesions with r > 0 */
+
     /* per adhesion, n*A used */
     double *r;          /* ratio towards the front, [-1, 1] */
     double *s;          /* substrate anchor when attached */
@@ -60,6 +71,32 @@ static inline size_t cc_spring_count(const cc_state *st)
     if (st->n == 0)
         return 0;
     return cc_ring_closed(st) ? st->n : st->n - 1;
+}
+
+/* Rebuild cell j's adhesion sums (and its attached count) from its arrays;
+ * after any change other than single attach/detach events. */
+void cc_sums_refresh(cc_state *st, size_t j);
+void cc_sums_refresh_all(cc_state *st);
+
+/* Adhesion a (flat index) of cell j joins (sign +1) or leaves (-1) the
+ * attached set; its r and s are as they are now. */
+static inline void cc_sums_change(cc_state *st, size_t j, size_t a, int sign)
+{
+    double ds = st->s[a] - st->sum_ref[j], r = st->r[a];
+    if ((st->attached[j] += sign) == 0) {
+        st->sum_s[j] = st->sum_r[j] = 0; /* no rounding residue when none is left */
+    } else {
+        st->sum_s[j] += sign * ds;
+        st->sum_r[j] += sign * r;
+    }
+    if (r > 0) {
+        if ((st->front_n[j] += sign) == 0) {
+            st->front_s[j] = st->front_r[j] = 0;
+        } else {
+            st->front_s[j] += sign * ds;
+            st->front_r[j] += sign * r;
+        }
+    }
 }
 
 /* A read-only view for plugins. */

@@ -36,6 +36,7 @@ static void random_state(cc_state *st, gsl_rng *rng, size_t n, double attached)
             st->att[j * A + i] = gsl_rng_uniform(rng) < attached;
         }
     }
+    cc_sums_refresh_all(st);
 }
 
 /* Forces are affine in the midpoints: recover A and b of F(x) = b - A x by
@@ -217,6 +218,7 @@ START_TEST(test_derived_tension_single_cell)
     st.r[1] = 0.5;
     st.s[1] = 3;
     st.att[1] = 1;
+    cc_sums_refresh_all(&st);
     cc_eq_work w = {0};
     cc_error err;
     ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
