@@ -19,6 +19,9 @@ typedef struct cc_eq_work {
 
 void cc_eq_work_free(cc_eq_work *w);
 
+/* Both read the adhesions through the cell sums of state.h: after changing
+ * att, r or s other than by cc_sums_change, call cc_sums_refresh. */
+
 /* Move every midpoint to equilibrium, then update the derived quantities.
  * Returns 0, or -1 with a message when the system cannot be solved. */
 int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err);

@@ -231,6 +231,7 @@ START_TEST(test_derived_tension_single_cell)
     st.p[0] = -1;
     st.r[0] = 0.5;
     st.r[1] = -0.5;
+    cc_sums_refresh_all(&st); /* r changed by hand */
     cc_update_derived(&st, &params);
     ck_assert_double_eq_tol(st.tension[0], -1 * 2 * (-2 - 0.5 + 2), 1e-14);
     cc_state_free(&st);
