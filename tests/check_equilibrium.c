@@ -1,6 +1,7 @@
 /* The exact equilibrium solve (MODEL.md §3) against an independent dense
  * solve on random systems: open chains, walls and closed rings, and the
  * floating cluster that keeps its mean. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -31,53 +32,129 @@ static void random_state(cc_state *st, gsl_rng *rng, size_t n, double attached)
         st->id[j] = (long)j;
         for (size_t i = 0; i < A; i++) {
             st->r[j * A + i] = 2 * gsl_rng_uniform(rng) - 1;
-            st->s[j * A + i] = st->x[j] + st->p[j] * st->L[j] * st->r[j * A + i] +
-                               (gsl_rng_uniform(rng) - 0.5);
+            st->s[j * A + i] =
+                st->x[j] + st->p[j] * st->L[j] * st->r[j * A + i] + (gsl_rng_uniform(rng) - 0.5);
             st->att[j * A + i] = gsl_rng_uniform(rng) < attached;
         }
     }
 }
 
-/* Forces are affine in the midpoints: recover A and b of F(x) = b - A x by
- * probing, solve densely with LU, and return the largest |x_dense - x|. */
-static double dense_difference(cc_state *st)
+/* The net force on cell j at midpoints x, written from MODEL.md §2 on its
+ * own (not through the engine), with the walls' contact set fixed: a wall in
+ * `contact` acts as a two-sided harmonic spring, one not in contact is
+ * absent. With the set fixed the forces are affine in x. */
+static double reference_force(const cc_state *st, const double *x, size_t j, int contact_left,
+                              int contact_right)
+{
+    size_t n = st->n, A = st->A;
+    const cc_boundary_state *b = &st->boundary;
+    double f = 0;
+    for (size_t i = 0; i < A; i++)
+        if (st->att[j * A + i])
+            f += st->k[j] * (st->s[j * A + i] - (x[j] + st->p[j] * st->L[j] * st->r[j * A + i]));
+    double C = b->circumference;
+    if (j + 1 < n)
+        f += params.k_cc * ((x[j + 1] - st->L[j + 1]) - (x[j] + st->L[j]) - params.l0);
+    else if (b->ring_closed && n >= 2)
+        f += params.k_cc * ((x[0] - st->L[0] + C) - (x[j] + st->L[j]) - params.l0);
+    if (j > 0)
+        f -= params.k_cc * ((x[j] - st->L[j]) - (x[j - 1] + st->L[j - 1]) - params.l0);
+    else if (b->ring_closed && n >= 2)
+        f -= params.k_cc * ((x[0] - st->L[0] + C) - (x[n - 1] + st->L[n - 1]) - params.l0);
+    if (j == 0 && contact_left) f += b->wall_stiffness * (b->wall_left_x - (x[0] - st->L[0]));
+    if (j == n - 1 && contact_right)
+        f -= b->wall_stiffness * ((x[n - 1] + st->L[n - 1]) - b->wall_right_x);
+    return f;
+}
+
+/* An independent dense solve of the same linear system: recover M of
+ * F(x) = F(x0) - M (x - x0) by unit probes about x0, the positions before the
+ * solve (there the individual forces are moderate, so probing loses no
+ * digits; probing about x = 0 cancels forces of size k |anchor| ~ 1e4 nN and
+ * made the reference itself wrong by ~1e-9 um), solve by LU, and return the
+ * largest |x_dense - x| of the engine's solution x. *cond returns the
+ * infinity-norm condition number of M. The wall contact set is that of the
+ * engine's solution, held fixed while probing: one-sided walls are not affine
+ * and a probe would flip the set. */
+static double dense_difference(const cc_state *st, const double *x0, int contact_left,
+                               int contact_right, double *cond)
 {
     size_t n = st->n;
-    gsl_matrix *M = gsl_matrix_alloc(n, n);
-    gsl_vector *b = gsl_vector_alloc(n), *xd = gsl_vector_alloc(n);
+    gsl_matrix *M = gsl_matrix_alloc(n, n), *LU = gsl_matrix_alloc(n, n),
+               *inv = gsl_matrix_alloc(n, n);
+    gsl_vector *b = gsl_vector_alloc(n), *dx = gsl_vector_alloc(n);
     gsl_permutation *perm = gsl_permutation_alloc(n);
-    double *saved = malloc(n * sizeof *saved);
+    double *probe = malloc(n * sizeof *probe);
     for (size_t j = 0; j < n; j++)
-        saved[j] = st->x[j];
-    for (size_t j = 0; j < n; j++)
-        st->x[j] = 0;
-    cc_update_derived(st, &params);
+        probe[j] = x0[j];
     for (size_t i = 0; i < n; i++)
-        gsl_vector_set(b, i, cc_net_force(st, &params, i, NULL));
+        gsl_vector_set(b, i, reference_force(st, probe, i, contact_left, contact_right));
     for (size_t j = 0; j < n; j++) {
-        st->x[j] = 1;
-        cc_update_derived(st, &params);
+        probe[j] = x0[j] + 1;
         for (size_t i = 0; i < n; i++)
-            gsl_matrix_set(M, i, j, gsl_vector_get(b, i) - cc_net_force(st, &params, i, NULL));
-        st->x[j] = 0;
+            gsl_matrix_set(M, i, j,
+                           gsl_vector_get(b, i) -
+                               reference_force(st, probe, i, contact_left, contact_right));
+        probe[j] = x0[j];
     }
+    gsl_matrix_memcpy(LU, M);
     int sign;
-    gsl_linalg_LU_decomp(M, perm, &sign);
-    gsl_linalg_LU_solve(M, perm, b, xd);
-    double worst = 0;
-    for (size_t j = 0; j < n; j++) {
-        st->x[j] = saved[j];
-        double d = fabs(gsl_vector_get(xd, j) - saved[j]);
-        if (d > worst)
-            worst = d;
+    gsl_linalg_LU_decomp(LU, perm, &sign);
+    gsl_linalg_LU_solve(LU, perm, b, dx);
+    gsl_linalg_LU_invert(LU, perm, inv);
+    double norm = 0, norm_inv = 0;
+    for (size_t i = 0; i < n; i++) {
+        double row = 0, row_inv = 0;
+        for (size_t j = 0; j < n; j++) {
+            row += fabs(gsl_matrix_get(M, i, j));
+            row_inv += fabs(gsl_matrix_get(inv, i, j));
+        }
+        norm = fmax(norm, row);
+        norm_inv = fmax(norm_inv, row_inv);
     }
-    cc_update_derived(st, &params);
-    free(saved);
+    *cond = norm * norm_inv;
+    double worst = 0;
+    for (size_t j = 0; j < n; j++)
+        worst = fmax(worst, fabs(x0[j] + gsl_vector_get(dx, j) - st->x[j]));
+    free(probe);
     gsl_permutation_free(perm);
     gsl_vector_free(b);
-    gsl_vector_free(xd);
+    gsl_vector_free(dx);
     gsl_matrix_free(M);
+    gsl_matrix_free(LU);
+    gsl_matrix_free(inv);
     return worst;
+}
+
+/* Tolerance for the dense comparison: both solves are backward stable, so
+ * they may differ by a few eps times the condition number, relative to the
+ * size of the solution. */
+static double dense_tolerance(const cc_state *st, double cond)
+{
+    double size = 1;
+    for (size_t j = 0; j < st->n; j++)
+        size = fmax(size, fabs(st->x[j]));
+    return 64 * DBL_EPSILON * cond * size;
+}
+
+static double *copy_positions(const cc_state *st)
+{
+    double *x0 = malloc(st->n * sizeof *x0);
+    for (size_t j = 0; j < st->n; j++)
+        x0[j] = st->x[j];
+    return x0;
+}
+
+/* The engine's own net force (cc_net_force, with the real one-sided walls)
+ * agrees with the independent one at the solution, and both vanish. */
+static void check_balance(const cc_state *st, int contact_left, int contact_right)
+{
+    for (size_t j = 0; j < st->n; j++) {
+        double scale, net = cc_net_force(st, &params, j, &scale);
+        double ref = reference_force(st, st->x, j, contact_left, contact_right);
+        ck_assert_double_le(fabs(net), 1e-9 * fmax(scale, 1));
+        ck_assert_double_le(fabs(ref), 1e-9 * fmax(scale, 1));
+    }
 }
 
 static double worst_net_force(const cc_state *st)
@@ -85,8 +162,7 @@ static double worst_net_force(const cc_state *st)
     double worst = 0;
     for (size_t j = 0; j < st->n; j++) {
         double f = fabs(cc_net_force(st, &params, j, NULL));
-        if (f > worst)
-            worst = f;
+        if (f > worst) worst = f;
     }
     return worst;
 }
@@ -100,9 +176,12 @@ START_TEST(test_open_chain_matches_dense)
     cc_eq_work w = {0};
     cc_error err;
     random_state(&st, rng, sizes[_i], 0.6);
+    double *x0 = copy_positions(&st), cond;
     ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
     ck_assert_double_le(worst_net_force(&st), 1e-10);
-    ck_assert_double_le(dense_difference(&st), 1e-10);
+    check_balance(&st, 0, 0);
+    ck_assert_double_le(dense_difference(&st, x0, 0, 0, &cond), dense_tolerance(&st, cond));
+    free(x0);
     cc_state_free(&st);
     cc_eq_work_free(&w);
     gsl_rng_free(rng);
@@ -122,12 +201,15 @@ START_TEST(test_closed_ring_matches_dense)
     st.boundary.ring_closed = 1;
     /* closing spring somewhat stretched */
     st.boundary.circumference = cc_right_end(&st, st.n - 1) - cc_left_end(&st, 0) + 8;
+    double *x0 = copy_positions(&st), cond;
     ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
     ck_assert_double_le(worst_net_force(&st), 1e-10);
-    ck_assert_double_le(dense_difference(&st), 1e-10);
+    check_balance(&st, 0, 0);
+    ck_assert_double_le(dense_difference(&st, x0, 0, 0, &cond), dense_tolerance(&st, cond));
+    free(x0);
     /* The closing spring really acts: its tension is k_cc times its extension. */
-    double e = cc_left_end(&st, 0) + st.boundary.circumference - cc_right_end(&st, st.n - 1) -
-               params.l0;
+    double e =
+        cc_left_end(&st, 0) + st.boundary.circumference - cc_right_end(&st, st.n - 1) - params.l0;
     ck_assert_double_eq_tol(st.spring[st.n - 1], params.k_cc * e, 1e-12);
     cc_state_free(&st);
     cc_eq_work_free(&w);
@@ -150,6 +232,7 @@ START_TEST(test_walls_active_set)
     double in[] = {3, -30, 3}, in_right[] = {3, -30, -30};
     st.boundary.wall_left_x = a0 + in[_i];
     st.boundary.wall_right_x = b - in_right[_i];
+    double *x0 = copy_positions(&st), cond;
     ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
     ck_assert_double_le(worst_net_force(&st), 1e-10);
     double fl = cc_wall_force_left(&st), fr = cc_wall_force_right(&st);
@@ -159,12 +242,16 @@ START_TEST(test_walls_active_set)
         ck_assert_double_gt(fl, 0);
         ck_assert_double_lt(fr, 0);
     }
-    if (_i >= 1)
-        ck_assert_double_eq(fr, 0);
-    if (_i == 1)
-        ck_assert_double_eq(fl, 0);
-    /* With the contact set fixed, the solution is the linear one. */
-    ck_assert_double_le(dense_difference(&st), 1e-10);
+    if (_i >= 1) ck_assert_double_eq(fr, 0);
+    if (_i == 1) ck_assert_double_eq(fl, 0);
+    /* The contact set of the solution is consistent (a wall in the set
+     * presses, one outside it does not touch), and with that set held the
+     * solution is the linear one. */
+    int contact_left = fl > 0, contact_right = fr < 0;
+    check_balance(&st, contact_left, contact_right);
+    ck_assert_double_le(dense_difference(&st, x0, contact_left, contact_right, &cond),
+                        dense_tolerance(&st, cond));
+    free(x0);
     cc_state_free(&st);
     cc_eq_work_free(&w);
     gsl_rng_free(rng);
