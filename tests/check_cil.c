@@ -1,0 +1,365 @@
+/* Stage 4 of MODEL.md §6 (CIL, Eq 7) on states built by hand: which pairs
+ * are eligible, which adhesions relocate and where to, when a cell flips and
+ * what a flip keeps; head_stop_only never flips. */
+#include <math.h>
+
+#include "sim.h"
+#include "sim_util.h"
+#include "test_util.h"
+#include "truncnorm.h"
+
+/* Two or more cells with the given CIL plugin and a relocation rate K' so
+ * large that P(k_r, dt) = 1 when `certain`. */
+static cc_sim *make_sim(cc_test_model *tm, const char *cil, size_t cells, int certain)
+{
+    char cil_set[128], count_set[64];
+    snprintf(cil_set, sizeof cil_set, "mechanisms.cil.plugin=%s", cil);
+    snprintf(count_set, sizeof count_set, "cells.count=%zu", cells);
+    const char *sets[] = {cil_set, count_set, "cells.polarity=all_right",
+                          certain ? "params.K_prime=1e6" : "params.K_prime=1"};
+    cc_test_model_load(tm, "single_cell", sets, 4);
+    return cc_test_sim(tm, 23, 0, 0);
+}
+
+static void put_cell(cc_sim *sim, size_t j, double x, double L, int p)
+{
+    cc_state *st = &sim->st;
+    st->x[j] = x;
+    st->L[j] = L;
+    st->p[j] = p;
+    cc_place_adhesions(sim, j);
+}
+
+/* Detach the first `count` front-half adhesions of cell j other than the
+ * front-end one (slots N_back .. A-2 hold the front ones of Eq 3). */
+static void detach_front(cc_sim *sim, size_t j, int count)
+{
+    cc_state *st = &sim->st;
+    size_t A = st->A;
+    int done = 0;
+    for (size_t i = 0; i < A && done < count; i++) {
+        double r = st->r[j * A + i];
+        if (r > 0 && r < 1) {
+            st->att[j * A + i] = 0;
+            done++;
+        }
+    }
+    ck_assert_int_eq(done, count);
+}
+
+/* A head-to-head pair 0 (p = +1) and 1 (p = -1) whose fronts are 3 um
+ * apart: the spring is compressed by 2 um (t = -2 nN). */
+static void head_on_pair(cc_sim *sim)
+{
+    put_cell(sim, 0, 0, 4.5, 1);
+    put_cell(sim, 1, 4.5 + 3 + 4.5, 4.5, -1);
+    cc_update_derived(&sim->st, sim->P);
+    ck_assert_double_eq_tol(sim->st.spring[0], -2, 1e-12);
+}
+
+static double place(const cc_state *st, size_t j, size_t i)
+{
+    return st->x[j] + st->p[j] * st->r[j * st->A + i] * st->L[j];
+}
+
+/* All nine eligible front adhesions detached, relocation certain: they all
+ * move to the back half (17 against 1), so the cell flips: p <- -p and
+ * r <- -r, every world place and every attached anchor unchanged but those
+ * of the relocated (detached) adhesions, x and L unchanged. The front-end
+ * adhesion (r = +1) is never relocated: after the flip it is the r = -1
+ * one, at the same place. */
+START_TEST(test_flip_keeps_world)
+{
+    cc_test_model tm;
+    cc_sim *sim = make_sim(&tm, "relocate", 2, 1);
+    cc_state *st = &sim->st;
+    size_t A = st->A;
+    head_on_pair(sim);
+    detach_front(sim, 0, 9);
+    detach_front(sim, 1, 9);
+    cc_update_derived(st, sim->P);
+    double z[2][64], s[2][64], r[2][64], x[2], L[2], net[2];
+    unsigned char att[2][64];
+    for (size_t j = 0; j < 2; j++) {
+        x[j] = st->x[j];
+        L[j] = st->L[j];
+        net[j] = cc_net_force(st, sim->P, j, NULL);
+        for (size_t i = 0; i < A; i++) {
+            z[j][i] = place(st, j, i);
+            s[j][i] = st->s[j * A + i];
+            r[j][i] = st->r[j * A + i];
+            att[j][i] = st->att[j * A + i];
+        }
+    }
+    ck_assert_int_eq(cc_stage_cil(sim), 1);
+    ck_assert_int_eq(sim->totals.flips, 2);
+    ck_assert_int_eq(st->p[0], -1);
+    ck_assert_int_eq(st->p[1], 1);
+    for (size_t j = 0; j < 2; j++) {
+        ck_assert_double_eq(st->x[j], x[j]);
+        ck_assert_double_eq(st->L[j], L[j]);
+        int back = 0;
+        for (size_t i = 0; i < A; i++) {
+            double rn = st->r[j * A + i];
+            back += rn <= 0;
+            ck_assert_int_eq(st->att[j * A + i], att[j][i]);
+            if (att[j][i] || r[j][i] <= 0 || r[j][i] == 1.0) {
+                /* not relocated: only the flip touched it */
+                ck_assert_double_eq(rn, -r[j][i]);
+                ck_assert_double_eq_tol(place(st, j, i), z[j][i], 1e-12);
+                if (att[j][i]) ck_assert_double_eq(st->s[j * A + i], s[j][i]);
+            } else {
+                /* relocated into the old back half, i.e. the new front half */
+                ck_assert_double_ge(rn, 0);
+            }
+        }
+        ck_assert_int_eq(back, 1); /* the old front end, now at r = -1 */
+        ck_assert_double_eq(st->r[j * A + A - 1], -1.0);
+    }
+    /* the flip moved no force */
+    cc_update_derived(st, sim->P);
+    for (size_t j = 0; j < 2; j++)
+        ck_assert_double_eq_tol(cc_net_force(st, sim->P, j, NULL), net[j], 1e-12);
+    /* and the fronts now face away: no pair, nothing happens */
+    ck_assert_int_eq(cc_stage_cil(sim), 0);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* One eligible adhesion relocates: back 9 against front 9 is not more, so no
+ * flip; two make 10 against 8 and the cell flips. */
+START_TEST(test_flip_needs_majority)
+{
+    cc_test_model tm;
+    cc_sim *sim = make_sim(&tm, "relocate", 2, 1);
+    cc_state *st = &sim->st;
+    head_on_pair(sim);
+    detach_front(sim, 0, 1);
+    detach_front(sim, 1, 2);
+    cc_update_derived(st, sim->P);
+    ck_assert_int_eq(cc_stage_cil(sim), 1);
+    ck_assert_int_eq(st->p[0], 1);
+    ck_assert_int_eq(st->p[1], 1);
+    ck_assert_int_eq(sim->totals.flips, 1);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* No relocation without a compressed head-to-head spring: a spring at rest
+ * or stretched, a tail-to-head pair, or a front pressed into a wall. */
+START_TEST(test_no_pair_no_relocation)
+{
+    cc_test_model tm;
+    cc_sim *sim = make_sim(&tm, "relocate", 2, 1);
+    cc_state *st = &sim->st;
+    size_t A = st->A;
+    for (int c = 0; c < 3; c++) {
+        if (c == 0) { /* head to head, spring stretched by 1 um */
+            put_cell(sim, 0, 0, 4.5, 1);
+            put_cell(sim, 1, 4.5 + 6 + 4.5, 4.5, -1);
+        } else if (c == 1) { /* both p = +1, spring compressed */
+            put_cell(sim, 0, 0, 4.5, 1);
+            put_cell(sim, 1, 4.5 + 3 + 4.5, 4.5, 1);
+        } else { /* back to back, compressed */
+            put_cell(sim, 0, 0, 4.5, -1);
+            put_cell(sim, 1, 4.5 + 3 + 4.5, 4.5, 1);
+        }
+        detach_front(sim, 0, 9);
+        detach_front(sim, 1, 9);
+        cc_update_derived(st, sim->P);
+        double r[36];
+        for (size_t i = 0; i < 2 * A; i++)
+            r[i] = st->r[i];
+        ck_assert_int_eq(cc_stage_cil(sim), 0);
+        for (size_t i = 0; i < 2 * A; i++)
+            ck_assert_double_eq(st->r[i], r[i]);
+    }
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+
+    /* a single cell pressed into the right wall: walls never trigger CIL */
+    sim = make_sim(&tm, "relocate", 1, 1);
+    st = &sim->st;
+    put_cell(sim, 0, 0, 4.5, 1);
+    detach_front(sim, 0, 9);
+    st->boundary.wall_right = 1;
+    st->boundary.wall_stiffness = 10;
+    st->boundary.wall_right_x = 4;
+    cc_update_derived(st, sim->P);
+    ck_assert_double_lt(st->head_force[0], 0);
+    ck_assert_int_eq(cc_stage_cil(sim), 0);
+    ck_assert_int_eq(st->p[0], 1);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* The closing spring of a ring makes a pair too: cell 2 (p = +1) and cell 0
+ * (p = -1) across the seam. */
+START_TEST(test_ring_closing_pair)
+{
+    cc_test_model tm;
+    cc_sim *sim = make_sim(&tm, "relocate", 3, 1);
+    cc_state *st = &sim->st;
+    put_cell(sim, 0, 0, 4.5, -1);
+    put_cell(sim, 1, 14, 4.5, 1);
+    put_cell(sim, 2, 28, 4.5, 1);
+    st->boundary.ring = 1;
+    st->boundary.ring_closed = 1;
+    /* seam gap 3 um: closing spring compressed by 2 */
+    st->boundary.circumference = (28 + 4.5) + 3 - (0 - 4.5);
+    detach_front(sim, 0, 9);
+    detach_front(sim, 2, 9);
+    detach_front(sim, 1, 9);
+    cc_update_derived(st, sim->P);
+    ck_assert_double_eq_tol(st->spring[2], -2, 1e-12);
+    ck_assert_int_eq(cc_stage_cil(sim), 1);
+    ck_assert_int_eq(st->p[0], 1);
+    ck_assert_int_eq(st->p[1], 1); /* not in a pair: untouched */
+    ck_assert_int_eq(st->p[2], -1);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* Where a relocated adhesion goes: back-half ratios -1, -0.2 (x7) make the
+ * intervals [-1, -0.2] (length 0.8), six empty ones and [-0.2, 0] (length
+ * 0.2), chosen with probability proportional to length, the new ratio drawn
+ * from TN(centre, l/8). The relocated ratios are then a mixture: 0.8 of
+ * TN(-0.6, 0.1) and 0.2 of TN(-0.1, 0.025), on [-1, 1]; their mean and
+ * variance against the mixture's within 4 SE. One eligible adhesion per
+ * cell, so no flip. */
+START_TEST(test_relocation_intervals)
+{
+    cc_test_model tm;
+    cc_sim *sim = make_sim(&tm, "relocate", 2, 1);
+    cc_state *st = &sim->st;
+    size_t A = st->A;
+    int nb = sim->P->N_back;
+    double m1, v1, m2, v2;
+    cc_truncnorm_moments(-0.6, 0.1, -1, 1, &m1, &v1);
+    cc_truncnorm_moments(-0.1, 0.025, -1, 1, &m2, &v2);
+    double mean = 0.8 * m1 + 0.2 * m2;
+    double var = 0.8 * (v1 + m1 * m1) + 0.2 * (v2 + m2 * m2) - mean * mean;
+    double sum = 0, sum_sq = 0;
+    long count = 0;
+    for (int rep = 0; rep < 10000; rep++) {
+        head_on_pair(sim);
+        /* ratios by hand (Eq 3 may put a front one at r <= 0, 4 sigma out) */
+        for (size_t j = 0; j < 2; j++)
+            for (size_t i = 1; i + 1 < A; i++) {
+                st->r[j * A + i] = i < (size_t)nb ? -0.2 : 0.5;
+                st->s[j * A + i] = place(st, j, i);
+            }
+        detach_front(sim, 0, 1);
+        detach_front(sim, 1, 1);
+        cc_update_derived(st, sim->P);
+        double before[36];
+        for (size_t i = 0; i < 2 * A; i++)
+            before[i] = st->r[i];
+        ck_assert_int_eq(cc_stage_cil(sim), 0);
+        int moved = 0;
+        for (size_t i = 0; i < 2 * A; i++) {
+            if (st->r[i] == before[i]) continue;
+            moved++;
+            ck_assert(!st->att[i]);
+            sum += st->r[i];
+            sum_sq += st->r[i] * st->r[i];
+            count++;
+        }
+        ck_assert_int_eq(moved, 2);
+    }
+    double got = sum / (double)count, se = sqrt(var / (double)count);
+    double got_var = (sum_sq - count * got * got) / (double)(count - 1);
+    /* SE of a variance estimate, sqrt((m4 - var^2) / n), with the mixture's
+     * fourth central moment sum_k w_k (3 v_k^2 + 6 v_k d_k^2 + d_k^4),
+     * d_k = m_k - mean (both components are 4 sigma inside [-1, 1]) */
+    double d1 = m1 - mean, d2 = m2 - mean;
+    double m4 = 0.8 * (3 * v1 * v1 + 6 * v1 * d1 * d1 + d1 * d1 * d1 * d1) +
+                0.2 * (3 * v2 * v2 + 6 * v2 * d2 * d2 + d2 * d2 * d2 * d2);
+    double se_var = sqrt((m4 - var * var) / (double)count);
+    ck_assert_msg(fabs(got - mean) <= 4 * se, "relocated mean %.5f, expected %.5f (SE %.2g)", got,
+                  mean, se);
+    ck_assert_msg(fabs(got_var - var) <= 4 * se_var,
+                  "relocated variance %.5f, expected %.5f (SE %.2g)", got_var, var, se_var);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* With K' = 1/min and t = -2 nN, k_r = exp(2/1.5) /min: over many
+ * independent trials the fraction of eligible adhesions relocated in one
+ * step is P(k_r, dt), within 4 binomial SE. */
+START_TEST(test_relocation_rate)
+{
+    cc_test_model tm;
+    cc_sim *sim = make_sim(&tm, "relocate", 2, 0);
+    cc_state *st = &sim->st;
+    size_t A = st->A;
+    long trials = 0, moved = 0;
+    for (int rep = 0; rep < 4000; rep++) {
+        head_on_pair(sim);
+        detach_front(sim, 0, 1);
+        detach_front(sim, 1, 1);
+        cc_update_derived(st, sim->P);
+        double before[36];
+        for (size_t i = 0; i < 2 * A; i++)
+            before[i] = st->r[i];
+        cc_stage_cil(sim);
+        for (size_t i = 0; i < 2 * A; i++)
+            moved += st->r[i] != before[i];
+        trials += 2;
+    }
+    double pe = sim->P->K_prime * exp(2 / sim->P->F_CIL) * sim->dt;
+    double frac = (double)moved / (double)trials, se = sqrt(pe * (1 - pe) / (double)trials);
+    ck_assert_msg(fabs(frac - pe) <= 4 * se, "relocated %.5f, expected %.5f (SE %.2g)", frac, pe,
+                  se);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* head_stop_only: head stopping but no relocation stage, so two cells head
+ * on never flip, however long they push. */
+START_TEST(test_head_stop_only_never_flips)
+{
+    const char *sets[] = {"mechanisms.cil.plugin=head_stop_only"};
+    cc_test_model tm;
+    cc_test_model_load(&tm, "two_cells_head_on", sets, 1);
+    for (long sample = 0; sample < 5; sample++) {
+        cc_sim *sim = cc_test_sim(&tm, 1, sample, 0);
+        ck_assert_int_eq(sim->plan.cil_stage, 0);
+        ck_assert_int_eq(sim->plan.head_factor, 1);
+        int head_stopped = 0;
+        for (int step = 0; step < 3000; step++) {
+            cc_test_run(sim, 1);
+            ck_assert_int_eq(sim->st.p[0], 1);
+            ck_assert_int_eq(sim->st.p[1], -1);
+            head_stopped |= sim->st.head_force[0] <= -sim->P->F_hs;
+        }
+        ck_assert_int_eq(sim->totals.flips, 0);
+        ck_assert(head_stopped); /* they did push head to head */
+        cc_sim_free(sim);
+    }
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+static Suite *cil_suite(void)
+{
+    Suite *s = suite_create("cil");
+    TCase *tc = tcase_create("stage4");
+    tcase_add_test(tc, test_flip_keeps_world);
+    tcase_add_test(tc, test_flip_needs_majority);
+    tcase_add_test(tc, test_no_pair_no_relocation);
+    tcase_add_test(tc, test_ring_closing_pair);
+    tcase_add_test(tc, test_relocation_intervals);
+    tcase_add_test(tc, test_relocation_rate);
+    tcase_add_test(tc, test_head_stop_only_never_flips);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+CC_TEST_MAIN(cil_suite)
