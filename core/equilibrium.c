@@ -7,11 +7,15 @@
  * l0 (minus C for the ring's closing spring). */
 #include "equilibrium.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
+
+/* Relative rounding allowance of the wall contact test (see cc_equilibrate). */
+#define CONTACT_SLACK (64 * DBL_EPSILON)
 
 void cc_eq_work_free(cc_eq_work *w)
 {
@@ -207,14 +211,20 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
     for (int round = 0; round < 8; round++) {
         if (solve_once(st, P, w, left, right, total_attached) != 0)
             return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
+        /* A wall in the set stays in it while the end does not leave it by
+         * more than rounding: a contact carrying no force (a cluster with
+         * nothing attached comes to rest just touching the wall) is in and
+         * out of the set at once, and a strict test would flip it forever. */
         int new_left = left, new_right = right;
         if (b->wall_left) {
             double depth = b->wall_left_x - (w->sol[0] - st->L[0]);
-            new_left = depth > 0;
+            double slack = CONTACT_SLACK * (fabs(b->wall_left_x) + st->L[0] + 1);
+            new_left = left ? depth > -slack : depth > 0;
         }
         if (b->wall_right) {
             double depth = (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x;
-            new_right = depth > 0;
+            double slack = CONTACT_SLACK * (fabs(b->wall_right_x) + st->L[n - 1] + 1);
+            new_right = right ? depth > -slack : depth > 0;
         }
         if (new_left == left && new_right == right) {
             for (size_t j = 0; j < n; j++)

@@ -287,6 +287,33 @@ START_TEST(test_floating_cluster_keeps_mean)
 }
 END_TEST
 
+/* A cluster with nothing attached pressed against a wall: the wall pushes it
+ * out until it just touches (every force zero, no penetration); one not in
+ * contact keeps its mean position. */
+START_TEST(test_floating_against_wall)
+{
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 9);
+    size_t sizes[] = {1, 4};
+    cc_state st;
+    cc_eq_work w = {0};
+    cc_error err;
+    random_state(&st, rng, sizes[_i], 0.0);
+    st.boundary.wall_stiffness = 10;
+    st.boundary.wall_left = 1;
+    st.boundary.wall_left_x = cc_left_end(&st, 0) + 2; /* 2 um deep */
+    ck_assert_msg(cc_equilibrate(&st, &params, &w, &err) == 0, "%s", err.message);
+    ck_assert_double_le(worst_net_force(&st), 1e-10);
+    ck_assert_double_ge(cc_left_end(&st, 0), st.boundary.wall_left_x - 1e-10);
+    ck_assert_double_le(cc_left_end(&st, 0), st.boundary.wall_left_x + 1e-10);
+    for (size_t j = 0; j + 1 < st.n; j++)
+        ck_assert_double_eq_tol(st.spring[j], 0, 1e-10);
+    cc_state_free(&st);
+    cc_eq_work_free(&w);
+    gsl_rng_free(rng);
+}
+END_TEST
+
 START_TEST(test_derived_tension_single_cell)
 {
     /* One cell, p = +1, two attached adhesions: front (r = 0.5) anchored 1 um
@@ -331,6 +358,7 @@ static Suite *equilibrium_suite(void)
     tcase_add_loop_test(tc, test_closed_ring_matches_dense, 0, 5);
     tcase_add_loop_test(tc, test_walls_active_set, 0, 3);
     tcase_add_loop_test(tc, test_floating_cluster_keeps_mean, 0, 4);
+    tcase_add_loop_test(tc, test_floating_against_wall, 0, 2);
     tcase_add_test(tc, test_derived_tension_single_cell);
     suite_add_tcase(s, tc);
     return s;
