@@ -8,17 +8,24 @@
 #include "test_util.h"
 #include "truncnorm.h"
 
-/* Two or more cells with the given CIL plugin and a relocation rate K' so
- * large that P(k_r, dt) = 1 when `certain`. */
-static cc_sim *make_sim(cc_test_model *tm, const char *cil, size_t cells, int certain)
+/* Cells with the given CIL plugin and relocation prefactor K' (1e6 makes
+ * P(k_r, dt) = 1), in the given probability form. */
+static cc_sim *make_sim_form(cc_test_model *tm, const char *cil, size_t cells, const char *k_prime,
+                             const char *form)
 {
-    char cil_set[128], count_set[64];
+    char cil_set[128], count_set[64], k_set[64], form_set[64];
     snprintf(cil_set, sizeof cil_set, "mechanisms.cil.plugin=%s", cil);
     snprintf(count_set, sizeof count_set, "cells.count=%zu", cells);
-    const char *sets[] = {cil_set, count_set, "cells.polarity=all_right",
-                          certain ? "params.K_prime=1e6" : "params.K_prime=1"};
-    cc_test_model_load(tm, "single_cell", sets, 4);
+    snprintf(k_set, sizeof k_set, "params.K_prime=%s", k_prime);
+    snprintf(form_set, sizeof form_set, "run.detach_probability=%s", form);
+    const char *sets[] = {cil_set, count_set, "cells.polarity=all_right", k_set, form_set};
+    cc_test_model_load(tm, "single_cell", sets, 5);
     return cc_test_sim(tm, 23, 0, 0);
+}
+
+static cc_sim *make_sim(cc_test_model *tm, const char *cil, size_t cells, int certain)
+{
+    return make_sim_form(tm, cil, cells, certain ? "1e6" : "1", "linear");
 }
 
 static void put_cell(cc_sim *sim, size_t j, double x, double L, int p)
@@ -289,13 +296,16 @@ START_TEST(test_relocation_intervals)
 }
 END_TEST
 
-/* With K' = 1/min and t = -2 nN, k_r = exp(2/1.5) /min: over many
- * independent trials the fraction of eligible adhesions relocated in one
- * step is P(k_r, dt), within 4 binomial SE. */
+/* With t = -2 nN, k_r = K' exp(2/1.5): over many independent trials the
+ * fraction of eligible adhesions relocated in one step is P(k_r, dt) in the
+ * run's form, within 4 binomial SE: K' = 1/min (k_r dt = 0.038), and K' =
+ * 20/min (k_r dt = 0.76), where the linear 0.76 and the exact 0.53 differ. */
 START_TEST(test_relocation_rate)
 {
+    static const char *k_prime[] = {"1", "20", "20"};
+    static const char *form[] = {"linear", "linear", "exact"};
     cc_test_model tm;
-    cc_sim *sim = make_sim(&tm, "relocate", 2, 0);
+    cc_sim *sim = make_sim_form(&tm, "relocate", 2, k_prime[_i], form[_i]);
     cc_state *st = &sim->st;
     size_t A = st->A;
     long trials = 0, moved = 0;
@@ -312,7 +322,8 @@ START_TEST(test_relocation_rate)
             moved += st->r[i] != before[i];
         trials += 2;
     }
-    double pe = sim->P->K_prime * exp(2 / sim->P->F_CIL) * sim->dt;
+    double q = sim->P->K_prime * exp(2 / sim->P->F_CIL) * sim->dt;
+    double pe = _i == 2 ? 1 - exp(-q) : fmin(1, q);
     double frac = (double)moved / (double)trials, se = sqrt(pe * (1 - pe) / (double)trials);
     ck_assert_msg(fabs(frac - pe) <= 4 * se, "relocated %.5f, expected %.5f (SE %.2g)", frac, pe,
                   se);
@@ -356,7 +367,7 @@ static Suite *cil_suite(void)
     tcase_add_test(tc, test_no_pair_no_relocation);
     tcase_add_test(tc, test_ring_closing_pair);
     tcase_add_test(tc, test_relocation_intervals);
-    tcase_add_test(tc, test_relocation_rate);
+    tcase_add_loop_test(tc, test_relocation_rate, 0, 3);
     tcase_add_test(tc, test_head_stop_only_never_flips);
     suite_add_tcase(s, tc);
     return s;
