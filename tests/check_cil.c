@@ -84,6 +84,7 @@ START_TEST(test_flip_keeps_world)
     head_on_pair(sim);
     detach_front(sim, 0, 9);
     detach_front(sim, 1, 9);
+    st->att[A - 1] = 0; /* cell 0's front end detached too: still not relocated */
     cc_update_derived(st, sim->P);
     double z[2][64], s[2][64], r[2][64], x[2], L[2], net[2];
     unsigned char att[2][64];
