@@ -143,6 +143,93 @@ START_TEST(test_ring_closure)
 }
 END_TEST
 
+/* Walls (MODEL.md §6-7): placed touching the outer ends at t = 0, here
+ * over a pre-confined cluster (spacing 12 < 2 L0 + l0, so the springs start
+ * compressed and the outer cells press into the walls); removed at the start
+ * of step release_step, with the event at t = release_step dt. While present,
+ * a wall's force is one-sided and no cell goes deeper than the compression
+ * the cluster can carry; invariants hold throughout. */
+START_TEST(test_walls_release)
+{
+    const char *sets[] = {"cells.count=10", "cells.spacing=12", "mechanisms.boundary.plugin=walls",
+                          "mechanisms.boundary.release_step=200"};
+    cc_test_model tm;
+    cc_test_model_load(&tm, "cluster50_random", sets, 4);
+    cc_sim *sim = cc_test_sim(&tm, 4, 0, 1);
+    cc_state *st = &sim->st;
+    ck_assert(st->boundary.wall_left && st->boundary.wall_right);
+    double half = 0.5 * 9 * 12 + 5;
+    ck_assert_double_eq_tol(st->boundary.wall_left_x, -half, 1e-12);
+    ck_assert_double_eq_tol(st->boundary.wall_right_x, half, 1e-12);
+    /* pre-confined: the equilibrium presses the outer cells into the walls */
+    ck_assert_double_gt(cc_wall_force_left(st), 0);
+    ck_assert_double_lt(cc_wall_force_right(st), 0);
+    for (long s = 0; s < 400; s++) {
+        cc_test_run(sim, 1);
+        int released = 0;
+        for (size_t e = 0; e < sim->n_events; e++)
+            if (sim->events[e].kind == CC_EVENT_WALL_RELEASE) {
+                released = 1;
+                ck_assert_double_eq_tol(sim->events[e].time, (double)s * sim->dt, 1e-12);
+            }
+        ck_assert_int_eq(released, s == 200);
+        ck_assert_int_eq(st->boundary.wall_left, s < 200);
+        ck_assert_int_eq(st->boundary.wall_right, s < 200);
+        if (s < 200) {
+            ck_assert_double_ge(cc_wall_force_left(st), 0);
+            ck_assert_double_le(cc_wall_force_right(st), 0);
+        } else {
+            ck_assert_double_eq(cc_wall_force_left(st), 0);
+            ck_assert_double_eq(cc_wall_force_right(st), 0);
+        }
+    }
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* A stiffness gradient (MODEL.md §8): k_j = max(k_min, k_0 + slope x_j) at
+ * each cell's midpoint at the start of each step (lagged), so after a step a
+ * cell carries the value of where it was when the step began (daughters
+ * from the next step on). */
+START_TEST(test_substrate_lagged)
+{
+    const char *sets[] = {"cells.count=10", "mechanisms.substrate.plugin=gradient_k",
+                          "mechanisms.substrate.slope=0.004",
+                          "mechanisms.division.plugin=tension_threshold", "params.T_div=3"};
+    cc_test_model tm;
+    cc_test_model_load(&tm, "cluster50_random", sets, 5);
+    cc_sim *sim = cc_test_sim(&tm, 6, 0, 1);
+    cc_state *st = &sim->st;
+    double x[256];
+    long id[256], born = 0;
+    for (long s = 0; s < 3000; s++) {
+        size_t n = st->n;
+        long next_id = st->next_id;
+        ck_assert_uint_lt(n, 256);
+        for (size_t j = 0; j < n; j++) {
+            x[j] = st->x[j];
+            id[j] = st->id[j];
+        }
+        cc_test_run(sim, 1);
+        for (size_t j = 0; j < st->n; j++) {
+            if (st->id[j] >= next_id) { /* born in this step */
+                born++;
+                continue;
+            }
+            size_t k = 0;
+            while (k < n && id[k] != st->id[j])
+                k++;
+            ck_assert_uint_lt(k, n);
+            ck_assert_double_eq_tol(st->k[j], fmax(0.2, 0.4 + 0.004 * x[k]), 1e-15);
+        }
+    }
+    ck_assert_int_gt(born, 0);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
 /* Run one free cell and measure, between its first protrusion after the
  * 10 min transient and its last one, the displacement over time (v1, along
  * the polarity) and the mean time between protrusions (T_cycle) over the
@@ -338,6 +425,8 @@ static Suite *sim_suite(void)
     tcase_add_test(tc, test_reproducible);
     tcase_add_loop_test(tc, test_cluster_with_division_invariants, 0, 2);
     tcase_add_loop_test(tc, test_ring_closure, 0, 2);
+    tcase_add_test(tc, test_walls_release);
+    tcase_add_test(tc, test_substrate_lagged);
     tcase_add_loop_test(tc, test_single_cell_analytic_limit, 0, 2);
     tcase_add_loop_test(tc, test_single_cell_paper, 0, 2);
     tcase_add_test(tc, test_head_on_flips);
