@@ -145,15 +145,62 @@ static double *copy_positions(const cc_state *st)
     return x0;
 }
 
-/* The engine's own net force (cc_net_force, with the real one-sided walls)
- * agrees with the independent one at the solution, and both vanish. */
+/* The force on the end of cell j on `side` (+1 right, -1 left), from
+ * MODEL.md §2 with the given wall contact set. */
+static double end_force(const cc_state *st, size_t j, int side, int contact_left, int contact_right)
+{
+    size_t n = st->n;
+    const cc_boundary_state *b = &st->boundary;
+    double C = b->circumference, f = 0;
+    if (side > 0) {
+        if (j + 1 < n)
+            f += params.k_cc * (cc_left_end(st, j + 1) - cc_right_end(st, j) - params.l0);
+        else if (b->ring_closed)
+            f += params.k_cc * (cc_left_end(st, 0) + C - cc_right_end(st, j) - params.l0);
+        if (j == n - 1 && contact_right)
+            f -= b->wall_stiffness * (cc_right_end(st, j) - b->wall_right_x);
+    } else {
+        if (j > 0)
+            f -= params.k_cc * (cc_left_end(st, j) - cc_right_end(st, j - 1) - params.l0);
+        else if (b->ring_closed)
+            f -= params.k_cc * (cc_left_end(st, 0) + C - cc_right_end(st, n - 1) - params.l0);
+        if (j == 0 && contact_left) f += b->wall_stiffness * (b->wall_left_x - cc_left_end(st, 0));
+    }
+    return f;
+}
+
+/* At the solution: the engine's own net force (cc_net_force, with the real
+ * one-sided walls) and the independent one vanish; T (Eq 5) is p times the
+ * front half's external forces and, at equilibrium, minus p times the back
+ * half's; F_h (Eq 6) is p times the front end's force; the traction is the
+ * sum of the adhesion forces. */
 static void check_balance(const cc_state *st, int contact_left, int contact_right)
 {
+    size_t A = st->A;
     for (size_t j = 0; j < st->n; j++) {
         double scale, net = cc_net_force(st, &params, j, &scale);
         double ref = reference_force(st, st->x, j, contact_left, contact_right);
-        ck_assert_double_le(fabs(net), 1e-9 * fmax(scale, 1));
-        ck_assert_double_le(fabs(ref), 1e-9 * fmax(scale, 1));
+        double tol = 1e-9 * fmax(scale, 1);
+        ck_assert_double_le(fabs(net), tol);
+        ck_assert_double_le(fabs(ref), tol);
+        int p = st->p[j];
+        double front = end_force(st, j, p, contact_left, contact_right);
+        double back = end_force(st, j, -p, contact_left, contact_right), traction = 0;
+        for (size_t i = 0; i < A; i++) {
+            if (!st->att[j * A + i]) continue;
+            double r = st->r[j * A + i];
+            double f = st->k[j] * (st->s[j * A + i] - (st->x[j] + p * r * st->L[j]));
+            traction += f;
+            if (r > 0)
+                front += f;
+            else
+                back += f;
+        }
+        ck_assert_double_le(fabs(st->tension[j] - p * front), tol);
+        ck_assert_double_le(fabs(st->tension[j] + p * back), tol);
+        ck_assert_double_le(
+            fabs(st->head_force[j] - p * end_force(st, j, p, contact_left, contact_right)), tol);
+        ck_assert_double_le(fabs(st->traction[j] - traction), tol);
     }
 }
 
