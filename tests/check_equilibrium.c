@@ -146,7 +146,9 @@ static double *copy_positions(const cc_state *st)
 }
 
 /* The force on the end of cell j on `side` (+1 right, -1 left), from
- * MODEL.md §2 with the given wall contact set. */
+ * MODEL.md §2 with the given wall contact set. A closed ring of one cell
+ * has its closing spring from its right end to its own left end: no net
+ * force, but a force on each end. */
 static double end_force(const cc_state *st, size_t j, int side, int contact_left, int contact_right)
 {
     size_t n = st->n;
