@@ -116,8 +116,6 @@ START_TEST(test_placement_eq3)
             double r = st->r[i];
             ck_assert(st->att[i] == 1);
             ck_assert(r >= -1 && r <= 1);
-            /* back slots carry r <= 0 targets, front slots r > 0 targets;
-             * a back draw TN(-1/8, 1/32) crosses 0 only 4 sigma out */
             double z = st->x[0] + p * r * st->L[0];
             ck_assert_double_eq(st->s[i], z);
             ck_assert(z >= cc_left_end(st, 0) && z <= cc_right_end(st, 0));

@@ -14,7 +14,7 @@
 
 #define TOL 1e-12
 
-/* A two-cell sample with the given CIL plugin (the cells are then laid out
+/* A sample of `cells` cells with the given CIL plugin (the cells are then laid out
  * by hand). */
 static cc_sim *make_sim(cc_test_model *tm, const char *cil, size_t cells)
 {
@@ -273,7 +273,7 @@ START_TEST(test_floor_and_waiting)
     cc_sim *sim = make_sim(&tm, "none", 2);
     cc_state *st = &sim->st;
     size_t A = st->A;
-    put_cell(sim, 0, 0, 4.52, 1); /* a cycle that started at 4.52 */
+    put_cell(sim, 0, 0, 4.52, 1);  /* a cycle that started at 4.52 */
     put_cell(sim, 1, 13.52, 4, 1); /* spring at rest */
     for (size_t i = 0; i < A; i++)
         st->att[A + i] = 0; /* cell 1: nothing attached */
