@@ -353,6 +353,10 @@ START_TEST(test_single_cell_analytic_limit)
         single_measure m = measure_single(sim, 7000);
         double v1 = m.v1, tc = m.t_cycle;
         ck_assert_int_eq(m.waits, 0);
+        cc_sample_summary summary; /* the engine's own count of cycles agrees */
+        cc_sim_summary(sim, &summary);
+        ck_assert_double_eq_tol(summary.mean_cycle_time, 0.23, 1e-9);
+        ck_assert_int_eq(summary.protrusions, m.cycles + 1);
         sv += v1;
         sv2 += v1 * v1;
         st += tc;
