@@ -95,6 +95,7 @@ START_TEST(test_contraction_law)
     st->s[A - 1] += 5; /* front end pulled forwards: f = +5 */
     /* cell 1 far away and at rest: no spring force on cell 0 */
     put_cell(sim, 1, 4.7 + 5 + 4.9, 4.9, 1);
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     ck_assert_double_eq_tol(st->tension[0], 5, TOL);
     ck_assert_double_eq_tol(st->head_force[0], 0, TOL);
@@ -104,6 +105,7 @@ START_TEST(test_contraction_law)
     /* head stopping: cell 0's front spring compressed by 0.75 um */
     put_cell(sim, 0, 0, 4.7, 1);
     put_cell(sim, 1, 4.7 + (5 - 0.75) + 4.9, 4.9, -1);
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     ck_assert_double_eq_tol(st->head_force[0], -0.75, TOL);
     ck_assert_double_eq_tol(st->head_force[1], -0.75, TOL);
@@ -118,6 +120,7 @@ START_TEST(test_contraction_law)
     /* a front compressed past F_hs: g = 0 under relocate, the cell waits */
     put_cell(sim, 0, 0, 4.7, 1);
     put_cell(sim, 1, 4.7 + (5 - 2) + 4.9, 4.9, -1);
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     ck_assert_double_eq_tol(st->L[0], _i ? 4.65 : 4.7, TOL);
@@ -140,6 +143,7 @@ START_TEST(test_protrusion_free_cell)
     double r_rear = rear_attached(st, 0);
     ck_assert_double_ge(r_rear, -0.6);
     ck_assert_double_lt(r_rear, -0.3);
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     long before = sim->totals.protrusions;
     ck_assert_int_eq(contract(sim), 1);
@@ -165,6 +169,7 @@ START_TEST(test_protrusion_no_overlap)
     cc_state *st = &sim->st;
     put_cell(sim, 0, 0, 4.02, 1);
     put_cell(sim, 1, 10.5, 5, 1); /* left end at 5.5 */
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     double back = -4, front = 5.5;
@@ -177,6 +182,7 @@ START_TEST(test_protrusion_no_overlap)
     /* mirrored: cell 1 with p = -1 protrudes leftwards up to cell 0's right end */
     put_cell(sim, 0, 0, 5, -1);
     put_cell(sim, 1, 10.5, 4.02, -1); /* back end at 10.5 + 4 = 14.5 */
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     ck_assert_double_eq_tol(cc_left_end(st, 1), 5, TOL);
@@ -196,6 +202,7 @@ START_TEST(test_protrusion_shared_gap)
     cc_state *st = &sim->st;
     put_cell(sim, 0, 0, 4.02, 1);
     put_cell(sim, 1, 10, 4.02, -1);
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     ck_assert_double_eq_tol(cc_right_end(st, 0), 5, TOL);
@@ -208,6 +215,7 @@ START_TEST(test_protrusion_shared_gap)
      * stage-start front. */
     put_cell(sim, 0, 0, 4.02, 1);
     put_cell(sim, 1, 10.5, 4.6, -1); /* front (left end) at 5.9 */
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     ck_assert_double_eq_tol(cc_right_end(st, 0), 5.9, TOL);
@@ -231,6 +239,7 @@ START_TEST(test_protrusion_blocked)
     detach_below(sim, 0, 0.5);
     double r_rear = rear_attached(st, 0);
     put_cell(sim, 1, 4.02 + 5, 5, 1); /* touching */
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     double r[64], s[64];
     unsigned char att[64];
@@ -253,6 +262,7 @@ START_TEST(test_protrusion_blocked)
     }
     /* next step, the neighbour gone further: now it protrudes from the floor */
     st->x[1] += 20;
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     ck_assert_int_eq(sim->totals.protrusions, before + 1);
@@ -277,6 +287,7 @@ START_TEST(test_floor_and_waiting)
     put_cell(sim, 1, 13.52, 4, 1); /* spring at rest */
     for (size_t i = 0; i < A; i++)
         st->att[A + i] = 0; /* cell 1: nothing attached */
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     for (int step = 0; step < 10; step++) {
         contract(sim);
@@ -304,6 +315,7 @@ START_TEST(test_protrusion_into_wall)
     st->boundary.wall_stiffness = 10;
     st->boundary.wall_left_x = -5;
     st->boundary.wall_right_x = 5;
+    cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     if (_i == 0) {
