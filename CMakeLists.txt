@@ -36,7 +36,13 @@ if(CELLCLUTCH_TESTS)
 endif()
 
 set(CC_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
-set(CC_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/cellclutch/plugins)
+# Where `cmake --install` puts the plugins, relative to the prefix; the
+# installed executable finds them relative to itself (so an install under any
+# --prefix works), and the pkg-config and CMake package files name the same
+# folder.
+set(CC_PLUGIN_INSTALL_RELDIR ${CMAKE_INSTALL_LIBDIR}/cellclutch/plugins)
+set(CC_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_PREFIX}/${CC_PLUGIN_INSTALL_RELDIR})
+file(RELATIVE_PATH CC_PLUGIN_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CC_PLUGIN_INSTALL_RELDIR})
 
 # ---- plugins: plugins/KIND/NAME.c -> plugins/KIND/NAME.so ----------------
 file(GLOB CC_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/plugins/*/*.c)
@@ -55,7 +61,7 @@ foreach(src ${CC_PLUGIN_SOURCES})
     C_VISIBILITY_PRESET hidden)
   target_link_options(${target} PRIVATE -Wl,--no-undefined)
   target_link_libraries(${target} PRIVATE m)
-  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cellclutch/plugins/${kind})
+  install(TARGETS ${target} LIBRARY DESTINATION ${CC_PLUGIN_INSTALL_RELDIR}/${kind})
   # The same source, compiled into the static table under a unique entry name.
   set(entry cc_plugin_entry_${kind}_${name})
   set_property(SOURCE ${src} APPEND PROPERTY OBJECT_DEPENDS "")
@@ -95,14 +101,36 @@ list(REMOVE_ITEM CC_CORE_SOURCES ${CMAKE_SOURCE_DIR}/core/main.c)
 add_library(cellclutch_core STATIC ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c)
 target_include_directories(cellclutch_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
 target_compile_definitions(cellclutch_core PRIVATE
+  CELLCLUTCH_BUILD_DIR="${CMAKE_BINARY_DIR}"
   CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
-  CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}")
+  CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}"
+  CELLCLUTCH_PLUGIN_DIR_FROM_BIN="${CC_PLUGIN_DIR_FROM_BIN}")
 target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 ${CMAKE_DL_LIBS} m)
 
 add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/main.c)
 target_link_libraries(cellclutch PRIVATE cellclutch_core)
 install(TARGETS cellclutch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cellclutch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# ---- what a plugin author builds against: pkg-config and a CMake package ----
+# Both locate the prefix from where they are installed, so they stay right
+# for `cmake --install build --prefix ANYWHERE`.
+set(CC_PKGCONFIG_RELDIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+set(CC_CMAKECONFIG_RELDIR ${CMAKE_INSTALL_LIBDIR}/cmake/cellclutch)
+file(RELATIVE_PATH CC_PREFIX_FROM_PKGCONFIG /${CC_PKGCONFIG_RELDIR} /)
+file(RELATIVE_PATH CC_PREFIX_FROM_CMAKECONFIG /${CC_CMAKECONFIG_RELDIR} /)
+string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_PKGCONFIG "${CC_PREFIX_FROM_PKGCONFIG}")
+string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_CMAKECONFIG "${CC_PREFIX_FROM_CMAKECONFIG}")
+configure_file(${CMAKE_SOURCE_DIR}/core/cellclutch.pc.in ${CMAKE_BINARY_DIR}/generated/cellclutch.pc @ONLY)
+configure_file(${CMAKE_SOURCE_DIR}/core/cellclutchConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/generated/cellclutchConfig.cmake @ONLY)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/generated/cellclutchConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_BINARY_DIR}/generated/cellclutch.pc DESTINATION ${CC_PKGCONFIG_RELDIR})
+install(FILES ${CMAKE_BINARY_DIR}/generated/cellclutchConfig.cmake
+  ${CMAKE_BINARY_DIR}/generated/cellclutchConfigVersion.cmake
+  DESTINATION ${CC_CMAKECONFIG_RELDIR})
 
 # ---- tests ----------------------------------------------------------------
 if(CELLCLUTCH_TESTS)

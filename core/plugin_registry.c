@@ -26,6 +26,14 @@
 #ifndef CELLCLUTCH_INSTALL_PLUGIN_DIR
 #define CELLCLUTCH_INSTALL_PLUGIN_DIR ""
 #endif
+#ifndef CELLCLUTCH_BUILD_DIR
+#define CELLCLUTCH_BUILD_DIR ""
+#endif
+/* The installed plugin folder relative to the installed executable's folder
+ * (CMake derives it from the same install destinations it installs to). */
+#ifndef CELLCLUTCH_PLUGIN_DIR_FROM_BIN
+#define CELLCLUTCH_PLUGIN_DIR_FROM_BIN "../lib/cellclutch/plugins"
+#endif
 
 /* A descriptor file may list at most this many descriptors (guards against
  * an entry point that never returns NULL). */
@@ -164,24 +172,34 @@ static char *exe_dir(void)
     return str_dup(buf[0] ? buf : "/");
 }
 
+/* 1 when dir is root or lies below it. */
+static int in_tree(const char *dir, const char *root)
+{
+    size_t n = strlen(root);
+    return n > 0 && strncmp(dir, root, n) == 0 && (dir[n] == '\0' || dir[n] == '/');
+}
+
 cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
 {
     cc_plugin_registry *reg = calloc(1, sizeof *reg);
     if (!reg)
         return NULL;
     reg->table = static_table;
-    add_dir(reg, CELLCLUTCH_BUILD_PLUGIN_DIR);
-    add_dir(reg, CELLCLUTCH_INSTALL_PLUGIN_DIR);
+    /* The build's plugin folder serves only programs of that build: an
+     * installed executable must not pick up a stale build tree. */
     char *exe = exe_dir();
+    if (exe && in_tree(exe, CELLCLUTCH_BUILD_DIR))
+        add_dir(reg, CELLCLUTCH_BUILD_PLUGIN_DIR);
     if (exe) {
         char *a = str_printf("%s/plugins", exe);
-        char *b = str_printf("%s/../lib/cellclutch/plugins", exe);
+        char *b = str_printf("%s/%s", exe, CELLCLUTCH_PLUGIN_DIR_FROM_BIN);
         add_dir(reg, a);
         add_dir(reg, b);
         free(a);
         free(b);
         free(exe);
     }
+    add_dir(reg, CELLCLUTCH_INSTALL_PLUGIN_DIR);
     const char *env = getenv("CELLCLUTCH_PLUGIN_PATH");
     if (env) {
         char *copy = str_dup(env);

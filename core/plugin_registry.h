@@ -2,8 +2,11 @@
  *
  * A plugin is named by kind and name (`linear_clutch`) or by a path to a
  * shared object (any name containing '/' or ending in ".so"). Names are
- * searched, in order: the build's plugin folder, the installed plugin folder,
- * then each folder of CELLCLUTCH_PLUGIN_PATH (':'-separated); in each folder
+ * searched, in order: the build's plugin folder (for programs of the build
+ * tree only), EXEDIR/plugins, the installed plugin folder relative to the
+ * executable (EXEDIR/../lib/cellclutch/plugins), the configured install
+ * prefix's plugin folder, then each folder of CELLCLUTCH_PLUGIN_PATH
+ * (':'-separated); in each folder
  * DIR/KIND/NAME.so, then DIR/NAME.so. A registry made with a static table uses the
  * plugins compiled into the host instead of the search path (tests,
  * benchmarks); explicit paths are still opened. Files are opened with
