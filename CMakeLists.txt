@@ -43,6 +43,7 @@ set(CC_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
 set(CC_PLUGIN_INSTALL_RELDIR ${CMAKE_INSTALL_LIBDIR}/cellclutch/plugins)
 set(CC_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_PREFIX}/${CC_PLUGIN_INSTALL_RELDIR})
 file(RELATIVE_PATH CC_PLUGIN_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CC_PLUGIN_INSTALL_RELDIR})
+file(RELATIVE_PATH CC_PKGCONFIG_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # ---- plugins: plugins/KIND/NAME.c -> plugins/KIND/NAME.so ----------------
 file(GLOB CC_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/plugins/*/*.c)
@@ -95,16 +96,33 @@ add_custom_command(
   DEPENDS ${CC_DEFAULT_MODEL} ${CMAKE_SOURCE_DIR}/core/embed.cmake
   COMMENT "Embedding the default model")
 
+# ---- the starting files of `cellclutch new-plugin` ---------------------------
+set(CC_KINDS speed_load cil division boundary substrate)
+string(REPLACE ";" "," CC_KINDS_CSV "${CC_KINDS}")
+set(CC_TEMPLATE_FILES "")
+foreach(kind ${CC_KINDS})
+  list(APPEND CC_TEMPLATE_FILES ${CMAKE_SOURCE_DIR}/core/plugin_templates/${kind}.c)
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/plugin_templates.c
+  COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${CMAKE_SOURCE_DIR}/core/plugin_templates
+          -DKINDS=${CC_KINDS_CSV} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/plugin_templates.c
+          -P ${CMAKE_SOURCE_DIR}/core/embed_templates.cmake
+  DEPENDS ${CC_TEMPLATE_FILES} ${CMAKE_SOURCE_DIR}/core/embed_templates.cmake
+  COMMENT "Embedding the plugin templates")
+
 # ---- core library and executable -----------------------------------------
 file(GLOB CC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.c)
 list(REMOVE_ITEM CC_CORE_SOURCES ${CMAKE_SOURCE_DIR}/core/main.c)
-add_library(cellclutch_core STATIC ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c)
+add_library(cellclutch_core STATIC ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c
+  ${CMAKE_BINARY_DIR}/generated/plugin_templates.c)
 target_include_directories(cellclutch_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
 target_compile_definitions(cellclutch_core PRIVATE
   CELLCLUTCH_BUILD_DIR="${CMAKE_BINARY_DIR}"
   CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
   CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}"
-  CELLCLUTCH_PLUGIN_DIR_FROM_BIN="${CC_PLUGIN_DIR_FROM_BIN}")
+  CELLCLUTCH_PLUGIN_DIR_FROM_BIN="${CC_PLUGIN_DIR_FROM_BIN}"
+  CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN="${CC_PKGCONFIG_DIR_FROM_BIN}")
 target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 ${CMAKE_DL_LIBS} m)
 
 add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/main.c)

@@ -12,7 +12,9 @@ static const char usage[] =
     "      [-o OUT.h5 | --no-output] [--summary OUT.json] [--check-invariants] [--quiet]\n"
     "        run a model (without MODEL: the embedded 50-cell default)\n"
     "  check MODEL.yaml [--set KEY=VALUE]...   validate a model, run nothing\n"
-    "  plugins [KIND]                          list plugins with their parameters\n"
+    "  plugins [KIND] [--markdown]             list plugins with their parameters\n"
+    "  new-plugin KIND NAME [DIR]              write DIR/NAME.c, a starting plugin file\n"
+    "  plugin-check PATH.so [--set KEY=VALUE]...  run the conformance checks on a plugin\n"
     "  --version, --help\n"
     "\n"
     "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";
@@ -38,6 +40,10 @@ int main(int argc, char **argv)
         return cc_cli_check(argc - 2, argv + 2);
     if (!strcmp(cmd, "plugins"))
         return cc_cli_plugins(argc - 2, argv + 2);
+    if (!strcmp(cmd, "new-plugin"))
+        return cc_cli_new_plugin(argc - 2, argv + 2);
+    if (!strcmp(cmd, "plugin-check"))
+        return cc_cli_plugin_check(argc - 2, argv + 2);
     fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
     return CC_EXIT_USAGE;
 }
