@@ -79,6 +79,7 @@ static const struct {
 } shipped[] = {
     {"speed_load", "linear_clutch"},
     {"speed_load", "constant"},
+    {"speed_load", "hill"},
     {"cil", "relocate"},
     {"cil", "head_stop_only"},
     {"cil", "none"},
@@ -91,6 +92,7 @@ static const struct {
     {"substrate", "uniform"},
     {"substrate", "gradient_k"},
     {"substrate", "gradient_fd"},
+    {"substrate", "stiffness_step"},
 };
 
 /* Options a plugin needs beyond its defaults to be created at all (the ring
@@ -670,6 +672,46 @@ START_TEST(test_constant_speed)
 }
 END_TEST
 
+/* Hill-type law: v_f (1 - u) / (1 + c u), u = T/T_s, between the free speed
+ * and the stall; c = 0 is Eq 2 exactly. */
+START_TEST(test_hill_breakpoints)
+{
+    const cc_plugin_descriptor *d = find("speed_load", "hill");
+    ck_assert_double_eq(spec_named(d, "c")->default_value, 4);
+    cc_params p = paper_params(); /* v_f = 5, T_s = 10 */
+    const double T[] = {-1, 0, 5, 2.5, 10, 20, 10 - 1e-9};
+    double f[COUNT(T)];
+    speeds("hill", &p, COUNT(T), T, f);
+    ck_assert_double_eq(f[0], 5);
+    ck_assert_double_eq(f[1], 5);
+    ck_assert_double_eq_tol(f[2], 5 * 0.5 / 3.0, 1e-15);   /* u = 1/2: (1/2) / (1 + 2) */
+    ck_assert_double_eq_tol(f[3], 5 * 0.75 / 2.0, 1e-15);  /* u = 1/4: (3/4) / (1 + 1) */
+    ck_assert_double_eq(f[4], 0);
+    ck_assert_double_eq(f[5], 0);
+    ck_assert(f[6] > 0 && f[6] < 1e-8); /* continuous at T_s */
+
+    /* c = 0 reproduces linear_clutch bit for bit */
+    config_buffer cfg;
+    fill_defaults(d, &cfg);
+    set_key(d, &cfg, "c", 0);
+    void *inst = make_ok(d, &cfg, &p);
+    double g[COUNT(T)], lin[COUNT(T)];
+    ((const cc_speed_load_ops *)d->ops)->speed(inst, COUNT(T), T, g);
+    unmake(d, inst);
+    speeds("linear_clutch", &p, COUNT(T), T, lin);
+    for (size_t j = 0; j < COUNT(T); ++j)
+        ck_assert_double_eq(g[j], lin[j]);
+
+    /* a larger c is slower at every load between 0 and T_s */
+    set_key(d, &cfg, "c", 10);
+    inst = make_ok(d, &cfg, &p);
+    ((const cc_speed_load_ops *)d->ops)->speed(inst, COUNT(T), T, g);
+    unmake(d, inst);
+    ck_assert(g[2] < f[2] && g[3] < f[3]);
+    ck_assert_double_eq(g[0], 5);
+}
+END_TEST
+
 START_TEST(test_bad_model_parameters_are_refused)
 {
     config_buffer cfg;
@@ -904,6 +946,37 @@ START_TEST(test_gradient_k)
     ck_assert_double_eq(k2[0], 0.1);
     ck_assert_double_eq_tol(k2[1], 0.5, 1e-15);
     ck_assert_double_eq_tol(k2[2], 1.5, 1e-15);
+}
+END_TEST
+
+START_TEST(test_stiffness_step)
+{
+    const cc_plugin_descriptor *d = find("substrate", "stiffness_step");
+    ck_assert(!(((const cc_substrate_ops *)d->ops)->flags & CC_SUBSTRATE_UNIFORM));
+    cc_params p = paper_params();
+    p.F_d = 0.6;
+    config_buffer cfg;
+    fill_defaults(d, &cfg); /* x_step 0, k_left 0.5, k_right 2 */
+    const double x[] = {-1e300, -1e-12, 0, 1e-12, 1e300};
+    double k[COUNT(x)], Fd[COUNT(x)];
+    substrate_values("stiffness_step", &p, &cfg, COUNT(x), x, k, Fd);
+    ck_assert_double_eq(k[0], 0.5);
+    ck_assert_double_eq(k[1], 0.5);
+    ck_assert_double_eq(k[2], 2); /* at the step: the right side's */
+    ck_assert_double_eq(k[3], 2);
+    ck_assert_double_eq(k[4], 2);
+    for (size_t j = 0; j < COUNT(x); ++j)
+        ck_assert_double_eq(Fd[j], 0.6);
+
+    set_key(d, &cfg, "x_step", -30);
+    set_key(d, &cfg, "k_left", 3);
+    set_key(d, &cfg, "k_right", 0.25);
+    const double x2[] = {-31, -30, 0};
+    double k2[3], Fd2[3];
+    substrate_values("stiffness_step", &p, &cfg, 3, x2, k2, Fd2);
+    ck_assert_double_eq(k2[0], 3);
+    ck_assert_double_eq(k2[1], 0.25);
+    ck_assert_double_eq(k2[2], 0.25);
 }
 END_TEST
 
@@ -1185,6 +1258,7 @@ static Suite *plugins_suite(void)
     tc = tcase_create("laws");
     tcase_add_test(tc, test_linear_clutch_breakpoints);
     tcase_add_test(tc, test_constant_speed);
+    tcase_add_test(tc, test_hill_breakpoints);
     tcase_add_test(tc, test_bad_model_parameters_are_refused);
     tcase_add_test(tc, test_relocate_head_factor);
     tcase_add_test(tc, test_head_stop_only_head_factor);
@@ -1196,6 +1270,7 @@ static Suite *plugins_suite(void)
     tcase_add_test(tc, test_uniform_substrate);
     tcase_add_test(tc, test_gradient_k);
     tcase_add_test(tc, test_gradient_fd);
+    tcase_add_test(tc, test_stiffness_step);
     suite_add_tcase(s, tc);
 
     tc = tcase_create("boundaries");
