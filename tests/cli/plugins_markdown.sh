@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# docs/plugins.md is the output of `cellclutch plugins --markdown`, committed;
+# this fails when a plugin's schema changed and the page was not regenerated.
+# Usage: bash plugins_markdown.sh PATH_TO_cellclutch SOURCE_DIR
+set -euo pipefail
+exe=$1
+src=$2
+generated=$(mktemp)
+trap 'rm -f "$generated"' EXIT
+# only the shipped plugins: nothing from the caller's plugin path
+env -u CELLCLUTCH_PLUGIN_PATH "$exe" plugins --markdown >"$generated"
+if ! diff -u "$src/docs/plugins.md" "$generated"; then
+    echo "docs/plugins.md is out of date; regenerate it from the top of the repository with" >&2
+    echo "  ./build/cellclutch plugins --markdown > docs/plugins.md" >&2
+    exit 1
+fi
+grep -q '^### `hill`$' "$generated"
+grep -q '^### `stiffness_step`$' "$generated"
+echo "docs/plugins.md matches the generated reference"
