@@ -159,8 +159,7 @@ int cc_cli_plugins(int argc, char **argv)
     if (markdown) {
         md_header();
         for (int k = 0; k < CC_KIND_COUNT; k++) {
-            if (only >= 0 && k != only)
-                continue;
+            if (only >= 0 && k != only) continue;
             const cc_plugin_descriptor *list[256];
             size_t n = cc_registry_list(reg, (cc_kind)k, list, NULL, 256);
             printf("## %s\n\n%s\n\n", cc_kind_name((cc_kind)k), kind_decides[k]);
@@ -171,8 +170,7 @@ int cc_cli_plugins(int argc, char **argv)
         return CC_EXIT_OK;
     }
     for (int k = 0; k < CC_KIND_COUNT; k++) {
-        if (only >= 0 && k != only)
-            continue;
+        if (only >= 0 && k != only) continue;
         const cc_plugin_descriptor *list[256];
         const char *paths[256];
         size_t n = cc_registry_list(reg, (cc_kind)k, list, paths, 256);
