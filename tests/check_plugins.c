@@ -684,8 +684,8 @@ START_TEST(test_hill_breakpoints)
     speeds("hill", &p, COUNT(T), T, f);
     ck_assert_double_eq(f[0], 5);
     ck_assert_double_eq(f[1], 5);
-    ck_assert_double_eq_tol(f[2], 5 * 0.5 / 3.0, 1e-15);   /* u = 1/2: (1/2) / (1 + 2) */
-    ck_assert_double_eq_tol(f[3], 5 * 0.75 / 2.0, 1e-15);  /* u = 1/4: (3/4) / (1 + 1) */
+    ck_assert_double_eq_tol(f[2], 5 * 0.5 / 3.0, 1e-15);  /* u = 1/2: (1/2) / (1 + 2) */
+    ck_assert_double_eq_tol(f[3], 5 * 0.75 / 2.0, 1e-15); /* u = 1/4: (3/4) / (1 + 1) */
     ck_assert_double_eq(f[4], 0);
     ck_assert_double_eq(f[5], 0);
     ck_assert(f[6] > 0 && f[6] < 1e-8); /* continuous at T_s */

@@ -24,7 +24,7 @@ static int leaky_state_create(const void *config, const cc_params *model, const 
 
 static void leaky_state_destroy(void *instance)
 {
-    (void)instance;
+    free(instance);
 }
 
 static void leaky_state_speed(void *instance, size_t n, const double *tension, double *speed)
