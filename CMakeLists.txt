@@ -45,7 +45,14 @@ if(CELLCLUTCH_TESTS)
 endif()
 
 set(CC_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
-set(CC_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/cellclutch/plugins)
+# Where `cmake --install` puts the plugins, relative to the prefix; the
+# installed executable finds them relative to itself (so an install under any
+# --prefix works), and the pkg-config and CMake package files name the same
+# folder.
+set(CC_PLUGIN_INSTALL_RELDIR ${CMAKE_INSTALL_LIBDIR}/cellclutch/plugins)
+set(CC_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_PREFIX}/${CC_PLUGIN_INSTALL_RELDIR})
+file(RELATIVE_PATH CC_PLUGIN_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CC_PLUGIN_INSTALL_RELDIR})
+file(RELATIVE_PATH CC_PKGCONFIG_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # ---- plugins: plugins/KIND/NAME.c -> plugins/KIND/NAME.so ----------------
 file(GLOB CC_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/plugins/*/*.c)
@@ -64,7 +71,7 @@ foreach(src ${CC_PLUGIN_SOURCES})
     C_VISIBILITY_PRESET hidden)
   target_link_options(${target} PRIVATE -Wl,--no-undefined)
   target_link_libraries(${target} PRIVATE m)
-  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cellclutch/plugins/${kind})
+  install(TARGETS ${target} LIBRARY DESTINATION ${CC_PLUGIN_INSTALL_RELDIR}/${kind})
   # The same source, compiled into the static table under a unique entry name.
   set(entry cc_plugin_entry_${kind}_${name})
   set_property(SOURCE ${src} APPEND PROPERTY OBJECT_DEPENDS "")
@@ -98,20 +105,59 @@ add_custom_command(
   DEPENDS ${CC_DEFAULT_MODEL} ${CMAKE_SOURCE_DIR}/core/embed.cmake
   COMMENT "Embedding the default model")
 
+# ---- the starting files of `cellclutch new-plugin` ---------------------------
+set(CC_KINDS speed_load cil division boundary substrate)
+string(REPLACE ";" "," CC_KINDS_CSV "${CC_KINDS}")
+set(CC_TEMPLATE_FILES "")
+foreach(kind ${CC_KINDS})
+  list(APPEND CC_TEMPLATE_FILES ${CMAKE_SOURCE_DIR}/core/plugin_templates/${kind}.c)
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/plugin_templates.c
+  COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${CMAKE_SOURCE_DIR}/core/plugin_templates
+          -DKINDS=${CC_KINDS_CSV} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/plugin_templates.c
+          -P ${CMAKE_SOURCE_DIR}/core/embed_templates.cmake
+  DEPENDS ${CC_TEMPLATE_FILES} ${CMAKE_SOURCE_DIR}/core/embed_templates.cmake
+  COMMENT "Embedding the plugin templates")
+
 # ---- core library and executable -----------------------------------------
 file(GLOB CC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.c)
 list(REMOVE_ITEM CC_CORE_SOURCES ${CMAKE_SOURCE_DIR}/core/main.c)
-add_library(cellclutch_core STATIC ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c)
+add_library(cellclutch_core STATIC ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c
+  ${CMAKE_BINARY_DIR}/generated/plugin_templates.c)
 target_include_directories(cellclutch_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
 target_compile_definitions(cellclutch_core PRIVATE
+  CELLCLUTCH_BUILD_DIR="${CMAKE_BINARY_DIR}"
   CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
-  CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}")
+  CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}"
+  CELLCLUTCH_PLUGIN_DIR_FROM_BIN="${CC_PLUGIN_DIR_FROM_BIN}"
+  CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN="${CC_PKGCONFIG_DIR_FROM_BIN}")
 target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 ${CMAKE_DL_LIBS} m)
 
 add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/main.c)
 target_link_libraries(cellclutch PRIVATE cellclutch_core)
 install(TARGETS cellclutch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cellclutch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# ---- what a plugin author builds against: pkg-config and a CMake package ----
+# Both locate the prefix from where they are installed, so they stay right
+# for `cmake --install build --prefix ANYWHERE`.
+set(CC_PKGCONFIG_RELDIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+set(CC_CMAKECONFIG_RELDIR ${CMAKE_INSTALL_LIBDIR}/cmake/cellclutch)
+file(RELATIVE_PATH CC_PREFIX_FROM_PKGCONFIG /${CC_PKGCONFIG_RELDIR} /)
+file(RELATIVE_PATH CC_PREFIX_FROM_CMAKECONFIG /${CC_CMAKECONFIG_RELDIR} /)
+string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_PKGCONFIG "${CC_PREFIX_FROM_PKGCONFIG}")
+string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_CMAKECONFIG "${CC_PREFIX_FROM_CMAKECONFIG}")
+configure_file(${CMAKE_SOURCE_DIR}/core/cellclutch.pc.in ${CMAKE_BINARY_DIR}/generated/cellclutch.pc @ONLY)
+configure_file(${CMAKE_SOURCE_DIR}/core/cellclutchConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/generated/cellclutchConfig.cmake @ONLY)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/generated/cellclutchConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_BINARY_DIR}/generated/cellclutch.pc DESTINATION ${CC_PKGCONFIG_RELDIR})
+install(FILES ${CMAKE_BINARY_DIR}/generated/cellclutchConfig.cmake
+  ${CMAKE_BINARY_DIR}/generated/cellclutchConfigVersion.cmake
+  DESTINATION ${CC_CMAKECONFIG_RELDIR})
 
 # ---- tests ----------------------------------------------------------------
 if(CELLCLUTCH_TESTS)
