@@ -33,7 +33,7 @@ typedef struct template_name_config {
 } template_name_config;
 
 /* One entry per parameter: the schema is the single truth about it (YAML
- * validation, `cellclutch plugins`, docs/plugins.md are made from it). */
+ * validation, `cellclutch plugins`, plugins/README.md are made from it). */
 static const cc_param_spec template_name_params[] = {
     {
         .name = "scale",

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# docs/plugins.md is the output of `cellclutch plugins --markdown`, committed;
+# plugins/README.md is the output of `cellclutch plugins --markdown`, committed;
 # this fails when a plugin's schema changed and the page was not regenerated.
 # Usage: bash plugins_markdown.sh PATH_TO_cellclutch SOURCE_DIR
 set -euo pipefail
@@ -9,11 +9,11 @@ generated=$(mktemp)
 trap 'rm -f "$generated"' EXIT
 # only the shipped plugins: nothing from the caller's plugin path
 env -u CELLCLUTCH_PLUGIN_PATH "$exe" plugins --markdown >"$generated"
-if ! diff -u "$src/docs/plugins.md" "$generated"; then
-    echo "docs/plugins.md is out of date; regenerate it from the top of the repository with" >&2
-    echo "  ./build/cellclutch plugins --markdown > docs/plugins.md" >&2
+if ! diff -u "$src/plugins/README.md" "$generated"; then
+    echo "plugins/README.md is out of date; regenerate it from the top of the repository with" >&2
+    echo "  ./build/cellclutch plugins --markdown > plugins/README.md" >&2
     exit 1
 fi
 grep -q '^### `hill`$' "$generated"
 grep -q '^### `stiffness_step`$' "$generated"
-echo "docs/plugins.md matches the generated reference"
+echo "plugins/README.md matches the generated reference"
