@@ -29,5 +29,7 @@ int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o
 int cc_cli_run(int argc, char **argv);
 int cc_cli_check(int argc, char **argv);
 int cc_cli_plugins(int argc, char **argv);
+int cc_cli_plot(int argc, char **argv);    /* cli_plot.c */
+int cc_cli_analyze(int argc, char **argv); /* cli_analyze.c */
 
 #endif

@@ -13,6 +13,10 @@ static const char usage[] =
     "        run a model (without MODEL: the embedded 50-cell default)\n"
     "  check MODEL.yaml [--set KEY=VALUE]...   validate a model, run nothing\n"
     "  plugins [KIND]                          list plugins with their parameters\n"
+    "  plot OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
+    "        kymograph (polarity, half-length, tension, traction, spring-tension) or com\n"
+    "  analyze OUT.h5 --what KIND [--json]\n"
+    "        speed, com, traction-profile, release-wave or domains\n"
     "  --version, --help\n"
     "\n"
     "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";
@@ -38,6 +42,10 @@ int main(int argc, char **argv)
         return cc_cli_check(argc - 2, argv + 2);
     if (!strcmp(cmd, "plugins"))
         return cc_cli_plugins(argc - 2, argv + 2);
+    if (!strcmp(cmd, "plot"))
+        return cc_cli_plot(argc - 2, argv + 2);
+    if (!strcmp(cmd, "analyze"))
+        return cc_cli_analyze(argc - 2, argv + 2);
     fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
     return CC_EXIT_USAGE;
 }

@@ -1,0 +1,510 @@
+/* The paper's observables from an output file (analyze.h, MODEL.md §10).
+ * Each analysis reads one sample at a time, so memory stays that of one
+ * sample whatever the number of samples. */
+#include "analyze.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+cc_stat cc_stat_of(const double *v, size_t n)
+{
+    cc_stat s = {0, NAN, NAN, NAN};
+    double sum = 0, sum_sq = 0;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(v[i])) {
+            sum += v[i];
+            s.n++;
+        }
+    if (s.n == 0) return s;
+    s.mean = sum / (double)s.n;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(v[i])) sum_sq += (v[i] - s.mean) * (v[i] - s.mean);
+    if (s.n > 1) {
+        s.sd = sqrt(sum_sq / (double)(s.n - 1));
+        s.se = s.sd / sqrt((double)s.n);
+    }
+    return s;
+}
+
+static double *nan_array(size_t n)
+{
+    double *a = malloc((n ? n : 1) * sizeof *a);
+    if (a)
+        for (size_t i = 0; i < n; i++)
+            a[i] = NAN;
+    return a;
+}
+
+static int need_cells(const cc_h5r_sample *s, cc_error *err)
+{
+    if (!s->x || !s->polarity || s->n_rows == 0)
+        return cc_error_set(err,
+                            "sample %ld has no per-cell data (record output.observables: "
+                            "[cells, ...])",
+                            s->index);
+    return 0;
+}
+
+static double frame_com(const cc_h5r_sample *s, size_t f)
+{
+    size_t a = (size_t)s->cell_offset[f], n = cc_h5r_frame_cells(s, f);
+    double sum = 0;
+    for (size_t i = 0; i < n; i++)
+        sum += s->x[a + i];
+    return n ? sum / (double)n : NAN;
+}
+
+/* ---- speed -------------------------------------------------------------------- */
+
+int cc_analyze_speed(cc_h5r *r, double transient, cc_speed_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    out->transient = transient;
+    out->n_samples = in->samples;
+    out->v1 = nan_array((size_t)in->samples);
+    out->t_cycle = nan_array((size_t)in->samples);
+    if (!out->v1 || !out->t_cycle) {
+        cc_speed_result_free(out);
+        return cc_error_set(err, "out of memory");
+    }
+    for (long k = 0; k < in->samples; k++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, k, &s, err) != 0 || need_cells(&s, err) != 0) {
+            cc_h5r_sample_free(&s);
+            cc_speed_result_free(out);
+            return -1;
+        }
+        size_t f0 = 0, f1 = s.n_frames - 1;
+        while (f0 < f1 && s.time[f0] < transient - 1e-9)
+            f0++;
+        if (f1 > f0 && s.time[f1] > s.time[f0])
+            out->v1[k] = fabs(frame_com(&s, f1) - frame_com(&s, f0)) / (s.time[f1] - s.time[f0]);
+        /* protrusion intervals per cell id */
+        int64_t max_id = -1;
+        for (size_t e = 0; e < s.n_events; e++)
+            if (s.ev_kind[e] == 0 && s.ev_cell[e] > max_id) max_id = s.ev_cell[e];
+        if (max_id >= 0) {
+            double *last = nan_array((size_t)max_id + 1);
+            double sum = 0;
+            long count = 0;
+            for (size_t e = 0; last && e < s.n_events; e++) {
+                if (s.ev_kind[e] != 0 || s.ev_cell[e] < 0) continue;
+                double *l = &last[s.ev_cell[e]];
+                if (isfinite(*l) && *l >= transient - 1e-9) {
+                    sum += s.ev_time[e] - *l;
+                    count++;
+                }
+                *l = s.ev_time[e];
+            }
+            free(last);
+            if (count > 0) out->t_cycle[k] = sum / (double)count;
+        }
+        cc_h5r_sample_free(&s);
+    }
+    out->v1_stat = cc_stat_of(out->v1, (size_t)in->samples);
+    out->t_cycle_stat = cc_stat_of(out->t_cycle, (size_t)in->samples);
+    return 0;
+}
+
+void cc_speed_result_free(cc_speed_result *res)
+{
+    free(res->v1);
+    free(res->t_cycle);
+    memset(res, 0, sizeof *res);
+}
+
+/* ---- com ---------------------------------------------------------------------- */
+
+int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    double *sum = NULL, *sum_sq = NULL;
+    out->n_samples = in->samples;
+    for (long k = 0; k < in->samples; k++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, k, &s, err) != 0 || need_cells(&s, err) != 0) {
+            cc_h5r_sample_free(&s);
+            free(sum);
+            free(sum_sq);
+            cc_com_result_free(out);
+            return -1;
+        }
+        if (k == 0) {
+            out->n_frames = s.n_frames;
+            out->time = malloc(s.n_frames * sizeof *out->time);
+            sum = calloc(s.n_frames, sizeof *sum);
+            sum_sq = calloc(s.n_frames, sizeof *sum_sq);
+            if (!out->time || !sum || !sum_sq) {
+                cc_h5r_sample_free(&s);
+                free(sum);
+                free(sum_sq);
+                cc_com_result_free(out);
+                return cc_error_set(err, "out of memory");
+            }
+            memcpy(out->time, s.time, s.n_frames * sizeof *out->time);
+        }
+        if (s.n_frames < out->n_frames) out->n_frames = s.n_frames;
+        double c0 = frame_com(&s, 0);
+        for (size_t f = 0; f < out->n_frames; f++) {
+            double d = frame_com(&s, f) - c0;
+            sum[f] += d;
+            sum_sq[f] += d * d;
+        }
+        cc_h5r_sample_free(&s);
+    }
+    out->mean = malloc(out->n_frames * sizeof *out->mean);
+    out->sd = malloc(out->n_frames * sizeof *out->sd);
+    if (!out->mean || !out->sd) {
+        free(sum);
+        free(sum_sq);
+        cc_com_result_free(out);
+        return cc_error_set(err, "out of memory");
+    }
+    double n = (double)in->samples;
+    for (size_t f = 0; f < out->n_frames; f++) {
+        out->mean[f] = sum[f] / n;
+        double var = n > 1 ? (sum_sq[f] - n * out->mean[f] * out->mean[f]) / (n - 1) : 0;
+        out->sd[f] = n > 1 ? sqrt(var > 0 ? var : 0) : NAN;
+    }
+    free(sum);
+    free(sum_sq);
+    return 0;
+}
+
+void cc_com_result_free(cc_com_result *res)
+{
+    free(res->time);
+    free(res->mean);
+    free(res->sd);
+    memset(res, 0, sizeof *res);
+}
+
+/* ---- traction profile --------------------------------------------------------- */
+
+/* f(T)/f(0) of the run's speed-load law (linear_clutch; 1 for constant). */
+static double speed_ratio(const cc_h5r *r, double tension)
+{
+    if (!strcmp(cc_h5r_get_info(r)->speed_load, "constant")) return 1.0;
+    double t_s = 10;
+    cc_h5r_param(r, "T_s", &t_s);
+    if (tension <= 0) return 1.0;
+    return tension >= t_s ? 0.0 : 1.0 - tension / t_s;
+}
+
+static void traction_theory(const cc_h5r *r, const double *measured, double *theory, size_t n)
+{
+    if (n == 0) return;
+    double tau0 = measured[0], sign = tau0 < 0 ? -1.0 : 1.0, tension = 0;
+    for (size_t i = 0; i < n; i++) {
+        theory[i] = tau0 * speed_ratio(r, tension);
+        tension += sign * theory[i];
+    }
+}
+
+int cc_analyze_traction(cc_h5r *r, size_t max_cells, cc_traction_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)in->samples;
+    double *per_left = NULL, *per_right = NULL; /* [cell * ns + sample] */
+    size_t cap = 0;
+    out->n_samples = in->samples;
+    for (size_t k = 0; k < ns; k++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, (long)k, &s, err) != 0 || need_cells(&s, err) != 0 ||
+            (!s.traction && cc_error_set(err, "sample %zu has no traction", k))) {
+            cc_h5r_sample_free(&s);
+            free(per_left);
+            free(per_right);
+            return -1;
+        }
+        double t_half = s.time[s.n_frames - 1] / 2;
+        size_t side = max_cells, n_min = SIZE_MAX;
+        for (size_t f = 0; f < s.n_frames; f++)
+            if (s.time[f] >= t_half - 1e-9 && cc_h5r_frame_cells(&s, f) < n_min)
+                n_min = cc_h5r_frame_cells(&s, f);
+        size_t half = n_min == SIZE_MAX ? 0 : (n_min > 1 ? n_min / 2 : n_min);
+        if (half < side) side = half;
+        if (k == 0) {
+            cap = side;
+            per_left = nan_array(cap * ns);
+            per_right = nan_array(cap * ns);
+            if (!per_left || !per_right) {
+                cc_h5r_sample_free(&s);
+                free(per_left);
+                free(per_right);
+                return cc_error_set(err, "out of memory");
+            }
+        }
+        if (side < cap) cap = side; /* a sample with fewer cells limits every sample */
+        double *sl = calloc(cap + 1, sizeof *sl), *sr = calloc(cap + 1, sizeof *sr);
+        long frames = 0;
+        for (size_t f = 0; sl && sr && f < s.n_frames; f++) {
+            if (s.time[f] < t_half - 1e-9) continue;
+            size_t a = (size_t)s.cell_offset[f], n = cc_h5r_frame_cells(&s, f);
+            for (size_t i = 0; i < cap; i++) {
+                sl[i] += s.traction[a + i];
+                sr[i] += s.traction[a + n - 1 - i];
+            }
+            frames++;
+        }
+        for (size_t i = 0; sl && sr && i < cap; i++) {
+            per_left[i * ns + k] = sl[i] / (double)frames;
+            per_right[i * ns + k] = sr[i] / (double)frames;
+        }
+        free(sl);
+        free(sr);
+        cc_h5r_sample_free(&s);
+    }
+    out->n = cap;
+    out->left = nan_array(cap);
+    out->left_se = nan_array(cap);
+    out->right = nan_array(cap);
+    out->right_se = nan_array(cap);
+    out->left_theory = nan_array(cap);
+    out->right_theory = nan_array(cap);
+    if (!out->left || !out->left_se || !out->right || !out->right_se || !out->left_theory ||
+        !out->right_theory) {
+        free(per_left);
+        free(per_right);
+        cc_traction_result_free(out);
+        return cc_error_set(err, "out of memory");
+    }
+    for (size_t i = 0; i < cap; i++) {
+        cc_stat l = cc_stat_of(per_left + i * ns, ns), rr = cc_stat_of(per_right + i * ns, ns);
+        out->left[i] = l.mean;
+        out->left_se[i] = l.se;
+        out->right[i] = rr.mean;
+        out->right_se[i] = rr.se;
+    }
+    traction_theory(r, out->left, out->left_theory, cap);
+    traction_theory(r, out->right, out->right_theory, cap);
+    free(per_left);
+    free(per_right);
+    return 0;
+}
+
+void cc_traction_result_free(cc_traction_result *res)
+{
+    free(res->left);
+    free(res->left_se);
+    free(res->right);
+    free(res->right_se);
+    free(res->left_theory);
+    free(res->right_theory);
+    memset(res, 0, sizeof *res);
+}
+
+/* ---- release wave ------------------------------------------------------------- */
+
+/* Least-squares slope of d on t over the finite t; NaN with fewer than two. */
+static double slope(const double *t, const double *d, size_t n)
+{
+    double st = 0, sd = 0;
+    long m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(t[i])) {
+            st += t[i];
+            sd += d[i];
+            m++;
+        }
+    if (m < 2) return NAN;
+    double tm = st / (double)m, dm = sd / (double)m, num = 0, den = 0;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(t[i])) {
+            num += (t[i] - tm) * (d[i] - dm);
+            den += (t[i] - tm) * (t[i] - tm);
+        }
+    return den > 0 ? num / den : NAN;
+}
+
+int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)in->samples;
+    double f_hs = 1.5, l0 = 5, L0 = 5, k = 1, t_s = 10;
+    cc_h5r_param(r, "F_hs", &f_hs);
+    cc_h5r_param(r, "l0", &l0);
+    cc_h5r_param(r, "L0", &L0);
+    cc_h5r_param(r, "k", &k);
+    cc_h5r_param(r, "T_s", &t_s);
+    int no_head_stop = !strcmp(in->cil, "none");
+    out->n_samples = in->samples;
+    out->speed = nan_array(ns);
+    out->speed_left = nan_array(ns);
+    out->speed_right = nan_array(ns);
+    double *act = NULL, *act_sum = NULL, *dist = NULL;
+    long *act_count = NULL;
+    int rc = -1;
+    if (!out->speed || !out->speed_left || !out->speed_right) {
+        cc_error_set(err, "out of memory");
+        goto done;
+    }
+    for (size_t smp = 0; smp < ns; smp++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, (long)smp, &s, err) != 0 || need_cells(&s, err) != 0) {
+            cc_h5r_sample_free(&s);
+            goto done;
+        }
+        double t_r = NAN;
+        for (size_t e = 0; e < s.n_events; e++)
+            if (s.ev_kind[e] == 3) {
+                t_r = s.ev_time[e];
+                break;
+            }
+        if (!isfinite(t_r) || !s.head_force || !s.id) {
+            cc_error_set(err,
+                         isfinite(t_r) ? "sample %zu has no head forces or cell ids recorded"
+                                       : "sample %zu has no wall release event (boundary: walls "
+                                         "with a release_step, and events recorded)",
+                         smp);
+            cc_h5r_sample_free(&s);
+            goto done;
+        }
+        size_t n0 = cc_h5r_frame_cells(&s, 0);
+        int64_t max_id = -1;
+        for (size_t i = 0; i < n0; i++)
+            if (s.id[i] > max_id) max_id = s.id[i];
+        if (smp == 0) {
+            out->release_time = t_r;
+            out->n_cells = n0;
+            out->spacing = n0 > 1 ? (s.x[n0 - 1] - s.x[0]) / (double)(n0 - 1) : NAN;
+            out->activation = nan_array(n0);
+            act_sum = calloc(n0 ? n0 : 1, sizeof *act_sum);
+            act_count = calloc(n0 ? n0 : 1, sizeof *act_count);
+            if (!out->activation || !act_sum || !act_count) {
+                cc_h5r_sample_free(&s);
+                cc_error_set(err, "out of memory");
+                goto done;
+            }
+        }
+        free(act);
+        free(dist);
+        act = nan_array((size_t)max_id + 1); /* by id */
+        dist = nan_array(n0);
+        double *act_cell = nan_array(n0);
+        if (!act || !dist || !act_cell) {
+            free(act_cell);
+            cc_h5r_sample_free(&s);
+            cc_error_set(err, "out of memory");
+            goto done;
+        }
+        for (size_t f = 0; f < s.n_frames; f++) {
+            if (s.time[f] <= t_r + 1e-9) continue;
+            size_t a = (size_t)s.cell_offset[f], n = cc_h5r_frame_cells(&s, f);
+            for (size_t i = 0; i < n; i++) {
+                int64_t id = s.id[a + i];
+                if (id < 0 || id > max_id || isfinite(act[id])) continue;
+                if (no_head_stop || s.head_force[a + i] > -f_hs) act[id] = s.time[f] - t_r;
+            }
+        }
+        size_t half = n0 / 2;
+        double tl[half ? half : 1], dl[half ? half : 1], tr[half ? half : 1], dr[half ? half : 1];
+        for (size_t i = 0; i < n0; i++)
+            act_cell[i] = s.id[i] >= 0 ? act[s.id[i]] : NAN;
+        for (size_t i = 0; i < half; i++) {
+            tl[i] = act_cell[i];
+            dl[i] = s.x[i] - s.x[0];
+            tr[i] = act_cell[n0 - 1 - i];
+            dr[i] = s.x[n0 - 1] - s.x[n0 - 1 - i];
+        }
+        out->speed_left[smp] = slope(tl, dl, half);
+        out->speed_right[smp] = slope(tr, dr, half);
+        double both[2] = {out->speed_left[smp], out->speed_right[smp]};
+        out->speed[smp] = cc_stat_of(both, 2).mean;
+        for (size_t i = 0; i < n0 && i < out->n_cells; i++) {
+            if (smp == 0) out->activation[i] = act_cell[i];
+            if (isfinite(act_cell[i])) {
+                act_sum[i] += act_cell[i];
+                act_count[i]++;
+            }
+        }
+        free(act_cell);
+        cc_h5r_sample_free(&s);
+    }
+    out->speed_stat = cc_stat_of(out->speed, ns);
+    out->activation_mean = nan_array(out->n_cells);
+    if (!out->activation_mean) {
+        cc_error_set(err, "out of memory");
+        goto done;
+    }
+    for (size_t i = 0; i < out->n_cells; i++)
+        if (act_count[i]) out->activation_mean[i] = act_sum[i] / (double)act_count[i];
+    double dx = out->spacing, gap = l0 - (dx - 2 * L0);
+    out->v1 = v1;
+    out->naive = dx * v1 / (gap - f_hs / k);
+    out->better = dx * v1 / (gap - f_hs / (2 * k));
+    out->t_cycle = t_cycle;
+    out->division_wave = (l0 + t_s / k + 2 * L0) / t_cycle;
+    rc = 0;
+done:
+    free(act);
+    free(dist);
+    free(act_sum);
+    free(act_count);
+    if (rc != 0) cc_release_result_free(out);
+    return rc;
+}
+
+void cc_release_result_free(cc_release_result *res)
+{
+    free(res->speed);
+    free(res->speed_left);
+    free(res->speed_right);
+    free(res->activation);
+    free(res->activation_mean);
+    memset(res, 0, sizeof *res);
+}
+
+/* ---- domains ------------------------------------------------------------------ */
+
+int cc_analyze_domains(cc_h5r *r, cc_domains_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)in->samples;
+    out->n_samples = in->samples;
+    out->portion = nan_array(ns);
+    out->sorted = calloc(ns ? ns : 1, sizeof *out->sorted);
+    if (!out->portion || !out->sorted) {
+        cc_domains_result_free(out);
+        return cc_error_set(err, "out of memory");
+    }
+    for (size_t k = 0; k < ns; k++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, (long)k, &s, err) != 0 || need_cells(&s, err) != 0) {
+            cc_h5r_sample_free(&s);
+            cc_domains_result_free(out);
+            return -1;
+        }
+        size_t f = s.n_frames - 1, a = (size_t)s.cell_offset[f], n = cc_h5r_frame_cells(&s, f);
+        long left = 0;
+        int sorted = 1;
+        for (size_t i = 0; i < n; i++) {
+            if (s.polarity[a + i] < 0) left++;
+            if (i > 0 && s.polarity[a + i] < s.polarity[a + i - 1]) sorted = 0;
+        }
+        out->portion[k] = n ? (double)left / (double)n : NAN;
+        out->sorted[k] = sorted;
+        out->n_sorted += sorted;
+        if (n) {
+            int bin = (int)floor(out->portion[k] * 10);
+            out->histogram[bin > 9 ? 9 : bin]++;
+        }
+        cc_h5r_sample_free(&s);
+    }
+    out->portion_stat = cc_stat_of(out->portion, ns);
+    return 0;
+}
+
+void cc_domains_result_free(cc_domains_result *res)
+{
+    free(res->portion);
+    free(res->sorted);
+    memset(res, 0, sizeof *res);
+}

@@ -1,0 +1,391 @@
+/* `cellclutch analyze OUT.h5 --what KIND [--json]`: the paper's observables
+ * (analyze.h) as a readable table, or as JSON for scripts. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyze.h"
+#include "cli.h"
+#include "h5_read.h"
+#include "json_writer.h"
+
+static const char analyze_usage[] =
+    "usage: cellclutch analyze OUT.h5 --what KIND [--json] [options]\n"
+    "  KIND: speed | com | traction-profile | release-wave | domains\n"
+    "  --transient MIN   speed: time left out at the start (default 10 min)\n"
+    "  --times N         com: rows of the table (default 11)\n"
+    "  --cells N         traction-profile: cells from each edge (default 12)\n"
+    "  --v1 V            release-wave: single-cell speed for the theories, um/min\n"
+    "  --t-cycle T       release-wave: cycle time for the division-wave estimate, min\n";
+
+typedef struct analyze_options {
+    const char *path, *what;
+    int json;
+    double transient, v1, t_cycle;
+    long times, cells;
+} analyze_options;
+
+static int parse_number(const char *opt, const char *text, double *out)
+{
+    char *end;
+    double v = text ? strtod(text, &end) : 0;
+    if (!text || end == text || *end || !isfinite(v)) {
+        fprintf(stderr, "cellclutch analyze: %s needs a number, got '%s'\n", opt, text ? text : "");
+        return CC_EXIT_USAGE;
+    }
+    *out = v;
+    return 0;
+}
+
+static int parse(int argc, char **argv, analyze_options *o)
+{
+    *o = (analyze_options){.transient = 10, .v1 = NAN, .t_cycle = NAN, .times = 11, .cells = 12};
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i], *next = i + 1 < argc ? argv[i + 1] : NULL;
+        double v;
+        if (!strcmp(a, "--json")) {
+            o->json = 1;
+        } else if (!strcmp(a, "--what")) {
+            if (!next) break;
+            o->what = argv[++i];
+        } else if (!strcmp(a, "--transient") || !strcmp(a, "--v1") || !strcmp(a, "--t-cycle") ||
+                   !strcmp(a, "--times") || !strcmp(a, "--cells")) {
+            if (parse_number(a, next, &v) != 0) return CC_EXIT_USAGE;
+            i++;
+            if (!strcmp(a, "--transient")) o->transient = v;
+            if (!strcmp(a, "--v1")) o->v1 = v;
+            if (!strcmp(a, "--t-cycle")) o->t_cycle = v;
+            if ((!strcmp(a, "--times") || !strcmp(a, "--cells")) && (v < 1 || v != floor(v))) {
+                fprintf(stderr, "cellclutch analyze: %s needs a whole number >= 1\n", a);
+                return CC_EXIT_USAGE;
+            }
+            if (!strcmp(a, "--times")) o->times = (long)v;
+            if (!strcmp(a, "--cells")) o->cells = (long)v;
+        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            fputs(analyze_usage, stdout);
+            exit(CC_EXIT_OK);
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "cellclutch analyze: unknown option '%s'\n\n%s", a, analyze_usage);
+            return CC_EXIT_USAGE;
+        } else if (!o->path) {
+            o->path = a;
+        } else {
+            fprintf(stderr, "cellclutch analyze: more than one file ('%s', '%s')\n", o->path, a);
+            return CC_EXIT_USAGE;
+        }
+    }
+    if (!o->path || !o->what) {
+        fprintf(stderr, "cellclutch analyze: %s\n\n%s",
+                !o->path ? "no output file given" : "--what KIND is required", analyze_usage);
+        return CC_EXIT_USAGE;
+    }
+    return 0;
+}
+
+/* "1.234 ± 0.056" with '-' for undefined parts. */
+static void print_pm(double mean, double err)
+{
+    if (!isfinite(mean))
+        printf("%12s", "-");
+    else if (!isfinite(err))
+        printf("%12.4g", mean);
+    else
+        printf("%12.4g ± %-9.3g", mean, err);
+}
+
+static void json_stat(cc_json *j, const char *key, cc_stat s)
+{
+    cc_json_key(j, key);
+    cc_json_begin_object(j);
+    cc_json_key(j, "n");
+    cc_json_long(j, s.n);
+    cc_json_key(j, "mean");
+    cc_json_double(j, s.mean);
+    cc_json_key(j, "sd");
+    cc_json_double(j, s.sd);
+    cc_json_key(j, "se");
+    cc_json_double(j, s.se);
+    cc_json_end_object(j);
+}
+
+static void json_array(cc_json *j, const char *key, const double *v, size_t n)
+{
+    cc_json_key(j, key);
+    cc_json_begin_array(j);
+    for (size_t i = 0; i < n; i++)
+        cc_json_double(j, v[i]);
+    cc_json_end_array(j);
+}
+
+static void json_head(cc_json *j, const analyze_options *o, const cc_h5r_info *in)
+{
+    cc_json_init(j, stdout);
+    cc_json_begin_object(j);
+    cc_json_key(j, "file");
+    cc_json_string(j, o->path);
+    cc_json_key(j, "model");
+    cc_json_string(j, in->model_name);
+    cc_json_key(j, "what");
+    cc_json_string(j, o->what);
+    cc_json_key(j, "n_samples");
+    cc_json_long(j, in->samples);
+}
+
+static int json_tail(cc_json *j)
+{
+    cc_json_end_object(j);
+    fputc('\n', stdout);
+    return cc_json_failed(j) ? CC_EXIT_FAILURE : CC_EXIT_OK;
+}
+
+static int do_speed(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_speed_result res;
+    if (cc_analyze_speed(r, o->transient, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = CC_EXIT_OK;
+    if (o->json) {
+        cc_json j;
+        json_head(&j, o, in);
+        cc_json_key(&j, "transient");
+        cc_json_double(&j, res.transient);
+        json_stat(&j, "v1", res.v1_stat);
+        json_stat(&j, "t_cycle", res.t_cycle_stat);
+        json_array(&j, "v1_per_sample", res.v1, (size_t)res.n_samples);
+        json_array(&j, "t_cycle_per_sample", res.t_cycle, (size_t)res.n_samples);
+        code = json_tail(&j);
+    } else {
+        printf("%s: speed after a %g min transient, %ld sample(s)%s\n", in->model_name,
+               res.transient, res.n_samples,
+               in->n_cells > 1 ? " (centre of mass of the cluster)" : "");
+        printf("  %-24s %12s\n", "", "mean ± SE");
+        printf("  %-24s", "v1 (um/min)");
+        print_pm(res.v1_stat.mean, res.v1_stat.se);
+        printf("\n  %-24s", "T_cycle (min)");
+        print_pm(res.t_cycle_stat.mean, res.t_cycle_stat.se);
+        printf("\n");
+    }
+    cc_speed_result_free(&res);
+    return code;
+}
+
+static int do_com(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_com_result res;
+    if (cc_analyze_com(r, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t rows = (size_t)o->times;
+    if (rows > res.n_frames) rows = res.n_frames;
+    int code = CC_EXIT_OK;
+    cc_json j;
+    if (o->json) {
+        json_head(&j, o, in);
+        cc_json_key(&j, "rows");
+        cc_json_begin_array(&j);
+    } else {
+        printf("%s: centre-of-mass shift over %ld sample(s)\n", in->model_name, res.n_samples);
+        printf("  %10s %12s %12s\n", "time (min)", "mean (um)", "SD (um)");
+    }
+    for (size_t i = 0; i < rows; i++) {
+        size_t f =
+            rows > 1 ? (size_t)llround((double)i * (double)(res.n_frames - 1) / (double)(rows - 1))
+                     : res.n_frames - 1;
+        if (o->json) {
+            cc_json_begin_object(&j);
+            cc_json_key(&j, "time");
+            cc_json_double(&j, res.time[f]);
+            cc_json_key(&j, "mean");
+            cc_json_double(&j, res.mean[f]);
+            cc_json_key(&j, "sd");
+            cc_json_double(&j, res.sd[f]);
+            cc_json_end_object(&j);
+        } else {
+            printf("  %10.4g %12.4g", res.time[f], res.mean[f]);
+            if (isfinite(res.sd[f]))
+                printf(" %12.4g\n", res.sd[f]);
+            else
+                printf(" %12s\n", "-");
+        }
+    }
+    if (o->json) {
+        cc_json_end_array(&j);
+        code = json_tail(&j);
+    }
+    cc_com_result_free(&res);
+    return code;
+}
+
+static int do_traction(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_traction_result res;
+    if (cc_analyze_traction(r, (size_t)o->cells, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = CC_EXIT_OK;
+    if (o->json) {
+        cc_json j;
+        json_head(&j, o, in);
+        json_array(&j, "left", res.left, res.n);
+        json_array(&j, "left_se", res.left_se, res.n);
+        json_array(&j, "left_theory", res.left_theory, res.n);
+        json_array(&j, "right", res.right, res.n);
+        json_array(&j, "right_se", res.right_se, res.n);
+        json_array(&j, "right_theory", res.right_theory, res.n);
+        code = json_tail(&j);
+    } else {
+        printf("%s: mean traction (nN, + = towards +x) over the second half of the run, "
+               "%ld sample(s);\n  cell i counted from the edge (0 = outermost); theory: "
+               "<tau> = c <f(T)>, T(i) = sum_{i'<i} |tau(i')|\n",
+               in->model_name, res.n_samples);
+        printf("  %4s %24s %12s %24s %12s\n", "i", "left edge (± SE)", "theory",
+               "right edge (± SE)", "theory");
+        for (size_t i = 0; i < res.n; i++) {
+            printf("  %4zu ", i);
+            print_pm(res.left[i], res.left_se[i]);
+            printf(" %12.4g ", res.left_theory[i]);
+            print_pm(res.right[i], res.right_se[i]);
+            printf(" %12.4g\n", res.right_theory[i]);
+        }
+    }
+    cc_traction_result_free(&res);
+    return code;
+}
+
+static int do_release(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_release_result res;
+    if (cc_analyze_release(r, o->v1, o->t_cycle, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = CC_EXIT_OK;
+    if (o->json) {
+        cc_json j;
+        json_head(&j, o, in);
+        cc_json_key(&j, "release_time");
+        cc_json_double(&j, res.release_time);
+        cc_json_key(&j, "spacing");
+        cc_json_double(&j, res.spacing);
+        json_stat(&j, "speed", res.speed_stat);
+        json_array(&j, "speed_per_sample", res.speed, (size_t)res.n_samples);
+        json_array(&j, "speed_left", res.speed_left, (size_t)res.n_samples);
+        json_array(&j, "speed_right", res.speed_right, (size_t)res.n_samples);
+        json_array(&j, "activation_mean", res.activation_mean, res.n_cells);
+        cc_json_key(&j, "v1");
+        cc_json_double(&j, res.v1);
+        cc_json_key(&j, "naive_theory");
+        cc_json_double(&j, res.naive);
+        cc_json_key(&j, "better_theory");
+        cc_json_double(&j, res.better);
+        cc_json_key(&j, "t_cycle");
+        cc_json_double(&j, res.t_cycle);
+        cc_json_key(&j, "division_wave_estimate");
+        cc_json_double(&j, res.division_wave);
+        code = json_tail(&j);
+    } else {
+        printf("%s: release wave after the wall release at t = %g min, %ld sample(s), initial "
+               "spacing %.4g um\n",
+               in->model_name, res.release_time, res.n_samples, res.spacing);
+        printf("  %-34s", "measured speed (um/min, ± SE)");
+        print_pm(res.speed_stat.mean, res.speed_stat.se);
+        printf("\n");
+        if (isfinite(res.v1))
+            printf("  %-34s%12.4g\n  %-34s%12.4g\n", "naive theory (um/min)", res.naive,
+                   "better theory (um/min)", res.better);
+        else
+            printf("  theories: give --v1 (from `analyze SINGLE.h5 --what speed`)\n");
+        if (isfinite(res.t_cycle))
+            printf("  %-34s%12.4g\n", "division-wave estimate (um/min)", res.division_wave);
+        printf("  mean activation time after release (min), cell 0 ... %zu:\n   ",
+               res.n_cells ? res.n_cells - 1 : 0);
+        for (size_t i = 0; i < res.n_cells; i++)
+            printf(" %.3g%s", res.activation_mean[i], (i + 1) % 10 == 0 ? "\n   " : "");
+        printf("\n");
+    }
+    cc_release_result_free(&res);
+    return code;
+}
+
+static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_domains_result res;
+    if (cc_analyze_domains(r, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = CC_EXIT_OK;
+    if (o->json) {
+        cc_json j;
+        json_head(&j, o, in);
+        json_stat(&j, "left_portion", res.portion_stat);
+        json_array(&j, "left_portion_per_sample", res.portion, (size_t)res.n_samples);
+        cc_json_key(&j, "sorted");
+        cc_json_long(&j, res.n_sorted);
+        cc_json_key(&j, "histogram");
+        cc_json_begin_array(&j);
+        for (int b = 0; b < 10; b++)
+            cc_json_long(&j, res.histogram[b]);
+        cc_json_end_array(&j);
+        code = json_tail(&j);
+    } else {
+        printf("%s: portion of cells in the left-polarity domain at the end, %ld sample(s)\n",
+               in->model_name, res.n_samples);
+        printf("  %-28s", "left portion (mean ± SD)");
+        print_pm(res.portion_stat.mean, res.portion_stat.sd);
+        printf("\n  %-28s%12ld of %ld\n", "one domain wall (sorted)", res.n_sorted, res.n_samples);
+        if (res.n_samples <= 10) {
+            for (long k = 0; k < res.n_samples; k++)
+                printf("  sample %-20ld%12.4g%s\n", k, res.portion[k],
+                       res.sorted[k] ? "" : "  (not sorted)");
+        } else {
+            printf("  histogram:\n");
+            for (int b = 0; b < 10; b++)
+                printf("    [%.1f, %.1f%c %6ld\n", b / 10.0, (b + 1) / 10.0, b == 9 ? ']' : ')',
+                       res.histogram[b]);
+        }
+    }
+    cc_domains_result_free(&res);
+    return code;
+}
+
+int cc_cli_analyze(int argc, char **argv)
+{
+    analyze_options o;
+    int code = parse(argc, argv, &o);
+    if (code) return code;
+    static const char *const kinds[] = {"speed", "com", "traction-profile", "release-wave",
+                                        "domains"};
+    int kind = -1;
+    for (int k = 0; k < 5; k++)
+        if (!strcmp(o.what, kinds[k])) kind = k;
+    if (kind < 0) {
+        fprintf(stderr,
+                "cellclutch analyze: unknown --what '%s'; expected one of speed, com, "
+                "traction-profile, release-wave, domains\n",
+                o.what);
+        return CC_EXIT_USAGE;
+    }
+    cc_error err = {{0}};
+    cc_h5r *r = cc_h5r_open(o.path, &err);
+    if (!r) {
+        fprintf(stderr, "cellclutch analyze: %s\n", err.message);
+        return CC_EXIT_FAILURE;
+    }
+    switch (kind) {
+    case 0:
+        code = do_speed(r, &o, &err);
+        break;
+    case 1:
+        code = do_com(r, &o, &err);
+        break;
+    case 2:
+        code = do_traction(r, &o, &err);
+        break;
+    case 3:
+        code = do_release(r, &o, &err);
+        break;
+    default:
+        code = do_domains(r, &o, &err);
+        break;
+    }
+    if (code == CC_EXIT_FAILURE && err.message[0])
+        fprintf(stderr, "cellclutch analyze: %s\n", err.message);
+    cc_h5r_close(r);
+    return code;
+}

@@ -1,0 +1,74 @@
+/* Reading a cellclutch HDF5 output file (layout in README "Output") back
+ * with the HDF5 C API, for `plot` and `analyze`: the root attributes, the
+ * parameters, the mechanisms' plugin parameters, and one sample at a time
+ * (frames, per-cell rows, springs and events as flat arrays). A group the
+ * run did not record (output.observables) reads as zero rows. */
+#ifndef CC_H5_READ_H
+#define CC_H5_READ_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "cellclutch/error.h"
+
+typedef struct cc_h5r cc_h5r;
+
+typedef struct cc_h5r_info {
+    char model_name[128];
+    double dt;         /* min */
+    long steps;        /* per sample */
+    long record_every; /* steps between recorded frames */
+    long n_cells;      /* initial cells */
+    long samples;      /* samples written */
+    char boundary[64]; /* plugin names of the mechanisms */
+    char substrate[64];
+    char speed_load[64];
+    char cil[64];
+    char division[64];
+} cc_h5r_info;
+
+/* One sample. Frame f's cells are rows cell_offset[f] ... cell_offset[f+1]-1
+ * (left to right), its springs spring_offset[f] ... spring_offset[f+1]-1. */
+typedef struct cc_h5r_sample {
+    long index;
+    size_t n_frames;
+    int64_t *step;
+    double *time;
+    int64_t *cell_offset;   /* n_frames + 1 */
+    int64_t *spring_offset; /* n_frames + 1 */
+    size_t n_rows;
+    int64_t *id, *parent;
+    double *x, *half_length, *tension, *traction, *head_force;
+    int *polarity, *attached;
+    size_t n_spring_rows;
+    double *spring_tension;
+    size_t n_events;
+    int64_t *ev_step, *ev_cell, *ev_other;
+    double *ev_time;
+    int *ev_kind;
+} cc_h5r_sample;
+
+/* Open path read-only; refuses a file whose root attribute complete != 1. */
+cc_h5r *cc_h5r_open(const char *path, cc_error *err);
+void cc_h5r_close(cc_h5r *r);
+const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r);
+
+/* A numeric attribute of /parameters (e.g. "L0", "T_s"); returns 0, or -1
+ * when it is absent. */
+int cc_h5r_param(const cc_h5r *r, const char *name, double *value);
+/* A numeric attribute of /parameters/mechanisms/KIND (e.g. "boundary",
+ * "release_step"); 0, or -1 when absent. */
+int cc_h5r_mechanism_param(const cc_h5r *r, const char *kind, const char *name, double *value);
+
+/* Read sample `index` (0-based, < info.samples) into s; on failure s is
+ * left empty and err says why. */
+int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err);
+void cc_h5r_sample_free(cc_h5r_sample *s);
+
+/* Number of cells in frame f. */
+static inline size_t cc_h5r_frame_cells(const cc_h5r_sample *s, size_t f)
+{
+    return (size_t)(s->cell_offset[f + 1] - s->cell_offset[f]);
+}
+
+#endif
