@@ -297,7 +297,8 @@ static int do_release(cc_h5r *r, const analyze_options *o, cc_error *err)
         printf("  mean activation time after release (min), cell 0 ... %zu:\n   ",
                res.n_cells ? res.n_cells - 1 : 0);
         for (size_t i = 0; i < res.n_cells; i++)
-            printf(" %.3g%s", res.activation_mean[i], (i + 1) % 10 == 0 ? "\n   " : "");
+            printf(" %.3g%s", res.activation_mean[i],
+                   (i + 1) % 10 == 0 && i + 1 < res.n_cells ? "\n   " : "");
         printf("\n");
     }
     cc_release_result_free(&res);
