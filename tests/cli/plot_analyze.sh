@@ -1,0 +1,53 @@
+# `plot` and `analyze` from the command line on a short run: default picture
+# name beside the HDF5 file, -o with each format, every analysis in table
+# and JSON form, and exit status 2 on bad input.
+# usage: bash plot_analyze.sh PATH_TO_cellclutch SOURCE_DIR
+set -eu
+exe=$1
+src=$2
+dir=$(mktemp -d "${TMPDIR:-/tmp}/cc-plot-XXXXXX")
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$exe" run "$src/models/single_cell.yaml" --set run.steps=1500 --samples 2 -o "$dir/one.h5" --quiet
+"$exe" run "$src/models/fig4bc_release.yaml" --set run.steps=2600 --set cells.count=10 \
+    -o "$dir/wave.h5" --quiet
+
+for kind in polarity half-length tension traction spring-tension com; do
+    "$exe" plot "$dir/wave.h5" --what "$kind" >/dev/null || fail "plot $kind"
+    [ -s "$dir/wave-$kind.png" ] || fail "no $dir/wave-$kind.png"
+    head -c 4 "$dir/wave-$kind.png" | od -An -c | grep -q 'P   N   G' || fail "$kind: not PNG"
+done
+"$exe" plot "$dir/one.h5" --what com -o "$dir/com.svg" >/dev/null
+head -c 5 "$dir/com.svg" | grep -q '<?xml' || fail "com.svg"
+"$exe" plot "$dir/one.h5" --what tension --sample 1 -o "$dir/t.pdf" >/dev/null
+head -c 5 "$dir/t.pdf" | grep -q '%PDF-' || fail "t.pdf"
+"$exe" plot "$dir/one.h5" --what tension --sample 1 | grep -q "one-tension-s1.png" || fail "-s1 name"
+
+"$exe" analyze "$dir/one.h5" --what speed | grep -q "v1 (um/min)" || fail "speed table"
+"$exe" analyze "$dir/one.h5" --what speed --json | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert d["n_samples"] == 2 and d["v1"]["n"] == 2 and d["v1"]["mean"] > 0, d
+assert d["t_cycle"]["mean"] > 0, d
+' || fail "speed json"
+for kind in com traction-profile domains; do
+    "$exe" analyze "$dir/wave.h5" --what "$kind" >/dev/null || fail "analyze $kind"
+    "$exe" analyze "$dir/wave.h5" --what "$kind" --json | python3 -c 'import json,sys; json.load(sys.stdin)' \
+        || fail "analyze $kind --json"
+done
+"$exe" analyze "$dir/wave.h5" --what release-wave --v1 8 --json | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert abs(d["release_time"] - 20.0) < 1e-9, d
+assert d["speed"]["mean"] > 0 and d["better_theory"] > 0, d
+' || fail "release-wave json"
+
+set +e
+"$exe" plot "$dir/one.h5" --what velocity 2>/dev/null; [ $? -eq 2 ] || fail "unknown kind: want 2"
+"$exe" plot "$dir/one.h5" --what tension -o "$dir/x.gif" 2>/dev/null; [ $? -eq 2 ] || fail "gif: want 2"
+"$exe" plot "$dir/one.h5" --what tension --sample 5 2>/dev/null; [ $? -eq 2 ] || fail "sample: want 2"
+"$exe" analyze "$dir/one.h5" 2>/dev/null; [ $? -eq 2 ] || fail "no --what: want 2"
+"$exe" analyze "$dir/none.h5" --what speed 2>/dev/null; [ $? -eq 1 ] || fail "missing file: want 1"
+"$exe" analyze "$dir/one.h5" --what release-wave 2>/dev/null; [ $? -eq 1 ] || fail "no release: want 1"
+echo ok
