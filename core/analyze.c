@@ -338,7 +338,7 @@ int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *
     out->speed = nan_array(ns);
     out->speed_left = nan_array(ns);
     out->speed_right = nan_array(ns);
-    double *act = NULL, *act_sum = NULL, *dist = NULL;
+    double *act = NULL, *act_sum = NULL;
     long *act_count = NULL;
     int rc = -1;
     if (!out->speed || !out->speed_left || !out->speed_right) {
@@ -384,11 +384,9 @@ int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *
             }
         }
         free(act);
-        free(dist);
         act = nan_array((size_t)max_id + 1); /* by id */
-        dist = nan_array(n0);
         double *act_cell = nan_array(n0);
-        if (!act || !dist || !act_cell) {
+        if (!act || !act_cell) {
             free(act_cell);
             cc_h5r_sample_free(&s);
             cc_error_set(err, "out of memory");
@@ -404,7 +402,14 @@ int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *
             }
         }
         size_t half = n0 / 2;
-        double tl[half ? half : 1], dl[half ? half : 1], tr[half ? half : 1], dr[half ? half : 1];
+        double *fit = malloc(4 * (half ? half : 1) * sizeof *fit);
+        if (!fit) {
+            free(act_cell);
+            cc_h5r_sample_free(&s);
+            cc_error_set(err, "out of memory");
+            goto done;
+        }
+        double *tl = fit, *dl = fit + half, *tr = fit + 2 * half, *dr = fit + 3 * half;
         for (size_t i = 0; i < n0; i++)
             act_cell[i] = s.id[i] >= 0 ? act[s.id[i]] : NAN;
         for (size_t i = 0; i < half; i++) {
@@ -415,6 +420,7 @@ int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *
         }
         out->speed_left[smp] = slope(tl, dl, half);
         out->speed_right[smp] = slope(tr, dr, half);
+        free(fit);
         double both[2] = {out->speed_left[smp], out->speed_right[smp]};
         out->speed[smp] = cc_stat_of(both, 2).mean;
         for (size_t i = 0; i < n0 && i < out->n_cells; i++) {
@@ -444,7 +450,6 @@ int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *
     rc = 0;
 done:
     free(act);
-    free(dist);
     free(act_sum);
     free(act_count);
     if (rc != 0) cc_release_result_free(out);
