@@ -31,7 +31,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo) # `plot` only
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)           # `plot` only
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig) # comes with libcairo2-dev
 if(CELLCLUTCH_TESTS)
   pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 endif()
@@ -98,7 +99,7 @@ target_include_directories(cellclutch_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${
 target_compile_definitions(cellclutch_core PRIVATE
   CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
   CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}")
-target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 PkgConfig::CAIRO ${CMAKE_DL_LIBS} m)
+target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 PkgConfig::CAIRO PkgConfig::FONTCONFIG ${CMAKE_DL_LIBS} m)
 
 add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/main.c)
 target_link_libraries(cellclutch PRIVATE cellclutch_core)

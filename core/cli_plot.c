@@ -100,6 +100,7 @@ int cc_cli_plot(int argc, char **argv)
     }
     int rc = cc_plot_figure(r, what, sample, out, &err);
     cc_h5r_close(r);
+    cc_plot_release_caches();
     if (rc != 0) {
         fprintf(stderr, "cellclutch plot: %s\n", err.message);
         return CC_EXIT_FAILURE;

@@ -71,6 +71,11 @@ void cc_plot_colorbar(cc_plot *p, double x, double y, double w, double h, cc_cma
 /* A legend row: a filled swatch and its text. */
 void cc_plot_swatch(cc_plot *p, double x, double y, const double rgb[3], const char *text);
 
+/* Release cairo's and fontconfig's caches (fonts); call when no cairo
+ * object is alive, e.g. at the end of a command, so leak checkers see only
+ * our own allocations. */
+void cc_plot_release_caches(void);
+
 /* The figures (plot_kymo.c). `what` is one of polarity, half-length,
  * tension, traction, spring-tension (a kymograph of sample `sample`) or com
  * (every sample). */

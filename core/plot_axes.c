@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include <cairo-pdf.h>
+#include <fontconfig/fontconfig.h>
 #include <cairo-svg.h>
 
 #define CC_PLOT_FONT "DejaVu Sans"
@@ -104,6 +105,12 @@ void cc_plot_text(cc_plot *p, double x, double y, double size, double ha, double
     cairo_move_to(cr, -ha * te.x_advance, dy);
     cairo_show_text(cr, text);
     cairo_restore(cr);
+}
+
+void cc_plot_release_caches(void)
+{
+    cairo_debug_reset_static_data();
+    FcFini();
 }
 
 double cc_plot_tick_step(double lo, double hi, int target)

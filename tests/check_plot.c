@@ -96,6 +96,7 @@ START_TEST(test_every_kind_every_format)
         }
     cc_h5r_close(r);
     unlink(h5_path);
+    cc_plot_release_caches();
 }
 END_TEST
 
