@@ -31,5 +31,7 @@ int cc_cli_check(int argc, char **argv);
 int cc_cli_plugins(int argc, char **argv);
 int cc_cli_plugin_check(int argc, char **argv);
 int cc_cli_new_plugin(int argc, char **argv);
+int cc_cli_plot(int argc, char **argv);    /* cli_plot.c */
+int cc_cli_analyze(int argc, char **argv); /* cli_analyze.c */
 
 #endif

@@ -15,6 +15,10 @@ static const char usage[] =
     "  plugins [KIND] [--markdown]             list plugins with their parameters\n"
     "  new-plugin KIND NAME [DIR]              write DIR/NAME.c, a starting plugin file\n"
     "  plugin-check PATH.so [--set KEY=VALUE]...  run the conformance checks on a plugin\n"
+    "  plot OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
+    "        kymograph (polarity, half-length, tension, traction, spring-tension) or com\n"
+    "  analyze OUT.h5 --what KIND [--json]\n"
+    "        speed, com, traction-profile, release-wave or domains\n"
     "  --version, --help\n"
     "\n"
     "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";
@@ -44,6 +48,10 @@ int main(int argc, char **argv)
         return cc_cli_new_plugin(argc - 2, argv + 2);
     if (!strcmp(cmd, "plugin-check"))
         return cc_cli_plugin_check(argc - 2, argv + 2);
+    if (!strcmp(cmd, "plot"))
+        return cc_cli_plot(argc - 2, argv + 2);
+    if (!strcmp(cmd, "analyze"))
+        return cc_cli_analyze(argc - 2, argv + 2);
     fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
     return CC_EXIT_USAGE;
 }
