@@ -7,6 +7,7 @@ project(cellclutch VERSION 0.1.0 LANGUAGES C)
 option(CELLCLUTCH_WERROR "Treat warnings as errors" OFF)
 option(CELLCLUTCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CELLCLUTCH_TESTS "Build the tests" ON)
+option(CELLCLUTCH_OPENMP "Run samples in parallel with OpenMP (when the compiler has it)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -98,6 +99,15 @@ target_compile_definitions(cellclutch_core PRIVATE
   CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
   CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}")
 target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 ${CMAKE_DL_LIBS} m)
+# Parallel samples (core/ensemble.c); without OpenMP everything runs on one thread.
+if(CELLCLUTCH_OPENMP)
+  find_package(OpenMP COMPONENTS C)
+  if(OpenMP_C_FOUND)
+    target_link_libraries(cellclutch_core PUBLIC OpenMP::OpenMP_C)
+  else()
+    message(STATUS "OpenMP not found: samples run on one thread")
+  endif()
+endif()
 
 add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/main.c)
 target_link_libraries(cellclutch PRIVATE cellclutch_core)

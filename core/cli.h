@@ -20,14 +20,20 @@ typedef struct cc_cli_options {
     long samples;   /* <= 0: the model's */
     int check_invariants;
     int quiet;
+    int threads;             /* <= 0: every core */
+    long shard_index;        /* --shard I/N (sweep only); shard_count 0 when not given */
+    long shard_count;
 } cc_cli_options;
 
 /* Parse argv (after the subcommand) into o; returns 0, or CC_EXIT_USAGE with
- * a message printed. o->sets points into a new array the caller frees. */
+ * a message printed. o->sets points into a new array the caller frees.
+ * allow_run_options: 1 for run's options, 2 for sweep's (run's and --shard). */
 int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o);
 
 int cc_cli_run(int argc, char **argv);
 int cc_cli_check(int argc, char **argv);
 int cc_cli_plugins(int argc, char **argv);
+int cc_cli_sweep(int argc, char **argv);
+int cc_cli_merge(int argc, char **argv);
 
 #endif

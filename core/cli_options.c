@@ -67,6 +67,35 @@ int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o
         } else if (allow_run_options && !strcmp(a, "--summary")) {
             NEEDS_VALUE
             o->summary_path = value;
+        } else if (allow_run_options && !strcmp(a, "--threads")) {
+            NEEDS_VALUE
+            long long v;
+            if (parse_long(a, value, 0, &v))
+                return CC_EXIT_USAGE;
+            if (v > 4096) {
+                fprintf(stderr, "cellclutch: --threads %s: expected at most 4096 (0: every core)\n",
+                        value);
+                return CC_EXIT_USAGE;
+            }
+            o->threads = (int)v;
+        } else if (allow_run_options == 2 && !strcmp(a, "--shard")) {
+            NEEDS_VALUE
+            char *end;
+            errno = 0;
+            long si = strtol(value, &end, 10), n = 0;
+            if (errno == 0 && end != value && *end == '/' && end[1]) {
+                char *end2;
+                n = strtol(end + 1, &end2, 10);
+                if (errno || *end2) n = 0;
+            }
+            if (n < 1 || si < 0 || si >= n) {
+                fprintf(stderr,
+                        "cellclutch: --shard %s: expected I/N with 0 <= I < N (e.g. --shard 0/4)\n",
+                        value);
+                return CC_EXIT_USAGE;
+            }
+            o->shard_index = si;
+            o->shard_count = n;
         } else if (allow_run_options && !strcmp(a, "--check-invariants")) {
             o->check_invariants = 1;
         } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {

@@ -62,6 +62,7 @@ int cc_cli_run(int argc, char **argv)
         .samples = o.samples > 0 ? o.samples : m.samples,
         .check_invariants = o.check_invariants,
         .progress = !o.quiet && isatty(STDERR_FILENO),
+        .threads = o.threads,
         .summary_path = o.summary_path,
     };
     if (!o.no_output) {

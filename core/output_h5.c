@@ -8,6 +8,7 @@
  * be aborted. */
 #include "output_h5.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -91,7 +92,10 @@ struct cc_h5 {
     long n_samples;  /* samples ended */
     int sample_open; /* between begin_sample and end_sample */
     long sample;
-    char sample_path[32];
+    char sample_path[64];
+    long n_points;           /* sweep files: points added */
+    unsigned *point_obs;     /* observables of each point */
+    int sweep;
     hid_t sample_group;
     int have[COL_COUNT];
     cc_h5u_column col[COL_COUNT];
@@ -183,7 +187,7 @@ static int write_mechanisms(hid_t file, const cc_model *model, cc_error *err)
     return rc;
 }
 
-static int write_root(hid_t file, const cc_model *model, unsigned long long seed, cc_error *err)
+static int write_identity(hid_t file, const cc_model *model, cc_error *err)
 {
     int rc = cc_h5u_attr_string(file, "creator", "cellclutch", err);
     if (rc == 0) rc = cc_h5u_attr_string(file, "version", CELLCLUTCH_VERSION, err);
@@ -191,7 +195,14 @@ static int write_root(hid_t file, const cc_model *model, unsigned long long seed
     if (rc == 0) rc = cc_h5u_attr_string(file, "model_source", model->source, err);
     if (rc == 0) rc = cc_h5u_attr_string(file, "model_text", model->text, err);
     if (rc == 0) rc = cc_h5u_attr_string(file, "model_sets", model->sets, err);
-    if (rc == 0) rc = cc_h5u_attr_uint64(file, "seed", (uint64_t)seed, err);
+    return rc;
+}
+
+/* The attributes, parameters and (empty) samples group of one model's run,
+ * at the root of a plain file or in a sweep point's group. */
+static int write_run(hid_t file, const cc_model *model, unsigned long long seed, cc_error *err)
+{
+    int rc = cc_h5u_attr_uint64(file, "seed", (uint64_t)seed, err);
     if (rc == 0)
         rc = cc_h5u_attr_string(file, "detach_probability",
                                 model->probability == CC_PROBABILITY_EXACT ? "exact" : "linear",
@@ -204,9 +215,16 @@ static int write_root(hid_t file, const cc_model *model, unsigned long long seed
     if (rc == 0) rc = write_mechanisms(file, model, err);
     if (rc == 0) {
         hid_t g = H5Gcreate2(file, "samples", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        if (g < 0) return cc_h5u_fail(err, "cannot create group '/samples'");
+        if (g < 0) return cc_h5u_fail(err, "cannot create group 'samples'");
         H5Gclose(g);
     }
+    return rc;
+}
+
+static int write_root(hid_t file, const cc_model *model, unsigned long long seed, cc_error *err)
+{
+    int rc = write_identity(file, model, err);
+    if (rc == 0) rc = write_run(file, model, seed, err);
     return rc;
 }
 
@@ -214,6 +232,7 @@ static int write_root(hid_t file, const cc_model *model, unsigned long long seed
 
 static void free_handle(cc_h5 *h)
 {
+    free(h->point_obs);
     free(h->path);
     free(h->tmp_path);
     free(h);
@@ -233,7 +252,11 @@ static void close_quietly(cc_h5 *h)
     h->file = H5I_INVALID_HID;
 }
 
-cc_h5 *cc_h5_create(const char *path, const cc_model *model, unsigned long long seed, cc_error *err)
+static int usable(const cc_h5 *h, int need_sample, const char *what, cc_error *err);
+static int fail(cc_h5 *h);
+
+static cc_h5 *create(const char *path, const cc_model *model, unsigned long long seed, int sweep,
+                     cc_error *err)
 {
     if (!path || !model) {
         cc_error_set(err, "output: missing path or model");
@@ -261,11 +284,101 @@ cc_h5 *cc_h5_create(const char *path, const cc_model *model, unsigned long long 
         free_handle(h);
         return NULL;
     }
-    if (write_root(h->file, model, seed, err) != 0) {
+    h->sweep = sweep;
+    int rc;
+    if (sweep) {
+        rc = write_identity(h->file, model, err);
+        if (rc == 0) {
+            hid_t g = H5Gcreate2(h->file, "points", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            if (g < 0)
+                rc = cc_h5u_fail(err, "cannot create group '/points'");
+            else
+                H5Gclose(g);
+        }
+    } else {
+        rc = write_root(h->file, model, seed, err);
+    }
+    if (rc != 0) {
         cc_h5_abort(h);
         return NULL;
     }
     return h;
+}
+
+cc_h5 *cc_h5_create(const char *path, const cc_model *model, unsigned long long seed, cc_error *err)
+{
+    return create(path, model, seed, 0, err);
+}
+
+cc_h5 *cc_h5_create_sweep(const char *path, const cc_model *base, cc_error *err)
+{
+    return create(path, base, 0, 1, err);
+}
+
+/* A swept value as an attribute: an integer or real when the YAML text is a
+ * plain number, else the text. */
+static int write_value(hid_t g, const char *key, const char *text, cc_error *err)
+{
+    char *end;
+    errno = 0;
+    long long i = strtoll(text, &end, 10);
+    if (text[0] && !*end && errno == 0) return cc_h5u_attr_int64(g, key, (int64_t)i, err);
+    double d = strtod(text, &end);
+    if (text[0] && !*end && isfinite(d)) return cc_h5u_attr_double(g, key, d, err);
+    return cc_h5u_attr_string(g, key, text, err);
+}
+
+int cc_h5_add_point(cc_h5 *h, long point, const cc_model *model, unsigned long long seed,
+                    long samples, const char *const *keys, const char *const *values, size_t n,
+                    cc_error *err)
+{
+    if (usable(h, 0, "add_point", err) != 0) return -1;
+    if (!h->sweep) return cc_error_set(err, "output '%s': add_point on a plain run file", h->path);
+    if (point != h->n_points)
+        return cc_error_set(err, "output '%s': point %ld added after %ld points", h->path, point,
+                            h->n_points);
+    unsigned *obs = realloc(h->point_obs, (size_t)(point + 1) * sizeof *obs);
+    if (!obs) return cc_error_set(err, "output '%s': out of memory", h->path);
+    h->point_obs = obs;
+    obs[point] = model->observables;
+    char path[48];
+    snprintf(path, sizeof path, "/points/%06ld", point);
+    hid_t g = H5Gcreate2(h->file, path, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) {
+        cc_h5u_fail(err, "cannot create group '%s'", path);
+        return fail(h);
+    }
+    int rc = cc_h5u_attr_int64(g, "point", point, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(g, "samples", samples, err);
+    if (rc == 0) rc = write_run(g, model, seed, err);
+    /* The swept values: one attribute per key, and all of them as
+     * KEY=VALUE lines, the form --set takes. */
+    size_t len = 1;
+    for (size_t i = 0; i < n; i++)
+        len += strlen(keys[i]) + strlen(values[i]) + 2;
+    char *sweep = calloc(1, len);
+    if (!sweep && rc == 0) rc = cc_error_set(err, "output '%s': out of memory", h->path);
+    for (size_t i = 0; rc == 0 && i < n; i++) {
+        rc = write_value(g, keys[i], values[i], err);
+        if (i) strcat(sweep, "\n");
+        strcat(sweep, keys[i]);
+        strcat(sweep, "=");
+        strcat(sweep, values[i]);
+    }
+    if (rc == 0) rc = cc_h5u_attr_string(g, "sweep", sweep, err);
+    free(sweep);
+    H5Gclose(g);
+    if (rc != 0) return fail(h);
+    h->n_points++;
+    return 0;
+}
+
+int cc_h5_mark_shard(cc_h5 *h, long index, long count, cc_error *err)
+{
+    if (usable(h, 0, "mark_shard", err) != 0) return -1;
+    int rc = cc_h5u_attr_int64(h->file, "shard_index", index, err);
+    if (rc == 0) rc = cc_h5u_attr_int64(h->file, "shard_count", count, err);
+    return rc == 0 ? 0 : fail(h);
 }
 
 /* Refuse use of a NULL or broken handle, or (need_sample) one with no open
@@ -321,7 +434,7 @@ static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
     return 0;
 }
 
-int cc_h5_begin_sample(cc_h5 *h, long sample, cc_error *err)
+static int begin(cc_h5 *h, long point, long sample, cc_error *err)
 {
     if (usable(h, 0, "begin_sample", err) != 0) return -1;
     if (h->sample_open)
@@ -329,7 +442,20 @@ int cc_h5_begin_sample(cc_h5 *h, long sample, cc_error *err)
                             h->path, sample, h->sample);
     if (sample < 0)
         return cc_error_set(err, "output '%s': sample index %ld is negative", h->path, sample);
-    snprintf(h->sample_path, sizeof h->sample_path, "/samples/%06ld", sample);
+    if (h->sweep && (point < 0 || point >= h->n_points))
+        return cc_error_set(err, "output '%s': sample of point %ld, which was not added", h->path,
+                            point);
+    if (h->sweep != (point >= 0))
+        return cc_error_set(err, "output '%s': %s", h->path,
+                            h->sweep ? "a sweep file needs the point of each sample"
+                                     : "a plain run file has no points");
+    if (h->sweep) {
+        h->observables = h->point_obs[point];
+        snprintf(h->sample_path, sizeof h->sample_path, "/points/%06ld/samples/%06ld", point,
+                 sample);
+    } else {
+        snprintf(h->sample_path, sizeof h->sample_path, "/samples/%06ld", sample);
+    }
     htri_t exists = H5Lexists(h->file, h->sample_path, H5P_DEFAULT);
     if (exists < 0) return cc_h5u_fail(err, "cannot look up '%s'", h->sample_path);
     if (exists > 0)
@@ -350,6 +476,16 @@ int cc_h5_begin_sample(cc_h5 *h, long sample, cc_error *err)
     for (int g = 0; g < GROUP_COUNT; g++)
         if (groups[g] >= 0) H5Gclose(groups[g]);
     return rc == 0 ? 0 : fail(h);
+}
+
+int cc_h5_begin_sample(cc_h5 *h, long sample, cc_error *err)
+{
+    return begin(h, -1, sample, err);
+}
+
+int cc_h5_begin_point_sample(cc_h5 *h, long point, long sample, cc_error *err)
+{
+    return begin(h, point, sample, err);
 }
 
 int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
@@ -463,6 +599,7 @@ int cc_h5_commit(cc_h5 *h, cc_error *err)
         return -1;
     }
     int rc = cc_h5u_attr_int64(h->file, "samples", h->n_samples, err);
+    if (rc == 0 && h->sweep) rc = cc_h5u_attr_int64(h->file, "points", h->n_points, err);
     if (rc == 0 && H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
         rc = cc_h5u_fail(err, "cannot flush '%s'", h->tmp_path);
     if (rc == 0) rc = cc_h5u_attr_int(h->file, "complete", 1, err);

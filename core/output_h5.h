@@ -19,6 +19,20 @@ int cc_h5_begin_sample(cc_h5 *h, long sample, cc_error *err);
 int cc_h5_frame(cc_h5 *h, const cc_frame *frame, cc_error *err);
 int cc_h5_event(cc_h5 *h, const cc_event *event, cc_error *err);
 int cc_h5_end_sample(cc_h5 *h, const cc_sample_summary *summary, cc_error *err);
+/* A sweep file: the base model's text and identity at the root, one group
+ * /points/NNNNNN per point (cc_h5_add_point) holding that point's run
+ * attributes, parameters, swept values and samples. */
+cc_h5 *cc_h5_create_sweep(const char *path, const cc_model *base, cc_error *err);
+/* Add point `point` (in increasing order) for `model`; `keys`/`values` are
+ * the swept keys and their values as YAML text (numbers become numeric
+ * attributes). `samples` is the number of samples the point has in all. */
+int cc_h5_add_point(cc_h5 *h, long point, const cc_model *model, unsigned long long seed,
+                    long samples, const char *const *keys, const char *const *values, size_t n,
+                    cc_error *err);
+/* begin_sample for a sample of a point added before. */
+int cc_h5_begin_point_sample(cc_h5 *h, long point, long sample, cc_error *err);
+/* Mark the file as shard `index` of `count` (root attributes). */
+int cc_h5_mark_shard(cc_h5 *h, long index, long count, cc_error *err);
 /* Flush, close and rename to the final path; frees h in every case. */
 int cc_h5_commit(cc_h5 *h, cc_error *err);
 /* Close and delete the temporary file; frees h. */

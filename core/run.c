@@ -1,7 +1,8 @@
-/* The run: every sample in turn, each with its own stream from (seed,
- * sample), frames recorded every `record_every` steps (and the initial
- * state), events as they happen, then the HDF5 file committed and the JSON
- * summary written. */
+/* The run: every sample, each with its own stream from (seed, sample), run
+ * on as many threads as asked (ensemble.c writes them in sample order);
+ * frames recorded every `record_every` steps (and the initial state),
+ * events as they happen, then the HDF5 file committed and the JSON summary
+ * written. */
 #include "run.h"
 
 #include <stdio.h>
@@ -20,57 +21,51 @@ static double now_seconds(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void draw_progress(long done_steps, long total_steps, double started)
+static int record_frame(cc_h5 *h5, cc_sample_buffer *buf, const cc_frame *f, cc_error *err)
 {
-    double elapsed = now_seconds() - started;
-    double frac = total_steps ? (double)done_steps / (double)total_steps : 1.0;
-    double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-    int width = 30, filled = (int)(frac * width);
-    char bar[31];
-    for (int i = 0; i < width; i++)
-        bar[i] = i < filled ? '#' : '.';
-    bar[width] = '\0';
-    fprintf(stderr, "\r[%s] %5.1f%%  eta %6.1fs ", bar, 100.0 * frac, eta);
-    fflush(stderr);
+    return h5 ? cc_h5_frame(h5, f, err) : cc_sbuf_frame(buf, f, err);
 }
 
-static int run_sample(const cc_model *m, const cc_run_options *o, long sample, cc_h5 *h5,
-                      cc_sample_summary *summary, long *done_steps, long total_steps,
-                      double started, cc_error *err)
+static int record_event(cc_h5 *h5, cc_sample_buffer *buf, const cc_event *e, cc_error *err)
 {
-    cc_sim *sim = cc_sim_create(m, o->seed, sample, o->check_invariants, err);
+    return h5 ? cc_h5_event(h5, e, err) : cc_sbuf_event(buf, e, err);
+}
+
+int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int check_invariants,
+                  cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
+                  cc_sample_summary *summary, cc_error *err)
+{
+    cc_sim *sim = cc_sim_create(m, seed, sample, check_invariants, err);
     if (!sim)
         return -1;
     int status = 0;
     cc_frame frame;
-    int record_cells = h5 && (m->observables & (CC_OBS_CELLS | CC_OBS_SPRINGS));
-    int record_events = h5 && (m->observables & CC_OBS_EVENTS);
-    if (h5) {
-        status = cc_h5_begin_sample(h5, sample, err);
-        if (status == 0 && record_cells) {
-            cc_sim_frame(sim, &frame);
-            status = cc_h5_frame(h5, &frame, err);
-        }
+    int recording = h5 || buf;
+    int record_cells = recording && (m->observables & (CC_OBS_CELLS | CC_OBS_SPRINGS));
+    int record_events = recording && (m->observables & CC_OBS_EVENTS);
+    if (record_cells) {
+        cc_sim_frame(sim, &frame);
+        status = record_frame(h5, buf, &frame, err);
     }
-    long progress_every = total_steps / 200 + 1;
+    long unreported = 0;
     for (long step = 0; status == 0 && step < m->steps; step++) {
         status = cc_sim_step(sim, err);
         if (status != 0)
             break;
         for (size_t e = 0; record_events && status == 0 && e < sim->n_events; e++)
-            status = cc_h5_event(h5, &sim->events[e], err);
+            status = record_event(h5, buf, &sim->events[e], err);
         if (status == 0 && record_cells && sim->step % m->record_every == 0) {
             cc_sim_frame(sim, &frame);
-            status = cc_h5_frame(h5, &frame, err);
+            status = record_frame(h5, buf, &frame, err);
         }
-        ++*done_steps;
-        if (o->progress && *done_steps % progress_every == 0)
-            draw_progress(*done_steps, total_steps, started);
+        if (++unreported == 64) {
+            cc_progress_steps(prog, unreported);
+            unreported = 0;
+        }
     }
+    cc_progress_steps(prog, unreported);
     if (status == 0) {
         cc_sim_summary(sim, summary);
-        if (h5)
-            status = cc_h5_end_sample(h5, summary, err);
     } else {
         /* say which sample failed */
         cc_error inner = *err;
@@ -91,21 +86,30 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
         free(samples);
         return -1;
     }
-    double started = now_seconds();
-    long done = 0, total = m->steps * o->samples;
-    for (long s = 0; s < o->samples; s++) {
-        if (run_sample(m, o, s, h5, &samples[s], &done, total, started, err) != 0) {
-            if (o->progress)
-                fputc('\n', stderr);
-            if (h5)
-                cc_h5_abort(h5);
-            free(samples);
-            return -1;
-        }
+    cc_job *jobs = calloc((size_t)o->samples, sizeof *jobs);
+    if (!jobs) {
+        if (h5)
+            cc_h5_abort(h5);
+        free(samples);
+        return cc_error_set(err, "out of memory for %ld samples", o->samples);
     }
-    if (o->progress) {
-        draw_progress(total, total, started);
-        fputc('\n', stderr);
+    for (long s = 0; s < o->samples; s++)
+        jobs[s] = (cc_job){.model = m, .seed = o->seed, .point = 0, .sample = s};
+    cc_ensemble ens = {.jobs = jobs,
+                       .n_jobs = (size_t)o->samples,
+                       .threads = o->threads,
+                       .check_invariants = o->check_invariants,
+                       .progress = o->progress,
+                       .h5 = h5};
+    double started = now_seconds();
+    long total = m->steps * o->samples;
+    int rc = cc_ensemble_run(&ens, samples, err);
+    free(jobs);
+    if (rc != 0) {
+        if (h5)
+            cc_h5_abort(h5);
+        free(samples);
+        return -1;
     }
     double wall = now_seconds() - started;
     if (h5 && cc_h5_commit(h5, err) != 0) {

@@ -1,0 +1,53 @@
+/* Running many samples (of one model, or of every point of a sweep) on
+ * several threads with output that does not depend on the thread count.
+ *
+ * A job is one (point, sample). Each worker simulates a job into its own
+ * sample buffer; buffers are committed to the HDF5 file strictly in job
+ * order by whichever worker finds the next one ready, one writer at a time.
+ * A job is only started while fewer than 2 x threads jobs are unwritten, so
+ * memory holds at most that many sample records however long the run. With
+ * one thread (or a build without OpenMP) samples stream straight into the
+ * file. Each sample's stream depends only on (seed, sample), so the file and
+ * summaries are the same for any thread count. */
+#ifndef CC_ENSEMBLE_H
+#define CC_ENSEMBLE_H
+
+#include <stddef.h>
+
+#include "cellclutch/error.h"
+#include "model.h"
+#include "output_h5.h"
+#include "record.h"
+
+typedef struct cc_job {
+    const cc_model *model;
+    unsigned long long seed;
+    long point;  /* index of the sweep point (0 for a plain run) */
+    long sample; /* sample index within the point */
+} cc_job;
+
+typedef struct cc_ensemble {
+    const cc_job *jobs; /* in the order they are written */
+    size_t n_jobs;
+    int threads; /* <= 0: every core */
+    int check_invariants;
+    int progress;  /* draw a progress line on stderr */
+    long n_points; /* > 0: sweep layout (samples under /points/P) and points in the progress line */
+    cc_h5 *h5;     /* NULL: nothing is recorded */
+} cc_ensemble;
+
+/* Progress of a run: steps, samples and points done, drawn on stderr with an
+ * estimate of the time left, at most ten times a second, from any thread. */
+typedef struct cc_progress cc_progress;
+void cc_progress_steps(cc_progress *p, long steps);
+
+/* The number of threads `requested` means here (<= 0: every core; 1 without
+ * OpenMP). */
+int cc_ensemble_threads(int requested);
+
+/* Run every job; summaries (n_jobs entries) receive each job's scalars in
+ * job order. Returns 0, or -1 with a message naming the failing sample (the
+ * HDF5 handle is then only fit to be aborted). */
+int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error *err);
+
+#endif
