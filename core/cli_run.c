@@ -10,6 +10,7 @@
 #include "model.h"
 #include "plugin_registry.h"
 #include "run.h"
+#include "sweep.h"
 
 /* Load the model named by o (or the embedded default); prints diagnostics.
  * Returns 0 or the exit code. */
@@ -56,6 +57,18 @@ int cc_cli_run(int argc, char **argv)
         free(o.sets);
         return code;
     }
+    /* A sweep: block is for `cellclutch sweep`; run runs the base model. */
+    cc_sweep sw;
+    cc_diag sd = {0};
+    int sweep_ok = cc_sweep_read(&sw, m.source, m.text, o.sets, o.n_sets, &sd) == 0;
+    if (!sweep_ok || sw.present)
+        fprintf(stderr,
+                "%s: warning: the sweep: block (%zu point%s) is ignored by run, which runs the "
+                "model without it; use `cellclutch sweep %s` to run every point\n",
+                m.source, sweep_ok ? sw.n_points : 0, sweep_ok && sw.n_points == 1 ? "" : "s",
+                m.source);
+    cc_sweep_free(&sw);
+    cc_diag_free(&sd);
     char default_path[4096];
     cc_run_options ro = {
         .seed = o.seed >= 0 ? (unsigned long long)o.seed : m.seed,

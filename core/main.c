@@ -9,8 +9,14 @@ static const char usage[] =
     "usage: cellclutch COMMAND [ARGS]\n"
     "\n"
     "  run [MODEL.yaml] [--set KEY=VALUE]... [--seed N] [--samples N]\n"
-    "      [-o OUT.h5 | --no-output] [--summary OUT.json] [--check-invariants] [--quiet]\n"
-    "        run a model (without MODEL: the embedded 50-cell default)\n"
+    "      [--threads N] [-o OUT.h5 | --no-output] [--summary OUT.json] [--check-invariants]\n"
+    "      [--quiet]\n"
+    "        run a model (without MODEL: the embedded 50-cell default); samples run\n"
+    "        in parallel on N threads (default: every core)\n"
+    "  sweep MODEL.yaml [same options] [--shard I/N]\n"
+    "        run every point of the model's sweep: block (or shard I of N of them)\n"
+    "  merge OUT.h5 SHARD.h5... [--summary OUT.json]\n"
+    "        combine the shards of a sweep into the file one run would have written\n"
     "  check MODEL.yaml [--set KEY=VALUE]...   validate a model, run nothing\n"
     "  plugins [KIND]                          list plugins with their parameters\n"
     "  --version, --help\n"
@@ -34,6 +40,10 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return cc_cli_run(argc - 2, argv + 2);
+    if (!strcmp(cmd, "sweep"))
+        return cc_cli_sweep(argc - 2, argv + 2);
+    if (!strcmp(cmd, "merge"))
+        return cc_cli_merge(argc - 2, argv + 2);
     if (!strcmp(cmd, "check"))
         return cc_cli_check(argc - 2, argv + 2);
     if (!strcmp(cmd, "plugins"))

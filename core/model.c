@@ -532,7 +532,8 @@ static void check_consistency(loader *ld, const cc_ynode *root)
 }
 
 static int load(cc_model *m, const char *source, const char *text, size_t len,
-                const char *const *sets, size_t n_sets, cc_plugin_registry *reg, cc_diag *diag)
+                const char *const *sets, size_t n_sets, const cc_model_override *overrides,
+                size_t n_overrides, cc_plugin_registry *reg, cc_diag *diag)
 {
     memset(m, 0, sizeof *m);
     m->source = dup_text(source);
@@ -568,6 +569,16 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
         if (i) strcat(m->sets, "\n");
         strcat(m->sets, sets[i]);
         cc_model_apply_set(&root, sets[i], labels[i], m->source, diag);
+    }
+    for (size_t i = 0; i < n_overrides; i++) {
+        const cc_model_override *o = &overrides[i];
+        cc_ynode *value = cc_ynode_clone(o->value);
+        if (!value) {
+            cc_diag_error(diag, m->source, 0, 0, "out of memory");
+            break;
+        }
+        cc_model_set_node(&root, o->key, strlen(o->key), value, o->key_node->origin,
+                          o->key_node->line, o->key_node->col, m->source, diag);
     }
 
     if (root && !cc_ynode_is_null(root) && root->type != CC_YNODE_MAP) {
@@ -610,7 +621,16 @@ int cc_model_load_text(cc_model *model, const char *source, const char *text,
                        const char *const *sets, size_t n_sets, cc_plugin_registry *reg,
                        cc_diag *diag)
 {
-    int rc = load(model, source, text, strlen(text), sets, n_sets, reg, diag);
+    return cc_model_load_text_with(model, source, text, sets, n_sets, NULL, 0, reg, diag);
+}
+
+int cc_model_load_text_with(cc_model *model, const char *source, const char *text,
+                            const char *const *sets, size_t n_sets,
+                            const cc_model_override *overrides, size_t n_overrides,
+                            cc_plugin_registry *reg, cc_diag *diag)
+{
+    int rc = load(model, source, text, strlen(text), sets, n_sets, overrides, n_overrides, reg,
+                  diag);
     if (rc != 0) cc_model_free(model);
     return rc;
 }
@@ -658,7 +678,7 @@ int cc_model_load_file(cc_model *model, const char *path, const char *const *set
         free(buf);
         return -1;
     }
-    int rc = load(model, path, buf, len, sets, n_sets, reg, diag);
+    int rc = load(model, path, buf, len, sets, n_sets, NULL, 0, reg, diag);
     free(buf);
     if (rc != 0) cc_model_free(model);
     return rc;

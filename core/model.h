@@ -70,6 +70,20 @@ int cc_model_load_file(cc_model *model, const char *path, const char *const *set
 int cc_model_load_text(cc_model *model, const char *source, const char *text,
                        const char *const *sets, size_t n_sets, cc_plugin_registry *reg,
                        cc_diag *diag);
+/* A value for a dotted key taken from a node of a parsed YAML tree (an
+ * entry of a sweep: block). It is applied after the --set overrides and
+ * validated like them; diagnostics point at the node's FILE:LINE:COL. */
+typedef struct cc_model_override {
+    const char *key;                  /* dotted path, e.g. "params.k" */
+    const struct cc_ynode *key_node;  /* where errors about the path point */
+    const struct cc_ynode *value;     /* copied into the model's tree */
+} cc_model_override;
+
+/* cc_model_load_text with overrides on top of the file and the sets. */
+int cc_model_load_text_with(cc_model *model, const char *source, const char *text,
+                            const char *const *sets, size_t n_sets,
+                            const cc_model_override *overrides, size_t n_overrides,
+                            cc_plugin_registry *reg, cc_diag *diag);
 /* The embedded default model's YAML (models/cluster50_random.yaml). */
 const char *cc_model_default_text(void);
 void cc_model_free(cc_model *model);

@@ -29,15 +29,24 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
     if (!value)
         return -1;
 
+    return cc_model_set_node(root, set, key_len, value, label, 1, LABEL_PREFIX_LEN + 1,
+                             file_origin, d);
+}
+
+int cc_model_set_node(cc_ynode **root, const char *set, size_t key_len, cc_ynode *value,
+                      const char *origin, long line, long col0, const char *file_origin,
+                      cc_diag *d)
+{
+    const char *eq = set + key_len;
     if (*root && (*root)->type != CC_YNODE_MAP && !cc_ynode_is_null(*root)) {
-        cc_diag_error(d, label, 1, LABEL_PREFIX_LEN + 1,
+        cc_diag_error(d, origin, line, col0,
                       "cannot apply: the model is %s, not a mapping", cc_ynode_describe(*root));
         cc_ynode_free(value);
         return -1;
     }
     if (!*root || cc_ynode_is_null(*root)) {
         cc_ynode_free(*root);
-        *root = cc_ynode_new(CC_YNODE_MAP, label, 1, LABEL_PREFIX_LEN + 1);
+        *root = cc_ynode_new(CC_YNODE_MAP, origin, line, col0);
         if (!*root) {
             cc_ynode_free(value);
             return -1;
@@ -54,9 +63,9 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
     for (;;) {
         const char *dot = memchr(seg, '.', (size_t)(eq - seg));
         size_t len = dot ? (size_t)(dot - seg) : (size_t)(eq - seg);
-        long col = LABEL_PREFIX_LEN + 1 + (long)(seg - set);
+        long col = col0 + (long)(seg - set);
         if (len == 0) {
-            cc_diag_error(d, label, 1, col, "empty key in the dotted path '%.*s'", (int)key_len,
+            cc_diag_error(d, origin, line, col, "empty key in the dotted path '%.*s'", (int)key_len,
                           set);
             cc_ynode_free(value);
             return -1;
@@ -91,7 +100,7 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
                         if (strcmp(map->keys[i]->value, "plugin") == 0 ||
                             map->keys[i]->origin != file_origin)
                             continue;
-                        cc_diag_warning(d, label, 1, value->col,
+                        cc_diag_warning(d, value->origin, value->line, value->col,
                                         "mechanisms.%.*s.plugin changes from '%s' to '%s': "
                                         "ignoring %s (line %ld of %s), given for '%s'",
                                         (int)kind_len, kind_seg, child->value, value->value,
@@ -104,7 +113,7 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
                 cc_ynode_free(map->items[at]);
                 map->items[at] = value;
             } else {
-                cc_ynode *key = cc_ynode_new_scalar(name, 1, label, 1, col);
+                cc_ynode *key = cc_ynode_new_scalar(name, 1, origin, line, col);
                 if (!key || cc_ynode_append(map, key, value) != 0) {
                     cc_ynode_free(key);
                     cc_ynode_free(value);
@@ -116,7 +125,7 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
             return 0;
         }
         if (!child || cc_ynode_is_null(child)) {
-            cc_ynode *fresh = cc_ynode_new(CC_YNODE_MAP, label, 1, col);
+            cc_ynode *fresh = cc_ynode_new(CC_YNODE_MAP, origin, line, col);
             if (!fresh) {
                 free(name);
                 cc_ynode_free(value);
@@ -126,7 +135,7 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
                 cc_ynode_free(map->items[at]);
                 map->items[at] = fresh;
             } else {
-                cc_ynode *key = cc_ynode_new_scalar(name, 1, label, 1, col);
+                cc_ynode *key = cc_ynode_new_scalar(name, 1, origin, line, col);
                 if (!key || cc_ynode_append(map, key, fresh) != 0) {
                     cc_ynode_free(key);
                     cc_ynode_free(fresh);
@@ -137,7 +146,7 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
             }
             child = fresh;
         } else if (child->type != CC_YNODE_MAP) {
-            cc_diag_error(d, label, 1, col,
+            cc_diag_error(d, origin, line, col,
                           "cannot set '%.*s': '%.*s' is %s (%s:%ld:%ld), not a mapping",
                           (int)key_len, set, (int)(seg + len - set), set,
                           cc_ynode_describe(child), child->origin, child->line, child->col);

@@ -101,11 +101,19 @@ static void write_sets(cc_json *j, const char *sets)
     cc_json_end_array(j);
 }
 
+static void write_sample_fields(cc_json *j, const cc_sample_summary *s);
+
 static void write_sample(cc_json *j, const cc_sample_summary *s)
+{
+    cc_json_begin_object(j);
+    write_sample_fields(j, s);
+    cc_json_end_object(j);
+}
+
+static void write_sample_fields(cc_json *j, const cc_sample_summary *s)
 {
     double v[STAT_COUNT];
     sample_stats(s, v);
-    cc_json_begin_object(j);
     cc_json_key(j, "sample");
     cc_json_long(j, s->sample);
     cc_json_key(j, "steps");
@@ -134,7 +142,6 @@ static void write_sample(cc_json *j, const cc_sample_summary *s)
     cc_json_double(j, s->first_flip_time);
     cc_json_key(j, "divisions");
     cc_json_long(j, s->divisions);
-    cc_json_end_object(j);
 }
 
 static void write_stats(cc_json *j, const char *key, const double *v)
@@ -146,6 +153,177 @@ static void write_stats(cc_json *j, const char *key, const double *v)
         cc_json_double(j, v[k]);
     }
     cc_json_end_object(j);
+}
+
+/* Open the temporary file of `path`; NULL with a message. */
+static FILE *open_temp(const char *path, char **tmp, cc_error *err)
+{
+    *tmp = cc_temp_name(path);
+    if (!*tmp) {
+        cc_error_set(err, "summary '%s': out of memory", path);
+        return NULL;
+    }
+    if (cc_temp_create(path, *tmp, err) != 0) {
+        free(*tmp);
+        *tmp = NULL;
+        return NULL;
+    }
+    FILE *f = fopen(*tmp, "w");
+    if (!f) {
+        int e = errno;
+        unlink(*tmp);
+        free(*tmp);
+        *tmp = NULL;
+        cc_error_set(err, "cannot open '%s' for writing: %s", path, strerror(e));
+    }
+    return f;
+}
+
+/* Close, and publish under `path` when everything was written. */
+static int close_temp(FILE *f, char *tmp, const char *path, const cc_json *j, cc_error *err)
+{
+    int failed = cc_json_failed(j);
+    int e = errno;
+    if (fclose(f) != 0 && !failed) {
+        failed = 1;
+        e = errno;
+    }
+    if (failed) {
+        unlink(tmp);
+        free(tmp);
+        return cc_error_set(err, "cannot write summary '%s': %s", path, strerror(e));
+    }
+    int rc = cc_temp_publish(tmp, path, err);
+    if (rc != 0) unlink(tmp);
+    free(tmp);
+    return rc;
+}
+
+/* A swept value: a JSON number when the YAML text is a plain number, true
+ * or false for a boolean, else the text as a string. */
+static void write_value(cc_json *j, const char *text)
+{
+    char *end;
+    errno = 0;
+    long long i = strtoll(text, &end, 10);
+    if (text[0] && !*end && errno == 0) {
+        cc_json_long(j, i);
+        return;
+    }
+    double d = strtod(text, &end);
+    if (text[0] && !*end && isfinite(d)) {
+        cc_json_double(j, d);
+        return;
+    }
+    cc_json_string(j, text);
+}
+
+static void write_counts(cc_json *j, const long *count)
+{
+    cc_json_key(j, "n");
+    cc_json_begin_object(j);
+    for (int k = 0; k < STAT_COUNT; k++) {
+        cc_json_key(j, stat_names[k]);
+        cc_json_long(j, count[k]);
+    }
+    cc_json_end_object(j);
+}
+
+int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_seconds,
+                           const char *const *keys, size_t n_keys,
+                           const cc_summary_point *points, size_t n_points, long shard_index,
+                           long shard_count, cc_error *err)
+{
+    if (!path || !base || (n_points > 0 && !points))
+        return cc_error_set(err, "summary: missing path, model or points");
+    char *tmp;
+    FILE *f = open_temp(path, &tmp, err);
+    if (!f) return -1;
+    cc_json j;
+    cc_json_init(&j, f);
+    cc_json_begin_object(&j);
+    cc_json_key(&j, "cellclutch_version");
+    cc_json_string(&j, CELLCLUTCH_VERSION);
+    cc_json_key(&j, "model");
+    cc_json_string(&j, base->name);
+    cc_json_key(&j, "source");
+    cc_json_string(&j, base->source);
+    cc_json_key(&j, "sets");
+    write_sets(&j, base->sets);
+    cc_json_key(&j, "wall_seconds");
+    cc_json_double(&j, wall_seconds);
+    cc_json_key(&j, "shard");
+    if (shard_count > 0) {
+        cc_json_begin_object(&j);
+        cc_json_key(&j, "index");
+        cc_json_long(&j, shard_index);
+        cc_json_key(&j, "count");
+        cc_json_long(&j, shard_count);
+        cc_json_end_object(&j);
+    } else {
+        cc_json_null(&j);
+    }
+    cc_json_key(&j, "keys");
+    cc_json_begin_array(&j);
+    for (size_t k = 0; k < n_keys; k++)
+        cc_json_string(&j, keys[k]);
+    cc_json_end_array(&j);
+    size_t total = 0;
+    for (size_t p = 0; p < n_points; p++)
+        total += points[p].n_samples;
+    cc_json_key(&j, "n_points");
+    cc_json_long(&j, (long long)n_points);
+    cc_json_key(&j, "n_samples");
+    cc_json_long(&j, (long long)total);
+    /* One row per (point, sample), flat so that it reads as a table. */
+    cc_json_key(&j, "samples");
+    cc_json_begin_array(&j);
+    for (size_t p = 0; p < n_points; p++)
+        for (size_t i = 0; i < points[p].n_samples; i++) {
+            cc_json_begin_object(&j);
+            cc_json_key(&j, "point");
+            cc_json_long(&j, points[p].point);
+            for (size_t k = 0; k < n_keys; k++) {
+                cc_json_key(&j, keys[k]);
+                write_value(&j, points[p].values[k]);
+            }
+            cc_json_key(&j, "seed");
+            cc_json_ulong(&j, points[p].seed);
+            write_sample_fields(&j, &points[p].samples[i]);
+            cc_json_end_object(&j);
+        }
+    cc_json_end_array(&j);
+    cc_json_key(&j, "points");
+    cc_json_begin_array(&j);
+    for (size_t p = 0; p < n_points; p++) {
+        const cc_summary_point *pt = &points[p];
+        double mean[STAT_COUNT], sem[STAT_COUNT];
+        long count[STAT_COUNT];
+        aggregate(pt->samples, pt->n_samples, mean, sem, count);
+        cc_json_begin_object(&j);
+        cc_json_key(&j, "point");
+        cc_json_long(&j, pt->point);
+        cc_json_key(&j, "values");
+        cc_json_begin_object(&j);
+        for (size_t k = 0; k < n_keys; k++) {
+            cc_json_key(&j, keys[k]);
+            write_value(&j, pt->values[k]);
+        }
+        cc_json_end_object(&j);
+        cc_json_key(&j, "seed");
+        cc_json_ulong(&j, pt->seed);
+        cc_json_key(&j, "samples_total");
+        cc_json_long(&j, pt->samples_total);
+        cc_json_key(&j, "n_samples");
+        cc_json_long(&j, (long long)pt->n_samples);
+        write_stats(&j, "mean", mean);
+        write_stats(&j, "sem", sem);
+        write_counts(&j, count);
+        cc_json_end_object(&j);
+    }
+    cc_json_end_array(&j);
+    cc_json_end_object(&j);
+    return close_temp(f, tmp, path, &j, err);
 }
 
 int cc_summary_write(const char *path, const cc_model *model, unsigned long long seed,

@@ -405,3 +405,86 @@ int cc_yaml_parse(const char *text, size_t len, const char *origin, long col_off
     yaml_parser_delete(&c.parser);
     return c.failed ? -1 : c.reported ? 1 : 0;
 }
+
+cc_ynode *cc_ynode_clone(const cc_ynode *node)
+{
+    if (!node)
+        return NULL;
+    cc_ynode *c = node->type == CC_YNODE_SCALAR
+                      ? cc_ynode_new_scalar(node->value ? node->value : "", node->plain,
+                                            node->origin, node->line, node->col)
+                      : cc_ynode_new(node->type, node->origin, node->line, node->col);
+    if (!c)
+        return NULL;
+    for (size_t i = 0; i < node->n; i++) {
+        cc_ynode *k = node->keys ? cc_ynode_clone(node->keys[i]) : NULL;
+        cc_ynode *v = cc_ynode_clone(node->items[i]);
+        if (!v || (node->keys && !k) || cc_ynode_append(c, k, v) != 0) {
+            cc_ynode_free(k);
+            cc_ynode_free(v);
+            cc_ynode_free(c);
+            return NULL;
+        }
+    }
+    return c;
+}
+
+static void flow_put(char *buf, size_t size, size_t *len, const char *s)
+{
+    size_t n = strlen(s);
+    if (*len + 1 >= size)
+        return;
+    if (n > size - 1 - *len)
+        n = size - 1 - *len;
+    memcpy(buf + *len, s, n);
+    *len += n;
+    buf[*len] = '\0';
+}
+
+static void flow_scalar(const cc_ynode *n, char *buf, size_t size, size_t *len)
+{
+    if (n->plain) {
+        flow_put(buf, size, len, n->value);
+        return;
+    }
+    flow_put(buf, size, len, "\"");
+    for (const char *p = n->value; *p; p++) {
+        char one[3] = {*p, 0, 0};
+        if (*p == '"' || *p == '\\') {
+            one[0] = '\\';
+            one[1] = *p;
+        }
+        flow_put(buf, size, len, one);
+    }
+    flow_put(buf, size, len, "\"");
+}
+
+static void flow_node(const cc_ynode *n, char *buf, size_t size, size_t *len)
+{
+    if (n->type == CC_YNODE_SCALAR) {
+        flow_scalar(n, buf, size, len);
+        return;
+    }
+    int map = n->type == CC_YNODE_MAP;
+    flow_put(buf, size, len, map ? "{" : "[");
+    for (size_t i = 0; i < n->n; i++) {
+        if (i)
+            flow_put(buf, size, len, ", ");
+        if (map) {
+            flow_scalar(n->keys[i], buf, size, len);
+            flow_put(buf, size, len, ": ");
+        }
+        flow_node(n->items[i], buf, size, len);
+    }
+    flow_put(buf, size, len, map ? "}" : "]");
+}
+
+void cc_ynode_flow(const cc_ynode *node, char *buf, size_t size)
+{
+    size_t len = 0;
+    if (size == 0)
+        return;
+    buf[0] = '\0';
+    if (node)
+        flow_node(node, buf, size, &len);
+}

@@ -44,6 +44,12 @@ cc_ynode *cc_ynode_get(const cc_ynode *map, const char *key, size_t *index);
 /* Remove (and free) entry i of a mapping or sequence. */
 void cc_ynode_remove(cc_ynode *node, size_t i);
 void cc_ynode_free(cc_ynode *node);
+/* A deep copy that keeps every node's origin and position; NULL when out of
+ * memory. */
+cc_ynode *cc_ynode_clone(const cc_ynode *node);
+/* The node as one line of flow YAML ("0.5", "[1, -1]", "{plugin: none}"),
+ * truncated to fit size bytes. */
+void cc_ynode_flow(const cc_ynode *node, char *buf, size_t size);
 
 /* A plain scalar "", "~", "null", "Null" or "NULL". */
 int cc_ynode_is_null(const cc_ynode *node);

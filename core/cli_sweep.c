@@ -1,0 +1,318 @@
+/* `cellclutch sweep`: every point of the model's sweep: block times its
+ * samples, on every core, optionally one shard of the (point, sample) list
+ * (docs/ensembles.md). Every point is loaded and validated before anything
+ * runs, so a bad sweep value fails at once with its FILE:LINE:COL. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "ensemble.h"
+#include "model.h"
+#include "output_h5.h"
+#include "plugin_registry.h"
+#include "summary_json.h"
+#include "sweep.h"
+
+/* Append the lines of `text` not already in *all (points repeat the same
+ * warnings and errors about shared keys). */
+static void add_unique_lines(char **all, size_t *len, const char *text)
+{
+    const char *p = text;
+    while (*p) {
+        const char *nl = strchr(p, '\n');
+        size_t n = nl ? (size_t)(nl - p) + 1 : strlen(p);
+        int seen = 0;
+        for (const char *q = *all; q && *q;) {
+            const char *qn = strchr(q, '\n');
+            size_t m = qn ? (size_t)(qn - q) + 1 : strlen(q);
+            if (m == n && memcmp(p, q, n) == 0) {
+                seen = 1;
+                break;
+            }
+            q += m;
+        }
+        if (!seen) {
+            char *grown = realloc(*all, *len + n + 1);
+            if (!grown) return;
+            memcpy(grown + *len, p, n);
+            *len += n;
+            grown[*len] = '\0';
+            *all = grown;
+        }
+        p += n;
+    }
+}
+
+static int make_parent_folder(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash) return 0;
+    char dir[4096];
+    size_t len = (size_t)(slash - path);
+    if (len == 0 || len >= sizeof dir) return 0;
+    memcpy(dir, path, len);
+    dir[len] = '\0';
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) return -1;
+    return 0;
+}
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+typedef struct sweep_run {
+    cc_sweep sw;
+    char *text;
+    size_t n_points;
+    cc_model *models;
+    char **values; /* n_points x n_keys flow texts */
+    unsigned long long *seeds;
+    long *samples;
+    cc_job *jobs;
+    size_t n_jobs;
+    cc_sample_summary *summaries;
+} sweep_run;
+
+static void sweep_run_free(sweep_run *r)
+{
+    for (size_t p = 0; r->models && p < r->n_points; p++)
+        cc_model_free(&r->models[p]);
+    for (size_t i = 0; r->values && i < r->n_points * r->sw.n_keys; i++)
+        free(r->values[i]);
+    free(r->models);
+    free(r->values);
+    free(r->seeds);
+    free(r->samples);
+    free(r->jobs);
+    free(r->summaries);
+    free(r->text);
+    cc_sweep_free(&r->sw);
+}
+
+/* Load every point; 0, or the exit code after printing the diagnostics. */
+static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_run *r)
+{
+    cc_diag d = {0};
+    r->text = cc_sweep_read_file(o->model_path, &d);
+    if (!r->text || cc_sweep_read(&r->sw, o->model_path, r->text, o->sets, o->n_sets, &d) != 0) {
+        fputs(cc_diag_text(&d), stderr);
+        cc_diag_free(&d);
+        return CC_EXIT_USAGE;
+    }
+    cc_diag_free(&d);
+    r->n_points = r->sw.n_points;
+    size_t nk = r->sw.n_keys;
+    r->models = calloc(r->n_points, sizeof *r->models);
+    r->values = calloc(r->n_points * nk + 1, sizeof *r->values);
+    r->seeds = calloc(r->n_points, sizeof *r->seeds);
+    r->samples = calloc(r->n_points, sizeof *r->samples);
+    cc_model_override *ov = calloc(nk + 1, sizeof *ov);
+    if (!r->models || !r->values || !r->seeds || !r->samples || !ov) {
+        free(ov);
+        fprintf(stderr, "cellclutch: out of memory for %zu sweep points\n", r->n_points);
+        return CC_EXIT_FAILURE;
+    }
+    char *messages = NULL;
+    size_t len = 0;
+    int failed = 0;
+    if (!r->sw.present)
+        fprintf(stderr, "%s: warning: no sweep: block; running the model as one point\n",
+                o->model_path);
+    for (size_t p = 0; p < r->n_points; p++) {
+        cc_diag pd = {0};
+        cc_sweep_point(&r->sw, p, ov);
+        int rc = cc_model_load_text_with(&r->models[p], o->model_path, r->text, o->sets, o->n_sets,
+                                         ov, nk, reg, &pd);
+        add_unique_lines(&messages, &len, cc_diag_text(&pd));
+        cc_diag_free(&pd);
+        if (rc != 0) {
+            failed++;
+            continue;
+        }
+        for (size_t k = 0; k < nk; k++) {
+            char buf[512];
+            cc_ynode_flow(ov[k].value, buf, sizeof buf);
+            r->values[p * nk + k] = strdup(buf);
+        }
+        r->seeds[p] = o->seed >= 0 ? (unsigned long long)o->seed : r->models[p].seed;
+        r->samples[p] = o->samples > 0 ? o->samples : r->models[p].samples;
+    }
+    free(ov);
+    if (messages) fputs(messages, stderr);
+    free(messages);
+    if (failed) {
+        fprintf(stderr, "cellclutch: %d of %zu sweep point(s) are invalid\n", failed, r->n_points);
+        return CC_EXIT_USAGE;
+    }
+    return 0;
+}
+
+/* The (point, sample) list of this shard: item g of the whole list belongs
+ * to shard g mod N, so every shard gets a share of every point. */
+static int make_jobs(const cc_cli_options *o, sweep_run *r)
+{
+    size_t total = 0;
+    for (size_t p = 0; p < r->n_points; p++)
+        total += (size_t)r->samples[p];
+    r->jobs = calloc(total ? total : 1, sizeof *r->jobs);
+    r->summaries = calloc(total ? total : 1, sizeof *r->summaries);
+    if (!r->jobs || !r->summaries) {
+        fprintf(stderr, "cellclutch: out of memory for %zu samples\n", total);
+        return CC_EXIT_FAILURE;
+    }
+    size_t g = 0;
+    for (size_t p = 0; p < r->n_points; p++)
+        for (long s = 0; s < r->samples[p]; s++, g++)
+            if (o->shard_count == 0 || (long)(g % (size_t)o->shard_count) == o->shard_index)
+                r->jobs[r->n_jobs++] = (cc_job){
+                    .model = &r->models[p], .seed = r->seeds[p], .point = (long)p, .sample = s};
+    return 0;
+}
+
+static int write_summary(const cc_cli_options *o, sweep_run *r, double wall, cc_error *err)
+{
+    cc_summary_point *pts = calloc(r->n_points ? r->n_points : 1, sizeof *pts);
+    if (!pts) return cc_error_set(err, "out of memory");
+    size_t j = 0;
+    for (size_t p = 0; p < r->n_points; p++) {
+        pts[p] = (cc_summary_point){.point = (long)p,
+                                    .values = (const char *const *)&r->values[p * r->sw.n_keys],
+                                    .seed = r->seeds[p],
+                                    .samples_total = r->samples[p],
+                                    .samples = &r->summaries[j]};
+        while (j < r->n_jobs && r->jobs[j].point == (long)p) {
+            pts[p].n_samples++;
+            j++;
+        }
+    }
+    int rc = cc_summary_write_sweep(o->summary_path, &r->models[0], wall,
+                                    (const char *const *)r->sw.keys, r->sw.n_keys, pts, r->n_points,
+                                    o->shard_index, o->shard_count, err);
+    free(pts);
+    return rc;
+}
+
+static void print_points(const cc_cli_options *o, const sweep_run *r, double wall)
+{
+    printf("%s: %zu point(s), %zu sample(s)%s in %.2f s\n", r->models[0].name, r->n_points,
+           r->n_jobs, o->shard_count ? " in this shard" : "", wall);
+    size_t j = 0;
+    for (size_t p = 0; p < r->n_points && p < 50; p++) {
+        double sum = 0, ss = 0;
+        long n = 0;
+        size_t first = j;
+        while (j < r->n_jobs && r->jobs[j].point == (long)p) {
+            sum += r->summaries[j].com_final - r->summaries[j].com_initial;
+            n++;
+            j++;
+        }
+        double mean = n ? sum / (double)n : NAN;
+        for (size_t i = first; i < j; i++) {
+            double v = r->summaries[i].com_final - r->summaries[i].com_initial - mean;
+            ss += v * v;
+        }
+        double sem = n > 1 ? sqrt(ss / (double)(n - 1) / (double)n) : NAN;
+        printf("  point %zu:", p);
+        for (size_t k = 0; k < r->sw.n_keys; k++)
+            printf(" %s=%s", r->sw.keys[k], r->values[p * r->sw.n_keys + k]);
+        printf("  %ld sample(s), centre-of-mass shift %.3f +- %.3f um\n", n, mean, sem);
+    }
+    if (r->n_points > 50) printf("  ... (%zu points; see the summary)\n", r->n_points);
+}
+
+int cc_cli_sweep(int argc, char **argv)
+{
+    cc_cli_options o;
+    int code = cc_cli_parse(argc, argv, 2, &o);
+    if (code) {
+        free(o.sets);
+        return code;
+    }
+    if (!o.model_path) {
+        fprintf(stderr, "cellclutch: sweep needs a MODEL.yaml with a sweep: block\n");
+        free(o.sets);
+        return CC_EXIT_USAGE;
+    }
+    cc_plugin_registry *reg = cc_registry_new(NULL);
+    sweep_run r = {0};
+    if ((code = load_points(&o, reg, &r)) != 0 || (code = make_jobs(&o, &r)) != 0) {
+        sweep_run_free(&r);
+        cc_registry_free(reg);
+        free(o.sets);
+        return code;
+    }
+    char path[4096];
+    const char *out = NULL;
+    if (!o.no_output) {
+        if (o.output_path) {
+            out = o.output_path;
+        } else {
+            if (o.shard_count)
+                snprintf(path, sizeof path, "cellclutch-out/%s-sweep.shard%ld-of-%ld.h5",
+                         r.models[0].name, o.shard_index, o.shard_count);
+            else
+                snprintf(path, sizeof path, "cellclutch-out/%s-sweep.h5", r.models[0].name);
+            out = path;
+            if (make_parent_folder(path) != 0) {
+                fprintf(stderr, "cellclutch: cannot create the folder for %s: %s\n", path,
+                        strerror(errno));
+                sweep_run_free(&r);
+                cc_registry_free(reg);
+                free(o.sets);
+                return CC_EXIT_FAILURE;
+            }
+        }
+    }
+    cc_error err = {{0}};
+    cc_h5 *h5 = NULL;
+    int rc = 0;
+    if (out) {
+        h5 = cc_h5_create_sweep(out, &r.models[0], &err);
+        rc = h5 ? 0 : -1;
+        if (rc == 0 && o.shard_count) rc = cc_h5_mark_shard(h5, o.shard_index, o.shard_count, &err);
+        for (size_t p = 0; rc == 0 && p < r.n_points; p++)
+            rc = cc_h5_add_point(
+                h5, (long)p, &r.models[p], r.seeds[p], r.samples[p], (const char *const *)r.sw.keys,
+                (const char *const *)&r.values[p * r.sw.n_keys], r.sw.n_keys, &err);
+    }
+    double started = now_seconds();
+    if (rc == 0) {
+        cc_ensemble ens = {.jobs = r.jobs,
+                           .n_jobs = r.n_jobs,
+                           .threads = o.threads,
+                           .check_invariants = o.check_invariants,
+                           .progress = !o.quiet && isatty(STDERR_FILENO),
+                           .n_points = (long)r.n_points,
+                           .h5 = h5};
+        rc = cc_ensemble_run(&ens, r.summaries, &err);
+    }
+    double wall = now_seconds() - started;
+    if (h5) {
+        if (rc == 0)
+            rc = cc_h5_commit(h5, &err);
+        else
+            cc_h5_abort(h5);
+    }
+    if (rc == 0 && o.summary_path) rc = write_summary(&o, &r, wall, &err);
+    if (rc != 0) {
+        fprintf(stderr, "cellclutch: %s\n", err.message);
+        code = CC_EXIT_FAILURE;
+    } else if (!o.quiet) {
+        print_points(&o, &r, wall);
+        if (out) printf("  output: %s\n", out);
+        if (o.summary_path) printf("  summary: %s\n", o.summary_path);
+    }
+    sweep_run_free(&r);
+    cc_registry_free(reg);
+    free(o.sets);
+    return code;
+}

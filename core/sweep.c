@@ -1,0 +1,280 @@
+/* Reading and expanding a sweep: block (core/sweep.h). */
+#include "sweep.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model_schema.h"
+#include "model_set.h"
+
+#define MAX_POINTS 100000000L
+
+static void error_at(cc_diag *d, const cc_ynode *n, const char *fmt, const char *a, const char *b)
+{
+    char msg[512];
+    snprintf(msg, sizeof msg, fmt, a, b);
+    cc_diag_error(d, n->origin, n->line, n->col, "%s", msg);
+}
+
+static int add_key(cc_sweep *s, const cc_ynode *key, const cc_ynode *list, cc_diag *d)
+{
+    const char *k = key->value;
+    const char *dot = strchr(k, '.');
+    if (!dot || dot == k || dot[1] == '\0') {
+        error_at(d, key,
+                 "sweep key '%s' must be a dotted path to a model key, e.g. params.k or "
+                 "run.seed%s",
+                 k, "");
+        return -1;
+    }
+    if (strncmp(k, "sweep.", 6) == 0) {
+        error_at(d, key, "sweep key '%s': a sweep cannot sweep itself%s", k, "");
+        return -1;
+    }
+    for (size_t i = 0; i < s->n_keys; i++)
+        if (strcmp(s->keys[i], k) == 0) {
+            char where[64];
+            snprintf(where, sizeof where, "line %ld", s->key_nodes[i]->line);
+            error_at(d, key, "sweep key '%s' is swept twice (first at %s)", k, where);
+            return -1;
+        }
+    if (list->type != CC_YNODE_SEQ) {
+        error_at(d, list, "sweep values of '%s' must be a list, e.g. %s: [0.5, 1, 2]", k, k);
+        return -1;
+    }
+    if (list->n == 0) {
+        error_at(d, list, "sweep values of '%s' are an empty list; expected at least one%s", k, "");
+        return -1;
+    }
+    size_t n = s->n_keys + 1;
+    char **keys = realloc(s->keys, n * sizeof *keys);
+    if (keys) s->keys = keys;
+    const cc_ynode **kn = realloc(s->key_nodes, n * sizeof *kn);
+    if (kn) s->key_nodes = kn;
+    const cc_ynode **ln = realloc(s->lists, n * sizeof *ln);
+    if (ln) s->lists = ln;
+    char *copy = keys && kn && ln ? malloc(strlen(k) + 1) : NULL;
+    if (!copy) {
+        cc_diag_error(d, key->origin, key->line, key->col, "out of memory");
+        return -1;
+    }
+    strcpy(copy, k);
+    s->keys[s->n_keys] = copy;
+    s->key_nodes[s->n_keys] = key;
+    s->lists[s->n_keys] = list;
+    s->n_keys = n;
+    return 0;
+}
+
+static int add_factor(cc_sweep *s, size_t first_key, size_t n_values, cc_diag *d,
+                      const cc_ynode *at)
+{
+    cc_sweep_factor *f = realloc(s->factors, (s->n_factors + 1) * sizeof *f);
+    if (!f) {
+        cc_diag_error(d, at->origin, at->line, at->col, "out of memory");
+        return -1;
+    }
+    s->factors = f;
+    f[s->n_factors++] = (cc_sweep_factor){
+        .n_values = n_values, .first_key = first_key, .n_keys = s->n_keys - first_key};
+    return 0;
+}
+
+/* One zip group: a mapping of keys to lists of the same length. */
+static int read_zip_group(cc_sweep *s, const cc_ynode *g, cc_diag *d)
+{
+    if (g->type != CC_YNODE_MAP || g->n == 0) {
+        error_at(d, g,
+                 "'zip' must be a mapping of keys to lists of equal length (or a list of such "
+                 "mappings), got %s%s",
+                 g->type == CC_YNODE_MAP ? "an empty mapping" : cc_ynode_describe(g), "");
+        return -1;
+    }
+    size_t first = s->n_keys;
+    int rc = 0;
+    for (size_t i = 0; i < g->n; i++) {
+        if (add_key(s, g->keys[i], g->items[i], d) != 0) {
+            rc = -1;
+            continue;
+        }
+        const cc_ynode *list = g->items[i], *first_list = s->lists[first];
+        if (list->n != first_list->n) {
+            char msg[512];
+            snprintf(msg, sizeof msg,
+                     "zipped lists must have equal lengths: '%s' has %zu values but '%s' "
+                     "(line %ld) has %zu",
+                     g->keys[i]->value, list->n, s->keys[first], s->key_nodes[first]->line,
+                     first_list->n);
+            cc_diag_error(d, list->origin, list->line, list->col, "%s", msg);
+            rc = -1;
+        }
+    }
+    if (rc == 0) rc = add_factor(s, first, s->lists[first]->n, d, g);
+    return rc;
+}
+
+static int read_block(cc_sweep *s, const cc_ynode *block, cc_diag *d)
+{
+    if (block->type != CC_YNODE_MAP) {
+        error_at(d, block, "'sweep' must be a mapping with 'product:' and/or 'zip:', got %s%s",
+                 cc_ynode_describe(block), "");
+        return -1;
+    }
+    static const char *const parts[] = {"product", "zip"};
+    int rc = 0;
+    for (size_t i = 0; i < block->n; i++) {
+        const cc_ynode *key = block->keys[i], *v = block->items[i];
+        if (strcmp(key->value, "product") == 0) {
+            if (v->type != CC_YNODE_MAP || v->n == 0) {
+                error_at(d, v,
+                         "'product' must be a mapping of keys to lists, e.g. "
+                         "{params.k: [0.5, 1, 2]}, got %s%s",
+                         v->type == CC_YNODE_MAP ? "an empty mapping" : cc_ynode_describe(v), "");
+                rc = -1;
+                continue;
+            }
+            for (size_t j = 0; j < v->n; j++) {
+                size_t first = s->n_keys;
+                if (add_key(s, v->keys[j], v->items[j], d) != 0 ||
+                    add_factor(s, first, v->items[j]->n, d, v) != 0)
+                    rc = -1;
+            }
+        } else if (strcmp(key->value, "zip") == 0) {
+            if (v->type == CC_YNODE_SEQ) {
+                if (v->n == 0) {
+                    error_at(d, v, "'zip' is an empty list%s%s", "", "");
+                    rc = -1;
+                }
+                for (size_t j = 0; j < v->n; j++)
+                    if (read_zip_group(s, v->items[j], d) != 0) rc = -1;
+            } else if (read_zip_group(s, v, d) != 0) {
+                rc = -1;
+            }
+        } else {
+            const char *near = cc_suggest(key->value, parts, 2);
+            if (near)
+                error_at(d, key, "unknown key '%s' in 'sweep'; did you mean '%s'?", key->value,
+                         near);
+            else
+                error_at(d, key, "unknown key '%s' in 'sweep'; expected product or zip%s",
+                         key->value, "");
+            rc = -1;
+        }
+    }
+    if (rc == 0 && s->n_factors == 0) {
+        error_at(d, block, "'sweep' has no values; expected product: and/or zip:%s%s", "", "");
+        rc = -1;
+    }
+    if (rc != 0) return -1;
+    s->n_points = 1;
+    for (size_t f = 0; f < s->n_factors; f++) {
+        if ((long)s->n_points > MAX_POINTS / (long)s->factors[f].n_values) {
+            char max[32];
+            snprintf(max, sizeof max, "%ld", MAX_POINTS);
+            error_at(d, block, "the sweep has more than %s points%s", max, "");
+            return -1;
+        }
+        s->n_points *= s->factors[f].n_values;
+    }
+    return 0;
+}
+
+int cc_sweep_read(cc_sweep *s, const char *source, const char *text, const char *const *sets,
+                  size_t n_sets, cc_diag *d)
+{
+    memset(s, 0, sizeof *s);
+    s->n_points = 1;
+    cc_diag scratch = {0}; /* the loader reports these problems itself */
+    cc_yaml_parse(text, strlen(text), source, 0, &scratch, &s->root);
+    s->labels = calloc(n_sets ? n_sets : 1, sizeof *s->labels);
+    if (!s->labels) {
+        cc_diag_free(&scratch);
+        cc_diag_error(d, source, 0, 0, "out of memory");
+        return -1;
+    }
+    for (size_t i = 0; i < n_sets; i++) {
+        size_t n = strlen(sets[i]) + 7;
+        if (!(s->labels[i] = malloc(n))) break;
+        s->n_labels = i + 1;
+        snprintf(s->labels[i], n, "--set %s", sets[i]);
+        cc_model_apply_set(&s->root, sets[i], s->labels[i], source, &scratch);
+    }
+    cc_diag_free(&scratch);
+    const cc_ynode *block =
+        s->root && s->root->type == CC_YNODE_MAP ? cc_ynode_get(s->root, "sweep", NULL) : NULL;
+    if (!block || cc_ynode_is_null(block)) return 0;
+    s->present = 1;
+    return read_block(s, block, d);
+}
+
+void cc_sweep_point(const cc_sweep *s, size_t p, cc_model_override *out)
+{
+    for (size_t f = s->n_factors; f-- > 0;) {
+        const cc_sweep_factor *fac = &s->factors[f];
+        size_t v = p % fac->n_values;
+        p /= fac->n_values;
+        for (size_t k = fac->first_key; k < fac->first_key + fac->n_keys; k++)
+            out[k] = (cc_model_override){
+                .key = s->keys[k], .key_node = s->key_nodes[k], .value = s->lists[k]->items[v]};
+    }
+}
+
+void cc_sweep_free(cc_sweep *s)
+{
+    for (size_t i = 0; i < s->n_keys; i++)
+        free(s->keys[i]);
+    free(s->keys);
+    free(s->key_nodes);
+    free(s->lists);
+    free(s->factors);
+    cc_ynode_free(s->root);
+    for (size_t i = 0; i < s->n_labels; i++)
+        free(s->labels[i]);
+    free(s->labels);
+    memset(s, 0, sizeof *s);
+}
+
+char *cc_sweep_read_file(const char *path, cc_diag *d)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        cc_diag_error(d, path, 0, 0, "cannot open the model file: %s", strerror(errno));
+        return NULL;
+    }
+    size_t cap = 4096, len = 0;
+    char *buf = malloc(cap + 1);
+    while (buf) {
+        len += fread(buf + len, 1, cap - len, f);
+        if (len < cap) break;
+        if (cap > ((size_t)64 << 20)) {
+            cc_diag_error(d, path, 0, 0, "model file larger than 64 MiB; expected a YAML model");
+            free(buf);
+            fclose(f);
+            return NULL;
+        }
+        char *bigger = realloc(buf, 2 * cap + 1);
+        if (!bigger) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        buf = bigger;
+        cap *= 2;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (!buf || bad) {
+        cc_diag_error(d, path, 0, 0, "cannot read the model file%s", buf ? "" : ": out of memory");
+        free(buf);
+        return NULL;
+    }
+    buf[len] = '\0';
+    if (strlen(buf) != len) {
+        cc_diag_error(d, path, 0, 0, "the model file contains a NUL byte; expected YAML text");
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
