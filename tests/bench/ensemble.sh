@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Throughput of a Fig 6-like ensemble (models/durotaxis_small.yaml: gradient_k
+# substrate, tension_threshold division) in samples per second on 1 and 2
+# threads (or THREADS="1 2 4"), with and without HDF5 output, and the
+# parallel efficiency rate(T) / (T rate(1)). Not a test: it reports numbers.
+# Usage: bash tests/bench/ensemble.sh PATH_TO_cellclutch SOURCE_DIR [SAMPLES]
+set -eu
+exe=$1
+src=$2
+samples=${3:-32}
+threads=${THREADS:-1 2}
+model=$src/models/durotaxis_small.yaml
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+now() { date +%s.%N; }
+# best of 3 wall times for one configuration
+measure() { # threads, extra options...
+    local t=$1; shift
+    local best=""
+    for _ in 1 2 3; do
+        local a b
+        a=$(now)
+        "$exe" run "$model" --samples "$samples" --threads "$t" -q "$@" 2>/dev/null
+        b=$(now)
+        best=$(awk -v x="$b" -v y="$a" -v m="$best" 'BEGIN { d = x - y; if (m == "" || d < m) m = d; print m }')
+    done
+    echo "$best"
+}
+
+echo "ensemble: $model, $samples samples x $(grep -m1 'steps:' "$model" | awk '{print $2}') steps, $(nproc) cores"
+for out in none h5; do
+    base=""
+    for t in $threads; do
+        if [ "$out" = none ]; then s=$(measure "$t" --no-output); else s=$(measure "$t" -o "$work/o.h5"); fi
+        rate=$(awk -v n="$samples" -v s="$s" 'BEGIN { printf "%.2f", n / s }')
+        [ -z "$base" ] && base=$rate
+        eff=$(awk -v r="$rate" -v b="$base" -v t="$t" 'BEGIN { printf "%.0f", 100 * r / (b * t) }')
+        printf "  output %-4s threads %-2s  %7.3f s  %8s samples/s  efficiency %s%%\n" "$out" "$t" "$s" "$rate" "$eff"
+    done
+done
