@@ -99,12 +99,12 @@ static void sweep_run_free(sweep_run *r)
 }
 
 /* Load every point; 0, or the exit code after printing the diagnostics. */
-static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_run *r)
+static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_run *r, int speak)
 {
     cc_diag d = {0};
     r->text = cc_sweep_read_file(o->model_path, &d);
     if (!r->text || cc_sweep_read(&r->sw, o->model_path, r->text, o->sets, o->n_sets, &d) != 0) {
-        fputs(cc_diag_text(&d), stderr);
+        if (speak) fputs(cc_diag_text(&d), stderr);
         cc_diag_free(&d);
         return CC_EXIT_USAGE;
     }
@@ -124,7 +124,7 @@ static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_r
     char *messages = NULL;
     size_t len = 0;
     int failed = 0;
-    if (!r->sw.present)
+    if (!r->sw.present && speak)
         fprintf(stderr, "%s: warning: no sweep: block; running the model as one point\n",
                 o->model_path);
     for (size_t p = 0; p < r->n_points; p++) {
@@ -147,10 +147,12 @@ static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_r
         r->samples[p] = o->samples > 0 ? o->samples : r->models[p].samples;
     }
     free(ov);
-    if (messages) fputs(messages, stderr);
+    if (messages && speak) fputs(messages, stderr);
     free(messages);
     if (failed) {
-        fprintf(stderr, "cellclutch: %d of %zu sweep point(s) are invalid\n", failed, r->n_points);
+        if (speak)
+            fprintf(stderr, "cellclutch: %d of %zu sweep point(s) are invalid\n", failed,
+                    r->n_points);
         return CC_EXIT_USAGE;
     }
     return 0;
@@ -229,7 +231,20 @@ static void print_points(const cc_cli_options *o, const sweep_run *r, double wal
     if (r->n_points > 50) printf("  ... (%zu points; see the summary)\n", r->n_points);
 }
 
+static int sweep(int argc, char **argv, int rank, int ranks);
+
 int cc_cli_sweep(int argc, char **argv)
+{
+    int rank, ranks;
+    cc_mpi_start(NULL, NULL, &rank, &ranks);
+    int code = sweep(argc, argv, rank, ranks);
+    cc_mpi_finish();
+    return code;
+}
+
+/* Under MPI every rank parses and loads the same points; rank 0 alone
+ * speaks, writes the file and the summary. */
+static int sweep(int argc, char **argv, int rank, int ranks)
 {
     cc_cli_options o;
     int code = cc_cli_parse(argc, argv, 2, &o);
@@ -237,6 +252,7 @@ int cc_cli_sweep(int argc, char **argv)
         free(o.sets);
         return code;
     }
+    if (rank != 0) o.quiet = 1;
     if (!o.model_path) {
         fprintf(stderr, "cellclutch: sweep needs a MODEL.yaml with a sweep: block\n");
         free(o.sets);
@@ -244,7 +260,7 @@ int cc_cli_sweep(int argc, char **argv)
     }
     cc_plugin_registry *reg = cc_registry_new(NULL);
     sweep_run r = {0};
-    if ((code = load_points(&o, reg, &r)) != 0 || (code = make_jobs(&o, &r)) != 0) {
+    if ((code = load_points(&o, reg, &r, rank == 0)) != 0 || (code = make_jobs(&o, &r)) != 0) {
         sweep_run_free(&r);
         cc_registry_free(reg);
         free(o.sets);
@@ -252,7 +268,7 @@ int cc_cli_sweep(int argc, char **argv)
     }
     char path[4096];
     const char *out = NULL;
-    if (!o.no_output) {
+    if (!o.no_output && rank == 0) {
         if (o.output_path) {
             out = o.output_path;
         } else {
@@ -284,6 +300,9 @@ int cc_cli_sweep(int argc, char **argv)
                 h5, (long)p, &r.models[p], r.seeds[p], r.samples[p], (const char *const *)r.sw.keys,
                 (const char *const *)&r.values[p * r.sw.n_keys], r.sw.n_keys, &err);
     }
+    int recording = !o.no_output; /* the same on every rank: rank 0 writes unless --no-output */
+    if (!cc_mpi_all_ok(rc == 0) && rc == 0)
+        rc = cc_error_set(&err, "another rank failed before the run");
     double started = now_seconds();
     if (rc == 0) {
         cc_ensemble ens = {.jobs = r.jobs,
@@ -292,7 +311,9 @@ int cc_cli_sweep(int argc, char **argv)
                            .check_invariants = o.check_invariants,
                            .progress = !o.quiet && isatty(STDERR_FILENO),
                            .n_points = (long)r.n_points,
-                           .h5 = h5};
+                           .h5 = h5,
+                           .mpi = ranks > 1,
+                           .recording = recording};
         rc = cc_ensemble_run(&ens, r.summaries, &err);
     }
     double wall = now_seconds() - started;
@@ -302,9 +323,9 @@ int cc_cli_sweep(int argc, char **argv)
         else
             cc_h5_abort(h5);
     }
-    if (rc == 0 && o.summary_path) rc = write_summary(&o, &r, wall, &err);
+    if (rc == 0 && o.summary_path && rank == 0) rc = write_summary(&o, &r, wall, &err);
     if (rc != 0) {
-        fprintf(stderr, "cellclutch: %s\n", err.message);
+        if (rank == 0) fprintf(stderr, "cellclutch: %s\n", err.message);
         code = CC_EXIT_FAILURE;
     } else if (!o.quiet) {
         print_points(&o, &r, wall);

@@ -10,6 +10,7 @@
 #include "ensemble.h"
 
 #include <limits.h>
+#include <stdint.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +20,9 @@
 
 #ifdef _OPENMP
 #include <omp.h>
+#endif
+#ifdef CC_HAVE_MPI
+#include <mpi.h>
 #endif
 
 #include "run.h"
@@ -157,12 +161,13 @@ static int run_serial(const cc_ensemble *e, cc_progress *prog, cc_sample_summary
     return 0;
 }
 
-#ifdef _OPENMP
 typedef struct slot {
     int ready;
     cc_sample_buffer buf;
     cc_sample_summary summary;
 } slot;
+
+#ifdef _OPENMP
 
 static void pause_briefly(void)
 {
@@ -272,6 +277,271 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
 }
 #endif
 
+#ifdef CC_HAVE_MPI
+/* ---- MPI: rank 0 hands out jobs and writes; the other ranks simulate ------ */
+
+enum { TAG_READY = 1, TAG_JOB, TAG_STOP, TAG_RESULT, TAG_ERROR };
+
+static int mpi_started;
+
+void cc_mpi_start(int *argc, char ***argv, int *rank, int *size)
+{
+    *rank = 0;
+    *size = 1;
+    if (!getenv("OMPI_COMM_WORLD_SIZE") && !getenv("PMI_SIZE") && !getenv("PMIX_RANK"))
+        return; /* not launched by mpirun or srun: no MPI */
+    int ready = 0;
+    MPI_Initialized(&ready);
+    if (!ready) {
+        MPI_Init(argc, argv);
+        mpi_started = 1;
+    }
+    MPI_Comm_rank(MPI_COMM_WORLD, rank);
+    MPI_Comm_size(MPI_COMM_WORLD, size);
+}
+
+void cc_mpi_finish(void)
+{
+    if (mpi_started) MPI_Finalize();
+    mpi_started = 0;
+}
+
+int cc_mpi_all_ok(int ok)
+{
+    if (!mpi_started) return ok;
+    int mine = ok != 0, all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_LAND, MPI_COMM_WORLD);
+    return all;
+}
+
+/* A result as bytes: job index, summary, the four counts, then the arrays. */
+typedef struct packer {
+    unsigned char *p;
+    size_t at;
+} packer;
+
+static void put(packer *k, const void *v, size_t n)
+{
+    if (k->p && n) memcpy(k->p + k->at, v, n);
+    k->at += n;
+}
+
+static size_t pack(unsigned char *out, uint64_t job, const cc_sample_summary *s,
+                   const cc_sample_buffer *b)
+{
+    packer k = {out, 0};
+    uint64_t n[4] = {b->n_frames, b->n_rows, b->n_spring_rows, b->n_events};
+    put(&k, &job, sizeof job);
+    put(&k, s, sizeof *s);
+    put(&k, n, sizeof n);
+    put(&k, b->step, n[0] * sizeof *b->step);
+    put(&k, b->time, n[0] * sizeof *b->time);
+    put(&k, b->n_cells, n[0] * sizeof *b->n_cells);
+    put(&k, b->n_springs, n[0] * sizeof *b->n_springs);
+    put(&k, b->events_before, n[0] * sizeof *b->events_before);
+    put(&k, b->id, n[1] * sizeof *b->id);
+    put(&k, b->parent, n[1] * sizeof *b->parent);
+    put(&k, b->x, n[1] * sizeof *b->x);
+    put(&k, b->half_length, n[1] * sizeof *b->half_length);
+    put(&k, b->tension, n[1] * sizeof *b->tension);
+    put(&k, b->traction, n[1] * sizeof *b->traction);
+    put(&k, b->head_force, n[1] * sizeof *b->head_force);
+    put(&k, b->polarity, n[1] * sizeof *b->polarity);
+    put(&k, b->attached, n[1] * sizeof *b->attached);
+    put(&k, b->spring_tension, n[2] * sizeof *b->spring_tension);
+    put(&k, b->events, n[3] * sizeof *b->events);
+    return k.at;
+}
+
+/* Take n elements of `size` bytes into a new array (NULL for none). */
+static int take(const unsigned char *in, size_t len, size_t *at, void **dst, size_t n, size_t size)
+{
+    *dst = NULL;
+    if (n == 0) return 0;
+    if (*at + n * size > len || !(*dst = malloc(n * size))) return -1;
+    memcpy(*dst, in + *at, n * size);
+    *at += n * size;
+    return 0;
+}
+
+static int unpack(const unsigned char *in, size_t len, uint64_t *job, cc_sample_summary *s,
+                  cc_sample_buffer *b)
+{
+    size_t at = 0;
+    uint64_t n[4];
+    if (len < sizeof *job + sizeof *s + sizeof n) return -1;
+    memcpy(job, in, sizeof *job);
+    at += sizeof *job;
+    memcpy(s, in + at, sizeof *s);
+    at += sizeof *s;
+    memcpy(n, in + at, sizeof n);
+    at += sizeof n;
+    memset(b, 0, sizeof *b);
+    b->n_frames = b->cap_frames = n[0];
+    b->n_rows = b->cap_rows = n[1];
+    b->n_spring_rows = b->cap_spring_rows = n[2];
+    b->n_events = b->cap_events = n[3];
+#define TAKE(field, count) take(in, len, &at, (void **)&b->field, count, sizeof *b->field)
+    if (TAKE(step, n[0]) || TAKE(time, n[0]) || TAKE(n_cells, n[0]) || TAKE(n_springs, n[0]) ||
+        TAKE(events_before, n[0]) || TAKE(id, n[1]) || TAKE(parent, n[1]) || TAKE(x, n[1]) ||
+        TAKE(half_length, n[1]) || TAKE(tension, n[1]) || TAKE(traction, n[1]) ||
+        TAKE(head_force, n[1]) || TAKE(polarity, n[1]) || TAKE(attached, n[1]) ||
+        TAKE(spring_tension, n[2]) || TAKE(events, n[3])) {
+        cc_sbuf_free(b);
+        return -1;
+    }
+#undef TAKE
+    return at == len ? 0 : -1;
+}
+
+static int mpi_worker(const cc_ensemble *e)
+{
+    MPI_Send(NULL, 0, MPI_BYTE, 0, TAG_READY, MPI_COMM_WORLD);
+    for (;;) {
+        uint64_t job;
+        MPI_Status st;
+        MPI_Recv(&job, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+        if (st.MPI_TAG == TAG_STOP) return 0;
+        const cc_job *j = &e->jobs[job];
+        cc_sample_buffer buf = {0};
+        cc_sample_summary summary;
+        cc_error err = {{0}};
+        if (cc_run_sample(j->model, j->seed, j->sample, e->check_invariants, NULL,
+                          e->recording ? &buf : NULL, NULL, &summary, &err) != 0) {
+            cc_sbuf_free(&buf);
+            MPI_Send(err.message, (int)strlen(err.message) + 1, MPI_CHAR, 0, TAG_ERROR,
+                     MPI_COMM_WORLD);
+            continue; /* rank 0 answers with stop */
+        }
+        size_t len = pack(NULL, job, &summary, &buf);
+        unsigned char *bytes = len <= INT_MAX ? malloc(len) : NULL;
+        if (!bytes) {
+            cc_sbuf_free(&buf);
+            snprintf(err.message, sizeof err.message,
+                     "sample %ld: its record (%zu bytes) is too large to send", j->sample, len);
+            MPI_Send(err.message, (int)strlen(err.message) + 1, MPI_CHAR, 0, TAG_ERROR,
+                     MPI_COMM_WORLD);
+            continue;
+        }
+        pack(bytes, job, &summary, &buf);
+        cc_sbuf_free(&buf);
+        MPI_Send(bytes, (int)len, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
+        free(bytes);
+    }
+}
+
+static int mpi_master(const cc_ensemble *e, int ranks, cc_progress *prog, cc_sample_summary *out,
+                      cc_error *err)
+{
+    size_t window = 2 * (size_t)(ranks - 1);
+    slot *slots = calloc(window, sizeof *slots);
+    int *waiting = calloc((size_t)ranks, sizeof *waiting);
+    if (!slots || !waiting) {
+        free(slots);
+        free(waiting);
+        MPI_Abort(MPI_COMM_WORLD, 1);
+        return cc_error_set(err, "out of memory");
+    }
+    size_t next = 0, committed = 0, n_waiting = 0;
+    int active = ranks - 1, failed = 0;
+    while (active > 0) {
+        MPI_Status st;
+        MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+        int len = 0;
+        MPI_Get_count(&st, MPI_BYTE, &len);
+        unsigned char *bytes = malloc(len > 0 ? (size_t)len : 1);
+        if (!bytes) MPI_Abort(MPI_COMM_WORLD, 1);
+        MPI_Recv(bytes, len, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+        if (st.MPI_TAG == TAG_ERROR) {
+            if (!failed) cc_error_set(err, "rank %d: %.*s", st.MPI_SOURCE, len, (char *)bytes);
+            failed = 1;
+        } else if (st.MPI_TAG == TAG_RESULT) {
+            uint64_t job;
+            slot s = {0};
+            if (unpack(bytes, (size_t)len, &job, &s.summary, &s.buf) != 0 || job >= e->n_jobs) {
+                if (!failed) cc_error_set(err, "rank %d sent a malformed result", st.MPI_SOURCE);
+                failed = 1;
+            } else {
+                s.ready = 1;
+                slots[job % window] = s;
+            }
+        }
+        free(bytes);
+        /* write every result that is next in order */
+        while (!failed && committed < e->n_jobs && slots[committed % window].ready) {
+            slot *s = &slots[committed % window];
+            if (commit(e, committed, &s->buf, &s->summary, err) != 0) failed = 1;
+            out[committed] = s->summary;
+            cc_sbuf_free(&s->buf);
+            s->ready = 0;
+            if (failed) break;
+            cc_progress_steps(prog, e->jobs[committed].model->steps);
+            progress_committed(prog, e, committed);
+            committed++;
+        }
+        /* the sender is free; so may be ranks waiting for the window */
+        waiting[n_waiting++] = st.MPI_SOURCE;
+        size_t still = 0;
+        for (size_t i = 0; i < n_waiting; i++) {
+            int r = waiting[i];
+            uint64_t job = next;
+            if (failed || next >= e->n_jobs) {
+                MPI_Send(&job, 1, MPI_UINT64_T, r, TAG_STOP, MPI_COMM_WORLD);
+                active--;
+            } else if (next < committed + window) {
+                MPI_Send(&job, 1, MPI_UINT64_T, r, TAG_JOB, MPI_COMM_WORLD);
+                next++;
+            } else {
+                waiting[still++] = r;
+            }
+        }
+        n_waiting = still;
+    }
+    for (size_t i = 0; i < window; i++)
+        cc_sbuf_free(&slots[i].buf);
+    free(slots);
+    free(waiting);
+    if (!failed && committed != e->n_jobs)
+        return cc_error_set(err, "internal: %zu of %zu samples written", committed, e->n_jobs);
+    return failed ? -1 : 0;
+}
+
+static int run_mpi(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out, cc_error *err)
+{
+    int rank, size;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    int rc;
+    if (size < 2)
+        rc = run_serial(e, prog, out, err);
+    else if (rank == 0)
+        rc = mpi_master(e, size, prog, out, err);
+    else
+        rc = mpi_worker(e);
+    /* every rank learns whether the run failed */
+    int failed = rc != 0, any = 0;
+    MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    if (any && rc == 0) rc = cc_error_set(err, "the run failed on another rank");
+    return rc;
+}
+#else
+void cc_mpi_start(int *argc, char ***argv, int *rank, int *size)
+{
+    (void)argc;
+    (void)argv;
+    *rank = 0;
+    *size = 1;
+}
+
+void cc_mpi_finish(void) {}
+
+int cc_mpi_all_ok(int ok)
+{
+    return ok;
+}
+#endif
+
 int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error *err)
 {
     cc_progress prog;
@@ -279,6 +549,16 @@ int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error
     int threads = cc_ensemble_threads(e->threads);
     if ((size_t)threads > e->n_jobs) threads = e->n_jobs > 0 ? (int)e->n_jobs : 1;
     int rc;
+#ifdef CC_HAVE_MPI
+    if (e->mpi) {
+        rc = run_mpi(e, &prog, summaries, err);
+        if (prog.enabled) {
+            if (rc == 0) draw(&prog, 1);
+            fputc('\n', stderr);
+        }
+        return rc;
+    }
+#endif
 #ifdef _OPENMP
     if (threads > 1)
         rc = run_parallel(e, threads, &prog, summaries, err);

@@ -34,6 +34,8 @@ typedef struct cc_ensemble {
     int progress;  /* draw a progress line on stderr */
     long n_points; /* > 0: sweep layout (samples under /points/P) and points in the progress line */
     cc_h5 *h5;     /* NULL: nothing is recorded */
+    int mpi;       /* run over the ranks of MPI_COMM_WORLD (builds with CELLCLUTCH_MPI) */
+    int recording; /* with mpi: rank 0 writes a file, so workers record their samples */
 } cc_ensemble;
 
 /* Progress of a run: steps, samples and points done, drawn on stderr with an
@@ -47,7 +49,21 @@ int cc_ensemble_threads(int requested);
 
 /* Run every job; summaries (n_jobs entries) receive each job's scalars in
  * job order. Returns 0, or -1 with a message naming the failing sample (the
- * HDF5 handle is then only fit to be aborted). */
+ * HDF5 handle is then only fit to be aborted).
+ *
+ * With e->mpi, every rank calls this with the same job list: rank 0 hands
+ * out jobs one at a time to ranks 1..R-1 as they become free (at most
+ * 2 (R-1) jobs past the last one written), receives their sample buffers
+ * and writes them in job order to its h5, so the file is the one a serial
+ * run writes. Other ranks pass h5 NULL and get no summaries. */
 int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error *err);
+
+/* MPI (builds with CELLCLUTCH_MPI): start MPI when launched by mpirun or
+ * srun (not otherwise), and this process's rank and the number of ranks
+ * (0 and 1 without MPI). cc_mpi_finish ends it when it was started. */
+void cc_mpi_start(int *argc, char ***argv, int *rank, int *size);
+void cc_mpi_finish(void);
+/* 1 when `ok` is true on every rank (collective; just `ok` without MPI). */
+int cc_mpi_all_ok(int ok);
 
 #endif

@@ -35,7 +35,18 @@ int main(int argc, char **argv)
         return CC_EXIT_OK;
     }
     if (!strcmp(cmd, "--version")) {
-        printf("cellclutch %s (plugin ABI %d)\n", CELLCLUTCH_VERSION, CC_ABI_MAJOR);
+        printf("cellclutch %s (plugin ABI %d%s%s)\n", CELLCLUTCH_VERSION, CC_ABI_MAJOR,
+#ifdef _OPENMP
+               ", OpenMP",
+#else
+               "",
+#endif
+#ifdef CC_HAVE_MPI
+               ", MPI"
+#else
+               ""
+#endif
+        );
         return CC_EXIT_OK;
     }
     if (!strcmp(cmd, "run"))
