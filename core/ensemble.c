@@ -161,6 +161,12 @@ static int run_serial(const cc_ensemble *e, cc_progress *prog, cc_sample_summary
     return 0;
 }
 
+static void pause_briefly(void)
+{
+    struct timespec ts = {0, 200000};
+    nanosleep(&ts, NULL);
+}
+
 typedef struct slot {
     int ready;
     cc_sample_buffer buf;
@@ -169,11 +175,6 @@ typedef struct slot {
 
 #ifdef _OPENMP
 
-static void pause_briefly(void)
-{
-    struct timespec ts = {0, 200000};
-    nanosleep(&ts, NULL);
-}
 
 static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
                         cc_sample_summary *out, cc_error *err)
@@ -445,8 +446,16 @@ static int mpi_master(const cc_ensemble *e, int ranks, cc_progress *prog, cc_sam
     size_t next = 0, committed = 0, n_waiting = 0;
     int active = ranks - 1, failed = 0;
     while (active > 0) {
+        /* Poll with pauses rather than MPI_Probe, which spins: rank 0 mostly
+         * waits, and with one rank per core it must leave its core to the
+         * ranks that simulate. */
         MPI_Status st;
-        MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+        int arrived = 0;
+        for (;;) {
+            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &arrived, &st);
+            if (arrived) break;
+            pause_briefly();
+        }
         int len = 0;
         MPI_Get_count(&st, MPI_BYTE, &len);
         unsigned char *bytes = malloc(len > 0 ? (size_t)len : 1);

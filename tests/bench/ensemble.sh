@@ -39,3 +39,31 @@ for out in none h5; do
         printf "  output %-4s threads %-2s  %7.3f s  %8s samples/s  efficiency %s%%\n" "$out" "$t" "$s" "$rate" "$eff"
     done
 done
+
+# The model's sweep (3 slopes x 16 samples): threads, and MPI ranks when the
+# binary has MPI (rank 0 only hands out work and writes, so R ranks give
+# R-1 simulating processes).
+sweep_time() { # launcher..., then options
+    local a b
+    a=$(now)
+    "$@" -q -o "$work/s.h5" 2>/dev/null
+    b=$(now)
+    awk -v x="$b" -v y="$a" 'BEGIN { print x - y }'
+}
+n_sweep=$(( 3 * 16 ))
+base=""
+for t in $threads; do
+    s=$(sweep_time "$exe" sweep "$model" --threads "$t")
+    rate=$(awk -v n="$n_sweep" -v s="$s" 'BEGIN { printf "%.2f", n / s }')
+    [ -z "$base" ] && base=$rate
+    eff=$(awk -v r="$rate" -v b="$base" -v t="$t" 'BEGIN { printf "%.0f", 100 * r / (b * t) }')
+    printf "  sweep threads %-2s         %7.3f s  %8s samples/s  efficiency %s%%\n" "$t" "$s" "$rate" "$eff"
+done
+if "$exe" --version | grep -q MPI && command -v mpirun >/dev/null; then
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    ranks=$(( $(nproc) + 1 ))
+    s=$(sweep_time mpirun --oversubscribe -n "$ranks" "$exe" sweep "$model")
+    rate=$(awk -v n="$n_sweep" -v s="$s" 'BEGIN { printf "%.2f", n / s }')
+    eff=$(awk -v r="$rate" -v b="$base" -v t="$(nproc)" 'BEGIN { printf "%.0f", 100 * r / (b * t) }')
+    printf "  sweep mpirun -n %-2s       %7.3f s  %8s samples/s  efficiency %s%% (vs 1 thread)\n" "$ranks" "$s" "$rate" "$eff"
+fi
