@@ -325,20 +325,24 @@ START_TEST(test_shards_merge_to_single_run)
 END_TEST
 
 #ifdef CC_HAVE_MPI
-/* mpirun -n 3 (rank 0 writes, two ranks simulate) writes the serial file. */
+/* mpirun -n 3 (rank 0 writes, two ranks simulate) writes the serial file.
+ * Leak checking is off for the MPI processes: OpenMPI keeps allocations
+ * past MPI_Finalize, which a sanitizer build would report. */
 START_TEST(test_mpi_sweep_identical)
 {
     make_dir();
     write_model("ens.yaml", sweep_model);
     sh("%s sweep ens.yaml -q --threads 1 -o serial.h5 --summary serial.json", CC_EXE, "");
-    sh("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 3 "
+    sh("ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+       "mpirun --oversubscribe -n 3 "
        "%s sweep ens.yaml -q -o mpi.h5 --summary mpi.json",
        CC_EXE, "");
     ck_assert_msg(same_h5(at("serial.h5"), at("mpi.h5")), "serial vs MPI: %s", difference);
     assert_same_summary(at("serial.json"), at("mpi.json"));
     /* a shard under MPI is the same shard */
     sh("%s sweep ens.yaml -q --shard 1/2 -o s1.h5", CC_EXE, "");
-    sh("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 2 "
+    sh("ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+       "mpirun --oversubscribe -n 2 "
        "%s sweep ens.yaml -q --shard 1/2 -o m1.h5",
        CC_EXE, "");
     ck_assert_msg(same_h5(at("s1.h5"), at("m1.h5")), "shard serial vs MPI: %s", difference);
