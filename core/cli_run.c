@@ -11,6 +11,7 @@
 #include "plugin_registry.h"
 #include "run.h"
 #include "sim.h"
+#include "sweep.h"
 
 /* Load the model named by o (or the embedded default); prints diagnostics.
  * Returns 0 or the exit code. */
@@ -80,12 +81,25 @@ int cc_cli_run(int argc, char **argv)
         free(o.sets);
         return code;
     }
+    /* A sweep: block is for `cellclutch sweep`; run runs the base model. */
+    cc_sweep sw;
+    cc_diag sd = {0};
+    int sweep_ok = cc_sweep_read(&sw, m.source, m.text, o.sets, o.n_sets, &sd) == 0;
+    if (!sweep_ok || sw.present)
+        fprintf(stderr,
+                "%s: warning: the sweep: block (%zu point%s) is ignored by run, which runs the "
+                "model without it; use `cellclutch sweep %s` to run every point\n",
+                m.source, sweep_ok ? sw.n_points : 0, sweep_ok && sw.n_points == 1 ? "" : "s",
+                m.source);
+    cc_sweep_free(&sw);
+    cc_diag_free(&sd);
     char default_path[4096];
     cc_run_options ro = {
         .seed = seed,
         .samples = o.samples > 0 ? o.samples : m.samples,
         .check_invariants = o.check_invariants,
         .progress = !o.quiet && isatty(STDERR_FILENO),
+        .threads = o.threads,
         .summary_path = o.summary_path,
     };
     if (!o.no_output) {

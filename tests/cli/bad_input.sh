@@ -58,6 +58,6 @@ run_cc 0 --help
 expect_in "$TMP/out" "usage: cellclutch"
 expect_in "$TMP/out" "plugins [KIND]"
 run_cc 0 --version
-grep -Eq '^cellclutch [0-9]+\.[0-9]+\.[0-9]+ \(plugin ABI [0-9]+\)$' "$TMP/out" ||
+grep -Eq '^cellclutch [0-9]+\.[0-9]+\.[0-9]+ \(plugin ABI [0-9]+(, [A-Za-z]+)*\)$' "$TMP/out" ||
     fail "--version printed: $(cat "$TMP/out")"
 echo "ok"
