@@ -1,6 +1,6 @@
 /* `cellclutch sweep`: every point of the model's sweep: block times its
  * samples, on every core, optionally one shard of the (point, sample) list
- * (docs/ensembles.md). Every point is loaded and validated before anything
+ * (README "Ensembles, sweeps, shards and MPI"). Every point is loaded and validated before anything
  * runs, so a bad sweep value fails at once with its FILE:LINE:COL. */
 #include <errno.h>
 #include <math.h>

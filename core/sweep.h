@@ -1,4 +1,4 @@
-/* The sweep: block of a model file (docs/ensembles.md): lists of values for
+/* The sweep: block of a model file (README "Ensembles, sweeps, shards and MPI"): lists of values for
  * dotted keys, combined as a Cartesian product, optionally with groups of
  * lists of equal length that advance together (zip):
  *
