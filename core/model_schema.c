@@ -20,7 +20,7 @@ static const cc_field top_fields[] = {
     {"run", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "Steps, time step, seed, samples."},
     {"output", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "What is recorded, and where."},
     {"sweep", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "",
-     "Values to sweep for `cellclutch sweep` (README, "Ensembles, sweeps, shards and MPI"); ignored by run with a warning."},
+     "Values to sweep for `cellclutch sweep` (README: Ensembles, sweeps, shards and MPI); ignored by run with a warning."},
 };
 
 static const cc_field param_fields[] = {
