@@ -50,8 +50,8 @@ static void print_plugin(const cc_plugin_descriptor *d, const char *path)
 
 static const char *const kind_decides[CC_KIND_COUNT] = {
     "Contraction speed of the half-length from the midpoint tension, f(T) (Eq 1-2).",
-    "Contact inhibition of locomotion: the head factor g(F_h) (Eq 6) and the relocation "
-    "rate that repolarises colliding cells (Eq 7).",
+    ("Contact inhibition of locomotion: the head factor g(F_h) (Eq 6) and the relocation "
+     "rate that repolarises colliding cells (Eq 7)."),
     "Which cells divide, at what rate (MODEL.md §6 stage 5).",
     "What the ends of the cluster meet: walls, a ring, nothing (MODEL.md §7).",
     "Per-cell adhesion stiffness k and detachment force F_d from the position (MODEL.md §8).",
