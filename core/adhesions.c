@@ -31,6 +31,10 @@ void cc_place_adhesions(cc_sim *sim, size_t j)
     cc_sums_refresh(st, j);
 }
 
+/* Both loops visit a cell's adhesions through its order (state.h), the
+ * attached ones first: each tests exactly the adhesions it may change, and
+ * a change swaps the adhesion across the boundary of the attached prefix. */
+
 int cc_stage_detach(cc_sim *sim)
 {
     cc_state *st = &sim->st;
@@ -44,15 +48,20 @@ int cc_stage_detach(cc_sim *sim)
         double inv_Fd = 1.0 / st->F_d[j];
         const double *r = st->r + j * A, *s = st->s + j * A;
         unsigned char *att = st->att + j * A;
-        for (size_t i = 0; i < A; i++) {
-            if (!att[i])
-                continue;
+        unsigned *order = st->order + j * A;
+        /* Downwards, so the attached one swapped in from the end of the
+         * prefix has been tested already. */
+        for (size_t k = (size_t)st->attached[j]; k-- > 0;) {
+            unsigned i = order[k];
             double f = kj * (s[i] - (x + pL * r[i]));
             double q = K * exp(fabs(f) * inv_Fd) * dt; /* Eq 4: k_off dt */
             double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
             if (cc_rng_uniform(rng) < P) {
                 att[i] = 0;
                 cc_sums_change(st, j, j * A + i, -1);
+                size_t last = (size_t)st->attached[j];
+                order[k] = order[last];
+                order[last] = i;
                 changed = 1;
             }
         }
@@ -71,13 +80,18 @@ void cc_stage_attach(cc_sim *sim)
         const double *r = st->r + j * A;
         double *s = st->s + j * A;
         unsigned char *att = st->att + j * A;
-        for (size_t i = 0; i < A; i++) {
-            if (att[i])
-                continue;
+        unsigned *order = st->order + j * A;
+        /* Upwards: the detached one swapped in from the start of the
+         * detached part has been tested already. */
+        for (size_t k = (size_t)st->attached[j]; k < A; k++) {
+            unsigned i = order[k];
             if (cc_rng_uniform(rng) < P) {
                 att[i] = 1;
                 s[i] = x + pL * r[i]; /* anchored where it is: no force */
+                size_t first = (size_t)st->attached[j];
                 cc_sums_change(st, j, j * A + i, +1);
+                order[k] = order[first];
+                order[first] = i;
             }
         }
     }

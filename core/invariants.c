@@ -50,6 +50,13 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
         }
         if (attached != st->attached[j])
             FAIL(j, "attached count %d, but %d adhesions are attached", st->attached[j], attached);
+        for (size_t k = 0; k < A; k++) {
+            unsigned i = st->order[j * A + k];
+            if (i >= A || st->att[j * A + i] != (k < (size_t)attached))
+                FAIL(j, "adhesion order slot %zu holds %u, which is not on its side of the %d "
+                        "attached",
+                     k, i, attached);
+        }
         if (fabs(traction - st->traction[j]) > BALANCE_TOLERANCE * scale)
             FAIL(j, "traction %.17g nN from the adhesion sums, %.17g nN adhesion by adhesion",
                  st->traction[j], traction);

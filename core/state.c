@@ -54,6 +54,10 @@ int cc_state_reserve(cc_state *st, size_t n)
     if (!att)
         return -1;
     st->att = att;
+    unsigned *order = realloc(st->order, cap * st->A * sizeof *order);
+    if (!order)
+        return -1;
+    st->order = order;
     st->cap = cap;
     return 0;
 }
@@ -79,6 +83,7 @@ void cc_state_free(cc_state *st)
     free(st->r);
     free(st->s);
     free(st->att);
+    free(st->order);
     memset(st, 0, sizeof *st);
 }
 
@@ -92,6 +97,7 @@ void cc_state_insert_gap(cc_state *st, size_t j)
     memmove(st->r + (j + 1) * A, st->r + j * A, tail * A * sizeof *st->r);
     memmove(st->s + (j + 1) * A, st->s + j * A, tail * A * sizeof *st->s);
     memmove(st->att + (j + 1) * A, st->att + j * A, tail * A);
+    memmove(st->order + (j + 1) * A, st->order + j * A, tail * A * sizeof *st->order);
     st->n++;
 }
 
@@ -100,11 +106,16 @@ void cc_sums_refresh(cc_state *st, size_t j)
     size_t A = st->A;
     const double *r = st->r + j * A, *s = st->s + j * A;
     const unsigned char *att = st->att + j * A;
+    unsigned *order = st->order + j * A;
     double ref = st->x[j], S = 0, R = 0, FS = 0, FR = 0;
     int n = 0, nf = 0;
+    size_t back = A; /* detached slots fill the order from its end */
     for (size_t i = 0; i < A; i++) {
-        if (!att[i])
+        if (!att[i]) {
+            order[--back] = (unsigned)i;
             continue;
+        }
+        order[n] = (unsigned)i;
         double ds = s[i] - ref;
         S += ds;
         R += r[i];

@@ -45,6 +45,10 @@ typedef struct cc_state {
     double *r;          /* ratio towards the front, [-1, 1] */
     double *s;          /* substrate anchor when attached */
     unsigned char *att; /* 1 attached, 0 detached */
+    /* Per cell, a permutation of its slots 0..A-1 whose first attached[j]
+     * entries are the attached ones: the detach and attach loops visit
+     * exactly the adhesions they test, with no unpredictable branch on att. */
+    unsigned *order;
 
     cc_boundary_state boundary;
     long next_id;
@@ -73,13 +77,14 @@ static inline size_t cc_spring_count(const cc_state *st)
     return cc_ring_closed(st) ? st->n : st->n - 1;
 }
 
-/* Rebuild cell j's adhesion sums (and its attached count) from its arrays;
+/* Rebuild cell j's adhesion sums, attached count and order from its arrays;
  * after any change other than single attach/detach events. */
 void cc_sums_refresh(cc_state *st, size_t j);
 void cc_sums_refresh_all(cc_state *st);
 
 /* Adhesion a (flat index) of cell j joins (sign +1) or leaves (-1) the
- * attached set; its r and s are as they are now. */
+ * attached sums; its r and s are as they are now. (The caller keeps att
+ * and order, see cc_stage_detach and cc_stage_attach.) */
 static inline void cc_sums_change(cc_state *st, size_t j, size_t a, int sign)
 {
     double ds = st->s[a] - st->sum_ref[j], r = st->r[a];

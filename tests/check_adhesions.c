@@ -183,6 +183,7 @@ START_TEST(test_detach_fraction)
                 st->att[a] = 1;
             }
         }
+        cc_sums_refresh_all(st); /* adhesions set by hand */
         cc_stage_detach(sim);
         for (size_t a = 0; a < st->n * A; a++) {
             trials[a % N_LEVELS]++;
@@ -226,6 +227,7 @@ START_TEST(test_attach_fraction)
             }
             st->attached[j] = 0;
         }
+        cc_sums_refresh_all(st); /* adhesions set by hand */
         cc_stage_attach(sim);
         for (size_t j = 0; j < st->n; j++) {
             int count = 0;
