@@ -2,11 +2,9 @@
  *
  * For N = 10 ... 1e5 cells (the default model's mechanics, no division,
  * --set cells.count=N), time enough steps for about BUDGET adhesion-steps
- * and report ns per adhesion-step and steps/s on one thread. The floor is a
- * loop over the same flat adhesion arrays that does only the unavoidable
- * work of a step: one uniform variate per adhesion (detach or attach test)
- * and one exp per attached adhesion (Eq 4), with the same attached fraction
- * as the real run. Usage: bench_step [BUDGET] (default 2e7). */
+ * and report ns per adhesion-step and steps/s on one thread. The floor does
+ * only the unavoidable work of a step (floor_ns), with the attached fraction
+ * of the real run. Usage: bench_step [BUDGET] (default 2e7). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,31 +22,31 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* The unavoidable work of `steps` steps over n_adh adhesions, of which a
- * fraction `attached` is attached. Returns ns per adhesion-step. */
+/* The unavoidable work of `steps` steps over n_adh adhesions of which a
+ * fraction `attached` is attached: per step, one exp and one uniform
+ * variate per attached adhesion (Eq 4, detach) and one variate per detached
+ * one (attach), in straight loops over contiguous arrays. Returns ns per
+ * adhesion-step. */
 static double floor_ns(size_t n_adh, double attached, long steps)
 {
-    double *f = malloc(n_adh * sizeof *f);
-    unsigned char *att = malloc(n_adh);
+    size_t n_att = (size_t)(attached * (double)n_adh + 0.5), n_det = n_adh - n_att;
+    double *f = malloc((n_att ? n_att : 1) * sizeof *f);
     cc_rng rng;
     cc_rng_seed(&rng, 7, 0);
-    for (size_t i = 0; i < n_adh; i++) {
+    for (size_t i = 0; i < n_att; i++)
         f[i] = 0.5 * cc_rng_uniform(&rng);
-        att[i] = cc_rng_uniform(&rng) < attached;
-    }
     const double K_dt = 0.1, inv_Fd = 1.0 / 0.75;
-    long flips = 0;
+    long events = 0;
     double t0 = now();
-    for (long s = 0; s < steps; s++)
-        for (size_t i = 0; i < n_adh; i++) {
-            double u = cc_rng_uniform(&rng);
-            double P = att[i] ? K_dt * exp(f[i] * inv_Fd) : K_dt;
-            flips += u < P; /* the state is left as it is: the same work every step */
-        }
+    for (long s = 0; s < steps; s++) {
+        for (size_t i = 0; i < n_att; i++)
+            events += cc_rng_uniform(&rng) < K_dt * exp(f[i] * inv_Fd);
+        for (size_t i = 0; i < n_det; i++)
+            events += cc_rng_uniform(&rng) < K_dt;
+    }
     double t = now() - t0;
     free(f);
-    free(att);
-    if (flips < 0) puts(""); /* keep the loop */
+    if (events < 0) puts(""); /* keep the loops */
     return 1e9 * t / ((double)steps * (double)n_adh);
 }
 
