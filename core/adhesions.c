@@ -31,6 +31,27 @@ void cc_place_adhesions(cc_sim *sim, size_t j)
     cc_sums_refresh(st, j);
 }
 
+/* Whether an attached adhesion with y = |f| / F_d detaches this step, for
+ * the uniform variate u: u < P(k_off dt) with k_off dt = K dt e^y (Eq 4).
+ * Since 1 + y <= e^y <= 1 + y + y^2 (for y <= 1.7), and 1 - e^-q >= q -
+ * q^2 / 2, most decisions are settled by bounds without an exp; the bounds
+ * are narrowed by a margin far above rounding, so the answer is always the
+ * one the exact P gives. */
+static inline int detaches(double u, double y, double K_dt, int linear)
+{
+    double lo = K_dt * (1 + y);
+    double hi = y <= 1.7 ? K_dt * (1 + y + y * y) : HUGE_VAL;
+    if (!linear)
+        lo -= 0.5 * lo * lo;
+    if (u < lo * (1 - 1e-12))
+        return 1;
+    if (u >= hi * (1 + 1e-12))
+        return 0;
+    double q = K_dt * exp(y);
+    double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
+    return u < P;
+}
+
 /* Both loops visit a cell's adhesions through its order (state.h), the
  * attached ones first: each tests exactly the adhesions it may change, and
  * a change swaps the adhesion across the boundary of the attached prefix. */
@@ -40,7 +61,7 @@ int cc_stage_detach(cc_sim *sim)
     cc_state *st = &sim->st;
     cc_rng *rng = cc_rng_of(sim->rng);
     size_t A = st->A;
-    double K = sim->P->K, dt = sim->dt;
+    double K_dt = sim->P->K * sim->dt;
     int linear = sim->form == CC_PROBABILITY_LINEAR;
     int changed = 0;
     for (size_t j = 0; j < st->n; j++) {
@@ -54,9 +75,7 @@ int cc_stage_detach(cc_sim *sim)
         for (size_t k = (size_t)st->attached[j]; k-- > 0;) {
             unsigned i = order[k];
             double f = kj * (s[i] - (x + pL * r[i]));
-            double q = K * exp(fabs(f) * inv_Fd) * dt; /* Eq 4: k_off dt */
-            double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
-            if (cc_rng_uniform(rng) < P) {
+            if (detaches(cc_rng_uniform(rng), fabs(f) * inv_Fd, K_dt, linear)) {
                 att[i] = 0;
                 cc_sums_change(st, j, j * A + i, -1);
                 size_t last = (size_t)st->attached[j];
