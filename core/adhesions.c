@@ -59,7 +59,9 @@ static inline int detaches(double u, double y, double K_dt, int linear)
 int cc_stage_detach(cc_sim *sim)
 {
     cc_state *st = &sim->st;
-    cc_rng *rng = cc_rng_of(sim->rng);
+    /* A local copy of the stream stays in registers: stores to att and order
+     * might alias the stream's state and force a reload per variate. */
+    cc_rng stream = *cc_rng_of(sim->rng), *rng = &stream;
     size_t A = st->A;
     double K_dt = sim->P->K * sim->dt;
     int linear = sim->form == CC_PROBABILITY_LINEAR;
@@ -85,13 +87,14 @@ int cc_stage_detach(cc_sim *sim)
             }
         }
     }
+    *cc_rng_of(sim->rng) = stream;
     return changed;
 }
 
 void cc_stage_attach(cc_sim *sim)
 {
     cc_state *st = &sim->st;
-    cc_rng *rng = cc_rng_of(sim->rng);
+    cc_rng stream = *cc_rng_of(sim->rng), *rng = &stream; /* as in cc_stage_detach */
     size_t A = st->A;
     double P = cc_probability(sim->form, sim->P->K, sim->dt);
     for (size_t j = 0; j < st->n; j++) {
@@ -114,4 +117,5 @@ void cc_stage_attach(cc_sim *sim)
             }
         }
     }
+    *cc_rng_of(sim->rng) = stream;
 }
