@@ -1,12 +1,17 @@
 /* The --check-invariants debug mode: after every stage, force balance, no
  * overlap, ordering, lengths within the cycle's bounds and finite values. A
  * broken invariant stops the run naming the step, stage and cell. */
+#include <float.h>
 #include <math.h>
 
 #include "sim.h"
 
-#define BALANCE_TOLERANCE 1e-9 /* relative to the force scale */
+#define BALANCE_TOLERANCE  1e-9 /* relative to the force scale */
 #define GEOMETRY_TOLERANCE 1e-9 /* µm */
+/* Forces are stiffness times differences of places, so their rounding grows
+ * with k |x|: with k = 1e6 nN/um a cell at x = 25 um carries ~1e-8 nN of
+ * rounding, which the relative tolerance alone would call a violation. */
+#define ROUNDING_ALLOWANCE (64 * DBL_EPSILON)
 
 int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
 {
@@ -19,25 +24,29 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
     for (size_t j = 0; j < n; j++) {
         double s;
         cc_net_force(st, P, j, &s);
-        if (s > scale)
-            scale = s;
+        if (s > scale) scale = s;
     }
 #define FAIL(j, ...)                                                                               \
     do {                                                                                           \
         char what_[512];                                                                           \
         snprintf(what_, sizeof what_, __VA_ARGS__);                                                \
-        return cc_error_set(err, "invariant broken at step %ld after stage '%s', cell %zu (id %ld): %s", \
-                            sim->step, stage, (size_t)(j), st->id[j], what_);                      \
+        return cc_error_set(                                                                       \
+            err, "invariant broken at step %ld after stage '%s', cell %zu (id %ld): %s",           \
+            sim->step, stage, (size_t)(j), st->id[j], what_);                                      \
     } while (0)
     for (size_t j = 0; j < n; j++) {
         if (!isfinite(st->x[j]) || !isfinite(st->L[j]) || !isfinite(st->tension[j]) ||
             !isfinite(st->head_force[j]) || !isfinite(st->traction[j]))
             FAIL(j, "a value is not finite (x = %g, L = %g, T = %g, F_h = %g)", st->x[j], st->L[j],
                  st->tension[j], st->head_force[j]);
-        if (st->p[j] != 1 && st->p[j] != -1)
-            FAIL(j, "polarity %d is not +1 or -1", st->p[j]);
+        if (st->p[j] != 1 && st->p[j] != -1) FAIL(j, "polarity %d is not +1 or -1", st->p[j]);
         if (st->L[j] < floor_L - GEOMETRY_TOLERANCE || st->L[j] > P->L0 + GEOMETRY_TOLERANCE)
             FAIL(j, "half-length %.17g outside [%g, %g]", st->L[j], floor_L, P->L0);
+        double k_sum =
+            (double)A * st->k[j] + 2 * P->k_cc +
+            (st->boundary.wall_left || st->boundary.wall_right ? st->boundary.wall_stiffness : 0);
+        double tolerance = BALANCE_TOLERANCE * scale +
+                           ROUNDING_ALLOWANCE * k_sum * (fabs(st->x[j]) + P->L0 + P->l0);
         /* The maintained adhesion sums against a recount (state.h). */
         int attached = 0;
         double traction = 0;
@@ -50,7 +59,7 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
         }
         if (attached != st->attached[j])
             FAIL(j, "attached count %d, but %d adhesions are attached", st->attached[j], attached);
-        if (fabs(traction - st->traction[j]) > BALANCE_TOLERANCE * scale)
+        if (fabs(traction - st->traction[j]) > tolerance)
             FAIL(j, "traction %.17g nN from the adhesion sums, %.17g nN adhesion by adhesion",
                  st->traction[j], traction);
         for (size_t i = 0; i < A; i++) {
@@ -61,21 +70,20 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
                 FAIL(j, "adhesion %zu has a non-finite anchor", i);
         }
         double net = cc_net_force(st, P, j, NULL);
-        if (fabs(net) > BALANCE_TOLERANCE * scale)
-            FAIL(j, "net force %.3g nN exceeds %.1g x force scale %.3g nN", net, BALANCE_TOLERANCE,
-                 scale);
+        if (fabs(net) > tolerance)
+            FAIL(j, "net force %.3g nN exceeds %.1g x force scale %.3g nN + rounding", net,
+                 BALANCE_TOLERANCE, scale);
         if (j + 1 < n) {
             if (!(st->x[j] < st->x[j + 1]))
-                FAIL(j, "midpoint %.17g not left of the next cell's %.17g", st->x[j],
-                     st->x[j + 1]);
+                FAIL(j, "midpoint %.17g not left of the next cell's %.17g", st->x[j], st->x[j + 1]);
             if (cc_right_end(st, j) > cc_left_end(st, j + 1) + GEOMETRY_TOLERANCE)
                 FAIL(j, "overlaps the next cell by %.3g um",
                      cc_right_end(st, j) - cc_left_end(st, j + 1));
         }
     }
     if (cc_ring_closed(st) && n >= 1 &&
-        cc_right_end(st, n - 1) > cc_left_end(st, 0) + st->boundary.circumference +
-                                      GEOMETRY_TOLERANCE)
+        cc_right_end(st, n - 1) >
+            cc_left_end(st, 0) + st->boundary.circumference + GEOMETRY_TOLERANCE)
         FAIL(n - 1, "overlaps cell 0 across the ring's closing spring");
 #undef FAIL
     return 0;
