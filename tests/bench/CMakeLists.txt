@@ -13,3 +13,6 @@ if(CAIRO_FOUND)
   target_link_libraries(accuracy PRIVATE PkgConfig::CAIRO)
 endif()
 
+# GSL's general minimisers against the exact equilibrium solve.
+add_executable(multimin multimin.c)
+target_link_libraries(multimin PRIVATE cellclutch_core cellclutch_static_plugins)
