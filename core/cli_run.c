@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "model.h"
+#include "model_warnings.h"
 #include "plugin_registry.h"
 #include "run.h"
 #include "sim.h"
@@ -153,6 +154,10 @@ int cc_cli_check(int argc, char **argv)
     cc_plugin_registry *reg = cc_registry_new(NULL);
     cc_model m;
     if ((code = load(&o, reg, &m)) == 0) {
+        cc_diag unsound = {0};
+        cc_model_warnings(&m, &unsound); /* valid but numerically unsound settings */
+        fputs(cc_diag_text(&unsound), stderr);
+        cc_diag_free(&unsound);
         code = probe(&m, m.seed);
         if (code == 0 && !o.quiet) {
             printf("%s: ok\n", o.model_path ? o.model_path : "<embedded>");

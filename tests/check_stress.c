@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model_warnings.h"
 #include "sim.h"
 #include "sim_util.h"
 #include "test_util.h"
@@ -376,6 +377,59 @@ START_TEST(test_random_sets)
 }
 END_TEST
 
+/* Warnings of `cellclutch check` (core/model_warnings.c): none for the
+ * shipped models, and each unsound setting named with its number. */
+static void expect_warnings(const char *model, const char *const *sets, size_t n_sets, int count,
+                            const char *const *texts)
+{
+    cc_test_model tm;
+    char why[4096];
+    ck_assert_msg(load(&tm, model, sets, n_sets, why, sizeof why) == 0, "%s", why);
+    cc_diag d = {0};
+    int got = cc_model_warnings(&tm.model, &d);
+    const char *text = cc_diag_text(&d);
+    ck_assert_msg(got == count && d.warnings == count, "%s: %d warnings, expected %d:\n%s",
+                  n_sets ? sets[0] : model, got, count, text);
+    for (int i = 0; texts && texts[i]; i++)
+        ck_assert_msg(strstr(text, texts[i]), "no '%s' in:\n%s", texts[i], text);
+    cc_diag_free(&d);
+    cc_test_model_free(&tm);
+}
+
+START_TEST(test_warnings)
+{
+    expect_warnings("cluster50_random", NULL, 0, 0, NULL);
+    expect_warnings("single_cell", NULL, 0, 0, NULL);
+    expect_warnings("two_cells_head_on", NULL, 0, 0, NULL);
+    const char *dt5[] = {"run.dt=0.05"};
+    const char *dt5_texts[] = {"K dt = 0.5, 27 % above", "k_off dt = K exp(f/F_d) dt = 1.9",
+                               "takes only r_contr L0 / (v_f dt) = 4 steps", NULL};
+    expect_warnings("single_cell", dt5, 1, 3, dt5_texts);
+    const char *sat[] = {"run.dt=0.2"};
+    const char *sat_texts[] = {"min(1, K dt) saturates: K dt = 2", NULL};
+    expect_warnings("single_cell", sat, 1, 3, sat_texts);
+    /* The exact form has no attachment warning, the detachment one stays. */
+    const char *exact[] = {"run.dt=0.05", "run.detach_probability=exact"};
+    const char *exact_texts[] = {"dt = 1.9 (> 1) per step", NULL};
+    expect_warnings("single_cell", exact, 2, 2, exact_texts);
+    const char *walls[] = {"mechanisms.boundary.plugin=walls", "params.k_w=0.5"};
+    const char *walls_texts[] = {"F_hs / k_w = 3 um deep", NULL};
+    expect_warnings("cluster50_random", walls, 2, 1, walls_texts);
+    const char *soft[] = {"params.l0=1", "cells.spacing=12"};
+    const char *soft_texts[] = {"k_cc l0 = 1 nN", "the 1.5 nN a head pushes with (F_hs)", NULL};
+    expect_warnings("cluster50_random", soft, 2, 1, soft_texts);
+    const char *no_stop[] = {"params.l0=5", "mechanisms.cil.plugin=none"};
+    const char *no_stop_texts[] = {"the 10 nN a head pushes with (T_s, no head stop)", NULL};
+    expect_warnings("cluster50_random", no_stop, 2, 1, no_stop_texts);
+    const char *cil[] = {"params.K_prime=200"};
+    const char *cil_texts[] = {"K' exp(F_hs/F_CIL) dt = 5.44", NULL};
+    expect_warnings("cluster50_random", cil, 1, 1, cil_texts);
+    const char *div[] = {"mechanisms.division.plugin=tension_threshold", "params.k_div=20"};
+    const char *div_texts[] = {"k_div dt = 0.2", NULL};
+    expect_warnings("cluster50_random", div, 2, 1, div_texts);
+}
+END_TEST
+
 static Suite *stress_suite(void)
 {
     Suite *s = suite_create("stress");
@@ -388,6 +442,7 @@ static Suite *stress_suite(void)
     tcase_add_test(tc, test_all_detached);
     tcase_add_test(tc, test_zero_gaps);
     tcase_add_test(tc, test_random_sets);
+    tcase_add_test(tc, test_warnings);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -1,0 +1,107 @@
+/* Numerically unsound settings of a valid model (core/model_warnings.h).
+ *
+ * The thresholds follow tests/bench/ACCURACY.md: at the paper's dt = 0.01
+ * min the observables already carry a few per cent of time-step error, so
+ * each warning marks a setting that is clearly coarser than that. */
+#include "model_warnings.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "cellclutch/kinds.h"
+
+/* Beyond this, P = min(1, q) overstates 1 - exp(-q) by more than ~5 %. */
+#define LINEAR_LIMIT 0.1
+/* Fewer steps per contraction than this quantise the cycle badly. */
+#define MIN_CONTRACTION_STEPS 10
+/* Allow for the rounding of products like K dt at the thresholds. */
+#define SLACK (1 + 1e-9)
+
+static int is_plugin(const cc_model *m, cc_kind kind, const char *name)
+{
+    const cc_plugin_descriptor *d = m->mechanism[kind].descriptor;
+    return d && d->name && strcmp(d->name, name) == 0;
+}
+
+/* Relative excess of the linear form over the exact one at q = k dt. */
+static double linear_excess(double q)
+{
+    return fmin(q, 1.0) / -expm1(-q) - 1;
+}
+
+int cc_model_warnings(const cc_model *m, cc_diag *d)
+{
+    const cc_params *P = &m->params;
+    const char *src = m->source ? m->source : "<model>";
+    double dt = m->dt;
+    int linear = m->probability == CC_PROBABILITY_LINEAR;
+    int before = d->warnings;
+
+    /* Attachment (and detachment at zero force) at rate K. */
+    double q = P->K * dt;
+    if (linear && q >= 1)
+        cc_diag_warning(d, src, 0, 0,
+                        "attachment probability min(1, K dt) saturates: K dt = %.3g; use a "
+                        "smaller run.dt or detach_probability: exact",
+                        q);
+    else if (linear && q > LINEAR_LIMIT * SLACK)
+        cc_diag_warning(d, src, 0, 0,
+                        "attachment probability min(1, K dt) is not small: K dt = %.3g, %.0f %% "
+                        "above 1 - exp(-K dt); use a smaller run.dt or detach_probability: exact",
+                        q, 100 * linear_excess(q));
+
+    /* Detachment at the typical adhesion force: the front-end adhesion is
+     * stretched by about r_contr L0 over a contraction, f = k r_contr L0. */
+    double f = P->k * P->r_contr * P->L0;
+    double q_off = P->K * exp(fmin(f / P->F_d, 700)) * dt;
+    if (q_off > 1 * SLACK)
+        cc_diag_warning(d, src, 0, 0,
+                        "detachment at the typical force k r_contr L0 = %.3g nN is not resolved: "
+                        "k_off dt = K exp(f/F_d) dt = %.3g (> 1)%s; use run.dt < %.3g min",
+                        f, q_off, linear ? ", so min(1, k_off dt) saturates" : " per step",
+                        dt / q_off);
+
+    /* Contraction resolved in steps. */
+    double steps = P->r_contr * P->L0 / (P->v_f * dt);
+    if (steps < MIN_CONTRACTION_STEPS / SLACK)
+        cc_diag_warning(d, src, 0, 0,
+                        "a contraction takes only r_contr L0 / (v_f dt) = %.3g steps (< %d): the "
+                        "cycle time is quantised by dt; use run.dt < %.3g min",
+                        steps, MIN_CONTRACTION_STEPS,
+                        P->r_contr * P->L0 / (P->v_f * MIN_CONTRACTION_STEPS));
+
+    /* Division and CIL relocation share the probability form. */
+    int dividing = !is_plugin(m, CC_KIND_DIVISION, "none");
+    if (linear && dividing && P->k_div * dt > LINEAR_LIMIT * SLACK)
+        cc_diag_warning(d, src, 0, 0,
+                        "division probability min(1, k_div dt) is not small: k_div dt = %.3g",
+                        P->k_div * dt);
+    const cc_plugin_descriptor *cil = m->mechanism[CC_KIND_CIL].descriptor;
+    const cc_cil_ops *cil_ops = cil ? cil->ops : NULL;
+    int head_stop = cil_ops && cil_ops->head_factor;
+    if (is_plugin(m, CC_KIND_CIL, "relocate")) {
+        double q_r = P->K_prime * exp(fmin(P->F_hs / P->F_CIL, 700)) * dt;
+        if (q_r > 1 * SLACK)
+            cc_diag_warning(d, src, 0, 0,
+                            "CIL relocation at the head-stopping compression F_hs = %.3g nN is "
+                            "not resolved: K' exp(F_hs/F_CIL) dt = %.3g (> 1)",
+                            P->F_hs, q_r);
+    }
+
+    /* Walls: a head stops F_hs / k_w deep in a wall. */
+    if (is_plugin(m, CC_KIND_BOUNDARY, "walls") && P->F_hs / P->k_w > 2 * P->L0 * P->r_contr)
+        cc_diag_warning(d, src, 0, 0,
+                        "soft walls: a head stops only F_hs / k_w = %.3g um deep in a wall, more "
+                        "than the %.3g um a cell shortens in a contraction (2 r_contr L0)",
+                        P->F_hs / P->k_w, 2 * P->L0 * P->r_contr);
+
+    /* Harmonic springs let neighbours overlap once compressed by more than
+     * k_cc l0; a head pair pushes with up to F_hs (T_s without head stop). */
+    double push = head_stop ? P->F_hs : P->T_s;
+    if ((m->n_cells >= 2 || dividing) && P->k_cc * P->l0 < push / SLACK)
+        cc_diag_warning(d, src, 0, 0,
+                        "neighbours can overlap: a spring holds them apart only up to k_cc l0 = "
+                        "%.3g nN of compression, below the %.3g nN a head pushes with (%s)",
+                        P->k_cc * P->l0, push, head_stop ? "F_hs" : "T_s, no head stop");
+    return d->warnings - before;
+}
