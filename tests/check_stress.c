@@ -5,8 +5,9 @@
  * random valid parameter sets, all under the invariant checker.
  *
  * The long cases (tests/bench/stress.sh) use the same file: CC_STRESS_SETS
- * sets the number of random parameter sets (default 200) and
- * CC_STRESS_STEPS their steps (default 300). */
+ * sets the number of random parameter sets (default 200), CC_STRESS_STEPS
+ * their steps (default 300), and CC_STRESS_LONG=1 adds 10^6 steps of one
+ * cell. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -377,6 +378,39 @@ START_TEST(test_random_sets)
 }
 END_TEST
 
+/* Long runs (tests/bench/stress.sh, CC_STRESS_LONG=1): 10^6 steps of one
+ * cell, which travels ~80 mm. At the end the invariants must hold, and the
+ * maintained adhesion sums must not have drifted: rebuilding them and
+ * solving again moves the cell by no more than rounding. */
+START_TEST(test_long_single)
+{
+    long steps = env_long("CC_STRESS_LONG", 0) ? 1000000 : 0;
+    if (!steps) return;
+    for (int f = 0; f < 2; f++) {
+        const char *sets[] = {forms[f]};
+        cc_test_model tm;
+        cc_sim *sim = run_case(&tm, "single_cell", sets, 1, 0);
+        sim->check_invariants = 0;
+        cc_test_run(sim, steps);
+        cc_error err = {{0}};
+        ck_assert_msg(cc_check_invariants(sim, "end", &err) == 0, "%s", err.message);
+        cc_state *st = &sim->st;
+        double x = st->x[0], scale;
+        double net = cc_net_force(st, sim->P, 0, &scale);
+        cc_sums_refresh_all(st);
+        ck_assert(cc_equilibrate(st, sim->P, &sim->eq, &err) == 0);
+        double drift = fabs(st->x[0] - x);
+        fprintf(stderr,
+                "stress: %s, %ld steps: x = %.6g um, net force %.3g nN (largest force %.3g nN), "
+                "re-solved from rebuilt sums moves x by %.3g um\n",
+                forms[f], steps, x, net, scale, drift);
+        ck_assert_msg(drift <= 1e-9 * (1 + fabs(x)), "drift %g um", drift);
+        cc_sim_free(sim);
+        cc_test_model_free(&tm);
+    }
+}
+END_TEST
+
 /* Warnings of `cellclutch check` (core/model_warnings.c): none for the
  * shipped models, and each unsound setting named with its number. */
 static void expect_warnings(const char *model, const char *const *sets, size_t n_sets, int count,
@@ -434,7 +468,7 @@ static Suite *stress_suite(void)
 {
     Suite *s = suite_create("stress");
     TCase *tc = tcase_create("edges");
-    tcase_set_timeout(tc, 120);
+    tcase_set_timeout(tc, env_long("CC_STRESS_LONG", 0) ? 3600 : 120);
     tcase_add_test(tc, test_exp_overflow);
     tcase_add_test(tc, test_huge_dt);
     tcase_add_test(tc, test_few_cells);
@@ -443,6 +477,7 @@ static Suite *stress_suite(void)
     tcase_add_test(tc, test_zero_gaps);
     tcase_add_test(tc, test_random_sets);
     tcase_add_test(tc, test_warnings);
+    tcase_add_test(tc, test_long_single);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -4,8 +4,9 @@
  * form, run the same simulated time at dt = 0.04 ... 0.00125 min (run.steps
  * and every step-counted schedule scaled as 1/dt), with enough independent
  * samples per setting that the standard error of the mean can be shown
- * beside the error. The dt -> 0 limit of each form is the weighted
- * least-squares fit O(dt) = O_0 + c dt^p (p on a grid, O_0 and c linear):
+ * beside the error. The dt -> 0 limit is the weighted
+ * least-squares fit O(dt) = O_0 + c dt^p (p on a grid, O_0 and c linear)
+ * of both forms over the four smallest dt, sharing O_0:
  * O_0 is the Richardson-style extrapolation the errors are measured
  * against, p the measured convergence order. Error bars combine the
  * setting's standard error with that of O_0. Wall time is per simulated
@@ -55,6 +56,9 @@ typedef struct scene_spec {
 static const scene_spec scenes[] = {
     {SCENE_SINGLE, "single_cell", {NULL}, 110.0, 96, 2, {"v1", "T_cycle"}, {"um/min", "min"}},
     {SCENE_HEAD_ON, "two_cells_head_on", {NULL}, 30.0, 3000, 1, {"first_flip"}, {"min"}},
+    /* Split polarity: with random polarity the interior tension depends on
+     * where the sorted domains meet, a sample-to-sample spread of ~5 nN on
+     * a mean of ~6 nN that 1 % would need ~10^4 samples per setting for. */
     {SCENE_CLUSTER,
      "cluster50_random",
      {"cells.polarity=split", NULL},
@@ -297,10 +301,14 @@ typedef struct fit {
     double O0, O0_sem, c[2], p[2], chi2;
 } fit;
 
-/* Weighted fit of both forms at once, O_f = O0 + c_f dt^p_f: both forms
- * share the dt -> 0 limit (the model of MODEL.md), each has its own error
- * term. A grid over (p_0, p_1), linear least squares for O0, c_0, c_1 at
- * each; the smallest chi^2 wins. */
+/* Weighted fit of both forms at once, O_f = O0 + c_f dt^p_f, over the
+ * FIT_POINTS smallest dt (the asymptotic range: at dt >= 0.02 some
+ * observables are not monotonic in dt yet): both forms share the dt -> 0
+ * limit (the model of MODEL.md), each has its own error term. A grid over
+ * (p_0, p_1), linear least squares for O0, c_0, c_1 at each; the smallest
+ * chi^2 wins. */
+#define FIT_POINTS 4
+#define FIT_FIRST  (N_DT - FIT_POINTS)
 static fit fit_order(int o)
 {
     fit best = {NAN, NAN, {NAN, NAN}, {NAN, NAN}, HUGE_VAL};
@@ -320,7 +328,7 @@ static fit fit_order(int o)
             /* Normal equations for (O0, c_0, c_1). */
             double S = 0, Sx[2] = {0, 0}, Sxx[2] = {0, 0}, Sy = 0, Sxy[2] = {0, 0};
             for (int f = 0; f < 2; f++)
-                for (int k = 0; k < N_DT; k++) {
+                for (int k = FIT_FIRST; k < N_DT; k++) {
                     double x = pow(dts[k], p[f]);
                     S += w[f][k];
                     Sx[f] += w[f][k] * x;
@@ -334,7 +342,7 @@ static fit fit_order(int o)
             double c[2] = {(Sxy[0] - a * Sx[0]) / Sxx[0], (Sxy[1] - a * Sx[1]) / Sxx[1]};
             double chi2 = 0;
             for (int f = 0; f < 2; f++)
-                for (int k = 0; k < N_DT; k++) {
+                for (int k = FIT_FIRST; k < N_DT; k++) {
                     double r = y[f][k] - a - c[f] * pow(dts[k], p[f]);
                     chi2 += w[f][k] * r * r;
                 }
@@ -507,9 +515,10 @@ int main(int argc, char **argv)
     cc_registry_free(reg);
 
     printf("# Error against dt (MODEL.md §10 observables). err: relative to the dt -> 0 limit\n"
-           "# O0 of the joint fit O = O0 + c_f dt^p_f of both forms f; +- one standard error\n"
-           "# (the setting's SEM and the fit's).\n"
-           "# wall: seconds of one thread per simulated minute of one sample.\n");
+           "# O0 of the joint fit O = O0 + c_f dt^p_f of both forms f over the %d smallest dt;\n"
+           "# +- one standard error (the setting's SEM and the fit's).\n"
+           "# wall: seconds of one thread per simulated minute of one sample.\n",
+           FIT_POINTS);
     for (int o = 0; o < n_obs; o++) {
         const scene_spec *sc = obs_scene[o];
         if (stats[o][0][0].sim_minutes == 0) continue;
@@ -517,6 +526,12 @@ int main(int argc, char **argv)
         printf("\n## %s (%s), model %s, %g min, %ld samples per setting\n",
                sc->obs_name[obs_index[o]], sc->obs_unit[obs_index[o]], sc->model, sc->t_end,
                stats[o][0][0].n);
+        if (sc->sets[0]) {
+            printf("#  ");
+            for (int i = 0; sc->sets[i]; i++)
+                printf(" --set %s", sc->sets[i]);
+            printf("%s\n", sc->kind == SCENE_RELEASE ? " (release at 5 min)" : "");
+        }
         printf("%8s  %-6s  %12s  %10s  %16s  %10s\n", "dt", "form", "mean", "sem", "err %",
                "wall s/min");
         for (int f = 0; f < 2; f++)
@@ -539,7 +554,7 @@ int main(int argc, char **argv)
             }
             if (f == 0)
                 printf("fit: O0 = %.6g +- %.2g, chi2/dof = %.2f\n", F->O0, F->O0_sem,
-                       F->chi2 / (2 * N_DT - 5));
+                       F->chi2 / (2 * FIT_POINTS - 5));
             printf("  %-6s: error c dt^p with c = %.3g, order p = %.2f; ", form_names[f], F->c[f],
                    F->p[f]);
             if (cheapest >= 0)
