@@ -14,6 +14,8 @@
 #define LINEAR_LIMIT 0.1
 /* Fewer steps per contraction than this quantise the cycle badly. */
 #define MIN_CONTRACTION_STEPS 10
+/* k_cc / k beyond this costs the equilibrium solve more than 10 digits. */
+#define ILL_CONDITIONED 1e10
 /* Allow for the rounding of products like K dt at the thresholds. */
 #define SLACK (1 + 1e-9)
 
@@ -103,5 +105,14 @@ int cc_model_warnings(const cc_model *m, cc_diag *d)
                         "neighbours can overlap: a spring holds them apart only up to k_cc l0 = "
                         "%.3g nN of compression, below the %.3g nN a head pushes with (%s)",
                         P->k_cc * P->l0, push, head_stop ? "F_hs" : "T_s, no head stop");
+    /* The equilibrium pivots cancel as k_cc / k grows: digits go, and near
+     * 1e16 the solve breaks down (the run then stops with an error). */
+    double ratio = P->k_cc / P->k;
+    if (m->n_cells >= 2 && ratio > ILL_CONDITIONED)
+        cc_diag_warning(d, src, 0, 0,
+                        "the equilibrium system is ill-conditioned: k_cc / k = %.3g, so forces "
+                        "keep only ~%.0f of 16 digits%s",
+                        ratio, fmax(0, 16 - log10(ratio)),
+                        ratio > 1e15 ? " and the solve may break down" : "");
     return d->warnings - before;
 }

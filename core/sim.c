@@ -134,6 +134,8 @@ static void lay_out_cells(cc_sim *sim)
         cc_place_adhesions(sim, j);
 }
 
+static int equilibrate(cc_sim *sim, const char *stage, cc_error *err);
+
 cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sample,
                       int check_invariants, cc_error *err)
 {
@@ -178,7 +180,7 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
             return NULL;
         }
     }
-    if (cc_equilibrate(st, sim->P, &sim->eq, err) != 0 ||
+    if (equilibrate(sim, "initial state", err) != 0 ||
         (check_invariants && cc_check_invariants(sim, "initial state", err) != 0)) {
         cc_sim_free(sim);
         return NULL;
@@ -220,12 +222,31 @@ void cc_sim_free(cc_sim *sim)
     free(sim);
 }
 
+/* Equilibrate, and refuse a solve that broke down: when k_cc dwarfs the
+ * adhesion stiffness (k_cc / k ~ 1e16) the tridiagonal pivots cancel to
+ * rounding and the midpoints come out inf or NaN. The elimination carries a
+ * bad pivot to the last row and back substitution to the first, so the two
+ * end cells tell, in O(1). */
+static int equilibrate(cc_sim *sim, const char *stage, cc_error *err)
+{
+    cc_state *st = &sim->st;
+    if (cc_equilibrate(st, sim->P, &sim->eq, err) != 0)
+        return -1;
+    size_t n = st->n;
+    if (n && !(isfinite(st->x[0]) && isfinite(st->x[n - 1])))
+        return cc_error_set(err,
+                            "equilibrium after stage '%s' at step %ld gave a non-finite midpoint: "
+                            "the system is too ill-conditioned to solve (k_cc / k = %.3g)",
+                            stage, sim->step, sim->P->k_cc / sim->P->k);
+    return 0;
+}
+
 /* Equilibrate after a stage that changed a force, then check. */
 static int settle(cc_sim *sim, int changed, const char *stage, cc_error *err)
 {
     if (changed < 0)
         return -1;
-    if (changed && cc_equilibrate(&sim->st, sim->P, &sim->eq, err) != 0)
+    if (changed && equilibrate(sim, stage, err) != 0)
         return -1;
     if (sim->check_invariants)
         return cc_check_invariants(sim, stage, err);

@@ -6,7 +6,8 @@
  *
  * The long cases (tests/bench/stress.sh) use the same file: CC_STRESS_SETS
  * sets the number of random parameter sets (default 200), CC_STRESS_STEPS
- * their steps (default 300), and CC_STRESS_LONG=1 adds 10^6 steps of one
+ * their steps (default 300), CC_STRESS_DECADES their spread (default 1:
+ * a decade either side of the paper's values), and CC_STRESS_LONG=1 adds 10^6 steps of one
  * cell. */
 #include <math.h>
 #include <stdio.h>
@@ -246,6 +247,34 @@ START_TEST(test_zero_gaps)
 }
 END_TEST
 
+/* k_cc / k ~ 1e16 and beyond: the tridiagonal pivots cancel and the solve
+ * gives inf or NaN midpoints. The run must stop with that said, never carry
+ * NaN on (regression: it did, silently without --check-invariants). */
+START_TEST(test_ill_conditioned)
+{
+    static const char *const k_cc[] = {"params.k_cc=1e16", "params.k_cc=1e20", "params.k_cc=1e300"};
+    for (size_t i = 0; i < 3; i++)
+        for (int check = 0; check < 2; check++) {
+            const char *sets[] = {k_cc[i], "cells.count=5"};
+            cc_test_model tm;
+            char why[4096];
+            ck_assert_msg(load(&tm, "cluster50_random", sets, 2, why, sizeof why) == 0, "%s", why);
+            cc_error err = {{0}};
+            cc_sim *sim = cc_sim_create(&tm.model, 1, 0, check, &err);
+            long s = 0;
+            for (; sim && s < 2000; s++)
+                if (cc_sim_step(sim, &err) != 0) break;
+            if (!sim || s < 2000)
+                ck_assert_msg(strstr(err.message, "non-finite") || strstr(err.message, "singular"),
+                              "%s: %s", k_cc[i], err.message);
+            else
+                assert_valid(sim, k_cc[i]);
+            cc_sim_free(sim);
+            cc_test_model_free(&tm);
+        }
+}
+END_TEST
+
 /* A fixed-seed generator for the random parameter sets (splitmix64). */
 static unsigned long long mix_state = 20260101;
 static double uniform01(void)
@@ -256,10 +285,11 @@ static double uniform01(void)
     z ^= z >> 31;
     return (double)(z >> 11) * 0x1.0p-53;
 }
-/* Log-uniform within a decade either side of the paper's value. */
+/* Log-uniform within `decades` either side of the paper's value. */
+static double decades = 1;
 static double around(double v)
 {
-    return v * pow(10.0, 2 * uniform01() - 1);
+    return v * pow(10.0, decades * (2 * uniform01() - 1));
 }
 static long pick(long n)
 {
@@ -278,6 +308,7 @@ static long env_long(const char *name, long fallback)
 START_TEST(test_random_sets)
 {
     long n_sets = env_long("CC_STRESS_SETS", 200), steps = env_long("CC_STRESS_STEPS", 300);
+    decades = (double)env_long("CC_STRESS_DECADES", 1);
     long refused = 0, ran = 0, overlapped = 0;
     for (long set = 0; set < n_sets; set++) {
         char b[32][96];
@@ -458,6 +489,9 @@ START_TEST(test_warnings)
     const char *cil[] = {"params.K_prime=200"};
     const char *cil_texts[] = {"K' exp(F_hs/F_CIL) dt = 5.44", NULL};
     expect_warnings("cluster50_random", cil, 1, 1, cil_texts);
+    const char *stiff[] = {"params.k_cc=1e12"};
+    const char *stiff_texts[] = {"k_cc / k = 1e+12, so forces keep only ~4 of 16 digits", NULL};
+    expect_warnings("cluster50_random", stiff, 1, 1, stiff_texts);
     const char *div[] = {"mechanisms.division.plugin=tension_threshold", "params.k_div=20"};
     const char *div_texts[] = {"k_div dt = 0.2", NULL};
     expect_warnings("cluster50_random", div, 2, 1, div_texts);
@@ -475,6 +509,7 @@ static Suite *stress_suite(void)
     tcase_add_test(tc, test_small_rings);
     tcase_add_test(tc, test_all_detached);
     tcase_add_test(tc, test_zero_gaps);
+    tcase_add_test(tc, test_ill_conditioned);
     tcase_add_test(tc, test_random_sets);
     tcase_add_test(tc, test_warnings);
     tcase_add_test(tc, test_long_single);
