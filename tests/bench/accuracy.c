@@ -544,13 +544,14 @@ int main(int argc, char **argv)
             }
         for (int f = 0; f < 2; f++) {
             const fit *F = &fits[o];
-            /* The cheapest setting whose error is below 1 % by at least its error bar. */
+            /* The cheapest setting from which on the error stays below 1 % by
+             * at least its error bar at every smaller dt too: a lucky point
+             * of an error that is not monotonic in dt does not count. */
             int cheapest = -1;
-            for (int k = 0; k < N_DT; k++) {
+            for (int k = N_DT - 1; k >= 0; k--) {
                 double bar, r = fabs(err_rel(o, f, k, &bar));
-                if (r + bar <= 0.01 &&
-                    (cheapest < 0 || wall_per_minute(o, f, k) < wall_per_minute(o, f, cheapest)))
-                    cheapest = k;
+                if (r + bar > 0.01) break;
+                cheapest = k;
             }
             if (f == 0)
                 printf("fit: O0 = %.6g +- %.2g, chi2/dof = %.2f\n", F->O0, F->O0_sem,
