@@ -13,6 +13,14 @@
  * rounding, which the relative tolerance alone would call a violation. */
 #define ROUNDING_ALLOWANCE (64 * DBL_EPSILON)
 
+/* Places are doubles: a length taken as the difference of two ends far from
+ * the origin (a ring of 10^7 um) is only good to ~eps |x|, more than the
+ * absolute GEOMETRY_TOLERANCE. */
+static double geometry_tolerance(const cc_state *st, size_t j, double L0)
+{
+    return GEOMETRY_TOLERANCE + ROUNDING_ALLOWANCE * (fabs(st->x[j]) + L0);
+}
+
 int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
 {
     const cc_state *st = &sim->st;
@@ -40,7 +48,8 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
             FAIL(j, "a value is not finite (x = %g, L = %g, T = %g, F_h = %g)", st->x[j], st->L[j],
                  st->tension[j], st->head_force[j]);
         if (st->p[j] != 1 && st->p[j] != -1) FAIL(j, "polarity %d is not +1 or -1", st->p[j]);
-        if (st->L[j] < floor_L - GEOMETRY_TOLERANCE || st->L[j] > P->L0 + GEOMETRY_TOLERANCE)
+        double geo = geometry_tolerance(st, j, P->L0);
+        if (st->L[j] < floor_L - geo || st->L[j] > P->L0 + geo)
             FAIL(j, "half-length %.17g outside [%g, %g]", st->L[j], floor_L, P->L0);
         double k_sum =
             (double)A * st->k[j] + 2 * P->k_cc +
@@ -76,14 +85,14 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
         if (j + 1 < n) {
             if (!(st->x[j] < st->x[j + 1]))
                 FAIL(j, "midpoint %.17g not left of the next cell's %.17g", st->x[j], st->x[j + 1]);
-            if (cc_right_end(st, j) > cc_left_end(st, j + 1) + GEOMETRY_TOLERANCE)
+            if (cc_right_end(st, j) > cc_left_end(st, j + 1) + geo)
                 FAIL(j, "overlaps the next cell by %.3g um",
                      cc_right_end(st, j) - cc_left_end(st, j + 1));
         }
     }
     if (cc_ring_closed(st) && n >= 1 &&
         cc_right_end(st, n - 1) >
-            cc_left_end(st, 0) + st->boundary.circumference + GEOMETRY_TOLERANCE)
+            cc_left_end(st, 0) + st->boundary.circumference + geometry_tolerance(st, n - 1, P->L0))
         FAIL(n - 1, "overlaps cell 0 across the ring's closing spring");
 #undef FAIL
     return 0;

@@ -275,6 +275,55 @@ START_TEST(test_ill_conditioned)
 }
 END_TEST
 
+/* Cells far from the origin compared with their size: lengths are then
+ * only good to ~eps |x| (regression: the checker's absolute 1e-9 um called
+ * L = L0 + 3e-9 um on a ring of 10^7 um a broken bound). */
+START_TEST(test_far_from_origin)
+{
+    /* Random set 593 of CC_STRESS_DECADES=6, seed 593. */
+    const char *sets[] = {"params.L0=0.000354332",
+                          "params.l0=2.71745e+06",
+                          "params.T_s=0.00813214",
+                          "params.v_f=542.257",
+                          "params.r_contr=0.421944",
+                          "params.F_hs=2.96944e-05",
+                          "params.k_cc=3.98464e-05",
+                          "params.k=146.584",
+                          "params.K=2094.71",
+                          "params.F_d=0.00501555",
+                          "params.T_div=0.00897009",
+                          "params.N_back=7",
+                          "params.N_front=10",
+                          "params.K_prime=1.93065e-06",
+                          "params.F_CIL=4.22917e-06",
+                          "params.k_w=0.0603481",
+                          "cells.count=9",
+                          "cells.spacing=3630243.16",
+                          "cells.polarity=all_left",
+                          "run.dt=0.00115414",
+                          "run.detach_probability=linear",
+                          "mechanisms.speed_load.plugin=constant",
+                          "mechanisms.cil.plugin=head_stop_only",
+                          "mechanisms.division.plugin=constant_rate",
+                          "params.k_div=8.66444",
+                          "mechanisms.substrate.plugin=gradient_fd",
+                          "mechanisms.boundary.plugin=ring",
+                          "mechanisms.boundary.close_step=209"};
+    cc_test_model tm;
+    char why[4096];
+    size_t n = sizeof sets / sizeof sets[0];
+    ck_assert_msg(load(&tm, "cluster50_random", sets, n, why, sizeof why) == 0, "%s", why);
+    cc_error err = {{0}};
+    cc_sim *sim = cc_sim_create(&tm.model, 593, 0, 1, &err);
+    ck_assert_msg(sim != NULL, "create: %s", err.message);
+    for (long s = 0; s < 300; s++)
+        ck_assert_msg(cc_sim_step(sim, &err) == 0, "step %ld: %s", s, err.message);
+    assert_valid(sim, "far from the origin");
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
 /* A fixed-seed generator for the random parameter sets (splitmix64). */
 static unsigned long long mix_state = 20260101;
 static double uniform01(void)
@@ -510,6 +559,7 @@ static Suite *stress_suite(void)
     tcase_add_test(tc, test_all_detached);
     tcase_add_test(tc, test_zero_gaps);
     tcase_add_test(tc, test_ill_conditioned);
+    tcase_add_test(tc, test_far_from_origin);
     tcase_add_test(tc, test_random_sets);
     tcase_add_test(tc, test_warnings);
     tcase_add_test(tc, test_long_single);
