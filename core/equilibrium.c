@@ -170,6 +170,25 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int conta
     return status == 0 ? 0 : -1;
 }
 
+/* How far (µm) a wall's solved contact state is from consistent: a wall in
+ * the set must push (depth >= 0), a wall out of it must not be entered
+ * (depth <= 0); within rounding of the positions either way is consistent
+ * (a contact carrying no force is both). 0 when consistent. */
+static double contact_violation(int in_contact, double depth, double wall_x, double L)
+{
+    double slack = CONTACT_SLACK * (fabs(wall_x) + L);
+    double v = in_contact ? -depth - slack : depth - slack;
+    return v > 0 ? v : 0;
+}
+
+static int accept(cc_state *st, const cc_params *P, const cc_eq_work *w)
+{
+    for (size_t j = 0; j < st->n; j++)
+        st->x[j] = w->sol[j];
+    cc_update_derived(st, P);
+    return 0;
+}
+
 int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err)
 {
     size_t n = st->n;
@@ -181,39 +200,41 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
     for (size_t j = 0; j < n; j++)
         total_attached += (size_t)st->attached[j];
 
+    /* One-sided walls: the contact set of the solution is the one whose
+     * solve is consistent (a wall in contact pushes, a wall out of contact
+     * is not entered). The energy is convex, so one of the at most four sets
+     * is; try the current contacts first, then the others, and take the
+     * least inconsistent if rounding leaves none exactly consistent. */
     const cc_boundary_state *b = &st->boundary;
-    int left = b->wall_left && cc_wall_force_left(st) > 0;
-    int right = b->wall_right && cc_wall_force_right(st) < 0;
-    /* Active set: at most one change per wall can be needed after the first
-     * guess, but allow a few rounds for safety. */
-    for (int round = 0; round < 8; round++) {
+    int guess_left = b->wall_left && cc_wall_force_left(st) > 0;
+    int guess_right = b->wall_right && cc_wall_force_right(st) < 0;
+    int tries = (b->wall_left ? 2 : 1) * (b->wall_right ? 2 : 1);
+    int best_left = guess_left, best_right = guess_right;
+    double best_violation = HUGE_VAL;
+    for (int t = 0; t < tries; t++) {
+        int left = b->wall_left ? guess_left ^ (t & 1) : 0;
+        int right = b->wall_right ? guess_right ^ (b->wall_left ? t >> 1 : t) : 0;
         if (solve_once(st, P, w, left, right, total_attached) != 0)
             return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
-        /* A wall in the set stays in it while the end does not leave it by
-         * more than rounding: a contact carrying no force (a cluster with
-         * nothing attached comes to rest just touching the wall) is in and
-         * out of the set at once, and a strict test would flip it forever. */
-        int new_left = left, new_right = right;
-        if (b->wall_left) {
-            double depth = b->wall_left_x - (w->sol[0] - st->L[0]);
-            double slack = CONTACT_SLACK * (fabs(b->wall_left_x) + st->L[0] + 1);
-            new_left = left ? depth > -slack : depth > 0;
+        double violation = 0;
+        if (b->wall_left)
+            violation = fmax(violation, contact_violation(left, b->wall_left_x - (w->sol[0] - st->L[0]),
+                                                          b->wall_left_x, st->L[0]));
+        if (b->wall_right)
+            violation = fmax(violation,
+                             contact_violation(right, (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x,
+                                               b->wall_right_x, st->L[n - 1]));
+        if (violation == 0)
+            return accept(st, P, w);
+        if (violation < best_violation) {
+            best_violation = violation;
+            best_left = left;
+            best_right = right;
         }
-        if (b->wall_right) {
-            double depth = (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x;
-            double slack = CONTACT_SLACK * (fabs(b->wall_right_x) + st->L[n - 1] + 1);
-            new_right = right ? depth > -slack : depth > 0;
-        }
-        if (new_left == left && new_right == right) {
-            for (size_t j = 0; j < n; j++)
-                st->x[j] = w->sol[j];
-            cc_update_derived(st, P);
-            return 0;
-        }
-        left = new_left;
-        right = new_right;
     }
-    return cc_error_set(err, "equilibrium: wall contact set did not settle");
+    if (solve_once(st, P, w, best_left, best_right, total_attached) != 0)
+        return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
+    return accept(st, P, w);
 }
 
 void cc_update_derived(cc_state *st, const cc_params *P)

@@ -63,7 +63,7 @@ static cc_sim *run_case(cc_test_model *tm, const char *name, const char *const *
     char why[4096];
     ck_assert_msg(load(tm, name, sets, n_sets, why, sizeof why) == 0, "%s", why);
     cc_error err = {{0}};
-    cc_sim *sim = cc_sim_create(&tm->model, 1, 0, 1, &err);
+    cc_sim *sim = cc_sim_create(&tm->model, tm->model.seed, 0, 1, &err);
     ck_assert_msg(sim != NULL, "create: %s", err.message);
     for (long s = 0; s < steps; s++)
         ck_assert_msg(cc_sim_step(sim, &err) == 0, "%s step %ld: %s", sets[0], s, err.message);
@@ -547,6 +547,34 @@ START_TEST(test_warnings)
 }
 END_TEST
 
+/* Two random sets of the long stress run that broke the walls' contact set:
+ * soft adhesions, stiff springs and soft walls made an iterated active set
+ * alternate until it gave up (set 533), and an absolute slack let a very
+ * stiff wall pull on a cluster ~10 nm long (set 168). */
+START_TEST(test_wall_contact_sets)
+{
+    RUN("cluster50_random", 600, "run.seed=533", "params.L0=3.09947", "params.l0=19.2344",
+        "params.T_s=8.42806", "params.v_f=16.0339", "params.r_contr=0.868229",
+        "params.F_hs=0.00499409", "params.k_cc=102.279", "params.k=0.00901769",
+        "params.K=0.0272786", "params.F_d=0.00394614", "params.T_div=6.02392", "params.N_back=10",
+        "params.N_front=8", "params.K_prime=3.72918", "params.F_CIL=0.0546971",
+        "params.k_w=0.0106409", "cells.count=4", "cells.spacing=37.2308767",
+        "cells.polarity=random", "run.dt=0.17258", "mechanisms.cil.plugin=none",
+        "mechanisms.division.plugin=constant_rate", "params.k_div=0.00149287",
+        "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=547");
+    RUN("cluster50_random", 5, "run.seed=168", "params.L0=0.000138173", "params.l0=0.000329593",
+        "params.T_s=0.000257069", "params.v_f=474.141", "params.r_contr=0.644663",
+        "params.F_hs=0.00905538", "params.k_cc=1.54849e-05", "params.k=8.97184e-06",
+        "params.K=1.35504e+06", "params.F_d=2.9997", "params.T_div=0.00028255",
+        "params.N_back=7", "params.N_front=9", "params.K_prime=176248", "params.F_CIL=0.00316243",
+        "params.k_w=945298", "cells.count=11", "cells.spacing=0.00083443028",
+        "cells.polarity=split", "run.dt=0.116705", "run.detach_probability=exact",
+        "mechanisms.cil.plugin=relocate", "mechanisms.division.plugin=none",
+        "params.k_div=0.0147744", "mechanisms.boundary.plugin=walls",
+        "mechanisms.boundary.release_step=97");
+}
+END_TEST
+
 static Suite *stress_suite(void)
 {
     Suite *s = suite_create("stress");
@@ -562,6 +590,7 @@ static Suite *stress_suite(void)
     tcase_add_test(tc, test_far_from_origin);
     tcase_add_test(tc, test_random_sets);
     tcase_add_test(tc, test_warnings);
+    tcase_add_test(tc, test_wall_contact_sets);
     tcase_add_test(tc, test_long_single);
     suite_add_tcase(s, tc);
     return s;
