@@ -549,8 +549,10 @@ END_TEST
 
 /* Two random sets of the long stress run that broke the walls' contact set:
  * soft adhesions, stiff springs and soft walls made an iterated active set
- * alternate until it gave up (set 533), and an absolute slack let a very
- * stiff wall pull on a cluster ~10 nm long (set 168). */
+ * alternate until it gave up (set 533; the engine's variates have since
+ * been reordered, so this seed no longer reaches that state and the case
+ * stays as a stress case), and an absolute slack let a very stiff wall pull
+ * on a cluster ~10 nm long (set 168, which fails without the fix). */
 START_TEST(test_wall_contact_sets)
 {
     RUN("cluster50_random", 600, "run.seed=533", "params.L0=3.09947", "params.l0=19.2344",
