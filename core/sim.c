@@ -57,6 +57,32 @@ void cc_sim_event(cc_sim *sim, int kind, long cell, long other, double time)
         (cc_event){.step = sim->step, .time = time, .kind = kind, .cell = cell, .other = other};
 }
 
+int cc_sim_check_plugin_values(const cc_sim *sim, cc_kind kind, const char *what,
+                               const char *element, const long *ids, const double *v, size_t n,
+                               double lo, double hi, int lo_open, cc_error *err)
+{
+    for (size_t i = 0; i < n; i++) {
+        double x = v[i];
+        if (isfinite(x) && (lo_open ? x > lo : x >= lo) && x <= hi)
+            continue;
+        char range[96], id[48] = "";
+        if (isinf(hi))
+            snprintf(range, sizeof range, "%s %g", lo_open ? ">" : ">=", lo);
+        else
+            snprintf(range, sizeof range, "in %s%g, %g]", lo_open ? "(" : "[", lo, hi);
+        if (ids)
+            snprintf(id, sizeof id, " (id %ld)", ids[i]);
+        const cc_mechanism *m = &sim->model->mechanism[kind];
+        return cc_error_set(err,
+                            "%s plugin '%s' (%s) returned %s = %g for %s %zu%s at step %ld; "
+                            "expected a finite value %s",
+                            cc_kind_name(kind), sim->mech[kind].descriptor->name,
+                            m->path ? m->path : "built in", what, x, element, i, id, sim->step,
+                            range);
+    }
+    return 0;
+}
+
 static int create_instances(cc_sim *sim, cc_error *err)
 {
     const cc_model *m = sim->model;
@@ -166,6 +192,13 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
     st->boundary.wall_stiffness = model->params.k_w;
     lay_out_cells(sim);
     sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, st->k, st->F_d);
+    if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "cell", st->id, st->k, st->n, 0,
+                                   HUGE_VAL, 1, err) != 0 ||
+        cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id, st->F_d, st->n,
+                                   0, HUGE_VAL, 1, err) != 0) {
+        cc_sim_free(sim);
+        return NULL;
+    }
     cc_update_derived(st, sim->P);
     if (sim->boundary->init) {
         cc_cells_view view = cc_state_view(st, 0, 0.0, sim->dt);
@@ -251,15 +284,13 @@ static int begin_step(cc_sim *sim, cc_error *err)
     if (sim->plan.substrate_dynamic) {
         sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, sim->sub_k,
                                  sim->sub_F_d);
+        if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "cell", st->id, sim->sub_k,
+                                       st->n, 0, HUGE_VAL, 1, err) != 0 ||
+            cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id,
+                                       sim->sub_F_d, st->n, 0, HUGE_VAL, 1, err) != 0)
+            return -1;
         int stiffness_changed = 0;
         for (size_t j = 0; j < st->n; j++) {
-            if (!(sim->sub_k[j] > 0 && isfinite(sim->sub_k[j]) && sim->sub_F_d[j] > 0 &&
-                  isfinite(sim->sub_F_d[j])))
-                return cc_error_set(err,
-                                    "substrate plugin '%s' returned k = %g, F_d = %g at x = %g "
-                                    "(cell %zu, step %ld); expected finite values > 0",
-                                    sim->mech[CC_KIND_SUBSTRATE].descriptor->name, sim->sub_k[j],
-                                    sim->sub_F_d[j], st->x[j], j, sim->step);
             stiffness_changed |= sim->sub_k[j] != st->k[j];
             st->k[j] = sim->sub_k[j];
             st->F_d[j] = sim->sub_F_d[j];
@@ -283,11 +314,9 @@ int cc_sim_step(cc_sim *sim, cc_error *err)
     if (sim->check_invariants && cc_check_invariants(sim, "attach", err) != 0)
         return -1;
     if (sim->plan.cil_stage) {
-        int flipped = cc_stage_cil(sim);
+        int flipped = cc_stage_cil(sim, err);
         if (flipped < 0)
-            return cc_error_set(err, "cil plugin '%s' returned a relocation rate that is not "
-                                     "finite and >= 0 at step %ld",
-                                sim->mech[CC_KIND_CIL].descriptor->name, sim->step);
+            return -1;
         if (flipped)
             cc_update_derived(&sim->st, sim->P); /* T and F_h are measured along p */
         if (settle(sim, 0, "cil", err) != 0)

@@ -99,7 +99,7 @@ static inline double cc_probability(cc_probability_form form, double rate, doubl
 int cc_stage_contract(cc_sim *sim, cc_error *err);
 int cc_stage_detach(cc_sim *sim);
 void cc_stage_attach(cc_sim *sim);
-int cc_stage_cil(cc_sim *sim);
+int cc_stage_cil(cc_sim *sim, cc_error *err);
 int cc_stage_divide(cc_sim *sim, cc_error *err);
 
 /* Eq 3: a new contraction cycle for cell j: adhesions at rest, all attached. */
@@ -108,6 +108,14 @@ void cc_place_adhesions(cc_sim *sim, size_t j);
 int cc_sim_reserve(cc_sim *sim);
 /* Append an event of the current step. */
 void cc_sim_event(cc_sim *sim, int kind, long cell, long other, double time);
+/* Check the values a plugin operation wrote: each of v[0..n) finite and in
+ * [lo, hi] (lo itself excluded when lo_open). On the first bad value returns
+ * -1 with a message naming the plugin (kind, name and path), what it
+ * returned, the element (`element` i, with its cell id when ids is not NULL)
+ * and the step. Every check of a plugin's output goes through here. */
+int cc_sim_check_plugin_values(const cc_sim *sim, cc_kind kind, const char *what,
+                               const char *element, const long *ids, const double *v, size_t n,
+                               double lo, double hi, int lo_open, cc_error *err);
 /* Verify the invariants after `stage`; -1 with the step, stage and cell at fault. */
 int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err);
 

@@ -77,7 +77,7 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
     return 1;
 }
 
-int cc_stage_cil(cc_sim *sim)
+int cc_stage_cil(cc_sim *sim, cc_error *err)
 {
     cc_state *st = &sim->st;
     size_t n = st->n, pairs = 0;
@@ -96,12 +96,13 @@ int cc_stage_cil(cc_sim *sim)
         return 0;
     sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, pairs, sim->pair_compression,
                               sim->pair_rate);
+    if (cc_sim_check_plugin_values(sim, CC_KIND_CIL, "relocation rate", "head-to-head pair", NULL,
+                                   sim->pair_rate, pairs, 0, HUGE_VAL, 0, err) != 0)
+        return -1;
     int flipped = 0;
     for (size_t q = 0; q < pairs; q++) {
         size_t left = sim->pair_cell[q], right = (left + 1) % n;
         double rate = sim->pair_rate[q];
-        if (!(rate >= 0) || !isfinite(rate))
-            return -1;
         size_t cells[2] = {left, right};
         for (int c = 0; c < 2; c++) {
             size_t j = cells[c];

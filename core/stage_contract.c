@@ -20,21 +20,6 @@ static double rear_ratio(const cc_state *st, size_t j)
     return rear;
 }
 
-static int check_plugin_output(const cc_sim *sim, cc_kind kind, const double *v, size_t n,
-                               double lo, double hi, const char *what, cc_error *err)
-{
-    for (size_t j = 0; j < n; j++) {
-        if (!(v[j] >= lo && v[j] <= hi))
-            return cc_error_set(err,
-                                "%s plugin '%s' returned %s = %g for cell %zu (id %ld) at step "
-                                "%ld; expected a finite value in [%g, %g]",
-                                kind == CC_KIND_SPEED_LOAD ? "speed_load" : "cil",
-                                sim->mech[kind].descriptor->name, what, v[j], j,
-                                sim->st.id[j], sim->step, lo, hi);
-    }
-    return 0;
-}
-
 /* Where the front of protruding cell j may reach (MODEL.md §6 stage 1). */
 static double protrusion_front(const cc_sim *sim, size_t j, double target)
 {
@@ -72,11 +57,13 @@ int cc_stage_contract(cc_sim *sim, cc_error *err)
     double floor_L = (1.0 - P->r_contr) * P->L0, dt = sim->dt;
 
     sim->speed_load->speed(sim->mech[CC_KIND_SPEED_LOAD].instance, n, st->tension, sim->speed);
-    if (check_plugin_output(sim, CC_KIND_SPEED_LOAD, sim->speed, n, 0, HUGE_VAL, "f(T)", err))
+    if (cc_sim_check_plugin_values(sim, CC_KIND_SPEED_LOAD, "f(T)", "cell", st->id, sim->speed, n,
+                                   0, HUGE_VAL, 0, err))
         return -1;
     if (sim->plan.head_factor) {
         sim->cil->head_factor(sim->mech[CC_KIND_CIL].instance, n, st->head_force, sim->g);
-        if (check_plugin_output(sim, CC_KIND_CIL, sim->g, n, 0, 1, "g(F_h)", err))
+        if (cc_sim_check_plugin_values(sim, CC_KIND_CIL, "g(F_h)", "cell", st->id, sim->g, n, 0, 1,
+                                       0, err))
             return -1;
     }
 

@@ -13,8 +13,9 @@
 #include "rng.h"
 #include "sim.h"
 
-/* Place a daughter of the cell at index q on `side`; returns 1 when placed. */
-static int divide_one(cc_sim *sim, size_t q, int side)
+/* Place a daughter of the cell at index q on `side`; returns 1 when placed,
+ * 0 when skipped, -1 when the substrate plugin failed at its midpoint. */
+static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
 {
     cc_state *st = &sim->st;
     const cc_params *P = sim->P;
@@ -70,6 +71,11 @@ static int divide_one(cc_sim *sim, size_t q, int side)
     if (sim->plan.substrate_dynamic) /* the daughter's own midpoint */
         sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, 1, &st->x[at],
                                  &st->k[at], &st->F_d[at]);
+    if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "daughter", st->id + at, &st->k[at],
+                                   1, 0, HUGE_VAL, 1, err) != 0 ||
+        cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "daughter", st->id + at,
+                                   &st->F_d[at], 1, 0, HUGE_VAL, 1, err) != 0)
+        return -1;
     st->tension[at] = st->head_force[at] = st->traction[at] = 0;
     st->last_protrusion[at] = NAN;
     cc_place_adhesions(sim, at);
@@ -84,18 +90,15 @@ int cc_stage_divide(cc_sim *sim, cc_error *err)
     size_t n = st->n;
     cc_cells_view view = cc_state_view(st, sim->step, sim->time, sim->dt);
     sim->division->rate(sim->mech[CC_KIND_DIVISION].instance, &view, sim->rate);
+    if (cc_sim_check_plugin_values(sim, CC_KIND_DIVISION, "rate", "cell", st->id, sim->rate, n, 0,
+                                   HUGE_VAL, 0, err) != 0)
+        return -1;
     cc_rng *stream = cc_rng_of(sim->rng);
     /* Decide from the stage-start state; remember the deciding cells by id
      * (indices shift as daughters are inserted). */
     size_t deciding = 0;
     for (size_t j = 0; j < n; j++) {
         double rate = sim->rate[j];
-        if (!(rate >= 0) || !isfinite(rate))
-            return cc_error_set(err,
-                                "division plugin '%s' returned rate %g for cell %zu at step %ld; "
-                                "expected a finite rate >= 0",
-                                sim->mech[CC_KIND_DIVISION].descriptor->name, rate, j,
-                                sim->step);
         if (rate > 0 && cc_rng_uniform(stream) < cc_probability(sim->form, rate, sim->dt)) {
             sim->pair_cell[deciding++] = (size_t)st->id[j];
         }
@@ -113,7 +116,10 @@ int cc_stage_divide(cc_sim *sim, cc_error *err)
         if (search == st->n)
             continue;
         int side = cc_rng_uniform(stream) < 0.5 ? -1 : 1;
-        if (divide_one(sim, search, side)) {
+        int placed = divide_one(sim, search, side, err);
+        if (placed < 0)
+            return -1;
+        if (placed) {
             changed = 1;
             if (side < 0) /* the daughter went in before the parent */
                 search++;

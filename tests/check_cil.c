@@ -8,6 +8,9 @@
 #include "test_util.h"
 #include "truncnorm.h"
 
+/* Error record for the CIL stage calls (their messages are not inspected). */
+static cc_error cil_err;
+
 /* Cells with the given CIL plugin and relocation prefactor K' (1e6 makes
  * P(k_r, dt) = 1), in the given probability form. */
 static cc_sim *make_sim_form(cc_test_model *tm, const char *cil, size_t cells, const char *k_prime,
@@ -99,7 +102,7 @@ START_TEST(test_flip_keeps_world)
             att[j][i] = st->att[j * A + i];
         }
     }
-    ck_assert_int_eq(cc_stage_cil(sim), 1);
+    ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 1);
     ck_assert_int_eq(sim->totals.flips, 2);
     ck_assert_int_eq(st->p[0], -1);
     ck_assert_int_eq(st->p[1], 1);
@@ -129,7 +132,7 @@ START_TEST(test_flip_keeps_world)
     for (size_t j = 0; j < 2; j++)
         ck_assert_double_eq_tol(cc_net_force(st, sim->P, j, NULL), net[j], 1e-12);
     /* and the fronts now face away: no pair, nothing happens */
-    ck_assert_int_eq(cc_stage_cil(sim), 0);
+    ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 0);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
 }
@@ -146,7 +149,7 @@ START_TEST(test_flip_needs_majority)
     detach_front(sim, 0, 1);
     detach_front(sim, 1, 2);
     cc_update_derived(st, sim->P);
-    ck_assert_int_eq(cc_stage_cil(sim), 1);
+    ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 1);
     ck_assert_int_eq(st->p[0], 1);
     ck_assert_int_eq(st->p[1], 1);
     ck_assert_int_eq(sim->totals.flips, 1);
@@ -180,7 +183,7 @@ START_TEST(test_no_pair_no_relocation)
         double r[36];
         for (size_t i = 0; i < 2 * A; i++)
             r[i] = st->r[i];
-        ck_assert_int_eq(cc_stage_cil(sim), 0);
+        ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 0);
         for (size_t i = 0; i < 2 * A; i++)
             ck_assert_double_eq(st->r[i], r[i]);
     }
@@ -197,7 +200,7 @@ START_TEST(test_no_pair_no_relocation)
     st->boundary.wall_right_x = 4;
     cc_update_derived(st, sim->P);
     ck_assert_double_lt(st->head_force[0], 0);
-    ck_assert_int_eq(cc_stage_cil(sim), 0);
+    ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 0);
     ck_assert_int_eq(st->p[0], 1);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
@@ -223,7 +226,7 @@ START_TEST(test_ring_closing_pair)
     detach_front(sim, 1, 9);
     cc_update_derived(st, sim->P);
     ck_assert_double_eq_tol(st->spring[2], -2, 1e-12);
-    ck_assert_int_eq(cc_stage_cil(sim), 1);
+    ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 1);
     ck_assert_int_eq(st->p[0], 1);
     ck_assert_int_eq(st->p[1], 1); /* not in a pair: untouched */
     ck_assert_int_eq(st->p[2], -1);
@@ -267,7 +270,7 @@ START_TEST(test_relocation_intervals)
         double before[36];
         for (size_t i = 0; i < 2 * A; i++)
             before[i] = st->r[i];
-        ck_assert_int_eq(cc_stage_cil(sim), 0);
+        ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 0);
         int moved = 0;
         for (size_t i = 0; i < 2 * A; i++) {
             if (st->r[i] == before[i]) continue;
@@ -318,7 +321,7 @@ START_TEST(test_relocation_rate)
         double before[36];
         for (size_t i = 0; i < 2 * A; i++)
             before[i] = st->r[i];
-        cc_stage_cil(sim);
+        cc_stage_cil(sim, &cil_err);
         for (size_t i = 0; i < 2 * A; i++)
             moved += st->r[i] != before[i];
         trials += 2;

@@ -1,0 +1,31 @@
+# A plugin that returns NaN, a negative rate or a value outside its range at
+# run time stops the run (exit 1) with the plugin's kind, name and path,
+# what it returned, for which cell and at which step; no output is left.
+. "$(dirname "$0")/common.bash"
+
+PLUGINS="$(dirname "$EXE")/tests/plugins"
+[ -f "$PLUGINS/nan_speed.so" ] || fail "no broken test plugins in $PLUGINS"
+cd "$TMP" || fail "cannot enter $TMP"
+
+# broken_run KIND PLUGIN MODEL MESSAGE
+broken_run() {
+    run_cc 1 run "$SRC/models/$3.yaml" --set "mechanisms.$1.plugin=$PLUGINS/$2.so" \
+        --set run.steps=3000 -o out.h5 --summary out.json
+    expect_in "$TMP/err" "$1 plugin '$2' ($PLUGINS/$2.so) returned $4"
+    [ ! -e out.h5 ] || fail "$2 left out.h5"
+    [ ! -e out.json ] || fail "$2 left out.json"
+    ls | grep -q '\.tmp\.' && fail "$2 left temporary files: $(ls)"
+    return 0
+}
+
+broken_run speed_load nan_speed two_cells_head_on \
+    "f(T) = nan for cell 0 (id 0) at step 0; expected a finite value >= 0"
+broken_run cil bad_head_factor two_cells_head_on \
+    "g(F_h) = 2 for cell 0 (id 0) at step 0; expected a finite value in [0, 1]"
+broken_run division negative_division_rate two_cells_head_on \
+    "rate = -1 for cell 0 (id 0) at step 11; expected a finite value >= 0"
+broken_run cil nan_relocation two_cells_head_on \
+    "relocation rate = nan for head-to-head pair 0 at step"
+broken_run substrate zero_stiffness single_cell \
+    "k = 0 for cell 0 (id 0) at step 200; expected a finite value > 0"
+echo "ok"
