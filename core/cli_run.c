@@ -122,7 +122,10 @@ int cc_cli_run(int argc, char **argv)
     }
     cc_run_result result;
     cc_error err = {{0}};
-    if (cc_run(&m, &ro, &result, &err) != 0) {
+    if (cc_run_check_outputs(&ro, &err) != 0) {
+        fprintf(stderr, "cellclutch: error: %s\n", err.message);
+        code = CC_EXIT_USAGE;
+    } else if (cc_run(&m, &ro, &result, &err) != 0) {
         fprintf(stderr, "cellclutch: %s\n", err.message);
         code = CC_EXIT_FAILURE;
     } else {

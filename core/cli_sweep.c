@@ -18,6 +18,7 @@
 #include "plugin_registry.h"
 #include "summary_json.h"
 #include "sweep.h"
+#include "temp_file.h"
 
 /* Append the lines of `text` not already in *all (points repeat the same
  * warnings and errors about shared keys). */
@@ -289,8 +290,17 @@ static int sweep(int argc, char **argv, int rank, int ranks)
         }
     }
     cc_error err = {{0}};
+    /* Paths that cannot be written are bad input, found before anything runs
+     * (every rank then learns of it below). */
+    int rc = 0, bad_path = 0;
+    if (rank == 0 && ((out && cc_temp_check_writable("output", out, &err) != 0) ||
+                      (o.summary_path &&
+                       cc_temp_check_writable("summary", o.summary_path, &err) != 0))) {
+        rc = -1;
+        bad_path = 1;
+        out = NULL;
+    }
     cc_h5 *h5 = NULL;
-    int rc = 0;
     if (out) {
         h5 = cc_h5_create_sweep(out, &r.models[0], &err);
         rc = h5 ? 0 : -1;
@@ -325,8 +335,9 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     }
     if (rc == 0 && o.summary_path && rank == 0) rc = write_summary(&o, &r, wall, &err);
     if (rc != 0) {
-        if (rank == 0) fprintf(stderr, "cellclutch: %s\n", err.message);
-        code = CC_EXIT_FAILURE;
+        if (rank == 0)
+            fprintf(stderr, "cellclutch: %s%s\n", bad_path ? "error: " : "", err.message);
+        code = bad_path ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
     } else if (!o.quiet) {
         print_points(&o, &r, wall);
         if (out) printf("  output: %s\n", out);

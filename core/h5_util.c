@@ -15,11 +15,38 @@ typedef struct {
     char text[384];
 } innermost;
 
+/* The innermost description on one line: a failed write's long
+ * "file write failed: time = ..., error message = 'File too large', ..."
+ * becomes "file write failed: File too large". */
 static herr_t take_first(unsigned n, const H5E_error2_t *e, void *data)
 {
     innermost *in = data;
-    if (n == 0 && e->desc) snprintf(in->text, sizeof in->text, "%s", e->desc);
+    if (n != 0 || !e->desc) return 0;
+    const char *msg = strstr(e->desc, "error message = '"), *colon = strchr(e->desc, ':');
+    if (msg && colon && colon < msg) {
+        msg += strlen("error message = '");
+        const char *end = strchr(msg, '\'');
+        int len = end ? (int)(end - msg) : (int)strlen(msg);
+        snprintf(in->text, sizeof in->text, "%.*s: %.*s", (int)(colon - e->desc), e->desc, len,
+                 msg);
+    } else {
+        snprintf(in->text, sizeof in->text, "%s", e->desc);
+    }
+    for (char *c = in->text; *c; c++)
+        if (*c == '\n') *c = ' ';
     return 0;
+}
+
+static int poisoned;
+
+void cc_h5u_poison(void)
+{
+    poisoned = 1;
+}
+
+int cc_h5u_poisoned(void)
+{
+    return poisoned;
 }
 
 int cc_h5u_fail(cc_error *err, const char *fmt, ...)
@@ -46,15 +73,16 @@ static void loc_name(hid_t loc, char *buf, size_t size)
     if (n <= 0) snprintf(buf, size, "?");
 }
 
-static int write_attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
-                      const void *value, cc_error *err)
+/* A scalar attribute (n == 0) or a 1-D one of n values. */
+static int write_attr_n(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
+                        const void *value, hsize_t n, cc_error *err)
 {
     char where[256]; /* named first: any HDF5 call clears the error stack */
     loc_name(loc, where, sizeof where);
     hid_t space = H5I_INVALID_HID, attr = H5I_INVALID_HID;
     htri_t exists = H5Aexists(loc, name);
     int ok = exists >= 0 && (exists == 0 || H5Adelete(loc, name) >= 0);
-    if (ok) ok = (space = H5Screate(H5S_SCALAR)) >= 0;
+    if (ok) ok = (space = n ? H5Screate_simple(1, &n, NULL) : H5Screate(H5S_SCALAR)) >= 0;
     if (ok) ok = (attr = H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0;
     if (ok) ok = H5Awrite(attr, mem_type, value) >= 0;
     if (ok && H5Aclose(attr) < 0)
@@ -67,6 +95,27 @@ static int write_attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_ty
         rc = cc_h5u_fail(err, "cannot write attribute '%s' of '%s'", name, where);
     }
     if (attr >= 0) H5Aclose(attr);
+    if (space >= 0) H5Sclose(space);
+    return rc;
+}
+
+static int write_attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
+                      const void *value, cc_error *err)
+{
+    return write_attr_n(loc, name, file_type, mem_type, value, 0, err);
+}
+
+int cc_h5u_attr_int64_array(hid_t loc, const char *name, const int64_t *values, size_t n,
+                            cc_error *err)
+{
+    if (n > 0) return write_attr_n(loc, name, H5T_STD_I64LE, H5T_NATIVE_INT64, values, n, err);
+    /* no values: an attribute with an empty (null) dataspace */
+    hid_t space = H5Screate(H5S_NULL), attr = H5I_INVALID_HID;
+    int ok = space >= 0 && (H5Aexists(loc, name) == 0 || H5Adelete(loc, name) >= 0) &&
+             (attr = H5Acreate2(loc, name, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0;
+    int rc = ok ? 0 : cc_h5u_fail(err, "cannot write attribute '%s'", name);
+    if (attr >= 0 && H5Aclose(attr) < 0 && rc == 0)
+        rc = cc_h5u_fail(err, "cannot write attribute '%s'", name);
     if (space >= 0) H5Sclose(space);
     return rc;
 }

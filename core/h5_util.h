@@ -20,6 +20,13 @@
  * cc_error instead. */
 void cc_h5u_quiet(void);
 
+/* After a file's write failed, HDF5 (1.10) may crash when it closes that
+ * file again at exit: cc_h5u_poison records that it happened, and main then
+ * ends the process with _exit, skipping HDF5's exit handler (the file was
+ * already removed). */
+void cc_h5u_poison(void);
+int cc_h5u_poisoned(void);
+
 /* Set err to the formatted message plus ": HDF5: <innermost description>"
  * when HDF5 has one; returns -1. */
 int cc_h5u_fail(cc_error *err, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -34,6 +41,9 @@ int cc_h5u_attr_double(hid_t loc, const char *name, double value, cc_error *err)
 int cc_h5u_attr_int(hid_t loc, const char *name, int value, cc_error *err);
 int cc_h5u_attr_int64(hid_t loc, const char *name, int64_t value, cc_error *err);
 int cc_h5u_attr_uint64(hid_t loc, const char *name, uint64_t value, cc_error *err);
+/* A 1-D attribute of n int64 values (n == 0: an empty, null dataspace). */
+int cc_h5u_attr_int64_array(hid_t loc, const char *name, const int64_t *values, size_t n,
+                            cc_error *err);
 
 typedef enum { CC_H5U_I8, CC_H5U_I32, CC_H5U_I64, CC_H5U_F64 } cc_h5u_type;
 

@@ -1,9 +1,11 @@
 /* cellclutch: the command-line entry point; dispatches to a subcommand. */
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cellclutch/cellclutch.h"
 #include "cli.h"
+#include "h5_util.h"
 
 static const char usage[] =
     "usage: cellclutch COMMAND [ARGS]\n"
@@ -29,7 +31,7 @@ static const char usage[] =
     "\n"
     "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";
 
-int main(int argc, char **argv)
+static int dispatch(int argc, char **argv)
 {
     if (argc < 2) {
         fputs(usage, stderr);
@@ -75,4 +77,17 @@ int main(int argc, char **argv)
         return cc_cli_analyze(argc - 2, argv + 2);
     fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
     return CC_EXIT_USAGE;
+}
+
+int main(int argc, char **argv)
+{
+    int code = dispatch(argc, argv);
+    if (cc_h5u_poisoned()) {
+        /* An output file failed to write and was removed; HDF5 may crash
+         * closing it again in its exit handler, so leave without it. */
+        fflush(stdout);
+        fflush(stderr);
+        _exit(code);
+    }
+    return code;
 }

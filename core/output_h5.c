@@ -394,6 +394,16 @@ static int usable(const cc_h5 *h, int need_sample, const char *what, cc_error *e
     return 0;
 }
 
+int cc_h5_failed(const cc_h5 *h)
+{
+    return h && h->broken;
+}
+
+const char *cc_h5_path(const cc_h5 *h)
+{
+    return h ? h->path : "";
+}
+
 static int fail(cc_h5 *h)
 {
     h->broken = 1;
@@ -587,7 +597,8 @@ int cc_h5_end_sample(cc_h5 *h, const cc_sample_summary *s, cc_error *err)
     return 0;
 }
 
-int cc_h5_commit(cc_h5 *h, cc_error *err)
+/* Write the root's closing attributes (complete last), close, rename. */
+static int finish(cc_h5 *h, const cc_h5_stop *stop, cc_error *err)
 {
     if (usable(h, 0, "commit", err) != 0) {
         if (h) cc_h5_abort(h);
@@ -600,10 +611,18 @@ int cc_h5_commit(cc_h5 *h, cc_error *err)
     }
     int rc = cc_h5u_attr_int64(h->file, "samples", h->n_samples, err);
     if (rc == 0 && h->sweep) rc = cc_h5u_attr_int64(h->file, "points", h->n_points, err);
+    if (rc == 0 && stop) {
+        rc = cc_h5u_attr_int(h->file, "interrupted", 1, err);
+        if (rc == 0) rc = cc_h5u_attr_int(h->file, "signal", stop->signal, err);
+        if (rc == 0)
+            rc = cc_h5u_attr_int64_array(h->file, "stopped_at_step", stop->stopped_at_step,
+                                         stop->n_samples, err);
+    }
     if (rc == 0 && H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
         rc = cc_h5u_fail(err, "cannot flush '%s'", h->tmp_path);
-    if (rc == 0) rc = cc_h5u_attr_int(h->file, "complete", 1, err);
+    if (rc == 0) rc = cc_h5u_attr_int(h->file, "complete", stop ? 0 : 1, err);
     if (rc != 0) {
+        fail(h);
         cc_h5_abort(h);
         return -1;
     }
@@ -611,6 +630,7 @@ int cc_h5_commit(cc_h5 *h, cc_error *err)
     h->file = H5I_INVALID_HID;
     if (closed < 0) {
         cc_h5u_fail(err, "cannot close '%s'", h->tmp_path);
+        fail(h);
         cc_h5_abort(h);
         return -1;
     }
@@ -620,9 +640,20 @@ int cc_h5_commit(cc_h5 *h, cc_error *err)
     return rc;
 }
 
+int cc_h5_commit(cc_h5 *h, cc_error *err)
+{
+    return finish(h, NULL, err);
+}
+
+int cc_h5_commit_interrupted(cc_h5 *h, const cc_h5_stop *stop, cc_error *err)
+{
+    return finish(h, stop, err);
+}
+
 void cc_h5_abort(cc_h5 *h)
 {
     if (!h) return;
+    if (h->broken) cc_h5u_poison(); /* HDF5 may not survive closing it again at exit */
     close_quietly(h);
     unlink(h->tmp_path);
     free_handle(h);

@@ -5,6 +5,9 @@
 #ifndef CC_OUTPUT_H5_H
 #define CC_OUTPUT_H5_H
 
+#include <stddef.h>
+#include <stdint.h>
+
 #include "cellclutch/error.h"
 #include "model.h"
 #include "record.h"
@@ -35,6 +38,22 @@ int cc_h5_begin_point_sample(cc_h5 *h, long point, long sample, cc_error *err);
 int cc_h5_mark_shard(cc_h5 *h, long index, long count, cc_error *err);
 /* Flush, close and rename to the final path; frees h in every case. */
 int cc_h5_commit(cc_h5 *h, cc_error *err);
+/* 1 when a write to h failed (h is then only fit to be aborted), and the
+ * final path it was opened for, for messages. */
+int cc_h5_failed(const cc_h5 *h);
+const char *cc_h5_path(const cc_h5 *h);
+
+/* How a run that was stopped early ended. */
+typedef struct cc_h5_stop {
+    int signal;                     /* the signal that stopped it (SIGINT, SIGTERM) */
+    const int64_t *stopped_at_step; /* steps each written sample completed */
+    size_t n_samples;
+} cc_h5_stop;
+/* cc_h5_commit for a run stopped by a signal: the samples written so far
+ * (the last ones possibly cut short), with root attributes complete = 0,
+ * interrupted = 1, signal and stopped_at_step; renamed to the final path
+ * so that the user finds it. Frees h in every case. */
+int cc_h5_commit_interrupted(cc_h5 *h, const cc_h5_stop *stop, cc_error *err);
 /* Close and delete the temporary file; frees h. */
 void cc_h5_abort(cc_h5 *h);
 

@@ -13,6 +13,7 @@
 #include "output_h5.h"
 #include "sim.h"
 #include "summary_json.h"
+#include "temp_file.h"
 
 static double now_seconds(void)
 {
@@ -75,6 +76,15 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
     return status;
 }
 
+int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
+{
+    if (o->output_path && cc_temp_check_writable("output", o->output_path, err) != 0)
+        return -1;
+    if (o->summary_path && cc_temp_check_writable("summary", o->summary_path, err) != 0)
+        return -1;
+    return 0;
+}
+
 int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc_error *err)
 {
     *result = (cc_run_result){0};
@@ -106,6 +116,11 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
     int rc = cc_ensemble_run(&ens, samples, err);
     free(jobs);
     if (rc != 0) {
+        if (cc_h5_failed(h5)) {
+            cc_error inner = *err;
+            cc_error_set(err, "writing '%s' failed, no output was left: %s", cc_h5_path(h5),
+                         inner.message);
+        }
         if (h5)
             cc_h5_abort(h5);
         free(samples);

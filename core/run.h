@@ -35,6 +35,10 @@ int cc_run_sample(const cc_model *model, unsigned long long seed, long sample,
                   int check_invariants, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
                   cc_sample_summary *summary, cc_error *err);
 
+/* Check, before anything runs, that the output and summary paths of o can
+ * be written (temp_file.h); -1 with a message naming the path at fault. */
+int cc_run_check_outputs(const cc_run_options *o, cc_error *err);
+
 /* Run every sample (in parallel, see ensemble.h); returns 0, or -1 with a
  * message (and no output file). */
 int cc_run(const cc_model *model, const cc_run_options *options, cc_run_result *result,

@@ -56,6 +56,36 @@ int cc_temp_create(const char *path, const char *tmp_path, cc_error *err)
     return rc;
 }
 
+int cc_temp_check_writable(const char *what, const char *path, cc_error *err)
+{
+    if (!path || !*path) return cc_error_set(err, "%s: the path is empty", what);
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        return cc_error_set(err, "cannot write the %s '%s': it is a folder", what, path);
+    char *dir = folder_of(path), *tmp = cc_temp_name(path);
+    int rc = 0;
+    if (!dir || !tmp) {
+        rc = cc_error_set(err, "cannot write the %s '%s': out of memory", what, path);
+    } else if (stat(dir, &st) != 0) {
+        rc = cc_error_set(err, "cannot write the %s '%s': folder '%s' does not exist (%s)", what,
+                          path, dir, strerror(errno));
+    } else if (!S_ISDIR(st.st_mode)) {
+        rc = cc_error_set(err, "cannot write the %s '%s': '%s' is not a folder", what, path, dir);
+    } else {
+        int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
+        if (fd < 0) {
+            rc = cc_error_set(err, "cannot write the %s '%s': cannot create a file in folder '%s': %s",
+                              what, path, dir, strerror(errno));
+        } else {
+            close(fd);
+            unlink(tmp);
+        }
+    }
+    free(dir);
+    free(tmp);
+    return rc;
+}
+
 int cc_temp_publish(const char *tmp_path, const char *path, cc_error *err)
 {
     int fd = open(tmp_path, O_RDONLY);

@@ -15,6 +15,13 @@ char *cc_temp_name(const char *path);
  * with a message naming the folder and the reason. */
 int cc_temp_create(const char *path, const char *tmp_path, cc_error *err);
 
+/* Before a run: check that `path` (the `what` of the run, e.g. "output")
+ * can be written when the run ends: its folder exists, is a folder and
+ * takes a new file (a probe file PATH.tmp.PID is created and removed), and
+ * path itself is not a folder. On failure returns -1 with a message naming
+ * the path, the folder and the reason. */
+int cc_temp_check_writable(const char *what, const char *path, cc_error *err);
+
 /* fsync `tmp_path`, rename it to `path` and fsync the folder. On failure
  * returns -1 with a message (the temporary file is left for the caller to
  * remove). */
