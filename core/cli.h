@@ -31,6 +31,16 @@ typedef struct cc_cli_options {
 int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o);
 
 int cc_cli_run(int argc, char **argv);
+int cc_cli_resume(int argc, char **argv); /* cli_resume.c */
+
+/* Say on stderr that a signal stopped the run of `model`, where its samples
+ * so far went, and (checkpoint not NULL) how to resume it; returns the exit
+ * status, 128 + the signal. */
+struct cc_model;
+struct cc_run_result;
+int cc_cli_report_interrupted(const struct cc_model *model, const char *output_path,
+                              const char *summary_path, const char *checkpoint,
+                              const struct cc_run_result *result);
 int cc_cli_check(int argc, char **argv);
 int cc_cli_plugins(int argc, char **argv);
 int cc_cli_plugin_check(int argc, char **argv);

@@ -17,11 +17,12 @@ static const char analyze_usage[] =
     "  --times N         com: rows of the table (default 11)\n"
     "  --cells N         traction-profile: cells from each edge (default 12)\n"
     "  --v1 V            release-wave: single-cell speed for the theories, um/min\n"
-    "  --t-cycle T       release-wave: cycle time for the division-wave estimate, min\n";
+    "  --t-cycle T       release-wave: cycle time for the division-wave estimate, min\n"
+    "  --incomplete      also read the output of a run stopped by a signal\n";
 
 typedef struct analyze_options {
     const char *path, *what;
-    int json;
+    int json, incomplete;
     double transient, v1, t_cycle;
     long times, cells;
 } analyze_options;
@@ -46,6 +47,8 @@ static int parse(int argc, char **argv, analyze_options *o)
         double v;
         if (!strcmp(a, "--json")) {
             o->json = 1;
+        } else if (!strcmp(a, "--incomplete")) {
+            o->incomplete = 1;
         } else if (!strcmp(a, "--what")) {
             if (!next) break;
             o->what = argv[++i];
@@ -363,11 +366,16 @@ int cc_cli_analyze(int argc, char **argv)
         return CC_EXIT_USAGE;
     }
     cc_error err = {{0}};
-    cc_h5r *r = cc_h5r_open(o.path, &err);
+    cc_h5r *r = cc_h5r_open_ex(o.path, o.incomplete, &err);
     if (!r) {
         fprintf(stderr, "cellclutch analyze: %s\n", err.message);
         return CC_EXIT_FAILURE;
     }
+    if (cc_h5r_get_info(r)->interrupted)
+        fprintf(stderr,
+                "cellclutch analyze: warning: %s is the incomplete output of a run stopped by "
+                "signal %d; its last samples end early\n",
+                o.path, cc_h5r_get_info(r)->signal);
     switch (kind) {
     case 0:
         code = do_speed(r, &o, &err);

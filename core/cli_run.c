@@ -125,9 +125,12 @@ int cc_cli_run(int argc, char **argv)
     if (cc_run_check_outputs(&ro, &err) != 0) {
         fprintf(stderr, "cellclutch: error: %s\n", err.message);
         code = CC_EXIT_USAGE;
-    } else if (cc_run(&m, &ro, &result, &err) != 0) {
+    } else if ((code = cc_run(&m, &ro, &result, &err)) < 0) {
         fprintf(stderr, "cellclutch: %s\n", err.message);
         code = CC_EXIT_FAILURE;
+    } else if (code == CC_RUN_INTERRUPTED) {
+        code = cc_cli_report_interrupted(&m, ro.output_path, ro.summary_path, NULL, &result);
+        free(result.samples);
     } else {
         if (!o.quiet) {
             double com_shift = 0;

@@ -4,6 +4,7 @@
  * runs, so a bad sweep value fails at once with its FILE:LINE:COL. */
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,9 +14,11 @@
 
 #include "cli.h"
 #include "ensemble.h"
+#include "interrupt.h"
 #include "model.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
+#include "run.h"
 #include "summary_json.h"
 #include "sweep.h"
 #include "temp_file.h"
@@ -243,6 +246,23 @@ int cc_cli_sweep(int argc, char **argv)
     return code;
 }
 
+/* Commit a sweep file that a signal stopped after `n` samples. */
+static int commit_interrupted(cc_h5 *h5, const cc_sample_summary *samples, size_t n, int sig,
+                              cc_error *err)
+{
+    int64_t *stopped = malloc((n ? n : 1) * sizeof *stopped);
+    if (!stopped) {
+        cc_h5_abort(h5);
+        return cc_error_set(err, "out of memory");
+    }
+    for (size_t s = 0; s < n; s++)
+        stopped[s] = samples[s].steps;
+    cc_h5_stop stop = {.signal = sig, .stopped_at_step = stopped, .n_samples = n};
+    int rc = cc_h5_commit_interrupted(h5, &stop, err);
+    free(stopped);
+    return rc;
+}
+
 /* Under MPI every rank parses and loads the same points; rank 0 alone
  * speaks, writes the file and the summary. */
 static int sweep(int argc, char **argv, int rank, int ranks)
@@ -314,6 +334,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     if (!cc_mpi_all_ok(rc == 0) && rc == 0)
         rc = cc_error_set(&err, "another rank failed before the run");
     double started = now_seconds();
+    size_t written = 0;
     if (rc == 0) {
         cc_ensemble ens = {.jobs = r.jobs,
                            .n_jobs = r.n_jobs,
@@ -324,9 +345,29 @@ static int sweep(int argc, char **argv, int rank, int ranks)
                            .h5 = h5,
                            .mpi = ranks > 1,
                            .recording = recording};
+        ens.n_written = &written;
+        cc_interrupt_install();
         rc = cc_ensemble_run(&ens, r.summaries, &err);
+        cc_interrupt_restore();
     }
     double wall = now_seconds() - started;
+    int sig = rc == CC_RUN_INTERRUPTED ? (int)cc_interrupt_signal : 0;
+    if (sig) {
+        /* keep the samples written so far, marked incomplete; no summary */
+        rc = h5 ? commit_interrupted(h5, r.summaries, written, sig, &err) : 0;
+        h5 = NULL;
+        if (rank == 0)
+            fprintf(stderr,
+                    "cellclutch: sweep stopped by signal %d after %zu of %zu samples%s%s%s\n", sig,
+                    written, r.n_jobs, out ? "; output (incomplete, complete = 0): " : "",
+                    out ? out : "", o.summary_path ? "; no summary was written" : "");
+        if (rc == 0) {
+            sweep_run_free(&r);
+            cc_registry_free(reg);
+            free(o.sets);
+            return cc_interrupt_exit_code(sig);
+        }
+    }
     if (h5) {
         if (rc == 0)
             rc = cc_h5_commit(h5, &err);

@@ -25,6 +25,7 @@
 #include <mpi.h>
 #endif
 
+#include "interrupt.h"
 #include "run.h"
 #include "sample_buffer.h"
 
@@ -147,15 +148,18 @@ static int commit(const cc_ensemble *e, size_t j, const cc_sample_buffer *buf,
 }
 
 static int run_serial(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out,
-                      cc_error *err)
+                      size_t *written, cc_error *err)
 {
     for (size_t j = 0; j < e->n_jobs; j++) {
         const cc_job *job = &e->jobs[j];
+        if (cc_interrupt_signal) return CC_RUN_INTERRUPTED;
         if (e->h5 && begin_sample(e, job, err) != 0) return -1;
-        if (cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, e->h5, NULL,
-                          prog, &out[j], err) != 0)
-            return -1;
+        int rc = cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, e->h5,
+                               NULL, prog, &out[j], err);
+        if (rc < 0) return -1;
         if (e->h5 && cc_h5_end_sample(e->h5, &out[j], err) != 0) return -1;
+        *written = j + 1;
+        if (rc == CC_RUN_INTERRUPTED) return CC_RUN_INTERRUPTED;
         progress_committed(prog, e, j);
     }
     return 0;
@@ -177,7 +181,7 @@ typedef struct slot {
 
 
 static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
-                        cc_sample_summary *out, cc_error *err)
+                        cc_sample_summary *out, size_t *written, cc_error *err)
 {
     size_t window = 2 * (size_t)threads;
     slot *slots = calloc(window, sizeof *slots);
@@ -195,7 +199,7 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
             int got = 0, stop = 0;
 #pragma omp critical(cc_ensemble)
             {
-                if (failed || next >= e->n_jobs)
+                if (failed || next >= e->n_jobs || cc_interrupt_signal)
                     stop = 1;
                 else if (next < committed + window) {
                     j = next++;
@@ -212,6 +216,7 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
             cc_sample_summary summary;
             int rc = cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, NULL,
                                    e->h5 ? &buf : NULL, prog, &summary, &mine);
+            if (rc == CC_RUN_INTERRUPTED) rc = 0; /* written as far as it got */
             int write = 0;
 #pragma omp critical(cc_ensemble)
             {
@@ -272,6 +277,8 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
         *err = first;
         return -1;
     }
+    *written = committed;
+    if (cc_interrupt_signal) return CC_RUN_INTERRUPTED;
     if (committed != e->n_jobs)
         return cc_error_set(err, "internal: %zu of %zu samples written", committed, e->n_jobs);
     return 0;
@@ -407,8 +414,12 @@ static int mpi_worker(const cc_ensemble *e)
         cc_sample_buffer buf = {0};
         cc_sample_summary summary;
         cc_error err = {{0}};
-        if (cc_run_sample(j->model, j->seed, j->sample, e->check_invariants, NULL,
-                          e->recording ? &buf : NULL, NULL, &summary, &err) != 0) {
+        int rc = cc_run_sample(j->model, j->seed, j->sample, e->check_invariants, NULL,
+                               e->recording ? &buf : NULL, NULL, &summary, &err);
+        if (rc == CC_RUN_INTERRUPTED)
+            snprintf(err.message, sizeof err.message, "sample %ld: stopped by signal %d",
+                     j->sample, (int)cc_interrupt_signal);
+        if (rc != 0) {
             cc_sbuf_free(&buf);
             MPI_Send(err.message, (int)strlen(err.message) + 1, MPI_CHAR, 0, TAG_ERROR,
                      MPI_COMM_WORLD);
@@ -516,14 +527,15 @@ static int mpi_master(const cc_ensemble *e, int ranks, cc_progress *prog, cc_sam
     return failed ? -1 : 0;
 }
 
-static int run_mpi(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out, cc_error *err)
+static int run_mpi(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out,
+                   size_t *written, cc_error *err)
 {
     int rank, size;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     int rc;
     if (size < 2)
-        rc = run_serial(e, prog, out, err);
+        rc = run_serial(e, prog, out, written, err);
     else if (rank == 0)
         rc = mpi_master(e, size, prog, out, err);
     else
@@ -555,12 +567,14 @@ int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error
 {
     cc_progress prog;
     progress_init(&prog, e);
+    size_t written_here = 0, *written = e->n_written ? e->n_written : &written_here;
+    *written = 0;
     int threads = cc_ensemble_threads(e->threads);
     if ((size_t)threads > e->n_jobs) threads = e->n_jobs > 0 ? (int)e->n_jobs : 1;
     int rc;
 #ifdef CC_HAVE_MPI
     if (e->mpi) {
-        rc = run_mpi(e, &prog, summaries, err);
+        rc = run_mpi(e, &prog, summaries, written, err);
         if (prog.enabled) {
             if (rc == 0) draw(&prog, 1);
             fputc('\n', stderr);
@@ -570,10 +584,10 @@ int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error
 #endif
 #ifdef _OPENMP
     if (threads > 1)
-        rc = run_parallel(e, threads, &prog, summaries, err);
+        rc = run_parallel(e, threads, &prog, summaries, written, err);
     else
 #endif
-        rc = run_serial(e, &prog, summaries, err);
+        rc = run_serial(e, &prog, summaries, written, err);
     if (prog.enabled) {
         if (rc == 0) draw(&prog, 1);
         fputc('\n', stderr);

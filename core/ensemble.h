@@ -36,6 +36,7 @@ typedef struct cc_ensemble {
     cc_h5 *h5;     /* NULL: nothing is recorded */
     int mpi;       /* run over the ranks of MPI_COMM_WORLD (builds with CELLCLUTCH_MPI) */
     int recording; /* with mpi: rank 0 writes a file, so workers record their samples */
+    size_t *n_written; /* when not NULL: receives the number of jobs written */
 } cc_ensemble;
 
 /* Progress of a run: steps, samples and points done, drawn on stderr with an
@@ -49,7 +50,10 @@ int cc_ensemble_threads(int requested);
 
 /* Run every job; summaries (n_jobs entries) receive each job's scalars in
  * job order. Returns 0, or -1 with a message naming the failing sample (the
- * HDF5 handle is then only fit to be aborted).
+ * HDF5 handle is then only fit to be aborted), or CC_RUN_INTERRUPTED when a
+ * signal stopped the run (interrupt.h): no job starts after it, the running
+ * ones stop at their next step boundary and are written as far as they got,
+ * and *n_written says how many (a prefix of the job list) were written.
  *
  * With e->mpi, every rank calls this with the same job list: rank 0 hands
  * out jobs one at a time to ranks 1..R-1 as they become free (at most

@@ -68,6 +68,11 @@ static int attr_string(hid_t loc, const char *name, char *buf, size_t size)
 
 cc_h5r *cc_h5r_open(const char *path, cc_error *err)
 {
+    return cc_h5r_open_ex(path, 0, err);
+}
+
+cc_h5r *cc_h5r_open_ex(const char *path, int allow_incomplete, cc_error *err)
+{
     cc_h5u_quiet();
     cc_h5r *r = calloc(1, sizeof *r);
     if (!r) {
@@ -81,14 +86,29 @@ cc_h5r *cc_h5r_open(const char *path, cc_error *err)
         free(r);
         return NULL;
     }
-    double complete = 0, v;
-    if (attr_double(r->file, "complete", &complete) != 0 || complete != 1) {
+    double complete = 0, interrupted = 0, sig = 0, v;
+    int have_complete = attr_double(r->file, "complete", &complete) == 0;
+    if (attr_double(r->file, "interrupted", &interrupted) != 0) interrupted = 0;
+    if (attr_double(r->file, "signal", &sig) != 0) sig = 0;
+    if (have_complete && complete != 1 && interrupted == 1) {
+        if (!allow_incomplete) {
+            cc_error_set(err,
+                         "%s: incomplete output of a run stopped by signal %d (complete = 0; the "
+                         "root attribute stopped_at_step says where each sample stopped)",
+                         path, (int)sig);
+            cc_h5r_close(r);
+            return NULL;
+        }
+    } else if (!have_complete || complete != 1) {
         cc_error_set(err, "%s: not a complete cellclutch output (no root attribute complete = 1)",
                      path);
         cc_h5r_close(r);
         return NULL;
     }
     cc_h5r_info *in = &r->info;
+    in->complete = complete == 1;
+    in->interrupted = interrupted == 1;
+    in->signal = (int)sig;
     attr_string(r->file, "model_name", in->model_name, sizeof in->model_name);
     if (attr_double(r->file, "dt", &in->dt) != 0) in->dt = 0;
     in->steps = attr_double(r->file, "steps", &v) == 0 ? (long)v : 0;

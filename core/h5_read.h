@@ -25,6 +25,9 @@ typedef struct cc_h5r_info {
     char speed_load[64];
     char cil[64];
     char division[64];
+    int complete;    /* root attribute complete (1: the run finished) */
+    int interrupted; /* 1 when a signal stopped the run (then complete = 0) */
+    int signal;      /* that signal */
 } cc_h5r_info;
 
 /* One sample. Frame f's cells are rows cell_offset[f] ... cell_offset[f+1]-1
@@ -48,8 +51,13 @@ typedef struct cc_h5r_sample {
     int *ev_kind;
 } cc_h5r_sample;
 
-/* Open path read-only; refuses a file whose root attribute complete != 1. */
+/* Open path read-only; refuses a file whose root attribute complete != 1
+ * (saying so when a signal stopped its run). */
 cc_h5r *cc_h5r_open(const char *path, cc_error *err);
+/* The same, but with allow_incomplete also opens the file of a run stopped
+ * by a signal (info.interrupted = 1): its last samples may end early (each
+ * sample's frames say how far it got). */
+cc_h5r *cc_h5r_open_ex(const char *path, int allow_incomplete, cc_error *err);
 void cc_h5r_close(cc_h5r *r);
 const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r);
 

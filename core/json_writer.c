@@ -177,6 +177,12 @@ void cc_json_null(cc_json *j)
     put(j, "null");
 }
 
+void cc_json_bool(cc_json *j, int v)
+{
+    before_item(j);
+    put(j, v ? "true" : "false");
+}
+
 int cc_json_failed(const cc_json *j)
 {
     return j->failed || ferror(j->out);

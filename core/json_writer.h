@@ -30,6 +30,7 @@ void cc_json_long(cc_json *j, long long v);
 void cc_json_ulong(cc_json *j, unsigned long long v);
 void cc_json_double(cc_json *j, double v); /* non-finite writes null */
 void cc_json_null(cc_json *j);
+void cc_json_bool(cc_json *j, int v);
 /* Non-zero when a write failed or the nesting was misused. */
 int cc_json_failed(const cc_json *j);
 

@@ -5,11 +5,13 @@
  * written. */
 #include "run.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 #include <unistd.h>
 
+#include "interrupt.h"
 #include "output_h5.h"
 #include "sim.h"
 #include "summary_json.h"
@@ -49,7 +51,12 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
         status = record_frame(h5, buf, &frame, err);
     }
     long unreported = 0;
+    int stopped = 0;
     for (long step = 0; status == 0 && step < m->steps; step++) {
+        if (cc_interrupt_signal) { /* a step boundary: stop here */
+            stopped = 1;
+            break;
+        }
         status = cc_sim_step(sim, err);
         if (status != 0)
             break;
@@ -73,7 +80,7 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
         cc_error_set(err, "sample %ld: %s", sample, inner.message);
     }
     cc_sim_free(sim);
-    return status;
+    return status == 0 && stopped ? CC_RUN_INTERRUPTED : status;
 }
 
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
@@ -113,9 +120,13 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
                        .h5 = h5};
     double started = now_seconds();
     long total = m->steps * o->samples;
+    size_t written = 0;
+    ens.n_written = &written;
+    cc_interrupt_install();
     int rc = cc_ensemble_run(&ens, samples, err);
+    cc_interrupt_restore();
     free(jobs);
-    if (rc != 0) {
+    if (rc < 0) {
         if (cc_h5_failed(h5)) {
             cc_error inner = *err;
             cc_error_set(err, "writing '%s' failed, no output was left: %s", cc_h5_path(h5),
@@ -127,18 +138,47 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
         return -1;
     }
     double wall = now_seconds() - started;
-    if (h5 && cc_h5_commit(h5, err) != 0) {
+    int sig = rc == CC_RUN_INTERRUPTED ? (int)cc_interrupt_signal : 0;
+    if (cc_run_finish(m, o, h5, samples, written, sig, wall, err) != 0) {
         free(samples);
         return -1;
+    }
+    long steps_done = 0;
+    for (size_t s = 0; s < written; s++)
+        steps_done += samples[s].steps;
+    result->samples = samples;
+    result->n_samples = (long)written;
+    result->wall_seconds = wall;
+    result->steps_per_second = wall > 0 ? (double)(sig ? steps_done : total) / wall : 0;
+    result->signal = sig;
+    return sig ? CC_RUN_INTERRUPTED : 0;
+}
+
+int cc_run_finish(const cc_model *m, const cc_run_options *o, cc_h5 *h5,
+                  const cc_sample_summary *samples, size_t n, int signal, double wall,
+                  cc_error *err)
+{
+    if (h5) {
+        int rc;
+        if (signal) {
+            int64_t *stopped = malloc((n ? n : 1) * sizeof *stopped);
+            if (!stopped) {
+                cc_h5_abort(h5);
+                return cc_error_set(err, "out of memory");
+            }
+            for (size_t s = 0; s < n; s++)
+                stopped[s] = samples[s].steps;
+            cc_h5_stop stop = {.signal = signal, .stopped_at_step = stopped, .n_samples = n};
+            rc = cc_h5_commit_interrupted(h5, &stop, err);
+            free(stopped);
+        } else {
+            rc = cc_h5_commit(h5, err);
+        }
+        if (rc != 0)
+            return -1;
     }
     if (o->summary_path &&
-        cc_summary_write(o->summary_path, m, o->seed, wall, samples, (size_t)o->samples, err) != 0) {
-        free(samples);
+        cc_summary_write_run(o->summary_path, m, o->seed, wall, samples, n, signal, err) != 0)
         return -1;
-    }
-    result->samples = samples;
-    result->n_samples = o->samples;
-    result->wall_seconds = wall;
-    result->steps_per_second = wall > 0 ? (double)total / wall : 0;
     return 0;
 }

@@ -24,13 +24,18 @@ typedef struct cc_run_result {
     long n_samples;
     double wall_seconds;
     double steps_per_second; /* steps of one sample per wall second, all samples */
+    int signal;              /* the signal that stopped the run, 0 when none */
 } cc_run_result;
+
+/* Returned when SIGINT or SIGTERM stopped the run (interrupt.h). */
+#define CC_RUN_INTERRUPTED 1
 
 /* Simulate one sample from (seed, sample), recording its frames and events
  * into the sample open in h5 (between cc_h5_begin_sample and
  * cc_h5_end_sample), or else into buf, or nowhere when both are NULL.
  * Steps done are added to prog (may be NULL). Returns 0 with the summary,
- * or -1 with a message naming the sample. */
+ * CC_RUN_INTERRUPTED with the summary of the steps done when a signal
+ * stopped it at a step boundary, or -1 with a message naming the sample. */
 int cc_run_sample(const cc_model *model, unsigned long long seed, long sample,
                   int check_invariants, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
                   cc_sample_summary *summary, cc_error *err);
@@ -40,8 +45,19 @@ int cc_run_sample(const cc_model *model, unsigned long long seed, long sample,
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err);
 
 /* Run every sample (in parallel, see ensemble.h); returns 0, or -1 with a
- * message (and no output file). */
+ * message (and no output file). On SIGINT or SIGTERM every running sample
+ * stops at its next step boundary, no new one starts, and the samples
+ * written so far go to the output marked incomplete (cc_h5_commit_interrupted)
+ * and to the summary with "interrupted": true; returns CC_RUN_INTERRUPTED
+ * with result->n_samples those samples and result->signal set. */
 int cc_run(const cc_model *model, const cc_run_options *options, cc_run_result *result,
            cc_error *err);
+
+/* Close a run's outputs: commit h5 (NULL: none) whole, or, when `signal`
+ * stopped the run, as an interrupted file; then write the summary of the n
+ * samples written. Returns 0, or -1 with a message. */
+int cc_run_finish(const cc_model *model, const cc_run_options *options, cc_h5 *h5,
+                  const cc_sample_summary *samples, size_t n, int signal, double wall_seconds,
+                  cc_error *err);
 
 #endif

@@ -330,6 +330,13 @@ int cc_summary_write(const char *path, const cc_model *model, unsigned long long
                      double wall_seconds, const cc_sample_summary *samples, size_t n_samples,
                      cc_error *err)
 {
+    return cc_summary_write_run(path, model, seed, wall_seconds, samples, n_samples, 0, err);
+}
+
+int cc_summary_write_run(const char *path, const cc_model *model, unsigned long long seed,
+                         double wall_seconds, const cc_sample_summary *samples, size_t n_samples,
+                         int signal, cc_error *err)
+{
     if (!path || !model || (n_samples > 0 && !samples))
         return cc_error_set(err, "summary: missing path, model or samples");
     char *tmp = cc_temp_name(path);
@@ -367,6 +374,12 @@ int cc_summary_write(const char *path, const cc_model *model, unsigned long long
     cc_json_double(&j, wall_seconds);
     cc_json_key(&j, "n_samples");
     cc_json_long(&j, (long long)n_samples);
+    cc_json_key(&j, "interrupted");
+    cc_json_bool(&j, signal != 0);
+    if (signal) {
+        cc_json_key(&j, "signal");
+        cc_json_long(&j, signal);
+    }
     cc_json_key(&j, "samples");
     cc_json_begin_array(&j);
     for (size_t i = 0; i < n_samples; i++)

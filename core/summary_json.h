@@ -12,6 +12,11 @@
 int cc_summary_write(const char *path, const cc_model *model, unsigned long long seed,
                      double wall_seconds, const cc_sample_summary *samples, size_t n_samples,
                      cc_error *err);
+/* The same for a run that `signal` stopped early (0: it was not): the
+ * samples it wrote, with "interrupted": true and the signal. */
+int cc_summary_write_run(const char *path, const cc_model *model, unsigned long long seed,
+                         double wall_seconds, const cc_sample_summary *samples, size_t n_samples,
+                         int signal, cc_error *err);
 
 /* One point of a sweep as the summary sees it. */
 typedef struct cc_summary_point {

@@ -15,6 +15,7 @@
 #include <hdf5.h>
 
 #include "cellclutch/cellclutch.h"
+#include "h5_read.h"
 #include "h5_util.h"
 #include "json_writer.h"
 #include "model.h"
@@ -561,6 +562,59 @@ START_TEST(test_abort_leaves_nothing)
 }
 END_TEST
 
+/* A run stopped by a signal: the samples so far under the final name,
+ * complete = 0, interrupted = 1, the signal and where each sample stopped;
+ * h5_read refuses it unless asked for incomplete files. */
+START_TEST(test_interrupted_file)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "out.h5");
+    char *tmp = cc_temp_name(path);
+    cc_model m = make_model();
+    cc_error err = {{0}};
+    cc_h5 *h = cc_h5_create(path, &m, 1, &err);
+    ck_assert_ptr_nonnull(h);
+    write_sample(h, 0);
+    write_sample(h, 1);
+    int64_t stopped[2] = {40, 17};
+    cc_h5_stop stop = {.signal = 2, .stopped_at_step = stopped, .n_samples = 2};
+    ck_assert_msg(cc_h5_commit_interrupted(h, &stop, &err) == 0, "%s", err.message);
+    ck_assert(!exists(tmp));
+    ck_assert(exists(path));
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert(f >= 0);
+    ck_assert_int_eq(attr_int(f, "/", "complete", 4), 0);
+    ck_assert_int_eq(attr_int(f, "/", "interrupted", 4), 1);
+    ck_assert_int_eq(attr_int(f, "/", "signal", 4), 2);
+    ck_assert_int_eq(attr_int(f, "/", "samples", 8), 2);
+    hid_t a = H5Aopen_by_name(f, "/", "stopped_at_step", H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert(a >= 0);
+    hid_t sp = H5Aget_space(a);
+    ck_assert_int_eq(H5Sget_simple_extent_npoints(sp), 2);
+    long long got[2] = {0, 0};
+    ck_assert(H5Aread(a, H5T_NATIVE_LLONG, got) >= 0);
+    ck_assert_int_eq(got[0], 40);
+    ck_assert_int_eq(got[1], 17);
+    H5Sclose(sp);
+    H5Aclose(a);
+    check_sample(f, 1);
+    H5Fclose(f);
+    ck_assert_ptr_null(cc_h5r_open(path, &err));
+    ck_assert_msg(strstr(err.message, "stopped by signal 2"), "%s", err.message);
+    cc_h5r *r = cc_h5r_open_ex(path, 1, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    ck_assert_int_eq(cc_h5r_get_info(r)->interrupted, 1);
+    ck_assert_int_eq(cc_h5r_get_info(r)->complete, 0);
+    ck_assert_int_eq(cc_h5r_get_info(r)->samples, 2);
+    cc_h5r_close(r);
+    unlink(path);
+    rmdir(dir);
+    free(tmp);
+    free(path);
+    free(dir);
+}
+END_TEST
+
 START_TEST(test_create_in_missing_folder)
 {
     char *dir = scratch_dir();
@@ -1023,6 +1077,7 @@ static Suite *output_suite(void)
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_roundtrip);
     tcase_add_test(tc, test_abort_leaves_nothing);
+    tcase_add_test(tc, test_interrupted_file);
     tcase_add_test(tc, test_create_in_missing_folder);
     tcase_add_test(tc, test_misuse_is_refused);
     tcase_add_test(tc, test_hdf5_failure_reported);
