@@ -23,6 +23,8 @@ typedef struct cc_cli_options {
     int threads;             /* <= 0: every core */
     long shard_index;        /* --shard I/N (sweep only); shard_count 0 when not given */
     long shard_count;
+    long checkpoint_every;       /* --checkpoint-every N (run only); 0 when not given */
+    const char *checkpoint_path; /* --checkpoint PATH */
 } cc_cli_options;
 
 /* Parse argv (after the subcommand) into o; returns 0, or CC_EXIT_USAGE with

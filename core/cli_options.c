@@ -96,6 +96,15 @@ int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o
             }
             o->shard_index = si;
             o->shard_count = n;
+        } else if (allow_run_options && !strcmp(a, "--checkpoint-every")) {
+            NEEDS_VALUE
+            long long v;
+            if (parse_long(a, value, 1, &v))
+                return CC_EXIT_USAGE;
+            o->checkpoint_every = (long)v;
+        } else if (allow_run_options && !strcmp(a, "--checkpoint")) {
+            NEEDS_VALUE
+            o->checkpoint_path = value;
         } else if (allow_run_options && !strcmp(a, "--check-invariants")) {
             o->check_invariants = 1;
         } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
@@ -111,6 +120,11 @@ int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o
             return CC_EXIT_USAGE;
         }
 #undef NEEDS_VALUE
+    }
+    if (o->checkpoint_path && o->checkpoint_every == 0) {
+        fprintf(stderr, "cellclutch: --checkpoint %s needs --checkpoint-every N\n",
+                o->checkpoint_path);
+        return CC_EXIT_USAGE;
     }
     return 0;
 }

@@ -120,6 +120,18 @@ int cc_cli_run(int argc, char **argv)
             }
         }
     }
+    char checkpoint_path[4096];
+    if (o.checkpoint_every > 0) {
+        ro.checkpoint_every = o.checkpoint_every;
+        ro.sets = o.sets;
+        ro.n_sets = o.n_sets;
+        ro.checkpoint_path = o.checkpoint_path;
+        if (!ro.checkpoint_path) { /* beside the output */
+            const char *base = ro.output_path ? ro.output_path : ro.summary_path;
+            snprintf(checkpoint_path, sizeof checkpoint_path, "%s.ckpt", base ? base : m.name);
+            ro.checkpoint_path = checkpoint_path;
+        }
+    }
     cc_run_result result;
     cc_error err = {{0}};
     if (cc_run_check_outputs(&ro, &err) != 0) {
@@ -129,7 +141,9 @@ int cc_cli_run(int argc, char **argv)
         fprintf(stderr, "cellclutch: %s\n", err.message);
         code = CC_EXIT_FAILURE;
     } else if (code == CC_RUN_INTERRUPTED) {
-        code = cc_cli_report_interrupted(&m, ro.output_path, ro.summary_path, NULL, &result);
+        code = cc_cli_report_interrupted(&m, ro.output_path, ro.summary_path,
+                                         ro.checkpoint_every > 0 ? ro.checkpoint_path : NULL,
+                                         &result);
         free(result.samples);
     } else {
         if (!o.quiet) {

@@ -274,6 +274,13 @@ static int sweep(int argc, char **argv, int rank, int ranks)
         return code;
     }
     if (rank != 0) o.quiet = 1;
+    if (o.checkpoint_every > 0 || o.checkpoint_path) {
+        if (rank == 0)
+            fprintf(stderr, "cellclutch: sweep does not support checkpoints (--checkpoint-every, "
+                            "--checkpoint); run the points as shards (--shard I/N) instead\n");
+        free(o.sets);
+        return CC_EXIT_USAGE;
+    }
     if (!o.model_path) {
         fprintf(stderr, "cellclutch: sweep needs a MODEL.yaml with a sweep: block\n");
         free(o.sets);

@@ -13,8 +13,12 @@ static const char usage[] =
     "  run [MODEL.yaml] [--set KEY=VALUE]... [--seed N] [--samples N]\n"
     "      [--threads N] [-o OUT.h5 | --no-output] [--summary OUT.json] [--check-invariants]\n"
     "      [--quiet]\n"
+    "      [--checkpoint-every N [--checkpoint PATH]]\n"
     "        run a model (without MODEL: the embedded 50-cell default); samples run\n"
-    "        in parallel on N threads (default: every core)\n"
+    "        in parallel on N threads (default: every core); with --checkpoint-every\n"
+    "        the whole state is saved every N steps (default PATH: OUT.h5.ckpt)\n"
+    "  resume CHECKPOINT [--quiet]\n"
+    "        continue a checkpointed run; its output is the one an uninterrupted run writes\n"
     "  sweep MODEL.yaml [same options] [--shard I/N]\n"
     "        run every point of the model's sweep: block (or shard I of N of them)\n"
     "  merge OUT.h5 SHARD.h5... [--summary OUT.json]\n"
@@ -29,7 +33,8 @@ static const char usage[] =
     "        speed, com, traction-profile, release-wave or domains\n"
     "  --version, --help\n"
     "\n"
-    "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";
+    "Exit status: 0 success, 1 runtime failure, 2 bad input; 130 or 143 when SIGINT or\n"
+    "SIGTERM stopped a run (what it computed is kept, marked incomplete).\n";
 
 static int dispatch(int argc, char **argv)
 {
@@ -59,6 +64,8 @@ static int dispatch(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return cc_cli_run(argc - 2, argv + 2);
+    if (!strcmp(cmd, "resume"))
+        return cc_cli_resume(argc - 2, argv + 2);
     if (!strcmp(cmd, "sweep"))
         return cc_cli_sweep(argc - 2, argv + 2);
     if (!strcmp(cmd, "merge"))

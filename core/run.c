@@ -11,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "checkpoint.h"
 #include "interrupt.h"
 #include "output_h5.h"
 #include "sim.h"
@@ -24,37 +25,44 @@ static double now_seconds(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Record into the open sample of h5 and/or into buf (either may be NULL). */
 static int record_frame(cc_h5 *h5, cc_sample_buffer *buf, const cc_frame *f, cc_error *err)
 {
-    return h5 ? cc_h5_frame(h5, f, err) : cc_sbuf_frame(buf, f, err);
+    if (h5 && cc_h5_frame(h5, f, err) != 0)
+        return -1;
+    return buf ? cc_sbuf_frame(buf, f, err) : 0;
 }
 
 static int record_event(cc_h5 *h5, cc_sample_buffer *buf, const cc_event *e, cc_error *err)
 {
-    return h5 ? cc_h5_event(h5, e, err) : cc_sbuf_event(buf, e, err);
+    if (h5 && cc_h5_event(h5, e, err) != 0)
+        return -1;
+    return buf ? cc_sbuf_event(buf, e, err) : 0;
 }
 
-int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int check_invariants,
-                  cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
-                  cc_sample_summary *summary, cc_error *err)
+int cc_run_first_frame(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_error *err)
 {
-    cc_sim *sim = cc_sim_create(m, seed, sample, check_invariants, err);
-    if (!sim)
-        return -1;
+    const cc_model *m = sim->model;
+    if (!(h5 || buf) || !(m->observables & (CC_OBS_CELLS | CC_OBS_SPRINGS)))
+        return 0;
+    cc_frame frame;
+    cc_sim_frame(sim, &frame);
+    return record_frame(h5, buf, &frame, err);
+}
+
+int cc_run_steps(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog, long pause_every,
+                 cc_error *err)
+{
+    const cc_model *m = sim->model;
     int status = 0;
     cc_frame frame;
     int recording = h5 || buf;
     int record_cells = recording && (m->observables & (CC_OBS_CELLS | CC_OBS_SPRINGS));
     int record_events = recording && (m->observables & CC_OBS_EVENTS);
-    if (record_cells) {
-        cc_sim_frame(sim, &frame);
-        status = record_frame(h5, buf, &frame, err);
-    }
     long unreported = 0;
-    int stopped = 0;
-    for (long step = 0; status == 0 && step < m->steps; step++) {
+    while (status == 0 && sim->step < m->steps) {
         if (cc_interrupt_signal) { /* a step boundary: stop here */
-            stopped = 1;
+            status = CC_RUN_INTERRUPTED;
             break;
         }
         status = cc_sim_step(sim, err);
@@ -70,17 +78,39 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
             cc_progress_steps(prog, unreported);
             unreported = 0;
         }
+        if (status == 0 && pause_every > 0 && sim->step % pause_every == 0 &&
+            sim->step < m->steps) {
+            status = CC_RUN_PAUSED;
+            break;
+        }
     }
     cc_progress_steps(prog, unreported);
-    if (status == 0) {
-        cc_sim_summary(sim, summary);
-    } else {
+    if (status < 0) {
         /* say which sample failed */
         cc_error inner = *err;
-        cc_error_set(err, "sample %ld: %s", sample, inner.message);
+        cc_error_set(err, "sample %ld: %s", sim->sample, inner.message);
     }
+    return status;
+}
+
+int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int check_invariants,
+                  cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
+                  cc_sample_summary *summary, cc_error *err)
+{
+    cc_sim *sim = cc_sim_create(m, seed, sample, check_invariants, err);
+    if (!sim)
+        return -1;
+    int status = cc_run_first_frame(sim, h5, buf, err);
+    if (status != 0) {
+        cc_error inner = *err;
+        cc_error_set(err, "sample %ld: %s", sample, inner.message);
+    } else {
+        status = cc_run_steps(sim, h5, buf, prog, 0, err);
+    }
+    if (status >= 0)
+        cc_sim_summary(sim, summary);
     cc_sim_free(sim);
-    return status == 0 && stopped ? CC_RUN_INTERRUPTED : status;
+    return status;
 }
 
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
@@ -89,12 +119,29 @@ int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
         return -1;
     if (o->summary_path && cc_temp_check_writable("summary", o->summary_path, err) != 0)
         return -1;
+    if (o->checkpoint_every > 0) {
+        if (o->threads > 1 && o->samples > 1)
+            return cc_error_set(err, "--checkpoint-every runs one sample at a time; drop "
+                                     "--threads %d (or give --threads 1)",
+                                o->threads);
+        if (!o->checkpoint_path)
+            return cc_error_set(err, "--checkpoint-every needs a checkpoint path");
+        if (cc_temp_check_writable("checkpoint", o->checkpoint_path, err) != 0)
+            return -1;
+    }
     return 0;
 }
 
 int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc_error *err)
 {
     *result = (cc_run_result){0};
+    if (o->checkpoint_every > 0) {
+        cc_checkpoint_options co = {.every = o->checkpoint_every,
+                                    .path = o->checkpoint_path,
+                                    .sets = o->sets,
+                                    .n_sets = o->n_sets};
+        return cc_checkpoint_run(m, o, &co, result, err);
+    }
     cc_sample_summary *samples = calloc((size_t)o->samples, sizeof *samples);
     if (!samples)
         return cc_error_set(err, "out of memory for %ld sample summaries", o->samples);

@@ -17,6 +17,10 @@ typedef struct cc_run_options {
     int check_invariants;
     int progress; /* draw a progress line on stderr */
     int threads;  /* samples run in parallel on this many threads; <= 0: every core */
+    long checkpoint_every;       /* > 0: checkpoint every this many steps (checkpoint.h) */
+    const char *checkpoint_path; /* the checkpoint file, with checkpoint_every */
+    const char *const *sets;     /* the --set options (stored in the checkpoint) */
+    size_t n_sets;
 } cc_run_options;
 
 typedef struct cc_run_result {
@@ -29,6 +33,8 @@ typedef struct cc_run_result {
 
 /* Returned when SIGINT or SIGTERM stopped the run (interrupt.h). */
 #define CC_RUN_INTERRUPTED 1
+/* Returned by cc_run_steps at a pause point (pause_every). */
+#define CC_RUN_PAUSED 2
 
 /* Simulate one sample from (seed, sample), recording its frames and events
  * into the sample open in h5 (between cc_h5_begin_sample and
@@ -40,9 +46,21 @@ int cc_run_sample(const cc_model *model, unsigned long long seed, long sample,
                   int check_invariants, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
                   cc_sample_summary *summary, cc_error *err);
 
-/* Check, before anything runs, that the output and summary paths of o can
- * be written (temp_file.h); -1 with a message naming the path at fault. */
+/* Check, before anything runs, that the output, summary and checkpoint
+ * paths of o can be written (temp_file.h) and that the options go together;
+ * -1 with a message naming the path or option at fault. */
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err);
+
+/* The parts of cc_run_sample, for runs that stop and go on (checkpoint.h):
+ * record the sample's first frame (the state after cc_sim_create); then run
+ * steps from sim->step on, recording into h5 (its sample open) and/or buf
+ * (both may be NULL), until the last step (0), a signal (CC_RUN_INTERRUPTED),
+ * a step that is a multiple of pause_every > 0 before the last
+ * (CC_RUN_PAUSED), or a failure (-1 with a message naming the sample). */
+struct cc_sim;
+int cc_run_first_frame(struct cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_error *err);
+int cc_run_steps(struct cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
+                 long pause_every, cc_error *err);
 
 /* Run every sample (in parallel, see ensemble.h); returns 0, or -1 with a
  * message (and no output file). On SIGINT or SIGTERM every running sample
