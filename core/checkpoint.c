@@ -889,11 +889,18 @@ int cc_checkpoint_resume(const cc_model *m, cc_checkpoint *c, int progress, cc_r
     c->sums = NULL;
     c->bufs = NULL;
     x.n_done = c->n_done;
-    /* the temporary file of the process that wrote the checkpoint, if it
-     * died before removing it */
-    if (c->h5_tmp && c->pid > 0 && c->pid != (long)getpid() && kill((pid_t)c->pid, 0) != 0 &&
-        errno == ESRCH)
-        unlink(c->h5_tmp);
+    /* the temporary files of the process that wrote the checkpoint, if it
+     * died before removing them (the checkpoint it was writing, too) */
+    if (c->pid > 0 && c->pid != (long)getpid() && kill((pid_t)c->pid, 0) != 0 && errno == ESRCH) {
+        if (c->h5_tmp) unlink(c->h5_tmp);
+        size_t n = strlen(c->checkpoint_path) + 32;
+        char *ck_tmp = malloc(n);
+        if (ck_tmp) {
+            snprintf(ck_tmp, n, "%s.tmp.%ld", c->checkpoint_path, c->pid);
+            unlink(ck_tmp);
+            free(ck_tmp);
+        }
+    }
     cc_h5 *h5 = NULL;
     int rc = 0;
     if (x.o.output_path && !(h5 = cc_h5_create(x.o.output_path, m, x.o.seed, err))) rc = -1;

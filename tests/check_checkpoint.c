@@ -1,0 +1,235 @@
+/* Tests of checkpoints (core/checkpoint.h) through the command line: a run
+ * killed with SIGKILL after a checkpoint, or stopped by SIGINT, and resumed
+ * writes the HDF5 file (every dataset and attribute) and the summary (but
+ * for wall_seconds) of an uninterrupted run; damaged checkpoints and
+ * options that do not go together are refused with exit 2. */
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "h5_compare.h"
+#include "test_util.h"
+
+static char dir[256];
+
+static void make_dir(void)
+{
+    snprintf(dir, sizeof dir, "/tmp/cc_checkpoint_XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+}
+
+static char *at(const char *name)
+{
+    static char buf[4][512];
+    static int k;
+    k = (k + 1) % 4;
+    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
+    return buf[k];
+}
+
+static int exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+/* Run a shell command in dir; its exit status. */
+static int sh(const char *fmt, const char *arg)
+{
+    char cmd[4096], inner[3072];
+    snprintf(inner, sizeof inner, fmt, arg);
+    snprintf(cmd, sizeof cmd, "cd %s && %s >>log 2>&1", dir, inner);
+    int rc = system(cmd);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
+}
+
+/* Remove dir and everything in it. */
+static void remove_dir(void)
+{
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(cmd), 0);
+}
+
+static void sleep_ms(long ms)
+{
+    struct timespec ts = {ms / 1000, (ms % 1000) * 1000000L};
+    nanosleep(&ts, NULL);
+}
+
+#define RUN_ARGS                                                                                   \
+    CC_EXE, "run", CC_SOURCE_DIR "/models/cluster50_random.yaml", "--set", "run.steps=60000",      \
+        "--set", "output.every=40", "--samples", "2", "-q"
+
+/* Start `cellclutch run` with the common arguments and these, in dir. */
+static pid_t start(const char *out, const char *summary, const char *every)
+{
+    pid_t pid = fork();
+    ck_assert(pid >= 0);
+    if (pid == 0) {
+        if (chdir(dir) != 0) _exit(99);
+        int fd = open("log", O_WRONLY | O_CREAT | O_APPEND, 0644);
+        if (fd >= 0) {
+            dup2(fd, 1);
+            dup2(fd, 2);
+        }
+        execl(CC_EXE, RUN_ARGS, "-o", out, "--summary", summary, "--checkpoint-every", every,
+              (char *)NULL);
+        _exit(98);
+    }
+    return pid;
+}
+
+/* Wait until path exists (the run's first checkpoint), at most a minute. */
+static void wait_for(const char *path, pid_t pid)
+{
+    for (int i = 0; i < 6000 && !exists(path); i++) {
+        int status;
+        ck_assert_msg(waitpid(pid, &status, WNOHANG) == 0, "the run ended before %s appeared",
+                      path);
+        sleep_ms(10);
+    }
+    ck_assert_msg(exists(path), "no %s after a minute", path);
+}
+
+static int finish(pid_t pid)
+{
+    int status;
+    ck_assert(waitpid(pid, &status, 0) == pid);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+static int h5_int_attr(const char *path, const char *name)
+{
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert_msg(f >= 0, "cannot open %s", path);
+    int v = -1;
+    hid_t a = H5Aopen(f, name, H5P_DEFAULT);
+    ck_assert_msg(a >= 0, "%s has no attribute %s", path, name);
+    ck_assert(H5Aread(a, H5T_NATIVE_INT, &v) >= 0);
+    H5Aclose(a);
+    H5Fclose(f);
+    return v;
+}
+
+static void copy_prefix(const char *from, const char *to, long drop)
+{
+    char *s = NULL;
+    FILE *f = fopen(from, "rb");
+    ck_assert_ptr_nonnull(f);
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    s = malloc((size_t)n);
+    ck_assert_int_eq(fread(s, 1, (size_t)n, f), (size_t)n);
+    fclose(f);
+    FILE *g = fopen(to, "wb");
+    ck_assert_ptr_nonnull(g);
+    fwrite(s, 1, (size_t)(n - drop), g);
+    fclose(g);
+    free(s);
+}
+
+START_TEST(test_kill_interrupt_resume)
+{
+    make_dir();
+    const char *ref = CC_EXE " run " CC_SOURCE_DIR "/models/cluster50_random.yaml --set "
+                             "run.steps=60000 --set output.every=40 --samples 2 -q";
+    ck_assert_int_eq(sh("%s -o ref.h5 --summary ref.json", ref), 0);
+
+    /* SIGKILL after a checkpoint, then resume */
+    pid_t pid = start("k.h5", "k.json", "4000");
+    wait_for(at("k.h5.ckpt"), pid);
+    sleep_ms(700);
+    kill(pid, SIGKILL);
+    ck_assert_int_eq(finish(pid), 128 + SIGKILL);
+    ck_assert_msg(!exists(at("k.h5")), "the run finished before it was killed: make it longer");
+    ck_assert_int_eq(sh(CC_EXE " resume %s -q", "k.h5.ckpt"), 0);
+    ck_assert_msg(same_h5(at("ref.h5"), at("k.h5")), "killed and resumed: %s", difference);
+    assert_same_summary(at("ref.json"), at("k.json"));
+    ck_assert_msg(!exists(at("k.h5.ckpt")), "the checkpoint outlived the finished run");
+    ck_assert_int_eq(sh("! ls | grep -q '\\.tmp\\.'%s", ""), 0); /* the dead run's file too */
+
+    /* SIGINT: an incomplete file now, the checkpoint of that step, resume */
+    pid = start("i.h5", "i.json", "3000");
+    wait_for(at("i.h5.ckpt"), pid);
+    sleep_ms(300);
+    kill(pid, SIGINT);
+    ck_assert_int_eq(finish(pid), 130);
+    ck_assert_int_eq(h5_int_attr(at("i.h5"), "complete"), 0);
+    ck_assert_int_eq(h5_int_attr(at("i.h5"), "interrupted"), 1);
+    ck_assert(exists(at("i.h5.ckpt")));
+    copy_prefix(at("i.h5.ckpt"), at("whole.ckpt"), 0); /* for the damage tests */
+    ck_assert_int_eq(sh(CC_EXE " resume %s -q", "i.h5.ckpt"), 0);
+    ck_assert_int_eq(h5_int_attr(at("i.h5"), "complete"), 1);
+    ck_assert_msg(same_h5(at("ref.h5"), at("i.h5")), "interrupted and resumed: %s", difference);
+    assert_same_summary(at("ref.json"), at("i.json"));
+
+    /* damaged checkpoints are refused, naming the file */
+    copy_prefix(at("whole.ckpt"), at("short.ckpt"), 100);
+    ck_assert_int_eq(sh(CC_EXE " resume %s", "short.ckpt"), 2);
+    ck_assert_int_eq(sh("grep -q \"checkpoint 'short.ckpt' is damaged or truncated\" log%s", ""),
+                     0);
+    ck_assert_int_eq(
+        sh("printf 'not a checkpoint at all' >junk.ckpt; " CC_EXE " resume %s", "junk.ckpt"), 2);
+    ck_assert_int_eq(sh("grep -q \"'junk.ckpt' is not a cellclutch checkpoint\" log%s", ""), 0);
+    ck_assert_int_eq(sh(CC_EXE " resume %s", "no-such.ckpt"), 2);
+    ck_assert_int_eq(sh("grep -q \"cannot open checkpoint 'no-such.ckpt'\" log%s", ""), 0);
+    /* a flipped byte in the middle */
+    ck_assert_int_eq(
+        sh("cp whole.ckpt flip.ckpt && printf 'X' | dd of=flip.ckpt bs=1 seek=%s conv=notrunc "
+           "2>/dev/null",
+           "200"),
+        0);
+    ck_assert_int_eq(sh(CC_EXE " resume %s", "flip.ckpt"), 2);
+    ck_assert_int_eq(sh("grep -q \"checkpoint 'flip.ckpt' is damaged\" log%s", ""), 0);
+    remove_dir();
+}
+END_TEST
+
+START_TEST(test_refused_options)
+{
+    make_dir();
+    const char *model = CC_EXE " run " CC_SOURCE_DIR "/models/single_cell.yaml";
+    ck_assert_int_eq(sh("%s --samples 2 --threads 2 --checkpoint-every 10 -o a.h5", model), 2);
+    ck_assert_int_eq(sh("grep -q 'checkpoint-every runs one sample at a time' log%s", ""), 0);
+    ck_assert_int_eq(sh("%s --checkpoint c.ckpt -o a.h5", model), 2);
+    ck_assert_int_eq(sh("grep -q 'checkpoint c.ckpt needs --checkpoint-every N' log%s", ""), 0);
+    ck_assert_int_eq(sh("%s --checkpoint-every 10 --checkpoint no-such-folder/c.ckpt", model), 2);
+    ck_assert_int_eq(
+        sh("grep -q \"cannot write the checkpoint 'no-such-folder/c.ckpt'\" log%s", ""), 0);
+    ck_assert_int_eq(sh(CC_EXE " sweep " CC_SOURCE_DIR "/models/durotaxis_small.yaml "
+                               "--checkpoint-every 10%s",
+                        ""),
+                     2);
+    ck_assert_int_eq(sh("grep -q 'sweep does not support checkpoints' log%s", ""), 0);
+    ck_assert(!exists(at("a.h5")));
+    /* one sample at a time is fine, and the finished run leaves no checkpoint */
+    ck_assert_int_eq(sh("%s --set run.steps=500 --checkpoint-every 100 -o a.h5 -q", model), 0);
+    ck_assert(exists(at("a.h5")));
+    ck_assert(!exists(at("a.h5.ckpt")));
+    remove_dir();
+}
+END_TEST
+
+static Suite *checkpoint_suite(void)
+{
+    Suite *s = suite_create("checkpoint");
+    TCase *tc = tcase_create("resume");
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, test_kill_interrupt_resume);
+    tcase_add_test(tc, test_refused_options);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+CC_TEST_MAIN(checkpoint_suite)
