@@ -185,9 +185,16 @@ static void put_sim(writer *w, const cc_sim *sim)
     put_i64(w, b->ring);
     put_i64(w, b->ring_closed);
     put_f64(w, b->circumference);
-#define PUT_CELL(type, name) put(w, st->name, st->n * sizeof(type));
+    /* An open chain has one spring fewer than cells: the last slot is
+     * never set nor read, and is saved as 0 (springs are saved apart). */
+#define PUT_CELL(type, name)                                                                       \
+    if (strcmp(#name, "spring") != 0) put(w, st->name, st->n * sizeof(type));
     STATE_CELL_ARRAYS(PUT_CELL)
 #undef PUT_CELL
+    size_t springs = cc_spring_count(st);
+    put(w, st->spring, springs * sizeof *st->spring);
+    for (size_t j = springs; j < st->n; j++)
+        put_f64(w, 0.0);
     put(w, st->r, st->n * st->A * sizeof *st->r);
     put(w, st->s, st->n * st->A * sizeof *st->s);
     put(w, st->att, st->n * st->A);
@@ -455,9 +462,11 @@ static void get_sim(reader *r, saved_sim *v)
         r->bad = 1;
         return;
     }
-#define GET_CELL(type, name) v->name = get_array(r, v->n, sizeof(type));
+#define GET_CELL(type, name)                                                                       \
+    if (strcmp(#name, "spring") != 0) v->name = get_array(r, v->n, sizeof(type));
     STATE_CELL_ARRAYS(GET_CELL)
 #undef GET_CELL
+    v->spring = get_array(r, v->n, sizeof *v->spring);
     v->r = get_array(r, v->n * v->A, sizeof *v->r);
     v->s = get_array(r, v->n * v->A, sizeof *v->s);
     v->att = get_array(r, v->n * v->A, 1);
