@@ -187,7 +187,7 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
     slot *slots = calloc(window, sizeof *slots);
     if (!slots) return cc_error_set(err, "out of memory for %zu sample slots", window);
     size_t next = 0, committed = 0;
-    int writer_busy = 0, failed = 0;
+    int writer_busy = 0, failed = 0, cut_short = 0;
     size_t failed_job = (size_t)-1;
     cc_error first = {{0}};
 
@@ -216,7 +216,11 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
             cc_sample_summary summary;
             int rc = cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, NULL,
                                    e->h5 ? &buf : NULL, prog, &summary, &mine);
-            if (rc == CC_RUN_INTERRUPTED) rc = 0; /* written as far as it got */
+            if (rc == CC_RUN_INTERRUPTED) { /* written as far as it got */
+                rc = 0;
+#pragma omp atomic write
+                cut_short = 1;
+            }
             int write = 0;
 #pragma omp critical(cc_ensemble)
             {
@@ -278,7 +282,7 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
         return -1;
     }
     *written = committed;
-    if (cc_interrupt_signal) return CC_RUN_INTERRUPTED;
+    if (cut_short || (cc_interrupt_signal && committed < e->n_jobs)) return CC_RUN_INTERRUPTED;
     if (committed != e->n_jobs)
         return cc_error_set(err, "internal: %zu of %zu samples written", committed, e->n_jobs);
     return 0;
