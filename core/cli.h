@@ -23,6 +23,8 @@ typedef struct cc_cli_options {
     int threads;             /* <= 0: every core */
     long shard_index;        /* --shard I/N (sweep only); shard_count 0 when not given */
     long shard_count;
+    long checkpoint_every;       /* --checkpoint-every N (run only); 0 when not given */
+    const char *checkpoint_path; /* --checkpoint PATH */
 } cc_cli_options;
 
 /* Parse argv (after the subcommand) into o; returns 0, or CC_EXIT_USAGE with
@@ -31,6 +33,16 @@ typedef struct cc_cli_options {
 int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o);
 
 int cc_cli_run(int argc, char **argv);
+int cc_cli_resume(int argc, char **argv); /* cli_resume.c */
+
+/* Say on stderr that a signal stopped the run of `model`, where its samples
+ * so far went, and (checkpoint not NULL) how to resume it; returns the exit
+ * status, 128 + the signal. */
+struct cc_model;
+struct cc_run_result;
+int cc_cli_report_interrupted(const struct cc_model *model, const char *output_path,
+                              const char *summary_path, const char *checkpoint,
+                              const struct cc_run_result *result);
 int cc_cli_check(int argc, char **argv);
 int cc_cli_plugins(int argc, char **argv);
 int cc_cli_plugin_check(int argc, char **argv);

@@ -1,9 +1,11 @@
 /* cellclutch: the command-line entry point; dispatches to a subcommand. */
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cellclutch/cellclutch.h"
 #include "cli.h"
+#include "h5_util.h"
 
 static const char usage[] =
     "usage: cellclutch COMMAND [ARGS]\n"
@@ -11,8 +13,12 @@ static const char usage[] =
     "  run [MODEL.yaml] [--set KEY=VALUE]... [--seed N] [--samples N]\n"
     "      [--threads N] [-o OUT.h5 | --no-output] [--summary OUT.json] [--check-invariants]\n"
     "      [--quiet]\n"
+    "      [--checkpoint-every N [--checkpoint PATH]]\n"
     "        run a model (without MODEL: the embedded 50-cell default); samples run\n"
-    "        in parallel on N threads (default: every core)\n"
+    "        in parallel on N threads (default: every core); with --checkpoint-every\n"
+    "        the whole state is saved every N steps (default PATH: OUT.h5.ckpt)\n"
+    "  resume CHECKPOINT [--quiet]\n"
+    "        continue a checkpointed run; its output is the one an uninterrupted run writes\n"
     "  sweep MODEL.yaml [same options] [--shard I/N]\n"
     "        run every point of the model's sweep: block (or shard I of N of them)\n"
     "  merge OUT.h5 SHARD.h5... [--summary OUT.json]\n"
@@ -27,9 +33,10 @@ static const char usage[] =
     "        speed, com, traction-profile, release-wave or domains\n"
     "  --version, --help\n"
     "\n"
-    "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";
+    "Exit status: 0 success, 1 runtime failure, 2 bad input; 130 or 143 when SIGINT or\n"
+    "SIGTERM stopped a run (what it computed is kept, marked incomplete).\n";
 
-int main(int argc, char **argv)
+static int dispatch(int argc, char **argv)
 {
     if (argc < 2) {
         fputs(usage, stderr);
@@ -57,6 +64,8 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return cc_cli_run(argc - 2, argv + 2);
+    if (!strcmp(cmd, "resume"))
+        return cc_cli_resume(argc - 2, argv + 2);
     if (!strcmp(cmd, "sweep"))
         return cc_cli_sweep(argc - 2, argv + 2);
     if (!strcmp(cmd, "merge"))
@@ -75,4 +84,17 @@ int main(int argc, char **argv)
         return cc_cli_analyze(argc - 2, argv + 2);
     fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
     return CC_EXIT_USAGE;
+}
+
+int main(int argc, char **argv)
+{
+    int code = dispatch(argc, argv);
+    if (cc_h5u_poisoned()) {
+        /* An output file failed to write and was removed; HDF5 may crash
+         * closing it again in its exit handler, so leave without it. */
+        fflush(stdout);
+        fflush(stderr);
+        _exit(code);
+    }
+    return code;
 }
