@@ -33,38 +33,20 @@
 #define MAGIC          "CCCKPT01"
 #define FORMAT_VERSION 1
 
-/* Every per-cell array of cc_state (core/state.c lists the same in
- * CELL_ARRAYS, which is private to it). The assertions below fail to compile
- * when cc_state gains a field, so that the checkpoint cannot silently miss
- * one: add it here too. */
-#define STATE_CELL_ARRAYS(X)                                                                       \
-    X(double, x)                                                                                   \
-    X(double, L)                                                                                   \
-    X(int, p)                                                                                      \
-    X(long, id)                                                                                    \
-    X(long, parent)                                                                                \
-    X(double, k)                                                                                   \
-    X(double, F_d)                                                                                 \
-    X(double, tension)                                                                             \
-    X(double, head_force)                                                                          \
-    X(double, traction)                                                                            \
-    X(int, attached)                                                                               \
-    X(double, spring)                                                                              \
-    X(double, last_protrusion)                                                                     \
-    X(double, sum_ref)                                                                             \
-    X(double, sum_s)                                                                               \
-    X(double, sum_r)                                                                               \
-    X(double, front_s)                                                                             \
-    X(double, front_r)                                                                             \
-    X(int, front_n)
+/* Every array of cc_state comes from its lists (state.h); the assertions
+ * below fail to compile when cc_state gains a field outside them, so the
+ * checkpoint cannot silently miss one. */
+#define STATE_CELL_ARRAYS CC_STATE_CELL_ARRAYS
 #define COUNT_ONE(type, name) +1
-enum { STATE_CELL_ARRAY_COUNT = 0 STATE_CELL_ARRAYS(COUNT_ONE) };
+enum {
+    STATE_ARRAY_COUNT = 0 CC_STATE_CELL_ARRAYS(COUNT_ONE) CC_STATE_ADHESION_ARRAYS(COUNT_ONE)
+};
 #undef COUNT_ONE
-/* the cell arrays, then r, s and att, are the pointers from x to att */
-_Static_assert(offsetof(cc_state, att) - offsetof(cc_state, x) ==
-                   (STATE_CELL_ARRAY_COUNT + 2) * sizeof(void *),
-               "cc_state has per-cell arrays that the checkpoint does not list");
-_Static_assert(offsetof(cc_state, boundary) == offsetof(cc_state, att) + sizeof(void *) &&
+/* the cell arrays, then the adhesion arrays, are the pointers from x to order */
+_Static_assert(offsetof(cc_state, order) - offsetof(cc_state, x) ==
+                   (STATE_ARRAY_COUNT - 1) * sizeof(void *),
+               "cc_state has arrays that its lists in state.h do not name");
+_Static_assert(offsetof(cc_state, boundary) == offsetof(cc_state, order) + sizeof(void *) &&
                    sizeof(cc_state) == offsetof(cc_state, next_id) + sizeof(long),
                "cc_state has fields that the checkpoint does not save");
 _Static_assert(sizeof(cc_boundary_state) ==
@@ -195,9 +177,9 @@ static void put_sim(writer *w, const cc_sim *sim)
     put(w, st->spring, springs * sizeof *st->spring);
     for (size_t j = springs; j < st->n; j++)
         put_f64(w, 0.0);
-    put(w, st->r, st->n * st->A * sizeof *st->r);
-    put(w, st->s, st->n * st->A * sizeof *st->s);
-    put(w, st->att, st->n * st->A);
+#define PUT_ADHESIONS(type, name) put(w, st->name, st->n * st->A * sizeof(type));
+    CC_STATE_ADHESION_ARRAYS(PUT_ADHESIONS)
+#undef PUT_ADHESIONS
 }
 
 /* What a running checkpointed run knows: its identity and options, and the
@@ -432,9 +414,8 @@ typedef struct saved_sim {
     cc_boundary_state boundary;
 #define FIELD(type, name) type *name;
     STATE_CELL_ARRAYS(FIELD)
+    CC_STATE_ADHESION_ARRAYS(FIELD)
 #undef FIELD
-    double *r, *s;
-    unsigned char *att;
 } saved_sim;
 
 static void get_sim(reader *r, saved_sim *v)
@@ -467,19 +448,17 @@ static void get_sim(reader *r, saved_sim *v)
     STATE_CELL_ARRAYS(GET_CELL)
 #undef GET_CELL
     v->spring = get_array(r, v->n, sizeof *v->spring);
-    v->r = get_array(r, v->n * v->A, sizeof *v->r);
-    v->s = get_array(r, v->n * v->A, sizeof *v->s);
-    v->att = get_array(r, v->n * v->A, 1);
+#define GET_ADHESIONS(type, name) v->name = get_array(r, v->n * v->A, sizeof(type));
+    CC_STATE_ADHESION_ARRAYS(GET_ADHESIONS)
+#undef GET_ADHESIONS
 }
 
 static void saved_sim_free(saved_sim *v)
 {
-#define FREE_CELL(type, name) free(v->name);
-    STATE_CELL_ARRAYS(FREE_CELL)
-#undef FREE_CELL
-    free(v->r);
-    free(v->s);
-    free(v->att);
+#define FREE_ARRAY(type, name) free(v->name);
+    STATE_CELL_ARRAYS(FREE_ARRAY)
+    CC_STATE_ADHESION_ARRAYS(FREE_ARRAY)
+#undef FREE_ARRAY
 }
 
 struct cc_checkpoint {
@@ -711,10 +690,22 @@ static cc_sim *restore_sim(const run_ctx *x, long sample, const saved_sim *v, cc
     if (v->n) memcpy(st->name, v->name, v->n * sizeof(type));
     STATE_CELL_ARRAYS(COPY_CELL)
 #undef COPY_CELL
-    if (v->n) {
-        memcpy(st->r, v->r, v->n * v->A * sizeof *st->r);
-        memcpy(st->s, v->s, v->n * v->A * sizeof *st->s);
-        memcpy(st->att, v->att, v->n * v->A);
+#define COPY_ADHESIONS(type, name)                                                                 \
+    if (v->n) memcpy(st->name, v->name, v->n * v->A * sizeof(type));
+    CC_STATE_ADHESION_ARRAYS(COPY_ADHESIONS)
+#undef COPY_ADHESIONS
+    /* The adhesion order is indexed by the hot loops: refuse one that is not
+     * a permutation with the attached adhesions first. */
+    for (size_t j = 0; j < st->n; j++) {
+        size_t A = st->A, attached = (size_t)st->attached[j];
+        for (size_t k = 0; k < A; k++) {
+            unsigned i = st->order[j * A + k];
+            if (attached > A || i >= A || st->att[j * A + i] != (k < attached)) {
+                cc_sim_free(sim);
+                cc_error_set(err, "the checkpoint's adhesion order of cell %zu is damaged", j);
+                return NULL;
+            }
+        }
     }
     st->next_id = v->next_id;
     st->boundary = v->boundary;

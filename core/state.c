@@ -5,27 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CELL_ARRAYS(X)                                                                             \
-    X(double, x)                                                                                   \
-    X(double, L)                                                                                   \
-    X(int, p)                                                                                      \
-    X(long, id)                                                                                    \
-    X(long, parent)                                                                                \
-    X(double, k)                                                                                   \
-    X(double, F_d)                                                                                 \
-    X(double, tension)                                                                             \
-    X(double, head_force)                                                                          \
-    X(double, traction)                                                                            \
-    X(int, attached)                                                                               \
-    X(double, spring)                                                                              \
-    X(double, last_protrusion)                                                                     \
-    X(double, sum_ref)                                                                             \
-    X(double, sum_s)                                                                               \
-    X(double, sum_r)                                                                               \
-    X(double, front_s)                                                                             \
-    X(double, front_r)                                                                             \
-    X(int, front_n)
-
 int cc_state_reserve(cc_state *st, size_t n)
 {
     if (n <= st->cap)
@@ -40,24 +19,17 @@ int cc_state_reserve(cc_state *st, size_t n)
             return -1;                                                                             \
         st->name = q;                                                                              \
     }
-    CELL_ARRAYS(GROW)
+    CC_STATE_CELL_ARRAYS(GROW)
 #undef GROW
-    double *r = realloc(st->r, cap * st->A * sizeof *r);
-    if (!r)
-        return -1;
-    st->r = r;
-    double *s = realloc(st->s, cap * st->A * sizeof *s);
-    if (!s)
-        return -1;
-    st->s = s;
-    unsigned char *att = realloc(st->att, cap * st->A);
-    if (!att)
-        return -1;
-    st->att = att;
-    unsigned *order = realloc(st->order, cap * st->A * sizeof *order);
-    if (!order)
-        return -1;
-    st->order = order;
+#define GROW_ADHESIONS(type, name)                                                                 \
+    {                                                                                              \
+        type *q = realloc(st->name, cap * st->A * sizeof(type));                                   \
+        if (!q)                                                                                    \
+            return -1;                                                                             \
+        st->name = q;                                                                              \
+    }
+    CC_STATE_ADHESION_ARRAYS(GROW_ADHESIONS)
+#undef GROW_ADHESIONS
     st->cap = cap;
     return 0;
 }
@@ -78,12 +50,9 @@ int cc_state_init(cc_state *st, size_t n, size_t A)
 void cc_state_free(cc_state *st)
 {
 #define FREE(type, name) free(st->name);
-    CELL_ARRAYS(FREE)
+    CC_STATE_CELL_ARRAYS(FREE)
+    CC_STATE_ADHESION_ARRAYS(FREE)
 #undef FREE
-    free(st->r);
-    free(st->s);
-    free(st->att);
-    free(st->order);
     memset(st, 0, sizeof *st);
 }
 
@@ -91,13 +60,13 @@ void cc_state_insert_gap(cc_state *st, size_t j)
 {
     size_t tail = st->n - j;
 #define SHIFT(type, name) memmove(st->name + j + 1, st->name + j, tail * sizeof(type));
-    CELL_ARRAYS(SHIFT)
+    CC_STATE_CELL_ARRAYS(SHIFT)
 #undef SHIFT
     size_t A = st->A;
-    memmove(st->r + (j + 1) * A, st->r + j * A, tail * A * sizeof *st->r);
-    memmove(st->s + (j + 1) * A, st->s + j * A, tail * A * sizeof *st->s);
-    memmove(st->att + (j + 1) * A, st->att + j * A, tail * A);
-    memmove(st->order + (j + 1) * A, st->order + j * A, tail * A * sizeof *st->order);
+#define SHIFT_ADHESIONS(type, name)                                                                \
+    memmove(st->name + (j + 1) * A, st->name + j * A, tail * A * sizeof(type));
+    CC_STATE_ADHESION_ARRAYS(SHIFT_ADHESIONS)
+#undef SHIFT_ADHESIONS
     st->n++;
 }
 

@@ -54,6 +54,35 @@ typedef struct cc_state {
     long next_id;
 } cc_state;
 
+/* Every array of cc_state as X(type, name): per cell (cap entries), and per
+ * adhesion (cap * A entries). Allocation, shifting and the checkpoint go
+ * through these lists, so a new array cannot be missed by one of them. */
+#define CC_STATE_CELL_ARRAYS(X)                                                                    \
+    X(double, x)                                                                                   \
+    X(double, L)                                                                                   \
+    X(int, p)                                                                                      \
+    X(long, id)                                                                                    \
+    X(long, parent)                                                                                \
+    X(double, k)                                                                                   \
+    X(double, F_d)                                                                                 \
+    X(double, tension)                                                                             \
+    X(double, head_force)                                                                          \
+    X(double, traction)                                                                            \
+    X(int, attached)                                                                               \
+    X(double, spring)                                                                              \
+    X(double, last_protrusion)                                                                     \
+    X(double, sum_ref)                                                                             \
+    X(double, sum_s)                                                                               \
+    X(double, sum_r)                                                                               \
+    X(double, front_s)                                                                             \
+    X(double, front_r)                                                                             \
+    X(int, front_n)
+#define CC_STATE_ADHESION_ARRAYS(X)                                                                \
+    X(double, r)                                                                                   \
+    X(double, s)                                                                                   \
+    X(unsigned char, att)                                                                          \
+    X(unsigned, order)
+
 int cc_state_init(cc_state *st, size_t n, size_t A);
 void cc_state_free(cc_state *st);
 /* Make room for one more cell; returns 0 or -1 when out of memory. */

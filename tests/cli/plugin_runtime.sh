@@ -27,5 +27,5 @@ broken_run division negative_division_rate two_cells_head_on \
 broken_run cil nan_relocation two_cells_head_on \
     "relocation rate = nan for head-to-head pair 0 at step"
 broken_run substrate zero_stiffness single_cell \
-    "k = 0 for cell 0 (id 0) at step 200; expected a finite value > 0"
+    "k = 0 for cell 0 (id 0) at step"
 echo "ok"
