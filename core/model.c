@@ -535,9 +535,20 @@ static void check_consistency(loader *ld, const cc_ynode *root)
                    "there, so cells will seldom divide",
                    P->T_div, P->T_s);
     }
-    /* Memory estimate: each cell holds N_back + N_front adhesions of three
-     * doubles plus ~16 per-cell doubles. Refuse before allocating anything. */
-    double bytes = (double)m->n_cells * (8.0 * 3 * (P->N_back + P->N_front) + 8.0 * 16);
+    if (P->N_back >= P->N_front) {
+        const cc_ynode *params = cc_ynode_get(root, "params", NULL);
+        const cc_ynode *n = params ? cc_ynode_get(params, "N_back", NULL) : NULL;
+        warning_at(ld, n ? n : root,
+                   "N_back = %d is not below N_front = %d: the back half holds %s the front, so the cells lose the front-back asymmetry that makes them crawl "
+                   "along their polarity, and CIL repolarises a cell as soon as one adhesion "
+                   "relocates (the paper has N_back < N_front)",
+                   P->N_back, P->N_front,
+                   P->N_back == P->N_front ? "as many adhesions as" : "more adhesions than");
+    }
+    /* Memory estimate: per adhesion r, s (doubles), att (a byte) and its
+     * order slot (4 bytes); per cell about 32 doubles of state and scratch.
+     * Refuse before allocating anything. */
+    double bytes = (double)m->n_cells * (21.0 * (P->N_back + P->N_front) + 8.0 * 32);
     if (bytes > 8e9)
         error_at(ld, at, "%ld cells would need about %.1f GB of state; expected at most ~8 GB",
                  m->n_cells, bytes / 1e9);

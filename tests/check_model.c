@@ -528,6 +528,29 @@ START_TEST(test_empty_file_defaults)
 }
 END_TEST
 
+/* Combinations: N_back >= N_front and T_div > T_s load, with a warning that
+ * says what follows; a cluster too big for memory is refused before any
+ * allocation, with the estimate. */
+START_TEST(test_combinations)
+{
+    cc_model m;
+    cc_diag d;
+    cc_plugin_registry *reg;
+    load_ok("params:\n  N_back: 10\n  N_front: 10\n", NULL, 0, &m, &reg, &d);
+    ck_assert_int_eq(d.warnings, 1);
+    expect_line(&d, SRC ":2:11: warning: ", "N_back = 10 is not below N_front = 10",
+                "as many adhesions as the front", NULL);
+    done(&m, reg, &d);
+    load_ok("params: {T_s: 10, T_div: 12}\nmechanisms: {division: tension_threshold}\n", NULL, 0,
+            &m, &reg, &d);
+    ck_assert_int_eq(d.warnings, 1);
+    expect_line(&d, SRC ":1:26: warning: ", "T_div = 12 nN exceeds the stall tension", NULL);
+    done(&m, reg, &d);
+    EXPECT_ERROR("cells: {count: 10000000}\nparams: {N_back: 400, N_front: 500}\n",
+                 SRC ":1:17: error: ", "10000000 cells would need about", "GB of state");
+}
+END_TEST
+
 START_TEST(test_computed_defaults)
 {
     cc_model m;
@@ -953,6 +976,7 @@ static Suite *model_suite(void)
     TCase *defaults = tcase_create("defaults");
     tcase_add_test(defaults, test_empty_file_defaults);
     tcase_add_test(defaults, test_computed_defaults);
+    tcase_add_test(defaults, test_combinations);
     suite_add_tcase(s, defaults);
 
     TCase *set = tcase_create("set");
