@@ -547,7 +547,7 @@ START_TEST(test_combinations)
     expect_line(&d, SRC ":1:26: warning: ", "T_div = 12 nN exceeds the stall tension", NULL);
     done(&m, reg, &d);
     EXPECT_ERROR("cells: {count: 10000000}\nparams: {N_back: 400, N_front: 500}\n",
-                 SRC ":1:17: error: ", "10000000 cells would need about", "GB of state");
+                 SRC ":1:16: error: ", "10000000 cells would need about", "GB of state");
 }
 END_TEST
 
@@ -601,7 +601,7 @@ START_TEST(test_several_errors_one_pass)
     ck_assert_int_eq(load(reg, "run: {steps: 1, steps: 2}\nparams: {k: -1}\n", NULL, 0, &m, &d),
                      -1);
     ck_assert_int_eq(d.errors, 2);
-    expect_line(&d, SRC ":1:17: error: ", "duplicate key 'steps'", NULL);
+    expect_line(&d, SRC ":1:16: error: ", "duplicate key 'steps'", NULL);
     expect_line(&d, SRC ":2:13: error: ", "'k' = -1", NULL);
     cc_diag_free(&d);
     cc_registry_free(reg);
