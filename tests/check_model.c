@@ -601,7 +601,7 @@ START_TEST(test_several_errors_one_pass)
     ck_assert_int_eq(load(reg, "run: {steps: 1, steps: 2}\nparams: {k: -1}\n", NULL, 0, &m, &d),
                      -1);
     ck_assert_int_eq(d.errors, 2);
-    expect_line(&d, SRC ":1:16: error: ", "duplicate key 'steps'", NULL);
+    expect_line(&d, SRC ":1:17: error: ", "duplicate key 'steps'", NULL);
     expect_line(&d, SRC ":2:13: error: ", "'k' = -1", NULL);
     cc_diag_free(&d);
     cc_registry_free(reg);
