@@ -257,7 +257,7 @@ static size_t kind_ops_min_size(cc_kind kind)
     case CC_KIND_SPEED_LOAD:
         return sizeof(cc_speed_load_ops);
     case CC_KIND_CIL:
-        return sizeof(cc_cil_ops);
+        return CC_CIL_OPS_SIZE_V1; /* `flags` is optional */
     case CC_KIND_DIVISION:
         return sizeof(cc_division_ops);
     case CC_KIND_BOUNDARY:

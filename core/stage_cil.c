@@ -9,8 +9,12 @@
  * probability proportional to its length l, and the new ratio drawn from
  * TN(centre, l/8) on [-1, 1]. A cell whose back half then holds more
  * adhesions than its front half flips. World places do not change, so no
- * force does. */
+ * force does. A plugin with the CC_CIL_FLIP_ONE flag (kinds.h) instead gives
+ * each pair one event at its rate, which flips one of the two cells chosen
+ * at random (the SI §2 scheme). */
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "rng.h"
@@ -21,6 +25,17 @@ static int compare_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
+}
+
+/* Flip cell j: p <- -p and every r <- -r (world places are unchanged). */
+static void flip_cell(cc_sim *sim, size_t j)
+{
+    cc_state *st = &sim->st;
+    double *r = st->r + j * st->A;
+    st->p[j] = -st->p[j];
+    for (size_t i = 0; i < st->A; i++)
+        r[i] = -r[i];
+    cc_sums_refresh(st, j);
 }
 
 /* Relocate the eligible adhesions of cell j; returns 1 if the cell flipped. */
@@ -70,11 +85,21 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
         n_back += r[i] <= 0;
     if (n_back <= A - n_back)
         return 0;
-    st->p[j] = -st->p[j];
-    for (size_t i = 0; i < A; i++)
-        r[i] = -r[i];
-    cc_sums_refresh(st, j); /* front and back swap */
+    flip_cell(sim, j); /* front and back swap */
     return 1;
+}
+
+/* CC_CIL_FLIP_ONE: the pair's event happens with probability P(rate, dt);
+ * it flips the left or the right cell with probability 1/2 each. Returns the
+ * cell flipped, or SIZE_MAX for none. */
+static size_t flip_one(cc_sim *sim, size_t left, size_t right, double rate)
+{
+    cc_rng *stream = cc_rng_of(sim->rng);
+    if (!(cc_rng_uniform(stream) < cc_probability(sim->form, rate, sim->dt)))
+        return SIZE_MAX;
+    size_t j = cc_rng_uniform(stream) < 0.5 ? left : right;
+    flip_cell(sim, j);
+    return j;
 }
 
 int cc_stage_cil(cc_sim *sim)
@@ -97,15 +122,18 @@ int cc_stage_cil(cc_sim *sim)
     sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, pairs, sim->pair_compression,
                               sim->pair_rate);
     int flipped = 0;
+    int one = sim->cil->size >= offsetof(cc_cil_ops, flags) + sizeof sim->cil->flags &&
+              (sim->cil->flags & CC_CIL_FLIP_ONE);
     for (size_t q = 0; q < pairs; q++) {
         size_t left = sim->pair_cell[q], right = (left + 1) % n;
         double rate = sim->pair_rate[q];
         if (!(rate >= 0) || !isfinite(rate))
             return -1;
         size_t cells[2] = {left, right};
+        size_t chosen = one ? flip_one(sim, left, right, rate) : SIZE_MAX;
         for (int c = 0; c < 2; c++) {
             size_t j = cells[c];
-            if (relocate_cell(sim, j, rate)) {
+            if (one ? j == chosen : relocate_cell(sim, j, rate)) {
                 flipped = 1;
                 sim->totals.flips++;
                 double t_end = sim->time + sim->dt;

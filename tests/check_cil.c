@@ -359,6 +359,61 @@ START_TEST(test_head_stop_only_never_flips)
 }
 END_TEST
 
+/* flip_one (SI §2 scheme) with a certain event: every stage with a
+ * compressed head-to-head pair flips exactly one partner, relocating no
+ * adhesion (every r only changes sign), and over many samples either partner
+ * is chosen about half the time. Back in the head-on state, the event is
+ * drawn again. */
+START_TEST(test_flip_one_flips_one_partner)
+{
+    cc_test_model tm;
+    cc_sim_free(make_sim(&tm, "flip_one", 2, 1)); /* loads the model */
+    int left_chosen = 0, trials = 400;
+    for (int k = 0; k < trials; k++) {
+        cc_sim *sim = cc_test_sim(&tm, 77, k, 0);
+        cc_state *st = &sim->st;
+        size_t A = st->A;
+        head_on_pair(sim);
+        detach_front(sim, 0, 9);
+        detach_front(sim, 1, 9);
+        cc_update_derived(st, sim->P);
+        double r[2][64];
+        for (size_t j = 0; j < 2; j++)
+            for (size_t i = 0; i < A; i++)
+                r[j][i] = st->r[j * A + i];
+        ck_assert_int_eq(cc_stage_cil(sim), 1);
+        ck_assert_int_eq(sim->totals.flips, 1);
+        ck_assert_int_eq(st->p[0] == 1, st->p[1] == 1); /* one flipped: now the same way */
+        size_t flipped = st->p[0] == -1 ? 0 : 1;
+        left_chosen += flipped == 0;
+        for (size_t j = 0; j < 2; j++)
+            for (size_t i = 0; i < A; i++)
+                ck_assert_double_eq(st->r[j * A + i], j == flipped ? -r[j][i] : r[j][i]);
+        cc_sim_free(sim);
+    }
+    cc_test_model_free(&tm);
+    /* binomial(400, 1/2): SD 10; 5 SD either way */
+    ck_assert_int_ge(left_chosen, trials / 2 - 50);
+    ck_assert_int_le(left_chosen, trials / 2 + 50);
+}
+END_TEST
+
+/* flip_one with K' = 1/min: the per-pair event rate follows Eq 7's form,
+ * K' exp(|t|/F_CIL), and a compression-free pair never flips. */
+START_TEST(test_flip_one_rate)
+{
+    cc_test_model tm;
+    cc_sim *sim = make_sim(&tm, "flip_one", 2, 0);
+    double c[2] = {0, 3}, rate[2];
+    sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, 2, c, rate);
+    ck_assert_double_eq_tol(rate[0], 1.0, 1e-12);
+    ck_assert_double_eq_tol(rate[1], exp(3 / 1.5), 1e-12);
+    ck_assert(sim->cil->flags & CC_CIL_FLIP_ONE);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
 static Suite *cil_suite(void)
 {
     Suite *s = suite_create("cil");
@@ -370,6 +425,8 @@ static Suite *cil_suite(void)
     tcase_add_test(tc, test_relocation_intervals);
     tcase_add_loop_test(tc, test_relocation_rate, 0, 3);
     tcase_add_test(tc, test_head_stop_only_never_flips);
+    tcase_add_test(tc, test_flip_one_flips_one_partner);
+    tcase_add_test(tc, test_flip_one_rate);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -33,7 +33,20 @@ typedef struct cc_cil_ops {
      * and flips the cell (MODEL.md §6 stage 4). NULL means no CIL stage. */
     void (*relocation_rate)(void *instance, size_t n_pairs, const double *compression,
                             double *rate);
+    /* Appended (the host reads it only when size covers it; a table without
+     * it relocates adhesions). CC_CIL_* flags; 0 is the relocation above. */
+    unsigned flags;
 } cc_cil_ops;
+
+/* cil flags. CC_CIL_FLIP_ONE: relocation_rate gives instead the rate (1/min)
+ * of one repolarisation event of head-to-head pair q (the SI §2 scheme):
+ * with probability P(rate[q], dt) the host flips one of the pair's two cells,
+ * each chosen with probability 1/2 (p <- -p, every r <- -r), and relocates no
+ * adhesion. */
+#define CC_CIL_FLIP_ONE 0x1u
+
+/* The size of a cil table written before `flags` was appended. */
+#define CC_CIL_OPS_SIZE_V1 offsetof(cc_cil_ops, flags)
 
 /* division: which cells divide, at what rate. The host draws the events with
  * the run's probability form and places the daughters (MODEL.md §6 stage 5). */
