@@ -513,3 +513,405 @@ void cc_domains_result_free(cc_domains_result *res)
     free(res->sorted);
     memset(res, 0, sizeof *res);
 }
+
+/* ---- tension profile ---------------------------------------------------------- */
+
+int cc_analyze_tension_profile(cc_h5r *r, size_t max_cells, cc_tension_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)in->samples, cap = max_cells;
+    /* per side: [i * ns + sample] for cells (c) and springs (s) */
+    double *cl = NULL, *cr = NULL, *sl = NULL, *sr = NULL;
+    int rc = -1;
+    out->n_samples = in->samples;
+    out->mean_per_sample = nan_array(ns);
+    if (!out->mean_per_sample) {
+        cc_error_set(err, "out of memory");
+        goto done;
+    }
+    for (size_t k = 0; k < ns; k++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, (long)k, &s, err) != 0 || need_cells(&s, err) != 0 ||
+            (!s.tension && cc_error_set(err, "sample %zu has no tension", k))) {
+            cc_h5r_sample_free(&s);
+            goto done;
+        }
+        double t_half = s.time[s.n_frames - 1] / 2;
+        size_t n_min = SIZE_MAX;
+        for (size_t f = 0; f < s.n_frames; f++)
+            if (s.time[f] >= t_half - 1e-9 && cc_h5r_frame_cells(&s, f) < n_min)
+                n_min = cc_h5r_frame_cells(&s, f);
+        size_t half = n_min == SIZE_MAX ? 0 : (n_min > 1 ? n_min / 2 : n_min);
+        if (half < cap) cap = half;
+        if (k == 0) {
+            cl = nan_array(cap * ns);
+            cr = nan_array(cap * ns);
+            sl = nan_array(cap * ns);
+            sr = nan_array(cap * ns);
+            if (!cl || !cr || !sl || !sr) {
+                cc_h5r_sample_free(&s);
+                cc_error_set(err, "out of memory");
+                goto done;
+            }
+        }
+        double *acc = calloc(4 * (cap + 1), sizeof *acc);
+        if (!acc) {
+            cc_h5r_sample_free(&s);
+            cc_error_set(err, "out of memory");
+            goto done;
+        }
+        double *al = acc, *ar = acc + cap + 1, *bl = acc + 2 * (cap + 1), *br = acc + 3 * (cap + 1);
+        double all = 0;
+        long frames = 0, rows = 0, spring_frames = 0;
+        for (size_t f = 0; f < s.n_frames; f++) {
+            if (s.time[f] < t_half - 1e-9) continue;
+            size_t a = (size_t)s.cell_offset[f], n = cc_h5r_frame_cells(&s, f);
+            for (size_t i = 0; i < cap; i++) {
+                al[i] += s.tension[a + i];
+                ar[i] += s.tension[a + n - 1 - i];
+            }
+            for (size_t i = 0; i < n; i++)
+                all += s.tension[a + i];
+            rows += (long)n;
+            frames++;
+            if (s.spring_tension && s.spring_offset) {
+                size_t sa = (size_t)s.spring_offset[f];
+                size_t m = (size_t)(s.spring_offset[f + 1] - s.spring_offset[f]);
+                if (m + 1 >= n && m >= cap) { /* open chain: n - 1 springs */
+                    size_t open = n - 1 <= m ? n - 1 : m;
+                    for (size_t i = 0; i + 1 < cap; i++) {
+                        bl[i] += s.spring_tension[sa + i];
+                        br[i] += s.spring_tension[sa + open - 1 - i];
+                    }
+                    spring_frames++;
+                }
+            }
+        }
+        for (size_t i = 0; i < cap && frames; i++) {
+            cl[i * ns + k] = al[i] / (double)frames;
+            cr[i * ns + k] = ar[i] / (double)frames;
+            if (spring_frames && i + 1 < cap) {
+                sl[i * ns + k] = bl[i] / (double)spring_frames;
+                sr[i * ns + k] = br[i] / (double)spring_frames;
+            }
+        }
+        if (rows) out->mean_per_sample[k] = all / (double)rows;
+        free(acc);
+        cc_h5r_sample_free(&s);
+    }
+    if (ns == 0) cap = 0;
+    out->n = cap;
+    out->left = nan_array(cap);
+    out->left_se = nan_array(cap);
+    out->right = nan_array(cap);
+    out->right_se = nan_array(cap);
+    out->spring_left = nan_array(cap);
+    out->spring_right = nan_array(cap);
+    if (!out->left || !out->left_se || !out->right || !out->right_se || !out->spring_left ||
+        !out->spring_right) {
+        cc_error_set(err, "out of memory");
+        goto done;
+    }
+    out->peak = NAN;
+    out->rise = -1;
+    for (size_t i = 0; i < cap; i++) {
+        cc_stat a = cc_stat_of(cl + i * ns, ns), b = cc_stat_of(cr + i * ns, ns);
+        out->left[i] = a.mean;
+        out->left_se[i] = a.se;
+        out->right[i] = b.mean;
+        out->right_se[i] = b.se;
+        out->spring_left[i] = cc_stat_of(sl + i * ns, ns).mean;
+        out->spring_right[i] = cc_stat_of(sr + i * ns, ns).mean;
+        double avg = 0.5 * (a.mean + b.mean);
+        if (isfinite(avg) && !(avg <= out->peak)) out->peak = avg;
+    }
+    for (size_t i = 0; i < cap && out->rise < 0; i++)
+        if (0.5 * (out->left[i] + out->right[i]) >= 0.9 * out->peak) out->rise = (long)i;
+    out->mean_stat = cc_stat_of(out->mean_per_sample, ns);
+    rc = 0;
+done:
+    free(cl);
+    free(cr);
+    free(sl);
+    free(sr);
+    if (rc != 0) cc_tension_result_free(out);
+    return rc;
+}
+
+void cc_tension_result_free(cc_tension_result *res)
+{
+    free(res->left);
+    free(res->left_se);
+    free(res->right);
+    free(res->right_se);
+    free(res->spring_left);
+    free(res->spring_right);
+    free(res->mean_per_sample);
+    memset(res, 0, sizeof *res);
+}
+
+/* ---- division wave ------------------------------------------------------------ */
+
+/* Append v to a growing array. */
+static int push_double(double **a, size_t *n, size_t *cap, double v)
+{
+    if (*n == *cap) {
+        size_t c = *cap ? 2 * *cap : 64;
+        double *p = realloc(*a, c * sizeof *p);
+        if (!p) return -1;
+        *a = p;
+        *cap = c;
+    }
+    (*a)[(*n)++] = v;
+    return 0;
+}
+
+int cc_analyze_division_wave(cc_h5r *r, double stalled, double t_cycle,
+                             cc_division_wave_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)in->samples, n_fit = 0, fit_cap = 0;
+    double l0 = 5, L0 = 5, k = 1, t_s = 10;
+    cc_h5r_param(r, "l0", &l0);
+    cc_h5r_param(r, "L0", &L0);
+    cc_h5r_param(r, "k", &k);
+    cc_h5r_param(r, "T_s", &t_s);
+    out->n_samples = in->samples;
+    out->stalled = stalled;
+    out->t_cycle = t_cycle;
+    out->estimate = (l0 + t_s / k + 2 * L0) / t_cycle;
+    double *fits = NULL;
+    for (size_t smp = 0; smp < ns; smp++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, (long)smp, &s, err) != 0 || need_cells(&s, err) != 0 ||
+            (!s.id && cc_error_set(err, "sample %zu has no cell ids", smp))) {
+            cc_h5r_sample_free(&s);
+            free(fits);
+            cc_division_wave_result_free(out);
+            return -1;
+        }
+        int64_t max_id = -1;
+        for (size_t i = 0; i < s.n_rows; i++)
+            if (s.id[i] > max_id) max_id = s.id[i];
+        size_t nid = (size_t)max_id + 1;
+        /* birth: 0 for the initial cells, the division time for daughters */
+        double *birth = calloc(nid ? nid : 1, sizeof *birth);
+        double *last = nan_array(nid), *first = nan_array(nid);
+        double *t = nan_array(s.n_rows ? s.n_rows : 1), *d = nan_array(s.n_rows ? s.n_rows : 1);
+        if (!birth || !last || !first || !t || !d) {
+            free(birth);
+            free(last);
+            free(first);
+            free(t);
+            free(d);
+            cc_h5r_sample_free(&s);
+            free(fits);
+            cc_division_wave_result_free(out);
+            return cc_error_set(err, "out of memory");
+        }
+        for (size_t e = 0; e < s.n_events; e++)
+            if (s.ev_kind[e] == 2 && s.ev_other[e] >= 0 && s.ev_other[e] < (int64_t)nid)
+                birth[s.ev_other[e]] = s.ev_time[e];
+        for (size_t e = 0; e < s.n_events; e++) {
+            if (s.ev_kind[e] != 2) continue;
+            out->n_divisions++;
+            double t_d = s.ev_time[e], t_end = s.time[s.n_frames - 1] + 1;
+            for (size_t e2 = e + 1; e2 < s.n_events; e2++)
+                if (s.ev_kind[e2] == 2 && s.ev_time[e2] > t_d + 1e-9) {
+                    t_end = s.ev_time[e2];
+                    break;
+                }
+            for (size_t i = 0; i < nid; i++)
+                last[i] = first[i] = NAN;
+            for (size_t e2 = 0; e2 < s.n_events; e2++) {
+                if (s.ev_kind[e2] != 0 || s.ev_cell[e2] < 0 || s.ev_cell[e2] >= (int64_t)nid)
+                    continue;
+                double te = s.ev_time[e2];
+                size_t c = (size_t)s.ev_cell[e2];
+                if (te <= t_d + 1e-9)
+                    last[c] = te;
+                else if (te < t_end - 1e-9 && isnan(first[c]))
+                    first[c] = te;
+            }
+            size_t f = 0;
+            while (f + 1 < s.n_frames && s.time[f] < t_d - 1e-9)
+                f++;
+            size_t a = (size_t)s.cell_offset[f], n = cc_h5r_frame_cells(&s, f), m = n;
+            for (size_t i = 0; i < n; i++)
+                if (s.id[a + i] == s.ev_cell[e]) m = i;
+            if (m == n) continue; /* the mother is not in the frame */
+            for (int side = 0; side < 2; side++) {
+                size_t cnt = 0;
+                for (size_t i = 0; i < n; i++) {
+                    if ((side == 0 && i >= m) || (side == 1 && i <= m)) continue;
+                    int64_t id = s.id[a + i];
+                    if (id < 0 || id >= (int64_t)nid || id == s.ev_other[e]) continue;
+                    double quiet = isfinite(last[id]) ? last[id] : birth[id];
+                    if (birth[id] > quiet) quiet = birth[id];
+                    if (t_d - quiet < stalled || !isfinite(first[id])) continue;
+                    t[cnt] = first[id] - t_d;
+                    d[cnt] = fabs(s.x[a + i] - s.x[a + m]);
+                    cnt++;
+                }
+                double v = cnt >= 3 ? slope(t, d, cnt) : NAN;
+                if (isfinite(v) && v > 0) {
+                    if (push_double(&fits, &n_fit, &fit_cap, v) != 0) {
+                        free(birth);
+                        free(last);
+                        free(first);
+                        free(t);
+                        free(d);
+                        cc_h5r_sample_free(&s);
+                        free(fits);
+                        cc_division_wave_result_free(out);
+                        return cc_error_set(err, "out of memory");
+                    }
+                }
+            }
+        }
+        free(birth);
+        free(last);
+        free(first);
+        free(t);
+        free(d);
+        cc_h5r_sample_free(&s);
+    }
+    out->fit_speed = fits;
+    out->n_fits = (long)n_fit;
+    out->speed_stat = cc_stat_of(fits, n_fit);
+    return 0;
+}
+
+void cc_division_wave_result_free(cc_division_wave_result *res)
+{
+    free(res->fit_speed);
+    memset(res, 0, sizeof *res);
+}
+
+/* ---- ring --------------------------------------------------------------------- */
+
+int cc_analyze_ring(cc_h5r *r, cc_ring_result *out, cc_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)in->samples;
+    out->n_samples = in->samples;
+    out->close_time = nan_array(ns);
+    out->order = nan_array(ns);
+    out->speed = nan_array(ns);
+    out->spring = nan_array(ns);
+    out->tension = nan_array(ns);
+    out->reversal = nan_array(ns);
+    out->agrees = calloc(ns ? ns : 1, sizeof *out->agrees);
+    out->flips = calloc(ns ? ns : 1, sizeof *out->flips);
+    double *abs_speed = nan_array(ns);
+    if (!out->close_time || !out->order || !out->speed || !out->spring || !out->tension ||
+        !out->reversal || !out->agrees || !out->flips || !abs_speed) {
+        free(abs_speed);
+        cc_ring_result_free(out);
+        return cc_error_set(err, "out of memory");
+    }
+    for (size_t k = 0; k < ns; k++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, (long)k, &s, err) != 0 || need_cells(&s, err) != 0) {
+            cc_h5r_sample_free(&s);
+            free(abs_speed);
+            cc_ring_result_free(out);
+            return -1;
+        }
+        double t_c = NAN;
+        for (size_t e = 0; e < s.n_events; e++)
+            if (s.ev_kind[e] == 4) {
+                t_c = s.ev_time[e];
+                break;
+            }
+        if (!isfinite(t_c)) {
+            cc_error_set(err,
+                         "sample %zu has no ring closure event (boundary: ring, and events "
+                         "recorded)",
+                         k);
+            cc_h5r_sample_free(&s);
+            free(abs_speed);
+            cc_ring_result_free(out);
+            return -1;
+        }
+        out->close_time[k] = t_c;
+        for (size_t e = 0; e < s.n_events; e++)
+            if (s.ev_kind[e] == 1 && s.ev_time[e] > t_c) out->flips[k]++;
+        size_t f_c = 0;
+        while (f_c < s.n_frames && s.time[f_c] < t_c - 1e-9)
+            f_c++;
+        if (f_c >= s.n_frames) {
+            cc_h5r_sample_free(&s);
+            continue;
+        }
+        double t_half = 0.5 * (t_c + s.time[s.n_frames - 1]);
+        double sum_order = 0, sum_p = 0, sum_sp = 0, sum_t = 0;
+        long frames = 0, sp_rows = 0, t_rows = 0;
+        size_t nf = s.n_frames - f_c;
+        double *ft = malloc(nf * sizeof *ft), *fc = malloc(nf * sizeof *fc);
+        if (!ft || !fc) {
+            free(ft);
+            free(fc);
+            cc_h5r_sample_free(&s);
+            free(abs_speed);
+            cc_ring_result_free(out);
+            return cc_error_set(err, "out of memory");
+        }
+        for (size_t f = f_c; f < s.n_frames; f++) {
+            size_t a = (size_t)s.cell_offset[f], n = cc_h5r_frame_cells(&s, f);
+            double p = 0;
+            for (size_t i = 0; i < n; i++)
+                p += s.polarity[a + i];
+            p = n ? p / (double)n : 0;
+            if (isnan(out->reversal[k]) && fabs(p) >= 0.9) out->reversal[k] = s.time[f] - t_c;
+            if (s.time[f] < t_half - 1e-9) continue;
+            ft[frames] = s.time[f];
+            fc[frames] = frame_com(&s, f);
+            frames++;
+            sum_order += fabs(p);
+            sum_p += p;
+            if (s.tension)
+                for (size_t i = 0; i < n; i++, t_rows++)
+                    sum_t += s.tension[a + i];
+            if (s.spring_tension && s.spring_offset)
+                for (int64_t q = s.spring_offset[f]; q < s.spring_offset[f + 1]; q++, sp_rows++)
+                    sum_sp += s.spring_tension[q];
+        }
+        if (frames) {
+            out->order[k] = sum_order / (double)frames;
+            out->speed[k] = slope(ft, fc, (size_t)frames);
+            abs_speed[k] = fabs(out->speed[k]);
+            out->agrees[k] = (out->speed[k] > 0) == (sum_p > 0) && sum_p != 0;
+            out->n_agree += out->agrees[k];
+        }
+        if (sp_rows) out->spring[k] = sum_sp / (double)sp_rows;
+        if (t_rows) out->tension[k] = sum_t / (double)t_rows;
+        free(ft);
+        free(fc);
+        cc_h5r_sample_free(&s);
+    }
+    out->order_stat = cc_stat_of(out->order, ns);
+    out->speed_stat = cc_stat_of(out->speed, ns);
+    out->abs_speed_stat = cc_stat_of(abs_speed, ns);
+    out->spring_stat = cc_stat_of(out->spring, ns);
+    out->tension_stat = cc_stat_of(out->tension, ns);
+    out->reversal_stat = cc_stat_of(out->reversal, ns);
+    free(abs_speed);
+    return 0;
+}
+
+void cc_ring_result_free(cc_ring_result *res)
+{
+    free(res->close_time);
+    free(res->order);
+    free(res->speed);
+    free(res->spring);
+    free(res->tension);
+    free(res->reversal);
+    free(res->agrees);
+    free(res->flips);
+    memset(res, 0, sizeof *res);
+}

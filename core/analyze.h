@@ -91,4 +91,65 @@ typedef struct cc_domains_result {
 int cc_analyze_domains(cc_h5r *r, cc_domains_result *out, cc_error *err);
 void cc_domains_result_free(cc_domains_result *res);
 
+/* tension-profile (Fig 4h, SI Fig 4): mean midpoint tension T (nN) of the
+ * i-th cell counted from the left and from the right edge, and mean tension
+ * of the i-th spring from each edge, over the frames of the second half of
+ * each run, i < n/2 of the smallest cluster of that half; mean and SE over
+ * samples. Summaries: mean T over every cell of the second half (per
+ * sample, then over samples); the peak of the edge-averaged profile
+ * (left + right)/2; its rise: the first i at which that profile reaches 90%
+ * of the peak (a sharper profile rises in fewer cells). */
+typedef struct cc_tension_result {
+    long n_samples;
+    size_t n; /* cells per side reported */
+    double *left, *left_se, *right, *right_se;
+    double *spring_left, *spring_right; /* n - 1 springs per side; NaN if not recorded */
+    double *mean_per_sample;
+    cc_stat mean_stat;
+    double peak; /* nN */
+    long rise;   /* cells from the edge */
+} cc_tension_result;
+int cc_analyze_tension_profile(cc_h5r *r, size_t max_cells, cc_tension_result *out, cc_error *err);
+void cc_tension_result_free(cc_tension_result *res);
+
+/* division-wave (Fig 4g): for each division (event kind 2) at time t_d, the
+ * cells of the first frame at or after t_d that were stalled (no protrusion,
+ * birth or start of the run within `stalled` min before t_d) and are
+ * activated (protrude) before the next division of the sample; per side of
+ * the mother, the least-squares slope of their distance from the mother (at
+ * that frame) on their activation time t - t_d, kept when at least 3 cells
+ * give a positive slope. Speed: mean ± SE over every kept fit of every
+ * sample. The estimate (l0 + T_s/k + 2 L0)/T_cycle needs T_cycle (NaN: not
+ * given). */
+typedef struct cc_division_wave_result {
+    long n_samples;
+    long n_divisions; /* over every sample */
+    long n_fits;
+    double *fit_speed; /* n_fits, um/min */
+    cc_stat speed_stat;
+    double stalled, t_cycle, estimate;
+} cc_division_wave_result;
+int cc_analyze_division_wave(cc_h5r *r, double stalled, double t_cycle,
+                             cc_division_wave_result *out, cc_error *err);
+void cc_division_wave_result_free(cc_division_wave_result *res);
+
+/* ring (Fig 5): after the ring closure (event kind 4) at t_c, per sample:
+ * the polarity order parameter |<p>| (the mean polarity of the cells of a
+ * frame) averaged over the last half of the frames after closure; the
+ * rotation speed, least-squares slope of the centre of mass on time over
+ * the same frames (um/min, signed); whether its sign is the sign of <p>;
+ * the mean spring and midpoint tension over those frames (nN); the
+ * reversal time: first time after t_c at which |<p>| >= 0.9 (NaN: never);
+ * the flips after t_c. Mean ± SE over samples. */
+typedef struct cc_ring_result {
+    long n_samples;
+    double *close_time, *order, *speed, *spring, *tension, *reversal;
+    int *agrees;
+    long *flips;
+    cc_stat order_stat, speed_stat, abs_speed_stat, spring_stat, tension_stat, reversal_stat;
+    long n_agree;
+} cc_ring_result;
+int cc_analyze_ring(cc_h5r *r, cc_ring_result *out, cc_error *err);
+void cc_ring_result_free(cc_ring_result *res);
+
 #endif

@@ -12,17 +12,21 @@
 
 static const char analyze_usage[] =
     "usage: cellclutch analyze OUT.h5 --what KIND [--json] [options]\n"
-    "  KIND: speed | com | traction-profile | release-wave | domains\n"
+    "  KIND: speed | com | traction-profile | release-wave | domains | tension-profile |\n"
+    "        division-wave | ring\n"
     "  --transient MIN   speed: time left out at the start (default 10 min)\n"
     "  --times N         com: rows of the table (default 11)\n"
-    "  --cells N         traction-profile: cells from each edge (default 12)\n"
+    "  --cells N         traction-profile, tension-profile: cells from each edge (default 12)\n"
     "  --v1 V            release-wave: single-cell speed for the theories, um/min\n"
-    "  --t-cycle T       release-wave: cycle time for the division-wave estimate, min\n";
+    "  --t-cycle T       release-wave, division-wave: cycle time for the division-wave\n"
+    "                    estimate (l0 + T_s/k + 2 L0)/T_cycle, min\n"
+    "  --stalled MIN     division-wave: a cell counts when it has not protruded for this\n"
+    "                    long before the division (default 2 min)\n";
 
 typedef struct analyze_options {
     const char *path, *what;
     int json;
-    double transient, v1, t_cycle;
+    double transient, v1, t_cycle, stalled;
     long times, cells;
 } analyze_options;
 
@@ -40,7 +44,8 @@ static int parse_number(const char *opt, const char *text, double *out)
 
 static int parse(int argc, char **argv, analyze_options *o)
 {
-    *o = (analyze_options){.transient = 10, .v1 = NAN, .t_cycle = NAN, .times = 11, .cells = 12};
+    *o = (analyze_options){
+        .transient = 10, .v1 = NAN, .t_cycle = NAN, .times = 11, .cells = 12, .stalled = 2};
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i], *next = i + 1 < argc ? argv[i + 1] : NULL;
         double v;
@@ -50,12 +55,13 @@ static int parse(int argc, char **argv, analyze_options *o)
             if (!next) break;
             o->what = argv[++i];
         } else if (!strcmp(a, "--transient") || !strcmp(a, "--v1") || !strcmp(a, "--t-cycle") ||
-                   !strcmp(a, "--times") || !strcmp(a, "--cells")) {
+                   !strcmp(a, "--times") || !strcmp(a, "--cells") || !strcmp(a, "--stalled")) {
             if (parse_number(a, next, &v) != 0) return CC_EXIT_USAGE;
             i++;
             if (!strcmp(a, "--transient")) o->transient = v;
             if (!strcmp(a, "--v1")) o->v1 = v;
             if (!strcmp(a, "--t-cycle")) o->t_cycle = v;
+            if (!strcmp(a, "--stalled")) o->stalled = v;
             if ((!strcmp(a, "--times") || !strcmp(a, "--cells")) && (v < 1 || v != floor(v))) {
                 fprintf(stderr, "cellclutch analyze: %s needs a whole number >= 1\n", a);
                 return CC_EXIT_USAGE;
@@ -345,20 +351,157 @@ static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
     return code;
 }
 
+static int do_tension(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_tension_result res;
+    if (cc_analyze_tension_profile(r, (size_t)o->cells, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = CC_EXIT_OK;
+    if (o->json) {
+        cc_json j;
+        json_head(&j, o, in);
+        json_array(&j, "left", res.left, res.n);
+        json_array(&j, "left_se", res.left_se, res.n);
+        json_array(&j, "right", res.right, res.n);
+        json_array(&j, "right_se", res.right_se, res.n);
+        json_array(&j, "spring_left", res.spring_left, res.n ? res.n - 1 : 0);
+        json_array(&j, "spring_right", res.spring_right, res.n ? res.n - 1 : 0);
+        json_stat(&j, "mean_tension", res.mean_stat);
+        json_array(&j, "mean_tension_per_sample", res.mean_per_sample, (size_t)res.n_samples);
+        cc_json_key(&j, "peak");
+        cc_json_double(&j, res.peak);
+        cc_json_key(&j, "rise");
+        cc_json_long(&j, res.rise);
+        code = json_tail(&j);
+    } else {
+        printf("%s: mean midpoint tension T and spring tension (nN) over the second half of "
+               "the run, %ld sample(s);\n  cell i counted from the edge (0 = outermost), spring "
+               "i the i-th from the edge\n",
+               in->model_name, res.n_samples);
+        printf("  %4s %24s %24s %10s %10s\n", "i", "T left (± SE)", "T right (± SE)", "spring L",
+               "spring R");
+        for (size_t i = 0; i < res.n; i++) {
+            printf("  %4zu ", i);
+            print_pm(res.left[i], res.left_se[i]);
+            printf(" ");
+            print_pm(res.right[i], res.right_se[i]);
+            printf(" %10.4g %10.4g\n", res.spring_left[i], res.spring_right[i]);
+        }
+        printf("  %-34s", "mean T over all cells (± SE)");
+        print_pm(res.mean_stat.mean, res.mean_stat.se);
+        printf("\n  %-34s%12.4g\n  %-34s%12ld\n", "peak of the edge-averaged profile", res.peak,
+               "rise: cells to 90% of the peak", res.rise);
+    }
+    cc_tension_result_free(&res);
+    return code;
+}
+
+static int do_division_wave(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_division_wave_result res;
+    if (cc_analyze_division_wave(r, o->stalled, o->t_cycle, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = CC_EXIT_OK;
+    if (o->json) {
+        cc_json j;
+        json_head(&j, o, in);
+        cc_json_key(&j, "stalled");
+        cc_json_double(&j, res.stalled);
+        cc_json_key(&j, "divisions");
+        cc_json_long(&j, res.n_divisions);
+        cc_json_key(&j, "fits");
+        cc_json_long(&j, res.n_fits);
+        json_stat(&j, "speed", res.speed_stat);
+        json_array(&j, "fit_speed", res.fit_speed, (size_t)res.n_fits);
+        cc_json_key(&j, "t_cycle");
+        cc_json_double(&j, res.t_cycle);
+        cc_json_key(&j, "estimate");
+        cc_json_double(&j, res.estimate);
+        code = json_tail(&j);
+    } else {
+        printf("%s: division waves, %ld sample(s), %ld division(s), %ld fit(s) of distance "
+               "from the mother on activation time\n",
+               in->model_name, res.n_samples, res.n_divisions, res.n_fits);
+        printf("  %-44s", "measured speed (um/min, mean ± SE over fits)");
+        print_pm(res.speed_stat.mean, res.speed_stat.se);
+        printf("\n");
+        if (isfinite(res.t_cycle))
+            printf("  %-44s%12.4g\n", "estimate (l0 + T_s/k + 2 L0)/T_cycle (um/min)",
+                   res.estimate);
+        else
+            printf("  estimate: give --t-cycle (from `analyze SINGLE.h5 --what speed`)\n");
+    }
+    cc_division_wave_result_free(&res);
+    return code;
+}
+
+static int do_ring(cc_h5r *r, const analyze_options *o, cc_error *err)
+{
+    cc_ring_result res;
+    if (cc_analyze_ring(r, &res, err) != 0) return CC_EXIT_FAILURE;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)res.n_samples;
+    int code = CC_EXIT_OK;
+    if (o->json) {
+        cc_json j;
+        json_head(&j, o, in);
+        json_array(&j, "close_time", res.close_time, ns);
+        json_stat(&j, "order", res.order_stat);
+        json_stat(&j, "speed", res.speed_stat);
+        json_stat(&j, "abs_speed", res.abs_speed_stat);
+        json_stat(&j, "spring_tension", res.spring_stat);
+        json_stat(&j, "tension", res.tension_stat);
+        json_stat(&j, "reversal_time", res.reversal_stat);
+        json_array(&j, "order_per_sample", res.order, ns);
+        json_array(&j, "speed_per_sample", res.speed, ns);
+        json_array(&j, "reversal_per_sample", res.reversal, ns);
+        cc_json_key(&j, "direction_agrees");
+        cc_json_long(&j, res.n_agree);
+        cc_json_key(&j, "flips_after_closure");
+        cc_json_begin_array(&j);
+        for (size_t k = 0; k < ns; k++)
+            cc_json_long(&j, res.flips[k]);
+        cc_json_end_array(&j);
+        code = json_tail(&j);
+    } else {
+        printf("%s: after the ring closure (t = %g min in sample 0), %ld sample(s); "
+               "statistics over the last half of the frames after closure\n",
+               in->model_name, ns ? res.close_time[0] : NAN, res.n_samples);
+        printf("  %-42s", "polarity order |<p>| (± SE)");
+        print_pm(res.order_stat.mean, res.order_stat.se);
+        printf("\n  %-42s", "rotation speed, d(com)/dt (um/min, ± SE)");
+        print_pm(res.speed_stat.mean, res.speed_stat.se);
+        printf("\n  %-42s", "|rotation speed| (um/min, ± SE)");
+        print_pm(res.abs_speed_stat.mean, res.abs_speed_stat.se);
+        printf("\n  %-42s%8ld of %ld\n", "rotation along the mean polarity", res.n_agree,
+               res.n_samples);
+        printf("  %-42s", "mean spring tension (nN, ± SE)");
+        print_pm(res.spring_stat.mean, res.spring_stat.se);
+        printf("\n  %-42s", "mean midpoint tension (nN, ± SE)");
+        print_pm(res.tension_stat.mean, res.tension_stat.se);
+        printf("\n  %-42s", "reversal time to |<p>| >= 0.9 (min, ± SE)");
+        print_pm(res.reversal_stat.mean, res.reversal_stat.se);
+        printf("\n");
+    }
+    cc_ring_result_free(&res);
+    return code;
+}
+
 int cc_cli_analyze(int argc, char **argv)
 {
     analyze_options o;
     int code = parse(argc, argv, &o);
     if (code) return code;
-    static const char *const kinds[] = {"speed", "com", "traction-profile", "release-wave",
-                                        "domains"};
+    static const char *const kinds[] = {"speed",         "com",     "traction-profile",
+                                        "release-wave",  "domains", "tension-profile",
+                                        "division-wave", "ring"};
     int kind = -1;
-    for (int k = 0; k < 5; k++)
+    for (int k = 0; k < 8; k++)
         if (!strcmp(o.what, kinds[k])) kind = k;
     if (kind < 0) {
         fprintf(stderr,
                 "cellclutch analyze: unknown --what '%s'; expected one of speed, com, "
-                "traction-profile, release-wave, domains\n",
+                "traction-profile, release-wave, domains, tension-profile, division-wave, ring\n",
                 o.what);
         return CC_EXIT_USAGE;
     }
@@ -381,8 +524,17 @@ int cc_cli_analyze(int argc, char **argv)
     case 3:
         code = do_release(r, &o, &err);
         break;
-    default:
+    case 4:
         code = do_domains(r, &o, &err);
+        break;
+    case 5:
+        code = do_tension(r, &o, &err);
+        break;
+    case 6:
+        code = do_division_wave(r, &o, &err);
+        break;
+    default:
+        code = do_ring(r, &o, &err);
         break;
     }
     if (code == CC_EXIT_FAILURE && err.message[0])

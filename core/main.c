@@ -24,7 +24,8 @@ static const char usage[] =
     "  plot OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
     "        kymograph (polarity, half-length, tension, traction, spring-tension) or com\n"
     "  analyze OUT.h5 --what KIND [--json]\n"
-    "        speed, com, traction-profile, release-wave or domains\n"
+    "        speed, com, traction-profile, release-wave, domains, tension-profile,\n"
+    "        division-wave or ring\n"
     "  --version, --help\n"
     "\n"
     "Exit status: 0 success, 1 runtime failure, 2 bad input.\n";

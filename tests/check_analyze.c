@@ -290,6 +290,154 @@ START_TEST(test_stat)
 }
 END_TEST
 
+/* tension-profile: six cells with midpoint tensions 1 5 9 9 6 2 over the
+ * second half (1000 before it); springs 15 - 8 - 10 = -3 nN each. */
+START_TEST(test_tension_profile)
+{
+    char path[64];
+    synth_path(path, sizeof path, "tension");
+    synth_file s;
+    synth_open(&s, path, small_model);
+    synth_begin(&s);
+    const double T[6] = {1, 5, 9, 9, 6, 2};
+    for (long n = 0; n <= 40; n++) {
+        double t = 0.25 * (double)n;
+        synth_frame f;
+        synth_row(&f, n, t, 6, 0, 15, 1);
+        for (int i = 0; i < 6; i++)
+            f.tension[i] = t >= 5 ? T[i] : 1000;
+        synth_frame_write(&s, &f);
+    }
+    synth_end(&s);
+    synth_close(&s);
+    cc_h5r *r = reopen(path);
+    cc_tension_result res;
+    cc_error err = {{0}};
+    ck_assert_msg(cc_analyze_tension_profile(r, 12, &res, &err) == 0, "%s", err.message);
+    ck_assert_uint_eq(res.n, 3);
+    CLOSE(res.left[0], 1, 1e-12);
+    CLOSE(res.left[2], 9, 1e-12);
+    CLOSE(res.right[0], 2, 1e-12);
+    CLOSE(res.right[1], 6, 1e-12);
+    CLOSE(res.spring_left[0], -3, 1e-12);
+    CLOSE(res.spring_right[1], -3, 1e-12);
+    CLOSE(res.mean_stat.mean, 32.0 / 6, 1e-12);
+    CLOSE(res.peak, 9, 1e-12);
+    ck_assert_int_eq(res.rise, 2); /* (1+2)/2, (5+6)/2 < 0.9 * 9 <= 9 */
+    cc_tension_result_free(&res);
+    cc_h5r_close(r);
+    unlink(path);
+}
+END_TEST
+
+/* division-wave: eight cells 15 um apart, all protrude at t = 0.5 and cell
+ * 7 again at 4.5; cell 3 divides at t = 5. The stalled cells then protrude
+ * at 5 + 0.5 i on the left (i = distance in cells: 30 um/min) and 5 + 0.25 i
+ * on the right (60 um/min); cell 7 was active, so it does not count (its
+ * late protrusion would spoil the fit). Estimate (10 + 10 + 10)/0.2. */
+START_TEST(test_division_wave)
+{
+    char path[64];
+    synth_path(path, sizeof path, "divwave");
+    synth_file s;
+    synth_open(&s, path, small_model);
+    synth_begin(&s);
+    for (long n = 0; n <= 100; n++) {
+        synth_frame f;
+        synth_row(&f, n, 0.1 * (double)n, 8, 0, 15, 1);
+        synth_frame_write(&s, &f);
+    }
+    for (long i = 0; i < 8; i++)
+        synth_event(&s, 5, 0.5, 0, i);
+    synth_event(&s, 45, 4.5, 0, 7);
+    cc_event div = {.step = 50, .time = 5.0, .kind = 2, .cell = 3, .other = 8};
+    cc_error err = {{0}};
+    ck_assert_msg(cc_h5_event(s.h, &div, &err) == 0, "%s", err.message);
+    for (long i = 0; i < 3; i++) /* cells 2, 1, 0 */
+        synth_event(&s, 55 + 5 * i, 5.5 + 0.5 * (double)i, 0, 2 - i);
+    for (long i = 0; i < 4; i++) /* cells 4, 5, 6, 7 */
+        synth_event(&s, 52 + 3 * i, 5.25 + 0.25 * (double)i, 0, 4 + i);
+    synth_event(&s, 80, 8.0, 0, 7);
+    synth_end(&s);
+    synth_close(&s);
+    cc_h5r *r = reopen(path);
+    cc_division_wave_result res;
+    ck_assert_msg(cc_analyze_division_wave(r, 2, 0.2, &res, &err) == 0, "%s", err.message);
+    ck_assert_int_eq(res.n_divisions, 1);
+    ck_assert_int_eq(res.n_fits, 2);
+    CLOSE(res.fit_speed[0], 30, 1e-9);
+    CLOSE(res.fit_speed[1], 60, 1e-9);
+    CLOSE(res.speed_stat.mean, 45, 1e-9);
+    CLOSE(res.speed_stat.se, 15, 1e-9);
+    CLOSE(res.estimate, 30 / 0.2, 1e-9);
+    cc_division_wave_result_free(&res);
+    /* a stall window longer than the quiet time leaves nothing to fit */
+    ck_assert_msg(cc_analyze_division_wave(r, 5, NAN, &res, &err) == 0, "%s", err.message);
+    ck_assert_int_eq(res.n_fits, 0);
+    ck_assert(isnan(res.speed_stat.mean));
+    cc_division_wave_result_free(&res);
+    cc_h5r_close(r);
+    unlink(path);
+}
+END_TEST
+
+/* ring: four cells 19 um apart (springs +1 nN), closed at t = 2; polarities
+ * [-1 1 1 1] until t = 4, then all +1 (reversal 2 min after closure); the
+ * centre of mass moves at 3 um/min; tensions 0.5 nN; three flips after the
+ * closure, one before. */
+START_TEST(test_ring)
+{
+    char path[64];
+    synth_path(path, sizeof path, "ring");
+    synth_file s;
+    synth_open(&s, path, small_model);
+    synth_begin(&s);
+    for (long n = 0; n <= 100; n++) {
+        double t = 0.1 * (double)n;
+        synth_frame f;
+        synth_row(&f, n, t, 4, 3 * t, 19, 1);
+        if (t < 4 - 1e-9) f.polarity[0] = -1;
+        for (int i = 0; i < 4; i++)
+            f.tension[i] = 0.5;
+        synth_frame_write(&s, &f);
+    }
+    synth_event(&s, 10, 1.0, 1, 0);
+    synth_event(&s, 20, 2.0, 4, -1);
+    for (int i = 0; i < 3; i++)
+        synth_event(&s, 30, 3.0, 1, i);
+    synth_end(&s);
+    synth_close(&s);
+    cc_h5r *r = reopen(path);
+    cc_ring_result res;
+    cc_error err = {{0}};
+    ck_assert_msg(cc_analyze_ring(r, &res, &err) == 0, "%s", err.message);
+    CLOSE(res.close_time[0], 2, 1e-12);
+    CLOSE(res.order[0], 1, 1e-12);
+    CLOSE(res.speed[0], 3, 1e-9);
+    CLOSE(res.reversal[0], 2, 1e-9);
+    CLOSE(res.spring[0], 1, 1e-9);
+    CLOSE(res.tension[0], 0.5, 1e-12);
+    ck_assert_int_eq(res.flips[0], 3);
+    ck_assert_int_eq(res.n_agree, 1);
+    cc_ring_result_free(&res);
+    cc_h5r_close(r);
+    unlink(path);
+    /* without a closure the analysis refuses, naming the cause */
+    synth_open(&s, path, small_model);
+    synth_begin(&s);
+    synth_frame f;
+    synth_row(&f, 0, 0, 4, 0, 15, 1);
+    synth_frame_write(&s, &f);
+    synth_end(&s);
+    synth_close(&s);
+    r = reopen(path);
+    ck_assert_int_ne(cc_analyze_ring(r, &res, &err), 0);
+    ck_assert_msg(strstr(err.message, "ring closure") != NULL, "%s", err.message);
+    cc_h5r_close(r);
+    unlink(path);
+}
+END_TEST
+
 static Suite *analyze_suite(void)
 {
     Suite *s = suite_create("analyze");
@@ -300,6 +448,9 @@ static Suite *analyze_suite(void)
     tcase_add_test(tc, test_traction_profile);
     tcase_add_test(tc, test_release_wave);
     tcase_add_test(tc, test_domains);
+    tcase_add_test(tc, test_tension_profile);
+    tcase_add_test(tc, test_division_wave);
+    tcase_add_test(tc, test_ring);
     tcase_add_test(tc, test_reader_refuses);
     suite_add_tcase(s, tc);
     return s;

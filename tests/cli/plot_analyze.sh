@@ -31,7 +31,7 @@ d = json.load(sys.stdin)
 assert d["n_samples"] == 2 and d["v1"]["n"] == 2 and d["v1"]["mean"] > 0, d
 assert d["t_cycle"]["mean"] > 0, d
 ' || fail "speed json"
-for kind in com traction-profile domains; do
+for kind in com traction-profile domains tension-profile division-wave; do
     "$exe" analyze "$dir/wave.h5" --what "$kind" >/dev/null || fail "analyze $kind"
     "$exe" analyze "$dir/wave.h5" --what "$kind" --json | python3 -c 'import json,sys; json.load(sys.stdin)' \
         || fail "analyze $kind --json"
