@@ -470,13 +470,22 @@ void cc_release_result_free(cc_release_result *res)
 
 int cc_analyze_domains(cc_h5r *r, cc_domains_result *out, cc_error *err)
 {
+    return cc_analyze_domains_at(r, 0.5, out, err);
+}
+
+int cc_analyze_domains_at(cc_h5r *r, double static_speed, cc_domains_result *out, cc_error *err)
+{
     memset(out, 0, sizeof *out);
     const cc_h5r_info *in = cc_h5r_get_info(r);
     size_t ns = (size_t)in->samples;
     out->n_samples = in->samples;
+    out->static_speed = static_speed;
     out->portion = nan_array(ns);
+    out->com_speed = nan_array(ns);
+    out->last_flip = nan_array(ns);
     out->sorted = calloc(ns ? ns : 1, sizeof *out->sorted);
-    if (!out->portion || !out->sorted) {
+    out->is_static = calloc(ns ? ns : 1, sizeof *out->is_static);
+    if (!out->portion || !out->sorted || !out->com_speed || !out->last_flip || !out->is_static) {
         cc_domains_result_free(out);
         return cc_error_set(err, "out of memory");
     }
@@ -501,9 +510,31 @@ int cc_analyze_domains(cc_h5r *r, cc_domains_result *out, cc_error *err)
             int bin = (int)floor(out->portion[k] * 10);
             out->histogram[bin > 9 ? 9 : bin]++;
         }
+        for (size_t e = 0; e < s.n_events; e++)
+            if (s.ev_kind[e] == 1) out->last_flip[k] = s.ev_time[e];
+        double t_q = 0.75 * s.time[f];
+        size_t f0 = 0;
+        while (f0 < f && s.time[f0] < t_q - 1e-9)
+            f0++;
+        size_t m = f - f0 + 1;
+        double *tt = malloc(2 * m * sizeof *tt);
+        if (!tt) {
+            cc_h5r_sample_free(&s);
+            cc_domains_result_free(out);
+            return cc_error_set(err, "out of memory");
+        }
+        for (size_t i = 0; i < m; i++) {
+            tt[i] = s.time[f0 + i];
+            tt[m + i] = frame_com(&s, f0 + i);
+        }
+        out->com_speed[k] = slope(tt, tt + m, m);
+        free(tt);
+        out->is_static[k] = fabs(out->com_speed[k]) < static_speed;
+        out->n_static += out->is_static[k];
         cc_h5r_sample_free(&s);
     }
     out->portion_stat = cc_stat_of(out->portion, ns);
+    out->last_flip_stat = cc_stat_of(out->last_flip, ns);
     return 0;
 }
 
@@ -511,6 +542,9 @@ void cc_domains_result_free(cc_domains_result *res)
 {
     free(res->portion);
     free(res->sorted);
+    free(res->com_speed);
+    free(res->last_flip);
+    free(res->is_static);
     memset(res, 0, sizeof *res);
 }
 

@@ -79,7 +79,11 @@ void cc_release_result_free(cc_release_result *res);
 
 /* domains: at the last frame of each sample, the portion of cells with
  * polarity -1 (the left domain), whether the polarities are sorted (one
- * domain wall: all -1 then all +1), a 10-bin histogram of the portion. */
+ * domain wall: all -1 then all +1), a 10-bin histogram of the portion.
+ * Outcome (Fig 2-3: static tug-of-war or translation): the centre-of-mass
+ * speed over the last quarter of the run (least-squares slope, um/min); a
+ * sample is static when |speed| < static_speed. The time of its last flip
+ * (NaN: none) says whether the polarities had settled. */
 typedef struct cc_domains_result {
     long n_samples;
     double *portion; /* per sample */
@@ -87,8 +91,15 @@ typedef struct cc_domains_result {
     long n_sorted;
     cc_stat portion_stat;
     long histogram[10]; /* [k/10, (k+1)/10), the last bin closed */
+    double static_speed;
+    double *com_speed, *last_flip; /* per sample */
+    int *is_static;                /* per sample */
+    long n_static;
+    cc_stat last_flip_stat;
 } cc_domains_result;
 int cc_analyze_domains(cc_h5r *r, cc_domains_result *out, cc_error *err);
+/* The same with a static threshold (cc_analyze_domains uses 0.5 um/min). */
+int cc_analyze_domains_at(cc_h5r *r, double static_speed, cc_domains_result *out, cc_error *err);
 void cc_domains_result_free(cc_domains_result *res);
 
 /* tension-profile (Fig 4h, SI Fig 4): mean midpoint tension T (nN) of the

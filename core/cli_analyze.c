@@ -21,12 +21,14 @@ static const char analyze_usage[] =
     "  --t-cycle T       release-wave, division-wave: cycle time for the division-wave\n"
     "                    estimate (l0 + T_s/k + 2 L0)/T_cycle, min\n"
     "  --stalled MIN     division-wave: a cell counts when it has not protruded for this\n"
-    "                    long before the division (default 2 min)\n";
+    "                    long before the division (default 2 min)\n"
+    "  --static-speed V  domains: a sample is static when its centre of mass moves slower\n"
+    "                    than V over the last quarter of the run (default 0.5 um/min)\n";
 
 typedef struct analyze_options {
     const char *path, *what;
     int json;
-    double transient, v1, t_cycle, stalled;
+    double transient, v1, t_cycle, stalled, static_speed;
     long times, cells;
 } analyze_options;
 
@@ -44,8 +46,13 @@ static int parse_number(const char *opt, const char *text, double *out)
 
 static int parse(int argc, char **argv, analyze_options *o)
 {
-    *o = (analyze_options){
-        .transient = 10, .v1 = NAN, .t_cycle = NAN, .times = 11, .cells = 12, .stalled = 2};
+    *o = (analyze_options){.transient = 10,
+                           .v1 = NAN,
+                           .t_cycle = NAN,
+                           .times = 11,
+                           .cells = 12,
+                           .stalled = 2,
+                           .static_speed = 0.5};
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i], *next = i + 1 < argc ? argv[i + 1] : NULL;
         double v;
@@ -55,13 +62,15 @@ static int parse(int argc, char **argv, analyze_options *o)
             if (!next) break;
             o->what = argv[++i];
         } else if (!strcmp(a, "--transient") || !strcmp(a, "--v1") || !strcmp(a, "--t-cycle") ||
-                   !strcmp(a, "--times") || !strcmp(a, "--cells") || !strcmp(a, "--stalled")) {
+                   !strcmp(a, "--times") || !strcmp(a, "--cells") || !strcmp(a, "--stalled") ||
+                   !strcmp(a, "--static-speed")) {
             if (parse_number(a, next, &v) != 0) return CC_EXIT_USAGE;
             i++;
             if (!strcmp(a, "--transient")) o->transient = v;
             if (!strcmp(a, "--v1")) o->v1 = v;
             if (!strcmp(a, "--t-cycle")) o->t_cycle = v;
             if (!strcmp(a, "--stalled")) o->stalled = v;
+            if (!strcmp(a, "--static-speed")) o->static_speed = v;
             if ((!strcmp(a, "--times") || !strcmp(a, "--cells")) && (v < 1 || v != floor(v))) {
                 fprintf(stderr, "cellclutch analyze: %s needs a whole number >= 1\n", a);
                 return CC_EXIT_USAGE;
@@ -314,7 +323,7 @@ static int do_release(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_domains_result res;
-    if (cc_analyze_domains(r, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_domains_at(r, o->static_speed, &res, err) != 0) return CC_EXIT_FAILURE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     int code = CC_EXIT_OK;
     if (o->json) {
@@ -329,6 +338,13 @@ static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
         for (int b = 0; b < 10; b++)
             cc_json_long(&j, res.histogram[b]);
         cc_json_end_array(&j);
+        cc_json_key(&j, "static_speed");
+        cc_json_double(&j, res.static_speed);
+        cc_json_key(&j, "static");
+        cc_json_long(&j, res.n_static);
+        json_array(&j, "com_speed_per_sample", res.com_speed, (size_t)res.n_samples);
+        json_array(&j, "last_flip_per_sample", res.last_flip, (size_t)res.n_samples);
+        json_stat(&j, "last_flip", res.last_flip_stat);
         code = json_tail(&j);
     } else {
         printf("%s: portion of cells in the left-polarity domain at the end, %ld sample(s)\n",
@@ -336,10 +352,15 @@ static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
         printf("  %-28s", "left portion (mean ± SD)");
         print_pm(res.portion_stat.mean, res.portion_stat.sd);
         printf("\n  %-28s%12ld of %ld\n", "one domain wall (sorted)", res.n_sorted, res.n_samples);
+        printf("  %-28s%12ld of %ld (|com speed| < %g um/min over the last quarter)\n", "static",
+               res.n_static, res.n_samples, res.static_speed);
+        printf("  %-28s", "last flip (min, mean ± SE)");
+        print_pm(res.last_flip_stat.mean, res.last_flip_stat.se);
+        printf("\n");
         if (res.n_samples <= 10) {
             for (long k = 0; k < res.n_samples; k++)
-                printf("  sample %-20ld%12.4g%s\n", k, res.portion[k],
-                       res.sorted[k] ? "" : "  (not sorted)");
+                printf("  sample %-20ld%12.4g  com speed %8.3g um/min%s\n", k, res.portion[k],
+                       res.com_speed[k], res.sorted[k] ? "" : "  (not sorted)");
         } else {
             printf("  histogram:\n");
             for (int b = 0; b < 10; b++)

@@ -223,7 +223,9 @@ START_TEST(test_release_wave)
 END_TEST
 
 /* domains: final polarities [-1 -1 -1 1] (sorted, 0.75) and [-1 1 -1 1]
- * (0.5, not sorted); the first frame's polarities must not count. */
+ * (0.5, not sorted); the earlier frames' polarities must not count. The
+ * first cluster stands still, the second moves at 2 um/min and flipped a
+ * cell at t = 0.2. */
 START_TEST(test_domains)
 {
     char path[64];
@@ -234,11 +236,14 @@ START_TEST(test_domains)
     for (int k = 0; k < 2; k++) {
         synth_begin(&s);
         synth_frame f;
-        synth_row(&f, 0, 0, 4, 0, 15, 1);
-        synth_frame_write(&s, &f);
-        synth_row(&f, 1, 0.1, 4, 0, 15, 1);
+        for (long n = 0; n < 4; n++) { /* sample 1 moves at 2 um/min */
+            synth_row(&f, n, 0.1 * (double)n, 4, k * 0.2 * (double)n, 15, 1);
+            synth_frame_write(&s, &f);
+        }
+        synth_row(&f, 4, 0.4, 4, k * 0.8, 15, 1);
         memcpy(f.polarity, final[k], sizeof final[k]);
         synth_frame_write(&s, &f);
+        if (k == 1) synth_event(&s, 2, 0.2, 1, 1);
         synth_end(&s);
     }
     synth_close(&s);
@@ -254,6 +259,16 @@ START_TEST(test_domains)
     CLOSE(res.portion_stat.mean, 0.625, 1e-12);
     ck_assert_int_eq(res.histogram[7], 1);
     ck_assert_int_eq(res.histogram[5], 1);
+    /* over the last quarter (t >= 0.3) sample 0 stands still, sample 1 moves */
+    ck_assert_int_eq(res.n_static, 1);
+    CLOSE(res.com_speed[0], 0, 1e-12);
+    CLOSE(res.com_speed[1], 2, 1e-9);
+    ck_assert(isnan(res.last_flip[0]));
+    CLOSE(res.last_flip[1], 0.2, 1e-12);
+    cc_domains_result_free(&res);
+    /* a zero threshold counts none as static */
+    ck_assert_msg(cc_analyze_domains_at(r, 0, &res, &err) == 0, "%s", err.message);
+    ck_assert_int_eq(res.n_static, 0);
     cc_domains_result_free(&res);
     cc_h5r_close(r);
     unlink(path);
