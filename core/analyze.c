@@ -118,30 +118,36 @@ void cc_speed_result_free(cc_speed_result *res)
 
 /* ---- com ---------------------------------------------------------------------- */
 
+static double frame_width(const cc_h5r_sample *s, size_t f)
+{
+    size_t a = (size_t)s->cell_offset[f], n = cc_h5r_frame_cells(s, f);
+    if (!n) return NAN;
+    double L0 = s->half_length ? s->half_length[a] : 0;
+    double L1 = s->half_length ? s->half_length[a + n - 1] : 0;
+    return (s->x[a + n - 1] + L1) - (s->x[a] - L0);
+}
+
 int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err)
 {
     memset(out, 0, sizeof *out);
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    double *sum = NULL, *sum_sq = NULL;
+    double *acc = NULL; /* 5 sums per frame: com, com^2, width, width^2, cells */
     out->n_samples = in->samples;
     for (long k = 0; k < in->samples; k++) {
         cc_h5r_sample s;
         if (cc_h5r_read_sample(r, k, &s, err) != 0 || need_cells(&s, err) != 0) {
             cc_h5r_sample_free(&s);
-            free(sum);
-            free(sum_sq);
+            free(acc);
             cc_com_result_free(out);
             return -1;
         }
         if (k == 0) {
             out->n_frames = s.n_frames;
             out->time = malloc(s.n_frames * sizeof *out->time);
-            sum = calloc(s.n_frames, sizeof *sum);
-            sum_sq = calloc(s.n_frames, sizeof *sum_sq);
-            if (!out->time || !sum || !sum_sq) {
+            acc = calloc(5 * s.n_frames, sizeof *acc);
+            if (!out->time || !acc) {
                 cc_h5r_sample_free(&s);
-                free(sum);
-                free(sum_sq);
+                free(acc);
                 cc_com_result_free(out);
                 return cc_error_set(err, "out of memory");
             }
@@ -150,28 +156,37 @@ int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err)
         if (s.n_frames < out->n_frames) out->n_frames = s.n_frames;
         double c0 = frame_com(&s, 0);
         for (size_t f = 0; f < out->n_frames; f++) {
-            double d = frame_com(&s, f) - c0;
-            sum[f] += d;
-            sum_sq[f] += d * d;
+            double d = frame_com(&s, f) - c0, w = frame_width(&s, f);
+            acc[5 * f] += d;
+            acc[5 * f + 1] += d * d;
+            acc[5 * f + 2] += w;
+            acc[5 * f + 3] += w * w;
+            acc[5 * f + 4] += (double)cc_h5r_frame_cells(&s, f);
         }
         cc_h5r_sample_free(&s);
     }
-    out->mean = malloc(out->n_frames * sizeof *out->mean);
-    out->sd = malloc(out->n_frames * sizeof *out->sd);
-    if (!out->mean || !out->sd) {
-        free(sum);
-        free(sum_sq);
+    size_t nf = out->n_frames;
+    out->mean = malloc((nf ? nf : 1) * sizeof *out->mean);
+    out->sd = malloc((nf ? nf : 1) * sizeof *out->sd);
+    out->width = malloc((nf ? nf : 1) * sizeof *out->width);
+    out->width_sd = malloc((nf ? nf : 1) * sizeof *out->width_sd);
+    out->cells = malloc((nf ? nf : 1) * sizeof *out->cells);
+    if (!out->mean || !out->sd || !out->width || !out->width_sd || !out->cells) {
+        free(acc);
         cc_com_result_free(out);
         return cc_error_set(err, "out of memory");
     }
     double n = (double)in->samples;
-    for (size_t f = 0; f < out->n_frames; f++) {
-        out->mean[f] = sum[f] / n;
-        double var = n > 1 ? (sum_sq[f] - n * out->mean[f] * out->mean[f]) / (n - 1) : 0;
+    for (size_t f = 0; f < nf; f++) {
+        out->mean[f] = acc[5 * f] / n;
+        out->width[f] = acc[5 * f + 2] / n;
+        out->cells[f] = acc[5 * f + 4] / n;
+        double var = n > 1 ? (acc[5 * f + 1] - n * out->mean[f] * out->mean[f]) / (n - 1) : 0;
+        double wvar = n > 1 ? (acc[5 * f + 3] - n * out->width[f] * out->width[f]) / (n - 1) : 0;
         out->sd[f] = n > 1 ? sqrt(var > 0 ? var : 0) : NAN;
+        out->width_sd[f] = n > 1 ? sqrt(wvar > 0 ? wvar : 0) : NAN;
     }
-    free(sum);
-    free(sum_sq);
+    free(acc);
     return 0;
 }
 
@@ -180,6 +195,9 @@ void cc_com_result_free(cc_com_result *res)
     free(res->time);
     free(res->mean);
     free(res->sd);
+    free(res->width);
+    free(res->width_sd);
+    free(res->cells);
     memset(res, 0, sizeof *res);
 }
 

@@ -33,11 +33,15 @@ int cc_analyze_speed(cc_h5r *r, double transient, cc_speed_result *out, cc_error
 void cc_speed_result_free(cc_speed_result *res);
 
 /* com: centre of mass minus its initial value, per recorded frame, mean and
- * SD over samples (frames common to every sample). */
+ * SD over samples (frames common to every sample); likewise the cluster's
+ * width (right end of the last cell minus left end of the first, µm) and
+ * its cell count. */
 typedef struct cc_com_result {
     long n_samples;
     size_t n_frames;
     double *time, *mean, *sd; /* n_frames */
+    double *width, *width_sd; /* n_frames */
+    double *cells;            /* n_frames: mean cell count */
 } cc_com_result;
 int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err);
 void cc_com_result_free(cc_com_result *res);

@@ -200,7 +200,8 @@ static int do_com(cc_h5r *r, const analyze_options *o, cc_error *err)
         cc_json_begin_array(&j);
     } else {
         printf("%s: centre-of-mass shift over %ld sample(s)\n", in->model_name, res.n_samples);
-        printf("  %10s %12s %12s\n", "time (min)", "mean (um)", "SD (um)");
+        printf("  %10s %12s %12s %12s %8s\n", "time (min)", "mean (um)", "SD (um)", "width (um)",
+               "cells");
     }
     for (size_t i = 0; i < rows; i++) {
         size_t f =
@@ -214,13 +215,20 @@ static int do_com(cc_h5r *r, const analyze_options *o, cc_error *err)
             cc_json_double(&j, res.mean[f]);
             cc_json_key(&j, "sd");
             cc_json_double(&j, res.sd[f]);
+            cc_json_key(&j, "width");
+            cc_json_double(&j, res.width[f]);
+            cc_json_key(&j, "width_sd");
+            cc_json_double(&j, res.width_sd[f]);
+            cc_json_key(&j, "cells");
+            cc_json_double(&j, res.cells[f]);
             cc_json_end_object(&j);
         } else {
             printf("  %10.4g %12.4g", res.time[f], res.mean[f]);
             if (isfinite(res.sd[f]))
-                printf(" %12.4g\n", res.sd[f]);
+                printf(" %12.4g", res.sd[f]);
             else
-                printf(" %12s\n", "-");
+                printf(" %12s", "-");
+            printf(" %12.4g %8.4g\n", res.width[f], res.cells[f]);
         }
     }
     if (o->json) {

@@ -107,6 +107,9 @@ START_TEST(test_com)
         CLOSE(c.time[f], 0.5 * (double)f, 1e-12);
         CLOSE(c.mean[f], 2 * c.time[f], 1e-9);
         CLOSE(c.sd[f], sqrt(2.0) * c.time[f], 1e-9);
+        CLOSE(c.width[f], 30 + 4 + 2 * 4, 1e-9); /* ends 34 apart plus two half-lengths */
+        CLOSE(c.width_sd[f], 0, 1e-6);
+        CLOSE(c.cells[f], 3, 0);
     }
     cc_com_result_free(&c);
     cc_h5r_close(r);
