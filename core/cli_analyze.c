@@ -352,6 +352,11 @@ static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
         cc_json_long(&j, res.n_static);
         json_array(&j, "com_speed_per_sample", res.com_speed, (size_t)res.n_samples);
         json_array(&j, "last_flip_per_sample", res.last_flip, (size_t)res.n_samples);
+        cc_json_key(&j, "sorted_per_sample");
+        cc_json_begin_array(&j);
+        for (long k = 0; k < res.n_samples; k++)
+            cc_json_long(&j, res.sorted[k]);
+        cc_json_end_array(&j);
         json_stat(&j, "last_flip", res.last_flip_stat);
         code = json_tail(&j);
     } else {
