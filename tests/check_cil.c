@@ -414,6 +414,26 @@ START_TEST(test_flip_one_rate)
 }
 END_TEST
 
+/* A cil plugin built before the table grew `flags` (its size ends after
+ * relocation_rate) still loads and relocates: its head-on pair flips by
+ * relocation, never through the flip_one path. */
+START_TEST(test_old_cil_table_still_loads)
+{
+    const char *sets[] = {"mechanisms.cil.plugin=" CC_TEST_PLUGIN_DIR "/cil_v1_table.so"};
+    cc_test_model tm;
+    cc_test_model_load(&tm, "two_cells_head_on", sets, 1);
+    const cc_cil_ops *ops = tm.model.mechanism[CC_KIND_CIL].descriptor->ops;
+    ck_assert_uint_eq(ops->size, CC_CIL_OPS_SIZE_V1);
+    cc_sim *sim = cc_test_sim(&tm, 4, 0, 1);
+    ck_assert_int_eq(sim->plan.cil_stage, 1);
+    cc_test_run(sim, 300);
+    ck_assert_int_ge(sim->totals.flips, 1);
+    ck_assert(!(sim->st.p[0] == 1 && sim->st.p[1] == -1)); /* no longer head on */
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
 static Suite *cil_suite(void)
 {
     Suite *s = suite_create("cil");
@@ -427,6 +447,7 @@ static Suite *cil_suite(void)
     tcase_add_test(tc, test_head_stop_only_never_flips);
     tcase_add_test(tc, test_flip_one_flips_one_partner);
     tcase_add_test(tc, test_flip_one_rate);
+    tcase_add_test(tc, test_old_cil_table_still_loads);
     suite_add_tcase(s, tc);
     return s;
 }
