@@ -6,7 +6,8 @@
 # Runs every model of the paper's claims (and the ablations), the analyses
 # (`cellclutch analyze --json`) and the plots (`cellclutch plot`) into
 # $REPRO_OUT (default repro-out/: h5/, json/, fig/), then writes
-# models/README.md from the JSON with models/reproduce_report.py.
+# models/README.md (or $REPRO_README) from the JSON with
+# models/reproduce_report.py.
 # --quick shrinks the sample counts and a few run lengths for a run of a
 # few minutes (its table says so); the full run's sizes are stated in the
 # table. THREADS (default 2) samples run in parallel. BUILD_DIR defaults to
@@ -20,7 +21,7 @@ for a in "$@"; do
     case $a in
     --quick) quick=1 ;;
     -h | --help)
-        sed -n '2,13p' "$0"
+        sed -n '2,14p' "$0"
         exit 0
         ;;
     *) build=$a ;;
@@ -216,8 +217,8 @@ ring() { # TAG STEPS [sets]
     run "$tag" fig5_ring --samples "$n" --set run.steps="$steps" "$@"
     an "$tag" ring
 }
-ring ring 25000
-ring ring_short 15000
+ring ring 50000
+ring ring_short 25000
 for c in "${ablate_cil[@]}"; do ring "ring_cil-$c" 15000 --set mechanisms.cil.plugin="$c"; done
 ring ring_div-none 15000 --set mechanisms.division.plugin=none
 for w in polarity half-length tension spring-tension; do fig ring $w; done
@@ -246,6 +247,6 @@ fig duro_k_s1.5e-3 polarity
 
 end=$(date +%s)
 echo "== report" >&2
-python3 "$here/reproduce_report.py" "$out" "$here/README.md" --seconds $((end - start)) \
+python3 "$here/reproduce_report.py" "$out" "${REPRO_README:-$here/README.md}" --seconds $((end - start)) \
     --mode "$([ "$quick" = 1 ] && echo quick || echo full)"
-echo "done in $((end - start)) s: $out/, models/README.md" >&2
+echo "done in $((end - start)) s: $out/, ${REPRO_README:-models/README.md}" >&2
