@@ -41,12 +41,9 @@ static inline int detaches(double u, double y, double K_dt, int linear)
 {
     double lo = K_dt * (1 + y);
     double hi = y <= 1.7 ? K_dt * (1 + y + y * y) : HUGE_VAL;
-    if (!linear)
-        lo -= 0.5 * lo * lo;
-    if (u < lo * (1 - 1e-12))
-        return 1;
-    if (u >= hi * (1 + 1e-12))
-        return 0;
+    if (!linear) lo -= 0.5 * lo * lo;
+    if (u < lo * (1 - 1e-12)) return 1;
+    if (u >= hi * (1 + 1e-12)) return 0;
     double q = K_dt * exp(y);
     double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
     return u < P;

@@ -36,11 +36,9 @@
 /* Every array of cc_state comes from its lists (state.h); the assertions
  * below fail to compile when cc_state gains a field outside them, so the
  * checkpoint cannot silently miss one. */
-#define STATE_CELL_ARRAYS CC_STATE_CELL_ARRAYS
+#define STATE_CELL_ARRAYS     CC_STATE_CELL_ARRAYS
 #define COUNT_ONE(type, name) +1
-enum {
-    STATE_ARRAY_COUNT = 0 CC_STATE_CELL_ARRAYS(COUNT_ONE) CC_STATE_ADHESION_ARRAYS(COUNT_ONE)
-};
+enum { STATE_ARRAY_COUNT = 0 CC_STATE_CELL_ARRAYS(COUNT_ONE) CC_STATE_ADHESION_ARRAYS(COUNT_ONE) };
 #undef COUNT_ONE
 /* the cell arrays, then the adhesion arrays, are the pointers from x to order */
 _Static_assert(offsetof(cc_state, order) - offsetof(cc_state, x) ==

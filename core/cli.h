@@ -20,8 +20,8 @@ typedef struct cc_cli_options {
     long samples;   /* <= 0: the model's */
     int check_invariants;
     int quiet;
-    int threads;             /* <= 0: every core */
-    long shard_index;        /* --shard I/N (sweep only); shard_count 0 when not given */
+    int threads;      /* <= 0: every core */
+    long shard_index; /* --shard I/N (sweep only); shard_count 0 when not given */
     long shard_count;
     long checkpoint_every;       /* --checkpoint-every N (run only); 0 when not given */
     const char *checkpoint_path; /* --checkpoint PATH */

@@ -50,14 +50,12 @@ int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o
         } else if (allow_run_options && !strcmp(a, "--seed")) {
             NEEDS_VALUE
             long long v;
-            if (parse_long(a, value, 0, &v))
-                return CC_EXIT_USAGE;
+            if (parse_long(a, value, 0, &v)) return CC_EXIT_USAGE;
             o->seed = v;
         } else if (allow_run_options && !strcmp(a, "--samples")) {
             NEEDS_VALUE
             long long v;
-            if (parse_long(a, value, 1, &v))
-                return CC_EXIT_USAGE;
+            if (parse_long(a, value, 1, &v)) return CC_EXIT_USAGE;
             o->samples = (long)v;
         } else if (allow_run_options && (!strcmp(a, "-o") || !strcmp(a, "--output"))) {
             NEEDS_VALUE
@@ -70,8 +68,7 @@ int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o
         } else if (allow_run_options && !strcmp(a, "--threads")) {
             NEEDS_VALUE
             long long v;
-            if (parse_long(a, value, 0, &v))
-                return CC_EXIT_USAGE;
+            if (parse_long(a, value, 0, &v)) return CC_EXIT_USAGE;
             if (v > 4096) {
                 fprintf(stderr, "cellclutch: --threads %s: expected at most 4096 (0: every core)\n",
                         value);
@@ -99,8 +96,7 @@ int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o
         } else if (allow_run_options && !strcmp(a, "--checkpoint-every")) {
             NEEDS_VALUE
             long long v;
-            if (parse_long(a, value, 1, &v))
-                return CC_EXIT_USAGE;
+            if (parse_long(a, value, 1, &v)) return CC_EXIT_USAGE;
             o->checkpoint_every = (long)v;
         } else if (allow_run_options && !strcmp(a, "--checkpoint")) {
             NEEDS_VALUE

@@ -47,16 +47,13 @@ static int probe(const cc_model *m, unsigned long long seed)
 static int make_parent_folder(const char *path)
 {
     const char *slash = strrchr(path, '/');
-    if (!slash)
-        return 0;
+    if (!slash) return 0;
     char dir[4096];
     size_t len = (size_t)(slash - path);
-    if (len == 0 || len >= sizeof dir)
-        return 0;
+    if (len == 0 || len >= sizeof dir) return 0;
     memcpy(dir, path, len);
     dir[len] = '\0';
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST)
-        return -1;
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) return -1;
     return 0;
 }
 
@@ -112,8 +109,8 @@ int cc_cli_run(int argc, char **argv)
             snprintf(default_path, sizeof default_path, "cellclutch-out/%s.h5", m.name);
             ro.output_path = default_path;
             if (make_parent_folder(default_path) != 0) {
-                fprintf(stderr, "cellclutch: cannot create the folder for %s: %s\n",
-                        default_path, strerror(errno));
+                fprintf(stderr, "cellclutch: cannot create the folder for %s: %s\n", default_path,
+                        strerror(errno));
                 cc_model_free(&m);
                 cc_registry_free(reg);
                 free(o.sets);
@@ -142,9 +139,9 @@ int cc_cli_run(int argc, char **argv)
         fprintf(stderr, "cellclutch: %s\n", err.message);
         code = CC_EXIT_FAILURE;
     } else if (code == CC_RUN_INTERRUPTED) {
-        code = cc_cli_report_interrupted(&m, ro.output_path, ro.summary_path,
-                                         ro.checkpoint_every > 0 ? ro.checkpoint_path : NULL,
-                                         &result);
+        code =
+            cc_cli_report_interrupted(&m, ro.output_path, ro.summary_path,
+                                      ro.checkpoint_every > 0 ? ro.checkpoint_path : NULL, &result);
         free(result.samples);
     } else {
         if (!o.quiet) {
@@ -157,17 +154,13 @@ int cc_cli_run(int argc, char **argv)
                 divisions += result.samples[s].divisions;
             }
             double ns = (double)result.n_samples;
-            printf("%s: %ld sample(s) x %ld steps (dt = %g min) in %.2f s, %.0f steps/s\n",
-                   m.name, result.n_samples, m.steps, m.dt, result.wall_seconds,
-                   result.steps_per_second);
+            printf("%s: %ld sample(s) x %ld steps (dt = %g min) in %.2f s, %.0f steps/s\n", m.name,
+                   result.n_samples, m.steps, m.dt, result.wall_seconds, result.steps_per_second);
             printf("  mean per sample: centre-of-mass shift %.3f um, %.1f cells at the end, %.1f "
                    "flips, %.1f divisions\n",
-                   com_shift / ns, (double)cells / ns, (double)flips / ns,
-                   (double)divisions / ns);
-            if (ro.output_path)
-                printf("  output: %s\n", ro.output_path);
-            if (ro.summary_path)
-                printf("  summary: %s\n", ro.summary_path);
+                   com_shift / ns, (double)cells / ns, (double)flips / ns, (double)divisions / ns);
+            if (ro.output_path) printf("  output: %s\n", ro.output_path);
+            if (ro.summary_path) printf("  summary: %s\n", ro.summary_path);
         }
         free(result.samples);
     }

@@ -320,9 +320,9 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     /* Paths that cannot be written are bad input, found before anything runs
      * (every rank then learns of it below). */
     int rc = 0, bad_path = 0;
-    if (rank == 0 && ((out && cc_temp_check_writable("output", out, &err) != 0) ||
-                      (o.summary_path &&
-                       cc_temp_check_writable("summary", o.summary_path, &err) != 0))) {
+    if (rank == 0 &&
+        ((out && cc_temp_check_writable("output", out, &err) != 0) ||
+         (o.summary_path && cc_temp_check_writable("summary", o.summary_path, &err) != 0))) {
         rc = -1;
         bad_path = 1;
         out = NULL;

@@ -10,14 +10,12 @@
 /* Make room for `extra` more bytes plus the terminating NUL; 0 on success. */
 static int diag_reserve(cc_diag *d, size_t extra)
 {
-    if (d->len + extra + 1 <= d->cap)
-        return 0;
+    if (d->len + extra + 1 <= d->cap) return 0;
     size_t cap = d->cap ? d->cap : 256;
     while (cap < d->len + extra + 1)
         cap *= 2;
     char *text = realloc(d->text, cap);
-    if (!text)
-        return -1;
+    if (!text) return -1;
     d->text = text;
     d->cap = cap;
     return 0;
@@ -38,12 +36,10 @@ static void diag_append(cc_diag *d, const char *severity, const char *file, long
     va_copy(copy, ap);
     int body = vsnprintf(NULL, 0, fmt, copy);
     va_end(copy);
-    if (body < 0)
-        body = 0;
+    if (body < 0) body = 0;
     const char *name = file ? file : "cellclutch";
     size_t need = strlen(name) + strlen(where) + strlen(severity) + 4 + (size_t)body + 1;
-    if (diag_reserve(d, need) != 0)
-        return;
+    if (diag_reserve(d, need) != 0) return;
     char *p = d->text + d->len;
     int head = snprintf(p, need + 1, "%s%s: %s: ", name, where, severity);
     vsnprintf(p + head, need + 1 - (size_t)head, fmt, ap);
@@ -70,7 +66,10 @@ void cc_diag_warning(cc_diag *d, const char *file, long line, long col, const ch
     d->warnings++;
 }
 
-const char *cc_diag_text(const cc_diag *d) { return d && d->text ? d->text : ""; }
+const char *cc_diag_text(const cc_diag *d)
+{
+    return d && d->text ? d->text : "";
+}
 
 void cc_diag_free(cc_diag *d)
 {

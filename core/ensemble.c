@@ -154,8 +154,8 @@ static int run_serial(const cc_ensemble *e, cc_progress *prog, cc_sample_summary
         const cc_job *job = &e->jobs[j];
         if (cc_interrupt_signal) return CC_RUN_INTERRUPTED;
         if (e->h5 && begin_sample(e, job, err) != 0) return -1;
-        int rc = cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, e->h5,
-                               NULL, prog, &out[j], err);
+        int rc = cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, e->h5, NULL,
+                               prog, &out[j], err);
         if (rc < 0) return -1;
         if (e->h5 && cc_h5_end_sample(e->h5, &out[j], err) != 0) return -1;
         *written = j + 1;
@@ -178,7 +178,6 @@ typedef struct slot {
 } slot;
 
 #ifdef _OPENMP
-
 
 static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
                         cc_sample_summary *out, size_t *written, cc_error *err)
@@ -421,8 +420,8 @@ static int mpi_worker(const cc_ensemble *e)
         int rc = cc_run_sample(j->model, j->seed, j->sample, e->check_invariants, NULL,
                                e->recording ? &buf : NULL, NULL, &summary, &err);
         if (rc == CC_RUN_INTERRUPTED)
-            snprintf(err.message, sizeof err.message, "sample %ld: stopped by signal %d",
-                     j->sample, (int)cc_interrupt_signal);
+            snprintf(err.message, sizeof err.message, "sample %ld: stopped by signal %d", j->sample,
+                     (int)cc_interrupt_signal);
         if (rc != 0) {
             cc_sbuf_free(&buf);
             MPI_Send(err.message, (int)strlen(err.message) + 1, MPI_CHAR, 0, TAG_ERROR,
@@ -531,8 +530,8 @@ static int mpi_master(const cc_ensemble *e, int ranks, cc_progress *prog, cc_sam
     return failed ? -1 : 0;
 }
 
-static int run_mpi(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out,
-                   size_t *written, cc_error *err)
+static int run_mpi(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out, size_t *written,
+                   cc_error *err)
 {
     int rank, size;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);

@@ -28,14 +28,12 @@ void cc_eq_work_free(cc_eq_work *w)
 
 static int work_reserve(cc_eq_work *w, size_t n)
 {
-    if (n <= w->cap)
-        return 0;
+    if (n <= w->cap) return 0;
     size_t cap = n * 2;
     double **arrays[] = {&w->diag, &w->off, &w->rhs, &w->sol};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
         double *q = realloc(*arrays[i], cap * sizeof(double));
-        if (!q)
-            return -1;
+        if (!q) return -1;
         *arrays[i] = q;
     }
     w->cap = cap;
@@ -44,16 +42,14 @@ static int work_reserve(cc_eq_work *w, size_t n)
 
 double cc_wall_force_left(const cc_state *st)
 {
-    if (!st->boundary.wall_left || st->n == 0)
-        return 0.0;
+    if (!st->boundary.wall_left || st->n == 0) return 0.0;
     double depth = st->boundary.wall_left_x - cc_left_end(st, 0);
     return depth > 0 ? st->boundary.wall_stiffness * depth : 0.0;
 }
 
 double cc_wall_force_right(const cc_state *st)
 {
-    if (!st->boundary.wall_right || st->n == 0)
-        return 0.0;
+    if (!st->boundary.wall_right || st->n == 0) return 0.0;
     double depth = cc_right_end(st, st->n - 1) - st->boundary.wall_right_x;
     return depth > 0 ? -st->boundary.wall_stiffness * depth : 0.0;
 }
@@ -76,8 +72,7 @@ static int solve_floating(cc_state *st, cc_eq_work *w, size_t n, int cyclic, dou
     double x0 = st->x[0];
     /* Row 0 becomes x_0 = x0; its couplings move to the right-hand sides. */
     w->rhs[1] -= w->off[0] * x0;
-    if (cyclic)
-        w->rhs[n - 1] -= corner * x0;
+    if (cyclic) w->rhs[n - 1] -= corner * x0;
     w->sol[0] = x0;
     size_t m = n - 1;
     if (m == 1) {
@@ -192,8 +187,7 @@ static int accept(cc_state *st, const cc_params *P, const cc_eq_work *w)
 int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err)
 {
     size_t n = st->n;
-    if (n == 0)
-        return 0;
+    if (n == 0) return 0;
     if (work_reserve(w, n) != 0)
         return cc_error_set(err, "equilibrium: out of memory for %zu cells", n);
     size_t total_attached = 0;
@@ -218,14 +212,15 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
             return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
         double violation = 0;
         if (b->wall_left)
-            violation = fmax(violation, contact_violation(left, b->wall_left_x - (w->sol[0] - st->L[0]),
-                                                          b->wall_left_x, st->L[0]));
+            violation =
+                fmax(violation, contact_violation(left, b->wall_left_x - (w->sol[0] - st->L[0]),
+                                                  b->wall_left_x, st->L[0]));
         if (b->wall_right)
-            violation = fmax(violation,
-                             contact_violation(right, (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x,
-                                               b->wall_right_x, st->L[n - 1]));
-        if (violation == 0)
-            return accept(st, P, w);
+            violation =
+                fmax(violation,
+                     contact_violation(right, (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x,
+                                       b->wall_right_x, st->L[n - 1]));
+        if (violation == 0) return accept(st, P, w);
         if (violation < best_violation) {
             best_violation = violation;
             best_left = left;
@@ -240,16 +235,14 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
 void cc_update_derived(cc_state *st, const cc_params *P)
 {
     size_t n = st->n;
-    if (n == 0)
-        return;
+    if (n == 0) return;
     double kcc = P->k_cc;
     for (size_t j = 0; j + 1 < n; j++)
         st->spring[j] = kcc * (cc_left_end(st, j + 1) - cc_right_end(st, j) - P->l0);
     int closed = cc_ring_closed(st);
     if (closed)
-        st->spring[n - 1] =
-            kcc * (cc_left_end(st, 0) + st->boundary.circumference - cc_right_end(st, n - 1) -
-                   P->l0);
+        st->spring[n - 1] = kcc * (cc_left_end(st, 0) + st->boundary.circumference -
+                                   cc_right_end(st, n - 1) - P->l0);
     double wall_left = cc_wall_force_left(st), wall_right = cc_wall_force_right(st);
 
     for (size_t j = 0; j < n; j++) {
@@ -263,10 +256,8 @@ void cc_update_derived(cc_state *st, const cc_params *P)
             left_end -= st->spring[j - 1];
         else if (closed)
             left_end -= st->spring[n - 1];
-        if (j == 0)
-            left_end += wall_left;
-        if (j == n - 1)
-            right_end += wall_right;
+        if (j == 0) left_end += wall_left;
+        if (j == n - 1) right_end += wall_right;
 
         /* Adhesion forces k (s - x - p L r), summed through the cell's sums. */
         double dx = st->x[j] - st->sum_ref[j], pL = st->p[j] * st->L[j], kj = st->k[j];
@@ -274,8 +265,8 @@ void cc_update_derived(cc_state *st, const cc_params *P)
         double front = kj * (st->front_s[j] - st->front_n[j] * dx - pL * st->front_r[j]);
         double front_end = st->p[j] > 0 ? right_end : left_end;
         st->traction[j] = traction;
-        st->head_force[j] = st->p[j] * front_end;            /* Eq 6 */
-        st->tension[j] = st->p[j] * (front + front_end);      /* Eq 5 */
+        st->head_force[j] = st->p[j] * front_end;        /* Eq 6 */
+        st->tension[j] = st->p[j] * (front + front_end); /* Eq 5 */
     }
 }
 
@@ -289,8 +280,7 @@ double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *sc
     do {                                                                                           \
         double f_ = (force);                                                                       \
         net += f_;                                                                                 \
-        if (fabs(f_) > biggest)                                                                    \
-            biggest = fabs(f_);                                                                    \
+        if (fabs(f_) > biggest) biggest = fabs(f_);                                                \
     } while (0)
     if (j + 1 < n)
         ADD(st->spring[j]);
@@ -300,17 +290,13 @@ double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *sc
         ADD(-st->spring[j - 1]);
     else if (closed)
         ADD(-st->spring[n - 1]);
-    if (j == 0)
-        ADD(cc_wall_force_left(st));
-    if (j == n - 1)
-        ADD(cc_wall_force_right(st));
+    if (j == 0) ADD(cc_wall_force_left(st));
+    if (j == n - 1) ADD(cc_wall_force_right(st));
     const double *r = st->r + j * A, *s = st->s + j * A;
     const unsigned char *att = st->att + j * A;
     for (size_t i = 0; i < A; i++)
-        if (att[i])
-            ADD(st->k[j] * (s[i] - (st->x[j] + st->p[j] * st->L[j] * r[i])));
+        if (att[i]) ADD(st->k[j] * (s[i] - (st->x[j] + st->p[j] * st->L[j] * r[i])));
 #undef ADD
-    if (scale)
-        *scale = biggest;
+    if (scale) *scale = biggest;
     return net;
 }

@@ -71,8 +71,9 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
         for (size_t k = 0; k < A; k++) {
             unsigned i = st->order[j * A + k];
             if (i >= A || st->att[j * A + i] != (k < (size_t)attached))
-                FAIL(j, "adhesion order slot %zu holds %u, which is not on its side of the %d "
-                        "attached",
+                FAIL(j,
+                     "adhesion order slot %zu holds %u, which is not on its side of the %d "
+                     "attached",
                      k, i, attached);
         }
         if (fabs(traction - st->traction[j]) > tolerance)

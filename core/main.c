@@ -63,26 +63,16 @@ static int dispatch(int argc, char **argv)
         );
         return CC_EXIT_OK;
     }
-    if (!strcmp(cmd, "run"))
-        return cc_cli_run(argc - 2, argv + 2);
-    if (!strcmp(cmd, "resume"))
-        return cc_cli_resume(argc - 2, argv + 2);
-    if (!strcmp(cmd, "sweep"))
-        return cc_cli_sweep(argc - 2, argv + 2);
-    if (!strcmp(cmd, "merge"))
-        return cc_cli_merge(argc - 2, argv + 2);
-    if (!strcmp(cmd, "check"))
-        return cc_cli_check(argc - 2, argv + 2);
-    if (!strcmp(cmd, "plugins"))
-        return cc_cli_plugins(argc - 2, argv + 2);
-    if (!strcmp(cmd, "new-plugin"))
-        return cc_cli_new_plugin(argc - 2, argv + 2);
-    if (!strcmp(cmd, "plugin-check"))
-        return cc_cli_plugin_check(argc - 2, argv + 2);
-    if (!strcmp(cmd, "plot"))
-        return cc_cli_plot(argc - 2, argv + 2);
-    if (!strcmp(cmd, "analyze"))
-        return cc_cli_analyze(argc - 2, argv + 2);
+    if (!strcmp(cmd, "run")) return cc_cli_run(argc - 2, argv + 2);
+    if (!strcmp(cmd, "resume")) return cc_cli_resume(argc - 2, argv + 2);
+    if (!strcmp(cmd, "sweep")) return cc_cli_sweep(argc - 2, argv + 2);
+    if (!strcmp(cmd, "merge")) return cc_cli_merge(argc - 2, argv + 2);
+    if (!strcmp(cmd, "check")) return cc_cli_check(argc - 2, argv + 2);
+    if (!strcmp(cmd, "plugins")) return cc_cli_plugins(argc - 2, argv + 2);
+    if (!strcmp(cmd, "new-plugin")) return cc_cli_new_plugin(argc - 2, argv + 2);
+    if (!strcmp(cmd, "plugin-check")) return cc_cli_plugin_check(argc - 2, argv + 2);
+    if (!strcmp(cmd, "plot")) return cc_cli_plot(argc - 2, argv + 2);
+    if (!strcmp(cmd, "analyze")) return cc_cli_analyze(argc - 2, argv + 2);
     fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
     return CC_EXIT_USAGE;
 }

@@ -19,8 +19,10 @@
 
 /* The mechanisms a model gets for a kind it does not name: the paper's. */
 static const char *const default_plugin[CC_KIND_COUNT] = {
-    [CC_KIND_SPEED_LOAD] = "linear_clutch", [CC_KIND_CIL] = "relocate",
-    [CC_KIND_DIVISION] = "none",            [CC_KIND_BOUNDARY] = "free",
+    [CC_KIND_SPEED_LOAD] = "linear_clutch",
+    [CC_KIND_CIL] = "relocate",
+    [CC_KIND_DIVISION] = "none",
+    [CC_KIND_BOUNDARY] = "free",
     [CC_KIND_SUBSTRATE] = "uniform",
 };
 
@@ -86,8 +88,7 @@ static void unknown_key(loader *ld, const cc_ynode *key, const char *block,
         char list[512] = "";
         size_t len = 0;
         for (size_t i = 0; i < n_names && len + 1 < sizeof list; i++)
-            len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "",
-                                    names[i]);
+            len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", names[i]);
         error_at(ld, key, "unknown key '%s'%s; expected one of: %s", key->value, where, list);
     }
 }
@@ -99,9 +100,10 @@ static int read_number(loader *ld, const cc_ynode *v, const char *key, int want_
     int is_integer = 0;
     if (v->type != CC_YNODE_SCALAR || !v->plain || cc_ynode_is_null(v) ||
         !cc_yaml_number(v->value, out, &is_integer)) {
-        error_at(ld, v, "'%s' must be %s, got %s%s%s%s", key, want_integer ? "an integer" : "a number",
-                 cc_ynode_describe(v), v->type == CC_YNODE_SCALAR ? " '" : "",
-                 v->type == CC_YNODE_SCALAR ? v->value : "", v->type == CC_YNODE_SCALAR ? "'" : "");
+        error_at(ld, v, "'%s' must be %s, got %s%s%s%s", key,
+                 want_integer ? "an integer" : "a number", cc_ynode_describe(v),
+                 v->type == CC_YNODE_SCALAR ? " '" : "", v->type == CC_YNODE_SCALAR ? v->value : "",
+                 v->type == CC_YNODE_SCALAR ? "'" : "");
         return -1;
     }
     if (!isfinite(*out)) {
@@ -173,11 +175,20 @@ static void set_field_default(const cc_field *f, char *base)
 {
     void *p = base + f->offset;
     switch (f->type) {
-    case CC_FIELD_REAL: *(double *)p = f->default_value; break;
-    case CC_FIELD_INT: *(int *)p = (int)f->default_value; break;
-    case CC_FIELD_LONG: *(long *)p = (long)f->default_value; break;
-    case CC_FIELD_U64: *(unsigned long long *)p = (unsigned long long)f->default_value; break;
-    case CC_FIELD_SPECIAL: break;
+    case CC_FIELD_REAL:
+        *(double *)p = f->default_value;
+        break;
+    case CC_FIELD_INT:
+        *(int *)p = (int)f->default_value;
+        break;
+    case CC_FIELD_LONG:
+        *(long *)p = (long)f->default_value;
+        break;
+    case CC_FIELD_U64:
+        *(unsigned long long *)p = (unsigned long long)f->default_value;
+        break;
+    case CC_FIELD_SPECIAL:
+        break;
     }
 }
 
@@ -218,10 +229,17 @@ static void read_field(loader *ld, const cc_field *f, const cc_ynode *v, char *b
                     (f->flags & CC_FIELD_MAX_EXCLUSIVE) != 0) != 0)
         return;
     switch (f->type) {
-    case CC_FIELD_REAL: *(double *)p = x; break;
-    case CC_FIELD_INT: *(int *)p = (int)x; break;
-    case CC_FIELD_LONG: *(long *)p = (long)x; break;
-    default: break;
+    case CC_FIELD_REAL:
+        *(double *)p = x;
+        break;
+    case CC_FIELD_INT:
+        *(int *)p = (int)x;
+        break;
+    case CC_FIELD_LONG:
+        *(long *)p = (long)x;
+        break;
+    default:
+        break;
     }
 }
 
@@ -273,8 +291,8 @@ static void read_polarity(loader *ld, const cc_ynode *v)
             const cc_ynode *item = v->items[i];
             if (read_number(ld, item, "polarity", 1, &p) != 0) continue;
             if (p != 1 && p != -1) {
-                error_at(ld, item, "polarity of cell %zu is %s; expected 1 (right) or -1 (left)",
-                         i, item->value);
+                error_at(ld, item, "polarity of cell %zu is %s; expected 1 (right) or -1 (left)", i,
+                         item->value);
                 continue;
             }
             m->polarity_list[i] = (int)p;
@@ -301,8 +319,9 @@ static void read_observables(loader *ld, const cc_ynode *v)
         }
     }
     if (v->type != CC_YNODE_SEQ) {
-        error_at(ld, v, "'observables' must be a list of cells, springs, events (or all | none), "
-                        "got %s",
+        error_at(ld, v,
+                 "'observables' must be a list of cells, springs, events (or all | none), "
+                 "got %s",
                  cc_ynode_describe(v));
         return;
     }
@@ -346,9 +365,15 @@ static void fill_plugin_default(const cc_param_spec *p, char *config)
     void *at = config + p->offset;
     int unset = (p->flags & CC_PARAM_OPTIONAL) != 0;
     switch (p->type) {
-    case CC_PARAM_REAL: *(double *)at = unset ? NAN : p->default_value; break;
-    case CC_PARAM_INT: *(long *)at = unset ? CC_PARAM_UNSET_INT : (long)p->default_value; break;
-    case CC_PARAM_BOOL: *(int *)at = unset ? 0 : p->default_value != 0; break;
+    case CC_PARAM_REAL:
+        *(double *)at = unset ? NAN : p->default_value;
+        break;
+    case CC_PARAM_INT:
+        *(long *)at = unset ? CC_PARAM_UNSET_INT : (long)p->default_value;
+        break;
+    case CC_PARAM_BOOL:
+        *(int *)at = unset ? 0 : p->default_value != 0;
+        break;
     }
 }
 
@@ -539,7 +564,8 @@ static void check_consistency(loader *ld, const cc_ynode *root)
         const cc_ynode *params = cc_ynode_get(root, "params", NULL);
         const cc_ynode *n = params ? cc_ynode_get(params, "N_back", NULL) : NULL;
         warning_at(ld, n ? n : root,
-                   "N_back = %d is not below N_front = %d: the back half holds %s the front, so the cells lose the front-back asymmetry that makes them crawl "
+                   "N_back = %d is not below N_front = %d: the back half holds %s the front, so "
+                   "the cells lose the front-back asymmetry that makes them crawl "
                    "along their polarity, and CIL repolarises a cell as soon as one adhesion "
                    "relocates (the paper has N_back < N_front)",
                    P->N_back, P->N_front,
@@ -652,8 +678,8 @@ int cc_model_load_text_with(cc_model *model, const char *source, const char *tex
                             const cc_model_override *overrides, size_t n_overrides,
                             cc_plugin_registry *reg, cc_diag *diag)
 {
-    int rc = load(model, source, text, strlen(text), sets, n_sets, overrides, n_overrides, reg,
-                  diag);
+    int rc =
+        load(model, source, text, strlen(text), sets, n_sets, overrides, n_overrides, reg, diag);
     if (rc != 0) cc_model_free(model);
     return rc;
 }

@@ -24,10 +24,10 @@ typedef enum {
 } cc_probability_form;
 
 /* output.observables */
-#define CC_OBS_CELLS 0x1u   /* per-cell arrays */
+#define CC_OBS_CELLS   0x1u /* per-cell arrays */
 #define CC_OBS_SPRINGS 0x2u /* per-spring tension */
-#define CC_OBS_EVENTS 0x4u  /* protrusions, flips, divisions, boundary events */
-#define CC_OBS_ALL (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
+#define CC_OBS_EVENTS  0x4u /* protrusions, flips, divisions, boundary events */
+#define CC_OBS_ALL     (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
 
 typedef struct cc_mechanism {
     const cc_plugin_descriptor *descriptor;
@@ -74,9 +74,9 @@ int cc_model_load_text(cc_model *model, const char *source, const char *text,
  * entry of a sweep: block). It is applied after the --set overrides and
  * validated like them; diagnostics point at the node's FILE:LINE:COL. */
 typedef struct cc_model_override {
-    const char *key;                  /* dotted path, e.g. "params.k" */
-    const struct cc_ynode *key_node;  /* where errors about the path point */
-    const struct cc_ynode *value;     /* copied into the model's tree */
+    const char *key;                 /* dotted path, e.g. "params.k" */
+    const struct cc_ynode *key_node; /* where errors about the path point */
+    const struct cc_ynode *value;    /* copied into the model's tree */
 } cc_model_override;
 
 /* cc_model_load_text with overrides on top of the file and the sets. */

@@ -10,7 +10,7 @@
 
 #define P(field) offsetof(cc_params, field)
 #define M(field) offsetof(cc_model, field)
-#define POS CC_FIELD_MIN_EXCLUSIVE
+#define POS      CC_FIELD_MIN_EXCLUSIVE
 
 static const cc_field top_fields[] = {
     {"name", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "Model name; default: the file's base name."},
@@ -20,7 +20,8 @@ static const cc_field top_fields[] = {
     {"run", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "Steps, time step, seed, samples."},
     {"output", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "What is recorded, and where."},
     {"sweep", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "",
-     "Values to sweep for `cellclutch sweep` (README: Ensembles, sweeps, shards and MPI); ignored by run with a warning."},
+     "Values to sweep for `cellclutch sweep` (README: Ensembles, sweeps, shards and MPI); ignored "
+     "by run with a warning."},
 };
 
 static const cc_field param_fields[] = {
@@ -91,16 +92,14 @@ const size_t cc_model_n_blocks = N(cc_model_blocks);
 const cc_block *cc_model_block(const char *name)
 {
     for (size_t i = 0; i < cc_model_n_blocks; i++)
-        if (strcmp(cc_model_blocks[i].name, name) == 0)
-            return &cc_model_blocks[i];
+        if (strcmp(cc_model_blocks[i].name, name) == 0) return &cc_model_blocks[i];
     return NULL;
 }
 
 const cc_field *cc_block_field(const cc_block *b, const char *key)
 {
     for (size_t i = 0; b && i < b->n_fields; i++)
-        if (strcmp(b->fields[i].name, key) == 0)
-            return &b->fields[i];
+        if (strcmp(b->fields[i].name, key) == 0) return &b->fields[i];
     return NULL;
 }
 
@@ -108,8 +107,7 @@ size_t cc_edit_distance(const char *a, const char *b)
 {
     size_t n = strlen(a), m = strlen(b);
     size_t *row = malloc((m + 1) * sizeof *row);
-    if (!row)
-        return (size_t)-1;
+    if (!row) return (size_t)-1;
     for (size_t j = 0; j <= m; j++)
         row[j] = j;
     for (size_t i = 1; i <= n; i++) {
@@ -119,13 +117,10 @@ size_t cc_edit_distance(const char *a, const char *b)
             size_t up = row[j];
             size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
             /* A different case only is a cheap mistake. */
-            if (cost && (a[i - 1] | 0x20) == (b[j - 1] | 0x20))
-                cost = 0;
+            if (cost && (a[i - 1] | 0x20) == (b[j - 1] | 0x20)) cost = 0;
             size_t best = diag + cost;
-            if (up + 1 < best)
-                best = up + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
+            if (up + 1 < best) best = up + 1;
+            if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
             row[j] = best;
             diag = up;
         }
@@ -156,8 +151,7 @@ const char *cc_key_home(const char *key, const char *block)
 {
     for (size_t i = 1; i < cc_model_n_blocks; i++) {
         const cc_block *b = &cc_model_blocks[i];
-        if (strcmp(b->name, block) != 0 && cc_block_field(b, key))
-            return b->name;
+        if (strcmp(b->name, block) != 0 && cc_block_field(b, key)) return b->name;
     }
     return NULL;
 }

@@ -19,7 +19,7 @@ typedef enum {
 
 #define CC_FIELD_MIN_EXCLUSIVE 0x1u
 #define CC_FIELD_MAX_EXCLUSIVE 0x2u
-#define CC_FIELD_COMPUTED 0x4u /* default depends on other values (see help) */
+#define CC_FIELD_COMPUTED      0x4u /* default depends on other values (see help) */
 
 typedef struct cc_field {
     const char *name;

@@ -6,8 +6,8 @@
 
 #define LABEL_PREFIX_LEN 6 /* strlen("--set ") */
 
-int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
-                       const char *file_origin, cc_diag *d)
+int cc_model_apply_set(cc_ynode **root, const char *set, const char *label, const char *file_origin,
+                       cc_diag *d)
 {
     const char *eq = strchr(set, '=');
     if (!eq || eq == set) {
@@ -24,23 +24,20 @@ int cc_model_apply_set(cc_ynode **root, const char *set, const char *label,
         cc_ynode_free(value);
         return -1;
     }
-    if (!value)
-        value = cc_ynode_new_scalar("", 1, label, 1, value_col0 + 1);
-    if (!value)
-        return -1;
+    if (!value) value = cc_ynode_new_scalar("", 1, label, 1, value_col0 + 1);
+    if (!value) return -1;
 
-    return cc_model_set_node(root, set, key_len, value, label, 1, LABEL_PREFIX_LEN + 1,
-                             file_origin, d);
+    return cc_model_set_node(root, set, key_len, value, label, 1, LABEL_PREFIX_LEN + 1, file_origin,
+                             d);
 }
 
 int cc_model_set_node(cc_ynode **root, const char *set, size_t key_len, cc_ynode *value,
-                      const char *origin, long line, long col0, const char *file_origin,
-                      cc_diag *d)
+                      const char *origin, long line, long col0, const char *file_origin, cc_diag *d)
 {
     const char *eq = set + key_len;
     if (*root && (*root)->type != CC_YNODE_MAP && !cc_ynode_is_null(*root)) {
-        cc_diag_error(d, origin, line, col0,
-                      "cannot apply: the model is %s, not a mapping", cc_ynode_describe(*root));
+        cc_diag_error(d, origin, line, col0, "cannot apply: the model is %s, not a mapping",
+                      cc_ynode_describe(*root));
         cc_ynode_free(value);
         return -1;
     }
@@ -89,12 +86,10 @@ int cc_model_set_node(cc_ynode **root, const char *set, size_t key_len, cc_ynode
         if (!dot) {
             /* The last segment: put the value here. */
             if (child) {
-                int plugin_change = depth == 2 && first_len == 10 &&
-                                    strncmp(first_seg, "mechanisms", 10) == 0 &&
-                                    strcmp(name, "plugin") == 0 &&
-                                    child->type == CC_YNODE_SCALAR &&
-                                    value->type == CC_YNODE_SCALAR &&
-                                    strcmp(child->value, value->value) != 0;
+                int plugin_change =
+                    depth == 2 && first_len == 10 && strncmp(first_seg, "mechanisms", 10) == 0 &&
+                    strcmp(name, "plugin") == 0 && child->type == CC_YNODE_SCALAR &&
+                    value->type == CC_YNODE_SCALAR && strcmp(child->value, value->value) != 0;
                 if (plugin_change) {
                     for (size_t i = map->n; i-- > 0;) {
                         if (strcmp(map->keys[i]->value, "plugin") == 0 ||
@@ -164,8 +159,8 @@ int cc_model_set_node(cc_ynode **root, const char *set, size_t key_len, cc_ynode
         } else if (child->type != CC_YNODE_MAP) {
             cc_diag_error(d, origin, line, col,
                           "cannot set '%.*s': '%.*s' is %s (%s:%ld:%ld), not a mapping",
-                          (int)key_len, set, (int)(seg + len - set), set,
-                          cc_ynode_describe(child), child->origin, child->line, child->col);
+                          (int)key_len, set, (int)(seg + len - set), set, cc_ynode_describe(child),
+                          child->origin, child->line, child->col);
             free(name);
             cc_ynode_free(value);
             return -1;

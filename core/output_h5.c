@@ -93,8 +93,8 @@ struct cc_h5 {
     int sample_open; /* between begin_sample and end_sample */
     long sample;
     char sample_path[64];
-    long n_points;           /* sweep files: points added */
-    unsigned *point_obs;     /* observables of each point */
+    long n_points;       /* sweep files: points added */
+    unsigned *point_obs; /* observables of each point */
     int sweep;
     hid_t sample_group;
     int have[COL_COUNT];
@@ -418,8 +418,7 @@ static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
     for (int g = 0; g < GROUP_COUNT; g++) {
         groups[g] = H5I_INVALID_HID;
         if (!want[g]) continue;
-        groups[g] =
-            cc_h5u_group_create(h->sample_group, group_names[g]);
+        groups[g] = cc_h5u_group_create(h->sample_group, group_names[g]);
         if (groups[g] < 0)
             return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path, group_names[g]);
     }

@@ -64,8 +64,7 @@ const char *cc_kind_name(cc_kind kind)
 int cc_kind_from_name(const char *name)
 {
     for (int k = 0; name && k < CC_KIND_COUNT; k++)
-        if (strcmp(name, kind_names[k]) == 0)
-            return k;
+        if (strcmp(name, kind_names[k]) == 0) return k;
     return -1;
 }
 
@@ -75,8 +74,7 @@ static char *str_dup(const char *s)
 {
     size_t n = strlen(s) + 1;
     char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
+    if (p) memcpy(p, s, n);
     return p;
 }
 
@@ -87,11 +85,9 @@ static char *str_printf(const char *fmt, ...)
     va_start(ap, fmt);
     int n = vsnprintf(NULL, 0, fmt, ap);
     va_end(ap);
-    if (n < 0)
-        return NULL;
+    if (n < 0) return NULL;
     char *p = malloc((size_t)n + 1);
-    if (!p)
-        return NULL;
+    if (!p) return NULL;
     va_start(ap, fmt);
     vsnprintf(p, (size_t)n + 1, fmt, ap);
     va_end(ap);
@@ -112,11 +108,9 @@ static int is_dir(const char *path)
 
 static int name_is_valid(const char *name)
 {
-    if (!name || !*name)
-        return 0;
+    if (!name || !*name) return 0;
     for (const char *p = name; *p; p++)
-        if (!((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_'))
-            return 0;
+        if (!((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_')) return 0;
     return 1;
 }
 
@@ -124,8 +118,7 @@ static int name_is_valid(const char *name)
  * either case, digits and '_', not starting with a digit. */
 static int param_name_is_valid(const char *name)
 {
-    if (!name || !*name || (*name >= '0' && *name <= '9'))
-        return 0;
+    if (!name || !*name || (*name >= '0' && *name <= '9')) return 0;
     for (const char *p = name; *p; p++)
         if (!((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
               *p == '_'))
@@ -143,18 +136,14 @@ static int ends_with(const char *s, const char *suffix)
 
 static void add_dir(cc_plugin_registry *reg, const char *dir)
 {
-    if (!dir || !*dir)
-        return;
+    if (!dir || !*dir) return;
     for (size_t i = 0; i < reg->n_dirs; i++)
-        if (strcmp(reg->dirs[i], dir) == 0)
-            return;
+        if (strcmp(reg->dirs[i], dir) == 0) return;
     char **dirs = realloc(reg->dirs, (reg->n_dirs + 1) * sizeof *dirs);
-    if (!dirs)
-        return;
+    if (!dirs) return;
     reg->dirs = dirs;
     char *copy = str_dup(dir);
-    if (copy)
-        reg->dirs[reg->n_dirs++] = copy;
+    if (copy) reg->dirs[reg->n_dirs++] = copy;
 }
 
 /* The folder of the running executable, or NULL. */
@@ -162,12 +151,10 @@ static char *exe_dir(void)
 {
     char buf[4096];
     ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0)
-        return NULL;
+    if (n <= 0) return NULL;
     buf[n] = '\0';
     char *slash = strrchr(buf, '/');
-    if (!slash)
-        return NULL;
+    if (!slash) return NULL;
     *slash = '\0';
     return str_dup(buf[0] ? buf : "/");
 }
@@ -182,14 +169,12 @@ static int in_tree(const char *dir, const char *root)
 cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
 {
     cc_plugin_registry *reg = calloc(1, sizeof *reg);
-    if (!reg)
-        return NULL;
+    if (!reg) return NULL;
     reg->table = static_table;
     /* The build's plugin folder serves only programs of that build: an
      * installed executable must not pick up a stale build tree. */
     char *exe = exe_dir();
-    if (exe && in_tree(exe, CELLCLUTCH_BUILD_DIR))
-        add_dir(reg, CELLCLUTCH_BUILD_PLUGIN_DIR);
+    if (exe && in_tree(exe, CELLCLUTCH_BUILD_DIR)) add_dir(reg, CELLCLUTCH_BUILD_PLUGIN_DIR);
     if (exe) {
         char *a = str_printf("%s/plugins", exe);
         char *b = str_printf("%s/%s", exe, CELLCLUTCH_PLUGIN_DIR_FROM_BIN);
@@ -216,11 +201,9 @@ cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
     reg->search_path = malloc(len + 32);
     if (reg->search_path) {
         reg->search_path[0] = '\0';
-        if (static_table)
-            strcpy(reg->search_path, "(built-in plugins)");
+        if (static_table) strcpy(reg->search_path, "(built-in plugins)");
         for (size_t i = 0; !static_table && i < reg->n_dirs; i++) {
-            if (i)
-                strcat(reg->search_path, ", ");
+            if (i) strcat(reg->search_path, ", ");
             strcat(reg->search_path, reg->dirs[i]);
         }
     }
@@ -229,11 +212,9 @@ cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
 
 void cc_registry_free(cc_plugin_registry *reg)
 {
-    if (!reg)
-        return;
+    if (!reg) return;
     for (size_t i = 0; i < reg->n_files; i++) {
-        if (reg->files[i].handle)
-            dlclose(reg->files[i].handle);
+        if (reg->files[i].handle) dlclose(reg->files[i].handle);
         free(reg->files[i].path);
     }
     free(reg->files);
@@ -289,27 +270,21 @@ static size_t param_storage(cc_param_type type, size_t *align)
 
 static int in_range(const cc_param_spec *p, double v)
 {
-    if (v < p->min || v > p->max)
-        return 0;
-    if ((p->flags & CC_PARAM_MIN_EXCLUSIVE) && v == p->min)
-        return 0;
-    if ((p->flags & CC_PARAM_MAX_EXCLUSIVE) && v == p->max)
-        return 0;
+    if (v < p->min || v > p->max) return 0;
+    if ((p->flags & CC_PARAM_MIN_EXCLUSIVE) && v == p->min) return 0;
+    if ((p->flags & CC_PARAM_MAX_EXCLUSIVE) && v == p->max) return 0;
     return 1;
 }
 
 int cc_descriptor_validate(const cc_plugin_descriptor *d, cc_error *err)
 {
-    if (!d)
-        return cc_error_set(err, "no descriptor");
+    if (!d) return cc_error_set(err, "no descriptor");
     const char *kn = cc_kind_name(d->kind);
     const char *nm = d->name ? d->name : "(unnamed)";
-    if (!kn)
-        return cc_error_set(err, "plugin '%s' has an unknown kind %d", nm, (int)d->kind);
+    if (!kn) return cc_error_set(err, "plugin '%s' has an unknown kind %d", nm, (int)d->kind);
     if (!name_is_valid(d->name))
         return cc_error_set(err, "%s plugin name '%s' is not valid: use [a-z0-9_]+", kn, nm);
-    if (!d->summary)
-        return cc_error_set(err, "%s plugin '%s' has no summary", kn, nm);
+    if (!d->summary) return cc_error_set(err, "%s plugin '%s' has no summary", kn, nm);
     if (d->n_params > 0 && !d->params)
         return cc_error_set(err, "%s plugin '%s' declares %zu parameters but no table", kn, nm,
                             d->n_params);
@@ -322,12 +297,12 @@ int cc_descriptor_validate(const cc_plugin_descriptor *d, cc_error *err)
                                 "[A-Za-z_][A-Za-z0-9_]*",
                                 kn, nm, i, pn);
         if (strcmp(p->name, "plugin") == 0)
-            return cc_error_set(err, "%s plugin '%s': 'plugin' is reserved and cannot be a parameter",
-                                kn, nm);
+            return cc_error_set(
+                err, "%s plugin '%s': 'plugin' is reserved and cannot be a parameter", kn, nm);
         for (size_t j = 0; j < i; j++)
             if (d->params[j].name && strcmp(d->params[j].name, p->name) == 0)
-                return cc_error_set(err, "%s plugin '%s': parameter '%s' is declared twice", kn,
-                                    nm, pn);
+                return cc_error_set(err, "%s plugin '%s': parameter '%s' is declared twice", kn, nm,
+                                    pn);
         size_t align;
         size_t size = param_storage(p->type, &align);
         if (size == 0)
@@ -355,15 +330,16 @@ int cc_descriptor_validate(const cc_plugin_descriptor *d, cc_error *err)
                                     "range [%g, %g]",
                                     kn, nm, pn, v, p->min, p->max);
             if (p->type != CC_PARAM_REAL && v != floor(v))
-                return cc_error_set(err, "%s plugin '%s': parameter '%s' default %g is not an integer",
+                return cc_error_set(err,
+                                    "%s plugin '%s': parameter '%s' default %g is not an integer",
                                     kn, nm, pn, v);
             if (p->type == CC_PARAM_BOOL && v != 0 && v != 1)
-                return cc_error_set(err, "%s plugin '%s': boolean parameter '%s' default %g is not 0 or 1",
-                                    kn, nm, pn, v);
+                return cc_error_set(
+                    err, "%s plugin '%s': boolean parameter '%s' default %g is not 0 or 1", kn, nm,
+                    pn, v);
         }
     }
-    if (!d->ops)
-        return cc_error_set(err, "%s plugin '%s' has no operation table", kn, nm);
+    if (!d->ops) return cc_error_set(err, "%s plugin '%s' has no operation table", kn, nm);
     size_t ops_size = *(const size_t *)d->ops;
     if (ops_size < kind_ops_min_size(d->kind))
         return cc_error_set(err,
@@ -385,8 +361,7 @@ static cc_open_file *open_file(cc_plugin_registry *reg, const char *path, const 
                                cc_error *err)
 {
     for (size_t i = 0; i < reg->n_files; i++)
-        if (strcmp(reg->files[i].path, path) == 0)
-            return &reg->files[i];
+        if (strcmp(reg->files[i].path, path) == 0) return &reg->files[i];
     if (reg->n_files == reg->cap_files) {
         size_t cap = reg->cap_files ? 2 * reg->cap_files : 8;
         cc_open_file *files = realloc(reg->files, cap * sizeof *files);
@@ -462,8 +437,7 @@ static const cc_plugin_descriptor *pick(cc_plugin_entry_fn entry, cc_kind kind, 
     *hard = 0;
     for (unsigned i = 0; i < CC_REGISTRY_MAX_DESCRIPTORS; i++) {
         const cc_plugin_descriptor *d = entry(i);
-        if (!d)
-            break;
+        if (!d) break;
         if (descriptor_header_ok(d, what, where, err) != 0) {
             *hard = 1;
             return NULL;
@@ -480,13 +454,11 @@ static const cc_plugin_descriptor *pick(cc_plugin_entry_fn entry, cc_kind kind, 
         }
         if (d->kind == kind) {
             if (d->name && strlen(names) + strlen(d->name) + 3 < sizeof names) {
-                if (names[0])
-                    strcat(names, ", ");
+                if (names[0]) strcat(names, ", ");
                 strcat(names, d->name);
             }
         } else if (!other || (named && name)) {
-            if (!other || !(name && other->name && strcmp(other->name, name) == 0))
-                other = d;
+            if (!other || !(name && other->name && strcmp(other->name, name) == 0)) other = d;
         }
     }
     if (names[0])
@@ -510,14 +482,11 @@ static const cc_plugin_descriptor *find_in_file(cc_plugin_registry *reg, const c
 {
     *hard = 1;
     cc_open_file *f = open_file(reg, path, what, err);
-    if (!f)
-        return NULL;
+    if (!f) return NULL;
     cc_plugin_entry_fn entry = file_entry(f, what, err);
-    if (!entry)
-        return NULL;
+    if (!entry) return NULL;
     const cc_plugin_descriptor *d = pick(entry, kind, name, what, f->path, hard, err);
-    if (d && loaded_from)
-        *loaded_from = f->path;
+    if (d && loaded_from) *loaded_from = f->path;
     return d;
 }
 
@@ -530,8 +499,7 @@ static char *split_explicit(const char *spec, char **name)
         size_t n = (size_t)(colon - spec);
         if (n >= 3 && strncmp(colon - 3, ".so", 3) == 0) {
             char *path = malloc(n + 1);
-            if (!path)
-                return NULL;
+            if (!path) return NULL;
             memcpy(path, spec, n);
             path[n] = '\0';
             *name = str_dup(colon + 1);
@@ -541,7 +509,10 @@ static char *split_explicit(const char *spec, char **name)
     return str_dup(spec);
 }
 
-static int is_explicit(const char *s) { return strchr(s, '/') || ends_with(s, ".so") || strstr(s, ".so:"); }
+static int is_explicit(const char *s)
+{
+    return strchr(s, '/') || ends_with(s, ".so") || strstr(s, ".so:");
+}
 
 static const cc_plugin_descriptor *find_explicit(cc_plugin_registry *reg, cc_kind kind,
                                                  const char *spec, const char **loaded_from,
@@ -586,23 +557,18 @@ static const cc_plugin_descriptor *find_static(cc_plugin_registry *reg, cc_kind 
     char what[256];
     snprintf(what, sizeof what, "%s plugin '%s'", kn, name);
     for (const cc_static_plugin *row = reg->table; row->entry; row++) {
-        if (!row->kind || strcmp(row->kind, kn) != 0)
-            continue;
+        if (!row->kind || strcmp(row->kind, kn) != 0) continue;
         for (unsigned i = 0; i < CC_REGISTRY_MAX_DESCRIPTORS; i++) {
             const cc_plugin_descriptor *d = row->entry(i);
-            if (!d)
-                break;
-            if (d->kind != kind || !d->name || strcmp(d->name, name) != 0)
-                continue;
-            if (descriptor_header_ok(d, what, "the built-in table", err) != 0)
-                return NULL;
+            if (!d) break;
+            if (d->kind != kind || !d->name || strcmp(d->name, name) != 0) continue;
+            if (descriptor_header_ok(d, what, "the built-in table", err) != 0) return NULL;
             cc_error e;
             if (cc_descriptor_validate(d, &e) != 0) {
                 cc_error_set(err, "%s: invalid schema: %s", what, e.message);
                 return NULL;
             }
-            if (loaded_from)
-                *loaded_from = "(built in)";
+            if (loaded_from) *loaded_from = "(built in)";
             return d;
         }
     }
@@ -610,10 +576,8 @@ static const cc_plugin_descriptor *find_static(cc_plugin_registry *reg, cc_kind 
     size_t n = cc_registry_list(reg, kind, list, NULL, 64);
     char names[512] = "";
     for (size_t i = 0; i < n && i < 64; i++) {
-        if (strlen(names) + strlen(list[i]->name) + 3 >= sizeof names)
-            break;
-        if (names[0])
-            strcat(names, ", ");
+        if (strlen(names) + strlen(list[i]->name) + 3 >= sizeof names) break;
+        if (names[0]) strcat(names, ", ");
         strcat(names, list[i]->name);
     }
     cc_error_set(err, "unknown %s plugin '%s' (built-in %s plugins: %s)", kn, name, kn,
@@ -653,8 +617,7 @@ static const cc_plugin_descriptor *find_named(cc_plugin_registry *reg, cc_kind k
             const cc_plugin_descriptor *d =
                 find_in_file(reg, path, kind, name, what, loaded_from, &hard, err);
             free(path);
-            if (d || hard)
-                return d;
+            if (d || hard) return d;
             /* A file of this name holds only other kinds: keep looking, but
              * say so if nothing else turns up. */
             if (!have_soft) {
@@ -671,10 +634,8 @@ static const cc_plugin_descriptor *find_named(cc_plugin_registry *reg, cc_kind k
     size_t n = cc_registry_list(reg, kind, list, NULL, 64);
     char names[512] = "";
     for (size_t i = 0; i < n && i < 64; i++) {
-        if (strlen(names) + strlen(list[i]->name) + 3 >= sizeof names)
-            break;
-        if (names[0])
-            strcat(names, ", ");
+        if (strlen(names) + strlen(list[i]->name) + 3 >= sizeof names) break;
+        if (names[0]) strcat(names, ", ");
         strcat(names, list[i]->name);
     }
     cc_error_set(err,
@@ -693,10 +654,8 @@ const cc_plugin_descriptor *cc_registry_find(cc_plugin_registry *reg, cc_kind ki
         cc_error_set(err, "cc_registry_find: bad arguments");
         return NULL;
     }
-    if (is_explicit(name_or_path))
-        return find_explicit(reg, kind, name_or_path, loaded_from, err);
-    if (reg->table)
-        return find_static(reg, kind, name_or_path, loaded_from, err);
+    if (is_explicit(name_or_path)) return find_explicit(reg, kind, name_or_path, loaded_from, err);
+    if (reg->table) return find_static(reg, kind, name_or_path, loaded_from, err);
     return find_named(reg, kind, name_or_path, loaded_from, err);
 }
 
@@ -713,22 +672,18 @@ typedef struct list_state {
 static void list_add(list_state *s, const cc_plugin_descriptor *d, const char *path)
 {
     for (size_t i = 0; i < s->n_seen; i++)
-        if (strcmp(s->seen[i], d->name) == 0)
-            return;
+        if (strcmp(s->seen[i], d->name) == 0) return;
     if (s->n_seen == s->cap_seen) {
         size_t cap = s->cap_seen ? 2 * s->cap_seen : 16;
         const char **seen = realloc(s->seen, cap * sizeof *seen);
-        if (!seen)
-            return;
+        if (!seen) return;
         s->seen = seen;
         s->cap_seen = cap;
     }
     s->seen[s->n_seen++] = d->name;
     if (s->count < s->max) {
-        if (s->out)
-            s->out[s->count] = d;
-        if (s->paths)
-            s->paths[s->count] = path;
+        if (s->out) s->out[s->count] = d;
+        if (s->paths) s->paths[s->count] = path;
     }
     s->count++;
 }
@@ -737,21 +692,20 @@ static void list_entry(list_state *s, cc_plugin_entry_fn entry, cc_kind kind, co
 {
     for (unsigned i = 0; i < CC_REGISTRY_MAX_DESCRIPTORS; i++) {
         const cc_plugin_descriptor *d = entry(i);
-        if (!d)
-            break;
-        if (d->abi_major != CC_ABI_MAJOR || d->size < sizeof(cc_plugin_descriptor))
-            return;
-        if (d->kind == kind && cc_descriptor_validate(d, NULL) == 0)
-            list_add(s, d, path);
+        if (!d) break;
+        if (d->abi_major != CC_ABI_MAJOR || d->size < sizeof(cc_plugin_descriptor)) return;
+        if (d->kind == kind && cc_descriptor_validate(d, NULL) == 0) list_add(s, d, path);
     }
 }
 
-static int so_filter(const struct dirent *e) { return ends_with(e->d_name, ".so"); }
+static int so_filter(const struct dirent *e)
+{
+    return ends_with(e->d_name, ".so");
+}
 
 static void list_dir(cc_plugin_registry *reg, list_state *s, cc_kind kind, const char *dir)
 {
-    if (!is_dir(dir))
-        return;
+    if (!is_dir(dir)) return;
     struct dirent **names = NULL;
     int n = scandir(dir, &names, so_filter, alphasort);
     for (int i = 0; i < n; i++) {
@@ -759,8 +713,7 @@ static void list_dir(cc_plugin_registry *reg, list_state *s, cc_kind kind, const
         if (path && is_file(path)) {
             cc_open_file *f = open_file(reg, path, "plugin", NULL);
             cc_plugin_entry_fn entry = f ? file_entry(f, "plugin", NULL) : NULL;
-            if (entry)
-                list_entry(s, entry, kind, f->path);
+            if (entry) list_entry(s, entry, kind, f->path);
         }
         free(path);
         free(names[i]);
@@ -771,8 +724,7 @@ static void list_dir(cc_plugin_registry *reg, list_state *s, cc_kind kind, const
 size_t cc_registry_list(cc_plugin_registry *reg, cc_kind kind, const cc_plugin_descriptor **out,
                         const char **paths, size_t max)
 {
-    if (!reg || !cc_kind_name(kind))
-        return 0;
+    if (!reg || !cc_kind_name(kind)) return 0;
     list_state s = {.out = out, .paths = paths, .max = max};
     if (reg->table) {
         for (const cc_static_plugin *row = reg->table; row->entry; row++)
@@ -781,8 +733,7 @@ size_t cc_registry_list(cc_plugin_registry *reg, cc_kind kind, const cc_plugin_d
     } else {
         for (size_t i = 0; i < reg->n_dirs; i++) {
             char *sub = str_printf("%s/%s", reg->dirs[i], cc_kind_name(kind));
-            if (sub)
-                list_dir(reg, &s, kind, sub);
+            if (sub) list_dir(reg, &s, kind, sub);
             free(sub);
             list_dir(reg, &s, kind, reg->dirs[i]);
         }

@@ -22,9 +22,18 @@ void cc_rng_seed(cc_rng *r, uint64_t seed, uint64_t sample)
         r->s[0] = 1; /* the all-zero state is the one state xoshiro must avoid */
 }
 
-static void gsl_wrap_set(void *state, unsigned long seed) { cc_rng_seed(state, seed, 0); }
-static unsigned long gsl_wrap_get(void *state) { return (unsigned long)(cc_rng_next(state) >> 32); }
-static double gsl_wrap_get_double(void *state) { return cc_rng_uniform(state); }
+static void gsl_wrap_set(void *state, unsigned long seed)
+{
+    cc_rng_seed(state, seed, 0);
+}
+static unsigned long gsl_wrap_get(void *state)
+{
+    return (unsigned long)(cc_rng_next(state) >> 32);
+}
+static double gsl_wrap_get_double(void *state)
+{
+    return cc_rng_uniform(state);
+}
 
 static const gsl_rng_type cc_rng_gsl_type = {
     .name = "cellclutch-xoshiro256++",
@@ -39,7 +48,6 @@ static const gsl_rng_type cc_rng_gsl_type = {
 gsl_rng *cc_rng_alloc(uint64_t seed, uint64_t sample)
 {
     gsl_rng *g = gsl_rng_alloc(&cc_rng_gsl_type);
-    if (g)
-        cc_rng_seed(cc_rng_of(g), seed, sample);
+    if (g) cc_rng_seed(cc_rng_of(g), seed, sample);
     return g;
 }

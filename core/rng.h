@@ -19,9 +19,15 @@ gsl_rng *cc_rng_alloc(uint64_t seed, uint64_t sample);
 void cc_rng_seed(cc_rng *r, uint64_t seed, uint64_t sample);
 
 /* The stream inside a gsl_rng made by cc_rng_alloc. */
-static inline cc_rng *cc_rng_of(gsl_rng *g) { return (cc_rng *)g->state; }
+static inline cc_rng *cc_rng_of(gsl_rng *g)
+{
+    return (cc_rng *)g->state;
+}
 
-static inline uint64_t cc_rng_rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+static inline uint64_t cc_rng_rotl(uint64_t x, int k)
+{
+    return (x << k) | (x >> (64 - k));
+}
 
 /* xoshiro256++ (Blackman & Vigna 2019). */
 static inline uint64_t cc_rng_next(cc_rng *r)

@@ -28,23 +28,20 @@ static double now_seconds(void)
 /* Record into the open sample of h5 and/or into buf (either may be NULL). */
 static int record_frame(cc_h5 *h5, cc_sample_buffer *buf, const cc_frame *f, cc_error *err)
 {
-    if (h5 && cc_h5_frame(h5, f, err) != 0)
-        return -1;
+    if (h5 && cc_h5_frame(h5, f, err) != 0) return -1;
     return buf ? cc_sbuf_frame(buf, f, err) : 0;
 }
 
 static int record_event(cc_h5 *h5, cc_sample_buffer *buf, const cc_event *e, cc_error *err)
 {
-    if (h5 && cc_h5_event(h5, e, err) != 0)
-        return -1;
+    if (h5 && cc_h5_event(h5, e, err) != 0) return -1;
     return buf ? cc_sbuf_event(buf, e, err) : 0;
 }
 
 int cc_run_first_frame(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_error *err)
 {
     const cc_model *m = sim->model;
-    if (!(h5 || buf) || !(m->observables & (CC_OBS_CELLS | CC_OBS_SPRINGS)))
-        return 0;
+    if (!(h5 || buf) || !(m->observables & (CC_OBS_CELLS | CC_OBS_SPRINGS))) return 0;
     cc_frame frame;
     cc_sim_frame(sim, &frame);
     return record_frame(h5, buf, &frame, err);
@@ -66,8 +63,7 @@ int cc_run_steps(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *pro
             break;
         }
         status = cc_sim_step(sim, err);
-        if (status != 0)
-            break;
+        if (status != 0) break;
         for (size_t e = 0; record_events && status == 0 && e < sim->n_events; e++)
             status = record_event(h5, buf, &sim->events[e], err);
         if (status == 0 && record_cells && sim->step % m->record_every == 0) {
@@ -94,12 +90,11 @@ int cc_run_steps(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *pro
 }
 
 int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int check_invariants,
-                  cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
-                  cc_sample_summary *summary, cc_error *err)
+                  cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog, cc_sample_summary *summary,
+                  cc_error *err)
 {
     cc_sim *sim = cc_sim_create(m, seed, sample, check_invariants, err);
-    if (!sim)
-        return -1;
+    if (!sim) return -1;
     int status = cc_run_first_frame(sim, h5, buf, err);
     if (status != 0) {
         cc_error inner = *err;
@@ -107,27 +102,24 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
     } else {
         status = cc_run_steps(sim, h5, buf, prog, 0, err);
     }
-    if (status >= 0)
-        cc_sim_summary(sim, summary);
+    if (status >= 0) cc_sim_summary(sim, summary);
     cc_sim_free(sim);
     return status;
 }
 
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
 {
-    if (o->output_path && cc_temp_check_writable("output", o->output_path, err) != 0)
-        return -1;
-    if (o->summary_path && cc_temp_check_writable("summary", o->summary_path, err) != 0)
-        return -1;
+    if (o->output_path && cc_temp_check_writable("output", o->output_path, err) != 0) return -1;
+    if (o->summary_path && cc_temp_check_writable("summary", o->summary_path, err) != 0) return -1;
     if (o->checkpoint_every > 0) {
         if (o->threads > 1 && o->samples > 1)
-            return cc_error_set(err, "--checkpoint-every runs one sample at a time; drop "
-                                     "--threads %d (or give --threads 1)",
+            return cc_error_set(err,
+                                "--checkpoint-every runs one sample at a time; drop "
+                                "--threads %d (or give --threads 1)",
                                 o->threads);
         if (!o->checkpoint_path)
             return cc_error_set(err, "--checkpoint-every needs a checkpoint path");
-        if (cc_temp_check_writable("checkpoint", o->checkpoint_path, err) != 0)
-            return -1;
+        if (cc_temp_check_writable("checkpoint", o->checkpoint_path, err) != 0) return -1;
     }
     return 0;
 }
@@ -143,8 +135,7 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
         return cc_checkpoint_run(m, o, &co, result, err);
     }
     cc_sample_summary *samples = calloc((size_t)o->samples, sizeof *samples);
-    if (!samples)
-        return cc_error_set(err, "out of memory for %ld sample summaries", o->samples);
+    if (!samples) return cc_error_set(err, "out of memory for %ld sample summaries", o->samples);
     cc_h5 *h5 = NULL;
     if (o->output_path && !(h5 = cc_h5_create(o->output_path, m, o->seed, err))) {
         free(samples);
@@ -152,8 +143,7 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
     }
     cc_job *jobs = calloc((size_t)o->samples, sizeof *jobs);
     if (!jobs) {
-        if (h5)
-            cc_h5_abort(h5);
+        if (h5) cc_h5_abort(h5);
         free(samples);
         return cc_error_set(err, "out of memory for %ld samples", o->samples);
     }
@@ -179,8 +169,7 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
             cc_error_set(err, "writing '%s' failed, no output was left: %s", cc_h5_path(h5),
                          inner.message);
         }
-        if (h5)
-            cc_h5_abort(h5);
+        if (h5) cc_h5_abort(h5);
         free(samples);
         return -1;
     }
@@ -221,8 +210,7 @@ int cc_run_finish(const cc_model *m, const cc_run_options *o, cc_h5 *h5,
         } else {
             rc = cc_h5_commit(h5, err);
         }
-        if (rc != 0)
-            return -1;
+        if (rc != 0) return -1;
     }
     if (o->summary_path &&
         cc_summary_write_run(o->summary_path, m, o->seed, wall, samples, n, signal, err) != 0)

@@ -15,9 +15,9 @@ typedef struct cc_run_options {
     unsigned long long seed;
     long samples;
     int check_invariants;
-    int progress; /* draw a progress line on stderr */
-    int threads;  /* samples run in parallel on this many threads; <= 0: every core */
-    long checkpoint_every;       /* > 0: checkpoint every this many steps (checkpoint.h) */
+    int progress;          /* draw a progress line on stderr */
+    int threads;           /* samples run in parallel on this many threads; <= 0: every core */
+    long checkpoint_every; /* > 0: checkpoint every this many steps (checkpoint.h) */
     const char *checkpoint_path; /* the checkpoint file, with checkpoint_every */
     const char *const *sets;     /* the --set options (stored in the checkpoint) */
     size_t n_sets;
@@ -42,9 +42,9 @@ typedef struct cc_run_result {
  * Steps done are added to prog (may be NULL). Returns 0 with the summary,
  * CC_RUN_INTERRUPTED with the summary of the steps done when a signal
  * stopped it at a step boundary, or -1 with a message naming the sample. */
-int cc_run_sample(const cc_model *model, unsigned long long seed, long sample,
-                  int check_invariants, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
-                  cc_sample_summary *summary, cc_error *err);
+int cc_run_sample(const cc_model *model, unsigned long long seed, long sample, int check_invariants,
+                  cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog, cc_sample_summary *summary,
+                  cc_error *err);
 
 /* Check, before anything runs, that the output, summary and checkpoint
  * paths of o can be written (temp_file.h) and that the options go together;

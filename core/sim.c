@@ -20,24 +20,21 @@ static void host_log(void *context, int level, const char *message)
 int cc_sim_reserve(cc_sim *sim)
 {
     size_t cap = sim->st.cap;
-    if (cap <= sim->scratch_cap)
-        return 0;
-    double **d[] = {&sim->speed, &sim->g,      &sim->rate,  &sim->old_L, &sim->new_L,
-                    &sim->new_x, &sim->sub_k, &sim->sub_F_d, &sim->pair_compression,
+    if (cap <= sim->scratch_cap) return 0;
+    double **d[] = {&sim->speed,    &sim->g,       &sim->rate,
+                    &sim->old_L,    &sim->new_L,   &sim->new_x,
+                    &sim->sub_k,    &sim->sub_F_d, &sim->pair_compression,
                     &sim->pair_rate};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
         double *q = realloc(*d[i], cap * sizeof(double));
-        if (!q)
-            return -1;
+        if (!q) return -1;
         *d[i] = q;
     }
     unsigned char *f = realloc(sim->at_floor, cap);
-    if (!f)
-        return -1;
+    if (!f) return -1;
     sim->at_floor = f;
     size_t *pc = realloc(sim->pair_cell, cap * sizeof *pc);
-    if (!pc)
-        return -1;
+    if (!pc) return -1;
     sim->pair_cell = pc;
     sim->scratch_cap = cap;
     return 0;
@@ -48,8 +45,7 @@ void cc_sim_event(cc_sim *sim, int kind, long cell, long other, double time)
     if (sim->n_events == sim->cap_events) {
         size_t cap = sim->cap_events ? 2 * sim->cap_events : 64;
         cc_event *e = realloc(sim->events, cap * sizeof *e);
-        if (!e)
-            return; /* an event lost to memory exhaustion; counts stay right */
+        if (!e) return; /* an event lost to memory exhaustion; counts stay right */
         sim->events = e;
         sim->cap_events = cap;
     }
@@ -63,15 +59,13 @@ int cc_sim_check_plugin_values(const cc_sim *sim, cc_kind kind, const char *what
 {
     for (size_t i = 0; i < n; i++) {
         double x = v[i];
-        if (isfinite(x) && (lo_open ? x > lo : x >= lo) && x <= hi)
-            continue;
+        if (isfinite(x) && (lo_open ? x > lo : x >= lo) && x <= hi) continue;
         char range[96], id[48] = "";
         if (isinf(hi))
             snprintf(range, sizeof range, "%s %g", lo_open ? ">" : ">=", lo);
         else
             snprintf(range, sizeof range, "in %s%g, %g]", lo_open ? "(" : "[", lo, hi);
-        if (ids)
-            snprintf(id, sizeof id, " (id %ld)", ids[i]);
+        if (ids) snprintf(id, sizeof id, " (id %ld)", ids[i]);
         const cc_mechanism *m = &sim->model->mechanism[kind];
         return cc_error_set(err,
                             "%s plugin '%s' (%s) returned %s = %g for %s %zu%s at step %ld; "
@@ -89,14 +83,12 @@ static int create_instances(cc_sim *sim, cc_error *err)
     for (int k = 0; k < CC_KIND_COUNT; k++) {
         const cc_mechanism *mech = &m->mechanism[k];
         const cc_plugin_descriptor *d = mech->descriptor;
-        if (!d)
-            return cc_error_set(err, "no %s plugin in the model", cc_kind_name((cc_kind)k));
+        if (!d) return cc_error_set(err, "no %s plugin in the model", cc_kind_name((cc_kind)k));
         sim->mech[k].descriptor = d;
         if (d->create) {
             cc_error perr = {{0}};
             void *inst = NULL;
-            if (d->create(mech->config, &m->params, &sim->host,
-                          &inst, &perr) != 0)
+            if (d->create(mech->config, &m->params, &sim->host, &inst, &perr) != 0)
                 return cc_error_set(err, "%s plugin '%s' (%s): create failed: %s",
                                     cc_kind_name((cc_kind)k), d->name, mech->path ? mech->path : "",
                                     perr.message[0] ? perr.message : "no reason given");
@@ -196,8 +188,8 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
     sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, st->k, st->F_d);
     if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "cell", st->id, st->k, st->n, 0,
                                    HUGE_VAL, 1, err) != 0 ||
-        cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id, st->F_d, st->n,
-                                   0, HUGE_VAL, 1, err) != 0) {
+        cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id, st->F_d, st->n, 0,
+                                   HUGE_VAL, 1, err) != 0) {
         cc_sim_free(sim);
         return NULL;
     }
@@ -229,15 +221,13 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
 
 void cc_sim_free(cc_sim *sim)
 {
-    if (!sim)
-        return;
+    if (!sim) return;
     for (int k = 0; k < CC_KIND_COUNT; k++)
         if (sim->mech[k].created && sim->mech[k].descriptor->destroy)
             sim->mech[k].descriptor->destroy(sim->mech[k].instance);
     cc_state_free(&sim->st);
     cc_eq_work_free(&sim->eq);
-    if (sim->rng)
-        gsl_rng_free(sim->rng);
+    if (sim->rng) gsl_rng_free(sim->rng);
     free(sim->speed);
     free(sim->g);
     free(sim->rate);
@@ -263,8 +253,7 @@ void cc_sim_free(cc_sim *sim)
 static int equilibrate(cc_sim *sim, const char *stage, cc_error *err)
 {
     cc_state *st = &sim->st;
-    if (cc_equilibrate(st, sim->P, &sim->eq, err) != 0)
-        return -1;
+    if (cc_equilibrate(st, sim->P, &sim->eq, err) != 0) return -1;
     size_t n = st->n;
     if (n && !(isfinite(st->x[0]) && isfinite(st->x[n - 1])))
         return cc_error_set(err,
@@ -277,12 +266,9 @@ static int equilibrate(cc_sim *sim, const char *stage, cc_error *err)
 /* Equilibrate after a stage that changed a force, then check. */
 static int settle(cc_sim *sim, int changed, const char *stage, cc_error *err)
 {
-    if (changed < 0)
-        return -1;
-    if (changed && equilibrate(sim, stage, err) != 0)
-        return -1;
-    if (sim->check_invariants)
-        return cc_check_invariants(sim, stage, err);
+    if (changed < 0) return -1;
+    if (changed && equilibrate(sim, stage, err) != 0) return -1;
+    if (sim->check_invariants) return cc_check_invariants(sim, stage, err);
     return 0;
 }
 
@@ -298,8 +284,7 @@ static int begin_step(cc_sim *sim, cc_error *err)
                          ev == CC_BOUNDARY_WALLS_RELEASED ? CC_EVENT_WALL_RELEASE
                                                           : CC_EVENT_RING_CLOSURE,
                          -1, -1, sim->time);
-            if (settle(sim, 1, "boundary event", err) != 0)
-                return -1;
+            if (settle(sim, 1, "boundary event", err) != 0) return -1;
         }
     }
     if (sim->plan.substrate_dynamic) {
@@ -307,8 +292,8 @@ static int begin_step(cc_sim *sim, cc_error *err)
                                  sim->sub_F_d);
         if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "cell", st->id, sim->sub_k,
                                        st->n, 0, HUGE_VAL, 1, err) != 0 ||
-            cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id,
-                                       sim->sub_F_d, st->n, 0, HUGE_VAL, 1, err) != 0)
+            cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id, sim->sub_F_d,
+                                       st->n, 0, HUGE_VAL, 1, err) != 0)
             return -1;
         int stiffness_changed = 0;
         for (size_t j = 0; j < st->n; j++) {
@@ -316,8 +301,7 @@ static int begin_step(cc_sim *sim, cc_error *err)
             st->k[j] = sim->sub_k[j];
             st->F_d[j] = sim->sub_F_d[j];
         }
-        if (settle(sim, stiffness_changed, "substrate refresh", err) != 0)
-            return -1;
+        if (settle(sim, stiffness_changed, "substrate refresh", err) != 0) return -1;
     }
     return 0;
 }
@@ -325,26 +309,18 @@ static int begin_step(cc_sim *sim, cc_error *err)
 int cc_sim_step(cc_sim *sim, cc_error *err)
 {
     sim->n_events = 0;
-    if (begin_step(sim, err) != 0)
-        return -1;
-    if (settle(sim, cc_stage_contract(sim, err), "contract and protrude", err) != 0)
-        return -1;
-    if (settle(sim, cc_stage_detach(sim), "detach", err) != 0)
-        return -1;
+    if (begin_step(sim, err) != 0) return -1;
+    if (settle(sim, cc_stage_contract(sim, err), "contract and protrude", err) != 0) return -1;
+    if (settle(sim, cc_stage_detach(sim), "detach", err) != 0) return -1;
     cc_stage_attach(sim);
-    if (sim->check_invariants && cc_check_invariants(sim, "attach", err) != 0)
-        return -1;
+    if (sim->check_invariants && cc_check_invariants(sim, "attach", err) != 0) return -1;
     if (sim->plan.cil_stage) {
         int flipped = cc_stage_cil(sim, err);
-        if (flipped < 0)
-            return -1;
-        if (flipped)
-            cc_update_derived(&sim->st, sim->P); /* T and F_h are measured along p */
-        if (settle(sim, 0, "cil", err) != 0)
-            return -1;
+        if (flipped < 0) return -1;
+        if (flipped) cc_update_derived(&sim->st, sim->P); /* T and F_h are measured along p */
+        if (settle(sim, 0, "cil", err) != 0) return -1;
     }
-    if (sim->plan.division_stage &&
-        settle(sim, cc_stage_divide(sim, err), "divide", err) != 0)
+    if (sim->plan.division_stage && settle(sim, cc_stage_divide(sim, err), "divide", err) != 0)
         return -1;
     sim->step++;
     sim->time = (double)sim->step * sim->dt;

@@ -89,8 +89,7 @@ void cc_sim_summary(const cc_sim *sim, cc_sample_summary *summary);
 static inline double cc_probability(cc_probability_form form, double rate, double dt)
 {
     double q = rate * dt;
-    if (form == CC_PROBABILITY_LINEAR)
-        return q < 1 ? q : 1;
+    if (form == CC_PROBABILITY_LINEAR) return q < 1 ? q : 1;
     return -__builtin_expm1(-q);
 }
 

@@ -52,8 +52,7 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
     double *back = sim->back_ratios;
     size_t m = 0;
     for (size_t i = 0; i < A; i++)
-        if (r[i] <= 0)
-            back[m++] = r[i];
+        if (r[i] <= 0) back[m++] = r[i];
     qsort(back, m, sizeof *back, compare_double);
     back[m] = 0.0; /* the midpoint closes the last interval */
     double span = back[m] - back[0];
@@ -62,29 +61,24 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
     for (size_t i = 0; i < A; i++) {
         if (att[i] || !(r[i] > 0) || r[i] == 1.0)
             continue; /* attached, back half, or the front-end adhesion */
-        if (!(cc_rng_uniform(stream) < P))
-            continue;
+        if (!(cc_rng_uniform(stream) < P)) continue;
         double u = cc_rng_uniform(stream) * span, acc = 0;
         size_t q = 0;
         for (; q + 1 < m + 1; q++) {
             double l = back[q + 1] - back[q];
-            if (u < acc + l)
-                break;
+            if (u < acc + l) break;
             acc += l;
         }
-        if (q >= m)
-            q = m - 1;
+        if (q >= m) q = m - 1;
         double l = back[q + 1] - back[q];
         r[i] = cc_truncnorm(sim->rng, back[q] + 0.5 * l, l / 8.0, -1.0, 1.0);
         moved = 1;
     }
-    if (!moved)
-        return 0;
+    if (!moved) return 0;
     size_t n_back = 0;
     for (size_t i = 0; i < A; i++)
         n_back += r[i] <= 0;
-    if (n_back <= A - n_back)
-        return 0;
+    if (n_back <= A - n_back) return 0;
     flip_cell(sim, j); /* front and back swap */
     return 1;
 }
@@ -95,8 +89,7 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
 static size_t flip_one(cc_sim *sim, size_t left, size_t right, double rate)
 {
     cc_rng *stream = cc_rng_of(sim->rng);
-    if (!(cc_rng_uniform(stream) < cc_probability(sim->form, rate, sim->dt)))
-        return SIZE_MAX;
+    if (!(cc_rng_uniform(stream) < cc_probability(sim->form, rate, sim->dt))) return SIZE_MAX;
     size_t j = cc_rng_uniform(stream) < 0.5 ? left : right;
     flip_cell(sim, j);
     return j;
@@ -112,13 +105,11 @@ int cc_stage_cil(cc_sim *sim, cc_error *err)
             sim->pair_compression[pairs++] = -st->spring[j];
         }
     }
-    if (cc_ring_closed(st) && n >= 2 && st->p[n - 1] > 0 && st->p[0] < 0 &&
-        st->spring[n - 1] < 0) {
+    if (cc_ring_closed(st) && n >= 2 && st->p[n - 1] > 0 && st->p[0] < 0 && st->spring[n - 1] < 0) {
         sim->pair_cell[pairs] = n - 1;
         sim->pair_compression[pairs++] = -st->spring[n - 1];
     }
-    if (pairs == 0)
-        return 0;
+    if (pairs == 0) return 0;
     sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, pairs, sim->pair_compression,
                               sim->pair_rate);
     if (cc_sim_check_plugin_values(sim, CC_KIND_CIL, "relocation rate", "head-to-head pair", NULL,
@@ -138,8 +129,7 @@ int cc_stage_cil(cc_sim *sim, cc_error *err)
                 flipped = 1;
                 sim->totals.flips++;
                 double t_end = sim->time + sim->dt;
-                if (isnan(sim->totals.first_flip_time))
-                    sim->totals.first_flip_time = t_end;
+                if (isnan(sim->totals.first_flip_time)) sim->totals.first_flip_time = t_end;
                 cc_sim_event(sim, CC_EVENT_FLIP, st->id[j], st->p[j], t_end);
             }
         }

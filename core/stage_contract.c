@@ -15,8 +15,7 @@ static double rear_ratio(const cc_state *st, size_t j)
     const unsigned char *att = st->att + j * st->A;
     double rear = 2.0;
     for (size_t i = 0; i < st->A; i++)
-        if (att[i] && r[i] < rear)
-            rear = r[i];
+        if (att[i] && r[i] < rear) rear = r[i];
     return rear;
 }
 
@@ -42,10 +41,8 @@ static double protrusion_front(const cc_sim *sim, size_t j, double target)
     /* Into a wall only as deep as F_hs / k_w, where the wall head-stops it. */
     const cc_boundary_state *b = &st->boundary;
     double depth = sim->P->F_hs / b->wall_stiffness;
-    if (p > 0 && j == st->n - 1 && b->wall_right)
-        front = fmin(front, b->wall_right_x + depth);
-    if (p < 0 && j == 0 && b->wall_left)
-        front = fmax(front, b->wall_left_x - depth);
+    if (p > 0 && j == st->n - 1 && b->wall_right) front = fmin(front, b->wall_right_x + depth);
+    if (p < 0 && j == 0 && b->wall_left) front = fmax(front, b->wall_left_x - depth);
     return front;
 }
 
@@ -83,15 +80,13 @@ int cc_stage_contract(cc_sim *sim, cc_error *err)
             sim->at_floor[j] = 1;
         }
         sim->new_L[j] = L;
-        if (L != st->L[j])
-            changed = 1;
+        if (L != st->L[j]) changed = 1;
     }
 
     /* Protrusion: back end to the rear-most attached adhesion, front 2 L0
      * ahead, within the limits. Marks protruding cells with at_floor = 2. */
     for (size_t j = 0; j < n; j++) {
-        if (!sim->at_floor[j])
-            continue;
+        if (!sim->at_floor[j]) continue;
         int p = st->p[j];
         double back = st->x[j] + p * rear_ratio(st, j) * sim->new_L[j];
         double front = protrusion_front(sim, j, back + p * 2.0 * P->L0);
@@ -104,8 +99,7 @@ int cc_stage_contract(cc_sim *sim, cc_error *err)
     }
     for (size_t j = 0; j < n; j++) {
         st->L[j] = sim->new_L[j];
-        if (sim->at_floor[j] != 2)
-            continue;
+        if (sim->at_floor[j] != 2) continue;
         st->x[j] = sim->new_x[j];
         cc_place_adhesions(sim, j); /* a new contraction cycle */
         double t_end = sim->time + dt;

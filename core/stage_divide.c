@@ -32,22 +32,18 @@ static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
     double x, L;
     if (has && !open_seam) {
         double gap = side * (facing - parent_end);
-        if (gap < 2.0 * floor_L)
-            return 0;
+        if (gap < 2.0 * floor_L) return 0;
         x = 0.5 * (parent_end + facing);
         L = fmin(P->L0, 0.5 * gap);
     } else {
         L = P->L0;
         x = parent_end + side * (P->l0 + L);
         double outer = x + side * L;
-        if (open_seam && side * (outer - facing) > 0)
-            return 0;
+        if (open_seam && side * (outer - facing) > 0) return 0;
     }
     double outer = x + side * L;
-    if (side > 0 && q == st->n - 1 && b->wall_right && outer > b->wall_right_x)
-        return 0;
-    if (side < 0 && q == 0 && b->wall_left && outer < b->wall_left_x)
-        return 0;
+    if (side > 0 && q == st->n - 1 && b->wall_right && outer > b->wall_right_x) return 0;
+    if (side < 0 && q == 0 && b->wall_left && outer < b->wall_left_x) return 0;
 
     /* Where the daughter goes in the order: after the parent on the right
      * (at the end for the seam gap of a closed ring), before it on the left
@@ -59,8 +55,7 @@ static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
         at = (has && across) ? 0 : q;
     size_t parent = q;
     cc_state_insert_gap(st, at);
-    if (at <= parent)
-        parent++;
+    if (at <= parent) parent++;
     st->x[at] = x;
     st->L[at] = L;
     st->p[at] = st->p[parent];
@@ -69,8 +64,8 @@ static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
     st->k[at] = st->k[parent];
     st->F_d[at] = st->F_d[parent];
     if (sim->plan.substrate_dynamic) /* the daughter's own midpoint */
-        sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, 1, &st->x[at],
-                                 &st->k[at], &st->F_d[at]);
+        sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, 1, &st->x[at], &st->k[at],
+                                 &st->F_d[at]);
     if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "daughter", st->id + at, &st->k[at],
                                    1, 0, HUGE_VAL, 1, err) != 0 ||
         cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "daughter", st->id + at,
@@ -103,8 +98,7 @@ int cc_stage_divide(cc_sim *sim, cc_error *err)
             sim->pair_cell[deciding++] = (size_t)st->id[j];
         }
     }
-    if (deciding == 0)
-        return 0;
+    if (deciding == 0) return 0;
     int changed = 0;
     size_t search = 0;
     for (size_t d = 0; d < deciding; d++) {
@@ -113,12 +107,10 @@ int cc_stage_divide(cc_sim *sim, cc_error *err)
             return cc_error_set(err, "division: out of memory at %zu cells", st->n + 1);
         while (search < st->n && st->id[search] != id)
             search++;
-        if (search == st->n)
-            continue;
+        if (search == st->n) continue;
         int side = cc_rng_uniform(stream) < 0.5 ? -1 : 1;
         int placed = divide_one(sim, search, side, err);
-        if (placed < 0)
-            return -1;
+        if (placed < 0) return -1;
         if (placed) {
             changed = 1;
             if (side < 0) /* the daughter went in before the parent */

@@ -7,16 +7,14 @@
 
 int cc_state_reserve(cc_state *st, size_t n)
 {
-    if (n <= st->cap)
-        return 0;
+    if (n <= st->cap) return 0;
     size_t cap = st->cap ? st->cap : 4;
     while (cap < n)
         cap *= 2;
 #define GROW(type, name)                                                                           \
     {                                                                                              \
         type *q = realloc(st->name, cap * sizeof(type));                                           \
-        if (!q)                                                                                    \
-            return -1;                                                                             \
+        if (!q) return -1;                                                                         \
         st->name = q;                                                                              \
     }
     CC_STATE_CELL_ARRAYS(GROW)
@@ -24,8 +22,7 @@ int cc_state_reserve(cc_state *st, size_t n)
 #define GROW_ADHESIONS(type, name)                                                                 \
     {                                                                                              \
         type *q = realloc(st->name, cap * st->A * sizeof(type));                                   \
-        if (!q)                                                                                    \
-            return -1;                                                                             \
+        if (!q) return -1;                                                                         \
         st->name = q;                                                                              \
     }
     CC_STATE_ADHESION_ARRAYS(GROW_ADHESIONS)

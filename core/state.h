@@ -26,7 +26,7 @@ typedef struct cc_state {
     double *head_force; /* F_h,j (Eq 6) */
     double *traction;   /* sum of adhesion forces */
     int *attached;      /* attached adhesion count */
-    double *spring;     /* tension of spring j (cell j to j+1); index n-1: the ring's closing spring */
+    double *spring; /* tension of spring j (cell j to j+1); index n-1: the ring's closing spring */
 
     double *last_protrusion; /* time of the cell's last protrusion, NAN before its first */
 
@@ -36,10 +36,10 @@ typedef struct cc_state {
      * relative to the cell's reference place sum_ref (its midpoint when the
      * sums were last rebuilt), which keeps them exact to rounding however
      * far the cluster travels. */
-    double *sum_ref;            /* reference place of the anchor sums, µm */
-    double *sum_s, *sum_r;      /* attached: sum of (s - sum_ref), sum of r */
-    double *front_s, *front_r;  /* the same over attached adhesions with r > 0 */
-    int *front_n;               /* attached adhesions with r > 0 */
+    double *sum_ref;           /* reference place of the anchor sums, µm */
+    double *sum_s, *sum_r;     /* attached: sum of (s - sum_ref), sum of r */
+    double *front_s, *front_r; /* the same over attached adhesions with r > 0 */
+    int *front_n;              /* attached adhesions with r > 0 */
 
     /* per adhesion, n*A used */
     double *r;          /* ratio towards the front, [-1, 1] */
@@ -92,17 +92,25 @@ int cc_state_reserve(cc_state *st, size_t n);
 void cc_state_insert_gap(cc_state *st, size_t j);
 
 /* Left and right ends. */
-static inline double cc_left_end(const cc_state *st, size_t j) { return st->x[j] - st->L[j]; }
-static inline double cc_right_end(const cc_state *st, size_t j) { return st->x[j] + st->L[j]; }
+static inline double cc_left_end(const cc_state *st, size_t j)
+{
+    return st->x[j] - st->L[j];
+}
+static inline double cc_right_end(const cc_state *st, size_t j)
+{
+    return st->x[j] + st->L[j];
+}
 
 /* Whether the ring's closing spring exists (N-1 joined to 0). */
-static inline int cc_ring_closed(const cc_state *st) { return st->boundary.ring_closed; }
+static inline int cc_ring_closed(const cc_state *st)
+{
+    return st->boundary.ring_closed;
+}
 
 /* Number of springs: n-1 open, n on a closed ring (n >= 2), 1 for a closed ring of one cell. */
 static inline size_t cc_spring_count(const cc_state *st)
 {
-    if (st->n == 0)
-        return 0;
+    if (st->n == 0) return 0;
     return cc_ring_closed(st) ? st->n : st->n - 1;
 }
 
@@ -136,8 +144,6 @@ static inline void cc_sums_change(cc_state *st, size_t j, size_t a, int sign)
 /* A read-only view for plugins. */
 cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt);
 
-
-
 /* The neighbour of cell j on `side` (+1 right, -1 left) and the end of it
  * that faces j, in j's coordinates: the next cell, or across the ring's seam
  * once the circumference is known (closed, or given). Returns 0 when there is
@@ -155,8 +161,7 @@ static inline int cc_neighbour(const cc_state *st, size_t j, int side, size_t *n
             *facing = cc_left_end(st, j + 1);
             return 1;
         }
-        if (!seam)
-            return 0;
+        if (!seam) return 0;
         *nb = 0;
         *facing = cc_left_end(st, 0) + C;
     } else {
@@ -165,8 +170,7 @@ static inline int cc_neighbour(const cc_state *st, size_t j, int side, size_t *n
             *facing = cc_right_end(st, j - 1);
             return 1;
         }
-        if (!seam)
-            return 0;
+        if (!seam) return 0;
         *nb = n - 1;
         *facing = cc_right_end(st, n - 1) - C;
     }

@@ -230,9 +230,8 @@ static void write_counts(cc_json *j, const long *count)
 }
 
 int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_seconds,
-                           const char *const *keys, size_t n_keys,
-                           const cc_summary_point *points, size_t n_points, long shard_index,
-                           long shard_count, cc_error *err)
+                           const char *const *keys, size_t n_keys, const cc_summary_point *points,
+                           size_t n_points, long shard_index, long shard_count, cc_error *err)
 {
     if (!path || !base || (n_points > 0 && !points))
         return cc_error_set(err, "summary: missing path, model or points");

@@ -21,10 +21,10 @@ int cc_summary_write_run(const char *path, const cc_model *model, unsigned long 
 /* One point of a sweep as the summary sees it. */
 typedef struct cc_summary_point {
     long point;
-    const char *const *values;         /* n_keys YAML texts, one per swept key */
+    const char *const *values; /* n_keys YAML texts, one per swept key */
     unsigned long long seed;
-    long samples_total;                /* samples the point has in all (all shards) */
-    const cc_sample_summary *samples;  /* the samples written here, in order */
+    long samples_total;               /* samples the point has in all (all shards) */
+    const cc_sample_summary *samples; /* the samples written here, in order */
     size_t n_samples;
 } cc_summary_point;
 
@@ -32,8 +32,7 @@ typedef struct cc_summary_point {
  * and per point the mean, standard error and count of each statistic.
  * shard_count 0: not a shard. wall_seconds NAN writes null. */
 int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_seconds,
-                           const char *const *keys, size_t n_keys,
-                           const cc_summary_point *points, size_t n_points, long shard_index,
-                           long shard_count, cc_error *err);
+                           const char *const *keys, size_t n_keys, const cc_summary_point *points,
+                           size_t n_points, long shard_index, long shard_count, cc_error *err);
 
 #endif

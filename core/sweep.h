@@ -1,6 +1,6 @@
-/* The sweep: block of a model file (README "Ensembles, sweeps, shards and MPI"): lists of values for
- * dotted keys, combined as a Cartesian product, optionally with groups of
- * lists of equal length that advance together (zip):
+/* The sweep: block of a model file (README "Ensembles, sweeps, shards and MPI"): lists of values
+ * for dotted keys, combined as a Cartesian product, optionally with groups of lists of equal length
+ * that advance together (zip):
  *
  *     sweep:
  *       product:

@@ -74,7 +74,8 @@ int cc_temp_check_writable(const char *what, const char *path, cc_error *err)
     } else {
         int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
         if (fd < 0) {
-            rc = cc_error_set(err, "cannot write the %s '%s': cannot create a file in folder '%s': %s",
+            rc = cc_error_set(err,
+                              "cannot write the %s '%s': cannot create a file in folder '%s': %s",
                               what, path, dir, strerror(errno));
         } else {
             close(fd);

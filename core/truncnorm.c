@@ -8,19 +8,20 @@
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
 
-static double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+static double clamp(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
 
 double cc_truncnorm(gsl_rng *rng, double mu, double sigma, double lo, double hi)
 {
-    if (!(sigma > 0))
-        return clamp(mu, lo, hi);
+    if (!(sigma > 0)) return clamp(mu, lo, hi);
     double alpha = (lo - mu) / sigma, beta = (hi - mu) / sigma;
     double mass = gsl_cdf_ugaussian_P(beta) - gsl_cdf_ugaussian_P(alpha);
     if (mass > 0.25) {
         for (;;) {
             double v = mu + gsl_ran_gaussian_ziggurat(rng, sigma);
-            if (v >= lo && v <= hi)
-                return v;
+            if (v >= lo && v <= hi) return v;
         }
     }
     /* Inversion; use the tail nearer the interval for accuracy. */

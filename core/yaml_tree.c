@@ -13,8 +13,7 @@
 cc_ynode *cc_ynode_new(cc_ynode_type type, const char *origin, long line, long col)
 {
     cc_ynode *n = calloc(1, sizeof *n);
-    if (!n)
-        return NULL;
+    if (!n) return NULL;
     n->type = type;
     n->origin = origin;
     n->line = line;
@@ -22,12 +21,10 @@ cc_ynode *cc_ynode_new(cc_ynode_type type, const char *origin, long line, long c
     return n;
 }
 
-cc_ynode *cc_ynode_new_scalar(const char *value, int plain, const char *origin, long line,
-                              long col)
+cc_ynode *cc_ynode_new_scalar(const char *value, int plain, const char *origin, long line, long col)
 {
     cc_ynode *n = cc_ynode_new(CC_YNODE_SCALAR, origin, line, col);
-    if (!n)
-        return NULL;
+    if (!n) return NULL;
     size_t len = strlen(value) + 1;
     n->value = malloc(len);
     if (!n->value) {
@@ -44,31 +41,26 @@ int cc_ynode_append(cc_ynode *node, cc_ynode *key, cc_ynode *item)
     if (node->n == node->cap) {
         size_t cap = node->cap ? 2 * node->cap : 4;
         cc_ynode **items = realloc(node->items, cap * sizeof *items);
-        if (!items)
-            return -1;
+        if (!items) return -1;
         node->items = items;
         if (node->type == CC_YNODE_MAP) {
             cc_ynode **keys = realloc(node->keys, cap * sizeof *keys);
-            if (!keys)
-                return -1;
+            if (!keys) return -1;
             node->keys = keys;
         }
         node->cap = cap;
     }
-    if (node->type == CC_YNODE_MAP)
-        node->keys[node->n] = key;
+    if (node->type == CC_YNODE_MAP) node->keys[node->n] = key;
     node->items[node->n++] = item;
     return 0;
 }
 
 cc_ynode *cc_ynode_get(const cc_ynode *map, const char *key, size_t *index)
 {
-    if (!map || map->type != CC_YNODE_MAP)
-        return NULL;
+    if (!map || map->type != CC_YNODE_MAP) return NULL;
     for (size_t i = 0; i < map->n; i++)
         if (strcmp(map->keys[i]->value, key) == 0) {
-            if (index)
-                *index = i;
+            if (index) *index = i;
             return map->items[i];
         }
     return NULL;
@@ -76,8 +68,7 @@ cc_ynode *cc_ynode_get(const cc_ynode *map, const char *key, size_t *index)
 
 void cc_ynode_remove(cc_ynode *node, size_t i)
 {
-    if (i >= node->n)
-        return;
+    if (i >= node->n) return;
     if (node->type == CC_YNODE_MAP) {
         cc_ynode_free(node->keys[i]);
         memmove(node->keys + i, node->keys + i + 1, (node->n - i - 1) * sizeof *node->keys);
@@ -89,11 +80,9 @@ void cc_ynode_remove(cc_ynode *node, size_t i)
 
 void cc_ynode_free(cc_ynode *node)
 {
-    if (!node)
-        return;
+    if (!node) return;
     for (size_t i = 0; i < node->n; i++) {
-        if (node->keys)
-            cc_ynode_free(node->keys[i]);
+        if (node->keys) cc_ynode_free(node->keys[i]);
         cc_ynode_free(node->items[i]);
     }
     free(node->keys);
@@ -104,29 +93,21 @@ void cc_ynode_free(cc_ynode *node)
 
 int cc_ynode_is_null(const cc_ynode *node)
 {
-    if (!node || node->type != CC_YNODE_SCALAR || !node->plain)
-        return 0;
+    if (!node || node->type != CC_YNODE_SCALAR || !node->plain) return 0;
     const char *v = node->value;
-    return !*v || !strcmp(v, "~") || !strcmp(v, "null") || !strcmp(v, "Null") ||
-           !strcmp(v, "NULL");
+    return !*v || !strcmp(v, "~") || !strcmp(v, "null") || !strcmp(v, "Null") || !strcmp(v, "NULL");
 }
 
 const char *cc_ynode_describe(const cc_ynode *node)
 {
-    if (!node)
-        return "nothing";
-    if (node->type == CC_YNODE_MAP)
-        return "a mapping";
-    if (node->type == CC_YNODE_SEQ)
-        return "a sequence";
-    if (cc_ynode_is_null(node))
-        return "null";
+    if (!node) return "nothing";
+    if (node->type == CC_YNODE_MAP) return "a mapping";
+    if (node->type == CC_YNODE_SEQ) return "a sequence";
+    if (cc_ynode_is_null(node)) return "null";
     double v;
     int b, is_int;
-    if (node->plain && cc_yaml_number(node->value, &v, &is_int))
-        return "a number";
-    if (node->plain && cc_yaml_bool(node->value, &b))
-        return "a boolean";
+    if (node->plain && cc_yaml_number(node->value, &v, &is_int)) return "a number";
+    if (node->plain && cc_yaml_bool(node->value, &b)) return "a boolean";
     return "a string";
 }
 
@@ -134,11 +115,9 @@ const char *cc_ynode_describe(const cc_ynode *node)
 
 static int all_digits(const char *s, const char *set)
 {
-    if (!*s)
-        return 0;
+    if (!*s) return 0;
     for (; *s; s++)
-        if (!strchr(set, *s))
-            return 0;
+        if (!strchr(set, *s)) return 0;
     return 1;
 }
 
@@ -161,8 +140,7 @@ int cc_yaml_number(const char *text, double *value, int *is_integer)
     }
     if ((s[0] == '0' && (s[1] == 'x' || s[1] == 'o')) && s == text) {
         int hex = s[1] == 'x';
-        if (!all_digits(s + 2, hex ? "0123456789abcdefABCDEF" : "01234567"))
-            return 0;
+        if (!all_digits(s + 2, hex ? "0123456789abcdefABCDEF" : "01234567")) return 0;
         errno = 0;
         unsigned long long u = strtoull(s + 2, NULL, hex ? 16 : 8);
         *value = errno == ERANGE ? HUGE_VAL : (double)u;
@@ -181,20 +159,16 @@ int cc_yaml_number(const char *text, double *value, int *is_integer)
         else
             break;
     }
-    if (!digits)
-        return 0;
+    if (!digits) return 0;
     if (*p == 'e' || *p == 'E') {
         exponent = 1;
         p++;
-        if (*p == '+' || *p == '-')
-            p++;
-        if (!(*p >= '0' && *p <= '9'))
-            return 0;
+        if (*p == '+' || *p == '-') p++;
+        if (!(*p >= '0' && *p <= '9')) return 0;
         while (*p >= '0' && *p <= '9')
             p++;
     }
-    if (*p)
-        return 0;
+    if (*p) return 0;
     *value = strtod(text, NULL); /* ERANGE gives +-HUGE_VAL: reported as not finite */
     *is_integer = !dot && !exponent;
     return 1;
@@ -202,8 +176,10 @@ int cc_yaml_number(const char *text, double *value, int *is_integer)
 
 int cc_yaml_bool(const char *text, int *value)
 {
-    static const char *const yes[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
-    static const char *const no[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
+    static const char *const yes[] = {"true", "True", "TRUE", "yes", "Yes",
+                                      "YES",  "on",   "On",   "ON"};
+    static const char *const no[] = {"false", "False", "FALSE", "no", "No",
+                                     "NO",    "off",   "Off",   "OFF"};
     for (size_t i = 0; i < sizeof yes / sizeof yes[0]; i++) {
         if (!strcmp(text, yes[i])) {
             *value = 1;
@@ -230,7 +206,10 @@ typedef struct parse_ctx {
     int reported; /* anything was reported */
 } parse_ctx;
 
-static long mark_line(const yaml_mark_t *m) { return (long)m->line + 1; }
+static long mark_line(const yaml_mark_t *m)
+{
+    return (long)m->line + 1;
+}
 
 static long mark_col(const parse_ctx *c, const yaml_mark_t *m)
 {
@@ -250,8 +229,7 @@ static void error_pos(const parse_ctx *c, const yaml_mark_t *m, long *line, long
             last_start = i + 1;
         }
     yaml_mark_t end = {.index = c->len, .line = newlines, .column = c->len - last_start};
-    if (m->line > newlines)
-        m = &end;
+    if (m->line > newlines) m = &end;
     *line = mark_line(m);
     *col = mark_col(c, m);
 }
@@ -281,8 +259,7 @@ static void syntax_error(parse_ctx *c)
 /* Next event into *e; 0 on success. */
 static int next_event(parse_ctx *c, yaml_event_t *e)
 {
-    if (c->failed)
-        return -1;
+    if (c->failed) return -1;
     if (!yaml_parser_parse(&c->parser, e)) {
         syntax_error(c);
         return -1;
@@ -298,18 +275,15 @@ static cc_ynode *parse_collection(parse_ctx *c, cc_ynode *node, int depth)
     int is_map = node->type == CC_YNODE_MAP;
     for (;;) {
         yaml_event_t e;
-        if (next_event(c, &e) != 0)
-            return node;
+        if (next_event(c, &e) != 0) return node;
         if (e.type == YAML_MAPPING_END_EVENT || e.type == YAML_SEQUENCE_END_EVENT) {
             yaml_event_delete(&e);
             return node;
         }
         cc_ynode *first = parse_node(c, &e, depth + 1);
-        if (!first)
-            return node;
+        if (!first) return node;
         if (!is_map) {
-            if (cc_ynode_append(node, NULL, first) != 0)
-                cc_ynode_free(first);
+            if (cc_ynode_append(node, NULL, first) != 0) cc_ynode_free(first);
             continue;
         }
         yaml_event_t ve;
@@ -377,8 +351,7 @@ static cc_ynode *parse_node(parse_ctx *c, yaml_event_t *e, int depth)
         node = cc_ynode_new(e->type == YAML_MAPPING_START_EVENT ? CC_YNODE_MAP : CC_YNODE_SEQ,
                             c->origin, line, col);
         yaml_event_delete(e);
-        if (!node)
-            return NULL;
+        if (!node) return NULL;
         return parse_collection(c, node, depth);
     default:
         break;
@@ -400,8 +373,7 @@ int cc_yaml_parse(const char *text, size_t len, const char *origin, long col_off
     int documents = 0;
     for (;;) {
         yaml_event_t e;
-        if (next_event(&c, &e) != 0)
-            break;
+        if (next_event(&c, &e) != 0) break;
         yaml_event_type_t type = e.type;
         if (type == YAML_STREAM_END_EVENT) {
             yaml_event_delete(&e);
@@ -431,14 +403,12 @@ int cc_yaml_parse(const char *text, size_t len, const char *origin, long col_off
 
 cc_ynode *cc_ynode_clone(const cc_ynode *node)
 {
-    if (!node)
-        return NULL;
+    if (!node) return NULL;
     cc_ynode *c = node->type == CC_YNODE_SCALAR
                       ? cc_ynode_new_scalar(node->value ? node->value : "", node->plain,
                                             node->origin, node->line, node->col)
                       : cc_ynode_new(node->type, node->origin, node->line, node->col);
-    if (!c)
-        return NULL;
+    if (!c) return NULL;
     for (size_t i = 0; i < node->n; i++) {
         cc_ynode *k = node->keys ? cc_ynode_clone(node->keys[i]) : NULL;
         cc_ynode *v = cc_ynode_clone(node->items[i]);
@@ -455,10 +425,8 @@ cc_ynode *cc_ynode_clone(const cc_ynode *node)
 static void flow_put(char *buf, size_t size, size_t *len, const char *s)
 {
     size_t n = strlen(s);
-    if (*len + 1 >= size)
-        return;
-    if (n > size - 1 - *len)
-        n = size - 1 - *len;
+    if (*len + 1 >= size) return;
+    if (n > size - 1 - *len) n = size - 1 - *len;
     memcpy(buf + *len, s, n);
     *len += n;
     buf[*len] = '\0';
@@ -491,8 +459,7 @@ static void flow_node(const cc_ynode *n, char *buf, size_t size, size_t *len)
     int map = n->type == CC_YNODE_MAP;
     flow_put(buf, size, len, map ? "{" : "[");
     for (size_t i = 0; i < n->n; i++) {
-        if (i)
-            flow_put(buf, size, len, ", ");
+        if (i) flow_put(buf, size, len, ", ");
         if (map) {
             flow_scalar(n->keys[i], buf, size, len);
             flow_put(buf, size, len, ": ");
@@ -505,9 +472,7 @@ static void flow_node(const cc_ynode *n, char *buf, size_t size, size_t *len)
 void cc_ynode_flow(const cc_ynode *node, char *buf, size_t size)
 {
     size_t len = 0;
-    if (size == 0)
-        return;
+    if (size == 0) return;
     buf[0] = '\0';
-    if (node)
-        flow_node(node, buf, size, &len);
+    if (node) flow_node(node, buf, size, &len);
 }

@@ -169,7 +169,7 @@ START_TEST(test_protrusion_no_overlap)
     cc_state *st = &sim->st;
     put_cell(sim, 0, 0, 4.02, 1);
     put_cell(sim, 1, 10.5, 5, 1); /* left end at 5.5 */
-    cc_sums_refresh_all(st); /* adhesions edited by hand */
+    cc_sums_refresh_all(st);      /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     double back = -4, front = 5.5;
@@ -182,7 +182,7 @@ START_TEST(test_protrusion_no_overlap)
     /* mirrored: cell 1 with p = -1 protrudes leftwards up to cell 0's right end */
     put_cell(sim, 0, 0, 5, -1);
     put_cell(sim, 1, 10.5, 4.02, -1); /* back end at 10.5 + 4 = 14.5 */
-    cc_sums_refresh_all(st); /* adhesions edited by hand */
+    cc_sums_refresh_all(st);          /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     ck_assert_double_eq_tol(cc_left_end(st, 1), 5, TOL);
@@ -215,7 +215,7 @@ START_TEST(test_protrusion_shared_gap)
      * stage-start front. */
     put_cell(sim, 0, 0, 4.02, 1);
     put_cell(sim, 1, 10.5, 4.6, -1); /* front (left end) at 5.9 */
-    cc_sums_refresh_all(st); /* adhesions edited by hand */
+    cc_sums_refresh_all(st);         /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
     ck_assert_double_eq_tol(cc_right_end(st, 0), 5.9, TOL);
@@ -239,7 +239,7 @@ START_TEST(test_protrusion_blocked)
     detach_below(sim, 0, 0.5);
     double r_rear = rear_attached(st, 0);
     put_cell(sim, 1, 4.02 + 5, 5, 1); /* touching */
-    cc_sums_refresh_all(st); /* adhesions edited by hand */
+    cc_sums_refresh_all(st);          /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     double r[64], s[64];
     unsigned char att[64];
@@ -286,7 +286,7 @@ START_TEST(test_floor_and_waiting)
     put_cell(sim, 0, 0, 4.52, 1);  /* a cycle that started at 4.52 */
     put_cell(sim, 1, 13.52, 4, 1); /* spring at rest */
     for (size_t i = 0; i < A; i++)
-        st->att[A + i] = 0; /* cell 1: nothing attached */
+        st->att[A + i] = 0;  /* cell 1: nothing attached */
     cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     for (int step = 0; step < 10; step++) {

@@ -11,7 +11,6 @@
 #include "test_util.h"
 #include "truncnorm.h"
 
-
 /* Two states are bit-identical: every cell and adhesion array. */
 static int same_state(const cc_state *a, const cc_state *b)
 {

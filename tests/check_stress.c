@@ -567,13 +567,12 @@ START_TEST(test_wall_contact_sets)
     RUN("cluster50_random", 5, "run.seed=168", "params.L0=0.000138173", "params.l0=0.000329593",
         "params.T_s=0.000257069", "params.v_f=474.141", "params.r_contr=0.644663",
         "params.F_hs=0.00905538", "params.k_cc=1.54849e-05", "params.k=8.97184e-06",
-        "params.K=1.35504e+06", "params.F_d=2.9997", "params.T_div=0.00028255",
-        "params.N_back=7", "params.N_front=9", "params.K_prime=176248", "params.F_CIL=0.00316243",
-        "params.k_w=945298", "cells.count=11", "cells.spacing=0.00083443028",
-        "cells.polarity=split", "run.dt=0.116705", "run.detach_probability=exact",
-        "mechanisms.cil.plugin=relocate", "mechanisms.division.plugin=none",
-        "params.k_div=0.0147744", "mechanisms.boundary.plugin=walls",
-        "mechanisms.boundary.release_step=97");
+        "params.K=1.35504e+06", "params.F_d=2.9997", "params.T_div=0.00028255", "params.N_back=7",
+        "params.N_front=9", "params.K_prime=176248", "params.F_CIL=0.00316243", "params.k_w=945298",
+        "cells.count=11", "cells.spacing=0.00083443028", "cells.polarity=split", "run.dt=0.116705",
+        "run.detach_probability=exact", "mechanisms.cil.plugin=relocate",
+        "mechanisms.division.plugin=none", "params.k_div=0.0147744",
+        "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=97");
 }
 END_TEST
 

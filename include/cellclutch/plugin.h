@@ -40,7 +40,7 @@ typedef enum cc_param_type {
 } cc_param_type;
 
 /* Parameter flags. */
-#define CC_PARAM_OPTIONAL 0x1u      /* no default: unset reals are NAN, ints CC_PARAM_UNSET_INT */
+#define CC_PARAM_OPTIONAL      0x1u /* no default: unset reals are NAN, ints CC_PARAM_UNSET_INT */
 #define CC_PARAM_MIN_EXCLUSIVE 0x2u /* value must be > min rather than >= min */
 #define CC_PARAM_MAX_EXCLUSIVE 0x4u /* value must be < max rather than <= max */
 
@@ -70,8 +70,8 @@ typedef struct cc_plugin_descriptor {
      * the instance's life. Cross-field checks belong here: on failure return
      * non-zero with a message in err and leave *instance untouched. MAY be
      * NULL when the plugin keeps no state (the instance is then the config). */
-    int (*create)(const void *config, const cc_params *model, const cc_host *host,
-                  void **instance, cc_error *err);
+    int (*create)(const void *config, const cc_params *model, const cc_host *host, void **instance,
+                  cc_error *err);
     /* Free what create made. MAY be NULL. */
     void (*destroy)(void *instance);
     /* The kind's operation table (kinds.h), which starts with its own size. */
@@ -87,22 +87,21 @@ typedef const cc_plugin_descriptor *(*cc_plugin_entry_fn)(unsigned index);
  * into the host's static table (CC_PLUGIN_STATIC_ENTRY defined to a unique
  * name) it is an ordinary hidden function of that name. */
 #define CC_PLUGIN_CAT_(a, b) a##b
-#define CC_PLUGIN_CAT(a, b) CC_PLUGIN_CAT_(a, b)
+#define CC_PLUGIN_CAT(a, b)  CC_PLUGIN_CAT_(a, b)
 #ifdef CC_PLUGIN_STATIC_ENTRY
 #define CC_PLUGIN_ENTRY_DECL const cc_plugin_descriptor *CC_PLUGIN_STATIC_ENTRY(unsigned index)
 #else
 #define CC_PLUGIN_ENTRY_DECL                                                                       \
-    __attribute__((visibility("default"))) const cc_plugin_descriptor *cc_plugin_entry(           \
+    __attribute__((visibility("default"))) const cc_plugin_descriptor *cc_plugin_entry(            \
         unsigned index)
 #endif
 #define CC_PLUGIN_EXPORT(...)                                                                      \
     CC_PLUGIN_ENTRY_DECL;                                                                          \
     CC_PLUGIN_ENTRY_DECL                                                                           \
     {                                                                                              \
-        static const cc_plugin_descriptor *const cc_plugin_list_[] = {__VA_ARGS__};               \
-        return index < sizeof cc_plugin_list_ / sizeof cc_plugin_list_[0]                          \
-                   ? cc_plugin_list_[index]                                                        \
-                   : NULL;                                                                         \
+        static const cc_plugin_descriptor *const cc_plugin_list_[] = {__VA_ARGS__};                \
+        return index < sizeof cc_plugin_list_ / sizeof cc_plugin_list_[0] ? cc_plugin_list_[index] \
+                                                                          : NULL;                  \
     }
 
 #endif

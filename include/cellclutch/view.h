@@ -7,10 +7,10 @@
 #include <stddef.h>
 
 typedef struct cc_cells_view {
-    size_t n;             /* number of cells */
-    long step;            /* current step, counting from 0 */
-    double time;          /* time at the start of the current step, min */
-    double dt;            /* time step, min */
+    size_t n;                  /* number of cells */
+    long step;                 /* current step, counting from 0 */
+    double time;               /* time at the start of the current step, min */
+    double dt;                 /* time step, min */
     const double *x;           /* midpoints, µm */
     const double *half_length; /* L_j, µm */
     const int *polarity;       /* +1 front on the right, -1 front on the left */

@@ -91,8 +91,7 @@ int main(int argc, char **argv)
         double ns = 1e9 * t / ((double)steps * (double)n_adh);
         double fl = floor_ns(n_adh, (double)attached / (double)n_adh, steps);
         printf("%7ld  %9zu  %8.2f  %6ld  %8.0f  %16.2f  %8.2f  %5.2f\n", sizes[k], n_adh,
-               (double)attached / (double)n_adh, steps,
-               (double)steps / t, ns, fl, ns / fl);
+               (double)attached / (double)n_adh, steps, (double)steps / t, ns, fl, ns / fl);
         fflush(stdout);
         cc_sim_free(sim);
         cc_model_free(&m);

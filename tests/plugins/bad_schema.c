@@ -19,8 +19,14 @@ static const cc_speed_load_ops bad_schema_ops = {.size = sizeof(cc_speed_load_op
                                                  .speed = bad_schema_speed};
 
 static const cc_param_spec bad_schema_params[] = {
-    {.name = "gain", .type = CC_PARAM_REAL, .offset = offsetof(bad_schema_config, gain),
-     .default_value = 20.0, .min = 0.0, .max = 10.0, .unit = "", .help = "Out of range."},
+    {.name = "gain",
+     .type = CC_PARAM_REAL,
+     .offset = offsetof(bad_schema_config, gain),
+     .default_value = 20.0,
+     .min = 0.0,
+     .max = 10.0,
+     .unit = "",
+     .help = "Out of range."},
 };
 
 static const cc_plugin_descriptor bad_schema_descriptor = {

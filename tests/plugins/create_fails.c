@@ -30,8 +30,14 @@ static const cc_speed_load_ops create_fails_ops = {.size = sizeof(cc_speed_load_
                                                    .speed = create_fails_speed};
 
 static const cc_param_spec create_fails_params[] = {
-    {.name = "limit", .type = CC_PARAM_REAL, .offset = offsetof(create_fails_config, limit),
-     .default_value = 1.0, .min = 0.0, .max = 1e300, .unit = "nN", .help = "Never enough."},
+    {.name = "limit",
+     .type = CC_PARAM_REAL,
+     .offset = offsetof(create_fails_config, limit),
+     .default_value = 1.0,
+     .min = 0.0,
+     .max = 1e300,
+     .unit = "nN",
+     .help = "Never enough."},
 };
 
 static const cc_plugin_descriptor create_fails_descriptor = {
