@@ -256,6 +256,11 @@ START_TEST(test_out_of_range)
                  "in [1, 1000000000]");
     EXPECT_ERROR("mechanisms:\n  substrate: {plugin: gradient_k, k_min: 0}\n",
                  SRC ":2:42: error: ", "'k_min' = 0 is out of range", "> 0");
+    /* Plugins read the parameters unchecked (plugin.h): the loader is where
+     * a value no law can use is refused. */
+    EXPECT_ERROR("params: {T_s: 0}\n", SRC ":1:15: error: ", "'T_s' = 0 is out of range", "> 0");
+    EXPECT_ERROR("params: {F_CIL: 0}\n", SRC ":1:17: error: ", "'F_CIL' = 0 is out of range",
+                 "> 0");
 }
 END_TEST
 

@@ -712,27 +712,6 @@ START_TEST(test_hill_breakpoints)
 }
 END_TEST
 
-START_TEST(test_bad_model_parameters_are_refused)
-{
-    config_buffer cfg;
-    const cc_plugin_descriptor *d = find("speed_load", "linear_clutch");
-    fill_defaults(d, &cfg);
-    cc_params p = paper_params();
-    p.T_s = 0;
-    void *inst = NULL;
-    cc_error err;
-    ck_assert_int_ne(make(d, &cfg, &p, &inst, &err), 0);
-    ck_assert_ptr_null(inst);
-    ck_assert_ptr_nonnull(strstr(err.message, "T_s"));
-
-    d = find("cil", "relocate");
-    p = paper_params();
-    p.F_CIL = 0;
-    ck_assert_int_ne(make(d, &cfg, &p, &inst, &err), 0);
-    ck_assert_ptr_nonnull(strstr(err.message, "F_CIL"));
-}
-END_TEST
-
 /* ---- cil -------------------------------------------------------------------- */
 
 static void head_factors(const char *name, const cc_params *p, size_t n, const double *F, double *g)
@@ -1259,7 +1238,6 @@ static Suite *plugins_suite(void)
     tcase_add_test(tc, test_linear_clutch_breakpoints);
     tcase_add_test(tc, test_constant_speed);
     tcase_add_test(tc, test_hill_breakpoints);
-    tcase_add_test(tc, test_bad_model_parameters_are_refused);
     tcase_add_test(tc, test_relocate_head_factor);
     tcase_add_test(tc, test_head_stop_only_head_factor);
     tcase_add_test(tc, test_cil_none_has_no_stage);

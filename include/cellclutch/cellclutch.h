@@ -5,6 +5,7 @@
 #include "error.h"
 #include "host.h"
 #include "kinds.h"
+#include "laws.h"
 #include "params.h"
 #include "plugin.h"
 #include "view.h"

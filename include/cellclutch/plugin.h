@@ -16,6 +16,7 @@
 #define CELLCLUTCH_PLUGIN_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "error.h"
 #include "host.h"
@@ -67,9 +68,12 @@ typedef struct cc_plugin_descriptor {
     size_t n_params;
     size_t config_size; /* bytes of the config struct the schema fills */
     /* Make an instance from a filled config. `model` and `host` stay valid for
-     * the instance's life. Cross-field checks belong here: on failure return
-     * non-zero with a message in err and leave *instance untouched. MAY be
-     * NULL when the plugin keeps no state (the instance is then the config). */
+     * the instance's life, and every field of `model` is inside its
+     * documented range (the host validated it), so a plugin need not check
+     * or copy it: cc_instance_is_model makes `model` itself the instance.
+     * Cross-field checks belong here: on failure return non-zero with a
+     * message in err and leave *instance untouched. MAY be NULL when the
+     * plugin keeps no state (the instance is then the config). */
     int (*create)(const void *config, const cc_params *model, const cc_host *host, void **instance,
                   cc_error *err);
     /* Free what create made. MAY be NULL. */
@@ -79,6 +83,19 @@ typedef struct cc_plugin_descriptor {
 } cc_plugin_descriptor;
 
 typedef const cc_plugin_descriptor *(*cc_plugin_entry_fn)(unsigned index);
+
+/* A create for a plugin whose operations read only the model's parameters:
+ * the instance is `model` itself (operations cast it back to
+ * const cc_params *), and no destroy is needed. */
+static inline int cc_instance_is_model(const void *config, const cc_params *model,
+                                       const cc_host *host, void **instance, cc_error *err)
+{
+    (void)config;
+    (void)host;
+    (void)err;
+    *instance = (void *)(uintptr_t)model;
+    return 0;
+}
 
 #define CC_PLUGIN_ENTRY_SYMBOL "cc_plugin_entry"
 
