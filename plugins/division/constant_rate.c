@@ -2,41 +2,14 @@
  * tension. A control for the paper's tension-triggered division: it keeps the
  * mean growth rate but removes the coupling of division to mechanics. k_div
  * comes from the model parameters (T_div is ignored). */
-#include <math.h>
-#include <stdlib.h>
-
 #include "cellclutch/cellclutch.h"
-
-typedef struct constant_rate_instance {
-    double k_div; /* division rate, 1/min */
-} constant_rate_instance;
-
-static int constant_rate_create(const void *config, const cc_params *model, const cc_host *host,
-                                void **instance, cc_error *err)
-{
-    (void)config;
-    (void)host;
-    if (!model) return cc_error_set(err, "no model parameters given");
-    if (!(isfinite(model->k_div) && model->k_div >= 0))
-        return cc_error_set(err, "params.k_div must be finite and >= 0 (got %g)", model->k_div);
-    constant_rate_instance *self = malloc(sizeof *self);
-    if (!self) return cc_error_set(err, "out of memory");
-    self->k_div = model->k_div;
-    *instance = self;
-    return 0;
-}
-
-static void constant_rate_destroy(void *instance)
-{
-    free(instance);
-}
 
 /* rate_j = k_div for every cell. */
 static void constant_rate_rate(void *instance, const cc_cells_view *cells, double *rate)
 {
-    const constant_rate_instance *self = instance;
+    const cc_params *model = instance;
     for (size_t j = 0; j < cells->n; ++j)
-        rate[j] = self->k_div;
+        rate[j] = model->k_div;
 }
 
 static const cc_division_ops constant_rate_ops = {
@@ -53,8 +26,8 @@ static const cc_plugin_descriptor constant_rate_descriptor = {
     .params = NULL,
     .n_params = 0,
     .config_size = 0,
-    .create = constant_rate_create,
-    .destroy = constant_rate_destroy,
+    .create = cc_instance_is_model,
+    .destroy = NULL,
     .ops = &constant_rate_ops,
 };
 

@@ -2,46 +2,15 @@
  * the adhesion stiffness k and the detachment force F_d of the model
  * parameters (Eq 4), wherever it is; the plugin flags itself
  * CC_SUBSTRATE_UNIFORM so that the host evaluates it once. */
-#include <math.h>
-#include <stdlib.h>
-
 #include "cellclutch/cellclutch.h"
-
-typedef struct uniform_instance {
-    double k;   /* cell-substrate stiffness, nN/um */
-    double F_d; /* detachment force, nN */
-} uniform_instance;
-
-static int uniform_create(const void *config, const cc_params *model, const cc_host *host,
-                          void **instance, cc_error *err)
-{
-    (void)config;
-    (void)host;
-    if (!model) return cc_error_set(err, "no model parameters given");
-    if (!(isfinite(model->k) && model->k > 0))
-        return cc_error_set(err, "params.k must be finite and > 0 (got %g)", model->k);
-    if (!(isfinite(model->F_d) && model->F_d > 0))
-        return cc_error_set(err, "params.F_d must be finite and > 0 (got %g)", model->F_d);
-    uniform_instance *self = malloc(sizeof *self);
-    if (!self) return cc_error_set(err, "out of memory");
-    self->k = model->k;
-    self->F_d = model->F_d;
-    *instance = self;
-    return 0;
-}
-
-static void uniform_destroy(void *instance)
-{
-    free(instance);
-}
 
 static void uniform_evaluate(void *instance, size_t n, const double *x, double *k, double *F_d)
 {
-    const uniform_instance *self = instance;
+    const cc_params *model = instance;
     (void)x;
     for (size_t j = 0; j < n; ++j) {
-        k[j] = self->k;
-        F_d[j] = self->F_d;
+        k[j] = model->k;
+        F_d[j] = model->F_d;
     }
 }
 
@@ -60,8 +29,8 @@ static const cc_plugin_descriptor uniform_descriptor = {
     .params = NULL,
     .n_params = 0,
     .config_size = 0,
-    .create = uniform_create,
-    .destroy = uniform_destroy,
+    .create = cc_instance_is_model,
+    .destroy = NULL,
     .ops = &uniform_ops,
 };
 
