@@ -183,6 +183,36 @@ for w in tension traction polarity spring-tension; do fig fig4bc $w; done
 for c in "${ablate_cil[@]}"; do release "fig4bc_cil-$c" --set mechanisms.cil.plugin="$c" --set run.steps=6000; done
 release fig4bc_div-none --set mechanisms.division.plugin=none --set run.steps=6000
 
+echo "== Fig 4(f, g): wave speeds over the SI §5 parameter sets" >&2
+# v1 and T_cycle depend on v_f only (the other changed settings act on
+# cells in contact): one single-cell run per v_f
+for vf in 2.5 3 5 7 10; do
+    run "single_vf$vf" single_cell --set params.v_f=$vf --samples "$(q 8 2)" --set run.steps=5000 \
+        --set output.every=100
+    an "single_vf$vf" speed
+done
+sc() { jget "$out/json/single_vf$1.speed.json" "d[\"$2\"][\"mean\"]"; }
+n=$(q 3 1)
+for vf in 5 3 7; do
+    for fhs in 1.5 1 2; do
+        for l0 in 10 8 12; do
+            tag="f4f_vf${vf}_Fhs${fhs}_l0$l0"
+            run "$tag" fig4bc_release --samples "$n" --set run.steps=6000 --set params.v_f=$vf \
+                --set params.F_hs=$fhs --set params.l0=$l0
+            an "$tag" release-wave --v1 "$(sc "$vf" v1)"
+        done
+    done
+done
+n=$(q 4 1)
+for vf in 5 2.5 10; do
+    for dx in 15 20 30; do
+        tag="f4g_vf${vf}_dx$dx"
+        run "$tag" fig4de_division_reduced --samples "$n" --set run.steps="$(q 20000 10000)" \
+            --set params.v_f=$vf --set cells.spacing=$dx --set params.l0=$((dx - 10))
+        an "$tag" division-wave --t-cycle "$(sc "$vf" t_cycle)"
+    done
+done
+
 echo "== Fig 4(d, e, g, h): division" >&2
 n=$(q 8 2)
 division() { # TAG STEPS [sets]

@@ -80,14 +80,117 @@ class Data:
         return [s[key] for s in self.get(tag)["samples"]]
 
 
+F4F_SETS = [(vf, fhs, l0) for vf in ["5", "3", "7"] for fhs in ["1.5", "1", "2"]
+            for l0 in ["10", "8", "12"]]
+F4G_SETS = [(vf, dx) for vf in ["5", "2.5", "10"] for dx in ["15", "20", "30"]]
+
+
+def f4f_tag(vf, fhs, l0):
+    return f"f4f_vf{vf}_Fhs{fhs}_l0{l0}"
+
+
+def f4g_tag(vf, dx):
+    return f"f4g_vf{vf}_dx{dx}"
+
+
+def csv_num(v):
+    return f"{v:.6g}" if finite(v) else "nan"
+
+
+def write_chart(path, title, xlabel, ylabel, rows, diagonal=False):
+    """A chart for `cellclutch plot CHART.csv --what scatter|errorbar|histogram`:
+    '# key: value' lines (title, x, y, diagonal), then series,x,y,yerr rows."""
+    with open(path, "w") as f:
+        f.write(f"# title: {title}\n# x: {xlabel}\n# y: {ylabel}\n")
+        if diagonal:
+            f.write("# diagonal: yes\n")
+        f.write("series,x,y,yerr\n")
+        for series, x, y, e in rows:
+            f.write(f"{series},{csv_num(x)},{csv_num(y)},{csv_num(e)}\n")
+
+
+def write_charts(D, out):
+    """The cross-run charts (Fig 4f, 4g, SI Fig 3, SI Fig 5) as CSV in OUT/chart/."""
+    cdir = os.path.join(out, "chart")
+    os.makedirs(cdir, exist_ok=True)
+    try:
+        f4f_g(D, cdir)
+    except FileNotFoundError as e:  # a partial run: draw what is there
+        print(f"reproduce_report.py: no Fig 4f/g chart: {e}")
+    try:
+        si3_si5(D, cdir)
+    except FileNotFoundError as e:
+        print(f"reproduce_report.py: no SI Fig 3/5 chart: {e}")
+    try:
+        fig4h(D, cdir)
+    except FileNotFoundError as e:
+        print(f"reproduce_report.py: no Fig 4h chart: {e}")
+
+
+def f4f_g(D, cdir):
+    rows = []
+    for kind, key in [("better theory", "better_theory"), ("naive theory", "naive_theory")]:
+        for vf, fhs, l0 in F4F_SETS:
+            d = D.get(f4f_tag(vf, fhs, l0), "release-wave")
+            rows.append((kind, d[key], d["speed"]["mean"], d["speed"]["se"]))
+    write_chart(os.path.join(cdir, "fig4f-release-wave.csv"),
+                "Fig 4(f): release-wave speed, 27 parameter sets", "theory (µm/min)",
+                "measured (µm/min)", rows, diagonal=True)
+    rows = []
+    for vf, dx in F4G_SETS:
+        d = D.get(f4g_tag(vf, dx), "division-wave")
+        rows.append((f"v_f = {vf}", d["estimate"], d["speed"]["mean"], d["speed"]["se"]))
+    write_chart(os.path.join(cdir, "fig4g-division-wave.csv"),
+                "Fig 4(g): division-wave speed, 9 parameter sets",
+                "estimate (l0 + T_s/k + 2 L0)/T_cycle (µm/min)", "measured (µm/min)", rows,
+                diagonal=True)
+
+
+def si3_si5(D, cdir):
+    rows = []
+    for N in [10, 20, 40]:
+        d = D.get(f"si3_n{N}", "domains")
+        h = d["histogram"]
+        tot = sum(h)
+        for i, c in enumerate(h):
+            rows.append((f"N = {N}", (i + 0.5) / len(h), c / tot if tot else math.nan, math.nan))
+    write_chart(os.path.join(cdir, "si3-left-portion.csv"),
+                "SI Fig 3: final portion of the left domain", "portion of cells polarised left",
+                "fraction of samples", rows)
+    rows = []
+    for k in ["0.25", "0.5", "1", "2", "4"]:
+        m, se, n = stat(D.get(f"si5_k{k}", "speed")["v1_per_sample"])
+        rows.append(("single cell", float(k), m, se))
+    write_chart(os.path.join(cdir, "si5-speed-vs-k.csv"), "SI Fig 5: single-cell speed against k",
+                "substrate stiffness k (nN/µm)", "v1 (µm/min)", rows)
+
+
+def fig4h(D, cdir):
+    rows = []
+    for tag, label in [("div_none", "no division"), ("div_reduced", "k_div 0.005 (reduced)"),
+                       ("div_normal", "k_div 1 (Table 1)"), ("div_more", "k_div 1, T_div 9 (more)")]:
+        d = D.get(tag, "tension-profile")
+        for i, (l, r, le, re) in enumerate(zip(d["left"], d["right"], d["left_se"], d["right_se"])):
+            rows.append((label, i, 0.5 * (l + r), 0.5 * math.hypot(le, re)
+                         if finite(le) and finite(re) else math.nan))
+    write_chart(os.path.join(cdir, "fig4h-tension-profile.csv"),
+                "Fig 4(h): midpoint tension from the edge, second half (mean of both edges ± SE)",
+                "cell counted from the edge (0 = outermost)", "midpoint tension T (nN)", rows)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
     ap.add_argument("readme")
     ap.add_argument("--seconds", type=float, default=math.nan)
     ap.add_argument("--mode", default="full")
+    ap.add_argument("--charts-only", action="store_true",
+                    help="write OUT/chart/*.csv (for cellclutch plot) and stop")
     a = ap.parse_args()
     D = Data(a.out)
+    write_charts(D, a.out)
+    if a.charts_only:
+        return
     rows = []  # (claim, model/command, measured, fewer/shorter, paper, agree)
     abl = []  # (claim, variant, measured, survives)
 
@@ -352,6 +455,36 @@ def main():
         f"half the samples: {pm(rsf)}", "measurements follow the better estimate",
         yes(abs(rs[0] - better) < abs(rs[0] - naive) and abs(rs[0] - better) < 0.15 * better)
         + " (rule: nearer the better theory, within 15 %)")
+    f4f = []  # (set, measured, better, naive)
+    for vf, fhs, l0 in F4F_SETS:
+        d = D.get(f4f_tag(vf, fhs, l0), "release-wave")
+        f4f.append(((vf, fhs, l0), d["speed"]["mean"], d["better_theory"], d["naive_theory"],
+                    d["speed_per_sample"]))
+
+    def rel_rms(idx, fewer=False):
+        e = []
+        for r in f4f:
+            m = stat(half(r[4]))[0] if fewer else r[1]
+            if finite(m) and finite(r[idx]) and r[idx] > 0:
+                e.append((m / r[idx] - 1) ** 2)
+        return math.sqrt(sum(e) / len(e)) if e else math.nan
+
+    nearer = sum(1 for r in f4f if finite(r[1]) and abs(r[1] - r[2]) < abs(r[1] - r[3]))
+    rb, rn = rel_rms(2), rel_rms(3)
+    worst = max(f4f, key=lambda r: abs(r[1] / r[2] - 1) if finite(r[1]) else math.inf)
+    row("Release-wave speed over 27 parameter sets follows the better theory (Fig 4f, SI §5)",
+        "`fig4bc_release.yaml --set params.v_f=V --set params.F_hs=F --set params.l0=L` "
+        "(V ∈ {5, 3, 7}, F ∈ {1.5, 1, 2}, L ∈ {10, 8, 12}; 60 min); v1 per v_f from "
+        "`single_cell.yaml --set params.v_f=V`; `analyze --what release-wave --v1 V1`",
+        f"RMS relative deviation from the better theory {rb:.3f}, from the naive {rn:.3f}; "
+        f"nearer the better theory in {nearer}/{len(f4f)}; largest deviation "
+        f"{worst[1]:.1f} vs {worst[2]:.1f} µm/min (v_f = {worst[0][0]}, F_hs = {worst[0][1]}, "
+        f"l0 = {worst[0][2]}); fig/fig4f-release-wave.png",
+        f"first sample only: RMS {rel_rms(2, True):.3f} (better), {rel_rms(3, True):.3f} (naive)",
+        "measurements follow the better estimate; the naive one overestimates",
+        yes(rb < 0.15 and rb < rn and nearer >= 0.8 * len(f4f))
+        + " (rule: RMS from the better theory < 0.15 and below the naive's, nearer in ≥ 80 % of "
+        "the sets)")
     for tag, label in [("fig4bc_cil-head_stop_only", "CIL head_stop_only"),
                        ("fig4bc_cil-none", "CIL none"), ("fig4bc_div-none", "division none")]:
         s_, d_, c_, e_ = release(tag)
@@ -387,6 +520,39 @@ def main():
         "measured speeds follow the estimate",
         yes(dw["fits"] > 0 and abs(sdw[0] - dw["estimate"]) < 0.3 * dw["estimate"])
         + " (rule: within 30 % of the estimate)")
+
+    f4g = []
+    for vf, dx in F4G_SETS:
+        d = D.get(f4g_tag(vf, dx), "division-wave")
+        f4g.append(((vf, dx), d["speed"]["mean"], d["speed"]["se"], d["fits"], d["estimate"]))
+    ratios = [r[1] / r[4] for r in f4g if finite(r[1]) and r[3] > 0 and r[4] > 0]
+    rat = stat(ratios)
+    within = sum(1 for x in ratios if 0.5 <= x <= 1.5)
+    xs = [r[4] for r in f4g if finite(r[1]) and r[3] > 0]
+    ys = [r[1] for r in f4g if finite(r[1]) and r[3] > 0]
+
+    def corr(a, b):
+        if len(a) < 3:
+            return math.nan
+        ma, mb = sum(a) / len(a), sum(b) / len(b)
+        sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
+        sa = math.sqrt(sum((x - ma) ** 2 for x in a))
+        sb = math.sqrt(sum((y - mb) ** 2 for y in b))
+        return sab / (sa * sb) if sa > 0 and sb > 0 else math.nan
+
+    rr = corr(xs, ys)
+    row("Division-wave speed over 9 parameter sets follows the estimate (Fig 4g, SI §5)",
+        "`fig4de_division_reduced.yaml --set params.v_f=V --set cells.spacing=D --set "
+        "params.l0=D-10` (V ∈ {5, 2.5, 10}, D ∈ {15, 20, 30}; 200 min); T_cycle per v_f from "
+        "`single_cell.yaml`; `analyze --what division-wave --t-cycle T`",
+        "measured / estimate per set: "
+        + ", ".join(f"v_f {r[0][0]} Δx {r[0][1]}: {r[1]:.0f}/{r[4]:.0f} (n = {r[3]})"
+                    if finite(r[1]) else f"v_f {r[0][0]} Δx {r[0][1]}: –/{r[4]:.0f}" for r in f4g)
+        + f"; mean ratio {pm(rat)}, correlation {rr:.2f}; fig/fig4g-division-wave.png",
+        "–", "approximately agrees (the measurement can hardly be accurate)",
+        yes(len(ratios) == len(f4g) and within >= 7 and rr > 0.7)
+        + f" (rule: a fit in every set, ratio in 0.5 … 1.5 in ≥ 7 of 9 (here {within}), "
+        "correlation > 0.7)")
 
     def tprof(tag):
         d = D.get(tag, "tension-profile")
@@ -518,7 +684,8 @@ def main():
             w("Sizes (the paper's, where it gives them, are larger): SI Fig 5 50 samples per k; "
               "head-on pair 200 samples; outcome against size 64 samples per N; SI Fig 3 64 samples "
               "per size at 400 min (paper: 1280); Fig 2 profiles 16 samples; Fig 3 8; release wave "
-              "8; division 8 per variant; ring 8 (500 min); durotaxis 32 per point (paper: 100). The second "
+              "8 (Fig 4f: 3 per set, 60 min); division 8 per variant (Fig 4g: 4 per set); single "
+              "cell per v_f 8 (50 min); ring 8 (500 min); durotaxis 32 per point (paper: 100). The second "
               "number of each statistic (the \"shorter / fewer\" column) is the same statistic over "
               "half the samples or half the run, to show it has settled.\n\n")
         w("The verdict of every row is its stated rule applied to the numbers. The rules were\n"
