@@ -1,6 +1,8 @@
 /* `cellclutch plot OUT.h5 --what KIND [--sample N] [-o FILE]`: draws one
  * figure (plot.h) to PNG, SVG or PDF; by default OUT-KIND.png beside the
- * HDF5 file (OUT-KIND-sN.png for a sample N other than 0). */
+ * HDF5 file (OUT-KIND-sN.png for a sample N other than 0). The chart kinds
+ * read a CSV file instead (`cellclutch plot CHART.csv --what scatter`,
+ * written by models/reproduce_report.py) and default to CHART.png. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,9 +13,25 @@
 
 static const char plot_usage[] =
     "usage: cellclutch plot OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
+    "       cellclutch plot CHART.csv --what CHART [-o FILE.png|.svg|.pdf]\n"
     "  KIND: polarity | half-length | tension | traction | spring-tension (kymographs of\n"
-    "        one sample, default 0) | com (centre of mass, mean ± 1 SD over samples)\n"
-    "  default output: OUT-KIND.png beside OUT.h5\n";
+    "        one sample, default 0) | com (centre of mass, mean \xc2\xb1 1 SD over samples) |\n"
+    "        traction-profile | tension-profile (per cell from the edges, mean \xc2\xb1 SE\n"
+    "        over samples, second half of the run)\n"
+    "  CHART: scatter | errorbar | histogram, of a CSV file with '# title: ...', '# x: ...',\n"
+    "        '# y: ...' (and '# diagonal: yes' for a y = x line) lines, the header\n"
+    "        'series,x,y,yerr' and one row per point (models/reproduce_report.py writes them)\n"
+    "  default output: OUT-KIND.png beside OUT.h5, CHART.png beside CHART.csv\n";
+
+static const char kinds_text[] = "polarity, half-length, tension, traction, spring-tension, com, "
+                                 "traction-profile, tension-profile (of an HDF5 output), "
+                                 "scatter, errorbar, histogram (of a chart CSV)";
+
+static int ends_with(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    return n >= m && !strcmp(s + n - m, suffix);
+}
 
 int cc_cli_plot(int argc, char **argv)
 {
@@ -61,11 +79,13 @@ int cc_cli_plot(int argc, char **argv)
     char default_out[4096];
     if (!out) {
         size_t len = strlen(path);
+        int chart = ends_with(path, ".csv");
+        if (chart) len -= 4;
         if (len > 3 && !strcmp(path + len - 3, ".h5")) len -= 3;
         char suffix[32] = "";
         if (sample != 0) snprintf(suffix, sizeof suffix, "-s%ld", sample);
-        if (snprintf(default_out, sizeof default_out, "%.*s-%s%s.png", (int)len, path, what,
-                     suffix) >= (int)sizeof default_out) {
+        if (snprintf(default_out, sizeof default_out, "%.*s%s%s%s.png", (int)len, path,
+                     chart ? "" : "-", chart ? "" : what, suffix) >= (int)sizeof default_out) {
             fprintf(stderr, "cellclutch plot: file name too long\n");
             return CC_EXIT_USAGE;
         }
@@ -76,17 +96,44 @@ int cc_cli_plot(int argc, char **argv)
     }
     static const char *const kinds[] = {"polarity", "half-length",    "tension",
                                         "traction", "spring-tension", "com"};
-    int known = 0;
+    int known = cc_plot_is_profile(what) || cc_plot_is_chart(what);
     for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
         known |= !strcmp(what, kinds[k]);
     if (!known) {
+        fprintf(stderr, "cellclutch plot: unknown --what '%s'; expected one of %s\n", what,
+                kinds_text);
+        return CC_EXIT_USAGE;
+    }
+    int chart = cc_plot_is_chart(what), csv = ends_with(path, ".csv");
+    if (chart != csv) {
         fprintf(stderr,
-                "cellclutch plot: unknown --what '%s'; expected one of polarity, half-length, "
-                "tension, traction, spring-tension, com\n",
-                what);
+                chart ? "cellclutch plot: --what %s draws a chart CSV file (NAME.csv), not '%s'\n"
+                      : "cellclutch plot: --what %s draws an HDF5 output of `cellclutch run`, "
+                        "not the CSV file '%s'\n",
+                what, path);
         return CC_EXIT_USAGE;
     }
     cc_error err = {{0}};
+    if (chart) {
+        if (sample != 0) {
+            fprintf(stderr, "cellclutch plot: --sample does not apply to a chart\n");
+            return CC_EXIT_USAGE;
+        }
+        FILE *f = fopen(path, "r");
+        if (!f) {
+            fprintf(stderr, "cellclutch plot: %s: cannot open\n", path);
+            return CC_EXIT_FAILURE;
+        }
+        fclose(f);
+        int rc = cc_plot_chart(path, what, out, &err);
+        cc_plot_release_caches();
+        if (rc != 0) {
+            fprintf(stderr, "cellclutch plot: %s\n", err.message);
+            return CC_EXIT_USAGE;
+        }
+        printf("wrote %s\n", out);
+        return CC_EXIT_OK;
+    }
     cc_h5r *r = cc_h5r_open(path, &err);
     if (!r) {
         fprintf(stderr, "cellclutch plot: %s\n", err.message);
@@ -98,7 +145,8 @@ int cc_cli_plot(int argc, char **argv)
         cc_h5r_close(r);
         return CC_EXIT_USAGE;
     }
-    int rc = cc_plot_figure(r, what, sample, out, &err);
+    int rc = cc_plot_is_profile(what) ? cc_plot_profile(r, what, out, &err)
+                                      : cc_plot_figure(r, what, sample, out, &err);
     cc_h5r_close(r);
     cc_plot_release_caches();
     if (rc != 0) {

@@ -1,7 +1,8 @@
 /* Drawing with cairo for `cellclutch plot`: a page in PNG, SVG or PDF
  * (chosen by the file's extension), a plot area mapping data to the page,
  * axes with ticks and labels, colour maps and a colour bar (plot_axes.c),
- * and the figures themselves (plot_kymo.c). */
+ * and the figures themselves (plot_kymo.c: kymographs, centre of mass;
+ * plot_charts.c: profiles and cross-run charts). */
 #ifndef CC_PLOT_H
 #define CC_PLOT_H
 
@@ -71,6 +72,17 @@ void cc_plot_colorbar(cc_plot *p, double x, double y, double w, double h, cc_cma
 /* A legend row: a filled swatch and its text. */
 void cc_plot_swatch(cc_plot *p, double x, double y, const double rgb[3], const char *text);
 
+/* Colour of the i-th series of a chart (a qualitative palette, cycling). */
+void cc_plot_series_colour(int i, double rgb[3]);
+/* A marker centred at (x, y): shape 0 disc, 1 square, 2 triangle, 3
+ * diamond (cycling), filled with rgb and outlined in black. */
+void cc_plot_marker(cc_plot *p, double x, double y, int shape, const double rgb[3]);
+/* A vertical error bar from y_lo to y_hi (page coordinates) at x, capped. */
+void cc_plot_error_bar(cc_plot *p, double x, double y_lo, double y_hi, const double rgb[3]);
+/* Finish a figure drawn with result rc (0 or -1 with err set): close the
+ * page, and remove the file when drawing or writing failed; 0 or -1. */
+int cc_plot_end(cc_plot *p, int rc, cc_error *err);
+
 /* Release cairo's and fontconfig's caches (fonts); call when no cairo
  * object is alive, e.g. at the end of a command, so leak checkers see only
  * our own allocations. */
@@ -80,5 +92,20 @@ void cc_plot_release_caches(void);
  * tension, traction, spring-tension (a kymograph of sample `sample`) or com
  * (every sample). */
 int cc_plot_figure(cc_h5r *r, const char *what, long sample, const char *path, cc_error *err);
+
+/* Per-cell profiles from the edges (plot_charts.c), over every sample:
+ * traction-profile (Fig 2g, with the theory curve) and tension-profile
+ * (Fig 4h, SI Fig 4: midpoint and spring tension, T_s marked). */
+int cc_plot_is_profile(const char *what);
+int cc_plot_profile(cc_h5r *r, const char *what, const char *path, cc_error *err);
+
+/* Cross-run charts from a CSV file (plot_charts.c): '# title: ...',
+ * '# x: ...', '# y: ...' and optional '# diagonal: yes' lines, a header
+ * 'series,x,y,yerr', then one row per point (yerr may be nan). `what`:
+ * scatter (markers with error bars, the line y = x when diagonal), errorbar
+ * (markers joined per series) or histogram (bars, grouped by series).
+ * -1 with err set for a file that cannot be read or parsed. */
+int cc_plot_is_chart(const char *what);
+int cc_plot_chart(const char *csv, const char *what, const char *path, cc_error *err);
 
 #endif

@@ -239,3 +239,82 @@ void cc_plot_swatch(cc_plot *p, double x, double y, const double rgb[3], const c
     cairo_restore(cr);
     cc_plot_text(p, x + 24, y, 12, 0, 0.5, 0, 0, text);
 }
+
+/* Okabe-Ito, readable by the colour-blind */
+static const double palette[][3] = {
+    {0.000, 0.447, 0.698}, {0.835, 0.369, 0.000}, {0.000, 0.620, 0.451},
+    {0.800, 0.475, 0.655}, {0.337, 0.706, 0.914}, {0.902, 0.624, 0.000},
+};
+
+void cc_plot_series_colour(int i, double rgb[3])
+{
+    const int n = (int)(sizeof palette / sizeof palette[0]);
+    int k = ((i % n) + n) % n;
+    for (int c = 0; c < 3; c++)
+        rgb[c] = palette[k][c];
+}
+
+void cc_plot_marker(cc_plot *p, double x, double y, int shape, const double rgb[3])
+{
+    cairo_t *cr = p->cr;
+    const double r = 5;
+    cairo_save(cr);
+    cairo_new_path(cr);
+    switch (((shape % 4) + 4) % 4) {
+    case 0:
+        cairo_arc(cr, x, y, r, 0, 8 * atan(1.0));
+        break;
+    case 1:
+        cairo_rectangle(cr, x - 0.85 * r, y - 0.85 * r, 1.7 * r, 1.7 * r);
+        break;
+    case 2:
+        cairo_move_to(cr, x, y - 1.15 * r);
+        cairo_line_to(cr, x + r, y + 0.75 * r);
+        cairo_line_to(cr, x - r, y + 0.75 * r);
+        cairo_close_path(cr);
+        break;
+    default:
+        cairo_move_to(cr, x, y - 1.2 * r);
+        cairo_line_to(cr, x + r, y);
+        cairo_line_to(cr, x, y + 1.2 * r);
+        cairo_line_to(cr, x - r, y);
+        cairo_close_path(cr);
+        break;
+    }
+    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
+void cc_plot_error_bar(cc_plot *p, double x, double y_lo, double y_hi, const double rgb[3])
+{
+    if (!isfinite(y_lo) || !isfinite(y_hi)) return;
+    cairo_t *cr = p->cr;
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 0.6 * rgb[0], 0.6 * rgb[1], 0.6 * rgb[2]);
+    cairo_set_line_width(cr, 1.2);
+    cairo_move_to(cr, x, y_lo);
+    cairo_line_to(cr, x, y_hi);
+    cairo_move_to(cr, x - 3, y_lo);
+    cairo_line_to(cr, x + 3, y_lo);
+    cairo_move_to(cr, x - 3, y_hi);
+    cairo_line_to(cr, x + 3, y_hi);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
+int cc_plot_end(cc_plot *p, int rc, cc_error *err)
+{
+    cc_error close_err = {{0}};
+    int rc2 = cc_plot_close(p, &close_err);
+    if (rc != 0 || rc2 != 0) remove(p->path);
+    if (rc != 0) return -1;
+    if (rc2 != 0) {
+        snprintf(err->message, sizeof err->message, "%s", close_err.message);
+        return -1;
+    }
+    return 0;
+}

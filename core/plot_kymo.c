@@ -326,15 +326,5 @@ int cc_plot_figure(cc_h5r *r, const char *what, long sample, const char *path, c
     cc_plot p;
     if (cc_plot_open(&p, path, PAGE_W, PAGE_H, err) != 0) return -1;
     int rc = q == Q_COM ? com_plot(&p, r, err) : kymograph(&p, r, (quantity)q, sample, err);
-    cc_error close_err = {{0}};
-    int rc2 = cc_plot_close(&p, &close_err);
-    if (rc != 0) {
-        remove(path);
-        return -1;
-    }
-    if (rc2 != 0) {
-        snprintf(err->message, sizeof err->message, "%s", close_err.message);
-        return -1;
-    }
-    return 0;
+    return cc_plot_end(&p, rc, err);
 }

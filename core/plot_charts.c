@@ -1,0 +1,523 @@
+/* Profiles and cross-run charts of `cellclutch plot` (plot.h): the per-cell
+ * traction and tension profiles from the edges of one output file, and
+ * charts (scatter, error bars, histogram) of a small CSV file that
+ * models/reproduce_report.py writes from the analyses of many runs. */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyze.h"
+#include "plot.h"
+
+#define PAGE_W 960.0
+#define PAGE_H 640.0
+
+/* widen [lo, hi] to the finite y ± e */
+static void y_range(const double *y, const double *e, size_t n, double *lo, double *hi)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(y[i])) continue;
+        double d = e && isfinite(e[i]) ? e[i] : 0;
+        if (y[i] - d < *lo) *lo = y[i] - d;
+        if (y[i] + d > *hi) *hi = y[i] + d;
+    }
+}
+
+static void pad_range(double *lo, double *hi, int zero)
+{
+    if (!isfinite(*lo) || !isfinite(*hi)) *lo = 0, *hi = 1;
+    if (zero) {
+        if (*lo > 0) *lo = 0;
+        if (*hi < 0) *hi = 0;
+    }
+    if (!(*hi > *lo)) *lo -= 0.5, *hi += 0.5;
+    double pad = 0.06 * (*hi - *lo);
+    if (!(zero && *lo == 0)) *lo -= pad;
+    *hi += pad;
+}
+
+/* line: 0 none, 1 solid, 2 dashed; markers: shape, or -1 for none */
+static void draw_series(cc_plot *p, const cc_plot_area *a, const double *x, const double *y,
+                        const double *e, size_t n, const double rgb[3], int line, int shape)
+{
+    cairo_t *cr = p->cr;
+    cairo_save(cr);
+    cairo_rectangle(cr, a->x0, a->y0, a->x1 - a->x0, a->y1 - a->y0);
+    cairo_clip(cr);
+    if (line) {
+        cairo_new_path(cr);
+        int pen = 0;
+        for (size_t i = 0; i < n; i++) {
+            if (!isfinite(x[i]) || !isfinite(y[i])) {
+                pen = 0;
+                continue;
+            }
+            double px = cc_plot_px(a, x[i]), py = cc_plot_py(a, y[i]);
+            if (pen)
+                cairo_line_to(cr, px, py);
+            else
+                cairo_move_to(cr, px, py);
+            pen = 1;
+        }
+        cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+        cairo_set_line_width(cr, line == 2 ? 2 : 1.5);
+        if (line == 2) {
+            const double dash[] = {7, 4};
+            cairo_set_dash(cr, dash, 2, 0);
+        }
+        cairo_stroke(cr);
+        cairo_set_dash(cr, NULL, 0, 0);
+    }
+    for (size_t i = 0; e && i < n; i++)
+        if (isfinite(x[i]) && isfinite(y[i]) && isfinite(e[i]) && e[i] > 0)
+            cc_plot_error_bar(p, cc_plot_px(a, x[i]), cc_plot_py(a, y[i] - e[i]),
+                              cc_plot_py(a, y[i] + e[i]), rgb);
+    for (size_t i = 0; shape >= 0 && i < n; i++)
+        if (isfinite(x[i]) && isfinite(y[i]))
+            cc_plot_marker(p, cc_plot_px(a, x[i]), cc_plot_py(a, y[i]), shape, rgb);
+    cairo_restore(cr);
+}
+
+/* a horizontal reference line at y, grey, dotted when dotted */
+static void hline(cc_plot *p, const cc_plot_area *a, double y, int dotted)
+{
+    if (!(y >= a->ymin && y <= a->ymax)) return;
+    cairo_t *cr = p->cr;
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+    cairo_set_line_width(cr, 1);
+    if (dotted) {
+        const double dash[] = {2, 3};
+        cairo_set_dash(cr, dash, 2, 0);
+    }
+    double py = floor(cc_plot_py(a, y)) + 0.5;
+    cairo_move_to(cr, a->x0, py);
+    cairo_line_to(cr, a->x1, py);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
+/* legend entries at the right of the area, one row each, at its top (or
+ * its bottom when bottom is set) */
+static void legend(cc_plot *p, const cc_plot_area *a, int n, const char *const *text,
+                   const double (*rgb)[3], double width, int bottom)
+{
+    double top = bottom ? a->y1 - 14 - 22.0 * n : a->y0 + 6;
+    double x = a->x1 - width, y = top + 12;
+    cairo_t *cr = p->cr;
+    cairo_save(cr);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    cairo_rectangle(cr, x - 8, top, width, 22.0 * n + 4);
+    cairo_fill(cr);
+    cairo_restore(cr);
+    for (int i = 0; i < n; i++) {
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cc_plot_swatch(p, x, y + 22.0 * i, rgb[i], text[i]);
+    }
+}
+
+/* ---- profiles ------------------------------------------------------------------ */
+
+int cc_plot_is_profile(const char *what)
+{
+    return !strcmp(what, "traction-profile") || !strcmp(what, "tension-profile");
+}
+
+static int traction_profile(cc_plot *p, cc_h5r *r, cc_error *err)
+{
+    cc_traction_result t;
+    if (cc_analyze_traction(r, 1000, &t, err) != 0) return -1;
+    if (t.n == 0) {
+        cc_traction_result_free(&t);
+        return cc_error_set(err, "no traction profile: the file has fewer than 2 cells");
+    }
+    size_t n = t.n;
+    double *buf = malloc(7 * n * sizeof *buf);
+    if (!buf) {
+        cc_traction_result_free(&t);
+        return cc_error_set(err, "out of memory");
+    }
+    /* traction towards the cluster's outside: -tau on the left, +tau on the right */
+    double *x = buf, *l = buf + n, *rt = buf + 2 * n, *lth = buf + 3 * n, *rth = buf + 4 * n;
+    double *rx = buf + 5 * n, *lx = buf + 6 * n;
+    for (size_t i = 0; i < n; i++) {
+        x[i] = (double)i;
+        lx[i] = i - 0.12;
+        rx[i] = i + 0.12;
+        l[i] = -t.left[i];
+        rt[i] = t.right[i];
+        lth[i] = -t.left_theory[i];
+        rth[i] = t.right_theory[i];
+    }
+    double lo = INFINITY, hi = -INFINITY;
+    y_range(l, t.left_se, n, &lo, &hi);
+    y_range(rt, t.right_se, n, &lo, &hi);
+    y_range(lth, NULL, n, &lo, &hi);
+    y_range(rth, NULL, n, &lo, &hi);
+    pad_range(&lo, &hi, 1);
+    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, n - 0.5, lo, hi};
+    double c[4][3];
+    for (int k = 0; k < 2; k++)
+        cc_plot_series_colour(k, c[k]);
+    hline(p, &a, 0, 0);
+    draw_series(p, &a, x, lth, NULL, n, c[0], 2, -1);
+    draw_series(p, &a, x, rth, NULL, n, c[1], 2, -1);
+    draw_series(p, &a, lx, l, t.left_se, n, c[0], 1, 0);
+    draw_series(p, &a, rx, rt, t.right_se, n, c[1], 1, 1);
+    char title[256];
+    snprintf(title, sizeof title,
+             "%s \xe2\x80\x94 traction from the edge, second half, mean \xc2\xb1 SE over %ld "
+             "sample%s",
+             cc_h5r_get_info(r)->model_name, t.n_samples, t.n_samples == 1 ? "" : "s");
+    cairo_set_source_rgb(p->cr, 0, 0, 0);
+    cc_plot_axes(p, &a, "cell counted from the edge (0 = outermost)",
+                 "traction towards the edge (nN)", title);
+    const char *names[] = {"left edge", "right edge",
+                           "theory c f(\xce\xa3 \xcf\x84) (Fig 2g), dashed"};
+    double grey[3] = {0.5, 0.5, 0.5};
+    const double rgb[3][3] = {
+        {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {grey[0], grey[1], grey[2]}};
+    legend(p, &a, 3, names, rgb, 300, 0);
+    free(buf);
+    cc_traction_result_free(&t);
+    return 0;
+}
+
+static int tension_profile(cc_plot *p, cc_h5r *r, cc_error *err)
+{
+    cc_tension_result t;
+    if (cc_analyze_tension_profile(r, 1000, &t, err) != 0) return -1;
+    if (t.n == 0) {
+        cc_tension_result_free(&t);
+        return cc_error_set(err, "no tension profile: the file has fewer than 2 cells");
+    }
+    size_t n = t.n;
+    double *buf = malloc(3 * n * sizeof *buf);
+    if (!buf) {
+        cc_tension_result_free(&t);
+        return cc_error_set(err, "out of memory");
+    }
+    double *lx = buf, *rx = buf + n, *sx = buf + 2 * n;
+    for (size_t i = 0; i < n; i++) {
+        lx[i] = i - 0.12;
+        rx[i] = i + 0.12;
+        sx[i] = i + 0.5;
+    }
+    double t_s = NAN;
+    cc_h5r_param(r, "T_s", &t_s);
+    double lo = INFINITY, hi = -INFINITY;
+    y_range(t.left, t.left_se, n, &lo, &hi);
+    y_range(t.right, t.right_se, n, &lo, &hi);
+    y_range(t.spring_left, NULL, n - 1, &lo, &hi);
+    y_range(t.spring_right, NULL, n - 1, &lo, &hi);
+    if (isfinite(t_s) && t_s > hi) hi = t_s;
+    pad_range(&lo, &hi, 1);
+    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, n - 0.5, lo, hi};
+    double c[2][3];
+    for (int k = 0; k < 2; k++)
+        cc_plot_series_colour(k, c[k]);
+    hline(p, &a, 0, 0);
+    if (isfinite(t_s)) {
+        hline(p, &a, t_s, 1);
+        cairo_set_source_rgb(p->cr, 0.4, 0.4, 0.4);
+        cc_plot_text(p, a.x0 + 6, cc_plot_py(&a, t_s) - 4, 12, 0, 1, 0, 0, "T_s (stall tension)");
+    }
+    if (n > 1) {
+        draw_series(p, &a, sx, t.spring_left, NULL, n - 1, c[0], 2, -1);
+        draw_series(p, &a, sx, t.spring_right, NULL, n - 1, c[1], 2, -1);
+    }
+    draw_series(p, &a, lx, t.left, t.left_se, n, c[0], 1, 0);
+    draw_series(p, &a, rx, t.right, t.right_se, n, c[1], 1, 1);
+    char title[256];
+    snprintf(title, sizeof title,
+             "%s \xe2\x80\x94 tension from the edge, second half, mean \xc2\xb1 SE over %ld "
+             "sample%s",
+             cc_h5r_get_info(r)->model_name, t.n_samples, t.n_samples == 1 ? "" : "s");
+    cairo_set_source_rgb(p->cr, 0, 0, 0);
+    cc_plot_axes(p, &a, "cell counted from the edge (0 = outermost)", "tension (nN)", title);
+    const char *names[] = {"left edge, midpoint T", "right edge, midpoint T",
+                           "springs (between cells), dashed"};
+    const double rgb[3][3] = {
+        {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {0.5, 0.5, 0.5}};
+    legend(p, &a, 3, names, rgb, 270, 1);
+    free(buf);
+    cc_tension_result_free(&t);
+    return 0;
+}
+
+int cc_plot_profile(cc_h5r *r, const char *what, const char *path, cc_error *err)
+{
+    if (!cc_plot_is_profile(what))
+        return cc_error_set(err,
+                            "unknown profile '%s'; expected traction-profile or "
+                            "tension-profile",
+                            what);
+    cc_plot p;
+    if (cc_plot_open(&p, path, PAGE_W, PAGE_H, err) != 0) return -1;
+    int rc = !strcmp(what, "traction-profile") ? traction_profile(&p, r, err)
+                                               : tension_profile(&p, r, err);
+    return cc_plot_end(&p, rc, err);
+}
+
+/* ---- charts from CSV ---------------------------------------------------------- */
+
+#define CHART_MAX_SERIES 16
+#define CHART_MAX_POINTS 4096
+
+typedef struct chart {
+    char title[256], xlabel[256], ylabel[256];
+    int diagonal;
+    int n_series;
+    char series[CHART_MAX_SERIES][128];
+    size_t n;
+    int s[CHART_MAX_POINTS];
+    double x[CHART_MAX_POINTS], y[CHART_MAX_POINTS], e[CHART_MAX_POINTS];
+} chart;
+
+int cc_plot_is_chart(const char *what)
+{
+    return !strcmp(what, "scatter") || !strcmp(what, "errorbar") || !strcmp(what, "histogram");
+}
+
+static char *trim(char *s)
+{
+    while (isspace((unsigned char)*s))
+        s++;
+    size_t len = strlen(s);
+    while (len > 0 && isspace((unsigned char)s[len - 1]))
+        s[--len] = 0;
+    return s;
+}
+
+static int parse_number(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return end != s && !*end && errno != ERANGE ? 0 : -1;
+}
+
+static int chart_read(const char *path, chart *c, cc_error *err)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return cc_error_set(err, "%s: cannot open: %s", path, strerror(errno));
+    char line[1024];
+    long lineno = 0;
+    int header = 0, rc = 0;
+    while (rc == 0 && fgets(line, sizeof line, f)) {
+        lineno++;
+        if (!strchr(line, '\n') && !feof(f)) {
+            rc = cc_error_set(err, "%s:%ld: line longer than %zu characters", path, lineno,
+                              sizeof line - 2);
+            break;
+        }
+        char *s = trim(line);
+        if (!*s) continue;
+        if (*s == '#') {
+            char *colon = strchr(s, ':');
+            if (!colon) continue;
+            *colon = 0;
+            char *key = trim(s + 1), *val = trim(colon + 1);
+            if (!strcmp(key, "title"))
+                snprintf(c->title, sizeof c->title, "%s", val);
+            else if (!strcmp(key, "x"))
+                snprintf(c->xlabel, sizeof c->xlabel, "%s", val);
+            else if (!strcmp(key, "y"))
+                snprintf(c->ylabel, sizeof c->ylabel, "%s", val);
+            else if (!strcmp(key, "diagonal"))
+                c->diagonal = !strcmp(val, "yes");
+            continue;
+        }
+        if (!header) {
+            if (strcmp(s, "series,x,y,yerr") != 0) {
+                rc = cc_error_set(err, "%s:%ld: expected the header 'series,x,y,yerr', got '%s'",
+                                  path, lineno, s);
+                break;
+            }
+            header = 1;
+            continue;
+        }
+        /* series may hold commas: the numbers are the last three fields */
+        char *field[3];
+        for (int k = 2; k >= 0; k--) {
+            char *comma = strrchr(s, ',');
+            if (!comma) {
+                rc = cc_error_set(err, "%s:%ld: expected 'series,x,y,yerr', got '%s'", path, lineno,
+                                  s);
+                break;
+            }
+            *comma = 0;
+            field[k] = trim(comma + 1);
+        }
+        if (rc != 0) break;
+        double v[3];
+        for (int k = 0; k < 3 && rc == 0; k++)
+            if (parse_number(field[k], &v[k]) != 0)
+                rc = cc_error_set(err, "%s:%ld: '%s' is not a number (nan for none)", path, lineno,
+                                  field[k]);
+        if (rc != 0) break;
+        if (c->n >= CHART_MAX_POINTS) {
+            rc = cc_error_set(err, "%s: more than %d points", path, CHART_MAX_POINTS);
+            break;
+        }
+        const char *name = trim(s);
+        int si = 0;
+        while (si < c->n_series && strcmp(c->series[si], name) != 0)
+            si++;
+        if (si == c->n_series) {
+            if (c->n_series >= CHART_MAX_SERIES) {
+                rc = cc_error_set(err, "%s:%ld: more than %d series", path, lineno,
+                                  CHART_MAX_SERIES);
+                break;
+            }
+            snprintf(c->series[c->n_series++], sizeof c->series[0], "%s", name);
+        }
+        c->s[c->n] = si;
+        c->x[c->n] = v[0];
+        c->y[c->n] = v[1];
+        c->e[c->n] = v[2];
+        c->n++;
+    }
+    if (rc == 0 && ferror(f)) rc = cc_error_set(err, "%s: read error", path);
+    fclose(f);
+    if (rc == 0 && !header)
+        rc = cc_error_set(err, "%s: no header 'series,x,y,yerr' (is it a chart CSV?)", path);
+    if (rc == 0 && c->n == 0) rc = cc_error_set(err, "%s: no data rows", path);
+    return rc;
+}
+
+static int chart_draw(cc_plot *p, const chart *c, const char *what)
+{
+    int hist = !strcmp(what, "histogram"), scatter = !strcmp(what, "scatter");
+    double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+    for (size_t i = 0; i < c->n; i++) {
+        if (isfinite(c->x[i])) {
+            if (c->x[i] < xlo) xlo = c->x[i];
+            if (c->x[i] > xhi) xhi = c->x[i];
+        }
+    }
+    y_range(c->y, hist ? NULL : c->e, c->n, &ylo, &yhi);
+    double bin = INFINITY; /* histogram: the smallest gap between distinct x */
+    if (hist) {
+        for (size_t i = 0; i < c->n; i++)
+            for (size_t j = 0; j < c->n; j++) {
+                double d = fabs(c->x[i] - c->x[j]);
+                if (d > 1e-12 && d < bin) bin = d;
+            }
+        if (!isfinite(bin)) bin = 1;
+        xlo -= 0.5 * bin;
+        xhi += 0.5 * bin;
+    } else if (scatter && c->diagonal) {
+        double lo = fmin(xlo, ylo), hi = fmax(xhi, yhi);
+        xlo = ylo = lo;
+        xhi = yhi = hi;
+    }
+    pad_range(&ylo, &yhi, hist);
+    if (!hist) pad_range(&xlo, &xhi, 0);
+    if (scatter && c->diagonal) xlo = ylo, xhi = yhi;
+    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, xlo, xhi, ylo, yhi};
+    cairo_t *cr = p->cr;
+    if (scatter && c->diagonal) {
+        cairo_save(cr);
+        cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
+        cairo_clip(cr);
+        cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+        cairo_set_line_width(cr, 1);
+        const double dash[] = {6, 4};
+        cairo_set_dash(cr, dash, 2, 0);
+        cairo_move_to(cr, cc_plot_px(&a, xlo), cc_plot_py(&a, xlo));
+        cairo_line_to(cr, cc_plot_px(&a, xhi), cc_plot_py(&a, xhi));
+        cairo_stroke(cr);
+        cairo_restore(cr);
+    }
+    double rgb[CHART_MAX_SERIES][3];
+    const char *names[CHART_MAX_SERIES + 1];
+    double maxlen = 0;
+    for (int s = 0; s < c->n_series; s++) {
+        cc_plot_series_colour(s, rgb[s]);
+        names[s] = c->series[s];
+        double len = 7.5 * (double)strlen(c->series[s]);
+        if (len > maxlen) maxlen = len;
+    }
+    size_t m = 0;
+    double *x = malloc(3 * c->n * sizeof *x);
+    if (!x) return -1;
+    double *y = x + c->n, *e = y + c->n;
+    for (int s = 0; s < c->n_series; s++) {
+        m = 0;
+        for (size_t i = 0; i < c->n; i++)
+            if (c->s[i] == s) {
+                x[m] = c->x[i];
+                y[m] = c->y[i];
+                e[m] = c->e[i];
+                m++;
+            }
+        if (hist) {
+            double w = 0.84 * bin / c->n_series;
+            cairo_save(cr);
+            cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
+            cairo_clip(cr);
+            for (size_t i = 0; i < m; i++) {
+                if (!isfinite(x[i]) || !isfinite(y[i])) continue;
+                double left = x[i] - 0.42 * bin + s * w;
+                double px0 = cc_plot_px(&a, left), px1 = cc_plot_px(&a, left + w);
+                double py0 = cc_plot_py(&a, y[i]), py1 = cc_plot_py(&a, 0);
+                cairo_rectangle(cr, px0, py0, px1 - px0, py1 - py0);
+                cairo_set_source_rgb(cr, rgb[s][0], rgb[s][1], rgb[s][2]);
+                cairo_fill_preserve(cr);
+                cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+                cairo_set_line_width(cr, 0.6);
+                cairo_stroke(cr);
+            }
+            cairo_restore(cr);
+        } else {
+            draw_series(p, &a, x, y, e, m, rgb[s], scatter ? 0 : 1, s);
+        }
+    }
+    free(x);
+    if (hist) hline(p, &a, 0, 0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cc_plot_axes(p, &a, c->xlabel[0] ? c->xlabel : NULL, c->ylabel[0] ? c->ylabel : NULL,
+                 c->title[0] ? c->title : NULL);
+    int n_leg = c->n_series;
+    if (scatter && c->diagonal) {
+        static const double grey[3] = {0.55, 0.55, 0.55};
+        names[n_leg] = "measured = theory (dashed)";
+        for (int k = 0; k < 3; k++)
+            rgb[n_leg < CHART_MAX_SERIES ? n_leg : CHART_MAX_SERIES - 1][k] = grey[k];
+        if (n_leg < CHART_MAX_SERIES) n_leg++;
+        if (maxlen < 200) maxlen = 200;
+    }
+    if (c->n_series > 1 || (scatter && c->diagonal)) {
+        /* the legend goes top left for a rising scatter, top right otherwise */
+        cc_plot_area la = a;
+        if (scatter) la.x1 = a.x0 + maxlen + 50;
+        legend(p, &la, n_leg, names, (const double(*)[3])rgb, maxlen + 40, 0);
+    }
+    return 0;
+}
+
+int cc_plot_chart(const char *csv, const char *what, const char *path, cc_error *err)
+{
+    if (!cc_plot_is_chart(what))
+        return cc_error_set(err, "unknown chart '%s'; expected scatter, errorbar or histogram",
+                            what);
+    chart *c = calloc(1, sizeof *c);
+    if (!c) return cc_error_set(err, "out of memory");
+    if (chart_read(csv, c, err) != 0) {
+        free(c);
+        return -1;
+    }
+    cc_plot p;
+    if (cc_plot_open(&p, path, PAGE_W, PAGE_H, err) != 0) {
+        free(c);
+        return -1;
+    }
+    int rc = chart_draw(&p, c, what);
+    if (rc != 0) cc_error_set(err, "out of memory");
+    free(c);
+    return cc_plot_end(&p, rc, err);
+}
