@@ -74,6 +74,14 @@ static int parse(int argc, char **argv, analyze_options *o)
             if (!strcmp(a, "--t-cycle")) o->t_cycle = v;
             if (!strcmp(a, "--stalled")) o->stalled = v;
             if (!strcmp(a, "--static-speed")) o->static_speed = v;
+            /* physical quantities: a speed or a cycle time must be positive, a
+             * duration or a threshold not negative */
+            int positive = !strcmp(a, "--v1") || !strcmp(a, "--t-cycle");
+            if ((positive && !(v > 0)) || (!positive && v < 0)) {
+                fprintf(stderr, "cellclutch analyze: %s needs a number %s 0, got '%s'\n", a,
+                        positive ? ">" : ">=", next);
+                return CC_EXIT_USAGE;
+            }
             if ((!strcmp(a, "--times") || !strcmp(a, "--cells")) && (v < 1 || v != floor(v))) {
                 fprintf(stderr, "cellclutch analyze: %s needs a whole number >= 1\n", a);
                 return CC_EXIT_USAGE;

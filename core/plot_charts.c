@@ -410,12 +410,14 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
         if (!isfinite(bin)) bin = 1;
         xlo -= 0.5 * bin;
         xhi += 0.5 * bin;
+        if (fabs(xlo) < 1e-6 * bin) xlo = 0; /* the tick at 0 survives rounding */
     } else if (scatter && c->diagonal) {
         double lo = fmin(xlo, ylo), hi = fmax(xhi, yhi);
         xlo = ylo = lo;
         xhi = yhi = hi;
     }
     pad_range(&ylo, &yhi, hist);
+    if (hist && c->n_series > 1) yhi += 0.07 * c->n_series * (yhi - ylo); /* room for the legend */
     if (!hist) pad_range(&xlo, &xhi, 0);
     if (scatter && c->diagonal) xlo = ylo, xhi = yhi;
     cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, xlo, xhi, ylo, yhi};

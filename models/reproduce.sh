@@ -5,7 +5,7 @@
 #
 # Runs every model of the paper's claims (and the ablations), the analyses
 # (`cellclutch analyze --json`) and the plots (`cellclutch plot`) into
-# $REPRO_OUT (default repro-out/: h5/, json/, fig/), then writes
+# $REPRO_OUT (default repro-out/: h5/, json/, chart/ (CSV), fig/), then writes
 # models/README.md (or $REPRO_README) from the JSON with
 # models/reproduce_report.py.
 # --quick shrinks the sample counts and a few run lengths for a run of a
@@ -274,6 +274,17 @@ for g in k fd; do
     fig "duro_${g}_s1.5e-3_div-none" com
 done
 fig duro_k_s1.5e-3 polarity
+
+echo "== per-cell profiles and cross-run charts" >&2
+for t in fig2_split div_none div_reduced div_more; do fig $t tension-profile; done
+fig fig2_split traction-profile
+python3 "$here/reproduce_report.py" "$out" /dev/null --charts-only
+chart() { "$exe" plot "$out/chart/$1.csv" --what "$2" -o "$out/fig/$1.png" >/dev/null; }
+chart fig4f-release-wave scatter
+chart fig4g-division-wave scatter
+chart fig4h-tension-profile errorbar
+chart si3-left-portion histogram
+chart si5-speed-vs-k errorbar
 
 end=$(date +%s)
 echo "== report" >&2

@@ -721,6 +721,16 @@ def main():
         w("\n## Figures\n\n`repro-out/fig/` after a run: ")
         figs = sorted(os.listdir(os.path.join(a.out, "fig")))
         w(", ".join(f"`{x}`" for x in figs) + ".\n")
+        w("\nKymographs are `OUT-KIND.png` (`cellclutch plot OUT.h5 --what KIND`); the per-cell "
+          "profiles from the edges `fig2_split-traction-profile.png` (with the Fig 2g theory, "
+          "dashed) and `*-tension-profile.png` (`--what traction-profile|tension-profile`). "
+          "The cross-run charts are drawn from the CSV files that this report writes into "
+          "`repro-out/chart/` (`cellclutch plot CHART.csv --what scatter|errorbar|histogram`): "
+          "`fig4f-release-wave.png` (the 27 sets' measured speed against the better and the "
+          "naive theory), `fig4g-division-wave.png` (the 9 sets against the estimate), "
+          "`fig4h-tension-profile.png` (tension profile by division frequency), "
+          "`si3-left-portion.png` (histogram of the final left-domain portion, N = 10, 20, 40) "
+          "and `si5-speed-vs-k.png` (v1 ± SE against k).\n")
 
 
 if __name__ == "__main__":

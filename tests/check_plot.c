@@ -1,6 +1,7 @@
 /* Tests of `plot` (plot.h): every kind writes a valid PNG, SVG and PDF
  * (signature bytes; PNG size from its IHDR chunk), on a synthetic file with
- * a wall release; bad names and samples are refused without leaving a file. */
+ * a wall release, and so do the profiles and the CSV charts; bad names,
+ * samples and chart files are refused without leaving a file. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,6 +63,27 @@ static uint32_t be32(const unsigned char *p)
 static const char *const kinds[] = {"polarity", "half-length",    "tension",
                                     "traction", "spring-tension", "com"};
 
+/* a PNG of 960 x 640: signature and IHDR size */
+static void check_png(const char *path)
+{
+    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    unsigned char head[64];
+    size_t n = read_head(path, head, sizeof head);
+    ck_assert_uint_ge(n, 24);
+    ck_assert_msg(!memcmp(head, sig, 8), "%s: no PNG signature", path);
+    ck_assert_msg(!memcmp(head + 12, "IHDR", 4), "%s: no IHDR", path);
+    ck_assert_uint_eq(be32(head + 16), 960);
+    ck_assert_uint_eq(be32(head + 20), 640);
+}
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    ck_assert_msg(f != NULL, "cannot write %s", path);
+    fputs(text, f);
+    fclose(f);
+}
+
 START_TEST(test_every_kind_every_format)
 {
     make_file();
@@ -78,12 +100,7 @@ START_TEST(test_every_kind_every_format)
             unsigned char head[512];
             size_t n = read_head(out, head, sizeof head);
             if (e == 0) {
-                static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-                ck_assert_uint_ge(n, 24);
-                ck_assert_msg(!memcmp(head, sig, 8), "%s: no PNG signature", out);
-                ck_assert_msg(!memcmp(head + 12, "IHDR", 4), "%s: no IHDR", out);
-                ck_assert_uint_eq(be32(head + 16), 960);
-                ck_assert_uint_eq(be32(head + 20), 640);
+                check_png(out);
             } else if (e == 1) {
                 head[n < sizeof head ? n : sizeof head - 1] = 0;
                 ck_assert_msg(!memcmp(head, "<?xml", 5) && strstr((char *)head, "<svg"),
@@ -97,6 +114,89 @@ START_TEST(test_every_kind_every_format)
     cc_h5r_close(r);
     unlink(h5_path);
     cc_plot_release_caches();
+}
+END_TEST
+
+START_TEST(test_profiles)
+{
+    make_file();
+    cc_error err = {{0}};
+    cc_h5r *r = cc_h5r_open(h5_path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    const char *what[2] = {"traction-profile", "tension-profile"};
+    for (int k = 0; k < 2; k++) {
+        ck_assert(cc_plot_is_profile(what[k]));
+        char out[128];
+        snprintf(out, sizeof out, "profile-%ld-%s.png", (long)getpid(), what[k]);
+        ck_assert_msg(cc_plot_profile(r, what[k], out, &err) == 0, "%s: %s", what[k], err.message);
+        check_png(out);
+        unlink(out);
+    }
+    char out[64];
+    snprintf(out, sizeof out, "profile-%ld-x.png", (long)getpid());
+    ck_assert_int_ne(cc_plot_profile(r, "tension", out, &err), 0);
+    ck_assert_msg(strstr(err.message, "tension-profile") != NULL, "%s", err.message);
+    ck_assert_int_ne(access(out, F_OK), 0);
+    cc_h5r_close(r);
+    unlink(h5_path);
+    cc_plot_release_caches();
+}
+END_TEST
+
+START_TEST(test_charts)
+{
+    char csv[64], out[64];
+    snprintf(csv, sizeof csv, "chart-%ld.csv", (long)getpid());
+    snprintf(out, sizeof out, "chart-%ld.png", (long)getpid());
+    write_text(csv, "# title: measured against theory\n# x: theory\n# y: measured\n"
+                    "# diagonal: yes\nseries,x,y,yerr\nbetter, with a comma,10,11,0.5\n"
+                    "better, with a comma,20,19,nan\nnaive,12,11,0.5\nnaive,25,19,1\n");
+    const char *what[3] = {"scatter", "errorbar", "histogram"};
+    cc_error err = {{0}};
+    for (int k = 0; k < 3; k++) {
+        ck_assert(cc_plot_is_chart(what[k]));
+        ck_assert_msg(cc_plot_chart(csv, what[k], out, &err) == 0, "%s: %s", what[k], err.message);
+        check_png(out);
+        unlink(out);
+    }
+    /* one point, one series: still a picture */
+    write_text(csv, "series,x,y,yerr\na,1,1,nan\n");
+    ck_assert_msg(cc_plot_chart(csv, "histogram", out, &err) == 0, "%s", err.message);
+    check_png(out);
+    unlink(out);
+    unlink(csv);
+    cc_plot_release_caches();
+}
+END_TEST
+
+START_TEST(test_chart_refusals)
+{
+    char csv[64], out[64];
+    snprintf(csv, sizeof csv, "badchart-%ld.csv", (long)getpid());
+    snprintf(out, sizeof out, "badchart-%ld.png", (long)getpid());
+    static const struct {
+        const char *text, *message;
+    } bad[] = {
+        {"series,x,y\na,1,2\n", "header"},
+        {"series,x,y,yerr\na,1,two,0\n", "'two' is not a number"},
+        {"series,x,y,yerr\na,1\n", "expected 'series,x,y,yerr'"},
+        {"# title: nothing\nseries,x,y,yerr\n", "no data rows"},
+        {"", "no header"},
+    };
+    cc_error err = {{0}};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        write_text(csv, bad[k].text);
+        ck_assert_int_ne(cc_plot_chart(csv, "scatter", out, &err), 0);
+        ck_assert_msg(strstr(err.message, bad[k].message) != NULL, "case %zu: %s", k, err.message);
+        ck_assert_int_ne(access(out, F_OK), 0);
+    }
+    write_text(csv, "series,x,y,yerr\na,1,1,0\n");
+    ck_assert_int_ne(cc_plot_chart(csv, "pie", out, &err), 0);
+    ck_assert_msg(strstr(err.message, "scatter") != NULL, "%s", err.message);
+    unlink(csv);
+    ck_assert_int_ne(cc_plot_chart(csv, "scatter", out, &err), 0);
+    ck_assert_msg(strstr(err.message, "cannot open") != NULL, "%s", err.message);
+    ck_assert_int_ne(access(out, F_OK), 0);
 }
 END_TEST
 
@@ -142,6 +242,9 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_tick_steps);
     tcase_add_test(tc, test_every_kind_every_format);
     tcase_add_test(tc, test_refusals);
+    tcase_add_test(tc, test_profiles);
+    tcase_add_test(tc, test_charts);
+    tcase_add_test(tc, test_chart_refusals);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -43,6 +43,43 @@ assert abs(d["release_time"] - 20.0) < 1e-9, d
 assert d["speed"]["mean"] > 0 and d["better_theory"] > 0, d
 ' || fail "release-wave json"
 
+for kind in traction-profile tension-profile; do
+    "$exe" plot "$dir/wave.h5" --what "$kind" >/dev/null || fail "plot $kind"
+    head -c 4 "$dir/wave-$kind.png" | od -An -c | grep -q 'P   N   G' || fail "$kind: not PNG"
+done
+printf '# title: t\n# diagonal: yes\nseries,x,y,yerr\na,1,1.1,0.1\nb,2,1.9,nan\n' >"$dir/c.csv"
+for kind in scatter errorbar histogram; do
+    "$exe" plot "$dir/c.csv" --what "$kind" -o "$dir/c-$kind.png" >/dev/null || fail "chart $kind"
+    head -c 4 "$dir/c-$kind.png" | od -An -c | grep -q 'P   N   G' || fail "chart $kind: not PNG"
+done
+"$exe" plot "$dir/c.csv" --what scatter | grep -q "c.png" || fail "chart default name"
+
+# want2 WHAT_THE_MESSAGE_SAYS COMMAND...: exit status 2 and a message on stderr
+want2() {
+    local says=$1
+    shift
+    set +e
+    "$@" >/dev/null 2>"$dir/err"
+    local rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "$*: exit $rc, want 2"
+    grep -q -- "$says" "$dir/err" || fail "$*: message '$(cat "$dir/err")' lacks '$says'"
+}
+printf 'series,x,y\n1,2,3\n' >"$dir/bad.csv"
+want2 "header 'series,x,y,yerr'" "$exe" plot "$dir/bad.csv" --what scatter
+printf 'series,x,y,yerr\na,1,two,0\n' >"$dir/bad.csv"
+want2 "bad.csv:2: 'two' is not a number" "$exe" plot "$dir/bad.csv" --what histogram
+[ ! -e "$dir/bad.png" ] || fail "a bad chart left a picture"
+want2 "draws a chart CSV file" "$exe" plot "$dir/one.h5" --what scatter
+want2 "not the CSV file" "$exe" plot "$dir/c.csv" --what tension-profile
+want2 "does not apply to a chart" "$exe" plot "$dir/c.csv" --what scatter --sample 1
+want2 "unknown --what 'pie'" "$exe" plot "$dir/c.csv" --what pie
+want2 "--v1 needs a number > 0" "$exe" analyze "$dir/wave.h5" --what release-wave --v1 -3
+want2 "--t-cycle needs a number > 0" "$exe" analyze "$dir/wave.h5" --what division-wave --t-cycle 0
+want2 "--transient needs a number >= 0" "$exe" analyze "$dir/one.h5" --what speed --transient -1
+want2 "--v1 needs a number, got 'fast'" "$exe" analyze "$dir/wave.h5" --what release-wave --v1 fast
+want2 "--cells needs a whole number" "$exe" analyze "$dir/wave.h5" --what tension-profile --cells 0
+
 set +e
 "$exe" plot "$dir/one.h5" --what velocity 2>/dev/null; [ $? -eq 2 ] || fail "unknown kind: want 2"
 "$exe" plot "$dir/one.h5" --what tension -o "$dir/x.gif" 2>/dev/null; [ $? -eq 2 ] || fail "gif: want 2"
