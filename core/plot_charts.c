@@ -176,11 +176,11 @@ static int traction_profile(cc_plot *p, cc_h5r *r, cc_error *err)
     cc_plot_axes(p, &a, "cell counted from the edge (0 = outermost)",
                  "traction towards the edge (nN)", title);
     const char *names[] = {"left edge", "right edge",
-                           "theory c f(\xce\xa3 \xcf\x84) (Fig 2g), dashed"};
+                           "dashed: theory c f(\xce\xa3 \xcf\x84) per edge (Fig 2g)"};
     double grey[3] = {0.5, 0.5, 0.5};
     const double rgb[3][3] = {
         {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {grey[0], grey[1], grey[2]}};
-    legend(p, &a, 3, names, rgb, 300, 0);
+    legend(p, &a, 3, names, rgb, 320, 0);
     free(buf);
     cc_traction_result_free(&t);
     return 0;
@@ -239,10 +239,10 @@ static int tension_profile(cc_plot *p, cc_h5r *r, cc_error *err)
     cairo_set_source_rgb(p->cr, 0, 0, 0);
     cc_plot_axes(p, &a, "cell counted from the edge (0 = outermost)", "tension (nN)", title);
     const char *names[] = {"left edge, midpoint T", "right edge, midpoint T",
-                           "springs (between cells), dashed"};
+                           "dashed: springs between cells, per edge"};
     const double rgb[3][3] = {
         {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {0.5, 0.5, 0.5}};
-    legend(p, &a, 3, names, rgb, 270, 1);
+    legend(p, &a, 3, names, rgb, 300, 1);
     free(buf);
     cc_tension_result_free(&t);
     return 0;
@@ -494,10 +494,25 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
         if (maxlen < 200) maxlen = 200;
     }
     if (c->n_series > 1 || (scatter && c->diagonal)) {
-        /* the legend goes top left for a rising scatter, top right otherwise */
+        /* the legend goes top left for a rising scatter; otherwise top or
+         * bottom right, where fewer points (or bar tops) would hide under it */
         cc_plot_area la = a;
-        if (scatter) la.x1 = a.x0 + maxlen + 50;
-        legend(p, &la, n_leg, names, (const double(*)[3])rgb, maxlen + 40, 0);
+        int bottom = 0;
+        if (scatter) {
+            la.x1 = a.x0 + maxlen + 50;
+        } else {
+            double lx = a.x1 - maxlen - 48, h = 22.0 * n_leg + 18;
+            long top_hits = 0, bottom_hits = 0;
+            for (size_t i = 0; i < c->n; i++) {
+                if (!isfinite(c->x[i]) || !isfinite(c->y[i])) continue;
+                double px = cc_plot_px(&a, c->x[i]), py = cc_plot_py(&a, c->y[i]);
+                if (px < lx) continue;
+                top_hits += py < a.y0 + h;
+                bottom_hits += py > a.y1 - h;
+            }
+            bottom = !hist && bottom_hits < top_hits;
+        }
+        legend(p, &la, n_leg, names, (const double(*)[3])rgb, maxlen + 40, bottom);
     }
     return 0;
 }

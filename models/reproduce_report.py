@@ -692,7 +692,9 @@ def main():
           "written before the full run, and no model parameter was changed to agree. One run\n"
           "length was changed after a first full run: the ring ran 250 min and failed its rule\n"
           "(two of eight samples not yet one-way), so it now runs 500 min, and the 250-min\n"
-          "numbers are in the \"shorter\" column.\n"
+          "numbers are in the \"shorter\" column. The rules of the Fig 4f and 4g rows (the 27\n"
+          "and 9 parameter sets) were written after a one-sample look at those sets, before\n"
+          "their full run.\n"
           f"v1 = {v1:.3f} µm/min and T_cycle = {tcyc[0]:.4f} min (single cell, k = 1) feed the "
           "release-wave theories and the division-wave estimate.\n\n")
         w("## Reproduction table\n\n")
