@@ -192,7 +192,7 @@ for vf in 2.5 3 5 7 10; do
     an "single_vf$vf" speed
 done
 sc() { jget "$out/json/single_vf$1.speed.json" "d[\"$2\"][\"mean\"]"; }
-n=$(q 3 1)
+n=$(q 4 1)
 for vf in 5 3 7; do
     for fhs in 1.5 1 2; do
         for l0 in 10 8 12; do
@@ -203,7 +203,7 @@ for vf in 5 3 7; do
         done
     done
 done
-n=$(q 4 1)
+n=$(q 8 1)
 for vf in 5 2.5 10; do
     for dx in 15 20 30; do
         tag="f4g_vf${vf}_dx$dx"

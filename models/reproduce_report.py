@@ -684,7 +684,7 @@ def main():
             w("Sizes (the paper's, where it gives them, are larger): SI Fig 5 50 samples per k; "
               "head-on pair 200 samples; outcome against size 64 samples per N; SI Fig 3 64 samples "
               "per size at 400 min (paper: 1280); Fig 2 profiles 16 samples; Fig 3 8; release wave "
-              "8 (Fig 4f: 3 per set, 60 min); division 8 per variant (Fig 4g: 4 per set); single "
+              "8 (Fig 4f: 4 per set, 60 min); division 8 per variant (Fig 4g: 8 per set); single "
               "cell per v_f 8 (50 min); ring 8 (500 min); durotaxis 32 per point (paper: 100). The second "
               "number of each statistic (the \"shorter / fewer\" column) is the same statistic over "
               "half the samples or half the run, to show it has settled.\n\n")
