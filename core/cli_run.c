@@ -14,7 +14,8 @@
 #include "sim.h"
 #include "sweep.h"
 
-/* Load the model named by o (or the embedded default); prints diagnostics.
+/* Load the model named by o (or the embedded default); prints diagnostics
+ * and the warnings of settings that are valid but numerically unsound.
  * Returns 0 or the exit code. */
 static int load(const cc_cli_options *o, cc_plugin_registry *reg, cc_model *m)
 {
@@ -23,6 +24,7 @@ static int load(const cc_cli_options *o, cc_plugin_registry *reg, cc_model *m)
                      ? cc_model_load_file(m, o->model_path, o->sets, o->n_sets, reg, &diag)
                      : cc_model_load_text(m, "<embedded>", cc_model_default_text(), o->sets,
                                           o->n_sets, reg, &diag);
+    if (status == 0) cc_model_warnings(m, &diag); /* valid but numerically unsound settings */
     fputs(cc_diag_text(&diag), stderr);
     cc_diag_free(&diag);
     return status == 0 ? 0 : CC_EXIT_USAGE;
@@ -181,10 +183,6 @@ int cc_cli_check(int argc, char **argv)
     cc_plugin_registry *reg = cc_registry_new(NULL);
     cc_model m;
     if ((code = load(&o, reg, &m)) == 0) {
-        cc_diag unsound = {0};
-        cc_model_warnings(&m, &unsound); /* valid but numerically unsound settings */
-        fputs(cc_diag_text(&unsound), stderr);
-        cc_diag_free(&unsound);
         code = probe(&m, m.seed);
         if (code == 0 && !o.quiet) {
             printf("%s: ok\n", o.model_path ? o.model_path : "<embedded>");
