@@ -19,7 +19,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cellclutch/cellclutch.h"
@@ -29,6 +28,7 @@
 #include "sample_buffer.h"
 #include "sim.h"
 #include "temp_file.h"
+#include "wall_clock.h"
 
 #define MAGIC          "CCCKPT01"
 #define FORMAT_VERSION 1
@@ -194,13 +194,6 @@ typedef struct run_ctx {
     long n_done;
 } run_ctx;
 
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Write the checkpoint: the finished samples and, when sim is not NULL, the
  * current one with its record so far. */
 static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample_buffer *cur,
@@ -238,7 +231,7 @@ static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample
     put_str(&w, x->co.path);
     put_str(&w, h5_tmp);
     put_i64(&w, (int64_t)getpid());
-    put_f64(&w, x->wall_before + (now_seconds() - x->started));
+    put_f64(&w, x->wall_before + (cc_wall_seconds() - x->started));
     put_i64(&w, x->n_done);
     for (long s = 0; s < x->n_done; s++) {
         put_summary(&w, &x->sums[s]);
@@ -809,7 +802,7 @@ static int finish(run_ctx *x, cc_h5 *h5, int rc, size_t written, cc_run_result *
         if (h5) cc_h5_abort(h5);
         return -1;
     }
-    double wall = x->wall_before + (now_seconds() - x->started);
+    double wall = x->wall_before + (cc_wall_seconds() - x->started);
     int sig = rc == CC_RUN_INTERRUPTED ? (int)cc_interrupt_signal : 0;
     if (cc_run_finish(x->m, &x->o, h5, x->sums, written, sig, wall, err) != 0) return -1;
     if (!sig) unlink(x->co.path);
@@ -841,7 +834,7 @@ int cc_checkpoint_run(const cc_model *m, const cc_run_options *o, const cc_check
                       cc_run_result *result, cc_error *err)
 {
     *result = (cc_run_result){0};
-    run_ctx x = {.m = m, .o = *o, .co = *co, .started = now_seconds()};
+    run_ctx x = {.m = m, .o = *o, .co = *co, .started = cc_wall_seconds()};
     x.folder = current_folder();
     x.sums = calloc((size_t)o->samples, sizeof *x.sums);
     x.bufs = calloc((size_t)o->samples, sizeof *x.bufs);
@@ -868,7 +861,7 @@ int cc_checkpoint_resume(const cc_model *m, cc_checkpoint *c, int progress, cc_r
 {
     (void)progress;
     *result = (cc_run_result){0};
-    run_ctx x = {.m = m, .started = now_seconds(), .wall_before = c->wall};
+    run_ctx x = {.m = m, .started = cc_wall_seconds(), .wall_before = c->wall};
     x.o = (cc_run_options){.output_path = c->output_path,
                            .summary_path = c->summary_path,
                            .seed = c->seed,

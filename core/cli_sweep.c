@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -22,6 +21,7 @@
 #include "summary_json.h"
 #include "sweep.h"
 #include "temp_file.h"
+#include "wall_clock.h"
 
 /* Append the lines of `text` not already in *all (points repeat the same
  * warnings and errors about shared keys). */
@@ -64,13 +64,6 @@ static int make_parent_folder(const char *path)
     dir[len] = '\0';
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) return -1;
     return 0;
-}
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 typedef struct sweep_run {
@@ -340,7 +333,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     int recording = !o.no_output; /* the same on every rank: rank 0 writes unless --no-output */
     if (!cc_mpi_all_ok(rc == 0) && rc == 0)
         rc = cc_error_set(&err, "another rank failed before the run");
-    double started = now_seconds();
+    double started = cc_wall_seconds();
     size_t written = 0;
     if (rc == 0) {
         cc_ensemble ens = {.jobs = r.jobs,
@@ -357,7 +350,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
         rc = cc_ensemble_run(&ens, r.summaries, &err);
         cc_interrupt_restore();
     }
-    double wall = now_seconds() - started;
+    double wall = cc_wall_seconds() - started;
     int sig = rc == CC_RUN_INTERRUPTED ? (int)cc_interrupt_signal : 0;
     if (sig) {
         /* keep the samples written so far, marked incomplete; no summary */

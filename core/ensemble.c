@@ -28,6 +28,7 @@
 #include "interrupt.h"
 #include "run.h"
 #include "sample_buffer.h"
+#include "wall_clock.h"
 
 /* ---- progress --------------------------------------------------------------- */
 
@@ -40,16 +41,9 @@ struct cc_progress {
     atomic_flag drawing;
 };
 
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static void draw(cc_progress *p, int final)
 {
-    double elapsed = now_seconds() - p->started;
+    double elapsed = cc_wall_seconds() - p->started;
     long steps = atomic_load(&p->steps);
     double frac = p->total_steps > 0 ? (double)steps / (double)p->total_steps : 1.0;
     if (final) frac = 1.0;
@@ -71,7 +65,7 @@ static void draw(cc_progress *p, int final)
 
 static void maybe_draw(cc_progress *p)
 {
-    long now_ms = (long)((now_seconds() - p->started) * 1000.0);
+    long now_ms = (long)((cc_wall_seconds() - p->started) * 1000.0);
     if (now_ms - atomic_load(&p->last_draw_ms) < 100) return;
     if (atomic_flag_test_and_set(&p->drawing)) return;
     atomic_store(&p->last_draw_ms, now_ms);
@@ -89,7 +83,7 @@ void cc_progress_steps(cc_progress *p, long steps)
 static void progress_init(cc_progress *p, const cc_ensemble *e)
 {
     p->enabled = e->progress;
-    p->started = now_seconds();
+    p->started = cc_wall_seconds();
     p->total_steps = 0;
     for (size_t j = 0; j < e->n_jobs; j++)
         p->total_steps += e->jobs[j].model->steps;

@@ -8,7 +8,6 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "checkpoint.h"
@@ -17,13 +16,7 @@
 #include "sim.h"
 #include "summary_json.h"
 #include "temp_file.h"
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "wall_clock.h"
 
 /* Record into the open sample of h5 and/or into buf (either may be NULL). */
 static int record_frame(cc_h5 *h5, cc_sample_buffer *buf, const cc_frame *f, cc_error *err)
@@ -155,7 +148,7 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
                        .check_invariants = o->check_invariants,
                        .progress = o->progress,
                        .h5 = h5};
-    double started = now_seconds();
+    double started = cc_wall_seconds();
     long total = m->steps * o->samples;
     size_t written = 0;
     ens.n_written = &written;
@@ -173,7 +166,7 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
         free(samples);
         return -1;
     }
-    double wall = now_seconds() - started;
+    double wall = cc_wall_seconds() - started;
     int sig = rc == CC_RUN_INTERRUPTED ? (int)cc_interrupt_signal : 0;
     if (cc_run_finish(m, o, h5, samples, written, sig, wall, err) != 0) {
         free(samples);
