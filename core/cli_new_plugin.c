@@ -14,6 +14,7 @@
 #include "cli.h"
 #include "plugin_registry.h"
 #include "plugin_templates.h"
+#include "paths.h"
 
 #ifndef CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN
 #define CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN "../lib/pkgconfig"
@@ -68,15 +69,11 @@ static char *instantiate(const char *text, const char *name)
 /* The folder holding cellclutch.pc of this installation, or NULL. */
 static char *installed_pkgconfig_dir(void)
 {
-    char buf[4096];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0) return NULL;
-    buf[n] = '\0';
-    char *slash = strrchr(buf, '/');
-    if (!slash) return NULL;
-    *slash = '\0';
+    char *exe = cc_exe_dir();
+    if (!exe) return NULL;
     char path[8192], pc[8300];
-    snprintf(path, sizeof path, "%s/%s", buf, CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN);
+    snprintf(path, sizeof path, "%s/%s", exe, CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN);
+    free(exe);
     snprintf(pc, sizeof pc, "%s/cellclutch.pc", path);
     char *real = realpath(path, NULL);
     if (!real || access(pc, R_OK) != 0) {

@@ -3,7 +3,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -13,6 +12,7 @@
 #include "run.h"
 #include "sim.h"
 #include "sweep.h"
+#include "paths.h"
 
 /* Load the model named by o (or the embedded default); prints diagnostics
  * and the warnings of settings that are valid but numerically unsound.
@@ -43,19 +43,6 @@ static int probe(const cc_model *m, unsigned long long seed)
         return CC_EXIT_USAGE;
     }
     cc_sim_free(sim);
-    return 0;
-}
-
-static int make_parent_folder(const char *path)
-{
-    const char *slash = strrchr(path, '/');
-    if (!slash) return 0;
-    char dir[4096];
-    size_t len = (size_t)(slash - path);
-    if (len == 0 || len >= sizeof dir) return 0;
-    memcpy(dir, path, len);
-    dir[len] = '\0';
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST) return -1;
     return 0;
 }
 
@@ -110,7 +97,7 @@ int cc_cli_run(int argc, char **argv)
         } else {
             snprintf(default_path, sizeof default_path, "cellclutch-out/%s.h5", m.name);
             ro.output_path = default_path;
-            if (make_parent_folder(default_path) != 0) {
+            if (cc_make_parent_folder(default_path) != 0) {
                 fprintf(stderr, "cellclutch: cannot create the folder for %s: %s\n", default_path,
                         strerror(errno));
                 cc_model_free(&m);

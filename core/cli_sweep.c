@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -22,6 +21,7 @@
 #include "sweep.h"
 #include "temp_file.h"
 #include "wall_clock.h"
+#include "paths.h"
 
 /* Append the lines of `text` not already in *all (points repeat the same
  * warnings and errors about shared keys). */
@@ -51,19 +51,6 @@ static void add_unique_lines(char **all, size_t *len, const char *text)
         }
         p += n;
     }
-}
-
-static int make_parent_folder(const char *path)
-{
-    const char *slash = strrchr(path, '/');
-    if (!slash) return 0;
-    char dir[4096];
-    size_t len = (size_t)(slash - path);
-    if (len == 0 || len >= sizeof dir) return 0;
-    memcpy(dir, path, len);
-    dir[len] = '\0';
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST) return -1;
-    return 0;
 }
 
 typedef struct sweep_run {
@@ -299,7 +286,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
             else
                 snprintf(path, sizeof path, "cellclutch-out/%s-sweep.h5", r.models[0].name);
             out = path;
-            if (make_parent_folder(path) != 0) {
+            if (cc_make_parent_folder(path) != 0) {
                 fprintf(stderr, "cellclutch: cannot create the folder for %s: %s\n", path,
                         strerror(errno));
                 sweep_run_free(&r);

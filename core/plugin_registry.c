@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "cellclutch/kinds.h"
+#include "paths.h"
 
 #ifndef CELLCLUTCH_BUILD_PLUGIN_DIR
 #define CELLCLUTCH_BUILD_PLUGIN_DIR ""
@@ -146,19 +147,6 @@ static void add_dir(cc_plugin_registry *reg, const char *dir)
     if (copy) reg->dirs[reg->n_dirs++] = copy;
 }
 
-/* The folder of the running executable, or NULL. */
-static char *exe_dir(void)
-{
-    char buf[4096];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0) return NULL;
-    buf[n] = '\0';
-    char *slash = strrchr(buf, '/');
-    if (!slash) return NULL;
-    *slash = '\0';
-    return str_dup(buf[0] ? buf : "/");
-}
-
 /* 1 when dir is root or lies below it. */
 static int in_tree(const char *dir, const char *root)
 {
@@ -173,7 +161,7 @@ cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
     reg->table = static_table;
     /* The build's plugin folder serves only programs of that build: an
      * installed executable must not pick up a stale build tree. */
-    char *exe = exe_dir();
+    char *exe = cc_exe_dir();
     if (exe && in_tree(exe, CELLCLUTCH_BUILD_DIR)) add_dir(reg, CELLCLUTCH_BUILD_PLUGIN_DIR);
     if (exe) {
         char *a = str_printf("%s/plugins", exe);
