@@ -86,7 +86,7 @@ static void sweep_run_free(sweep_run *r)
 static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_run *r, int speak)
 {
     cc_diag d = {0};
-    r->text = cc_sweep_read_file(o->model_path, &d);
+    r->text = cc_model_read_file(o->model_path, &d);
     if (!r->text || cc_sweep_read(&r->sw, o->model_path, r->text, o->sets, o->n_sets, &d) != 0) {
         if (speak) fputs(cc_diag_text(&d), stderr);
         cc_diag_free(&d);

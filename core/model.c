@@ -684,28 +684,25 @@ int cc_model_load_text_with(cc_model *model, const char *source, const char *tex
     return rc;
 }
 
-int cc_model_load_file(cc_model *model, const char *path, const char *const *sets, size_t n_sets,
-                       cc_plugin_registry *reg, cc_diag *diag)
+char *cc_model_read_file(const char *path, cc_diag *diag)
 {
-    memset(model, 0, sizeof *model);
     FILE *f = fopen(path, "rb");
     if (!f) {
         cc_diag_error(diag, path, 0, 0, "cannot open the model file: %s", strerror(errno));
-        return -1;
+        return NULL;
     }
     size_t cap = 4096, len = 0;
-    char *buf = malloc(cap);
+    char *buf = malloc(cap + 1);
     while (buf) {
-        size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
+        len += fread(buf + len, 1, cap - len, f);
         if (len < cap) break;
         if (cap > ((size_t)64 << 20)) {
             cc_diag_error(diag, path, 0, 0, "model file larger than 64 MiB; expected a YAML model");
             free(buf);
             fclose(f);
-            return -1;
+            return NULL;
         }
-        char *bigger = realloc(buf, cap * 2);
+        char *bigger = realloc(buf, 2 * cap + 1);
         if (!bigger) {
             free(buf);
             buf = NULL;
@@ -720,15 +717,25 @@ int cc_model_load_file(cc_model *model, const char *path, const char *const *set
         cc_diag_error(diag, path, 0, 0, "cannot read the model file%s",
                       buf ? "" : ": out of memory");
         free(buf);
-        return -1;
+        return NULL;
     }
-    if (memchr(buf, '\0', len)) {
+    buf[len] = '\0';
+    if (strlen(buf) != len) {
         cc_diag_error(diag, path, 0, 0, "the model file contains a NUL byte; expected YAML text");
         free(buf);
-        return -1;
+        return NULL;
     }
-    int rc = load(model, path, buf, len, sets, n_sets, NULL, 0, reg, diag);
-    free(buf);
+    return buf;
+}
+
+int cc_model_load_file(cc_model *model, const char *path, const char *const *sets, size_t n_sets,
+                       cc_plugin_registry *reg, cc_diag *diag)
+{
+    memset(model, 0, sizeof *model);
+    char *text = cc_model_read_file(path, diag);
+    if (!text) return -1;
+    int rc = load(model, path, text, strlen(text), sets, n_sets, NULL, 0, reg, diag);
+    free(text);
     if (rc != 0) cc_model_free(model);
     return rc;
 }

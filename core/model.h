@@ -84,6 +84,10 @@ int cc_model_load_text_with(cc_model *model, const char *source, const char *tex
                             const char *const *sets, size_t n_sets,
                             const cc_model_override *overrides, size_t n_overrides,
                             cc_plugin_registry *reg, cc_diag *diag);
+/* A model file's text, NUL-terminated and malloc'd; NULL after reporting
+ * why it cannot be read (missing, too large, binary) to diag. */
+char *cc_model_read_file(const char *path, cc_diag *diag);
+
 /* The embedded default model's YAML (models/cluster50_random.yaml). */
 const char *cc_model_default_text(void);
 void cc_model_free(cc_model *model);

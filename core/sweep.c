@@ -1,7 +1,6 @@
 /* Reading and expanding a sweep: block (core/sweep.h). */
 #include "sweep.h"
 
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -234,47 +233,4 @@ void cc_sweep_free(cc_sweep *s)
         free(s->labels[i]);
     free(s->labels);
     memset(s, 0, sizeof *s);
-}
-
-char *cc_sweep_read_file(const char *path, cc_diag *d)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        cc_diag_error(d, path, 0, 0, "cannot open the model file: %s", strerror(errno));
-        return NULL;
-    }
-    size_t cap = 4096, len = 0;
-    char *buf = malloc(cap + 1);
-    while (buf) {
-        len += fread(buf + len, 1, cap - len, f);
-        if (len < cap) break;
-        if (cap > ((size_t)64 << 20)) {
-            cc_diag_error(d, path, 0, 0, "model file larger than 64 MiB; expected a YAML model");
-            free(buf);
-            fclose(f);
-            return NULL;
-        }
-        char *bigger = realloc(buf, 2 * cap + 1);
-        if (!bigger) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = bigger;
-        cap *= 2;
-    }
-    int bad = ferror(f);
-    fclose(f);
-    if (!buf || bad) {
-        cc_diag_error(d, path, 0, 0, "cannot read the model file%s", buf ? "" : ": out of memory");
-        free(buf);
-        return NULL;
-    }
-    buf[len] = '\0';
-    if (strlen(buf) != len) {
-        cc_diag_error(d, path, 0, 0, "the model file contains a NUL byte; expected YAML text");
-        free(buf);
-        return NULL;
-    }
-    return buf;
 }

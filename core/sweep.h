@@ -52,7 +52,4 @@ int cc_sweep_read(cc_sweep *s, const char *source, const char *text, const char 
 void cc_sweep_point(const cc_sweep *s, size_t p, cc_model_override *out);
 void cc_sweep_free(cc_sweep *s);
 
-/* Read a whole model file (at most 64 MiB); NULL after reporting to d. */
-char *cc_sweep_read_file(const char *path, cc_diag *d);
-
 #endif
