@@ -226,23 +226,6 @@ int cc_cli_sweep(int argc, char **argv)
     return code;
 }
 
-/* Commit a sweep file that a signal stopped after `n` samples. */
-static int commit_interrupted(cc_h5 *h5, const cc_sample_summary *samples, size_t n, int sig,
-                              cc_error *err)
-{
-    int64_t *stopped = malloc((n ? n : 1) * sizeof *stopped);
-    if (!stopped) {
-        cc_h5_abort(h5);
-        return cc_error_set(err, "out of memory");
-    }
-    for (size_t s = 0; s < n; s++)
-        stopped[s] = samples[s].steps;
-    cc_h5_stop stop = {.signal = sig, .stopped_at_step = stopped, .n_samples = n};
-    int rc = cc_h5_commit_interrupted(h5, &stop, err);
-    free(stopped);
-    return rc;
-}
-
 /* Under MPI every rank parses and loads the same points; rank 0 alone
  * speaks, writes the file and the summary. */
 static int sweep(int argc, char **argv, int rank, int ranks)
@@ -341,7 +324,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     int sig = rc == CC_RUN_INTERRUPTED ? (int)cc_interrupt_signal : 0;
     if (sig) {
         /* keep the samples written so far, marked incomplete; no summary */
-        rc = h5 ? commit_interrupted(h5, r.summaries, written, sig, &err) : 0;
+        rc = h5 ? cc_h5_commit_interrupted(h5, sig, r.summaries, written, &err) : 0;
         h5 = NULL;
         if (rank == 0)
             fprintf(stderr,

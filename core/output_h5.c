@@ -597,7 +597,15 @@ int cc_h5_end_sample(cc_h5 *h, const cc_sample_summary *s, cc_error *err)
 }
 
 /* Write the root's closing attributes (complete last), close, rename. */
-static int finish(cc_h5 *h, const cc_h5_stop *stop, cc_error *err)
+/* How a run that was stopped early ended: the signal, and the steps each
+ * written sample completed. */
+typedef struct stop_info {
+    int signal;
+    const int64_t *stopped_at_step;
+    size_t n_samples;
+} stop_info;
+
+static int finish(cc_h5 *h, const stop_info *stop, cc_error *err)
 {
     if (usable(h, 0, "commit", err) != 0) {
         if (h) cc_h5_abort(h);
@@ -644,9 +652,20 @@ int cc_h5_commit(cc_h5 *h, cc_error *err)
     return finish(h, NULL, err);
 }
 
-int cc_h5_commit_interrupted(cc_h5 *h, const cc_h5_stop *stop, cc_error *err)
+int cc_h5_commit_interrupted(cc_h5 *h, int signal, const cc_sample_summary *samples, size_t n,
+                             cc_error *err)
 {
-    return finish(h, stop, err);
+    int64_t *stopped = malloc((n ? n : 1) * sizeof *stopped);
+    if (!stopped) {
+        if (h) cc_h5_abort(h);
+        return cc_error_set(err, "out of memory");
+    }
+    for (size_t s = 0; s < n; s++)
+        stopped[s] = samples[s].steps;
+    stop_info stop = {.signal = signal, .stopped_at_step = stopped, .n_samples = n};
+    int rc = finish(h, &stop, err);
+    free(stopped);
+    return rc;
 }
 
 void cc_h5_abort(cc_h5 *h)

@@ -43,17 +43,13 @@ int cc_h5_commit(cc_h5 *h, cc_error *err);
 int cc_h5_failed(const cc_h5 *h);
 const char *cc_h5_path(const cc_h5 *h);
 
-/* How a run that was stopped early ended. */
-typedef struct cc_h5_stop {
-    int signal;                     /* the signal that stopped it (SIGINT, SIGTERM) */
-    const int64_t *stopped_at_step; /* steps each written sample completed */
-    size_t n_samples;
-} cc_h5_stop;
-/* cc_h5_commit for a run stopped by a signal: the samples written so far
- * (the last ones possibly cut short), with root attributes complete = 0,
- * interrupted = 1, signal and stopped_at_step; renamed to the final path
- * so that the user finds it. Frees h in every case. */
-int cc_h5_commit_interrupted(cc_h5 *h, const cc_h5_stop *stop, cc_error *err);
+/* cc_h5_commit for a run stopped by `signal` (SIGINT, SIGTERM): the
+ * samples written so far (the last ones possibly cut short; `samples` holds
+ * their n summaries), with root attributes complete = 0, interrupted = 1,
+ * signal and stopped_at_step (each summary's steps); renamed to the final
+ * path so that the user finds it. Frees h in every case. */
+int cc_h5_commit_interrupted(cc_h5 *h, int signal, const cc_sample_summary *samples, size_t n,
+                             cc_error *err);
 /* Close and delete the temporary file; frees h. */
 void cc_h5_abort(cc_h5 *h);
 

@@ -189,20 +189,10 @@ int cc_run_finish(const cc_model *m, const cc_run_options *o, cc_h5 *h5,
 {
     if (h5) {
         int rc;
-        if (signal) {
-            int64_t *stopped = malloc((n ? n : 1) * sizeof *stopped);
-            if (!stopped) {
-                cc_h5_abort(h5);
-                return cc_error_set(err, "out of memory");
-            }
-            for (size_t s = 0; s < n; s++)
-                stopped[s] = samples[s].steps;
-            cc_h5_stop stop = {.signal = signal, .stopped_at_step = stopped, .n_samples = n};
-            rc = cc_h5_commit_interrupted(h5, &stop, err);
-            free(stopped);
-        } else {
+        if (signal)
+            rc = cc_h5_commit_interrupted(h5, signal, samples, n, err);
+        else
             rc = cc_h5_commit(h5, err);
-        }
         if (rc != 0) return -1;
     }
     if (o->summary_path &&

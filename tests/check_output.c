@@ -576,9 +576,8 @@ START_TEST(test_interrupted_file)
     ck_assert_ptr_nonnull(h);
     write_sample(h, 0);
     write_sample(h, 1);
-    int64_t stopped[2] = {40, 17};
-    cc_h5_stop stop = {.signal = 2, .stopped_at_step = stopped, .n_samples = 2};
-    ck_assert_msg(cc_h5_commit_interrupted(h, &stop, &err) == 0, "%s", err.message);
+    cc_sample_summary written[2] = {{.sample = 0, .steps = 40}, {.sample = 1, .steps = 17}};
+    ck_assert_msg(cc_h5_commit_interrupted(h, 2, written, 2, &err) == 0, "%s", err.message);
     ck_assert(!exists(tmp));
     ck_assert(exists(path));
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
