@@ -794,12 +794,7 @@ static int finish(run_ctx *x, cc_h5 *h5, int rc, size_t written, cc_run_result *
                   cc_error *err)
 {
     if (rc < 0) {
-        if (cc_h5_failed(h5)) {
-            cc_error inner = *err;
-            cc_error_set(err, "writing '%s' failed, no output was left: %s", cc_h5_path(h5),
-                         inner.message);
-        }
-        if (h5) cc_h5_abort(h5);
+        cc_run_abandon(h5, err);
         return -1;
     }
     double wall = x->wall_before + (cc_wall_seconds() - x->started);

@@ -157,12 +157,7 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
     cc_interrupt_restore();
     free(jobs);
     if (rc < 0) {
-        if (cc_h5_failed(h5)) {
-            cc_error inner = *err;
-            cc_error_set(err, "writing '%s' failed, no output was left: %s", cc_h5_path(h5),
-                         inner.message);
-        }
-        if (h5) cc_h5_abort(h5);
+        cc_run_abandon(h5, err);
         free(samples);
         return -1;
     }
@@ -181,6 +176,17 @@ int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc
     result->steps_per_second = wall > 0 ? (double)(sig ? steps_done : total) / wall : 0;
     result->signal = sig;
     return sig ? CC_RUN_INTERRUPTED : 0;
+}
+
+void cc_run_abandon(cc_h5 *h5, cc_error *err)
+{
+    if (!h5) return;
+    if (cc_h5_failed(h5)) {
+        cc_error inner = *err;
+        cc_error_set(err, "writing '%s' failed, no output was left: %s", cc_h5_path(h5),
+                     inner.message);
+    }
+    cc_h5_abort(h5);
 }
 
 int cc_run_finish(const cc_model *m, const cc_run_options *o, cc_h5 *h5,
