@@ -77,6 +77,7 @@ int cc_run(const cc_model *model, const cc_run_options *options, cc_run_result *
 int cc_run_finish(const cc_model *model, const cc_run_options *options, cc_h5 *h5,
                   const cc_sample_summary *samples, size_t n, int signal, double wall_seconds,
                   cc_error *err);
+
 /* Close the outputs of a run that failed: name the file in err when writing
  * it was what failed, and remove its temporary file (h5 NULL: none). */
 void cc_run_abandon(cc_h5 *h5, cc_error *err);
