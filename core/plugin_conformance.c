@@ -145,20 +145,6 @@ static void report(checker *c, const char *check, int passed, const char *fmt, .
     if (c->o && c->o->report) c->o->report(c->o->context, check, passed, detail);
 }
 
-static size_t storage_size(cc_param_type t)
-{
-    switch (t) {
-    case CC_PARAM_REAL:
-        return sizeof(double);
-    case CC_PARAM_INT:
-        return sizeof(long);
-    case CC_PARAM_BOOL:
-        return sizeof(int);
-    default:
-        return 0;
-    }
-}
-
 static int in_range(const cc_param_spec *p, double v)
 {
     if (!(v >= p->min && v <= p->max)) return 0;
@@ -599,8 +585,8 @@ static int check_schema(checker *c)
         }
         for (size_t k = 0; k < i; ++k) {
             const cc_param_spec *o = &d->params[k];
-            if (s->offset < o->offset + storage_size(o->type) &&
-                o->offset < s->offset + storage_size(s->type)) {
+            if (s->offset < o->offset + cc_param_storage(o->type, NULL) &&
+                o->offset < s->offset + cc_param_storage(s->type, NULL)) {
                 report(c, "schema", 0, "parameters '%s' and '%s' overlap in the config", o->name,
                        s->name);
                 return -1;

@@ -238,22 +238,22 @@ static size_t kind_ops_min_size(cc_kind kind)
     }
 }
 
-static size_t param_storage(cc_param_type type, size_t *align)
+size_t cc_param_storage(cc_param_type type, size_t *align)
 {
+    size_t size = 0, a = 1;
     switch (type) {
     case CC_PARAM_REAL:
-        *align = _Alignof(double);
-        return sizeof(double);
+        size = sizeof(double), a = _Alignof(double);
+        break;
     case CC_PARAM_INT:
-        *align = _Alignof(long);
-        return sizeof(long);
+        size = sizeof(long), a = _Alignof(long);
+        break;
     case CC_PARAM_BOOL:
-        *align = _Alignof(int);
-        return sizeof(int);
-    default:
-        *align = 1;
-        return 0;
+        size = sizeof(int), a = _Alignof(int);
+        break;
     }
+    if (align) *align = a;
+    return size;
 }
 
 static int in_range(const cc_param_spec *p, double v)
@@ -292,7 +292,7 @@ int cc_descriptor_validate(const cc_plugin_descriptor *d, cc_error *err)
                 return cc_error_set(err, "%s plugin '%s': parameter '%s' is declared twice", kn, nm,
                                     pn);
         size_t align;
-        size_t size = param_storage(p->type, &align);
+        size_t size = cc_param_storage(p->type, &align);
         if (size == 0)
             return cc_error_set(err, "%s plugin '%s': parameter '%s' has an unknown type %d", kn,
                                 nm, pn, (int)p->type);

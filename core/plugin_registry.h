@@ -60,6 +60,10 @@ const char *cc_kind_name(cc_kind kind);
 /* -1 when unknown. */
 int cc_kind_from_name(const char *name);
 
+/* Bytes (and, when align is not NULL, alignment) of a parameter of `type`
+ * in a config struct; 0 for an unknown type. */
+size_t cc_param_storage(cc_param_type type, size_t *align);
+
 /* Check a descriptor's own consistency (names, schema offsets within
  * config_size, defaults inside ranges, ops table present and of the kind's
  * minimum size). Returns 0 when sound, else -1 with a message. */
