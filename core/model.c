@@ -6,7 +6,6 @@
 #include "model.h"
 
 #include <errno.h>
-#include <stdarg.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -42,29 +41,10 @@ static char *dup_text(const char *s)
     return c;
 }
 
-static void error_at(loader *ld, const cc_ynode *n, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void error_at(loader *ld, const cc_ynode *n, const char *fmt, ...)
-{
-    char msg[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    cc_diag_error(ld->d, n->origin, n->line, n->col, "%s", msg);
-}
-
-static void warning_at(loader *ld, const cc_ynode *n, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void warning_at(loader *ld, const cc_ynode *n, const char *fmt, ...)
-{
-    char msg[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    cc_diag_warning(ld->d, n->origin, n->line, n->col, "%s", msg);
-}
+/* Report at the place of node n. */
+#define error_at(ld, n, ...) cc_diag_error((ld)->d, (n)->origin, (n)->line, (n)->col, __VA_ARGS__)
+#define warning_at(ld, n, ...)                                                                     \
+    cc_diag_warning((ld)->d, (n)->origin, (n)->line, (n)->col, __VA_ARGS__)
 
 /* "unknown key 'X' in BLOCK; did you mean 'Y'?" with the candidates listed
  * when nothing is close. */
@@ -631,8 +611,8 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
     }
 
     if (root && !cc_ynode_is_null(root) && root->type != CC_YNODE_MAP) {
-        error_at(&(loader){.m = m, .d = diag}, root, "a model must be a mapping of blocks, got %s",
-                 cc_ynode_describe(root));
+        cc_diag_error(diag, root->origin, root->line, root->col,
+                      "a model must be a mapping of blocks, got %s", cc_ynode_describe(root));
     } else {
         loader ld = {.m = m, .d = diag, .reg = reg};
         cc_ynode empty = {.type = CC_YNODE_MAP, .origin = m->source, .line = 1, .col = 1};
