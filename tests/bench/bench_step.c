@@ -4,7 +4,8 @@
  * --set cells.count=N), time enough steps for about BUDGET adhesion-steps
  * and report ns per adhesion-step and steps/s on one thread. The floor does
  * only the unavoidable work of a step (floor_ns), with the attached fraction
- * of the real run. Usage: bench_step [BUDGET] (default 2e7). */
+ * of the real run. Usage: bench_step [BUDGET [N ...]] (default 2e7, and
+ * the sizes below). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,6 +28,8 @@ static double now(void)
  * variate per attached adhesion (Eq 4, detach) and one variate per detached
  * one (attach), in straight loops over contiguous arrays. Returns ns per
  * adhesion-step. */
+static volatile long floor_events;
+
 static double floor_ns(size_t n_adh, double attached, long steps)
 {
     size_t n_att = (size_t)(attached * (double)n_adh + 0.5), n_det = n_adh - n_att;
@@ -46,17 +49,26 @@ static double floor_ns(size_t n_adh, double attached, long steps)
     }
     double t = now() - t0;
     free(f);
-    if (events < 0) puts(""); /* keep the loops */
+    /* The count must be used: otherwise the compiler drops the comparisons
+     * and the exp calls (exp has no side effect on this range) and times
+     * only the generator's state updates. */
+    floor_events = events;
     return 1e9 * t / ((double)steps * (double)n_adh);
 }
 
 int main(int argc, char **argv)
 {
     double budget = argc > 1 ? atof(argv[1]) : 2e7;
-    static const long sizes[] = {10, 30, 50, 100, 300, 1000, 3000, 10000, 30000, 100000};
+    long sizes[] = {10, 30, 50, 100, 300, 1000, 3000, 10000, 30000, 100000};
+    size_t n_sizes = sizeof sizes / sizeof sizes[0];
+    if (argc > 2) {
+        n_sizes = 0;
+        for (int a = 2; a < argc && n_sizes < sizeof sizes / sizeof sizes[0]; a++)
+            sizes[n_sizes++] = atol(argv[a]);
+    }
     cc_plugin_registry *reg = cc_registry_new(cc_static_plugins);
     printf("# cells  adhesions  attached  steps  steps/s  ns/adhesion-step  floor_ns  ratio\n");
-    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+    for (size_t k = 0; k < n_sizes; k++) {
         char count[64];
         snprintf(count, sizeof count, "cells.count=%ld", sizes[k]);
         const char *sets[] = {count, "mechanisms.division.plugin=none"};
