@@ -3,6 +3,7 @@
  * detach and attach loops are the hot loops of the model: flat arrays, one
  * inlined uniform variate per adhesion, no indirect calls. */
 #include <math.h>
+#include <stdint.h>
 
 #include "rng.h"
 #include "sim.h"
@@ -31,29 +32,41 @@ void cc_place_adhesions(cc_sim *sim, size_t j)
     cc_sums_refresh(st, j);
 }
 
-/* Whether an attached adhesion with y = |f| / F_d detaches this step, for
- * the uniform variate u: u < P(k_off dt) with k_off dt = K dt e^y (Eq 4).
- * Since 1 + y <= e^y <= 1 + y + y^2 (for y <= 1.7), and 1 - e^-q >= q -
- * q^2 / 2, most decisions are settled by bounds without an exp; the bounds
- * are narrowed by a margin far above rounding, so the answer is always the
- * one the exact P gives. */
-static inline int detaches(double u, double y, double K_dt, int linear)
+/* Eq 4: an attached adhesion with y = |f| / F_d detaches this step when its
+ * uniform variate u < P(k_off dt), k_off dt = K dt e^y; P = min(1, k_off dt)
+ * (linear) or 1 - e^-k_off dt (exact). This is that test done exactly, for
+ * the few variates the bounds below leave open. */
+static __attribute__((noinline)) int detaches_exactly(uint64_t bits, double y, double K_dt,
+                                                      int linear)
 {
-    double lo = K_dt * (1 + y);
-    double hi = y <= 1.7 ? K_dt * (1 + y + y * y) : HUGE_VAL;
-    if (!linear) lo -= 0.5 * lo * lo;
-    if (u < lo * (1 - 1e-12)) return 1;
-    if (u >= hi * (1 + 1e-12)) return 0;
+    double u = (double)(bits >> 11) * 0x1.0p-53; /* as cc_rng_uniform */
     double q = K_dt * exp(y);
     double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
     return u < P;
+}
+
+/* The same test, settled without exp for nearly every variate. In units of
+ * K dt (w = u / (K dt)): e^y <= 1 + y + y^2 for y <= 1.7, and P <= k_off dt,
+ * so w >= 1 + y + y^2 means it stays; e^y >= 1 + y, and 1 - e^-q >= q -
+ * q^2 / 2, so w below (1 + y) (or its exact-form bound) means it detaches.
+ * Each bound is narrowed by a margin far above rounding (1e-11 absolute on
+ * a bound >= 1, 1e-12 relative), so the answer is always the one
+ * detaches_exactly gives. `linear` is a constant where this is inlined. */
+static inline __attribute__((always_inline)) int detaches(uint64_t bits, double w, double y,
+                                                          double K_dt, int linear)
+{
+    double t = 1 + y;
+    if (y <= 1.7 && w >= t + y * y + 1e-11) return 0; /* most variates */
+    double lo = linear ? t : t * (1 - 0.5 * K_dt * t);
+    if (w < lo * (1 - 1e-12)) return 1;
+    return detaches_exactly(bits, y, K_dt, linear);
 }
 
 /* Both loops visit a cell's adhesions through its order (state.h), the
  * attached ones first: each tests exactly the adhesions it may change, and
  * a change swaps the adhesion across the boundary of the attached prefix. */
 
-int cc_stage_detach(cc_sim *sim)
+static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int linear)
 {
     cc_state *st = &sim->st;
     /* A local copy of the stream stays in registers: stores to att and order
@@ -61,7 +74,8 @@ int cc_stage_detach(cc_sim *sim)
     cc_rng stream = *cc_rng_of(sim->rng), *rng = &stream;
     size_t A = st->A;
     double K_dt = sim->P->K * sim->dt;
-    int linear = sim->form == CC_PROBABILITY_LINEAR;
+    /* w = u / (K dt) straight from the variate's 53 bits. */
+    double w_per_bit = 0x1.0p-53 / K_dt;
     int changed = 0;
     for (size_t j = 0; j < st->n; j++) {
         double x = st->x[j], pL = st->p[j] * st->L[j], kj = st->k[j];
@@ -74,7 +88,9 @@ int cc_stage_detach(cc_sim *sim)
         for (size_t k = (size_t)st->attached[j]; k-- > 0;) {
             unsigned i = order[k];
             double f = kj * (s[i] - (x + pL * r[i]));
-            if (detaches(cc_rng_uniform(rng), fabs(f) * inv_Fd, K_dt, linear)) {
+            uint64_t bits = cc_rng_next(rng);
+            double w = (double)(bits >> 11) * w_per_bit;
+            if (detaches(bits, w, fabs(f) * inv_Fd, K_dt, linear)) {
                 att[i] = 0;
                 cc_sums_change(st, j, j * A + i, -1);
                 size_t last = (size_t)st->attached[j];
@@ -86,6 +102,11 @@ int cc_stage_detach(cc_sim *sim)
     }
     *cc_rng_of(sim->rng) = stream;
     return changed;
+}
+
+int cc_stage_detach(cc_sim *sim)
+{
+    return sim->form == CC_PROBABILITY_LINEAR ? detach_cells(sim, 1) : detach_cells(sim, 0);
 }
 
 void cc_stage_attach(cc_sim *sim)

@@ -131,13 +131,14 @@ static inline void cc_sums_change(cc_state *st, size_t j, size_t a, int sign)
         st->sum_s[j] += sign * ds;
         st->sum_r[j] += sign * r;
     }
-    if (r > 0) {
-        if ((st->front_n[j] += sign) == 0) {
-            st->front_s[j] = st->front_r[j] = 0;
-        } else {
-            st->front_s[j] += sign * ds;
-            st->front_r[j] += sign * r;
-        }
+    /* Whether the adhesion is in front is a coin toss per event: counted
+     * without a branch, which would be mispredicted half the time. */
+    int front = sign * (r > 0);
+    if ((st->front_n[j] += front) == 0) {
+        st->front_s[j] = st->front_r[j] = 0;
+    } else {
+        st->front_s[j] += front * ds;
+        st->front_r[j] += front * r;
     }
 }
 

@@ -17,8 +17,11 @@ double cc_truncnorm(gsl_rng *rng, double mu, double sigma, double lo, double hi)
 {
     if (!(sigma > 0)) return clamp(mu, lo, hi);
     double alpha = (lo - mu) / sigma, beta = (hi - mu) / sigma;
-    double mass = gsl_cdf_ugaussian_P(beta) - gsl_cdf_ugaussian_P(alpha);
-    if (mass > 0.25) {
+    /* An interval holding [-1, 0] or [0, 1] of the standard normal holds at
+     * least 0.34 of its mass: rejection without evaluating the CDF (the
+     * adhesion placements of Eq 3 are all such). */
+    int wide = (alpha <= -1 && beta >= 0) || (alpha <= 0 && beta >= 1);
+    if (wide || gsl_cdf_ugaussian_P(beta) - gsl_cdf_ugaussian_P(alpha) > 0.25) {
         for (;;) {
             double v = mu + gsl_ran_gaussian_ziggurat(rng, sigma);
             if (v >= lo && v <= hi) return v;
