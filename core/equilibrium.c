@@ -176,15 +176,21 @@ static double contact_violation(int in_contact, double depth, double wall_x, dou
     return v > 0 ? v : 0;
 }
 
-static int accept(cc_state *st, const cc_params *P, const cc_eq_work *w)
+static int accept(cc_state *st, const cc_eq_work *w)
 {
     for (size_t j = 0; j < st->n; j++)
         st->x[j] = w->sol[j];
-    cc_update_derived(st, P);
     return 0;
 }
 
 int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err)
+{
+    if (cc_equilibrate_positions(st, P, w, err) != 0) return -1;
+    cc_update_derived(st, P);
+    return 0;
+}
+
+int cc_equilibrate_positions(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err)
 {
     size_t n = st->n;
     if (n == 0) return 0;
@@ -220,7 +226,7 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
                 fmax(violation,
                      contact_violation(right, (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x,
                                        b->wall_right_x, st->L[n - 1]));
-        if (violation == 0) return accept(st, P, w);
+        if (violation == 0) return accept(st, w);
         if (violation < best_violation) {
             best_violation = violation;
             best_left = left;
@@ -229,7 +235,7 @@ int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *er
     }
     if (solve_once(st, P, w, best_left, best_right, total_attached) != 0)
         return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
-    return accept(st, P, w);
+    return accept(st, w);
 }
 
 void cc_update_derived(cc_state *st, const cc_params *P)

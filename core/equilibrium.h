@@ -25,6 +25,10 @@ void cc_eq_work_free(cc_eq_work *w);
 /* Move every midpoint to equilibrium, then update the derived quantities.
  * Returns 0, or -1 with a message when the system cannot be solved. */
 int cc_equilibrate(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err);
+/* The same, but only the midpoints: T, F_h, traction and the springs are
+ * left as they were, for a caller that moves forces again before reading
+ * them. */
+int cc_equilibrate_positions(cc_state *st, const cc_params *P, cc_eq_work *w, cc_error *err);
 
 /* Recompute spring tensions, T, F_h, traction and attached counts from the
  * current positions (no solve). Used after changes that move no force. */

@@ -153,6 +153,7 @@ static void lay_out_cells(cc_sim *sim)
 }
 
 static int equilibrate(cc_sim *sim, const char *stage, cc_error *err);
+static void derive(cc_sim *sim);
 
 cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sample,
                       int check_invariants, cc_error *err)
@@ -205,8 +206,9 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
             return NULL;
         }
     }
-    if (equilibrate(sim, "initial state", err) != 0 ||
-        (check_invariants && cc_check_invariants(sim, "initial state", err) != 0)) {
+    int solved = equilibrate(sim, "initial state", err) == 0;
+    if (solved) derive(sim);
+    if (!solved || (check_invariants && cc_check_invariants(sim, "initial state", err) != 0)) {
         cc_sim_free(sim);
         return NULL;
     }
@@ -253,7 +255,8 @@ void cc_sim_free(cc_sim *sim)
 static int equilibrate(cc_sim *sim, const char *stage, cc_error *err)
 {
     cc_state *st = &sim->st;
-    if (cc_equilibrate(st, sim->P, &sim->eq, err) != 0) return -1;
+    if (cc_equilibrate_positions(st, sim->P, &sim->eq, err) != 0) return -1;
+    sim->derived_stale = 1;
     size_t n = st->n;
     if (n && !(isfinite(st->x[0]) && isfinite(st->x[n - 1])))
         return cc_error_set(err,
@@ -263,12 +266,33 @@ static int equilibrate(cc_sim *sim, const char *stage, cc_error *err)
     return 0;
 }
 
+/* T, F_h, traction and the springs, from the positions, if they moved
+ * since these were last derived. */
+static void derive(cc_sim *sim)
+{
+    if (!sim->derived_stale) return;
+    cc_update_derived(&sim->st, sim->P);
+    sim->derived_stale = 0;
+}
+
 /* Equilibrate after a stage that changed a force, then check. */
 static int settle(cc_sim *sim, int changed, const char *stage, cc_error *err)
 {
     if (changed < 0) return -1;
     if (changed && equilibrate(sim, stage, err) != 0) return -1;
+    derive(sim);
     if (sim->check_invariants) return cc_check_invariants(sim, stage, err);
+    return 0;
+}
+
+/* The same for a stage followed by detach, which reads only the positions:
+ * the derived forces wait for the next settle (or for the invariant
+ * check). */
+static int settle_positions(cc_sim *sim, int changed, const char *stage, cc_error *err)
+{
+    if (sim->check_invariants) return settle(sim, changed, stage, err);
+    if (changed < 0) return -1;
+    if (changed && equilibrate(sim, stage, err) != 0) return -1;
     return 0;
 }
 
@@ -310,7 +334,8 @@ int cc_sim_step(cc_sim *sim, cc_error *err)
 {
     sim->n_events = 0;
     if (begin_step(sim, err) != 0) return -1;
-    if (settle(sim, cc_stage_contract(sim, err), "contract and protrude", err) != 0) return -1;
+    if (settle_positions(sim, cc_stage_contract(sim, err), "contract and protrude", err) != 0)
+        return -1;
     if (settle(sim, cc_stage_detach(sim), "detach", err) != 0) return -1;
     cc_stage_attach(sim);
     if (sim->check_invariants && cc_check_invariants(sim, "attach", err) != 0) return -1;

@@ -45,6 +45,8 @@ typedef struct cc_sim {
     const cc_substrate_ops *substrate;
     cc_plan plan;
 
+    int derived_stale; /* T, F_h, traction, springs lag the positions */
+
     long step;   /* steps completed */
     double time; /* = step * dt */
 
