@@ -98,21 +98,30 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int conta
                       int contact_right, size_t total_attached)
 {
     size_t n = st->n;
-    double kcc = P->k_cc;
+    double kcc = P->k_cc, l0 = P->l0;
+    const double *L = st->L, *k = st->k, *sum_ref = st->sum_ref, *sum_s = st->sum_s,
+                 *sum_r = st->sum_r;
+    const int *attached = st->attached, *p = st->p;
+    double *diag = w->diag, *off = w->off, *rhs = w->rhs;
+    /* Row j: the adhesions, then the spring on its left (rest offset
+     * c_left, from the previous row), then the spring on its right. */
+    double c_left = 0;
     for (size_t j = 0; j < n; j++) {
-        /* sum of anchors = n ref + sum_s */
-        double S = st->attached[j] * st->sum_ref[j] + st->sum_s[j];
-        w->diag[j] = st->attached[j] * st->k[j];
-        w->rhs[j] = st->k[j] * (S - st->p[j] * st->L[j] * st->sum_r[j]);
-        w->off[j] = 0;
-    }
-    for (size_t j = 0; j + 1 < n; j++) {
-        double c = st->L[j] + st->L[j + 1] + P->l0;
-        w->diag[j] += kcc;
-        w->diag[j + 1] += kcc;
-        w->off[j] = -kcc;
-        w->rhs[j] -= kcc * c;
-        w->rhs[j + 1] += kcc * c;
+        double S = attached[j] * sum_ref[j] + sum_s[j]; /* sum of anchors */
+        double d = attached[j] * k[j];
+        double b = k[j] * (S - p[j] * L[j] * sum_r[j]);
+        if (j > 0) {
+            d += kcc;
+            b += kcc * c_left;
+        }
+        if (j + 1 < n) {
+            c_left = L[j] + L[j + 1] + l0;
+            d += kcc;
+            b -= kcc * c_left;
+        }
+        diag[j] = d;
+        rhs[j] = b;
+        off[j] = j + 1 < n ? -kcc : 0;
     }
     int cyclic = 0;
     double corner = 0;
@@ -238,42 +247,59 @@ int cc_equilibrate_positions(cc_state *st, const cc_params *P, cc_eq_work *w, cc
     return accept(st, w);
 }
 
+/* T, F_h and traction of cell j from the forces on its two ends. */
+static inline void cell_forces(cc_state *st, size_t j, double left_end, double right_end)
+{
+    /* Adhesion forces k (s - x - p L r), summed through the cell's sums. */
+    int p = st->p[j];
+    double dx = st->x[j] - st->sum_ref[j], pL = p * st->L[j], kj = st->k[j];
+    double traction = kj * (st->sum_s[j] - st->attached[j] * dx - pL * st->sum_r[j]);
+    double front = kj * (st->front_s[j] - st->front_n[j] * dx - pL * st->front_r[j]);
+    double ends[2] = {left_end, right_end}; /* chosen by p without a branch */
+    double front_end = ends[p > 0];
+    st->traction[j] = traction;
+    st->head_force[j] = p * front_end;        /* Eq 6 */
+    st->tension[j] = p * (front + front_end); /* Eq 5 */
+}
+
+/* Forces on the two ends of an end cell (0 or N-1): its springs, the
+ * ring's closing spring, and the walls. */
+static void end_cell_forces(cc_state *st, size_t j, int closed)
+{
+    size_t n = st->n;
+    double right_end = 0, left_end = 0;
+    if (j + 1 < n)
+        right_end += st->spring[j];
+    else if (closed)
+        right_end += st->spring[n - 1];
+    if (j > 0)
+        left_end -= st->spring[j - 1];
+    else if (closed)
+        left_end -= st->spring[n - 1];
+    if (j == 0) left_end += cc_wall_force_left(st);
+    if (j == n - 1) right_end += cc_wall_force_right(st);
+    cell_forces(st, j, left_end, right_end);
+}
+
 void cc_update_derived(cc_state *st, const cc_params *P)
 {
     size_t n = st->n;
     if (n == 0) return;
-    double kcc = P->k_cc;
+    double kcc = P->k_cc, l0 = P->l0;
+    const double *x = st->x, *L = st->L;
+    double *spring = st->spring;
     for (size_t j = 0; j + 1 < n; j++)
-        st->spring[j] = kcc * (cc_left_end(st, j + 1) - cc_right_end(st, j) - P->l0);
+        spring[j] = kcc * ((x[j + 1] - L[j + 1]) - (x[j] + L[j]) - l0);
     int closed = cc_ring_closed(st);
     if (closed)
-        st->spring[n - 1] = kcc * (cc_left_end(st, 0) + st->boundary.circumference -
-                                   cc_right_end(st, n - 1) - P->l0);
-    double wall_left = cc_wall_force_left(st), wall_right = cc_wall_force_right(st);
-
-    for (size_t j = 0; j < n; j++) {
-        /* Forces on the two ends. */
-        double right_end = 0, left_end = 0;
-        if (j + 1 < n)
-            right_end += st->spring[j];
-        else if (closed)
-            right_end += st->spring[n - 1];
-        if (j > 0)
-            left_end -= st->spring[j - 1];
-        else if (closed)
-            left_end -= st->spring[n - 1];
-        if (j == 0) left_end += wall_left;
-        if (j == n - 1) right_end += wall_right;
-
-        /* Adhesion forces k (s - x - p L r), summed through the cell's sums. */
-        double dx = st->x[j] - st->sum_ref[j], pL = st->p[j] * st->L[j], kj = st->k[j];
-        double traction = kj * (st->sum_s[j] - st->attached[j] * dx - pL * st->sum_r[j]);
-        double front = kj * (st->front_s[j] - st->front_n[j] * dx - pL * st->front_r[j]);
-        double front_end = st->p[j] > 0 ? right_end : left_end;
-        st->traction[j] = traction;
-        st->head_force[j] = st->p[j] * front_end;        /* Eq 6 */
-        st->tension[j] = st->p[j] * (front + front_end); /* Eq 5 */
-    }
+        spring[n - 1] =
+            kcc * (cc_left_end(st, 0) + st->boundary.circumference - cc_right_end(st, n - 1) - l0);
+    end_cell_forces(st, 0, closed);
+    /* Interior cells: a spring on each side (0 + f keeps the sign of zero
+     * the end cells give). */
+    for (size_t j = 1; j + 1 < n; j++)
+        cell_forces(st, j, 0.0 - spring[j - 1], 0.0 + spring[j]);
+    if (n > 1) end_cell_forces(st, n - 1, closed);
 }
 
 double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *scale)
