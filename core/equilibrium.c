@@ -1,5 +1,6 @@
 /* Exact equilibrium: assemble the symmetric (cyclic) tridiagonal system of
- * MODEL.md §3 and solve it with GSL.
+ * MODEL.md §3 and solve it: the open chain by two-ended elimination
+ * (tridiag.h), the closed ring with GSL's cyclic solver.
  *
  * Cell j feels k_j (S_j - n_j x_j - p_j L_j R_j) from its attached adhesions
  * (S = sum of anchors, R = sum of ratios), and each spring between a left
@@ -14,6 +15,8 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 
+#include "tridiag.h"
+
 /* Relative rounding allowance of the wall contact test (see cc_equilibrate). */
 #define CONTACT_SLACK (64 * DBL_EPSILON)
 
@@ -23,6 +26,8 @@ void cc_eq_work_free(cc_eq_work *w)
     free(w->off);
     free(w->rhs);
     free(w->sol);
+    free(w->inv_pivot);
+    free(w->partial);
     *w = (cc_eq_work){0};
 }
 
@@ -30,7 +35,7 @@ static int work_reserve(cc_eq_work *w, size_t n)
 {
     if (n <= w->cap) return 0;
     size_t cap = n * 2;
-    double **arrays[] = {&w->diag, &w->off, &w->rhs, &w->sol};
+    double **arrays[] = {&w->diag, &w->off, &w->rhs, &w->sol, &w->inv_pivot, &w->partial};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
         double *q = realloc(*arrays[i], cap * sizeof(double));
         if (!q) return -1;
@@ -77,13 +82,9 @@ static int solve_floating(cc_state *st, cc_eq_work *w, size_t n, int cyclic, dou
     size_t m = n - 1;
     if (m == 1) {
         w->sol[1] = w->rhs[1] / w->diag[1];
-    } else {
-        gsl_vector_view d = gsl_vector_view_array(w->diag + 1, m);
-        gsl_vector_view e = gsl_vector_view_array(w->off + 1, m - 1);
-        gsl_vector_view b = gsl_vector_view_array(w->rhs + 1, m);
-        gsl_vector_view xs = gsl_vector_view_array(w->sol + 1, m);
-        if (gsl_linalg_solve_symm_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector) != 0)
-            return -1;
+    } else if (cc_tridiag_solve(m, w->diag + 1, w->off + 1, w->rhs + 1, w->sol + 1, w->inv_pivot,
+                                w->partial) != 0) {
+        return -1;
     }
     for (size_t j = 0; j < n; j++)
         mean_after += w->sol[j];
@@ -159,19 +160,16 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int conta
         w->sol[0] = w->rhs[0] / w->diag[0];
         return 0;
     }
+    if (!cyclic)
+        return cc_tridiag_solve(n, w->diag, w->off, w->rhs, w->sol, w->inv_pivot, w->partial);
+    /* The closed ring: GSL's cyclic solve. */
     gsl_vector_view d = gsl_vector_view_array(w->diag, n);
     gsl_vector_view b = gsl_vector_view_array(w->rhs, n);
     gsl_vector_view xs = gsl_vector_view_array(w->sol, n);
-    int status;
-    if (cyclic) {
-        w->off[n - 1] = corner;
-        gsl_vector_view e = gsl_vector_view_array(w->off, n);
-        status = gsl_linalg_solve_symm_cyc_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector);
-    } else {
-        gsl_vector_view e = gsl_vector_view_array(w->off, n - 1);
-        status = gsl_linalg_solve_symm_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector);
-    }
-    return status == 0 ? 0 : -1;
+    w->off[n - 1] = corner;
+    gsl_vector_view e = gsl_vector_view_array(w->off, n);
+    return gsl_linalg_solve_symm_cyc_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector) == 0 ? 0
+                                                                                               : -1;
 }
 
 /* How far (µm) a wall's solved contact state is from consistent: a wall in

@@ -15,6 +15,7 @@
 typedef struct cc_eq_work {
     size_t cap;
     double *diag, *off, *rhs, *sol; /* the linear system */
+    double *inv_pivot, *partial;    /* the solver's work (tridiag.h) */
 } cc_eq_work;
 
 void cc_eq_work_free(cc_eq_work *w);

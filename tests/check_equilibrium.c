@@ -1,6 +1,7 @@
 /* The exact equilibrium solve (MODEL.md §3) against an independent dense
  * solve on random systems: open chains, walls and closed rings, and the
- * floating cluster that keeps its mean. */
+ * floating cluster that keeps its mean; and the two-ended tridiagonal
+ * solver against GSL's one-ended one. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -11,6 +12,7 @@
 #include "equilibrium.h"
 #include "state.h"
 #include "test_util.h"
+#include "tridiag.h"
 
 static const cc_params params = {.L0 = 5, .l0 = 5, .k_cc = 1, .k = 1, .T_s = 10, .r_contr = 0.2};
 
@@ -402,6 +404,69 @@ START_TEST(test_derived_tension_single_cell)
 }
 END_TEST
 
+/* cc_tridiag_solve against gsl_linalg_solve_symm_tridiag on random
+ * symmetric positive definite systems of every size from 1 to 64 and a few
+ * large ones, from barely to strongly diagonally dominant (as the chain is
+ * with few or many adhesions attached): they agree to rounding. */
+START_TEST(test_tridiag_matches_gsl)
+{
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 11);
+    const size_t big[] = {255, 256, 1000, 4097};
+    for (size_t t = 0; t < 64 + 4; t++) {
+        size_t n = t < 64 ? t + 1 : big[t - 64];
+        double *d = malloc(n * sizeof *d), *e = malloc(n * sizeof *e), *b = malloc(n * sizeof *b);
+        double *x = malloc(n * sizeof *x), *ref = malloc(n * sizeof *ref);
+        double *w1 = malloc(n * sizeof *w1), *w2 = malloc(n * sizeof *w2);
+        double attached = t % 3 == 0 ? 1e-3 : 10 * gsl_rng_uniform(rng);
+        for (size_t i = 0; i < n; i++) {
+            e[i] = -(0.5 + gsl_rng_uniform(rng));
+            b[i] = 100 * (gsl_rng_uniform(rng) - 0.5);
+        }
+        for (size_t i = 0; i < n; i++)
+            d[i] = (i > 0 ? -e[i - 1] : 0) + (i + 1 < n ? -e[i] : 0) +
+                   attached * gsl_rng_uniform(rng) + 1e-6;
+        ck_assert_int_eq(cc_tridiag_solve(n, d, e, b, x, w1, w2), 0);
+        gsl_vector_view D = gsl_vector_view_array(d, n), B = gsl_vector_view_array(b, n);
+        gsl_vector_view X = gsl_vector_view_array(ref, n);
+        if (n == 1) {
+            ref[0] = b[0] / d[0];
+        } else {
+            gsl_vector_view E = gsl_vector_view_array(e, n - 1);
+            ck_assert_int_eq(
+                gsl_linalg_solve_symm_tridiag(&D.vector, &E.vector, &B.vector, &X.vector), 0);
+        }
+        double scale = 0, worst = 0;
+        for (size_t i = 0; i < n; i++)
+            scale = fmax(scale, fabs(ref[i]));
+        for (size_t i = 0; i < n; i++)
+            worst = fmax(worst, fabs(x[i] - ref[i]));
+        /* Both are backward stable; their difference is bounded by the
+         * condition number (up to ~1e6 / 1e-3 here) times rounding. */
+        ck_assert_msg(worst <= 1e-9 * scale, "n = %zu: differs from GSL by %g (scale %g)", n, worst,
+                      scale);
+        free(d), free(e), free(b), free(x), free(ref), free(w1), free(w2);
+    }
+    gsl_rng_free(rng);
+}
+END_TEST
+
+/* A zero pivot (a singular system) is reported, at either end and in the
+ * middle row. */
+START_TEST(test_tridiag_zero_pivot)
+{
+    double x[4], w1[4], w2[4], b[4] = {1, 2, 3, 4};
+    double top[4] = {0, 2, 2, 2}, bottom[4] = {2, 2, 2, 0}, e[3] = {0, 0, 0};
+    double middle[3] = {1, 1, 1}, em[2] = {1, 1}; /* pivots 1, then 1 - 1 - 1 ... */
+    ck_assert_int_eq(cc_tridiag_solve(4, top, e, b, x, w1, w2), -1);
+    ck_assert_int_eq(cc_tridiag_solve(4, bottom, e, b, x, w1, w2), -1);
+    double mid_row[3] = {1, 2, 1}; /* [[1,1,0],[1,2,1],[0,1,1]] is singular */
+    ck_assert_int_eq(cc_tridiag_solve(3, mid_row, em, b, x, w1, w2), -1);
+    ck_assert_int_eq(cc_tridiag_solve(3, middle, (double[]){0, 0}, b, x, w1, w2), 0);
+    ck_assert(fabs(x[1] - 2) < 1e-15);
+}
+END_TEST
+
 static Suite *equilibrium_suite(void)
 {
     Suite *s = suite_create("equilibrium");
@@ -412,6 +477,8 @@ static Suite *equilibrium_suite(void)
     tcase_add_loop_test(tc, test_floating_cluster_keeps_mean, 0, 4);
     tcase_add_loop_test(tc, test_floating_against_wall, 0, 2);
     tcase_add_test(tc, test_derived_tension_single_cell);
+    tcase_add_test(tc, test_tridiag_matches_gsl);
+    tcase_add_test(tc, test_tridiag_zero_pivot);
     suite_add_tcase(s, tc);
     return s;
 }
