@@ -51,57 +51,66 @@ static __attribute__((noinline)) int detaches_exactly(uint64_t bits, double y, d
  * q^2 / 2, so w below (1 + y) (or its exact-form bound) means it detaches.
  * Each bound is narrowed by a margin far above rounding (1e-11 absolute on
  * a bound >= 1, 1e-12 relative), so the answer is always the one
- * detaches_exactly gives. `linear` is a constant where this is inlined. */
+ * detaches_exactly gives. Both bounds are compared without a branch (the
+ * answer is a coin toss the predictor cannot learn); only the rare open
+ * case branches. `linear` is a constant where this is inlined. */
 static inline __attribute__((always_inline)) int detaches(uint64_t bits, double w, double y,
                                                           double K_dt, int linear)
 {
     double t = 1 + y;
-    if (y <= 1.7 && w >= t + y * y + 1e-11) return 0; /* most variates */
     double lo = linear ? t : t * (1 - 0.5 * K_dt * t);
-    if (w < lo * (1 - 1e-12)) return 1;
-    return detaches_exactly(bits, y, K_dt, linear);
+    int stays = (y <= 1.7) & (w >= t + y * y + 1e-11);
+    int goes = w < lo * (1 - 1e-12);
+    if (__builtin_expect(stays + goes == 0, 0)) return detaches_exactly(bits, y, K_dt, linear);
+    return goes;
 }
 
-/* Both loops visit a cell's adhesions through its order (state.h), the
- * attached ones first: each tests exactly the adhesions it may change, and
- * a change swaps the adhesion across the boundary of the attached prefix. */
+/* Both stages visit a cell's adhesions through its order (state.h), the
+ * attached ones first, and test exactly the adhesions they may change: one
+ * pass draws the variates and lists the adhesions that change (a store per
+ * test, no branch), a second applies the changes in the same order, each
+ * swapping the adhesion across the boundary of the attached prefix. That
+ * order of swaps is the one a single pass would make: a swap only writes
+ * places the pass has already left. */
 
 static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int linear)
 {
     cc_state *st = &sim->st;
-    /* A local copy of the stream stays in registers: stores to att and order
-     * might alias the stream's state and force a reload per variate. */
+    /* A local copy of the stream stays in registers: stores to the change
+     * list might alias the stream's state and force a reload per variate. */
     cc_rng stream = *cc_rng_of(sim->rng), *rng = &stream;
-    size_t A = st->A;
+    size_t A = st->A, n_changes = 0;
+    unsigned *changes = sim->adhesion_changes;
     double K_dt = sim->P->K * sim->dt;
     /* w = u / (K dt) straight from the variate's 53 bits. */
     double w_per_bit = 0x1.0p-53 / K_dt;
-    int changed = 0;
     for (size_t j = 0; j < st->n; j++) {
         double x = st->x[j], pL = st->p[j] * st->L[j], kj = st->k[j];
         double inv_Fd = 1.0 / st->F_d[j];
         const double *r = st->r + j * A, *s = st->s + j * A;
-        unsigned char *att = st->att + j * A;
-        unsigned *order = st->order + j * A;
-        /* Downwards, so the attached one swapped in from the end of the
-         * prefix has been tested already. */
+        const unsigned *order = st->order + j * A;
+        /* Downwards, so a swap with the end of the prefix brings in one
+         * already tested. */
         for (size_t k = (size_t)st->attached[j]; k-- > 0;) {
             unsigned i = order[k];
             double f = kj * (s[i] - (x + pL * r[i]));
             uint64_t bits = cc_rng_next(rng);
             double w = (double)(bits >> 11) * w_per_bit;
-            if (detaches(bits, w, fabs(f) * inv_Fd, K_dt, linear)) {
-                att[i] = 0;
-                cc_sums_change(st, j, j * A + i, -1);
-                size_t last = (size_t)st->attached[j];
-                order[k] = order[last];
-                order[last] = i;
-                changed = 1;
-            }
+            changes[n_changes] = (unsigned)(j * A + k);
+            n_changes += (size_t)detaches(bits, w, fabs(f) * inv_Fd, K_dt, linear);
         }
     }
     *cc_rng_of(sim->rng) = stream;
-    return changed;
+    for (size_t c = 0; c < n_changes; c++) {
+        size_t j = changes[c] / A, k = changes[c] % A;
+        unsigned *order = st->order + j * A, i = order[k];
+        st->att[j * A + i] = 0;
+        cc_sums_change(st, j, j * A + i, -1);
+        size_t last = (size_t)st->attached[j];
+        order[k] = order[last];
+        order[last] = i;
+    }
+    return n_changes > 0;
 }
 
 int cc_stage_detach(cc_sim *sim)
@@ -113,27 +122,26 @@ void cc_stage_attach(cc_sim *sim)
 {
     cc_state *st = &sim->st;
     cc_rng stream = *cc_rng_of(sim->rng), *rng = &stream; /* as in cc_stage_detach */
-    size_t A = st->A;
+    size_t A = st->A, n_changes = 0;
+    unsigned *changes = sim->adhesion_changes;
     double P = cc_probability(sim->form, sim->P->K, sim->dt);
     for (size_t j = 0; j < st->n; j++) {
-        double x = st->x[j], pL = st->p[j] * st->L[j];
-        const double *r = st->r + j * A;
-        double *s = st->s + j * A;
-        unsigned char *att = st->att + j * A;
-        unsigned *order = st->order + j * A;
-        /* Upwards: the detached one swapped in from the start of the
-         * detached part has been tested already. */
+        /* Upwards, so a swap with the start of the detached part brings in
+         * one already tested. */
         for (size_t k = (size_t)st->attached[j]; k < A; k++) {
-            unsigned i = order[k];
-            if (cc_rng_uniform(rng) < P) {
-                att[i] = 1;
-                s[i] = x + pL * r[i]; /* anchored where it is: no force */
-                size_t first = (size_t)st->attached[j];
-                cc_sums_change(st, j, j * A + i, +1);
-                order[k] = order[first];
-                order[first] = i;
-            }
+            changes[n_changes] = (unsigned)(j * A + k);
+            n_changes += cc_rng_uniform(rng) < P;
         }
     }
     *cc_rng_of(sim->rng) = stream;
+    for (size_t c = 0; c < n_changes; c++) {
+        size_t j = changes[c] / A, k = changes[c] % A;
+        unsigned *order = st->order + j * A, i = order[k];
+        st->att[j * A + i] = 1;
+        st->s[j * A + i] = st->x[j] + st->p[j] * st->L[j] * st->r[j * A + i]; /* no force */
+        size_t first = (size_t)st->attached[j];
+        cc_sums_change(st, j, j * A + i, +1);
+        order[k] = order[first];
+        order[first] = i;
+    }
 }

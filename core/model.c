@@ -551,10 +551,10 @@ static void check_consistency(loader *ld, const cc_ynode *root)
                    P->N_back, P->N_front,
                    P->N_back == P->N_front ? "as many adhesions as" : "more adhesions than");
     }
-    /* Memory estimate: per adhesion r, s (doubles), att (a byte) and its
-     * order slot (4 bytes); per cell about 32 doubles of state and scratch.
-     * Refuse before allocating anything. */
-    double bytes = (double)m->n_cells * (21.0 * (P->N_back + P->N_front) + 8.0 * 32);
+    /* Memory estimate: per adhesion r, s (doubles), att (a byte), its
+     * order slot and its change-list slot (4 bytes each); per cell about 32
+     * doubles of state and scratch. Refuse before allocating anything. */
+    double bytes = (double)m->n_cells * (25.0 * (P->N_back + P->N_front) + 8.0 * 32);
     if (bytes > 8e9)
         error_at(ld, at, "%ld cells would need about %.1f GB of state; expected at most ~8 GB",
                  m->n_cells, bytes / 1e9);

@@ -36,6 +36,9 @@ int cc_sim_reserve(cc_sim *sim)
     size_t *pc = realloc(sim->pair_cell, cap * sizeof *pc);
     if (!pc) return -1;
     sim->pair_cell = pc;
+    unsigned *ac = realloc(sim->adhesion_changes, cap * sim->st.A * sizeof *ac);
+    if (!ac) return -1;
+    sim->adhesion_changes = ac;
     sim->scratch_cap = cap;
     return 0;
 }
@@ -243,6 +246,7 @@ void cc_sim_free(cc_sim *sim)
     free(sim->at_floor);
     free(sim->pair_cell);
     free(sim->back_ratios);
+    free(sim->adhesion_changes);
     free(sim->events);
     free(sim);
 }

@@ -57,6 +57,9 @@ typedef struct cc_sim {
     size_t *pair_cell; /* left cell of each head-to-head pair */
     double *pair_compression, *pair_rate;
     double *back_ratios; /* A entries: sorted back-half ratios of one cell */
+    /* one entry per adhesion: the places (j A + k in the order) that detach
+     * or attach this stage (adhesions.c) */
+    unsigned *adhesion_changes;
 
     /* events of the current step, drained by the runner */
     cc_event *events;

@@ -15,16 +15,26 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <stdlib.h>
 
 #include "rng.h"
 #include "sim.h"
 #include "truncnorm.h"
 
-static int compare_double(const void *a, const void *b)
+/* The back-half ratios of a cell (r <= 0) in increasing order, closed by
+ * the midpoint r = 0 at back[m]; returns m. Insertion sort: at most A
+ * entries, nearly always a few. */
+static size_t back_intervals(const double *r, size_t A, double *back)
 {
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
+    size_t m = 0;
+    for (size_t i = 0; i < A; i++) {
+        if (!(r[i] <= 0)) continue;
+        size_t q = m++;
+        for (; q > 0 && back[q - 1] > r[i]; q--)
+            back[q] = back[q - 1];
+        back[q] = r[i];
+    }
+    back[m] = 0.0;
+    return m;
 }
 
 /* Flip cell j: p <- -p and every r <- -r (world places are unchanged). */
@@ -48,20 +58,20 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
     double P = cc_probability(sim->form, rate, sim->dt);
     cc_rng *stream = cc_rng_of(sim->rng);
 
-    /* The back-half intervals, as they are at stage start. */
-    double *back = sim->back_ratios;
+    /* The back-half intervals as they are at stage start: found at the
+     * first relocation, before it changes any ratio. */
+    double *back = sim->back_ratios, span = 0;
     size_t m = 0;
-    for (size_t i = 0; i < A; i++)
-        if (r[i] <= 0) back[m++] = r[i];
-    qsort(back, m, sizeof *back, compare_double);
-    back[m] = 0.0; /* the midpoint closes the last interval */
-    double span = back[m] - back[0];
 
     int moved = 0;
     for (size_t i = 0; i < A; i++) {
         if (att[i] || !(r[i] > 0) || r[i] == 1.0)
             continue; /* attached, back half, or the front-end adhesion */
         if (!(cc_rng_uniform(stream) < P)) continue;
+        if (!moved) {
+            m = back_intervals(r, A, back);
+            span = back[m] - back[0];
+        }
         double u = cc_rng_uniform(stream) * span, acc = 0;
         size_t q = 0;
         for (; q + 1 < m + 1; q++) {
