@@ -28,40 +28,51 @@ void cc_place_adhesions(cc_sim *sim, size_t j)
     for (size_t i = 0; i < A; i++) {
         st->s[base + i] = x + pL * r[i]; /* at rest */
         st->att[base + i] = 1;
+        st->recent[base + i] = 0; /* placed, not attached by the attach stage */
     }
     cc_sums_refresh(st, j);
 }
 
 /* Eq 4: an attached adhesion with y = |f| / F_d detaches this step when its
  * uniform variate u < P(k_off dt), k_off dt = K dt e^y; P = min(1, k_off dt)
- * (linear) or 1 - e^-k_off dt (exact). This is that test done exactly, for
- * the few variates the bounds below leave open. */
-static __attribute__((noinline)) int detaches_exactly(uint64_t bits, double y, double K_dt,
-                                                      int linear)
+ * (linear) or 1 - e^-k_off dt (exact). With run.integrator: midstep, K dt
+ * e^y is replaced by K dt times the mean of e^y along the step, y taken
+ * linear in time from y0 (the force at the start of the step) to y (after
+ * contraction): e^y0 (e^d - 1) / d with d = y - y0 [choice]. This is that
+ * test done exactly, for the few variates the bounds below leave open;
+ * K_dt is K times the adhesion's exposure (dt, or 3 dt / 2 for midstep's
+ * recent attachments). */
+static __attribute__((noinline)) int detaches_exactly(uint64_t bits, double y0, double y,
+                                                      double K_dt, int linear)
 {
     double u = (double)(bits >> 11) * 0x1.0p-53; /* as cc_rng_uniform */
-    double q = K_dt * exp(y);
+    double d = y - y0;
+    double q = K_dt * exp(y0) * (d == 0 ? 1 : expm1(d) / d);
     double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
     return u < P;
 }
 
 /* The same test, settled without exp for nearly every variate. In units of
- * K dt (w = u / (K dt)): e^y <= 1 + y + y^2 for y <= 1.7, and P <= k_off dt,
- * so w >= 1 + y + y^2 means it stays; e^y >= 1 + y, and 1 - e^-q >= q -
- * q^2 / 2, so w below (1 + y) (or its exact-form bound) means it detaches.
- * Each bound is narrowed by a margin far above rounding (1e-11 absolute on
- * a bound >= 1, 1e-12 relative), so the answer is always the one
- * detaches_exactly gives. Both bounds are compared without a branch (the
- * answer is a coin toss the predictor cannot learn); only the rare open
- * case branches. `linear` is a constant where this is inlined. */
-static inline __attribute__((always_inline)) int detaches(uint64_t bits, double w, double y,
-                                                          double K_dt, int linear)
+ * K dt (w = u / (K dt)): e^y <= 1 + y + y^2 for 0 <= y <= 1.7 and P <=
+ * k_off dt, so w >= 1 + y + y^2 means it stays; e^y >= 1 + y, and 1 - e^-q
+ * >= q - q^2 / 2, so w below (1 + y) (or its exact-form bound) means it
+ * detaches. Averaged over a step along which y runs linearly from y0 to y,
+ * the same bounds hold with the means of y and y^2: (y0 + y) / 2 and (y0^2
+ * + y0 y + y^2) / 3. Each bound is narrowed by a margin far above rounding
+ * (1e-11 absolute on a bound >= 1, 1e-12 relative), so the answer is always
+ * the one detaches_exactly gives. Both bounds are compared without a branch
+ * (the answer is a coin toss the predictor cannot learn); only the rare
+ * open case branches. `linear` is a constant where this is inlined. */
+static inline __attribute__((always_inline)) int detaches(uint64_t bits, double w, double y0,
+                                                          double y, double K_dt, int linear)
 {
-    double t = 1 + y;
+    double mean_y = y0 == y ? y : 0.5 * (y0 + y);
+    double mean_y2 = y0 == y ? y * y : (y0 * y0 + y0 * y + y * y) / 3;
+    double t = 1 + mean_y;
     double lo = linear ? t : t * (1 - 0.5 * K_dt * t);
-    int stays = (y <= 1.7) & (w >= t + y * y + 1e-11);
+    int stays = (y0 <= 1.7) & (y <= 1.7) & (w >= t + mean_y2 + 1e-11);
     int goes = w < lo * (1 - 1e-12);
-    if (__builtin_expect(stays + goes == 0, 0)) return detaches_exactly(bits, y, K_dt, linear);
+    if (__builtin_expect(stays + goes == 0, 0)) return detaches_exactly(bits, y0, y, K_dt, linear);
     return goes;
 }
 
@@ -71,9 +82,19 @@ static inline __attribute__((always_inline)) int detaches(uint64_t bits, double 
  * test, no branch), a second applies the changes in the same order, each
  * swapping the adhesion across the boundary of the attached prefix. That
  * order of swaps is the one a single pass would make: a swap only writes
- * places the pass has already left. */
+ * places the pass has already left. It also leaves the adhesions that
+ * detached in a step right after the attached prefix, where midstep's
+ * attach stage finds them.
+ *
+ * run.integrator: midstep takes a step's events at its middle on average
+ * [choice]: an adhesion that attached in the last attach stage has felt
+ * half of that step besides this one, so its first detachment test is over
+ * 3 dt / 2; one that detached in this step may attach again in its second
+ * half, with P(K, dt / 2); and the detachment rate is integrated along the
+ * step (detaches_exactly). A cell that protruded in this step has new
+ * adhesions that have felt only their present force. */
 
-static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int linear)
+static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int linear, int midstep)
 {
     cc_state *st = &sim->st;
     /* A local copy of the stream stays in registers: stores to the change
@@ -81,26 +102,43 @@ static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int l
     cc_rng stream = *cc_rng_of(sim->rng), *rng = &stream;
     size_t A = st->A, n_changes = 0;
     unsigned *changes = sim->adhesion_changes;
-    double K_dt = sim->P->K * sim->dt;
+    double K_dt = sim->P->K * sim->dt, K_dt_recent = 1.5 * K_dt;
     /* w = u / (K dt) straight from the variate's 53 bits. */
-    double w_per_bit = 0x1.0p-53 / K_dt;
+    double w_per_bit = 0x1.0p-53 / K_dt, w_per_bit_recent = 0x1.0p-53 / K_dt_recent;
     for (size_t j = 0; j < st->n; j++) {
         double x = st->x[j], pL = st->p[j] * st->L[j], kj = st->k[j];
         double inv_Fd = 1.0 / st->F_d[j];
+        /* Midstep: the cell at the start of the step, as cc_stage_contract
+         * kept it. */
+        double x0 = x, pL0 = pL;
+        if (midstep && sim->at_floor[j] != 2) {
+            x0 = sim->new_x[j];
+            pL0 = st->p[j] * sim->old_L[j];
+        }
         const double *r = st->r + j * A, *s = st->s + j * A;
+        unsigned char *recent = st->recent + j * A;
         const unsigned *order = st->order + j * A;
         /* Downwards, so a swap with the end of the prefix brings in one
          * already tested. */
         for (size_t k = (size_t)st->attached[j]; k-- > 0;) {
             unsigned i = order[k];
-            double f = kj * (s[i] - (x + pL * r[i]));
+            double y = fabs(kj * (s[i] - (x + pL * r[i]))) * inv_Fd;
+            double y0 = y, exposure = K_dt, scale = w_per_bit;
+            if (midstep) {
+                y0 = fabs(kj * (s[i] - (x0 + pL0 * r[i]))) * inv_Fd;
+                if (recent[i]) exposure = K_dt_recent, scale = w_per_bit_recent;
+                recent[i] = 0;
+            }
             uint64_t bits = cc_rng_next(rng);
-            double w = (double)(bits >> 11) * w_per_bit;
+            double w = (double)(bits >> 11) * scale;
             changes[n_changes] = (unsigned)(j * A + k);
-            n_changes += (size_t)detaches(bits, w, fabs(f) * inv_Fd, K_dt, linear);
+            n_changes += (size_t)detaches(bits, w, y0, y, exposure, linear);
         }
     }
     *cc_rng_of(sim->rng) = stream;
+    if (midstep)
+        for (size_t j = 0; j < st->n; j++)
+            sim->detached_now[j] = 0;
     for (size_t c = 0; c < n_changes; c++) {
         size_t j = changes[c] / A, k = changes[c] % A;
         unsigned *order = st->order + j * A, i = order[k];
@@ -109,13 +147,17 @@ static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int l
         size_t last = (size_t)st->attached[j];
         order[k] = order[last];
         order[last] = i;
+        if (midstep) sim->detached_now[j]++;
     }
     return n_changes > 0;
 }
 
 int cc_stage_detach(cc_sim *sim)
 {
-    return sim->form == CC_PROBABILITY_LINEAR ? detach_cells(sim, 1) : detach_cells(sim, 0);
+    int linear = sim->form == CC_PROBABILITY_LINEAR;
+    if (sim->integrator == CC_INTEGRATOR_MIDSTEP)
+        return linear ? detach_cells(sim, 1, 1) : detach_cells(sim, 0, 1);
+    return linear ? detach_cells(sim, 1, 0) : detach_cells(sim, 0, 0);
 }
 
 void cc_stage_attach(cc_sim *sim)
@@ -124,11 +166,19 @@ void cc_stage_attach(cc_sim *sim)
     cc_rng stream = *cc_rng_of(sim->rng), *rng = &stream; /* as in cc_stage_detach */
     size_t A = st->A, n_changes = 0;
     unsigned *changes = sim->adhesion_changes;
+    int midstep = sim->integrator == CC_INTEGRATOR_MIDSTEP;
     double P = cc_probability(sim->form, sim->P->K, sim->dt);
+    double P_half = cc_probability(sim->form, sim->P->K, 0.5 * sim->dt);
     for (size_t j = 0; j < st->n; j++) {
+        size_t k = (size_t)st->attached[j];
+        if (midstep) /* those that detached in this step: half of it left */
+            for (size_t end = k + (size_t)sim->detached_now[j]; k < end; k++) {
+                changes[n_changes] = (unsigned)(j * A + k);
+                n_changes += cc_rng_uniform(rng) < P_half;
+            }
         /* Upwards, so a swap with the start of the detached part brings in
          * one already tested. */
-        for (size_t k = (size_t)st->attached[j]; k < A; k++) {
+        for (; k < A; k++) {
             changes[n_changes] = (unsigned)(j * A + k);
             n_changes += cc_rng_uniform(rng) < P;
         }
@@ -138,6 +188,7 @@ void cc_stage_attach(cc_sim *sim)
         size_t j = changes[c] / A, k = changes[c] % A;
         unsigned *order = st->order + j * A, i = order[k];
         st->att[j * A + i] = 1;
+        st->recent[j * A + i] = (unsigned char)midstep;
         st->s[j * A + i] = st->x[j] + st->p[j] * st->L[j] * st->r[j * A + i]; /* no force */
         size_t first = (size_t)st->attached[j];
         cc_sums_change(st, j, j * A + i, +1);

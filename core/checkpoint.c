@@ -31,7 +31,7 @@
 #include "wall_clock.h"
 
 #define MAGIC          "CCCKPT01"
-#define FORMAT_VERSION 1
+#define FORMAT_VERSION 2
 
 /* Every array of cc_state comes from its lists (state.h); the assertions
  * below fail to compile when cc_state gains a field outside them, so the

@@ -173,9 +173,11 @@ int cc_cli_check(int argc, char **argv)
         code = probe(&m, m.seed);
         if (code == 0 && !o.quiet) {
             printf("%s: ok\n", o.model_path ? o.model_path : "<embedded>");
-            printf("  %ld cells, %ld steps of %g min, %ld sample(s), seed %llu, %s probabilities\n",
+            printf("  %ld cells, %ld steps of %g min, %ld sample(s), seed %llu, %s probabilities, "
+                   "%s integrator\n",
                    m.n_cells, m.steps, m.dt, m.samples, m.seed,
-                   m.probability == CC_PROBABILITY_LINEAR ? "linear" : "exact");
+                   m.probability == CC_PROBABILITY_LINEAR ? "linear" : "exact",
+                   m.integrator == CC_INTEGRATOR_MIDSTEP ? "midstep" : "held");
             for (int k = 0; k < CC_KIND_COUNT; k++)
                 printf("  %-10s %s (%s)\n", cc_kind_name((cc_kind)k),
                        m.mechanism[k].descriptor->name, m.mechanism[k].path);

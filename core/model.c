@@ -324,6 +324,10 @@ static void read_special(loader *ld, const char *block, const cc_field *f, const
         static const char *const forms[] = {"linear", "exact"};
         int r = read_choice(ld, v, "detach_probability", forms, 2);
         if (r >= 0) m->probability = (cc_probability_form)r;
+    } else if (strcmp(block, "run") == 0 && strcmp(f->name, "integrator") == 0) {
+        static const char *const integrators[] = {"held", "midstep"};
+        int r = read_choice(ld, v, "integrator", integrators, 2);
+        if (r >= 0) m->integrator = (cc_integrator)r;
     } else if (strcmp(block, "output") == 0 && strcmp(f->name, "path") == 0) {
         const char *s;
         if (cc_ynode_is_null(v)) {
@@ -575,6 +579,7 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
     m->text[len] = '\0';
     m->observables = CC_OBS_ALL;
     m->probability = CC_PROBABILITY_LINEAR;
+    m->integrator = CC_INTEGRATOR_HELD;
 
     int errors_before = diag->errors;
     cc_ynode *root = NULL;

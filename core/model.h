@@ -23,6 +23,16 @@ typedef enum {
     CC_PROBABILITY_EXACT = 1   /* P = 1 - exp(-k dt) */
 } cc_probability_form;
 
+/* run.integrator: where within a step its events are taken to happen. */
+typedef enum {
+    /* MODEL.md §6 as written: every rate held at its stage-start value over
+     * dt, every event at the end of its stage */
+    CC_INTEGRATOR_HELD = 0,
+    /* the events of a step at its middle on average, the detachment rate
+     * integrated along the step (adhesions.c, stage_contract.c) [choice] */
+    CC_INTEGRATOR_MIDSTEP = 1
+} cc_integrator;
+
 /* output.observables */
 #define CC_OBS_CELLS   0x1u /* per-cell arrays */
 #define CC_OBS_SPRINGS 0x2u /* per-spring tension */
@@ -55,6 +65,7 @@ typedef struct cc_model {
     unsigned long long seed;
     long samples;
     cc_probability_form probability;
+    cc_integrator integrator;
 
     char *output_path; /* NULL when the model names none */
     long record_every; /* record after every this many steps (>= 1) */

@@ -69,6 +69,11 @@ static const cc_field run_fields[] = {
     {"samples", CC_FIELD_LONG, M(samples), 1, 1, 1e9, 0, "", "Independent samples."},
     {"detach_probability", CC_FIELD_SPECIAL, M(probability), 0, 0, 0, 0, "",
      "linear (min(1, k dt), the paper's) | exact (1 - exp(-k dt))."},
+    {"integrator", CC_FIELD_SPECIAL, M(integrator), 0, 0, 0, 0, "",
+     "held (every rate held over dt at its stage-start value, every event at a stage's end: "
+     "the paper's) | midstep (events at mid-step on average: detachment rates integrated along "
+     "the step, half a step of exposure for adhesions that change state in it, the floor's "
+     "crossing located within the step)."},
 };
 
 static const cc_field output_fields[] = {

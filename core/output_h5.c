@@ -207,6 +207,10 @@ static int write_run(hid_t file, const cc_model *model, unsigned long long seed,
         rc = cc_h5u_attr_string(file, "detach_probability",
                                 model->probability == CC_PROBABILITY_EXACT ? "exact" : "linear",
                                 err);
+    if (rc == 0)
+        rc = cc_h5u_attr_string(file, "integrator",
+                                model->integrator == CC_INTEGRATOR_MIDSTEP ? "midstep" : "held",
+                                err);
     if (rc == 0) rc = cc_h5u_attr_double(file, "dt", model->dt, err);
     if (rc == 0) rc = cc_h5u_attr_int64(file, "steps", model->steps, err);
     if (rc == 0) rc = cc_h5u_attr_int64(file, "record_every", model->record_every, err);

@@ -39,6 +39,9 @@ int cc_sim_reserve(cc_sim *sim)
     unsigned *ac = realloc(sim->adhesion_changes, cap * sim->st.A * sizeof *ac);
     if (!ac) return -1;
     sim->adhesion_changes = ac;
+    int *dn = realloc(sim->detached_now, cap * sizeof *dn);
+    if (!dn) return -1;
+    sim->detached_now = dn;
     sim->scratch_cap = cap;
     return 0;
 }
@@ -132,6 +135,7 @@ static void lay_out_cells(cc_sim *sim)
         st->id[j] = (long)j;
         st->parent[j] = -1;
         st->last_protrusion[j] = NAN;
+        st->carry[j] = 0;
         switch (m->polarity) {
         case CC_POLARITY_RANDOM:
             st->p[j] = cc_rng_uniform(stream) < 0.5 ? -1 : 1;
@@ -170,6 +174,7 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
     sim->P = &model->params;
     sim->dt = model->dt;
     sim->form = model->probability;
+    sim->integrator = model->integrator;
     sim->sample = sample;
     sim->check_invariants = check_invariants;
     sim->host = (cc_host){.size = sizeof(cc_host), .context = sim, .log = host_log};
@@ -247,6 +252,7 @@ void cc_sim_free(cc_sim *sim)
     free(sim->pair_cell);
     free(sim->back_ratios);
     free(sim->adhesion_changes);
+    free(sim->detached_now);
     free(sim->events);
     free(sim);
 }

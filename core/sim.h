@@ -31,6 +31,7 @@ typedef struct cc_sim {
     const cc_params *P;
     double dt;
     cc_probability_form form;
+    cc_integrator integrator;
     long sample;
 
     cc_state st;
@@ -60,6 +61,7 @@ typedef struct cc_sim {
     /* one entry per adhesion: the places (j A + k in the order) that detach
      * or attach this stage (adhesions.c) */
     unsigned *adhesion_changes;
+    int *detached_now; /* per cell: adhesions that detached in this step (midstep) */
 
     /* events of the current step, drained by the runner */
     cc_event *events;

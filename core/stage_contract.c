@@ -1,7 +1,10 @@
 /* Stage 1: contract and protrude (Eq 1, MODEL.md §6 stage 1).
  *
  * Every decision uses the stage-start state: speeds from the stage-start
- * tension and head force, protrusion limits from the stage-start ends. */
+ * tension and head force, protrusion limits from the stage-start ends.
+ * With run.integrator: midstep the floor is reached within the step, where
+ * the contraction rate takes the cell to it, and the new cycle gets the rest
+ * of the step in its first contraction [choice]. */
 #include <math.h>
 
 #include "sim.h"
@@ -52,6 +55,7 @@ int cc_stage_contract(cc_sim *sim, cc_error *err)
     size_t n = st->n;
     const cc_params *P = sim->P;
     double floor_L = (1.0 - P->r_contr) * P->L0, dt = sim->dt;
+    int midstep = sim->integrator == CC_INTEGRATOR_MIDSTEP;
 
     sim->speed_load->speed(sim->mech[CC_KIND_SPEED_LOAD].instance, n, st->tension, sim->speed);
     if (cc_sim_check_plugin_values(sim, CC_KIND_SPEED_LOAD, "f(T)", "cell", st->id, sim->speed, n,
@@ -74,10 +78,23 @@ int cc_stage_contract(cc_sim *sim, cc_error *err)
             continue;
         }
         double g = sim->plan.head_factor ? sim->g[j] : 1.0;
-        double L = st->L[j] - dt * sim->speed[j] * g; /* Eq 1 */
+        /* Midstep: a cycle that began within the last step is owed the rest
+         * of that step. */
+        double span = dt + (midstep ? st->carry[j] : 0);
+        double L = st->L[j] - span * sim->speed[j] * g; /* Eq 1 */
         if (L <= floor_L) {
+            /* Midstep: the floor is crossed within the span, where the rate
+             * reaches it; what is left of the span goes to the next cycle
+             * (kept only if the cell protrudes, at most dt). */
+            if (midstep) {
+                double rate = sim->speed[j] * g;
+                double left = rate > 0 ? span - (st->L[j] - floor_L) / rate : 0;
+                st->carry[j] = left < 0 ? 0 : (left > dt ? dt : left);
+            }
             L = floor_L;
             sim->at_floor[j] = 1;
+        } else if (midstep) {
+            st->carry[j] = 0;
         }
         sim->new_L[j] = L;
         if (L != st->L[j]) changed = 1;
@@ -99,7 +116,10 @@ int cc_stage_contract(cc_sim *sim, cc_error *err)
     }
     for (size_t j = 0; j < n; j++) {
         st->L[j] = sim->new_L[j];
-        if (sim->at_floor[j] != 2) continue;
+        if (sim->at_floor[j] != 2) {
+            if (midstep && sim->at_floor[j] == 1) st->carry[j] = 0; /* blocked: it waits */
+            continue;
+        }
         st->x[j] = sim->new_x[j];
         cc_place_adhesions(sim, j); /* a new contraction cycle */
         double t_end = sim->time + dt;

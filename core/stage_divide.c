@@ -73,6 +73,7 @@ static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
         return -1;
     st->tension[at] = st->head_force[at] = st->traction[at] = 0;
     st->last_protrusion[at] = NAN;
+    st->carry[at] = 0;
     cc_place_adhesions(sim, at);
     sim->totals.divisions++;
     cc_sim_event(sim, CC_EVENT_DIVISION, st->parent[at], st->id[at], sim->time + sim->dt);

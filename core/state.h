@@ -40,11 +40,17 @@ typedef struct cc_state {
     double *sum_s, *sum_r;     /* attached: sum of (s - sum_ref), sum of r */
     double *front_s, *front_r; /* the same over attached adhesions with r > 0 */
     int *front_n;              /* attached adhesions with r > 0 */
+    /* run.integrator: midstep (stage_contract.c): contraction time, min,
+     * owed to a cycle that began within the last step */
+    double *carry;
 
     /* per adhesion, n*A used */
     double *r;          /* ratio towards the front, [-1, 1] */
     double *s;          /* substrate anchor when attached */
     unsigned char *att; /* 1 attached, 0 detached */
+    /* run.integrator: midstep (adhesions.c): 1 when it attached in the last
+     * attach stage */
+    unsigned char *recent;
     /* Per cell, a permutation of its slots 0..A-1 whose first attached[j]
      * entries are the attached ones: the detach and attach loops visit
      * exactly the adhesions they test, with no unpredictable branch on att. */
@@ -76,11 +82,13 @@ typedef struct cc_state {
     X(double, sum_r)                                                                               \
     X(double, front_s)                                                                             \
     X(double, front_r)                                                                             \
-    X(int, front_n)
+    X(int, front_n)                                                                                \
+    X(double, carry)
 #define CC_STATE_ADHESION_ARRAYS(X)                                                                \
     X(double, r)                                                                                   \
     X(double, s)                                                                                   \
     X(unsigned char, att)                                                                          \
+    X(unsigned char, recent)                                                                       \
     X(unsigned, order)
 
 int cc_state_init(cc_state *st, size_t n, size_t A);

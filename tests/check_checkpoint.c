@@ -2,7 +2,9 @@
  * killed with SIGKILL after a checkpoint, or stopped by SIGINT, and resumed
  * writes the HDF5 file (every dataset and attribute) and the summary (but
  * for wall_seconds) of an uninterrupted run; damaged checkpoints and
- * options that do not go together are refused with exit 2. */
+ * options that do not go together are refused with exit 2. The runs use
+ * run.integrator: midstep, whose state (contraction carried into the next
+ * step, recent attachments) is a superset of held's. */
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -68,7 +70,7 @@ static void sleep_ms(long ms)
 
 #define RUN_ARGS                                                                                   \
     CC_EXE, "run", CC_SOURCE_DIR "/models/cluster50_random.yaml", "--set", "run.steps=60000",      \
-        "--set", "output.every=40", "--samples", "2", "-q"
+        "--set", "output.every=40", "--set", "run.integrator=midstep", "--samples", "2", "-q"
 
 /* Start `cellclutch run` with the common arguments and these, in dir. */
 static pid_t start(const char *out, const char *summary, const char *every)
@@ -143,7 +145,8 @@ START_TEST(test_kill_interrupt_resume)
 {
     make_dir();
     const char *ref = CC_EXE " run " CC_SOURCE_DIR "/models/cluster50_random.yaml --set "
-                             "run.steps=60000 --set output.every=40 --samples 2 -q";
+                             "run.steps=60000 --set output.every=40 --set "
+                             "run.integrator=midstep --samples 2 -q";
     ck_assert_int_eq(sh("%s -o ref.h5 --summary ref.json", ref), 0);
 
     /* SIGKILL after a checkpoint, then resume */

@@ -421,6 +421,72 @@ START_TEST(test_head_on_flips)
 }
 END_TEST
 
+/* run.integrator: midstep locates the floor's crossing within the step and
+ * gives the new cycle the rest of it. With the constant law every cycle
+ * then contracts for exactly (L0 - floor) / v_f = 1 / 4.5 min, not a whole
+ * number of steps (held: 23 steps, 0.23 min): over the measured cycles the
+ * mean, less the steps spent waiting, is 1 / 4.5 to within one step spread
+ * over them. */
+START_TEST(test_midstep_cycle_time)
+{
+    const char *sets[] = {"mechanisms.speed_load.plugin=constant", "params.v_f=4.5",
+                          "run.integrator=midstep"};
+    cc_test_model tm;
+    cc_test_model_load(&tm, "single_cell", sets, 3);
+    for (long seed = 1; seed <= 4; seed++) {
+        cc_sim *sim = cc_test_sim(&tm, (unsigned long long)seed, 0, 0);
+        single_measure m = measure_single(sim, 20000);
+        double contracting = m.t_cycle - 0.01 * (double)m.waits / (double)m.cycles;
+        ck_assert_msg(fabs(contracting - 1 / 4.5) <= 0.01 / (double)m.cycles + 1e-12,
+                      "seed %ld: contraction per cycle %.6f min, expected %.6f (%ld cycles)", seed,
+                      contracting, 1 / 4.5, m.cycles);
+        cc_sim_free(sim);
+    }
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* v1 of a free cell at dt = 0.02: with midstep it is within half the
+ * distance of held's from a reference at dt = 0.00125 (held), by more than
+ * three standard errors (measured: held is 10 % low, midstep within 1 %). */
+static void single_v1(const char *integrator, double dt, long seeds, double *mean, double *se)
+{
+    char b_dt[64], b_int[64];
+    snprintf(b_dt, sizeof b_dt, "run.dt=%g", dt);
+    snprintf(b_int, sizeof b_int, "run.integrator=%s", integrator);
+    const char *sets[] = {b_dt, b_int};
+    cc_test_model tm;
+    cc_test_model_load(&tm, "single_cell", sets, 2);
+    double sv = 0, sv2 = 0;
+    for (long seed = 1; seed <= seeds; seed++) {
+        cc_sim *sim = cc_test_sim(&tm, (unsigned long long)seed, 0, 0);
+        single_measure m = measure_single(sim, (long)(100.0 / dt + 0.5));
+        sv += m.v1;
+        sv2 += m.v1 * m.v1;
+        cc_sim_free(sim);
+    }
+    *mean = sv / (double)seeds;
+    *se = cc_test_sem(sv, sv2, seeds);
+    cc_test_model_free(&tm);
+}
+
+START_TEST(test_midstep_closer_to_limit)
+{
+    double ref, ref_se, held, held_se, mid, mid_se;
+    single_v1("held", 0.00125, 20, &ref, &ref_se);
+    single_v1("held", 0.02, 20, &held, &held_se);
+    single_v1("midstep", 0.02, 20, &mid, &mid_se);
+    fprintf(stderr,
+            "single cell v1 at dt = 0.02: held %.3f +- %.3f, midstep %.3f +- %.3f; dt = 0.00125 "
+            "held %.3f +- %.3f um/min\n",
+            held, held_se, mid, mid_se, ref, ref_se);
+    double mid_off = fabs(mid - ref), held_off = fabs(held - ref);
+    double se = sqrt(mid_se * mid_se + ref_se * ref_se);
+    ck_assert_msg(mid_off + 3 * se < 0.5 * held_off, "midstep %.3f, held %.3f off the reference",
+                  mid_off, held_off);
+}
+END_TEST
+
 static Suite *sim_suite(void)
 {
     Suite *s = suite_create("sim");
@@ -434,6 +500,8 @@ static Suite *sim_suite(void)
     tcase_add_loop_test(tc, test_single_cell_analytic_limit, 0, 2);
     tcase_add_loop_test(tc, test_single_cell_paper, 0, 2);
     tcase_add_test(tc, test_head_on_flips);
+    tcase_add_test(tc, test_midstep_cycle_time);
+    tcase_add_test(tc, test_midstep_closer_to_limit);
     suite_add_tcase(s, tc);
     return s;
 }
