@@ -318,6 +318,8 @@ START_TEST(test_seed_integer_forms)
     EXPECT_ERROR("run: {seed: 18446744073709551616}\n", SRC ":1:13: error: ", "'seed'");
     EXPECT_ERROR("run: {seed: 0x0x5}\n", SRC ":1:13: error: ", "'seed'", "0x0x5");
     EXPECT_ERROR("run: {seed: 0o8}\n", SRC ":1:13: error: ", "'seed'");
+    EXPECT_ERROR("run: {integrator: midstpe}\n", SRC ":1:19: error: ", "'integrator'", "held | midstep",
+                 "did you mean 'midstep'");
 }
 END_TEST
 
@@ -684,6 +686,7 @@ START_TEST(test_set_overrides)
                                 "cells.count=3",
                                 "run.steps=200",
                                 "run.detach_probability=exact",
+                                "run.integrator=midstep",
                                 "run.seed=42",
                                 "output.every=1",
                                 "output.observables=[events]",
@@ -700,6 +703,7 @@ START_TEST(test_set_overrides)
     ck_assert_int_eq(m.polarity_list[2], -1);
     ck_assert_int_eq(m.steps, 200);
     ck_assert_int_eq(m.probability, CC_PROBABILITY_EXACT);
+    ck_assert_int_eq(m.integrator, CC_INTEGRATOR_MIDSTEP);
     ck_assert_uint_eq(m.seed, 42);
     ck_assert_int_eq(m.record_every, 1);
     ck_assert_uint_eq(m.observables, CC_OBS_EVENTS);

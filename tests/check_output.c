@@ -95,6 +95,7 @@ static cc_model make_model(void)
     m.seed = 42;
     m.samples = 2;
     m.probability = CC_PROBABILITY_EXACT;
+    m.integrator = CC_INTEGRATOR_MIDSTEP;
     m.record_every = 10;
     m.observables = CC_OBS_ALL;
     return m;
@@ -467,6 +468,7 @@ START_TEST(test_roundtrip)
     assert_attr_string(file, "/", "model_text", model_text);
     assert_attr_string(file, "/", "model_sets", m.sets);
     assert_attr_string(file, "/", "detach_probability", "exact");
+    assert_attr_string(file, "/", "integrator", "midstep");
     {
         uint64_t seed = 0;
         hid_t a = H5Aopen(file, "seed", H5P_DEFAULT);

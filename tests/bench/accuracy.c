@@ -1,16 +1,18 @@
-/* Systematic error against the time step, for both probability forms.
+/* Systematic error against the time step, for every scheme: the two
+ * probability forms (run.detach_probability: linear, exact) under the two
+ * integrators (run.integrator: held, midstep).
  *
- * For each observable of tests/bench/ACCURACY.md and each detach_probability
- * form, run the same simulated time at dt = 0.04 ... 0.00125 min (run.steps
- * and every step-counted schedule scaled as 1/dt), with enough independent
- * samples per setting that the standard error of the mean can be shown
- * beside the error. The dt -> 0 limit is the weighted
- * least-squares fit O(dt) = O_0 + c dt^p (p on a grid, O_0 and c linear)
- * of both forms over the four smallest dt, sharing O_0:
- * O_0 is the Richardson-style extrapolation the errors are measured
- * against, p the measured convergence order. Error bars combine the
- * setting's standard error with that of O_0. Wall time is per simulated
- * minute of one sample, one thread.
+ * For each observable of tests/bench/ACCURACY.md and each scheme, run the
+ * same simulated time at dt = 0.04 ... 0.00125 min (run.steps and every
+ * step-counted schedule scaled as 1/dt), with enough independent samples
+ * per setting that the standard error of the mean can be shown beside the
+ * error. The dt -> 0 limit is the weighted least-squares fit O_f(dt) = O_0
+ * + c_f dt^p_f of every scheme f over the four smallest dt, sharing O_0 (all
+ * schemes are the same model as dt -> 0): O_0 is the Richardson-style
+ * extrapolation the errors are measured against, p_f the measured
+ * convergence order. Error bars combine the setting's standard error with
+ * that of O_0. Wall time is per simulated minute of one sample, one
+ * thread.
  *
  * Usage: accuracy [SCALE] [PLOT.png]  (SCALE multiplies every sample count,
  * default 1; a PNG of error against wall time is drawn when cairo was
@@ -31,7 +33,14 @@
 
 #define N_DT 6
 static const double dts[N_DT] = {0.04, 0.02, 0.01, 0.005, 0.0025, 0.00125};
-static const char *const form_names[2] = {"linear", "exact"};
+typedef struct scheme_spec {
+    const char *name, *form, *integrator;
+} scheme_spec;
+static const scheme_spec schemes[] = {{"linear/held", "linear", "held"},
+                                      {"exact/held", "exact", "held"},
+                                      {"linear/midstep", "linear", "midstep"},
+                                      {"exact/midstep", "exact", "midstep"}};
+#define N_SCHEMES ((int)(sizeof schemes / sizeof schemes[0]))
 
 typedef enum { SCENE_SINGLE, SCENE_HEAD_ON, SCENE_CLUSTER, SCENE_RELEASE, SCENE_DUROTAXIS } scene;
 
@@ -94,7 +103,7 @@ typedef struct cell_stat {
     double wall, sim_minutes; /* for the scene's setting; shared by its observables */
 } cell_stat;
 
-static cell_stat stats[N_OBS][2][N_DT];
+static cell_stat stats[N_OBS][N_SCHEMES][N_DT];
 static const scene_spec *obs_scene[N_OBS];
 static int obs_index[N_OBS];
 
@@ -244,10 +253,11 @@ static void run_setting(const scene_spec *sc, int first_obs, int form, int k,
                         cc_plugin_registry *reg, const char *text, const char *path, long samples)
 {
     double dt = dts[k];
-    char b_dt[64], b_steps[64], b_form[64], b_release[96];
+    char b_dt[64], b_steps[64], b_form[64], b_integrator[64], b_release[96];
     snprintf(b_dt, sizeof b_dt, "run.dt=%.17g", dt);
     snprintf(b_steps, sizeof b_steps, "run.steps=%ld", steps_for(sc->t_end, dt));
-    snprintf(b_form, sizeof b_form, "run.detach_probability=%s", form_names[form]);
+    snprintf(b_form, sizeof b_form, "run.detach_probability=%s", schemes[form].form);
+    snprintf(b_integrator, sizeof b_integrator, "run.integrator=%s", schemes[form].integrator);
     const char *sets[16];
     size_t n = 0;
     for (int i = 0; sc->sets[i]; i++)
@@ -260,6 +270,7 @@ static void run_setting(const scene_spec *sc, int first_obs, int form, int k,
     sets[n++] = b_dt;
     sets[n++] = b_steps;
     sets[n++] = b_form;
+    sets[n++] = b_integrator;
     cc_model m;
     cc_diag d = {0};
     if (cc_model_load_text(&m, path, text, sets, n, reg, &d) != 0) die(path, cc_diag_text(&d));
@@ -298,57 +309,107 @@ static void mean_sem(const cell_stat *c, double *mean, double *sem)
 }
 
 typedef struct fit {
-    double O0, O0_sem, c[2], p[2], chi2;
+    double O0, O0_sem, c[N_SCHEMES], p[N_SCHEMES], chi2;
 } fit;
 
-/* Weighted fit of both forms at once, O_f = O0 + c_f dt^p_f, over the
+/* Weighted fit of every scheme at once, O_f = O0 + c_f dt^p_f, over the
  * FIT_POINTS smallest dt (the asymptotic range: at dt >= 0.02 some
- * observables are not monotonic in dt yet): both forms share the dt -> 0
- * limit (the model of MODEL.md), each has its own error term. A grid over
- * (p_0, p_1), linear least squares for O0, c_0, c_1 at each; the smallest
- * chi^2 wins. */
+ * observables are not monotonic in dt yet): the schemes share the dt -> 0
+ * limit (the model of MODEL.md), each has its own error term. For a given
+ * O0 each scheme's best (p_f on a grid, c_f by least squares) is found on
+ * its own, so chi^2 is profiled over O0 alone: a scan, then golden-section
+ * refinement; O0's standard error is where the profile rises by 1. */
 #define FIT_POINTS 4
 #define FIT_FIRST  (N_DT - FIT_POINTS)
+static double y_fit[N_SCHEMES][N_DT], w_fit[N_SCHEMES][N_DT];
+
+static double scheme_chi2(int f, double a, double *c_best, double *p_best)
+{
+    double best = HUGE_VAL;
+    for (double p = 0.5; p <= 3.0001; p += 0.02) {
+        double Sxx = 0, Sxy = 0;
+        for (int k = FIT_FIRST; k < N_DT; k++) {
+            double x = pow(dts[k], p);
+            Sxx += w_fit[f][k] * x * x;
+            Sxy += w_fit[f][k] * x * (y_fit[f][k] - a);
+        }
+        double c = Sxy / Sxx, chi2 = 0;
+        for (int k = FIT_FIRST; k < N_DT; k++) {
+            double r = y_fit[f][k] - a - c * pow(dts[k], p);
+            chi2 += w_fit[f][k] * r * r;
+        }
+        if (chi2 < best) {
+            best = chi2;
+            if (c_best) *c_best = c;
+            if (p_best) *p_best = p;
+        }
+    }
+    return best;
+}
+
+static double profile_chi2(double a)
+{
+    double chi2 = 0;
+    for (int f = 0; f < N_SCHEMES; f++)
+        chi2 += scheme_chi2(f, a, NULL, NULL);
+    return chi2;
+}
+
+/* Where the profile crosses level going outwards from a (at most span away). */
+static double crossing(double a, double level, double span)
+{
+    double lo = a, hi = a + span;
+    for (int i = 0; i < 200 && profile_chi2(hi) < level; i++)
+        hi = a + (hi - a) * 2;
+    for (int i = 0; i < 100; i++) {
+        double mid = 0.5 * (lo + hi);
+        if (profile_chi2(mid) < level)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 static fit fit_order(int o)
 {
-    fit best = {NAN, NAN, {NAN, NAN}, {NAN, NAN}, HUGE_VAL};
-    double y[2][N_DT], w[2][N_DT];
-    for (int f = 0; f < 2; f++)
+    double centre = 0, width = 0;
+    for (int f = 0; f < N_SCHEMES; f++)
         for (int k = 0; k < N_DT; k++) {
             double m, e;
             mean_sem(&stats[o][f][k], &m, &e);
             double floor_e = 1e-6 * fabs(m) + 1e-300; /* a zero SEM (one value) */
             e = e > floor_e ? e : floor_e;
-            y[f][k] = m;
-            w[f][k] = 1.0 / (e * e);
+            y_fit[f][k] = m;
+            w_fit[f][k] = 1.0 / (e * e);
         }
-    for (double p0 = 0.5; p0 <= 3.0001; p0 += 0.02)
-        for (double p1 = 0.5; p1 <= 3.0001; p1 += 0.02) {
-            double p[2] = {p0, p1};
-            /* Normal equations for (O0, c_0, c_1). */
-            double S = 0, Sx[2] = {0, 0}, Sxx[2] = {0, 0}, Sy = 0, Sxy[2] = {0, 0};
-            for (int f = 0; f < 2; f++)
-                for (int k = FIT_FIRST; k < N_DT; k++) {
-                    double x = pow(dts[k], p[f]);
-                    S += w[f][k];
-                    Sx[f] += w[f][k] * x;
-                    Sxx[f] += w[f][k] * x * x;
-                    Sy += w[f][k] * y[f][k];
-                    Sxy[f] += w[f][k] * x * y[f][k];
-                }
-            /* Eliminate c_f = (Sxy_f - O0 Sx_f) / Sxx_f. */
-            double den = S - Sx[0] * Sx[0] / Sxx[0] - Sx[1] * Sx[1] / Sxx[1];
-            double a = (Sy - Sx[0] * Sxy[0] / Sxx[0] - Sx[1] * Sxy[1] / Sxx[1]) / den;
-            double c[2] = {(Sxy[0] - a * Sx[0]) / Sxx[0], (Sxy[1] - a * Sx[1]) / Sxx[1]};
-            double chi2 = 0;
-            for (int f = 0; f < 2; f++)
-                for (int k = FIT_FIRST; k < N_DT; k++) {
-                    double r = y[f][k] - a - c[f] * pow(dts[k], p[f]);
-                    chi2 += w[f][k] * r * r;
-                }
-            if (chi2 < best.chi2) best = (fit){a, sqrt(1.0 / den), {c[0], c[1]}, {p0, p1}, chi2};
-        }
-    return best;
+    for (int f = 0; f < N_SCHEMES; f++)
+        centre += y_fit[f][N_DT - 1] / N_SCHEMES;
+    for (int f = 0; f < N_SCHEMES; f++)
+        for (int k = FIT_FIRST; k < N_DT; k++)
+            width = fmax(width, fabs(y_fit[f][k] - centre) + 5 / sqrt(w_fit[f][k]));
+    /* Scan [centre - 3 width, centre + 3 width], then refine. */
+    enum { SCAN = 1200 };
+    double best_a = centre, best = HUGE_VAL, h = 6 * width / SCAN;
+    for (int i = 0; i <= SCAN; i++) {
+        double a = centre - 3 * width + i * h, chi2 = profile_chi2(a);
+        if (chi2 < best) best = chi2, best_a = a;
+    }
+    double lo = best_a - h, hi = best_a + h, g = 0.5 * (sqrt(5.0) - 1);
+    for (int i = 0; i < 80; i++) {
+        double a1 = hi - g * (hi - lo), a2 = lo + g * (hi - lo);
+        if (profile_chi2(a1) < profile_chi2(a2))
+            hi = a2;
+        else
+            lo = a1;
+    }
+    fit F = {.O0 = 0.5 * (lo + hi)};
+    F.chi2 = profile_chi2(F.O0);
+    for (int f = 0; f < N_SCHEMES; f++)
+        scheme_chi2(f, F.O0, &F.c[f], &F.p[f]);
+    double up = crossing(F.O0, F.chi2 + 1, h), down = crossing(F.O0, F.chi2 + 1, -h);
+    F.O0_sem = 0.5 * (up - down);
+    return F;
 }
 
 static fit fits[N_OBS];
@@ -369,112 +430,118 @@ static double wall_per_minute(int o, int form, int k)
 }
 
 #ifdef CC_HAVE_CAIRO
+/* One panel per observable: |error| against wall time per simulated
+ * minute, log-log, one line per scheme through its dt settings (dt falls to
+ * the right), error bars, and the 1 % line. */
 static void plot(const char *path, int n_obs)
 {
-    const int W = 900, H = 640, ml = 95, mr = 190, mt = 30, mb = 60;
+    const int cols = 3, pw = 380, ph = 300, ml = 62, mt = 34, mr = 12, mb = 46, legend = 60;
+    const int rows = (n_obs + cols - 1) / cols, W = cols * pw, H = rows * ph + legend;
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
     cairo_t *cr = cairo_create(s);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
-    double xmin = HUGE_VAL, xmax = 0, ymin = 1e-4, ymax = 1.0;
-    for (int o = 0; o < n_obs; o++)
-        for (int f = 0; f < 2 && stats[o][0][0].sim_minutes > 0; f++)
-            for (int k = 0; k < N_DT; k++) {
-                double x = wall_per_minute(o, f, k), bar, e = fabs(err_rel(o, f, k, &bar));
-                if (x < xmin) xmin = x;
-                if (x > xmax) xmax = x;
-                if (e > ymax) ymax = e;
-            }
-    double lx0 = floor(log10(xmin)), lx1 = ceil(log10(xmax));
-    double ly0 = log10(ymin), ly1 = ceil(log10(ymax));
-#define PX(v) (ml + (log10(v) - lx0) / (lx1 - lx0) * (W - ml - mr))
-#define PY(v) (H - mb - (log10(v) - ly0) / (ly1 - ly0) * (H - mt - mb))
-    cairo_set_line_width(cr, 1);
     cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 12);
-    char label[64];
-    for (double e = lx0; e <= lx1 + 1e-9; e++) {
-        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-        cairo_move_to(cr, PX(pow(10, e)), mt);
-        cairo_line_to(cr, PX(pow(10, e)), H - mb);
+    static const double colour[4][3] = {
+        {0.1, 0.3, 0.8}, {0.0, 0.6, 0.3}, {0.85, 0.2, 0.1}, {0.6, 0.2, 0.7}};
+    const double pi = 3.14159265358979323846;
+    char label[96];
+    for (int o = 0; o < n_obs; o++) {
+        if (stats[o][0][0].sim_minutes == 0) continue;
+        double x0 = (o % cols) * pw, y0 = (o / cols) * ph;
+        double xmin = HUGE_VAL, xmax = 0, ymin = 1e-4, ymax = 1e-2;
+        for (int f = 0; f < N_SCHEMES; f++)
+            for (int k = 0; k < N_DT; k++) {
+                double bar, e = fabs(err_rel(o, f, k, &bar)), x = wall_per_minute(o, f, k);
+                xmin = fmin(xmin, x);
+                xmax = fmax(xmax, x);
+                ymax = fmax(ymax, e + bar);
+            }
+        double lx0 = floor(log10(xmin)), lx1 = ceil(log10(xmax)), ly0 = log10(ymin),
+               ly1 = ceil(log10(ymax));
+        if (lx1 <= lx0) lx1 = lx0 + 1;
+#define PX(v) (x0 + ml + (log10(v) - lx0) / (lx1 - lx0) * (pw - ml - mr))
+#define PY(v) (y0 + ph - mb - (log10(fmax(v, ymin)) - ly0) / (ly1 - ly0) * (ph - mt - mb))
+        cairo_set_font_size(cr, 10);
+        cairo_set_line_width(cr, 1);
+        for (double e = lx0; e <= lx1 + 1e-9; e++) {
+            cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+            cairo_move_to(cr, PX(pow(10, e)), y0 + mt);
+            cairo_line_to(cr, PX(pow(10, e)), y0 + ph - mb);
+            cairo_stroke(cr);
+            cairo_set_source_rgb(cr, 0, 0, 0);
+            snprintf(label, sizeof label, "1e%d", (int)e);
+            cairo_move_to(cr, PX(pow(10, e)) - 10, y0 + ph - mb + 14);
+            cairo_show_text(cr, label);
+        }
+        for (double e = ceil(ly0); e <= ly1 + 1e-9; e++) {
+            cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+            cairo_move_to(cr, x0 + ml, PY(pow(10, e)));
+            cairo_line_to(cr, x0 + pw - mr, PY(pow(10, e)));
+            cairo_stroke(cr);
+            cairo_set_source_rgb(cr, 0, 0, 0);
+            snprintf(label, sizeof label, "%g%%", 100 * pow(10, e));
+            cairo_move_to(cr, x0 + 14, PY(pow(10, e)) + 4);
+            cairo_show_text(cr, label);
+        }
+        cairo_set_source_rgb(cr, 0.6, 0, 0); /* the 1 % line */
+        double dash[] = {2, 3};
+        cairo_set_dash(cr, dash, 2, 0);
+        cairo_move_to(cr, x0 + ml, PY(0.01));
+        cairo_line_to(cr, x0 + pw - mr, PY(0.01));
         cairo_stroke(cr);
+        cairo_set_dash(cr, NULL, 0, 0);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(label, sizeof label, "1e%d", (int)e);
-        cairo_move_to(cr, PX(pow(10, e)) - 12, H - mb + 18);
-        cairo_show_text(cr, label);
-    }
-    for (double e = ceil(ly0); e <= ly1 + 1e-9; e++) {
-        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-        cairo_move_to(cr, ml, PY(pow(10, e)));
-        cairo_line_to(cr, W - mr, PY(pow(10, e)));
+        cairo_rectangle(cr, x0 + ml, y0 + mt, pw - ml - mr, ph - mt - mb);
         cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(label, sizeof label, "%g%%", 100 * pow(10, e));
-        cairo_move_to(cr, 36, PY(pow(10, e)) + 4);
+        cairo_set_font_size(cr, 12);
+        snprintf(label, sizeof label, "%s (%s)", obs_scene[o]->obs_name[obs_index[o]],
+                 obs_scene[o]->obs_unit[obs_index[o]]);
+        cairo_move_to(cr, x0 + ml, y0 + mt - 10);
         cairo_show_text(cr, label);
-    }
-    cairo_set_source_rgb(cr, 0.6, 0, 0); /* the 1 % line */
-    double dash[] = {2, 3};
-    cairo_set_dash(cr, dash, 2, 0);
-    cairo_move_to(cr, ml, PY(0.01));
-    cairo_line_to(cr, W - mr, PY(0.01));
-    cairo_stroke(cr);
-    cairo_set_dash(cr, NULL, 0, 0);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_rectangle(cr, ml, mt, W - ml - mr, H - mt - mb);
-    cairo_stroke(cr);
-    cairo_move_to(cr, ml + 120, H - 15);
-    cairo_show_text(cr, "wall time per simulated minute of one sample, s (one thread)");
-    cairo_save(cr);
-    cairo_move_to(cr, 18, H / 2 + 120);
-    cairo_rotate(cr, -3.14159265358979323846 / 2);
-    cairo_show_text(cr, "|relative error| against the dt -> 0 fit");
-    cairo_restore(cr);
-    static const double colour[N_OBS][3] = {{0.1, 0.3, 0.8}, {0.0, 0.6, 0.3}, {0.8, 0.2, 0.1},
-                                            {0.6, 0.2, 0.7}, {0.9, 0.6, 0.0}, {0.3, 0.3, 0.3}};
-    for (int o = 0; o < n_obs; o++)
-        for (int f = 0; f < 2 && stats[o][0][0].sim_minutes > 0; f++) {
-            cairo_set_source_rgb(cr, colour[o][0], colour[o][1], colour[o][2]);
-            double dash2[] = {6, 4};
-            cairo_set_dash(cr, f ? dash2 : NULL, f ? 2 : 0, 0);
+        cairo_set_font_size(cr, 10);
+        cairo_move_to(cr, x0 + ml + 30, y0 + ph - mb + 30);
+        cairo_show_text(cr, "wall s per simulated min (one thread)");
+        for (int f = 0; f < N_SCHEMES; f++) {
+            cairo_set_source_rgb(cr, colour[f][0], colour[f][1], colour[f][2]);
             cairo_set_line_width(cr, 1.5);
             for (int k = 0; k < N_DT; k++) {
                 double bar, e = fabs(err_rel(o, f, k, &bar));
-                double x = PX(wall_per_minute(o, f, k)), y = PY(e > ymin ? e : ymin);
                 if (k == 0)
-                    cairo_move_to(cr, x, y);
+                    cairo_move_to(cr, PX(wall_per_minute(o, f, k)), PY(e));
                 else
-                    cairo_line_to(cr, x, y);
+                    cairo_line_to(cr, PX(wall_per_minute(o, f, k)), PY(e));
             }
             cairo_stroke(cr);
-            cairo_set_dash(cr, NULL, 0, 0);
+            cairo_set_line_width(cr, 1);
             for (int k = 0; k < N_DT; k++) {
-                double bar, e = fabs(err_rel(o, f, k, &bar));
-                double x = PX(wall_per_minute(o, f, k)), y = PY(e > ymin ? e : ymin);
-                if (f == 0)
-                    cairo_arc(cr, x, y, 3.5, 0, 2 * 3.14159265358979323846);
-                else
-                    cairo_rectangle(cr, x - 3.5, y - 3.5, 7, 7);
+                double bar, e = fabs(err_rel(o, f, k, &bar)), x = PX(wall_per_minute(o, f, k));
+                cairo_arc(cr, x, PY(e), 2.8, 0, 2 * pi);
                 cairo_fill(cr);
-                double hi = e + bar, lo = e - bar;
-                cairo_set_line_width(cr, 1);
-                cairo_move_to(cr, x, PY(hi > ymin ? hi : ymin));
-                cairo_line_to(cr, x, PY(lo > ymin ? lo : ymin));
+                cairo_move_to(cr, x, PY(e + bar));
+                cairo_line_to(cr, x, PY(e - bar));
                 cairo_stroke(cr);
             }
-            double ly = mt + 20 + 22 * (2 * o + f);
-            cairo_move_to(cr, W - mr + 15, ly);
-            cairo_line_to(cr, W - mr + 45, ly);
-            cairo_set_dash(cr, f ? dash2 : NULL, f ? 2 : 0, 0);
-            cairo_stroke(cr);
-            cairo_set_dash(cr, NULL, 0, 0);
-            snprintf(label, sizeof label, "%s, %s", obs_scene[o]->obs_name[obs_index[o]],
-                     form_names[f]);
-            cairo_move_to(cr, W - mr + 50, ly + 4);
-            cairo_show_text(cr, label);
         }
 #undef PX
 #undef PY
+    }
+    cairo_set_font_size(cr, 12);
+    for (int f = 0; f < N_SCHEMES; f++) {
+        double lx = 20 + f * 230, ly = rows * ph + 18;
+        cairo_set_source_rgb(cr, colour[f][0], colour[f][1], colour[f][2]);
+        cairo_set_line_width(cr, 2);
+        cairo_move_to(cr, lx, ly);
+        cairo_line_to(cr, lx + 30, ly);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        snprintf(label, sizeof label, "%s", schemes[f].name);
+        cairo_move_to(cr, lx + 36, ly + 4);
+        cairo_show_text(cr, label);
+    }
+    cairo_move_to(cr, 20, rows * ph + 46);
+    cairo_show_text(cr, "|relative error| against the joint dt -> 0 fit, +- one standard error; "
+                        "each line runs dt = 0.04 ... 0.00125 min from left to right");
     cairo_destroy(cr);
     if (cairo_surface_write_to_png(s, path) != CAIRO_STATUS_SUCCESS)
         fprintf(stderr, "accuracy: cannot write %s\n", path);
@@ -505,7 +572,7 @@ int main(int argc, char **argv)
         long samples = (long)ceil(scale * (double)sc->samples);
         if (samples < 2) samples = 2;
         double t0 = now();
-        for (int form = 0; form < 2; form++)
+        for (int form = 0; form < N_SCHEMES; form++)
             for (int k = 0; k < N_DT; k++)
                 run_setting(sc, first, form, k, reg, text, path, samples);
         fprintf(stderr, "accuracy: %s: %ld samples per setting, %.1f s\n", sc->obs_name[0], samples,
@@ -515,7 +582,7 @@ int main(int argc, char **argv)
     cc_registry_free(reg);
 
     printf("# Error against dt (MODEL.md §10 observables). err: relative to the dt -> 0 limit\n"
-           "# O0 of the joint fit O = O0 + c_f dt^p_f of both forms f over the %d smallest dt;\n"
+           "# O0 of the joint fit O = O0 + c_f dt^p_f of every scheme f over the %d smallest dt;\n"
            "# +- one standard error (the setting's SEM and the fit's).\n"
            "# wall: seconds of one thread per simulated minute of one sample.\n",
            FIT_POINTS);
@@ -532,17 +599,17 @@ int main(int argc, char **argv)
                 printf(" --set %s", sc->sets[i]);
             printf("%s\n", sc->kind == SCENE_RELEASE ? " (release at 5 min)" : "");
         }
-        printf("%8s  %-6s  %12s  %10s  %16s  %10s\n", "dt", "form", "mean", "sem", "err %",
+        printf("%8s  %-14s  %12s  %10s  %16s  %10s\n", "dt", "scheme", "mean", "sem", "err %",
                "wall s/min");
-        for (int f = 0; f < 2; f++)
+        for (int f = 0; f < N_SCHEMES; f++)
             for (int k = 0; k < N_DT; k++) {
                 double m, e, bar;
                 mean_sem(&stats[o][f][k], &m, &e);
                 double r = err_rel(o, f, k, &bar);
-                printf("%8g  %-6s  %12.6g  %10.3g  %7.2f +- %5.2f  %10.3g\n", dts[k], form_names[f],
-                       m, e, 100 * r, 100 * bar, wall_per_minute(o, f, k));
+                printf("%8g  %-14s  %12.6g  %10.3g  %7.2f +- %5.2f  %10.3g\n", dts[k],
+                       schemes[f].name, m, e, 100 * r, 100 * bar, wall_per_minute(o, f, k));
             }
-        for (int f = 0; f < 2; f++) {
+        for (int f = 0; f < N_SCHEMES; f++) {
             const fit *F = &fits[o];
             /* The cheapest setting from which on the error stays below 1 % by
              * at least its error bar at every smaller dt too: a lucky point
@@ -555,9 +622,9 @@ int main(int argc, char **argv)
             }
             if (f == 0)
                 printf("fit: O0 = %.6g +- %.2g, chi2/dof = %.2f\n", F->O0, F->O0_sem,
-                       F->chi2 / (2 * FIT_POINTS - 5));
-            printf("  %-6s: error c dt^p with c = %.3g, order p = %.2f; ", form_names[f], F->c[f],
-                   F->p[f]);
+                       F->chi2 / (N_SCHEMES * FIT_POINTS - 1 - 2 * N_SCHEMES));
+            printf("  %-14s: error c dt^p with c = %.3g, order p = %.2f; ", schemes[f].name,
+                   F->c[f], F->p[f]);
             if (cheapest >= 0)
                 printf("cheapest within 1 %%: dt = %g (%.3g s/min)\n", dts[cheapest],
                        wall_per_minute(o, f, cheapest));

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Error against dt for both probability forms, and GSL's minimisers against
+# Error against dt for every scheme (both probability forms, both
+# integrators), and GSL's minimisers against
 # the exact equilibrium solve (tests/bench/ACCURACY.md). One thread each;
 # about 4 min and 10 s on a quiet 2-core machine.
 # Usage: tests/bench/accuracy.sh [BUILD_DIR] [SCALE]   (SCALE: sample counts, default 2)
