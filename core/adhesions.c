@@ -62,15 +62,16 @@ static __attribute__((noinline)) int detaches_exactly(uint64_t bits, double y0, 
  * (1e-11 absolute on a bound >= 1, 1e-12 relative), so the answer is always
  * the one detaches_exactly gives. Both bounds are compared without a branch
  * (the answer is a coin toss the predictor cannot learn); only the rare
- * open case branches. `linear` is a constant where this is inlined. */
-static inline __attribute__((always_inline)) int detaches(uint64_t bits, double w, double y0,
-                                                          double y, double K_dt, int linear)
+ * open case branches. `linear` and `midstep` are constants where this is
+ * inlined; without midstep y0 is y. */
+static inline __attribute__((always_inline)) int
+detaches(uint64_t bits, double w, double y0, double y, double K_dt, int linear, int midstep)
 {
-    double mean_y = y0 == y ? y : 0.5 * (y0 + y);
-    double mean_y2 = y0 == y ? y * y : (y0 * y0 + y0 * y + y * y) / 3;
+    double mean_y = midstep ? 0.5 * (y0 + y) : y;
+    double mean_y2 = midstep ? (y0 * y0 + y0 * y + y * y) / 3 : y * y;
     double t = 1 + mean_y;
     double lo = linear ? t : t * (1 - 0.5 * K_dt * t);
-    int stays = (y0 <= 1.7) & (y <= 1.7) & (w >= t + mean_y2 + 1e-11);
+    int stays = (!midstep | (y0 <= 1.7)) & (y <= 1.7) & (w >= t + mean_y2 + 1e-11);
     int goes = w < lo * (1 - 1e-12);
     if (__builtin_expect(stays + goes == 0, 0)) return detaches_exactly(bits, y0, y, K_dt, linear);
     return goes;
@@ -132,7 +133,7 @@ static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int l
             uint64_t bits = cc_rng_next(rng);
             double w = (double)(bits >> 11) * scale;
             changes[n_changes] = (unsigned)(j * A + k);
-            n_changes += (size_t)detaches(bits, w, y0, y, exposure, linear);
+            n_changes += (size_t)detaches(bits, w, y0, y, exposure, linear, midstep);
         }
     }
     *cc_rng_of(sim->rng) = stream;
