@@ -318,8 +318,8 @@ START_TEST(test_seed_integer_forms)
     EXPECT_ERROR("run: {seed: 18446744073709551616}\n", SRC ":1:13: error: ", "'seed'");
     EXPECT_ERROR("run: {seed: 0x0x5}\n", SRC ":1:13: error: ", "'seed'", "0x0x5");
     EXPECT_ERROR("run: {seed: 0o8}\n", SRC ":1:13: error: ", "'seed'");
-    EXPECT_ERROR("run: {integrator: midstpe}\n", SRC ":1:19: error: ", "'integrator'", "held | midstep",
-                 "did you mean 'midstep'");
+    EXPECT_ERROR("run: {integrator: midstpe}\n", SRC ":1:19: error: ", "'integrator'",
+                 "held | midstep", "did you mean 'midstep'");
 }
 END_TEST
 
