@@ -4,8 +4,10 @@
  * --set cells.count=N), time enough steps for about BUDGET adhesion-steps
  * and report ns per adhesion-step and steps/s on one thread. The floor does
  * only the unavoidable work of a step (floor_ns), with the attached fraction
- * of the real run. Usage: bench_step [BUDGET [N ...]] (default 2e7, and
- * the sizes below). */
+ * of the real run. Each is timed REPEATS times (the environment's
+ * BENCH_REPEATS, default 3), alternating, and the fastest kept: on a shared
+ * machine the fastest run is the one least disturbed. Usage: bench_step
+ * [BUDGET [N ...]] (default 2e7, and the sizes below). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -59,6 +61,8 @@ static double floor_ns(size_t n_adh, double attached, long steps)
 int main(int argc, char **argv)
 {
     double budget = argc > 1 ? atof(argv[1]) : 2e7;
+    const char *rep = getenv("BENCH_REPEATS");
+    int repeats = rep && atoi(rep) > 0 ? atoi(rep) : 3;
     long sizes[] = {10, 30, 50, 100, 300, 1000, 3000, 10000, 30000, 100000};
     size_t n_sizes = sizeof sizes / sizeof sizes[0];
     if (argc > 2) {
@@ -89,19 +93,23 @@ int main(int argc, char **argv)
         if (steps < 20) steps = 20;
         for (long s = 0; s < steps / 10; s++) /* past the first cycles */
             cc_sim_step(sim, &err);
+        double t = HUGE_VAL, ns, fl = HUGE_VAL;
         long attached = 0;
-        double t0 = now();
-        for (long s = 0; s < steps; s++) {
-            if (cc_sim_step(sim, &err) != 0) {
-                fprintf(stderr, "%s\n", err.message);
-                return 1;
+        for (int r = 0; r < repeats; r++) {
+            double t0 = now();
+            for (long s = 0; s < steps; s++) {
+                if (cc_sim_step(sim, &err) != 0) {
+                    fprintf(stderr, "%s\n", err.message);
+                    return 1;
+                }
             }
+            t = fmin(t, now() - t0);
+            attached = 0;
+            for (size_t j = 0; j < sim->st.n; j++)
+                attached += sim->st.attached[j];
+            fl = fmin(fl, floor_ns(n_adh, (double)attached / (double)n_adh, steps));
         }
-        double t = now() - t0;
-        for (size_t j = 0; j < sim->st.n; j++)
-            attached += sim->st.attached[j];
-        double ns = 1e9 * t / ((double)steps * (double)n_adh);
-        double fl = floor_ns(n_adh, (double)attached / (double)n_adh, steps);
+        ns = 1e9 * t / ((double)steps * (double)n_adh);
         printf("%7ld  %9zu  %8.2f  %6ld  %8.0f  %16.2f  %8.2f  %5.2f\n", sizes[k], n_adh,
                (double)attached / (double)n_adh, steps, (double)steps / t, ns, fl, ns / fl);
         fflush(stdout);
