@@ -285,25 +285,22 @@ static void derive(cc_sim *sim)
     sim->derived_stale = 0;
 }
 
-/* Equilibrate after a stage that changed a force, then check. */
-static int settle(cc_sim *sim, int changed, const char *stage, cc_error *err)
+/* Equilibrate after a stage that changed a force, derive the forces, then
+ * check. A stage followed by detach, which reads only the positions, passes
+ * forces = 0: T, F_h and the springs then wait for the next settle (unless
+ * the invariants are checked now). */
+static int settle_with(cc_sim *sim, int changed, const char *stage, int forces, cc_error *err)
 {
     if (changed < 0) return -1;
     if (changed && equilibrate(sim, stage, err) != 0) return -1;
-    derive(sim);
+    if (forces || sim->check_invariants) derive(sim);
     if (sim->check_invariants) return cc_check_invariants(sim, stage, err);
     return 0;
 }
 
-/* The same for a stage followed by detach, which reads only the positions:
- * the derived forces wait for the next settle (or for the invariant
- * check). */
-static int settle_positions(cc_sim *sim, int changed, const char *stage, cc_error *err)
+static int settle(cc_sim *sim, int changed, const char *stage, cc_error *err)
 {
-    if (sim->check_invariants) return settle(sim, changed, stage, err);
-    if (changed < 0) return -1;
-    if (changed && equilibrate(sim, stage, err) != 0) return -1;
-    return 0;
+    return settle_with(sim, changed, stage, 1, err);
 }
 
 static int begin_step(cc_sim *sim, cc_error *err)
@@ -344,7 +341,7 @@ int cc_sim_step(cc_sim *sim, cc_error *err)
 {
     sim->n_events = 0;
     if (begin_step(sim, err) != 0) return -1;
-    if (settle_positions(sim, cc_stage_contract(sim, err), "contract and protrude", err) != 0)
+    if (settle_with(sim, cc_stage_contract(sim, err), "contract and protrude", 0, err) != 0)
         return -1;
     if (settle(sim, cc_stage_detach(sim), "detach", err) != 0) return -1;
     cc_stage_attach(sim);
@@ -352,7 +349,7 @@ int cc_sim_step(cc_sim *sim, cc_error *err)
     if (sim->plan.cil_stage) {
         int flipped = cc_stage_cil(sim, err);
         if (flipped < 0) return -1;
-        if (flipped) cc_update_derived(&sim->st, sim->P); /* T and F_h are measured along p */
+        if (flipped) sim->derived_stale = 1; /* T and F_h are measured along p */
         if (settle(sim, 0, "cil", err) != 0) return -1;
     }
     if (sim->plan.division_stage && settle(sim, cc_stage_divide(sim, err), "divide", err) != 0)
