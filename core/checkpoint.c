@@ -200,18 +200,12 @@ static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample
                             const char *h5_tmp, cc_error *err)
 {
     const char *path = x->co.path;
-    char *tmp = cc_temp_name(path);
-    if (!tmp) return cc_error_set(err, "checkpoint '%s': out of memory", path);
-    if (cc_temp_create(path, tmp, err) != 0) {
-        free(tmp);
-        return -1;
-    }
-    writer w = {.f = fopen(tmp, "wb"), .hash = 0xcbf29ce484222325ULL};
+    cc_temp tmp;
+    if (cc_temp_open(&tmp, "checkpoint", path, err) != 0) return -1;
+    writer w = {.f = cc_temp_stream(&tmp, err), .hash = 0xcbf29ce484222325ULL};
     if (!w.f) {
-        int e = errno;
-        unlink(tmp);
-        free(tmp);
-        return cc_error_set(err, "cannot open checkpoint '%s' for writing: %s", path, strerror(e));
+        cc_temp_discard(&tmp);
+        return -1;
     }
     put(&w, MAGIC, 8);
     put_u64(&w, FORMAT_VERSION);
@@ -254,9 +248,8 @@ static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample
     if (failed)
         rc = cc_error_set(err, "cannot write checkpoint '%s': %s", path, strerror(e));
     else
-        rc = cc_temp_publish(tmp, path, err);
-    if (rc != 0) unlink(tmp);
-    free(tmp);
+        rc = cc_temp_publish(&tmp, err);
+    if (failed) cc_temp_discard(&tmp);
     return rc;
 }
 
@@ -716,9 +709,7 @@ static cc_sim *restore_sim(const run_ctx *x, long sample, const saved_sim *v, cc
 static int run_samples(run_ctx *x, cc_h5 *h5, cc_sim *sim, cc_sample_buffer *cur, size_t *written,
                        cc_error *err)
 {
-    const char *h5_tmp = NULL;
-    char *tmp_name = h5 ? cc_temp_name(cc_h5_path(h5)) : NULL;
-    h5_tmp = tmp_name;
+    const char *h5_tmp = NULL; /* no longer recorded: resume removes no file it did not create */
     cc_sample_buffer fresh = {0};
     int recording = h5 != NULL;
     int rc = 0;
@@ -771,7 +762,6 @@ static int run_samples(run_ctx *x, cc_h5 *h5, cc_sim *sim, cc_sample_buffer *cur
     }
     cc_sim_free(sim);
     cc_sbuf_free(&fresh);
-    free(tmp_name);
     return rc;
 }
 
@@ -875,18 +865,6 @@ int cc_checkpoint_resume(const cc_model *m, cc_checkpoint *c, int progress, cc_r
     c->sums = NULL;
     c->bufs = NULL;
     x.n_done = c->n_done;
-    /* the temporary files of the process that wrote the checkpoint, if it
-     * died before removing them (the checkpoint it was writing, too) */
-    if (c->pid > 0 && c->pid != (long)getpid() && kill((pid_t)c->pid, 0) != 0 && errno == ESRCH) {
-        if (c->h5_tmp) unlink(c->h5_tmp);
-        size_t n = strlen(c->checkpoint_path) + 32;
-        char *ck_tmp = malloc(n);
-        if (ck_tmp) {
-            snprintf(ck_tmp, n, "%s.tmp.%ld", c->checkpoint_path, c->pid);
-            unlink(ck_tmp);
-            free(ck_tmp);
-        }
-    }
     cc_h5 *h5 = NULL;
     int rc = 0;
     if (x.o.output_path && !(h5 = cc_h5_create(x.o.output_path, m, x.o.seed, err))) rc = -1;

@@ -1,4 +1,5 @@
 /* cellclutch: the command-line entry point; dispatches to a subcommand. */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -79,6 +80,9 @@ static int dispatch(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    /* A file-size limit makes a write fail with EFBIG, reported and cleaned
+     * up like any failed write, instead of killing the process with SIGXFSZ. */
+    signal(SIGXFSZ, SIG_IGN);
     int code = dispatch(argc, argv);
     if (cc_h5u_poisoned()) {
         /* An output file failed to write and was removed; HDF5 may crash

@@ -251,17 +251,14 @@ static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t *writt
 static int merge(const char *out_path, shard *sh, size_t n, cc_error *err)
 {
     if (open_shards(sh, n, err) != 0) return -1;
-    char *tmp = cc_temp_name(out_path);
-    if (!tmp) return cc_error_set(err, "out of memory");
-    if (cc_temp_create(out_path, tmp, err) != 0) {
-        free(tmp);
-        return -1;
-    }
+    cc_temp t;
+    if (cc_temp_open(&t, "output", out_path, err) != 0) return -1;
+    cc_temp_close_fd(&t);
+    const char *tmp = t.tmp;
     hid_t out = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (out < 0) {
         cc_h5u_fail(err, "cannot create HDF5 file '%s'", tmp);
-        unlink(tmp);
-        free(tmp);
+        cc_temp_discard(&t);
         return -1;
     }
     static const char *const skip[] = {"shard_index", "shard_count", "samples",
@@ -279,9 +276,8 @@ static int merge(const char *out_path, shard *sh, size_t n, cc_error *err)
         rc = cc_h5u_fail(err, "cannot flush '%s'", tmp);
     if (rc == 0) rc = cc_h5u_attr_int(out, "complete", 1, err);
     if (H5Fclose(out) < 0 && rc == 0) rc = cc_h5u_fail(err, "cannot close '%s'", tmp);
-    if (rc == 0) rc = cc_temp_publish(tmp, out_path, err);
-    if (rc != 0) unlink(tmp);
-    free(tmp);
+    if (rc == 0) return cc_temp_publish(&t, err);
+    cc_temp_discard(&t);
     return rc;
 }
 

@@ -85,7 +85,8 @@ static const char *const kind_names[CC_KIND_COUNT] = {"speed_load", "cil", "divi
 
 struct cc_h5 {
     hid_t file;
-    char *path, *tmp_path;
+    char *path;
+    cc_temp tmp; /* the file written until commit */
     unsigned observables;
     int compress;
     int broken;      /* a write failed: only abort is possible */
@@ -238,7 +239,7 @@ static void free_handle(cc_h5 *h)
 {
     free(h->point_obs);
     free(h->path);
-    free(h->tmp_path);
+    cc_temp_discard(&h->tmp);
     free(h);
 }
 
@@ -268,7 +269,7 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     }
     cc_h5u_quiet();
     cc_h5 *h = calloc(1, sizeof *h);
-    if (!h || !(h->path = strdup(path)) || !(h->tmp_path = cc_temp_name(path))) {
+    if (!h || !(h->path = strdup(path))) {
         if (h) free_handle(h);
         cc_error_set(err, "output '%s': out of memory", path);
         return NULL;
@@ -277,14 +278,24 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     h->sample_group = H5I_INVALID_HID;
     h->observables = model->observables;
     h->compress = cc_h5u_compression_available();
-    if (cc_temp_create(path, h->tmp_path, err) != 0) {
+    h->tmp.fd = -1;
+    if (cc_temp_open(&h->tmp, "output", path, err) != 0) {
         free_handle(h);
         return NULL;
     }
-    h->file = H5Fcreate(h->tmp_path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    cc_temp_close_fd(&h->tmp);
+    h->file = H5Fcreate(h->tmp.tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (h->file < 0) {
-        cc_h5u_fail(err, "cannot create HDF5 file '%s'", h->tmp_path);
-        unlink(h->tmp_path);
+        cc_h5u_fail(err, "cannot create HDF5 file '%s'", h->tmp.tmp);
+        free_handle(h);
+        return NULL;
+    }
+    int *vfd = NULL;
+    if (H5Fget_vfd_handle(h->file, H5P_DEFAULT, (void **)&vfd) < 0 || !vfd ||
+        cc_temp_verify_fd(&h->tmp, *vfd, err) != 0) {
+        if (!vfd) cc_error_set(err, "cannot check the HDF5 file '%s'", h->tmp.tmp);
+        H5Fclose(h->file);
+        h->file = H5I_INVALID_HID;
         free_handle(h);
         return NULL;
     }
@@ -630,7 +641,7 @@ static int finish(cc_h5 *h, const stop_info *stop, cc_error *err)
                                          stop->n_samples, err);
     }
     if (rc == 0 && H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
-        rc = cc_h5u_fail(err, "cannot flush '%s'", h->tmp_path);
+        rc = cc_h5u_fail(err, "cannot flush '%s'", h->tmp.tmp);
     if (rc == 0) rc = cc_h5u_attr_int(h->file, "complete", stop ? 0 : 1, err);
     if (rc != 0) {
         fail(h);
@@ -640,13 +651,12 @@ static int finish(cc_h5 *h, const stop_info *stop, cc_error *err)
     herr_t closed = H5Fclose(h->file);
     h->file = H5I_INVALID_HID;
     if (closed < 0) {
-        cc_h5u_fail(err, "cannot close '%s'", h->tmp_path);
+        cc_h5u_fail(err, "cannot close '%s'", h->tmp.tmp);
         fail(h);
         cc_h5_abort(h);
         return -1;
     }
-    rc = cc_temp_publish(h->tmp_path, h->path, err);
-    if (rc != 0) unlink(h->tmp_path);
+    rc = cc_temp_publish(&h->tmp, err);
     free_handle(h);
     return rc;
 }
@@ -677,6 +687,5 @@ void cc_h5_abort(cc_h5 *h)
     if (!h) return;
     if (h->broken) cc_h5u_poison(); /* HDF5 may not survive closing it again at exit */
     close_quietly(h);
-    unlink(h->tmp_path);
-    free_handle(h);
+    free_handle(h); /* removes the temporary */
 }

@@ -156,31 +156,16 @@ static void write_stats(cc_json *j, const char *key, const double *v)
 }
 
 /* Open the temporary file of `path`; NULL with a message. */
-static FILE *open_temp(const char *path, char **tmp, cc_error *err)
+static FILE *open_temp(const char *path, cc_temp *tmp, cc_error *err)
 {
-    *tmp = cc_temp_name(path);
-    if (!*tmp) {
-        cc_error_set(err, "summary '%s': out of memory", path);
-        return NULL;
-    }
-    if (cc_temp_create(path, *tmp, err) != 0) {
-        free(*tmp);
-        *tmp = NULL;
-        return NULL;
-    }
-    FILE *f = fopen(*tmp, "w");
-    if (!f) {
-        int e = errno;
-        unlink(*tmp);
-        free(*tmp);
-        *tmp = NULL;
-        cc_error_set(err, "cannot open '%s' for writing: %s", path, strerror(e));
-    }
+    if (cc_temp_open(tmp, "summary", path, err) != 0) return NULL;
+    FILE *f = cc_temp_stream(tmp, err);
+    if (!f) cc_temp_discard(tmp);
     return f;
 }
 
 /* Close, and publish under `path` when everything was written. */
-static int close_temp(FILE *f, char *tmp, const char *path, const cc_json *j, cc_error *err)
+static int close_temp(FILE *f, cc_temp *tmp, const char *path, const cc_json *j, cc_error *err)
 {
     int failed = cc_json_failed(j);
     int e = errno;
@@ -189,14 +174,10 @@ static int close_temp(FILE *f, char *tmp, const char *path, const cc_json *j, cc
         e = errno;
     }
     if (failed) {
-        unlink(tmp);
-        free(tmp);
+        cc_temp_discard(tmp);
         return cc_error_set(err, "cannot write summary '%s': %s", path, strerror(e));
     }
-    int rc = cc_temp_publish(tmp, path, err);
-    if (rc != 0) unlink(tmp);
-    free(tmp);
-    return rc;
+    return cc_temp_publish(tmp, err);
 }
 
 /* A swept value: a JSON number when the YAML text is a plain number, true
@@ -235,7 +216,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
 {
     if (!path || !base || (n_points > 0 && !points))
         return cc_error_set(err, "summary: missing path, model or points");
-    char *tmp;
+    cc_temp tmp;
     FILE *f = open_temp(path, &tmp, err);
     if (!f) return -1;
     cc_json j;
@@ -322,7 +303,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
     }
     cc_json_end_array(&j);
     cc_json_end_object(&j);
-    return close_temp(f, tmp, path, &j, err);
+    return close_temp(f, &tmp, path, &j, err);
 }
 
 int cc_summary_write(const char *path, const cc_model *model, unsigned long long seed,
@@ -338,19 +319,9 @@ int cc_summary_write_run(const char *path, const cc_model *model, unsigned long 
 {
     if (!path || !model || (n_samples > 0 && !samples))
         return cc_error_set(err, "summary: missing path, model or samples");
-    char *tmp = cc_temp_name(path);
-    if (!tmp) return cc_error_set(err, "summary '%s': out of memory", path);
-    if (cc_temp_create(path, tmp, err) != 0) {
-        free(tmp);
-        return -1;
-    }
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        int e = errno;
-        unlink(tmp);
-        free(tmp);
-        return cc_error_set(err, "cannot open '%s' for writing: %s", path, strerror(e));
-    }
+    cc_temp tmp;
+    FILE *f = open_temp(path, &tmp, err);
+    if (!f) return -1;
 
     double mean[STAT_COUNT], sem[STAT_COUNT];
     long count[STAT_COUNT];
@@ -394,20 +365,5 @@ int cc_summary_write_run(const char *path, const cc_model *model, unsigned long 
     }
     cc_json_end_object(&j);
     cc_json_end_object(&j);
-
-    int failed = cc_json_failed(&j);
-    int e = errno;
-    if (fclose(f) != 0 && !failed) {
-        failed = 1;
-        e = errno;
-    }
-    if (failed) {
-        unlink(tmp);
-        free(tmp);
-        return cc_error_set(err, "cannot write summary '%s': %s", path, strerror(e));
-    }
-    int rc = cc_temp_publish(tmp, path, err);
-    if (rc != 0) unlink(tmp);
-    free(tmp);
-    return rc;
+    return close_temp(f, &tmp, path, &j, err);
 }

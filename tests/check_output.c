@@ -2,6 +2,7 @@
  * (summary_json.h): everything written reads back exactly with the plain
  * HDF5 C API, files appear only on commit, misuse is refused, and the
  * summary's statistics match values computed here by hand. */
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
@@ -121,6 +122,40 @@ static int exists(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0;
+}
+
+/* The temporary files ("NAME.XXXXXX.tmp") in dir: how many, and the path
+ * of the last one found (malloc'd). */
+static int temps_found(const char *dir, char **last)
+{
+    DIR *d = opendir(dir);
+    ck_assert_ptr_nonnull(d);
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        size_t len = strlen(e->d_name);
+        if (len > 4 && !strcmp(e->d_name + len - 4, ".tmp")) {
+            n++;
+            if (last) {
+                free(*last);
+                *last = join(dir, e->d_name);
+            }
+        }
+    }
+    closedir(d);
+    return n;
+}
+
+static int temps_in(const char *dir)
+{
+    return temps_found(dir, NULL);
+}
+
+static char *find_temp(const char *dir)
+{
+    char *last = NULL;
+    temps_found(dir, &last);
+    return last;
 }
 
 /* ---- synthetic frames ------------------------------------------------------ */
@@ -444,12 +479,11 @@ START_TEST(test_roundtrip)
 {
     char *dir = scratch_dir();
     char *path = join(dir, "out.h5");
-    char *tmp = cc_temp_name(path);
     cc_model m = make_model();
     cc_error err = {{0}};
     cc_h5 *h = cc_h5_create(path, &m, 123456789012345ULL, &err);
     ck_assert_msg(h != NULL, "%s", err.message);
-    ck_assert(exists(tmp));
+    ck_assert_int_eq(temps_in(dir), 1);
     ck_assert(!exists(path));
     /* Out of index order on purpose. */
     write_sample(h, 1);
@@ -457,7 +491,7 @@ START_TEST(test_roundtrip)
     ck_assert(!exists(path));
     ck_assert_msg(cc_h5_commit(h, &err) == 0, "%s", err.message);
     ck_assert(exists(path));
-    ck_assert(!exists(tmp));
+    ck_assert_int_eq(temps_in(dir), 0);
 
     hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     ck_assert(file >= 0);
@@ -534,7 +568,6 @@ START_TEST(test_roundtrip)
 
     unlink(path);
     rmdir(dir);
-    free(tmp);
     free(path);
     free(dir);
 }
@@ -544,7 +577,6 @@ START_TEST(test_abort_leaves_nothing)
 {
     char *dir = scratch_dir();
     char *path = join(dir, "out.h5");
-    char *tmp = cc_temp_name(path);
     cc_model m = make_model();
     cc_error err = {{0}};
     cc_h5 *h = cc_h5_create(path, &m, 1, &err);
@@ -553,12 +585,11 @@ START_TEST(test_abort_leaves_nothing)
     frame_store s;
     fill_frame(&s, 0, 0, 3, 2);
     ck_assert_int_eq(cc_h5_frame(h, &s.frame, &err), 0);
-    ck_assert(exists(tmp));
+    ck_assert_int_eq(temps_in(dir), 1);
     cc_h5_abort(h);
-    ck_assert(!exists(tmp));
+    ck_assert_int_eq(temps_in(dir), 0);
     ck_assert(!exists(path));
     ck_assert_int_eq(rmdir(dir), 0); /* empty: nothing else was left either */
-    free(tmp);
     free(path);
     free(dir);
 }
@@ -571,7 +602,6 @@ START_TEST(test_interrupted_file)
 {
     char *dir = scratch_dir();
     char *path = join(dir, "out.h5");
-    char *tmp = cc_temp_name(path);
     cc_model m = make_model();
     cc_error err = {{0}};
     cc_h5 *h = cc_h5_create(path, &m, 1, &err);
@@ -580,7 +610,7 @@ START_TEST(test_interrupted_file)
     write_sample(h, 1);
     cc_sample_summary written[2] = {{.sample = 0, .steps = 40}, {.sample = 1, .steps = 17}};
     ck_assert_msg(cc_h5_commit_interrupted(h, 2, written, 2, &err) == 0, "%s", err.message);
-    ck_assert(!exists(tmp));
+    ck_assert_int_eq(temps_in(dir), 0);
     ck_assert(exists(path));
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     ck_assert(f >= 0);
@@ -610,7 +640,6 @@ START_TEST(test_interrupted_file)
     cc_h5r_close(r);
     unlink(path);
     rmdir(dir);
-    free(tmp);
     free(path);
     free(dir);
 }
@@ -665,7 +694,6 @@ START_TEST(test_misuse_is_refused)
 {
     char *dir = scratch_dir();
     char *path = join(dir, "out.h5");
-    char *tmp = cc_temp_name(path);
     cc_model m = make_model();
     cc_error err = {{0}};
     frame_store s;
@@ -707,7 +735,7 @@ START_TEST(test_misuse_is_refused)
     ck_assert_int_ne(cc_h5_commit(h, &err), 0);
     ck_assert_ptr_nonnull(strstr(err.message, "still open"));
     ck_assert(!exists(path));
-    ck_assert(!exists(tmp));
+    ck_assert_int_eq(temps_in(dir), 0);
 
     /* After a commit the handle is gone: every call on it is refused. */
     h = cc_h5_create(path, &m, 1, &err);
@@ -729,7 +757,6 @@ START_TEST(test_misuse_is_refused)
 
     unlink(path);
     rmdir(dir);
-    free(tmp);
     free(path);
     free(dir);
 }
@@ -779,7 +806,6 @@ START_TEST(test_block_flushing)
 {
     char *dir = scratch_dir();
     char *path = join(dir, "big.h5");
-    char *tmp = cc_temp_name(path);
     cc_model m = make_model();
     m.observables = CC_OBS_CELLS | CC_OBS_SPRINGS; /* no events: their group is absent */
     cc_error err = {{0}};
@@ -796,7 +822,10 @@ START_TEST(test_block_flushing)
 
     /* Mid-sample, the file already holds all but at most one block of x. */
     {
+        char *tmp = find_temp(dir);
+        ck_assert_ptr_nonnull(tmp);
         hid_t file = H5Fopen(tmp, H5F_ACC_RDONLY, H5P_DEFAULT);
+        free(tmp);
         ck_assert(file >= 0);
         hid_t d = H5Dopen2(file, "/samples/000003/cells/x", H5P_DEFAULT);
         ck_assert(d >= 0);
@@ -849,7 +878,6 @@ START_TEST(test_block_flushing)
     free(step), free(coff), free(soff), free(x), free(pol), free(spring);
     unlink(path);
     rmdir(dir);
-    free(tmp);
     free(path);
     free(dir);
 }
@@ -909,7 +937,6 @@ START_TEST(test_summary_json)
 {
     char *dir = scratch_dir();
     char *path = join(dir, "summary.json");
-    char *tmp = cc_temp_name(path);
     cc_model m = make_model();
     m.source = (char *)"dir\\with \"quotes\"\n.yaml";
     cc_sample_summary s[3] = {
@@ -952,7 +979,7 @@ START_TEST(test_summary_json)
     };
     cc_error err = {{0}};
     ck_assert_msg(cc_summary_write(path, &m, 99, 1.25, s, 3, &err) == 0, "%s", err.message);
-    ck_assert(!exists(tmp));
+    ck_assert_int_eq(temps_in(dir), 0);
     char *json = slurp(path);
 
     ck_assert_ptr_nonnull(strstr(json, "\"cellclutch_version\": \"" CELLCLUTCH_VERSION "\""));
@@ -1026,7 +1053,7 @@ START_TEST(test_summary_json)
 
     unlink(path);
     ck_assert_int_eq(rmdir(dir), 0);
-    free(bad), free(missing), free(tmp), free(path), free(dir);
+    free(bad), free(missing), free(path), free(dir);
 }
 END_TEST
 

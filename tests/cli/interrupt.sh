@@ -15,7 +15,7 @@ interrupt() {
     "$EXE" run "$cluster" --set run.steps=10000000 "$@" >"$TMP/out" 2>"$TMP/err" &
     local pid=$! i
     for i in $(seq 100); do # the temporary file exists once the run began
-        ls "$out".tmp.* >/dev/null 2>&1 && break
+        ls "$out".*.tmp >/dev/null 2>&1 && break
         sleep 0.1
     done
     sleep 0.5
@@ -23,7 +23,7 @@ interrupt() {
     wait "$pid"
     local got=$?
     [ "$got" -eq "$want" ] || { cat "$TMP/err" >&2; fail "SIG$sig: exit $got, expected $want"; }
-    ls -A | grep -q '\.tmp\.' && fail "SIG$sig left temporary files: $(ls -A)"
+    ls -A | grep -q '\.tmp$' && fail "SIG$sig left temporary files: $(ls -A)"
     [ -s "$out" ] || fail "SIG$sig: no $out"
     return 0
 }

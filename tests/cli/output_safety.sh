@@ -9,7 +9,7 @@ model="$SRC/models/single_cell.yaml"
 cluster="$SRC/models/cluster50_random.yaml"
 
 no_leftovers() {
-    ls -A | grep -q '\.tmp\.' && fail "temporary files left: $(ls -A)"
+    ls -A | grep -q '\.tmp$' && fail "temporary files left: $(ls -A)"
     return 0
 }
 
@@ -40,11 +40,11 @@ cp keep.h5 keep.orig.h5
 cp keep.json keep.orig.json
 
 # The file size limit makes writes fail with EFBIG, as a full disk fails
-# them with ENOSPC (SIGXFSZ ignored, so the write returns the error).
+# them with ENOSPC (cellclutch ignores SIGXFSZ, so the write returns the error).
 limited() {
     local blocks=$1
     shift
-    (trap '' XFSZ; ulimit -f "$blocks"; exec "$EXE" "$@") >"$TMP/out" 2>"$TMP/err"
+    (ulimit -f "$blocks"; exec "$EXE" "$@") >"$TMP/out" 2>"$TMP/err"
 }
 limited 64 run "$cluster" --set run.steps=3000 -o keep.h5 -q
 [ $? -eq 1 ] || fail "a failed HDF5 write did not exit 1: $(cat "$TMP/err")"
