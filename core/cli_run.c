@@ -88,6 +88,7 @@ int cc_cli_run(int argc, char **argv)
         .progress = !o.quiet && isatty(STDERR_FILENO),
         .threads = o.threads,
         .summary_path = o.summary_path,
+        .model_path = o.model_path,
     };
     if (!o.no_output) {
         if (o.output_path) {

@@ -217,6 +217,20 @@ static void print_points(const cc_cli_options *o, const sweep_run *r, double wal
 
 static int sweep(int argc, char **argv, int rank, int ranks);
 
+/* The output and summary can be written, and are files of their own, apart
+ * from each other and from the model file; -1 with a message (bad input). */
+static int check_outputs(const cc_cli_options *o, const char *out, cc_error *err)
+{
+    if (out && cc_temp_check_writable("output", out, err) != 0) return -1;
+    if (o->summary_path && cc_temp_check_writable("summary", o->summary_path, err) != 0) return -1;
+    const cc_named_path paths[] = {
+        {"model file", o->model_path, 0},
+        {"output", out, 1},
+        {"summary", o->summary_path, 1},
+    };
+    return cc_paths_distinct(paths, sizeof paths / sizeof paths[0], err);
+}
+
 int cc_cli_sweep(int argc, char **argv)
 {
     int rank, ranks;
@@ -283,9 +297,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     /* Paths that cannot be written are bad input, found before anything runs
      * (every rank then learns of it below). */
     int rc = 0, bad_path = 0;
-    if (rank == 0 &&
-        ((out && cc_temp_check_writable("output", out, &err) != 0) ||
-         (o.summary_path && cc_temp_check_writable("summary", o.summary_path, &err) != 0))) {
+    if (rank == 0 && check_outputs(&o, out, &err) != 0) {
         rc = -1;
         bad_path = 1;
         out = NULL;

@@ -13,6 +13,7 @@
 #include "checkpoint.h"
 #include "interrupt.h"
 #include "output_h5.h"
+#include "paths.h"
 #include "sim.h"
 #include "summary_json.h"
 #include "temp_file.h"
@@ -38,6 +39,13 @@ int cc_run_first_frame(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_error *
     cc_frame frame;
     cc_sim_frame(sim, &frame);
     return record_frame(h5, buf, &frame, err);
+}
+
+int cc_run_stop_frame(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_error *err)
+{
+    const cc_model *m = sim->model;
+    if (sim->step % m->record_every == 0) return 0; /* recorded by the step loop */
+    return cc_run_first_frame(sim, h5, buf, err);
 }
 
 int cc_run_steps(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog, long pause_every,
@@ -95,6 +103,11 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
     } else {
         status = cc_run_steps(sim, h5, buf, prog, 0, err);
     }
+    if (status == CC_RUN_INTERRUPTED && cc_run_stop_frame(sim, h5, buf, err) != 0) {
+        cc_error inner = *err;
+        cc_error_set(err, "sample %ld: %s", sample, inner.message);
+        status = -1;
+    }
     if (status >= 0) cc_sim_summary(sim, summary);
     cc_sim_free(sim);
     return status;
@@ -114,7 +127,13 @@ int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
             return cc_error_set(err, "--checkpoint-every needs a checkpoint path");
         if (cc_temp_check_writable("checkpoint", o->checkpoint_path, err) != 0) return -1;
     }
-    return 0;
+    const cc_named_path paths[] = {
+        {"model file", o->model_path, 0},
+        {"output", o->output_path, 1},
+        {"summary", o->summary_path, 1},
+        {"checkpoint", o->checkpoint_every > 0 ? o->checkpoint_path : NULL, 1},
+    };
+    return cc_paths_distinct(paths, sizeof paths / sizeof paths[0], err);
 }
 
 int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc_error *err)

@@ -21,6 +21,7 @@ typedef struct cc_run_options {
     const char *checkpoint_path; /* the checkpoint file, with checkpoint_every */
     const char *const *sets;     /* the --set options (stored in the checkpoint) */
     size_t n_sets;
+    const char *model_path; /* the model file read (NULL: none): no output may replace it */
 } cc_run_options;
 
 typedef struct cc_run_result {
@@ -47,8 +48,10 @@ int cc_run_sample(const cc_model *model, unsigned long long seed, long sample, i
                   cc_error *err);
 
 /* Check, before anything runs, that the output, summary and checkpoint
- * paths of o can be written (temp_file.h) and that the options go together;
- * -1 with a message naming the path or option at fault. */
+ * paths of o can be written (temp_file.h), that they are distinct files
+ * from each other and from the model file (paths.h), and that the options
+ * go together; -1 with a message naming the path or option at fault (bad
+ * input: exit 2). */
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err);
 
 /* The parts of cc_run_sample, for runs that stop and go on (checkpoint.h):
@@ -61,6 +64,10 @@ struct cc_sim;
 int cc_run_first_frame(struct cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_error *err);
 int cc_run_steps(struct cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *prog,
                  long pause_every, cc_error *err);
+/* After a signal stopped a sample between two recorded frames: record the
+ * state it stopped in, so that its last frame is the step it completed (its
+ * `steps`). Nothing when that step was recorded already. 0 or -1. */
+int cc_run_stop_frame(struct cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_error *err);
 
 /* Run every sample (in parallel, see ensemble.h); returns 0, or -1 with a
  * message (and no output file). On SIGINT or SIGTERM every running sample

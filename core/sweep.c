@@ -8,7 +8,10 @@
 #include "model_schema.h"
 #include "model_set.h"
 
-#define MAX_POINTS 100000000L
+/* Every point is loaded and validated before anything runs and keeps its
+ * own model (with the model's text): the size a sweep may have. */
+#define CC_SWEEP_MAX_POINTS 100000
+#define CC_SWEEP_MAX_BYTES  4e9
 
 static void error_at(cc_diag *d, const cc_ynode *n, const char *fmt, const char *a, const char *b)
 {
@@ -114,6 +117,53 @@ static int read_zip_group(cc_sweep *s, const cc_ynode *g, cc_diag *d)
     return rc;
 }
 
+/* The number of points, the product of the factors' lengths, counted
+ * without overflow (the product stops growing once past the limit). */
+static size_t product_of_factors(const cc_sweep *s, int *over)
+{
+    size_t n = 1;
+    *over = 0;
+    for (size_t f = 0; f < s->n_factors; f++) {
+        size_t v = s->factors[f].n_values;
+        if (v && n > CC_SWEEP_MAX_POINTS / v) {
+            *over = 1;
+            return n;
+        }
+        n *= v;
+    }
+    return n;
+}
+
+/* The factors' lengths as "3 x 2 x 2" (truncated to fit). */
+static void factor_text(const cc_sweep *s, char *buf, size_t size)
+{
+    size_t len = 0;
+    buf[0] = '\0';
+    for (size_t f = 0; f < s->n_factors && len + 1 < size; f++)
+        len += (size_t)snprintf(buf + len, size - len, "%s%zu", f ? " x " : "",
+                                s->factors[f].n_values);
+    if (len >= size && size > 4) strcpy(buf + size - 4, "...");
+}
+
+/* Count the points and refuse a sweep above the limit before anything is
+ * allocated for them. */
+static int count_points(cc_sweep *s, const cc_ynode *block, cc_diag *d)
+{
+    int over;
+    size_t n = product_of_factors(s, &over);
+    if (over || n > CC_SWEEP_MAX_POINTS) {
+        char factors[128];
+        factor_text(s, factors, sizeof factors);
+        cc_diag_error(d, block->origin, block->line, block->col,
+                      "the sweep has more than %d points (%s); expected at most %d: sweep "
+                      "fewer values, or split it into several model files",
+                      CC_SWEEP_MAX_POINTS, factors, CC_SWEEP_MAX_POINTS);
+        return -1;
+    }
+    s->n_points = n;
+    return 0;
+}
+
 static int read_block(cc_sweep *s, const cc_ynode *block, cc_diag *d)
 {
     if (block->type != CC_YNODE_MAP) {
@@ -167,17 +217,7 @@ static int read_block(cc_sweep *s, const cc_ynode *block, cc_diag *d)
         rc = -1;
     }
     if (rc != 0) return -1;
-    s->n_points = 1;
-    for (size_t f = 0; f < s->n_factors; f++) {
-        if ((long)s->n_points > MAX_POINTS / (long)s->factors[f].n_values) {
-            char max[32];
-            snprintf(max, sizeof max, "%ld", MAX_POINTS);
-            error_at(d, block, "the sweep has more than %s points%s", max, "");
-            return -1;
-        }
-        s->n_points *= s->factors[f].n_values;
-    }
-    return 0;
+    return count_points(s, block, d);
 }
 
 int cc_sweep_read(cc_sweep *s, const char *source, const char *text, const char *const *sets,
@@ -205,7 +245,18 @@ int cc_sweep_read(cc_sweep *s, const char *source, const char *text, const char 
         s->root && s->root->type == CC_YNODE_MAP ? cc_ynode_get(s->root, "sweep", NULL) : NULL;
     if (!block || cc_ynode_is_null(block)) return 0;
     s->present = 1;
-    return read_block(s, block, d);
+    if (read_block(s, block, d) != 0) return -1;
+    /* every point keeps a copy of the model's text */
+    double bytes = (double)s->n_points * ((double)strlen(text) + 4096.0);
+    if (bytes > CC_SWEEP_MAX_BYTES) {
+        cc_diag_error(d, block->origin, block->line, block->col,
+                      "the sweep's %zu points would hold about %.1f GB (each keeps the model's "
+                      "%zu-byte text); expected at most %.0f GB: sweep fewer values or shorten "
+                      "the model file",
+                      s->n_points, bytes / 1e9, strlen(text), CC_SWEEP_MAX_BYTES / 1e9);
+        return -1;
+    }
+    return 0;
 }
 
 void cc_sweep_point(const cc_sweep *s, size_t p, cc_model_override *out)
