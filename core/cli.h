@@ -8,6 +8,10 @@
 
 enum { CC_EXIT_OK = 0, CC_EXIT_FAILURE = 1, CC_EXIT_USAGE = 2 };
 
+/* The largest --threads and --shard counts accepted. */
+#define CC_MAX_THREADS 4096
+#define CC_MAX_SHARDS  1000000
+
 /* Options shared by run and check. */
 typedef struct cc_cli_options {
     const char *model_path; /* NULL: the embedded default */
@@ -16,8 +20,9 @@ typedef struct cc_cli_options {
     const char *output_path;
     int no_output;
     const char *summary_path;
-    long long seed; /* < 0: the model's */
-    long samples;   /* <= 0: the model's */
+    unsigned long long seed; /* with seed_given; else the model's */
+    int seed_given;
+    long samples; /* <= 0: the model's */
     int check_invariants;
     int quiet;
     int threads;      /* <= 0: every core */

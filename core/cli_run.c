@@ -61,7 +61,7 @@ int cc_cli_run(int argc, char **argv)
         free(o.sets);
         return code;
     }
-    unsigned long long seed = o.seed >= 0 ? (unsigned long long)o.seed : m.seed;
+    unsigned long long seed = o.seed_given ? o.seed : m.seed;
     if ((code = probe(&m, seed)) != 0) {
         cc_model_free(&m);
         cc_registry_free(reg);

@@ -127,7 +127,7 @@ static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_r
             cc_ynode_flow(ov[k].value, buf, sizeof buf);
             r->values[p * nk + k] = strdup(buf);
         }
-        r->seeds[p] = o->seed >= 0 ? (unsigned long long)o->seed : r->models[p].seed;
+        r->seeds[p] = o->seed_given ? o->seed : r->models[p].seed;
         r->samples[p] = o->samples > 0 ? o->samples : r->models[p].samples;
     }
     free(ov);
