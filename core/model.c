@@ -510,6 +510,31 @@ static char *base_name(const char *path)
     return s;
 }
 
+/* Why `name` cannot be a file name of its own, or NULL: it names the
+ * default outputs (cellclutch-out/NAME.h5), so it may not leave that
+ * folder or carry bytes a terminal or a shell would act on. */
+static const char *name_problem(const char *name)
+{
+    if (!strcmp(name, ".") || !strcmp(name, "..")) return "it names a folder";
+    if (strlen(name) > CC_MODEL_MAX_NAME) return "it is longer than 200 bytes";
+    for (const unsigned char *p = (const unsigned char *)name; *p; p++) {
+        if (*p == '/') return "it contains '/'";
+        if (*p < 0x20 || *p == 0x7f) return "it contains a control character";
+    }
+    return NULL;
+}
+
+static int check_name(loader *ld, const cc_ynode *v)
+{
+    const char *why = name_problem(v->value);
+    if (!why) return 0;
+    error_at(ld, v,
+             "'name' is not a plain file name: %s; expected a name such as my_model (it names "
+             "the default output cellclutch-out/NAME.h5)",
+             why);
+    return -1;
+}
+
 /* Combinations no single key can catch. */
 static void check_consistency(loader *ld, const cc_ynode *root)
 {
@@ -632,7 +657,7 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
 
         const cc_ynode *name = cc_ynode_get(top, "name", NULL);
         const char *s;
-        if (name && read_string(&ld, name, "name", &s) == 0)
+        if (name && read_string(&ld, name, "name", &s) == 0 && check_name(&ld, name) == 0)
             m->name = dup_text(s);
         else
             m->name = strcmp(source, "<embedded>") == 0 ? dup_text("default") : base_name(source);
@@ -669,6 +694,18 @@ int cc_model_load_text_with(cc_model *model, const char *source, const char *tex
     return rc;
 }
 
+/* The first NUL byte of text[0..len-1] as FILE:LINE:COL; 0 when none. */
+static int report_nul(const char *path, const char *text, size_t len, cc_diag *diag)
+{
+    const char *nul = memchr(text, '\0', len);
+    if (!nul) return 0;
+    long line, col;
+    cc_text_position(text, (size_t)(nul - text), &line, &col);
+    cc_diag_error(diag, path, line, col, "a NUL byte (at offset %zu); expected YAML text",
+                  (size_t)(nul - text));
+    return -1;
+}
+
 char *cc_model_read_file(const char *path, cc_diag *diag)
 {
     FILE *f = fopen(path, "rb");
@@ -676,37 +713,44 @@ char *cc_model_read_file(const char *path, cc_diag *diag)
         cc_diag_error(diag, path, 0, 0, "cannot open the model file: %s", strerror(errno));
         return NULL;
     }
+    /* read at most one byte past the limit, to tell "at" from "above" */
     size_t cap = 4096, len = 0;
     char *buf = malloc(cap + 1);
+    int read_errno = 0;
     while (buf) {
         len += fread(buf + len, 1, cap - len, f);
-        if (len < cap) break;
-        if (cap > ((size_t)64 << 20)) {
-            cc_diag_error(diag, path, 0, 0, "model file larger than 64 MiB; expected a YAML model");
-            free(buf);
-            fclose(f);
-            return NULL;
+        if (len < cap) {
+            read_errno = ferror(f) ? errno : 0;
+            break;
         }
-        char *bigger = realloc(buf, 2 * cap + 1);
+        if (len > CC_MODEL_MAX_BYTES) break;
+        size_t bigger_cap = 2 * cap > CC_MODEL_MAX_BYTES + 1 ? CC_MODEL_MAX_BYTES + 1 : 2 * cap;
+        char *bigger = realloc(buf, bigger_cap + 1);
         if (!bigger) {
             free(buf);
             buf = NULL;
             break;
         }
         buf = bigger;
-        cap *= 2;
+        cap = bigger_cap;
     }
     int read_error = ferror(f);
     fclose(f);
     if (!buf || read_error) {
-        cc_diag_error(diag, path, 0, 0, "cannot read the model file%s",
-                      buf ? "" : ": out of memory");
+        cc_diag_error(diag, path, 0, 0, "cannot read the model file: %s",
+                      buf ? strerror(read_errno ? read_errno : EIO) : "out of memory");
+        free(buf);
+        return NULL;
+    }
+    if (len > CC_MODEL_MAX_BYTES) {
+        cc_diag_error(diag, path, 0, 0,
+                      "the model file is larger than %d bytes (64 MiB); expected a YAML model",
+                      CC_MODEL_MAX_BYTES);
         free(buf);
         return NULL;
     }
     buf[len] = '\0';
-    if (strlen(buf) != len) {
-        cc_diag_error(diag, path, 0, 0, "the model file contains a NUL byte; expected YAML text");
+    if (report_nul(path, buf, len, diag) != 0) {
         free(buf);
         return NULL;
     }

@@ -95,8 +95,13 @@ int cc_model_load_text_with(cc_model *model, const char *source, const char *tex
                             const char *const *sets, size_t n_sets,
                             const cc_model_override *overrides, size_t n_overrides,
                             cc_plugin_registry *reg, cc_diag *diag);
+/* The largest model file read, in bytes (64 MiB), and the longest `name`. */
+#define CC_MODEL_MAX_BYTES (64 * 1024 * 1024)
+#define CC_MODEL_MAX_NAME  200
+
 /* A model file's text, NUL-terminated and malloc'd; NULL after reporting
- * why it cannot be read (missing, too large, binary) to diag. */
+ * why it cannot be read (missing, larger than CC_MODEL_MAX_BYTES, a NUL
+ * byte: at its FILE:LINE:COL) to diag. */
 char *cc_model_read_file(const char *path, cc_diag *diag);
 
 /* The embedded default model's YAML (models/cluster50_random.yaml). */

@@ -193,6 +193,21 @@ int cc_yaml_bool(const char *text, int *value)
     return 0;
 }
 
+void cc_text_position(const char *text, size_t offset, long *line, long *col)
+{
+    *line = 1;
+    *col = 1;
+    for (size_t i = 0; i < offset; i++) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n') {
+            ++*line;
+            *col = 1;
+        } else if ((c & 0xC0) != 0x80) { /* not a UTF-8 continuation byte */
+            ++*col;
+        }
+    }
+}
+
 /* ---- the event parser ---------------------------------------------------- */
 
 typedef struct parse_ctx {
@@ -241,8 +256,20 @@ static void syntax_error(parse_ctx *c)
     c->reported = 1;
     const char *problem = p->problem ? p->problem : "malformed YAML";
     if (p->error == YAML_READER_ERROR) {
-        cc_diag_error(c->d, c->origin, 0, 0, "cannot read the YAML text: %s (at byte %zu)", problem,
-                      p->problem_offset);
+        /* an encoding problem: point at its byte */
+        size_t at = p->problem_offset < c->len ? p->problem_offset : c->len;
+        long line, col;
+        cc_text_position(c->text, at, &line, &col);
+        if (line == 1) col += c->col_offset;
+        if (p->problem_value >= 0)
+            cc_diag_error(c->d, c->origin, line, col,
+                          "cannot read the YAML text: %s (byte 0x%02X at offset %zu); expected "
+                          "UTF-8 text",
+                          problem, (unsigned)p->problem_value, at);
+        else
+            cc_diag_error(c->d, c->origin, line, col,
+                          "cannot read the YAML text: %s (at offset %zu); expected UTF-8 text",
+                          problem, at);
         return;
     }
     long line, col, context_line, context_col;

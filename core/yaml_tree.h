@@ -60,6 +60,10 @@ const char *cc_ynode_describe(const cc_ynode *node);
  * .inf, .nan). Returns 1 and the value (*is_integer set for an integer
  * literal), 0 when the text is not a number. */
 int cc_yaml_number(const char *text, double *value, int *is_integer);
+/* The 1-based line and column of byte `offset` of `text` (columns count
+ * UTF-8 characters, as the parser's do). */
+void cc_text_position(const char *text, size_t offset, long *line, long *col);
+
 /* true/false (also True, TRUE, yes, no, on, off): 1 and *value, else 0. */
 int cc_yaml_bool(const char *text, int *value);
 
