@@ -15,6 +15,7 @@
 #include "plugin_registry.h"
 #include "plugin_templates.h"
 #include "paths.h"
+#include "temp_file.h"
 
 #ifndef CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN
 #define CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN "../lib/pkgconfig"
@@ -64,6 +65,48 @@ static char *instantiate(const char *text, const char *name)
     }
     *w = '\0';
     return out;
+}
+
+/* Create `path` (which must not exist: O_EXCL, no link followed) holding
+ * `text`; on a failed write remove it, when it is still the file created.
+ * An exit code. */
+static int write_new_file(const char *path, const char *text)
+{
+    cc_error err = {{0}};
+    if (cc_output_target_check("plugin file", path, &err) != 0) {
+        fprintf(stderr, "cellclutch: new-plugin: %s\n", err.message);
+        return CC_EXIT_USAGE;
+    }
+    int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        int e = errno;
+        if (e == EEXIST)
+            fprintf(stderr, "cellclutch: new-plugin: %s already exists; not overwriting it\n",
+                    path);
+        else
+            fprintf(stderr, "cellclutch: new-plugin: cannot create %s: %s\n", path, strerror(e));
+        return CC_EXIT_USAGE;
+    }
+    struct stat created;
+    int known = fstat(fd, &created) == 0;
+    FILE *f = fdopen(fd, "w");
+    int ok = f && fputs(text, f) >= 0 && fflush(f) == 0;
+    int e = errno;
+    if (f) {
+        if (fclose(f) != 0 && ok) {
+            ok = 0;
+            e = errno;
+        }
+    } else {
+        close(fd);
+    }
+    if (ok) return CC_EXIT_OK;
+    fprintf(stderr, "cellclutch: new-plugin: writing %s failed: %s\n", path, strerror(e));
+    struct stat now;
+    if (known && lstat(path, &now) == 0 && now.st_dev == created.st_dev &&
+        now.st_ino == created.st_ino)
+        unlink(path);
+    return CC_EXIT_FAILURE;
 }
 
 /* The folder holding cellclutch.pc of this installation, or NULL. */
@@ -120,26 +163,9 @@ int cc_cli_new_plugin(int argc, char **argv)
         fprintf(stderr, "cellclutch: out of memory\n");
         return CC_EXIT_FAILURE;
     }
-    int fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0644);
-    if (fd < 0) {
-        int e = errno;
-        free(source);
-        if (e == EEXIST)
-            fprintf(stderr, "cellclutch: new-plugin: %s already exists; not overwriting it\n",
-                    path);
-        else
-            fprintf(stderr, "cellclutch: new-plugin: cannot create %s: %s\n", path, strerror(e));
-        return CC_EXIT_USAGE;
-    }
-    FILE *f = fdopen(fd, "w");
-    int ok = f && fputs(source, f) >= 0;
-    ok = (f ? fclose(f) == 0 : (close(fd), 0)) && ok;
+    int rc = write_new_file(path, source);
     free(source);
-    if (!ok) {
-        fprintf(stderr, "cellclutch: new-plugin: writing %s failed: %s\n", path, strerror(errno));
-        unlink(path);
-        return CC_EXIT_FAILURE;
-    }
+    if (rc != CC_EXIT_OK) return rc;
 
     /* A plugin of that name on the search path would be found first. */
     cc_plugin_registry *reg = cc_registry_new(NULL);
