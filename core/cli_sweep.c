@@ -354,7 +354,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
         if (rc == 0)
             rc = cc_h5_commit(h5, &err);
         else
-            cc_h5_abort(h5);
+            cc_run_abandon(h5, &err); /* names the file when writing it failed */
     }
     if (rc == 0 && o.summary_path && rank == 0) rc = write_summary(&o, &r, wall, &err);
     if (rc != 0) {

@@ -400,6 +400,7 @@ int cc_h5_mark_shard(cc_h5 *h, long index, long count, cc_error *err)
  * sample. */
 static int usable(const cc_h5 *h, int need_sample, const char *what, cc_error *err)
 {
+    cc_h5u_quiet(); /* HDF5 prints errors per thread: any thread may write */
     if (!h) return cc_error_set(err, "output: %s on no open output", what);
     if (h->broken)
         return cc_error_set(err, "output '%s': %s after an earlier write error", h->path, what);
@@ -685,6 +686,7 @@ int cc_h5_commit_interrupted(cc_h5 *h, int signal, const cc_sample_summary *samp
 void cc_h5_abort(cc_h5 *h)
 {
     if (!h) return;
+    cc_h5u_quiet();
     if (h->broken) cc_h5u_poison(); /* HDF5 may not survive closing it again at exit */
     close_quietly(h);
     free_handle(h); /* removes the temporary */

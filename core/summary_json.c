@@ -167,15 +167,21 @@ static FILE *open_temp(const char *path, cc_temp *tmp, cc_error *err)
 /* Close, and publish under `path` when everything was written. */
 static int close_temp(FILE *f, cc_temp *tmp, const char *path, const cc_json *j, cc_error *err)
 {
+    /* errno of the first failed write is long gone (later calls set it):
+     * flushing the stream again repeats the failure and says why */
     int failed = cc_json_failed(j);
-    int e = errno;
-    if (fclose(f) != 0 && !failed) {
+    int e = 0;
+    if (fflush(f) != 0) {
         failed = 1;
         e = errno;
     }
+    if (fclose(f) != 0) {
+        failed = 1;
+        if (!e) e = errno;
+    }
     if (failed) {
         cc_temp_discard(tmp);
-        return cc_error_set(err, "cannot write summary '%s': %s", path, strerror(e));
+        return cc_error_set(err, "cannot write summary '%s': %s", path, strerror(e ? e : EIO));
     }
     return cc_temp_publish(tmp, err);
 }
