@@ -65,7 +65,11 @@ static char *resolve_target(const char *what, const char *path, cc_error *err)
     char resolved[PATH_MAX];
     if (lstat(path, &lst) == 0) {
         if (stat(path, &st) != 0) {
-            cc_error_set(err, "cannot write the %s '%s': a symbolic link to nothing", what, path);
+            if (errno == ENOENT)
+                cc_error_set(err, "cannot write the %s '%s': a symbolic link to nothing", what,
+                             path);
+            else
+                cc_error_set(err, "cannot write the %s '%s': %s", what, path, strerror(errno));
             return NULL;
         }
         if (!S_ISREG(st.st_mode)) {

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cellclutch/cellclutch.h"
 #include "model.h"
@@ -951,6 +952,92 @@ START_TEST(test_plugin_create_fails)
 }
 END_TEST
 
+/* ---- hostile model text ------------------------------------------------------ */
+
+/* Write `len` bytes of `text` to a new temporary file; its path, malloc'd. */
+static char *write_temp_model(const char *text, size_t len)
+{
+    char *path = strdup("/tmp/check_model_XXXXXX");
+    int fd = mkstemp(path);
+    ck_assert_int_ge(fd, 0);
+    FILE *f = fdopen(fd, "wb");
+    ck_assert_uint_eq(fwrite(text, 1, len, f), len);
+    ck_assert_int_eq(fclose(f), 0);
+    return path;
+}
+
+/* cc_model_read_file on those bytes: the text, or NULL with d's first line
+ * starting with the path and holding `want`. */
+static char *read_bytes(const char *text, size_t len, const char *where, const char *want)
+{
+    char *path = write_temp_model(text, len);
+    cc_diag d = {0};
+    char *got = cc_model_read_file(path, &d);
+    if (want) {
+        ck_assert_ptr_null(got);
+        char prefix[256];
+        snprintf(prefix, sizeof prefix, "%s%s", path, where);
+        expect_line(&d, prefix, want, NULL);
+    }
+    cc_diag_free(&d);
+    unlink(path);
+    free(path);
+    return got;
+}
+
+START_TEST(test_model_size_limit)
+{
+    size_t limit = CC_MODEL_MAX_BYTES;
+    char *big = malloc(limit + 1);
+    memset(big, '#', limit + 1);
+    memcpy(big, "name: big\n", 10);
+    char *at = read_bytes(big, limit, "", NULL);
+    ck_assert_ptr_nonnull(at);
+    ck_assert_uint_eq(strlen(at), limit);
+    free(at);
+    ck_assert_ptr_null(read_bytes(big, limit + 1, ": error: ", "larger than 67108864 bytes"));
+    free(big);
+}
+END_TEST
+
+START_TEST(test_bad_bytes_positioned)
+{
+    /* a NUL byte: its line and column */
+    static const char nul[] = "name: ok\nrun:\n  st\0eps: 10\n";
+    ck_assert_ptr_null(read_bytes(nul, sizeof nul - 1, ":3:5: error: ", "a NUL byte"));
+
+    /* invalid UTF-8 and a control character: the column counts characters */
+    EXPECT_ERROR("name: ok\nrun:\n  steps: 10 # caf\xc3\xa9 \xff\n",
+                 SRC ":3:20: error: ", "invalid leading UTF-8 octet", "0xFF",
+                 "expected UTF-8 text");
+    EXPECT_ERROR("run:\n  steps: 1\x01\n", SRC ":2:11: error: ", "control characters", "0x01");
+    EXPECT_SET_ERROR("", "name=ab\xfe", "--set name=ab\xfe:1:14: error: ", "UTF-8");
+}
+END_TEST
+
+START_TEST(test_name_is_a_file_name)
+{
+    EXPECT_ERROR("name: ../../x\n", SRC ":1:7: error: ", "'name' is not a plain file name",
+                 "contains '/'", "cellclutch-out/NAME.h5");
+    EXPECT_ERROR("name: ..\n", SRC ":1:7: error: ", "names a folder");
+    EXPECT_ERROR("name: \".\"\n", SRC ":1:7: error: ", "names a folder");
+    EXPECT_ERROR("name: \"a\\tb\"\n", SRC ":1:7: error: ", "control character");
+    EXPECT_ERROR("name: \"a\\e[31mb\"\n", SRC ":1:7: error: ", "control character");
+    EXPECT_SET_ERROR("", "name=/etc/x", "--set name=/etc/x:1:12: error: ", "contains '/'");
+    char long_name[300] = "name: ";
+    memset(long_name + 6, 'a', 201);
+    strcpy(long_name + 207, "\n");
+    EXPECT_ERROR(long_name, SRC ":1:7: error: ", "longer than 200 bytes");
+    /* plain names, dots inside them included, are fine */
+    cc_model m;
+    cc_plugin_registry *reg;
+    cc_diag d;
+    load_ok("name: fig6..v2.final\n", NULL, 0, &m, &reg, &d);
+    ck_assert_str_eq(m.name, "fig6..v2.final");
+    done(&m, reg, &d);
+}
+END_TEST
+
 static Suite *model_suite(void)
 {
     Suite *s = suite_create("model");
@@ -980,6 +1067,9 @@ static Suite *model_suite(void)
     tcase_add_test(yaml, test_syntax_error);
     tcase_add_test(yaml, test_several_errors_one_pass);
     tcase_add_test(yaml, test_load_files);
+    tcase_add_test(yaml, test_model_size_limit);
+    tcase_add_test(yaml, test_bad_bytes_positioned);
+    tcase_add_test(yaml, test_name_is_a_file_name);
     suite_add_tcase(s, yaml);
 
     TCase *defaults = tcase_create("defaults");

@@ -10,7 +10,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <hdf5.h>
@@ -21,6 +23,7 @@
 #include "json_writer.h"
 #include "model.h"
 #include "output_h5.h"
+#include "paths.h"
 #include "summary_json.h"
 #include "temp_file.h"
 #include "test_util.h"
@@ -1098,6 +1101,124 @@ START_TEST(test_json_numbers_round_trip)
 }
 END_TEST
 
+/* ---- output targets and colliding paths -------------------------------------- */
+
+/* cc_output_target_check's verdict on path: 0, or -1 with the message
+ * containing `want`. */
+static void assert_target(const char *path, const char *want)
+{
+    cc_error err = {{0}};
+    int rc = cc_output_target_check("output", path, &err);
+    if (!want) {
+        ck_assert_msg(rc == 0, "%s refused: %s", path, err.message);
+        return;
+    }
+    ck_assert_msg(rc == -1, "%s accepted; expected: %s", path, want);
+    ck_assert_msg(strstr(err.message, want) != NULL, "%s: message '%s' lacks '%s'", path,
+                  err.message, want);
+}
+
+START_TEST(test_output_targets)
+{
+    char *dir = scratch_dir();
+    char *fifo = join(dir, "fifo"), *sock = join(dir, "sock"), *to_null = join(dir, "to_null");
+    char *dangling = join(dir, "dangling"), *file = join(dir, "file"), *to_file = join(dir, "lnk");
+    char *fresh = join(dir, "fresh.h5"), *dot = join(dir, ".."), *slash = join(dir, "sub/");
+    ck_assert_int_eq(mkfifo(fifo, 0644), 0);
+    int sfd = socket(AF_UNIX, SOCK_STREAM, 0);
+    struct sockaddr_un addr = {.sun_family = AF_UNIX};
+    ck_assert(strlen(sock) < sizeof addr.sun_path);
+    strcpy(addr.sun_path, sock);
+    ck_assert_int_eq(bind(sfd, (struct sockaddr *)&addr, sizeof addr), 0);
+    ck_assert_int_eq(symlink("/dev/null", to_null), 0);
+    ck_assert_int_eq(symlink("nowhere", dangling), 0);
+    fclose(fopen(file, "w"));
+    ck_assert_int_eq(symlink("file", to_file), 0);
+
+    assert_target("/dev/null", "it is a character device");
+    assert_target(fifo, "it is a FIFO");
+    assert_target(sock, "it is a socket");
+    assert_target(to_null, "it is a character device");
+    assert_target(dangling, "a symbolic link to nothing");
+    assert_target(dir, "it is a folder");
+    assert_target(dot, "it names a folder");
+    assert_target(slash, "it names a folder");
+    assert_target("", "the path is empty");
+    assert_target("/dev/shm/cellclutch-check.h5", "it is under /dev");
+    assert_target("/dev", "it is a folder");
+    assert_target(file, NULL);
+    assert_target(to_file, NULL);
+    assert_target(fresh, NULL);
+    ck_assert(!exists(fresh)); /* checking creates nothing */
+    ck_assert(!exists("/dev/shm/cellclutch-check.h5"));
+
+    /* writable checks create a temporary and remove it */
+    cc_error err = {{0}};
+    ck_assert_int_eq(cc_temp_check_writable("output", fresh, &err), 0);
+    ck_assert_int_eq(temps_in(dir), 0);
+    ck_assert(!exists(fresh));
+
+    const char *all[] = {fifo, sock, to_null, dangling, file, to_file};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        unlink(all[i]);
+    close(sfd);
+    rmdir(dir);
+    free(fifo), free(sock), free(to_null), free(dangling), free(file), free(to_file);
+    free(fresh), free(dot), free(slash), free(dir);
+}
+END_TEST
+
+/* cc_paths_distinct on an output `a` and another path `b` (an output, or
+ * the model file when b_input): whether they were found to collide. */
+static int collide(const char *a, const char *b, int b_input)
+{
+    cc_named_path paths[] = {{"output", a, 1}, {b_input ? "model file" : "summary", b, !b_input}};
+    cc_error err = {{0}};
+    int rc = cc_paths_distinct(paths, 2, &err);
+    if (rc != 0) {
+        ck_assert_msg(strstr(err.message, "is the same file as") != NULL, "message: %s",
+                      err.message);
+        ck_assert_msg(strstr(err.message, a) && strstr(err.message, b), "message: %s", err.message);
+    }
+    return rc != 0;
+}
+
+START_TEST(test_colliding_paths)
+{
+    char *dir = scratch_dir();
+    char *sub = join(dir, "sub"), *x = join(dir, "x.h5"), *y = join(dir, "y.h5");
+    char *hard = join(dir, "hard.h5"), *soft = join(dir, "soft.h5");
+    char *via_sub = join(dir, "sub/../x.h5"), *via_dot = join(dir, "./x.h5");
+    char *model = join(dir, "m.yaml"), *new_a = join(dir, "new.h5");
+    char *new_b = join(dir, "sub/../new.h5");
+    ck_assert_int_eq(mkdir(sub, 0755), 0);
+    fclose(fopen(x, "w"));
+    fclose(fopen(model, "w"));
+    ck_assert_int_eq(link(x, hard), 0);
+    ck_assert_int_eq(symlink("x.h5", soft), 0);
+
+    ck_assert(collide(x, x, 0));
+    ck_assert(collide(x, via_dot, 0));
+    ck_assert(collide(x, via_sub, 0));
+    ck_assert(collide(x, hard, 0));
+    ck_assert(collide(soft, x, 0));
+    ck_assert(collide(model, model, 1));
+    ck_assert(collide(new_a, new_b, 0)); /* neither exists yet */
+    ck_assert(!collide(x, y, 0));
+    ck_assert(!collide(new_a, x, 0));
+    ck_assert(!collide(x, model, 1));
+
+    /* NULL paths are not in use; two inputs may be one file */
+    cc_named_path some[] = {{"model file", model, 0}, {"output", NULL, 1}, {"plugin", model, 0}};
+    cc_error err = {{0}};
+    ck_assert_int_eq(cc_paths_distinct(some, 3, &err), 0);
+
+    unlink(soft), unlink(hard), unlink(x), unlink(model), rmdir(sub), rmdir(dir);
+    free(sub), free(x), free(y), free(hard), free(soft), free(via_sub), free(via_dot);
+    free(model), free(new_a), free(new_b), free(dir);
+}
+END_TEST
+
 static Suite *output_suite(void)
 {
     Suite *s = suite_create("output");
@@ -1115,6 +1236,10 @@ static Suite *output_suite(void)
     tcase_add_test(tj, test_summary_json);
     tcase_add_test(tj, test_json_numbers_round_trip);
     suite_add_tcase(s, tj);
+    TCase *tp = tcase_create("paths");
+    tcase_add_test(tp, test_output_targets);
+    tcase_add_test(tp, test_colliding_paths);
+    suite_add_tcase(s, tp);
     return s;
 }
 
