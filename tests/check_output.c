@@ -10,7 +10,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -24,6 +26,8 @@
 #include "model.h"
 #include "output_h5.h"
 #include "paths.h"
+#include "plugin_registry.h"
+#include "run.h"
 #include "summary_json.h"
 #include "temp_file.h"
 #include "test_util.h"
@@ -1219,6 +1223,101 @@ START_TEST(test_colliding_paths)
 }
 END_TEST
 
+/* ---- an interrupted sample's last frame --------------------------------------- */
+
+static void interrupt_now(int sig)
+{
+    (void)sig;
+    kill(getpid(), SIGINT); /* as Ctrl-C would, caught by the run's handler */
+}
+
+/* Run `threads` x `samples` of a long model to `path`, interrupted by
+ * SIGINT after a fraction of a second; the run must report it. */
+static void run_interrupted(const char *path, int threads, long samples)
+{
+    cc_plugin_registry *reg = cc_registry_new(cc_static_plugins);
+    cc_model m;
+    cc_diag d = {0};
+    ck_assert_int_eq(cc_model_load_text(&m, "stop.yaml",
+                                        "cells: {count: 10}\nrun: {steps: 100000000}\n"
+                                        "output: {every: 997}\n",
+                                        NULL, 0, reg, &d),
+                     0);
+    cc_diag_free(&d);
+    cc_run_options o = {.output_path = path, .seed = 1, .samples = samples, .threads = threads};
+    signal(SIGALRM, interrupt_now);
+    struct itimerval soon = {.it_value = {.tv_sec = 0, .tv_usec = 300000}};
+    ck_assert_int_eq(setitimer(ITIMER_REAL, &soon, NULL), 0);
+    cc_run_result result;
+    cc_error err = {{0}};
+    int rc = cc_run(&m, &o, &result, &err);
+    ck_assert_msg(rc == CC_RUN_INTERRUPTED, "rc %d: %s", rc, err.message);
+    ck_assert_int_eq(result.signal, SIGINT);
+    ck_assert_int_ge(result.n_samples, 1);
+    free(result.samples);
+    cc_model_free(&m);
+    cc_registry_free(reg);
+}
+
+/* Every sample written: its steps attribute, its entry of stopped_at_step
+ * and its last frame's step are the same number, a step the loop did not
+ * record on its own (the stop came between two recorded frames). */
+static void assert_last_frames_say_steps(const char *path)
+{
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert_int_ge(f, 0);
+    long long n = attr_int(f, ".", "samples", 8);
+    hsize_t n_stopped;
+    int64_t *stopped = NULL;
+    {
+        hid_t a = H5Aopen_by_name(f, ".", "stopped_at_step", H5P_DEFAULT, H5P_DEFAULT);
+        ck_assert_int_ge(a, 0);
+        hid_t sp = H5Aget_space(a);
+        n_stopped = (hsize_t)H5Sget_simple_extent_npoints(sp);
+        stopped = malloc(n_stopped * sizeof *stopped);
+        ck_assert(H5Aread(a, H5T_NATIVE_INT64, stopped) >= 0);
+        H5Sclose(sp);
+        H5Aclose(a);
+    }
+    ck_assert_uint_eq(n_stopped, (hsize_t)n);
+    int off_grid = 0;
+    for (long long s = 0; s < n; s++) {
+        char group[64], dset[96];
+        snprintf(group, sizeof group, "samples/%06lld", s);
+        snprintf(dset, sizeof dset, "%s/frames/step", group);
+        long long steps = attr_int(f, group, "steps", 8);
+        hsize_t n_frames;
+        int64_t *frame_step = read_i64(f, dset, &n_frames);
+        ck_assert_uint_ge(n_frames, 2);
+        ck_assert_msg(frame_step[n_frames - 1] == steps,
+                      "sample %lld: steps = %lld but its last frame is step %lld", s, steps,
+                      (long long)frame_step[n_frames - 1]);
+        ck_assert_int_eq(stopped[s], steps);
+        ck_assert_int_lt(frame_step[n_frames - 2], steps); /* no frame twice */
+        if (steps < 100000000 && steps % 997 != 0) off_grid = 1;
+        free(frame_step);
+    }
+    /* SIGINT stopped at least one sample between recorded frames (the
+     * chance that every one stopped on a multiple of 997 is negligible) */
+    ck_assert(off_grid);
+    free(stopped);
+    H5Fclose(f);
+}
+
+START_TEST(test_interrupted_last_frame)
+{
+    char *dir = scratch_dir();
+    char *serial = join(dir, "serial.h5"), *parallel = join(dir, "parallel.h5");
+    run_interrupted(serial, 1, 3);
+    assert_last_frames_say_steps(serial);
+    run_interrupted(parallel, 2, 4);
+    assert_last_frames_say_steps(parallel);
+    ck_assert_int_eq(temps_in(dir), 0);
+    unlink(serial), unlink(parallel), rmdir(dir);
+    free(serial), free(parallel), free(dir);
+}
+END_TEST
+
 static Suite *output_suite(void)
 {
     Suite *s = suite_create("output");
@@ -1239,6 +1338,10 @@ static Suite *output_suite(void)
     TCase *tp = tcase_create("paths");
     tcase_add_test(tp, test_output_targets);
     tcase_add_test(tp, test_colliding_paths);
+    TCase *ti = tcase_create("interrupt");
+    tcase_set_timeout(ti, 120);
+    tcase_add_test(ti, test_interrupted_last_frame);
+    suite_add_tcase(s, ti);
     suite_add_tcase(s, tp);
     return s;
 }
