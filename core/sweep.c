@@ -147,15 +147,15 @@ static void factor_text(const cc_sweep *s, char *buf, size_t size)
 
 /* Count the points and refuse a sweep above the limit before anything is
  * allocated for them. */
-static int count_points(cc_sweep *s, const cc_ynode *block, cc_diag *d)
+static int count_points(cc_sweep *s, const cc_ynode *at, cc_diag *d)
 {
     int over;
     size_t n = product_of_factors(s, &over);
     if (over || n > CC_SWEEP_MAX_POINTS) {
         char factors[128];
         factor_text(s, factors, sizeof factors);
-        cc_diag_error(d, block->origin, block->line, block->col,
-                      "the sweep has more than %d points (%s); expected at most %d: sweep "
+        cc_diag_error(d, at->origin, at->line, at->col,
+                      "'sweep' has more than %d points (%s); expected at most %d: sweep "
                       "fewer values, or split it into several model files",
                       CC_SWEEP_MAX_POINTS, factors, CC_SWEEP_MAX_POINTS);
         return -1;
@@ -164,7 +164,7 @@ static int count_points(cc_sweep *s, const cc_ynode *block, cc_diag *d)
     return 0;
 }
 
-static int read_block(cc_sweep *s, const cc_ynode *block, cc_diag *d)
+static int read_block(cc_sweep *s, const cc_ynode *sweep_key, const cc_ynode *block, cc_diag *d)
 {
     if (block->type != CC_YNODE_MAP) {
         error_at(d, block, "'sweep' must be a mapping with 'product:' and/or 'zip:', got %s%s",
@@ -217,7 +217,7 @@ static int read_block(cc_sweep *s, const cc_ynode *block, cc_diag *d)
         rc = -1;
     }
     if (rc != 0) return -1;
-    return count_points(s, block, d);
+    return count_points(s, sweep_key, d);
 }
 
 int cc_sweep_read(cc_sweep *s, const char *source, const char *text, const char *const *sets,
@@ -241,16 +241,18 @@ int cc_sweep_read(cc_sweep *s, const char *source, const char *text, const char 
         cc_model_apply_set(&s->root, sets[i], s->labels[i], source, &scratch);
     }
     cc_diag_free(&scratch);
+    size_t at = 0;
     const cc_ynode *block =
-        s->root && s->root->type == CC_YNODE_MAP ? cc_ynode_get(s->root, "sweep", NULL) : NULL;
+        s->root && s->root->type == CC_YNODE_MAP ? cc_ynode_get(s->root, "sweep", &at) : NULL;
     if (!block || cc_ynode_is_null(block)) return 0;
+    const cc_ynode *key = s->root->keys[at];
     s->present = 1;
-    if (read_block(s, block, d) != 0) return -1;
+    if (read_block(s, key, block, d) != 0) return -1;
     /* every point keeps a copy of the model's text */
     double bytes = (double)s->n_points * ((double)strlen(text) + 4096.0);
     if (bytes > CC_SWEEP_MAX_BYTES) {
-        cc_diag_error(d, block->origin, block->line, block->col,
-                      "the sweep's %zu points would hold about %.1f GB (each keeps the model's "
+        cc_diag_error(d, key->origin, key->line, key->col,
+                      "'sweep': its %zu points would hold about %.1f GB (each keeps the model's "
                       "%zu-byte text); expected at most %.0f GB: sweep fewer values or shorten "
                       "the model file",
                       s->n_points, bytes / 1e9, strlen(text), CC_SWEEP_MAX_BYTES / 1e9);

@@ -58,6 +58,31 @@ expect_in "$TMP/err" "cannot write summary 'keep.json': File too large"
 cmp -s keep.json keep.orig.json || fail "a failed run changed the older keep.json"
 no_leftovers
 
+# The same for a sweep's output and summary.
+sweep_model="$SRC/models/durotaxis_small.yaml"
+limited 64 sweep "$sweep_model" -o keep.h5 -q
+[ $? -eq 1 ] || fail "a failed sweep HDF5 write did not exit 1: $(cat "$TMP/err")"
+expect_in "$TMP/err" "writing 'keep.h5' failed, no output was left"
+expect_in "$TMP/err" "File too large"
+grep -q 'HDF5-DIAG' "$TMP/err" && fail "HDF5's own error stack was printed: $(cat "$TMP/err")"
+cmp -s keep.h5 keep.orig.h5 || fail "a failed sweep changed the older keep.h5"
+no_leftovers
+limited 1 sweep "$sweep_model" --no-output --summary keep.json -q
+[ $? -eq 1 ] || fail "a failed sweep summary write did not exit 1: $(cat "$TMP/err")"
+expect_in "$TMP/err" "cannot write summary 'keep.json': File too large"
+cmp -s keep.json keep.orig.json || fail "a failed sweep changed the older keep.json"
+no_leftovers
+
+# And for a checkpointed run: the checkpoint is written first and fails.
+echo "an older checkpoint" >keep.ckpt
+cp keep.ckpt keep.orig.ckpt
+limited 64 run "$cluster" --set run.steps=3000 -o keep.h5 --checkpoint-every 100 --checkpoint keep.ckpt -q
+[ $? -eq 1 ] || fail "a failed checkpoint write did not exit 1: $(cat "$TMP/err")"
+expect_in "$TMP/err" "cannot write checkpoint 'keep.ckpt': File too large"
+cmp -s keep.ckpt keep.orig.ckpt || fail "a failed run changed the older keep.ckpt"
+cmp -s keep.h5 keep.orig.h5 || fail "a failed checkpointed run changed the older keep.h5"
+no_leftovers
+
 # A full disk: a tiny tmpfs, when this runs as root and may mount one.
 if [ "$(id -u)" -eq 0 ] && mkdir small && mount -t tmpfs -o size=64k tmpfs small 2>/dev/null; then
     trap 'umount "$TMP/small" 2>/dev/null; rm -rf "$TMP"' EXIT
