@@ -58,8 +58,11 @@ seq_list() { echo "[$(seq -s, 1 "$1")]"; }
     echo "    params.F_d: $(seq_list 1000)"
     echo "    run.seed: $(seq_list 10)"
 } >huge.yaml
-(ulimit -v 1000000; exec "$EXE" sweep huge.yaml -o huge.h5) >out 2>err
-[ $? -eq 2 ] || fail "a sweep of 10^7 points: exit $?, expected 2: $(cat err)"
+limit_v=1000000 # kB; a sanitizer build cannot start under it: no limit then
+(ulimit -v "$limit_v"; exec "$EXE" --version) >/dev/null 2>&1 || limit_v=unlimited
+(ulimit -v "$limit_v"; exec "$EXE" sweep huge.yaml -o huge.h5) >out 2>err
+status=$?
+[ "$status" -eq 2 ] || fail "a sweep of 10^7 points: exit $status, expected 2: $(cat err)"
 expect_in err "huge.yaml:2:1: error: 'sweep' has more than 100000 points (1000 x 1000 x 10); expected at most 100000"
 run_cc 0 run huge.yaml --set run.steps=10 -q --no-output # run ignores the sweep block
 expect_in "$TMP/err" "the sweep: block (0 points) is ignored by run"
