@@ -143,6 +143,15 @@ static mode_t new_file_mode(void)
     return mode;
 }
 
+/* The permissions the published file gets: those of the file it replaces
+ * (a private result stays private), else those of a new file. */
+static mode_t target_mode(const char *target)
+{
+    struct stat st;
+    if (stat(target, &st) == 0 && S_ISREG(st.st_mode)) return st.st_mode & 0777;
+    return new_file_mode();
+}
+
 int cc_temp_open(cc_temp *t, const char *what, const char *path, cc_error *err)
 {
     *t = (cc_temp){.fd = -1};
@@ -179,7 +188,7 @@ int cc_temp_open(cc_temp *t, const char *what, const char *path, cc_error *err)
         free(target);
         return cc_error_set(err, "cannot write the %s '%s': %s", what, path, strerror(e));
     }
-    (void)fchmod(fd, new_file_mode());
+    (void)fchmod(fd, target_mode(target));
     t->target = target;
     t->tmp = tmp;
     t->fd = fd;

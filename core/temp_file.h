@@ -6,7 +6,8 @@
  * to the target, so a reader never sees a half-written file under the final
  * name and a planted symbolic link cannot redirect the write. A target that
  * is a symbolic link to a regular file is written where the link points
- * (the link is kept). Only a temporary this process created, and whose
+ * (the link is kept). A file replaced keeps its permission bits; a new one
+ * gets those of open(..., 0666) under the umask. Only a temporary this process created, and whose
  * device and inode are still those it created, is ever removed. */
 #ifndef CC_TEMP_FILE_H
 #define CC_TEMP_FILE_H

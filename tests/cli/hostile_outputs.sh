@@ -96,6 +96,12 @@ expect_in ../outside/result.json '"cellclutch_version"'
 [ "$(ls -A ../outside)" = "$(printf 'result.h5\nresult.json')" ] || fail "outside holds: $(ls -A ../outside)"
 ls -A | grep -q '\.tmp$' && fail "temporary files left: $(ls -A)"
 
+# A replaced file keeps its permissions: a private result stays private.
+echo private >private.h5
+chmod 600 private.h5
+run_cc 0 run "$model" "${quick[@]}" -o private.h5
+[ "$(stat -c %a private.h5)" = 600 ] || fail "private.h5 became mode $(stat -c %a private.h5)"
+
 # Links planted at the names temporaries once had (OUT.tmp.PID, with the
 # next few hundred process ids) redirect nothing: temporaries now have
 # unpredictable names created with O_EXCL.
