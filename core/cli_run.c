@@ -90,6 +90,8 @@ int cc_cli_run(int argc, char **argv)
         .summary_path = o.summary_path,
         .model_path = o.model_path,
     };
+    for (int k = 0; k < CC_KIND_COUNT; k++)
+        ro.plugin_paths[k] = m.mechanism[k].path; /* the files an output may not replace */
     if (!o.no_output) {
         if (o.output_path) {
             ro.output_path = o.output_path;

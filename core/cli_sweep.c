@@ -219,16 +219,32 @@ static int sweep(int argc, char **argv, int rank, int ranks);
 
 /* The output and summary can be written, and are files of their own, apart
  * from each other and from the model file; -1 with a message (bad input). */
-static int check_outputs(const cc_cli_options *o, const char *out, cc_error *err)
+static int check_outputs(const cc_cli_options *o, const sweep_run *r, const char *out,
+                         cc_error *err)
 {
     if (out && cc_temp_check_writable("output", out, err) != 0) return -1;
     if (o->summary_path && cc_temp_check_writable("summary", o->summary_path, err) != 0) return -1;
-    const cc_named_path paths[] = {
-        {"model file", o->model_path, 0},
+    /* the outputs, the model file, and the plugin files of the points (the
+     * same few files for every point: each once) */
+    enum { MAX_PATHS = 3 + 4 * CC_KIND_COUNT };
+    cc_named_path paths[MAX_PATHS] = {
         {"output", out, 1},
         {"summary", o->summary_path, 1},
+        {"model file", o->model_path, 0},
     };
-    return cc_paths_distinct(paths, sizeof paths / sizeof paths[0], err);
+    size_t n = 3;
+    for (size_t p = 0; p < r->n_points; p++)
+        for (int k = 0; k < CC_KIND_COUNT; k++) {
+            const char *path = r->models[p].mechanism[k].path;
+            int seen = !path;
+            for (size_t i = 3; i < n && !seen; i++)
+                seen = !strcmp(paths[i].path, path);
+            if (seen) continue;
+            if (n == MAX_PATHS && cc_paths_distinct(paths, n, err) != 0) return -1;
+            if (n == MAX_PATHS) n = 3; /* checked: make room */
+            paths[n++] = (cc_named_path){"plugin file", path, 0};
+        }
+    return cc_paths_distinct(paths, n, err);
 }
 
 int cc_cli_sweep(int argc, char **argv)
@@ -297,7 +313,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     /* Paths that cannot be written are bad input, found before anything runs
      * (every rank then learns of it below). */
     int rc = 0, bad_path = 0;
-    if (rank == 0 && check_outputs(&o, out, &err) != 0) {
+    if (rank == 0 && check_outputs(&o, &r, out, &err) != 0) {
         rc = -1;
         bad_path = 1;
         out = NULL;

@@ -127,12 +127,14 @@ int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
             return cc_error_set(err, "--checkpoint-every needs a checkpoint path");
         if (cc_temp_check_writable("checkpoint", o->checkpoint_path, err) != 0) return -1;
     }
-    const cc_named_path paths[] = {
-        {"model file", o->model_path, 0},
+    cc_named_path paths[4 + CC_KIND_COUNT] = {
         {"output", o->output_path, 1},
         {"summary", o->summary_path, 1},
         {"checkpoint", o->checkpoint_every > 0 ? o->checkpoint_path : NULL, 1},
+        {"model file", o->model_path, 0},
     };
+    for (int k = 0; k < CC_KIND_COUNT; k++)
+        paths[4 + k] = (cc_named_path){"plugin file", o->plugin_paths[k], 0};
     return cc_paths_distinct(paths, sizeof paths / sizeof paths[0], err);
 }
 

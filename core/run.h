@@ -22,6 +22,8 @@ typedef struct cc_run_options {
     const char *const *sets;     /* the --set options (stored in the checkpoint) */
     size_t n_sets;
     const char *model_path; /* the model file read (NULL: none): no output may replace it */
+    const char
+        *plugin_paths[CC_KIND_COUNT]; /* the plugin files loaded (NULL: built in), likewise */
 } cc_run_options;
 
 typedef struct cc_run_result {
@@ -49,7 +51,7 @@ int cc_run_sample(const cc_model *model, unsigned long long seed, long sample, i
 
 /* Check, before anything runs, that the output, summary and checkpoint
  * paths of o can be written (temp_file.h), that they are distinct files
- * from each other and from the model file (paths.h), and that the options
+ * from each other and from the model and plugin files (paths.h), and that the options
  * go together; -1 with a message naming the path or option at fault (bad
  * input: exit 2). */
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err);

@@ -149,6 +149,17 @@ refused 2 "the output 'm.yaml' $same the model file 'm.yaml'" sweep m.yaml "${qu
 refused 2 "the summary 'sub/../m-hard.yaml' $same the model file 'm.yaml'" sweep m.yaml "${quick[@]}" --no-output --summary sub/../m-hard.yaml
 refused 2 "the output 'x.h5' $same the summary './x.h5'" sweep m.yaml "${quick[@]}" -o x.h5 --summary ./x.h5
 refused 2 "the output 'soft.h5' $same the summary 'hard.h5'" sweep m.yaml "${quick[@]}" -o soft.h5 --summary hard.h5
+# a plugin file loaded by the run is an input too
+so=$("$EXE" check "$model" | sed -n 's/^  division *none (\(.*\.so\))$/\1/p')
+if [ -n "$so" ]; then
+    cp "$so" cc-none.so
+    plugin=(--set mechanisms.division.plugin=./cc-none.so)
+    refused 2 "the output 'cc-none.so' $same the plugin file './cc-none.so'" run m.yaml "${quick[@]}" "${plugin[@]}" -o cc-none.so
+    refused 2 "the summary 'sub/../cc-none.so' $same the plugin file './cc-none.so'" sweep m.yaml "${quick[@]}" "${plugin[@]}" --no-output --summary sub/../cc-none.so
+    cmp -s cc-none.so "$so" || fail "the plugin file was changed"
+else
+    echo "note: the plugins are built in; no plugin file to protect"
+fi
 cmp -s m.yaml "$model" || fail "the model file was changed"
 [ "$(cat x.h5)" = older ] || fail "x.h5 was changed"
 echo "ok"
