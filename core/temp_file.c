@@ -163,7 +163,11 @@ int cc_temp_open(cc_temp *t, const char *what, const char *path, cc_error *err)
         free(target);
         return cc_error_set(err, "cannot write the %s '%s': out of memory", what, path);
     }
-    snprintf(tmp, n, "%s.XXXXXX.tmp", target);
+    /* a target whose name is near NAME_MAX gets a temporary named by a
+     * shortened prefix of it, so that the temporary's name is legal too */
+    size_t dir_len = (size_t)(base_of(target) - target), keep = strlen(target) - dir_len;
+    if (keep > NAME_MAX - (sizeof ".XXXXXX.tmp" - 1)) keep = NAME_MAX - (sizeof ".XXXXXX.tmp" - 1);
+    snprintf(tmp, n, "%.*s.XXXXXX.tmp", (int)(dir_len + keep), target);
     /* mkostemps opens with O_RDWR|O_CREAT|O_EXCL: the name is new, so no
      * planted link is followed */
     int fd = mkostemps(tmp, 4, O_CLOEXEC | O_NOFOLLOW);

@@ -65,6 +65,15 @@ check_classes summary run "$model" "${quick[@]}" --no-output --summary
 check_classes checkpoint run "$model" "${quick[@]}" --no-output --checkpoint-every 5 --checkpoint
 check_classes output sweep "$model" "${quick[@]}" -o
 check_classes summary sweep "$model" "${quick[@]}" --no-output --summary
+refused 2 "cannot write the output '$TMP/work/../../../../../../../dev/null': it is a character device" run "$model" "${quick[@]}" -o "$TMP/work/../../../../../../../dev/null"
+# a name near NAME_MAX is written (its temporary's name is shortened);
+# one over it is refused before the run
+long=$(printf 'n%.0s' $(seq 252)).h5
+run_cc 0 run "$model" "${quick[@]}" -o "$long"
+[ -s "$long" ] || fail "no output under a 255-byte name"
+rm "$long"
+refused 2 "cannot write the summary '$long.json': File name too long" run "$model" "${quick[@]}" -o "$long" --summary "$long.json"
+[ ! -e "$long" ] || fail "a refused run wrote $long"
 [ -L dangling ] && [ "$(readlink dangling)" = nowhere ] || fail "the dangling link was changed"
 [ ! -e nowhere ] || fail "a write followed the dangling link"
 
