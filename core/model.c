@@ -743,7 +743,9 @@ char *cc_model_read_file(const char *path, cc_diag *diag)
         return NULL;
     }
     if (len > CC_MODEL_MAX_BYTES) {
-        cc_diag_error(diag, path, 0, 0,
+        long line, col; /* the first byte past the limit */
+        cc_text_position(buf, CC_MODEL_MAX_BYTES, &line, &col);
+        cc_diag_error(diag, path, line, col,
                       "the model file is larger than %d bytes (64 MiB); expected a YAML model",
                       CC_MODEL_MAX_BYTES);
         free(buf);

@@ -995,7 +995,8 @@ START_TEST(test_model_size_limit)
     ck_assert_ptr_nonnull(at);
     ck_assert_uint_eq(strlen(at), limit);
     free(at);
-    ck_assert_ptr_null(read_bytes(big, limit + 1, ": error: ", "larger than 67108864 bytes"));
+    big[limit - 1] = '\n'; /* the byte past the limit starts line 3 */
+    ck_assert_ptr_null(read_bytes(big, limit + 1, ":3:1: error: ", "larger than 67108864 bytes"));
     free(big);
 }
 END_TEST

@@ -125,6 +125,6 @@ limit=$((64 * 1024 * 1024))
 run_cc 0 check big.yaml
 printf '#' >>big.yaml
 run_cc 2 check big.yaml
-expect_in "$TMP/err" "big.yaml: error: the model file is larger than 67108864 bytes (64 MiB)"
+expect_in "$TMP/err" "big.yaml:3:1: error: the model file is larger than 67108864 bytes (64 MiB)"
 rm -f big.yaml
 echo "ok"
