@@ -218,7 +218,8 @@ static void print_points(const cc_cli_options *o, const sweep_run *r, double wal
 static int sweep(int argc, char **argv, int rank, int ranks);
 
 /* The output and summary can be written, and are files of their own, apart
- * from each other and from the model file; -1 with a message (bad input). */
+ * from each other and from the model and plugin files the points read; -1
+ * with a message (bad input). */
 static int check_outputs(const cc_cli_options *o, const sweep_run *r, const char *out,
                          cc_error *err)
 {

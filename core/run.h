@@ -21,9 +21,10 @@ typedef struct cc_run_options {
     const char *checkpoint_path; /* the checkpoint file, with checkpoint_every */
     const char *const *sets;     /* the --set options (stored in the checkpoint) */
     size_t n_sets;
-    const char *model_path; /* the model file read (NULL: none): no output may replace it */
-    const char
-        *plugin_paths[CC_KIND_COUNT]; /* the plugin files loaded (NULL: built in), likewise */
+    /* the files the run reads, which no output may replace: the model file
+     * (NULL: none) and the plugin files loaded (NULL: built in) */
+    const char *model_path;
+    const char *plugin_paths[CC_KIND_COUNT];
 } cc_run_options;
 
 typedef struct cc_run_result {
@@ -51,9 +52,9 @@ int cc_run_sample(const cc_model *model, unsigned long long seed, long sample, i
 
 /* Check, before anything runs, that the output, summary and checkpoint
  * paths of o can be written (temp_file.h), that they are distinct files
- * from each other and from the model and plugin files (paths.h), and that the options
- * go together; -1 with a message naming the path or option at fault (bad
- * input: exit 2). */
+ * from each other and from the model and plugin files (paths.h), and that
+ * the options go together; -1 with a message naming the path or option at
+ * fault (bad input: exit 2). */
 int cc_run_check_outputs(const cc_run_options *o, cc_error *err);
 
 /* The parts of cc_run_sample, for runs that stop and go on (checkpoint.h):
