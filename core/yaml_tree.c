@@ -263,7 +263,7 @@ static void syntax_error(parse_ctx *c)
         if (line == 1) col += c->col_offset;
         if (p->problem_value >= 0)
             cc_diag_error(c->d, c->origin, line, col,
-                          "cannot read the YAML text: %s (byte 0x%02X at offset %zu); expected "
+                          "cannot read the YAML text: %s (0x%02X at offset %zu); expected "
                           "UTF-8 text",
                           problem, (unsigned)p->problem_value, at);
         else
