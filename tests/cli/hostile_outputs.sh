@@ -152,6 +152,9 @@ refused 2 "the output 'x.h5' $same the summary 'sub/../x.h5'" run m.yaml "${quic
 refused 2 "the output 'x.h5' $same the summary 'hard.h5'" run m.yaml "${quick[@]}" -o x.h5 --summary hard.h5
 refused 2 "the output 'soft.h5' $same the summary 'x.h5'" run m.yaml "${quick[@]}" -o soft.h5 --summary x.h5
 refused 2 "the output 'new.h5' $same the summary 'sub/../new.h5'" run m.yaml "${quick[@]}" -o new.h5 --summary sub/../new.h5
+# a model naming itself as its output.path
+printf 'name: self\nrun: {steps: 10}\noutput: {path: self.yaml}\n' >self.yaml
+refused 2 "the output 'self.yaml' $same the model file 'self.yaml'" run self.yaml -q
 # the default checkpoint path (OUT.h5.ckpt) counts too
 refused 2 "the summary 'new.h5.ckpt' $same the checkpoint 'new.h5.ckpt'" run m.yaml "${quick[@]}" -o new.h5 --summary new.h5.ckpt --checkpoint-every 5
 refused 2 "the output 'm.yaml' $same the model file 'm.yaml'" sweep m.yaml "${quick[@]}" -o m.yaml
