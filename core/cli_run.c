@@ -61,7 +61,7 @@ int cc_cli_run(int argc, char **argv)
         free(o.sets);
         return code;
     }
-    unsigned long long seed = o.seed >= 0 ? (unsigned long long)o.seed : m.seed;
+    unsigned long long seed = o.seed_given ? o.seed : m.seed;
     if ((code = probe(&m, seed)) != 0) {
         cc_model_free(&m);
         cc_registry_free(reg);
@@ -88,7 +88,10 @@ int cc_cli_run(int argc, char **argv)
         .progress = !o.quiet && isatty(STDERR_FILENO),
         .threads = o.threads,
         .summary_path = o.summary_path,
+        .model_path = o.model_path,
     };
+    for (int k = 0; k < CC_KIND_COUNT; k++)
+        ro.plugin_paths[k] = m.mechanism[k].path; /* the files an output may not replace */
     if (!o.no_output) {
         if (o.output_path) {
             ro.output_path = o.output_path;

@@ -65,7 +65,11 @@ static char *resolve_target(const char *what, const char *path, cc_error *err)
     char resolved[PATH_MAX];
     if (lstat(path, &lst) == 0) {
         if (stat(path, &st) != 0) {
-            cc_error_set(err, "cannot write the %s '%s': a symbolic link to nothing", what, path);
+            if (errno == ENOENT)
+                cc_error_set(err, "cannot write the %s '%s': a symbolic link to nothing", what,
+                             path);
+            else
+                cc_error_set(err, "cannot write the %s '%s': %s", what, path, strerror(errno));
             return NULL;
         }
         if (!S_ISREG(st.st_mode)) {
@@ -139,6 +143,15 @@ static mode_t new_file_mode(void)
     return mode;
 }
 
+/* The permissions the published file gets: those of the file it replaces
+ * (a private result stays private), else those of a new file. */
+static mode_t target_mode(const char *target)
+{
+    struct stat st;
+    if (stat(target, &st) == 0 && S_ISREG(st.st_mode)) return st.st_mode & 0777;
+    return new_file_mode();
+}
+
 int cc_temp_open(cc_temp *t, const char *what, const char *path, cc_error *err)
 {
     *t = (cc_temp){.fd = -1};
@@ -150,7 +163,11 @@ int cc_temp_open(cc_temp *t, const char *what, const char *path, cc_error *err)
         free(target);
         return cc_error_set(err, "cannot write the %s '%s': out of memory", what, path);
     }
-    snprintf(tmp, n, "%s.XXXXXX.tmp", target);
+    /* a target whose name is near NAME_MAX gets a temporary named by a
+     * shortened prefix of it, so that the temporary's name is legal too */
+    size_t dir_len = (size_t)(base_of(target) - target), keep = strlen(target) - dir_len;
+    if (keep > NAME_MAX - (sizeof ".XXXXXX.tmp" - 1)) keep = NAME_MAX - (sizeof ".XXXXXX.tmp" - 1);
+    snprintf(tmp, n, "%.*s.XXXXXX.tmp", (int)(dir_len + keep), target);
     /* mkostemps opens with O_RDWR|O_CREAT|O_EXCL: the name is new, so no
      * planted link is followed */
     int fd = mkostemps(tmp, 4, O_CLOEXEC | O_NOFOLLOW);
@@ -175,7 +192,7 @@ int cc_temp_open(cc_temp *t, const char *what, const char *path, cc_error *err)
         free(target);
         return cc_error_set(err, "cannot write the %s '%s': %s", what, path, strerror(e));
     }
-    (void)fchmod(fd, new_file_mode());
+    (void)fchmod(fd, target_mode(target));
     t->target = target;
     t->tmp = tmp;
     t->fd = fd;
