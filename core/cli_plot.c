@@ -6,10 +6,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "h5_read.h"
+#include "paths.h"
 #include "plot.h"
+#include "temp_file.h"
 
 static const char plot_usage[] =
     "usage: cellclutch plot OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
@@ -31,6 +34,41 @@ static int ends_with(const char *s, const char *suffix)
 {
     size_t n = strlen(s), m = strlen(suffix);
     return n >= m && !strcmp(s + n - m, suffix);
+}
+
+/* The picture may be written: a regular file or a new name (not a device,
+ * FIFO, socket or folder) and not the input itself under another name. */
+static int output_ok(const char *input, const char *out)
+{
+    cc_error err = {{0}};
+    const cc_named_path paths[2] = {{"input", input, 0}, {"picture", out, 1}};
+    if (cc_output_target_check("picture", out, &err) != 0 ||
+        cc_paths_distinct(paths, 2, &err) != 0) {
+        fprintf(stderr, "cellclutch plot: %s\n", err.message);
+        return 0;
+    }
+    return 1;
+}
+
+/* The exit status of a drawing function's result: data that cannot be
+ * drawn is bad input, anything else a failure. */
+static int finish(int rc, const char *out, const cc_error *err)
+{
+    if (rc == 0) {
+        printf("wrote %s\n", out);
+        return CC_EXIT_OK;
+    }
+    fprintf(stderr, "cellclutch plot: %s\n", err->message);
+    return rc == CC_PLOT_BAD_DATA ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
+}
+
+/* An HDF5 file that exists but does not open as an output is bad input; a
+ * missing or unreadable one a failure. */
+static int open_failed(const char *path, const cc_error *err)
+{
+    struct stat st;
+    fprintf(stderr, "cellclutch plot: %s\n", err->message);
+    return stat(path, &st) == 0 && S_ISREG(st.st_mode) ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
 }
 
 int cc_cli_plot(int argc, char **argv)
@@ -113,6 +151,7 @@ int cc_cli_plot(int argc, char **argv)
                 what, path);
         return CC_EXIT_USAGE;
     }
+    if (!output_ok(path, out)) return CC_EXIT_USAGE;
     cc_error err = {{0}};
     if (chart) {
         if (sample != 0) {
@@ -127,32 +166,19 @@ int cc_cli_plot(int argc, char **argv)
         fclose(f);
         int rc = cc_plot_chart(path, what, out, &err);
         cc_plot_release_caches();
-        if (rc != 0) {
-            fprintf(stderr, "cellclutch plot: %s\n", err.message);
-            return CC_EXIT_USAGE;
-        }
-        printf("wrote %s\n", out);
-        return CC_EXIT_OK;
+        return finish(rc, out, &err);
     }
     cc_h5r *r = cc_h5r_open(path, &err);
-    if (!r) {
-        fprintf(stderr, "cellclutch plot: %s\n", err.message);
-        return CC_EXIT_FAILURE;
-    }
+    if (!r) return open_failed(path, &err);
     if (sample >= cc_h5r_get_info(r)->samples) {
         fprintf(stderr, "cellclutch plot: --sample %ld: %s holds samples 0 ... %ld\n", sample, path,
                 cc_h5r_get_info(r)->samples - 1);
         cc_h5r_close(r);
         return CC_EXIT_USAGE;
     }
-    int rc = cc_plot_is_profile(what) ? cc_plot_profile(r, what, out, &err)
-                                      : cc_plot_figure(r, what, sample, out, &err);
+    int rc = cc_plot_is_profile(what) ? cc_plot_profile(r, path, what, out, &err)
+                                      : cc_plot_figure(r, path, what, sample, out, &err);
     cc_h5r_close(r);
     cc_plot_release_caches();
-    if (rc != 0) {
-        fprintf(stderr, "cellclutch plot: %s\n", err.message);
-        return CC_EXIT_FAILURE;
-    }
-    printf("wrote %s\n", out);
-    return CC_EXIT_OK;
+    return finish(rc, out, &err);
 }

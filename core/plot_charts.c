@@ -4,6 +4,7 @@
  * models/reproduce_report.py writes from the analyses of many runs. */
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,28 +16,26 @@
 #define PAGE_W 960.0
 #define PAGE_H 640.0
 
-/* widen [lo, hi] to the finite y ± e */
+/* a + b kept finite */
+static double clamped_sum(double a, double b)
+{
+    return fmin(fmax(a + b, -DBL_MAX), DBL_MAX);
+}
+
+/* widen [lo, hi] to the finite y ± e (kept finite) */
 static void y_range(const double *y, const double *e, size_t n, double *lo, double *hi)
 {
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(y[i])) continue;
-        double d = e && isfinite(e[i]) ? e[i] : 0;
-        if (y[i] - d < *lo) *lo = y[i] - d;
-        if (y[i] + d > *hi) *hi = y[i] + d;
+        double d = e && isfinite(e[i]) ? fabs(e[i]) : 0;
+        *lo = fmin(*lo, clamped_sum(y[i], -d));
+        *hi = fmax(*hi, clamped_sum(y[i], d));
     }
 }
 
 static void pad_range(double *lo, double *hi, int zero)
 {
-    if (!isfinite(*lo) || !isfinite(*hi)) *lo = 0, *hi = 1;
-    if (zero) {
-        if (*lo > 0) *lo = 0;
-        if (*hi < 0) *hi = 0;
-    }
-    if (!(*hi > *lo)) *lo -= 0.5, *hi += 0.5;
-    double pad = 0.06 * (*hi - *lo);
-    if (!(zero && *lo == 0)) *lo -= pad;
-    *hi += pad;
+    cc_plot_range(lo, hi, 0.06, zero);
 }
 
 /* line: 0 none, 1 solid, 2 dashed; markers: shape, or -1 for none */
@@ -73,8 +72,8 @@ static void draw_series(cc_plot *p, const cc_plot_area *a, const double *x, cons
     }
     for (size_t i = 0; e && i < n; i++)
         if (isfinite(x[i]) && isfinite(y[i]) && isfinite(e[i]) && e[i] > 0)
-            cc_plot_error_bar(p, cc_plot_px(a, x[i]), cc_plot_py(a, y[i] - e[i]),
-                              cc_plot_py(a, y[i] + e[i]), rgb);
+            cc_plot_error_bar(p, cc_plot_px(a, x[i]), cc_plot_py(a, clamped_sum(y[i], -e[i])),
+                              cc_plot_py(a, clamped_sum(y[i], e[i])), rgb);
     for (size_t i = 0; shape >= 0 && i < n; i++)
         if (isfinite(x[i]) && isfinite(y[i]))
             cc_plot_marker(p, cc_plot_px(a, x[i]), cc_plot_py(a, y[i]), shape, rgb);
@@ -126,52 +125,45 @@ int cc_plot_is_profile(const char *what)
     return !strcmp(what, "traction-profile") || !strcmp(what, "tension-profile");
 }
 
-static int traction_profile(cc_plot *p, cc_h5r *r, cc_error *err)
+int cc_plot_traction_profile(cc_plot *p, const cc_traction_result *t, const char *model_name,
+                             cc_error *err)
 {
-    cc_traction_result t;
-    if (cc_analyze_traction(r, 1000, &t, err) != 0) return -1;
-    if (t.n == 0) {
-        cc_traction_result_free(&t);
-        return cc_error_set(err, "no traction profile: the file has fewer than 2 cells");
-    }
-    size_t n = t.n;
+    if (t->n == 0) return cc_plot_bad(err, "no traction profile: fewer than 2 cells");
+    size_t n = t->n;
     double *buf = malloc(7 * n * sizeof *buf);
-    if (!buf) {
-        cc_traction_result_free(&t);
-        return cc_error_set(err, "out of memory");
-    }
+    if (!buf) return cc_error_set(err, "out of memory");
     /* traction towards the cluster's outside: -tau on the left, +tau on the right */
     double *x = buf, *l = buf + n, *rt = buf + 2 * n, *lth = buf + 3 * n, *rth = buf + 4 * n;
     double *rx = buf + 5 * n, *lx = buf + 6 * n;
     for (size_t i = 0; i < n; i++) {
         x[i] = (double)i;
-        lx[i] = i - 0.12;
-        rx[i] = i + 0.12;
-        l[i] = -t.left[i];
-        rt[i] = t.right[i];
-        lth[i] = -t.left_theory[i];
-        rth[i] = t.right_theory[i];
+        lx[i] = (double)i - 0.12;
+        rx[i] = (double)i + 0.12;
+        l[i] = -t->left[i];
+        rt[i] = t->right[i];
+        lth[i] = -t->left_theory[i];
+        rth[i] = t->right_theory[i];
     }
     double lo = INFINITY, hi = -INFINITY;
-    y_range(l, t.left_se, n, &lo, &hi);
-    y_range(rt, t.right_se, n, &lo, &hi);
+    y_range(l, t->left_se, n, &lo, &hi);
+    y_range(rt, t->right_se, n, &lo, &hi);
     y_range(lth, NULL, n, &lo, &hi);
     y_range(rth, NULL, n, &lo, &hi);
     pad_range(&lo, &hi, 1);
-    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, n - 0.5, lo, hi};
+    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, (double)n - 0.5, lo, hi};
     double c[4][3];
     for (int k = 0; k < 2; k++)
         cc_plot_series_colour(k, c[k]);
     hline(p, &a, 0, 0);
     draw_series(p, &a, x, lth, NULL, n, c[0], 2, -1);
     draw_series(p, &a, x, rth, NULL, n, c[1], 2, -1);
-    draw_series(p, &a, lx, l, t.left_se, n, c[0], 1, 0);
-    draw_series(p, &a, rx, rt, t.right_se, n, c[1], 1, 1);
+    draw_series(p, &a, lx, l, t->left_se, n, c[0], 1, 0);
+    draw_series(p, &a, rx, rt, t->right_se, n, c[1], 1, 1);
     char title[256];
     snprintf(title, sizeof title,
              "%s \xe2\x80\x94 traction from the edge, second half, mean \xc2\xb1 SE over %ld "
              "sample%s",
-             cc_h5r_get_info(r)->model_name, t.n_samples, t.n_samples == 1 ? "" : "s");
+             model_name ? model_name : "", t->n_samples, t->n_samples == 1 ? "" : "s");
     cairo_set_source_rgb(p->cr, 0, 0, 0);
     cc_plot_axes(p, &a, "cell counted from the edge (0 = outermost)",
                  "traction towards the edge (nN)", title);
@@ -182,40 +174,30 @@ static int traction_profile(cc_plot *p, cc_h5r *r, cc_error *err)
         {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {grey[0], grey[1], grey[2]}};
     legend(p, &a, 3, names, rgb, 320, 0);
     free(buf);
-    cc_traction_result_free(&t);
     return 0;
 }
 
-static int tension_profile(cc_plot *p, cc_h5r *r, cc_error *err)
+int cc_plot_tension_profile(cc_plot *p, const cc_tension_result *t, double t_s,
+                            const char *model_name, cc_error *err)
 {
-    cc_tension_result t;
-    if (cc_analyze_tension_profile(r, 1000, &t, err) != 0) return -1;
-    if (t.n == 0) {
-        cc_tension_result_free(&t);
-        return cc_error_set(err, "no tension profile: the file has fewer than 2 cells");
-    }
-    size_t n = t.n;
+    if (t->n == 0) return cc_plot_bad(err, "no tension profile: fewer than 2 cells");
+    size_t n = t->n;
     double *buf = malloc(3 * n * sizeof *buf);
-    if (!buf) {
-        cc_tension_result_free(&t);
-        return cc_error_set(err, "out of memory");
-    }
+    if (!buf) return cc_error_set(err, "out of memory");
     double *lx = buf, *rx = buf + n, *sx = buf + 2 * n;
     for (size_t i = 0; i < n; i++) {
-        lx[i] = i - 0.12;
-        rx[i] = i + 0.12;
-        sx[i] = i + 0.5;
+        lx[i] = (double)i - 0.12;
+        rx[i] = (double)i + 0.12;
+        sx[i] = (double)i + 0.5;
     }
-    double t_s = NAN;
-    cc_h5r_param(r, "T_s", &t_s);
     double lo = INFINITY, hi = -INFINITY;
-    y_range(t.left, t.left_se, n, &lo, &hi);
-    y_range(t.right, t.right_se, n, &lo, &hi);
-    y_range(t.spring_left, NULL, n - 1, &lo, &hi);
-    y_range(t.spring_right, NULL, n - 1, &lo, &hi);
+    y_range(t->left, t->left_se, n, &lo, &hi);
+    y_range(t->right, t->right_se, n, &lo, &hi);
+    y_range(t->spring_left, NULL, n - 1, &lo, &hi);
+    y_range(t->spring_right, NULL, n - 1, &lo, &hi);
     if (isfinite(t_s) && t_s > hi) hi = t_s;
     pad_range(&lo, &hi, 1);
-    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, n - 0.5, lo, hi};
+    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, (double)n - 0.5, lo, hi};
     double c[2][3];
     for (int k = 0; k < 2; k++)
         cc_plot_series_colour(k, c[k]);
@@ -226,16 +208,16 @@ static int tension_profile(cc_plot *p, cc_h5r *r, cc_error *err)
         cc_plot_text(p, a.x0 + 6, cc_plot_py(&a, t_s) - 4, 12, 0, 1, 0, 0, "T_s (stall tension)");
     }
     if (n > 1) {
-        draw_series(p, &a, sx, t.spring_left, NULL, n - 1, c[0], 2, -1);
-        draw_series(p, &a, sx, t.spring_right, NULL, n - 1, c[1], 2, -1);
+        draw_series(p, &a, sx, t->spring_left, NULL, n - 1, c[0], 2, -1);
+        draw_series(p, &a, sx, t->spring_right, NULL, n - 1, c[1], 2, -1);
     }
-    draw_series(p, &a, lx, t.left, t.left_se, n, c[0], 1, 0);
-    draw_series(p, &a, rx, t.right, t.right_se, n, c[1], 1, 1);
+    draw_series(p, &a, lx, t->left, t->left_se, n, c[0], 1, 0);
+    draw_series(p, &a, rx, t->right, t->right_se, n, c[1], 1, 1);
     char title[256];
     snprintf(title, sizeof title,
              "%s \xe2\x80\x94 tension from the edge, second half, mean \xc2\xb1 SE over %ld "
              "sample%s",
-             cc_h5r_get_info(r)->model_name, t.n_samples, t.n_samples == 1 ? "" : "s");
+             model_name ? model_name : "", t->n_samples, t->n_samples == 1 ? "" : "s");
     cairo_set_source_rgb(p->cr, 0, 0, 0);
     cc_plot_axes(p, &a, "cell counted from the edge (0 = outermost)", "tension (nN)", title);
     const char *names[] = {"left edge, midpoint T", "right edge, midpoint T",
@@ -244,28 +226,54 @@ static int tension_profile(cc_plot *p, cc_h5r *r, cc_error *err)
         {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {0.5, 0.5, 0.5}};
     legend(p, &a, 3, names, rgb, 300, 1);
     free(buf);
-    cc_tension_result_free(&t);
     return 0;
 }
 
-int cc_plot_profile(cc_h5r *r, const char *what, const char *path, cc_error *err)
+static int traction_figure(cc_h5r *r, const char *file, const char *path, cc_error *err)
+{
+    cc_traction_result t;
+    if (cc_analyze_traction(r, 1000, &t, err) != 0) return cc_plot_refused(file, err);
+    cc_plot p;
+    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    if (rc == 0)
+        rc = cc_plot_end(&p, cc_plot_traction_profile(&p, &t, cc_h5r_get_info(r)->model_name, err),
+                         err);
+    cc_traction_result_free(&t);
+    return rc;
+}
+
+static int tension_figure(cc_h5r *r, const char *file, const char *path, cc_error *err)
+{
+    cc_tension_result t;
+    if (cc_analyze_tension_profile(r, 1000, &t, err) != 0) return cc_plot_refused(file, err);
+    double t_s = NAN;
+    cc_h5r_param(r, "T_s", &t_s);
+    cc_plot p;
+    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    if (rc == 0)
+        rc = cc_plot_end(
+            &p, cc_plot_tension_profile(&p, &t, t_s, cc_h5r_get_info(r)->model_name, err), err);
+    cc_tension_result_free(&t);
+    return rc;
+}
+
+int cc_plot_profile(cc_h5r *r, const char *file, const char *what, const char *path, cc_error *err)
 {
     if (!cc_plot_is_profile(what))
         return cc_error_set(err,
                             "unknown profile '%s'; expected traction-profile or "
                             "tension-profile",
                             what);
-    cc_plot p;
-    if (cc_plot_open(&p, path, PAGE_W, PAGE_H, err) != 0) return -1;
-    int rc = !strcmp(what, "traction-profile") ? traction_profile(&p, r, err)
-                                               : tension_profile(&p, r, err);
-    return cc_plot_end(&p, rc, err);
+    if (!file) file = "(file)";
+    return !strcmp(what, "traction-profile") ? traction_figure(r, file, path, err)
+                                             : tension_figure(r, file, path, err);
 }
 
 /* ---- charts from CSV ---------------------------------------------------------- */
 
 #define CHART_MAX_SERIES 16
 #define CHART_MAX_POINTS 4096
+#define CHART_MAX_LINE   4096
 
 typedef struct chart {
     char title[256], xlabel[256], ylabel[256];
@@ -292,101 +300,199 @@ static char *trim(char *s)
     return s;
 }
 
-static int parse_number(const char *s, double *v)
+/* A field without its CSV quotes ("a ""b""" -> a "b"), in place. */
+static char *unquote(char *s)
 {
+    size_t len = strlen(s);
+    if (len < 2 || s[0] != '"' || s[len - 1] != '"') return s;
+    char *out = s;
+    for (size_t i = 1; i + 1 < len; i++) {
+        if (s[i] == '"' && s[i + 1] == '"' && i + 2 < len) i++;
+        *out++ = s[i];
+    }
+    *out = 0;
+    return s;
+}
+
+/* One line of f into buf (its end of line dropped): 1, 0 at the end of the
+ * file, CC_PLOT_BAD_DATA for a line too long or holding a NUL byte, -1 for
+ * a read error. Reads at most `size` bytes of a line, whatever the file. */
+static int read_line(FILE *f, char *buf, size_t size, const char *name, long lineno, cc_error *err)
+{
+    size_t n = 0;
+    int c, any = 0;
+    while ((c = getc(f)) != EOF) {
+        any = 1;
+        if (c == '\n') break;
+        if (c == 0)
+            return cc_plot_bad(err, "%s:%ld: a NUL byte at column %zu (not a text file?)", name,
+                               lineno, n + 1);
+        if (n + 1 >= size)
+            return cc_plot_bad(err, "%s:%ld: line longer than %zu bytes", name, lineno, size - 1);
+        buf[n++] = (char)c;
+    }
+    buf[n] = 0;
+    if (ferror(f))
+        return cc_error_set(err, "%s:%ld: read error: %s", name, lineno, strerror(errno));
+    return any;
+}
+
+static int utf8_ok(const char *s, const char *name, long lineno, cc_error *err)
+{
+    size_t n = strlen(s);
+    for (size_t i = 0; i < n;) {
+        size_t len = cc_plot_utf8_char((const unsigned char *)s + i, n - i);
+        if (!len)
+            return cc_plot_bad(err, "%s:%ld: byte %zu (0x%02x) is not UTF-8 text", name, lineno,
+                               i + 1, (unsigned char)s[i]);
+        i += len;
+    }
+    return 0;
+}
+
+/* A value of column `column`: a number within the range of a double, or nan
+ * (any case) for none; not infinite. */
+static int parse_value(char *text, const char *column, double *v, const char *name, long lineno,
+                       cc_error *err)
+{
+    const char *s = unquote(trim(text));
     char *end;
     errno = 0;
     *v = strtod(s, &end);
-    return end != s && !*end && errno != ERANGE ? 0 : -1;
+    int range = errno == ERANGE;
+    if (end == s || *end)
+        return cc_plot_bad(err, "%s:%ld: '%s' is not a number (column %s; nan for none)", name,
+                           lineno, s, column);
+    if (range && fabs(*v) > 1)
+        return cc_plot_bad(err,
+                           "%s:%ld: '%s' is beyond the range of a double, \xc2\xb1%g "
+                           "(column %s)",
+                           name, lineno, s, DBL_MAX, column);
+    if (isinf(*v))
+        return cc_plot_bad(err, "%s:%ld: '%s' is not finite (column %s; nan for none)", name,
+                           lineno, s, column);
+    return 0; /* an underflow reads as the nearest double (0 or subnormal) */
 }
 
-static int chart_read(const char *path, chart *c, cc_error *err)
+/* a '# key: value' line */
+static void comment_line(chart *c, char *s)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) return cc_error_set(err, "%s: cannot open: %s", path, strerror(errno));
-    char line[1024];
+    char *colon = strchr(s, ':');
+    if (!colon) return;
+    *colon = 0;
+    char *key = trim(s + 1), *val = trim(colon + 1);
+    if (!strcmp(key, "title"))
+        snprintf(c->title, sizeof c->title, "%s", val);
+    else if (!strcmp(key, "x"))
+        snprintf(c->xlabel, sizeof c->xlabel, "%s", val);
+    else if (!strcmp(key, "y"))
+        snprintf(c->ylabel, sizeof c->ylabel, "%s", val);
+    else if (!strcmp(key, "diagonal"))
+        c->diagonal = !strcmp(val, "yes");
+}
+
+/* a data row 'series,x,y,yerr' (series may hold commas: the numbers are
+ * the last three fields) */
+static int data_row(chart *c, char *s, const char *name, long lineno, cc_error *err)
+{
+    static const char *const column[3] = {"x", "y", "yerr"};
+    char *field[3];
+    for (int k = 2; k >= 0; k--) {
+        char *comma = strrchr(s, ',');
+        if (!comma)
+            return cc_plot_bad(err, "%s:%ld: expected 'series,x,y,yerr' (4 fields), got '%s'", name,
+                               lineno, s);
+        *comma = 0;
+        field[k] = comma + 1;
+    }
+    double v[3];
+    for (int k = 0; k < 3; k++) {
+        int rc = parse_value(field[k], column[k], &v[k], name, lineno, err);
+        if (rc != 0) return rc;
+    }
+    if (c->n >= CHART_MAX_POINTS)
+        return cc_plot_bad(err, "%s:%ld: more than %d points", name, lineno, CHART_MAX_POINTS);
+    const char *series = unquote(trim(s));
+    char key[sizeof c->series[0]];
+    snprintf(key, sizeof key, "%s", series);
+    int si = 0;
+    while (si < c->n_series && strcmp(c->series[si], key) != 0)
+        si++;
+    if (si == c->n_series) {
+        if (c->n_series >= CHART_MAX_SERIES)
+            return cc_plot_bad(err, "%s:%ld: more than %d series", name, lineno, CHART_MAX_SERIES);
+        snprintf(c->series[c->n_series++], sizeof c->series[0], "%s", key);
+    }
+    c->s[c->n] = si;
+    c->x[c->n] = v[0];
+    c->y[c->n] = v[1];
+    c->e[c->n] = v[2];
+    c->n++;
+    return 0;
+}
+
+static int chart_read(FILE *f, const char *name, chart *c, cc_error *err)
+{
+    char *line = malloc(CHART_MAX_LINE + 1);
+    if (!line) return cc_error_set(err, "out of memory");
     long lineno = 0;
     int header = 0, rc = 0;
-    while (rc == 0 && fgets(line, sizeof line, f)) {
-        lineno++;
-        if (!strchr(line, '\n') && !feof(f)) {
-            rc = cc_error_set(err, "%s:%ld: line longer than %zu characters", path, lineno,
-                              sizeof line - 2);
-            break;
-        }
+    while (rc == 0) {
+        rc = read_line(f, line, CHART_MAX_LINE + 1, name, ++lineno, err);
+        if (rc <= 0) break;
+        rc = utf8_ok(line, name, lineno, err);
+        if (rc != 0) break;
         char *s = trim(line);
         if (!*s) continue;
         if (*s == '#') {
-            char *colon = strchr(s, ':');
-            if (!colon) continue;
-            *colon = 0;
-            char *key = trim(s + 1), *val = trim(colon + 1);
-            if (!strcmp(key, "title"))
-                snprintf(c->title, sizeof c->title, "%s", val);
-            else if (!strcmp(key, "x"))
-                snprintf(c->xlabel, sizeof c->xlabel, "%s", val);
-            else if (!strcmp(key, "y"))
-                snprintf(c->ylabel, sizeof c->ylabel, "%s", val);
-            else if (!strcmp(key, "diagonal"))
-                c->diagonal = !strcmp(val, "yes");
+            comment_line(c, s);
             continue;
         }
         if (!header) {
             if (strcmp(s, "series,x,y,yerr") != 0) {
-                rc = cc_error_set(err, "%s:%ld: expected the header 'series,x,y,yerr', got '%s'",
-                                  path, lineno, s);
+                rc = cc_plot_bad(err, "%s:%ld: expected the header 'series,x,y,yerr', got '%.200s'",
+                                 name, lineno, s);
                 break;
             }
             header = 1;
             continue;
         }
-        /* series may hold commas: the numbers are the last three fields */
-        char *field[3];
-        for (int k = 2; k >= 0; k--) {
-            char *comma = strrchr(s, ',');
-            if (!comma) {
-                rc = cc_error_set(err, "%s:%ld: expected 'series,x,y,yerr', got '%s'", path, lineno,
-                                  s);
-                break;
-            }
-            *comma = 0;
-            field[k] = trim(comma + 1);
-        }
-        if (rc != 0) break;
-        double v[3];
-        for (int k = 0; k < 3 && rc == 0; k++)
-            if (parse_number(field[k], &v[k]) != 0)
-                rc = cc_error_set(err, "%s:%ld: '%s' is not a number (nan for none)", path, lineno,
-                                  field[k]);
-        if (rc != 0) break;
-        if (c->n >= CHART_MAX_POINTS) {
-            rc = cc_error_set(err, "%s: more than %d points", path, CHART_MAX_POINTS);
-            break;
-        }
-        const char *name = trim(s);
-        int si = 0;
-        while (si < c->n_series && strcmp(c->series[si], name) != 0)
-            si++;
-        if (si == c->n_series) {
-            if (c->n_series >= CHART_MAX_SERIES) {
-                rc = cc_error_set(err, "%s:%ld: more than %d series", path, lineno,
-                                  CHART_MAX_SERIES);
-                break;
-            }
-            snprintf(c->series[c->n_series++], sizeof c->series[0], "%s", name);
-        }
-        c->s[c->n] = si;
-        c->x[c->n] = v[0];
-        c->y[c->n] = v[1];
-        c->e[c->n] = v[2];
-        c->n++;
+        rc = data_row(c, s, name, lineno, err);
     }
-    if (rc == 0 && ferror(f)) rc = cc_error_set(err, "%s: read error", path);
-    fclose(f);
+    free(line);
     if (rc == 0 && !header)
-        rc = cc_error_set(err, "%s: no header 'series,x,y,yerr' (is it a chart CSV?)", path);
-    if (rc == 0 && c->n == 0) rc = cc_error_set(err, "%s: no data rows", path);
+        rc = cc_plot_bad(err, "%s: no header 'series,x,y,yerr' (is it a chart CSV?)", name);
+    if (rc == 0 && c->n == 0) rc = cc_plot_bad(err, "%s: no data rows", name);
     return rc;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* A histogram's bin width: the smallest gap between distinct finite x
+ * (sorted, so n log n); with none, a width that shows at x's magnitude. */
+static double bin_width(const chart *c)
+{
+    double *v = malloc((c->n ? c->n : 1) * sizeof *v), scale = 0;
+    size_t m = 0;
+    for (size_t i = 0; i < c->n; i++)
+        if (isfinite(c->x[i])) {
+            scale = fmax(scale, fabs(c->x[i]));
+            if (v) v[m++] = c->x[i];
+        }
+    double bin = INFINITY;
+    if (v) {
+        qsort(v, m, sizeof *v, cmp_double);
+        for (size_t i = 1; i < m; i++) {
+            double d = v[i] - v[i - 1];
+            if (d > 0 && d < bin) bin = d;
+        }
+        free(v);
+    }
+    return isfinite(bin) ? bin : fmax(1.0, 0.1 * fmin(scale, DBL_MAX / 4));
 }
 
 static int chart_draw(cc_plot *p, const chart *c, const char *what)
@@ -400,24 +506,21 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
         }
     }
     y_range(c->y, hist ? NULL : c->e, c->n, &ylo, &yhi);
-    double bin = INFINITY; /* histogram: the smallest gap between distinct x */
+    double bin = 1; /* histogram: the smallest gap between distinct x */
     if (hist) {
-        for (size_t i = 0; i < c->n; i++)
-            for (size_t j = 0; j < c->n; j++) {
-                double d = fabs(c->x[i] - c->x[j]);
-                if (d > 1e-12 && d < bin) bin = d;
-            }
-        if (!isfinite(bin)) bin = 1;
-        xlo -= 0.5 * bin;
-        xhi += 0.5 * bin;
+        bin = bin_width(c);
+        xlo = clamped_sum(xlo, -0.5 * bin);
+        xhi = clamped_sum(xhi, 0.5 * bin);
         if (fabs(xlo) < 1e-6 * bin) xlo = 0; /* the tick at 0 survives rounding */
+        cc_plot_range(&xlo, &xhi, 0, 0);
     } else if (scatter && c->diagonal) {
         double lo = fmin(xlo, ylo), hi = fmax(xhi, yhi);
         xlo = ylo = lo;
         xhi = yhi = hi;
     }
     pad_range(&ylo, &yhi, hist);
-    if (hist && c->n_series > 1) yhi += 0.07 * c->n_series * (yhi - ylo); /* room for the legend */
+    if (hist && c->n_series > 1) /* room for the legend */
+        yhi = clamped_sum(yhi, 0.07 * c->n_series * (0.5 * yhi - 0.5 * ylo) * 2);
     if (!hist) pad_range(&xlo, &xhi, 0);
     if (scatter && c->diagonal) xlo = ylo, xhi = yhi;
     cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, xlo, xhi, ylo, yhi};
@@ -464,8 +567,9 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
             cairo_clip(cr);
             for (size_t i = 0; i < m; i++) {
                 if (!isfinite(x[i]) || !isfinite(y[i])) continue;
-                double left = x[i] - 0.42 * bin + s * w;
-                double px0 = cc_plot_px(&a, left), px1 = cc_plot_px(&a, left + w);
+                double left = clamped_sum(x[i], -0.42 * bin + s * w);
+                double px0 = cc_plot_px(&a, left), px1 = cc_plot_px(&a, clamped_sum(left, w));
+                if (px1 - px0 < 1) px1 = px0 + 1; /* a bar never narrower than a pixel */
                 double py0 = cc_plot_py(&a, y[i]), py1 = cc_plot_py(&a, 0);
                 cairo_rectangle(cr, px0, py0, px1 - px0, py1 - py0);
                 cairo_set_source_rgb(cr, rgb[s][0], rgb[s][1], rgb[s][2]);
@@ -517,24 +621,29 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
     return 0;
 }
 
-int cc_plot_chart(const char *csv, const char *what, const char *path, cc_error *err)
+int cc_plot_chart_stream(cc_plot *p, FILE *f, const char *name, const char *what, cc_error *err)
 {
     if (!cc_plot_is_chart(what))
         return cc_error_set(err, "unknown chart '%s'; expected scatter, errorbar or histogram",
                             what);
     chart *c = calloc(1, sizeof *c);
     if (!c) return cc_error_set(err, "out of memory");
-    if (chart_read(csv, c, err) != 0) {
-        free(c);
-        return -1;
-    }
-    cc_plot p;
-    if (cc_plot_open(&p, path, PAGE_W, PAGE_H, err) != 0) {
-        free(c);
-        return -1;
-    }
-    int rc = chart_draw(&p, c, what);
-    if (rc != 0) cc_error_set(err, "out of memory");
+    int rc = chart_read(f, name, c, err);
+    if (rc == 0 && chart_draw(p, c, what) != 0) rc = cc_error_set(err, "out of memory");
     free(c);
-    return cc_plot_end(&p, rc, err);
+    return rc;
+}
+
+int cc_plot_chart(const char *csv, const char *what, const char *path, cc_error *err)
+{
+    if (!cc_plot_is_chart(what))
+        return cc_error_set(err, "unknown chart '%s'; expected scatter, errorbar or histogram",
+                            what);
+    FILE *f = fopen(csv, "r");
+    if (!f) return cc_error_set(err, "%s: cannot open: %s", csv, strerror(errno));
+    cc_plot p;
+    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    if (rc == 0) rc = cc_plot_end(&p, cc_plot_chart_stream(&p, f, csv, what, err), err);
+    fclose(f);
+    return rc;
 }

@@ -3,6 +3,7 @@
  * bar from one cell's right end to the next one's left end), coloured by a
  * quantity; and the centre of mass against time with its ±1 SD band over
  * samples. Boundary events (wall release, ring closure) are dashed lines. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,13 +36,19 @@ static int quantity_of(const char *what)
     return -1;
 }
 
+int cc_plot_is_kymograph(const char *what)
+{
+    int q = quantity_of(what);
+    return q >= 0 && q != Q_COM;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return x < y ? -1 : x > y;
 }
 
-/* The q-quantile of |v| over finite entries (0 when none). */
+/* The q-quantile of |v| over finite entries (0 when none, or no memory). */
 static double abs_quantile(const double *v, size_t n, double q)
 {
     double *a = malloc((n ? n : 1) * sizeof *a);
@@ -59,22 +66,138 @@ static double abs_quantile(const double *v, size_t n, double q)
 }
 
 /* Round v up to a multiple of a nice tick step, so the colour bar ends on a
- * tick without wasting much of its range. */
+ * tick without wasting much of its range; v itself when that overflows or
+ * there is no such step. */
 static double nice_ceil(double v)
 {
-    if (!(v > 0)) return 1;
+    if (!(v > 0) || !isfinite(v)) return 1;
     double step = cc_plot_tick_step(0, v, 5);
-    return ceil(v / step * (1 - 1e-9)) * step;
+    if (!(step > 0)) return v;
+    double c = ceil(v / step * (1 - 1e-9)) * step;
+    return isfinite(c) && c > 0 ? c : v;
 }
+
+/* a + b kept finite (the ends of a bar of huge cells) */
+static double clamped_sum(double a, double b)
+{
+    return fmin(fmax(a + b, -DBL_MAX), DBL_MAX);
+}
+
+/* ---- checks of the data drawn ------------------------------------------------- */
+
+static int bad(cc_error *err, const char *file, const cc_h5r_sample *s, const char *dataset,
+               size_t row, double v, const char *expected)
+{
+    return cc_plot_bad(err, "%s: sample %ld: %s[%zu] = %g: %s", file, s->index, dataset, row, v,
+                       expected);
+}
+
+static int all_finite(cc_error *err, const char *file, const cc_h5r_sample *s, const char *dataset,
+                      const double *v, size_t n, const char *expected)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(v[i])) return bad(err, file, s, dataset, i, v[i], expected);
+    return 0;
+}
+
+/* offsets[0 .. n_frames] start at 0, never decrease and end at n_rows */
+static int offsets_ok(cc_error *err, const char *file, const cc_h5r_sample *s, const char *dataset,
+                      const int64_t *off, size_t n_rows)
+{
+    if (!off) return cc_plot_bad(err, "%s: sample %ld: no %s", file, s->index, dataset);
+    for (size_t f = 0; f <= s->n_frames; f++) {
+        int64_t lo = f ? off[f - 1] : 0;
+        if (off[f] < lo || (uint64_t)off[f] > n_rows || (f == 0 && off[0] != 0))
+            return cc_plot_bad(err,
+                               "%s: sample %ld: %s[%zu] = %lld: offsets must start at 0, "
+                               "never decrease and stay within the %zu rows",
+                               file, s->index, dataset, f, (long long)off[f], n_rows);
+    }
+    if ((uint64_t)off[s->n_frames] != n_rows)
+        return cc_plot_bad(err, "%s: sample %ld: %s ends at %lld but there are %zu rows", file,
+                           s->index, dataset, (long long)off[s->n_frames], n_rows);
+    return 0;
+}
+
+/* The frames and cells every figure of a sample uses: times finite and
+ * never decreasing, cell offsets consistent, positions and half-lengths
+ * finite. */
+static int frames_ok(const cc_h5r_sample *s, const char *file, cc_error *err)
+{
+    if (s->n_frames == 0 || !s->time || !s->x || !s->half_length || s->n_rows == 0)
+        return cc_plot_bad(err,
+                           "%s: sample %ld has no per-cell data to draw (record "
+                           "output.observables: [cells, ...])",
+                           file, s->index);
+    int rc = all_finite(err, file, s, "frames/time", s->time, s->n_frames, "times must be finite");
+    for (size_t f = 1; rc == 0 && f < s->n_frames; f++)
+        if (s->time[f] < s->time[f - 1])
+            rc = bad(err, file, s, "frames/time", f, s->time[f],
+                     "times must not decrease from frame to frame");
+    if (rc == 0) rc = offsets_ok(err, file, s, "frames/cell_offset", s->cell_offset, s->n_rows);
+    if (rc == 0)
+        rc = all_finite(err, file, s, "cells/x", s->x, s->n_rows, "positions must be finite");
+    if (rc == 0)
+        rc = all_finite(err, file, s, "cells/half_length", s->half_length, s->n_rows,
+                        "half-lengths must be finite");
+    return rc;
+}
+
+/* The boundary events drawn (wall release, ring closure) at finite times. */
+static int events_ok(const cc_h5r_sample *s, const char *file, cc_error *err)
+{
+    if (s->n_events == 0) return 0;
+    if (!s->ev_kind || !s->ev_time)
+        return cc_plot_bad(err, "%s: sample %ld: events without kinds or times", file, s->index);
+    for (size_t e = 0; e < s->n_events; e++)
+        if ((s->ev_kind[e] == 3 || s->ev_kind[e] == 4) && !isfinite(s->ev_time[e]))
+            return bad(err, file, s, "events/time", e, s->ev_time[e], "event times must be finite");
+    return 0;
+}
+
+/* What kymograph q needs beyond the frames: the quantity recorded and finite. */
+static int quantity_ok(const cc_h5r_sample *s, quantity q, const char *file, cc_error *err)
+{
+    if (q == Q_POLARITY && !s->polarity)
+        return cc_plot_bad(err, "%s: sample %ld has no polarity recorded", file, s->index);
+    if (q == Q_TENSION || q == Q_TRACTION) {
+        const double *v = q == Q_TENSION ? s->tension : s->traction;
+        const char *name = q == Q_TENSION ? "cells/tension" : "cells/traction";
+        if (!v)
+            return cc_plot_bad(err, "%s: sample %ld has no %s recorded", file, s->index,
+                               quantities[q].name);
+        return all_finite(err, file, s, name, v, s->n_rows, "forces must be finite");
+    }
+    if (q == Q_SPRING) {
+        if (!s->spring_tension && s->n_spring_rows > 0)
+            return cc_plot_bad(err, "%s: sample %ld: no springs/tension", file, s->index);
+        if (!s->spring_offset || (!s->spring_tension && s->n_frames > 0))
+            return cc_plot_bad(err,
+                               "%s: sample %ld has no spring tensions (record "
+                               "output.observables: [springs, ...])",
+                               file, s->index);
+        int rc =
+            offsets_ok(err, file, s, "frames/spring_offset", s->spring_offset, s->n_spring_rows);
+        if (rc == 0)
+            rc = all_finite(err, file, s, "springs/tension", s->spring_tension, s->n_spring_rows,
+                            "forces must be finite");
+        return rc;
+    }
+    return 0;
+}
+
+/* ---- drawing ------------------------------------------------------------------ */
 
 static void event_lines(cc_plot *p, const cc_plot_area *a, const cc_h5r_sample *s, int horizontal)
 {
     cairo_t *cr = p->cr;
+    if (!s->ev_kind || !s->ev_time) return;
     for (size_t e = 0; e < s->n_events; e++) {
         int k = s->ev_kind[e];
         if (k != 3 && k != 4) continue;
         double t = s->ev_time[e];
-        if (horizontal ? (t < a->ymin || t > a->ymax) : (t < a->xmin || t > a->xmax)) continue;
+        if (horizontal ? !(t >= a->ymin && t <= a->ymax) : !(t >= a->xmin && t <= a->xmax))
+            continue;
         cairo_save(cr);
         cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
         cairo_set_line_width(cr, 1.5);
@@ -114,63 +237,162 @@ static void event_lines(cc_plot *p, const cc_plot_area *a, const cc_h5r_sample *
     }
 }
 
-static int kymograph(cc_plot *p, cc_h5r *r, quantity q, long sample, cc_error *err)
+/* The time between rows: the last frames' gap, else the recorded interval,
+ * else the mean gap, else 1 min. */
+static double row_interval(const cc_h5r_sample *s, const cc_plot_kymo_info *info)
 {
-    const cc_h5r_info *in = cc_h5r_get_info(r);
-    cc_h5r_sample s;
-    if (cc_h5r_read_sample(r, sample, &s, err) != 0) return -1;
-    if (!s.x || !s.half_length || s.n_rows == 0) {
-        cc_h5r_sample_free(&s);
-        return cc_error_set(err,
-                            "sample %ld has no per-cell data to draw (record "
-                            "output.observables: [cells, ...])",
-                            sample);
+    size_t n = s->n_frames;
+    if (n > 1) {
+        double gap = s->time[n - 1] - s->time[n - 2];
+        if (gap > 0 && isfinite(gap)) return gap;
     }
-    const double *value = q == Q_TENSION ? s.tension : q == Q_TRACTION ? s.traction : NULL;
-    if ((q == Q_TENSION || q == Q_TRACTION) && !value) {
-        cc_h5r_sample_free(&s);
-        return cc_error_set(err, "sample %ld has no %s recorded", sample, quantities[q].name);
+    if (info->row_dt > 0 && isfinite(info->row_dt)) return info->row_dt;
+    if (n > 1) {
+        double mean = (0.5 * s->time[n - 1] - 0.5 * s->time[0]) / (double)(n - 1) * 2;
+        if (mean > 0 && isfinite(mean)) return mean;
     }
-    if (q == Q_SPRING && !s.spring_tension) {
-        cc_h5r_sample_free(&s);
-        return cc_error_set(err,
-                            "sample %ld has no spring tensions (record output.observables: "
-                            "[springs, ...])",
-                            sample);
-    }
-    double xmin = INFINITY, xmax = -INFINITY;
-    for (size_t i = 0; i < s.n_rows; i++) {
-        if (s.x[i] - s.half_length[i] < xmin) xmin = s.x[i] - s.half_length[i];
-        if (s.x[i] + s.half_length[i] > xmax) xmax = s.x[i] + s.half_length[i];
-    }
-    double pad = 0.02 * (xmax - xmin > 1 ? xmax - xmin : 1);
-    double row_dt = in->dt * (double)in->record_every;
-    if (s.n_frames > 1) row_dt = s.time[s.n_frames - 1] - s.time[s.n_frames - 2];
-    cc_plot_area a = {90,         56,         PAGE_W - 170, PAGE_H - 66,
-                      xmin - pad, xmax + pad, s.time[0],    s.time[s.n_frames - 1] + row_dt};
+    return 1;
+}
 
-    /* colour scale */
-    cc_cmap map = CC_CMAP_DIVERGING;
-    double vmin = 0, vmax = 1;
+/* The colour scale of quantity q: map and range. */
+static void colour_scale(const cc_h5r_sample *s, quantity q, const cc_plot_kymo_info *info,
+                         cc_cmap *map, double *vmin, double *vmax)
+{
+    *map = CC_CMAP_DIVERGING;
+    *vmin = 0;
+    *vmax = 1;
     if (q == Q_HALF_LENGTH) {
-        double L0 = 5, r_contr = 0.2;
-        cc_h5r_param(r, "L0", &L0);
-        cc_h5r_param(r, "r_contr", &r_contr);
-        map = CC_CMAP_SEQUENTIAL;
-        vmin = (1 - r_contr) * L0;
-        vmax = L0;
-        for (size_t i = 0; i < s.n_rows; i++) /* newborn cells may start shorter */
-            if (s.half_length[i] < vmin) vmin = s.half_length[i];
+        *map = CC_CMAP_SEQUENTIAL;
+        double lo = (1 - info->r_contr) * info->L0, hi = info->L0;
+        if (!isfinite(lo) || !isfinite(hi) || !(hi > lo)) /* no usable L0, r_contr: the data's */
+            lo = INFINITY, hi = -INFINITY;
+        for (size_t i = 0; i < s->n_rows; i++) { /* newborn cells may start shorter */
+            lo = fmin(lo, s->half_length[i]);
+            if (!isfinite(info->L0)) hi = fmax(hi, s->half_length[i]);
+        }
+        *vmin = lo;
+        *vmax = hi;
     } else if (q == Q_TENSION || q == Q_TRACTION || q == Q_SPRING) {
-        const double *v = q == Q_SPRING ? s.spring_tension : value;
-        size_t n = q == Q_SPRING ? s.n_spring_rows : s.n_rows;
-        vmax = nice_ceil(abs_quantile(v, n, q == Q_TRACTION ? 0.995 : 1.0));
-        vmin = -vmax;
+        const double *v = q == Q_SPRING    ? s->spring_tension
+                          : q == Q_TENSION ? s->tension
+                                           : s->traction;
+        size_t n = q == Q_SPRING ? s->n_spring_rows : s->n_rows;
+        *vmax = nice_ceil(abs_quantile(v, n, q == Q_TRACTION ? 0.995 : 1.0));
+        *vmin = -*vmax;
     }
+    cc_plot_range(vmin, vmax, 0, 0);
+}
+
+/* a bar from page x xl to xr between rows y_top and y_bot, at least min_w wide */
+static void bar(cairo_t *cr, double xl, double xr, double y_top, double y_bot, double min_w,
+                const double rgb[3])
+{
+    if (xr - xl < min_w) {
+        double mid = 0.5 * (xl + xr);
+        xl = mid - min_w / 2;
+        xr = mid + min_w / 2;
+    }
+    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+    cairo_rectangle(cr, xl, y_top, xr - xl, y_bot - y_top);
+    cairo_fill(cr);
+}
+
+/* the springs of frame f: each a bar over its gap between neighbours */
+static void spring_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *s, size_t f,
+                       double y_top, double y_bot, cc_cmap map, double vmin, double vmax)
+{
+    size_t c0 = (size_t)s->cell_offset[f], n = cc_h5r_frame_cells(s, f);
+    size_t s0 = (size_t)s->spring_offset[f];
+    size_t ns = (size_t)(s->spring_offset[f + 1] - s->spring_offset[f]);
+    for (size_t j = 0; j < ns && j + 1 < n; j++) { /* a closing spring is not drawn */
+        double left = clamped_sum(s->x[c0 + j], s->half_length[c0 + j]);
+        double right = clamped_sum(s->x[c0 + j + 1], -s->half_length[c0 + j + 1]);
+        double rgb[3];
+        cc_plot_cmap(map, cc_plot_fraction(s->spring_tension[s0 + j], vmin, vmax), rgb);
+        bar(cr, cc_plot_px(a, left), cc_plot_px(a, right), y_top, y_bot, 1.0, rgb);
+    }
+}
+
+/* the cells of frame f, coloured by quantity q */
+static void cell_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *s, size_t f,
+                     double y_top, double y_bot, quantity q, cc_cmap map, double vmin, double vmax)
+{
+    size_t c0 = (size_t)s->cell_offset[f], n = cc_h5r_frame_cells(s, f);
+    for (size_t i = 0; i < n; i++) {
+        size_t row = c0 + i;
+        double rgb[3];
+        if (q == Q_POLARITY)
+            cc_plot_cmap(CC_CMAP_DIVERGING, s->polarity[row] > 0 ? 0.85 : 0.15, rgb);
+        else {
+            double v = q == Q_HALF_LENGTH ? s->half_length[row]
+                       : q == Q_TENSION   ? s->tension[row]
+                                          : s->traction[row];
+            cc_plot_cmap(map, cc_plot_fraction(v, vmin, vmax), rgb);
+        }
+        double xl = cc_plot_px(a, clamped_sum(s->x[row], -s->half_length[row]));
+        double xr = cc_plot_px(a, clamped_sum(s->x[row], s->half_length[row]));
+        if (xr < xl) { /* a negative half-length: the bar still spans its cell */
+            double t = xl;
+            xl = xr;
+            xr = t;
+        }
+        if (xr - xl < 1.0) xr = xl + 1.0;
+        cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+        cairo_rectangle(cr, xl, y_top, xr - xl, y_bot - y_top);
+        cairo_fill(cr);
+    }
+}
+
+static void kymograph_legend(cc_plot *p, const cc_plot_area *a, quantity q, cc_cmap map,
+                             double vmin, double vmax)
+{
+    cairo_t *cr = p->cr;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    if (q != Q_POLARITY) {
+        cc_plot_colorbar(p, a->x1 + 22, a->y0, 18, a->y1 - a->y0, map, vmin, vmax,
+                         quantities[q].bar_label);
+        return;
+    }
+    double red[3], blue[3];
+    cc_plot_cmap(CC_CMAP_DIVERGING, 0.85, red);
+    cc_plot_cmap(CC_CMAP_DIVERGING, 0.15, blue);
+    cc_plot_text(p, a->x1 + 20, a->y0 + 4, 13, 0, 0, 0, 1, "polarity");
+    cc_plot_swatch(p, a->x1 + 20, a->y0 + 36, red, "+1, front right");
+    cc_plot_swatch(p, a->x1 + 20, a->y0 + 60, blue,
+                   "\xe2\x88\x92"
+                   "1, front left");
+    cc_plot_text(p, a->x1 + 20, a->y0 + 92, 11, 0, 0, 0, 0, "bar: x \xe2\x88\x92 L ... x + L");
+}
+
+int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
+                      const cc_plot_kymo_info *info, cc_error *err)
+{
+    int qi = quantity_of(what);
+    if (qi < 0 || qi == Q_COM) return cc_error_set(err, "unknown kymograph '%s'", what);
+    quantity q = (quantity)qi;
+    const char *file = info->file ? info->file : "(data)";
+    int rc = frames_ok(s, file, err);
+    if (rc == 0) rc = quantity_ok(s, q, file, err);
+    if (rc == 0) rc = events_ok(s, file, err);
+    if (rc != 0) return rc;
+
+    double xmin = INFINITY, xmax = -INFINITY;
+    for (size_t i = 0; i < s->n_rows; i++) {
+        xmin = fmin(xmin, clamped_sum(s->x[i], -fabs(s->half_length[i])));
+        xmax = fmax(xmax, clamped_sum(s->x[i], fabs(s->half_length[i])));
+    }
+    cc_plot_range(&xmin, &xmax, 0.02, 0);
+    double row_dt = row_interval(s, info);
+    double tmin = s->time[0], tmax = clamped_sum(s->time[s->n_frames - 1], row_dt);
+    cc_plot_range(&tmin, &tmax, 0, 0);
+    cc_plot_area a = {90, 56, PAGE_W - 170, PAGE_H - 66, xmin, xmax, tmin, tmax};
+    cc_cmap map;
+    double vmin, vmax;
+    colour_scale(s, q, info, &map, &vmin, &vmax);
 
     char title[256];
-    snprintf(title, sizeof title, "%s \xe2\x80\x94 %s (sample %ld)", in->model_name,
-             quantities[q].title, sample);
+    snprintf(title, sizeof title, "%s \xe2\x80\x94 %s (sample %ld)",
+             info->model_name ? info->model_name : "", quantities[q].title, s->index);
 
     cairo_t *cr = p->cr;
     cairo_save(cr);
@@ -178,93 +400,71 @@ static int kymograph(cc_plot *p, cc_h5r *r, quantity q, long sample, cc_error *e
     cairo_clip(cr);
     if (p->format == CC_PLOT_PNG) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
     /* at most about one frame per pixel row */
-    size_t stride = (size_t)ceil((double)s.n_frames / (a.y1 - a.y0));
+    size_t stride = (size_t)ceil((double)s->n_frames / (a.y1 - a.y0));
     if (stride < 1) stride = 1;
-    double min_w = 1.0; /* a bar never narrower than a pixel */
-    for (size_t f = 0; f < s.n_frames; f += stride) {
-        size_t g = f + stride < s.n_frames ? f + stride : s.n_frames;
-        double t_top = g < s.n_frames ? s.time[g] : s.time[s.n_frames - 1] + row_dt;
-        double y_top = cc_plot_py(&a, t_top), y_bot = cc_plot_py(&a, s.time[f]);
-        size_t c0 = (size_t)s.cell_offset[f], n = cc_h5r_frame_cells(&s, f);
-        if (q == Q_SPRING) {
-            size_t s0 = (size_t)s.spring_offset[f];
-            size_t ns = (size_t)(s.spring_offset[f + 1] - s.spring_offset[f]);
-            for (size_t j = 0; j < ns && j + 1 < n; j++) { /* a closing spring is not drawn */
-                double left = s.x[c0 + j] + s.half_length[c0 + j];
-                double right = s.x[c0 + j + 1] - s.half_length[c0 + j + 1];
-                double xl = cc_plot_px(&a, left), xr = cc_plot_px(&a, right);
-                if (xr - xl < min_w) {
-                    double mid = 0.5 * (xl + xr);
-                    xl = mid - min_w / 2;
-                    xr = mid + min_w / 2;
-                }
-                double rgb[3];
-                cc_plot_cmap(map, (s.spring_tension[s0 + j] - vmin) / (vmax - vmin), rgb);
-                cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-                cairo_rectangle(cr, xl, y_top, xr - xl, y_bot - y_top);
-                cairo_fill(cr);
-            }
-            continue;
-        }
-        for (size_t i = 0; i < n; i++) {
-            size_t row = c0 + i;
-            double rgb[3];
-            if (q == Q_POLARITY)
-                cc_plot_cmap(CC_CMAP_DIVERGING, s.polarity[row] > 0 ? 0.85 : 0.15, rgb);
-            else {
-                double v = q == Q_HALF_LENGTH ? s.half_length[row] : value[row];
-                cc_plot_cmap(map, (v - vmin) / (vmax - vmin), rgb);
-            }
-            double xl = cc_plot_px(&a, s.x[row] - s.half_length[row]);
-            double xr = cc_plot_px(&a, s.x[row] + s.half_length[row]);
-            if (xr - xl < min_w) xr = xl + min_w;
-            cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-            cairo_rectangle(cr, xl, y_top, xr - xl, y_bot - y_top);
-            cairo_fill(cr);
-        }
+    for (size_t f = 0; f < s->n_frames; f += stride) {
+        size_t g = f + stride < s->n_frames ? f + stride : s->n_frames;
+        double t_top = g < s->n_frames ? s->time[g] : tmax;
+        double y_top = cc_plot_py(&a, t_top), y_bot = cc_plot_py(&a, s->time[f]);
+        if (q == Q_SPRING)
+            spring_row(cr, &a, s, f, y_top, y_bot, map, vmin, vmax);
+        else
+            cell_row(cr, &a, s, f, y_top, y_bot, q, map, vmin, vmax);
     }
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
-    event_lines(p, &a, &s, 1);
+    event_lines(p, &a, s, 1);
     cairo_restore(cr);
 
     cairo_set_source_rgb(cr, 0, 0, 0);
     cc_plot_axes(p, &a, "position x (\xc2\xb5m)", "time t (min)", title);
-    if (q == Q_POLARITY) {
-        double red[3], blue[3];
-        cc_plot_cmap(CC_CMAP_DIVERGING, 0.85, red);
-        cc_plot_cmap(CC_CMAP_DIVERGING, 0.15, blue);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        cc_plot_text(p, a.x1 + 20, a.y0 + 4, 13, 0, 0, 0, 1, "polarity");
-        cc_plot_swatch(p, a.x1 + 20, a.y0 + 36, red, "+1, front right");
-        cc_plot_swatch(p, a.x1 + 20, a.y0 + 60, blue,
-                       "\xe2\x88\x92"
-                       "1, front left");
-        cc_plot_text(p, a.x1 + 20, a.y0 + 92, 11, 0, 0, 0, 0, "bar: x \xe2\x88\x92 L ... x + L");
-    } else {
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        cc_plot_colorbar(p, a.x1 + 22, a.y0, 18, a.y1 - a.y0, map, vmin, vmax,
-                         quantities[q].bar_label);
-    }
-    cc_h5r_sample_free(&s);
+    kymograph_legend(p, &a, q, map, vmin, vmax);
     return 0;
 }
 
-static int com_plot(cc_plot *p, cc_h5r *r, cc_error *err)
+/* a polyline through the finite points (page coordinates), broken at the
+ * others; continues the current path when join is set (for a band) */
+static void polyline(cairo_t *cr, const cc_plot_area *a, const double *t, const double *y,
+                     const double *dy, double sign, size_t n, int backwards, int join)
 {
-    const cc_h5r_info *in = cc_h5r_get_info(r);
-    cc_com_result c;
-    if (cc_analyze_com(r, &c, err) != 0) return -1;
-    double ymin = 0, ymax = 0;
-    for (size_t f = 0; f < c.n_frames; f++) {
-        double sd = isfinite(c.sd[f]) ? c.sd[f] : 0;
-        if (c.mean[f] - sd < ymin) ymin = c.mean[f] - sd;
-        if (c.mean[f] + sd > ymax) ymax = c.mean[f] + sd;
+    int pen = join;
+    for (size_t k = 0; k < n; k++) {
+        size_t f = backwards ? n - 1 - k : k;
+        double v = dy ? y[f] + sign * dy[f] : y[f];
+        if (!isfinite(t[f]) || !isfinite(v)) {
+            pen = join;
+            continue;
+        }
+        if (pen)
+            cairo_line_to(cr, cc_plot_px(a, t[f]), cc_plot_py(a, v));
+        else
+            cairo_move_to(cr, cc_plot_px(a, t[f]), cc_plot_py(a, v));
+        pen = 1;
     }
-    double pad = 0.06 * (ymax - ymin > 1e-9 ? ymax - ymin : 1);
-    cc_plot_area a = {90,          56,        PAGE_W - 40,
-                      PAGE_H - 66, c.time[0], c.time[c.n_frames - 1],
-                      ymin - pad,  ymax + pad};
-    if (!(a.xmax > a.xmin)) a.xmax = a.xmin + 1;
+}
+
+int cc_plot_com(cc_plot *p, const cc_com_result *c, const cc_h5r_sample *events, const char *file,
+                const char *model_name, cc_error *err)
+{
+    if (!file) file = "(data)";
+    double tmin = INFINITY, tmax = -INFINITY, ymin = 0, ymax = 0;
+    size_t shown = 0;
+    for (size_t f = 0; f < c->n_frames; f++) {
+        if (!isfinite(c->time[f]) || !isfinite(c->mean[f])) continue;
+        shown++;
+        tmin = fmin(tmin, c->time[f]);
+        tmax = fmax(tmax, c->time[f]);
+        double sd = isfinite(c->sd[f]) ? c->sd[f] : 0;
+        ymin = fmin(ymin, clamped_sum(c->mean[f], -sd));
+        ymax = fmax(ymax, clamped_sum(c->mean[f], sd));
+    }
+    if (shown == 0)
+        return cc_plot_bad(err,
+                           "%s: the centre of mass is not finite at any recorded time "
+                           "(frames/time, cells/x)",
+                           file);
+    cc_plot_range(&tmin, &tmax, 0, 0);
+    cc_plot_range(&ymin, &ymax, 0.06, 0);
+    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, tmin, tmax, ymin, ymax};
     cairo_t *cr = p->cr;
     cairo_save(cr);
     cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
@@ -275,44 +475,90 @@ static int com_plot(cc_plot *p, cc_h5r *r, cc_error *err)
     cairo_move_to(cr, a.x0, floor(cc_plot_py(&a, 0)) + 0.5);
     cairo_line_to(cr, a.x1, floor(cc_plot_py(&a, 0)) + 0.5);
     cairo_stroke(cr);
-    int band = c.n_samples > 1;
+    int band = c->n_samples > 1;
     if (band) {
-        for (size_t f = 0; f < c.n_frames; f++)
-            cairo_line_to(cr, cc_plot_px(&a, c.time[f]), cc_plot_py(&a, c.mean[f] + c.sd[f]));
-        for (size_t f = c.n_frames; f-- > 0;)
-            cairo_line_to(cr, cc_plot_px(&a, c.time[f]), cc_plot_py(&a, c.mean[f] - c.sd[f]));
+        cairo_new_path(cr);
+        polyline(cr, &a, c->time, c->mean, c->sd, 1, c->n_frames, 0, 1);
+        polyline(cr, &a, c->time, c->mean, c->sd, -1, c->n_frames, 1, 1);
         cairo_close_path(cr);
         cairo_set_source_rgba(cr, 0.26, 0.58, 0.77, 0.35);
         cairo_fill(cr);
     }
-    for (size_t f = 0; f < c.n_frames; f++)
-        cairo_line_to(cr, cc_plot_px(&a, c.time[f]), cc_plot_py(&a, c.mean[f]));
+    cairo_new_path(cr);
+    polyline(cr, &a, c->time, c->mean, NULL, 0, c->n_frames, 0, 0);
     cairo_set_source_rgb(cr, 0.02, 0.19, 0.38);
     cairo_set_line_width(cr, 2);
     cairo_stroke(cr);
-    /* the boundary events of sample 0 */
-    cc_h5r_sample s;
-    if (cc_h5r_read_sample(r, 0, &s, err) == 0) {
-        event_lines(p, &a, &s, 0);
-        cc_h5r_sample_free(&s);
-    }
+    if (events) event_lines(p, &a, events, 0); /* the boundary events of sample 0 */
     cairo_restore(cr);
     char title[256];
+    if (!model_name) model_name = "";
     if (band)
         snprintf(title, sizeof title,
                  "%s \xe2\x80\x94 centre-of-mass shift, mean \xc2\xb1 1 SD "
                  "over %ld samples",
-                 in->model_name, c.n_samples);
+                 model_name, c->n_samples);
     else
         snprintf(title, sizeof title, "%s \xe2\x80\x94 centre-of-mass shift (1 sample)",
-                 in->model_name);
+                 model_name);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cc_plot_axes(p, &a, "time t (min)", "centre-of-mass shift (\xc2\xb5m)", title);
-    cc_com_result_free(&c);
     return 0;
 }
 
-int cc_plot_figure(cc_h5r *r, const char *what, long sample, const char *path, cc_error *err)
+/* Why the centre of mass of r is not finite everywhere: the first value of
+ * a sample that is not (CC_PLOT_BAD_DATA), or 0 when every value is finite
+ * (a sum overflowed). */
+static int find_non_finite(cc_h5r *r, const char *file, cc_error *err)
+{
+    for (long k = 0; k < cc_h5r_get_info(r)->samples; k++) {
+        cc_h5r_sample s;
+        if (cc_h5r_read_sample(r, k, &s, err) != 0) return cc_plot_refused(file, err);
+        int rc = frames_ok(&s, file, err);
+        cc_h5r_sample_free(&s);
+        if (rc != 0) return rc;
+    }
+    return 0;
+}
+
+static int com_figure(cc_h5r *r, const char *file, const char *path, cc_error *err)
+{
+    cc_com_result c;
+    if (cc_analyze_com(r, &c, err) != 0) return cc_plot_refused(file, err);
+    int rc = 0;
+    for (size_t f = 0; rc == 0 && f < c.n_frames; f++)
+        if (!isfinite(c.time[f]) || !isfinite(c.mean[f])) rc = find_non_finite(r, file, err);
+    cc_h5r_sample s, *events = NULL;
+    if (rc == 0 && cc_h5r_read_sample(r, 0, &s, err) == 0) events = &s;
+    cc_plot p;
+    if (rc == 0) rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    if (rc == 0) {
+        rc = cc_plot_com(&p, &c, events, file, cc_h5r_get_info(r)->model_name, err);
+        rc = cc_plot_end(&p, rc, err);
+    }
+    if (events) cc_h5r_sample_free(events);
+    cc_com_result_free(&c);
+    return rc;
+}
+
+static int kymograph_figure(cc_h5r *r, const char *file, const char *what, long sample,
+                            const char *path, cc_error *err)
+{
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    cc_plot_kymo_info info = {file, in->model_name, in->dt * (double)in->record_every, NAN, NAN};
+    if (cc_h5r_param(r, "L0", &info.L0) != 0) info.L0 = NAN;
+    if (cc_h5r_param(r, "r_contr", &info.r_contr) != 0) info.r_contr = NAN;
+    cc_h5r_sample s;
+    if (cc_h5r_read_sample(r, sample, &s, err) != 0) return cc_plot_refused(file, err);
+    cc_plot p;
+    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    if (rc == 0) rc = cc_plot_end(&p, cc_plot_kymograph(&p, &s, what, &info, err), err);
+    cc_h5r_sample_free(&s);
+    return rc;
+}
+
+int cc_plot_figure(cc_h5r *r, const char *file, const char *what, long sample, const char *path,
+                   cc_error *err)
 {
     int q = quantity_of(what);
     if (q < 0)
@@ -323,8 +569,7 @@ int cc_plot_figure(cc_h5r *r, const char *what, long sample, const char *path, c
     if (sample < 0 || sample >= cc_h5r_get_info(r)->samples)
         return cc_error_set(err, "--sample %ld: the file holds samples 0 ... %ld", sample,
                             cc_h5r_get_info(r)->samples - 1);
-    cc_plot p;
-    if (cc_plot_open(&p, path, PAGE_W, PAGE_H, err) != 0) return -1;
-    int rc = q == Q_COM ? com_plot(&p, r, err) : kymograph(&p, r, (quantity)q, sample, err);
-    return cc_plot_end(&p, rc, err);
+    if (!file) file = "(file)";
+    return q == Q_COM ? com_figure(r, file, path, err)
+                      : kymograph_figure(r, file, what, sample, path, err);
 }

@@ -95,8 +95,8 @@ START_TEST(test_every_kind_every_format)
         for (int e = 0; e < 3; e++) {
             char out[128];
             snprintf(out, sizeof out, "plot-%ld-%s.%s", (long)getpid(), kinds[k], ext[e]);
-            ck_assert_msg(cc_plot_figure(r, kinds[k], 1, out, &err) == 0, "%s %s: %s", kinds[k],
-                          ext[e], err.message);
+            ck_assert_msg(cc_plot_figure(r, h5_path, kinds[k], 1, out, &err) == 0, "%s %s: %s",
+                          kinds[k], ext[e], err.message);
             unsigned char head[512];
             size_t n = read_head(out, head, sizeof head);
             if (e == 0) {
@@ -128,13 +128,14 @@ START_TEST(test_profiles)
         ck_assert(cc_plot_is_profile(what[k]));
         char out[128];
         snprintf(out, sizeof out, "profile-%ld-%s.png", (long)getpid(), what[k]);
-        ck_assert_msg(cc_plot_profile(r, what[k], out, &err) == 0, "%s: %s", what[k], err.message);
+        ck_assert_msg(cc_plot_profile(r, h5_path, what[k], out, &err) == 0, "%s: %s", what[k],
+                      err.message);
         check_png(out);
         unlink(out);
     }
     char out[64];
     snprintf(out, sizeof out, "profile-%ld-x.png", (long)getpid());
-    ck_assert_int_ne(cc_plot_profile(r, "tension", out, &err), 0);
+    ck_assert_int_ne(cc_plot_profile(r, h5_path, "tension", out, &err), 0);
     ck_assert_msg(strstr(err.message, "tension-profile") != NULL, "%s", err.message);
     ck_assert_int_ne(access(out, F_OK), 0);
     cc_h5r_close(r);
@@ -208,11 +209,11 @@ START_TEST(test_refusals)
     ck_assert_msg(r != NULL, "%s", err.message);
     char out[64];
     snprintf(out, sizeof out, "refused-%ld.png", (long)getpid());
-    ck_assert_int_ne(cc_plot_figure(r, "velocity", 0, out, &err), 0);
+    ck_assert_int_ne(cc_plot_figure(r, h5_path, "velocity", 0, out, &err), 0);
     ck_assert_msg(strstr(err.message, "polarity") != NULL, "%s", err.message);
-    ck_assert_int_ne(cc_plot_figure(r, "tension", 2, out, &err), 0);
+    ck_assert_int_ne(cc_plot_figure(r, h5_path, "tension", 2, out, &err), 0);
     ck_assert_int_ne(access(out, F_OK), 0);
-    ck_assert_int_ne(cc_plot_figure(r, "tension", 0, "picture.gif", &err), 0);
+    ck_assert_int_ne(cc_plot_figure(r, h5_path, "tension", 0, "picture.gif", &err), 0);
     ck_assert_int_eq(cc_plot_format_of("a/b.PNG"), CC_PLOT_PNG);
     ck_assert_int_eq(cc_plot_format_of("a.svg"), CC_PLOT_SVG);
     ck_assert_int_eq(cc_plot_format_of("a.pdf"), CC_PLOT_PDF);
