@@ -1,7 +1,14 @@
 /* Tests of `plot` (plot.h): every kind writes a valid PNG, SVG and PDF
  * (signature bytes; PNG size from its IHDR chunk), on a synthetic file with
  * a wall release, and so do the profiles and the CSV charts; bad names,
- * samples and chart files are refused without leaving a file. */
+ * samples and chart files are refused without leaving a file. Ticks, ranges
+ * and colour scales of extreme finite data (constants, 1e-300, ±1.7e308,
+ * 1e17 and its next double, subnormals) are bounded and drawn; data that is
+ * not finite is refused naming the dataset; hostile chart files are
+ * refused naming the line; a failed plot keeps an existing picture. */
+#include <float.h>
+#include <stddef.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -236,6 +243,355 @@ START_TEST(test_tick_steps)
 }
 END_TEST
 
+/* ---- extreme and hostile data ------------------------------------------------- */
+
+static const double extreme_ranges[][2] = {
+    {3, 3},
+    {0, 0},
+    {-0.0, 0},
+    {0, 1e-300},
+    {1, 1 + 1e-300},
+    {-DBL_MAX, DBL_MAX},
+    {DBL_MAX, DBL_MAX},
+    {-DBL_MAX, -DBL_MAX / 2},
+    {1e17, 1.0000000000000002e17},
+    {1e17 - 16, 1e17 + 16},
+    {4.9e-324, 1e-323},
+    {-4.9e-324, 4.9e-324},
+    {0, DBL_MIN},
+    {1e300, 1e300 + 1e285},
+    {-1e-12, 1e-12},
+};
+
+START_TEST(test_ticks_bounded)
+{
+    for (size_t k = 0; k < sizeof extreme_ranges / sizeof extreme_ranges[0]; k++) {
+        double lo = extreme_ranges[k][0], hi = extreme_ranges[k][1];
+        cc_plot_range(&lo, &hi, 0.06, 0);
+        ck_assert_msg(isfinite(lo) && isfinite(hi) && hi > lo, "range %zu: [%g, %g]", k, lo, hi);
+        ck_assert_msg(cc_plot_fraction(lo, lo, hi) == 0, "range %zu: fraction at lo", k);
+        double f_hi = cc_plot_fraction(hi, lo, hi);
+        ck_assert_msg(fabs(f_hi - 1) < 1e-12, "range %zu: fraction at hi %g", k, f_hi);
+        double ticks[CC_PLOT_MAX_TICKS + 1], step;
+        for (int target = 1; target <= 12; target++) {
+            int n = cc_plot_ticks(lo, hi, target, ticks, CC_PLOT_MAX_TICKS, &step);
+            ck_assert_msg(n >= 1 && n <= CC_PLOT_MAX_TICKS, "range %zu: %d ticks", k, n);
+            for (int i = 0; i < n; i++) {
+                ck_assert(isfinite(ticks[i]));
+                if (i) ck_assert_msg(ticks[i] > ticks[i - 1], "range %zu: ticks not increasing", k);
+                char label[64];
+                cc_plot_tick_label(label, sizeof label, ticks[i], step, fmax(fabs(lo), fabs(hi)));
+                ck_assert(label[0] != 0);
+            }
+        }
+    }
+    /* no step where the range is too small for one: ends only */
+    ck_assert_double_eq(cc_plot_tick_step(0, 4.9e-324, 5), 0);
+    ck_assert_double_eq(cc_plot_tick_step(1, 1, 5), 0);
+    ck_assert_double_eq(cc_plot_tick_step(0, INFINITY, 5), 0);
+    double ticks[CC_PLOT_MAX_TICKS], step;
+    ck_assert_int_eq(cc_plot_ticks(1e17, 1.0000000000000002e17, 8, ticks, 50, &step), 2);
+    ck_assert_double_eq(step, 0);
+    ck_assert_int_eq(cc_plot_ticks(0, NAN, 8, ticks, 50, &step), 0);
+    /* 1e-300 ticks are labelled with their significant digits, not 0.000000 */
+    char label[64];
+    cc_plot_tick_label(label, sizeof label, 2e-301, 2e-301, 1e-300);
+    ck_assert_str_eq(label, "2e-301");
+    cc_plot_tick_label(label, sizeof label, -2.5, 0.5, 5);
+    ck_assert_str_eq(label, "\xe2\x88\x92"
+                            "2.5");
+}
+END_TEST
+
+/* A sample of 8 frames of 8 cells from x_lo to x_hi (each a quarter of the
+ * spacing long), forces of +-value and 0. */
+typedef struct test_sample {
+    cc_h5r_sample s;
+    int64_t cell_off[9], spring_off[9];
+    double time[8], x[64], half_length[64], tension[64], traction[64], springs[64], ev_time[1];
+    int polarity[64], ev_kind[1];
+} test_sample;
+
+static void make_sample(test_sample *t, double x_lo, double x_hi, double value)
+{
+    memset(t, 0, sizeof *t);
+    cc_h5r_sample *s = &t->s;
+    s->n_frames = 8;
+    for (int f = 0; f <= 8; f++) {
+        t->cell_off[f] = 8 * f;
+        t->spring_off[f] = 7 * f;
+    }
+    for (int f = 0; f < 8; f++)
+        t->time[f] = 0.5 * f;
+    for (int i = 0; i < 64; i++) {
+        double f = (i % 8) / 7.0;
+        t->x[i] = x_lo * (1 - f) + x_hi * f;
+        t->half_length[i] = 0.25 * (x_hi / 7 - x_lo / 7);
+        t->tension[i] = t->traction[i] = t->springs[i] = value * (i % 3 - 1);
+        t->polarity[i] = i % 2 ? 1 : -1;
+    }
+    t->ev_kind[0] = 3;
+    t->ev_time[0] = 1;
+    s->n_rows = 64;
+    s->n_spring_rows = 56;
+    s->time = t->time;
+    s->cell_offset = t->cell_off;
+    s->spring_offset = t->spring_off;
+    s->x = t->x;
+    s->half_length = t->half_length;
+    s->tension = t->tension;
+    s->traction = t->traction;
+    s->polarity = t->polarity;
+    s->spring_tension = t->springs;
+    s->n_events = 1;
+    s->ev_kind = t->ev_kind;
+    s->ev_time = t->ev_time;
+}
+
+static const cc_plot_kymo_info kymo_info = {"mem.h5", "extreme", 0.5, 5, 0.2};
+static const char *const kymo_kinds[] = {"polarity", "half-length", "tension", "traction",
+                                         "spring-tension"};
+
+/* draw every kymograph of t: all 0 (with cairo without error), or all `want` */
+static void draw_all(const test_sample *t, int want, const char *says)
+{
+    for (size_t k = 0; k < 5; k++) {
+        cc_plot p;
+        cc_error err = {{0}};
+        ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 0.25, &err), 0);
+        int rc = cc_plot_kymograph(&p, &t->s, kymo_kinds[k], &kymo_info, &err);
+        if (want == 0) {
+            ck_assert_msg(rc == 0, "%s: %s", kymo_kinds[k], err.message);
+            ck_assert_int_eq(cairo_status(p.cr), CAIRO_STATUS_SUCCESS);
+        } else if (says) {
+            ck_assert_msg(rc == want, "%s: rc %d, want %d", kymo_kinds[k], rc, want);
+            ck_assert_msg(strstr(err.message, says) && strstr(err.message, "mem.h5"), "%s: %s",
+                          kymo_kinds[k], err.message);
+        }
+        ck_assert_int_eq(cc_plot_end(&p, rc, &err), rc);
+    }
+}
+
+START_TEST(test_extreme_kymographs)
+{
+    test_sample t;
+    make_sample(&t, 5, 5, 0); /* constant positions, zero cells, zero forces */
+    draw_all(&t, 0, NULL);
+    make_sample(&t, 1e17, 1e17 + 128, 1e17); /* huge values with a tiny range */
+    draw_all(&t, 0, NULL);
+    make_sample(&t, -DBL_MAX, DBL_MAX, DBL_MAX); /* the range overflows */
+    draw_all(&t, 0, NULL);
+    make_sample(&t, 0, 7 * 4.9e-324, 4.9e-324); /* subnormals */
+    draw_all(&t, 0, NULL);
+    make_sample(&t, 0, 7e-300, 1e-300);
+    draw_all(&t, 0, NULL);
+    make_sample(&t, 0, 70, 2);
+    for (int f = 0; f < 8; f++) /* times spanning every double */
+        t.time[f] = -DBL_MAX * (1 - f / 7.0) + DBL_MAX * (f / 7.0);
+    draw_all(&t, 0, NULL);
+    make_sample(&t, 0, 70, 2);
+    for (int f = 0; f < 8; f++)
+        t.time[f] = 7; /* all frames at one time */
+    draw_all(&t, 0, NULL);
+}
+END_TEST
+
+START_TEST(test_non_finite_refused)
+{
+    test_sample t;
+    make_sample(&t, 0, 70, 2);
+    t.x[17] = INFINITY;
+    draw_all(&t, CC_PLOT_BAD_DATA, "cells/x[17] = inf");
+    make_sample(&t, 0, 70, 2);
+    t.time[0] = -INFINITY;
+    draw_all(&t, CC_PLOT_BAD_DATA, "frames/time[0] = -inf");
+    make_sample(&t, 0, 70, 2);
+    t.half_length[3] = NAN;
+    draw_all(&t, CC_PLOT_BAD_DATA, "cells/half_length[3]");
+    make_sample(&t, 0, 70, 2);
+    t.time[5] = 0;
+    draw_all(&t, CC_PLOT_BAD_DATA, "must not decrease");
+    make_sample(&t, 0, 70, 2);
+    t.cell_off[4] = 100;
+    draw_all(&t, CC_PLOT_BAD_DATA, "frames/cell_offset[4]");
+    make_sample(&t, 0, 70, 2);
+    t.ev_time[0] = NAN;
+    draw_all(&t, CC_PLOT_BAD_DATA, "events/time[0]");
+    /* a quantity that is not finite: refused for its own kymograph only */
+    static const struct {
+        const char *kind, *dataset;
+        size_t offset;
+    } q[] = {{"tension", "cells/tension[9]", offsetof(test_sample, tension)},
+             {"traction", "cells/traction[9]", offsetof(test_sample, traction)},
+             {"spring-tension", "springs/tension[9]", offsetof(test_sample, springs)}};
+    for (size_t k = 0; k < 3; k++) {
+        make_sample(&t, 0, 70, 2);
+        ((double *)((char *)&t + q[k].offset))[9] = -INFINITY;
+        cc_plot p;
+        cc_error err = {{0}};
+        ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 0.25, &err), 0);
+        int rc = cc_plot_kymograph(&p, &t.s, q[k].kind, &kymo_info, &err);
+        ck_assert_int_eq(rc, CC_PLOT_BAD_DATA);
+        ck_assert_msg(strstr(err.message, q[k].dataset), "%s", err.message);
+        cc_plot_end(&p, rc, &err);
+        ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 0.25, &err), 0);
+        rc = cc_plot_kymograph(&p, &t.s, "polarity", &kymo_info, &err);
+        ck_assert_msg(rc == 0, "%s", err.message);
+        cc_plot_end(&p, rc, &err);
+    }
+    /* the centre of mass: points that are not finite left out, none refused */
+    double time[4] = {0, 1, 2, 3}, mean[4] = {0, INFINITY, 1, NAN}, sd[4] = {1, 1, NAN, 1};
+    cc_com_result c = {.n_samples = 2, .n_frames = 4, .time = time, .mean = mean, .sd = sd};
+    cc_plot p;
+    cc_error err = {{0}};
+    ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 0.25, &err), 0);
+    ck_assert_int_eq(cc_plot_com(&p, &c, NULL, "mem.h5", "m", &err), 0);
+    ck_assert_int_eq(cairo_status(p.cr), CAIRO_STATUS_SUCCESS);
+    cc_plot_end(&p, 0, &err);
+    mean[0] = mean[2] = NAN;
+    ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 0.25, &err), 0);
+    ck_assert_int_eq(cc_plot_com(&p, &c, NULL, "mem.h5", "m", &err), CC_PLOT_BAD_DATA);
+    ck_assert_msg(strstr(err.message, "mem.h5") != NULL, "%s", err.message);
+    cc_plot_end(&p, CC_PLOT_BAD_DATA, &err);
+    cc_plot_release_caches();
+}
+END_TEST
+
+static void write_bytes(const char *path, const char *data, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    ck_assert_msg(f != NULL, "cannot write %s", path);
+    ck_assert_uint_eq(fwrite(data, 1, n, f), n);
+    fclose(f);
+}
+
+static size_t read_all(const char *path, char *buf, size_t size)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return 0;
+    size_t n = fread(buf, 1, size, f);
+    fclose(f);
+    return n;
+}
+
+START_TEST(test_hostile_csv)
+{
+    char csv[64], out[64];
+    snprintf(csv, sizeof csv, "hostile-%ld.csv", (long)getpid());
+    snprintf(out, sizeof out, "hostile-%ld.png", (long)getpid());
+    /* an existing picture that every failed plot must leave as it is */
+    static const char old[] = "an old picture, not to be touched";
+    write_bytes(out, old, sizeof old);
+    static const struct {
+        const char *text;
+        size_t len; /* 0: strlen */
+        const char *message;
+    } bad[] = {
+        {"series,x,y,yerr\na,1,2\0,3\n", 24, ":2: a NUL byte"},
+        {"series,x,y,yerr\n\xff\xfe,1,2,3\n", 0, ":2: byte 1 (0xff) is not UTF-8"},
+        {"series,x,y,yerr\n\xc0\xaf,1,2,3\n", 0, ":2: byte 1 (0xc0) is not UTF-8"},
+        {"series,x,y,yerr\na,1,2\n", 0, ":2: expected 'series,x,y,yerr'"},
+        {"series,x,y,yerr\na,1,2,3\nb,x1,2,3\n", 0, ":3: 'x1' is not a number (column x"},
+        {"series,x,y,yerr\na,1,INF,nan\n", 0, ":2: 'INF' is not finite (column y"},
+        {"series,x,y,yerr\na,-Infinity,1,nan\n", 0, ":2: '-Infinity' is not finite (column x"},
+        {"series,x,y,yerr\na,1,2,iNf\n", 0, ":2: 'iNf' is not finite (column yerr"},
+        {"series,x,y,yerr\na,1e400,2,0\n", 0, ":2: '1e400' is beyond the range"},
+        {"series,x,y,yerr\na,1,,0\n", 0, ":2: '' is not a number (column y"},
+        {"", 0, "no header"},
+        {"series,x,y,yerr\n", 0, "no data rows"},
+        {"\n\n# title: t\n", 0, "no header"},
+    };
+    cc_error err = {{0}};
+    char buf[256];
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        write_bytes(csv, bad[k].text, bad[k].len ? bad[k].len : strlen(bad[k].text));
+        int rc = cc_plot_chart(csv, "scatter", out, &err);
+        ck_assert_msg(rc == CC_PLOT_BAD_DATA, "case %zu: rc %d (%s)", k, rc, err.message);
+        ck_assert_msg(strstr(err.message, bad[k].message) && strstr(err.message, csv),
+                      "case %zu: %s", k, err.message);
+        ck_assert_uint_eq(read_all(out, buf, sizeof buf), sizeof old);
+        ck_assert_msg(!memcmp(buf, old, sizeof old), "case %zu: the old picture changed", k);
+    }
+    /* a line too long, more points or series than a chart holds */
+    static char big[64 * 1024];
+    size_t n = (size_t)snprintf(big, sizeof big, "series,x,y,yerr\n");
+    memset(big + n, 'a', 5000);
+    snprintf(big + n + 5000, sizeof big - n - 5000, ",1,2,3\n");
+    write_bytes(csv, big, strlen(big));
+    ck_assert_int_eq(cc_plot_chart(csv, "histogram", out, &err), CC_PLOT_BAD_DATA);
+    ck_assert_msg(strstr(err.message, ":2: line longer than 4096 bytes"), "%s", err.message);
+    FILE *f = fopen(csv, "w");
+    ck_assert(f != NULL);
+    fputs("series,x,y,yerr\n", f);
+    for (int i = 0; i < 5000; i++)
+        fprintf(f, "a,%d,1,nan\n", i);
+    fclose(f);
+    ck_assert_int_eq(cc_plot_chart(csv, "histogram", out, &err), CC_PLOT_BAD_DATA);
+    ck_assert_msg(strstr(err.message, ":4098: more than 4096 points"), "%s", err.message);
+    f = fopen(csv, "w");
+    ck_assert(f != NULL);
+    fputs("series,x,y,yerr\n", f);
+    for (int i = 0; i < 17; i++)
+        fprintf(f, "s%d,%d,1,nan\n", i, i);
+    fclose(f);
+    ck_assert_int_eq(cc_plot_chart(csv, "errorbar", out, &err), CC_PLOT_BAD_DATA);
+    ck_assert_msg(strstr(err.message, ":18: more than 16 series"), "%s", err.message);
+    ck_assert_uint_eq(read_all(out, buf, sizeof buf), sizeof old);
+    /* nan in any case, quotes, CRLF, subnormals and extremes: drawn */
+    static const char *const good[] = {
+        "series,x,y,yerr\r\n\"a, \"\"q\"\"\",1,NaN,NAN\r\na,\"2\",3,nan\r\n",
+        "series,x,y,yerr\na,1,1e17,nan\na,2,100000000000000016,nan\n",
+        "series,x,y,yerr\na,-1.7e308,1.7e308,1e308\nb,1.7e308,-1.7e308,nan\n",
+        "series,x,y,yerr\na,4.9e-324,1e-400,nan\na,1e-323,0,nan\n",
+        "series,x,y,yerr\na,5,5,0\na,5,5,0\n",
+        "series,x,y,yerr\na,nan,nan,nan\n",
+        "# diagonal: yes\nseries,x,y,yerr\na,1e308,-1e308,1e308\nb,0,0,0\n",
+        "# title: \xe2\x80\x94 ok\nseries,x,y,yerr\n\xc2\xb5,1e-300,2e-300,1e-301\n",
+    };
+    const char *what[3] = {"scatter", "errorbar", "histogram"};
+    for (size_t k = 0; k < sizeof good / sizeof good[0]; k++) {
+        write_bytes(csv, good[k], strlen(good[k]));
+        for (int w = 0; w < 3; w++) {
+            ck_assert_msg(cc_plot_chart(csv, what[w], out, &err) == 0, "good %zu %s: %s", k,
+                          what[w], err.message);
+            check_png(out);
+        }
+    }
+    unlink(out);
+    unlink(csv);
+    cc_plot_release_caches();
+}
+END_TEST
+
+START_TEST(test_failed_plot_keeps_picture)
+{
+    make_file();
+    cc_error err = {{0}};
+    cc_h5r *r = cc_h5r_open(h5_path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    char out[64];
+    snprintf(out, sizeof out, "kept-%ld.png", (long)getpid());
+    static const char old[] = "the picture from before";
+    write_bytes(out, old, sizeof old);
+    /* a sample the file does not hold, a picture in a folder that does not
+     * exist, a device as the picture */
+    ck_assert_int_ne(cc_plot_figure(r, h5_path, "tension", 7, out, &err), 0);
+    ck_assert_int_ne(cc_plot_figure(r, h5_path, "tension", 0, "no-such-folder/x.png", &err), 0);
+    ck_assert_int_ne(cc_plot_figure(r, h5_path, "tension", 0, "/dev/null.png", &err), 0);
+    ck_assert_msg(strstr(err.message, "/dev") != NULL, "%s", err.message);
+    char buf[64];
+    ck_assert_uint_eq(read_all(out, buf, sizeof buf), sizeof old);
+    ck_assert(!memcmp(buf, old, sizeof old));
+    /* a successful plot replaces it */
+    ck_assert_msg(cc_plot_figure(r, h5_path, "tension", 0, out, &err) == 0, "%s", err.message);
+    check_png(out);
+    unlink(out);
+    cc_h5r_close(r);
+    unlink(h5_path);
+    cc_plot_release_caches();
+}
+END_TEST
+
 static Suite *plot_suite(void)
 {
     Suite *s = suite_create("plot");
@@ -246,6 +602,11 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_profiles);
     tcase_add_test(tc, test_charts);
     tcase_add_test(tc, test_chart_refusals);
+    tcase_add_test(tc, test_ticks_bounded);
+    tcase_add_test(tc, test_extreme_kymographs);
+    tcase_add_test(tc, test_non_finite_refused);
+    tcase_add_test(tc, test_hostile_csv);
+    tcase_add_test(tc, test_failed_plot_keeps_picture);
     suite_add_tcase(s, tc);
     return s;
 }

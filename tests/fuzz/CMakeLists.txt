@@ -8,3 +8,15 @@ add_test(NAME fuzz_model_short
   COMMAND fuzz_model -max_total_time=20 -max_len=4096 -timeout=10
           ${CMAKE_CURRENT_BINARY_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+
+# The plot fuzzer: chart CSV text and decoded kymograph, centre-of-mass and
+# profile data drawn to a small image in memory.
+add_executable(fuzz_plot fuzz_plot.c)
+target_link_libraries(fuzz_plot PRIVATE cellclutch_core cellclutch_static_plugins)
+target_compile_options(fuzz_plot PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_plot PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz_plot_short
+  COMMAND fuzz_plot -max_total_time=20 -max_len=4096 -timeout=10
+          ${CMAKE_CURRENT_BINARY_DIR}/corpus_plot ${CMAKE_CURRENT_SOURCE_DIR}/corpus_plot)
+set_tests_properties(fuzz_plot_short PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_plot.supp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_plot)
