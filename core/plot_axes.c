@@ -307,12 +307,13 @@ int cc_plot_ticks(double lo, double hi, int target, double *ticks, int max, doub
     }
     double s = cc_plot_tick_step(lo, hi, target);
     if (s > 0) {
-        double first = ceil(lo / s) * s, tol = s * 1e-9;
+        double first = ceil(lo / s) * s, end = fmin(hi + s * 1e-9, DBL_MAX);
         int n = 0, ok = isfinite(first);
         /* at most max + 1 rounds: the last one only to see the end */
         for (int k = 0; ok && k <= max; k++) {
             double v = first + k * s;
-            if (v > hi + tol) break;
+            if (!isfinite(k * s)) v = 2 * (0.5 * first + k * (0.5 * s)); /* near DBL_MAX */
+            if (v > end) break;
             if (n == max || !isfinite(v) || (n > 0 && !(v > ticks[n - 1])))
                 ok = 0;
             else
@@ -357,13 +358,17 @@ void cc_plot_tick_label(char *buf, size_t size, double v, double step, double sc
 typedef struct tick_set {
     double v[CC_PLOT_MAX_TICKS];
     int n;
-    double step, scale;
+    double step, scale; /* for the labels */
+    int ends;           /* only the ends of the range */
 } tick_set;
 
 static void tick_set_of(tick_set *t, double lo, double hi, int target)
 {
     t->n = cc_plot_ticks(lo, hi, target, t->v, CC_PLOT_MAX_TICKS, &t->step);
     t->scale = fmax(fabs(lo), fabs(hi));
+    /* the ends alone: labelled to a tenth of the range */
+    t->ends = !(t->step > 0);
+    if (t->ends) t->step = fmax((0.5 * hi - 0.5 * lo) / 5, 0);
 }
 
 void cc_plot_axes(cc_plot *p, const cc_plot_area *a, const char *xlabel, const char *ylabel,
@@ -384,7 +389,7 @@ void cc_plot_axes(cc_plot *p, const cc_plot_area *a, const char *xlabel, const c
         cairo_line_to(cr, x, a->y1 + 5);
         cairo_stroke(cr);
         cc_plot_tick_label(buf, sizeof buf, t.v[k], t.step, t.scale);
-        cc_plot_text(p, x, a->y1 + 8, 12, t.step > 0 ? 0.5 : k == 0 ? 0 : 1, 0, 0, 0, buf);
+        cc_plot_text(p, x, a->y1 + 8, 12, !t.ends ? 0.5 : k == 0 ? 0 : 1, 0, 0, 0, buf);
     }
     tick_set_of(&t, a->ymin, a->ymax, (int)((a->y1 - a->y0) / 60));
     for (int k = 0; k < t.n; k++) {

@@ -293,6 +293,10 @@ START_TEST(test_ticks_bounded)
     ck_assert_int_eq(cc_plot_ticks(1e17, 1.0000000000000002e17, 8, ticks, 50, &step), 2);
     ck_assert_double_eq(step, 0);
     ck_assert_int_eq(cc_plot_ticks(0, NAN, 8, ticks, 50, &step), 0);
+    /* the whole range of doubles: nice steps, none lost to an overflowing k * step */
+    ck_assert_int_eq(cc_plot_ticks(-DBL_MAX, DBL_MAX, 9, ticks, 50, &step), 7);
+    ck_assert_double_eq(step, 5e307);
+    ck_assert_double_eq(ticks[6], 1.5e308);
     /* 1e-300 ticks are labelled with their significant digits, not 0.000000 */
     char label[64];
     cc_plot_tick_label(label, sizeof label, 2e-301, 2e-301, 1e-300);
