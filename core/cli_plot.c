@@ -3,6 +3,7 @@
  * HDF5 file (OUT-KIND-sN.png for a sample N other than 0). The chart kinds
  * read a CSV file instead (`cellclutch plot CHART.csv --what scatter`,
  * written by models/reproduce_report.py) and default to CHART.png. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,6 +35,24 @@ static int ends_with(const char *s, const char *suffix)
 {
     size_t n = strlen(s), m = strlen(suffix);
     return n >= m && !strcmp(s + n - m, suffix);
+}
+
+/* The input is a file that can be read to its end: a FIFO, a device or a
+ * folder is refused (2) before anything opens it (opening a FIFO would
+ * wait for a writer); a missing or unreadable file is a failure (1). */
+static int input_status(const char *path)
+{
+    struct stat st;
+    if (stat(path, &st) != 0) {
+        fprintf(stderr, "cellclutch plot: %s: cannot open: %s\n", path, strerror(errno));
+        return CC_EXIT_FAILURE;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        fprintf(stderr, "cellclutch plot: %s: not a regular file (a folder, FIFO or device)\n",
+                path);
+        return CC_EXIT_USAGE;
+    }
+    return CC_EXIT_OK;
 }
 
 /* The picture may be written: a regular file or a new name (not a device,
@@ -151,6 +170,8 @@ int cc_cli_plot(int argc, char **argv)
                 what, path);
         return CC_EXIT_USAGE;
     }
+    int input = input_status(path);
+    if (input != CC_EXIT_OK) return input;
     if (!output_ok(path, out)) return CC_EXIT_USAGE;
     cc_error err = {{0}};
     if (chart) {
@@ -158,12 +179,6 @@ int cc_cli_plot(int argc, char **argv)
             fprintf(stderr, "cellclutch plot: --sample does not apply to a chart\n");
             return CC_EXIT_USAGE;
         }
-        FILE *f = fopen(path, "r");
-        if (!f) {
-            fprintf(stderr, "cellclutch plot: %s: cannot open\n", path);
-            return CC_EXIT_FAILURE;
-        }
-        fclose(f);
         int rc = cc_plot_chart(path, what, out, &err);
         cc_plot_release_caches();
         return finish(rc, out, &err);

@@ -4,11 +4,14 @@
  * models/reproduce_report.py writes from the analyses of many runs. */
 #include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "analyze.h"
 #include "plot.h"
@@ -634,15 +637,39 @@ int cc_plot_chart_stream(cc_plot *p, FILE *f, const char *name, const char *what
     return rc;
 }
 
+/* Open the chart file for reading into *f: 0; CC_PLOT_BAD_DATA unless it
+ * is a regular file (a FIFO or a device would block or never end); -1 when
+ * it cannot be opened. Opened without blocking and checked on the
+ * descriptor, so it cannot change between the check and the reading. */
+static int open_regular(const char *path, FILE **f, cc_error *err)
+{
+    *f = NULL;
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return cc_error_set(err, "%s: cannot open: %s", path, strerror(errno));
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        return cc_plot_bad(err, "%s: not a regular file (a folder, FIFO or device)", path);
+    }
+    *f = fdopen(fd, "r");
+    if (!*f) {
+        int rc = cc_error_set(err, "%s: cannot open: %s", path, strerror(errno));
+        close(fd);
+        return rc;
+    }
+    return 0;
+}
+
 int cc_plot_chart(const char *csv, const char *what, const char *path, cc_error *err)
 {
     if (!cc_plot_is_chart(what))
         return cc_error_set(err, "unknown chart '%s'; expected scatter, errorbar or histogram",
                             what);
-    FILE *f = fopen(csv, "r");
-    if (!f) return cc_error_set(err, "%s: cannot open: %s", csv, strerror(errno));
+    FILE *f;
+    int rc = open_regular(csv, &f, err);
+    if (rc != 0) return rc;
     cc_plot p;
-    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
     if (rc == 0) rc = cc_plot_end(&p, cc_plot_chart_stream(&p, f, csv, what, err), err);
     fclose(f);
     return rc;

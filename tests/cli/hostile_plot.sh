@@ -203,5 +203,18 @@ printf 'series,x,y,yerr\na,1,2,3\n' >"$dir/c.csv"
 cp "$dir/c.csv" "$dir/c.ref"
 run 2 "c-link.png" "$exe" plot "$dir/c.csv" --what scatter -o "$dir/c-link.png"
 cmp -s "$dir/c.csv" "$dir/c.ref" || fail "the chart file was changed"
+# inputs that are not files: refused before anything opens them (a FIFO
+# would wait for a writer)
+mkfifo "$dir/in-fifo.csv" "$dir/in-fifo.h5"
+run 2 "in-fifo.csv: not a regular file" "$exe" plot "$dir/in-fifo.csv" --what scatter -o "$dir/f.png"
+run 2 "in-fifo.h5: not a regular file" "$exe" plot "$dir/in-fifo.h5" --what tension -o "$dir/f.png"
+mkdir "$dir/in-folder.csv"
+run 2 "not a regular file" "$exe" plot "$dir/in-folder.csv" --what scatter -o "$dir/f.png"
+ln -s /dev/zero "$dir/zero.csv"
+run 2 "zero.csv: not a regular file" "$exe" plot "$dir/zero.csv" --what histogram -o "$dir/f.png"
+run 1 "cannot open" "$exe" plot "$dir/missing.csv" --what scatter -o "$dir/f.png"
+printf 'not HDF5' >"$dir/text.h5"
+run 2 "text.h5" "$exe" plot "$dir/text.h5" --what tension -o "$dir/f.png"
+[ ! -e "$dir/f.png" ] || fail "a refused input left a picture"
 no_temporaries
 echo ok
