@@ -147,9 +147,6 @@ int cc_cli_plot(int argc, char **argv)
             return CC_EXIT_USAGE;
         }
         out = default_out;
-    } else if (cc_plot_format_of(out) < 0) {
-        fprintf(stderr, "cellclutch plot: -o %s: the name must end in .png, .svg or .pdf\n", out);
-        return CC_EXIT_USAGE;
     }
     static const char *const kinds[] = {"polarity", "half-length",    "tension",
                                         "traction", "spring-tension", "com"};
@@ -173,6 +170,10 @@ int cc_cli_plot(int argc, char **argv)
     int input = input_status(path);
     if (input != CC_EXIT_OK) return input;
     if (!output_ok(path, out)) return CC_EXIT_USAGE;
+    if (cc_plot_format_of(out) < 0) {
+        fprintf(stderr, "cellclutch plot: -o %s: the name must end in .png, .svg or .pdf\n", out);
+        return CC_EXIT_USAGE;
+    }
     cc_error err = {{0}};
     if (chart) {
         if (sample != 0) {

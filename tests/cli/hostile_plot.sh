@@ -177,7 +177,7 @@ done
 no_temporaries
 
 # --- outputs that cannot be pictures: exit 2, nothing written ---
-run 2 "must end in .png" "$exe" plot "$dir/wave.h5" --what tension -o /dev/null
+run 2 "/dev/null.: it is a character device" "$exe" plot "$dir/wave.h5" --what tension -o /dev/null
 run 2 "/dev" "$exe" plot "$dir/wave.h5" --what tension -o /dev/null.png
 ln -s /dev/null "$dir/null.png"
 run 2 "character device" "$exe" plot "$dir/wave.h5" --what tension -o "$dir/null.png"
@@ -187,7 +187,7 @@ mkdir "$dir/folder.png"
 run 2 "folder" "$exe" plot "$dir/wave.h5" --what tension -o "$dir/folder.png"
 run 2 "folder" "$exe" plot "$dir/wave.h5" --what tension -o "$dir/no-such/x.png"
 # the input itself, by its name, another name or a link
-run 2 "must end in .png" "$exe" plot "$dir/wave.h5" --what tension -o "$dir/wave.h5"
+run 2 "is the same file as the input" "$exe" plot "$dir/wave.h5" --what tension -o "$dir/wave.h5"
 cp "$dir/wave.h5" "$dir/in.png"
 cp "$dir/in.png" "$dir/in.ref"
 run 2 "in.png" "$exe" plot "$dir/in.png" --what tension -o "$dir/in.png"
