@@ -397,6 +397,7 @@ START_TEST(test_extreme_kymographs)
     for (int f = 0; f < 8; f++)
         t.time[f] = 7; /* all frames at one time */
     draw_all(&t, 0, NULL);
+    cc_plot_release_caches();
 }
 END_TEST
 
