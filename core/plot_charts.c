@@ -399,12 +399,14 @@ static void comment_line(chart *c, char *s)
 static int data_row(chart *c, char *s, const char *name, long lineno, cc_error *err)
 {
     static const char *const column[3] = {"x", "y", "yerr"};
+    char line[201]; /* for the message: the fields are cut out of s */
+    snprintf(line, sizeof line, "%s", s);
     char *field[3];
     for (int k = 2; k >= 0; k--) {
         char *comma = strrchr(s, ',');
         if (!comma)
             return cc_plot_bad(err, "%s:%ld: expected 'series,x,y,yerr' (4 fields), got '%s'", name,
-                               lineno, s);
+                               lineno, line);
         *comma = 0;
         field[k] = comma + 1;
     }
