@@ -43,6 +43,7 @@ pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)           # `plot` only
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)         # SHA-256 of checkpoints and plugin files
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig) # comes with libcairo2-dev
 if(CELLCLUTCH_TESTS)
   pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
@@ -137,6 +138,7 @@ target_compile_definitions(cellclutch_core PRIVATE
   CELLCLUTCH_PLUGIN_DIR_FROM_BIN="${CC_PLUGIN_DIR_FROM_BIN}"
   CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN="${CC_PKGCONFIG_DIR_FROM_BIN}")
 target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 PkgConfig::CAIRO PkgConfig::FONTCONFIG ${CMAKE_DL_LIBS} m)
+target_link_libraries(cellclutch_core PUBLIC PkgConfig::NETTLE)
 # Parallel samples (core/ensemble.c); without OpenMP everything runs on one thread.
 if(CELLCLUTCH_OPENMP)
   find_package(OpenMP COMPONENTS C)
