@@ -1,18 +1,23 @@
 /* Checkpointed runs and their resumption (checkpoint.h).
  *
  * The file: the magic "CCCKPT01", a format version, then fields in native
- * byte order (strings as a 64-bit length and bytes), and last an FNV-1a
- * checksum of everything before it. A run records each sample into the HDF5
- * file and into a sample buffer; at every checkpoint it writes the finished
+ * byte order (strings as a 64-bit length and bytes), and last the SHA-256
+ * of everything before it. A run records each sample into the HDF5 file
+ * and into a sample buffer; at every checkpoint it writes the finished
  * samples' buffers and summaries, the current sample's buffer and its full
  * state. Resuming replays the buffers into a new HDF5 file (the same writer
  * calls in the same order as the first run made) and continues the current
  * sample from its restored state, so the output is the one an uninterrupted
- * run writes. */
+ * run writes. Reading checks every length against the bytes left and every
+ * string for what it may hold; checkpoint_check.c checks the state against
+ * the model. */
 #include "checkpoint.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <nettle/sha2.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -22,17 +27,21 @@
 #include <unistd.h>
 
 #include "cellclutch/cellclutch.h"
+#include "checkpoint_internal.h"
 #include "interrupt.h"
 #include "output_h5.h"
+#include "plugin_registry.h"
 #include "rng.h"
 #include "sample_buffer.h"
+#include "sha256_file.h"
 #include "sim.h"
 #include "temp_file.h"
 #include "wall_clock.h"
 
 #define MAGIC          "CCCKPT01"
-#define FORMAT_VERSION 2
-
+#define FORMAT_VERSION 3
+#define DIGEST_SIZE    CC_CHECKPOINT_DIGEST_SIZE
+_Static_assert(DIGEST_SIZE == SHA256_DIGEST_SIZE, "the checkpoint ends with a SHA-256");
 /* Every array of cc_state comes from its lists (state.h); the assertions
  * below fail to compile when cc_state gains a field outside them, so the
  * checkpoint cannot silently miss one. */
@@ -55,18 +64,9 @@ _Static_assert(sizeof(cc_boundary_state) ==
 
 typedef struct writer {
     FILE *f;
-    uint64_t hash;
+    struct sha256_ctx hash;
     int failed, error;
 } writer;
-
-static void hash_bytes(uint64_t *h, const void *p, size_t n)
-{
-    const unsigned char *b = p;
-    for (size_t i = 0; i < n; i++) {
-        *h ^= b[i];
-        *h *= 0x100000001b3ULL;
-    }
-}
 
 static void put(writer *w, const void *p, size_t n)
 {
@@ -76,7 +76,7 @@ static void put(writer *w, const void *p, size_t n)
         w->error = errno;
         return;
     }
-    hash_bytes(&w->hash, p, n);
+    sha256_update(&w->hash, n, p);
 }
 
 static void put_i64(writer *w, int64_t v)
@@ -180,15 +180,26 @@ static void put_sim(writer *w, const cc_sim *sim)
 #undef PUT_ADHESIONS
 }
 
+static void put_plugins(writer *w, const cc_plugin_identity *plugins)
+{
+    put_u64(w, CC_KIND_COUNT);
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        put_str(w, plugins[k].name);
+        put_str(w, plugins[k].path);
+        put(w, plugins[k].sha256, CC_SHA256_SIZE);
+    }
+}
+
 /* What a running checkpointed run knows: its identity and options, and the
  * finished samples. */
 typedef struct run_ctx {
     const cc_model *m;
     cc_run_options o;
     cc_checkpoint_options co;
-    char *folder;       /* working folder of the run */
+    char *folder;       /* working folder of the run (for messages) */
     double wall_before; /* wall seconds of earlier processes of this run */
     double started;
+    cc_plugin_identity plugins[CC_KIND_COUNT];
     cc_sample_summary *sums; /* o.samples entries, n_done filled */
     cc_sample_buffer *bufs;  /* the finished samples' records */
     long n_done;
@@ -197,16 +208,17 @@ typedef struct run_ctx {
 /* Write the checkpoint: the finished samples and, when sim is not NULL, the
  * current one with its record so far. */
 static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample_buffer *cur,
-                            const char *h5_tmp, cc_error *err)
+                            cc_error *err)
 {
     const char *path = x->co.path;
     cc_temp tmp;
     if (cc_temp_open(&tmp, "checkpoint", path, err) != 0) return -1;
-    writer w = {.f = cc_temp_stream(&tmp, err), .hash = 0xcbf29ce484222325ULL};
+    writer w = {.f = cc_temp_stream(&tmp, err)};
     if (!w.f) {
         cc_temp_discard(&tmp);
         return -1;
     }
+    sha256_init(&w.hash);
     put(&w, MAGIC, 8);
     put_u64(&w, FORMAT_VERSION);
     put_str(&w, CELLCLUTCH_VERSION);
@@ -222,10 +234,8 @@ static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample
     put_str(&w, x->o.output_path);
     put_str(&w, x->o.summary_path);
     put_i64(&w, x->co.every);
-    put_str(&w, x->co.path);
-    put_str(&w, h5_tmp);
-    put_i64(&w, (int64_t)getpid());
     put_f64(&w, x->wall_before + (cc_wall_seconds() - x->started));
+    put_plugins(&w, x->plugins);
     put_i64(&w, x->n_done);
     for (long s = 0; s < x->n_done; s++) {
         put_summary(&w, &x->sums[s]);
@@ -237,8 +247,9 @@ static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample
         put_buffer(&w, cur);
         put_sim(&w, sim);
     }
-    uint64_t hash = w.hash;
-    put(&w, &hash, sizeof hash);
+    unsigned char digest[DIGEST_SIZE];
+    sha256_digest(&w.hash, DIGEST_SIZE, digest);
+    put(&w, digest, DIGEST_SIZE);
     int failed = w.failed, e = w.error;
     if (fclose(w.f) != 0 && !failed) {
         failed = 1;
@@ -255,16 +266,43 @@ static int write_checkpoint(const run_ctx *x, const cc_sim *sim, const cc_sample
 
 /* ---- reading -------------------------------------------------------------- */
 
+/* Reading n bytes of a checkpoint: the first problem found, naming the
+ * field (and its sample) being read, ends it. */
 typedef struct reader {
     const unsigned char *p;
     size_t n, at;
+    const char *field; /* the field being read */
+    long sample;       /* its sample; -1 for the run's own fields */
+    char why[512];
     int bad;
 } reader;
 
+static void refuse(reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void refuse(reader *r, const char *fmt, ...)
+{
+    if (r->bad) return;
+    r->bad = 1;
+    char what[384];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    if (r->sample >= 0)
+        snprintf(r->why, sizeof r->why, "sample %ld, field '%s': %s", r->sample, r->field, what);
+    else
+        snprintf(r->why, sizeof r->why, "field '%s': %s", r->field, what);
+}
+
+static size_t bytes_left(const reader *r)
+{
+    return r->n - r->at;
+}
+
 static void get(reader *r, void *out, size_t n)
 {
-    if (r->bad || n > r->n - r->at) {
-        r->bad = 1;
+    if (!r->bad && n > bytes_left(r))
+        refuse(r, "%zu bytes needed, %zu left in the file", n, bytes_left(r));
+    if (r->bad) {
         if (out && n) memset(out, 0, n);
         return;
     }
@@ -293,36 +331,84 @@ static double get_f64(reader *r)
     return v;
 }
 
-/* A string (malloc'd; NULL for none or when bad). */
-static char *get_str(reader *r)
+/* A signed count or flag in [lo, hi]; lo when bad. */
+static int64_t get_count(reader *r, const char *field, int64_t lo, int64_t hi)
 {
+    r->field = field;
+    int64_t v = get_i64(r);
+    if (!r->bad && (v < lo || v > hi))
+        refuse(r, "%lld, expected %lld to %lld", (long long)v, (long long)lo, (long long)hi);
+    return r->bad ? lo : v;
+}
+
+/* An unsigned size in [lo, hi]; lo when bad. */
+static uint64_t get_size(reader *r, const char *field, uint64_t lo, uint64_t hi)
+{
+    r->field = field;
+    uint64_t v = get_u64(r);
+    if (!r->bad && (v < lo || v > hi))
+        refuse(r, "%llu, expected %llu to %llu", (unsigned long long)v, (unsigned long long)lo,
+               (unsigned long long)hi);
+    return r->bad ? lo : v;
+}
+
+/* What a string may hold: a name (a path, a --set option: no control
+ * characters, which a message would print to the terminal) or a text (the
+ * model's YAML: lines and tabs). Neither holds a NUL byte. */
+enum { STR_NAME, STR_TEXT };
+enum { REQUIRED = 0, MAY_BE_NONE = 1 };
+
+static int allowed_char(unsigned char c, int kind)
+{
+    if (c >= 0x20 && c != 0x7f) return 1;
+    return kind == STR_TEXT && (c == '\n' || c == '\t' || c == '\r');
+}
+
+/* A string (malloc'd; NULL for none or when bad). */
+static char *get_str(reader *r, const char *field, int kind, int may_be_none)
+{
+    r->field = field;
     uint64_t n = get_u64(r);
-    if (r->bad || n == UINT64_MAX) return NULL;
-    if (n > r->n - r->at) {
-        r->bad = 1;
+    if (r->bad) return NULL;
+    if (n == UINT64_MAX) {
+        if (!may_be_none) refuse(r, "missing");
+        return NULL;
+    }
+    if (n > bytes_left(r)) {
+        refuse(r, "a length of %llu bytes, %zu left in the file", (unsigned long long)n,
+               bytes_left(r));
         return NULL;
     }
     char *s = malloc(n + 1);
     if (!s) {
-        r->bad = 1;
+        refuse(r, "out of memory for %llu bytes", (unsigned long long)n);
         return NULL;
     }
     get(r, s, n);
     s[n] = '\0';
+    for (size_t i = 0; !r->bad && i < n; i++)
+        if (!allowed_char((unsigned char)s[i], kind))
+            refuse(r, "byte %zu is %s", i, s[i] ? "a control character" : "NUL");
+    if (r->bad) {
+        free(s);
+        return NULL;
+    }
     return s;
 }
 
-/* n elements of `size` bytes into a new array (NULL for none). */
-static void *get_array(reader *r, size_t n, size_t size)
+/* n elements of `size` bytes into a new array (NULL for none): refused
+ * before anything is allocated when the file does not hold them. */
+static void *get_array(reader *r, const char *field, size_t n, size_t size)
 {
+    r->field = field;
     if (r->bad || n == 0) return NULL;
-    if (size && n > (r->n - r->at) / size) {
-        r->bad = 1;
+    if (n > bytes_left(r) / size) {
+        refuse(r, "%zu entries of %zu bytes, %zu bytes left in the file", n, size, bytes_left(r));
         return NULL;
     }
     void *a = malloc(n * size);
     if (!a) {
-        r->bad = 1;
+        refuse(r, "out of memory for %zu entries", n);
         return NULL;
     }
     get(r, a, n * size);
@@ -331,6 +417,7 @@ static void *get_array(reader *r, size_t n, size_t size)
 
 static void get_summary(reader *r, cc_sample_summary *s)
 {
+    r->field = "summary";
     s->sample = get_i64(r);
     s->steps = get_i64(r);
     s->time_final = get_f64(r);
@@ -345,126 +432,125 @@ static void get_summary(reader *r, cc_sample_summary *s)
     s->divisions = get_i64(r);
 }
 
-static void get_buffer(reader *r, cc_sample_buffer *b)
+enum { EVENT_BYTES = 5 * 8 };
+
+static void get_events(reader *r, cc_sample_buffer *b)
 {
-    memset(b, 0, sizeof *b);
-    b->n_frames = b->cap_frames = get_u64(r);
-    b->n_rows = b->cap_rows = get_u64(r);
-    b->n_spring_rows = b->cap_spring_rows = get_u64(r);
-    b->n_events = b->cap_events = get_u64(r);
-#define GET_FRAME(f) b->f = get_array(r, b->n_frames, sizeof *b->f);
-    SBUF_FRAME_ARRAYS(GET_FRAME)
-#undef GET_FRAME
-#define GET_ROW(f) b->f = get_array(r, b->n_rows, sizeof *b->f);
-    SBUF_ROW_ARRAYS(GET_ROW)
-#undef GET_ROW
-    b->spring_tension = get_array(r, b->n_spring_rows, sizeof *b->spring_tension);
-    if (r->bad || b->n_events > (r->n - r->at) / (5 * 8)) {
-        r->bad = 1;
+    r->field = "events";
+    if (r->bad || b->n_events == 0) return;
+    if (b->n_events > bytes_left(r) / EVENT_BYTES) {
+        refuse(r, "%zu events of %d bytes, %zu bytes left in the file", b->n_events, EVENT_BYTES,
+               bytes_left(r));
         return;
     }
-    if (b->n_events && !(b->events = calloc(b->n_events, sizeof *b->events))) {
-        r->bad = 1;
+    if (!(b->events = calloc(b->n_events, sizeof *b->events))) {
+        refuse(r, "out of memory for %zu events", b->n_events);
         return;
     }
     for (size_t e = 0; e < b->n_events; e++) {
         cc_event *ev = &b->events[e];
         ev->step = get_i64(r);
         ev->time = get_f64(r);
-        ev->kind = (int)get_i64(r);
+        int64_t kind = get_i64(r);
+        ev->kind = kind < 0 || kind > CC_EVENT_RING_CLOSURE ? -1 : (int)kind; /* -1: refused */
         ev->cell = get_i64(r);
         ev->other = get_i64(r);
     }
-    /* the frame structure must fit the rows */
-    size_t rows = 0, springs = 0;
-    for (size_t i = 0; !r->bad && i < b->n_frames; i++) {
-        rows += b->n_cells[i];
-        springs += b->n_springs[i];
-        if (b->events_before[i] > b->n_events) r->bad = 1;
-    }
-    if (rows != b->n_rows || springs != b->n_spring_rows) r->bad = 1;
 }
 
-/* The saved state of a sample, as read. */
-typedef struct saved_sim {
-    long step;
-    double time;
-    cc_sample_summary totals;
-    double cycle_sum;
-    long cycle_count;
-    uint64_t rng[4];
-    size_t n, A;
-    long next_id;
-    cc_boundary_state boundary;
-#define FIELD(type, name) type *name;
-    STATE_CELL_ARRAYS(FIELD)
-    CC_STATE_ADHESION_ARRAYS(FIELD)
-#undef FIELD
-} saved_sim;
-
-static void get_sim(reader *r, saved_sim *v)
+static void get_buffer(reader *r, cc_sample_buffer *b)
 {
-    v->step = get_i64(r);
-    v->time = get_f64(r);
-    get_summary(r, &v->totals);
-    v->cycle_sum = get_f64(r);
-    v->cycle_count = get_i64(r);
-    for (int i = 0; i < 4; i++)
-        v->rng[i] = get_u64(r);
-    v->n = get_u64(r);
-    v->A = get_u64(r);
-    v->next_id = get_i64(r);
-    cc_boundary_state *b = &v->boundary;
-    b->wall_left = (int)get_i64(r);
-    b->wall_right = (int)get_i64(r);
+    memset(b, 0, sizeof *b);
+    b->n_frames = b->cap_frames = get_size(r, "frames", 0, SIZE_MAX);
+    b->n_rows = b->cap_rows = get_size(r, "cell rows", 0, SIZE_MAX);
+    b->n_spring_rows = b->cap_spring_rows = get_size(r, "spring rows", 0, SIZE_MAX);
+    b->n_events = b->cap_events = get_size(r, "events", 0, SIZE_MAX);
+#define GET_FRAME(f) b->f = get_array(r, "frame " #f, b->n_frames, sizeof *b->f);
+    SBUF_FRAME_ARRAYS(GET_FRAME)
+#undef GET_FRAME
+#define GET_ROW(f) b->f = get_array(r, "cell rows " #f, b->n_rows, sizeof *b->f);
+    SBUF_ROW_ARRAYS(GET_ROW)
+#undef GET_ROW
+    b->spring_tension =
+        get_array(r, "spring rows tension", b->n_spring_rows, sizeof *b->spring_tension);
+    get_events(r, b);
+    if (r->bad) cc_sbuf_free(b); /* its counts would not match its arrays */
+}
+
+static void get_boundary(reader *r, cc_boundary_state *b)
+{
+    b->wall_left = (int)get_count(r, "boundary wall_left", 0, 1);
+    b->wall_right = (int)get_count(r, "boundary wall_right", 0, 1);
+    r->field = "boundary walls";
     b->wall_left_x = get_f64(r);
     b->wall_right_x = get_f64(r);
     b->wall_stiffness = get_f64(r);
-    b->ring = (int)get_i64(r);
-    b->ring_closed = (int)get_i64(r);
+    b->ring = (int)get_count(r, "boundary ring", 0, 1);
+    b->ring_closed = (int)get_count(r, "boundary ring_closed", 0, 1);
+    r->field = "boundary circumference";
     b->circumference = get_f64(r);
-    if (v->A == 0 || v->A > 1u << 20 || v->n > (r->n - r->at) / v->A) {
-        r->bad = 1;
-        return;
-    }
+}
+
+static void get_sim(reader *r, cc_saved_sim *v)
+{
+    v->step = (long)get_count(r, "step", 0, INT64_MAX);
+    r->field = "time";
+    v->time = get_f64(r);
+    get_summary(r, &v->totals);
+    r->field = "cycle times";
+    v->cycle_sum = get_f64(r);
+    v->cycle_count = (long)get_count(r, "cycle count", 0, INT64_MAX);
+    r->field = "random stream";
+    for (int i = 0; i < 4; i++)
+        v->rng[i] = get_u64(r);
+    v->n = get_size(r, "cells", 1, CC_CKPT_MAX_CELLS);
+    v->A = get_size(r, "adhesions per cell", 1, CC_CKPT_MAX_A);
+    v->next_id = (long)get_count(r, "next cell id", 1, INT64_MAX);
+    get_boundary(r, &v->boundary);
+    if (r->bad) return;
+        /* n <= 10^7 and A <= 2^20: n A cannot overflow */
 #define GET_CELL(type, name)                                                                       \
-    if (strcmp(#name, "spring") != 0) v->name = get_array(r, v->n, sizeof(type));
+    if (strcmp(#name, "spring") != 0) v->name = get_array(r, "cell " #name, v->n, sizeof(type));
     STATE_CELL_ARRAYS(GET_CELL)
 #undef GET_CELL
-    v->spring = get_array(r, v->n, sizeof *v->spring);
-#define GET_ADHESIONS(type, name) v->name = get_array(r, v->n * v->A, sizeof(type));
+    v->spring = get_array(r, "cell spring", v->n, sizeof *v->spring); /* written after the rest */
+#define GET_ADHESIONS(type, name)                                                                  \
+    v->name = get_array(r, "adhesion " #name, v->n * v->A, sizeof(type));
     CC_STATE_ADHESION_ARRAYS(GET_ADHESIONS)
 #undef GET_ADHESIONS
 }
 
-static void saved_sim_free(saved_sim *v)
+static void saved_sim_free(cc_saved_sim *v)
 {
 #define FREE_ARRAY(type, name) free(v->name);
     STATE_CELL_ARRAYS(FREE_ARRAY)
     CC_STATE_ADHESION_ARRAYS(FREE_ARRAY)
 #undef FREE_ARRAY
+    memset(v, 0, sizeof *v);
 }
 
-struct cc_checkpoint {
-    char *path;
-    char *folder, *source, *text;
-    char **sets;
-    size_t n_sets;
-    unsigned long long seed;
-    long samples;
-    int check_invariants;
-    char *output_path, *summary_path, *checkpoint_path, *h5_tmp;
-    long every;
-    long pid;
-    double wall;
-    long n_done;
-    cc_sample_summary *sums; /* samples entries */
-    cc_sample_buffer *bufs;  /* samples entries */
-    int has_current;
-    long current;
-    cc_sample_buffer cur;
-    saved_sim sim;
-};
+static void plugins_free(cc_plugin_identity *plugins)
+{
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        free(plugins[k].name);
+        free(plugins[k].path);
+        plugins[k] = (cc_plugin_identity){0};
+    }
+}
+
+static void get_plugins(reader *r, cc_plugin_identity *plugins)
+{
+    get_size(r, "plugins", CC_KIND_COUNT, CC_KIND_COUNT);
+    static const unsigned char zero[CC_SHA256_SIZE];
+    for (int k = 0; !r->bad && k < CC_KIND_COUNT; k++) {
+        plugins[k].name = get_str(r, "plugin name", STR_NAME, REQUIRED);
+        plugins[k].path = get_str(r, "plugin path", STR_NAME, MAY_BE_NONE);
+        r->field = "plugin SHA-256";
+        get(r, plugins[k].sha256, CC_SHA256_SIZE);
+        if (!r->bad && !plugins[k].path && memcmp(plugins[k].sha256, zero, CC_SHA256_SIZE) != 0)
+            refuse(r, "a built-in %s plugin with a file digest", cc_kind_name((cc_kind)k));
+    }
+}
 
 void cc_checkpoint_free(cc_checkpoint *c)
 {
@@ -478,10 +564,9 @@ void cc_checkpoint_free(cc_checkpoint *c)
     free(c->sets);
     free(c->output_path);
     free(c->summary_path);
-    free(c->checkpoint_path);
-    free(c->h5_tmp);
+    plugins_free(c->plugins);
     if (c->bufs)
-        for (long s = 0; s < c->samples; s++)
+        for (long s = 0; s < c->n_done; s++)
             cc_sbuf_free(&c->bufs[s]);
     free(c->bufs);
     free(c->sums);
@@ -490,35 +575,154 @@ void cc_checkpoint_free(cc_checkpoint *c)
     free(c);
 }
 
-static unsigned char *slurp(const char *path, size_t *n, cc_error *err)
+/* The run's identity and options. */
+static void get_run(reader *r, cc_checkpoint *c)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
+    c->folder = get_str(r, "folder", STR_NAME, REQUIRED);
+    c->source = get_str(r, "model source", STR_NAME, REQUIRED);
+    c->text = get_str(r, "model text", STR_TEXT, REQUIRED);
+    uint64_t n_sets = get_size(r, "--set options", 0, bytes_left(r) / 8);
+    if (!r->bad && n_sets && !(c->sets = calloc(n_sets, sizeof *c->sets)))
+        refuse(r, "out of memory");
+    for (uint64_t i = 0; !r->bad && i < n_sets; i++) {
+        c->sets[i] = get_str(r, "--set option", STR_NAME, REQUIRED);
+        c->n_sets = i + 1;
+    }
+    r->field = "seed";
+    c->seed = get_u64(r);
+    c->samples = (long)get_count(r, "samples", 1, CC_CKPT_MAX_SAMPLES);
+    c->check_invariants = (int)get_count(r, "check_invariants", 0, 1);
+    c->output_path = get_str(r, "output", STR_NAME, MAY_BE_NONE);
+    c->summary_path = get_str(r, "summary", STR_NAME, MAY_BE_NONE);
+    c->every = (long)get_count(r, "checkpoint_every", 1, (int64_t)1e15);
+    r->field = "wall_seconds";
+    c->wall = get_f64(r);
+    if (!r->bad && !(c->wall >= 0 && c->wall <= 1e15)) refuse(r, "%g, expected 0 to 1e15", c->wall);
+    get_plugins(r, c->plugins);
+}
+
+/* Each finished sample takes at least its summary and four counts. */
+enum { FINISHED_SAMPLE_BYTES = 12 * 8 + 4 * 8 };
+
+static void get_samples(reader *r, cc_checkpoint *c)
+{
+    uint64_t fit = bytes_left(r) / FINISHED_SAMPLE_BYTES;
+    c->n_done = (long)get_count(r, "finished samples", 0,
+                                (int64_t)(fit < (uint64_t)c->samples ? fit : (uint64_t)c->samples));
+    if (!r->bad && c->n_done &&
+        (!(c->sums = calloc((size_t)c->n_done, sizeof *c->sums)) ||
+         !(c->bufs = calloc((size_t)c->n_done, sizeof *c->bufs))))
+        refuse(r, "out of memory for %ld samples", c->n_done);
+    for (long s = 0; !r->bad && s < c->n_done; s++) {
+        r->sample = s;
+        get_summary(r, &c->sums[s]);
+        get_buffer(r, &c->bufs[s]);
+    }
+    r->sample = -1;
+    c->has_current = (int)get_count(r, "current sample", 0, c->n_done < c->samples ? 1 : 0);
+    if (r->bad || !c->has_current) return;
+    c->current = (long)get_count(r, "current sample index", c->n_done, c->n_done);
+    r->sample = c->current;
+    get_buffer(r, &c->cur);
+    get_sim(r, &c->sim);
+}
+
+/* The magic and the version: refused before the digest is checked, so that
+ * a file from another version says so. 0, or -1 with a message. */
+static int check_header(const char *name, const unsigned char *bytes, size_t n, cc_error *err)
+{
+    if (n < 8 + 8 + DIGEST_SIZE || memcmp(bytes, MAGIC, 8) != 0)
+        return cc_error_set(err, "'%s' is not a cellclutch checkpoint", name);
+    uint64_t version;
+    memcpy(&version, bytes + 8, sizeof version);
+    if (version != FORMAT_VERSION)
+        return cc_error_set(err,
+                            "checkpoint '%s' is of format %llu; this is cellclutch %s (format "
+                            "%d): resume it with the version that wrote it",
+                            name, (unsigned long long)version, CELLCLUTCH_VERSION, FORMAT_VERSION);
+    unsigned char digest[DIGEST_SIZE];
+    cc_sha256_bytes(bytes, n - DIGEST_SIZE, digest);
+    if (memcmp(digest, bytes + n - DIGEST_SIZE, DIGEST_SIZE) != 0)
+        return cc_error_set(
+            err, "checkpoint '%s' is damaged or truncated (its SHA-256 does not match)", name);
+    return 0;
+}
+
+void cc_checkpoint_seal(unsigned char *bytes, size_t n)
+{
+    if (n < DIGEST_SIZE) return;
+    cc_sha256_bytes(bytes, n - DIGEST_SIZE, bytes + n - DIGEST_SIZE);
+}
+
+cc_checkpoint *cc_checkpoint_read_bytes(const char *name, const unsigned char *bytes, size_t n,
+                                        cc_error *err)
+{
+    if (check_header(name, bytes, n, err) != 0) return NULL;
+    cc_checkpoint *c = calloc(1, sizeof *c);
+    if (!c || !(c->path = strdup(name))) {
+        free(c);
+        cc_error_set(err, "out of memory");
+        return NULL;
+    }
+    reader r = {.p = bytes, .n = n - DIGEST_SIZE, .at = 16, .sample = -1};
+    char *made_by = get_str(&r, "cellclutch version", STR_NAME, REQUIRED);
+    if (!r.bad && strcmp(made_by, CELLCLUTCH_VERSION) != 0) {
+        cc_error_set(err,
+                     "checkpoint '%s' was written by cellclutch %s; this is cellclutch %s: "
+                     "resume it with the version that wrote it",
+                     name, made_by, CELLCLUTCH_VERSION);
+        free(made_by);
+        cc_checkpoint_free(c);
+        return NULL;
+    }
+    free(made_by);
+    get_run(&r, c);
+    get_samples(&r, c);
+    r.field = "end";
+    r.sample = -1;
+    if (!r.bad && r.at != r.n) refuse(&r, "%zu bytes after the last field", r.n - r.at);
+    if (r.bad) {
+        cc_error_set(err, "checkpoint '%s' is refused: %s", name, r.why);
+        cc_checkpoint_free(c);
+        return NULL;
+    }
+    return c;
+}
+
+/* The whole of a regular file (a device, FIFO or folder is refused before
+ * it is read). */
+static unsigned char *read_whole(const char *path, size_t *n, cc_error *err)
+{
+    int fd = open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
         cc_error_set(err, "cannot open checkpoint '%s': %s", path, strerror(errno));
         return NULL;
     }
-    size_t cap = 1 << 16, len = 0;
-    unsigned char *buf = malloc(cap);
-    while (buf) {
-        if (len == cap) {
-            unsigned char *q = realloc(buf, cap *= 2);
-            if (!q) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = q;
-        }
-        size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
-        if (got == 0) break;
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        cc_error_set(err, "checkpoint '%s' is not a regular file", path);
+        return NULL;
     }
-    int bad = ferror(f);
-    fclose(f);
-    if (!buf || bad) {
+    size_t size = (size_t)st.st_size, len = 0;
+    unsigned char *buf = malloc(size ? size : 1);
+    if (!buf) {
+        close(fd);
+        cc_error_set(err, "cannot read checkpoint '%s': out of memory for %zu bytes", path, size);
+        return NULL;
+    }
+    while (len < size) {
+        ssize_t got = read(fd, buf + len, size - len);
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) break;
+        len += (size_t)got;
+    }
+    int e = errno;
+    close(fd);
+    if (len != size) {
         free(buf);
         cc_error_set(err, "cannot read checkpoint '%s': %s", path,
-                     bad ? "read error" : "out of memory");
+                     len < size ? "it shrank while being read" : strerror(e));
         return NULL;
     }
     *n = len;
@@ -528,90 +732,10 @@ static unsigned char *slurp(const char *path, size_t *n, cc_error *err)
 cc_checkpoint *cc_checkpoint_read(const char *path, cc_error *err)
 {
     size_t len = 0;
-    unsigned char *bytes = slurp(path, &len, err);
+    unsigned char *bytes = read_whole(path, &len, err);
     if (!bytes) return NULL;
-    if (len < 8 + 8 || memcmp(bytes, MAGIC, 8) != 0) {
-        free(bytes);
-        cc_error_set(err, "'%s' is not a cellclutch checkpoint", path);
-        return NULL;
-    }
-    uint64_t want, hash = 0xcbf29ce484222325ULL;
-    memcpy(&want, bytes + len - 8, 8);
-    hash_bytes(&hash, bytes, len - 8);
-    if (hash != want) {
-        free(bytes);
-        cc_error_set(err, "checkpoint '%s' is damaged or truncated (its checksum does not match)",
-                     path);
-        return NULL;
-    }
-    reader r = {.p = bytes, .n = len - 8, .at = 8};
-    cc_checkpoint *c = calloc(1, sizeof *c);
-    if (!c) {
-        free(bytes);
-        cc_error_set(err, "out of memory");
-        return NULL;
-    }
-    c->path = strdup(path);
-    uint64_t version = get_u64(&r);
-    char *made_by = get_str(&r);
-    if (version != FORMAT_VERSION || !made_by || strcmp(made_by, CELLCLUTCH_VERSION) != 0) {
-        cc_error_set(err,
-                     "checkpoint '%s' was written by cellclutch %s (format %llu); this is "
-                     "cellclutch %s (format %d): resume it with the version that wrote it",
-                     path, made_by ? made_by : "?", (unsigned long long)version, CELLCLUTCH_VERSION,
-                     FORMAT_VERSION);
-        free(made_by);
-        free(bytes);
-        cc_checkpoint_free(c);
-        return NULL;
-    }
-    free(made_by);
-    c->folder = get_str(&r);
-    c->source = get_str(&r);
-    c->text = get_str(&r);
-    uint64_t n_sets = get_u64(&r);
-    if (n_sets > r.n - r.at) r.bad = 1;
-    if (!r.bad && n_sets && !(c->sets = calloc(n_sets, sizeof *c->sets))) r.bad = 1;
-    for (uint64_t i = 0; !r.bad && i < n_sets; i++) {
-        c->sets[i] = get_str(&r);
-        c->n_sets = i + 1;
-    }
-    c->seed = get_u64(&r);
-    c->samples = get_i64(&r);
-    c->check_invariants = (int)get_i64(&r);
-    c->output_path = get_str(&r);
-    c->summary_path = get_str(&r);
-    c->every = get_i64(&r);
-    c->checkpoint_path = get_str(&r);
-    c->h5_tmp = get_str(&r);
-    c->pid = get_i64(&r);
-    c->wall = get_f64(&r);
-    c->n_done = get_i64(&r);
-    if (!r.bad && (c->samples < 1 || c->samples > (long)(r.n - r.at) + 1 || c->n_done < 0 ||
-                   c->n_done > c->samples || !c->folder || !c->source || !c->text ||
-                   !c->checkpoint_path || c->every < 1))
-        r.bad = 1;
-    if (!r.bad && (!(c->sums = calloc((size_t)c->samples, sizeof *c->sums)) ||
-                   !(c->bufs = calloc((size_t)c->samples, sizeof *c->bufs))))
-        r.bad = 1;
-    for (long s = 0; !r.bad && s < c->n_done; s++) {
-        get_summary(&r, &c->sums[s]);
-        get_buffer(&r, &c->bufs[s]);
-    }
-    c->has_current = (int)get_i64(&r);
-    if (!r.bad && c->has_current) {
-        c->current = get_i64(&r);
-        get_buffer(&r, &c->cur);
-        get_sim(&r, &c->sim);
-        if (c->current != c->n_done) r.bad = 1;
-    }
-    if (!r.bad && r.at != r.n) r.bad = 1;
+    cc_checkpoint *c = cc_checkpoint_read_bytes(path, bytes, len, err);
     free(bytes);
-    if (r.bad) {
-        cc_error_set(err, "checkpoint '%s' is damaged (its fields do not fit together)", path);
-        cc_checkpoint_free(c);
-        return NULL;
-    }
     return c;
 }
 
@@ -650,66 +774,96 @@ const char *const *cc_checkpoint_sets(const cc_checkpoint *c, size_t *n)
     return (const char *const *)c->sets;
 }
 
-/* ---- running -------------------------------------------------------------- */
+/* ---- plugins -------------------------------------------------------------- */
 
-/* Make sample `sample`'s sim and set its state to the saved one. */
-static cc_sim *restore_sim(const run_ctx *x, long sample, const saved_sim *v, cc_error *err)
+static int built_in(const char *path)
 {
-    cc_sim *sim = cc_sim_create(x->m, x->o.seed, sample, x->o.check_invariants, err);
-    if (!sim) return NULL;
-    cc_state *st = &sim->st;
-    if (v->A != st->A) {
-        cc_sim_free(sim);
-        cc_error_set(err, "the checkpoint's cells have %zu adhesions, the model's %zu", v->A,
-                     st->A);
-        return NULL;
-    }
-    if (cc_state_reserve(st, v->n ? v->n : 1) != 0 || cc_sim_reserve(sim) != 0) {
-        cc_sim_free(sim);
-        cc_error_set(err, "out of memory for %zu cells", v->n);
-        return NULL;
-    }
-    st->n = v->n;
-#define COPY_CELL(type, name)                                                                      \
-    if (v->n) memcpy(st->name, v->name, v->n * sizeof(type));
-    STATE_CELL_ARRAYS(COPY_CELL)
-#undef COPY_CELL
-#define COPY_ADHESIONS(type, name)                                                                 \
-    if (v->n) memcpy(st->name, v->name, v->n * v->A * sizeof(type));
-    CC_STATE_ADHESION_ARRAYS(COPY_ADHESIONS)
-#undef COPY_ADHESIONS
-    /* The adhesion order is indexed by the hot loops: refuse one that is not
-     * a permutation with the attached adhesions first. */
-    for (size_t j = 0; j < st->n; j++) {
-        size_t A = st->A, attached = (size_t)st->attached[j];
-        for (size_t k = 0; k < A; k++) {
-            unsigned i = st->order[j * A + k];
-            if (attached > A || i >= A || st->att[j * A + i] != (k < attached)) {
-                cc_sim_free(sim);
-                cc_error_set(err, "the checkpoint's adhesion order of cell %zu is damaged", j);
-                return NULL;
-            }
-        }
-    }
-    st->next_id = v->next_id;
-    st->boundary = v->boundary;
-    sim->step = v->step;
-    sim->time = v->time;
-    sim->totals = v->totals;
-    sim->cycle_sum = v->cycle_sum;
-    sim->cycle_count = v->cycle_count;
-    cc_rng *rng = cc_rng_of(sim->rng);
-    for (int i = 0; i < 4; i++)
-        rng->s[i] = v->rng[i];
-    return sim;
+    return !path || strcmp(path, "(built in)") == 0;
 }
+
+/* The identity of every plugin m loaded: its name, and its file's path and
+ * SHA-256 (none for a built-in plugin). 0, or -1 with a message. */
+static int identify_plugins(const cc_model *m, cc_plugin_identity *out, cc_error *err)
+{
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        const cc_mechanism *mech = &m->mechanism[k];
+        out[k] = (cc_plugin_identity){0};
+        out[k].name = strdup(mech->descriptor ? mech->descriptor->name : "");
+        if (!out[k].name) return cc_error_set(err, "out of memory");
+        if (built_in(mech->path)) continue;
+        if (!(out[k].path = strdup(mech->path))) return cc_error_set(err, "out of memory");
+        if (cc_sha256_file("plugin file", mech->path, out[k].sha256, err) != 0) return -1;
+    }
+    return 0;
+}
+
+/* Whether the plugin of kind k that m loaded is the one `was` records. */
+static int same_plugin(const cc_model *m, int k, const cc_plugin_identity *was, const char *ckpt,
+                       cc_error *err)
+{
+    const cc_mechanism *mech = &m->mechanism[k];
+    const char *kind = cc_kind_name((cc_kind)k);
+    const char *name = mech->descriptor ? mech->descriptor->name : "";
+    const char *path = built_in(mech->path) ? NULL : mech->path;
+    if (strcmp(name, was->name) != 0)
+        return cc_error_set(err,
+                            "checkpoint '%s': the %s plugin is now '%s' (%s); the run used '%s' "
+                            "(%s)",
+                            ckpt, kind, name, path ? path : "built in", was->name,
+                            was->path ? was->path : "built in");
+    if (!path != !was->path)
+        return cc_error_set(err,
+                            "checkpoint '%s': the %s plugin '%s' is now %s%s; the run used it %s%s",
+                            ckpt, kind, name, path ? "loaded from " : "built in", path ? path : "",
+                            was->path ? "from " : "built in", was->path ? was->path : "");
+    if (!path) return 0;
+    unsigned char now[CC_SHA256_SIZE];
+    if (cc_sha256_file("plugin file", path, now, err) != 0) return -1;
+    if (memcmp(now, was->sha256, CC_SHA256_SIZE) == 0) return 0;
+    char hex_now[CC_SHA256_HEX_SIZE], hex_was[CC_SHA256_HEX_SIZE];
+    cc_sha256_hex(now, hex_now);
+    cc_sha256_hex(was->sha256, hex_was);
+    return cc_error_set(err,
+                        "checkpoint '%s': the %s plugin '%s' (%s) has changed since the "
+                        "checkpoint was written: its SHA-256 differs (now %s, the run's %s); "
+                        "resume with the plugin file the run used",
+                        ckpt, kind, name, path, hex_now, hex_was);
+}
+
+int cc_checkpoint_check_plugins(const cc_checkpoint *c, const cc_model *m, cc_error *err)
+{
+    for (int k = 0; k < CC_KIND_COUNT; k++)
+        if (same_plugin(m, k, &c->plugins[k], c->path, err) != 0) return -1;
+    return 0;
+}
+
+/* ---- checking against the model ---------------------------------------------- */
+
+int cc_checkpoint_check(cc_checkpoint *c, const cc_model *m, cc_error *err)
+{
+    char why[512];
+    if (cc_ckpt_check_state(c, m, why, sizeof why) != 0)
+        return cc_error_set(err, "checkpoint '%s' is refused: %s", c->path, why);
+    if (c->has_current) {
+        cc_error inner = {{0}};
+        cc_sim *sim = cc_ckpt_restore_sim(m, c->seed, c->current, 0, &c->sim, &inner);
+        int rc = sim ? cc_check_invariants(sim, "the checkpoint", &inner) : -1;
+        cc_sim_free(sim);
+        if (rc != 0)
+            return cc_error_set(err, "checkpoint '%s' is refused: sample %ld: %s", c->path,
+                                c->current, inner.message);
+    }
+    c->checked = 1;
+    return 0;
+}
+
+/* ---- running -------------------------------------------------------------- */
 
 /* Run samples from x->n_done on (the first from `sim` and its record `cur`
  * when given), writing into h5. Returns 0, CC_RUN_INTERRUPTED or -1. */
 static int run_samples(run_ctx *x, cc_h5 *h5, cc_sim *sim, cc_sample_buffer *cur, size_t *written,
                        cc_error *err)
 {
-    const char *h5_tmp = NULL; /* no longer recorded: resume removes no file it did not create */
     cc_sample_buffer fresh = {0};
     int recording = h5 != NULL;
     int rc = 0;
@@ -717,7 +871,7 @@ static int run_samples(run_ctx *x, cc_h5 *h5, cc_sim *sim, cc_sample_buffer *cur
     for (long s = x->n_done; s < x->o.samples; s++) {
         if (!sim) {
             if (cc_interrupt_signal) {
-                rc = write_checkpoint(x, NULL, NULL, h5_tmp, err) != 0 ? -1 : CC_RUN_INTERRUPTED;
+                rc = write_checkpoint(x, NULL, NULL, err) != 0 ? -1 : CC_RUN_INTERRUPTED;
                 break;
             }
             if (!(sim = cc_sim_create(x->m, x->o.seed, s, x->o.check_invariants, err))) {
@@ -737,7 +891,7 @@ static int run_samples(run_ctx *x, cc_h5 *h5, cc_sim *sim, cc_sample_buffer *cur
         for (;;) {
             rc = cc_run_steps(sim, h5, recording ? cur : NULL, NULL, x->co.every, err);
             if (rc == CC_RUN_PAUSED || rc == CC_RUN_INTERRUPTED) {
-                if (write_checkpoint(x, sim, cur, h5_tmp, err) != 0) rc = -1;
+                if (write_checkpoint(x, sim, cur, err) != 0) rc = -1;
             }
             if (rc != CC_RUN_PAUSED) break;
         }
@@ -813,6 +967,17 @@ static void ctx_free(run_ctx *x)
     free(x->bufs);
     free(x->sums);
     free(x->folder);
+    plugins_free(x->plugins);
+}
+
+/* The per-sample arrays of a run of o.samples samples. */
+static int ctx_alloc(run_ctx *x, cc_error *err)
+{
+    x->sums = calloc((size_t)x->o.samples, sizeof *x->sums);
+    x->bufs = calloc((size_t)x->o.samples, sizeof *x->bufs);
+    if (!x->folder || !x->sums || !x->bufs)
+        return cc_error_set(err, "out of memory for %ld samples", x->o.samples);
+    return 0;
 }
 
 int cc_checkpoint_run(const cc_model *m, const cc_run_options *o, const cc_checkpoint_options *co,
@@ -821,11 +986,9 @@ int cc_checkpoint_run(const cc_model *m, const cc_run_options *o, const cc_check
     *result = (cc_run_result){0};
     run_ctx x = {.m = m, .o = *o, .co = *co, .started = cc_wall_seconds()};
     x.folder = current_folder();
-    x.sums = calloc((size_t)o->samples, sizeof *x.sums);
-    x.bufs = calloc((size_t)o->samples, sizeof *x.bufs);
-    if (!x.folder || !x.sums || !x.bufs) {
+    if (ctx_alloc(&x, err) != 0 || identify_plugins(m, x.plugins, err) != 0) {
         ctx_free(&x);
-        return cc_error_set(err, "out of memory");
+        return -1;
     }
     cc_h5 *h5 = NULL;
     if (o->output_path && !(h5 = cc_h5_create(o->output_path, m, o->seed, err))) {
@@ -841,47 +1004,71 @@ int cc_checkpoint_run(const cc_model *m, const cc_run_options *o, const cc_check
     return rc;
 }
 
-int cc_checkpoint_resume(const cc_model *m, cc_checkpoint *c, int progress, cc_run_result *result,
-                         cc_error *err)
+/* The run of c continued to `paths`: its options, and the finished samples
+ * and plugin identities moved out of c. */
+static int resume_ctx(run_ctx *x, cc_checkpoint *c, const cc_resume_paths *paths, cc_error *err)
 {
-    (void)progress;
+    x->o = (cc_run_options){.output_path = paths->output,
+                            .summary_path = paths->summary,
+                            .seed = c->seed,
+                            .samples = c->samples,
+                            .check_invariants = c->check_invariants,
+                            .threads = 1};
+    x->co = (cc_checkpoint_options){.every = c->every,
+                                    .path = paths->checkpoint,
+                                    .sets = (const char *const *)c->sets,
+                                    .n_sets = c->n_sets};
+    x->folder = strdup(c->folder);
+    if (ctx_alloc(x, err) != 0) return -1;
+    for (long s = 0; s < c->n_done; s++) {
+        x->sums[s] = c->sums[s];
+        x->bufs[s] = c->bufs[s];
+        memset(&c->bufs[s], 0, sizeof c->bufs[s]);
+    }
+    x->n_done = c->n_done;
+    memcpy(x->plugins, c->plugins, sizeof x->plugins);
+    memset(c->plugins, 0, sizeof c->plugins);
+    return 0;
+}
+
+/* Write the finished samples of x into h5 again. */
+static int replay_finished(const run_ctx *x, cc_h5 *h5, cc_error *err)
+{
+    for (long s = 0; h5 && s < x->n_done; s++)
+        if (cc_h5_begin_sample(h5, s, err) != 0 || cc_sbuf_replay(&x->bufs[s], h5, err) != 0 ||
+            cc_h5_end_sample(h5, &x->sums[s], err) != 0)
+            return -1;
+    return 0;
+}
+
+int cc_checkpoint_resume(const cc_model *m, cc_checkpoint *c, const cc_resume_paths *paths,
+                         cc_run_result *result, cc_error *err)
+{
     *result = (cc_run_result){0};
+    if (!c->checked && cc_checkpoint_check(c, m, err) != 0) return -1;
+    if (paths->output && !c->output_path)
+        return cc_error_set(err,
+                            "checkpoint '%s': the run wrote no output, so it holds no frames for "
+                            "'%s'",
+                            c->path, paths->output);
     run_ctx x = {.m = m, .started = cc_wall_seconds(), .wall_before = c->wall};
-    x.o = (cc_run_options){.output_path = c->output_path,
-                           .summary_path = c->summary_path,
-                           .seed = c->seed,
-                           .samples = c->samples,
-                           .check_invariants = c->check_invariants,
-                           .threads = 1};
-    x.co = (cc_checkpoint_options){.every = c->every,
-                                   .path = c->checkpoint_path,
-                                   .sets = (const char *const *)c->sets,
-                                   .n_sets = c->n_sets};
-    x.folder = strdup(c->folder);
-    if (!x.folder) return cc_error_set(err, "out of memory");
-    /* the finished samples move into the run */
-    x.sums = c->sums;
-    x.bufs = c->bufs;
-    c->sums = NULL;
-    c->bufs = NULL;
-    x.n_done = c->n_done;
+    if (resume_ctx(&x, c, paths, err) != 0) {
+        ctx_free(&x);
+        return -1;
+    }
     cc_h5 *h5 = NULL;
     int rc = 0;
     if (x.o.output_path && !(h5 = cc_h5_create(x.o.output_path, m, x.o.seed, err))) rc = -1;
-    for (long s = 0; rc == 0 && h5 && s < x.n_done; s++) {
-        if (cc_h5_begin_sample(h5, s, err) != 0 || cc_sbuf_replay(&x.bufs[s], h5, err) != 0 ||
-            cc_h5_end_sample(h5, &x.sums[s], err) != 0)
-            rc = -1;
-    }
+    if (rc == 0) rc = replay_finished(&x, h5, err);
     cc_sim *sim = NULL;
-    if (rc == 0 && c->has_current && !(sim = restore_sim(&x, c->current, &c->sim, err))) rc = -1;
+    if (rc == 0 && c->has_current &&
+        !(sim = cc_ckpt_restore_sim(m, c->seed, c->current, c->check_invariants, &c->sim, err)))
+        rc = -1;
     size_t written = (size_t)x.n_done;
     if (rc == 0) {
         cc_interrupt_install();
         rc = run_samples(&x, h5, sim, c->has_current ? &c->cur : NULL, &written, err);
         cc_interrupt_restore();
-    } else {
-        cc_sim_free(sim);
     }
     if (rc < 0 && !h5) {
         ctx_free(&x);

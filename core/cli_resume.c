@@ -1,5 +1,12 @@
 /* `cellclutch resume`, and what run and resume say when a signal stopped
- * them. */
+ * them.
+ *
+ * Every path resume writes or removes comes from its command line, never
+ * from the checkpoint: the output is the checkpoint's name without ".ckpt"
+ * (that of `run -o OUT.h5`'s default checkpoint OUT.h5.ckpt) unless -o
+ * names it, the summary is written only with --summary, and the checkpoint
+ * named is the one rewritten and, when the run completes, removed. The
+ * names the run had are only compared and shown as hints. */
 #include <errno.h>
 #include <signal.h>
 #include <stdio.h>
@@ -11,8 +18,10 @@
 #include "cli.h"
 #include "interrupt.h"
 #include "model.h"
+#include "paths.h"
 #include "plugin_registry.h"
 #include "run.h"
+#include "temp_file.h"
 
 int cc_cli_report_interrupted(const cc_model *m, const char *output_path, const char *summary_path,
                               const char *checkpoint, const cc_run_result *r)
@@ -35,79 +44,212 @@ int cc_cli_report_interrupted(const cc_model *m, const char *output_path, const 
     return cc_interrupt_exit_code(r->signal);
 }
 
-int cc_cli_resume(int argc, char **argv)
+static const char USAGE[] = "usage: cellclutch resume CHECKPOINT [-o OUT.h5 | --no-output] "
+                            "[--summary OUT.json | --no-summary] [--quiet]\n";
+
+typedef struct resume_args {
+    const char *checkpoint;
+    const char *output, *summary;
+    int no_output, no_summary, quiet;
+} resume_args;
+
+static int parse_args(int argc, char **argv, resume_args *a)
 {
-    const char *path = NULL;
-    int quiet = 0;
     for (int i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) {
-            quiet = 1;
-        } else if (argv[i][0] == '-' && argv[i][1]) {
-            fprintf(stderr, "cellclutch resume: unknown option '%s'\n", argv[i]);
+        const char *s = argv[i];
+        int takes_value = !strcmp(s, "-o") || !strcmp(s, "--output") || !strcmp(s, "--summary");
+        if (takes_value && i + 1 >= argc) {
+            fprintf(stderr, "cellclutch resume: %s needs a path\n", s);
             return CC_EXIT_USAGE;
-        } else if (!path) {
-            path = argv[i];
+        }
+        if (!strcmp(s, "--quiet") || !strcmp(s, "-q")) {
+            a->quiet = 1;
+        } else if (!strcmp(s, "-o") || !strcmp(s, "--output")) {
+            a->output = argv[++i];
+        } else if (!strcmp(s, "--summary")) {
+            a->summary = argv[++i];
+        } else if (!strcmp(s, "--no-output")) {
+            a->no_output = 1;
+        } else if (!strcmp(s, "--no-summary")) {
+            a->no_summary = 1;
+        } else if (s[0] == '-' && s[1]) {
+            fprintf(stderr, "cellclutch resume: unknown option '%s'\n", s);
+            return CC_EXIT_USAGE;
+        } else if (!a->checkpoint) {
+            a->checkpoint = s;
         } else {
             fprintf(stderr, "cellclutch resume: more than one checkpoint given\n");
             return CC_EXIT_USAGE;
         }
     }
-    if (!path) {
-        fprintf(stderr, "usage: cellclutch resume CHECKPOINT [--quiet]\n");
+    if ((a->output && a->no_output) || (a->summary && a->no_summary)) {
+        fprintf(stderr, "cellclutch resume: give a path or --no-output/--no-summary, not both\n");
         return CC_EXIT_USAGE;
     }
+    if (!a->checkpoint) {
+        fputs(USAGE, stderr);
+        return CC_EXIT_USAGE;
+    }
+    return 0;
+}
+
+static const char *base_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+/* The output: -o, none, or the checkpoint's name without ".ckpt" when the
+ * run's output had that name. *out is malloc'd (NULL: none). */
+static int choose_output(const resume_args *a, const cc_checkpoint *c, char **out)
+{
+    const char *had = cc_checkpoint_output(c);
+    *out = NULL;
+    if (a->no_output) return 0;
+    if (!had) {
+        fprintf(stderr,
+                "cellclutch resume: error: the run of '%s' wrote no output, so it holds no frames "
+                "to write%s%s%s; pass --no-output\n",
+                a->checkpoint, a->output ? " into '" : "", a->output ? a->output : "",
+                a->output ? "'" : "");
+        return CC_EXIT_USAGE;
+    }
+    if (a->output) return (*out = strdup(a->output)) ? 0 : CC_EXIT_FAILURE;
+    size_t n = strlen(a->checkpoint), suffix = strlen(".ckpt");
+    int derivable = n > suffix && strcmp(a->checkpoint + n - suffix, ".ckpt") == 0 &&
+                    a->checkpoint[n - suffix - 1] != '/';
+    if (derivable && !(*out = strndup(a->checkpoint, n - suffix))) return CC_EXIT_FAILURE;
+    if (derivable && strcmp(base_name(*out), base_name(had)) == 0) return 0;
+    fprintf(stderr,
+            "cellclutch resume: error: name the output of '%s' with -o OUT.h5 (or pass "
+            "--no-output): resume writes CHECKPOINT without .ckpt only when that is the name the "
+            "run wrote (it wrote '%s')\n",
+            a->checkpoint, had);
+    free(*out);
+    *out = NULL;
+    return CC_EXIT_USAGE;
+}
+
+/* The summary: --summary or none; refused when the run wrote one and
+ * neither --summary nor --no-summary says what to do with it. */
+static int choose_summary(const resume_args *a, const cc_checkpoint *c, const char **out)
+{
+    const char *had = cc_checkpoint_summary(c);
+    *out = a->summary;
+    if (a->summary || a->no_summary || !had) return 0;
+    fprintf(stderr,
+            "cellclutch resume: error: the run of '%s' wrote a summary ('%s'): pass --summary "
+            "PATH to write it (e.g. --summary %s), or --no-summary to drop it\n",
+            a->checkpoint, had, had);
+    return CC_EXIT_USAGE;
+}
+
+/* Outputs that can be written and are distinct files: from each other and
+ * from the checkpoint (which is rewritten as the run goes on). */
+static int check_targets(const cc_resume_paths *p)
+{
     cc_error err = {{0}};
-    cc_checkpoint *c = cc_checkpoint_read(path, &err);
+    cc_named_path named[] = {
+        {"checkpoint", p->checkpoint, 1}, {"output", p->output, 1}, {"summary", p->summary, 1}};
+    int bad = cc_temp_check_writable("checkpoint", p->checkpoint, &err) != 0 ||
+              (p->output && cc_temp_check_writable("output", p->output, &err) != 0) ||
+              (p->summary && cc_temp_check_writable("summary", p->summary, &err) != 0) ||
+              cc_paths_distinct(named, 3, &err) != 0;
+    if (!bad) return 0;
+    fprintf(stderr, "cellclutch resume: error: %s\n", err.message);
+    return CC_EXIT_USAGE;
+}
+
+/* The model stored in c, with its --set options; relative plugin paths in
+ * it are taken from the folder resume runs in. */
+static int load_model(const cc_checkpoint *c, const char *path, cc_plugin_registry *reg,
+                      cc_model *m)
+{
+    size_t n_sets;
+    const char *const *sets = cc_checkpoint_sets(c, &n_sets);
+    cc_diag diag = {0};
+    int status = cc_model_load_text(m, cc_checkpoint_source(c), cc_checkpoint_text(c), sets, n_sets,
+                                    reg, &diag);
+    fputs(cc_diag_text(&diag), stderr);
+    cc_diag_free(&diag);
+    if (status == 0) return 0;
+    fprintf(stderr,
+            "cellclutch resume: error: the model stored in '%s' no longer loads (plugin paths in "
+            "it are taken from this folder; the run was started in '%s')\n",
+            path, cc_checkpoint_folder(c));
+    return CC_EXIT_USAGE;
+}
+
+/* The saved state against the model and the plugins against the run's. */
+static int check_checkpoint(cc_checkpoint *c, const cc_model *m)
+{
+    cc_error err = {{0}};
+    if (cc_checkpoint_check(c, m, &err) == 0 && cc_checkpoint_check_plugins(c, m, &err) == 0)
+        return 0;
+    fprintf(stderr, "cellclutch resume: error: %s\n", err.message);
+    return CC_EXIT_USAGE;
+}
+
+static int run_resume(const resume_args *a, cc_checkpoint *c, const cc_model *m,
+                      const cc_resume_paths *paths)
+{
+    long sample = cc_checkpoint_sample(c), step = cc_checkpoint_step(c);
+    cc_run_result result;
+    cc_error err = {{0}};
+    int code = cc_checkpoint_resume(m, c, paths, &result, &err);
+    if (code < 0) {
+        fprintf(stderr, "cellclutch resume: %s\n", err.message);
+        return CC_EXIT_FAILURE;
+    }
+    if (code == CC_RUN_INTERRUPTED) {
+        code = cc_cli_report_interrupted(m, paths->output, paths->summary, a->checkpoint, &result);
+        free(result.samples);
+        return code;
+    }
+    if (!a->quiet) {
+        printf("%s: resumed at sample %ld, step %ld; %ld sample(s) x %ld steps done, %.2f s in "
+               "all\n",
+               m->name, sample, step, result.n_samples, m->steps, result.wall_seconds);
+        if (paths->output) printf("  output: %s\n", paths->output);
+        if (paths->summary) printf("  summary: %s\n", paths->summary);
+    }
+    free(result.samples);
+    return CC_EXIT_OK;
+}
+
+int cc_cli_resume(int argc, char **argv)
+{
+    resume_args a = {0};
+    int code = parse_args(argc, argv, &a);
+    if (code != 0) return code;
+    cc_error err = {{0}};
+    cc_checkpoint *c = cc_checkpoint_read(a.checkpoint, &err);
     if (!c) {
         fprintf(stderr, "cellclutch resume: error: %s\n", err.message);
         return CC_EXIT_USAGE;
     }
-    /* the run's paths (and plugin paths in its model) are relative to its
-     * working folder */
-    if (chdir(cc_checkpoint_folder(c)) != 0) {
-        fprintf(stderr, "cellclutch resume: error: cannot enter the run's folder '%s': %s\n",
-                cc_checkpoint_folder(c), strerror(errno));
+    char *output = NULL;
+    const char *summary = NULL;
+    if ((code = choose_output(&a, c, &output)) != 0 ||
+        (code = choose_summary(&a, c, &summary)) != 0) {
         cc_checkpoint_free(c);
-        return CC_EXIT_FAILURE;
+        return code;
     }
-    size_t n_sets;
-    const char *const *sets = cc_checkpoint_sets(c, &n_sets);
-    cc_plugin_registry *reg = cc_registry_new(NULL);
+    cc_resume_paths paths = {.checkpoint = a.checkpoint, .output = output, .summary = summary};
+    cc_plugin_registry *reg = NULL;
     cc_model m;
-    cc_diag diag = {0};
-    int status = cc_model_load_text(&m, cc_checkpoint_source(c), cc_checkpoint_text(c), sets,
-                                    n_sets, reg, &diag);
-    fputs(cc_diag_text(&diag), stderr);
-    cc_diag_free(&diag);
-    if (status != 0) {
-        fprintf(stderr, "cellclutch resume: error: the model stored in '%s' no longer loads\n",
-                path);
-        cc_registry_free(reg);
-        cc_checkpoint_free(c);
-        return CC_EXIT_USAGE;
-    }
-    long sample = cc_checkpoint_sample(c), step = cc_checkpoint_step(c);
-    cc_run_result result;
-    int code = cc_checkpoint_resume(&m, c, 0, &result, &err);
-    if (code < 0) {
-        fprintf(stderr, "cellclutch resume: %s\n", err.message);
+    int loaded = 0;
+    if ((code = check_targets(&paths)) == 0 && !(reg = cc_registry_new(NULL))) {
+        fprintf(stderr, "cellclutch resume: error: out of memory\n");
         code = CC_EXIT_FAILURE;
-    } else if (code == CC_RUN_INTERRUPTED) {
-        code = cc_cli_report_interrupted(&m, cc_checkpoint_output(c), cc_checkpoint_summary(c),
-                                         path, &result);
-        free(result.samples);
-    } else {
-        if (!quiet)
-            printf("%s: resumed at sample %ld, step %ld; %ld sample(s) x %ld steps done, %.2f s "
-                   "in all\n",
-                   m.name, sample, step, result.n_samples, m.steps, result.wall_seconds);
-        if (!quiet && cc_checkpoint_output(c)) printf("  output: %s\n", cc_checkpoint_output(c));
-        if (!quiet && cc_checkpoint_summary(c)) printf("  summary: %s\n", cc_checkpoint_summary(c));
-        free(result.samples);
-        code = CC_EXIT_OK;
     }
-    cc_model_free(&m);
+    if (code == 0 && (code = load_model(c, a.checkpoint, reg, &m)) == 0) {
+        loaded = 1;
+        if ((code = check_checkpoint(c, &m)) == 0) code = run_resume(&a, c, &m, &paths);
+    }
+    if (loaded) cc_model_free(&m);
     cc_registry_free(reg);
     cc_checkpoint_free(c);
+    free(output);
     return code;
 }

@@ -3,6 +3,8 @@
  * the writer pointers into the buffer without copying. */
 #include "sample_buffer.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -159,4 +161,90 @@ void cc_sbuf_free(cc_sample_buffer *b)
     free(b->spring_tension);
     free(b->events);
     memset(b, 0, sizeof *b);
+}
+
+/* ---- checking a buffer read from a file ------------------------------------- */
+
+#define REFUSE(...) (snprintf(why, size, __VA_ARGS__), -1)
+
+static int check_frames(const cc_sample_buffer *b, const cc_sbuf_limits *lim, char *why,
+                        size_t size)
+{
+    size_t rows = 0, springs = 0;
+    for (size_t i = 0; i < b->n_frames; i++) {
+        size_t n = b->n_cells[i], ns = b->n_springs[i];
+        if (n < 1 || n > lim->max_cells)
+            return REFUSE("frame %zu: 'cells' is %zu, expected 1 to %zu", i, n, lim->max_cells);
+        if (ns != n - 1 && ns != n)
+            return REFUSE("frame %zu: 'springs' is %zu for %zu cells, expected %zu or %zu", i, ns,
+                          n, n - 1, n);
+        if (b->step[i] < 0 || b->step[i] > lim->last_step || (i && b->step[i] <= b->step[i - 1]))
+            return REFUSE(
+                "frame %zu: 'step' is %ld, expected above the last frame's and at most %ld", i,
+                b->step[i], lim->last_step);
+        if (b->time[i] != (double)b->step[i] * lim->dt)
+            return REFUSE("frame %zu: 'time' is %g, expected step x dt = %g", i, b->time[i],
+                          (double)b->step[i] * lim->dt);
+        if (b->events_before[i] > b->n_events ||
+            (i && b->events_before[i] < b->events_before[i - 1]))
+            return REFUSE("frame %zu: 'events before' is %zu, expected %zu to %zu", i,
+                          b->events_before[i], i ? b->events_before[i - 1] : 0, b->n_events);
+        if (n > b->n_rows - rows || ns > b->n_spring_rows - springs)
+            return REFUSE("frame %zu: more cells or springs than the %zu cell rows and %zu spring "
+                          "rows",
+                          i, b->n_rows, b->n_spring_rows);
+        rows += n;
+        springs += ns;
+    }
+    if (rows != b->n_rows || springs != b->n_spring_rows)
+        return REFUSE("the frames hold %zu cell rows and %zu spring rows, the buffer %zu and %zu",
+                      rows, springs, b->n_rows, b->n_spring_rows);
+    return 0;
+}
+
+static int check_rows(const cc_sample_buffer *b, const cc_sbuf_limits *lim, char *why, size_t size)
+{
+    for (size_t r = 0; r < b->n_rows; r++) {
+        if (b->id[r] < 0 || b->parent[r] < -1)
+            return REFUSE("cell row %zu: 'id' %ld or 'parent' %ld is negative", r, b->id[r],
+                          b->parent[r]);
+        if (!(fabs(b->x[r]) <= lim->max_place))
+            return REFUSE("cell row %zu: 'x' is %g, expected finite within %g um", r, b->x[r],
+                          lim->max_place);
+        if (!(b->half_length[r] > 0 && b->half_length[r] <= lim->max_place))
+            return REFUSE("cell row %zu: 'half_length' is %g", r, b->half_length[r]);
+        if (!isfinite(b->tension[r]) || !isfinite(b->traction[r]) || !isfinite(b->head_force[r]))
+            return REFUSE("cell row %zu: 'tension', 'traction' or 'head_force' is not finite", r);
+        if (b->polarity[r] != 1 && b->polarity[r] != -1)
+            return REFUSE("cell row %zu: 'polarity' is %d, expected +1 or -1", r, b->polarity[r]);
+        if (b->attached[r] < 0 || b->attached[r] > lim->max_attached)
+            return REFUSE("cell row %zu: 'attached' is %d, expected 0 to %d", r, b->attached[r],
+                          lim->max_attached);
+    }
+    for (size_t r = 0; r < b->n_spring_rows; r++)
+        if (!isfinite(b->spring_tension[r]))
+            return REFUSE("spring row %zu: 'tension' is not finite", r);
+    return 0;
+}
+
+static int check_events(const cc_sample_buffer *b, const cc_sbuf_limits *lim, char *why,
+                        size_t size)
+{
+    for (size_t e = 0; e < b->n_events; e++) {
+        const cc_event *ev = &b->events[e];
+        if (ev->kind < CC_EVENT_PROTRUSION || ev->kind > CC_EVENT_RING_CLOSURE)
+            return REFUSE("event %zu: 'kind' is not one of the 5 kinds", e);
+        if (ev->step < 0 || ev->step > lim->last_step || (e && ev->step < b->events[e - 1].step))
+            return REFUSE("event %zu: 'step' is %ld, expected from the last event's to %ld", e,
+                          ev->step, lim->last_step);
+        if (!isfinite(ev->time) || ev->cell < -1 || ev->other < -1)
+            return REFUSE("event %zu: 'time', 'cell' or 'other' out of range", e);
+    }
+    return 0;
+}
+
+int cc_sbuf_check(const cc_sample_buffer *b, const cc_sbuf_limits *lim, char *why, size_t size)
+{
+    if (check_frames(b, lim, why, size) != 0 || check_rows(b, lim, why, size) != 0) return -1;
+    return check_events(b, lim, why, size);
 }

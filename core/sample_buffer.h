@@ -38,6 +38,25 @@ int cc_sbuf_event(cc_sample_buffer *b, const cc_event *e, cc_error *err);
 /* Write the frames and events into the sample open in h (between
  * cc_h5_begin_sample and cc_h5_end_sample) in their original order. */
 int cc_sbuf_replay(const cc_sample_buffer *b, cc_h5 *h, cc_error *err);
+/* What a buffer read from a file may hold: frames and events at steps
+ * 0..last_step (frame times step * dt), 1..max_cells cells a frame, places
+ * within max_place of the origin, 0..max_attached attached adhesions a
+ * cell. */
+typedef struct cc_sbuf_limits {
+    long last_step;
+    double dt;
+    size_t max_cells;
+    double max_place;
+    int max_attached;
+} cc_sbuf_limits;
+
+/* Whether b can be replayed: its frame, row and event counts agree with
+ * each other (every frame's cells and springs add up to the rows, events
+ * before a frame never decrease nor exceed the events), steps increase
+ * within the limits, and every value is finite and in range. 0, or -1 with
+ * what is wrong (naming the field and frame, row or event) in why. */
+int cc_sbuf_check(const cc_sample_buffer *b, const cc_sbuf_limits *lim, char *why, size_t size);
+
 /* Bytes held, for memory accounting and messages. */
 size_t cc_sbuf_bytes(const cc_sample_buffer *b);
 void cc_sbuf_free(cc_sample_buffer *b);

@@ -156,7 +156,11 @@ START_TEST(test_kill_interrupt_resume)
     kill(pid, SIGKILL);
     ck_assert_int_eq(finish(pid), 128 + SIGKILL);
     ck_assert_msg(!exists(at("k.h5")), "the run finished before it was killed: make it longer");
-    ck_assert_int_eq(sh(CC_EXE " resume %s -q", "k.h5.ckpt"), 0);
+    ck_assert_int_eq(sh(CC_EXE " resume %s -q", "k.h5.ckpt"), 2); /* the summary is not derived */
+    ck_assert_int_eq(
+        sh("grep -q 'pass --summary PATH to write it (e.g. --summary k.json)' log%s", ""), 0);
+    ck_assert(!exists(at("k.h5")));
+    ck_assert_int_eq(sh(CC_EXE " resume %s --summary k.json -q", "k.h5.ckpt"), 0);
     ck_assert_msg(same_h5(at("ref.h5"), at("k.h5")), "killed and resumed: %s", difference);
     assert_same_summary(at("ref.json"), at("k.json"));
     ck_assert_msg(!exists(at("k.h5.ckpt")), "the checkpoint outlived the finished run");
@@ -172,7 +176,7 @@ START_TEST(test_kill_interrupt_resume)
     ck_assert_int_eq(h5_int_attr(at("i.h5"), "interrupted"), 1);
     ck_assert(exists(at("i.h5.ckpt")));
     copy_prefix(at("i.h5.ckpt"), at("whole.ckpt"), 0); /* for the damage tests */
-    ck_assert_int_eq(sh(CC_EXE " resume %s -q", "i.h5.ckpt"), 0);
+    ck_assert_int_eq(sh(CC_EXE " resume %s --summary i.json -q", "i.h5.ckpt"), 0);
     ck_assert_int_eq(h5_int_attr(at("i.h5"), "complete"), 1);
     ck_assert_msg(same_h5(at("ref.h5"), at("i.h5")), "interrupted and resumed: %s", difference);
     assert_same_summary(at("ref.json"), at("i.json"));
@@ -194,7 +198,10 @@ START_TEST(test_kill_interrupt_resume)
            "200"),
         0);
     ck_assert_int_eq(sh(CC_EXE " resume %s", "flip.ckpt"), 2);
-    ck_assert_int_eq(sh("grep -q \"checkpoint 'flip.ckpt' is damaged\" log%s", ""), 0);
+    ck_assert_int_eq(sh("grep -q \"checkpoint 'flip.ckpt' is damaged or truncated (its SHA-256\" "
+                        "log%s",
+                        ""),
+                     0);
     remove_dir();
 }
 END_TEST
