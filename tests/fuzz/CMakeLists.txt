@@ -8,3 +8,14 @@ add_test(NAME fuzz_model_short
   COMMAND fuzz_model -max_total_time=20 -max_len=4096 -timeout=10
           ${CMAKE_CURRENT_BINARY_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+
+# The checkpoint reader and validator (fuzz_checkpoint.c); the corpus holds
+# small real checkpoints without their digest, which the harness appends.
+add_executable(fuzz_checkpoint fuzz_checkpoint.c)
+target_link_libraries(fuzz_checkpoint PRIVATE cellclutch_core cellclutch_static_plugins)
+target_compile_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz_checkpoint_short
+  COMMAND fuzz_checkpoint -max_total_time=20 -max_len=65536 -timeout=10 -rss_limit_mb=2048
+          ${CMAKE_CURRENT_BINARY_DIR}/corpus_checkpoint ${CMAKE_CURRENT_SOURCE_DIR}/corpus_checkpoint)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_checkpoint)
