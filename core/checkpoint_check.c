@@ -32,7 +32,7 @@ static int time_or_none(double v, double t)
 static int check_summary(const cc_sample_summary *s, long sample, const cc_model *m, char *why,
                          size_t size)
 {
-    double t = (double)m->steps * m->dt;
+    double t = (double)m->steps * m->dt, late = t + m->dt; /* events carry the end of their step */
     if (s->sample != sample)
         return REFUSE("sample %ld, field 'summary sample': %ld", sample, s->sample);
     if (s->steps != m->steps || s->time_final != t)
@@ -49,8 +49,8 @@ static int check_summary(const cc_sample_summary *s, long sample, const cc_model
                       s->com_final);
     if (s->protrusions < 0 || s->flips < 0 || s->divisions < 0)
         return REFUSE("sample %ld, field 'summary counts': negative", sample);
-    if (!(isnan(s->mean_cycle_time) || (s->mean_cycle_time >= 0 && s->mean_cycle_time <= t)) ||
-        !time_or_none(s->first_flip_time, t))
+    if (!(isnan(s->mean_cycle_time) || (s->mean_cycle_time >= 0 && s->mean_cycle_time <= late)) ||
+        !time_or_none(s->first_flip_time, late))
         return REFUSE("sample %ld, field 'summary times': cycle %g, first flip %g min", sample,
                       s->mean_cycle_time, s->first_flip_time);
     return 0;
@@ -89,7 +89,7 @@ static int check_counts(const cc_saved_sim *v, long sample, const cc_model *m, c
     const cc_sample_summary *t = &v->totals;
     if (t->sample != sample || t->cells_initial < 1 || t->cells_initial > CC_CKPT_MAX_CELLS ||
         !finite_place(t->com_initial) || t->protrusions < 0 || t->flips < 0 || t->divisions < 0 ||
-        !time_or_none(t->first_flip_time, v->time))
+        !time_or_none(t->first_flip_time, v->time + m->dt))
         return REFUSE("sample %ld, field 'totals': out of range", sample);
     if (!(v->cycle_sum >= 0 && v->cycle_sum <= 1e300))
         return REFUSE("sample %ld, field 'cycle times': %g", sample, v->cycle_sum);
