@@ -48,7 +48,7 @@ wait "$pid"
 got=$?
 [ "$got" -eq 130 ] || { cat "$TMP/err" >&2; fail "interrupted run under valgrind exited $got"; }
 grep -q '^==[0-9]*==' "$TMP/err" && { cat "$TMP/err" >&2; fail "memcheck reported on the interrupted run"; }
-vg 0 resume c.h5.ckpt -q
+vg 0 resume c.h5.ckpt --summary c.json -q
 
 # a plugin stops the run
 vg 1 run --set run.steps=200 \
