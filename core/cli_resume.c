@@ -233,6 +233,7 @@ int cc_cli_resume(int argc, char **argv)
     if ((code = choose_output(&a, c, &output)) != 0 ||
         (code = choose_summary(&a, c, &summary)) != 0) {
         cc_checkpoint_free(c);
+        free(output);
         return code;
     }
     cc_resume_paths paths = {.checkpoint = a.checkpoint, .output = output, .summary = summary};
