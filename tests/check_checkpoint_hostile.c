@@ -501,7 +501,15 @@ START_TEST(test_resume_targets)
     /* not a regular file */
     ck_assert_int_eq(sh(CC_EXE " resume /dev/zero"), 2);
     ASSERT_LOGGED("checkpoint '/dev/zero' is not a regular file");
+    /* options that do not go together or lack their value */
     ck_assert_int_eq(sh(CC_EXE " resume keep.ckpt --no-output --no-summary --summary x.json"), 2);
+    ASSERT_LOGGED("give a path or --no-output/--no-summary, not both");
+    ck_assert_int_eq(sh(CC_EXE " resume keep.ckpt -o"), 2);
+    ASSERT_LOGGED("-o needs a path");
+    ck_assert_int_eq(sh(CC_EXE " resume"), 2);
+    ASSERT_LOGGED("usage: cellclutch resume CHECKPOINT [-o OUT.h5 | --no-output]");
+    ck_assert_int_eq(sh(CC_EXE " resume keep.ckpt --output-folder x"), 2);
+    ASSERT_LOGGED("unknown option '--output-folder'");
     remove_dir();
 }
 END_TEST
