@@ -893,6 +893,10 @@ static int run_samples(run_ctx *x, cc_h5 *h5, cc_sim *sim, cc_sample_buffer *cur
             if (rc == CC_RUN_PAUSED || rc == CC_RUN_INTERRUPTED) {
                 if (write_checkpoint(x, sim, cur, err) != 0) rc = -1;
             }
+            /* the incomplete output ends on the step the sample completed;
+             * the checkpoint's record does not (resume goes on from it) */
+            if (rc == CC_RUN_INTERRUPTED && h5 && cc_run_stop_frame(sim, h5, NULL, err) != 0)
+                rc = -1;
             if (rc != CC_RUN_PAUSED) break;
         }
         if (rc < 0) break;

@@ -1233,7 +1233,7 @@ static void interrupt_now(int sig)
 
 /* Run `threads` x `samples` of a long model to `path`, interrupted by
  * SIGINT after a fraction of a second; the run must report it. */
-static void run_interrupted(const char *path, int threads, long samples)
+static void run_interrupted(const char *path, int threads, long samples, const char *checkpoint)
 {
     cc_plugin_registry *reg = cc_registry_new(cc_static_plugins);
     cc_model m;
@@ -1244,7 +1244,12 @@ static void run_interrupted(const char *path, int threads, long samples)
                                         NULL, 0, reg, &d),
                      0);
     cc_diag_free(&d);
-    cc_run_options o = {.output_path = path, .seed = 1, .samples = samples, .threads = threads};
+    cc_run_options o = {.output_path = path,
+                        .seed = 1,
+                        .samples = samples,
+                        .threads = threads,
+                        .checkpoint_every = checkpoint ? 1000000000L : 0,
+                        .checkpoint_path = checkpoint};
     signal(SIGALRM, interrupt_now);
     struct itimerval soon = {.it_value = {.tv_sec = 0, .tv_usec = 300000}};
     ck_assert_int_eq(setitimer(ITIMER_REAL, &soon, NULL), 0);
@@ -1308,13 +1313,17 @@ START_TEST(test_interrupted_last_frame)
 {
     char *dir = scratch_dir();
     char *serial = join(dir, "serial.h5"), *parallel = join(dir, "parallel.h5");
-    run_interrupted(serial, 1, 3);
+    char *checkpointed = join(dir, "checkpointed.h5"), *ck = join(dir, "checkpointed.h5.ckpt");
+    run_interrupted(serial, 1, 3, NULL);
     assert_last_frames_say_steps(serial);
-    run_interrupted(parallel, 2, 4);
+    run_interrupted(parallel, 2, 4, NULL);
     assert_last_frames_say_steps(parallel);
+    run_interrupted(checkpointed, 1, 3, ck); /* a checkpoint of the stop, too */
+    assert_last_frames_say_steps(checkpointed);
+    ck_assert(exists(ck));
     ck_assert_int_eq(temps_in(dir), 0);
-    unlink(serial), unlink(parallel), rmdir(dir);
-    free(serial), free(parallel), free(dir);
+    unlink(serial), unlink(parallel), unlink(checkpointed), unlink(ck), rmdir(dir);
+    free(serial), free(parallel), free(checkpointed), free(ck), free(dir);
 }
 END_TEST
 
