@@ -18,7 +18,7 @@ static const char usage[] =
     "        run a model (without MODEL: the embedded 50-cell default); samples run\n"
     "        in parallel on N threads (default: every core); with --checkpoint-every\n"
     "        the whole state is saved every N steps (default PATH: OUT.h5.ckpt)\n"
-    "  resume CHECKPOINT [--quiet]\n"
+    "  resume CHECKPOINT [-o OUT.h5 | --no-output] [--summary OUT.json | --no-summary] [--quiet]\n"
     "        continue a checkpointed run; its output is the one an uninterrupted run writes\n"
     "  sweep MODEL.yaml [same options] [--shard I/N]\n"
     "        run every point of the model's sweep: block (or shard I of N of them)\n"
