@@ -94,7 +94,10 @@ static int create_instances(cc_sim *sim, cc_error *err)
         if (d->create) {
             cc_error perr = {{0}};
             void *inst = NULL;
-            if (d->create(mech->config, &m->params, &sim->host, &inst, &perr) != 0)
+            cc_plugin_enter(&sim->call[CC_CALL_CREATE + k]);
+            int status = d->create(mech->config, &m->params, &sim->host, &inst, &perr);
+            cc_plugin_leave();
+            if (status != 0)
                 return cc_error_set(err, "%s plugin '%s' (%s): create failed: %s",
                                     cc_kind_name((cc_kind)k), d->name, mech->path ? mech->path : "",
                                     perr.message[0] ? perr.message : "no reason given");
@@ -187,6 +190,11 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
         cc_sim_free(sim);
         return NULL;
     }
+    if (cc_sim_prepare_plugin_calls(sim) != 0) {
+        cc_error_set(err, "out of memory");
+        cc_sim_free(sim);
+        return NULL;
+    }
     if (create_instances(sim, err) != 0) {
         cc_sim_free(sim);
         return NULL;
@@ -194,7 +202,9 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
     cc_state *st = &sim->st;
     st->boundary.wall_stiffness = model->params.k_w;
     lay_out_cells(sim);
+    cc_plugin_enter(&sim->call[CC_CALL_EVALUATE_INITIAL]);
     sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, st->k, st->F_d);
+    cc_plugin_leave();
     if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "cell", st->id, st->k, st->n, 0,
                                    HUGE_VAL, 1, err) != 0 ||
         cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id, st->F_d, st->n, 0,
@@ -206,8 +216,11 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
     if (sim->boundary->init) {
         cc_cells_view view = cc_state_view(st, 0, 0.0, sim->dt);
         cc_error perr = {{0}};
-        if (sim->boundary->init(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary,
-                                &perr) != 0) {
+        cc_plugin_enter(&sim->call[CC_CALL_BOUNDARY_INIT]);
+        int status =
+            sim->boundary->init(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary, &perr);
+        cc_plugin_leave();
+        if (status != 0) {
             cc_error_set(err, "boundary plugin '%s': %s",
                          sim->mech[CC_KIND_BOUNDARY].descriptor->name, perr.message);
             cc_sim_free(sim);
@@ -232,9 +245,13 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
 void cc_sim_free(cc_sim *sim)
 {
     if (!sim) return;
-    for (int k = 0; k < CC_KIND_COUNT; k++)
-        if (sim->mech[k].created && sim->mech[k].descriptor->destroy)
-            sim->mech[k].descriptor->destroy(sim->mech[k].instance);
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        if (!sim->mech[k].created || !sim->mech[k].descriptor->destroy) continue;
+        cc_plugin_enter(&sim->call[CC_CALL_DESTROY + k]);
+        sim->mech[k].descriptor->destroy(sim->mech[k].instance);
+        cc_plugin_leave();
+    }
+    cc_sim_free_plugin_calls(sim);
     cc_state_free(&sim->st);
     cc_eq_work_free(&sim->eq);
     if (sim->rng) gsl_rng_free(sim->rng);
@@ -308,8 +325,10 @@ static int begin_step(cc_sim *sim, cc_error *err)
     cc_state *st = &sim->st;
     if (sim->plan.boundary_dynamic) {
         cc_cells_view view = cc_state_view(st, sim->step, sim->time, sim->dt);
+        cc_plugin_enter(&sim->call[CC_CALL_BEGIN_STEP]);
         cc_boundary_event ev =
             sim->boundary->begin_step(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary);
+        cc_plugin_leave();
         if (ev != CC_BOUNDARY_NONE) {
             cc_sim_event(sim,
                          ev == CC_BOUNDARY_WALLS_RELEASED ? CC_EVENT_WALL_RELEASE
@@ -319,8 +338,10 @@ static int begin_step(cc_sim *sim, cc_error *err)
         }
     }
     if (sim->plan.substrate_dynamic) {
+        cc_plugin_enter(&sim->call[CC_CALL_EVALUATE]);
         sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, sim->sub_k,
                                  sim->sub_F_d);
+        cc_plugin_leave();
         if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "cell", st->id, sim->sub_k,
                                        st->n, 0, HUGE_VAL, 1, err) != 0 ||
             cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "cell", st->id, sim->sub_F_d,

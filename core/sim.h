@@ -8,6 +8,7 @@
 #include "cellclutch/cellclutch.h"
 #include "equilibrium.h"
 #include "model.h"
+#include "plugin_guard.h"
 #include "record.h"
 #include "state.h"
 
@@ -25,6 +26,24 @@ typedef struct cc_instance {
     void *instance;
     int created; /* 1 when create made the instance (destroy it) */
 } cc_instance;
+
+/* Every call the host makes into a sample's plugins, each with a phase the
+ * guard names when the process dies inside it (plugin_guard.h). Around each
+ * call: cc_plugin_enter(&sim->call[CC_CALL_...]) ... cc_plugin_leave(). */
+typedef enum cc_plugin_call {
+    CC_CALL_SPEED,
+    CC_CALL_HEAD_FACTOR,
+    CC_CALL_RELOCATION_RATE,
+    CC_CALL_DIVISION_RATE,
+    CC_CALL_BOUNDARY_INIT,
+    CC_CALL_BEGIN_STEP,
+    CC_CALL_EVALUATE_INITIAL,
+    CC_CALL_EVALUATE,
+    CC_CALL_EVALUATE_DAUGHTER,
+    CC_CALL_CREATE,                                   /* + the kind */
+    CC_CALL_DESTROY = CC_CALL_CREATE + CC_KIND_COUNT, /* + the kind */
+    CC_CALL_COUNT = CC_CALL_DESTROY + CC_KIND_COUNT
+} cc_plugin_call;
 
 typedef struct cc_sim {
     const cc_model *model;
@@ -45,6 +64,8 @@ typedef struct cc_sim {
     const cc_boundary_ops *boundary;
     const cc_substrate_ops *substrate;
     cc_plan plan;
+    char *plugin_who[CC_KIND_COUNT]; /* "the KIND plugin 'NAME' (PATH)" */
+    cc_plugin_phase call[CC_CALL_COUNT];
 
     int derived_stale; /* T, F_h, traction, springs lag the positions */
 
@@ -114,6 +135,10 @@ void cc_place_adhesions(cc_sim *sim, size_t j);
 int cc_sim_reserve(cc_sim *sim);
 /* Append an event of the current step. */
 void cc_sim_event(cc_sim *sim, int kind, long cell, long other, double time);
+/* Format the phases of sim->call (sim_plugin_calls.c) and prepare the
+ * guard on this thread; -1 when out of memory. */
+int cc_sim_prepare_plugin_calls(cc_sim *sim);
+void cc_sim_free_plugin_calls(cc_sim *sim);
 /* Check the values a plugin operation wrote: each of v[0..n) finite and in
  * [lo, hi] (lo itself excluded when lo_open). On the first bad value returns
  * -1 with a message naming the plugin (kind, name and path), what it

@@ -120,8 +120,10 @@ int cc_stage_cil(cc_sim *sim, cc_error *err)
         sim->pair_compression[pairs++] = -st->spring[n - 1];
     }
     if (pairs == 0) return 0;
+    cc_plugin_enter(&sim->call[CC_CALL_RELOCATION_RATE]);
     sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, pairs, sim->pair_compression,
                               sim->pair_rate);
+    cc_plugin_leave();
     if (cc_sim_check_plugin_values(sim, CC_KIND_CIL, "relocation rate", "head-to-head pair", NULL,
                                    sim->pair_rate, pairs, 0, HUGE_VAL, 0, err) != 0)
         return -1;

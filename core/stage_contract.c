@@ -57,12 +57,16 @@ int cc_stage_contract(cc_sim *sim, cc_error *err)
     double floor_L = (1.0 - P->r_contr) * P->L0, dt = sim->dt;
     int midstep = sim->integrator == CC_INTEGRATOR_MIDSTEP;
 
+    cc_plugin_enter(&sim->call[CC_CALL_SPEED]);
     sim->speed_load->speed(sim->mech[CC_KIND_SPEED_LOAD].instance, n, st->tension, sim->speed);
+    cc_plugin_leave();
     if (cc_sim_check_plugin_values(sim, CC_KIND_SPEED_LOAD, "f(T)", "cell", st->id, sim->speed, n,
                                    0, HUGE_VAL, 0, err))
         return -1;
     if (sim->plan.head_factor) {
+        cc_plugin_enter(&sim->call[CC_CALL_HEAD_FACTOR]);
         sim->cil->head_factor(sim->mech[CC_KIND_CIL].instance, n, st->head_force, sim->g);
+        cc_plugin_leave();
         if (cc_sim_check_plugin_values(sim, CC_KIND_CIL, "g(F_h)", "cell", st->id, sim->g, n, 0, 1,
                                        0, err))
             return -1;

@@ -63,9 +63,12 @@ static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
     st->parent[at] = st->id[parent];
     st->k[at] = st->k[parent];
     st->F_d[at] = st->F_d[parent];
-    if (sim->plan.substrate_dynamic) /* the daughter's own midpoint */
+    if (sim->plan.substrate_dynamic) { /* the daughter's own midpoint */
+        cc_plugin_enter(&sim->call[CC_CALL_EVALUATE_DAUGHTER]);
         sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, 1, &st->x[at], &st->k[at],
                                  &st->F_d[at]);
+        cc_plugin_leave();
+    }
     if (cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "k", "daughter", st->id + at, &st->k[at],
                                    1, 0, HUGE_VAL, 1, err) != 0 ||
         cc_sim_check_plugin_values(sim, CC_KIND_SUBSTRATE, "F_d", "daughter", st->id + at,
@@ -85,7 +88,9 @@ int cc_stage_divide(cc_sim *sim, cc_error *err)
     cc_state *st = &sim->st;
     size_t n = st->n;
     cc_cells_view view = cc_state_view(st, sim->step, sim->time, sim->dt);
+    cc_plugin_enter(&sim->call[CC_CALL_DIVISION_RATE]);
     sim->division->rate(sim->mech[CC_KIND_DIVISION].instance, &view, sim->rate);
+    cc_plugin_leave();
     if (cc_sim_check_plugin_values(sim, CC_KIND_DIVISION, "rate", "cell", st->id, sim->rate, n, 0,
                                    HUGE_VAL, 0, err) != 0)
         return -1;
