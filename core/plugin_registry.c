@@ -19,7 +19,9 @@
 #include <unistd.h>
 
 #include "cellclutch/kinds.h"
+#include "model_schema.h"
 #include "paths.h"
+#include "plugin_guard.h"
 
 #ifndef CELLCLUTCH_BUILD_PLUGIN_DIR
 #define CELLCLUTCH_BUILD_PLUGIN_DIR ""
@@ -40,9 +42,13 @@
  * an entry point that never returns NULL). */
 #define CC_REGISTRY_MAX_DESCRIPTORS 256
 
+/* An opened file and what the guard says while its code runs: its
+ * constructors (dlopen), its entry point, its destructors (dlclose). */
 typedef struct cc_open_file {
     char *path;
     void *handle;
+    char *who; /* "the speed_load plugin 'hill' (/path/hill.so)" */
+    cc_plugin_phase loading, entry, unloading;
 } cc_open_file;
 
 struct cc_plugin_registry {
@@ -194,6 +200,7 @@ cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
             if (i) strcat(reg->search_path, ", ");
             strcat(reg->search_path, reg->dirs[i]);
         }
+        cc_plugin_guard_set_search_path(reg->search_path);
     }
     return reg;
 }
@@ -202,8 +209,13 @@ void cc_registry_free(cc_plugin_registry *reg)
 {
     if (!reg) return;
     for (size_t i = 0; i < reg->n_files; i++) {
-        if (reg->files[i].handle) dlclose(reg->files[i].handle);
+        if (reg->files[i].handle) {
+            cc_plugin_enter(&reg->files[i].unloading);
+            dlclose(reg->files[i].handle);
+            cc_plugin_leave();
+        }
         free(reg->files[i].path);
+        free(reg->files[i].who);
     }
     free(reg->files);
     for (size_t i = 0; i < reg->n_dirs; i++)
@@ -360,22 +372,36 @@ static cc_open_file *open_file(cc_plugin_registry *reg, const char *path, const 
         reg->files = files;
         reg->cap_files = cap;
     }
+    char *copy = str_dup(path);
+    char *who = str_printf("the %s (%s)", what, path);
+    if (!copy || !who) {
+        free(copy);
+        free(who);
+        cc_error_set(err, "out of memory");
+        return NULL;
+    }
+    cc_plugin_phase loading = {
+        .who = who, .op = "loading (dlopen runs its constructors)", .sample = -1};
+    cc_plugin_guard_prepare();
     dlerror();
+    cc_plugin_enter(&loading);
     void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    cc_plugin_leave();
     if (!handle) {
         const char *msg = dlerror();
         cc_error_set(err, "%s: cannot open %s: %s", what, path, msg ? msg : "unknown dlopen error");
-        return NULL;
-    }
-    char *copy = str_dup(path);
-    if (!copy) {
-        dlclose(handle);
-        cc_error_set(err, "out of memory");
+        free(copy);
+        free(who);
         return NULL;
     }
     cc_open_file *f = &reg->files[reg->n_files++];
     f->path = copy;
     f->handle = handle;
+    f->who = who;
+    f->loading = loading;
+    f->entry = (cc_plugin_phase){.who = who, .op = CC_PLUGIN_ENTRY_SYMBOL, .sample = -1};
+    f->unloading = (cc_plugin_phase){
+        .who = who, .op = "unloading (dlclose runs its destructors)", .sample = -1};
     return f;
 }
 
@@ -473,7 +499,10 @@ static const cc_plugin_descriptor *find_in_file(cc_plugin_registry *reg, const c
     if (!f) return NULL;
     cc_plugin_entry_fn entry = file_entry(f, what, err);
     if (!entry) return NULL;
+    /* The entry point and the descriptors it returns are the plugin's. */
+    cc_plugin_enter(&f->entry);
     const cc_plugin_descriptor *d = pick(entry, kind, name, what, f->path, hard, err);
+    cc_plugin_leave();
     if (d && loaded_from) *loaded_from = f->path;
     return d;
 }
@@ -573,6 +602,54 @@ static const cc_plugin_descriptor *find_static(cc_plugin_registry *reg, cc_kind 
     return NULL;
 }
 
+/* Names of plugin files (NAME.so, NAME a valid plugin name), each once. */
+typedef struct file_names {
+    char **names;
+    size_t n, cap;
+} file_names;
+
+static int so_filter(const struct dirent *e);
+
+/* Add the NAME of each regular file DIR/NAME.so, from the folder's listing
+ * and stat alone: no file is opened. */
+static void add_file_names(file_names *l, const char *dir)
+{
+    if (!is_dir(dir)) return;
+    struct dirent **entries = NULL;
+    int n = scandir(dir, &entries, so_filter, alphasort);
+    for (int i = 0; i < n; i++) {
+        const char *file = entries[i]->d_name;
+        size_t len = strlen(file) - 3;
+        char *name = malloc(len + 1);
+        char *path = str_printf("%s/%s", dir, file);
+        int keep = name && path && is_file(path);
+        if (keep) {
+            memcpy(name, file, len);
+            name[len] = '\0';
+            keep = name_is_valid(name);
+        }
+        for (size_t j = 0; keep && j < l->n; j++)
+            if (strcmp(l->names[j], name) == 0) keep = 0;
+        if (keep && l->n == l->cap) {
+            size_t cap = l->cap ? 2 * l->cap : 16;
+            char **grown = realloc(l->names, cap * sizeof *grown);
+            if (grown) {
+                l->names = grown;
+                l->cap = cap;
+            } else {
+                keep = 0;
+            }
+        }
+        if (keep)
+            l->names[l->n++] = name;
+        else
+            free(name);
+        free(path);
+        free(entries[i]);
+    }
+    free(entries);
+}
+
 static const cc_plugin_descriptor *find_named(cc_plugin_registry *reg, cc_kind kind,
                                               const char *name, const char **loaded_from,
                                               cc_error *err)
@@ -618,19 +695,34 @@ static const cc_plugin_descriptor *find_named(cc_plugin_registry *reg, cc_kind k
         *err = soft;
         return NULL;
     }
-    const cc_plugin_descriptor *list[64];
-    size_t n = cc_registry_list(reg, kind, list, NULL, 64);
-    char names[512] = "";
-    for (size_t i = 0; i < n && i < 64; i++) {
-        if (strlen(names) + strlen(list[i]->name) + 3 >= sizeof names) break;
-        if (names[0]) strcat(names, ", ");
-        strcat(names, list[i]->name);
+    /* Nothing of that name: suggest from the file names alone. Opening the
+     * other files to read their descriptors would run the constructors of
+     * whatever libraries lie on the search path. */
+    file_names found = {0};
+    for (size_t i = 0; i < reg->n_dirs; i++) {
+        char *sub = str_printf("%s/%s", reg->dirs[i], kn);
+        if (sub) add_file_names(&found, sub);
+        free(sub);
+        add_file_names(&found, reg->dirs[i]);
     }
+    const char *near = cc_suggest(name, (const char *const *)found.names, found.n);
+    char names[512] = "";
+    for (size_t i = 0; i < found.n; i++) {
+        if (strlen(names) + strlen(found.names[i]) + 3 >= sizeof names) break;
+        if (names[0]) strcat(names, ", ");
+        strcat(names, found.names[i]);
+    }
+    char hint[128] = "";
+    if (near) snprintf(hint, sizeof hint, " (did you mean '%s'?)", near);
+    /* The suggestion first: a long search path may fill the message. */
     cc_error_set(err,
-                 "unknown %s plugin '%s': no %s/%s.so or %s.so in any of the folders searched "
-                 "(%s; add folders with CELLCLUTCH_PLUGIN_PATH); %s plugins found: %s",
-                 kn, name, kn, name, name, reg->n_dirs ? reg->search_path : "none", kn,
+                 "unknown %s plugin '%s'%s: no %s/%s.so or %s.so in any of the folders searched "
+                 "(%s; add folders with CELLCLUTCH_PLUGIN_PATH); %s plugin files there: %s",
+                 kn, name, hint, kn, name, name, reg->n_dirs ? reg->search_path : "none", kn,
                  names[0] ? names : "none");
+    for (size_t i = 0; i < found.n; i++)
+        free(found.names[i]);
+    free(found.names);
     return NULL;
 }
 
@@ -694,14 +786,20 @@ static int so_filter(const struct dirent *e)
 static void list_dir(cc_plugin_registry *reg, list_state *s, cc_kind kind, const char *dir)
 {
     if (!is_dir(dir)) return;
+    char what[64];
+    snprintf(what, sizeof what, "file opened to list the %s plugins", cc_kind_name(kind));
     struct dirent **names = NULL;
     int n = scandir(dir, &names, so_filter, alphasort);
     for (int i = 0; i < n; i++) {
         char *path = str_printf("%s/%s", dir, names[i]->d_name);
         if (path && is_file(path)) {
-            cc_open_file *f = open_file(reg, path, "plugin", NULL);
-            cc_plugin_entry_fn entry = f ? file_entry(f, "plugin", NULL) : NULL;
-            if (entry) list_entry(s, entry, kind, f->path);
+            cc_open_file *f = open_file(reg, path, what, NULL);
+            cc_plugin_entry_fn entry = f ? file_entry(f, what, NULL) : NULL;
+            if (entry) {
+                cc_plugin_enter(&f->entry);
+                list_entry(s, entry, kind, f->path);
+                cc_plugin_leave();
+            }
         }
         free(path);
         free(names[i]);

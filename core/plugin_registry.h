@@ -12,7 +12,14 @@
  * benchmarks); explicit paths are still opened. Files are opened with
  * RTLD_NOW | RTLD_LOCAL; a descriptor is refused on an ABI mismatch, a wrong
  * kind, or a malformed schema, with a message naming the plugin and the path
- * (or the whole search path when it was not found). */
+ * (or the whole search path when it was not found).
+ *
+ * Opening a file runs its code (constructors, then the entry point), so a
+ * name is looked up by file name alone and only files of that name are
+ * opened: a misspelt name opens nothing, and its "did you mean" comes from
+ * the folders' listings. Only cc_registry_list opens other files. While a
+ * file's code runs, the guard (plugin_guard.h) names it should the process
+ * die there; the registry also gives the guard the search path. */
 #ifndef CC_PLUGIN_REGISTRY_H
 #define CC_PLUGIN_REGISTRY_H
 
@@ -48,7 +55,10 @@ const cc_plugin_descriptor *cc_registry_find(cc_plugin_registry *reg, cc_kind ki
                                              cc_error *err);
 
 /* Every plugin of `kind` the registry can see, each once (the first found in
- * search order wins). Returns the count; fills at most max entries. */
+ * search order wins). Returns the count; fills at most max entries. To read
+ * their descriptors it opens (dlopen, which runs their constructors) every
+ * regular file DIR/KIND/NAME.so and DIR/NAME.so of each search-path folder, and
+ * calls each one's entry point; with a static table it opens nothing. */
 size_t cc_registry_list(cc_plugin_registry *reg, cc_kind kind, const cc_plugin_descriptor **out,
                         const char **paths, size_t max);
 
