@@ -11,6 +11,11 @@ foreach(src ${CC_TEST_PLUGINS})
     LIBRARY_OUTPUT_DIRECTORY ${CC_TEST_PLUGIN_DIR} C_VISIBILITY_PRESET hidden)
   list(APPEND CC_TEST_PLUGIN_TARGETS testplugin_${name})
 endforeach()
+# Those that end the process as soon as they are opened or asked for their
+# descriptors live apart, so that listing the test plugin folder stays safe.
+foreach(name entry_segv load_exit)
+  set_target_properties(testplugin_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CC_TEST_PLUGIN_DIR}/on_load)
+endforeach()
 
 set(CC_PLUGIN_TARGETS "")
 foreach(src ${CC_PLUGIN_SOURCES})
