@@ -79,7 +79,8 @@ static void crash_in_host(void)
     raise(SIGSEGV);
 }
 
-static void crash_in_plugin(void)
+/* Undefined behaviour on purpose: the sanitizers would report it (and exit). */
+__attribute__((no_sanitize("undefined"))) static void crash_in_plugin(void)
 {
     cc_plugin_guard_prepare();
     cc_plugin_guard_set_search_path("/a, /b");

@@ -13,8 +13,10 @@ static void create_segv_speed(void *instance, size_t n, const double *tension, d
         speed[j] = 1.0;
 }
 
-static int create_segv_create(const void *config, const cc_params *model, const cc_host *host,
-                              void **instance, cc_error *err)
+/* Undefined behaviour on purpose: the sanitizers would report it (and exit). */
+__attribute__((no_sanitize("undefined"))) static int
+create_segv_create(const void *config, const cc_params *model, const cc_host *host, void **instance,
+                   cc_error *err)
 {
     (void)config;
     (void)model;

@@ -5,7 +5,9 @@
 #include "cellclutch/cellclutch.h"
 
 __attribute__((visibility("default"))) const cc_plugin_descriptor *cc_plugin_entry(unsigned index);
-__attribute__((visibility("default"))) const cc_plugin_descriptor *cc_plugin_entry(unsigned index)
+/* Undefined behaviour on purpose: the sanitizers would report it (and exit). */
+__attribute__((visibility("default"), no_sanitize("undefined"))) const cc_plugin_descriptor *
+cc_plugin_entry(unsigned index)
 {
     volatile int *volatile nowhere = NULL;
     *nowhere = (int)index;

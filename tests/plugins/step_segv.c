@@ -32,7 +32,9 @@ static void step_segv_destroy(void *instance)
     free(instance);
 }
 
-static void step_segv_speed(void *instance, size_t n, const double *tension, double *speed)
+/* Undefined behaviour on purpose: the sanitizers would report it (and exit). */
+__attribute__((no_sanitize("undefined"))) static void
+step_segv_speed(void *instance, size_t n, const double *tension, double *speed)
 {
     step_segv_instance *self = instance;
     (void)tension;
