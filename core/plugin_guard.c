@@ -207,6 +207,11 @@ void cc_plugin_guard_prepare(void)
     give_thread_alt_stack();
 }
 
+const char *cc_plugin_guard_search_path(void)
+{
+    return search_path;
+}
+
 void cc_plugin_guard_set_search_path(const char *s)
 {
     if (!s) s = "";

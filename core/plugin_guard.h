@@ -54,8 +54,10 @@ extern _Thread_local const cc_plugin_phase *cc_plugin_current
  * each thread before it first runs plugin code; cheap after the first call. */
 void cc_plugin_guard_prepare(void);
 
-/* The plugin search path the messages name (copied; truncated when long). */
+/* The plugin search path the messages name (copied; truncated when long),
+ * set by the registry; the host's other plugin messages name it too. */
 void cc_plugin_guard_set_search_path(const char *search_path);
+const char *cc_plugin_guard_search_path(void);
 
 static inline void cc_plugin_enter(const cc_plugin_phase *phase)
 {

@@ -75,10 +75,10 @@ int cc_sim_check_plugin_values(const cc_sim *sim, cc_kind kind, const char *what
         const cc_mechanism *m = &sim->model->mechanism[kind];
         return cc_error_set(err,
                             "%s plugin '%s' (%s) returned %s = %g for %s %zu%s at step %ld; "
-                            "expected a finite value %s",
+                            "expected a finite value %s (plugin search path: %s)",
                             cc_kind_name(kind), sim->mech[kind].descriptor->name,
                             m->path ? m->path : "built in", what, x, element, i, id, sim->step,
-                            range);
+                            range, cc_plugin_guard_search_path());
     }
     return 0;
 }
@@ -98,9 +98,12 @@ static int create_instances(cc_sim *sim, cc_error *err)
             int status = d->create(mech->config, &m->params, &sim->host, &inst, &perr);
             cc_plugin_leave();
             if (status != 0)
-                return cc_error_set(err, "%s plugin '%s' (%s): create failed: %s",
+                return cc_error_set(err,
+                                    "%s plugin '%s' (%s): create failed: %s (plugin search path: "
+                                    "%s)",
                                     cc_kind_name((cc_kind)k), d->name, mech->path ? mech->path : "",
-                                    perr.message[0] ? perr.message : "no reason given");
+                                    perr.message[0] ? perr.message : "no reason given",
+                                    cc_plugin_guard_search_path());
             sim->mech[k].instance = inst;
             sim->mech[k].created = 1;
         } else {
@@ -221,8 +224,11 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
             sim->boundary->init(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary, &perr);
         cc_plugin_leave();
         if (status != 0) {
-            cc_error_set(err, "boundary plugin '%s': %s",
-                         sim->mech[CC_KIND_BOUNDARY].descriptor->name, perr.message);
+            const char *path = sim->model->mechanism[CC_KIND_BOUNDARY].path;
+            cc_error_set(err, "boundary plugin '%s' (%s): init failed: %s (plugin search path: %s)",
+                         sim->mech[CC_KIND_BOUNDARY].descriptor->name, path ? path : "built in",
+                         perr.message[0] ? perr.message : "no reason given",
+                         cc_plugin_guard_search_path());
             cc_sim_free(sim);
             return NULL;
         }

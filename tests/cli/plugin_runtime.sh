@@ -1,6 +1,7 @@
 # A plugin that returns NaN, a negative rate or a value outside its range at
 # run time stops the run (exit 1) with the plugin's kind, name and path,
-# what it returned, for which cell and at which step; no output is left.
+# what it returned, for which cell and at which step, and the search path;
+# no output is left.
 . "$(dirname "$0")/common.bash"
 
 PLUGINS="$(dirname "$EXE")/tests/plugins"
@@ -12,6 +13,7 @@ broken_run() {
     run_cc 1 run "$SRC/models/$3.yaml" --set "mechanisms.$1.plugin=$PLUGINS/$2.so" \
         --set run.steps=3000 -o out.h5 --summary out.json
     expect_in "$TMP/err" "$1 plugin '$2' ($PLUGINS/$2.so) returned $4"
+    expect_in "$TMP/err" "(plugin search path: $(dirname "$EXE")/plugins"
     [ ! -e out.h5 ] || fail "$2 left out.h5"
     [ ! -e out.json ] || fail "$2 left out.json"
     ls | grep -q '\.tmp\.' && fail "$2 left temporary files: $(ls)"
@@ -28,4 +30,9 @@ broken_run cil nan_relocation two_cells_head_on \
     "relocation rate = nan for head-to-head pair 0 at step"
 broken_run substrate zero_stiffness single_cell \
     "k = 0 for cell 0 (id 0) at step"
+
+# A create that refuses its configuration: bad input, with the search path.
+run_cc 2 run "$SRC/models/single_cell.yaml" --set "mechanisms.speed_load.plugin=$PLUGINS/create_fails.so" \
+    --no-output
+expect_in "$TMP/err" "speed_load plugin 'create_fails' ($PLUGINS/create_fails.so): create failed: limit 1 must exceed T_s (plugin search path: $(dirname "$EXE")/plugins"
 echo "ok"
