@@ -164,6 +164,15 @@ static void on_process_exit(void)
 }
 #endif
 
+static void register_exit_handler(void)
+{
+#if defined(__GLIBC__)
+    on_exit(on_process_exit, NULL);
+#else
+    atexit(on_process_exit);
+#endif
+}
+
 static void install(void)
 {
     struct sigaction sa;
@@ -173,11 +182,7 @@ static void install(void)
     sa.sa_flags = SA_SIGINFO | SA_ONSTACK;
     for (size_t i = 0; i < N_FATAL; i++)
         sigaction(fatal_signals[i], &sa, &previous[i]);
-#if defined(__GLIBC__)
-    on_exit(on_process_exit, NULL);
-#else
-    atexit(on_process_exit);
-#endif
+    register_exit_handler();
 }
 
 /* A stack overflow leaves no stack for the handler: each thread that runs
@@ -210,6 +215,14 @@ void cc_plugin_guard_prepare(void)
 const char *cc_plugin_guard_search_path(void)
 {
     return search_path;
+}
+
+static pthread_once_t registered_again = PTHREAD_ONCE_INIT;
+
+void cc_plugin_guard_exit_first(void)
+{
+    cc_plugin_guard_prepare();
+    pthread_once(&registered_again, register_exit_handler);
 }
 
 void cc_plugin_guard_set_search_path(const char *s)

@@ -21,9 +21,11 @@
  * - exit() while a phase is set (an exit handler registered with on_exit)
  *   writes "... called exit(CODE) during OP ...; the run was abandoned" and
  *   ends the process with _exit(1): a plugin's exit(0) is not taken for a
- *   success. The exit handlers registered before the guard's (HDF5's among
- *   them) do not run; outputs are never published (their temporary files,
- *   NAME.XXXXXX.tmp beside each target, are left).
+ *   success. Exit handlers run last registered first: the guard's is
+ *   registered again when the first sample is prepared, after the output
+ *   file opened HDF5 (which registers its own), so it runs before them and
+ *   the others do not run at all. Outputs are never published (their
+ *   temporary files, NAME.XXXXXX.tmp beside each target, are left).
  *
  * Out of reach: _exit() and _Exit() (no handler runs; the status is the
  * plugin's), SIGKILL, a plugin that replaces the signal handlers, blocks
@@ -53,6 +55,10 @@ extern _Thread_local const cc_plugin_phase *cc_plugin_current
  * the calling thread (once per thread, unless it has one already). Call on
  * each thread before it first runs plugin code; cheap after the first call. */
 void cc_plugin_guard_prepare(void);
+
+/* Register the exit handler once more (once per process) so that it runs
+ * before the exit handlers registered since the first prepare. */
+void cc_plugin_guard_exit_first(void);
 
 /* The plugin search path the messages name (copied; truncated when long),
  * set by the registry; the host's other plugin messages name it too. */

@@ -30,6 +30,7 @@ static const struct {
 int cc_sim_prepare_plugin_calls(cc_sim *sim)
 {
     cc_plugin_guard_prepare();
+    cc_plugin_guard_exit_first();
     for (int k = 0; k < CC_KIND_COUNT; k++) {
         const cc_mechanism *m = &sim->model->mechanism[k];
         const char *name = m->descriptor && m->descriptor->name ? m->descriptor->name : "?";
