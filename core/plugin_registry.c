@@ -373,7 +373,9 @@ static cc_open_file *open_file(cc_plugin_registry *reg, const char *path, const 
         reg->cap_files = cap;
     }
     char *copy = str_dup(path);
-    char *who = str_printf("the %s (%s)", what, path);
+    /* A plugin named by its path has the path in `what` already. */
+    char *who =
+        strstr(what, path) ? str_printf("the %s", what) : str_printf("the %s (%s)", what, path);
     if (!copy || !who) {
         free(copy);
         free(who);

@@ -50,10 +50,16 @@ dies 1 division step_exit "called exit(3) during rate at step 5 of sample 0" cod
 
 # Before any descriptor is read: the constructors (dlopen) and the entry point.
 run_cc 1 run "$model" --set "mechanisms.speed_load.plugin=$PLUGINS/on_load/load_exit.so" --no-output
-expect_in "$TMP/err" "($PLUGINS/on_load/load_exit.so) called exit(0) during loading (dlopen runs its constructors)"
+expect_in "$TMP/err" "cellclutch: the speed_load plugin '$PLUGINS/on_load/load_exit.so' called exit(0) during loading (dlopen runs its constructors); cellclutch was stopped"
 expect_in "$TMP/err" "cellclutch: plugin search path: "
 run_cc 139 run "$model" --set "mechanisms.speed_load.plugin=$PLUGINS/on_load/entry_segv.so" --no-output
-expect_in "$TMP/err" "($PLUGINS/on_load/entry_segv.so) ${crash}SEGV (invalid memory access or stack overflow) during cc_plugin_entry"
+expect_in "$TMP/err" "cellclutch: the speed_load plugin '$PLUGINS/on_load/entry_segv.so' ${crash}SEGV (invalid memory access or stack overflow) during cc_plugin_entry"
+
+# Listing opens every file of the search path: one that dies is named.
+CELLCLUTCH_PLUGIN_PATH="$PLUGINS/on_load" run_cc 139 plugins speed_load
+expect_in "$TMP/err" "cellclutch: the file opened to list the speed_load plugins ($PLUGINS/on_load/entry_segv.so) ${crash}SEGV (invalid memory access or stack overflow) during cc_plugin_entry; cellclutch was stopped"
+expect_in "$TMP/err" "cellclutch: plugin search path: $(dirname "$EXE")/plugins, "
+expect_in "$TMP/err" ", $PLUGINS/on_load"
 
 # Samples on several threads: the message names the sample whose thread died.
 run_cc 139 run "$model" --set "mechanisms.speed_load.plugin=$PLUGINS/step_segv.so" \
