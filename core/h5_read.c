@@ -1,69 +1,191 @@
-/* Reading an output file back (h5_read.h): plain HDF5 C API, every dataset
- * read whole into a freshly allocated array of the caller's type (HDF5
- * converts), attributes read as double or as string. */
+/* Reading an output file back (h5_read.h), checking everything before use:
+ * root attributes and the parameters the analyses use when the file is
+ * opened; per sample, the shape of every dataset (type class, rank, rows,
+ * bytes against what the file can hold) before anything is allocated, then
+ * the values (offsets, frames, cells, events) before the sample is handed
+ * out. */
 #include "h5_read.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <hdf5.h>
 
+#include "h5_check.h"
 #include "h5_util.h"
+
+/* Most bytes a dataset may expand to per byte of the file (deflate's
+ * ratio is below 1032), plus a little for tiny files. */
+#define EXPANSION       1100
+#define EXPANSION_SLACK ((hsize_t)1 << 20)
 
 struct cc_h5r {
     hid_t file;
     char path[1024];
+    hsize_t file_size;
     cc_h5r_info info;
 };
 
-static int attr_double(hid_t loc, const char *name, double *value)
+/* ---- the root attributes ------------------------------------------------------- */
+
+/* where = "FILE:/" for messages about root attributes. */
+static int root_long(hid_t f, const char *where, const char *name, long long lo, long long hi,
+                     long *value, cc_error *err)
 {
-    if (H5Aexists(loc, name) <= 0) return -1;
-    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
-    if (a < 0) return -1;
-    hid_t t = H5Aget_type(a);
-    int ok = t >= 0 && (H5Tget_class(t) == H5T_FLOAT || H5Tget_class(t) == H5T_INTEGER) &&
-             H5Aread(a, H5T_NATIVE_DOUBLE, value) >= 0;
-    if (t >= 0) H5Tclose(t);
-    H5Aclose(a);
-    return ok ? 0 : -1;
+    long long v = 0;
+    int rc = cc_h5c_long(f, where, name, lo, hi, &v, err);
+    if (rc == 1) {
+        char what[96];
+        snprintf(what, sizeof what, "one whole number from %lld to %lld", lo, hi);
+        return cc_h5c_missing(err, where, name, what);
+    }
+    if (rc == 0) *value = (long)v;
+    return rc;
 }
 
-/* A variable-length or fixed-length string attribute into buf. */
-static int attr_string(hid_t loc, const char *name, char *buf, size_t size)
+/* complete, interrupted, signal: whether the run finished. */
+static int read_status(cc_h5r *r, const char *where, int allow_incomplete, cc_error *err)
 {
-    buf[0] = '\0';
-    if (H5Aexists(loc, name) <= 0) return -1;
-    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
-    if (a < 0) return -1;
-    hid_t t = H5Aget_type(a);
-    int rc = -1;
-    if (t >= 0 && H5Tget_class(t) == H5T_STRING) {
-        if (H5Tis_variable_str(t) > 0) {
-            char *s = NULL;
-            hid_t mt = H5Tcopy(H5T_C_S1);
-            H5Tset_size(mt, H5T_VARIABLE);
-            H5Tset_cset(mt, H5Tget_cset(t));
-            if (H5Aread(a, mt, &s) >= 0 && s) {
-                snprintf(buf, size, "%s", s);
-                H5free_memory(s);
-                rc = 0;
-            }
-            H5Tclose(mt);
-        } else {
-            size_t n = H5Tget_size(t);
-            char *tmp = calloc(n + 1, 1);
-            if (tmp && H5Aread(a, t, tmp) >= 0) {
-                snprintf(buf, size, "%s", tmp);
-                rc = 0;
-            }
-            free(tmp);
-        }
+    cc_h5r_info *in = &r->info;
+    long long complete = 0, interrupted = 0, sig = 0;
+    int rc = cc_h5c_long(r->file, where, "complete", 0, 1, &complete, err);
+    if (rc < 0) return -1;
+    if (rc == 1)
+        return cc_error_set(
+            err, "%s: not a complete cellclutch output (no root attribute complete = 1)", r->path);
+    if (cc_h5c_long(r->file, where, "interrupted", 0, 1, &interrupted, err) < 0 ||
+        cc_h5c_long(r->file, where, "signal", 0, 128, &sig, err) < 0)
+        return -1;
+    in->complete = complete == 1;
+    in->interrupted = interrupted == 1;
+    in->signal = (int)sig;
+    if (in->complete) return 0;
+    if (!in->interrupted)
+        return cc_error_set(
+            err, "%s: not a complete cellclutch output (no root attribute complete = 1)", r->path);
+    if (!allow_incomplete)
+        return cc_error_set(
+            err,
+            "%s: incomplete output of a run stopped by signal %d (complete = 0; the "
+            "root attribute stopped_at_step says where each sample stopped)",
+            r->path, in->signal);
+    return 0;
+}
+
+/* How many links the group /samples holds (an upper bound for samples). */
+static int sample_groups(cc_h5r *r, hsize_t *n, cc_error *err)
+{
+    htri_t e = H5Lexists(r->file, "samples", H5P_DEFAULT);
+    if (e <= 0)
+        return cc_error_set(err, "%s:/samples: no such group (expected the samples)", r->path);
+    H5O_info_t oi;
+    if (H5Oget_info_by_name(r->file, "samples", &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_GROUP)
+        return cc_error_set(err, "%s:/samples: not a group (expected the samples)", r->path);
+    H5G_info_t gi;
+    if (H5Gget_info_by_name(r->file, "samples", &gi, H5P_DEFAULT) < 0)
+        return cc_h5u_fail(err, "%s:/samples: cannot list", r->path);
+    *n = gi.nlinks;
+    return 0;
+}
+
+static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
+{
+    cc_h5r_info *in = &r->info;
+    int rc = cc_h5c_real(r->file, where, "dt", 1, &in->dt, err);
+    if (rc == 1) return cc_h5c_missing(err, where, "dt", "one finite number > 0");
+    if (rc != 0) return -1;
+    if (!(in->dt > 0))
+        return cc_error_set(err, "%s: attribute 'dt' is %g where a time step > 0 was expected",
+                            where, in->dt);
+    hsize_t groups = 0;
+    if (root_long(r->file, where, "steps", 0, INT64_MAX / 2, &in->steps, err) != 0 ||
+        root_long(r->file, where, "record_every", 1, INT64_MAX / 2, &in->record_every, err) != 0 ||
+        root_long(r->file, where, "n_cells", 1, CC_H5R_MAX_CELLS, &in->n_cells, err) != 0 ||
+        sample_groups(r, &groups, err) != 0)
+        return -1;
+    long long most = groups < (hsize_t)INT32_MAX ? (long long)groups : INT32_MAX;
+    long long samples = 0;
+    rc = cc_h5c_long(r->file, where, "samples", 0, most, &samples, err);
+    if (rc == 1) return cc_h5c_missing(err, where, "samples", "the number of samples written");
+    if (rc != 0) return -1;
+    in->samples = (long)samples;
+    if (in->samples <= 0) return cc_error_set(err, "%s: holds no samples", r->path);
+    return 0;
+}
+
+/* The plugin names of the mechanisms, each optional. */
+static int read_plugins(cc_h5r *r, cc_error *err)
+{
+    cc_h5r_info *in = &r->info;
+    const char *kinds[5] = {"boundary", "substrate", "speed_load", "cil", "division"};
+    char *dest[5] = {in->boundary, in->substrate, in->speed_load, in->cil, in->division};
+    if (H5Lexists(r->file, "parameters", H5P_DEFAULT) <= 0 ||
+        H5Lexists(r->file, "parameters/mechanisms", H5P_DEFAULT) <= 0)
+        return 0;
+    for (int k = 0; k < 5; k++) {
+        char group[64], where[1200];
+        snprintf(group, sizeof group, "parameters/mechanisms/%s", kinds[k]);
+        snprintf(where, sizeof where, "%s:/%s", r->path, group);
+        if (H5Lexists(r->file, group, H5P_DEFAULT) <= 0) continue;
+        hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
+        if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
+        int rc = cc_h5c_text(g, where, "plugin", dest[k], 64, err);
+        H5Gclose(g);
+        if (rc < 0) return -1;
     }
-    if (t >= 0) H5Tclose(t);
-    H5Aclose(a);
+    return 0;
+}
+
+/* The parameters the analyses and plots use: finite numbers when present. */
+static int check_params(cc_h5r *r, cc_error *err)
+{
+    static const char *const used[] = {"L0", "r_contr", "T_s", "F_hs", "l0", "k"};
+    if (H5Lexists(r->file, "parameters", H5P_DEFAULT) <= 0) return 0;
+    char where[1200];
+    snprintf(where, sizeof where, "%s:/parameters", r->path);
+    hid_t g = H5Gopen2(r->file, "parameters", H5P_DEFAULT);
+    if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
+    int rc = 0;
+    for (size_t i = 0; rc == 0 && i < sizeof used / sizeof used[0]; i++) {
+        double v;
+        if (cc_h5c_real(g, where, used[i], 1, &v, err) < 0) rc = -1;
+    }
+    H5Gclose(g);
     return rc;
+}
+
+static cc_h5r *open_checked(cc_h5r *r, int allow_incomplete, cc_error *err)
+{
+    cc_h5r_info *in = &r->info;
+    char where[1100];
+    snprintf(where, sizeof where, "%s:/", r->path);
+    int rc = read_status(r, where, allow_incomplete, err);
+    if (rc == 0 &&
+        cc_h5c_text(r->file, where, "model_name", in->model_name, sizeof in->model_name, err) < 0)
+        rc = -1;
+    if (rc == 0) rc = read_sizes(r, where, err);
+    if (rc == 0) rc = read_plugins(r, err);
+    if (rc == 0) rc = check_params(r, err);
+    if (rc != 0) {
+        cc_h5r_close(r);
+        return NULL;
+    }
+    return r;
+}
+
+static cc_h5r *new_reader(const char *name, cc_error *err)
+{
+    cc_h5u_quiet();
+    cc_h5r *r = calloc(1, sizeof *r);
+    if (!r) {
+        cc_error_set(err, "%s: out of memory", name);
+        return NULL;
+    }
+    r->file = H5I_INVALID_HID;
+    snprintf(r->path, sizeof r->path, "%s", name);
+    return r;
 }
 
 cc_h5r *cc_h5r_open(const char *path, cc_error *err)
@@ -73,69 +195,34 @@ cc_h5r *cc_h5r_open(const char *path, cc_error *err)
 
 cc_h5r *cc_h5r_open_ex(const char *path, int allow_incomplete, cc_error *err)
 {
-    cc_h5u_quiet();
-    cc_h5r *r = calloc(1, sizeof *r);
-    if (!r) {
-        cc_error_set(err, "%s: out of memory", path);
-        return NULL;
-    }
-    snprintf(r->path, sizeof r->path, "%s", path);
+    cc_h5r *r = new_reader(path, err);
+    if (!r) return NULL;
     r->file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (r->file < 0) {
+    if (r->file < 0 || H5Fget_filesize(r->file, &r->file_size) < 0) {
         cc_h5u_fail(err, "%s: cannot open as HDF5", path);
-        free(r);
-        return NULL;
-    }
-    double complete = 0, interrupted = 0, sig = 0, v;
-    int have_complete = attr_double(r->file, "complete", &complete) == 0;
-    if (attr_double(r->file, "interrupted", &interrupted) != 0) interrupted = 0;
-    if (attr_double(r->file, "signal", &sig) != 0) sig = 0;
-    if (have_complete && complete != 1 && interrupted == 1) {
-        if (!allow_incomplete) {
-            cc_error_set(err,
-                         "%s: incomplete output of a run stopped by signal %d (complete = 0; the "
-                         "root attribute stopped_at_step says where each sample stopped)",
-                         path, (int)sig);
-            cc_h5r_close(r);
-            return NULL;
-        }
-    } else if (!have_complete || complete != 1) {
-        cc_error_set(err, "%s: not a complete cellclutch output (no root attribute complete = 1)",
-                     path);
         cc_h5r_close(r);
         return NULL;
     }
-    cc_h5r_info *in = &r->info;
-    in->complete = complete == 1;
-    in->interrupted = interrupted == 1;
-    in->signal = (int)sig;
-    attr_string(r->file, "model_name", in->model_name, sizeof in->model_name);
-    if (attr_double(r->file, "dt", &in->dt) != 0) in->dt = 0;
-    in->steps = attr_double(r->file, "steps", &v) == 0 ? (long)v : 0;
-    in->record_every = attr_double(r->file, "record_every", &v) == 0 ? (long)v : 1;
-    in->n_cells = attr_double(r->file, "n_cells", &v) == 0 ? (long)v : 0;
-    in->samples = attr_double(r->file, "samples", &v) == 0 ? (long)v : 0;
-    const char *kinds[5] = {"boundary", "substrate", "speed_load", "cil", "division"};
-    char *dest[5] = {in->boundary, in->substrate, in->speed_load, in->cil, in->division};
-    for (int k = 0; k < 5; k++) {
-        char group[64];
-        snprintf(group, sizeof group, "parameters/mechanisms/%s", kinds[k]);
-        if (H5Lexists(r->file, "parameters", H5P_DEFAULT) > 0 &&
-            H5Lexists(r->file, "parameters/mechanisms", H5P_DEFAULT) > 0 &&
-            H5Lexists(r->file, group, H5P_DEFAULT) > 0) {
-            hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
-            if (g >= 0) {
-                attr_string(g, "plugin", dest[k], 64);
-                H5Gclose(g);
-            }
-        }
-    }
-    if (in->samples <= 0) {
-        cc_error_set(err, "%s: holds no samples", path);
+    return open_checked(r, allow_incomplete, err);
+}
+
+cc_h5r *cc_h5r_open_image(const void *image, size_t size, const char *name, int allow_incomplete,
+                          cc_error *err)
+{
+    cc_h5r *r = new_reader(name, err);
+    if (!r) return NULL;
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl >= 0 && H5Pset_fapl_core(fapl, 1 << 16, 0) >= 0 &&
+        H5Pset_file_image(fapl, (void *)(uintptr_t)image, size) >= 0)
+        r->file = H5Fopen(name, H5F_ACC_RDONLY, fapl);
+    if (fapl >= 0) H5Pclose(fapl);
+    r->file_size = size;
+    if (r->file < 0) {
+        cc_h5u_fail(err, "%s: cannot open as HDF5", name);
         cc_h5r_close(r);
         return NULL;
     }
-    return r;
+    return open_checked(r, allow_incomplete, err);
 }
 
 void cc_h5r_close(cc_h5r *r)
@@ -159,9 +246,12 @@ static int group_attr(const cc_h5r *r, const char *group, const char *name, doub
         return -1;
     hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
     if (g < 0) return -1;
-    int rc = attr_double(g, name, value);
+    double v;
+    int rc = cc_h5c_real(g, group, name, 1, &v, NULL);
     H5Gclose(g);
-    return rc;
+    if (rc != 0) return -1;
+    *value = v;
+    return 0;
 }
 
 int cc_h5r_param(const cc_h5r *r, const char *name, double *value)
@@ -176,41 +266,367 @@ int cc_h5r_mechanism_param(const cc_h5r *r, const char *kind, const char *name, 
     return group_attr(r, group, name, value);
 }
 
-/* Read dataset `group/name` of the sample group g whole into *out (n rows,
- * converted to mem_type of elem bytes). A missing group or dataset gives
- * zero rows and *out = NULL. */
-static int read_column(hid_t g, const char *group, const char *name, hid_t mem_type, size_t elem,
-                       void **out, size_t *n, const char *where, cc_error *err)
+/* ---- the columns of a sample ----------------------------------------------------- */
+
+enum { G_FRAMES, G_CELLS, G_SPRINGS, G_EVENTS, G_COUNT };
+static const char *const group_name[G_COUNT] = {"frames", "cells", "springs", "events"};
+
+typedef enum { T_I64, T_INT, T_F64 } col_type;
+
+enum {
+    C_STEP,
+    C_TIME,
+    C_CELL_OFFSET,
+    C_SPRING_OFFSET,
+    C_ID,
+    C_PARENT,
+    C_X,
+    C_HALF_LENGTH,
+    C_TENSION,
+    C_TRACTION,
+    C_HEAD_FORCE,
+    C_POLARITY,
+    C_ATTACHED,
+    C_SPRING_TENSION,
+    C_EV_STEP,
+    C_EV_TIME,
+    C_EV_KIND,
+    C_EV_CELL,
+    C_EV_OTHER,
+    C_COUNT
+};
+
+static const struct {
+    int group;
+    const char *name;
+    col_type type;
+} col[C_COUNT] = {
+    [C_STEP] = {G_FRAMES, "step", T_I64},
+    [C_TIME] = {G_FRAMES, "time", T_F64},
+    [C_CELL_OFFSET] = {G_FRAMES, "cell_offset", T_I64},
+    [C_SPRING_OFFSET] = {G_FRAMES, "spring_offset", T_I64},
+    [C_ID] = {G_CELLS, "id", T_I64},
+    [C_PARENT] = {G_CELLS, "parent", T_I64},
+    [C_X] = {G_CELLS, "x", T_F64},
+    [C_HALF_LENGTH] = {G_CELLS, "half_length", T_F64},
+    [C_TENSION] = {G_CELLS, "tension", T_F64},
+    [C_TRACTION] = {G_CELLS, "traction", T_F64},
+    [C_HEAD_FORCE] = {G_CELLS, "head_force", T_F64},
+    [C_POLARITY] = {G_CELLS, "polarity", T_INT},
+    [C_ATTACHED] = {G_CELLS, "attached", T_INT},
+    [C_SPRING_TENSION] = {G_SPRINGS, "tension", T_F64},
+    [C_EV_STEP] = {G_EVENTS, "step", T_I64},
+    [C_EV_TIME] = {G_EVENTS, "time", T_F64},
+    [C_EV_KIND] = {G_EVENTS, "kind", T_INT},
+    [C_EV_CELL] = {G_EVENTS, "cell", T_I64},
+    [C_EV_OTHER] = {G_EVENTS, "other", T_I64},
+};
+
+static size_t elem_size(col_type t)
 {
-    *out = NULL;
-    *n = 0;
-    char path[96];
-    snprintf(path, sizeof path, "%s/%s", group, name);
-    if (H5Lexists(g, group, H5P_DEFAULT) <= 0 || H5Lexists(g, path, H5P_DEFAULT) <= 0) return 0;
+    return t == T_INT ? sizeof(int) : 8;
+}
+
+static hid_t mem_type(col_type t)
+{
+    return t == T_I64 ? H5T_NATIVE_INT64 : t == T_INT ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+}
+
+/* The datasets of one sample, opened and measured before anything is read. */
+typedef struct sample_sets {
+    const cc_h5r *r;
+    const char *where; /* "FILE:/samples/NNNNNN" */
+    hid_t d[C_COUNT];  /* H5I_INVALID_HID: absent */
+    size_t rows[C_COUNT];
+    int present[G_COUNT];
+    void *buf[C_COUNT];
+} sample_sets;
+
+static void sets_close(sample_sets *q)
+{
+    for (int c = 0; c < C_COUNT; c++) {
+        if (q->d[c] >= 0) H5Dclose(q->d[c]);
+        q->d[c] = H5I_INVALID_HID;
+        free(q->buf[c]);
+        q->buf[c] = NULL;
+    }
+}
+
+/* Open column c of sample group g if its group has it; check its type class
+ * and rank and that its bytes fit what the file can hold. */
+static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
+{
+    const char *gn = group_name[col[c].group];
+    char path[64];
+    snprintf(path, sizeof path, "%s/%s", gn, col[c].name);
+    if (H5Lexists(g, gn, H5P_DEFAULT) <= 0 || H5Lexists(g, path, H5P_DEFAULT) <= 0) return 0;
     hid_t d = H5Dopen2(g, path, H5P_DEFAULT);
-    if (d < 0) return cc_h5u_fail(err, "%s/%s: cannot open", where, path);
+    if (d < 0) return cc_h5u_fail(err, "%s/%s: not a dataset", q->where, path);
+    q->d[c] = d;
+    hid_t t = H5Dget_type(d);
+    H5T_class_t cls = t >= 0 ? H5Tget_class(t) : H5T_NO_CLASS;
+    size_t file_elem = t >= 0 ? H5Tget_size(t) : 0;
+    if (t >= 0) H5Tclose(t);
+    H5T_class_t want = col[c].type == T_F64 ? H5T_FLOAT : H5T_INTEGER;
+    if (cls != want)
+        return cc_error_set(err, "%s/%s: holds %s where %s were expected", q->where, path,
+                            cc_h5c_class_name(cls),
+                            want == H5T_FLOAT ? "floating-point numbers" : "integers");
     hid_t sp = H5Dget_space(d);
+    int rank = sp >= 0 ? H5Sget_simple_extent_ndims(sp) : -1;
     hsize_t dims[1] = {0};
-    if (sp < 0 || H5Sget_simple_extent_ndims(sp) != 1) {
-        if (sp >= 0) H5Sclose(sp);
-        H5Dclose(d);
-        return cc_error_set(err, "%s/%s: not a one-dimensional dataset", where, path);
+    if (rank == 1) H5Sget_simple_extent_dims(sp, dims, NULL);
+    if (sp >= 0) H5Sclose(sp);
+    if (rank != 1)
+        return cc_error_set(err, "%s/%s: has rank %d where a one-dimensional dataset was expected",
+                            q->where, path, rank);
+    hsize_t most =
+        (q->r->file_size > (hsize_t)-1 / EXPANSION ? (hsize_t)-1 : q->r->file_size * EXPANSION) +
+        EXPANSION_SLACK;
+    size_t elem = elem_size(col[c].type), big = file_elem > elem ? file_elem : elem;
+    if (dims[0] > (hsize_t)(SIZE_MAX / big) || dims[0] * big > most)
+        return cc_error_set(err, "%s/%s: claims %llu rows, more than a file of %llu bytes can hold",
+                            q->where, path, (unsigned long long)dims[0],
+                            (unsigned long long)q->r->file_size);
+    q->rows[c] = (size_t)dims[0];
+    return 0;
+}
+
+/* A group is recorded whole or not at all; every column of it has its rows
+ * (frames: the offsets one more). */
+static int check_shapes(sample_sets *q, cc_error *err)
+{
+    int first[G_COUNT] = {C_STEP, C_ID, C_SPRING_TENSION, C_EV_STEP};
+    for (int gi = 0; gi < G_COUNT; gi++)
+        q->present[gi] = q->d[first[gi]] >= 0;
+    if (!q->present[G_FRAMES])
+        return cc_error_set(err, "%s/frames/step: no such dataset (expected the recorded frames)",
+                            q->where);
+    for (int c = 0; c < C_COUNT; c++) {
+        int gi = col[c].group;
+        const char *gn = group_name[gi];
+        if ((q->d[c] >= 0) != q->present[gi])
+            return cc_error_set(err, "%s/%s/%s: %s", q->where, gn, col[c].name,
+                                q->present[gi] ? "missing, but the group holds the other columns"
+                                               : "present without the group's first column");
+        if (!q->present[gi]) continue;
+        size_t want = q->rows[first[gi]];
+        if (c == C_CELL_OFFSET || c == C_SPRING_OFFSET) want++;
+        if (q->rows[c] != want)
+            return cc_error_set(err, "%s/%s/%s: %zu rows where %zu were expected", q->where, gn,
+                                col[c].name, q->rows[c], want);
     }
-    H5Sget_simple_extent_dims(sp, dims, NULL);
-    H5Sclose(sp);
-    void *buf = malloc((dims[0] ? dims[0] : 1) * elem);
-    if (!buf) {
-        H5Dclose(d);
-        return cc_error_set(err, "%s/%s: out of memory", where, path);
+    if (q->rows[C_STEP] == 0) return cc_error_set(err, "%s: holds no recorded frames", q->where);
+    return 0;
+}
+
+static int read_columns(sample_sets *q, cc_error *err)
+{
+    for (int c = 0; c < C_COUNT; c++) {
+        if (q->d[c] < 0) continue;
+        size_t n = q->rows[c];
+        q->buf[c] = malloc((n ? n : 1) * elem_size(col[c].type));
+        if (!q->buf[c])
+            return cc_error_set(err, "%s/%s/%s: out of memory for %zu rows", q->where,
+                                group_name[col[c].group], col[c].name, n);
+        if (n &&
+            H5Dread(q->d[c], mem_type(col[c].type), H5S_ALL, H5S_ALL, H5P_DEFAULT, q->buf[c]) < 0)
+            return cc_h5u_fail(err, "%s/%s/%s: cannot read", q->where, group_name[col[c].group],
+                               col[c].name);
     }
-    if (dims[0] && H5Dread(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0) {
-        free(buf);
-        H5Dclose(d);
-        return cc_h5u_fail(err, "%s/%s: cannot read", where, path);
+    return 0;
+}
+
+static void hand_over(sample_sets *q, cc_h5r_sample *s)
+{
+    void **b = q->buf;
+    s->step = b[C_STEP];
+    s->time = b[C_TIME];
+    s->cell_offset = b[C_CELL_OFFSET];
+    s->spring_offset = b[C_SPRING_OFFSET];
+    s->id = b[C_ID];
+    s->parent = b[C_PARENT];
+    s->x = b[C_X];
+    s->half_length = b[C_HALF_LENGTH];
+    s->tension = b[C_TENSION];
+    s->traction = b[C_TRACTION];
+    s->head_force = b[C_HEAD_FORCE];
+    s->polarity = b[C_POLARITY];
+    s->attached = b[C_ATTACHED];
+    s->spring_tension = b[C_SPRING_TENSION];
+    s->ev_step = b[C_EV_STEP];
+    s->ev_time = b[C_EV_TIME];
+    s->ev_kind = b[C_EV_KIND];
+    s->ev_cell = b[C_EV_CELL];
+    s->ev_other = b[C_EV_OTHER];
+    s->n_frames = q->rows[C_STEP];
+    s->n_rows = q->present[G_CELLS] ? q->rows[C_ID] : 0;
+    s->n_spring_rows = q->present[G_SPRINGS] ? q->rows[C_SPRING_TENSION] : 0;
+    s->n_events = q->present[G_EVENTS] ? q->rows[C_EV_STEP] : 0;
+    memset(q->buf, 0, sizeof q->buf);
+}
+
+/* ---- the values of a sample ------------------------------------------------------ */
+
+/* offsets[0..n_frames]: 0 first, non-decreasing; ending at rows when the
+ * group is recorded. */
+static int check_offsets(const char *where, const char *name, const int64_t *off, size_t n_frames,
+                         int recorded, size_t rows, cc_error *err)
+{
+    if (off[0] != 0)
+        return cc_error_set(err, "%s/frames/%s: starts at %lld where 0 was expected", where, name,
+                            (long long)off[0]);
+    for (size_t f = 1; f <= n_frames; f++)
+        if (off[f] < off[f - 1])
+            return cc_error_set(err,
+                                "%s/frames/%s: row %zu is %lld, below row %zu (%lld); offsets "
+                                "must not decrease",
+                                where, name, f, (long long)off[f], f - 1, (long long)off[f - 1]);
+    if (recorded && (uint64_t)off[n_frames] != (uint64_t)rows)
+        return cc_error_set(err, "%s/frames/%s: ends at %lld where the %zu rows were expected",
+                            where, name, (long long)off[n_frames], rows);
+    return 0;
+}
+
+static int check_frames(const char *where, const cc_h5r_sample *s, int cells, int springs,
+                        cc_error *err)
+{
+    for (size_t f = 0; f < s->n_frames; f++) {
+        if (s->step[f] < 0 || (f > 0 && s->step[f] < s->step[f - 1]))
+            return cc_error_set(err,
+                                "%s/frames/step: row %zu is %lld where a step >= 0 and >= the "
+                                "previous frame's was expected",
+                                where, f, (long long)s->step[f]);
+        if (!isfinite(s->time[f]) || (f > 0 && s->time[f] < s->time[f - 1]))
+            return cc_error_set(err,
+                                "%s/frames/time: row %zu is %g where a finite time >= the "
+                                "previous frame's was expected",
+                                where, f, s->time[f]);
     }
-    H5Dclose(d);
-    *out = buf;
-    *n = (size_t)dims[0];
+    if (check_offsets(where, "cell_offset", s->cell_offset, s->n_frames, cells, s->n_rows, err) ||
+        check_offsets(where, "spring_offset", s->spring_offset, s->n_frames, springs,
+                      s->n_spring_rows, err))
+        return -1;
+    for (size_t f = 0; f < s->n_frames; f++) {
+        int64_t nc = s->cell_offset[f + 1] - s->cell_offset[f];
+        int64_t ns = s->spring_offset[f + 1] - s->spring_offset[f];
+        if (ns > nc)
+            return cc_error_set(err,
+                                "%s/frames/spring_offset: frame %zu has %lld springs for %lld "
+                                "cells (at most one spring per cell expected)",
+                                where, f, (long long)ns, (long long)nc);
+    }
+    return 0;
+}
+
+static int finite_column(const char *where, const char *name, const double *v, size_t n, double lo,
+                         const char *what, cc_error *err)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(v[i]) || v[i] < lo)
+            return cc_error_set(err, "%s/cells/%s: row %zu is %g where %s was expected", where,
+                                name, i, v[i], what);
+    return 0;
+}
+
+static int check_cells(const char *where, const cc_h5r_sample *s, cc_error *err)
+{
+    long long bound = (long long)s->id_bound;
+    for (size_t i = 0; i < s->n_rows; i++) {
+        if (s->id[i] < 0 || s->id[i] >= bound)
+            return cc_error_set(err,
+                                "%s/cells/id: row %zu is %lld where an id from 0 to %lld "
+                                "was expected",
+                                where, i, (long long)s->id[i], bound - 1);
+        if (s->parent[i] < -1 || s->parent[i] >= bound)
+            return cc_error_set(err,
+                                "%s/cells/parent: row %zu is %lld where -1 or an id below %lld "
+                                "was expected",
+                                where, i, (long long)s->parent[i], bound);
+        if (s->polarity[i] != 1 && s->polarity[i] != -1)
+            return cc_error_set(err, "%s/cells/polarity: row %zu is %d where -1 or +1 was expected",
+                                where, i, s->polarity[i]);
+        if (s->attached[i] < 0)
+            return cc_error_set(err,
+                                "%s/cells/attached: row %zu is %d where a count >= 0 was expected",
+                                where, i, s->attached[i]);
+    }
+    size_t n = s->n_rows;
+    if (finite_column(where, "x", s->x, n, -INFINITY, "a finite position", err) ||
+        finite_column(where, "half_length", s->half_length, n, 0, "a finite length >= 0", err) ||
+        finite_column(where, "tension", s->tension, n, -INFINITY, "a finite tension", err) ||
+        finite_column(where, "traction", s->traction, n, -INFINITY, "a finite traction", err) ||
+        finite_column(where, "head_force", s->head_force, n, -INFINITY, "a finite force", err))
+        return -1;
+    return 0;
+}
+
+static int check_springs(const char *where, const cc_h5r_sample *s, cc_error *err)
+{
+    for (size_t i = 0; i < s->n_spring_rows; i++)
+        if (!isfinite(s->spring_tension[i]))
+            return cc_error_set(err,
+                                "%s/springs/tension: row %zu is %g where a finite tension was "
+                                "expected",
+                                where, i, s->spring_tension[i]);
+    return 0;
+}
+
+static int check_events(const char *where, const cc_h5r_sample *s, cc_error *err)
+{
+    long long bound = (long long)s->id_bound;
+    for (size_t e = 0; e < s->n_events; e++) {
+        int kind = s->ev_kind[e];
+        int64_t cell = s->ev_cell[e], other = s->ev_other[e];
+        if (kind < 0 || kind > 4)
+            return cc_error_set(err, "%s/events/kind: row %zu is %d where 0 to 4 was expected",
+                                where, e, kind);
+        if (s->ev_step[e] < 0)
+            return cc_error_set(err,
+                                "%s/events/step: row %zu is %lld where a step >= 0 was "
+                                "expected",
+                                where, e, (long long)s->ev_step[e]);
+        if (!isfinite(s->ev_time[e]))
+            return cc_error_set(err,
+                                "%s/events/time: row %zu is %g where a finite time was "
+                                "expected",
+                                where, e, s->ev_time[e]);
+        int boundary = kind == 3 || kind == 4;
+        if (boundary ? cell != -1 : (cell < 0 || cell >= bound))
+            return cc_error_set(err,
+                                "%s/events/cell: row %zu (kind %d) is %lld where %s was "
+                                "expected",
+                                where, e, kind, (long long)cell,
+                                boundary ? "-1" : "the id of a cell");
+        if (kind == 1 && other != 1 && other != -1)
+            return cc_error_set(err,
+                                "%s/events/other: row %zu (a flip) is %lld where the new "
+                                "polarity -1 or +1 was expected",
+                                where, e, (long long)other);
+        if (kind == 2 && (other < 0 || other >= bound))
+            return cc_error_set(err,
+                                "%s/events/other: row %zu (a division) is %lld where the "
+                                "daughter's id was expected",
+                                where, e, (long long)other);
+    }
+    return 0;
+}
+
+/* Ids a sample can hold: cells never disappear and a division adds one, so
+ * every id is below the initial cells plus the rows plus the events (and
+ * a table by id stays the size of the data read). */
+static size_t id_bound(const cc_h5r *r, const cc_h5r_sample *s)
+{
+    return (size_t)r->info.n_cells + s->n_rows + s->n_events;
+}
+
+static int check_values(const cc_h5r *r, const char *where, const sample_sets *q, cc_h5r_sample *s,
+                        cc_error *err)
+{
+    s->id_bound = id_bound(r, s);
+    if (check_frames(where, s, q->present[G_CELLS], q->present[G_SPRINGS], err) ||
+        check_cells(where, s, err) || check_springs(where, s, err) || check_events(where, s, err))
+        return -1;
     return 0;
 }
 
@@ -231,78 +647,27 @@ int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
     char where[1200], gpath[32];
     snprintf(gpath, sizeof gpath, "samples/%06ld", index);
     snprintf(where, sizeof where, "%s:/%s", r->path, gpath);
-    if (index < 0 || H5Lexists(r->file, gpath, H5P_DEFAULT) <= 0)
+    if (index < 0 || index >= r->info.samples || H5Lexists(r->file, gpath, H5P_DEFAULT) <= 0)
         return cc_error_set(err, "%s: no such sample (the file holds %ld)", where, r->info.samples);
     hid_t g = H5Gopen2(r->file, gpath, H5P_DEFAULT);
-    if (g < 0) return cc_h5u_fail(err, "%s: cannot open", where);
+    if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
     s->index = index;
-    struct {
-        const char *group, *name;
-        hid_t type;
-        size_t elem;
-        void **out;
-        size_t *n;
-    } cols[] = {
-        {"frames", "step", H5T_NATIVE_INT64, 8, (void **)&s->step, &s->n_frames},
-        {"frames", "time", H5T_NATIVE_DOUBLE, 8, (void **)&s->time, NULL},
-        {"frames", "cell_offset", H5T_NATIVE_INT64, 8, (void **)&s->cell_offset, NULL},
-        {"frames", "spring_offset", H5T_NATIVE_INT64, 8, (void **)&s->spring_offset, NULL},
-        {"cells", "id", H5T_NATIVE_INT64, 8, (void **)&s->id, &s->n_rows},
-        {"cells", "parent", H5T_NATIVE_INT64, 8, (void **)&s->parent, NULL},
-        {"cells", "x", H5T_NATIVE_DOUBLE, 8, (void **)&s->x, NULL},
-        {"cells", "half_length", H5T_NATIVE_DOUBLE, 8, (void **)&s->half_length, NULL},
-        {"cells", "tension", H5T_NATIVE_DOUBLE, 8, (void **)&s->tension, NULL},
-        {"cells", "traction", H5T_NATIVE_DOUBLE, 8, (void **)&s->traction, NULL},
-        {"cells", "head_force", H5T_NATIVE_DOUBLE, 8, (void **)&s->head_force, NULL},
-        {"cells", "polarity", H5T_NATIVE_INT, sizeof(int), (void **)&s->polarity, NULL},
-        {"cells", "attached", H5T_NATIVE_INT, sizeof(int), (void **)&s->attached, NULL},
-        {"springs", "tension", H5T_NATIVE_DOUBLE, 8, (void **)&s->spring_tension,
-         &s->n_spring_rows},
-        {"events", "step", H5T_NATIVE_INT64, 8, (void **)&s->ev_step, &s->n_events},
-        {"events", "time", H5T_NATIVE_DOUBLE, 8, (void **)&s->ev_time, NULL},
-        {"events", "kind", H5T_NATIVE_INT, sizeof(int), (void **)&s->ev_kind, NULL},
-        {"events", "cell", H5T_NATIVE_INT64, 8, (void **)&s->ev_cell, NULL},
-        {"events", "other", H5T_NATIVE_INT64, 8, (void **)&s->ev_other, NULL},
-    };
-    size_t lengths[sizeof cols / sizeof cols[0]];
+    sample_sets q = {.r = r, .where = where};
+    for (int c = 0; c < C_COUNT; c++)
+        q.d[c] = H5I_INVALID_HID;
     int rc = 0;
-    for (size_t c = 0; c < sizeof cols / sizeof cols[0] && rc == 0; c++)
-        rc = read_column(g, cols[c].group, cols[c].name, cols[c].type, cols[c].elem, cols[c].out,
-                         &lengths[c], where, err);
+    for (int c = 0; c < C_COUNT && rc == 0; c++)
+        rc = open_column(&q, g, c, err);
+    if (rc == 0) rc = check_shapes(&q, err);
+    if (rc == 0) rc = read_columns(&q, err);
     H5Gclose(g);
+    if (rc == 0) hand_over(&q, s);
+    sets_close(&q);
+    if (rc == 0) rc = check_values(r, where, &q, s, err);
     if (rc != 0) {
         cc_h5r_sample_free(s);
+        s->index = index;
         return -1;
-    }
-    for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
-        if (cols[c].n) *cols[c].n = lengths[c];
-    /* Every column of a group has the rows of its first one. */
-    size_t c = 0;
-    while (c < sizeof cols / sizeof cols[0]) {
-        size_t first = c;
-        size_t want = lengths[first];
-        if (!strcmp(cols[first].group, "frames")) want = lengths[first];
-        for (c = first + 1;
-             c < sizeof cols / sizeof cols[0] && !strcmp(cols[c].group, cols[first].group); c++) {
-            size_t expect =
-                (!strcmp(cols[c].name, "cell_offset") || !strcmp(cols[c].name, "spring_offset"))
-                    ? want + 1
-                    : want;
-            if (lengths[c] != expect && !(lengths[c] == 0 && want == 0)) {
-                cc_h5r_sample_free(s);
-                return cc_error_set(err, "%s/%s/%s: %zu rows where %zu were expected", where,
-                                    cols[c].group, cols[c].name, lengths[c], expect);
-            }
-        }
-    }
-    if (s->n_frames == 0 || !s->cell_offset) {
-        cc_h5r_sample_free(s);
-        return cc_error_set(err, "%s: holds no recorded frames", where);
-    }
-    if ((size_t)s->cell_offset[s->n_frames] != s->n_rows && s->n_rows != 0) {
-        cc_h5r_sample_free(s);
-        return cc_error_set(err, "%s: cell offsets end at %lld but there are %zu cell rows", where,
-                            (long long)s->cell_offset[s->n_frames], s->n_rows);
     }
     return 0;
 }

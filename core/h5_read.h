@@ -2,7 +2,14 @@
  * with the HDF5 C API, for `plot` and `analyze`: the root attributes, the
  * parameters, the mechanisms' plugin parameters, and one sample at a time
  * (frames, per-cell rows, springs and events as flat arrays). A group the
- * run did not record (output.observables) reads as zero rows. */
+ * run did not record (output.observables) reads as zero rows.
+ *
+ * Every file is treated as hostile until checked: each attribute and
+ * dataset is checked for its type class, rank, shape and range before it
+ * is used, sizes are computed with overflow checks and capped by what the
+ * file can hold, and a sample is handed out only when every invariant
+ * below holds. A refusal names the file, the object's path inside it and
+ * what was expected. */
 #ifndef CC_H5_READ_H
 #define CC_H5_READ_H
 
@@ -14,13 +21,13 @@
 typedef struct cc_h5r cc_h5r;
 
 typedef struct cc_h5r_info {
-    char model_name[128];
-    double dt;         /* min */
-    long steps;        /* per sample */
-    long record_every; /* steps between recorded frames */
-    long n_cells;      /* initial cells */
-    long samples;      /* samples written */
-    char boundary[64]; /* plugin names of the mechanisms */
+    char model_name[128]; /* truncated when longer (possibly inside a UTF-8 sequence) */
+    double dt;            /* min, finite and > 0 */
+    long steps;           /* per sample, >= 0 */
+    long record_every;    /* steps between recorded frames, >= 1 */
+    long n_cells;         /* initial cells, 1 ... CC_H5R_MAX_CELLS */
+    long samples;         /* samples written, >= 1 and at most the groups under /samples */
+    char boundary[64];    /* plugin names of the mechanisms */
     char substrate[64];
     char speed_load[64];
     char cil[64];
@@ -30,8 +37,27 @@ typedef struct cc_h5r_info {
     int signal;      /* that signal */
 } cc_h5r_info;
 
+/* Initial cells a file may claim. */
+#define CC_H5R_MAX_CELLS (1L << 20)
+
 /* One sample. Frame f's cells are rows cell_offset[f] ... cell_offset[f+1]-1
- * (left to right), its springs spring_offset[f] ... spring_offset[f+1]-1. */
+ * (left to right), its springs spring_offset[f] ... spring_offset[f+1]-1.
+ *
+ * Guaranteed once cc_h5r_read_sample returned 0:
+ * - n_frames >= 1; step[] >= 0 and time[] finite, both non-decreasing;
+ * - cell_offset[0] = spring_offset[0] = 0, both non-decreasing; every
+ *   frame has at most as many springs as cells; when cells are recorded
+ *   (id != NULL) cell_offset[n_frames] = n_rows, when springs are
+ *   (spring_tension != NULL) spring_offset[n_frames] = n_spring_rows;
+ * - the cells group is wholly present (every column, n_rows rows each) or
+ *   wholly absent (all NULL, n_rows = 0), likewise springs and events;
+ * - 0 <= id < cc_h5r_id_bound(s), -1 <= parent < that bound, x,
+ *   half_length (>= 0), tension, traction, head_force finite, polarity
+ *   -1 or +1, attached >= 0;
+ * - ev_kind in 0..4, ev_step >= 0, ev_time finite; the cell of a
+ *   protrusion, flip or division in [0, id bound), of a wall release or
+ *   ring closure -1; a flip's other -1 or +1, a division's other (the
+ *   daughter) in [0, id bound). */
 typedef struct cc_h5r_sample {
     long index;
     size_t n_frames;
@@ -49,6 +75,7 @@ typedef struct cc_h5r_sample {
     int64_t *ev_step, *ev_cell, *ev_other;
     double *ev_time;
     int *ev_kind;
+    size_t id_bound; /* every id and event cell is below it */
 } cc_h5r_sample;
 
 /* Open path read-only; refuses a file whose root attribute complete != 1
@@ -58,14 +85,19 @@ cc_h5r *cc_h5r_open(const char *path, cc_error *err);
  * by a signal (info.interrupted = 1): its last samples may end early (each
  * sample's frames say how far it got). */
 cc_h5r *cc_h5r_open_ex(const char *path, int allow_incomplete, cc_error *err);
+/* The same for a file held in memory (size bytes, copied); `name` names it
+ * in messages. */
+cc_h5r *cc_h5r_open_image(const void *image, size_t size, const char *name, int allow_incomplete,
+                          cc_error *err);
 void cc_h5r_close(cc_h5r *r);
 const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r);
 
 /* A numeric attribute of /parameters (e.g. "L0", "T_s"); returns 0, or -1
- * when it is absent. */
+ * when it is absent. The parameters the analyses use were checked to be
+ * finite numbers when the file was opened. */
 int cc_h5r_param(const cc_h5r *r, const char *name, double *value);
 /* A numeric attribute of /parameters/mechanisms/KIND (e.g. "boundary",
- * "release_step"); 0, or -1 when absent. */
+ * "release_step"); 0, or -1 when absent or not one finite number. */
 int cc_h5r_mechanism_param(const cc_h5r *r, const char *kind, const char *name, double *value);
 
 /* Read sample `index` (0-based, < info.samples) into s; on failure s is
@@ -77,6 +109,12 @@ void cc_h5r_sample_free(cc_h5r_sample *s);
 static inline size_t cc_h5r_frame_cells(const cc_h5r_sample *s, size_t f)
 {
     return (size_t)(s->cell_offset[f + 1] - s->cell_offset[f]);
+}
+
+/* Ids and event cells of s are below this (memory for a table by id). */
+static inline size_t cc_h5r_id_bound(const cc_h5r_sample *s)
+{
+    return s->id_bound;
 }
 
 #endif
