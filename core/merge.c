@@ -17,48 +17,59 @@
 #include <hdf5.h>
 
 #include "cli.h"
+#include "h5_check.h"
 #include "h5_util.h"
 #include "model.h"
+#include "paths.h"
 #include "summary_json.h"
 #include "temp_file.h"
 
 /* ---- reading attributes ------------------------------------------------------ */
 
-static int attr_exists(hid_t loc, const char *name)
+/* "FILE:/OBJECT" for messages. */
+static void where_of(char *buf, size_t size, const char *file, const char *object)
 {
-    return H5Aexists(loc, name) > 0;
+    snprintf(buf, size, "%s:%s", file, object);
 }
 
-static int read_attr(hid_t loc, const char *name, hid_t type, void *out, const char *file,
-                     cc_error *err)
+/* A required whole number in [lo, hi]. */
+static int need_long(hid_t loc, const char *where, const char *name, long long lo, long long hi,
+                     int64_t *v, cc_error *err)
 {
-    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
-    if (a < 0) return cc_h5u_fail(err, "%s: no attribute '%s'", file, name);
-    herr_t rc = H5Aread(a, type, out);
-    H5Aclose(a);
-    if (rc < 0) return cc_h5u_fail(err, "%s: cannot read attribute '%s'", file, name);
-    return 0;
+    long long x = 0;
+    int rc = cc_h5c_long(loc, where, name, lo, hi, &x, err);
+    if (rc == 1) {
+        char what[96];
+        snprintf(what, sizeof what, "one whole number from %lld to %lld", lo, hi);
+        return cc_h5c_missing(err, where, name, what);
+    }
+    if (rc == 0) *v = (int64_t)x;
+    return rc;
 }
 
-static int read_i64(hid_t loc, const char *name, int64_t *v, const char *file, cc_error *err)
+static int need_real(hid_t loc, const char *where, const char *name, double *v, cc_error *err)
 {
-    return read_attr(loc, name, H5T_NATIVE_INT64, v, file, err);
+    int rc = cc_h5c_real(loc, where, name, 0, v, err);
+    return rc == 1 ? cc_h5c_missing(err, where, name, "one number") : rc;
 }
 
-/* A variable-length string attribute, malloc'd. */
-static char *read_string(hid_t loc, const char *name, const char *file, cc_error *err)
+/* A required string, malloc'd; NULL with err set. */
+static char *need_string(hid_t loc, const char *where, const char *name, cc_error *err)
 {
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5Tset_size(t, H5T_VARIABLE);
-    H5Tset_cset(t, H5T_CSET_UTF8);
     char *v = NULL;
-    int rc = read_attr(loc, name, t, &v, file, err);
-    H5Tclose(t);
-    if (rc != 0) return NULL;
-    char *copy = strdup(v ? v : "");
-    H5free_memory(v);
-    if (!copy) cc_error_set(err, "out of memory");
-    return copy;
+    int rc = cc_h5c_text_dup(loc, where, name, &v, err);
+    if (rc == 1) cc_h5c_missing(err, where, name, "one string");
+    return rc == 0 ? v : NULL;
+}
+
+/* Links in the group at path (0 when there is none). */
+static hsize_t links_in(hid_t file, const char *path)
+{
+    H5G_info_t gi;
+    if (H5Lexists(file, path, H5P_DEFAULT) <= 0 ||
+        H5Gget_info_by_name(file, path, &gi, H5P_DEFAULT) < 0)
+        return 0;
+    return gi.nlinks;
 }
 
 /* ---- copying ----------------------------------------------------------------- */
@@ -118,85 +129,92 @@ static int make_group(hid_t file, const char *path, hid_t *g, cc_error *err)
     return *g < 0 ? cc_h5u_fail(err, "cannot create group '%s'", path) : 0;
 }
 
-/* ---- the merge ------------------------------------------------------------------ */
+/* ---- checking the shards --------------------------------------------------------- */
+
+/* Most sweep keys a point may have. */
+#define MAX_KEYS 256
+/* Most points, samples per point and shards a file may claim. */
+#define MAX_COUNT ((long long)INT32_MAX)
 
 typedef struct shard {
     const char *path;
     hid_t file;
     int64_t index, count, points;
+    char *version, *text, *sets;
 } shard;
 
-static int open_shards(shard *sh, size_t n, cc_error *err)
+static void shard_free(shard *s)
 {
-    char *text0 = NULL, *sets0 = NULL;
-    int rc = 0;
-    for (size_t i = 0; rc == 0 && i < n; i++) {
-        sh[i].file = H5Fopen(sh[i].path, H5F_ACC_RDONLY, H5P_DEFAULT);
-        if (sh[i].file < 0) {
-            rc = cc_h5u_fail(err, "cannot open shard '%s'", sh[i].path);
-            break;
-        }
-        hid_t f = sh[i].file;
-        int64_t complete = 0;
-        if (!attr_exists(f, "complete") || read_i64(f, "complete", &complete, sh[i].path, err) ||
-            complete != 1) {
-            rc = cc_error_set(err, "%s: not a complete cellclutch file", sh[i].path);
-            break;
-        }
-        if (H5Lexists(f, "/points", H5P_DEFAULT) <= 0 || !attr_exists(f, "shard_count")) {
-            rc = cc_error_set(err,
-                              "%s: not a shard of a sweep (written by `cellclutch sweep "
-                              "--shard I/N`)",
-                              sh[i].path);
-            break;
-        }
-        if (read_i64(f, "shard_index", &sh[i].index, sh[i].path, err) ||
-            read_i64(f, "shard_count", &sh[i].count, sh[i].path, err) ||
-            read_i64(f, "points", &sh[i].points, sh[i].path, err)) {
-            rc = -1;
-            break;
-        }
-        char *text = read_string(f, "model_text", sh[i].path, err);
-        char *sets = text ? read_string(f, "model_sets", sh[i].path, err) : NULL;
-        if (!text || !sets) {
-            free(text);
-            rc = -1;
-            break;
-        }
-        if (i == 0) {
-            text0 = text;
-            sets0 = sets;
-            continue;
-        }
-        if (strcmp(text, text0) != 0 || strcmp(sets, sets0) != 0)
-            rc = cc_error_set(err, "%s: a shard of another model or other --set options than %s",
-                              sh[i].path, sh[0].path);
-        else if (sh[i].count != sh[0].count || sh[i].points != sh[0].points)
-            rc = cc_error_set(err,
-                              "%s: shard %lld of %lld with %lld points, but %s is of %lld "
-                              "with %lld points",
-                              sh[i].path, (long long)sh[i].index, (long long)sh[i].count,
-                              (long long)sh[i].points, sh[0].path, (long long)sh[0].count,
-                              (long long)sh[0].points);
-        free(text);
-        free(sets);
-    }
-    free(text0);
-    free(sets0);
-    if (rc != 0) return -1;
-    /* every shard exactly once */
+    if (s->file >= 0) H5Fclose(s->file);
+    s->file = H5I_INVALID_HID;
+    free(s->version);
+    free(s->text);
+    free(s->sets);
+    s->version = s->text = s->sets = NULL;
+}
+
+/* Open one shard and read its root attributes, each checked. */
+static int open_shard(shard *s, cc_error *err)
+{
+    char where[1100];
+    where_of(where, sizeof where, s->path, "/");
+    s->file = H5Fopen(s->path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (s->file < 0) return cc_h5u_fail(err, "cannot open shard '%s' as HDF5", s->path);
+    hid_t f = s->file;
+    int64_t complete = 0;
+    if (need_long(f, where, "complete", 0, 1, &complete, err) != 0) return -1;
+    if (complete != 1) return cc_error_set(err, "%s: not a complete cellclutch file", s->path);
+    if (H5Lexists(f, "/points", H5P_DEFAULT) <= 0 || H5Aexists(f, "shard_count") <= 0)
+        return cc_error_set(err,
+                            "%s: not a shard of a sweep (written by `cellclutch sweep "
+                            "--shard I/N`)",
+                            s->path);
+    long long groups = (long long)links_in(f, "/points");
+    if (need_long(f, where, "shard_count", 1, MAX_COUNT, &s->count, err) != 0 ||
+        need_long(f, where, "shard_index", 0, s->count - 1, &s->index, err) != 0 ||
+        need_long(f, where, "points", 1, groups < MAX_COUNT ? groups : MAX_COUNT, &s->points,
+                  err) != 0)
+        return -1;
+    if (!(s->version = need_string(f, where, "version", err)) ||
+        !(s->text = need_string(f, where, "model_text", err)) ||
+        !(s->sets = need_string(f, where, "model_sets", err)))
+        return -1;
+    return 0;
+}
+
+/* Shard b was run like shard a: the same version, model, sets and counts. */
+static int same_run(const shard *a, const shard *b, cc_error *err)
+{
+    if (strcmp(a->version, b->version) != 0)
+        return cc_error_set(err, "%s: written by cellclutch %s, but %s by %s", b->path, b->version,
+                            a->path, a->version);
+    if (strcmp(a->text, b->text) != 0 || strcmp(a->sets, b->sets) != 0)
+        return cc_error_set(err, "%s: a shard of another model or other --set options than %s",
+                            b->path, a->path);
+    if (a->count != b->count || a->points != b->points)
+        return cc_error_set(err,
+                            "%s: shard %lld of %lld with %lld points, but %s is of %lld "
+                            "with %lld points",
+                            b->path, (long long)b->index, (long long)b->count, (long long)b->points,
+                            a->path, (long long)a->count, (long long)a->points);
+    return 0;
+}
+
+/* Every shard 0..count-1 given exactly once. */
+static int every_shard_once(const shard *sh, size_t n, cc_error *err)
+{
     int64_t count = sh[0].count;
-    for (int64_t k = 0; k < count; k++) {
-        size_t found = 0, at = 0;
-        for (size_t i = 0; i < n; i++)
-            if (sh[i].index == k) {
-                if (found)
-                    return cc_error_set(err, "shard %lld/%lld is given twice (%s and %s)",
-                                        (long long)k, (long long)count, sh[at].path, sh[i].path);
-                found = 1;
-                at = i;
-            }
-        if (!found)
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = i + 1; j < n; j++)
+            if (sh[i].index == sh[j].index)
+                return cc_error_set(err, "shard %lld/%lld is given twice (%s and %s)",
+                                    (long long)sh[i].index, (long long)count, sh[i].path,
+                                    sh[j].path);
+    for (int64_t k = 0; k < count; k++) { /* stops at the first missing one */
+        size_t i = 0;
+        while (i < n && sh[i].index != k)
+            i++;
+        if (i == n)
             return cc_error_set(err,
                                 "shard %lld of %lld is missing (shards are numbered 0 to %lld)",
                                 (long long)k, (long long)count, (long long)count - 1);
@@ -204,16 +222,232 @@ static int open_shards(shard *sh, size_t n, cc_error *err)
     return 0;
 }
 
-static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t *written, cc_error *err)
+/* Split "KEY=VALUE\nKEY=VALUE" (modified in place) into keys and values;
+ * -1 with more than max pairs. */
+static long split_sweep(char *text, char **keys, char **values, size_t max)
+{
+    size_t n = 0;
+    char *p = text;
+    while (*p) {
+        char *nl = strchr(p, '\n');
+        if (nl) *nl = '\0';
+        char *eq = strchr(p, '=');
+        if (eq) {
+            if (n == max) return -1;
+            *eq = '\0';
+            keys[n] = p;
+            values[n] = eq + 1;
+            n++;
+        }
+        if (!nl) break;
+        p = nl + 1;
+    }
+    return (long)n;
+}
+
+/* What one point says about itself. */
+typedef struct point_attrs {
+    int64_t samples;
+    uint64_t seed;
+    char *sweep;
+} point_attrs;
+
+static int read_point(hid_t file, const char *file_name, int64_t p, point_attrs *pa, cc_error *err)
+{
+    char path[64], where[1200];
+    snprintf(path, sizeof path, "/points/%06lld", (long long)p);
+    where_of(where, sizeof where, file_name, path);
+    pa->sweep = NULL;
+    H5O_info_t oi;
+    if (H5Lexists(file, path, H5P_DEFAULT) <= 0 ||
+        H5Oget_info_by_name(file, path, &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_GROUP)
+        return cc_error_set(err, "%s: no such group (expected point %lld of the sweep)", where,
+                            (long long)p);
+    hid_t g = H5Gopen2(file, path, H5P_DEFAULT);
+    if (g < 0) return cc_h5u_fail(err, "%s: cannot open", where);
+    int rc = need_long(g, where, "samples", 0, MAX_COUNT, &pa->samples, err);
+    if (rc == 0) {
+        rc = cc_h5c_u64(g, where, "seed", &pa->seed, err);
+        if (rc == 1) rc = cc_h5c_missing(err, where, "seed", "the point's seed");
+    }
+    if (rc == 0 && !(pa->sweep = need_string(g, where, "sweep", err))) rc = -1;
+    H5Gclose(g);
+    return rc;
+}
+
+/* The keys of a sweep text, compared with those of point 0. */
+static int same_keys(const char *where, const char *sweep, const char *sweep0, const char *where0,
+                     cc_error *err)
+{
+    char *a = strdup(sweep), *b = strdup(sweep0);
+    char *ka[MAX_KEYS], *va[MAX_KEYS], *kb[MAX_KEYS], *vb[MAX_KEYS];
+    int rc = 0;
+    if (!a || !b) {
+        rc = cc_error_set(err, "out of memory");
+    } else {
+        long na = split_sweep(a, ka, va, MAX_KEYS), nb = split_sweep(b, kb, vb, MAX_KEYS);
+        if (na < 0)
+            rc = cc_error_set(err, "%s: attribute 'sweep' has more than %d keys", where, MAX_KEYS);
+        else if (na != nb)
+            rc = cc_error_set(err,
+                              "%s: attribute 'sweep' has %ld keys where %ld (those of %s) were "
+                              "expected",
+                              where, na, nb, where0);
+        for (long k = 0; rc == 0 && k < na; k++)
+            if (strcmp(ka[k], kb[k]) != 0)
+                rc = cc_error_set(err,
+                                  "%s: attribute 'sweep' has key '%s' where '%s' (as in %s) was "
+                                  "expected",
+                                  where, ka[k], kb[k], where0);
+    }
+    free(a);
+    free(b);
+    return rc;
+}
+
+/* A sample group's summary attributes, each checked. */
+static int read_sample(hid_t g, const char *where, long index, cc_sample_summary *s, cc_error *err)
+{
+    int64_t v[6];
+    static const char *const ints[] = {"steps",       "cells_initial", "cells_final",
+                                       "protrusions", "flips",         "divisions"};
+    for (int i = 0; i < 6; i++)
+        if (need_long(g, where, ints[i], 0, INT64_MAX / 2, &v[i], err) != 0) return -1;
+    *s = (cc_sample_summary){.sample = index,
+                             .steps = (long)v[0],
+                             .cells_initial = (long)v[1],
+                             .cells_final = (long)v[2],
+                             .protrusions = (long)v[3],
+                             .flips = (long)v[4],
+                             .divisions = (long)v[5]};
+    if (need_real(g, where, "time_final", &s->time_final, err) ||
+        need_real(g, where, "com_initial", &s->com_initial, err) ||
+        need_real(g, where, "com_final", &s->com_final, err) ||
+        need_real(g, where, "mean_cycle_time", &s->mean_cycle_time, err) ||
+        need_real(g, where, "first_flip_time", &s->first_flip_time, err))
+        return -1;
+    return 0;
+}
+
+/* The one shard that holds sample s of point p (and its summary checked);
+ * -1 when none or several do. */
+static int find_sample(const shard *sh, size_t n, int64_t p, int64_t s, size_t *at, cc_error *err)
+{
+    char sub[96];
+    snprintf(sub, sizeof sub, "/points/%06lld/samples/%06lld", (long long)p, (long long)s);
+    size_t found = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (links_in(sh[i].file, "/points") == 0) continue;
+        char pp[64];
+        snprintf(pp, sizeof pp, "/points/%06lld/samples", (long long)p);
+        if (links_in(sh[i].file, pp) == 0) continue;
+        htri_t e = H5Lexists(sh[i].file, sub, H5P_DEFAULT);
+        if (e < 0) return cc_h5u_fail(err, "%s: cannot look up '%s'", sh[i].path, sub);
+        if (e == 0) continue;
+        if (found)
+            return cc_error_set(err, "sample %lld of point %lld is in both %s and %s", (long long)s,
+                                (long long)p, sh[*at].path, sh[i].path);
+        found = 1;
+        *at = i;
+    }
+    if (!found)
+        return cc_error_set(err, "sample %lld of point %lld is in none of the shards", (long long)s,
+                            (long long)p);
+    char where[1200];
+    where_of(where, sizeof where, sh[*at].path, sub);
+    hid_t g = H5Gopen2(sh[*at].file, sub, H5P_DEFAULT);
+    if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
+    cc_sample_summary sum;
+    int rc = read_sample(g, where, (long)s, &sum, err);
+    H5Gclose(g);
+    return rc;
+}
+
+/* Point p agrees in every shard (samples, seed, sweep values; its keys
+ * those of point 0), its sample groups add up to its samples and each is
+ * found exactly once. */
+static int check_point(const shard *sh, size_t n, int64_t p, const char *sweep0, int64_t *samples,
+                       cc_error *err)
+{
+    point_attrs first = {0};
+    int rc = read_point(sh[0].file, sh[0].path, p, &first, err);
+    char where0[1200], w0[1200];
+    snprintf(where0, sizeof where0, "%s:/points/000000", sh[0].path);
+    snprintf(w0, sizeof w0, "%s:/points/%06lld", sh[0].path, (long long)p);
+    if (rc == 0 && sweep0) rc = same_keys(w0, first.sweep, sweep0, where0, err);
+    hsize_t groups = 0;
+    char sg[64];
+    snprintf(sg, sizeof sg, "/points/%06lld/samples", (long long)p);
+    for (size_t i = 0; rc == 0 && i < n; i++) {
+        groups += links_in(sh[i].file, sg);
+        if (i == 0) continue;
+        point_attrs pa = {0};
+        rc = read_point(sh[i].file, sh[i].path, p, &pa, err);
+        char w[1200];
+        snprintf(w, sizeof w, "%s:/points/%06lld", sh[i].path, (long long)p);
+        if (rc == 0 && pa.samples != first.samples)
+            rc = cc_error_set(err,
+                              "%s: attribute 'samples' is %lld where %lld (as in %s) was "
+                              "expected",
+                              w, (long long)pa.samples, (long long)first.samples, w0);
+        if (rc == 0 && pa.seed != first.seed)
+            rc = cc_error_set(err,
+                              "%s: attribute 'seed' is %llu where %llu (as in %s) was "
+                              "expected",
+                              w, (unsigned long long)pa.seed, (unsigned long long)first.seed, w0);
+        if (rc == 0 && strcmp(pa.sweep, first.sweep) != 0)
+            rc = cc_error_set(err, "%s: attribute 'sweep' differs from that of %s", w, w0);
+        free(pa.sweep);
+    }
+    if (rc == 0 && groups != (hsize_t)first.samples)
+        rc = cc_error_set(err,
+                          "%s: attribute 'samples' is %lld but the shards hold %llu sample "
+                          "groups of this point",
+                          w0, (long long)first.samples, (unsigned long long)groups);
+    for (int64_t s = 0; rc == 0 && s < first.samples; s++) {
+        size_t at = 0;
+        rc = find_sample(sh, n, p, s, &at, err);
+    }
+    if (rc == 0) *samples = first.samples;
+    free(first.sweep);
+    return rc;
+}
+
+/* Everything the merge and its summary read, before anything is written. */
+static int check_shards(shard *sh, size_t n, int64_t **samples, cc_error *err)
+{
+    *samples = NULL;
+    for (size_t i = 0; i < n; i++) {
+        if (open_shard(&sh[i], err) != 0) return -1;
+        if (i > 0 && same_run(&sh[0], &sh[i], err) != 0) return -1;
+    }
+    if (every_shard_once(sh, n, err) != 0) return -1;
+    int64_t *per = calloc((size_t)sh[0].points, sizeof *per);
+    if (!per) return cc_error_set(err, "out of memory");
+    point_attrs p0 = {0};
+    int rc = read_point(sh[0].file, sh[0].path, 0, &p0, err);
+    for (int64_t p = 0; rc == 0 && p < sh[0].points; p++)
+        rc = check_point(sh, n, p, p0.sweep, &per[p], err);
+    free(p0.sweep);
+    if (rc != 0) {
+        free(per);
+        return -1;
+    }
+    *samples = per;
+    return 0;
+}
+
+/* ---- the merge ------------------------------------------------------------------ */
+
+static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t samples, int64_t *written,
+                       cc_error *err)
 {
     char path[96];
     snprintf(path, sizeof path, "/points/%06lld", (long long)p);
     hid_t src = H5Gopen2(sh[0].file, path, H5P_DEFAULT);
     if (src < 0) return cc_h5u_fail(err, "%s: no group '%s'", sh[0].path, path);
-    int64_t samples = 0;
     hid_t g = H5I_INVALID_HID;
-    int rc = read_i64(src, "samples", &samples, sh[0].path, err);
-    if (rc == 0) rc = make_group(out, path, &g, err);
+    int rc = make_group(out, path, &g, err);
     if (rc == 0) rc = copy_attrs(src, g, NULL, err);
     H5Gclose(src);
     char sub[128];
@@ -227,20 +461,8 @@ static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t *writt
     if (g >= 0) H5Gclose(g);
     for (int64_t s = 0; rc == 0 && s < samples; s++) {
         snprintf(sub, sizeof sub, "%s/samples/%06lld", path, (long long)s);
-        size_t found = 0, at = 0;
-        for (size_t i = 0; i < n; i++) {
-            htri_t e = H5Lexists(sh[i].file, sub, H5P_DEFAULT);
-            if (e < 0) return cc_h5u_fail(err, "%s: cannot look up '%s'", sh[i].path, sub);
-            if (e == 0) continue;
-            if (found)
-                return cc_error_set(err, "sample %lld of point %lld is in both %s and %s",
-                                    (long long)s, (long long)p, sh[at].path, sh[i].path);
-            found = 1;
-            at = i;
-        }
-        if (!found)
-            return cc_error_set(err, "sample %lld of point %lld is in none of the shards",
-                                (long long)s, (long long)p);
+        size_t at = 0;
+        if (find_sample(sh, n, p, s, &at, err) != 0) return -1;
         if (H5Ocopy(sh[at].file, sub, out, sub, H5P_DEFAULT, H5P_DEFAULT) < 0)
             return cc_h5u_fail(err, "cannot copy '%s' from %s", sub, sh[at].path);
         ++*written;
@@ -248,17 +470,24 @@ static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t *writt
     return rc;
 }
 
-static int merge(const char *out_path, shard *sh, size_t n, cc_error *err)
+static int merged_summary(const char *h5_path, const char *json_path, cc_error *err);
+
+static int merge(const char *out_path, const char *summary, shard *sh, size_t n, cc_error *err)
 {
-    if (open_shards(sh, n, err) != 0) return -1;
+    int64_t *samples = NULL;
+    if (check_shards(sh, n, &samples, err) != 0) return -1;
     cc_temp t;
-    if (cc_temp_open(&t, "output", out_path, err) != 0) return -1;
+    if (cc_temp_open(&t, "output", out_path, err) != 0) {
+        free(samples);
+        return -1;
+    }
     cc_temp_close_fd(&t);
     const char *tmp = t.tmp;
     hid_t out = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (out < 0) {
         cc_h5u_fail(err, "cannot create HDF5 file '%s'", tmp);
         cc_temp_discard(&t);
+        free(samples);
         return -1;
     }
     static const char *const skip[] = {"shard_index", "shard_count", "samples",
@@ -269,13 +498,16 @@ static int merge(const char *out_path, shard *sh, size_t n, cc_error *err)
     if (g >= 0) H5Gclose(g);
     int64_t written = 0;
     for (int64_t p = 0; rc == 0 && p < sh[0].points; p++)
-        rc = merge_point(out, sh, n, p, &written, err);
+        rc = merge_point(out, sh, n, p, samples[p], &written, err);
+    free(samples);
     if (rc == 0) rc = cc_h5u_attr_int64(out, "samples", written, err);
     if (rc == 0) rc = cc_h5u_attr_int64(out, "points", sh[0].points, err);
     if (rc == 0 && H5Fflush(out, H5F_SCOPE_GLOBAL) < 0)
         rc = cc_h5u_fail(err, "cannot flush '%s'", tmp);
     if (rc == 0) rc = cc_h5u_attr_int(out, "complete", 1, err);
     if (H5Fclose(out) < 0 && rc == 0) rc = cc_h5u_fail(err, "cannot close '%s'", tmp);
+    /* the summary from the finished temporary, so a failure publishes nothing */
+    if (rc == 0 && summary) rc = merged_summary(tmp, summary, err);
     if (rc == 0) return cc_temp_publish(&t, err);
     cc_temp_discard(&t);
     return rc;
@@ -283,62 +515,19 @@ static int merge(const char *out_path, shard *sh, size_t n, cc_error *err)
 
 /* ---- the summary of a merged file ----------------------------------------- */
 
-static int read_sample(hid_t g, long index, cc_sample_summary *s, const char *file, cc_error *err)
-{
-    int64_t v[6];
-    static const char *const ints[] = {"steps",       "cells_initial", "cells_final",
-                                       "protrusions", "flips",         "divisions"};
-    for (int i = 0; i < 6; i++)
-        if (read_i64(g, ints[i], &v[i], file, err) != 0) return -1;
-    *s = (cc_sample_summary){.sample = index,
-                             .steps = (long)v[0],
-                             .cells_initial = (long)v[1],
-                             .cells_final = (long)v[2],
-                             .protrusions = (long)v[3],
-                             .flips = (long)v[4],
-                             .divisions = (long)v[5]};
-    if (read_attr(g, "time_final", H5T_NATIVE_DOUBLE, &s->time_final, file, err) ||
-        read_attr(g, "com_initial", H5T_NATIVE_DOUBLE, &s->com_initial, file, err) ||
-        read_attr(g, "com_final", H5T_NATIVE_DOUBLE, &s->com_final, file, err) ||
-        read_attr(g, "mean_cycle_time", H5T_NATIVE_DOUBLE, &s->mean_cycle_time, file, err) ||
-        read_attr(g, "first_flip_time", H5T_NATIVE_DOUBLE, &s->first_flip_time, file, err))
-        return -1;
-    return 0;
-}
-
-/* Split "KEY=VALUE\nKEY=VALUE" (modified in place) into keys and values. */
-static size_t split_sweep(char *text, char **keys, char **values, size_t max)
-{
-    size_t n = 0;
-    char *p = text;
-    while (*p && n < max) {
-        char *nl = strchr(p, '\n');
-        if (nl) *nl = '\0';
-        char *eq = strchr(p, '=');
-        if (eq) {
-            *eq = '\0';
-            keys[n] = p;
-            values[n] = eq + 1;
-            n++;
-        }
-        if (!nl) break;
-        p = nl + 1;
-    }
-    return n;
-}
-
-#define MAX_KEYS 256
-
 static int merged_summary(const char *h5_path, const char *json_path, cc_error *err)
 {
     hid_t f = H5Fopen(h5_path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0) return cc_h5u_fail(err, "cannot open '%s'", h5_path);
+    char where[1200];
+    where_of(where, sizeof where, h5_path, "/");
     int64_t n_points = 0;
     cc_model base = {0};
-    int rc = read_i64(f, "points", &n_points, h5_path, err);
-    if (rc == 0 && (!(base.name = read_string(f, "model_name", h5_path, err)) ||
-                    !(base.source = read_string(f, "model_source", h5_path, err)) ||
-                    !(base.sets = read_string(f, "model_sets", h5_path, err))))
+    long long groups = (long long)links_in(f, "/points");
+    int rc = need_long(f, where, "points", 0, groups, &n_points, err);
+    if (rc == 0 && (!(base.name = need_string(f, where, "model_name", err)) ||
+                    !(base.source = need_string(f, where, "model_source", err)) ||
+                    !(base.sets = need_string(f, where, "model_sets", err))))
         rc = -1;
     size_t np = rc == 0 ? (size_t)n_points : 0;
     cc_summary_point *pts = calloc(np + 1, sizeof *pts);
@@ -348,44 +537,49 @@ static int merged_summary(const char *h5_path, const char *json_path, cc_error *
     size_t n_keys = 0;
     if (!pts || !sweeps || !vals) rc = cc_error_set(err, "out of memory");
     for (size_t p = 0; rc == 0 && p < np; p++) {
-        char path[64];
+        char path[64], pw[1200];
         snprintf(path, sizeof path, "/points/%06zu", p);
-        hid_t g = H5Gopen2(f, path, H5P_DEFAULT);
-        if (g < 0) {
-            rc = cc_h5u_fail(err, "%s: no group '%s'", h5_path, path);
-            break;
-        }
-        int64_t samples = 0;
-        uint64_t seed = 0;
-        rc = read_i64(g, "samples", &samples, h5_path, err);
-        if (rc == 0) rc = read_attr(g, "seed", H5T_NATIVE_UINT64, &seed, h5_path, err);
-        if (rc == 0 && !(sweeps[p] = read_string(g, "sweep", h5_path, err))) rc = -1;
+        where_of(pw, sizeof pw, h5_path, path);
+        point_attrs pa = {0};
+        rc = read_point(f, h5_path, (int64_t)p, &pa, err);
+        sweeps[p] = pa.sweep;
         char *k[MAX_KEYS];
-        size_t nk = rc == 0 ? split_sweep(sweeps[p], k, vals[p], MAX_KEYS) : 0;
-        if (p == 0) {
-            n_keys = nk;
-            memcpy(keys, k, nk * sizeof *k);
+        long nk = rc == 0 ? split_sweep(sweeps[p], k, vals[p], MAX_KEYS) : 0;
+        if (rc == 0 && nk < 0)
+            rc = cc_error_set(err, "%s: attribute 'sweep' has more than %d keys", pw, MAX_KEYS);
+        if (rc == 0 && p == 0) {
+            n_keys = (size_t)nk;
+            memcpy(keys, k, (size_t)nk * sizeof *k);
+        } else if (rc == 0 && (size_t)nk != n_keys) {
+            rc = cc_error_set(err, "%s: attribute 'sweep' has %ld keys where %zu were expected", pw,
+                              nk, n_keys);
         }
-        cc_sample_summary *ss = calloc((size_t)samples + 1, sizeof *ss);
+        char sg[80];
+        snprintf(sg, sizeof sg, "%s/samples", path);
+        if (rc == 0 && links_in(f, sg) < (hsize_t)pa.samples)
+            rc = cc_error_set(err, "%s: attribute 'samples' is %lld but %s holds fewer groups", pw,
+                              (long long)pa.samples, sg);
+        size_t ns = rc == 0 ? (size_t)pa.samples : 0;
+        cc_sample_summary *ss = calloc(ns + 1, sizeof *ss);
         if (!ss && rc == 0) rc = cc_error_set(err, "out of memory");
         pts[p] = (cc_summary_point){.point = (long)p,
                                     .values = (const char *const *)vals[p],
-                                    .seed = seed,
-                                    .samples_total = (long)samples,
+                                    .seed = pa.seed,
+                                    .samples_total = (long)ns,
                                     .samples = ss,
-                                    .n_samples = (size_t)samples};
-        for (int64_t s = 0; rc == 0 && s < samples; s++) {
-            char sp[96];
-            snprintf(sp, sizeof sp, "samples/%06lld", (long long)s);
-            hid_t sg = H5Gopen2(g, sp, H5P_DEFAULT);
-            if (sg < 0) {
-                rc = cc_h5u_fail(err, "%s: no group '%s/%s'", h5_path, path, sp);
+                                    .n_samples = ns};
+        for (size_t s = 0; rc == 0 && s < ns; s++) {
+            char sp[96], sw[1300];
+            snprintf(sp, sizeof sp, "%s/samples/%06zu", path, s);
+            where_of(sw, sizeof sw, h5_path, sp);
+            hid_t g = H5Gopen2(f, sp, H5P_DEFAULT);
+            if (g < 0) {
+                rc = cc_h5u_fail(err, "%s: no such group", sw);
                 break;
             }
-            rc = read_sample(sg, (long)s, &ss[s], h5_path, err);
-            H5Gclose(sg);
+            rc = read_sample(g, sw, (long)s, &ss[s], err);
+            H5Gclose(g);
         }
-        H5Gclose(g);
     }
     H5Fclose(f);
     if (rc == 0)
@@ -401,6 +595,22 @@ static int merged_summary(const char *h5_path, const char *json_path, cc_error *
     free(base.name);
     free(base.source);
     free(base.sets);
+    return rc;
+}
+
+/* The output and summary differ from each other and from every shard,
+ * compared by device and inode (so ./a.h5, a.h5 and a link to it are one). */
+static int distinct_paths(const char *out, const char *summary, const shard *sh, size_t n,
+                          cc_error *err)
+{
+    cc_named_path *paths = calloc(n + 2, sizeof *paths);
+    if (!paths) return cc_error_set(err, "out of memory");
+    paths[0] = (cc_named_path){"output", out, 1};
+    paths[1] = (cc_named_path){"summary", summary, 1};
+    for (size_t i = 0; i < n; i++)
+        paths[i + 2] = (cc_named_path){"shard", sh[i].path, 0};
+    int rc = cc_paths_distinct(paths, n + 2, err);
+    free(paths);
     return rc;
 }
 
@@ -436,25 +646,26 @@ int cc_cli_merge(int argc, char **argv)
         free(sh);
         return CC_EXIT_USAGE;
     }
-    for (size_t i = 0; i < n; i++)
-        if (!strcmp(sh[i].path, out)) {
-            fprintf(stderr, "cellclutch: merge: the output %s is also given as a shard\n", out);
-            free(sh);
-            return CC_EXIT_USAGE;
-        }
-    cc_h5u_quiet();
     cc_error err = {{0}};
-    int rc = merge(out, sh, n, &err);
+    if (distinct_paths(out, summary, sh, n, &err) != 0) {
+        fprintf(stderr, "cellclutch: merge: %s\n", err.message);
+        free(sh);
+        return CC_EXIT_USAGE;
+    }
+    cc_h5u_quiet();
+    int rc = merge(out, summary, sh, n, &err);
     for (size_t i = 0; i < n; i++)
-        if (sh[i].file >= 0) H5Fclose(sh[i].file);
-    if (rc == 0 && summary) rc = merged_summary(out, summary, &err);
+        shard_free(&sh[i]);
     free(sh);
     if (rc != 0) {
         fprintf(stderr, "cellclutch: merge: %s\n", err.message);
         return CC_EXIT_FAILURE;
     }
-    if (!quiet)
-        printf("merged %zu shard(s) into %s%s%s\n", n, out, summary ? ", summary " : "",
-               summary ? summary : "");
+    if (!quiet && (printf("merged %zu shard(s) into %s%s%s\n", n, out, summary ? ", summary " : "",
+                          summary ? summary : "") < 0 ||
+                   fflush(stdout) != 0)) {
+        fprintf(stderr, "cellclutch: merge: cannot write to standard output\n");
+        return CC_EXIT_FAILURE;
+    }
     return CC_EXIT_OK;
 }
