@@ -8,3 +8,17 @@ add_test(NAME fuzz_model_short
   COMMAND fuzz_model -max_total_time=20 -max_len=4096 -timeout=10
           ${CMAKE_CURRENT_BINARY_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+
+# The HDF5 readers' fuzzer (analyze, plot, merge) over file images and
+# structure-aware edits of the seeds in corpus_h5/: see fuzz_h5.c.
+add_executable(fuzz_h5 fuzz_h5.c)
+target_link_libraries(fuzz_h5 PRIVATE cellclutch_core cellclutch_static_plugins)
+target_compile_definitions(fuzz_h5 PRIVATE CC_H5_SEED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus_h5")
+target_compile_options(fuzz_h5 PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_h5 PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz_h5_short
+  COMMAND fuzz_h5 -max_total_time=20 -max_len=65536 -timeout=20 -rss_limit_mb=4096
+          -close_fd_mask=3 ${CMAKE_CURRENT_BINARY_DIR}/corpus_h5 ${CMAKE_CURRENT_SOURCE_DIR}/corpus_h5)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_h5)
+set_tests_properties(fuzz_h5_short PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_OPTIONS=allocator_may_return_null=1")
