@@ -1,5 +1,6 @@
 /* `cellclutch analyze OUT.h5 --what KIND [--json]`: the paper's observables
  * (analyze.h) as a readable table, or as JSON for scripts. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -532,6 +533,15 @@ static int do_ring(cc_h5r *r, const analyze_options *o, cc_error *err)
     return code;
 }
 
+/* The table or JSON reached standard output (a full disk, a closed pipe or
+ * /dev/full is a failure, exit 1); code otherwise. */
+static int stdout_flushed(int code)
+{
+    if (fflush(stdout) == 0 && !ferror(stdout)) return code;
+    fprintf(stderr, "cellclutch analyze: cannot write to standard output: %s\n", strerror(errno));
+    return CC_EXIT_FAILURE;
+}
+
 int cc_cli_analyze(int argc, char **argv)
 {
     analyze_options o;
@@ -590,5 +600,5 @@ int cc_cli_analyze(int argc, char **argv)
     if (code == CC_EXIT_FAILURE && err.message[0])
         fprintf(stderr, "cellclutch analyze: %s\n", err.message);
     cc_h5r_close(r);
-    return code;
+    return stdout_flushed(code);
 }

@@ -78,6 +78,32 @@ void cc_json_end_array(cc_json *j)
     end(j, "]");
 }
 
+/* Bytes of the well-formed UTF-8 sequence at p (1 to 4), or 0 when it is
+ * not one (a stray continuation byte, an overlong form, a surrogate, a
+ * code point above U+10FFFF or a sequence cut short). */
+static size_t utf8_length(const unsigned char *p)
+{
+    unsigned char c = p[0];
+    size_t n;
+    unsigned char lo = 0x80, hi = 0xbf; /* the range of the second byte */
+    if (c >= 0xc2 && c <= 0xdf)
+        n = 2;
+    else if (c >= 0xe0 && c <= 0xef) {
+        n = 3;
+        if (c == 0xe0) lo = 0xa0;
+        if (c == 0xed) hi = 0x9f;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+        n = 4;
+        if (c == 0xf0) lo = 0x90;
+        if (c == 0xf4) hi = 0x8f;
+    } else
+        return 0;
+    if (p[1] < lo || p[1] > hi) return 0;
+    for (size_t i = 2; i < n; i++)
+        if (p[i] < 0x80 || p[i] > 0xbf) return 0;
+    return n;
+}
+
 static void write_string(cc_json *j, const char *s)
 {
     put(j, "\"");
@@ -109,9 +135,18 @@ static void write_string(cc_json *j, const char *s)
             if (*p < 0x20 || *p == 0x7f) {
                 snprintf(esc, sizeof esc, "\\u%04x", *p);
                 put(j, esc);
-            } else {
-                /* UTF-8 bytes pass through unchanged. */
+            } else if (*p < 0x80) {
                 if (fputc(*p, j->out) == EOF) j->failed = 1;
+            } else {
+                /* Well-formed UTF-8 passes through; anything else becomes
+                 * U+FFFD, one per byte, so the output is always valid JSON. */
+                size_t n = utf8_length(p);
+                if (n == 0) {
+                    put(j, "\xef\xbf\xbd");
+                } else {
+                    if (fwrite(p, 1, n, j->out) != n) j->failed = 1;
+                    p += n - 1;
+                }
             }
         }
     }

@@ -1,4 +1,5 @@
-/* A small streaming JSON writer: objects, arrays, escaped strings, integers
+/* A small streaming JSON writer: objects, arrays, escaped strings (always
+ * valid UTF-8: an ill-formed byte becomes U+FFFD), integers
  * and doubles written in the shortest form that reads back to the same
  * value (NaN and infinities, which JSON lacks, become null). Output is
  * indented two spaces per level. Errors of the stream are remembered and
