@@ -105,11 +105,15 @@ static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
         root_long(r->file, where, "n_cells", 1, CC_H5R_MAX_CELLS, &in->n_cells, err) != 0 ||
         sample_groups(r, &groups, err) != 0)
         return -1;
-    long long most = groups < (hsize_t)INT32_MAX ? (long long)groups : INT32_MAX;
     long long samples = 0;
-    rc = cc_h5c_long(r->file, where, "samples", 0, most, &samples, err);
+    rc = cc_h5c_long(r->file, where, "samples", 0, INT32_MAX, &samples, err);
     if (rc == 1) return cc_h5c_missing(err, where, "samples", "the number of samples written");
     if (rc != 0) return -1;
+    if ((hsize_t)samples > groups)
+        return cc_error_set(err,
+                            "%s: attribute 'samples' is %lld but /samples holds %llu groups (one "
+                            "per sample expected)",
+                            where, samples, (unsigned long long)groups);
     in->samples = (long)samples;
     if (in->samples <= 0) return cc_error_set(err, "%s: holds no samples", r->path);
     return 0;
