@@ -59,6 +59,8 @@ refused() {
     [ "$got" -lt 128 ] || { cat "$TMP/err" >&2; fail "$name: killed by a signal ($got)"; }
     [ "$got" -eq "$want" ] || { cat "$TMP/err" >&2; fail "$name: exit $got, expected $want"; }
     grep -qF -- "$text" "$TMP/err" || { cat "$TMP/err" >&2; fail "$name: stderr lacks: $text"; }
+    # under a sanitizer build an error report exits 1 too: never accept one
+    ! grep -qE 'Sanitizer|runtime error' "$TMP/err" || { cat "$TMP/err" >&2; fail "$name: sanitizer report"; }
 }
 
 # analyze_refuses NAME TEXT: analyze --what speed and com both refuse NAME.h5.
