@@ -30,11 +30,20 @@ cc_stat cc_stat_of(const double *v, size_t n)
 
 static double *nan_array(size_t n)
 {
+    if (n > SIZE_MAX / sizeof(double)) return NULL;
     double *a = malloc((n ? n : 1) * sizeof *a);
     if (a)
         for (size_t i = 0; i < n; i++)
             a[i] = NAN;
     return a;
+}
+
+/* A rows x cols table of NaN; NULL when it cannot be had (the product
+ * overflows or memory runs out). */
+static double *nan_table(size_t rows, size_t cols)
+{
+    if (cols && rows > SIZE_MAX / cols) return NULL;
+    return nan_array(rows * cols);
 }
 
 static int need_cells(const cc_h5r_sample *s, cc_error *err)
@@ -144,7 +153,7 @@ int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err)
         if (k == 0) {
             out->n_frames = s.n_frames;
             out->time = malloc(s.n_frames * sizeof *out->time);
-            acc = calloc(5 * s.n_frames, sizeof *acc);
+            acc = s.n_frames <= SIZE_MAX / 5 ? calloc(5 * s.n_frames, sizeof *acc) : NULL;
             if (!out->time || !acc) {
                 cc_h5r_sample_free(&s);
                 free(acc);
@@ -249,8 +258,8 @@ int cc_analyze_traction(cc_h5r *r, size_t max_cells, cc_traction_result *out, cc
         if (half < side) side = half;
         if (k == 0) {
             cap = side;
-            per_left = nan_array(cap * ns);
-            per_right = nan_array(cap * ns);
+            per_left = nan_table(cap, ns);
+            per_right = nan_table(cap, ns);
             if (!per_left || !per_right) {
                 cc_h5r_sample_free(&s);
                 free(per_left);
@@ -597,10 +606,10 @@ int cc_analyze_tension_profile(cc_h5r *r, size_t max_cells, cc_tension_result *o
         size_t half = n_min == SIZE_MAX ? 0 : (n_min > 1 ? n_min / 2 : n_min);
         if (half < cap) cap = half;
         if (k == 0) {
-            cl = nan_array(cap * ns);
-            cr = nan_array(cap * ns);
-            sl = nan_array(cap * ns);
-            sr = nan_array(cap * ns);
+            cl = nan_table(cap, ns);
+            cr = nan_table(cap, ns);
+            sl = nan_table(cap, ns);
+            sr = nan_table(cap, ns);
             if (!cl || !cr || !sl || !sr) {
                 cc_h5r_sample_free(&s);
                 cc_error_set(err, "out of memory");

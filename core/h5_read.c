@@ -109,6 +109,16 @@ static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
     rc = cc_h5c_long(r->file, where, "samples", 0, INT32_MAX, &samples, err);
     if (rc == 1) return cc_h5c_missing(err, where, "samples", "the number of samples written");
     if (rc != 0) return -1;
+    if (!isfinite(in->dt * (double)in->record_every))
+        return cc_error_set(err,
+                            "%s: attributes dt = %g and record_every = %ld give no finite time "
+                            "between frames",
+                            where, in->dt, in->record_every);
+    if ((hsize_t)samples > r->file_size / 16)
+        return cc_error_set(err,
+                            "%s: attribute 'samples' is %lld, more than a file of %llu bytes "
+                            "can hold",
+                            where, samples, (unsigned long long)r->file_size);
     if ((hsize_t)samples > groups)
         return cc_error_set(err,
                             "%s: attribute 'samples' is %lld but /samples holds %llu groups (one "
@@ -142,7 +152,8 @@ static int read_plugins(cc_h5r *r, cc_error *err)
     return 0;
 }
 
-/* The parameters the analyses and plots use: finite numbers when present. */
+/* The parameters the analyses and plots use, when present: finite and in
+ * range (all >= 0, r_contr < 1). */
 static int check_params(cc_h5r *r, cc_error *err)
 {
     static const char *const used[] = {"L0", "r_contr", "T_s", "F_hs", "l0", "k"};
@@ -154,7 +165,12 @@ static int check_params(cc_h5r *r, cc_error *err)
     int rc = 0;
     for (size_t i = 0; rc == 0 && i < sizeof used / sizeof used[0]; i++) {
         double v;
-        if (cc_h5c_real(g, where, used[i], 1, &v, err) < 0) rc = -1;
+        int got = cc_h5c_real(g, where, used[i], 1, &v, err);
+        if (got < 0) rc = -1;
+        int r_contr = !strcmp(used[i], "r_contr");
+        if (got == 0 && !(v >= 0 && (!r_contr || v < 1)))
+            rc = cc_error_set(err, "%s: attribute '%s' is %g where a number %s was expected", where,
+                              used[i], v, r_contr ? "in [0, 1)" : ">= 0");
     }
     H5Gclose(g);
     return rc;
@@ -495,6 +511,11 @@ static int check_offsets(const char *where, const char *name, const int64_t *off
 static int check_frames(const char *where, const cc_h5r_sample *s, int cells, int springs,
                         cc_error *err)
 {
+    if (s->step[0] != 0 || s->time[0] != 0)
+        return cc_error_set(err,
+                            "%s/frames: the first frame is at step %lld, time %g where the "
+                            "initial state (step 0, time 0) was expected",
+                            where, (long long)s->step[0], s->time[0]);
     for (size_t f = 0; f < s->n_frames; f++) {
         if (s->step[f] < 0 || (f > 0 && s->step[f] < s->step[f - 1]))
             return cc_error_set(err,
@@ -523,11 +544,16 @@ static int check_frames(const char *where, const cc_h5r_sample *s, int cells, in
     return 0;
 }
 
+/* Positions and lengths (um) and forces (nN) a file may hold: far beyond
+ * any run, small enough that sums, spans and plot axes stay finite. */
+#define MAX_LENGTH 1e12
+#define MAX_FORCE  1e100
+
 static int finite_column(const char *where, const char *name, const double *v, size_t n, double lo,
-                         const char *what, cc_error *err)
+                         double hi, const char *what, cc_error *err)
 {
     for (size_t i = 0; i < n; i++)
-        if (!isfinite(v[i]) || v[i] < lo)
+        if (!(v[i] >= lo && v[i] <= hi))
             return cc_error_set(err, "%s/cells/%s: row %zu is %g where %s was expected", where,
                                 name, i, v[i], what);
     return 0;
@@ -556,11 +582,16 @@ static int check_cells(const char *where, const cc_h5r_sample *s, cc_error *err)
                                 where, i, s->attached[i]);
     }
     size_t n = s->n_rows;
-    if (finite_column(where, "x", s->x, n, -INFINITY, "a finite position", err) ||
-        finite_column(where, "half_length", s->half_length, n, 0, "a finite length >= 0", err) ||
-        finite_column(where, "tension", s->tension, n, -INFINITY, "a finite tension", err) ||
-        finite_column(where, "traction", s->traction, n, -INFINITY, "a finite traction", err) ||
-        finite_column(where, "head_force", s->head_force, n, -INFINITY, "a finite force", err))
+    if (finite_column(where, "x", s->x, n, -MAX_LENGTH, MAX_LENGTH,
+                      "a finite position within 1e12 um", err) ||
+        finite_column(where, "half_length", s->half_length, n, 0, MAX_LENGTH,
+                      "a finite length from 0 to 1e12 um", err) ||
+        finite_column(where, "tension", s->tension, n, -MAX_FORCE, MAX_FORCE,
+                      "a finite tension within 1e100 nN", err) ||
+        finite_column(where, "traction", s->traction, n, -MAX_FORCE, MAX_FORCE,
+                      "a finite traction within 1e100 nN", err) ||
+        finite_column(where, "head_force", s->head_force, n, -MAX_FORCE, MAX_FORCE,
+                      "a finite force within 1e100 nN", err))
         return -1;
     return 0;
 }
@@ -568,10 +599,10 @@ static int check_cells(const char *where, const cc_h5r_sample *s, cc_error *err)
 static int check_springs(const char *where, const cc_h5r_sample *s, cc_error *err)
 {
     for (size_t i = 0; i < s->n_spring_rows; i++)
-        if (!isfinite(s->spring_tension[i]))
+        if (!(fabs(s->spring_tension[i]) <= MAX_FORCE))
             return cc_error_set(err,
-                                "%s/springs/tension: row %zu is %g where a finite tension was "
-                                "expected",
+                                "%s/springs/tension: row %zu is %g where a finite tension within "
+                                "1e100 nN was expected",
                                 where, i, s->spring_tension[i]);
     return 0;
 }

@@ -44,16 +44,18 @@ typedef struct cc_h5r_info {
  * (left to right), its springs spring_offset[f] ... spring_offset[f+1]-1.
  *
  * Guaranteed once cc_h5r_read_sample returned 0:
- * - n_frames >= 1; step[] >= 0 and time[] finite, both non-decreasing;
+ * - n_frames >= 1; step[0] = 0 and time[0] = 0 (the initial state), step[]
+ *   and time[] (finite) non-decreasing;
  * - cell_offset[0] = spring_offset[0] = 0, both non-decreasing; every
  *   frame has at most as many springs as cells; when cells are recorded
  *   (id != NULL) cell_offset[n_frames] = n_rows, when springs are
  *   (spring_tension != NULL) spring_offset[n_frames] = n_spring_rows;
  * - the cells group is wholly present (every column, n_rows rows each) or
  *   wholly absent (all NULL, n_rows = 0), likewise springs and events;
- * - 0 <= id < cc_h5r_id_bound(s), -1 <= parent < that bound, x,
- *   half_length (>= 0), tension, traction, head_force finite, polarity
- *   -1 or +1, attached >= 0;
+ * - 0 <= id < cc_h5r_id_bound(s), -1 <= parent < that bound; |x| and
+ *   half_length (>= 0) at most 1e12 um, tension, traction, head_force and
+ *   spring tensions at most 1e100 nN in size (so sums and spans are
+ *   finite); polarity -1 or +1, attached >= 0;
  * - ev_kind in 0..4, ev_step >= 0, ev_time finite; the cell of a
  *   protrusion, flip or division in [0, id bound), of a wall release or
  *   ring closure -1; a flip's other -1 or +1, a division's other (the
@@ -93,8 +95,9 @@ void cc_h5r_close(cc_h5r *r);
 const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r);
 
 /* A numeric attribute of /parameters (e.g. "L0", "T_s"); returns 0, or -1
- * when it is absent. The parameters the analyses use were checked to be
- * finite numbers when the file was opened. */
+ * when it is absent. The parameters the analyses and plots use (L0,
+ * r_contr, T_s, F_hs, l0, k) were checked when the file was opened:
+ * finite, >= 0, r_contr < 1. */
 int cc_h5r_param(const cc_h5r *r, const char *name, double *value);
 /* A numeric attribute of /parameters/mechanisms/KIND (e.g. "boundary",
  * "release_step"); 0, or -1 when absent or not one finite number. */

@@ -99,6 +99,12 @@ craft nan_param 'f["parameters"].attrs["L0"] = float("inf")'
 analyze_refuses nan_param "nan_param.h5:/parameters: attribute 'L0' is inf where one finite number was expected"
 craft str_param 'f["parameters"].attrs["T_s"] = "ten"'
 analyze_refuses str_param "str_param.h5:/parameters: attribute 'T_s' is a string where one finite number was expected"
+craft bad_rcontr 'f["parameters"].attrs["r_contr"] = 1.5'
+analyze_refuses bad_rcontr "bad_rcontr.h5:/parameters: attribute 'r_contr' is 1.5 where a number in [0, 1) was expected"
+craft neg_L0 'f["parameters"].attrs["L0"] = -5.0'
+analyze_refuses neg_L0 "neg_L0.h5:/parameters: attribute 'L0' is -5 where a number >= 0 was expected"
+craft inf_row 'f.attrs["dt"] = 1e300; f.attrs["record_every"] = 10**12'
+analyze_refuses inf_row "inf_row.h5:/: attributes dt = 1e+300 and record_every = 1000000000000 give no finite time between frames"
 craft int_plugin 'f["parameters/mechanisms/boundary"].attrs["plugin"] = 3'
 analyze_refuses int_plugin "int_plugin.h5:/parameters/mechanisms/boundary: attribute 'plugin' is an integer where one string was expected"
 craft arr_plugin 'f["parameters/mechanisms/cil"].attrs["plugin"] = np.array([b"a", b"b"])'
@@ -170,18 +176,27 @@ craft time_dec 't = f[S + "/frames/time"]; t[2] = -1.0'
 analyze_refuses time_dec "time_dec.h5:/samples/000000/frames/time: row 2 is -1 where a finite time >= the previous frame's was expected"
 craft time_nan 'f[S + "/frames/time"][1] = float("nan")'
 analyze_refuses time_nan "time_nan.h5:/samples/000000/frames/time: row 1 is nan"
-craft step_neg 'f[S + "/frames/step"][0] = -1'
-analyze_refuses step_neg "step_neg.h5:/samples/000000/frames/step: row 0 is -1 where a step >= 0"
+craft step_neg 'f[S + "/frames/step"][1] = -1'
+analyze_refuses step_neg "step_neg.h5:/samples/000000/frames/step: row 1 is -1 where a step >= 0"
+craft step_dec 'f[S + "/frames/step"][3] = 1'
+analyze_refuses step_dec "step_dec.h5:/samples/000000/frames/step: row 3 is 1 where a step >= 0 and >= the previous frame's was expected"
 craft x_nan 'f[S + "/cells/x"][3] = float("nan")'
-analyze_refuses x_nan "x_nan.h5:/samples/000000/cells/x: row 3 is nan where a finite position was expected"
+analyze_refuses x_nan "x_nan.h5:/samples/000000/cells/x: row 3 is nan where a finite position within 1e12 um was expected"
 craft x_inf 'f[S + "/cells/x"][0] = float("-inf")'
-analyze_refuses x_inf "x_inf.h5:/samples/000000/cells/x: row 0 is -inf where a finite position was expected"
+analyze_refuses x_inf "x_inf.h5:/samples/000000/cells/x: row 0 is -inf where a finite position within 1e12 um was expected"
+craft x_huge 'f[S + "/cells/x"][2] = 1e300'
+analyze_refuses x_huge "x_huge.h5:/samples/000000/cells/x: row 2 is 1e+300 where a finite position within 1e12 um was expected"
+refused "x_huge (plot)" 1 "cells/x: row 2 is 1e+300" plot x_huge.h5 --what polarity
+craft tension_huge 'f[S + "/cells/tension"][0] = -1e200'
+analyze_refuses tension_huge "tension_huge.h5:/samples/000000/cells/tension: row 0 is -1e+200 where a finite tension within 1e100 nN was expected"
+craft first_frame 'f[S + "/frames/step"][0] = 3; f[S + "/frames/time"][0] = 0.03'
+analyze_refuses first_frame "first_frame.h5:/samples/000000/frames: the first frame is at step 3, time 0.03 where the initial state (step 0, time 0) was expected"
 craft len_neg 'f[S + "/cells/half_length"][1] = -2.0'
-analyze_refuses len_neg "len_neg.h5:/samples/000000/cells/half_length: row 1 is -2 where a finite length >= 0 was expected"
+analyze_refuses len_neg "len_neg.h5:/samples/000000/cells/half_length: row 1 is -2 where a finite length from 0 to 1e12 um was expected"
 craft traction_inf 'f[S + "/cells/traction"][2] = float("inf")'
-analyze_refuses traction_inf "traction_inf.h5:/samples/000000/cells/traction: row 2 is inf where a finite traction was expected"
+analyze_refuses traction_inf "traction_inf.h5:/samples/000000/cells/traction: row 2 is inf where a finite traction within 1e100 nN was expected"
 craft spring_nan 'f[S + "/springs/tension"][0] = float("nan")'
-analyze_refuses spring_nan "spring_nan.h5:/samples/000000/springs/tension: row 0 is nan where a finite tension was expected"
+analyze_refuses spring_nan "spring_nan.h5:/samples/000000/springs/tension: row 0 is nan where a finite tension within 1e100 nN was expected"
 craft id_neg 'f[S + "/cells/id"][0] = -1'
 analyze_refuses id_neg "id_neg.h5:/samples/000000/cells/id: row 0 is -1 where an id from 0 to"
 craft id_huge 'f[S + "/cells/id"][1] = 2**61'
