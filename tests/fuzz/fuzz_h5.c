@@ -267,7 +267,16 @@ static void reshape(hid_t f, const char *path, unsigned how, unsigned arg)
     hid_t ft = H5Dget_type(d);
     size_t keep = n < 4096 ? (size_t)n : 4096;
     double *old = calloc(keep + 1, sizeof *old);
-    if (old && keep) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, old);
+    if (old && keep) { /* the first `keep` rows only */
+        hid_t fs = H5Dget_space(d);
+        hsize_t zero = 0, k = keep;
+        hid_t ms = H5Screate_simple(1, &k, NULL);
+        if (fs >= 0 && ms >= 0 &&
+            H5Sselect_hyperslab(fs, H5S_SELECT_SET, &zero, NULL, &k, NULL) >= 0)
+            H5Dread(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, old);
+        if (ms >= 0) H5Sclose(ms);
+        if (fs >= 0) H5Sclose(fs);
+    }
     H5Dclose(d);
     H5Ldelete(f, path, H5P_DEFAULT);
     hsize_t lens[] = {
