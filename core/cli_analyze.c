@@ -145,6 +145,20 @@ static void json_array(cc_json *j, const char *key, const double *v, size_t n)
     cc_json_end_array(j);
 }
 
+/* The model's name for the table: a control character (which a hostile
+ * file could use to drive the terminal) shown as '?'. */
+static const char *shown_name(const cc_h5r_info *in)
+{
+    static char name[sizeof in->model_name];
+    size_t i = 0;
+    for (; in->model_name[i] && i + 1 < sizeof name; i++) {
+        unsigned char c = (unsigned char)in->model_name[i];
+        name[i] = c < 0x20 || c == 0x7f ? '?' : (char)c;
+    }
+    name[i] = '\0';
+    return name;
+}
+
 static void json_head(cc_json *j, const analyze_options *o, const cc_h5r_info *in)
 {
     cc_json_init(j, stdout);
@@ -183,7 +197,7 @@ static int do_speed(cc_h5r *r, const analyze_options *o, cc_error *err)
         json_array(&j, "t_cycle_per_sample", res.t_cycle, (size_t)res.n_samples);
         code = json_tail(&j);
     } else {
-        printf("%s: speed after a %g min transient, %ld sample(s)%s\n", in->model_name,
+        printf("%s: speed after a %g min transient, %ld sample(s)%s\n", shown_name(in),
                res.transient, res.n_samples,
                in->n_cells > 1 ? " (centre of mass of the cluster)" : "");
         printf("  %-24s %12s\n", "", "mean ± SE");
@@ -211,7 +225,7 @@ static int do_com(cc_h5r *r, const analyze_options *o, cc_error *err)
         cc_json_key(&j, "rows");
         cc_json_begin_array(&j);
     } else {
-        printf("%s: centre-of-mass shift over %ld sample(s)\n", in->model_name, res.n_samples);
+        printf("%s: centre-of-mass shift over %ld sample(s)\n", shown_name(in), res.n_samples);
         printf("  %10s %12s %12s %12s %8s\n", "time (min)", "mean (um)", "SD (um)", "width (um)",
                "cells");
     }
@@ -271,7 +285,7 @@ static int do_traction(cc_h5r *r, const analyze_options *o, cc_error *err)
         printf("%s: mean traction (nN, + = towards +x) over the second half of the run, "
                "%ld sample(s);\n  cell i counted from the edge (0 = outermost); theory: "
                "<tau> = c <f(T)>, T(i) = sum_{i'<i} |tau(i')|\n",
-               in->model_name, res.n_samples);
+               shown_name(in), res.n_samples);
         printf("  %4s %24s %12s %24s %12s\n", "i", "left edge (± SE)", "theory",
                "right edge (± SE)", "theory");
         for (size_t i = 0; i < res.n; i++) {
@@ -318,7 +332,7 @@ static int do_release(cc_h5r *r, const analyze_options *o, cc_error *err)
     } else {
         printf("%s: release wave after the wall release at t = %g min, %ld sample(s), initial "
                "spacing %.4g um\n",
-               in->model_name, res.release_time, res.n_samples, res.spacing);
+               shown_name(in), res.release_time, res.n_samples, res.spacing);
         printf("  %-34s", "measured speed (um/min, ± SE)");
         print_pm(res.speed_stat.mean, res.speed_stat.se);
         printf("\n");
@@ -373,7 +387,7 @@ static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
         code = json_tail(&j);
     } else {
         printf("%s: portion of cells in the left-polarity domain at the end, %ld sample(s)\n",
-               in->model_name, res.n_samples);
+               shown_name(in), res.n_samples);
         printf("  %-28s", "left portion (mean ± SD)");
         print_pm(res.portion_stat.mean, res.portion_stat.sd);
         printf("\n  %-28s%12ld of %ld\n", "one domain wall (sorted)", res.n_sorted, res.n_samples);
@@ -423,7 +437,7 @@ static int do_tension(cc_h5r *r, const analyze_options *o, cc_error *err)
         printf("%s: mean midpoint tension T and spring tension (nN) over the second half of "
                "the run, %ld sample(s);\n  cell i counted from the edge (0 = outermost), spring "
                "i the i-th from the edge\n",
-               in->model_name, res.n_samples);
+               shown_name(in), res.n_samples);
         printf("  %4s %24s %24s %10s %10s\n", "i", "T left (± SE)", "T right (± SE)", "spring L",
                "spring R");
         for (size_t i = 0; i < res.n; i++) {
@@ -467,7 +481,7 @@ static int do_division_wave(cc_h5r *r, const analyze_options *o, cc_error *err)
     } else {
         printf("%s: division waves, %ld sample(s), %ld division(s), %ld fit(s) of distance "
                "from the mother on activation time\n",
-               in->model_name, res.n_samples, res.n_divisions, res.n_fits);
+               shown_name(in), res.n_samples, res.n_divisions, res.n_fits);
         printf("  %-44s", "measured speed (um/min, mean ± SE over fits)");
         print_pm(res.speed_stat.mean, res.speed_stat.se);
         printf("\n");
@@ -512,7 +526,7 @@ static int do_ring(cc_h5r *r, const analyze_options *o, cc_error *err)
     } else {
         printf("%s: after the ring closure (t = %g min in sample 0), %ld sample(s); "
                "statistics over the last half of the frames after closure\n",
-               in->model_name, ns ? res.close_time[0] : NAN, res.n_samples);
+               shown_name(in), ns ? res.close_time[0] : NAN, res.n_samples);
         printf("  %-42s", "polarity order |<p>| (± SE)");
         print_pm(res.order_stat.mean, res.order_stat.se);
         printf("\n  %-42s", "rotation speed, d(com)/dt (um/min, ± SE)");

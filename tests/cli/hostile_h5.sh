@@ -128,6 +128,11 @@ craft fixed_name 'f.attrs["model_name"] = np.array(b"fixed-length name", dtype="
 run_cc 0 analyze fixed_name.h5 --what speed
 expect_in "$TMP/out" "fixed-length name: speed"
 
+craft esc_name 'f.attrs["model_name"] = "clear\x1b[2J\x07me"'
+run_cc 0 analyze esc_name.h5 --what speed
+expect_in "$TMP/out" "clear?[2J?me: speed"
+! grep -q "$(printf '\033')" "$TMP/out" || fail "esc_name: an escape character reached the terminal"
+
 # ---- datasets: huge, wrong type, wrong rank, mismatched lengths, missing
 craft huge_x 'replace(S + "/cells/x", shape=(2**61,), dtype="f8", chunks=(1024,))'
 analyze_refuses huge_x "huge_x.h5:/samples/000000/cells/x: claims 2305843009213693952 rows, more than a file of"
