@@ -28,6 +28,31 @@ struct cc_h5r {
     cc_h5r_info info;
 };
 
+/* Whether path (relative to loc) names an object of this file through hard
+ * links only: 1 yes, 0 when some part is absent, -1 with err set when a
+ * part is a soft, external or user-defined link (an external one would
+ * make the reader open a file the attacker names). */
+static int hard_path(hid_t loc, const char *path, const char *where, cc_error *err)
+{
+    char part[256];
+    size_t n = strlen(path);
+    if (n >= sizeof part) return cc_error_set(err, "%s/%s: path too long", where, path);
+    for (size_t i = 1; i <= n; i++) {
+        if (path[i] != '/' && path[i] != '\0') continue;
+        memcpy(part, path, i);
+        part[i] = '\0';
+        if (H5Lexists(loc, part, H5P_DEFAULT) <= 0) return 0;
+        H5L_info_t li;
+        if (H5Lget_info(loc, part, &li, H5P_DEFAULT) < 0)
+            return cc_h5u_fail(err, "%s/%s: cannot look up", where, part);
+        if (li.type != H5L_TYPE_HARD)
+            return cc_error_set(err, "%s/%s: %s where an object of this file was expected", where,
+                                part,
+                                li.type == H5L_TYPE_SOFT ? "a soft link" : "an external link");
+    }
+    return 1;
+}
+
 /* ---- the root attributes ------------------------------------------------------- */
 
 /* where = "FILE:/" for messages about root attributes. */
@@ -77,8 +102,11 @@ static int read_status(cc_h5r *r, const char *where, int allow_incomplete, cc_er
 /* How many links the group /samples holds (an upper bound for samples). */
 static int sample_groups(cc_h5r *r, hsize_t *n, cc_error *err)
 {
-    htri_t e = H5Lexists(r->file, "samples", H5P_DEFAULT);
-    if (e <= 0)
+    char root[1100];
+    snprintf(root, sizeof root, "%s:", r->path);
+    int e = hard_path(r->file, "samples", root, err);
+    if (e < 0) return -1;
+    if (e == 0)
         return cc_error_set(err, "%s:/samples: no such group (expected the samples)", r->path);
     H5O_info_t oi;
     if (H5Oget_info_by_name(r->file, "samples", &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_GROUP)
@@ -135,14 +163,15 @@ static int read_plugins(cc_h5r *r, cc_error *err)
     cc_h5r_info *in = &r->info;
     const char *kinds[5] = {"boundary", "substrate", "speed_load", "cil", "division"};
     char *dest[5] = {in->boundary, in->substrate, in->speed_load, in->cil, in->division};
-    if (H5Lexists(r->file, "parameters", H5P_DEFAULT) <= 0 ||
-        H5Lexists(r->file, "parameters/mechanisms", H5P_DEFAULT) <= 0)
-        return 0;
+    char root[1100];
+    snprintf(root, sizeof root, "%s:", r->path);
     for (int k = 0; k < 5; k++) {
         char group[64], where[1200];
         snprintf(group, sizeof group, "parameters/mechanisms/%s", kinds[k]);
         snprintf(where, sizeof where, "%s:/%s", r->path, group);
-        if (H5Lexists(r->file, group, H5P_DEFAULT) <= 0) continue;
+        int e = hard_path(r->file, group, root, err);
+        if (e < 0) return -1;
+        if (e == 0) continue;
         hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
         if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
         int rc = cc_h5c_text(g, where, "plugin", dest[k], 64, err);
@@ -157,8 +186,10 @@ static int read_plugins(cc_h5r *r, cc_error *err)
 static int check_params(cc_h5r *r, cc_error *err)
 {
     static const char *const used[] = {"L0", "r_contr", "T_s", "F_hs", "l0", "k"};
-    if (H5Lexists(r->file, "parameters", H5P_DEFAULT) <= 0) return 0;
     char where[1200];
+    snprintf(where, sizeof where, "%s:", r->path);
+    int e = hard_path(r->file, "parameters", where, err);
+    if (e <= 0) return e;
     snprintf(where, sizeof where, "%s:/parameters", r->path);
     hid_t g = H5Gopen2(r->file, "parameters", H5P_DEFAULT);
     if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
@@ -259,11 +290,7 @@ const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r)
 
 static int group_attr(const cc_h5r *r, const char *group, const char *name, double *value)
 {
-    if (H5Lexists(r->file, "parameters", H5P_DEFAULT) <= 0) return -1;
-    if (strchr(group + strlen("parameters"), '/') &&
-        (H5Lexists(r->file, "parameters/mechanisms", H5P_DEFAULT) <= 0 ||
-         H5Lexists(r->file, group, H5P_DEFAULT) <= 0))
-        return -1;
+    if (hard_path(r->file, group, "", NULL) != 1) return -1;
     hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
     if (g < 0) return -1;
     double v;
@@ -379,10 +406,21 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
     const char *gn = group_name[col[c].group];
     char path[64];
     snprintf(path, sizeof path, "%s/%s", gn, col[c].name);
-    if (H5Lexists(g, gn, H5P_DEFAULT) <= 0 || H5Lexists(g, path, H5P_DEFAULT) <= 0) return 0;
+    int e = hard_path(g, path, q->where, err);
+    if (e <= 0) return e;
     hid_t d = H5Dopen2(g, path, H5P_DEFAULT);
     if (d < 0) return cc_h5u_fail(err, "%s/%s: not a dataset", q->where, path);
     q->d[c] = d;
+    hid_t dcpl = H5Dget_create_plist(d);
+    H5D_layout_t layout = dcpl >= 0 ? H5Pget_layout(dcpl) : H5D_LAYOUT_ERROR;
+    int external = dcpl >= 0 ? H5Pget_external_count(dcpl) : -1;
+    if (dcpl >= 0) H5Pclose(dcpl);
+    if (external != 0 ||
+        (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT))
+        return cc_error_set(err,
+                            "%s/%s: stored outside the file (external or virtual) where data in "
+                            "this file was expected",
+                            q->where, path);
     hid_t t = H5Dget_type(d);
     H5T_class_t cls = t >= 0 ? H5Tget_class(t) : H5T_NO_CLASS;
     size_t file_elem = t >= 0 ? H5Tget_size(t) : 0;
@@ -682,7 +720,11 @@ int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
     char where[1200], gpath[32];
     snprintf(gpath, sizeof gpath, "samples/%06ld", index);
     snprintf(where, sizeof where, "%s:/%s", r->path, gpath);
-    if (index < 0 || index >= r->info.samples || H5Lexists(r->file, gpath, H5P_DEFAULT) <= 0)
+    char root[1100];
+    snprintf(root, sizeof root, "%s:", r->path);
+    int e = index < 0 || index >= r->info.samples ? 0 : hard_path(r->file, gpath, root, err);
+    if (e < 0) return -1;
+    if (e == 0)
         return cc_error_set(err, "%s: no such sample (the file holds %ld)", where, r->info.samples);
     hid_t g = H5Gopen2(r->file, gpath, H5P_DEFAULT);
     if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);

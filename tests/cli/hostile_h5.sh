@@ -159,6 +159,20 @@ analyze_refuses gone_sample "gone_sample.h5:/samples/000000: no such sample (the
 craft no_samples 'del f["samples"]'
 analyze_refuses no_samples "no_samples.h5:/samples: no such group (expected the samples)"
 
+# ---- data from elsewhere: external and soft links, external raw storage,
+# virtual datasets (each would make the reader open a file the file names)
+craft ext_link 'del f[S + "/cells/x"]; f[S + "/cells/x"] = h5py.ExternalLink("base.h5", S + "/cells/x")'
+analyze_refuses ext_link "ext_link.h5:/samples/000000/cells/x: an external link where an object of this file was expected"
+craft ext_group 'del f[S + "/cells"]; f[S + "/cells"] = h5py.ExternalLink("base.h5", S + "/cells")'
+analyze_refuses ext_group "ext_group.h5:/samples/000000/cells: an external link where an object of this file was expected"
+craft soft_sample 'f["samples/000001"] = f[S]; del f[S]; f[S] = h5py.SoftLink("/samples/000001")'
+analyze_refuses soft_sample "soft_sample.h5:/samples/000000: a soft link where an object of this file was expected"
+printf 'not numbers at all, but bytes of another file...........' >raw.bin
+craft ext_raw 'n = len(f[S + "/cells/x"]); del f[S + "/cells/x"]; f.create_dataset(S + "/cells/x", shape=(n,), dtype="f8", external=[("raw.bin", 0, 8 * n)])'
+analyze_refuses ext_raw "ext_raw.h5:/samples/000000/cells/x: stored outside the file (external or virtual) where data in this file was expected"
+craft vds 'x = f[S + "/cells/x"]; n = len(x); lay = h5py.VirtualLayout(shape=(n,), dtype="f8"); lay[:] = h5py.VirtualSource("base.h5", S + "/cells/x", shape=(n,)); del f[S + "/cells/x"]; f.create_virtual_dataset(S + "/cells/x", lay)'
+analyze_refuses vds "vds.h5:/samples/000000/cells/x: stored outside the file (external or virtual)"
+
 # ---- offsets: not starting at 0, negative, decreasing, past the end
 craft off_start 'f[S + "/frames/cell_offset"][0] = 3'
 analyze_refuses off_start "off_start.h5:/samples/000000/frames/cell_offset: starts at 3 where 0 was expected"
