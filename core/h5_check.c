@@ -222,3 +222,29 @@ int cc_h5c_text(hid_t loc, const char *where, const char *name, char *buf, size_
     free(s);
     return rc;
 }
+
+/* Whether path (relative to loc) names an object of this file through hard
+ * links only: 1 yes, 0 when some part is absent, -1 with err set when a
+ * part is a soft, external or user-defined link (an external one would
+ * make the reader open a file the attacker names). */
+int cc_h5c_hard_path(hid_t loc, const char *path, const char *where, cc_error *err)
+{
+    char part[256];
+    size_t n = strlen(path);
+    const char *sep = path[0] == '/' ? "" : "/";
+    if (n >= sizeof part) return cc_error_set(err, "%s%s%s: path too long", where, sep, path);
+    for (size_t i = 1; i <= n; i++) {
+        if (path[i] != '/' && path[i] != '\0') continue;
+        memcpy(part, path, i);
+        part[i] = '\0';
+        if (H5Lexists(loc, part, H5P_DEFAULT) <= 0) return 0;
+        H5L_info_t li;
+        if (H5Lget_info(loc, part, &li, H5P_DEFAULT) < 0)
+            return cc_h5u_fail(err, "%s%s%s: cannot look up", where, sep, part);
+        if (li.type != H5L_TYPE_HARD)
+            return cc_error_set(err, "%s%s%s: %s where an object of this file was expected", where,
+                                sep, part,
+                                li.type == H5L_TYPE_SOFT ? "a soft link" : "an external link");
+    }
+    return 1;
+}

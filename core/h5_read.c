@@ -28,31 +28,6 @@ struct cc_h5r {
     cc_h5r_info info;
 };
 
-/* Whether path (relative to loc) names an object of this file through hard
- * links only: 1 yes, 0 when some part is absent, -1 with err set when a
- * part is a soft, external or user-defined link (an external one would
- * make the reader open a file the attacker names). */
-static int hard_path(hid_t loc, const char *path, const char *where, cc_error *err)
-{
-    char part[256];
-    size_t n = strlen(path);
-    if (n >= sizeof part) return cc_error_set(err, "%s/%s: path too long", where, path);
-    for (size_t i = 1; i <= n; i++) {
-        if (path[i] != '/' && path[i] != '\0') continue;
-        memcpy(part, path, i);
-        part[i] = '\0';
-        if (H5Lexists(loc, part, H5P_DEFAULT) <= 0) return 0;
-        H5L_info_t li;
-        if (H5Lget_info(loc, part, &li, H5P_DEFAULT) < 0)
-            return cc_h5u_fail(err, "%s/%s: cannot look up", where, part);
-        if (li.type != H5L_TYPE_HARD)
-            return cc_error_set(err, "%s/%s: %s where an object of this file was expected", where,
-                                part,
-                                li.type == H5L_TYPE_SOFT ? "a soft link" : "an external link");
-    }
-    return 1;
-}
-
 /* ---- the root attributes ------------------------------------------------------- */
 
 /* where = "FILE:/" for messages about root attributes. */
@@ -104,7 +79,7 @@ static int sample_groups(cc_h5r *r, hsize_t *n, cc_error *err)
 {
     char root[1100];
     snprintf(root, sizeof root, "%s:", r->path);
-    int e = hard_path(r->file, "samples", root, err);
+    int e = cc_h5c_hard_path(r->file, "samples", root, err);
     if (e < 0) return -1;
     if (e == 0)
         return cc_error_set(err, "%s:/samples: no such group (expected the samples)", r->path);
@@ -169,7 +144,7 @@ static int read_plugins(cc_h5r *r, cc_error *err)
         char group[64], where[1200];
         snprintf(group, sizeof group, "parameters/mechanisms/%s", kinds[k]);
         snprintf(where, sizeof where, "%s:/%s", r->path, group);
-        int e = hard_path(r->file, group, root, err);
+        int e = cc_h5c_hard_path(r->file, group, root, err);
         if (e < 0) return -1;
         if (e == 0) continue;
         hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
@@ -188,7 +163,7 @@ static int check_params(cc_h5r *r, cc_error *err)
     static const char *const used[] = {"L0", "r_contr", "T_s", "F_hs", "l0", "k"};
     char where[1200];
     snprintf(where, sizeof where, "%s:", r->path);
-    int e = hard_path(r->file, "parameters", where, err);
+    int e = cc_h5c_hard_path(r->file, "parameters", where, err);
     if (e <= 0) return e;
     snprintf(where, sizeof where, "%s:/parameters", r->path);
     hid_t g = H5Gopen2(r->file, "parameters", H5P_DEFAULT);
@@ -290,7 +265,7 @@ const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r)
 
 static int group_attr(const cc_h5r *r, const char *group, const char *name, double *value)
 {
-    if (hard_path(r->file, group, "", NULL) != 1) return -1;
+    if (cc_h5c_hard_path(r->file, group, "", NULL) != 1) return -1;
     hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
     if (g < 0) return -1;
     double v;
@@ -406,7 +381,7 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
     const char *gn = group_name[col[c].group];
     char path[64];
     snprintf(path, sizeof path, "%s/%s", gn, col[c].name);
-    int e = hard_path(g, path, q->where, err);
+    int e = cc_h5c_hard_path(g, path, q->where, err);
     if (e <= 0) return e;
     hid_t d = H5Dopen2(g, path, H5P_DEFAULT);
     if (d < 0) return cc_h5u_fail(err, "%s/%s: not a dataset", q->where, path);
@@ -722,7 +697,7 @@ int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
     snprintf(where, sizeof where, "%s:/%s", r->path, gpath);
     char root[1100];
     snprintf(root, sizeof root, "%s:", r->path);
-    int e = index < 0 || index >= r->info.samples ? 0 : hard_path(r->file, gpath, root, err);
+    int e = index < 0 || index >= r->info.samples ? 0 : cc_h5c_hard_path(r->file, gpath, root, err);
     if (e < 0) return -1;
     if (e == 0)
         return cc_error_set(err, "%s: no such sample (the file holds %ld)", where, r->info.samples);

@@ -258,9 +258,13 @@ static int read_point(hid_t file, const char *file_name, int64_t p, point_attrs 
     snprintf(path, sizeof path, "/points/%06lld", (long long)p);
     where_of(where, sizeof where, file_name, path);
     pa->sweep = NULL;
+    char root[1100];
+    where_of(root, sizeof root, file_name, "");
+    int e = cc_h5c_hard_path(file, path, root, err);
+    if (e < 0) return -1;
     H5O_info_t oi;
-    if (H5Lexists(file, path, H5P_DEFAULT) <= 0 ||
-        H5Oget_info_by_name(file, path, &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_GROUP)
+    if (e == 0 || H5Oget_info_by_name(file, path, &oi, H5P_DEFAULT) < 0 ||
+        oi.type != H5O_TYPE_GROUP)
         return cc_error_set(err, "%s: no such group (expected point %lld of the sweep)", where,
                             (long long)p);
     hid_t g = H5Gopen2(file, path, H5P_DEFAULT);
@@ -341,8 +345,10 @@ static int find_sample(const shard *sh, size_t n, int64_t p, int64_t s, size_t *
         char pp[64];
         snprintf(pp, sizeof pp, "/points/%06lld/samples", (long long)p);
         if (links_in(sh[i].file, pp) == 0) continue;
-        htri_t e = H5Lexists(sh[i].file, sub, H5P_DEFAULT);
-        if (e < 0) return cc_h5u_fail(err, "%s: cannot look up '%s'", sh[i].path, sub);
+        char root[1100];
+        where_of(root, sizeof root, sh[i].path, "");
+        int e = cc_h5c_hard_path(sh[i].file, sub, root, err);
+        if (e < 0) return -1;
         if (e == 0) continue;
         if (found)
             return cc_error_set(err, "sample %lld of point %lld is in both %s and %s", (long long)s,

@@ -297,6 +297,10 @@ merge_refuses m_text "m_text.h5:/: attribute 'model_text' is an integer where on
 craft m_extra 'f.copy("points/000000/samples/000001", "points/000000/samples/000003")' s1.h5
 merge_refuses m_extra "s0.h5:/points/000000: attribute 'samples' is 2 but the shards hold 3 sample groups of this point"
 
+craft m_soft 'P = "points/000000/samples/000001"; f["points/000000/hidden"] = f[P]; del f[P]; f[P] = h5py.SoftLink("/points/000000/hidden")' s1.h5
+merge_refuses m_soft "m_soft.h5:/points/000000/samples/000001: a soft link where an object of this file was expected"
+craft m_ext 'del f["points/000001"]; f["points/000001"] = h5py.ExternalLink("s0.h5", "points/000001")' s1.h5
+merge_refuses m_ext "m_ext.h5:/points/000001: an external link where an object of this file was expected"
 # and the good merge still works, its summary valid JSON
 run_cc 0 merge m.h5 s0.h5 s1.h5 --summary m.json -q
 "$PY" -m json.tool m.json >/dev/null || fail "merged summary: invalid JSON"
