@@ -11,6 +11,10 @@
  *   one; give a dataset another length or type; delete a group, dataset
  *   or attribute), applied with the HDF5 C API to an in-memory copy.
  *
+ * With CC_FUZZ_H5_EDITS_ONLY set, every input is taken as edits (the
+ * short ctest pass: HDF5 1.10 itself overflows or hangs on some corrupt
+ * bytes, so the reproducible pass keeps to files HDF5 wrote).
+ *
  * The result is opened with cc_h5r_open_image (incomplete files allowed);
  * every sample is read and checked against the reader's guarantees
  * (h5_read.h), every analysis runs, two kymographs are drawn, and the
@@ -494,6 +498,8 @@ static void read_everything(const unsigned char *img, size_t size, int draw)
         }
     }
     cc_h5r_close(r);
+    /* every identifier the reader opened was closed (else the file stays open) */
+    REQUIRE(H5Fget_obj_count((hid_t)H5F_OBJ_ALL, H5F_OBJ_ALL) == 0);
 }
 
 /* Whether the image is a shard of a sweep (merge writes and syncs files:
@@ -525,14 +531,16 @@ static void merge_it(const unsigned char *img, size_t size)
     snprintf(summary, sizeof summary, "%s.json", scratch[2]);
     char *argv[] = {scratch[2], scratch[1], "--summary", summary, "-q", NULL};
     cc_cli_merge(5, argv);
+    REQUIRE(H5Fget_obj_count((hid_t)H5F_OBJ_ALL, H5F_OBJ_ALL) == 0);
     unlink(scratch[2]);
     unlink(summary);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    static int ready;
+    static int ready, edits_only;
     if (!ready) {
+        edits_only = getenv("CC_FUZZ_H5_EDITS_ONLY") != NULL;
         H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
         load_seeds();
         snprintf(scratch[0], sizeof scratch[0], "/tmp/fuzz_h5.%ld.svg", (long)getpid());
@@ -541,7 +549,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         ready = 1;
     }
     static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-    if (size >= 8 && memcmp(data, signature, 8) == 0) {
+    if (size >= 8 && memcmp(data, signature, 8) == 0 && !edits_only) {
         read_everything(data, size, data[size - 1] % 4 == 0);
         merge_it(data, size);
         return 0;
