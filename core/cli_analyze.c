@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "analyze.h"
 #include "cli.h"
@@ -183,7 +185,7 @@ static int json_tail(cc_json *j)
 static int do_speed(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_speed_result res;
-    if (cc_analyze_speed(r, o->transient, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_speed(r, o->transient, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     int code = CC_EXIT_OK;
     if (o->json) {
@@ -214,7 +216,7 @@ static int do_speed(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_com(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_com_result res;
-    if (cc_analyze_com(r, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_com(r, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     size_t rows = (size_t)o->times;
     if (rows > res.n_frames) rows = res.n_frames;
@@ -268,7 +270,7 @@ static int do_com(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_traction(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_traction_result res;
-    if (cc_analyze_traction(r, (size_t)o->cells, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_traction(r, (size_t)o->cells, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     int code = CC_EXIT_OK;
     if (o->json) {
@@ -303,7 +305,7 @@ static int do_traction(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_release(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_release_result res;
-    if (cc_analyze_release(r, o->v1, o->t_cycle, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_release(r, o->v1, o->t_cycle, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     int code = CC_EXIT_OK;
     if (o->json) {
@@ -357,7 +359,7 @@ static int do_release(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_domains_result res;
-    if (cc_analyze_domains_at(r, o->static_speed, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_domains_at(r, o->static_speed, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     int code = CC_EXIT_OK;
     if (o->json) {
@@ -414,7 +416,7 @@ static int do_domains(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_tension(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_tension_result res;
-    if (cc_analyze_tension_profile(r, (size_t)o->cells, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_tension_profile(r, (size_t)o->cells, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     int code = CC_EXIT_OK;
     if (o->json) {
@@ -459,7 +461,7 @@ static int do_tension(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_division_wave(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_division_wave_result res;
-    if (cc_analyze_division_wave(r, o->stalled, o->t_cycle, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_division_wave(r, o->stalled, o->t_cycle, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     int code = CC_EXIT_OK;
     if (o->json) {
@@ -498,7 +500,7 @@ static int do_division_wave(cc_h5r *r, const analyze_options *o, cc_error *err)
 static int do_ring(cc_h5r *r, const analyze_options *o, cc_error *err)
 {
     cc_ring_result res;
-    if (cc_analyze_ring(r, &res, err) != 0) return CC_EXIT_FAILURE;
+    if (cc_analyze_ring(r, &res, err) != 0) return CC_EXIT_USAGE;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     size_t ns = (size_t)res.n_samples;
     int code = CC_EXIT_OK;
@@ -577,8 +579,13 @@ int cc_cli_analyze(int argc, char **argv)
     cc_error err = {{0}};
     cc_h5r *r = cc_h5r_open_ex(o.path, o.incomplete, &err);
     if (!r) {
+        /* a file that is there but is no valid output is bad input; a
+         * missing or unreadable one a failure */
+        struct stat st;
         fprintf(stderr, "cellclutch analyze: %s\n", err.message);
-        return CC_EXIT_FAILURE;
+        return stat(o.path, &st) == 0 && S_ISREG(st.st_mode) && access(o.path, R_OK) == 0
+                   ? CC_EXIT_USAGE
+                   : CC_EXIT_FAILURE;
     }
     if (cc_h5r_get_info(r)->interrupted)
         fprintf(stderr,
@@ -611,7 +618,7 @@ int cc_cli_analyze(int argc, char **argv)
         code = do_ring(r, &o, &err);
         break;
     }
-    if (code == CC_EXIT_FAILURE && err.message[0])
+    if (code != CC_EXIT_OK && err.message[0])
         fprintf(stderr, "cellclutch analyze: %s\n", err.message);
     cc_h5r_close(r);
     return stdout_flushed(code);

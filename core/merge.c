@@ -478,10 +478,13 @@ static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t sample
 
 static int merged_summary(const char *h5_path, const char *json_path, cc_error *err);
 
+/* merge's result when a shard is not one of the sweep's (bad input, exit 2) */
+#define MERGE_BAD_SHARDS (-2)
+
 static int merge(const char *out_path, const char *summary, shard *sh, size_t n, cc_error *err)
 {
     int64_t *samples = NULL;
-    if (check_shards(sh, n, &samples, err) != 0) return -1;
+    if (check_shards(sh, n, &samples, err) != 0) return MERGE_BAD_SHARDS;
     cc_temp t;
     if (cc_temp_open(&t, "output", out_path, err) != 0) {
         free(samples);
@@ -665,7 +668,7 @@ int cc_cli_merge(int argc, char **argv)
     free(sh);
     if (rc != 0) {
         fprintf(stderr, "cellclutch: merge: %s\n", err.message);
-        return CC_EXIT_FAILURE;
+        return rc == MERGE_BAD_SHARDS ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
     }
     if (!quiet && (printf("merged %zu shard(s) into %s%s%s\n", n, out, summary ? ", summary " : "",
                           summary ? summary : "") < 0 ||

@@ -65,8 +65,8 @@ refused() {
 
 # analyze_refuses NAME TEXT: analyze --what speed and com both refuse NAME.h5.
 analyze_refuses() {
-    refused "$1 (speed)" 1 "$2" analyze "$1.h5" --what speed
-    refused "$1 (com)" 1 "$2" analyze "$1.h5" --what com --json
+    refused "$1 (speed)" 2 "$2" analyze "$1.h5" --what speed
+    refused "$1 (com)" 2 "$2" analyze "$1.h5" --what com --json
 }
 
 "$EXE" analyze base.h5 --what speed >/dev/null || fail "the base file must analyze"
@@ -76,7 +76,7 @@ springs=$("$PY" -c 'import h5py; print(len(h5py.File("base.h5")["samples/000000/
 # ---- root attributes: array, string, huge, NaN where one number is expected
 craft arr_samples 'f.attrs["samples"] = np.arange(4096.)'
 analyze_refuses arr_samples "arr_samples.h5:/: attribute 'samples' holds 4096 values where one whole number from 0 to 2147483647 was expected"
-refused "arr_samples (plot)" 1 "attribute 'samples' holds 4096 values" plot arr_samples.h5 --what polarity
+refused "arr_samples (plot)" 2 "attribute 'samples' holds 4096 values" plot arr_samples.h5 --what polarity
 craft str_samples 'f.attrs["samples"] = "two"'
 analyze_refuses str_samples "str_samples.h5:/: attribute 'samples' is a string where one whole number from 0 to 2147483647 was expected"
 craft huge_samples 'f.attrs["samples"] = 2**61'
@@ -182,7 +182,7 @@ craft off_dec 'o = f[S + "/frames/cell_offset"]; o[2] = o[1] - 1'
 analyze_refuses off_dec "off_dec.h5:/samples/000000/frames/cell_offset: row 2 is 1, below row 1 (2)"
 craft off_end 'o = f[S + "/frames/cell_offset"]; o[-1] = o[-1] + 1000'
 analyze_refuses off_end "off_end.h5:/samples/000000/frames/cell_offset: ends at $((rows + 1000)) where the $rows rows were expected"
-refused "off_end (plot)" 1 "cell_offset: ends at" plot off_end.h5 --what tension
+refused "off_end (plot)" 2 "cell_offset: ends at" plot off_end.h5 --what tension
 craft off_wild 'o = f[S + "/frames/cell_offset"]; o[-1] = 2**62'
 analyze_refuses off_wild "off_wild.h5:/samples/000000/frames/cell_offset: ends at 4611686018427387904"
 craft soff_end 'o = f[S + "/frames/spring_offset"]; o[-1] = o[-1] + 7'
@@ -205,7 +205,7 @@ craft x_inf 'f[S + "/cells/x"][0] = float("-inf")'
 analyze_refuses x_inf "x_inf.h5:/samples/000000/cells/x: row 0 is -inf where a finite position within 1e12 um was expected"
 craft x_huge 'f[S + "/cells/x"][2] = 1e300'
 analyze_refuses x_huge "x_huge.h5:/samples/000000/cells/x: row 2 is 1e+300 where a finite position within 1e12 um was expected"
-refused "x_huge (plot)" 1 "cells/x: row 2 is 1e+300" plot x_huge.h5 --what polarity
+refused "x_huge (plot)" 2 "cells/x: row 2 is 1e+300" plot x_huge.h5 --what polarity
 craft tension_huge 'f[S + "/cells/tension"][0] = -1e200'
 analyze_refuses tension_huge "tension_huge.h5:/samples/000000/cells/tension: row 0 is -1e+200 where a finite tension within 1e100 nN was expected"
 craft first_frame 'f[S + "/frames/step"][0] = 3; f[S + "/frames/time"][0] = 0.03'
@@ -263,7 +263,7 @@ refused "summary over a shard" 2 "s1.h5" merge m.h5 s0.h5 s1.h5 --summary s1.h5
 # fails naming TEXT and publishes neither output nor summary.
 merge_refuses() {
     rm -f m.h5 m.json
-    refused "merge $1" 1 "$2" merge m.h5 s0.h5 "$1.h5" --summary m.json
+    refused "merge $1" 2 "$2" merge m.h5 s0.h5 "$1.h5" --summary m.json
     [ ! -e m.h5 ] && [ ! -e m.json ] || fail "merge $1 published a file"
 }
 craft m_seed 'f["points/000000"].attrs["seed"] = np.uint64(99)' s1.h5
@@ -283,7 +283,7 @@ merge_refuses m_arr "m_arr.h5:/points/000001: attribute 'samples' holds 8 values
 craft m_keys_a 'f["points/000001"].attrs["sweep"] = "params.k=1\nparams.l0=3"' s0.h5
 craft m_keys 'f["points/000001"].attrs["sweep"] = "params.k=1\nparams.l0=3"' s1.h5
 rm -f m.h5 m.json
-refused "merge points of different key counts" 1 "m_keys_a.h5:/points/000001: attribute 'sweep' has 2 keys where 1 (those of m_keys_a.h5:/points/000000) were expected" \
+refused "merge points of different key counts" 2 "m_keys_a.h5:/points/000001: attribute 'sweep' has 2 keys where 1 (those of m_keys_a.h5:/points/000000) were expected" \
     merge m.h5 m_keys_a.h5 m_keys.h5 --summary m.json
 [ ! -e m.h5 ] && [ ! -e m.json ] || fail "merge of unequal key counts published a file"
 craft m_index 'f.attrs["shard_index"] = 7' s1.h5

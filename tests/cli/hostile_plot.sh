@@ -93,13 +93,20 @@ import h5py
 with h5py.File(sys.argv[1], "r+") as f:
     for k in ("000000", "000001"):
         g = f["samples/" + k]
-        g["cells/x"][:] = 1e17
+        g["cells/x"][:] = 5e11
         g["cells/half_length"][:] = 0
         g["cells/tension"][:] = 1e17
         g["cells/traction"][:] = 0
-        g["frames/time"][:] = 5
 EOF
-for file in huge_x huge_x2 flat; do
+# positions beyond what any cluster reaches (|x| > 1e12 um) are refused by
+# the reader; the largest it takes are drawn
+for file in huge_x huge_x2; do
+    run 2 "a finite position within 1e12 um" "$exe" plot "$dir/$file.h5" --what polarity \
+        -o "$dir/$file.png"
+done
+edit cells/x 3 9.9e11 far_x.h5
+edit cells/x 4 -9.9e11 far_x2.h5
+for file in far_x far_x2 flat; do
     for kind in polarity half-length tension traction spring-tension com traction-profile \
         tension-profile; do
         run 0 "" "$exe" plot "$dir/$file.h5" --what "$kind" -o "$dir/$file-$kind.png"

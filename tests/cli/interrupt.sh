@@ -34,7 +34,7 @@ expect_in "$TMP/err" "output: int.h5 (incomplete"
 expect_in int.json '"interrupted": true'
 expect_in int.json '"signal": 2'
 expect_in int.json '"n_samples": 1'
-run_cc 1 analyze int.h5 --what speed
+run_cc 2 analyze int.h5 --what speed
 expect_in "$TMP/err" "int.h5: incomplete output of a run stopped by signal 2 (complete = 0"
 run_cc 0 analyze int.h5 --what speed --incomplete
 expect_in "$TMP/err" "warning: int.h5 is the incomplete output of a run stopped by signal 2"

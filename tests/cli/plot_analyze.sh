@@ -86,5 +86,5 @@ set +e
 "$exe" plot "$dir/one.h5" --what tension --sample 5 2>/dev/null; [ $? -eq 2 ] || fail "sample: want 2"
 "$exe" analyze "$dir/one.h5" 2>/dev/null; [ $? -eq 2 ] || fail "no --what: want 2"
 "$exe" analyze "$dir/none.h5" --what speed 2>/dev/null; [ $? -eq 1 ] || fail "missing file: want 1"
-"$exe" analyze "$dir/one.h5" --what release-wave 2>/dev/null; [ $? -eq 1 ] || fail "no release: want 1"
+"$exe" analyze "$dir/one.h5" --what release-wave 2>/dev/null; [ $? -eq 2 ] || fail "no release: want 2"
 echo ok

@@ -59,7 +59,7 @@ for i in 0 1 2 3; do "$exe" sweep ok.yaml --shard $i/4 -q -o s$i.h5 --summary s$
 check "shard summaries cover every sample once" \
     "[ \$(cat s0.json s1.json s2.json s3.json | grep -c '\"sample\":') -eq 6 ]"
 "$exe" merge m.h5 s0.h5 s1.h5 s2.h5 -q 2> err.txt; rc=$?
-check "merge without shard 3 fails" "[ $rc -eq 1 ] && grep -q 'shard 3 of 4 is missing' err.txt && [ ! -e m.h5 ]"
+check "merge without shard 3 fails" "[ $rc -eq 2 ] && grep -q 'shard 3 of 4 is missing' err.txt && [ ! -e m.h5 ]"
 "$exe" merge m.h5 s0.h5 s1.h5 s2.h5 s3.h5 -q; rc=$?
 check "merge of all shards succeeds" "[ $rc -eq 0 ] && [ -e m.h5 ]"
 exit $fail
