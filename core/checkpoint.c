@@ -39,7 +39,7 @@
 #include "wall_clock.h"
 
 #define MAGIC          "CCCKPT01"
-#define FORMAT_VERSION 3
+#define FORMAT_VERSION 4 /* 4: the boundary plugin's state block */
 #define DIGEST_SIZE    CC_CHECKPOINT_DIGEST_SIZE
 _Static_assert(DIGEST_SIZE == SHA256_DIGEST_SIZE, "the checkpoint ends with a SHA-256");
 /* Every array of cc_state comes from its lists (state.h); the assertions
@@ -53,12 +53,18 @@ enum { STATE_ARRAY_COUNT = 0 CC_STATE_CELL_ARRAYS(COUNT_ONE) CC_STATE_ADHESION_A
 _Static_assert(offsetof(cc_state, order) - offsetof(cc_state, x) ==
                    (STATE_ARRAY_COUNT - 1) * sizeof(void *),
                "cc_state has arrays that its lists in state.h do not name");
-_Static_assert(offsetof(cc_state, boundary) == offsetof(cc_state, order) + sizeof(void *) &&
-                   sizeof(cc_state) == offsetof(cc_state, next_id) + sizeof(long),
+_Static_assert(offsetof(cc_state, next_id) == offsetof(cc_state, order) + sizeof(void *) &&
+                   sizeof(cc_state) == offsetof(cc_state, boundary) + sizeof(cc_boundary_slot),
                "cc_state has fields that the checkpoint does not save");
-_Static_assert(sizeof(cc_boundary_state) ==
-                   2 * sizeof(int) + 3 * sizeof(double) + 2 * sizeof(int) + sizeof(double),
-               "cc_boundary_state has fields that the checkpoint does not save");
+/* Of the boundary slot the checkpoint saves the state block; the plugin is
+ * bound again and its shape described again when the sample is restored. */
+_Static_assert(offsetof(cc_boundary_slot, state_size) ==
+                       offsetof(cc_boundary_slot, shape) + sizeof(cc_boundary_shape) &&
+                   offsetof(cc_boundary_slot, shape) ==
+                       offsetof(cc_boundary_slot, instance) + sizeof(void *) &&
+                   sizeof(cc_boundary_slot) ==
+                       offsetof(cc_boundary_slot, state) + CC_BOUNDARY_STATE_MAX,
+               "cc_boundary_slot has fields that the checkpoint does not save");
 
 /* ---- writing -------------------------------------------------------------- */
 
@@ -156,15 +162,8 @@ static void put_sim(writer *w, const cc_sim *sim)
     put_u64(w, st->n);
     put_u64(w, st->A);
     put_i64(w, st->next_id);
-    const cc_boundary_state *b = &st->boundary;
-    put_i64(w, b->wall_left);
-    put_i64(w, b->wall_right);
-    put_f64(w, b->wall_left_x);
-    put_f64(w, b->wall_right_x);
-    put_f64(w, b->wall_stiffness);
-    put_i64(w, b->ring);
-    put_i64(w, b->ring_closed);
-    put_f64(w, b->circumference);
+    put_u64(w, st->boundary.state_size);
+    put(w, st->boundary.state, st->boundary.state_size);
     /* An open chain has one spring fewer than cells: the last slot is
      * never set nor read, and is saved as 0 (springs are saved apart). */
 #define PUT_CELL(type, name)                                                                       \
@@ -477,18 +476,11 @@ static void get_buffer(reader *r, cc_sample_buffer *b)
     if (r->bad) cc_sbuf_free(b); /* its counts would not match its arrays */
 }
 
-static void get_boundary(reader *r, cc_boundary_state *b)
+static void get_boundary(reader *r, cc_saved_sim *v)
 {
-    b->wall_left = (int)get_count(r, "boundary wall_left", 0, 1);
-    b->wall_right = (int)get_count(r, "boundary wall_right", 0, 1);
-    r->field = "boundary walls";
-    b->wall_left_x = get_f64(r);
-    b->wall_right_x = get_f64(r);
-    b->wall_stiffness = get_f64(r);
-    b->ring = (int)get_count(r, "boundary ring", 0, 1);
-    b->ring_closed = (int)get_count(r, "boundary ring_closed", 0, 1);
-    r->field = "boundary circumference";
-    b->circumference = get_f64(r);
+    v->boundary_state_size = get_size(r, "boundary state size", 0, CC_BOUNDARY_STATE_MAX);
+    r->field = "boundary state";
+    if (!r->bad) get(r, v->boundary_state, v->boundary_state_size);
 }
 
 static void get_sim(reader *r, cc_saved_sim *v)
@@ -506,7 +498,7 @@ static void get_sim(reader *r, cc_saved_sim *v)
     v->n = get_size(r, "cells", 1, CC_CKPT_MAX_CELLS);
     v->A = get_size(r, "adhesions per cell", 1, CC_CKPT_MAX_A);
     v->next_id = (long)get_count(r, "next cell id", 1, INT64_MAX);
-    get_boundary(r, &v->boundary);
+    get_boundary(r, v);
     if (r->bad) return;
         /* n <= 10^7 and A <= 2^20: n A cannot overflow */
 #define GET_CELL(type, name)                                                                       \

@@ -96,20 +96,18 @@ static int check_counts(const cc_saved_sim *v, long sample, const cc_model *m, c
     return 0;
 }
 
-static int check_boundary(const cc_boundary_state *b, long sample, char *why, size_t size)
+/* The boundary's state block is the plugin's: only its size can be
+ * checked against the plugin's declaration. */
+static int check_boundary(const cc_saved_sim *v, const cc_model *m, long sample, char *why,
+                          size_t size)
 {
-    if ((b->wall_left && !finite_place(b->wall_left_x)) ||
-        (b->wall_right && !finite_place(b->wall_right_x)) ||
-        (b->wall_left && b->wall_right && !(b->wall_left_x < b->wall_right_x)))
-        return REFUSE("sample %ld, field 'boundary walls': at %g and %g um", sample, b->wall_left_x,
-                      b->wall_right_x);
-    if (!(b->wall_stiffness >= 0 && b->wall_stiffness <= 1e300))
-        return REFUSE("sample %ld, field 'boundary wall_stiffness': %g", sample, b->wall_stiffness);
-    if (b->ring_closed && !b->ring)
-        return REFUSE("sample %ld, field 'boundary ring_closed': closed but not a ring", sample);
-    if (isnan(b->circumference) ? b->ring_closed
-                                : !(b->circumference > 0 && b->circumference <= CC_CKPT_MAX_PLACE))
-        return REFUSE("sample %ld, field 'boundary circumference': %g", sample, b->circumference);
+    const cc_plugin_descriptor *d = m->mechanism[CC_KIND_BOUNDARY].descriptor;
+    const cc_boundary_ops *ops = d ? d->ops : NULL;
+    size_t want = ops ? ops->state_size : 0;
+    if (v->boundary_state_size != want)
+        return REFUSE("sample %ld, field 'boundary state': %zu bytes, but the boundary plugin "
+                      "'%s' keeps %zu",
+                      sample, v->boundary_state_size, d ? d->name : "?", want);
     return 0;
 }
 
@@ -270,7 +268,7 @@ int cc_ckpt_check_state(const cc_checkpoint *c, const cc_model *m, char *why, si
     if (!c->has_current) return 0;
     const cc_saved_sim *v = &c->sim;
     long s = c->current;
-    if (check_counts(v, s, m, why, size) != 0 || check_boundary(&v->boundary, s, why, size) != 0 ||
+    if (check_counts(v, s, m, why, size) != 0 || check_boundary(v, m, s, why, size) != 0 ||
         check_cells(v, s, m, why, size) != 0)
         return -1;
     return check_buffer(&c->cur, s, v->step, m, why, size);
@@ -300,7 +298,13 @@ cc_sim *cc_ckpt_restore_sim(const cc_model *m, unsigned long long seed, long sam
     CC_STATE_ADHESION_ARRAYS(COPY_ADHESIONS)
 #undef COPY_ADHESIONS
     st->next_id = v->next_id;
-    st->boundary = v->boundary;
+    if (v->boundary_state_size != st->boundary.state_size) { /* cc_ckpt_check_state refuses it */
+        cc_sim_free(sim);
+        cc_error_set(err, "the saved boundary state does not fit the boundary plugin");
+        return NULL;
+    }
+    memcpy(st->boundary.state, v->boundary_state, v->boundary_state_size);
+    cc_sim_boundary_describe(sim);
     sim->step = v->step;
     sim->time = v->time;
     sim->totals = v->totals;

@@ -37,7 +37,8 @@ typedef struct cc_saved_sim {
     uint64_t rng[4];
     size_t n, A;
     long next_id;
-    cc_boundary_state boundary;
+    size_t boundary_state_size; /* the boundary plugin's state block */
+    _Alignas(16) unsigned char boundary_state[CC_BOUNDARY_STATE_MAX];
 #define CC_SAVED_FIELD(type, name) type *name;
     CC_STATE_CELL_ARRAYS(CC_SAVED_FIELD)
     CC_STATE_ADHESION_ARRAYS(CC_SAVED_FIELD)

@@ -1,11 +1,12 @@
 /* Exact equilibrium: assemble the symmetric (cyclic) tridiagonal system of
  * MODEL.md §3 and solve it: the open chain by two-ended elimination
- * (tridiag.h), the closed ring with GSL's cyclic solver.
+ * (tridiag.h), a closed cluster with GSL's cyclic solver.
  *
  * Cell j feels k_j (S_j - n_j x_j - p_j L_j R_j) from its attached adhesions
  * (S = sum of anchors, R = sum of ratios), and each spring between a left
  * cell u and a right cell v pulls with k_cc (x_v - x_u - c), c = L_u + L_v +
- * l0 (minus C for the ring's closing spring). */
+ * l0. The boundary plugin adds its own terms (walls, a ring's closing
+ * spring) and runs its contact set through the protocol of kinds.h. */
 #include "equilibrium.h"
 
 #include <float.h>
@@ -16,9 +17,6 @@
 #include <gsl/gsl_linalg.h>
 
 #include "tridiag.h"
-
-/* Relative rounding allowance of the wall contact test (see cc_equilibrate). */
-#define CONTACT_SLACK (64 * DBL_EPSILON)
 
 void cc_eq_work_free(cc_eq_work *w)
 {
@@ -45,25 +43,20 @@ static int work_reserve(cc_eq_work *w, size_t n)
     return 0;
 }
 
-double cc_wall_force_left(const cc_state *st)
+/* The cells as the boundary's solve operations see them. */
+static cc_cells_view solve_view(const cc_state *st)
 {
-    if (!st->boundary.wall_left || st->n == 0) return 0.0;
-    double depth = st->boundary.wall_left_x - cc_left_end(st, 0);
-    return depth > 0 ? st->boundary.wall_stiffness * depth : 0.0;
+    return cc_state_view(st, 0, 0.0, 0.0);
 }
 
-double cc_wall_force_right(const cc_state *st)
+void cc_boundary_end_forces(const cc_state *st, double *left, double *right)
 {
-    if (!st->boundary.wall_right || st->n == 0) return 0.0;
-    double depth = cc_right_end(st, st->n - 1) - st->boundary.wall_right_x;
-    return depth > 0 ? -st->boundary.wall_stiffness * depth : 0.0;
-}
-
-/* Rest offset of the closing spring: e = x_0 - x_{N-1} - c. */
-static double closing_offset(const cc_state *st, const cc_params *P)
-{
-    size_t u = st->n - 1;
-    return st->L[u] + st->L[0] + P->l0 - st->boundary.circumference;
+    *left = 0;
+    *right = 0;
+    const cc_boundary_slot *b = &st->boundary;
+    if (st->n == 0 || !b->ops || !b->ops->end_forces) return;
+    cc_cells_view cells = solve_view(st);
+    b->ops->end_forces(b->instance, b->state, &cells, left, right);
 }
 
 /* Solve with cell 0 held where it is, then shift every cell so that the mean
@@ -94,9 +87,10 @@ static int solve_floating(cc_state *st, cc_eq_work *w, size_t n, int cyclic, dou
     return 0;
 }
 
-/* Assemble and solve once for a given wall contact set. */
-static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int contact_left,
-                      int contact_right, size_t total_attached)
+/* Assemble the cells' rows, add the boundary's terms for its current
+ * contact set, and solve once. */
+static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, const cc_cells_view *cells,
+                      size_t total_attached)
 {
     size_t n = st->n;
     double kcc = P->k_cc, l0 = P->l0;
@@ -124,32 +118,16 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int conta
         rhs[j] = b;
         off[j] = j + 1 < n ? -kcc : 0;
     }
-    int cyclic = 0;
-    double corner = 0;
-    if (cc_ring_closed(st) && n >= 2) {
-        /* Closing spring: left cell u = N-1, right cell v = 0. */
-        double c = closing_offset(st, P);
-        w->diag[n - 1] += kcc;
-        w->diag[0] += kcc;
-        w->rhs[n - 1] -= kcc * c;
-        w->rhs[0] += kcc * c;
-        if (n == 2) {
-            w->off[0] -= kcc;
-        } else {
-            cyclic = 1;
-            corner = -kcc;
-        }
-    }
-    if (contact_left) {
-        w->diag[0] += st->boundary.wall_stiffness;
-        w->rhs[0] += st->boundary.wall_stiffness * (st->boundary.wall_left_x + st->L[0]);
-    }
-    if (contact_right) {
-        w->diag[n - 1] += st->boundary.wall_stiffness;
-        w->rhs[n - 1] += st->boundary.wall_stiffness * (st->boundary.wall_right_x - st->L[n - 1]);
-    }
+    /* The boundary's terms; its corner couples rows n-1 and 0 of a closed
+     * cluster (on two cells, the same entry as off[0]). */
+    cc_boundary_system sys = {.n = n, .diag = diag, .off = off, .rhs = rhs};
+    const cc_boundary_slot *bs = &st->boundary;
+    if (bs->ops && bs->ops->assemble) bs->ops->assemble(bs->instance, bs->state, cells, &sys);
+    int cyclic = bs->shape.closed && n >= 3;
+    double corner = sys.corner;
+    if (n == 2) off[0] += corner;
 
-    if (total_attached == 0 && !contact_left && !contact_right) {
+    if (total_attached == 0 && !sys.anchored) {
         if (n == 1) {
             w->sol[0] = st->x[0];
             return 0;
@@ -170,17 +148,6 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, int conta
     gsl_vector_view e = gsl_vector_view_array(w->off, n);
     return gsl_linalg_solve_symm_cyc_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector) == 0 ? 0
                                                                                                : -1;
-}
-
-/* How far (µm) a wall's solved contact state is from consistent: a wall in
- * the set must push (depth >= 0), a wall out of it must not be entered
- * (depth <= 0); within rounding of the positions either way is consistent
- * (a contact carrying no force is both). 0 when consistent. */
-static double contact_violation(int in_contact, double depth, double wall_x, double L)
-{
-    double slack = CONTACT_SLACK * (fabs(wall_x) + L);
-    double v = in_contact ? -depth - slack : depth - slack;
-    return v > 0 ? v : 0;
 }
 
 static int accept(cc_state *st, const cc_eq_work *w)
@@ -207,42 +174,31 @@ int cc_equilibrate_positions(cc_state *st, const cc_params *P, cc_eq_work *w, cc
     for (size_t j = 0; j < n; j++)
         total_attached += (size_t)st->attached[j];
 
-    /* One-sided walls: the contact set of the solution is the one whose
-     * solve is consistent (a wall in contact pushes, a wall out of contact
-     * is not entered). The energy is convex, so one of the at most four sets
-     * is; try the current contacts first, then the others, and take the
-     * least inconsistent if rounding leaves none exactly consistent. */
-    const cc_boundary_state *b = &st->boundary;
-    int guess_left = b->wall_left && cc_wall_force_left(st) > 0;
-    int guess_right = b->wall_right && cc_wall_force_right(st) < 0;
-    int tries = (b->wall_left ? 2 : 1) * (b->wall_right ? 2 : 1);
-    int best_left = guess_left, best_right = guess_right;
-    double best_violation = HUGE_VAL;
-    for (int t = 0; t < tries; t++) {
-        int left = b->wall_left ? guess_left ^ (t & 1) : 0;
-        int right = b->wall_right ? guess_right ^ (b->wall_left ? t >> 1 : t) : 0;
-        if (solve_once(st, P, w, left, right, total_attached) != 0)
+    /* The boundary's contact set (kinds.h): solve, ask the plugin whether
+     * its set is consistent with the solution, solve again with the set it
+     * changed to, a bounded number of times. */
+    cc_boundary_slot *bs = &st->boundary;
+    const cc_boundary_ops *ops = bs->ops;
+    cc_cells_view cells = solve_view(st);
+    void *state = bs->state;
+    if (ops && ops->begin_solve) ops->begin_solve(bs->instance, state, &cells);
+    int final = !ops || !ops->check_solution;
+    for (int solves = 1;; solves++) {
+        if (solve_once(st, P, w, &cells, total_attached) != 0)
             return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
-        double violation = 0;
-        if (b->wall_left)
-            violation =
-                fmax(violation, contact_violation(left, b->wall_left_x - (w->sol[0] - st->L[0]),
-                                                  b->wall_left_x, st->L[0]));
-        if (b->wall_right)
-            violation =
-                fmax(violation,
-                     contact_violation(right, (w->sol[n - 1] + st->L[n - 1]) - b->wall_right_x,
-                                       b->wall_right_x, st->L[n - 1]));
-        if (violation == 0) return accept(st, w);
-        if (violation < best_violation) {
-            best_violation = violation;
-            best_left = left;
-            best_right = right;
-        }
+        if (final) return accept(st, w);
+        cc_boundary_contacts said = ops->check_solution(bs->instance, state, &cells, w->sol);
+        if (said == CC_BOUNDARY_CONSISTENT) return accept(st, w);
+        if (said != CC_BOUNDARY_RETRY && said != CC_BOUNDARY_FINAL)
+            return cc_error_set(err, "equilibrium: the boundary's check_solution returned %d",
+                                (int)said);
+        if (solves == CC_BOUNDARY_MAX_SOLVES)
+            return cc_error_set(err,
+                                "equilibrium: the boundary's contact set did not settle in %d "
+                                "solves",
+                                CC_BOUNDARY_MAX_SOLVES);
+        final = said == CC_BOUNDARY_FINAL;
     }
-    if (solve_once(st, P, w, best_left, best_right, total_attached) != 0)
-        return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
-    return accept(st, w);
 }
 
 /* T, F_h and traction of cell j from the forces on its two ends. */
@@ -260,22 +216,16 @@ static inline void cell_forces(cc_state *st, size_t j, double left_end, double r
     st->tension[j] = p * (front + front_end); /* Eq 5 */
 }
 
-/* Forces on the two ends of an end cell (0 or N-1): its springs, the
- * ring's closing spring, and the walls. */
-static void end_cell_forces(cc_state *st, size_t j, int closed)
+/* Forces on the two ends of an end cell (0 or N-1): its springs and the
+ * boundary's end forces (a wall, a ring's closing spring). */
+static void end_cell_forces(cc_state *st, size_t j, double boundary_left, double boundary_right)
 {
     size_t n = st->n;
     double right_end = 0, left_end = 0;
-    if (j + 1 < n)
-        right_end += st->spring[j];
-    else if (closed)
-        right_end += st->spring[n - 1];
-    if (j > 0)
-        left_end -= st->spring[j - 1];
-    else if (closed)
-        left_end -= st->spring[n - 1];
-    if (j == 0) left_end += cc_wall_force_left(st);
-    if (j == n - 1) right_end += cc_wall_force_right(st);
+    if (j + 1 < n) right_end += st->spring[j];
+    if (j > 0) left_end -= st->spring[j - 1];
+    if (j == 0) left_end += boundary_left;
+    if (j == n - 1) right_end += boundary_right;
     cell_forces(st, j, left_end, right_end);
 }
 
@@ -288,23 +238,23 @@ void cc_update_derived(cc_state *st, const cc_params *P)
     double *spring = st->spring;
     for (size_t j = 0; j + 1 < n; j++)
         spring[j] = kcc * ((x[j + 1] - L[j + 1]) - (x[j] + L[j]) - l0);
-    int closed = cc_ring_closed(st);
-    if (closed)
-        spring[n - 1] =
-            kcc * (cc_left_end(st, 0) + st->boundary.circumference - cc_right_end(st, n - 1) - l0);
-    end_cell_forces(st, 0, closed);
+    /* A closed cluster's closing spring is the boundary's: its tension is
+     * the end force on cell N-1's right end. */
+    double boundary_left, boundary_right;
+    cc_boundary_end_forces(st, &boundary_left, &boundary_right);
+    if (cc_ring_closed(st)) spring[n - 1] = boundary_right;
+    end_cell_forces(st, 0, boundary_left, boundary_right);
     /* Interior cells: a spring on each side (0 + f keeps the sign of zero
      * the end cells give). */
     for (size_t j = 1; j + 1 < n; j++)
         cell_forces(st, j, 0.0 - spring[j - 1], 0.0 + spring[j]);
-    if (n > 1) end_cell_forces(st, n - 1, closed);
+    if (n > 1) end_cell_forces(st, n - 1, boundary_left, boundary_right);
 }
 
 double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *scale)
 {
     (void)P;
     size_t n = st->n, A = st->A;
-    int closed = cc_ring_closed(st);
     double net = 0, biggest = 0;
 #define ADD(force)                                                                                 \
     do {                                                                                           \
@@ -312,16 +262,14 @@ double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *sc
         net += f_;                                                                                 \
         if (fabs(f_) > biggest) biggest = fabs(f_);                                                \
     } while (0)
-    if (j + 1 < n)
-        ADD(st->spring[j]);
-    else if (closed)
-        ADD(st->spring[n - 1]);
-    if (j > 0)
-        ADD(-st->spring[j - 1]);
-    else if (closed)
-        ADD(-st->spring[n - 1]);
-    if (j == 0) ADD(cc_wall_force_left(st));
-    if (j == n - 1) ADD(cc_wall_force_right(st));
+    if (j + 1 < n) ADD(st->spring[j]);
+    if (j > 0) ADD(-st->spring[j - 1]);
+    if (j == 0 || j == n - 1) { /* the boundary's forces (walls, a closing spring) */
+        double boundary_left, boundary_right;
+        cc_boundary_end_forces(st, &boundary_left, &boundary_right);
+        if (j == 0) ADD(boundary_left);
+        if (j == n - 1) ADD(boundary_right);
+    }
     const double *r = st->r + j * A, *s = st->s + j * A;
     const unsigned char *att = st->att + j * A;
     for (size_t i = 0; i < A; i++)

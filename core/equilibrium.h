@@ -2,9 +2,10 @@
  *
  * With every L, p, r and anchor held, the energy is quadratic in the
  * midpoints, so equilibrium is one symmetric tridiagonal solve (cyclic on a
- * closed ring), exact to rounding, O(N). One-sided walls are handled by an
- * active set; a cluster with no attached adhesion and no wall in contact
- * keeps its mean position [choice]. */
+ * closed cluster), exact to rounding, O(N). The boundary plugin adds its
+ * terms and settles its contact set (one-sided walls) through the protocol
+ * of kinds.h; a cluster with no attached adhesion and no anchoring boundary
+ * term keeps its mean position [choice]. */
 #ifndef CC_EQUILIBRIUM_H
 #define CC_EQUILIBRIUM_H
 
@@ -35,9 +36,9 @@ int cc_equilibrate_positions(cc_state *st, const cc_params *P, cc_eq_work *w, cc
  * current positions (no solve). Used after changes that move no force. */
 void cc_update_derived(cc_state *st, const cc_params *P);
 
-/* Wall force on cell 0's left end and cell N-1's right end (signed, +x). */
-double cc_wall_force_left(const cc_state *st);
-double cc_wall_force_right(const cc_state *st);
+/* The boundary's forces on cell 0's left end and cell N-1's right end
+ * (signed, +x) at the current positions; 0 with no boundary plugin bound. */
+void cc_boundary_end_forces(const cc_state *st, double *left, double *right);
 
 /* Net force on cell j at the current positions (for invariant checks), and
  * the largest magnitude of any single force on it (its force scale). */

@@ -51,9 +51,7 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
         double geo = geometry_tolerance(st, j, P->L0);
         if (st->L[j] < floor_L - geo || st->L[j] > P->L0 + geo)
             FAIL(j, "half-length %.17g outside [%g, %g]", st->L[j], floor_L, P->L0);
-        double k_sum =
-            (double)A * st->k[j] + 2 * P->k_cc +
-            (st->boundary.wall_left || st->boundary.wall_right ? st->boundary.wall_stiffness : 0);
+        double k_sum = (double)A * st->k[j] + 2 * P->k_cc + st->boundary.shape.stiffness;
         double tolerance = BALANCE_TOLERANCE * scale +
                            ROUNDING_ALLOWANCE * k_sum * (fabs(st->x[j]) + P->L0 + P->l0);
         /* The maintained adhesion sums against a recount (state.h). */
@@ -100,7 +98,7 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
     }
     if (cc_ring_closed(st) && n >= 1 &&
         cc_right_end(st, n - 1) >
-            cc_left_end(st, 0) + st->boundary.circumference + geometry_tolerance(st, n - 1, P->L0))
+            cc_left_end(st, 0) + st->boundary.shape.period + geometry_tolerance(st, n - 1, P->L0))
         FAIL(n - 1, "overlaps cell 0 across the ring's closing spring");
 #undef FAIL
     return 0;

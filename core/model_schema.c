@@ -49,7 +49,6 @@ static const cc_field param_fields[] = {
      "CIL relocation prefactor K' (Eq 7) [choice]."},
     {"F_CIL", CC_FIELD_REAL, P(F_CIL), 1.5, 0, HUGE_VAL, POS, "nN",
      "CIL relocation force scale (Eq 7) [choice]."},
-    {"k_w", CC_FIELD_REAL, P(k_w), 10, 0, HUGE_VAL, POS, "nN/um", "Wall stiffness [choice]."},
 };
 
 static const cc_field cell_fields[] = {

@@ -90,13 +90,6 @@ int cc_model_warnings(const cc_model *m, cc_diag *d)
                             P->F_hs, q_r);
     }
 
-    /* Walls: a head stops F_hs / k_w deep in a wall. */
-    if (is_plugin(m, CC_KIND_BOUNDARY, "walls") && P->F_hs / P->k_w > 2 * P->L0 * P->r_contr)
-        cc_diag_warning(d, src, 0, 0,
-                        "soft walls: a head stops only F_hs / k_w = %.3g um deep in a wall, more "
-                        "than the %.3g um a cell shortens in a contraction (2 r_contr L0)",
-                        P->F_hs / P->k_w, 2 * P->L0 * P->r_contr);
-
     /* Harmonic springs let neighbours overlap once compressed by more than
      * k_cc l0; a head pair pushes with up to F_hs (T_s without head stop). */
     double push = head_stop ? P->F_hs : P->T_s;

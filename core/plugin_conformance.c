@@ -19,45 +19,47 @@
 /* The paper's Table 1 (MODEL.md §9), with T_div = 0.99 T_s. */
 static cc_params paper_params(void)
 {
-    return (cc_params){.L0 = 5,
-                       .v_f = 5,
-                       .r_contr = 0.2,
-                       .T_s = 10,
-                       .F_hs = 1.5,
-                       .l0 = 5,
-                       .k_cc = 1,
-                       .k = 1,
-                       .K = 10,
-                       .F_d = 0.75,
-                       .T_div = 9.9,
-                       .k_div = 1,
-                       .N_back = 8,
-                       .N_front = 10,
-                       .K_prime = 1,
-                       .F_CIL = 1.5,
-                       .k_w = 10};
+    return (cc_params){
+        .L0 = 5,
+        .v_f = 5,
+        .r_contr = 0.2,
+        .T_s = 10,
+        .F_hs = 1.5,
+        .l0 = 5,
+        .k_cc = 1,
+        .k = 1,
+        .K = 10,
+        .F_d = 0.75,
+        .T_div = 9.9,
+        .k_div = 1,
+        .N_back = 8,
+        .N_front = 10,
+        .K_prime = 1,
+        .F_CIL = 1.5,
+    };
 }
 
 /* Another valid parameter set, every value different from the paper's. */
 static cc_params other_params(void)
 {
-    return (cc_params){.L0 = 4,
-                       .v_f = 3,
-                       .r_contr = 0.3,
-                       .T_s = 8,
-                       .F_hs = 1,
-                       .l0 = 4,
-                       .k_cc = 2,
-                       .k = 2,
-                       .K = 5,
-                       .F_d = 0.5,
-                       .T_div = 6,
-                       .k_div = 0.5,
-                       .N_back = 6,
-                       .N_front = 7,
-                       .K_prime = 2,
-                       .F_CIL = 1,
-                       .k_w = 5};
+    return (cc_params){
+        .L0 = 4,
+        .v_f = 3,
+        .r_contr = 0.3,
+        .T_s = 8,
+        .F_hs = 1,
+        .l0 = 4,
+        .k_cc = 2,
+        .k = 2,
+        .K = 5,
+        .F_d = 0.5,
+        .T_div = 6,
+        .k_div = 0.5,
+        .N_back = 6,
+        .N_front = 7,
+        .K_prime = 2,
+        .F_CIL = 1,
+    };
 }
 
 static const double probe_tension[] = {-1e300, -10, -1, 0,    1e-12, 1,    4,    5,
@@ -279,19 +281,87 @@ static int written_check(const double *out, size_t n, const char *op, cc_error *
     return 0;
 }
 
+/* Why a boundary's shape is unsound, or NULL. */
+static const char *bad_shape(const cc_boundary_shape *sh)
+{
+    if (!(sh->closed == 0 || sh->closed == 1)) return "shape.closed not 0 or 1";
+    if (!(isnan(sh->period) || (isfinite(sh->period) && sh->period > 0)))
+        return "shape.period neither NAN nor finite and > 0";
+    if (sh->closed && isnan(sh->period)) return "closed without a period";
+    if (isnan(sh->left) || isnan(sh->right) || !(sh->left < sh->right))
+        return "shape.left not left of shape.right";
+    if (isnan(sh->protrude_left) || isnan(sh->protrude_right) ||
+        !(sh->protrude_left < sh->protrude_right))
+        return "shape.protrude_left not left of shape.protrude_right";
+    if (!(isfinite(sh->stiffness) && sh->stiffness >= 0))
+        return "shape.stiffness not finite and >= 0";
+    return NULL;
+}
+
+/* The boundary's equilibrium protocol on the standard cluster: its terms
+ * on a diagonal system, the contact protocol within its bound, and its end
+ * forces, each finite. */
+static const char *probe_solve(const cc_boundary_ops *ops, void *inst, void *state,
+                               const cluster *cl, probe *pr)
+{
+    double diag[NCELLS], off[NCELLS], rhs[NCELLS], x[NCELLS];
+    if (ops->begin_solve) ops->begin_solve(inst, state, &cl->view);
+    for (int solves = 0; solves < CC_BOUNDARY_MAX_SOLVES; solves++) {
+        for (int j = 0; j < NCELLS; j++) {
+            diag[j] = 1;
+            off[j] = 0;
+            rhs[j] = cl->x[j];
+        }
+        cc_boundary_system sys = {.n = NCELLS, .diag = diag, .off = off, .rhs = rhs};
+        if (ops->assemble) ops->assemble(inst, state, &cl->view, &sys);
+        for (int j = 0; j < NCELLS; j++) {
+            if (!(isfinite(diag[j]) && isfinite(off[j]) && isfinite(rhs[j])))
+                return "assemble wrote a non-finite term";
+            if (!(diag[j] > 0)) return "assemble made a diagonal entry <= 0";
+            x[j] = rhs[j] / diag[j];
+            probe_put(pr, diag[j]);
+            probe_put(pr, rhs[j]);
+        }
+        if (!isfinite(sys.corner)) return "assemble wrote a non-finite corner";
+        probe_put(pr, sys.corner);
+        if (!ops->check_solution) break;
+        cc_boundary_contacts said = ops->check_solution(inst, state, &cl->view, x);
+        if (said == CC_BOUNDARY_CONSISTENT) break;
+        if (said != CC_BOUNDARY_RETRY && said != CC_BOUNDARY_FINAL)
+            return "check_solution returned an unknown value";
+        if (solves + 1 == CC_BOUNDARY_MAX_SOLVES) return "the contact set did not settle";
+        if (said == CC_BOUNDARY_FINAL) {
+            if (ops->assemble) {
+                cc_boundary_system last = {.n = NCELLS, .diag = diag, .off = off, .rhs = rhs};
+                ops->assemble(inst, state, &cl->view, &last);
+            }
+            break;
+        }
+    }
+    double left = 0, right = 0;
+    if (ops->end_forces) ops->end_forces(inst, state, &cl->view, &left, &right);
+    if (!(isfinite(left) && isfinite(right))) return "end_forces not finite";
+    probe_put(pr, left);
+    probe_put(pr, right);
+    return NULL;
+}
+
 static int probe_boundary(const cc_plugin_descriptor *d, void *inst, const cc_params *p, probe *pr,
                           cc_error *err)
 {
+    (void)p;
     const cc_boundary_ops *ops = d->ops;
     if (!ops->init) return cc_error_set(err, "boundary plugin has no init operation");
+    if (!ops->describe) return cc_error_set(err, "boundary plugin has no describe operation");
+    if (ops->state_size > CC_BOUNDARY_STATE_MAX)
+        return cc_error_set(err, "state_size %zu is more than CC_BOUNDARY_STATE_MAX (%d)",
+                            ops->state_size, CC_BOUNDARY_STATE_MAX);
     cluster cl;
     cluster_init(&cl);
-    cc_boundary_state s;
-    memset(&s, 0, sizeof s);
-    s.circumference = NAN;
-    s.wall_stiffness = p->k_w;
+    _Alignas(16) unsigned char state[CC_BOUNDARY_STATE_MAX];
+    memset(state, 0, sizeof state);
     cc_error perr = {{0}};
-    if (ops->init(inst, &cl.view, &s, &perr) != 0)
+    if (ops->init(inst, &cl.view, state, &perr) != 0)
         return cc_error_set(err, "init failed: %s", perr.message[0] ? perr.message : "no reason");
     for (long step = 0; step <= 40; ++step) {
         if (step > 0 && ops->begin_step) {
@@ -300,43 +370,27 @@ static int probe_boundary(const cc_plugin_descriptor *d, void *inst, const cc_pa
             /* the cluster creeps outwards: gaps and wall contacts change */
             cl.x[0] -= 0.25;
             cl.x[NCELLS - 1] += 0.25;
-            cc_boundary_event e = ops->begin_step(inst, &cl.view, &s);
+            cc_boundary_event e = ops->begin_step(inst, &cl.view, state);
             if (e != CC_BOUNDARY_NONE && e != CC_BOUNDARY_WALLS_RELEASED &&
-                e != CC_BOUNDARY_RING_CLOSED)
+                e != CC_BOUNDARY_RING_CLOSED && e != CC_BOUNDARY_MOVED)
                 return cc_error_set(err, "begin_step at step %ld returned unknown event %d", step,
                                     (int)e);
             probe_put(pr, (double)e);
         }
         const char *what = step ? "begin_step" : "init";
-        const char *bad = NULL;
-        if (!(s.wall_left == 0 || s.wall_left == 1) || !(s.wall_right == 0 || s.wall_right == 1))
-            bad = "wall_left/wall_right not 0 or 1";
-        else if (!(s.ring == 0 || s.ring == 1) || !(s.ring_closed == 0 || s.ring_closed == 1))
-            bad = "ring/ring_closed not 0 or 1";
-        else if (s.ring_closed && !s.ring)
-            bad = "ring_closed without ring";
-        else if (s.ring && (s.wall_left || s.wall_right))
-            bad = "a ring with walls";
-        else if (!(isfinite(s.wall_stiffness) && s.wall_stiffness >= 0))
-            bad = "wall_stiffness not finite and >= 0";
-        else if ((s.wall_left && !isfinite(s.wall_left_x)) ||
-                 (s.wall_right && !isfinite(s.wall_right_x)))
-            bad = "a wall position is not finite";
-        else if (s.wall_left && s.wall_right && !(s.wall_left_x < s.wall_right_x))
-            bad = "left wall not left of the right wall";
-        else if (!(isnan(s.circumference) || (isfinite(s.circumference) && s.circumference > 0)))
-            bad = "circumference neither NAN nor finite and > 0";
-        else if (s.ring_closed && !isfinite(s.circumference))
-            bad = "ring closed without a circumference";
+        cc_boundary_shape sh;
+        memset(&sh, 0, sizeof sh);
+        ops->describe(inst, state, &sh);
+        const char *bad = bad_shape(&sh);
+        if (!bad) bad = probe_solve(ops, inst, state, &cl, pr);
         if (bad) return cc_error_set(err, "after %s at step %ld: %s", what, step, bad);
-        probe_put(pr, s.wall_left);
-        probe_put(pr, s.wall_right);
-        probe_put(pr, s.wall_left ? s.wall_left_x : 0);
-        probe_put(pr, s.wall_right ? s.wall_right_x : 0);
-        probe_put(pr, s.wall_stiffness);
-        probe_put(pr, s.ring);
-        probe_put(pr, s.ring_closed);
-        probe_put(pr, isnan(s.circumference) ? -1 : s.circumference);
+        probe_put(pr, sh.closed);
+        probe_put(pr, isnan(sh.period) ? -1 : sh.period);
+        probe_put(pr, isfinite(sh.left) ? sh.left : 0);
+        probe_put(pr, isfinite(sh.right) ? sh.right : 0);
+        probe_put(pr, isfinite(sh.protrude_left) ? sh.protrude_left : 0);
+        probe_put(pr, isfinite(sh.protrude_right) ? sh.protrude_right : 0);
+        probe_put(pr, sh.stiffness);
     }
     return 0;
 }

@@ -126,7 +126,25 @@ static int create_instances(cc_sim *sim, cc_error *err)
     sim->plan.division_stage = sim->division->rate != NULL;
     sim->plan.substrate_dynamic = !(sim->substrate->flags & CC_SUBSTRATE_UNIFORM);
     sim->plan.boundary_dynamic = sim->boundary->begin_step != NULL;
+    if (sim->boundary->state_size > CC_BOUNDARY_STATE_MAX)
+        return cc_error_set(err, "boundary plugin '%s' declares a state of %zu bytes, more than %d",
+                            sim->mech[CC_KIND_BOUNDARY].descriptor->name, sim->boundary->state_size,
+                            CC_BOUNDARY_STATE_MAX);
+    cc_boundary_slot *slot = &sim->st.boundary;
+    slot->ops = sim->boundary;
+    slot->instance = sim->mech[CC_KIND_BOUNDARY].instance;
+    slot->state_size = sim->boundary->state_size;
     return 0;
+}
+
+void cc_sim_boundary_describe(cc_sim *sim)
+{
+    cc_boundary_slot *slot = &sim->st.boundary;
+    cc_boundary_shape_free(&slot->shape);
+    if (!slot->ops || !slot->ops->describe) return;
+    cc_plugin_enter(&sim->call[CC_CALL_BOUNDARY_DESCRIBE]);
+    slot->ops->describe(slot->instance, slot->state, &slot->shape);
+    cc_plugin_leave();
 }
 
 static void lay_out_cells(cc_sim *sim)
@@ -203,7 +221,6 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
         return NULL;
     }
     cc_state *st = &sim->st;
-    st->boundary.wall_stiffness = model->params.k_w;
     lay_out_cells(sim);
     cc_plugin_enter(&sim->call[CC_CALL_EVALUATE_INITIAL]);
     sim->substrate->evaluate(sim->mech[CC_KIND_SUBSTRATE].instance, st->n, st->x, st->k, st->F_d);
@@ -220,8 +237,8 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
         cc_cells_view view = cc_state_view(st, 0, 0.0, sim->dt);
         cc_error perr = {{0}};
         cc_plugin_enter(&sim->call[CC_CALL_BOUNDARY_INIT]);
-        int status =
-            sim->boundary->init(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary, &perr);
+        int status = sim->boundary->init(sim->mech[CC_KIND_BOUNDARY].instance, &view,
+                                         st->boundary.state, &perr);
         cc_plugin_leave();
         if (status != 0) {
             const char *path = sim->model->mechanism[CC_KIND_BOUNDARY].path;
@@ -233,6 +250,7 @@ cc_sim *cc_sim_create(const cc_model *model, unsigned long long seed, long sampl
             return NULL;
         }
     }
+    cc_sim_boundary_describe(sim);
     int solved = equilibrate(sim, "initial state", err) == 0;
     if (solved) derive(sim);
     if (!solved || (check_invariants && cc_check_invariants(sim, "initial state", err) != 0)) {
@@ -332,15 +350,24 @@ static int begin_step(cc_sim *sim, cc_error *err)
     if (sim->plan.boundary_dynamic) {
         cc_cells_view view = cc_state_view(st, sim->step, sim->time, sim->dt);
         cc_plugin_enter(&sim->call[CC_CALL_BEGIN_STEP]);
-        cc_boundary_event ev =
-            sim->boundary->begin_step(sim->mech[CC_KIND_BOUNDARY].instance, &view, &st->boundary);
+        cc_boundary_event ev = sim->boundary->begin_step(sim->mech[CC_KIND_BOUNDARY].instance,
+                                                         &view, st->boundary.state);
         cc_plugin_leave();
-        if (ev != CC_BOUNDARY_NONE) {
+        if (ev != CC_BOUNDARY_NONE && ev != CC_BOUNDARY_WALLS_RELEASED &&
+            ev != CC_BOUNDARY_RING_CLOSED && ev != CC_BOUNDARY_MOVED)
+            return cc_error_set(err,
+                                "boundary plugin '%s' returned the unknown event %d at step %ld",
+                                sim->mech[CC_KIND_BOUNDARY].descriptor->name, (int)ev, sim->step);
+        if (ev == CC_BOUNDARY_WALLS_RELEASED || ev == CC_BOUNDARY_RING_CLOSED)
             cc_sim_event(sim,
                          ev == CC_BOUNDARY_WALLS_RELEASED ? CC_EVENT_WALL_RELEASE
                                                           : CC_EVENT_RING_CLOSURE,
                          -1, -1, sim->time);
-            if (settle(sim, 1, "boundary event", err) != 0) return -1;
+        if (ev != CC_BOUNDARY_NONE) {
+            cc_sim_boundary_describe(sim);
+            if (settle(sim, 1, ev == CC_BOUNDARY_MOVED ? "boundary move" : "boundary event", err) !=
+                0)
+                return -1;
         }
     }
     if (sim->plan.substrate_dynamic) {

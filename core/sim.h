@@ -37,6 +37,7 @@ typedef enum cc_plugin_call {
     CC_CALL_DIVISION_RATE,
     CC_CALL_BOUNDARY_INIT,
     CC_CALL_BEGIN_STEP,
+    CC_CALL_BOUNDARY_DESCRIBE,
     CC_CALL_EVALUATE_INITIAL,
     CC_CALL_EVALUATE,
     CC_CALL_EVALUATE_DAUGHTER,
@@ -106,6 +107,10 @@ void cc_sim_free(cc_sim *sim);
 /* Advance one step. Returns 0, or -1 with a message (a plugin failure, an
  * invariant broken under check_invariants). */
 int cc_sim_step(cc_sim *sim, cc_error *err);
+
+/* Ask the boundary plugin for its shape (kinds.h) after its state changed:
+ * init, begin_step, a restored checkpoint. */
+void cc_sim_boundary_describe(cc_sim *sim);
 
 /* The current state as a frame (valid until the next step). */
 void cc_sim_frame(const cc_sim *sim, cc_frame *frame);

@@ -22,6 +22,7 @@ static const struct {
     [CC_CALL_DIVISION_RATE] = {CC_KIND_DIVISION, "rate", 1},
     [CC_CALL_BOUNDARY_INIT] = {CC_KIND_BOUNDARY, "init", 0},
     [CC_CALL_BEGIN_STEP] = {CC_KIND_BOUNDARY, "begin_step", 1},
+    [CC_CALL_BOUNDARY_DESCRIBE] = {CC_KIND_BOUNDARY, "describe", 1},
     [CC_CALL_EVALUATE_INITIAL] = {CC_KIND_SUBSTRATE, "evaluate (the initial state)", 0},
     [CC_CALL_EVALUATE] = {CC_KIND_SUBSTRATE, "evaluate", 1},
     [CC_CALL_EVALUATE_DAUGHTER] = {CC_KIND_SUBSTRATE, "evaluate (a daughter's midpoint)", 1},

@@ -41,11 +41,11 @@ static double protrusion_front(const cc_sim *sim, size_t j, double target)
         }
         front = p > 0 ? fmin(front, limit) : fmax(front, limit);
     }
-    /* Into a wall only as deep as F_hs / k_w, where the wall head-stops it. */
-    const cc_boundary_state *b = &st->boundary;
-    double depth = sim->P->F_hs / b->wall_stiffness;
-    if (p > 0 && j == st->n - 1 && b->wall_right) front = fmin(front, b->wall_right_x + depth);
-    if (p < 0 && j == 0 && b->wall_left) front = fmax(front, b->wall_left_x - depth);
+    /* Only as far as the boundary lets an outer front go (a wall head-stops
+     * it F_hs / k_w deep). */
+    const cc_boundary_shape *b = &st->boundary.shape;
+    if (p > 0 && j == st->n - 1) front = fmin(front, b->protrude_right);
+    if (p < 0 && j == 0) front = fmax(front, b->protrude_left);
     return front;
 }
 

@@ -19,7 +19,7 @@ static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
 {
     cc_state *st = &sim->st;
     const cc_params *P = sim->P;
-    const cc_boundary_state *b = &st->boundary;
+    const cc_boundary_shape *b = &st->boundary.shape;
     double floor_L = (1.0 - P->r_contr) * P->L0;
     double parent_end = side > 0 ? cc_right_end(st, q) : cc_left_end(st, q);
     size_t nb;
@@ -42,8 +42,8 @@ static int divide_one(cc_sim *sim, size_t q, int side, cc_error *err)
         if (open_seam && side * (outer - facing) > 0) return 0;
     }
     double outer = x + side * L;
-    if (side > 0 && q == st->n - 1 && b->wall_right && outer > b->wall_right_x) return 0;
-    if (side < 0 && q == 0 && b->wall_left && outer < b->wall_left_x) return 0;
+    if (side > 0 && q == st->n - 1 && outer > b->right) return 0;
+    if (side < 0 && q == 0 && outer < b->left) return 0;
 
     /* Where the daughter goes in the order: after the parent on the right
      * (at the end for the seam gap of a closed ring), before it on the left

@@ -35,7 +35,7 @@ int cc_state_init(cc_state *st, size_t n, size_t A)
 {
     memset(st, 0, sizeof *st);
     st->A = A;
-    st->boundary.circumference = NAN;
+    cc_boundary_shape_free(&st->boundary.shape);
     if (cc_state_reserve(st, n ? n : 1) != 0) {
         cc_state_free(st);
         return -1;
@@ -105,6 +105,17 @@ void cc_sums_refresh_all(cc_state *st)
 {
     for (size_t j = 0; j < st->n; j++)
         cc_sums_refresh(st, j);
+}
+
+void cc_boundary_shape_free(cc_boundary_shape *shape)
+{
+    *shape = (cc_boundary_shape){.period = NAN,
+                                 .closed = 0,
+                                 .left = -HUGE_VAL,
+                                 .right = HUGE_VAL,
+                                 .protrude_left = -HUGE_VAL,
+                                 .protrude_right = HUGE_VAL,
+                                 .stiffness = 0};
 }
 
 cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt)

@@ -9,6 +9,18 @@
 
 #include "cellclutch/kinds.h"
 
+/* The boundary plugin bound to a cluster: its operations and instance, the
+ * shape it last described, and its state block (kinds.h), which the host
+ * allocates here and the checkpoint saves byte for byte. With no plugin
+ * bound (ops NULL) the ends are free. */
+typedef struct cc_boundary_slot {
+    const cc_boundary_ops *ops;
+    void *instance;
+    cc_boundary_shape shape;
+    size_t state_size;
+    _Alignas(16) unsigned char state[CC_BOUNDARY_STATE_MAX];
+} cc_boundary_slot;
+
 typedef struct cc_state {
     size_t n;   /* cells */
     size_t cap; /* allocated cells */
@@ -56,8 +68,8 @@ typedef struct cc_state {
      * exactly the adhesions they test, with no unpredictable branch on att. */
     unsigned *order;
 
-    cc_boundary_state boundary;
     long next_id;
+    cc_boundary_slot boundary;
 } cc_state;
 
 /* Every array of cc_state as X(type, name): per cell (cap entries), and per
@@ -109,10 +121,10 @@ static inline double cc_right_end(const cc_state *st, size_t j)
     return st->x[j] + st->L[j];
 }
 
-/* Whether the ring's closing spring exists (N-1 joined to 0). */
+/* Whether a closing spring joins cell N-1 to cell 0 across the seam. */
 static inline int cc_ring_closed(const cc_state *st)
 {
-    return st->boundary.ring_closed;
+    return st->boundary.shape.closed;
 }
 
 /* Number of springs: n-1 open, n on a closed ring (n >= 2), 1 for a closed ring of one cell. */
@@ -150,6 +162,9 @@ static inline void cc_sums_change(cc_state *st, size_t j, size_t a, int sign)
     }
 }
 
+/* The shape of free ends: no seam, nothing at the ends. */
+void cc_boundary_shape_free(cc_boundary_shape *shape);
+
 /* A read-only view for plugins. */
 cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt);
 
@@ -161,8 +176,8 @@ static inline int cc_neighbour(const cc_state *st, size_t j, int side, size_t *n
                                int *across_seam)
 {
     size_t n = st->n;
-    int seam = st->boundary.ring && st->boundary.circumference == st->boundary.circumference;
-    double C = st->boundary.circumference;
+    double C = st->boundary.shape.period;
+    int seam = C == C; /* a known period: the cluster lives on a circle */
     *across_seam = 0;
     if (side > 0) {
         if (j + 1 < n) {

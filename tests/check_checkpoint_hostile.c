@@ -138,10 +138,10 @@ static void save(const char *name, const bytes *b, int seal)
     fclose(f);
 }
 
-/* Where the fields are (format 3, checkpoint.c). */
+/* Where the fields are (format 4, checkpoint.c). */
 typedef struct layout {
     size_t version, made_by, folder, samples, output, summary, plugin_sha, n_done;
-    size_t cur_frames, cur_n_cells, step, rng, n, A, x, L, p, sum_r;
+    size_t cur_frames, cur_n_cells, step, rng, n, A, boundary, x, L, p, sum_r;
     uint64_t cells, adhesions;
 } layout;
 
@@ -194,7 +194,8 @@ static layout find_fields(const bytes *b)
     l.A = l.n + 8;
     l.cells = u64_at(b, l.n);
     l.adhesions = u64_at(b, l.A);
-    l.x = l.A + 16 + 64;
+    l.boundary = l.A + 16; /* after next_id: the boundary's state size, then its bytes */
+    l.x = l.boundary + 8 + u64_at(b, l.boundary);
     l.L = l.x + l.cells * 8;
     l.p = l.L + l.cells * 8;
     /* then id, parent, k, F_d, tension, head_force, traction, attached,
@@ -260,6 +261,10 @@ static void zero_cells(bytes *b, const layout *l)
 static void huge_place(bytes *b, const layout *l)
 {
     put_f64(b, l->x, 1e300);
+}
+static void boundary_size(bytes *b, const layout *l)
+{
+    put_u64(b, l->boundary, 1000); /* more than CC_BOUNDARY_STATE_MAX */
 }
 static void nan_length(bytes *b, const layout *l)
 {
@@ -340,6 +345,8 @@ typedef struct hostile {
 static const hostile cases[] = {
     {"zero_cells", zero_cells, "is refused: sample 0, field 'cells': 0, expected 1 to 10000000"},
     {"huge_place", huge_place, "is refused: sample 0, cell 0, field 'x': 1e+300"},
+    {"boundary_size", boundary_size,
+     "is refused: sample 0, field 'boundary state size': 1000, expected 0 to 256"},
     {"nan_length", nan_length, "is refused: sample 0, cell 0, field 'half-length': nan"},
     {"unordered", unordered, "is refused: sample 0, cell 1, field 'x'"},
     {"bad_polarity", bad_polarity, "is refused: sample 0, cell 0, field 'polarity': 0"},

@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "sim.h"
+#include "boundary_util.h"
 #include "sim_util.h"
 #include "test_util.h"
 #include "truncnorm.h"
@@ -195,13 +196,15 @@ START_TEST(test_no_pair_no_relocation)
     st = &sim->st;
     put_cell(sim, 0, 0, 4.5, 1);
     detach_front(sim, 0, 9);
-    st->boundary.wall_right = 1;
-    st->boundary.wall_stiffness = 10;
-    st->boundary.wall_right_x = 4;
+    cc_test_boundary walls;
+    const char *keys[] = {"left", "right", "k_w"};
+    double values[] = {-1000, 4, 10};
+    cc_test_boundary_bind(&walls, st, sim->P, "walls", keys, values, 3);
     cc_update_derived(st, sim->P);
     ck_assert_double_lt(st->head_force[0], 0);
     ck_assert_int_eq(cc_stage_cil(sim, &cil_err), 0);
     ck_assert_int_eq(st->p[0], 1);
+    cc_test_boundary_free(&walls);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
 }
@@ -217,10 +220,13 @@ START_TEST(test_ring_closing_pair)
     put_cell(sim, 0, 0, 4.5, -1);
     put_cell(sim, 1, 14, 4.5, 1);
     put_cell(sim, 2, 28, 4.5, 1);
-    st->boundary.ring = 1;
-    st->boundary.ring_closed = 1;
-    /* seam gap 3 um: closing spring compressed by 2 */
-    st->boundary.circumference = (28 + 4.5) + 3 - (0 - 4.5);
+    /* seam gap 3 um: closing spring compressed by 2; the ring closes at
+     * once, its gap being below l0 */
+    cc_test_boundary ring;
+    const char *keys[] = {"circumference"};
+    double values[] = {(28 + 4.5) + 3 - (0 - 4.5)};
+    cc_test_boundary_bind(&ring, st, sim->P, "ring", keys, values, 1);
+    ck_assert_int_eq(cc_test_boundary_step(&ring, st, 0), CC_BOUNDARY_RING_CLOSED);
     detach_front(sim, 0, 9);
     detach_front(sim, 2, 9);
     detach_front(sim, 1, 9);
@@ -230,6 +236,7 @@ START_TEST(test_ring_closing_pair)
     ck_assert_int_eq(st->p[0], 1);
     ck_assert_int_eq(st->p[1], 1); /* not in a pair: untouched */
     ck_assert_int_eq(st->p[2], -1);
+    cc_test_boundary_free(&ring);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
 }

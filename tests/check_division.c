@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "sim.h"
+#include "boundary_util.h"
 #include "sim_util.h"
 #include "test_util.h"
 
@@ -153,15 +154,16 @@ START_TEST(test_no_daughter_through_wall)
     cc_test_model tm;
     cc_sim *sim = make_sim(&tm, 1, "1e6", "linear");
     cc_state *st = &sim->st;
-    st->boundary.wall_left = st->boundary.wall_right = 1;
-    st->boundary.wall_stiffness = 10;
-    st->boundary.wall_left_x = -5;
-    st->boundary.wall_right_x = 5;
+    cc_test_boundary walls;
+    const char *keys[] = {"left", "right", "k_w"};
+    double values[] = {-5, 5, 10};
+    cc_test_boundary_bind(&walls, st, sim->P, "walls", keys, values, 3);
     for (int rep = 0; rep < 20; rep++) {
         put_cell(sim, 0, 0, 4.5, 1, 9.95);
         ck_assert_int_eq(divide(sim), 0);
         ck_assert_uint_eq(st->n, 1);
     }
+    cc_test_boundary_free(&walls);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
 }

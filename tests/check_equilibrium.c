@@ -9,12 +9,45 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_rng.h>
 
+#include "boundary_util.h"
 #include "equilibrium.h"
 #include "state.h"
 #include "test_util.h"
 #include "tridiag.h"
 
-static const cc_params params = {.L0 = 5, .l0 = 5, .k_cc = 1, .k = 1, .T_s = 10, .r_contr = 0.2};
+static const cc_params params = {
+    .L0 = 5, .l0 = 5, .k_cc = 1, .k = 1, .T_s = 10, .r_contr = 0.2, .F_hs = 1.5};
+
+/* The boundary as the reference forces below see it, written apart from the
+ * plugins that the engine runs: a closed ring of circumference C, or walls
+ * at W_L and W_R of stiffness k_w. */
+static struct {
+    int closed;
+    double C;
+    int walls;
+    double W_L, W_R, k_w;
+} reference_boundary;
+
+static void ref_none(void)
+{
+    reference_boundary.closed = 0;
+    reference_boundary.C = NAN;
+    reference_boundary.walls = 0;
+}
+
+/* Walls at W_L and W_R of stiffness 10, in the engine (the walls plugin)
+ * and in the reference. */
+static void bind_walls(cc_test_boundary *tb, cc_state *st, double W_L, double W_R)
+{
+    const char *keys[] = {"left", "right", "k_w"};
+    double values[] = {W_L, W_R, 10};
+    cc_test_boundary_bind(tb, st, &params, "walls", keys, values, 3);
+    ref_none();
+    reference_boundary.walls = 1;
+    reference_boundary.W_L = W_L;
+    reference_boundary.W_R = W_R;
+    reference_boundary.k_w = 10;
+}
 
 /* A random cluster of n cells, each with A adhesions, about a fraction
  * `attached` of them attached, anchors scattered around the cell. */
@@ -22,6 +55,7 @@ static void random_state(cc_state *st, gsl_rng *rng, size_t n, double attached)
 {
     size_t A = 18;
     ck_assert_int_eq(cc_state_init(st, n, A), 0);
+    ref_none();
     double x = 0;
     for (size_t j = 0; j < n; j++) {
         st->L[j] = 4 + gsl_rng_uniform(rng);
@@ -50,23 +84,23 @@ static double reference_force(const cc_state *st, const double *x, size_t j, int
                               int contact_right)
 {
     size_t n = st->n, A = st->A;
-    const cc_boundary_state *b = &st->boundary;
     double f = 0;
     for (size_t i = 0; i < A; i++)
         if (st->att[j * A + i])
             f += st->k[j] * (st->s[j * A + i] - (x[j] + st->p[j] * st->L[j] * st->r[j * A + i]));
-    double C = b->circumference;
+    double C = reference_boundary.C;
     if (j + 1 < n)
         f += params.k_cc * ((x[j + 1] - st->L[j + 1]) - (x[j] + st->L[j]) - params.l0);
-    else if (b->ring_closed && n >= 2)
+    else if (reference_boundary.closed && n >= 2)
         f += params.k_cc * ((x[0] - st->L[0] + C) - (x[j] + st->L[j]) - params.l0);
     if (j > 0)
         f -= params.k_cc * ((x[j] - st->L[j]) - (x[j - 1] + st->L[j - 1]) - params.l0);
-    else if (b->ring_closed && n >= 2)
+    else if (reference_boundary.closed && n >= 2)
         f -= params.k_cc * ((x[0] - st->L[0] + C) - (x[n - 1] + st->L[n - 1]) - params.l0);
-    if (j == 0 && contact_left) f += b->wall_stiffness * (b->wall_left_x - (x[0] - st->L[0]));
+    if (j == 0 && contact_left)
+        f += reference_boundary.k_w * (reference_boundary.W_L - (x[0] - st->L[0]));
     if (j == n - 1 && contact_right)
-        f -= b->wall_stiffness * ((x[n - 1] + st->L[n - 1]) - b->wall_right_x);
+        f -= reference_boundary.k_w * ((x[n - 1] + st->L[n - 1]) - reference_boundary.W_R);
     return f;
 }
 
@@ -155,21 +189,21 @@ static double *copy_positions(const cc_state *st)
 static double end_force(const cc_state *st, size_t j, int side, int contact_left, int contact_right)
 {
     size_t n = st->n;
-    const cc_boundary_state *b = &st->boundary;
-    double C = b->circumference, f = 0;
+    double C = reference_boundary.C, f = 0;
     if (side > 0) {
         if (j + 1 < n)
             f += params.k_cc * (cc_left_end(st, j + 1) - cc_right_end(st, j) - params.l0);
-        else if (b->ring_closed)
+        else if (reference_boundary.closed)
             f += params.k_cc * (cc_left_end(st, 0) + C - cc_right_end(st, j) - params.l0);
         if (j == n - 1 && contact_right)
-            f -= b->wall_stiffness * (cc_right_end(st, j) - b->wall_right_x);
+            f -= reference_boundary.k_w * (cc_right_end(st, j) - reference_boundary.W_R);
     } else {
         if (j > 0)
             f -= params.k_cc * (cc_left_end(st, j) - cc_right_end(st, j - 1) - params.l0);
-        else if (b->ring_closed)
+        else if (reference_boundary.closed)
             f -= params.k_cc * (cc_left_end(st, 0) + C - cc_right_end(st, n - 1) - params.l0);
-        if (j == 0 && contact_left) f += b->wall_stiffness * (b->wall_left_x - cc_left_end(st, 0));
+        if (j == 0 && contact_left)
+            f += reference_boundary.k_w * (reference_boundary.W_L - cc_left_end(st, 0));
     }
     return f;
 }
@@ -249,10 +283,22 @@ START_TEST(test_closed_ring_matches_dense)
     cc_eq_work w = {0};
     cc_error err;
     random_state(&st, rng, sizes[_i], 0.5);
-    st.boundary.ring = 1;
-    st.boundary.ring_closed = 1;
-    /* closing spring somewhat stretched */
-    st.boundary.circumference = cc_right_end(&st, st.n - 1) - cc_left_end(&st, 0) + 8;
+    /* The ring plugin closes at step 0 with its closing spring at rest;
+     * with cell 0 held 3 um further left while it closes, the spring is
+     * then stretched by 3 um (a ring of one cell moves both its ends). */
+    cc_test_boundary tb;
+    const char *keys[] = {"close_step"};
+    double values[] = {0};
+    cc_test_boundary_bind(&tb, &st, &params, "ring", keys, values, 1);
+    st.x[0] -= 3;
+    double C = cc_right_end(&st, st.n - 1) - cc_left_end(&st, 0) + params.l0;
+    ck_assert_int_eq(cc_test_boundary_step(&tb, &st, 0), CC_BOUNDARY_RING_CLOSED);
+    st.x[0] += 3;
+    ck_assert(st.boundary.shape.closed);
+    ck_assert_double_eq_tol(st.boundary.shape.period, C, 1e-12);
+    ref_none();
+    reference_boundary.closed = 1;
+    reference_boundary.C = st.boundary.shape.period;
     double *x0 = copy_positions(&st), cond;
     ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
     ck_assert_double_le(worst_net_force(&st), 1e-10);
@@ -260,9 +306,9 @@ START_TEST(test_closed_ring_matches_dense)
     ck_assert_double_le(dense_difference(&st, x0, 0, 0, &cond), dense_tolerance(&st, cond));
     free(x0);
     /* The closing spring really acts: its tension is k_cc times its extension. */
-    double e =
-        cc_left_end(&st, 0) + st.boundary.circumference - cc_right_end(&st, st.n - 1) - params.l0;
+    double e = cc_left_end(&st, 0) + reference_boundary.C - cc_right_end(&st, st.n - 1) - params.l0;
     ck_assert_double_eq_tol(st.spring[st.n - 1], params.k_cc * e, 1e-12);
+    cc_test_boundary_free(&tb);
     cc_state_free(&st);
     cc_eq_work_free(&w);
     gsl_rng_free(rng);
@@ -277,17 +323,16 @@ START_TEST(test_walls_active_set)
     cc_eq_work w = {0};
     cc_error err;
     random_state(&st, rng, 10, 0.5);
-    st.boundary.wall_stiffness = 10;
-    st.boundary.wall_left = st.boundary.wall_right = 1;
     /* _i = 0: both walls press in; 1: walls far away (no contact); 2: one in contact */
     double a0 = cc_left_end(&st, 0), b = cc_right_end(&st, st.n - 1);
     double in[] = {3, -30, 3}, in_right[] = {3, -30, -30};
-    st.boundary.wall_left_x = a0 + in[_i];
-    st.boundary.wall_right_x = b - in_right[_i];
+    cc_test_boundary tb;
+    bind_walls(&tb, &st, a0 + in[_i], b - in_right[_i]);
     double *x0 = copy_positions(&st), cond;
     ck_assert_int_eq(cc_equilibrate(&st, &params, &w, &err), 0);
     ck_assert_double_le(worst_net_force(&st), 1e-10);
-    double fl = cc_wall_force_left(&st), fr = cc_wall_force_right(&st);
+    double fl, fr;
+    cc_boundary_end_forces(&st, &fl, &fr);
     ck_assert_double_ge(fl, 0);
     ck_assert_double_le(fr, 0);
     if (_i == 0) {
@@ -304,6 +349,7 @@ START_TEST(test_walls_active_set)
     ck_assert_double_le(dense_difference(&st, x0, contact_left, contact_right, &cond),
                         dense_tolerance(&st, cond));
     free(x0);
+    cc_test_boundary_free(&tb);
     cc_state_free(&st);
     cc_eq_work_free(&w);
     gsl_rng_free(rng);
@@ -351,15 +397,17 @@ START_TEST(test_floating_against_wall)
     cc_eq_work w = {0};
     cc_error err;
     random_state(&st, rng, sizes[_i], 0.0);
-    st.boundary.wall_stiffness = 10;
-    st.boundary.wall_left = 1;
-    st.boundary.wall_left_x = cc_left_end(&st, 0) + 2; /* 2 um deep */
+    /* the left wall 2 um deep, the right one far away */
+    cc_test_boundary tb;
+    double W_L = cc_left_end(&st, 0) + 2;
+    bind_walls(&tb, &st, W_L, cc_right_end(&st, st.n - 1) + 1000);
     ck_assert_msg(cc_equilibrate(&st, &params, &w, &err) == 0, "%s", err.message);
     ck_assert_double_le(worst_net_force(&st), 1e-10);
-    ck_assert_double_ge(cc_left_end(&st, 0), st.boundary.wall_left_x - 1e-10);
-    ck_assert_double_le(cc_left_end(&st, 0), st.boundary.wall_left_x + 1e-10);
+    ck_assert_double_ge(cc_left_end(&st, 0), W_L - 1e-10);
+    ck_assert_double_le(cc_left_end(&st, 0), W_L + 1e-10);
     for (size_t j = 0; j + 1 < st.n; j++)
         ck_assert_double_eq_tol(st.spring[j], 0, 1e-10);
+    cc_test_boundary_free(&tb);
     cc_state_free(&st);
     cc_eq_work_free(&w);
     gsl_rng_free(rng);

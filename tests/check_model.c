@@ -494,7 +494,6 @@ static void assert_paper_defaults(const cc_model *m)
     ck_assert_int_eq(P->N_front, 10);
     ck_assert_double_eq(P->K_prime, 1);
     ck_assert_double_eq(P->F_CIL, 1.5);
-    ck_assert_double_eq(P->k_w, 10);
     ck_assert_int_eq(m->n_cells, 1);
     ck_assert_double_eq(m->spacing, 15);
     ck_assert_int_eq(m->polarity, CC_POLARITY_RANDOM);

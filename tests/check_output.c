@@ -91,7 +91,7 @@ static cc_model make_model(void)
     m.params.T_s = 4;
     m.params.N_back = 4;
     m.params.N_front = 5;
-    m.params.k_w = 1e-300;
+    m.params.k_cc = 1e-300;
     m.n_cells = 3;
     m.mechanism[CC_KIND_CIL].descriptor = &toy_descriptor;
     m.mechanism[CC_KIND_CIL].path = "(built in)";
@@ -529,7 +529,7 @@ START_TEST(test_roundtrip)
 
     ck_assert(attr_double(file, "/parameters", "L0") == 12.5);
     ck_assert(attr_double(file, "/parameters", "v_f") == 1.0 / 3.0);
-    ck_assert(attr_double(file, "/parameters", "k_w") == 1e-300);
+    ck_assert(attr_double(file, "/parameters", "k_cc") == 1e-300);
     ck_assert_int_eq(attr_int(file, "/parameters", "N_back", 4), 4);
     ck_assert_int_eq(attr_int(file, "/parameters", "N_front", 4), 5);
     ck_assert(attr_exists(file, "/parameters", "F_CIL"));

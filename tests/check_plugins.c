@@ -36,7 +36,6 @@ static cc_params paper_params(void)
         .N_front = 10,
         .K_prime = 1,
         .F_CIL = 1.5,
-        .k_w = 10,
     };
     return p;
 }
@@ -61,7 +60,6 @@ static cc_params other_params(void)
         .N_front = 7,
         .K_prime = 2,
         .F_CIL = 1,
-        .k_w = 5,
     };
     return p;
 }
@@ -287,13 +285,26 @@ static double right_end(const cluster *c)
     return c->x[NCELLS - 1] + c->L[NCELLS - 1];
 }
 
-static cc_boundary_state fresh_state(double k_w)
+/* A boundary's state block as the host hands it to init: zeroed. */
+typedef struct boundary_block {
+    _Alignas(16) unsigned char bytes[CC_BOUNDARY_STATE_MAX];
+} boundary_block;
+
+static boundary_block fresh_state(void)
 {
-    cc_boundary_state s;
+    boundary_block s;
     memset(&s, 0, sizeof s);
-    s.circumference = NAN;
-    s.wall_stiffness = k_w;
     return s;
+}
+
+/* The shape the boundary describes from its state. */
+static cc_boundary_shape shape_of(const cc_plugin_descriptor *d, const void *inst,
+                                  const boundary_block *s)
+{
+    cc_boundary_shape sh;
+    memset(&sh, 0xff, sizeof sh); /* describe must set every field */
+    ((const cc_boundary_ops *)d->ops)->describe(inst, s->bytes, &sh);
+    return sh;
 }
 
 /* ---- the contract: every plugin of the static table --------------------- */
@@ -410,9 +421,12 @@ static void run_probe(const cc_plugin_descriptor *d, void *inst, const cc_params
         ck_assert_msg(ops->init != NULL, "%s: init is required", who);
         cluster c;
         cluster_init(&c);
-        cc_boundary_state s = fresh_state(p->k_w);
+        (void)p;
+        ck_assert_msg(ops->describe != NULL, "%s: describe is required", who);
+        ck_assert_uint_le(ops->state_size, CC_BOUNDARY_STATE_MAX);
+        boundary_block s = fresh_state();
         cc_error err = {{0}};
-        ck_assert_msg(ops->init(inst, &c.view, &s, &err) == 0, "%s: init failed: %s", who,
+        ck_assert_msg(ops->init(inst, &c.view, s.bytes, &err) == 0, "%s: init failed: %s", who,
                       err.message);
         for (long step = 0; step <= 40; ++step) {
             if (step > 0 && ops->begin_step) {
@@ -420,32 +434,31 @@ static void run_probe(const cc_plugin_descriptor *d, void *inst, const cc_params
                 /* the cluster creeps outwards: gaps and wall contacts change */
                 c.x[0] -= 0.25;
                 c.x[NCELLS - 1] += 0.25;
-                cc_boundary_event e = ops->begin_step(inst, &c.view, &s);
+                cc_boundary_event e = ops->begin_step(inst, &c.view, s.bytes);
                 ck_assert_msg(e == CC_BOUNDARY_NONE || e == CC_BOUNDARY_WALLS_RELEASED ||
-                                  e == CC_BOUNDARY_RING_CLOSED,
+                                  e == CC_BOUNDARY_RING_CLOSED || e == CC_BOUNDARY_MOVED,
                               "%s: unknown event %d", who, (int)e);
                 probe_put(pr, (double)e);
             }
-            ck_assert(s.wall_left == 0 || s.wall_left == 1);
-            ck_assert(s.wall_right == 0 || s.wall_right == 1);
-            ck_assert(s.ring == 0 || s.ring == 1);
-            ck_assert(s.ring_closed == 0 || s.ring_closed == 1);
-            ck_assert(!s.ring_closed || s.ring);
-            ck_assert(!(s.ring && (s.wall_left || s.wall_right)));
-            ck_assert(isfinite(s.wall_stiffness) && s.wall_stiffness >= 0);
-            if (s.wall_left) ck_assert(isfinite(s.wall_left_x));
-            if (s.wall_right) ck_assert(isfinite(s.wall_right_x));
-            if (s.wall_left && s.wall_right) ck_assert(s.wall_left_x < s.wall_right_x);
-            ck_assert(isnan(s.circumference) || (isfinite(s.circumference) && s.circumference > 0));
-            if (s.ring_closed) ck_assert(isfinite(s.circumference));
-            probe_put(pr, s.wall_left);
-            probe_put(pr, s.wall_right);
-            probe_put(pr, s.wall_left ? s.wall_left_x : 0);
-            probe_put(pr, s.wall_right ? s.wall_right_x : 0);
-            probe_put(pr, s.wall_stiffness);
-            probe_put(pr, s.ring);
-            probe_put(pr, s.ring_closed);
-            probe_put(pr, isnan(s.circumference) ? -1 : s.circumference);
+            cc_boundary_shape sh = shape_of(d, inst, &s);
+            ck_assert(sh.closed == 0 || sh.closed == 1);
+            ck_assert(isnan(sh.period) || (isfinite(sh.period) && sh.period > 0));
+            if (sh.closed) ck_assert(isfinite(sh.period));
+            ck_assert(sh.left < sh.right);
+            ck_assert(sh.protrude_left < sh.protrude_right);
+            ck_assert(isfinite(sh.stiffness) && sh.stiffness >= 0);
+            double left = 0, right = 0;
+            if (ops->end_forces) ops->end_forces(inst, s.bytes, &c.view, &left, &right);
+            ck_assert(isfinite(left) && isfinite(right));
+            probe_put(pr, sh.closed);
+            probe_put(pr, isnan(sh.period) ? -1 : sh.period);
+            probe_put(pr, isfinite(sh.left) ? sh.left : 0);
+            probe_put(pr, isfinite(sh.right) ? sh.right : 0);
+            probe_put(pr, isfinite(sh.protrude_left) ? sh.protrude_left : 0);
+            probe_put(pr, isfinite(sh.protrude_right) ? sh.protrude_right : 0);
+            probe_put(pr, sh.stiffness);
+            probe_put(pr, left);
+            probe_put(pr, right);
         }
         break;
     }
@@ -987,12 +1000,18 @@ START_TEST(test_free_boundary)
     ck_assert_ptr_null(ops->begin_step);
     cluster c;
     cluster_init(&c);
-    cc_boundary_state s = fresh_state(10), before = s;
+    boundary_block s = fresh_state();
     cc_error err;
-    ck_assert_int_eq(ops->init(NULL, &c.view, &s, &err), 0);
-    ck_assert_int_eq(s.wall_left + s.wall_right + s.ring + s.ring_closed, 0);
-    ck_assert(isnan(s.circumference));
-    ck_assert_double_eq(s.wall_stiffness, before.wall_stiffness);
+    ck_assert_uint_eq(ops->state_size, 0);
+    ck_assert_int_eq(ops->init(NULL, &c.view, s.bytes, &err), 0);
+    cc_boundary_shape sh = shape_of(d, NULL, &s);
+    ck_assert_int_eq(sh.closed, 0);
+    ck_assert(isnan(sh.period));
+    ck_assert(isinf(sh.left) && isinf(sh.right) && isinf(sh.protrude_left) &&
+              isinf(sh.protrude_right));
+    ck_assert_double_eq(sh.stiffness, 0);
+    ck_assert_ptr_null(ops->assemble);
+    ck_assert_ptr_null(ops->end_forces);
 }
 END_TEST
 
@@ -1001,29 +1020,31 @@ START_TEST(test_walls_default_positions)
     const cc_plugin_descriptor *d = find("boundary", "walls");
     const cc_boundary_ops *ops = d->ops;
     cc_params p = paper_params();
-    p.k_w = 7;
     config_buffer cfg;
     fill_defaults(d, &cfg);
+    set_key(d, &cfg, "k_w", 7);
     void *inst = make_ok(d, &cfg, &p);
     cluster c;
     cluster_init(&c);
     c.x[0] = -31; /* asymmetric, so each wall must use its own end */
     c.L[NCELLS - 1] = 4;
-    cc_boundary_state s = fresh_state(0); /* the plugin sets k_w itself */
+    boundary_block s = fresh_state();
     cc_error err;
-    ck_assert_int_eq(ops->init(inst, &c.view, &s, &err), 0);
-    ck_assert_int_eq(s.wall_left, 1);
-    ck_assert_int_eq(s.wall_right, 1);
-    ck_assert_double_eq(s.wall_left_x, -36);  /* a_0 = x_0 - L_0 */
-    ck_assert_double_eq(s.wall_right_x, 34);  /* b_{N-1} = x_{N-1} + L_{N-1} */
-    ck_assert_double_eq(s.wall_stiffness, 7); /* params.k_w */
-    ck_assert_int_eq(s.ring, 0);
+    ck_assert_int_eq(ops->init(inst, &c.view, s.bytes, &err), 0);
+    cc_boundary_shape sh = shape_of(d, inst, &s);
+    ck_assert_double_eq(sh.left, -36);    /* a_0 = x_0 - L_0 */
+    ck_assert_double_eq(sh.right, 34);    /* b_{N-1} = x_{N-1} + L_{N-1} */
+    ck_assert_double_eq(sh.stiffness, 7); /* mechanisms.boundary.k_w */
+    ck_assert_double_eq(sh.protrude_right, 34 + p.F_hs / 7);
+    ck_assert_int_eq(sh.closed, 0);
+    ck_assert(isnan(sh.period));
     /* never released without a release_step */
     for (long step = 0; step < 1000; ++step) {
         set_step(&c, step);
-        ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_NONE);
+        ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_NONE);
     }
-    ck_assert_int_eq(s.wall_left + s.wall_right, 2);
+    sh = shape_of(d, inst, &s);
+    ck_assert(isfinite(sh.left) && isfinite(sh.right));
     unmake(d, inst);
 }
 END_TEST
@@ -1040,31 +1061,31 @@ START_TEST(test_walls_given_positions_and_release)
     void *inst = make_ok(d, &cfg, &p);
     cluster c;
     cluster_init(&c);
-    cc_boundary_state s = fresh_state(p.k_w);
+    boundary_block s = fresh_state();
     cc_error err;
-    ck_assert_int_eq(ops->init(inst, &c.view, &s, &err), 0);
-    ck_assert_double_eq(s.wall_left_x, -20);
-    ck_assert_double_eq(s.wall_right_x, 35);
+    ck_assert_int_eq(ops->init(inst, &c.view, s.bytes, &err), 0);
+    ck_assert_double_eq(shape_of(d, inst, &s).left, -20);
+    ck_assert_double_eq(shape_of(d, inst, &s).right, 35);
     for (long step = 0; step < 20; ++step) {
         set_step(&c, step);
-        cc_boundary_event e = ops->begin_step(inst, &c.view, &s);
+        cc_boundary_event e = ops->begin_step(inst, &c.view, s.bytes);
         if (step == 5) {
             ck_assert_int_eq(e, CC_BOUNDARY_WALLS_RELEASED);
         } else {
             ck_assert_int_eq(e, CC_BOUNDARY_NONE);
         }
-        ck_assert_int_eq(s.wall_left, step < 5);
-        ck_assert_int_eq(s.wall_right, step < 5);
+        ck_assert_int_eq(isfinite(shape_of(d, inst, &s).left), step < 5);
+        ck_assert_int_eq(isfinite(shape_of(d, inst, &s).right), step < 5);
     }
     unmake(d, inst);
 
     /* release at step 0: the walls go before the first step runs */
     set_key(d, &cfg, "release_step", 0);
     inst = make_ok(d, &cfg, &p);
-    s = fresh_state(p.k_w);
-    ck_assert_int_eq(ops->init(inst, &c.view, &s, &err), 0);
+    s = fresh_state();
+    ck_assert_int_eq(ops->init(inst, &c.view, s.bytes, &err), 0);
     set_step(&c, 0);
-    ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_WALLS_RELEASED);
+    ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_WALLS_RELEASED);
     unmake(d, inst);
 }
 END_TEST
@@ -1087,9 +1108,9 @@ START_TEST(test_walls_errors)
     void *inst = make_ok(d, &cfg, &p);
     cluster c;
     cluster_init(&c);
-    cc_boundary_state s = fresh_state(p.k_w);
+    boundary_block s = fresh_state();
     cc_error err = {{0}};
-    ck_assert_int_ne(((const cc_boundary_ops *)d->ops)->init(inst, &c.view, &s, &err), 0);
+    ck_assert_int_ne(((const cc_boundary_ops *)d->ops)->init(inst, &c.view, s.bytes, &err), 0);
     ck_assert_ptr_nonnull(strstr(err.message, "left"));
     ck_assert_ptr_nonnull(strstr(err.message, "right"));
     unmake(d, inst);
@@ -1113,36 +1134,34 @@ START_TEST(test_ring_close_step)
     c.L[0] = 4;
     c.x[NCELLS - 1] = 31;
     c.L[NCELLS - 1] = 3;
-    cc_boundary_state s = fresh_state(p.k_w);
+    boundary_block s = fresh_state();
     cc_error err;
-    ck_assert_int_eq(ops->init(inst, &c.view, &s, &err), 0);
-    ck_assert_int_eq(s.ring, 1);
-    ck_assert_int_eq(s.ring_closed, 0);
-    ck_assert(isnan(s.circumference));
+    ck_assert_int_eq(ops->init(inst, &c.view, s.bytes, &err), 0);
+    ck_assert_int_eq(shape_of(d, inst, &s).closed, 0);
+    ck_assert(isnan(shape_of(d, inst, &s).period));
     for (long step = 0; step < 7; ++step) {
         set_step(&c, step);
-        ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_NONE);
-        ck_assert_int_eq(s.ring_closed, 0);
-        ck_assert(isnan(s.circumference));
+        ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_NONE);
+        ck_assert_int_eq(shape_of(d, inst, &s).closed, 0);
+        ck_assert(isnan(shape_of(d, inst, &s).period));
     }
     c.x[0] -= 2; /* the ends move before closing: C must use the current ones */
     set_step(&c, 7);
-    ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_RING_CLOSED);
-    ck_assert_int_eq(s.ring, 1);
-    ck_assert_int_eq(s.ring_closed, 1);
+    ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_RING_CLOSED);
+    ck_assert_int_eq(shape_of(d, inst, &s).closed, 1);
     double a0 = left_end(&c), b = right_end(&c);
     ck_assert_double_eq(a0, -36);
     ck_assert_double_eq(b, 34);
-    ck_assert_double_eq_tol(s.circumference, 34 + 4 + 36, 1e-12);
+    ck_assert_double_eq_tol(shape_of(d, inst, &s).period, 34 + 4 + 36, 1e-12);
     /* the closing spring starts at rest: extension (a_0 + C) - b_{N-1} - l0 = 0 */
-    ck_assert_double_eq_tol((a0 + s.circumference) - b - p.l0, 0, 1e-12);
-    double C = s.circumference;
+    ck_assert_double_eq_tol((a0 + shape_of(d, inst, &s).period) - b - p.l0, 0, 1e-12);
+    double C = shape_of(d, inst, &s).period;
     for (long step = 8; step < 30; ++step) { /* never reopens, C stays */
         set_step(&c, step);
         c.x[NCELLS - 1] -= 1;
-        ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_NONE);
-        ck_assert_int_eq(s.ring_closed, 1);
-        ck_assert_double_eq(s.circumference, C);
+        ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_NONE);
+        ck_assert_int_eq(shape_of(d, inst, &s).closed, 1);
+        ck_assert_double_eq(shape_of(d, inst, &s).period, C);
     }
     unmake(d, inst);
 }
@@ -1159,51 +1178,50 @@ START_TEST(test_ring_circumference)
     fill_defaults(d, &cfg);
     set_key(d, &cfg, "circumference", 70 + 5 + 3); /* seam gap l0 + 3 */
     void *inst = make_ok(d, &cfg, &p);
-    cc_boundary_state s = fresh_state(p.k_w);
+    boundary_block s = fresh_state();
     cc_error err;
-    ck_assert_int_eq(ops->init(inst, &c.view, &s, &err), 0);
-    ck_assert_int_eq(s.ring, 1);
-    ck_assert_int_eq(s.ring_closed, 0);
-    ck_assert_double_eq(s.circumference, 78);
+    ck_assert_int_eq(ops->init(inst, &c.view, s.bytes, &err), 0);
+    ck_assert_int_eq(shape_of(d, inst, &s).closed, 0);
+    ck_assert_double_eq(shape_of(d, inst, &s).period, 78);
     /* the last cell creeps right by 1 per step: gap l0+3, l0+2, l0+1, l0 */
     for (long step = 0; step < 3; ++step) {
         set_step(&c, step);
-        ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_NONE);
-        ck_assert_int_eq(s.ring_closed, 0);
+        ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_NONE);
+        ck_assert_int_eq(shape_of(d, inst, &s).closed, 0);
         c.x[NCELLS - 1] += 1;
     }
     double x_last = c.x[NCELLS - 1];
     c.x[NCELLS - 1] = x_last - 1e-9; /* gap l0 + 1e-9: still open */
     set_step(&c, 3);
-    ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_NONE);
-    ck_assert_int_eq(s.ring_closed, 0);
+    ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_NONE);
+    ck_assert_int_eq(shape_of(d, inst, &s).closed, 0);
     c.x[NCELLS - 1] = x_last; /* gap exactly l0: closes */
     set_step(&c, 4);
     ck_assert_double_eq((left_end(&c) + 78) - right_end(&c), p.l0);
-    ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_RING_CLOSED);
-    ck_assert_int_eq(s.ring_closed, 1);
-    ck_assert_double_eq(s.circumference, 78);
+    ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_RING_CLOSED);
+    ck_assert_int_eq(shape_of(d, inst, &s).closed, 1);
+    ck_assert_double_eq(shape_of(d, inst, &s).period, 78);
     c.x[NCELLS - 1] -= 10; /* opening the gap again does not reopen it */
     set_step(&c, 5);
-    ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_NONE);
-    ck_assert_int_eq(s.ring_closed, 1);
+    ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_NONE);
+    ck_assert_int_eq(shape_of(d, inst, &s).closed, 1);
     unmake(d, inst);
 
     /* a gap already below l0 closes at the first step */
     cluster_init(&c);
     set_key(d, &cfg, "circumference", 72);
     inst = make_ok(d, &cfg, &p);
-    s = fresh_state(p.k_w);
-    ck_assert_int_eq(ops->init(inst, &c.view, &s, &err), 0);
-    ck_assert_int_eq(ops->begin_step(inst, &c.view, &s), CC_BOUNDARY_RING_CLOSED);
+    s = fresh_state();
+    ck_assert_int_eq(ops->init(inst, &c.view, s.bytes, &err), 0);
+    ck_assert_int_eq(ops->begin_step(inst, &c.view, s.bytes), CC_BOUNDARY_RING_CLOSED);
     unmake(d, inst);
 
     /* a circumference shorter than the cluster is refused at init */
     set_key(d, &cfg, "circumference", 69);
     inst = make_ok(d, &cfg, &p);
-    s = fresh_state(p.k_w);
+    s = fresh_state();
     err.message[0] = '\0';
-    ck_assert_int_ne(ops->init(inst, &c.view, &s, &err), 0);
+    ck_assert_int_ne(ops->init(inst, &c.view, s.bytes, &err), 0);
     ck_assert_ptr_nonnull(strstr(err.message, "circumference"));
     unmake(d, inst);
 }

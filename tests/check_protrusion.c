@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "sim.h"
+#include "boundary_util.h"
 #include "sim_util.h"
 #include "test_util.h"
 
@@ -311,10 +312,10 @@ START_TEST(test_protrusion_into_wall)
     cc_sim *sim = make_sim(&tm, "none", 1);
     cc_state *st = &sim->st;
     put_cell(sim, 0, 0, 4.02, _i ? -1 : 1);
-    st->boundary.wall_left = st->boundary.wall_right = 1;
-    st->boundary.wall_stiffness = 10;
-    st->boundary.wall_left_x = -5;
-    st->boundary.wall_right_x = 5;
+    cc_test_boundary walls;
+    const char *keys[] = {"left", "right", "k_w"};
+    double values[] = {-5, 5, 10};
+    cc_test_boundary_bind(&walls, st, sim->P, "walls", keys, values, 3);
     cc_sums_refresh_all(st); /* adhesions edited by hand */
     cc_update_derived(st, sim->P);
     contract(sim);
@@ -325,6 +326,7 @@ START_TEST(test_protrusion_into_wall)
         ck_assert_double_eq_tol(cc_right_end(st, 0), 4, TOL);
         ck_assert_double_eq_tol(cc_left_end(st, 0), -5.15, TOL);
     }
+    cc_test_boundary_free(&walls);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
 }

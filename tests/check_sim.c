@@ -111,7 +111,7 @@ START_TEST(test_ring_closure)
     double l0 = sim->P->l0;
     long closed_at = -1;
     for (long s = 0; s < 3000; s++) {
-        int was_closed = st->boundary.ring_closed;
+        int was_closed = st->boundary.shape.closed;
         double a0 = cc_left_end(st, 0), b_last = cc_right_end(st, st->n - 1);
         double gap = _i ? a0 + 301 - b_last : NAN;
         cc_test_run(sim, 1);
@@ -121,23 +121,23 @@ START_TEST(test_ring_closure)
                 event = 1;
                 ck_assert_double_eq_tol(sim->events[e].time, (double)s * sim->dt, 1e-12);
             }
-        ck_assert_int_eq(event, !was_closed && st->boundary.ring_closed);
+        ck_assert_int_eq(event, !was_closed && st->boundary.shape.closed);
         if (was_closed) continue;
         if (_i) {
-            ck_assert_int_eq(st->boundary.ring_closed, gap <= l0);
-            if (!st->boundary.ring_closed)
+            ck_assert_int_eq(st->boundary.shape.closed, gap <= l0);
+            if (!st->boundary.shape.closed)
                 ck_assert_double_le(cc_right_end(st, st->n - 1), cc_left_end(st, 0) + 301 + 1e-9);
         } else {
-            ck_assert_int_eq(st->boundary.ring_closed, s >= 150);
-            if (st->boundary.ring_closed)
-                ck_assert_double_eq_tol(st->boundary.circumference, b_last + l0 - a0, 1e-9);
+            ck_assert_int_eq(st->boundary.shape.closed, s >= 150);
+            if (st->boundary.shape.closed)
+                ck_assert_double_eq_tol(st->boundary.shape.period, b_last + l0 - a0, 1e-9);
         }
-        if (st->boundary.ring_closed) closed_at = s;
+        if (st->boundary.shape.closed) closed_at = s;
     }
     fprintf(stderr, "ring (%s): closed at step %ld, %ld divisions, %zu cells\n",
             _i ? "C = 301" : "close_step 150", closed_at, sim->totals.divisions, st->n);
     ck_assert_int_ge(closed_at, 0);
-    ck_assert(st->boundary.ring_closed);
+    ck_assert(st->boundary.shape.closed);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
 }
@@ -157,13 +157,19 @@ START_TEST(test_walls_release)
     cc_test_model_load(&tm, "cluster50_random", sets, 4);
     cc_sim *sim = cc_test_sim(&tm, 4, 0, 1);
     cc_state *st = &sim->st;
-    ck_assert(st->boundary.wall_left && st->boundary.wall_right);
-    double half = 0.5 * 9 * 12 + 5;
-    ck_assert_double_eq_tol(st->boundary.wall_left_x, -half, 1e-12);
-    ck_assert_double_eq_tol(st->boundary.wall_right_x, half, 1e-12);
+    /* the walls' shape: where they stand, and a front stopping F_hs / k_w
+     * deep in them */
+    const cc_boundary_shape *shape = &st->boundary.shape;
+    double half = 0.5 * 9 * 12 + 5, depth = sim->P->F_hs / 10;
+    ck_assert_double_eq_tol(shape->left, -half, 1e-12);
+    ck_assert_double_eq_tol(shape->right, half, 1e-12);
+    ck_assert_double_eq_tol(shape->protrude_left, -half - depth, 1e-12);
+    ck_assert_double_eq_tol(shape->protrude_right, half + depth, 1e-12);
     /* pre-confined: the equilibrium presses the outer cells into the walls */
-    ck_assert_double_gt(cc_wall_force_left(st), 0);
-    ck_assert_double_lt(cc_wall_force_right(st), 0);
+    double left, right;
+    cc_boundary_end_forces(st, &left, &right);
+    ck_assert_double_gt(left, 0);
+    ck_assert_double_lt(right, 0);
     for (long s = 0; s < 400; s++) {
         cc_test_run(sim, 1);
         int released = 0;
@@ -173,14 +179,15 @@ START_TEST(test_walls_release)
                 ck_assert_double_eq_tol(sim->events[e].time, (double)s * sim->dt, 1e-12);
             }
         ck_assert_int_eq(released, s == 200);
-        ck_assert_int_eq(st->boundary.wall_left, s < 200);
-        ck_assert_int_eq(st->boundary.wall_right, s < 200);
+        ck_assert_int_eq(isfinite(shape->left), s < 200);
+        ck_assert_int_eq(isfinite(shape->right), s < 200);
+        cc_boundary_end_forces(st, &left, &right);
         if (s < 200) {
-            ck_assert_double_ge(cc_wall_force_left(st), 0);
-            ck_assert_double_le(cc_wall_force_right(st), 0);
+            ck_assert_double_ge(left, 0);
+            ck_assert_double_le(right, 0);
         } else {
-            ck_assert_double_eq(cc_wall_force_left(st), 0);
-            ck_assert_double_eq(cc_wall_force_right(st), 0);
+            ck_assert_double_eq(left, 0);
+            ck_assert_double_eq(right, 0);
         }
     }
     cc_sim_free(sim);

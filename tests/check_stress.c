@@ -172,7 +172,7 @@ static void run_detached(const char *const *sets, size_t n_sets, long steps)
         attached += st->attached[j];
     }
     ck_assert_int_eq(attached, 0);
-    if (!st->boundary.wall_left) /* no wall in contact: the mean position is kept */
+    if (!isfinite(st->boundary.shape.left)) /* no wall: the mean position is kept */
         ck_assert_msg(fabs(after - mean) <= 1e-9 * (fabs(mean) + (double)st->n),
                       "mean moved from %g to %g", mean / (double)st->n, after / (double)st->n);
     cc_sim_free(sim);
@@ -296,7 +296,6 @@ START_TEST(test_far_from_origin)
                           "params.N_front=10",
                           "params.K_prime=1.93065e-06",
                           "params.F_CIL=4.22917e-06",
-                          "params.k_w=0.0603481",
                           "cells.count=9",
                           "cells.spacing=3630243.16",
                           "cells.polarity=all_left",
@@ -378,7 +377,6 @@ START_TEST(test_random_sets)
         snprintf(b[n++], 96, "params.N_front=%ld", 1 + pick(12));
         snprintf(b[n++], 96, "params.K_prime=%.6g", around(1));
         snprintf(b[n++], 96, "params.F_CIL=%.6g", around(1.5));
-        snprintf(b[n++], 96, "params.k_w=%.6g", around(10));
         long cells = 1 + pick(16);
         snprintf(b[n++], 96, "cells.count=%ld", cells);
         /* From just touching to twice the default gap. */
@@ -405,6 +403,7 @@ START_TEST(test_random_sets)
         if (boundary == 1) {
             snprintf(b[n++], 96, "mechanisms.boundary.plugin=walls");
             snprintf(b[n++], 96, "mechanisms.boundary.release_step=%ld", pick(steps));
+            snprintf(b[n++], 96, "mechanisms.boundary.k_w=%.6g", around(10));
         } else if (boundary == 2) {
             snprintf(b[n++], 96, "mechanisms.boundary.plugin=ring");
             snprintf(b[n++], 96, "mechanisms.boundary.close_step=%ld", pick(steps));
@@ -526,9 +525,6 @@ START_TEST(test_warnings)
     const char *exact[] = {"run.dt=0.05", "run.detach_probability=exact"};
     const char *exact_texts[] = {"dt = 1.9 (> 1) per step", NULL};
     expect_warnings("single_cell", exact, 2, 2, exact_texts);
-    const char *walls[] = {"mechanisms.boundary.plugin=walls", "params.k_w=0.5"};
-    const char *walls_texts[] = {"F_hs / k_w = 3 um deep", NULL};
-    expect_warnings("cluster50_random", walls, 2, 1, walls_texts);
     const char *soft[] = {"params.l0=1", "cells.spacing=12"};
     const char *soft_texts[] = {"k_cc l0 = 1 nN", "the 1.5 nN a head pushes with (F_hs)", NULL};
     expect_warnings("cluster50_random", soft, 2, 1, soft_texts);
@@ -559,20 +555,21 @@ START_TEST(test_wall_contact_sets)
         "params.T_s=8.42806", "params.v_f=16.0339", "params.r_contr=0.868229",
         "params.F_hs=0.00499409", "params.k_cc=102.279", "params.k=0.00901769",
         "params.K=0.0272786", "params.F_d=0.00394614", "params.T_div=6.02392", "params.N_back=10",
-        "params.N_front=8", "params.K_prime=3.72918", "params.F_CIL=0.0546971",
-        "params.k_w=0.0106409", "cells.count=4", "cells.spacing=37.2308767",
-        "cells.polarity=random", "run.dt=0.17258", "mechanisms.cil.plugin=none",
-        "mechanisms.division.plugin=constant_rate", "params.k_div=0.00149287",
-        "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=547");
+        "params.N_front=8", "params.K_prime=3.72918", "params.F_CIL=0.0546971", "cells.count=4",
+        "cells.spacing=37.2308767", "cells.polarity=random", "run.dt=0.17258",
+        "mechanisms.cil.plugin=none", "mechanisms.division.plugin=constant_rate",
+        "params.k_div=0.00149287", "mechanisms.boundary.plugin=walls",
+        "mechanisms.boundary.release_step=547", "mechanisms.boundary.k_w=0.0106409");
     RUN("cluster50_random", 5, "run.seed=168", "params.L0=0.000138173", "params.l0=0.000329593",
         "params.T_s=0.000257069", "params.v_f=474.141", "params.r_contr=0.644663",
         "params.F_hs=0.00905538", "params.k_cc=1.54849e-05", "params.k=8.97184e-06",
         "params.K=1.35504e+06", "params.F_d=2.9997", "params.T_div=0.00028255", "params.N_back=7",
-        "params.N_front=9", "params.K_prime=176248", "params.F_CIL=0.00316243", "params.k_w=945298",
-        "cells.count=11", "cells.spacing=0.00083443028", "cells.polarity=split", "run.dt=0.116705",
+        "params.N_front=9", "params.K_prime=176248", "params.F_CIL=0.00316243", "cells.count=11",
+        "cells.spacing=0.00083443028", "cells.polarity=split", "run.dt=0.116705",
         "run.detach_probability=exact", "mechanisms.cil.plugin=relocate",
         "mechanisms.division.plugin=none", "params.k_div=0.0147744",
-        "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=97");
+        "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=97",
+        "mechanisms.boundary.k_w=945298");
 }
 END_TEST
 

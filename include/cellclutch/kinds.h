@@ -68,37 +68,126 @@ typedef struct cc_substrate_ops {
     void (*evaluate)(void *instance, size_t n, const double *x, double *k, double *F_d);
 } cc_substrate_ops;
 
-/* boundary: what the ends of the cluster meet. The plugin describes it as
- * data in a cc_boundary_state, which the host turns into terms of the
- * equilibrium system, protrusion limits and topology. */
-typedef struct cc_boundary_state {
-    int wall_left, wall_right; /* 1 while that wall is present */
-    double wall_left_x;        /* a wall at W_L pushes cell 0 by k_w max(0, W_L - a_0) */
-    double wall_right_x;       /* a wall at W_R pushes cell N-1 by -k_w max(0, b_{N-1} - W_R) */
-    double wall_stiffness;     /* k_w, nN/µm */
-    int ring;                  /* 1 on a ring (open until closed): the seam exists */
-    int ring_closed;           /* 1 once the closing spring joins cell N-1 to cell 0 */
-    double circumference;      /* C, µm; NAN while not known */
-} cc_boundary_state;
+/* boundary: what the ends of the cluster meet (MODEL.md §7). The plugin owns
+ * the boundary's physics and its state; the host knows neither walls nor
+ * rings.
+ *
+ * State. Whatever must persist between steps (walls present, a ring closed,
+ * a contact set, a circumference) lives in a block of `state_size` bytes
+ * (at most CC_BOUNDARY_STATE_MAX) that the host allocates zeroed, hands to
+ * every operation, and saves and restores byte for byte in checkpoints. It
+ * must be plain data (no pointers): a resumed run gets the bytes back in
+ * another process. The instance stays read-only after create.
+ *
+ * Shape. After init and after every begin_step (and after a checkpoint is
+ * restored) the host calls describe and keeps the cc_boundary_shape it
+ * fills: the seam and closure of a periodic cluster, and how far the outer
+ * ends may go. Stages other than equilibrium read only the shape.
+ *
+ * Equilibrium (MODEL.md §3). For every solve the host assembles the
+ * symmetric tridiagonal system of the cells and springs, then
+ *   1. begin_solve(state, cells): the plugin picks its first contact set
+ *      from the positions before the solve (NULL: no contact set);
+ *   2. assemble(state, cells, system): the plugin adds its terms for the
+ *      current contact set to diag, off, rhs and corner (NULL: none);
+ *   3. the host solves (cyclic when the shape says closed);
+ *   4. check_solution(state, cells, x): CC_BOUNDARY_CONSISTENT accepts x;
+ *      CC_BOUNDARY_RETRY means the plugin changed its contact set: the host
+ *      re-assembles from the cells' rows and goes back to 2;
+ *      CC_BOUNDARY_FINAL the same, but the next solution is accepted as it
+ *      is (NULL: always consistent).
+ * The host gives up after CC_BOUNDARY_MAX_SOLVES solves. Each call is made
+ * once per solve, never per cell; cells are the state before the solve (x
+ * is the old midpoints; step, time and dt are not set).
+ *
+ * Derived forces. end_forces gives the force the boundary puts on cell 0's
+ * left end and cell N-1's right end at the current positions: the host adds
+ * them to those ends (tension, Eq 5; head force, Eq 6) and to the force
+ * balance that --check-invariants verifies. They must be the forces of the
+ * terms assemble adds for the accepted contact set.
+ *
+ * Operations MUST NOT allocate, log, keep the pointers they get, or write
+ * outside the arrays and the state block they are given. */
+#define CC_BOUNDARY_STATE_MAX  256 /* bytes of a boundary's state block */
+#define CC_BOUNDARY_MAX_SOLVES 16  /* solves per equilibrium before the host gives up */
 
 typedef enum cc_boundary_event {
     CC_BOUNDARY_NONE = 0,
     CC_BOUNDARY_WALLS_RELEASED = 1,
-    CC_BOUNDARY_RING_CLOSED = 2
+    CC_BOUNDARY_RING_CLOSED = 2,
+    /* The state changed (a wall moved) without an event to record: the host
+     * asks for the shape and equilibrates, as after an event. */
+    CC_BOUNDARY_MOVED = 3
 } cc_boundary_event;
+
+/* What the host needs to know of the boundary outside equilibrium. */
+typedef struct cc_boundary_shape {
+    /* C, µm, once known: the cluster lives on a circle of this
+     * circumference, its seam joining b_{N-1} to a_0 + C (CIL and division
+     * see neighbours across it). NAN: a line, no seam. */
+    double period;
+    /* 1: a closing spring k_cc (a_0 + C - b_{N-1} - l0) joins cell N-1 to
+     * cell 0 across the seam; the equilibrium system is cyclic. */
+    int closed;
+    /* A division places no cell whose outer end passes these: a_0 >= left,
+     * b_{N-1} <= right (-HUGE_VAL, HUGE_VAL: nothing there). */
+    double left, right;
+    /* A protruding front of cell 0 stops at a_0 = protrude_left, of cell
+     * N-1 at b_{N-1} = protrude_right (where the boundary head-stops it;
+     * -HUGE_VAL, HUGE_VAL: nothing there). */
+    double protrude_left, protrude_right;
+    /* The largest stiffness (nN/µm) the boundary's terms put on a row of
+     * the system: the rounding allowance of the force balance check. */
+    double stiffness;
+} cc_boundary_shape;
+
+/* The equilibrium system A x = rhs the boundary adds its terms to: the
+ * symmetric tridiagonal A of n rows, with diagonal diag[0..n-1],
+ * off-diagonal off[0..n-2] (off[j] couples rows j and j+1) and, on a
+ * closed cluster, corner coupling rows n-1 and 0 (on two cells the host
+ * adds it to off[0]). */
+typedef struct cc_boundary_system {
+    size_t n;
+    double *diag, *off, *rhs;
+    double corner; /* 0 on entry */
+    /* Set to 1 when a term holds the cluster in place (a stiffness towards a
+     * fixed place on the diagonal). Without one and without an attached
+     * adhesion the cluster floats: the host keeps its mean position. */
+    int anchored; /* 0 on entry */
+} cc_boundary_system;
+
+/* What check_solution returns. */
+typedef enum cc_boundary_contacts {
+    CC_BOUNDARY_CONSISTENT = 0, /* accept the solution */
+    CC_BOUNDARY_RETRY = 1,      /* the contact set changed: solve again */
+    CC_BOUNDARY_FINAL = 2       /* the contact set changed: solve again, accept that */
+} cc_boundary_contacts;
 
 typedef struct cc_boundary_ops {
     size_t size;
-    /* Called once after the initial cells are laid out (before the first
-     * equilibrium): set the initial state. state arrives zeroed with
-     * circumference = NAN and wall_stiffness = k_w. */
-    int (*init)(void *instance, const cc_cells_view *cells, cc_boundary_state *state,
-                cc_error *err);
+    size_t state_size; /* bytes of the state block, <= CC_BOUNDARY_STATE_MAX */
+    /* Called once after the initial cells are laid out, before the first
+     * equilibrium, with the state block zeroed: set the initial state. */
+    int (*init)(void *instance, const cc_cells_view *cells, void *state, cc_error *err);
     /* Called at the start of every step, before the substrate refresh. MAY
-     * change state; returns the event it caused (the host then equilibrates
-     * and records it). NULL means the boundary never changes. */
-    cc_boundary_event (*begin_step)(void *instance, const cc_cells_view *cells,
-                                    cc_boundary_state *state);
+     * change state; returns the event it caused (the host then asks for the
+     * shape, equilibrates and records the event; CC_BOUNDARY_MOVED is not
+     * recorded). A change of the terms or the shape that returns
+     * CC_BOUNDARY_NONE is not seen until the next change that does not.
+     * NULL means the boundary never changes. */
+    cc_boundary_event (*begin_step)(void *instance, const cc_cells_view *cells, void *state);
+    /* Fill the shape (every field) from the state. */
+    void (*describe)(const void *instance, const void *state, cc_boundary_shape *shape);
+    /* Equilibrium, see above. Each may be NULL. */
+    void (*begin_solve)(const void *instance, void *state, const cc_cells_view *cells);
+    void (*assemble)(const void *instance, const void *state, const cc_cells_view *cells,
+                     cc_boundary_system *system);
+    cc_boundary_contacts (*check_solution)(const void *instance, void *state,
+                                           const cc_cells_view *cells, const double *x);
+    /* Forces (nN, signed, +x) on cell 0's left end and cell N-1's right end
+     * at the current positions. NULL: none. */
+    void (*end_forces)(const void *instance, const void *state, const cc_cells_view *cells,
+                       double *left, double *right);
 } cc_boundary_ops;
 
 #endif

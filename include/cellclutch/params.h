@@ -22,7 +22,6 @@ typedef struct cc_params {
     int N_front;    /* adhesions in the front half, including the front-end one */
     double K_prime; /* CIL relocation prefactor K' (Eq 7), 1/min [choice] */
     double F_CIL;   /* CIL relocation force scale (Eq 7), nN [choice] */
-    double k_w;     /* wall stiffness, nN/µm [choice] */
 } cc_params;
 
 #endif
