@@ -1,8 +1,11 @@
-/* The --check-invariants debug mode: after every stage, force balance, no
- * overlap, ordering, lengths within the cycle's bounds and finite values. A
- * broken invariant stops the run naming the step, stage and cell. */
+/* The --check-invariants debug mode: after every stage, force balance
+ * (with the boundary's end forces, which must be the forces of the terms
+ * the boundary adds to the equilibrium system), no overlap, ordering,
+ * lengths within the cycle's bounds and finite values. A broken invariant
+ * stops the run naming the step, stage and cell. */
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 
 #include "sim.h"
 
@@ -19,6 +22,51 @@
 static double geometry_tolerance(const cc_state *st, size_t j, double L0)
 {
     return GEOMETRY_TOLERANCE + ROUNDING_ALLOWANCE * (fabs(st->x[j]) + L0);
+}
+
+/* The boundary's end forces are the forces of the terms it adds to the
+ * equilibrium system, for the contact set it settled on: the force its
+ * terms put on row j, rhs_j - (A x)_j, is its left end force on cell 0, its
+ * right end force on cell N-1 and nothing on any other cell. Returns the
+ * first row where they differ by more than rounding of the boundary's
+ * stiffness allows, n when none, or n + 1 when out of memory. */
+static size_t boundary_terms_mismatch(const cc_state *st, double scale, double *found,
+                                      double *expected)
+{
+    const cc_boundary_slot *b = &st->boundary;
+    size_t n = st->n;
+    if (!b->ops || !b->ops->assemble || n == 0) return n;
+    double *diag = calloc(3 * n, sizeof(double));
+    if (!diag) return n + 1;
+    double *off = diag + n, *rhs = off + n;
+    cc_boundary_system sys = {.n = n, .diag = diag, .off = off, .rhs = rhs};
+    cc_cells_view cells = cc_state_view(st, 0, 0.0, 0.0);
+    b->ops->assemble(b->instance, b->state, &cells, &sys);
+    if (n == 2) off[0] += sys.corner;
+    double left, right;
+    cc_boundary_end_forces(st, &left, &right);
+    const double *x = st->x;
+    size_t bad = n;
+    for (size_t j = 0; j < n && bad == n; j++) {
+        double f = rhs[j] - diag[j] * x[j];
+        if (j > 0) f -= off[j - 1] * x[j - 1];
+        if (j + 1 < n) f -= off[j] * x[j + 1];
+        if (n >= 3 && j == 0) f -= sys.corner * x[n - 1];
+        if (n >= 3 && j == n - 1) f -= sys.corner * x[0];
+        double want = (j == 0 ? left : 0) + (j == n - 1 ? right : 0);
+        double k = fabs(diag[j]) + 2 * fabs(sys.corner) + b->shape.stiffness;
+        double tolerance =
+            BALANCE_TOLERANCE * scale +
+            ROUNDING_ALLOWANCE * k *
+                (fabs(x[j]) + fabs(x[0]) + fabs(x[n - 1]) + fabs(rhs[j]) / (k + 1) + 1);
+        if (fabs(f - want) > tolerance) {
+            bad = j;
+            *found = f;
+            *expected = want;
+        }
+    }
+    free(diag);
+    return bad;
 }
 
 int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
@@ -100,6 +148,14 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
         cc_right_end(st, n - 1) >
             cc_left_end(st, 0) + st->boundary.shape.period + geometry_tolerance(st, n - 1, P->L0))
         FAIL(n - 1, "overlaps cell 0 across the ring's closing spring");
+    double found = 0, expected = 0;
+    size_t row = boundary_terms_mismatch(st, scale, &found, &expected);
+    if (row == n + 1) return cc_error_set(err, "invariant check: out of memory");
+    if (row < n)
+        FAIL(row,
+             "the boundary's terms put %.17g nN on it, its end forces %.17g nN (they must be the "
+             "forces of its terms)",
+             found, expected);
 #undef FAIL
     return 0;
 }

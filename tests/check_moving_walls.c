@@ -125,6 +125,40 @@ START_TEST(test_receding_walls_let_go)
 }
 END_TEST
 
+/* --check-invariants holds a boundary to its own terms: end forces that
+ * are not the forces of its equilibrium terms (here twice them) break the
+ * force balance check. */
+static const cc_boundary_ops *true_walls;
+
+static void doubled_end_forces(const void *instance, const void *state, const cc_cells_view *cells,
+                               double *left, double *right)
+{
+    true_walls->end_forces(instance, state, cells, left, right);
+    *left *= 2;
+    *right *= 2;
+}
+
+START_TEST(test_invariants_see_boundary_terms)
+{
+    const char *sets[] = {"cells.count=10", "mechanisms.division.plugin=none"};
+    cc_test_model tm;
+    cc_test_model_load(&tm, "moving_walls_compression", sets, 2);
+    cc_sim *sim = cc_test_sim(&tm, 5, 0, 0);
+    cc_error err = {{0}};
+    ck_assert_double_gt(squeeze(&sim->st), 0); /* the walls press */
+    ck_assert_msg(cc_check_invariants(sim, "test", &err) == 0, "%s", err.message);
+    true_walls = sim->st.boundary.ops;
+    cc_boundary_ops wrong = *true_walls;
+    wrong.end_forces = doubled_end_forces;
+    sim->st.boundary.ops = &wrong;
+    ck_assert_int_ne(cc_check_invariants(sim, "test", &err), 0);
+    ck_assert_ptr_nonnull(strstr(err.message, "invariant broken"));
+    sim->st.boundary.ops = true_walls;
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
 static Suite *moving_walls_suite(void)
 {
     Suite *s = suite_create("moving_walls");
@@ -133,6 +167,7 @@ static Suite *moving_walls_suite(void)
     tcase_add_test(tc, test_still_walls_are_walls);
     tcase_add_test(tc, test_compression_then_release);
     tcase_add_test(tc, test_receding_walls_let_go);
+    tcase_add_test(tc, test_invariants_see_boundary_terms);
     suite_add_tcase(s, tc);
     return s;
 }
