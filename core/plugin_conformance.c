@@ -288,8 +288,8 @@ static const char *bad_shape(const cc_boundary_shape *sh)
     if (!(isnan(sh->period) || (isfinite(sh->period) && sh->period > 0)))
         return "shape.period neither NAN nor finite and > 0";
     if (sh->closed && isnan(sh->period)) return "closed without a period";
-    if (isnan(sh->left) || isnan(sh->right) || !(sh->left < sh->right))
-        return "shape.left not left of shape.right";
+    if (isnan(sh->left) || isnan(sh->right) || !(sh->left <= sh->right))
+        return "shape.left right of shape.right";
     if (isnan(sh->protrude_left) || isnan(sh->protrude_right) ||
         !(sh->protrude_left < sh->protrude_right))
         return "shape.protrude_left not left of shape.protrude_right";

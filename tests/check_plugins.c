@@ -444,7 +444,7 @@ static void run_probe(const cc_plugin_descriptor *d, void *inst, const cc_params
             ck_assert(sh.closed == 0 || sh.closed == 1);
             ck_assert(isnan(sh.period) || (isfinite(sh.period) && sh.period > 0));
             if (sh.closed) ck_assert(isfinite(sh.period));
-            ck_assert(sh.left < sh.right);
+            ck_assert(sh.left <= sh.right);
             ck_assert(sh.protrude_left < sh.protrude_right);
             ck_assert(isfinite(sh.stiffness) && sh.stiffness >= 0);
             double left = 0, right = 0;

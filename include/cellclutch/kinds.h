@@ -98,13 +98,18 @@ typedef struct cc_substrate_ops {
  *      is (NULL: always consistent).
  * The host gives up after CC_BOUNDARY_MAX_SOLVES solves. Each call is made
  * once per solve, never per cell; cells are the state before the solve (x
- * is the old midpoints; step, time and dt are not set).
+ * is the old midpoints, the derived forces may lag; step, time and dt are
+ * not set). Only begin_solve and check_solution may write the state block,
+ * and only their contact set: the solution must not depend on what an
+ * earlier equilibrium left there.
  *
  * Derived forces. end_forces gives the force the boundary puts on cell 0's
  * left end and cell N-1's right end at the current positions: the host adds
  * them to those ends (tension, Eq 5; head force, Eq 6) and to the force
- * balance that --check-invariants verifies. They must be the forces of the
- * terms assemble adds for the accepted contact set.
+ * balance that --check-invariants verifies, which checks that they are the
+ * forces of the terms assemble adds for the accepted contact set. On a
+ * closed cluster the right end force is the closing spring's tension (the
+ * host records it as spring N-1) and the left end force its opposite.
  *
  * Operations MUST NOT allocate, log, keep the pointers they get, or write
  * outside the arrays and the state block they are given. */
@@ -129,7 +134,7 @@ typedef struct cc_boundary_shape {
     /* 1: a closing spring k_cc (a_0 + C - b_{N-1} - l0) joins cell N-1 to
      * cell 0 across the seam; the equilibrium system is cyclic. */
     int closed;
-    /* A division places no cell whose outer end passes these: a_0 >= left,
+    /* A division places no cell whose outer end passes these (left <= right): a_0 >= left,
      * b_{N-1} <= right (-HUGE_VAL, HUGE_VAL: nothing there). */
     double left, right;
     /* A protruding front of cell 0 stops at a_0 = protrude_left, of cell
@@ -172,9 +177,10 @@ typedef struct cc_boundary_ops {
     /* Called at the start of every step, before the substrate refresh. MAY
      * change state; returns the event it caused (the host then asks for the
      * shape, equilibrates and records the event; CC_BOUNDARY_MOVED is not
-     * recorded). A change of the terms or the shape that returns
-     * CC_BOUNDARY_NONE is not seen until the next change that does not.
-     * NULL means the boundary never changes. */
+     * recorded). A begin_step that changes the terms or the shape MUST say
+     * so: CC_BOUNDARY_NONE tells the host that nothing changed, and it
+     * neither asks for the shape nor equilibrates. NULL means the boundary
+     * never changes. */
     cc_boundary_event (*begin_step)(void *instance, const cc_cells_view *cells, void *state);
     /* Fill the shape (every field) from the state. */
     void (*describe)(const void *instance, const void *state, cc_boundary_shape *shape);
