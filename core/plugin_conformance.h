@@ -13,7 +13,8 @@
  *                under two different model parameter sets
  *   operations   each operation on standard inputs: finite outputs in their
  *                documented ranges (speed in [0, v_f], g in [0, 1], rates
- *                >= 0, k > 0 and F_d > 0, a sane boundary state and known
+ *                >= 0, k > 0 and F_d > 0, a sane boundary shape, finite
+ *                terms and end forces, a contact set that settles and known
  *                events), nothing written past the n elements asked for
  *   repeatable   the same call on the same inputs gives the same bits
  *   batch        one call over n elements equals n calls over one element,
