@@ -8,6 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cellclutch/kinds.h"
+#include "plugin_registry.h"
+
 cc_stat cc_stat_of(const double *v, size_t n)
 {
     cc_stat s = {0, NAN, NAN, NAN};
@@ -340,6 +343,20 @@ static double slope(const double *t, const double *d, size_t n)
     return den > 0 ? num / den : NAN;
 }
 
+/* Whether the recorded run's cil plugin stops heads (Eq 6): the plugin
+ * named in the file, looked up as a run would, has a head_factor
+ * operation. A plugin that cannot be found is taken to stop heads, as the
+ * paper's does. */
+static int recorded_head_stop(const char *cil)
+{
+    cc_plugin_registry *reg = cc_registry_new(NULL);
+    const cc_plugin_descriptor *d =
+        reg ? cc_registry_find(reg, CC_KIND_CIL, cil, NULL, NULL) : NULL;
+    int head_stop = !d || ((const cc_cil_ops *)d->ops)->head_factor != NULL;
+    cc_registry_free(reg);
+    return head_stop;
+}
+
 int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *out, cc_error *err)
 {
     memset(out, 0, sizeof *out);
@@ -351,7 +368,7 @@ int cc_analyze_release(cc_h5r *r, double v1, double t_cycle, cc_release_result *
     cc_h5r_param(r, "L0", &L0);
     cc_h5r_param(r, "k", &k);
     cc_h5r_param(r, "T_s", &t_s);
-    int no_head_stop = !strcmp(in->cil, "none");
+    int no_head_stop = !recorded_head_stop(in->cil);
     out->n_samples = in->samples;
     out->speed = nan_array(ns);
     out->speed_left = nan_array(ns);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "plugin_kinds.h"
 #include "plugin_registry.h"
 
 static void print_range(const cc_param_spec *p)
@@ -47,15 +48,6 @@ static void print_plugin(const cc_plugin_descriptor *d, const char *path)
 }
 
 /* ---- Markdown ---------------------------------------------------------------- */
-
-static const char *const kind_decides[CC_KIND_COUNT] = {
-    "Contraction speed of the half-length from the midpoint tension, f(T) (Eq 1-2).",
-    ("Contact inhibition of locomotion: the head factor g(F_h) (Eq 6) and the relocation "
-     "rate that repolarises colliding cells (Eq 7)."),
-    "Which cells divide, at what rate (MODEL.md §6 stage 5).",
-    "What the ends of the cluster meet: walls, a ring, nothing (MODEL.md §7).",
-    "Per-cell adhesion stiffness k and detachment force F_d from the position (MODEL.md §8).",
-};
 
 /* Text for a table cell: '|' escaped, line breaks as spaces. */
 static void md_cell(const char *s)
@@ -148,10 +140,10 @@ int cc_cli_plugins(int argc, char **argv)
         }
         only = cc_kind_from_name(argv[i]);
         if (only < 0) {
+            char kinds[128];
             fprintf(stderr,
-                    "cellclutch: plugins %s: unknown kind; expected one of speed_load, cil, "
-                    "division, boundary, substrate (or --markdown)\n",
-                    argv[i]);
+                    "cellclutch: plugins %s: unknown kind; expected one of %s (or --markdown)\n",
+                    argv[i], cc_kind_list(kinds, sizeof kinds, ", "));
             return CC_EXIT_USAGE;
         }
     }
@@ -162,7 +154,8 @@ int cc_cli_plugins(int argc, char **argv)
             if (only >= 0 && k != only) continue;
             const cc_plugin_descriptor *list[256];
             size_t n = cc_registry_list(reg, (cc_kind)k, list, NULL, 256);
-            printf("## %s\n\n%s\n\n", cc_kind_name((cc_kind)k), kind_decides[k]);
+            printf("## %s\n\n%s\n\n", cc_kind_name((cc_kind)k),
+                   cc_kind_info_of((cc_kind)k)->decides);
             for (size_t i = 0; i < n && i < 256; i++)
                 md_plugin(list[i]);
         }

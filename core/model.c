@@ -14,16 +14,14 @@
 
 #include "model_schema.h"
 #include "model_set.h"
+#include "plugin_kinds.h"
 #include "yaml_tree.h"
 
-/* The mechanisms a model gets for a kind it does not name: the paper's. */
-static const char *const default_plugin[CC_KIND_COUNT] = {
-    [CC_KIND_SPEED_LOAD] = "linear_clutch",
-    [CC_KIND_CIL] = "relocate",
-    [CC_KIND_DIVISION] = "none",
-    [CC_KIND_BOUNDARY] = "free",
-    [CC_KIND_SUBSTRATE] = "uniform",
-};
+/* The mechanism a model gets for a kind it does not name: the paper's. */
+static const char *default_plugin(cc_kind kind)
+{
+    return cc_kind_info_of(kind)->default_plugin;
+}
 
 typedef struct loader {
     cc_model *m;
@@ -31,6 +29,7 @@ typedef struct loader {
     cc_plugin_registry *reg;
     const cc_ynode *polarity_node;
     const cc_ynode *count_node;
+    const cc_ynode *params_map; /* the params: block, for keys that moved to a plugin */
 } loader;
 
 static char *dup_text(const char *s)
@@ -238,6 +237,8 @@ static void read_block(loader *ld, const cc_block *b, const cc_ynode *map, char 
     for (size_t i = 0; i < map->n; i++) {
         const cc_ynode *key = map->keys[i], *v = map->items[i];
         const cc_field *f = cc_block_field(b, key->value);
+        if (!f && strcmp(b->name, "params") == 0 && cc_moved_key_find(key->value))
+            continue; /* handed to its plugin by read_mechanism */
         if (!f) {
             unknown_key(ld, key, b->name, names, b->n_fields);
             continue;
@@ -361,6 +362,14 @@ static void fill_plugin_default(const cc_param_spec *p, char *config)
     }
 }
 
+static void set_place(cc_place *pl, const cc_ynode *n)
+{
+    free(pl->origin);
+    pl->origin = n && n->origin ? dup_text(n->origin) : NULL;
+    pl->line = n ? n->line : 0;
+    pl->col = n ? n->col : 0;
+}
+
 static void read_plugin_param(loader *ld, const cc_plugin_descriptor *desc, const cc_param_spec *p,
                               const cc_ynode *v, char *config)
 {
@@ -386,17 +395,61 @@ static void read_plugin_param(loader *ld, const cc_plugin_descriptor *desc, cons
         *(long *)at = (long)x;
 }
 
+static const cc_param_spec *plugin_param(const cc_plugin_descriptor *desc, const char *key)
+{
+    for (size_t j = 0; j < desc->n_params; j++)
+        if (strcmp(desc->params[j].name, key) == 0) return &desc->params[j];
+    return NULL;
+}
+
+/* The keys of params: that moved to the plugin of `kind` (model_schema.h):
+ * read into the plugin's config with a warning that names the new key, or
+ * refused when the chosen plugin does not declare them. */
+static void read_moved_keys(loader *ld, cc_kind kind, const cc_ynode *block, cc_mechanism *mech)
+{
+    const cc_ynode *map = ld->params_map;
+    if (!map || map->type != CC_YNODE_MAP) return;
+    const cc_plugin_descriptor *desc = mech->descriptor;
+    const char *kn = cc_kind_name(kind);
+    for (size_t i = 0; i < map->n; i++) {
+        const cc_ynode *key = map->keys[i], *v = map->items[i];
+        const cc_moved_key *moved = cc_moved_key_find(key->value);
+        if (!moved || moved->kind != kind) continue;
+        const cc_param_spec *p = plugin_param(desc, key->value);
+        if (!p) {
+            if (cc_block_field(cc_model_block("params"), key->value))
+                continue; /* still a model parameter too */
+            error_at(ld, key,
+                     "'params.%s' is no longer a model parameter: it belongs to the %s plugin "
+                     "(mechanisms.%s.%s), and %s plugin '%s' takes no parameter '%s'",
+                     key->value, kn, kn, key->value, kn, desc->name, key->value);
+            continue;
+        }
+        if (block && cc_ynode_get(block, key->value, NULL)) {
+            error_at(ld, key, "'params.%s' and 'mechanisms.%s.%s' are both given; keep only %s",
+                     key->value, kn, key->value, "the second");
+            continue;
+        }
+        warning_at(ld, key,
+                   "'params.%s' is deprecated; write 'mechanisms.%s.%s' (a parameter of "
+                   "the %s plugin '%s')",
+                   key->value, kn, key->value, kn, desc->name);
+        read_plugin_param(ld, desc, p, v, mech->config);
+        set_place(&mech->places[p - desc->params], v);
+    }
+}
+
 /* Find the plugin and fill its config from `block` (NULL: the default plugin
  * with default parameters; `at` then positions errors). */
 static void read_mechanism(loader *ld, cc_kind kind, const cc_ynode *block, const cc_ynode *at)
 {
     const char *kind_name = cc_kind_name(kind);
-    const char *plugin = default_plugin[kind];
+    const char *plugin = default_plugin(kind);
     const cc_ynode *plugin_node = at;
     if (block) {
         if (cc_ynode_is_null(block)) {
             error_at(ld, block, "'%s' needs a plugin, e.g. %s: {plugin: %s}", kind_name, kind_name,
-                     default_plugin[kind]);
+                     default_plugin(kind));
             return;
         }
         if (block->type == CC_YNODE_SCALAR) {
@@ -409,7 +462,7 @@ static void read_mechanism(loader *ld, cc_kind kind, const cc_ynode *block, cons
             plugin_node = cc_ynode_get(block, "plugin", NULL);
             if (!plugin_node) {
                 error_at(ld, block, "'%s' has no 'plugin:' key; expected e.g. plugin: %s",
-                         kind_name, default_plugin[kind]);
+                         kind_name, default_plugin(kind));
                 return;
             }
             if (read_string(ld, plugin_node, "plugin", &plugin) != 0) return;
@@ -432,6 +485,13 @@ static void read_mechanism(loader *ld, cc_kind kind, const cc_ynode *block, cons
     }
     for (size_t i = 0; i < desc->n_params; i++)
         fill_plugin_default(&desc->params[i], mech->config);
+    set_place(&mech->at, plugin_node);
+    mech->places = calloc(desc->n_params ? desc->n_params : 1, sizeof *mech->places);
+    if (!mech->places) {
+        error_at(ld, plugin_node, "out of memory for the config of plugin '%s'", desc->name);
+        return;
+    }
+    read_moved_keys(ld, kind, block && block->type == CC_YNODE_MAP ? block : NULL, mech);
     if (!block || block->type != CC_YNODE_MAP) return;
 
     const char *names[65];
@@ -442,9 +502,7 @@ static void read_mechanism(loader *ld, cc_kind kind, const cc_ynode *block, cons
     for (size_t i = 0; i < block->n; i++) {
         const cc_ynode *key = block->keys[i];
         if (strcmp(key->value, "plugin") == 0) continue;
-        const cc_param_spec *p = NULL;
-        for (size_t j = 0; j < desc->n_params; j++)
-            if (strcmp(desc->params[j].name, key->value) == 0) p = &desc->params[j];
+        const cc_param_spec *p = plugin_param(desc, key->value);
         if (!p) {
             const char *near = cc_suggest(key->value, names, n_names);
             const char *home = cc_key_home(key->value, "");
@@ -469,6 +527,7 @@ static void read_mechanism(loader *ld, cc_kind kind, const cc_ynode *block, cons
             continue;
         }
         read_plugin_param(ld, desc, p, block->items[i], mech->config);
+        set_place(&mech->places[p - desc->params], block->items[i]);
     }
 }
 
@@ -540,7 +599,6 @@ static void check_consistency(loader *ld, const cc_ynode *root)
 {
     cc_model *m = ld->m;
     cc_params *P = &m->params;
-    if (isnan(P->T_div)) P->T_div = 0.99 * P->T_s; /* MODEL.md §9 */
     if (isnan(m->spacing)) m->spacing = 2 * P->L0 + P->l0;
 
     const cc_ynode *cells = cc_ynode_get(root, "cells", NULL);
@@ -559,15 +617,6 @@ static void check_consistency(loader *ld, const cc_ynode *root)
         error_at(ld, sp ? sp : at,
                  "cells of length 2 L0 = %g um overlap at spacing %g um; expected spacing > %g um",
                  2 * P->L0, m->spacing, 2 * P->L0);
-    }
-    if (P->T_div > P->T_s && m->mechanism[CC_KIND_DIVISION].descriptor &&
-        strcmp(m->mechanism[CC_KIND_DIVISION].descriptor->name, "tension_threshold") == 0) {
-        const cc_ynode *params = cc_ynode_get(root, "params", NULL);
-        const cc_ynode *n = params ? cc_ynode_get(params, "T_div", NULL) : NULL;
-        warning_at(ld, n ? n : root,
-                   "T_div = %g nN exceeds the stall tension T_s = %g nN: tension rarely gets "
-                   "there, so cells will seldom divide",
-                   P->T_div, P->T_s);
     }
     if (P->N_back >= P->N_front) {
         const cc_ynode *params = cc_ynode_get(root, "params", NULL);
@@ -661,8 +710,9 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
             m->name = dup_text(s);
         else
             m->name = strcmp(source, "<embedded>") == 0 ? dup_text("default") : base_name(source);
-        read_block(&ld, cc_model_block("params"), cc_ynode_get(top, "params", NULL),
-                   (char *)&m->params);
+        ld.params_map = cc_ynode_get(top, "params", NULL);
+        read_block(&ld, cc_model_block("params"), ld.params_map, (char *)&m->params);
+        m->params.size = sizeof m->params;
         read_block(&ld, cc_model_block("cells"), cc_ynode_get(top, "cells", NULL), (char *)m);
         read_block(&ld, cc_model_block("run"), cc_ynode_get(top, "run", NULL), (char *)m);
         read_block(&ld, cc_model_block("output"), cc_ynode_get(top, "output", NULL), (char *)m);
@@ -780,7 +830,13 @@ void cc_model_free(cc_model *model)
     free(model->name);
     free(model->polarity_list);
     free(model->output_path);
-    for (int k = 0; k < CC_KIND_COUNT; k++)
-        free(model->mechanism[k].config);
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        cc_mechanism *mech = &model->mechanism[k];
+        free(mech->config);
+        free(mech->at.origin);
+        for (size_t i = 0; mech->places && i < mech->descriptor->n_params; i++)
+            free(mech->places[i].origin);
+        free(mech->places);
+    }
     memset(model, 0, sizeof *model);
 }

@@ -39,10 +39,18 @@ typedef enum {
 #define CC_OBS_EVENTS  0x4u /* protrusions, flips, divisions, boundary events */
 #define CC_OBS_ALL     (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
 
+/* Where a key of the model was given (FILE:LINE:COL, or "--set ..."). */
+typedef struct cc_place {
+    char *origin; /* owned; NULL when not given */
+    long line, col;
+} cc_place;
+
 typedef struct cc_mechanism {
     const cc_plugin_descriptor *descriptor;
     const char *path; /* where it was loaded from (owned by the registry) */
     void *config;     /* descriptor->config_size bytes, every field filled */
+    cc_place at;      /* the plugin's block (or the mechanisms block, for a default) */
+    cc_place *places; /* descriptor->n_params: where each parameter was given */
 } cc_mechanism;
 
 typedef struct cc_model {

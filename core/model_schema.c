@@ -38,17 +38,10 @@ static const cc_field param_fields[] = {
      "Attachment rate and detachment prefactor (Eq 4)."},
     {"F_d", CC_FIELD_REAL, P(F_d), 0.75, 0, HUGE_VAL, POS, "nN",
      "Critical detachment force (Eq 4)."},
-    {"T_div", CC_FIELD_REAL, P(T_div), NAN, 0, HUGE_VAL, POS | CC_FIELD_COMPUTED, "nN",
-     "Division threshold tension; default 0.99 T_s."},
-    {"k_div", CC_FIELD_REAL, P(k_div), 1, 0, HUGE_VAL, 0, "1/min", "Division rate above T_div."},
     {"N_back", CC_FIELD_INT, P(N_back), 8, 1, 1000000, 0, "",
      "Adhesions in the back half, including the back-end one."},
     {"N_front", CC_FIELD_INT, P(N_front), 10, 1, 1000000, 0, "",
      "Adhesions in the front half, including the front-end one."},
-    {"K_prime", CC_FIELD_REAL, P(K_prime), 1, 0, HUGE_VAL, 0, "1/min",
-     "CIL relocation prefactor K' (Eq 7) [choice]."},
-    {"F_CIL", CC_FIELD_REAL, P(F_CIL), 1.5, 0, HUGE_VAL, POS, "nN",
-     "CIL relocation force scale (Eq 7) [choice]."},
     {"k_w", CC_FIELD_REAL, P(k_w), 10, 0, HUGE_VAL, POS, "nN/um", "Wall stiffness [choice]."},
 };
 
@@ -182,4 +175,16 @@ void cc_range_text(char *buf, size_t size, double min, double max, int min_exclu
         snprintf(buf, size, "%s %s", max_exclusive ? "<" : "<=", b);
     else if (size)
         buf[0] = '\0';
+}
+
+static const cc_moved_key moved_keys[] = {
+    {"T_div", CC_KIND_DIVISION}, {"k_div", CC_KIND_DIVISION}, {"K_prime", CC_KIND_CIL},
+    {"F_CIL", CC_KIND_CIL},      {"k_w", CC_KIND_BOUNDARY},
+};
+
+const cc_moved_key *cc_moved_key_find(const char *key)
+{
+    for (size_t i = 0; i < sizeof moved_keys / sizeof moved_keys[0]; i++)
+        if (strcmp(moved_keys[i].key, key) == 0) return &moved_keys[i];
+    return NULL;
 }

@@ -56,4 +56,18 @@ const char *cc_key_home(const char *key, const char *block);
 void cc_range_text(char *buf, size_t size, double min, double max, int min_exclusive,
                    int max_exclusive);
 
+/* A key of params: that moved into the schema of the plugin of a kind
+ * (ABI 2). The table names kinds, never plugins: an old `params.KEY` is
+ * handed, with a warning, to the chosen plugin of that kind when its schema
+ * declares KEY, and is an error naming that plugin otherwise (unless KEY is
+ * still a field of params:, as k_w is until the boundary plugin that uses
+ * it declares it). */
+typedef struct cc_moved_key {
+    const char *key;
+    cc_kind kind;
+} cc_moved_key;
+
+/* The entry for `key`, or NULL. */
+const cc_moved_key *cc_moved_key_find(const char *key);
+
 #endif

@@ -6,9 +6,13 @@
 #include "model_warnings.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cellclutch/kinds.h"
+#include "plugin_guard.h"
+#include "plugin_registry.h"
 
 /* Beyond this, P = min(1, q) overstates 1 - exp(-q) by more than ~5 %. */
 #define LINEAR_LIMIT 0.1
@@ -19,16 +23,110 @@
 /* Allow for the rounding of products like K dt at the thresholds. */
 #define SLACK (1 + 1e-9)
 
-static int is_plugin(const cc_model *m, cc_kind kind, const char *name)
-{
-    const cc_plugin_descriptor *d = m->mechanism[kind].descriptor;
-    return d && d->name && strcmp(d->name, name) == 0;
-}
-
 /* Relative excess of the linear form over the exact one at q = k dt. */
 static double linear_excess(double q)
 {
     return fmin(q, 1.0) / -expm1(-q) - 1;
+}
+
+/* What a plugin's warning needs to be placed: the model and the plugin. */
+typedef struct warn_context {
+    const cc_model *m;
+    cc_kind kind;
+    cc_diag *d;
+} warn_context;
+
+/* The host's warn service while the model's warnings are collected: the
+ * warning goes at the place of `param` (the plugin's key as given, else the
+ * key of params:, else the plugin's block), with the kind and name. */
+static void collect_warning(void *context, const char *param, const char *message)
+{
+    const warn_context *w = context;
+    const cc_mechanism *mech = &w->m->mechanism[w->kind];
+    const cc_plugin_descriptor *desc = mech->descriptor;
+    const cc_place *at = &mech->at;
+    for (size_t i = 0; param && i < desc->n_params; i++)
+        if (strcmp(desc->params[i].name, param) == 0 && mech->places[i].origin)
+            at = &mech->places[i];
+    const char *src = w->m->source ? w->m->source : "<model>";
+    cc_diag_warning(w->d, at->origin ? at->origin : src, at->line, at->col, "%s plugin '%s': %s",
+                    cc_kind_name(w->kind), desc->name, message);
+}
+
+static void discard_log(void *context, int level, const char *message)
+{
+    (void)context;
+    (void)level;
+    (void)message;
+}
+
+/* Make (and free) an instance of every plugin with a host that collects
+ * warnings. A create that fails is reported when the run makes its
+ * instances (cli_run.c), not here. The guard names the plugin as for the
+ * run's first sample, whose instances these are. */
+static void plugin_warnings(const cc_model *m, cc_diag *d)
+{
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        const cc_mechanism *mech = &m->mechanism[k];
+        const cc_plugin_descriptor *desc = mech->descriptor;
+        if (!desc || !desc->create || !mech->places) continue;
+        warn_context w = {.m = m, .kind = (cc_kind)k, .d = d};
+        cc_host host = {.size = sizeof host,
+                        .context = &w,
+                        .log = discard_log,
+                        .warn = collect_warning,
+                        .dt = m->dt,
+                        .exact_probability = m->probability == CC_PROBABILITY_EXACT};
+        char who[512];
+        snprintf(who, sizeof who, "the %s plugin '%s' (%s)", cc_kind_name((cc_kind)k), desc->name,
+                 mech->path ? mech->path : "built in");
+        cc_plugin_phase create = {.who = who, .op = "create", .sample = 0};
+        cc_plugin_phase destroy = {.who = who, .op = "destroy", .sample = 0};
+        void *instance = NULL;
+        cc_error err = {{0}};
+        cc_plugin_enter(&create);
+        int rc = desc->create(mech->config, &m->params, &host, &instance, &err);
+        cc_plugin_leave();
+        if (rc == 0 && desc->destroy) {
+            cc_plugin_enter(&destroy);
+            desc->destroy(instance);
+            cc_plugin_leave();
+        }
+    }
+}
+
+/* Whether the boundary plugin puts up a wall at the start: its init, on
+ * the initial layout (polarity aside), sets one. */
+static int has_wall(const cc_model *m)
+{
+    const cc_mechanism *mech = &m->mechanism[CC_KIND_BOUNDARY];
+    const cc_plugin_descriptor *desc = mech->descriptor;
+    const cc_boundary_ops *ops = desc ? desc->ops : NULL;
+    size_t n = m->n_cells > 0 ? (size_t)m->n_cells : 0;
+    if (!ops || !ops->init || n == 0 || n > 100000) return 0;
+    double *x = calloc(n, sizeof *x), *L = calloc(n, sizeof *L);
+    long *id = calloc(n, sizeof *id);
+    int wall = 0;
+    void *instance = mech->config;
+    cc_host host = {.size = sizeof host, .log = discard_log};
+    cc_error err = {{0}};
+    if (x && L && id &&
+        (!desc->create || desc->create(mech->config, &m->params, &host, &instance, &err) == 0)) {
+        for (size_t j = 0; j < n; j++) {
+            x[j] = ((double)j - 0.5 * (double)(n - 1)) * m->spacing;
+            L[j] = m->params.L0;
+            id[j] = (long)j;
+        }
+        cc_cells_view v = {
+            .size = sizeof v, .n = n, .dt = m->dt, .x = x, .half_length = L, .id = id};
+        cc_boundary_state st = {.circumference = NAN, .wall_stiffness = m->params.k_w};
+        if (ops->init(instance, &v, &st, &err) == 0) wall = st.wall_left || st.wall_right;
+        if (desc->create && desc->destroy) desc->destroy(instance);
+    }
+    free(x);
+    free(L);
+    free(id);
+    return wall;
 }
 
 int cc_model_warnings(const cc_model *m, cc_diag *d)
@@ -72,30 +170,22 @@ int cc_model_warnings(const cc_model *m, cc_diag *d)
                         steps, MIN_CONTRACTION_STEPS,
                         P->r_contr * P->L0 / (P->v_f * MIN_CONTRACTION_STEPS));
 
-    /* Division and CIL relocation share the probability form. */
-    int dividing = !is_plugin(m, CC_KIND_DIVISION, "none");
-    if (linear && dividing && P->k_div * dt > LINEAR_LIMIT * SLACK)
-        cc_diag_warning(d, src, 0, 0,
-                        "division probability min(1, k_div dt) is not small: k_div dt = %.3g",
-                        P->k_div * dt);
-    const cc_plugin_descriptor *cil = m->mechanism[CC_KIND_CIL].descriptor;
-    const cc_cil_ops *cil_ops = cil ? cil->ops : NULL;
-    int head_stop = cil_ops && cil_ops->head_factor;
-    if (is_plugin(m, CC_KIND_CIL, "relocate")) {
-        double q_r = P->K_prime * exp(fmin(P->F_hs / P->F_CIL, 700)) * dt;
-        if (q_r > 1 * SLACK)
-            cc_diag_warning(d, src, 0, 0,
-                            "CIL relocation at the head-stopping compression F_hs = %.3g nN is "
-                            "not resolved: K' exp(F_hs/F_CIL) dt = %.3g (> 1)",
-                            P->F_hs, q_r);
-    }
+    /* The plugins' own warnings: each plugin's create reports them through
+     * the host's warn service (cross-field checks belong to the plugin). */
+    plugin_warnings(m, d);
 
     /* Walls: a head stops F_hs / k_w deep in a wall. */
-    if (is_plugin(m, CC_KIND_BOUNDARY, "walls") && P->F_hs / P->k_w > 2 * P->L0 * P->r_contr)
+    if (has_wall(m) && P->F_hs / P->k_w > 2 * P->L0 * P->r_contr)
         cc_diag_warning(d, src, 0, 0,
                         "soft walls: a head stops only F_hs / k_w = %.3g um deep in a wall, more "
                         "than the %.3g um a cell shortens in a contraction (2 r_contr L0)",
                         P->F_hs / P->k_w, 2 * P->L0 * P->r_contr);
+
+    const cc_plugin_descriptor *div = m->mechanism[CC_KIND_DIVISION].descriptor;
+    int dividing = div && ((const cc_division_ops *)div->ops)->rate != NULL;
+    const cc_plugin_descriptor *cil = m->mechanism[CC_KIND_CIL].descriptor;
+    const cc_cil_ops *cil_ops = cil ? cil->ops : NULL;
+    int head_stop = cil_ops && cil_ops->head_factor;
 
     /* Harmonic springs let neighbours overlap once compressed by more than
      * k_cc l0; a head pair pushes with up to F_hs (T_s without head stop). */

@@ -118,9 +118,8 @@ static const struct {
     {                                                                                              \
 #f, offsetof(cc_params, f), 1                                                              \
     }
-    REAL(L0),    REAL(v_f),    REAL(r_contr), REAL(T_s),   REAL(F_hs),  REAL(l0),
-    REAL(k_cc),  REAL(k),      REAL(K),       REAL(F_d),   REAL(T_div), REAL(k_div),
-    INT(N_back), INT(N_front), REAL(K_prime), REAL(F_CIL), REAL(k_w),
+    REAL(L0), REAL(v_f), REAL(r_contr), REAL(T_s),   REAL(F_hs),   REAL(l0),  REAL(k_cc),
+    REAL(k),  REAL(K),   REAL(F_d),     INT(N_back), INT(N_front), REAL(k_w),
 #undef REAL
 #undef INT
 };

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "cellclutch/kinds.h"
+#include "plugin_kinds.h"
 #include "plugin_registry.h"
 
 /* ---- fixtures ------------------------------------------------------------ */
@@ -19,7 +20,8 @@
 /* The paper's Table 1 (MODEL.md §9), with T_div = 0.99 T_s. */
 static cc_params paper_params(void)
 {
-    return (cc_params){.L0 = 5,
+    return (cc_params){.size = sizeof(cc_params),
+                       .L0 = 5,
                        .v_f = 5,
                        .r_contr = 0.2,
                        .T_s = 10,
@@ -29,19 +31,16 @@ static cc_params paper_params(void)
                        .k = 1,
                        .K = 10,
                        .F_d = 0.75,
-                       .T_div = 9.9,
-                       .k_div = 1,
                        .N_back = 8,
                        .N_front = 10,
-                       .K_prime = 1,
-                       .F_CIL = 1.5,
                        .k_w = 10};
 }
 
 /* Another valid parameter set, every value different from the paper's. */
 static cc_params other_params(void)
 {
-    return (cc_params){.L0 = 4,
+    return (cc_params){.size = sizeof(cc_params),
+                       .L0 = 4,
                        .v_f = 3,
                        .r_contr = 0.3,
                        .T_s = 8,
@@ -51,12 +50,8 @@ static cc_params other_params(void)
                        .k = 2,
                        .K = 5,
                        .F_d = 0.5,
-                       .T_div = 6,
-                       .k_div = 0.5,
                        .N_back = 6,
                        .N_front = 7,
-                       .K_prime = 2,
-                       .F_CIL = 1,
                        .k_w = 5};
 }
 
@@ -100,7 +95,8 @@ static void cluster_init(cluster *c)
         c->att[j] = 18;
         c->id[j] = j;
     }
-    c->view = (cc_cells_view){.n = NCELLS,
+    c->view = (cc_cells_view){.size = sizeof(cc_cells_view),
+                              .n = NCELLS,
                               .step = 0,
                               .time = 0,
                               .dt = 0.01,
@@ -123,8 +119,20 @@ typedef struct set_value {
     double value;
 } set_value;
 
+/* Room for the operation table of any kind at the host's size. */
+typedef union any_ops {
+    size_t size;
+    cc_speed_load_ops speed_load;
+    cc_cil_ops cil;
+    cc_division_ops division;
+    cc_boundary_ops boundary;
+    cc_substrate_ops substrate;
+} any_ops;
+
 typedef struct checker {
     const cc_plugin_descriptor *d;
+    cc_plugin_descriptor copy; /* d at the host's sizes, as the registry hands it out */
+    any_ops ops;
     const cc_conformance_options *o;
     set_value *sets;
     size_t n_sets;
@@ -383,19 +391,21 @@ static int run_probe(const cc_plugin_descriptor *d, void *inst, const cc_params 
                 probe_put(pr, out[j]);
             }
         }
-        if (ops->relocation_rate) {
+        if (ops->relocation_rate && ops->flip_rate)
+            return cc_error_set(err, "both relocation_rate and flip_rate are given; expected one");
+        void (*rate_op)(void *, size_t, const double *, double *) =
+            ops->relocation_rate ? ops->relocation_rate : ops->flip_rate;
+        const char *rate_name = ops->relocation_rate ? "relocation_rate" : "flip_rate";
+        if (rate_op) {
             size_t n = COUNT(probe_compression);
             guard_fill(out, n);
-            ops->relocation_rate(inst, n, probe_compression, out);
-            if (guard_check(out, n, "relocation_rate", err) ||
-                written_check(out, n, "relocation_rate", err))
+            rate_op(inst, n, probe_compression, out);
+            if (guard_check(out, n, rate_name, err) || written_check(out, n, rate_name, err))
                 return -1;
             for (size_t q = 0; q < n; ++q) {
                 if (!(isfinite(out[q]) && out[q] >= 0))
-                    return cc_error_set(err,
-                                        "relocation_rate(compression = %g nN) = %g, not finite "
-                                        "and >= 0",
-                                        probe_compression[q], out[q]);
+                    return cc_error_set(err, "%s(compression = %g nN) = %g, not finite and >= 0",
+                                        rate_name, probe_compression[q], out[q]);
                 probe_put(pr, out[q]);
             }
         }
@@ -481,7 +491,8 @@ static void op_relocation(const cc_plugin_descriptor *d, void *inst, size_t n, c
                           double *out, double *out2)
 {
     (void)out2;
-    ((const cc_cil_ops *)d->ops)->relocation_rate(inst, n, in, out);
+    const cc_cil_ops *ops = d->ops;
+    (ops->relocation_rate ? ops->relocation_rate : ops->flip_rate)(inst, n, in, out);
 }
 static void op_substrate(const cc_plugin_descriptor *d, void *inst, size_t n, const double *in,
                          double *out, double *out2)
@@ -520,10 +531,12 @@ static int run_batch(const cc_plugin_descriptor *d, void *inst, cc_error *err)
         if (ops->head_factor &&
             batch_one(d, inst, op_head, "head_factor", COUNT(probe_head), probe_head, err))
             return -1;
-        if (ops->relocation_rate && batch_one(d, inst, op_relocation, "relocation_rate",
-                                              COUNT(probe_compression), probe_compression, err))
+        int rates = ops->relocation_rate || ops->flip_rate;
+        if (rates && batch_one(d, inst, op_relocation,
+                               ops->relocation_rate ? "relocation_rate" : "flip_rate",
+                               COUNT(probe_compression), probe_compression, err))
             return -1;
-        return ops->head_factor || ops->relocation_rate ? 1 : 0;
+        return ops->head_factor || rates ? 1 : 0;
     }
     case CC_KIND_SUBSTRATE:
         return batch_one(d, inst, op_substrate, "evaluate", COUNT(probe_x), probe_x, err) ? -1 : 1;
@@ -537,14 +550,16 @@ static int run_batch(const cc_plugin_descriptor *d, void *inst, cc_error *err)
 static int check_descriptor(checker *c)
 {
     const cc_plugin_descriptor *d = c->d;
+    if (d->size < CC_PLUGIN_DESCRIPTOR_SIZE_V2_0) {
+        report(c, "descriptor", 0,
+               "descriptor of %zu bytes, smaller than the %zu of ABI %d.0 (or built for an "
+               "older ABI)",
+               d->size, (size_t)CC_PLUGIN_DESCRIPTOR_SIZE_V2_0, CC_ABI_MAJOR);
+        return -1;
+    }
     if (d->abi_major != CC_ABI_MAJOR) {
         report(c, "descriptor", 0, "built for plugin ABI %u, this cellclutch has ABI %d",
                d->abi_major, CC_ABI_MAJOR);
-        return -1;
-    }
-    if (d->size < sizeof(cc_plugin_descriptor)) {
-        report(c, "descriptor", 0, "descriptor of %zu bytes, smaller than the %zu of ABI %d",
-               d->size, sizeof(cc_plugin_descriptor), CC_ABI_MAJOR);
         return -1;
     }
     cc_error e = {{0}};
@@ -552,6 +567,18 @@ static int check_descriptor(checker *c)
         report(c, "descriptor", 0, "%s", e.message);
         return -1;
     }
+    /* From here on, check the descriptor the host would use: at the host's
+     * sizes, with what a shorter table lacks filled with NULL. */
+    const cc_kind_info *ki = cc_kind_info_of(d->kind);
+    memset(&c->copy, 0, sizeof c->copy);
+    memcpy(&c->copy, d, d->size < sizeof c->copy ? d->size : sizeof c->copy);
+    c->copy.size = sizeof c->copy;
+    size_t ops_size = *(const size_t *)d->ops;
+    memset(&c->ops, 0, sizeof c->ops);
+    memcpy(&c->ops, d->ops, ops_size < ki->ops_size ? ops_size : ki->ops_size);
+    c->ops.size = ki->ops_size;
+    c->copy.ops = &c->ops;
+    c->d = d = &c->copy;
     if (!*d->summary || strchr(d->summary, '\n')) {
         report(c, "descriptor", 0, "the summary must be one non-empty line");
         return -1;

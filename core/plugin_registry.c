@@ -22,6 +22,7 @@
 #include "model_schema.h"
 #include "paths.h"
 #include "plugin_guard.h"
+#include "plugin_kinds.h"
 
 #ifndef CELLCLUTCH_BUILD_PLUGIN_DIR
 #define CELLCLUTCH_BUILD_PLUGIN_DIR ""
@@ -58,21 +59,51 @@ struct cc_plugin_registry {
     char *search_path; /* dirs joined for messages */
     cc_open_file *files;
     size_t n_files, cap_files;
+    struct adopted *adopted; /* host-sized copies of the descriptors handed out */
 };
 
-static const char *const kind_names[CC_KIND_COUNT] = {"speed_load", "cil", "division", "boundary",
-                                                      "substrate"};
+/* A descriptor handed out: a copy of the plugin's, and of its operation
+ * table, at the host's sizes, with what a shorter one lacked left zero
+ * (NULL operations), so the rest of the host reads every member. */
+typedef struct adopted {
+    struct adopted *next;
+    const cc_plugin_descriptor *original;
+    cc_plugin_descriptor desc;
+    _Alignas(max_align_t) unsigned char ops[];
+} adopted;
 
 const char *cc_kind_name(cc_kind kind)
 {
-    return (int)kind >= 0 && kind < CC_KIND_COUNT ? kind_names[kind] : NULL;
+    const cc_kind_info *k = cc_kind_info_of(kind);
+    return k ? k->name : NULL;
 }
 
 int cc_kind_from_name(const char *name)
 {
     for (int k = 0; name && k < CC_KIND_COUNT; k++)
-        if (strcmp(name, kind_names[k]) == 0) return k;
+        if (strcmp(name, cc_kind_info_of((cc_kind)k)->name) == 0) return k;
     return -1;
+}
+
+/* The host-sized copy of validated descriptor d (made once per
+ * descriptor); NULL when out of memory. */
+static const cc_plugin_descriptor *adopt(cc_plugin_registry *reg, const cc_plugin_descriptor *d)
+{
+    for (adopted *a = reg->adopted; a; a = a->next)
+        if (a->original == d) return &a->desc;
+    const cc_kind_info *k = cc_kind_info_of(d->kind);
+    adopted *a = calloc(1, sizeof *a + k->ops_size);
+    if (!a) return NULL;
+    memcpy(&a->desc, d, d->size < sizeof a->desc ? d->size : sizeof a->desc);
+    a->desc.size = sizeof a->desc;
+    size_t ops_size = *(const size_t *)d->ops;
+    memcpy(a->ops, d->ops, ops_size < k->ops_size ? ops_size : k->ops_size);
+    *(size_t *)a->ops = k->ops_size;
+    a->desc.ops = a->ops;
+    a->original = d;
+    a->next = reg->adopted;
+    reg->adopted = a;
+    return &a->desc;
 }
 
 /* ---- small string helpers ------------------------------------------------ */
@@ -222,6 +253,10 @@ void cc_registry_free(cc_plugin_registry *reg)
         free(reg->dirs[i]);
     free(reg->dirs);
     free(reg->search_path);
+    for (adopted *a = reg->adopted, *next; a; a = next) {
+        next = a->next;
+        free(a);
+    }
     free(reg);
 }
 
@@ -234,20 +269,8 @@ const char *cc_registry_search_path(cc_plugin_registry *reg)
 
 static size_t kind_ops_min_size(cc_kind kind)
 {
-    switch (kind) {
-    case CC_KIND_SPEED_LOAD:
-        return sizeof(cc_speed_load_ops);
-    case CC_KIND_CIL:
-        return CC_CIL_OPS_SIZE_V1; /* `flags` is optional */
-    case CC_KIND_DIVISION:
-        return sizeof(cc_division_ops);
-    case CC_KIND_BOUNDARY:
-        return sizeof(cc_boundary_ops);
-    case CC_KIND_SUBSTRATE:
-        return sizeof(cc_substrate_ops);
-    default:
-        return 0;
-    }
+    const cc_kind_info *k = cc_kind_info_of(kind);
+    return k ? k->min_ops_size : 0;
 }
 
 size_t cc_param_storage(cc_param_type type, size_t *align)
@@ -427,14 +450,22 @@ static cc_plugin_entry_fn file_entry(cc_open_file *f, const char *what, cc_error
 static int descriptor_header_ok(const cc_plugin_descriptor *d, const char *what, const char *where,
                                 cc_error *err)
 {
+    if (d->size < CC_PLUGIN_DESCRIPTOR_SIZE_V2_0) {
+        /* ABI 1 began the descriptor with abi_major (an unsigned), not size. */
+        unsigned first;
+        memcpy(&first, d, sizeof first);
+        if (first >= 1 && first < CC_ABI_MAJOR && d->size < 64)
+            return cc_error_set(err, "%s: %s was built for ABI %u, this cellclutch has ABI %d",
+                                what, where, first, CC_ABI_MAJOR);
+        return cc_error_set(err,
+                            "%s: %s has a descriptor of %zu bytes, smaller than the %zu of ABI "
+                            "%d.0, the least this cellclutch accepts",
+                            what, where, d->size, (size_t)CC_PLUGIN_DESCRIPTOR_SIZE_V2_0,
+                            CC_ABI_MAJOR);
+    }
     if (d->abi_major != CC_ABI_MAJOR)
         return cc_error_set(err, "%s: %s was built for ABI %u, this cellclutch has ABI %d", what,
                             where, d->abi_major, CC_ABI_MAJOR);
-    if (d->size < sizeof(cc_plugin_descriptor))
-        return cc_error_set(err,
-                            "%s: %s has a descriptor of %zu bytes, smaller than the %zu this "
-                            "cellclutch needs",
-                            what, where, d->size, sizeof(cc_plugin_descriptor));
     return 0;
 }
 
@@ -736,14 +767,23 @@ const cc_plugin_descriptor *cc_registry_find(cc_plugin_registry *reg, cc_kind ki
         cc_error_set(err, "cc_registry_find: bad arguments");
         return NULL;
     }
-    if (is_explicit(name_or_path)) return find_explicit(reg, kind, name_or_path, loaded_from, err);
-    if (reg->table) return find_static(reg, kind, name_or_path, loaded_from, err);
-    return find_named(reg, kind, name_or_path, loaded_from, err);
+    const cc_plugin_descriptor *d;
+    if (is_explicit(name_or_path))
+        d = find_explicit(reg, kind, name_or_path, loaded_from, err);
+    else if (reg->table)
+        d = find_static(reg, kind, name_or_path, loaded_from, err);
+    else
+        d = find_named(reg, kind, name_or_path, loaded_from, err);
+    if (!d) return NULL;
+    const cc_plugin_descriptor *a = adopt(reg, d);
+    if (!a) cc_error_set(err, "out of memory for the %s plugin '%s'", cc_kind_name(kind), d->name);
+    return a;
 }
 
 /* ---- listing ---------------------------------------------------------------- */
 
 typedef struct list_state {
+    cc_plugin_registry *reg;
     const cc_plugin_descriptor **out;
     const char **paths;
     size_t max, count;
@@ -775,8 +815,11 @@ static void list_entry(list_state *s, cc_plugin_entry_fn entry, cc_kind kind, co
     for (unsigned i = 0; i < CC_REGISTRY_MAX_DESCRIPTORS; i++) {
         const cc_plugin_descriptor *d = entry(i);
         if (!d) break;
-        if (d->abi_major != CC_ABI_MAJOR || d->size < sizeof(cc_plugin_descriptor)) return;
-        if (d->kind == kind && cc_descriptor_validate(d, NULL) == 0) list_add(s, d, path);
+        if (d->size < CC_PLUGIN_DESCRIPTOR_SIZE_V2_0 || d->abi_major != CC_ABI_MAJOR) return;
+        if (d->kind == kind && cc_descriptor_validate(d, NULL) == 0) {
+            const cc_plugin_descriptor *a = adopt(s->reg, d);
+            if (a) list_add(s, a, path);
+        }
     }
 }
 
@@ -813,7 +856,7 @@ size_t cc_registry_list(cc_plugin_registry *reg, cc_kind kind, const cc_plugin_d
                         const char **paths, size_t max)
 {
     if (!reg || !cc_kind_name(kind)) return 0;
-    list_state s = {.out = out, .paths = paths, .max = max};
+    list_state s = {.reg = reg, .out = out, .paths = paths, .max = max};
     if (reg->table) {
         for (const cc_static_plugin *row = reg->table; row->entry; row++)
             if (row->kind && strcmp(row->kind, cc_kind_name(kind)) == 0)

@@ -122,7 +122,7 @@ static int create_instances(cc_sim *sim, cc_error *err)
         return cc_error_set(err, "substrate plugin '%s' has no evaluate operation",
                             sim->mech[CC_KIND_SUBSTRATE].descriptor->name);
     sim->plan.head_factor = sim->cil->head_factor != NULL;
-    sim->plan.cil_stage = sim->cil->relocation_rate != NULL;
+    sim->plan.cil_stage = sim->cil->relocation_rate != NULL || sim->cil->flip_rate != NULL;
     sim->plan.division_stage = sim->division->rate != NULL;
     sim->plan.substrate_dynamic = !(sim->substrate->flags & CC_SUBSTRATE_UNIFORM);
     sim->plan.boundary_dynamic = sim->boundary->begin_step != NULL;

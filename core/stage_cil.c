@@ -9,9 +9,10 @@
  * probability proportional to its length l, and the new ratio drawn from
  * TN(centre, l/8) on [-1, 1]. A cell whose back half then holds more
  * adhesions than its front half flips. World places do not change, so no
- * force does. A plugin with the CC_CIL_FLIP_ONE flag (kinds.h) instead gives
+ * force does. A plugin with a flip_rate operation (kinds.h) instead gives
  * each pair one event at its rate, which flips one of the two cells chosen
- * at random (the SI §2 scheme). */
+ * at random (the SI §2 scheme). The registry filled the table to the host's
+ * size, so both operations can be read (NULL when the plugin lacks one). */
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -93,7 +94,7 @@ static int relocate_cell(cc_sim *sim, size_t j, double rate)
     return 1;
 }
 
-/* CC_CIL_FLIP_ONE: the pair's event happens with probability P(rate, dt);
+/* flip_rate: the pair's event happens with probability P(rate, dt);
  * it flips the left or the right cell with probability 1/2 each. Returns the
  * cell flipped, or SIZE_MAX for none. */
 static size_t flip_one(cc_sim *sim, size_t left, size_t right, double rate)
@@ -120,16 +121,16 @@ int cc_stage_cil(cc_sim *sim, cc_error *err)
         sim->pair_compression[pairs++] = -st->spring[n - 1];
     }
     if (pairs == 0) return 0;
+    int one = sim->cil->flip_rate != NULL;
     cc_plugin_enter(&sim->call[CC_CALL_RELOCATION_RATE]);
-    sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, pairs, sim->pair_compression,
-                              sim->pair_rate);
+    (one ? sim->cil->flip_rate : sim->cil->relocation_rate)(sim->mech[CC_KIND_CIL].instance, pairs,
+                                                            sim->pair_compression, sim->pair_rate);
     cc_plugin_leave();
-    if (cc_sim_check_plugin_values(sim, CC_KIND_CIL, "relocation rate", "head-to-head pair", NULL,
-                                   sim->pair_rate, pairs, 0, HUGE_VAL, 0, err) != 0)
+    if (cc_sim_check_plugin_values(sim, CC_KIND_CIL, one ? "flip rate" : "relocation rate",
+                                   "head-to-head pair", NULL, sim->pair_rate, pairs, 0, HUGE_VAL, 0,
+                                   err) != 0)
         return -1;
     int flipped = 0;
-    int one = sim->cil->size >= offsetof(cc_cil_ops, flags) + sizeof sim->cil->flags &&
-              (sim->cil->flags & CC_CIL_FLIP_ONE);
     for (size_t q = 0; q < pairs; q++) {
         size_t left = sim->pair_cell[q], right = (left + 1) % n;
         double rate = sim->pair_rate[q];

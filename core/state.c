@@ -110,6 +110,7 @@ void cc_sums_refresh_all(cc_state *st)
 cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt)
 {
     cc_cells_view v = {
+        .size = sizeof v,
         .n = st->n,
         .step = step,
         .time = time,

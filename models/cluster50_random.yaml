@@ -18,8 +18,6 @@ params:            # MODEL.md §9; every key optional, these are the paper's val
   F_d: 0.75        # nN
   N_back: 8
   N_front: 10
-  K_prime: 1       # 1/min [choice]
-  F_CIL: 1.5       # nN [choice]
 
 cells:
   count: 50
@@ -27,7 +25,7 @@ cells:
 
 mechanisms:
   speed_load: {plugin: linear_clutch}
-  cil: {plugin: relocate}
+  cil: {plugin: relocate}   # K_prime: 1 (1/min), F_CIL: 1.5 (nN) [choice], the defaults
   division: {plugin: none}
   boundary: {plugin: free}
   substrate: {plugin: uniform}

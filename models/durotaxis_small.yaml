@@ -6,8 +6,6 @@
 # tests/bench/ensemble.sh; `cellclutch sweep` runs its slope sweep.
 name: durotaxis_small
 
-params:
-  T_div: 4         # nN; [choice] lower than 0.99 T_s so that a 10-cell cluster divides
 
 cells:
   count: 10
@@ -16,7 +14,7 @@ cells:
 mechanisms:
   speed_load: {plugin: linear_clutch}
   cil: {plugin: relocate}
-  division: {plugin: tension_threshold}
+  division: {plugin: tension_threshold, T_div: 4}  # nN; [choice] below 0.99 T_s so that a 10-cell cluster divides
   boundary: {plugin: free}
   substrate: {plugin: gradient_k, slope: 1.5e-3, k_min: 0.2, k_0: 0.4}
 

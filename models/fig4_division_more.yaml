@@ -6,14 +6,12 @@
 # l0 = 5) and the run length (10000 steps, 100 min: the cluster keeps
 # growing, and so does the cost of a step).
 name: fig4_division_more
-params:
-  T_div: 9         # nN, 0.9 T_s (Table 1: 0.99 T_s)
 cells:
   count: 50
   polarity: split
 mechanisms:
   cil: relocate
-  division: tension_threshold
+  division: {plugin: tension_threshold, T_div: 9}  # nN, 0.9 T_s (Table 1: 0.99 T_s)
   boundary: free
   substrate: uniform
 run:

@@ -5,16 +5,14 @@
 # Not in the paper: whether Fig 4(d, e) were pre-confined (here: no, open
 # ends, l0 = 5 and the default spacing) and the run length (20000 steps,
 # 200 min). The "normal division" run of SI Fig 12 is this model with
-# --set params.k_div=1.
+# --set mechanisms.division.k_div=1.
 name: fig4de_division_reduced
-params:
-  k_div: 0.005     # 1/min (Table 1: 1)
 cells:
   count: 50
   polarity: split
 mechanisms:
   cil: relocate
-  division: tension_threshold
+  division: {plugin: tension_threshold, k_div: 0.005}  # 1/min (Table 1: 1)
   boundary: free
   substrate: uniform
 run:

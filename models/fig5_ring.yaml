@@ -5,14 +5,12 @@
 # Not in the paper: the initial cluster (here 50 cells in two equal domains,
 # left half polarised left) and the run length (15000 steps, 150 min).
 name: fig5_ring
-params:
-  T_div: 9         # nN, 0.9 T_s (Table 1: 0.99 T_s)
 cells:
   count: 50
   polarity: split
 mechanisms:
   cil: relocate
-  division: tension_threshold
+  division: {plugin: tension_threshold, T_div: 9}  # nN, 0.9 T_s (Table 1: 0.99 T_s)
   boundary: {plugin: ring, close_step: 5000}
   substrate: uniform
 run:

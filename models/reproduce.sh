@@ -94,9 +94,9 @@ pair headon_flip_one --set mechanisms.cil.plugin=flip_one
 for c in "${ablate_cil[@]}"; do pair "headon_cil-$c" --set mechanisms.cil.plugin="$c"; done
 for s in 0.1 10; do
     for cil in relocate flip_one; do
-        pair "headon_${cil}_Kp$s" --set mechanisms.cil.plugin=$cil --set params.K_prime=$s
+        pair "headon_${cil}_Kp$s" --set mechanisms.cil.plugin=$cil --set mechanisms.cil.K_prime=$s
         pair "headon_${cil}_Fcil$s" --set mechanisms.cil.plugin=$cil \
-            --set params.F_CIL="$(python3 -c "print(1.5*$s)")"
+            --set mechanisms.cil.F_CIL="$(python3 -c "print(1.5*$s)")"
     done
 done
 run headon_plot two_cells_head_on --set run.steps=500 --set output.every=1
@@ -124,10 +124,10 @@ for N in 10 20 40; do
 done
 for s in 0.1 10; do
     run "si3_n20_Kp$s" si3_domains --samples "$(q 32 8)" --set run.steps="$steps" \
-        --set params.K_prime=$s
+        --set mechanisms.cil.K_prime=$s
     an "si3_n20_Kp$s" domains
     run "si3_n20_Fcil$s" si3_domains --samples "$(q 32 8)" --set run.steps="$steps" \
-        --set params.F_CIL="$(python3 -c "print(1.5*$s)")"
+        --set mechanisms.cil.F_CIL="$(python3 -c "print(1.5*$s)")"
     an "si3_n20_Fcil$s" domains
 done
 for N in 20; do
@@ -226,14 +226,14 @@ division() { # TAG STEPS [sets]
 for steps in 20000 10000; do
     sfx=$([ "$steps" = 20000 ] && echo "" || echo "_half")
     division "div_reduced$sfx" "$steps"
-    division "div_normal$sfx" "$steps" --set params.k_div=1
-    division "div_more$sfx" "$steps" --set params.k_div=1 --set params.T_div=9
+    division "div_normal$sfx" "$steps" --set mechanisms.division.k_div=1
+    division "div_more$sfx" "$steps" --set mechanisms.division.k_div=1 --set mechanisms.division.T_div=9
     division "div_none$sfx" "$steps" --set mechanisms.division.plugin=none
-    division "div_above$sfx" "$steps" --set params.k_div=1 --set params.T_div=10.5
+    division "div_above$sfx" "$steps" --set mechanisms.division.k_div=1 --set mechanisms.division.T_div=10.5
 done
 for c in "${ablate_cil[@]}"; do
     division "div_reduced_cil-$c" 20000 --set mechanisms.cil.plugin="$c"
-    division "div_normal_cil-$c" 20000 --set params.k_div=1 --set mechanisms.cil.plugin="$c"
+    division "div_normal_cil-$c" 20000 --set mechanisms.division.k_div=1 --set mechanisms.cil.plugin="$c"
 done
 run fig4d fig4de_division_reduced
 run fig4e fig4_division_more

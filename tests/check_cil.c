@@ -2,6 +2,7 @@
  * are eligible, which adhesions relocate and where to, when a cell flips and
  * what a flip keeps; head_stop_only never flips. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "sim.h"
 #include "sim_util.h"
@@ -19,7 +20,7 @@ static cc_sim *make_sim_form(cc_test_model *tm, const char *cil, size_t cells, c
     char cil_set[128], count_set[64], k_set[64], form_set[64];
     snprintf(cil_set, sizeof cil_set, "mechanisms.cil.plugin=%s", cil);
     snprintf(count_set, sizeof count_set, "cells.count=%zu", cells);
-    snprintf(k_set, sizeof k_set, "params.K_prime=%s", k_prime);
+    snprintf(k_set, sizeof k_set, "mechanisms.cil.K_prime=%s", k_prime);
     snprintf(form_set, sizeof form_set, "run.detach_probability=%s", form);
     const char *sets[] = {cil_set, count_set, "cells.polarity=all_right", k_set, form_set};
     cc_test_model_load(tm, "single_cell", sets, 5);
@@ -326,7 +327,7 @@ START_TEST(test_relocation_rate)
             moved += st->r[i] != before[i];
         trials += 2;
     }
-    double q = sim->P->K_prime * exp(2 / sim->P->F_CIL) * sim->dt;
+    double q = strtod(k_prime[_i], NULL) * exp(2 / 1.5) * sim->dt; /* F_CIL = 1.5 nN */
     double pe = _i == 2 ? 1 - exp(-q) : fmin(1, q);
     double frac = (double)moved / (double)trials, se = sqrt(pe * (1 - pe) / (double)trials);
     ck_assert_msg(fabs(frac - pe) <= 4 * se, "relocated %.5f, expected %.5f (SE %.2g)", frac, pe,
@@ -408,25 +409,29 @@ START_TEST(test_flip_one_rate)
     cc_test_model tm;
     cc_sim *sim = make_sim(&tm, "flip_one", 2, 0);
     double c[2] = {0, 3}, rate[2];
-    sim->cil->relocation_rate(sim->mech[CC_KIND_CIL].instance, 2, c, rate);
+    ck_assert(sim->cil->flip_rate != NULL);
+    ck_assert(sim->cil->relocation_rate == NULL);
+    sim->cil->flip_rate(sim->mech[CC_KIND_CIL].instance, 2, c, rate);
     ck_assert_double_eq_tol(rate[0], 1.0, 1e-12);
     ck_assert_double_eq_tol(rate[1], exp(3 / 1.5), 1e-12);
-    ck_assert(sim->cil->flags & CC_CIL_FLIP_ONE);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
 }
 END_TEST
 
-/* A cil plugin built before the table grew `flags` (its size ends after
- * relocation_rate) still loads and relocates: its head-on pair flips by
- * relocation, never through the flip_one path. */
+/* A cil plugin whose table is the ABI 2.0 minimum (its size ends after
+ * relocation_rate, before the appended flip_rate) loads: the registry hands
+ * out a table of the host's size with flip_rate filled as NULL, and the
+ * head-on pair flips by relocation, never through the flip_one path. */
 START_TEST(test_old_cil_table_still_loads)
 {
     const char *sets[] = {"mechanisms.cil.plugin=" CC_TEST_PLUGIN_DIR "/cil_v1_table.so"};
     cc_test_model tm;
     cc_test_model_load(&tm, "two_cells_head_on", sets, 1);
     const cc_cil_ops *ops = tm.model.mechanism[CC_KIND_CIL].descriptor->ops;
-    ck_assert_uint_eq(ops->size, CC_CIL_OPS_SIZE_V1);
+    ck_assert_uint_eq(ops->size, sizeof(cc_cil_ops));
+    ck_assert(ops->relocation_rate != NULL);
+    ck_assert(ops->flip_rate == NULL);
     cc_sim *sim = cc_test_sim(&tm, 4, 0, 1);
     ck_assert_int_eq(sim->plan.cil_stage, 1);
     cc_test_run(sim, 300);

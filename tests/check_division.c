@@ -13,12 +13,12 @@ static cc_sim *make_sim(cc_test_model *tm, size_t cells, const char *k_div, cons
 {
     char count_set[64], kdiv_set[64], form_set[64];
     snprintf(count_set, sizeof count_set, "cells.count=%zu", cells);
-    snprintf(kdiv_set, sizeof kdiv_set, "params.k_div=%s", k_div);
+    snprintf(kdiv_set, sizeof kdiv_set, "mechanisms.division.k_div=%s", k_div);
     snprintf(form_set, sizeof form_set, "run.detach_probability=%s", form);
     const char *sets[] = {count_set,
                           "cells.polarity=all_right",
                           "mechanisms.division.plugin=tension_threshold",
-                          "params.T_div=9.9",
+                          "mechanisms.division.T_div=9.9",
                           kdiv_set,
                           form_set};
     cc_test_model_load(tm, "single_cell", sets, 6);

@@ -14,6 +14,7 @@
 
 #include "cellclutch/cellclutch.h"
 #include "model.h"
+#include "model_warnings.h"
 #include "plugin_registry.h"
 #include "sim.h"
 #include "test_util.h"
@@ -163,7 +164,7 @@ START_TEST(test_unknown_key_params)
 {
     EXPECT_ERROR("params:\n  L0: 5\n  Fhs: 1\n", SRC ":3:3: error: ", "unknown key 'Fhs'",
                  "in 'params'", "did you mean 'F_hs'?");
-    EXPECT_ERROR("params: {K_prim: 1}\n", SRC ":1:10: error: ", "'K_prim'", "'K_prime'");
+    EXPECT_ERROR("params: {k_c: 1}\n", SRC ":1:10: error: ", "'k_c'", "'k_cc'");
 }
 END_TEST
 
@@ -208,8 +209,8 @@ START_TEST(test_unknown_plugin_parameter)
     EXPECT_ERROR("mechanisms:\n  boundary: {plugin: walls, zzzzzz: 1}\n",
                  SRC ":2:29: error: ", "'zzzzzz'", "left", "right", "release_step");
     /* A model parameter put in a plugin's block says where it belongs. */
-    EXPECT_ERROR("mechanisms:\n  division: {plugin: tension_threshold, k_div: 2}\n",
-                 SRC ":2:41: error: ", "plugin 'tension_threshold'", "'k_div'",
+    EXPECT_ERROR("mechanisms:\n  division: {plugin: tension_threshold, T_s: 2}\n",
+                 SRC ":2:41: error: ", "plugin 'tension_threshold'", "'T_s'",
                  "belongs in 'params:'");
 }
 END_TEST
@@ -260,8 +261,8 @@ START_TEST(test_out_of_range)
     /* Plugins read the parameters unchecked (plugin.h): the loader is where
      * a value no law can use is refused. */
     EXPECT_ERROR("params: {T_s: 0}\n", SRC ":1:15: error: ", "'T_s' = 0 is out of range", "> 0");
-    EXPECT_ERROR("params: {F_CIL: 0}\n", SRC ":1:17: error: ", "'F_CIL' = 0 is out of range",
-                 "> 0");
+    EXPECT_ERROR("mechanisms: {cil: {plugin: relocate, F_CIL: 0}}\n",
+                 SRC ":1:45: error: ", "'F_CIL' = 0 is out of range", "> 0");
 }
 END_TEST
 
@@ -488,12 +489,9 @@ static void assert_paper_defaults(const cc_model *m)
     ck_assert_double_eq(P->k, 1);
     ck_assert_double_eq(P->K, 10);
     ck_assert_double_eq(P->F_d, 0.75);
-    ck_assert_double_eq_tol(P->T_div, 9.9, 1e-12);
-    ck_assert_double_eq(P->k_div, 1);
     ck_assert_int_eq(P->N_back, 8);
     ck_assert_int_eq(P->N_front, 10);
-    ck_assert_double_eq(P->K_prime, 1);
-    ck_assert_double_eq(P->F_CIL, 1.5);
+    ck_assert_uint_eq(P->size, sizeof(cc_params));
     ck_assert_double_eq(P->k_w, 10);
     ck_assert_int_eq(m->n_cells, 1);
     ck_assert_double_eq(m->spacing, 15);
@@ -549,9 +547,22 @@ START_TEST(test_combinations)
     expect_line(&d, SRC ":2:11: warning: ", "N_back = 10 is not below N_front = 10",
                 "as many adhesions as the front", NULL);
     done(&m, reg, &d);
+    /* The plugin's own warning, from its create, at the place of its key. */
+    load_ok("params: {T_s: 10}\nmechanisms: {division: {plugin: tension_threshold, T_div: 12}}\n",
+            NULL, 0, &m, &reg, &d);
+    ck_assert_int_eq(d.warnings, 0);
+    ck_assert_int_eq(cc_model_warnings(&m, &d), 1);
+    expect_line(&d, SRC ":2:59: warning: ", "division plugin 'tension_threshold'",
+                "T_div = 12 nN exceeds the stall tension", NULL);
+    done(&m, reg, &d);
+    /* The deprecated spelling: a warning naming the new key, then the same
+     * warning of the plugin at the old key's value. */
     load_ok("params: {T_s: 10, T_div: 12}\nmechanisms: {division: tension_threshold}\n", NULL, 0,
             &m, &reg, &d);
     ck_assert_int_eq(d.warnings, 1);
+    expect_line(&d, SRC ":1:19: warning: ", "'params.T_div' is deprecated",
+                "'mechanisms.division.T_div'", NULL);
+    ck_assert_int_eq(cc_model_warnings(&m, &d), 1);
     expect_line(&d, SRC ":1:26: warning: ", "T_div = 12 nN exceeds the stall tension", NULL);
     done(&m, reg, &d);
     EXPECT_ERROR("cells: {count: 10000000}\nparams: {N_back: 400, N_front: 500}\n",
@@ -559,28 +570,70 @@ START_TEST(test_combinations)
 }
 END_TEST
 
+/* The rate of the model's division plugin for a cell of tension T. */
+static double division_rate_at(const cc_model *m, double T)
+{
+    const cc_mechanism *mech = &m->mechanism[CC_KIND_DIVISION];
+    const cc_plugin_descriptor *desc = mech->descriptor;
+    cc_host host = {.size = sizeof host};
+    void *inst = mech->config;
+    cc_error err = {{0}};
+    if (desc->create)
+        ck_assert_int_eq(desc->create(mech->config, &m->params, &host, &inst, &err), 0);
+    double L = 5, x = 0, rate = -1;
+    cc_cells_view v = {.size = sizeof v, .n = 1, .x = &x, .half_length = &L, .tension = &T};
+    ((const cc_division_ops *)desc->ops)->rate(inst, &v, &rate);
+    if (desc->create && desc->destroy) desc->destroy(inst);
+    return rate;
+}
+
 START_TEST(test_computed_defaults)
 {
     cc_model m;
     cc_diag d;
     cc_plugin_registry *reg;
-    /* T_div = 0.99 T_s and spacing = 2 L0 + l0, from the values given. */
-    load_ok("params: {T_s: 20, L0: 4, l0: 3}\ncells: {count: 2}\n", NULL, 0, &m, &reg, &d);
-    ck_assert_double_eq_tol(m.params.T_div, 19.8, 1e-12);
+    /* T_div = 0.99 T_s (computed by the plugin's create) and spacing = 2 L0
+     * + l0, from the values given. */
+    load_ok("params: {T_s: 20, L0: 4, l0: 3}\ncells: {count: 2}\nmechanisms: {division: "
+            "tension_threshold}\n",
+            NULL, 0, &m, &reg, &d);
+    ck_assert_double_eq(division_rate_at(&m, 19.8 * (1 + 1e-9)), 1);
+    ck_assert_double_eq(division_rate_at(&m, 19.8 * (1 - 1e-9)), 0);
     ck_assert_double_eq(m.spacing, 11);
     done(&m, reg, &d);
     /* Given values are kept. */
-    load_ok("params: {T_s: 20, T_div: 5}\ncells: {spacing: 30}\n", NULL, 0, &m, &reg, &d);
-    ck_assert_double_eq(m.params.T_div, 5);
+    load_ok("params: {T_s: 20}\ncells: {spacing: 30}\nmechanisms: {division: {plugin: "
+            "tension_threshold, T_div: 5, k_div: 0.25}}\n",
+            NULL, 0, &m, &reg, &d);
+    ck_assert_double_eq(division_rate_at(&m, 5), 0.25);
+    ck_assert_double_eq(division_rate_at(&m, 4.99), 0);
     ck_assert_double_eq(m.spacing, 30);
     done(&m, reg, &d);
-    /* The same through --set. */
-    const char *const sets[] = {"params.T_s=4", "params.l0=10"};
-    load_ok("", sets, 2, &m, &reg, &d);
-    ck_assert_double_eq_tol(m.params.T_div, 3.96, 1e-12);
+    /* The same through --set, in the new spelling and in the old one. */
+    const char *const sets[] = {"params.T_s=4", "params.l0=10",
+                                "mechanisms.division.plugin=tension_threshold",
+                                "mechanisms.division.k_div=3"};
+    load_ok("", sets, 4, &m, &reg, &d);
+    ck_assert_double_eq(division_rate_at(&m, 3.96 * (1 + 1e-9)), 3);
+    ck_assert_double_eq(division_rate_at(&m, 3.96 * (1 - 1e-9)), 0);
     ck_assert_double_eq(m.spacing, 20);
-    ck_assert_str_eq(m.sets, "params.T_s=4\nparams.l0=10");
+    ck_assert_int_eq(d.warnings, 0);
     done(&m, reg, &d);
+    const char *const old[] = {"mechanisms.division.plugin=tension_threshold", "params.k_div=3"};
+    load_ok("", old, 2, &m, &reg, &d);
+    ck_assert_double_eq(division_rate_at(&m, 10), 3);
+    ck_assert_int_eq(d.warnings, 1);
+    expect_line(&d, "--set params.k_div=3", "'params.k_div' is deprecated",
+                "'mechanisms.division.k_div'", NULL);
+    done(&m, reg, &d);
+    /* An old key the chosen plugin does not declare says which plugin takes it. */
+    EXPECT_ERROR("params: {K_prime: 2}\nmechanisms: {cil: head_stop_only}\n",
+                 SRC ":1:10: error: ", "'params.K_prime' is no longer a model parameter",
+                 "mechanisms.cil.K_prime",
+                 "cil plugin 'head_stop_only' takes no parameter 'K_prime'");
+    /* Given in both places. */
+    EXPECT_ERROR("params: {K_prime: 2}\nmechanisms: {cil: {plugin: relocate, K_prime: 3}}\n",
+                 SRC ":1:10: error: ", "both given");
 }
 END_TEST
 
@@ -848,7 +901,7 @@ END_TEST
 START_TEST(test_plugin_abi_mismatch)
 {
     expect_plugin_error(TP "abi_mismatch.so", "speed_load plugin '" TP "abi_mismatch.so'",
-                        TP "abi_mismatch.so was built for ABI 99", "ABI 1", NULL);
+                        TP "abi_mismatch.so was built for ABI 99", "ABI 2", NULL);
     /* Found by name on the search path (the test executable's plugins/
      * folder), the message gives the file it found. */
     expect_plugin_error("abi_mismatch", "speed_load plugin 'abi_mismatch'",

@@ -532,7 +532,8 @@ START_TEST(test_roundtrip)
     ck_assert(attr_double(file, "/parameters", "k_w") == 1e-300);
     ck_assert_int_eq(attr_int(file, "/parameters", "N_back", 4), 4);
     ck_assert_int_eq(attr_int(file, "/parameters", "N_front", 4), 5);
-    ck_assert(attr_exists(file, "/parameters", "F_CIL"));
+    ck_assert(attr_exists(file, "/parameters", "F_hs"));
+    ck_assert(!attr_exists(file, "/parameters", "F_CIL")); /* a cil plugin's parameter now */
 
     const char *cil = "/parameters/mechanisms/cil";
     assert_attr_string(file, cil, "plugin", "toy_cil");

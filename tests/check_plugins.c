@@ -20,6 +20,7 @@
 static cc_params paper_params(void)
 {
     cc_params p = {
+        .size = sizeof(cc_params),
         .L0 = 5,
         .v_f = 5,
         .r_contr = 0.2,
@@ -30,12 +31,8 @@ static cc_params paper_params(void)
         .k = 1,
         .K = 10,
         .F_d = 0.75,
-        .T_div = 9.9,
-        .k_div = 1,
         .N_back = 8,
         .N_front = 10,
-        .K_prime = 1,
-        .F_CIL = 1.5,
         .k_w = 10,
     };
     return p;
@@ -45,6 +42,7 @@ static cc_params paper_params(void)
 static cc_params other_params(void)
 {
     cc_params p = {
+        .size = sizeof(cc_params),
         .L0 = 4,
         .v_f = 3,
         .r_contr = 0.3,
@@ -55,12 +53,8 @@ static cc_params other_params(void)
         .k = 2,
         .K = 5,
         .F_d = 0.5,
-        .T_div = 6,
-        .k_div = 0.5,
         .N_back = 6,
         .N_front = 7,
-        .K_prime = 2,
-        .F_CIL = 1,
         .k_w = 5,
     };
     return p;
@@ -256,7 +250,8 @@ static void cluster_init(cluster *c)
         c->att[j] = 18;
         c->id[j] = j;
     }
-    c->view = (cc_cells_view){.n = NCELLS,
+    c->view = (cc_cells_view){.size = sizeof(cc_cells_view),
+                              .n = NCELLS,
                               .step = 0,
                               .time = 0,
                               .dt = 0.01,
@@ -772,11 +767,14 @@ START_TEST(test_cil_none_has_no_stage)
 }
 END_TEST
 
-static void relocation_rates(const cc_params *p, size_t n, const double *c, double *r)
+static void relocation_rates(const cc_params *p, double K_prime, double F_CIL, size_t n,
+                             const double *c, double *r)
 {
     const cc_plugin_descriptor *d = find("cil", "relocate");
     config_buffer cfg;
     fill_defaults(d, &cfg);
+    set_key(d, &cfg, "K_prime", K_prime);
+    set_key(d, &cfg, "F_CIL", F_CIL);
     void *inst = make_ok(d, &cfg, p);
     const cc_cil_ops *ops = d->ops;
     ck_assert_ptr_nonnull(ops->relocation_rate);
@@ -787,11 +785,9 @@ static void relocation_rates(const cc_params *p, size_t n, const double *c, doub
 START_TEST(test_relocate_eq7)
 {
     cc_params p = paper_params();
-    p.K_prime = 2;
-    p.F_CIL = 1.5;
     const double c[] = {0, 1.5, 3, 0.75};
     double r[COUNT(c)];
-    relocation_rates(&p, COUNT(c), c, r);
+    relocation_rates(&p, 2, 1.5, COUNT(c), c, r);
     ck_assert_double_eq(r[0], 2);                       /* K' at no compression */
     ck_assert_double_eq_tol(r[1], 2 * exp(1.0), 1e-14); /* K' e at F_CIL */
     ck_assert_double_eq_tol(r[2], 2 * exp(2.0), 1e-13); /* K' e^2 at 2 F_CIL */
@@ -805,13 +801,13 @@ START_TEST(test_relocate_overflow_guard)
     cc_params p = paper_params();
     const double c[] = {1e4, 1e300, DBL_MAX};
     double r[COUNT(c)];
-    relocation_rates(&p, COUNT(c), c, r);
+    relocation_rates(&p, 1, 1.5, COUNT(c), c, r);
     for (size_t q = 0; q < COUNT(c); ++q) {
         ck_assert(isfinite(r[q]));
         ck_assert_double_eq_tol(r[q] / exp(700.0), 1, 1e-12); /* the documented cap */
     }
-    p.K_prime = 1e300; /* even a huge prefactor stays finite */
-    relocation_rates(&p, COUNT(c), c, r);
+    /* even a huge prefactor stays finite */
+    relocation_rates(&p, 1e300, 1.5, COUNT(c), c, r);
     for (size_t q = 0; q < COUNT(c); ++q)
         ck_assert_double_eq(r[q], DBL_MAX);
 }
@@ -819,12 +815,13 @@ END_TEST
 
 /* ---- division ------------------------------------------------------------- */
 
-static void division_rates(const char *name, const cc_params *p, size_t n, const double *T,
-                           double *rate)
+static void division_rates(const char *name, const cc_params *p, double k_div, size_t n,
+                           const double *T, double *rate)
 {
     const cc_plugin_descriptor *d = find("division", name);
     config_buffer cfg;
     fill_defaults(d, &cfg);
+    set_key(d, &cfg, "k_div", k_div);
     void *inst = make_ok(d, &cfg, p);
     cluster c;
     cluster_init(&c);
@@ -837,11 +834,10 @@ static void division_rates(const char *name, const cc_params *p, size_t n, const
 
 START_TEST(test_tension_threshold)
 {
-    cc_params p = paper_params(); /* T_div = 9.9, k_div = 1 */
-    p.k_div = 0.7;
+    cc_params p = paper_params(); /* T_div defaults to 0.99 T_s = 9.9 */
     const double T[] = {9.9 - 1e-12, 9.9, 9.9 + 1e-12, -5, 1e3};
     double r[COUNT(T)];
-    division_rates("tension_threshold", &p, COUNT(T), T, r);
+    division_rates("tension_threshold", &p, 0.7, COUNT(T), T, r);
     ck_assert_double_eq(r[0], 0);
     ck_assert_double_eq(r[1], 0.7);
     ck_assert_double_eq(r[2], 0.7);
@@ -853,10 +849,9 @@ END_TEST
 START_TEST(test_constant_rate_and_none)
 {
     cc_params p = paper_params();
-    p.k_div = 0.3;
     const double T[] = {-5, 0, 9.9, 100};
     double r[COUNT(T)];
-    division_rates("constant_rate", &p, COUNT(T), T, r);
+    division_rates("constant_rate", &p, 0.3, COUNT(T), T, r);
     for (size_t j = 0; j < COUNT(T); ++j)
         ck_assert_double_eq(r[j], 0.3);
     ck_assert_ptr_null(((const cc_division_ops *)find("division", "none")->ops)->rate);

@@ -67,7 +67,7 @@ END_TEST
 START_TEST(test_cluster_with_division_invariants)
 {
     const char *sets[] = {"mechanisms.division.plugin=tension_threshold",
-                          _i ? "params.T_div=5" : "params.T_div=9.9"};
+                          _i ? "mechanisms.division.T_div=5" : "mechanisms.division.T_div=9.9"};
     cc_test_model tm;
     cc_test_model_load(&tm, "cluster50_random", sets, 2);
     cc_sim *sim = cc_test_sim(&tm, 1, 0, 1);
@@ -76,7 +76,7 @@ START_TEST(test_cluster_with_division_invariants)
     cc_sim_summary(sim, &s);
     fprintf(stderr,
             "cluster50 + division (T_div %g), 4000 steps: %ld divisions, %ld flips, %ld cells\n",
-            sim->P->T_div, s.divisions, s.flips, s.cells_final);
+            _i ? 5.0 : 9.9, s.divisions, s.flips, s.cells_final);
     ck_assert_int_gt(s.divisions, 0);
     ck_assert_int_eq(s.cells_final, 50 + s.divisions);
     ck_assert_int_eq((long)sim->st.n, s.cells_final);

@@ -90,7 +90,7 @@ START_TEST(test_exp_overflow)
         RUN("cluster50_random", 400, forms[f], "cells.count=6", "params.F_d=1e-3");
         RUN("cluster50_random", 400, forms[f], "cells.count=6", "params.k=1e6");
         RUN("cluster50_random", 400, forms[f], "cells.count=6", "params.k=1e6", "params.k_cc=1e6",
-            "params.F_d=1e-3", "params.F_CIL=1e-3");
+            "params.F_d=1e-3", "mechanisms.cil.F_CIL=1e-3");
         RUN("single_cell", 400, forms[f], "params.k=1e6", "params.F_d=1e-3");
     }
 }
@@ -115,7 +115,7 @@ START_TEST(test_few_cells)
         RUN("two_cells_head_on", 2000, forms[f]);
         RUN("two_cells_head_on", 2000, forms[f], "cells.polarity=[-1, 1]");
         RUN("two_cells_head_on", 2000, forms[f], "mechanisms.division.plugin=tension_threshold",
-            "params.T_div=0.5");
+            "mechanisms.division.T_div=0.5");
     }
 }
 END_TEST
@@ -134,7 +134,7 @@ START_TEST(test_small_rings)
                 "mechanisms.boundary.close_step=50", "cells.polarity=all_right");
             RUN("cluster50_random", 2000, forms[f], count, "mechanisms.boundary.plugin=ring",
                 "mechanisms.boundary.close_step=10", "mechanisms.division.plugin=tension_threshold",
-                "params.T_div=0.5");
+                "mechanisms.division.T_div=0.5");
             char circ[64];
             snprintf(circ, sizeof circ, "mechanisms.boundary.circumference=%d", 15 * n + 3);
             RUN("cluster50_random", 2000, forms[f], count, "mechanisms.boundary.plugin=ring", circ);
@@ -214,7 +214,7 @@ START_TEST(test_zero_gaps)
             const char *extra[4][3] = {
                 {"cells.count=10", NULL, NULL},
                 {"cells.count=10", "mechanisms.division.plugin=tension_threshold",
-                 "params.T_div=1"},
+                 "mechanisms.division.T_div=1"},
                 {"cells.count=10", "mechanisms.boundary.plugin=walls",
                  "mechanisms.boundary.release_step=700"},
                 {"cells.count=3", "mechanisms.boundary.plugin=ring",
@@ -291,11 +291,8 @@ START_TEST(test_far_from_origin)
                           "params.k=146.584",
                           "params.K=2094.71",
                           "params.F_d=0.00501555",
-                          "params.T_div=0.00897009",
                           "params.N_back=7",
                           "params.N_front=10",
-                          "params.K_prime=1.93065e-06",
-                          "params.F_CIL=4.22917e-06",
                           "params.k_w=0.0603481",
                           "cells.count=9",
                           "cells.spacing=3630243.16",
@@ -305,7 +302,7 @@ START_TEST(test_far_from_origin)
                           "mechanisms.speed_load.plugin=constant",
                           "mechanisms.cil.plugin=head_stop_only",
                           "mechanisms.division.plugin=constant_rate",
-                          "params.k_div=8.66444",
+                          "mechanisms.division.k_div=8.66444",
                           "mechanisms.substrate.plugin=gradient_fd",
                           "mechanisms.boundary.plugin=ring",
                           "mechanisms.boundary.close_step=209"};
@@ -373,11 +370,10 @@ START_TEST(test_random_sets)
         snprintf(b[n++], 96, "params.k=%.6g", around(1));
         snprintf(b[n++], 96, "params.K=%.6g", around(10));
         snprintf(b[n++], 96, "params.F_d=%.6g", around(0.75));
-        snprintf(b[n++], 96, "params.T_div=%.6g", T_s * (0.3 + uniform01()));
+        double T_div = T_s * (0.3 + uniform01()); /* given below if the rule takes it */
         snprintf(b[n++], 96, "params.N_back=%ld", 1 + pick(12));
         snprintf(b[n++], 96, "params.N_front=%ld", 1 + pick(12));
-        snprintf(b[n++], 96, "params.K_prime=%.6g", around(1));
-        snprintf(b[n++], 96, "params.F_CIL=%.6g", around(1.5));
+        double K_prime = around(1), F_CIL = around(1.5);
         snprintf(b[n++], 96, "params.k_w=%.6g", around(10));
         long cells = 1 + pick(16);
         snprintf(b[n++], 96, "cells.count=%ld", cells);
@@ -393,13 +389,19 @@ START_TEST(test_random_sets)
         static const char *const div[] = {"none", "tension_threshold", "constant_rate"};
         static const char *const sub[] = {"uniform", "gradient_k", "gradient_fd"};
         snprintf(b[n++], 96, "mechanisms.speed_load.plugin=%s", sl[pick(2)]);
-        snprintf(b[n++], 96, "mechanisms.cil.plugin=%s", cil[pick(3)]);
+        long cil_rule = pick(3);
+        snprintf(b[n++], 96, "mechanisms.cil.plugin=%s", cil[cil_rule]);
+        if (cil_rule == 0) { /* each plugin takes only its own parameters */
+            snprintf(b[n++], 96, "mechanisms.cil.K_prime=%.6g", K_prime);
+            snprintf(b[n++], 96, "mechanisms.cil.F_CIL=%.6g", F_CIL);
+        }
         long division = pick(3);
         snprintf(b[n++], 96, "mechanisms.division.plugin=%s", div[division]);
+        if (division == 1) snprintf(b[n++], 96, "mechanisms.division.T_div=%.6g", T_div);
         /* A constant rate grows the cluster as exp(k_div t): at most ~20 fold. */
         double k_div = around(1);
         if (division == 2 && k_div * (double)steps * dt > 3) k_div = 3 / ((double)steps * dt);
-        snprintf(b[n++], 96, "params.k_div=%.6g", k_div);
+        if (division != 0) snprintf(b[n++], 96, "mechanisms.division.k_div=%.6g", k_div);
         snprintf(b[n++], 96, "mechanisms.substrate.plugin=%s", sub[pick(3)]);
         long boundary = pick(3);
         if (boundary == 1) {
@@ -535,13 +537,14 @@ START_TEST(test_warnings)
     const char *no_stop[] = {"params.l0=5", "mechanisms.cil.plugin=none"};
     const char *no_stop_texts[] = {"the 10 nN a head pushes with (T_s, no head stop)", NULL};
     expect_warnings("cluster50_random", no_stop, 2, 1, no_stop_texts);
-    const char *cil[] = {"params.K_prime=200"};
+    const char *cil[] = {"mechanisms.cil.K_prime=200"};
     const char *cil_texts[] = {"K' exp(F_hs/F_CIL) dt = 5.44", NULL};
     expect_warnings("cluster50_random", cil, 1, 1, cil_texts);
     const char *stiff[] = {"params.k_cc=1e12"};
     const char *stiff_texts[] = {"k_cc / k = 1e+12, so forces keep only ~4 of 16 digits", NULL};
     expect_warnings("cluster50_random", stiff, 1, 1, stiff_texts);
-    const char *div[] = {"mechanisms.division.plugin=tension_threshold", "params.k_div=20"};
+    const char *div[] = {"mechanisms.division.plugin=tension_threshold",
+                         "mechanisms.division.k_div=20"};
     const char *div_texts[] = {"k_div dt = 0.2", NULL};
     expect_warnings("cluster50_random", div, 2, 1, div_texts);
 }
@@ -558,21 +561,20 @@ START_TEST(test_wall_contact_sets)
     RUN("cluster50_random", 600, "run.seed=533", "params.L0=3.09947", "params.l0=19.2344",
         "params.T_s=8.42806", "params.v_f=16.0339", "params.r_contr=0.868229",
         "params.F_hs=0.00499409", "params.k_cc=102.279", "params.k=0.00901769",
-        "params.K=0.0272786", "params.F_d=0.00394614", "params.T_div=6.02392", "params.N_back=10",
-        "params.N_front=8", "params.K_prime=3.72918", "params.F_CIL=0.0546971",
+        "params.K=0.0272786", "params.F_d=0.00394614", "params.N_back=10", "params.N_front=8",
         "params.k_w=0.0106409", "cells.count=4", "cells.spacing=37.2308767",
         "cells.polarity=random", "run.dt=0.17258", "mechanisms.cil.plugin=none",
-        "mechanisms.division.plugin=constant_rate", "params.k_div=0.00149287",
+        "mechanisms.division.plugin=constant_rate", "mechanisms.division.k_div=0.00149287",
         "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=547");
     RUN("cluster50_random", 5, "run.seed=168", "params.L0=0.000138173", "params.l0=0.000329593",
         "params.T_s=0.000257069", "params.v_f=474.141", "params.r_contr=0.644663",
         "params.F_hs=0.00905538", "params.k_cc=1.54849e-05", "params.k=8.97184e-06",
-        "params.K=1.35504e+06", "params.F_d=2.9997", "params.T_div=0.00028255", "params.N_back=7",
-        "params.N_front=9", "params.K_prime=176248", "params.F_CIL=0.00316243", "params.k_w=945298",
+        "params.K=1.35504e+06", "params.F_d=2.9997", "params.N_back=7", "params.N_front=9",
+        "mechanisms.cil.K_prime=176248", "mechanisms.cil.F_CIL=0.00316243", "params.k_w=945298",
         "cells.count=11", "cells.spacing=0.00083443028", "cells.polarity=split", "run.dt=0.116705",
         "run.detach_probability=exact", "mechanisms.cil.plugin=relocate",
-        "mechanisms.division.plugin=none", "params.k_div=0.0147744",
-        "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=97");
+        "mechanisms.division.plugin=none", "mechanisms.boundary.plugin=walls",
+        "mechanisms.boundary.release_step=97");
 }
 END_TEST
 

@@ -33,7 +33,9 @@
  * `--set mechanisms.cil.g_min=0.1`), checks them against the schema below,
  * fills in the defaults and hands this struct to create. */
 typedef struct template_name_config {
-    double g_min; /* dimensionless */
+    double g_min;   /* dimensionless */
+    double K_prime; /* relocation prefactor, 1/min */
+    double F_CIL;   /* relocation force scale, nN */
 } template_name_config;
 
 /* One entry per parameter: the schema is the single truth about it (YAML
@@ -50,18 +52,42 @@ static const cc_param_spec template_name_params[] = {
         .unit = "",
         .help = "Head factor of a front pushed back by F_hs or more (0: it stops, as in Eq 6).",
     },
+    {
+        .name = "K_prime",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(template_name_config, K_prime),
+        .default_value = 1.0,
+        .min = 0.0,
+        .max = HUGE_VAL,
+        .unit = "1/min",
+        .help = "Relocation prefactor K' (the rate at a large compression).",
+    },
+    {
+        .name = "F_CIL",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(template_name_config, F_CIL),
+        .default_value = 1.5,
+        .min = 0.0,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_MIN_EXCLUSIVE,
+        .unit = "nN",
+        .help = "Compression at which the relocation rate is K'/2.",
+    },
 };
 
 /* What the operations need, copied at create time. */
 typedef struct template_name_instance {
     double F_hs;    /* head-stopping force, nN (model parameter) */
-    double K_prime; /* relocation prefactor, 1/min (model parameter) */
-    double F_CIL;   /* relocation force scale, nN (model parameter) */
+    double K_prime; /* relocation prefactor, 1/min (from the config) */
+    double F_CIL;   /* relocation force scale, nN (from the config) */
     double g_min;   /* from the config */
 } template_name_instance;
 
-/* Called once per run sample, before the first step. Cross-field checks go
- * here: on failure return cc_error_set(err, ...) and leave *instance alone. */
+/* Called once per run sample, before the first step (and once when the
+ * model's warnings are collected). Cross-field checks go here: on failure
+ * return cc_error_set(err, ...) and leave *instance alone. A valid but
+ * unsound setting is a warning: host->warn(host->context, "KEY", text)
+ * when CC_HOST_HAS(host, exact_probability) and host->warn is not NULL. */
 static int template_name_create(const void *config, const cc_params *model, const cc_host *host,
                                 void **instance, cc_error *err)
 {
@@ -69,13 +95,11 @@ static int template_name_create(const void *config, const cc_params *model, cons
     (void)host;
     if (!(isfinite(model->F_hs) && model->F_hs > 0))
         return cc_error_set(err, "params.F_hs must be finite and > 0 (got %g)", model->F_hs);
-    if (!(isfinite(model->F_CIL) && model->F_CIL > 0))
-        return cc_error_set(err, "params.F_CIL must be finite and > 0 (got %g)", model->F_CIL);
     template_name_instance *self = malloc(sizeof *self);
     if (!self) return cc_error_set(err, "out of memory");
     self->F_hs = model->F_hs;
-    self->K_prime = model->K_prime;
-    self->F_CIL = model->F_CIL;
+    self->K_prime = cfg->K_prime;
+    self->F_CIL = cfg->F_CIL;
     self->g_min = cfg->g_min;
     *instance = self;
     return 0;
@@ -119,8 +143,8 @@ static const cc_cil_ops template_name_ops = {
 };
 
 static const cc_plugin_descriptor template_name_descriptor = {
-    .abi_major = CC_ABI_MAJOR,
     .size = sizeof(cc_plugin_descriptor),
+    .abi_major = CC_ABI_MAJOR,
     .kind = CC_KIND_CIL,
     .name = "template_name", /* [a-z0-9_]+, the name used in YAML */
     .summary = "Head stop down to `g_min`; relocation rate saturating in the compression",

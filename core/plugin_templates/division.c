@@ -29,7 +29,8 @@
  * `--set mechanisms.division.rate=0.5`), checks them against the schema
  * below, fills in the defaults and hands this struct to create. */
 typedef struct template_name_config {
-    double rate; /* 1/min */
+    double rate;  /* 1/min */
+    double T_div; /* nN; NAN (not given): 0.99 T_s, computed in create */
 } template_name_config;
 
 /* One entry per parameter: the schema is the single truth about it (YAML
@@ -46,11 +47,21 @@ static const cc_param_spec template_name_params[] = {
         .unit = "1/min",
         .help = "Division rate of a cell whose tension is at least T_div.",
     },
+    {
+        .name = "T_div",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(template_name_config, T_div),
+        .min = 0.0,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_OPTIONAL, /* a default that depends on T_s: computed in create */
+        .unit = "nN",
+        .help = "Division threshold tension; default 0.99 T_s.",
+    },
 };
 
 /* What the operation needs, copied at create time. */
 typedef struct template_name_instance {
-    double T_div; /* division threshold, nN (model parameter) */
+    double T_div; /* division threshold, nN (from the config) */
     double rate;  /* from the config */
 } template_name_instance;
 
@@ -61,11 +72,11 @@ static int template_name_create(const void *config, const cc_params *model, cons
 {
     const template_name_config *cfg = config;
     (void)host;
-    if (!isfinite(model->T_div))
-        return cc_error_set(err, "params.T_div must be finite (got %g)", model->T_div);
+    double T_div = isnan(cfg->T_div) ? 0.99 * model->T_s : cfg->T_div;
+    if (!isfinite(T_div)) return cc_error_set(err, "T_div must be finite (got %g)", T_div);
     template_name_instance *self = malloc(sizeof *self);
     if (!self) return cc_error_set(err, "out of memory");
-    self->T_div = model->T_div;
+    self->T_div = T_div;
     self->rate = cfg->rate;
     *instance = self;
     return 0;
@@ -91,8 +102,8 @@ static const cc_division_ops template_name_ops = {
 };
 
 static const cc_plugin_descriptor template_name_descriptor = {
-    .abi_major = CC_ABI_MAJOR,
     .size = sizeof(cc_plugin_descriptor),
+    .abi_major = CC_ABI_MAJOR,
     .kind = CC_KIND_DIVISION,
     .name = "template_name", /* [a-z0-9_]+, the name used in YAML */
     .summary = "Divide at `rate` once the tension reaches T_div",

@@ -1,6 +1,10 @@
 /* The operation table of each plugin kind. Every table starts with its own
  * size; fields are only appended, and the host reads none past `size`.
  *
+ * ABI 2: a table may be shorter than this header's (down to the kind's
+ * CC_*_OPS_SIZE_V2_0 below); the host fills what it lacks with NULL. A
+ * larger table (from a newer header) is accepted too.
+ *
  * Operations are called once per stage over whole arrays, never per
  * adhesion. They MUST NOT allocate, log, or keep the pointers they are given,
  * and MUST write a finite value for every element they are asked for. All
@@ -21,7 +25,9 @@ typedef struct cc_speed_load_ops {
     void (*speed)(void *instance, size_t n, const double *tension, double *speed);
 } cc_speed_load_ops;
 
-/* cil: contact inhibition of locomotion (Eq 6-7). */
+/* cil: contact inhibition of locomotion (Eq 6-7). A plugin gives either
+ * relocation_rate (the paper's scheme) or flip_rate (the SI §2 scheme), or
+ * neither (no CIL stage); not both. */
 typedef struct cc_cil_ops {
     size_t size;
     /* g[j] = g(head_force[j]) in [0, 1] (Eq 6). NULL means g == 1 and the
@@ -30,23 +36,18 @@ typedef struct cc_cil_ops {
     /* rate[q] >= 0, 1/min: relocation rate of each eligible front-half
      * adhesion of the cells of head-to-head pair q, whose spring carries the
      * compression compression[q] > 0 nN (Eq 7). The host moves the adhesions
-     * and flips the cell (MODEL.md §6 stage 4). NULL means no CIL stage. */
+     * and flips the cell (MODEL.md §6 stage 4). NULL: no relocation. */
     void (*relocation_rate)(void *instance, size_t n_pairs, const double *compression,
                             double *rate);
-    /* Appended (the host reads it only when size covers it; a table without
-     * it relocates adhesions). CC_CIL_* flags; 0 is the relocation above. */
-    unsigned flags;
+    /* Appended after the minimum (a table that ends before it has it NULL).
+     * rate[q] >= 0, 1/min: the rate of one repolarisation event of
+     * head-to-head pair q (the SI §2 scheme): with probability P(rate[q], dt)
+     * the host flips one of the pair's two cells, each chosen with
+     * probability 1/2 (p <- -p, every r <- -r), and relocates no adhesion.
+     * ABI 2 replaces ABI 1's CC_CIL_FLIP_ONE flag, which changed the meaning
+     * of relocation_rate. NULL: no flipping of one partner. */
+    void (*flip_rate)(void *instance, size_t n_pairs, const double *compression, double *rate);
 } cc_cil_ops;
-
-/* cil flags. CC_CIL_FLIP_ONE: relocation_rate gives instead the rate (1/min)
- * of one repolarisation event of head-to-head pair q (the SI §2 scheme):
- * with probability P(rate[q], dt) the host flips one of the pair's two cells,
- * each chosen with probability 1/2 (p <- -p, every r <- -r), and relocates no
- * adhesion. */
-#define CC_CIL_FLIP_ONE 0x1u
-
-/* The size of a cil table written before `flags` was appended. */
-#define CC_CIL_OPS_SIZE_V1 offsetof(cc_cil_ops, flags)
 
 /* division: which cells divide, at what rate. The host draws the events with
  * the run's probability form and places the daughters (MODEL.md §6 stage 5). */
@@ -67,6 +68,14 @@ typedef struct cc_substrate_ops {
     /* k[j] > 0 (nN/µm) and F_d[j] > 0 (nN) at midpoints x[j], j < n. */
     void (*evaluate)(void *instance, size_t n, const double *x, double *k, double *F_d);
 } cc_substrate_ops;
+
+/* The smallest table of each kind the host accepts: the first ABI-2
+ * version. A table at least this large is accepted; the host reads no field
+ * past its `size` and takes NULL for every operation appended later. */
+#define CC_SPEED_LOAD_OPS_SIZE_V2_0 (offsetof(cc_speed_load_ops, speed) + sizeof(void (*)(void)))
+#define CC_CIL_OPS_SIZE_V2_0        offsetof(cc_cil_ops, flip_rate)
+#define CC_DIVISION_OPS_SIZE_V2_0   (offsetof(cc_division_ops, rate) + sizeof(void (*)(void)))
+#define CC_SUBSTRATE_OPS_SIZE_V2_0  (offsetof(cc_substrate_ops, evaluate) + sizeof(void (*)(void)))
 
 /* boundary: what the ends of the cluster meet. The plugin describes it as
  * data in a cc_boundary_state, which the host turns into terms of the

@@ -6,7 +6,10 @@
  * its parameter schema, and points to the operation table of its kind
  * (kinds.h). The host validates the YAML block of the plugin against the
  * schema, fills a config struct of `config_size` bytes (defaults included)
- * and hands it to `create`.
+ * and hands it to `create`. A plugin declares every parameter it uses in
+ * its schema, except the shared ones of cc_params; a default that depends
+ * on a shared parameter (T_div = 0.99 T_s) is declared CC_PARAM_OPTIONAL
+ * and computed in create, and the help says so.
  *
  * Rules every plugin MUST follow: no mutable statics (two instances and
  * parallel samples share the code); no exit, abort, printf or longjmp;
@@ -22,8 +25,22 @@
 #include "host.h"
 #include "params.h"
 
-/* A host refuses a descriptor whose abi_major differs from its own. */
-#define CC_ABI_MAJOR 1
+/* A host refuses a descriptor whose abi_major differs from its own.
+ *
+ * ABI 2 (from ABI 1):
+ * - every struct that crosses the boundary starts with its size: the
+ *   descriptor (size now comes before abi_major), cc_params, cc_cells_view,
+ *   cc_host and the operation tables; each has a CC_*_SIZE_V2_0, the size of
+ *   its first ABI-2 version. The host accepts a descriptor or table at least
+ *   that large and fills what a shorter one lacks with NULL (members are
+ *   only ever appended); a smaller one is refused.
+ * - cc_params lost T_div, k_div (now parameters of the division plugins)
+ *   and K_prime, F_CIL (of the cil plugins): a plugin declares every
+ *   parameter it uses in its own schema.
+ * - cc_cil_ops: flip_rate replaces the CC_CIL_FLIP_ONE flag.
+ * - cc_host: appended warn, dt and exact_probability, so that a plugin's
+ *   create reports its own cross-field warnings. */
+#define CC_ABI_MAJOR 2
 
 typedef enum cc_kind {
     CC_KIND_SPEED_LOAD = 0,
@@ -59,8 +76,8 @@ typedef struct cc_param_spec {
 } cc_param_spec;
 
 typedef struct cc_plugin_descriptor {
-    unsigned abi_major; /* CC_ABI_MAJOR as the plugin was built */
     size_t size;        /* sizeof(cc_plugin_descriptor) as the plugin was built */
+    unsigned abi_major; /* CC_ABI_MAJOR as the plugin was built */
     cc_kind kind;
     const char *name;    /* unique within its kind: [a-z0-9_]+ */
     const char *summary; /* one line */
@@ -81,6 +98,9 @@ typedef struct cc_plugin_descriptor {
     /* The kind's operation table (kinds.h), which starts with its own size. */
     const void *ops;
 } cc_plugin_descriptor;
+
+/* The size of the first ABI-2 descriptor: the smallest the host accepts. */
+#define CC_PLUGIN_DESCRIPTOR_SIZE_V2_0 (offsetof(cc_plugin_descriptor, ops) + sizeof(const void *))
 
 typedef const cc_plugin_descriptor *(*cc_plugin_entry_fn)(unsigned index);
 

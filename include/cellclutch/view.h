@@ -1,12 +1,15 @@
 /* Read-only views of the simulation state handed to plugins. Arrays are
  * indexed by cell position j = 0 .. n-1, left to right. A view is valid only
- * during the call it is passed to; a plugin MUST NOT keep its pointers. */
+ * during the call it is passed to; a plugin MUST NOT keep its pointers.
+ * ABI 2: the view starts with its size; fields are only appended, and a
+ * plugin reads a field only when `size` covers it. */
 #ifndef CELLCLUTCH_VIEW_H
 #define CELLCLUTCH_VIEW_H
 
 #include <stddef.h>
 
 typedef struct cc_cells_view {
+    size_t size;               /* sizeof(cc_cells_view) as the host was built */
     size_t n;                  /* number of cells */
     long step;                 /* current step, counting from 0 */
     double time;               /* time at the start of the current step, min */
@@ -22,5 +25,8 @@ typedef struct cc_cells_view {
     const double *F_d;         /* detachment force where the cell is */
     const long *id;            /* stable cell ids */
 } cc_cells_view;
+
+/* The size of the first ABI-2 view. */
+#define CC_CELLS_VIEW_SIZE_V2_0 (offsetof(cc_cells_view, id) + sizeof(const long *))
 
 #endif

@@ -1,7 +1,8 @@
-/* A cil test plugin written before the cil table grew its `flags` field:
- * its table ends after relocation_rate and says so in `size`. The host must
- * load it, relocate adhesions as it always did, and never read past the
- * table. The relocation is certain (a huge rate), head stopping as Eq 6. */
+/* A cil test plugin whose table is truncated to the ABI 2.0 minimum
+ * (CC_CIL_OPS_SIZE_V2_0): it ends after relocation_rate, before the
+ * appended flip_rate, and says so in `size`. The host must load it, fill
+ * flip_rate with NULL, relocate adhesions, and never read past the table.
+ * The relocation is certain (a huge rate), head stopping as Eq 6. */
 #include <stddef.h>
 
 #include "cellclutch/cellclutch.h"
@@ -34,12 +35,14 @@ static const cil_v1_ops cil_v1_table_ops = {
     .relocation_rate = cil_v1_rate,
 };
 
+_Static_assert(sizeof(cil_v1_ops) == CC_CIL_OPS_SIZE_V2_0, "the ABI 2.0 minimum cil table");
+
 static const cc_plugin_descriptor cil_v1_table_descriptor = {
     .abi_major = CC_ABI_MAJOR,
     .size = sizeof(cc_plugin_descriptor),
     .kind = CC_KIND_CIL,
     .name = "cil_v1_table",
-    .summary = "Test cil plugin with the table of before `flags`.",
+    .summary = "Test cil plugin with the minimum ABI 2.0 table.",
     .ops = &cil_v1_table_ops,
 };
 

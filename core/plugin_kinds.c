@@ -1,0 +1,41 @@
+/* The table of plugin kinds (core/plugin_kinds.h). */
+#include "plugin_kinds.h"
+
+#include <stdio.h>
+
+#include "cellclutch/kinds.h"
+
+static const cc_kind_info kinds[CC_KIND_COUNT] = {
+    {CC_KIND_SPEED_LOAD, "speed_load",
+     "Contraction speed of the half-length from the midpoint tension, f(T) (Eq 1-2).",
+     "linear_clutch", CC_SPEED_LOAD_OPS_SIZE_V2_0, sizeof(cc_speed_load_ops), "speed_load.c"},
+    {CC_KIND_CIL, "cil",
+     "Contact inhibition of locomotion: the head factor g(F_h) (Eq 6) and the relocation "
+     "rate that repolarises colliding cells (Eq 7).",
+     "relocate", CC_CIL_OPS_SIZE_V2_0, sizeof(cc_cil_ops), "cil.c"},
+    {CC_KIND_DIVISION, "division", "Which cells divide, at what rate (MODEL.md §6 stage 5).",
+     "none", CC_DIVISION_OPS_SIZE_V2_0, sizeof(cc_division_ops), "division.c"},
+    {CC_KIND_BOUNDARY, "boundary",
+     "What the ends of the cluster meet: walls, a ring, nothing (MODEL.md §7).", "free",
+     sizeof(cc_boundary_ops), sizeof(cc_boundary_ops), "boundary.c"},
+    {CC_KIND_SUBSTRATE, "substrate",
+     "Per-cell adhesion stiffness k and detachment force F_d from the position (MODEL.md §8).",
+     "uniform", CC_SUBSTRATE_OPS_SIZE_V2_0, sizeof(cc_substrate_ops), "substrate.c"},
+};
+
+const cc_kind_info *cc_kind_info_of(cc_kind kind)
+{
+    return (int)kind >= 0 && kind < CC_KIND_COUNT ? &kinds[kind] : NULL;
+}
+
+const char *cc_kind_list(char *buf, size_t size, const char *sep)
+{
+    size_t len = 0;
+    if (size) buf[0] = '\0';
+    for (int k = 0; k < CC_KIND_COUNT && len < size; k++) {
+        int n = snprintf(buf + len, size - len, "%s%s", k ? sep : "", kinds[k].name);
+        if (n < 0) break;
+        len += (size_t)n;
+    }
+    return buf;
+}
