@@ -221,6 +221,61 @@ START_TEST(test_division_probability)
 }
 END_TEST
 
+/* length_threshold: with L_div = 4.5 um and k_div = 5/min (dt = 0.01, so
+ * P = 0.05 per step in the linear form), a cell at L >= L_div divides at
+ * that probability and one below never. Fixed seed; the tolerance is four
+ * standard errors of the binomial fraction. */
+START_TEST(test_length_threshold)
+{
+    cc_test_model tm;
+    const char *sets[] = {"cells.count=1", "cells.polarity=all_right",
+                          "mechanisms.division.plugin=length_threshold",
+                          "mechanisms.division.L_div=4.5", "mechanisms.division.k_div=5"};
+    cc_test_model_load(&tm, "single_cell", sets, 5);
+    cc_sim *sim = cc_test_sim(&tm, 31, 0, 0);
+    cc_state *st = &sim->st;
+    long reps = 8000, long_divided = 0, short_divided = 0;
+    for (long rep = 0; rep < reps; rep++) {
+        st->n = 1;
+        st->id[0] = 0;
+        put_cell(sim, 0, 0, 4.5, 1, 0); /* at the threshold, no tension */
+        long_divided += divide(sim);
+        st->n = 1;
+        st->id[0] = 0;
+        put_cell(sim, 0, 0, 4.5 - 1e-9, 1, 20); /* just below, even under high tension */
+        short_divided += divide(sim);
+    }
+    double pe = 0.05;
+    double frac = (double)long_divided / (double)reps, se = sqrt(pe * (1 - pe) / (double)reps);
+    ck_assert_msg(fabs(frac - pe) <= 4 * se, "divided %.4f, expected %.4f (SE %.2g)", frac, pe, se);
+    ck_assert_int_eq(short_divided, 0);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
+/* length_threshold's default L_div is (1 - r_contr/2) L0 = 4.5 um for the
+ * paper's L0 = 5 um, r_contr = 0.2 (computed in create). */
+START_TEST(test_length_threshold_default)
+{
+    cc_test_model tm;
+    const char *sets[] = {"cells.count=1", "cells.polarity=all_right",
+                          "mechanisms.division.plugin=length_threshold",
+                          "mechanisms.division.k_div=1e6"};
+    cc_test_model_load(&tm, "single_cell", sets, 4);
+    cc_sim *sim = cc_test_sim(&tm, 31, 0, 0);
+    cc_state *st = &sim->st;
+    st->n = 1;
+    put_cell(sim, 0, 0, 4.5, 1, 0);
+    ck_assert_int_eq(divide(sim), 1);
+    st->n = 1;
+    put_cell(sim, 0, 0, 4.499, 1, 0);
+    ck_assert_int_eq(divide(sim), 0);
+    cc_sim_free(sim);
+    cc_test_model_free(&tm);
+}
+END_TEST
+
 static Suite *division_suite(void)
 {
     Suite *s = suite_create("division");
@@ -230,6 +285,8 @@ static Suite *division_suite(void)
     tcase_add_test(tc, test_no_daughter_through_wall);
     tcase_add_test(tc, test_threshold);
     tcase_add_loop_test(tc, test_division_probability, 0, 2);
+    tcase_add_test(tc, test_length_threshold);
+    tcase_add_test(tc, test_length_threshold_default);
     suite_add_tcase(s, tc);
     return s;
 }
