@@ -425,7 +425,10 @@ static void read_moved_keys(loader *ld, cc_kind kind, const cc_ynode *block, cc_
                      key->value, kn, kn, key->value, kn, desc->name, key->value);
             continue;
         }
-        if (block && cc_ynode_get(block, key->value, NULL)) {
+        const cc_ynode *given = block ? cc_ynode_get(block, key->value, NULL) : NULL;
+        int old_set = v->origin && strncmp(v->origin, "--set ", 6) == 0;
+        int new_set = given && given->origin && strncmp(given->origin, "--set ", 6) == 0;
+        if (given && !(old_set && !new_set)) { /* an old --set key overrides the file's new one */
             error_at(ld, key, "'params.%s' and 'mechanisms.%s.%s' are both given; keep only %s",
                      key->value, kn, key->value, "the second");
             continue;
@@ -491,8 +494,10 @@ static void read_mechanism(loader *ld, cc_kind kind, const cc_ynode *block, cons
         error_at(ld, plugin_node, "out of memory for the config of plugin '%s'", desc->name);
         return;
     }
-    read_moved_keys(ld, kind, block && block->type == CC_YNODE_MAP ? block : NULL, mech);
-    if (!block || block->type != CC_YNODE_MAP) return;
+    if (!block || block->type != CC_YNODE_MAP) {
+        read_moved_keys(ld, kind, NULL, mech);
+        return;
+    }
 
     const char *names[65];
     size_t n_names = 0;
@@ -529,6 +534,7 @@ static void read_mechanism(loader *ld, cc_kind kind, const cc_ynode *block, cons
         read_plugin_param(ld, desc, p, block->items[i], mech->config);
         set_place(&mech->places[p - desc->params], block->items[i]);
     }
+    read_moved_keys(ld, kind, block, mech); /* after the block: an old --set key wins */
 }
 
 static void read_mechanisms(loader *ld, const cc_ynode *map, const cc_ynode *root)

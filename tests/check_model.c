@@ -631,7 +631,14 @@ START_TEST(test_computed_defaults)
                  SRC ":1:10: error: ", "'params.K_prime' is no longer a model parameter",
                  "mechanisms.cil.K_prime",
                  "cil plugin 'head_stop_only' takes no parameter 'K_prime'");
-    /* Given in both places. */
+    /* An old key from --set overrides the new key of the file. */
+    const char *const over[] = {"params.T_div=12"};
+    load_ok("mechanisms: {division: {plugin: tension_threshold, T_div: 4}}\n", over, 1, &m, &reg,
+            &d);
+    ck_assert_double_eq(division_rate_at(&m, 11.9), 0);
+    ck_assert_double_eq(division_rate_at(&m, 12), 1);
+    done(&m, reg, &d);
+    /* Given in both places of the file. */
     EXPECT_ERROR("params: {K_prime: 2}\nmechanisms: {cil: {plugin: relocate, K_prime: 3}}\n",
                  SRC ":1:10: error: ", "both given");
 }
