@@ -931,6 +931,13 @@ START_TEST(test_plugin_bad_schema)
                         NULL);
     expect_plugin_error(TP "small_descriptor.so", "speed_load plugin '" TP "small_descriptor.so'",
                         TP "small_descriptor.so has a descriptor of 16 bytes", NULL);
+    /* An operation table below the kind's ABI 2.0 minimum: refused with the
+     * plugin, its path and both sizes. */
+    char sizes[128];
+    snprintf(sizes, sizeof sizes, "operation table of %zu bytes is smaller than the %zu",
+             offsetof(cc_speed_load_ops, speed), (size_t)CC_SPEED_LOAD_OPS_SIZE_V2_0);
+    expect_plugin_error(TP "short_ops_table.so", TP "short_ops_table.so",
+                        "speed_load plugin 'short_ops_table'", sizes, NULL);
 }
 END_TEST
 
