@@ -121,6 +121,7 @@ void cc_boundary_shape_free(cc_boundary_shape *shape)
 cc_cells_view cc_state_view(const cc_state *st, long step, double time, double dt)
 {
     cc_cells_view v = {
+        .size = sizeof v,
         .n = st->n,
         .step = step,
         .time = time,
