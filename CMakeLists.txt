@@ -39,6 +39,7 @@ if(CELLCLUTCH_FUZZ)
 endif()
 
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
@@ -126,37 +127,68 @@ add_custom_command(
   COMMENT "Embedding the plugin templates")
 
 # ---- core library and executable -----------------------------------------
+# The core is compiled once, with hidden visibility: into libcellclutch (the
+# shared library, which exports only include/cellclutch/engine.h's
+# CELLCLUTCH_API functions) and into the static cellclutch_core the tests
+# link to reach its internals. The executable is core/program.c on top of
+# libcellclutch.
 file(GLOB CC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.c)
-list(REMOVE_ITEM CC_CORE_SOURCES ${CMAKE_SOURCE_DIR}/core/main.c)
-add_library(cellclutch_core STATIC ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c
+list(REMOVE_ITEM CC_CORE_SOURCES ${CMAKE_SOURCE_DIR}/core/program.c)
+file(RELATIVE_PATH CC_PLUGIN_DIR_FROM_LIB /${CMAKE_INSTALL_LIBDIR} /${CC_PLUGIN_INSTALL_RELDIR})
+add_library(cellclutch_objects OBJECT ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c
   ${CMAKE_BINARY_DIR}/generated/plugin_templates.c)
-target_include_directories(cellclutch_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
-target_compile_definitions(cellclutch_core PRIVATE
+set_target_properties(cellclutch_objects PROPERTIES C_VISIBILITY_PRESET hidden)
+target_include_directories(cellclutch_objects PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
+target_compile_definitions(cellclutch_objects PRIVATE
+  CELLCLUTCH_BUILDING_LIBRARY=1
   CELLCLUTCH_BUILD_DIR="${CMAKE_BINARY_DIR}"
   CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
   CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}"
   CELLCLUTCH_PLUGIN_DIR_FROM_BIN="${CC_PLUGIN_DIR_FROM_BIN}"
+  CELLCLUTCH_PLUGIN_DIR_FROM_LIB="${CC_PLUGIN_DIR_FROM_LIB}"
   CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN="${CC_PKGCONFIG_DIR_FROM_BIN}")
-target_link_libraries(cellclutch_core PUBLIC PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 PkgConfig::CAIRO PkgConfig::FONTCONFIG ${CMAKE_DL_LIBS} m)
-target_link_libraries(cellclutch_core PUBLIC PkgConfig::NETTLE)
+set(CC_CORE_LIBS PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 PkgConfig::CAIRO PkgConfig::FONTCONFIG
+  PkgConfig::NETTLE Threads::Threads ${CMAKE_DL_LIBS} m)
 # Parallel samples (core/ensemble.c); without OpenMP everything runs on one thread.
 if(CELLCLUTCH_OPENMP)
   find_package(OpenMP COMPONENTS C)
   if(OpenMP_C_FOUND)
-    target_link_libraries(cellclutch_core PUBLIC OpenMP::OpenMP_C)
+    list(APPEND CC_CORE_LIBS OpenMP::OpenMP_C)
   else()
     message(STATUS "OpenMP not found: samples run on one thread")
   endif()
 endif()
 if(CELLCLUTCH_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
-  target_link_libraries(cellclutch_core PUBLIC MPI::MPI_C)
-  target_compile_definitions(cellclutch_core PUBLIC CC_HAVE_MPI=1)
+  list(APPEND CC_CORE_LIBS MPI::MPI_C)
+  target_compile_definitions(cellclutch_objects PUBLIC CC_HAVE_MPI=1)
 endif()
+target_link_libraries(cellclutch_objects PUBLIC ${CC_CORE_LIBS})
 
-add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/main.c)
-target_link_libraries(cellclutch PRIVATE cellclutch_core)
+add_library(cellclutch_core STATIC)
+target_link_libraries(cellclutch_core PUBLIC cellclutch_objects)
+
+add_library(libcellclutch SHARED $<TARGET_OBJECTS:cellclutch_objects>)
+add_library(cellclutch::cellclutch ALIAS libcellclutch)
+target_link_libraries(libcellclutch PRIVATE ${CC_CORE_LIBS})
+target_include_directories(libcellclutch INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_options(libcellclutch PRIVATE -Wl,--no-undefined)
+set_target_properties(libcellclutch PROPERTIES OUTPUT_NAME cellclutch EXPORT_NAME cellclutch
+  VERSION ${PROJECT_VERSION} SOVERSION 1)
+
+add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/program.c)
+target_include_directories(cellclutch PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(cellclutch PRIVATE libcellclutch)
+# The build's executable finds the build's library; the installed one the
+# installed library, wherever the install prefix is.
+file(RELATIVE_PATH CC_LIB_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+set_target_properties(cellclutch PROPERTIES INSTALL_RPATH "$ORIGIN/${CC_LIB_DIR_FROM_BIN}")
 install(TARGETS cellclutch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS libcellclutch EXPORT cellclutchTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT cellclutchTargets NAMESPACE cellclutch::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cellclutch)
 install(DIRECTORY include/cellclutch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # ---- what a plugin author builds against: pkg-config and a CMake package ----

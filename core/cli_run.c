@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "embed.h"
 #include "model.h"
 #include "model_warnings.h"
 #include "plugin_registry.h"
@@ -46,6 +47,74 @@ static int probe(const cc_model *m, unsigned long long seed)
     return 0;
 }
 
+/* Print a list of messages on stderr, the first line after `prefix`. */
+static void print_messages(const char *prefix, const cellclutch_messages *msg)
+{
+    size_t n = cellclutch_messages_count(msg);
+    if (n == 0) return;
+    fputs(prefix, stderr);
+    for (size_t i = 0; i < n; i++) {
+        fputs(cellclutch_message(msg, i), stderr);
+        fputc('\n', stderr);
+    }
+}
+
+/* The model named by o (or the embedded default), through the library;
+ * prints its diagnostics. Returns 0 or the exit code. */
+static int load_model(const cc_cli_options *o, cellclutch_model **h)
+{
+    cellclutch_messages *msg = NULL;
+    int status = o->model_path
+                     ? cellclutch_model_from_file(o->model_path, o->sets, o->n_sets, NULL, h, &msg)
+                     : cellclutch_model_from_text("<embedded>", cellclutch_default_model_text(),
+                                                  o->sets, o->n_sets, NULL, h, &msg);
+    print_messages("", msg);
+    cellclutch_messages_free(msg);
+    return cc_embed_exit_code(status);
+}
+
+/* A sweep: block is for `cellclutch sweep`; run runs the base model. */
+static void warn_of_sweep(const cc_model *m, const cc_cli_options *o)
+{
+    cc_sweep sw;
+    cc_diag sd = {0};
+    int sweep_ok = cc_sweep_read(&sw, m->source, m->text, o->sets, o->n_sets, &sd) == 0;
+    if (!sweep_ok || sw.present)
+        fprintf(stderr,
+                "%s: warning: the sweep: block (%zu point%s) is ignored by run, which runs the "
+                "model without it; use `cellclutch sweep %s` to run every point\n",
+                m->source, sweep_ok ? sw.n_points : 0, sweep_ok && sw.n_points == 1 ? "" : "s",
+                m->source);
+    cc_sweep_free(&sw);
+    cc_diag_free(&sd);
+}
+
+static void print_run(const cellclutch_model *h, const cellclutch_run_request *rq,
+                      const cellclutch_result *r)
+{
+    double com_shift = 0;
+    long cells = 0, flips = 0, divisions = 0;
+    long n = cellclutch_result_samples(r);
+    for (long s = 0; s < n; s++) {
+        cellclutch_sample_summary sum;
+        cellclutch_result_summary(r, s, &sum);
+        com_shift += sum.com_final - sum.com_initial;
+        cells += sum.cells_final;
+        flips += sum.flips;
+        divisions += sum.divisions;
+    }
+    double ns = (double)n;
+    printf("%s: %ld sample(s) x %ld steps (dt = %g min) in %.2f s, %.0f steps/s\n",
+           cellclutch_model_name(h), n, cellclutch_model_steps(h), cellclutch_model_dt(h),
+           cellclutch_result_wall_seconds(r), cellclutch_result_steps_per_second(r));
+    printf("  mean per sample: centre-of-mass shift %.3f um, %.1f cells at the end, %.1f "
+           "flips, %.1f divisions\n",
+           com_shift / ns, (double)cells / ns, (double)flips / ns, (double)divisions / ns);
+    if (rq->output_path) printf("  output: %s\n", rq->output_path);
+    if (rq->summary_path) printf("  summary: %s\n", rq->summary_path);
+}
+
+/* `cellclutch run`: the options made into a request of the library's. */
 int cc_cli_run(int argc, char **argv)
 {
     cc_cli_options o;
@@ -54,57 +123,35 @@ int cc_cli_run(int argc, char **argv)
         free(o.sets);
         return code;
     }
-    cc_plugin_registry *reg = cc_registry_new(NULL);
-    cc_model m;
-    if ((code = load(&o, reg, &m)) != 0) {
-        cc_registry_free(reg);
+    cellclutch_model *h = NULL;
+    if ((code = load_model(&o, &h)) != 0) {
         free(o.sets);
         return code;
     }
-    unsigned long long seed = o.seed_given ? o.seed : m.seed;
-    if ((code = probe(&m, seed)) != 0) {
-        cc_model_free(&m);
-        cc_registry_free(reg);
-        free(o.sets);
-        return code;
-    }
-    /* A sweep: block is for `cellclutch sweep`; run runs the base model. */
-    cc_sweep sw;
-    cc_diag sd = {0};
-    int sweep_ok = cc_sweep_read(&sw, m.source, m.text, o.sets, o.n_sets, &sd) == 0;
-    if (!sweep_ok || sw.present)
-        fprintf(stderr,
-                "%s: warning: the sweep: block (%zu point%s) is ignored by run, which runs the "
-                "model without it; use `cellclutch sweep %s` to run every point\n",
-                m.source, sweep_ok ? sw.n_points : 0, sweep_ok && sw.n_points == 1 ? "" : "s",
-                m.source);
-    cc_sweep_free(&sw);
-    cc_diag_free(&sd);
+    warn_of_sweep(&h->model, &o);
+    const char *name = cellclutch_model_name(h);
     char default_path[4096];
-    cc_run_options ro = {
-        .seed = seed,
-        .samples = o.samples > 0 ? o.samples : m.samples,
-        .check_invariants = o.check_invariants,
-        .progress = !o.quiet && isatty(STDERR_FILENO),
-        .threads = o.threads,
-        .summary_path = o.summary_path,
-        .model_path = o.model_path,
-    };
-    for (int k = 0; k < CC_KIND_COUNT; k++)
-        ro.plugin_paths[k] = m.mechanism[k].path; /* the files an output may not replace */
+    cellclutch_run_request rq;
+    cellclutch_run_request_init(&rq);
+    rq.seed = o.seed;
+    rq.seed_given = o.seed_given;
+    rq.samples = o.samples;
+    rq.check_invariants = o.check_invariants;
+    rq.progress_line = !o.quiet && isatty(STDERR_FILENO);
+    rq.threads = o.threads;
+    rq.summary_path = o.summary_path;
     if (!o.no_output) {
         if (o.output_path) {
-            ro.output_path = o.output_path;
-        } else if (m.output_path) {
-            ro.output_path = m.output_path;
+            rq.output_path = o.output_path;
+        } else if (cellclutch_model_output_path(h)) {
+            rq.output_path = cellclutch_model_output_path(h);
         } else {
-            snprintf(default_path, sizeof default_path, "cellclutch-out/%s.h5", m.name);
-            ro.output_path = default_path;
+            snprintf(default_path, sizeof default_path, "cellclutch-out/%s.h5", name);
+            rq.output_path = default_path;
             if (cc_make_parent_folder(default_path) != 0) {
                 fprintf(stderr, "cellclutch: cannot create the folder for %s: %s\n", default_path,
                         strerror(errno));
-                cc_model_free(&m);
-                cc_registry_free(reg);
+                cellclutch_model_free(h);
                 free(o.sets);
                 return CC_EXIT_FAILURE;
             }
@@ -112,52 +159,34 @@ int cc_cli_run(int argc, char **argv)
     }
     char checkpoint_path[4096];
     if (o.checkpoint_every > 0) {
-        ro.checkpoint_every = o.checkpoint_every;
-        ro.sets = o.sets;
-        ro.n_sets = o.n_sets;
-        ro.checkpoint_path = o.checkpoint_path;
-        if (!ro.checkpoint_path) { /* beside the output */
-            const char *base = ro.output_path ? ro.output_path : ro.summary_path;
-            snprintf(checkpoint_path, sizeof checkpoint_path, "%s.ckpt", base ? base : m.name);
-            ro.checkpoint_path = checkpoint_path;
+        rq.checkpoint_every = o.checkpoint_every;
+        rq.checkpoint_path = o.checkpoint_path;
+        if (!rq.checkpoint_path) { /* beside the output */
+            const char *base = rq.output_path ? rq.output_path : rq.summary_path;
+            snprintf(checkpoint_path, sizeof checkpoint_path, "%s.ckpt", base ? base : name);
+            rq.checkpoint_path = checkpoint_path;
         }
     }
-    cc_run_result result;
-    cc_error err = {{0}};
-    if (cc_run_check_outputs(&ro, &err) != 0) {
-        fprintf(stderr, "cellclutch: error: %s\n", err.message);
+    cellclutch_result *r = NULL;
+    cellclutch_messages *msg = NULL;
+    int status = cellclutch_run(h, &rq, &r, &msg);
+    if (status == CELLCLUTCH_BAD_INPUT) {
+        print_messages("cellclutch: error: ", msg);
         code = CC_EXIT_USAGE;
-    } else if ((code = cc_run(&m, &ro, &result, &err)) < 0) {
-        fprintf(stderr, "cellclutch: %s\n", err.message);
+    } else if (status == CELLCLUTCH_FAILED) {
+        print_messages("cellclutch: ", msg);
         code = CC_EXIT_FAILURE;
-    } else if (code == CC_RUN_INTERRUPTED) {
+    } else if (status == CELLCLUTCH_STOPPED) {
         code =
-            cc_cli_report_interrupted(&m, ro.output_path, ro.summary_path,
-                                      ro.checkpoint_every > 0 ? ro.checkpoint_path : NULL, &result);
-        free(result.samples);
+            cc_cli_report_interrupted(&h->model, rq.output_path, rq.summary_path,
+                                      rq.checkpoint_every > 0 ? rq.checkpoint_path : NULL, &r->run);
     } else {
-        if (!o.quiet) {
-            double com_shift = 0;
-            long cells = 0, flips = 0, divisions = 0;
-            for (long s = 0; s < result.n_samples; s++) {
-                com_shift += result.samples[s].com_final - result.samples[s].com_initial;
-                cells += result.samples[s].cells_final;
-                flips += result.samples[s].flips;
-                divisions += result.samples[s].divisions;
-            }
-            double ns = (double)result.n_samples;
-            printf("%s: %ld sample(s) x %ld steps (dt = %g min) in %.2f s, %.0f steps/s\n", m.name,
-                   result.n_samples, m.steps, m.dt, result.wall_seconds, result.steps_per_second);
-            printf("  mean per sample: centre-of-mass shift %.3f um, %.1f cells at the end, %.1f "
-                   "flips, %.1f divisions\n",
-                   com_shift / ns, (double)cells / ns, (double)flips / ns, (double)divisions / ns);
-            if (ro.output_path) printf("  output: %s\n", ro.output_path);
-            if (ro.summary_path) printf("  summary: %s\n", ro.summary_path);
-        }
-        free(result.samples);
+        if (!o.quiet) print_run(h, &rq, r);
+        code = CC_EXIT_OK;
     }
-    cc_model_free(&m);
-    cc_registry_free(reg);
+    cellclutch_result_free(r);
+    cellclutch_messages_free(msg);
+    cellclutch_model_free(h);
     free(o.sets);
     return code;
 }

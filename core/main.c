@@ -1,10 +1,12 @@
-/* cellclutch: the command-line entry point; dispatches to a subcommand. */
+/* cellclutch: the command line (cellclutch_main, engine.h); dispatches to a
+ * subcommand. The executable is core/program.c. */
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "cellclutch/cellclutch.h"
+#include "cellclutch/engine.h"
 #include "cli.h"
 #include "h5_util.h"
 
@@ -78,7 +80,7 @@ static int dispatch(int argc, char **argv)
     return CC_EXIT_USAGE;
 }
 
-int main(int argc, char **argv)
+int cellclutch_main(int argc, char **argv)
 {
     /* A file-size limit makes a write fail with EFBIG, reported and cleaned
      * up like any failed write, instead of killing the process with SIGXFSZ. */

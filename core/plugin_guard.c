@@ -12,7 +12,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-_Thread_local const cc_plugin_phase *cc_plugin_current __attribute__((tls_model("initial-exec")));
+_Thread_local const cc_plugin_phase *cc_plugin_current;
 
 static const int fatal_signals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 #define N_FATAL (sizeof fatal_signals / sizeof fatal_signals[0])

@@ -46,10 +46,11 @@ typedef struct cc_plugin_phase {
 } cc_plugin_phase;
 
 /* The phase of the plugin call in progress on this thread; NULL when the
- * thread is in host code. The core is linked into executables, so the
- * initial-exec model makes each store a plain one. */
-extern _Thread_local const cc_plugin_phase *cc_plugin_current
-    __attribute__((tls_model("initial-exec")));
+ * thread is in host code. The default TLS model: the core is also the shared
+ * library libcellclutch, which a program may dlopen (Python does), where
+ * initial-exec would need the static TLS block to have room left. Linked
+ * into an executable, the linker still turns each access into a plain one. */
+extern _Thread_local const cc_plugin_phase *cc_plugin_current;
 
 /* Install the handlers (once per process) and an alternate signal stack for
  * the calling thread (once per thread, unless it has one already). Call on

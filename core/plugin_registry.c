@@ -20,6 +20,7 @@
 
 #include "cellclutch/kinds.h"
 #include "model_schema.h"
+#include "library_dir.h"
 #include "paths.h"
 #include "plugin_guard.h"
 
@@ -160,11 +161,52 @@ static int in_tree(const char *dir, const char *root)
     return n > 0 && strncmp(dir, root, n) == 0 && (dir[n] == '\0' || dir[n] == '/');
 }
 
+/* Each ':'-separated folder of path. */
+static void add_dirs(cc_plugin_registry *reg, const char *path)
+{
+    char *copy = str_dup(path);
+    char *save = NULL;
+    for (char *tok = copy ? strtok_r(copy, ":", &save) : NULL; tok;
+         tok = strtok_r(NULL, ":", &save))
+        add_dir(reg, tok);
+    free(copy);
+}
+
+/* The installed plugin folder relative to the library, when the library
+ * does not lie beside the executable (a program that embeds it): added
+ * when it exists and is not a folder searched already. */
+static void add_library_dir(cc_plugin_registry *reg)
+{
+    char *lib = cc_library_dir();
+    char *dir = lib ? str_printf("%s/%s", lib, CELLCLUTCH_PLUGIN_DIR_FROM_LIB) : NULL;
+    char *real = dir && is_dir(dir) ? cc_resolved_path(dir) : NULL;
+    for (size_t i = 0; real && i < reg->n_dirs; i++) {
+        char *other = cc_resolved_path(reg->dirs[i]);
+        int same = other && strcmp(other, real) == 0;
+        free(other);
+        if (same) {
+            free(real);
+            real = NULL;
+        }
+    }
+    if (real) add_dir(reg, dir);
+    free(real);
+    free(dir);
+    free(lib);
+}
+
 cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
+{
+    return cc_registry_new_searching(static_table, NULL);
+}
+
+cc_plugin_registry *cc_registry_new_searching(const cc_static_plugin *static_table,
+                                              const char *first)
 {
     cc_plugin_registry *reg = calloc(1, sizeof *reg);
     if (!reg) return NULL;
     reg->table = static_table;
+    if (first) add_dirs(reg, first);
     /* The build's plugin folder serves only programs of that build: an
      * installed executable must not pick up a stale build tree. */
     char *exe = cc_exe_dir();
@@ -178,6 +220,7 @@ cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table)
         free(b);
         free(exe);
     }
+    add_library_dir(reg);
     add_dir(reg, CELLCLUTCH_INSTALL_PLUGIN_DIR);
     const char *env = getenv("CELLCLUTCH_PLUGIN_PATH");
     if (env) {

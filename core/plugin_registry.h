@@ -4,7 +4,9 @@
  * shared object (any name containing '/' or ending in ".so"). Names are
  * searched, in order: the build's plugin folder (for programs of the build
  * tree only), EXEDIR/plugins, the installed plugin folder relative to the
- * executable (EXEDIR/../lib/cellclutch/plugins), the configured install
+ * executable (EXEDIR/../lib/cellclutch/plugins), the installed plugin folder
+ * relative to libcellclutch (LIBDIR/cellclutch/plugins, when another program
+ * loaded it and the folder exists), the configured install
  * prefix's plugin folder, then each folder of CELLCLUTCH_PLUGIN_PATH
  * (':'-separated); in each folder
  * DIR/KIND/NAME.so, then DIR/NAME.so. A registry made with a static table uses the
@@ -44,6 +46,11 @@ extern const cc_static_plugin cc_static_plugins[];
  * names up in static_table only (tests, benchmarks); explicit paths are
  * still opened with dlopen. */
 cc_plugin_registry *cc_registry_new(const cc_static_plugin *static_table);
+/* cc_registry_new(NULL) that first searches each folder of `first`
+ * (':'-separated; NULL: none), then the usual path; with static_table it
+ * looks names up there only, as cc_registry_new does. */
+cc_plugin_registry *cc_registry_new_searching(const cc_static_plugin *static_table,
+                                              const char *first);
 void cc_registry_free(cc_plugin_registry *reg); /* dlcloses every file it opened */
 
 /* Find the plugin `name_or_path` of `kind`. On success returns the descriptor

@@ -19,6 +19,9 @@
 #include "temp_file.h"
 #include "wall_clock.h"
 
+/* The hooks of the run under way (cc_run sets them for its duration). */
+static const cc_run_hooks *run_hooks;
+
 /* Record into the open sample of h5 and/or into buf (either may be NULL). */
 static int record_frame(cc_h5 *h5, cc_sample_buffer *buf, const cc_frame *f, cc_error *err)
 {
@@ -73,6 +76,7 @@ int cc_run_steps(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *pro
         }
         if (++unreported == 64) {
             cc_progress_steps(prog, unreported);
+            if (run_hooks && run_hooks->steps) run_hooks->steps(run_hooks->user, unreported);
             unreported = 0;
         }
         if (status == 0 && pause_every > 0 && sim->step % pause_every == 0 &&
@@ -82,6 +86,7 @@ int cc_run_steps(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *pro
         }
     }
     cc_progress_steps(prog, unreported);
+    if (run_hooks && run_hooks->steps && unreported) run_hooks->steps(run_hooks->user, unreported);
     if (status < 0) {
         /* say which sample failed */
         cc_error inner = *err;
@@ -96,6 +101,11 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
 {
     cc_sim *sim = cc_sim_create(m, seed, sample, check_invariants, err);
     if (!sim) return -1;
+    /* A caller keeping the frames gets the sample's record: the buffer the
+     * ensemble gave, or else one of its own. */
+    int keep = run_hooks && run_hooks->keep_frames && run_hooks->sample_done;
+    cc_sample_buffer kept = {0};
+    if (keep && !buf) buf = &kept;
     int status = cc_run_first_frame(sim, h5, buf, err);
     if (status != 0) {
         cc_error inner = *err;
@@ -109,6 +119,8 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
         status = -1;
     }
     if (status >= 0) cc_sim_summary(sim, summary);
+    if (status >= 0 && keep) run_hooks->sample_done(run_hooks->user, sample, buf);
+    cc_sbuf_free(&kept);
     cc_sim_free(sim);
     return status;
 }
@@ -138,9 +150,19 @@ int cc_run_check_outputs(const cc_run_options *o, cc_error *err)
     return cc_paths_distinct(paths, sizeof paths / sizeof paths[0], err);
 }
 
+static int run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc_error *err);
+
 int cc_run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc_error *err)
 {
     *result = (cc_run_result){0};
+    run_hooks = o->hooks;
+    int rc = run(m, o, result, err);
+    run_hooks = NULL;
+    return rc;
+}
+
+static int run(const cc_model *m, const cc_run_options *o, cc_run_result *result, cc_error *err)
+{
     if (o->checkpoint_every > 0) {
         cc_checkpoint_options co = {.every = o->checkpoint_every,
                                     .path = o->checkpoint_path,

@@ -9,6 +9,18 @@
 #include "record.h"
 #include "sample_buffer.h"
 
+/* What an embedding caller (embed.c) follows of a run: `steps` is called
+ * from the thread running a sample after every 64 of its steps (and with
+ * the rest when it ends); with keep_frames, `sample_done` is called from
+ * that thread when a sample ends (done or stopped), with its whole record,
+ * valid during the call. Both may be NULL. */
+typedef struct cc_run_hooks {
+    void (*steps)(void *user, long steps);
+    void (*sample_done)(void *user, long sample, const cc_sample_buffer *frames);
+    int keep_frames;
+    void *user;
+} cc_run_hooks;
+
 typedef struct cc_run_options {
     const char *output_path;  /* HDF5 file, NULL for none */
     const char *summary_path; /* JSON file, NULL for none */
@@ -25,6 +37,7 @@ typedef struct cc_run_options {
      * (NULL: none) and the plugin files loaded (NULL: built in) */
     const char *model_path;
     const char *plugin_paths[CC_KIND_COUNT];
+    const cc_run_hooks *hooks; /* NULL: none; one run with hooks at a time per process */
 } cc_run_options;
 
 typedef struct cc_run_result {
