@@ -132,7 +132,9 @@ CELLCLUTCH_API const char *cellclutch_model_output_path(const cellclutch_model *
  * samples finished of samples_total. Return 0 to go on; non-zero to stop:
  * every running sample stops at its next step boundary, no new one starts,
  * and the run returns CELLCLUTCH_STOPPED with the samples written so far
- * (the outputs, when asked for, are marked incomplete, as after SIGINT). */
+ * (the outputs, when asked for, are marked incomplete, as after SIGINT).
+ * It may not load, run or free models or results (the library is busy
+ * with the run: that would wait for ever). */
 typedef int (*cellclutch_progress_fn)(void *user, long steps_done, long steps_total,
                                       long samples_done, long samples_total);
 

@@ -40,11 +40,15 @@ test "$(loaded_lib "$prefix/bin/cellclutch")" = "$(readlink -f "$lib")" ||
     fail "installed cellclutch cannot run"
 
 model=$src/models/single_cell.yaml
+# A sanitizer build's library needs the sanitizer runtime first: programs
+# built against it are built with the same flags, and none is dlopen'ed.
+san_flags=
+if ldd "$lib" | grep -q libasan; then san_flags="-fsanitize=address,undefined"; fi
 # ---- by pkg-config ----------------------------------------------------------
 pc=$(find "$prefix" -name cellclutch.pc)
 export PKG_CONFIG_PATH=$(dirname "$pc")
 mkdir -p "$tmp/pc"
-cc -std=c11 -Wall -Wextra -pedantic -Werror $(pkg-config --cflags cellclutch) \
+cc $san_flags -std=c11 -Wall -Wextra -pedantic -Werror $(pkg-config --cflags cellclutch) \
     "$src/tests/embed_example.c" -o "$tmp/pc/embed_example" $(pkg-config --libs cellclutch) \
     -Wl,-rpath,"$(pkg-config --variable=libdir cellclutch)" || fail "pkg-config build"
 test "$(loaded_lib "$tmp/pc/embed_example")" = "$(readlink -f "$lib")" || fail "pkg-config build does not use the installed library"
@@ -54,7 +58,7 @@ test "$(grep -c '^sample [01]: 300 steps' "$tmp/pc.out")" -eq 2 || { cat "$tmp/p
 
 # ---- by find_package(cellclutch) --------------------------------------------
 cmake -S "$src/tests/embed_project" -B "$tmp/cm" -DCMAKE_PREFIX_PATH="$prefix" \
-    -DEXAMPLE_SOURCE="$src/tests/embed_example.c" >/dev/null || fail "find_package configure"
+    -DEXAMPLE_SOURCE="$src/tests/embed_example.c" -DCMAKE_C_FLAGS="$san_flags" >/dev/null || fail "find_package configure"
 cmake --build "$tmp/cm" >/dev/null || fail "find_package build"
 (cd "$tmp" && "$tmp/cm/embed_example" "$model") >"$tmp/cm.out" || { cat "$tmp/cm.out"; fail "find_package example run"; }
 cmp -s "$tmp/pc.out" "$tmp/cm.out" || fail "the two builds of the example print different results"
@@ -65,7 +69,7 @@ cmp -s "$tmp/pc.out" "$tmp/cm.out" || fail "the two builds of the example print 
 grep -q '"cells_final"' "$tmp/cli.json" || fail "no summary from the CLI"
 
 # ---- loaded with dlopen (as Python will) -------------------------------------
-if command -v python3 >/dev/null; then
+if command -v python3 >/dev/null && test -z "$san_flags"; then
     python3 - "$lib" "$model" <<'PY' || fail "libcellclutch through dlopen"
 import ctypes, sys
 lib = ctypes.CDLL(sys.argv[1])
