@@ -56,7 +56,7 @@ static void on_sample_done(void *user, long sample, const cc_sample_buffer *fram
 {
     follow *f = user;
     atomic_fetch_add(&f->samples, 1);
-    if (f->kept && sample >= 0 && sample < f->samples_total &&
+    if (f->kept && frames && sample >= 0 && sample < f->samples_total &&
         cc_kept_copy(&f->kept[sample], frames) != 0)
         atomic_store(&f->kept_failed, 1);
 }

@@ -119,7 +119,8 @@ int cc_run_sample(const cc_model *m, unsigned long long seed, long sample, int c
         status = -1;
     }
     if (status >= 0) cc_sim_summary(sim, summary);
-    if (status >= 0 && keep) run_hooks->sample_done(run_hooks->user, sample, buf);
+    if (status >= 0 && run_hooks && run_hooks->sample_done)
+        run_hooks->sample_done(run_hooks->user, sample, keep ? buf : NULL);
     cc_sbuf_free(&kept);
     cc_sim_free(sim);
     return status;

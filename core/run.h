@@ -11,9 +11,9 @@
 
 /* What an embedding caller (embed.c) follows of a run: `steps` is called
  * from the thread running a sample after every 64 of its steps (and with
- * the rest when it ends); with keep_frames, `sample_done` is called from
- * that thread when a sample ends (done or stopped), with its whole record,
- * valid during the call. Both may be NULL. */
+ * the rest when it ends); `sample_done` is called from that thread when a
+ * sample ends (done or stopped), with keep_frames with its whole record
+ * (valid during the call), else NULL. Both may be NULL. */
 typedef struct cc_run_hooks {
     void (*steps)(void *user, long steps);
     void (*sample_done)(void *user, long sample, const cc_sample_buffer *frames);

@@ -382,14 +382,20 @@ START_TEST(stopping_keeps_the_samples_so_far)
     cellclutch_result_free(r);
     cellclutch_messages_free(msg);
 
-    /* the flag does not outlive the run: the next one runs whole */
+    ck_assert_int_ge(st.last_samples_done, 1);
+
+    /* the flag does not outlive the run: the next one runs whole, and the
+     * last call of the callback counts every step and sample */
     rq.samples = 2;
-    rq.progress = NULL;
+    rq.keep_frames = 0;
+    st = (stopper){.stop_after_steps = 1000000};
     sets[0] = "run.steps=100";
     cellclutch_model_free(m);
     m = load(sets, 1);
     ck_assert_int_eq(cellclutch_run(m, &rq, &r, &msg), CELLCLUTCH_OK);
     ck_assert_int_eq(cellclutch_result_samples(r), 2);
+    ck_assert_int_eq(st.last_steps, 200);
+    ck_assert_int_eq(st.last_samples_done, 2);
     cellclutch_result_free(r);
     cellclutch_messages_free(msg);
     cellclutch_model_free(m);
