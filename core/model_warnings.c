@@ -95,7 +95,6 @@ static void plugin_warnings(const cc_model *m, cc_diag *d)
     }
 }
 
-
 int cc_model_warnings(const cc_model *m, cc_diag *d)
 {
     const cc_params *P = &m->params;
