@@ -226,7 +226,8 @@ int cc_h5c_text(hid_t loc, const char *where, const char *name, char *buf, size_
 /* Whether path (relative to loc) names an object of this file through hard
  * links only: 1 yes, 0 when some part is absent, -1 with err set when a
  * part is a soft, external or user-defined link (an external one would
- * make the reader open a file the attacker names). */
+ * make the reader open a file the attacker names) or an object that also
+ * has another name in the file. */
 int cc_h5c_hard_path(hid_t loc, const char *path, const char *where, cc_error *err)
 {
     char part[256];
@@ -245,6 +246,16 @@ int cc_h5c_hard_path(hid_t loc, const char *path, const char *where, cc_error *e
             return cc_error_set(err, "%s%s%s: %s where an object of this file was expected", where,
                                 sep, part,
                                 li.type == H5L_TYPE_SOFT ? "a soft link" : "an external link");
+        /* A writer never links one object under two names: a second name
+         * would pass one sample (or point) off as two, or make a cycle. */
+        H5O_info_t oi;
+        if (H5Oget_info_by_name(loc, part, &oi, H5P_DEFAULT) < 0)
+            return cc_h5u_fail(err, "%s%s%s: cannot look up", where, sep, part);
+        if (oi.rc > 1)
+            return cc_error_set(err,
+                                "%s%s%s: one object under %u names (hard links) where an object "
+                                "of its own was expected",
+                                where, sep, part, oi.rc);
     }
     return 1;
 }

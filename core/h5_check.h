@@ -37,8 +37,9 @@ int cc_h5c_text_dup(hid_t loc, const char *where, const char *name, char **value
 
 /* Whether path (relative to loc) names an object of this file through hard
  * links only: 1 yes, 0 when some part is absent, -1 with err set (naming
- * where/PART) when a part is a soft, external or user-defined link: an
- * external one would make the reader open a file the input names. */
+ * where/PART) when a part is a soft, external or user-defined link (an
+ * external one would make the reader open a file the input names) or an
+ * object the file also holds under another name. */
 int cc_h5c_hard_path(hid_t loc, const char *path, const char *where, cc_error *err);
 
 /* "an integer", "a string", ... for messages. */

@@ -1,0 +1,69 @@
+# Hostile HDF5 files a colleague could hand over that the structural checks
+# once let through: one object linked under two names (two samples that are
+# one, a sweep point whose sample is another point's, a cycle). Each is
+# refused with exit 2, naming the file and the object.
+# usage: bash attack_h5.sh PATH_TO_cellclutch SOURCE_DIR
+source "$(dirname "$0")/common.bash"
+cd "$TMP" || exit 1
+PY=
+for p in python3 /usr/bin/python3; do
+    if "$p" -c 'import h5py, numpy' 2>/dev/null; then
+        PY=$p
+        break
+    fi
+done
+[ -n "$PY" ] || fail "python3 with h5py and numpy is needed"
+
+run_cc 0 run "$SRC/models/two_cells_head_on.yaml" --set run.steps=60 --samples 2 -o base.h5 --quiet
+cat >sw.yaml <<'EOF2'
+name: tiny_sweep
+cells:
+  count: 2
+run:
+  steps: 30
+  samples: 2
+sweep:
+  product:
+    params.k: [0.5, 1]
+EOF2
+run_cc 0 sweep sw.yaml --shard 0/2 -o s0.h5 --quiet
+run_cc 0 sweep sw.yaml --shard 1/2 -o s1.h5 --quiet
+
+# craft NAME BASE 'PYTHON using f (the copy of BASE opened r+)'
+craft() {
+    cp "$2" "$1.h5"
+    "$PY" - "$1.h5" "$3" <<'EOF2' || fail "crafting $1"
+import sys, h5py
+f = h5py.File(sys.argv[1], "r+")
+exec(sys.argv[2])
+f.close()
+EOF2
+}
+
+# refused TEXT ARGS...: cellclutch ARGS exits 2 and stderr holds TEXT.
+refused() {
+    local text=$1
+    shift
+    run_cc 2 "$@"
+    expect_in "$TMP/err" "$text"
+}
+
+craft dup base.h5 'del f["samples/000001"]; f["samples/000001"] = f["samples/000000"]'
+for what in speed com; do
+    refused "dup.h5:/samples/000000: one object under 2 names (hard links)" analyze dup.h5 --what "$what"
+done
+refused "dup.h5:/samples/000000: one object under 2 names" plot dup.h5 --what com -o dup.svg
+[ ! -e dup.svg ] || fail "a picture was written from a refused file"
+
+craft cycle base.h5 'f["samples/000000/loop"] = f["samples"]'
+refused "cycle.h5:/samples: one object under 2 names" analyze cycle.h5 --what speed
+
+# Shard 1 holds sample 1 of both points; make point 1's the very group of
+# point 0's: merge would have filed point 0's data under point 1.
+craft s1_shared s1.h5 'del f["points/000001/samples/000001"]
+f["points/000001/samples/000001"] = f["points/000000/samples/000001"]'
+refused "s1_shared.h5:/points/000000/samples/000001: one object under 2 names" merge m.h5 s0.h5 s1_shared.h5
+[ ! -e m.h5 ] || fail "merge published from a refused shard"
+run_cc 0 merge m.h5 s0.h5 s1.h5
+run_cc 0 analyze base.h5 --what speed
+echo "attack_h5: ok"
