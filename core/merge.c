@@ -153,6 +153,47 @@ static void shard_free(shard *s)
     s->version = s->text = s->sets = NULL;
 }
 
+typedef struct link_check {
+    char name[512]; /* the first link that is not a plain hard one */
+    int soft, rc;   /* soft (1), external or user-defined (2); or the object's names */
+} link_check;
+
+static herr_t check_link(hid_t root, const char *name, const H5L_info_t *info, void *data)
+{
+    link_check *c = data;
+    H5O_info_t oi;
+    if (info->type != H5L_TYPE_HARD)
+        c->soft = info->type == H5L_TYPE_SOFT ? 1 : 2;
+    else if (H5Oget_info_by_name(root, name, &oi, H5P_DEFAULT) < 0)
+        return -1;
+    else if (oi.rc > 1)
+        c->rc = (int)oi.rc;
+    else
+        return 0;
+    snprintf(c->name, sizeof c->name, "%s", name);
+    return 1;
+}
+
+/* Every link of the shard is a hard one to an object of its own: merge
+ * copies whole groups, and a soft or external link would reach the
+ * merged file (and whoever reads it) unchecked, a second name would file
+ * one sample or parameter group under another point. */
+static int plain_links(const shard *s, cc_error *err)
+{
+    link_check c = {{0}, 0, 0};
+    herr_t e = H5Lvisit(s->file, H5_INDEX_NAME, H5_ITER_INC, check_link, &c);
+    if (e < 0) return cc_h5u_fail(err, "%s: cannot list its objects", s->path);
+    if (c.soft)
+        return cc_error_set(err, "%s:/%s: %s where an object of this file was expected", s->path,
+                            c.name, c.soft == 1 ? "a soft link" : "an external link");
+    if (c.rc)
+        return cc_error_set(err,
+                            "%s:/%s: one object under %d names (hard links) where an object "
+                            "of its own was expected",
+                            s->path, c.name, c.rc);
+    return 0;
+}
+
 /* Open one shard and read its root attributes, each checked. */
 static int open_shard(shard *s, cc_error *err)
 {
@@ -179,7 +220,7 @@ static int open_shard(shard *s, cc_error *err)
         !(s->text = need_string(f, where, "model_text", err)) ||
         !(s->sets = need_string(f, where, "model_sets", err)))
         return -1;
-    return 0;
+    return plain_links(s, err);
 }
 
 /* Shard b was run like shard a: the same version, model, sets and counts. */

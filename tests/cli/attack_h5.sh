@@ -1,7 +1,8 @@
 # Hostile HDF5 files a colleague could hand over that the structural checks
 # once let through: one object linked under two names (two samples that are
-# one, a sweep point whose sample is another point's, a cycle). Each is
-# refused with exit 2, naming the file and the object.
+# one, a sweep point whose sample is another point's, a cycle) and links
+# inside the groups merge copies whole. Each is refused with exit 2, naming
+# the file and the object.
 # usage: bash attack_h5.sh PATH_TO_cellclutch SOURCE_DIR
 source "$(dirname "$0")/common.bash"
 cd "$TMP" || exit 1
@@ -63,6 +64,15 @@ refused "cycle.h5:/samples: one object under 2 names" analyze cycle.h5 --what sp
 craft s1_shared s1.h5 'del f["points/000001/samples/000001"]
 f["points/000001/samples/000001"] = f["points/000000/samples/000001"]'
 refused "s1_shared.h5:/points/000000/samples/000001: one object under 2 names" merge m.h5 s0.h5 s1_shared.h5
+[ ! -e m.h5 ] || fail "merge published from a refused shard"
+# merge copies whole sample groups: a link inside one must not reach the
+# merged file.
+craft s1_ext s1.h5 'del f["points/000001/samples/000001/cells/x"]
+f["points/000001/samples/000001/cells/x"] = h5py.ExternalLink("/etc/passwd", "/x")'
+refused "s1_ext.h5:/points/000001/samples/000001/cells/x: an external link" merge m.h5 s0.h5 s1_ext.h5
+craft s1_soft s1.h5 'del f["points/000001/parameters"]
+f["points/000001/parameters"] = h5py.SoftLink("/points/000000/parameters")'
+refused "s1_soft.h5:/points/000001/parameters: a soft link" merge m.h5 s0.h5 s1_soft.h5
 [ ! -e m.h5 ] || fail "merge published from a refused shard"
 run_cc 0 merge m.h5 s0.h5 s1.h5
 run_cc 0 analyze base.h5 --what speed
