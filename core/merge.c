@@ -410,6 +410,165 @@ static int find_sample(const shard *sh, size_t n, int64_t p, int64_t s, size_t *
     return rc;
 }
 
+/* ---- a point's attributes and parameters, alike in every shard ------------------ */
+
+#define MAX_ATTR_BYTES ((hsize_t)1 << 20)
+
+/* The raw bytes of attribute name of loc (strings as text), or NULL. */
+static char *attr_bytes(hid_t loc, const char *where, const char *name, size_t *size, cc_error *err)
+{
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    if (a < 0) {
+        cc_h5u_fail(err, "%s: cannot open attribute '%s'", where, name);
+        return NULL;
+    }
+    hid_t t = H5Aget_type(a);
+    H5T_class_t cls = t >= 0 ? H5Tget_class(t) : H5T_NO_CLASS;
+    hsize_t bytes = H5Aget_storage_size(a);
+    char *buf = NULL;
+    if (cls == H5T_STRING) {
+        H5Aclose(a);
+        a = H5I_INVALID_HID;
+        if (cc_h5c_text_dup(loc, where, name, &buf, err) == 0) *size = strlen(buf);
+    } else if (t < 0 || H5Tdetect_class(t, H5T_VLEN) != 0 || H5Tdetect_class(t, H5T_STRING) != 0 ||
+               H5Tdetect_class(t, H5T_REFERENCE) != 0 || bytes > MAX_ATTR_BYTES) {
+        cc_error_set(err, "%s: attribute '%s' is of a type or size no cellclutch file holds", where,
+                     name);
+    } else if (!(buf = malloc(bytes ? (size_t)bytes : 1))) {
+        cc_error_set(err, "out of memory");
+    } else if (H5Aread(a, t, buf) < 0) {
+        cc_h5u_fail(err, "%s: cannot read attribute '%s'", where, name);
+        free(buf);
+        buf = NULL;
+    } else {
+        *size = (size_t)bytes;
+    }
+    if (t >= 0) H5Tclose(t);
+    if (a >= 0) H5Aclose(a);
+    return buf;
+}
+
+/* The type of attribute name of loc (to close), or H5I_INVALID_HID. */
+static hid_t attr_type(hid_t loc, const char *name)
+{
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    if (a < 0) return H5I_INVALID_HID;
+    hid_t t = H5Aget_type(a);
+    H5Aclose(a);
+    return t;
+}
+
+typedef struct same_ctx {
+    hid_t b;
+    const char *wa, *wb;
+    cc_error *err;
+    int failed;
+} same_ctx;
+
+static herr_t same_attr(hid_t a, const char *name, const H5A_info_t *info, void *data)
+{
+    (void)info;
+    same_ctx *c = data;
+    if (H5Aexists(c->b, name) <= 0) {
+        c->failed = 1;
+        cc_error_set(c->err, "%s: no attribute '%s' (as in %s)", c->wb, name, c->wa);
+        return -1;
+    }
+    size_t na = 0, nb = 0;
+    char *va = attr_bytes(a, c->wa, name, &na, c->err), *vb = NULL;
+    if (va) vb = attr_bytes(c->b, c->wb, name, &nb, c->err);
+    hid_t ta = attr_type(a, name), tb = attr_type(c->b, name);
+    int same =
+        va && vb && ta >= 0 && tb >= 0 && na == nb && memcmp(va, vb, na) == 0 &&
+        (H5Tget_class(ta) == H5T_STRING ? H5Tget_class(tb) == H5T_STRING : H5Tequal(ta, tb) > 0);
+    if (va && vb && !same)
+        cc_error_set(c->err, "%s: attribute '%s' differs from that of %s", c->wb, name, c->wa);
+    if (ta >= 0) H5Tclose(ta);
+    if (tb >= 0) H5Tclose(tb);
+    free(va);
+    free(vb);
+    if (same) return 0;
+    c->failed = 1;
+    return -1;
+}
+
+/* Groups a and b (where wa, wb) hold the same attributes and, group by
+ * group, the same subgroups. */
+static int same_tree(hid_t a, hid_t b, const char *wa, const char *wb, int depth, cc_error *err)
+{
+    H5O_info_t ia, ib;
+    if (H5Oget_info(a, &ia) < 0 || H5Oget_info(b, &ib) < 0)
+        return cc_h5u_fail(err, "%s: cannot look up", wb);
+    if (ia.num_attrs != ib.num_attrs)
+        return cc_error_set(err, "%s: %llu attributes where %llu (as in %s) were expected", wb,
+                            (unsigned long long)ib.num_attrs, (unsigned long long)ia.num_attrs, wa);
+    same_ctx c = {b, wa, wb, err, 0};
+    hsize_t idx = 0;
+    if (H5Aiterate2(a, H5_INDEX_NAME, H5_ITER_INC, &idx, same_attr, &c) < 0 || c.failed)
+        return c.failed ? -1 : cc_h5u_fail(err, "%s: cannot list attributes", wa);
+    if (depth == 0) return 0;
+    H5G_info_t ga, gb;
+    if (H5Gget_info(a, &ga) < 0 || H5Gget_info(b, &gb) < 0)
+        return cc_h5u_fail(err, "%s: cannot list", wb);
+    if (ga.nlinks != gb.nlinks)
+        return cc_error_set(err, "%s: %llu members where %llu (as in %s) were expected", wb,
+                            (unsigned long long)gb.nlinks, (unsigned long long)ga.nlinks, wa);
+    for (hsize_t k = 0; k < ga.nlinks; k++) {
+        char name[256], sa[1400], sb[1400];
+        ssize_t len = H5Lget_name_by_idx(a, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                                         H5P_DEFAULT);
+        if (len < 0 || (size_t)len >= sizeof name)
+            return cc_error_set(err, "%s: a member with no name or a name too long", wa);
+        snprintf(sa, sizeof sa, "%s/%s", wa, name);
+        snprintf(sb, sizeof sb, "%s/%s", wb, name);
+        H5O_info_t oa, ob;
+        if (H5Oget_info_by_name(a, name, &oa, H5P_DEFAULT) < 0 || oa.type != H5O_TYPE_GROUP)
+            return cc_error_set(err, "%s: not a group", sa);
+        if (H5Lexists(b, name, H5P_DEFAULT) <= 0 ||
+            H5Oget_info_by_name(b, name, &ob, H5P_DEFAULT) < 0 || ob.type != H5O_TYPE_GROUP)
+            return cc_error_set(err, "%s: no such group (as in %s)", sb, sa);
+        hid_t ca = H5Gopen2(a, name, H5P_DEFAULT), cb = H5Gopen2(b, name, H5P_DEFAULT);
+        int rc = ca < 0 || cb < 0 ? cc_h5u_fail(err, "%s: cannot open", sb)
+                                  : same_tree(ca, cb, sa, sb, depth - 1, err);
+        if (ca >= 0) H5Gclose(ca);
+        if (cb >= 0) H5Gclose(cb);
+        if (rc != 0) return rc;
+    }
+    return 0;
+}
+
+/* Point p's group and its parameters hold in shard b what they hold in
+ * shard a: merge writes shard 0's, so any difference would be lost. */
+static int same_point(const shard *a, const shard *b, int64_t p, cc_error *err)
+{
+    char path[64], wa[1200], wb[1200];
+    snprintf(path, sizeof path, "/points/%06lld", (long long)p);
+    where_of(wa, sizeof wa, a->path, path);
+    where_of(wb, sizeof wb, b->path, path);
+    hid_t ga = H5Gopen2(a->file, path, H5P_DEFAULT), gb = H5Gopen2(b->file, path, H5P_DEFAULT);
+    int rc = ga < 0 || gb < 0 ? cc_h5u_fail(err, "%s: cannot open", wb)
+                              : same_tree(ga, gb, wa, wb, 0, err);
+    if (ga >= 0) H5Gclose(ga);
+    if (gb >= 0) H5Gclose(gb);
+    if (rc != 0) return rc;
+    char sub[96];
+    snprintf(sub, sizeof sub, "%s/parameters", path);
+    where_of(wa, sizeof wa, a->path, sub);
+    where_of(wb, sizeof wb, b->path, sub);
+    int ea = H5Lexists(a->file, sub, H5P_DEFAULT), eb = H5Lexists(b->file, sub, H5P_DEFAULT);
+    if (ea <= 0 && eb <= 0) return 0;
+    if (ea <= 0 || eb <= 0)
+        return cc_error_set(err, "%s: present in one shard only (%s)", ea > 0 ? wb : wa,
+                            ea > 0 ? "absent here" : "absent from the other");
+    ga = H5Gopen2(a->file, sub, H5P_DEFAULT);
+    gb = H5Gopen2(b->file, sub, H5P_DEFAULT);
+    rc = ga < 0 || gb < 0 ? cc_h5u_fail(err, "%s: not a group", ga < 0 ? wa : wb)
+                          : same_tree(ga, gb, wa, wb, 4, err);
+    if (ga >= 0) H5Gclose(ga);
+    if (gb >= 0) H5Gclose(gb);
+    return rc;
+}
+
 /* Point p agrees in every shard (samples, seed, sweep values; its keys
  * those of point 0), its sample groups add up to its samples and each is
  * found exactly once. */
@@ -444,6 +603,7 @@ static int check_point(const shard *sh, size_t n, int64_t p, const char *sweep0,
                               w, (unsigned long long)pa.seed, (unsigned long long)first.seed, w0);
         if (rc == 0 && strcmp(pa.sweep, first.sweep) != 0)
             rc = cc_error_set(err, "%s: attribute 'sweep' differs from that of %s", w, w0);
+        if (rc == 0) rc = same_point(&sh[0], &sh[i], p, err);
         free(pa.sweep);
     }
     if (rc == 0 && groups != (hsize_t)first.samples)

@@ -74,6 +74,20 @@ craft s1_soft s1.h5 'del f["points/000001/parameters"]
 f["points/000001/parameters"] = h5py.SoftLink("/points/000000/parameters")'
 refused "s1_soft.h5:/points/000001/parameters: a soft link" merge m.h5 s0.h5 s1_soft.h5
 [ ! -e m.h5 ] || fail "merge published from a refused shard"
+
+# merge writes a point's attributes and parameters from the first shard:
+# the others must agree (same seed and model, yet another dt or plugin
+# parameter would have been dropped without a word).
+craft s1_dt s1.h5 'f["points/000001"].attrs.modify("dt", 0.5)'
+refused "s1_dt.h5:/points/000001: attribute 'dt' differs from that of s0.h5:/points/000001" \
+    merge m.h5 s0.h5 s1_dt.h5
+craft s1_key s1.h5 'f["points/000001/parameters"].attrs.modify("k", 7.0)'
+refused "s1_key.h5:/points/000001/parameters: attribute 'k' differs from that of s0.h5" \
+    merge m.h5 s0.h5 s1_key.h5
+craft s1_more s1.h5 'f["points/000000/parameters/mechanisms/boundary"].attrs["extra"] = 1'
+refused "s1_more.h5:/points/000000/parameters/mechanisms/boundary: 3 attributes where 2" \
+    merge m.h5 s0.h5 s1_more.h5
+[ ! -e m.h5 ] || fail "merge published from a refused shard"
 run_cc 0 merge m.h5 s0.h5 s1.h5
 run_cc 0 analyze base.h5 --what speed
 echo "attack_h5: ok"
