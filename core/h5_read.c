@@ -188,6 +188,13 @@ static cc_h5r *open_checked(cc_h5r *r, int allow_incomplete, cc_error *err)
     char where[1100];
     snprintf(where, sizeof where, "%s:/", r->path);
     int rc = read_status(r, where, allow_incomplete, err);
+    /* A sweep (or shard, or merged sweep) holds its runs under /points and
+     * no run's attributes at the root. */
+    if (rc == 0 && H5Lexists(r->file, "points", H5P_DEFAULT) > 0 && H5Aexists(r->file, "dt") <= 0)
+        rc = cc_error_set(err,
+                          "%s: a sweep file (its points under /points) where the output of one "
+                          "run (`cellclutch run`) was expected",
+                          r->path);
     if (rc == 0 &&
         cc_h5c_text(r->file, where, "model_name", in->model_name, sizeof in->model_name, err) < 0)
         rc = -1;

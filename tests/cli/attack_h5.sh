@@ -89,5 +89,8 @@ refused "s1_more.h5:/points/000000/parameters/mechanisms/boundary: 3 attributes 
     merge m.h5 s0.h5 s1_more.h5
 [ ! -e m.h5 ] || fail "merge published from a refused shard"
 run_cc 0 merge m.h5 s0.h5 s1.h5
+# A sweep file is not one run's output: say so, not "no attribute 'dt'".
+refused "m.h5: a sweep file (its points under /points)" analyze m.h5 --what speed
+refused "s0.h5: a sweep file" plot s0.h5 --what com -o s0.png
 run_cc 0 analyze base.h5 --what speed
 echo "attack_h5: ok"
