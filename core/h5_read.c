@@ -696,6 +696,9 @@ void cc_h5r_sample_free(cc_h5r_sample *s)
     memset(s, 0, sizeof *s);
 }
 
+static int read_sample_at(cc_h5r *r, const char *gpath, long index, cc_h5r_sample *s,
+                          cc_error *err);
+
 int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
 {
     memset(s, 0, sizeof *s);
@@ -708,6 +711,29 @@ int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
     if (e < 0) return -1;
     if (e == 0)
         return cc_error_set(err, "%s: no such sample (the file holds %ld)", where, r->info.samples);
+    return read_sample_at(r, gpath, index, s, err);
+}
+
+int cc_h5r_check_sample_group(hid_t file, const char *name, const char *gpath, long n_cells,
+                              cc_error *err)
+{
+    cc_h5r r = {.file = file};
+    snprintf(r.path, sizeof r.path, "%s", name);
+    if (H5Fget_filesize(file, &r.file_size) < 0)
+        return cc_h5u_fail(err, "%s: cannot tell its size", name);
+    r.info.n_cells = n_cells;
+    cc_h5r_sample s;
+    memset(&s, 0, sizeof s);
+    int rc = read_sample_at(&r, gpath, 0, &s, err);
+    cc_h5r_sample_free(&s);
+    return rc;
+}
+
+/* The sample in group gpath of r->file (its path checked). */
+static int read_sample_at(cc_h5r *r, const char *gpath, long index, cc_h5r_sample *s, cc_error *err)
+{
+    char where[1200];
+    snprintf(where, sizeof where, "%s:/%s", r->path, gpath[0] == '/' ? gpath + 1 : gpath);
     hid_t g = H5Gopen2(r->file, gpath, H5P_DEFAULT);
     if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
     s->index = index;

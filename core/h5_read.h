@@ -107,6 +107,12 @@ int cc_h5r_mechanism_param(const cc_h5r *r, const char *kind, const char *name, 
  * left empty and err says why. */
 int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err);
 void cc_h5r_sample_free(cc_h5r_sample *s);
+/* Check the sample in group gpath of an open file (name for messages) as
+ * cc_h5r_read_sample does, against n_cells initial cells: 0, or -1 with
+ * err naming the object. For merge, whose shards hold their samples
+ * under /points. */
+int cc_h5r_check_sample_group(int64_t file, const char *name, const char *gpath, long n_cells,
+                              cc_error *err);
 
 /* Number of cells in frame f. */
 static inline size_t cc_h5r_frame_cells(const cc_h5r_sample *s, size_t f)

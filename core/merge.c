@@ -18,6 +18,7 @@
 
 #include "cli.h"
 #include "h5_check.h"
+#include "h5_read.h"
 #include "h5_util.h"
 #include "model.h"
 #include "paths.h"
@@ -407,6 +408,18 @@ static int find_sample(const shard *sh, size_t n, int64_t p, int64_t s, size_t *
     cc_sample_summary sum;
     int rc = read_sample(g, where, (long)s, &sum, err);
     H5Gclose(g);
+    /* Its frames, cells and events, checked as analyze checks a run's:
+     * merge copies the group as it is into a file marked complete. */
+    char pp[64], pw[1200];
+    snprintf(pp, sizeof pp, "/points/%06lld", (long long)p);
+    where_of(pw, sizeof pw, sh[*at].path, pp);
+    hid_t pg = rc == 0 ? H5Gopen2(sh[*at].file, pp, H5P_DEFAULT) : H5I_INVALID_HID;
+    if (rc == 0 && pg < 0) rc = cc_h5u_fail(err, "%s: cannot open", pw);
+    int64_t n_cells = 0;
+    if (rc == 0) rc = need_long(pg, pw, "n_cells", 1, CC_H5R_MAX_CELLS, &n_cells, err);
+    if (pg >= 0) H5Gclose(pg);
+    if (rc == 0)
+        rc = cc_h5r_check_sample_group(sh[*at].file, sh[*at].path, sub, (long)n_cells, err);
     return rc;
 }
 

@@ -75,6 +75,15 @@ f["points/000001/parameters"] = h5py.SoftLink("/points/000000/parameters")'
 refused "s1_soft.h5:/points/000001/parameters: a soft link" merge m.h5 s0.h5 s1_soft.h5
 [ ! -e m.h5 ] || fail "merge published from a refused shard"
 
+# merge copies a sample's datasets as they are: they are checked as
+# analyze checks a run's first.
+craft s1_nan s1.h5 'd = f["points/000001/samples/000001/cells/x"]
+a = d[...]
+a[0] = float("nan")
+d[...] = a'
+refused "s1_nan.h5:/points/000001/samples/000001/cells/x: row 0 is nan" merge m.h5 s0.h5 s1_nan.h5
+[ ! -e m.h5 ] || fail "merge published from a refused shard"
+
 # merge writes a point's attributes and parameters from the first shard:
 # the others must agree (same seed and model, yet another dt or plugin
 # parameter would have been dropped without a word).
