@@ -188,6 +188,13 @@ static cc_h5r *open_checked(cc_h5r *r, int allow_incomplete, cc_error *err)
     char where[1100];
     snprintf(where, sizeof where, "%s:/", r->path);
     int rc = read_status(r, where, allow_incomplete, err);
+    /* A sweep (or shard, or merged sweep) holds its runs under /points and
+     * no run's attributes at the root. */
+    if (rc == 0 && H5Lexists(r->file, "points", H5P_DEFAULT) > 0 && H5Aexists(r->file, "dt") <= 0)
+        rc = cc_error_set(err,
+                          "%s: a sweep file (its points under /points) where the output of one "
+                          "run (`cellclutch run`) was expected",
+                          r->path);
     if (rc == 0 &&
         cc_h5c_text(r->file, where, "model_name", in->model_name, sizeof in->model_name, err) < 0)
         rc = -1;
@@ -689,6 +696,9 @@ void cc_h5r_sample_free(cc_h5r_sample *s)
     memset(s, 0, sizeof *s);
 }
 
+static int read_sample_at(cc_h5r *r, const char *gpath, long index, cc_h5r_sample *s,
+                          cc_error *err);
+
 int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
 {
     memset(s, 0, sizeof *s);
@@ -701,6 +711,29 @@ int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
     if (e < 0) return -1;
     if (e == 0)
         return cc_error_set(err, "%s: no such sample (the file holds %ld)", where, r->info.samples);
+    return read_sample_at(r, gpath, index, s, err);
+}
+
+int cc_h5r_check_sample_group(hid_t file, const char *name, const char *gpath, long n_cells,
+                              cc_error *err)
+{
+    cc_h5r r = {.file = file};
+    snprintf(r.path, sizeof r.path, "%s", name);
+    if (H5Fget_filesize(file, &r.file_size) < 0)
+        return cc_h5u_fail(err, "%s: cannot tell its size", name);
+    r.info.n_cells = n_cells;
+    cc_h5r_sample s;
+    memset(&s, 0, sizeof s);
+    int rc = read_sample_at(&r, gpath, 0, &s, err);
+    cc_h5r_sample_free(&s);
+    return rc;
+}
+
+/* The sample in group gpath of r->file (its path checked). */
+static int read_sample_at(cc_h5r *r, const char *gpath, long index, cc_h5r_sample *s, cc_error *err)
+{
+    char where[1200];
+    snprintf(where, sizeof where, "%s:/%s", r->path, gpath[0] == '/' ? gpath + 1 : gpath);
     hid_t g = H5Gopen2(r->file, gpath, H5P_DEFAULT);
     if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
     s->index = index;

@@ -18,6 +18,7 @@
 
 #include "cli.h"
 #include "h5_check.h"
+#include "h5_read.h"
 #include "h5_util.h"
 #include "model.h"
 #include "paths.h"
@@ -153,6 +154,47 @@ static void shard_free(shard *s)
     s->version = s->text = s->sets = NULL;
 }
 
+typedef struct link_check {
+    char name[512]; /* the first link that is not a plain hard one */
+    int soft, rc;   /* soft (1), external or user-defined (2); or the object's names */
+} link_check;
+
+static herr_t check_link(hid_t root, const char *name, const H5L_info_t *info, void *data)
+{
+    link_check *c = data;
+    H5O_info_t oi;
+    if (info->type != H5L_TYPE_HARD)
+        c->soft = info->type == H5L_TYPE_SOFT ? 1 : 2;
+    else if (H5Oget_info_by_name(root, name, &oi, H5P_DEFAULT) < 0)
+        return -1;
+    else if (oi.rc > 1)
+        c->rc = (int)oi.rc;
+    else
+        return 0;
+    snprintf(c->name, sizeof c->name, "%s", name);
+    return 1;
+}
+
+/* Every link of the shard is a hard one to an object of its own: merge
+ * copies whole groups, and a soft or external link would reach the
+ * merged file (and whoever reads it) unchecked, a second name would file
+ * one sample or parameter group under another point. */
+static int plain_links(const shard *s, cc_error *err)
+{
+    link_check c = {{0}, 0, 0};
+    herr_t e = H5Lvisit(s->file, H5_INDEX_NAME, H5_ITER_INC, check_link, &c);
+    if (e < 0) return cc_h5u_fail(err, "%s: cannot list its objects", s->path);
+    if (c.soft)
+        return cc_error_set(err, "%s:/%s: %s where an object of this file was expected", s->path,
+                            c.name, c.soft == 1 ? "a soft link" : "an external link");
+    if (c.rc)
+        return cc_error_set(err,
+                            "%s:/%s: one object under %d names (hard links) where an object "
+                            "of its own was expected",
+                            s->path, c.name, c.rc);
+    return 0;
+}
+
 /* Open one shard and read its root attributes, each checked. */
 static int open_shard(shard *s, cc_error *err)
 {
@@ -179,7 +221,7 @@ static int open_shard(shard *s, cc_error *err)
         !(s->text = need_string(f, where, "model_text", err)) ||
         !(s->sets = need_string(f, where, "model_sets", err)))
         return -1;
-    return 0;
+    return plain_links(s, err);
 }
 
 /* Shard b was run like shard a: the same version, model, sets and counts. */
@@ -366,6 +408,177 @@ static int find_sample(const shard *sh, size_t n, int64_t p, int64_t s, size_t *
     cc_sample_summary sum;
     int rc = read_sample(g, where, (long)s, &sum, err);
     H5Gclose(g);
+    /* Its frames, cells and events, checked as analyze checks a run's:
+     * merge copies the group as it is into a file marked complete. */
+    char pp[64], pw[1200];
+    snprintf(pp, sizeof pp, "/points/%06lld", (long long)p);
+    where_of(pw, sizeof pw, sh[*at].path, pp);
+    hid_t pg = rc == 0 ? H5Gopen2(sh[*at].file, pp, H5P_DEFAULT) : H5I_INVALID_HID;
+    if (rc == 0 && pg < 0) rc = cc_h5u_fail(err, "%s: cannot open", pw);
+    int64_t n_cells = 0;
+    if (rc == 0) rc = need_long(pg, pw, "n_cells", 1, CC_H5R_MAX_CELLS, &n_cells, err);
+    if (pg >= 0) H5Gclose(pg);
+    if (rc == 0)
+        rc = cc_h5r_check_sample_group(sh[*at].file, sh[*at].path, sub, (long)n_cells, err);
+    return rc;
+}
+
+/* ---- a point's attributes and parameters, alike in every shard ------------------ */
+
+#define MAX_ATTR_BYTES ((hsize_t)1 << 20)
+
+/* The raw bytes of attribute name of loc (strings as text), or NULL. */
+static char *attr_bytes(hid_t loc, const char *where, const char *name, size_t *size, cc_error *err)
+{
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    if (a < 0) {
+        cc_h5u_fail(err, "%s: cannot open attribute '%s'", where, name);
+        return NULL;
+    }
+    hid_t t = H5Aget_type(a);
+    H5T_class_t cls = t >= 0 ? H5Tget_class(t) : H5T_NO_CLASS;
+    hsize_t bytes = H5Aget_storage_size(a);
+    char *buf = NULL;
+    if (cls == H5T_STRING) {
+        H5Aclose(a);
+        a = H5I_INVALID_HID;
+        if (cc_h5c_text_dup(loc, where, name, &buf, err) == 0) *size = strlen(buf);
+    } else if (t < 0 || H5Tdetect_class(t, H5T_VLEN) != 0 || H5Tdetect_class(t, H5T_STRING) != 0 ||
+               H5Tdetect_class(t, H5T_REFERENCE) != 0 || bytes > MAX_ATTR_BYTES) {
+        cc_error_set(err, "%s: attribute '%s' is of a type or size no cellclutch file holds", where,
+                     name);
+    } else if (!(buf = malloc(bytes ? (size_t)bytes : 1))) {
+        cc_error_set(err, "out of memory");
+    } else if (H5Aread(a, t, buf) < 0) {
+        cc_h5u_fail(err, "%s: cannot read attribute '%s'", where, name);
+        free(buf);
+        buf = NULL;
+    } else {
+        *size = (size_t)bytes;
+    }
+    if (t >= 0) H5Tclose(t);
+    if (a >= 0) H5Aclose(a);
+    return buf;
+}
+
+/* The type of attribute name of loc (to close), or H5I_INVALID_HID. */
+static hid_t attr_type(hid_t loc, const char *name)
+{
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    if (a < 0) return H5I_INVALID_HID;
+    hid_t t = H5Aget_type(a);
+    H5Aclose(a);
+    return t;
+}
+
+typedef struct same_ctx {
+    hid_t b;
+    const char *wa, *wb;
+    cc_error *err;
+    int failed;
+} same_ctx;
+
+static herr_t same_attr(hid_t a, const char *name, const H5A_info_t *info, void *data)
+{
+    (void)info;
+    same_ctx *c = data;
+    if (H5Aexists(c->b, name) <= 0) {
+        c->failed = 1;
+        cc_error_set(c->err, "%s: no attribute '%s' (as in %s)", c->wb, name, c->wa);
+        return -1;
+    }
+    size_t na = 0, nb = 0;
+    char *va = attr_bytes(a, c->wa, name, &na, c->err), *vb = NULL;
+    if (va) vb = attr_bytes(c->b, c->wb, name, &nb, c->err);
+    hid_t ta = attr_type(a, name), tb = attr_type(c->b, name);
+    int same =
+        va && vb && ta >= 0 && tb >= 0 && na == nb && memcmp(va, vb, na) == 0 &&
+        (H5Tget_class(ta) == H5T_STRING ? H5Tget_class(tb) == H5T_STRING : H5Tequal(ta, tb) > 0);
+    if (va && vb && !same)
+        cc_error_set(c->err, "%s: attribute '%s' differs from that of %s", c->wb, name, c->wa);
+    if (ta >= 0) H5Tclose(ta);
+    if (tb >= 0) H5Tclose(tb);
+    free(va);
+    free(vb);
+    if (same) return 0;
+    c->failed = 1;
+    return -1;
+}
+
+/* Groups a and b (where wa, wb) hold the same attributes and, group by
+ * group, the same subgroups. */
+static int same_tree(hid_t a, hid_t b, const char *wa, const char *wb, int depth, cc_error *err)
+{
+    H5O_info_t ia, ib;
+    if (H5Oget_info(a, &ia) < 0 || H5Oget_info(b, &ib) < 0)
+        return cc_h5u_fail(err, "%s: cannot look up", wb);
+    if (ia.num_attrs != ib.num_attrs)
+        return cc_error_set(err, "%s: %llu attributes where %llu (as in %s) were expected", wb,
+                            (unsigned long long)ib.num_attrs, (unsigned long long)ia.num_attrs, wa);
+    same_ctx c = {b, wa, wb, err, 0};
+    hsize_t idx = 0;
+    if (H5Aiterate2(a, H5_INDEX_NAME, H5_ITER_INC, &idx, same_attr, &c) < 0 || c.failed)
+        return c.failed ? -1 : cc_h5u_fail(err, "%s: cannot list attributes", wa);
+    if (depth == 0) return 0;
+    H5G_info_t ga, gb;
+    if (H5Gget_info(a, &ga) < 0 || H5Gget_info(b, &gb) < 0)
+        return cc_h5u_fail(err, "%s: cannot list", wb);
+    if (ga.nlinks != gb.nlinks)
+        return cc_error_set(err, "%s: %llu members where %llu (as in %s) were expected", wb,
+                            (unsigned long long)gb.nlinks, (unsigned long long)ga.nlinks, wa);
+    for (hsize_t k = 0; k < ga.nlinks; k++) {
+        char name[256], sa[1400], sb[1400];
+        ssize_t len = H5Lget_name_by_idx(a, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                                         H5P_DEFAULT);
+        if (len < 0 || (size_t)len >= sizeof name)
+            return cc_error_set(err, "%s: a member with no name or a name too long", wa);
+        snprintf(sa, sizeof sa, "%s/%s", wa, name);
+        snprintf(sb, sizeof sb, "%s/%s", wb, name);
+        H5O_info_t oa, ob;
+        if (H5Oget_info_by_name(a, name, &oa, H5P_DEFAULT) < 0 || oa.type != H5O_TYPE_GROUP)
+            return cc_error_set(err, "%s: not a group", sa);
+        if (H5Lexists(b, name, H5P_DEFAULT) <= 0 ||
+            H5Oget_info_by_name(b, name, &ob, H5P_DEFAULT) < 0 || ob.type != H5O_TYPE_GROUP)
+            return cc_error_set(err, "%s: no such group (as in %s)", sb, sa);
+        hid_t ca = H5Gopen2(a, name, H5P_DEFAULT), cb = H5Gopen2(b, name, H5P_DEFAULT);
+        int rc = ca < 0 || cb < 0 ? cc_h5u_fail(err, "%s: cannot open", sb)
+                                  : same_tree(ca, cb, sa, sb, depth - 1, err);
+        if (ca >= 0) H5Gclose(ca);
+        if (cb >= 0) H5Gclose(cb);
+        if (rc != 0) return rc;
+    }
+    return 0;
+}
+
+/* Point p's group and its parameters hold in shard b what they hold in
+ * shard a: merge writes shard 0's, so any difference would be lost. */
+static int same_point(const shard *a, const shard *b, int64_t p, cc_error *err)
+{
+    char path[64], wa[1200], wb[1200];
+    snprintf(path, sizeof path, "/points/%06lld", (long long)p);
+    where_of(wa, sizeof wa, a->path, path);
+    where_of(wb, sizeof wb, b->path, path);
+    hid_t ga = H5Gopen2(a->file, path, H5P_DEFAULT), gb = H5Gopen2(b->file, path, H5P_DEFAULT);
+    int rc = ga < 0 || gb < 0 ? cc_h5u_fail(err, "%s: cannot open", wb)
+                              : same_tree(ga, gb, wa, wb, 0, err);
+    if (ga >= 0) H5Gclose(ga);
+    if (gb >= 0) H5Gclose(gb);
+    if (rc != 0) return rc;
+    char sub[96];
+    snprintf(sub, sizeof sub, "%s/parameters", path);
+    where_of(wa, sizeof wa, a->path, sub);
+    where_of(wb, sizeof wb, b->path, sub);
+    int ea = H5Lexists(a->file, sub, H5P_DEFAULT), eb = H5Lexists(b->file, sub, H5P_DEFAULT);
+    if (ea <= 0 && eb <= 0) return 0;
+    if (ea <= 0 || eb <= 0)
+        return cc_error_set(err, "%s: present in one shard only (%s)", ea > 0 ? wb : wa,
+                            ea > 0 ? "absent here" : "absent from the other");
+    ga = H5Gopen2(a->file, sub, H5P_DEFAULT);
+    gb = H5Gopen2(b->file, sub, H5P_DEFAULT);
+    rc = ga < 0 || gb < 0 ? cc_h5u_fail(err, "%s: not a group", ga < 0 ? wa : wb)
+                          : same_tree(ga, gb, wa, wb, 4, err);
+    if (ga >= 0) H5Gclose(ga);
+    if (gb >= 0) H5Gclose(gb);
     return rc;
 }
 
@@ -403,6 +616,7 @@ static int check_point(const shard *sh, size_t n, int64_t p, const char *sweep0,
                               w, (unsigned long long)pa.seed, (unsigned long long)first.seed, w0);
         if (rc == 0 && strcmp(pa.sweep, first.sweep) != 0)
             rc = cc_error_set(err, "%s: attribute 'sweep' differs from that of %s", w, w0);
+        if (rc == 0) rc = same_point(&sh[0], &sh[i], p, err);
         free(pa.sweep);
     }
     if (rc == 0 && groups != (hsize_t)first.samples)
