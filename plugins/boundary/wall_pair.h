@@ -10,6 +10,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 
 #include "cellclutch/cellclutch.h"
 
@@ -36,6 +37,23 @@ typedef struct wall_pair_physics {
     double k_w;  /* wall stiffness, nN/um */
     double F_hs; /* head-stop force, nN: a front stops F_hs / k_w deep in a wall */
 } wall_pair_physics;
+
+/* Warn (from create) when the walls are soft: a protruding head stops only
+ * F_hs / k_w deep in a wall, more than the 2 r_contr L0 a cell shortens in
+ * a contraction, so a cell may pass its front through the wall's depth. */
+static inline void wall_pair_warn_soft(const wall_pair_physics *ph, const cc_params *model,
+                                       const cc_host *host)
+{
+    if (!CC_HOST_HAS(host, warn) || !host->warn) return;
+    double depth = ph->F_hs / ph->k_w, shortening = 2 * model->L0 * model->r_contr;
+    if (!(depth > shortening)) return;
+    char text[256];
+    snprintf(text, sizeof text,
+             "soft walls: a head stops only F_hs / k_w = %.3g um deep in a wall, more than the "
+             "%.3g um a cell shortens in a contraction (2 r_contr L0)",
+             depth, shortening);
+    host->warn(host->context, "k_w", text);
+}
 
 static inline double wall_pair_left_end(const cc_cells_view *cells, double x0)
 {

@@ -82,7 +82,6 @@ static int walls_create(const void *config, const cc_params *model, const cc_hos
                         void **instance, cc_error *err)
 {
     const walls_config *cfg = config;
-    (void)host;
     if (!model) return cc_error_set(err, "no model parameters given");
     if (!(isfinite(cfg->k_w) && cfg->k_w > 0))
         return cc_error_set(err, "`k_w` must be finite and > 0 (got %g)", cfg->k_w);
@@ -94,6 +93,7 @@ static int walls_create(const void *config, const cc_params *model, const cc_hos
     self->right = cfg->right;
     self->release_step = cfg->release_step;
     self->physics = (wall_pair_physics){.k_w = cfg->k_w, .F_hs = model->F_hs};
+    wall_pair_warn_soft(&self->physics, model, host);
     *instance = self;
     return 0;
 }
