@@ -1,5 +1,5 @@
 /* Cell-substrate adhesions: placement at the start of a contraction cycle
- * (Eq 3), detachment (Eq 4) and attachment (MODEL.md §6 stages 2-3). The
+ * (Eq 3), detachment (Eq 4) and attachment (models/MODEL.md §6 stages 2-3). The
  * detach and attach loops are the hot loops of the model: flat arrays, one
  * inlined uniform variate per adhesion, no indirect calls. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* The paper's observables from an output file (analyze.h, MODEL.md §10).
+/* The paper's observables from an output file (analyze.h, models/MODEL.md §10).
  * Each analysis reads one sample at a time, so memory stays that of one
  * sample whatever the number of samples. */
 #include "analyze.h"

@@ -1,4 +1,4 @@
-/* The paper's observables (MODEL.md §10) computed from an output file, one
+/* The paper's observables (models/MODEL.md §10) computed from an output file, one
  * sample at a time, for `cellclutch analyze` and `cellclutch plot --what
  * com`. Every function fills a caller-owned result (free it with the
  * matching *_free) and returns 0, or -1 with err set. Statistics over
@@ -64,7 +64,7 @@ void cc_traction_result_free(cc_traction_result *res);
  * after the wall release at which g(F_h) > 0 (F_h > -F_hs); speed = least-
  * squares slope of the cell's initial distance from its edge against its
  * activation time, per half (the first and last floor(n/2) cells), averaged
- * over the halves. Theories (MODEL.md §10) need v1 (NaN: not given);
+ * over the halves. Theories (models/MODEL.md §10) need v1 (NaN: not given);
  * the division-wave estimate needs T_cycle (NaN: not given). */
 typedef struct cc_release_result {
     long n_samples;

@@ -1,5 +1,5 @@
 /* Exact equilibrium: assemble the symmetric (cyclic) tridiagonal system of
- * MODEL.md §3 and solve it: the open chain by two-ended elimination
+ * models/MODEL.md §3 and solve it: the open chain by two-ended elimination
  * (tridiag.h), a closed cluster with GSL's cyclic solver.
  *
  * Cell j feels k_j (S_j - n_j x_j - p_j L_j R_j) from its attached adhesions

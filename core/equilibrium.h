@@ -1,4 +1,4 @@
-/* Mechanical equilibrium (MODEL.md §3) and the derived forces (§4).
+/* Mechanical equilibrium (models/MODEL.md §3) and the derived forces (§4).
  *
  * With every L, p, r and anchor held, the energy is quadratic in the
  * midpoints, so equilibrium is one symmetric tridiagonal solve (cyclic on a

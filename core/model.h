@@ -1,4 +1,4 @@
-/* A validated model: everything a run needs, read from YAML (MODEL.md,
+/* A validated model: everything a run needs, read from YAML (models/MODEL.md,
  * README "Model files"). Loading checks every key, type and range before
  * anything runs; each problem is reported as FILE:LINE:COL in a cc_diag. */
 #ifndef CC_MODEL_H
@@ -25,7 +25,7 @@ typedef enum {
 
 /* run.integrator: where within a step its events are taken to happen. */
 typedef enum {
-    /* MODEL.md §6 as written: every rate held at its stage-start value over
+    /* models/MODEL.md §6 as written: every rate held at its stage-start value over
      * dt, every event at the end of its stage */
     CC_INTEGRATOR_HELD = 0,
     /* the events of a step at its middle on average, the detachment rate

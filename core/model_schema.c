@@ -1,4 +1,4 @@
-/* The model file's key tables (MODEL.md §9 for params) and the helpers that
+/* The model file's key tables (models/MODEL.md §9 for params) and the helpers that
  * turn an unknown key into a useful hint (core/model_schema.h). */
 #include "model_schema.h"
 
@@ -14,7 +14,7 @@
 
 static const cc_field top_fields[] = {
     {"name", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "Model name; default: the file's base name."},
-    {"params", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "Physical parameters (MODEL.md §9)."},
+    {"params", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "Physical parameters (models/MODEL.md §9)."},
     {"cells", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "The initial cells."},
     {"mechanisms", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "One plugin per mechanism kind."},
     {"run", CC_FIELD_SPECIAL, 0, 0, 0, 0, 0, "", "Steps, time step, seed, samples."},

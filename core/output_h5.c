@@ -118,8 +118,8 @@ static const struct {
     {                                                                                              \
 #f, offsetof(cc_params, f), 1                                                              \
     }
-    REAL(L0), REAL(v_f), REAL(r_contr), REAL(T_s),   REAL(F_hs),   REAL(l0),  REAL(k_cc),
-    REAL(k),  REAL(K),   REAL(F_d),     INT(N_back), INT(N_front),
+    REAL(L0),   REAL(v_f), REAL(r_contr), REAL(T_s), REAL(F_hs),  REAL(l0),
+    REAL(k_cc), REAL(k),   REAL(K),       REAL(F_d), INT(N_back), INT(N_front),
 #undef REAL
 #undef INT
 };

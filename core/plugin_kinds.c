@@ -13,13 +13,14 @@ static const cc_kind_info kinds[CC_KIND_COUNT] = {
      "Contact inhibition of locomotion: the head factor g(F_h) (Eq 6) and the relocation "
      "rate that repolarises colliding cells (Eq 7).",
      "relocate", CC_CIL_OPS_SIZE_V2_0, sizeof(cc_cil_ops), "cil.c"},
-    {CC_KIND_DIVISION, "division", "Which cells divide, at what rate (MODEL.md §6 stage 5).",
+    {CC_KIND_DIVISION, "division", "Which cells divide, at what rate (models/MODEL.md §6 stage 5).",
      "none", CC_DIVISION_OPS_SIZE_V2_0, sizeof(cc_division_ops), "division.c"},
     {CC_KIND_BOUNDARY, "boundary",
-     "What the ends of the cluster meet: walls, a ring, nothing (MODEL.md §7).", "free",
+     "What the ends of the cluster meet: walls, a ring, nothing (models/MODEL.md §7).", "free",
      sizeof(cc_boundary_ops), sizeof(cc_boundary_ops), "boundary.c"},
     {CC_KIND_SUBSTRATE, "substrate",
-     "Per-cell adhesion stiffness k and detachment force F_d from the position (MODEL.md §8).",
+     "Per-cell adhesion stiffness k and detachment force F_d from the position (models/MODEL.md "
+     "§8).",
      "uniform", CC_SUBSTRATE_OPS_SIZE_V2_0, sizeof(cc_substrate_ops), "substrate.c"},
 };
 

@@ -1,5 +1,5 @@
 /* One sample: creation of the initial state and plugin instances, the run
- * plan, and the step loop (MODEL.md §6). */
+ * plan, and the step loop (models/MODEL.md §6). */
 #include "sim.h"
 
 #include <math.h>

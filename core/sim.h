@@ -1,5 +1,5 @@
 /* One simulated sample: its state, its plugin instances, its random stream
- * and the run plan, advanced one step at a time (MODEL.md §6). */
+ * and the run plan, advanced one step at a time (models/MODEL.md §6). */
 #ifndef CC_SIM_H
 #define CC_SIM_H
 

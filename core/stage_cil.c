@@ -1,4 +1,4 @@
-/* Stage 4: contact inhibition of locomotion by relocation (Eq 7, MODEL.md
+/* Stage 4: contact inhibition of locomotion by relocation (Eq 7, models/MODEL.md
  * §6 stage 4).
  *
  * A head-to-head pair is a cell with p = +1 whose right neighbour (across

@@ -1,4 +1,4 @@
-/* Stage 1: contract and protrude (Eq 1, MODEL.md §6 stage 1).
+/* Stage 1: contract and protrude (Eq 1, models/MODEL.md §6 stage 1).
  *
  * Every decision uses the stage-start state: speeds from the stage-start
  * tension and head force, protrusion limits from the stage-start ends.
@@ -22,7 +22,7 @@ static double rear_ratio(const cc_state *st, size_t j)
     return rear;
 }
 
-/* Where the front of protruding cell j may reach (MODEL.md §6 stage 1). */
+/* Where the front of protruding cell j may reach (models/MODEL.md §6 stage 1). */
 static double protrusion_front(const cc_sim *sim, size_t j, double target)
 {
     const cc_state *st = &sim->st;

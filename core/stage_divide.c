@@ -1,4 +1,4 @@
-/* Stage 5: division (MODEL.md §6 stage 5).
+/* Stage 5: division (models/MODEL.md §6 stage 5).
  *
  * The division plugin gives each cell a rate from the stage-start state; the
  * host draws the events with the run's probability form, then applies them

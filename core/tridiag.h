@@ -5,7 +5,7 @@
  * outwards. The two eliminations are independent, so the serial chain of
  * divisions that bounds a one-ended solve is half as long, and the work
  * arrays are the caller's, so nothing is allocated per solve. For the
- * symmetric positive definite systems of MODEL.md §3 it is an LDLᵀ
+ * symmetric positive definite systems of models/MODEL.md §3 it is an LDLᵀ
  * factorisation taken from both ends, as stable as GSL's one-ended
  * gsl_linalg_solve_symm_tridiag (tests/check_equilibrium.c compares them). */
 #ifndef CC_TRIDIAG_H

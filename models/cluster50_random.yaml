@@ -5,7 +5,7 @@
 # transient its Fig 2 kymographs show.
 name: cluster50_random
 
-params:            # MODEL.md §9; every key optional, these are the paper's values
+params:            # models/MODEL.md §9; every key optional, these are the paper's values
   L0: 5            # µm
   v_f: 5           # µm/min
   r_contr: 0.2

@@ -1,6 +1,6 @@
 # A proliferating cluster whose cells divide by length, not tension: the
 # length_threshold division rule (plugins/division/length_threshold.c,
-# MODEL.md §11) lets a cell divide at k_div while its half-length is at least
+# models/MODEL.md §11) lets a cell divide at k_div while its half-length is at least
 # L_div, i.e. early in each contraction, whatever its tension. Compare with
 # fig4de_division_reduced.yaml, the paper's tension threshold at the same
 # k_div. Not in the paper.

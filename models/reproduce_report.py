@@ -711,7 +711,7 @@ def main():
         for r in abl:
             w("| " + " | ".join(str(x).replace("|", "\\|") for x in r) + " |\n")
         w("\n## CIL rates scaled\n\n"
-          "`K_prime` and `F_CIL` (not in the paper, MODEL.md §9 [choice]) scaled by 0.1 and 10: the\n"
+          "`K_prime` and `F_CIL` (not in the paper, models/MODEL.md §9 [choice]) scaled by 0.1 and 10: the\n"
           "head-on pair (200 samples, 100 min) and the SI Fig 3 distribution (N = 20).\n\n")
         w("| setting | scaled | outcome |\n|---|---|---|\n")
         for r in scale_rows:

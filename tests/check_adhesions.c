@@ -1,4 +1,4 @@
-/* Adhesions against MODEL.md: the truncated normal (its samples against its
+/* Adhesions against models/MODEL.md: the truncated normal (its samples against its
  * moments), Eq 3 placement at the start of a contraction cycle, and the
  * per-step probabilities of detachment (Eq 4) and attachment in both forms
  * of §6. Every statistical check uses a fixed seed and a tolerance of 4

@@ -1,4 +1,4 @@
-/* Stage 5 of MODEL.md §6 (division) on states built by hand: where the
+/* Stage 5 of models/MODEL.md §6 (division) on states built by hand: where the
  * daughter goes and how long it is, ids and parent ids, skipped divisions,
  * the tension threshold, and the per-step probability in both forms. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* The exact equilibrium solve (MODEL.md §3) against an independent dense
+/* The exact equilibrium solve (models/MODEL.md §3) against an independent dense
  * solve on random systems: open chains, walls and closed rings, and the
  * floating cluster that keeps its mean; and the two-ended tridiagonal
  * solver against GSL's one-ended one. */
@@ -76,7 +76,7 @@ static void random_state(cc_state *st, gsl_rng *rng, size_t n, double attached)
     cc_sums_refresh_all(st);
 }
 
-/* The net force on cell j at midpoints x, written from MODEL.md §2 on its
+/* The net force on cell j at midpoints x, written from models/MODEL.md §2 on its
  * own (not through the engine), with the walls' contact set fixed: a wall in
  * `contact` acts as a two-sided harmonic spring, one not in contact is
  * absent. With the set fixed the forces are affine in x. */
@@ -183,7 +183,7 @@ static double *copy_positions(const cc_state *st)
 }
 
 /* The force on the end of cell j on `side` (+1 right, -1 left), from
- * MODEL.md §2 with the given wall contact set. A closed ring of one cell
+ * models/MODEL.md §2 with the given wall contact set. A closed ring of one cell
  * has its closing spring from its right end to its own left end: no net
  * force, but a force on each end. */
 static double end_force(const cc_state *st, size_t j, int side, int contact_left, int contact_right)

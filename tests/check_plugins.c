@@ -16,7 +16,7 @@
 
 /* ---- fixtures ------------------------------------------------------------ */
 
-/* The paper's Table 1 (MODEL.md §9), with T_div = 0.99 T_s. */
+/* The paper's Table 1 (models/MODEL.md §9), with T_div = 0.99 T_s. */
 static cc_params paper_params(void)
 {
     cc_params p = {

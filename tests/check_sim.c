@@ -1,4 +1,4 @@
-/* Whole samples against MODEL.md: bit-identical reproducibility per (seed,
+/* Whole samples against models/MODEL.md: bit-identical reproducibility per (seed,
  * sample), a 50-cell cluster with division under the invariant checker, the
  * single-cell speed v1 and cycle time T_cycle against an analytic limit, and
  * two cells head on flipping. Measured values go to stderr. */
@@ -92,7 +92,7 @@ START_TEST(test_cluster_with_division_invariants)
 }
 END_TEST
 
-/* A ring (MODEL.md §7). By close_step: it closes at the start of that step
+/* A ring (models/MODEL.md §7). By close_step: it closes at the start of that step
  * (the event carries t = close_step dt) with the circumference that puts the
  * closing spring at rest in the state the step started from. By a given
  * circumference: it closes in exactly the first step that starts with a seam
@@ -143,7 +143,7 @@ START_TEST(test_ring_closure)
 }
 END_TEST
 
-/* Walls (MODEL.md §6-7): placed touching the outer ends at t = 0, here
+/* Walls (models/MODEL.md §6-7): placed touching the outer ends at t = 0, here
  * over a pre-confined cluster (spacing 12 < 2 L0 + l0, so the springs start
  * compressed and the outer cells press into the walls); removed at the start
  * of step release_step, with the event at t = release_step dt. While present,
@@ -195,7 +195,7 @@ START_TEST(test_walls_release)
 }
 END_TEST
 
-/* A stiffness gradient (MODEL.md §8): k_j = max(k_min, k_0 + slope x_j) at
+/* A stiffness gradient (models/MODEL.md §8): k_j = max(k_min, k_0 + slope x_j) at
  * each cell's midpoint at the start of each step (lagged), so after a step a
  * cell carries the value of where it was when the step began (daughters
  * from the next step on). */

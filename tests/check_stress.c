@@ -558,17 +558,16 @@ START_TEST(test_wall_contact_sets)
         "params.T_s=8.42806", "params.v_f=16.0339", "params.r_contr=0.868229",
         "params.F_hs=0.00499409", "params.k_cc=102.279", "params.k=0.00901769",
         "params.K=0.0272786", "params.F_d=0.00394614", "params.N_back=10", "params.N_front=8",
-        "cells.count=4", "cells.spacing=37.2308767",
-        "cells.polarity=random", "run.dt=0.17258", "mechanisms.cil.plugin=none",
-        "mechanisms.division.plugin=constant_rate", "mechanisms.division.k_div=0.00149287",
-        "mechanisms.boundary.plugin=walls", "mechanisms.boundary.release_step=547",
-        "mechanisms.boundary.k_w=0.0106409");
+        "cells.count=4", "cells.spacing=37.2308767", "cells.polarity=random", "run.dt=0.17258",
+        "mechanisms.cil.plugin=none", "mechanisms.division.plugin=constant_rate",
+        "mechanisms.division.k_div=0.00149287", "mechanisms.boundary.plugin=walls",
+        "mechanisms.boundary.release_step=547", "mechanisms.boundary.k_w=0.0106409");
     RUN("cluster50_random", 5, "run.seed=168", "params.L0=0.000138173", "params.l0=0.000329593",
         "params.T_s=0.000257069", "params.v_f=474.141", "params.r_contr=0.644663",
         "params.F_hs=0.00905538", "params.k_cc=1.54849e-05", "params.k=8.97184e-06",
         "params.K=1.35504e+06", "params.F_d=2.9997", "params.N_back=7", "params.N_front=9",
-        "mechanisms.cil.K_prime=176248", "mechanisms.cil.F_CIL=0.00316243",
-        "cells.count=11", "cells.spacing=0.00083443028", "cells.polarity=split", "run.dt=0.116705",
+        "mechanisms.cil.K_prime=176248", "mechanisms.cil.F_CIL=0.00316243", "cells.count=11",
+        "cells.spacing=0.00083443028", "cells.polarity=split", "run.dt=0.116705",
         "run.detach_probability=exact", "mechanisms.cil.plugin=relocate",
         "mechanisms.division.plugin=none", "mechanisms.boundary.plugin=walls",
         "mechanisms.boundary.release_step=97", "mechanisms.boundary.k_w=945298");

@@ -2,7 +2,7 @@
  * cluster meet (walls, a ring, nothing). The plugin owns the boundary's
  * physics: it adds its own terms to the equilibrium system, gives the
  * forces on the two outer ends, and keeps what must persist in a state
- * block that the host allocates and checkpoints (kinds.h, MODEL.md §7).
+ * block that the host allocates and checkpoints (kinds.h, models/MODEL.md §7).
  * Replace this paragraph with what your boundary models and cite its source.
  *
  * As written: each outer end tied by a two-sided spring of stiffness

@@ -1,5 +1,5 @@
 /* template_name: a cil plugin for cellclutch: contact inhibition of
- * locomotion, the head factor g(F_h) that stops a pushed front (MODEL.md
+ * locomotion, the head factor g(F_h) that stops a pushed front (models/MODEL.md
  * Eq 6) and the relocation rate that repolarises a cell in a head-on
  * collision (Eq 7). Replace this paragraph with what your rule models and
  * cite its source.

@@ -1,5 +1,5 @@
 /* template_name: a division plugin for cellclutch: the rate at which each
- * cell divides (MODEL.md §6 stage 5; the host draws the events and places
+ * cell divides (models/MODEL.md §6 stage 5; the host draws the events and places
  * the daughters). Replace this paragraph with what your rule models and cite
  * its source.
  *

@@ -1,5 +1,5 @@
 /* template_name: a speed_load plugin for cellclutch: the contraction speed
- * of a cell's half-length from its midpoint tension, f(T) (MODEL.md Eq 1-2).
+ * of a cell's half-length from its midpoint tension, f(T) (models/MODEL.md Eq 1-2).
  * Replace this paragraph with what your law models and cite its source.
  *
  * As written it is the paper's linear law (Eq 2) scaled by `scale`:

@@ -8,7 +8,7 @@
  * Operations are called once per stage over whole arrays, never per
  * adhesion. They MUST NOT allocate, log, or keep the pointers they are given,
  * and MUST write a finite value for every element they are asked for. All
- * inputs are the state at the start of the stage (MODEL.md §6). */
+ * inputs are the state at the start of the stage (models/MODEL.md §6). */
 #ifndef CELLCLUTCH_KINDS_H
 #define CELLCLUTCH_KINDS_H
 
@@ -36,7 +36,7 @@ typedef struct cc_cil_ops {
     /* rate[q] >= 0, 1/min: relocation rate of each eligible front-half
      * adhesion of the cells of head-to-head pair q, whose spring carries the
      * compression compression[q] > 0 nN (Eq 7). The host moves the adhesions
-     * and flips the cell (MODEL.md §6 stage 4). NULL: no relocation. */
+     * and flips the cell (models/MODEL.md §6 stage 4). NULL: no relocation. */
     void (*relocation_rate)(void *instance, size_t n_pairs, const double *compression,
                             double *rate);
     /* Appended after the minimum (a table that ends before it has it NULL).
@@ -50,7 +50,7 @@ typedef struct cc_cil_ops {
 } cc_cil_ops;
 
 /* division: which cells divide, at what rate. The host draws the events with
- * the run's probability form and places the daughters (MODEL.md §6 stage 5). */
+ * the run's probability form and places the daughters (models/MODEL.md §6 stage 5). */
 typedef struct cc_division_ops {
     size_t size;
     /* rate[j] >= 0, 1/min, for every cell of the view. NULL means no division
@@ -59,7 +59,7 @@ typedef struct cc_division_ops {
 } cc_division_ops;
 
 /* substrate: per-cell adhesion stiffness and detachment force from the
- * cell's midpoint (MODEL.md §8), refreshed at the start of every step. */
+ * cell's midpoint (models/MODEL.md §8), refreshed at the start of every step. */
 #define CC_SUBSTRATE_UNIFORM 0x1u /* values never depend on position: evaluated once */
 
 typedef struct cc_substrate_ops {
@@ -77,7 +77,7 @@ typedef struct cc_substrate_ops {
 #define CC_DIVISION_OPS_SIZE_V2_0   (offsetof(cc_division_ops, rate) + sizeof(void (*)(void)))
 #define CC_SUBSTRATE_OPS_SIZE_V2_0  (offsetof(cc_substrate_ops, evaluate) + sizeof(void (*)(void)))
 
-/* boundary: what the ends of the cluster meet (MODEL.md §7). The plugin owns
+/* boundary: what the ends of the cluster meet (models/MODEL.md §7). The plugin owns
  * the boundary's physics and its state; the host knows neither walls nor
  * rings.
  *
@@ -93,7 +93,7 @@ typedef struct cc_substrate_ops {
  * fills: the seam and closure of a periodic cluster, and how far the outer
  * ends may go. Stages other than equilibrium read only the shape.
  *
- * Equilibrium (MODEL.md §3). For every solve the host assembles the
+ * Equilibrium (models/MODEL.md §3). For every solve the host assembles the
  * symmetric tridiagonal system of the cells and springs, then
  *   1. begin_solve(state, cells): the plugin picks its first contact set
  *      from the positions before the solve (NULL: no contact set);

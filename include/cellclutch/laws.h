@@ -1,4 +1,4 @@
-/* The paper's laws (Deng et al. 2021; MODEL.md §5) as inline functions of
+/* The paper's laws (Deng et al. 2021; models/MODEL.md §5) as inline functions of
  * one cell or pair, for plugins to build their operations from: every
  * plugin that uses a law computes it the same way. Each returns a finite
  * value for any finite input, and a NaN input falls through to the value

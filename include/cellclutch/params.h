@@ -1,5 +1,5 @@
 /* The model's physical parameters shared by the host and several plugins
- * (MODEL.md §9, the paper's Table 1 plus the choices it leaves open). Units:
+ * (models/MODEL.md §9, the paper's Table 1 plus the choices it leaves open). Units:
  * µm, min, nN, nN/µm. The host fills this from the YAML `params:` block;
  * every plugin receives it read-only at create time and MUST NOT modify it.
  *

@@ -72,7 +72,7 @@ typedef struct cc_param_spec {
     double min, max;      /* allowed range (inclusive unless flagged); +-HUGE_VAL for none */
     unsigned flags;       /* CC_PARAM_* */
     const char *unit;     /* e.g. "nN/um", "" when dimensionless */
-    const char *help;     /* one sentence; says [choice] where MODEL.md does */
+    const char *help;     /* one sentence; says [choice] where models/MODEL.md does */
 } cc_param_spec;
 
 typedef struct cc_plugin_descriptor {

@@ -1,4 +1,4 @@
-/* free: open ends, the default boundary (MODEL.md §7). Nothing meets the
+/* free: open ends, the default boundary (models/MODEL.md §7). Nothing meets the
  * outermost cells: the plugin adds no term to the equilibrium system and
  * no end force, its shape is a line with nothing at the ends, and it never
  * changes (begin_step is NULL). It keeps no state. */

@@ -1,5 +1,5 @@
 /* moving_walls: two one-sided harmonic walls of stiffness k_w (as `walls`,
- * MODEL.md §7) that move at set speeds: compression (walls approaching)
+ * models/MODEL.md §7) that move at set speeds: compression (walls approaching)
  * or expansion (receding) experiments, optionally followed by a release.
  * Each wall starts at its given place (unset: touching that end of the
  * initial cluster), stands still until the start of step `start_step`,

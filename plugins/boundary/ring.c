@@ -1,4 +1,4 @@
-/* ring: a cluster that closes into a ring (MODEL.md §2, §7; the paper closes
+/* ring: a cluster that closes into a ring (models/MODEL.md §2, §7; the paper closes
  * it at step 5000). The ring is open until it closes, then periodic: a
  * closing spring joins the right end of cell N-1 to the left end of cell 0
  * shifted by the circumference C, with extension (a_0 + C) - b_{N-1} - l0.
@@ -7,7 +7,7 @@
  * start of the first step whose seam gap (a_0 + C) - b_{N-1} is at most l0.
  * Exactly one of the two must be given. It never reopens. Once closed, the
  * closing spring is this plugin's term of the equilibrium system: the
- * corner of the cyclic system, its diagonal and right-hand side (MODEL.md
+ * corner of the cyclic system, its diagonal and right-hand side (models/MODEL.md
  * §3), and its tension the end force on both ends. k_cc and l0 come from the
  * model parameters; the instance is read-only after create (whether the ring
  * is closed is in the state block the host keeps). */
@@ -159,7 +159,7 @@ static void ring_describe(const void *instance, const void *state, cc_boundary_s
 /* The closing spring, left cell u = N-1, right cell v = 0 shifted by C,
  * pulls with k_cc (x_0 - x_{N-1} - e), e = L_{N-1} + L_0 + l0 - C: row
  * N-1 gains k_cc on the diagonal and -k_cc e on the right-hand side, row 0
- * k_cc and +k_cc e, and the corner -k_cc (MODEL.md §3). */
+ * k_cc and +k_cc e, and the corner -k_cc (models/MODEL.md §3). */
 static void ring_assemble(const void *instance, const void *state, const cc_cells_view *cells,
                           cc_boundary_system *sys)
 {

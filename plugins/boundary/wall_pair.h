@@ -1,4 +1,4 @@
-/* Two one-sided harmonic walls (MODEL.md §2, §7), shared by the `walls` and
+/* Two one-sided harmonic walls (models/MODEL.md §2, §7), shared by the `walls` and
  * `moving_walls` plugins: their state block, their terms of the equilibrium
  * system, their contact set, forces and limits. The left wall at W_L pushes
  * cell 0 by k_w max(0, W_L - a_0), the right wall at W_R pushes cell N-1 by
@@ -88,7 +88,7 @@ static inline void wall_pair_describe(const wall_pair_physics *ph, const wall_pa
     shape->left = s->present ? s->left_x : -HUGE_VAL;
     shape->right = s->present ? s->right_x : HUGE_VAL;
     /* A protruding front goes only F_hs / k_w deep, where the wall
-     * head-stops it (MODEL.md §6.1). */
+     * head-stops it (models/MODEL.md §6.1). */
     double depth = ph->F_hs / ph->k_w;
     shape->protrude_left = s->present ? s->left_x - depth : -HUGE_VAL;
     shape->protrude_right = s->present ? s->right_x + depth : HUGE_VAL;
@@ -113,7 +113,7 @@ static inline void wall_pair_begin_solve(const wall_pair_physics *ph, wall_pair_
 }
 
 /* A touching wall is a spring to its place: k_w (W_L - (x_0 - L_0)) on row
- * 0, -k_w ((x_{N-1} + L_{N-1}) - W_R) on row N-1 (MODEL.md §3). */
+ * 0, -k_w ((x_{N-1} + L_{N-1}) - W_R) on row N-1 (models/MODEL.md §3). */
 static inline void wall_pair_assemble(const wall_pair_physics *ph, const wall_pair_state *s,
                                       const cc_cells_view *cells, cc_boundary_system *sys)
 {

@@ -1,5 +1,5 @@
 /* walls: pre-confinement between two one-sided harmonic walls of stiffness
- * k_w (MODEL.md §2, §7; the paper's Fig 4). The left wall at W_L pushes cell
+ * k_w (models/MODEL.md §2, §7; the paper's Fig 4). The left wall at W_L pushes cell
  * 0 by k_w max(0, W_L - a_0), the right wall at W_R pushes cell N-1 by
  * -k_w max(0, b_{N-1} - W_R) (wall_pair.h). Unless given, each wall starts
  * touching the outer end of the cluster at t = 0; both walls go at the

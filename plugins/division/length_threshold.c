@@ -1,7 +1,7 @@
 /* length_threshold: a cell divides at the rate k_div while its half-length
  * L_j is at least L_div, and never once it has contracted below L_div. It
  * couples division to the contraction cycle instead of to tension: a cell
- * divides only while nearly extended, early in its cycle (MODEL.md §11).
+ * divides only while nearly extended, early in its cycle (models/MODEL.md §11).
  *
  * It reads the current half-length L_j of the view: the view carries no
  * rest length of its own per cell (every cell's rest half-length is L0), so

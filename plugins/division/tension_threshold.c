@@ -2,7 +2,7 @@
  * whose midpoint tension has reached the threshold T_div divides at the rate
  * k_div; below it, never. The host draws the events with the run's
  * probability form (the paper's dt k_div) and places the daughters
- * (MODEL.md §6 stage 5). T_div and k_div are this plugin's parameters;
+ * (models/MODEL.md §6 stage 5). T_div and k_div are this plugin's parameters;
  * T_div defaults to 0.99 T_s (Table 1), computed in create. */
 #include <math.h>
 #include <stddef.h>
@@ -52,7 +52,7 @@ static int tension_threshold_create(const void *config, const cc_params *model, 
                                     void **instance, cc_error *err)
 {
     const tension_threshold_config *cfg = config;
-    double T_div = isnan(cfg->T_div) ? 0.99 * model->T_s : cfg->T_div; /* MODEL.md §9 */
+    double T_div = isnan(cfg->T_div) ? 0.99 * model->T_s : cfg->T_div; /* models/MODEL.md §9 */
     if (!(T_div > 0)) return cc_error_set(err, "T_div must be > 0 (got %g)", T_div);
     tension_threshold_instance *self = malloc(sizeof *self);
     if (!self) return cc_error_set(err, "out of memory");

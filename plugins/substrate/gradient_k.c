@@ -1,4 +1,4 @@
-/* gradient_k: a stiffness gradient for durotaxis (MODEL.md §8; the paper's
+/* gradient_k: a stiffness gradient for durotaxis (models/MODEL.md §8; the paper's
  * Fig 6). The cell-substrate adhesion stiffness rises linearly along x,
  * k_j = max(k_min, k_0 + slope x_j), evaluated at each cell's midpoint at the
  * start of each step and uniform within the cell; the detachment force stays

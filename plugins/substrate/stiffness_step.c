@@ -1,5 +1,5 @@
 /* stiffness_step: a substrate whose adhesion stiffness jumps at x_step, soft
- * on the left and stiff on the right by default (MODEL.md §8, the sharp-edge
+ * on the left and stiff on the right by default (models/MODEL.md §8, the sharp-edge
  * counterpart of gradient_k): k_j = k_left for x_j < x_step, k_right
  * otherwise, read at each cell's midpoint at the start of each step and
  * uniform within the cell; the detachment force stays the model's F_d. */

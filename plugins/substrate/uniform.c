@@ -1,4 +1,4 @@
-/* uniform: a homogeneous substrate (MODEL.md §8), the default. Every cell has
+/* uniform: a homogeneous substrate (models/MODEL.md §8), the default. Every cell has
  * the adhesion stiffness k and the detachment force F_d of the model
  * parameters (Eq 4), wherever it is; the plugin flags itself
  * CC_SUBSTRATE_UNIFORM so that the host evaluates it once. */

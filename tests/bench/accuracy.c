@@ -56,7 +56,7 @@ typedef struct scene_spec {
     const char *obs_name[2], *obs_unit[2];
 } scene_spec;
 
-#define TRANSIENT      10.0 /* min, before v1 is measured (MODEL.md §10) */
+#define TRANSIENT      10.0 /* min, before v1 is measured (models/MODEL.md §10) */
 #define RELEASE_TIME   5.0  /* min, walls go then */
 #define SAMPLE_EVERY   0.04 /* min, the tension is averaged on this grid for every dt */
 #define INTERIOR_FIRST 10   /* interior cells of the 50-cell cluster: 10 .. 39 */
@@ -148,7 +148,7 @@ static void step(cc_sim *sim)
     if (cc_sim_step(sim, &err) != 0) die("step", err.message);
 }
 
-/* Least-squares slope of distance on time (MODEL.md §10). */
+/* Least-squares slope of distance on time (models/MODEL.md §10). */
 static double slope(const double *t, const double *d, int n)
 {
     double st = 0, sd = 0, stt = 0, std = 0;
@@ -315,7 +315,7 @@ typedef struct fit {
 /* Weighted fit of every scheme at once, O_f = O0 + c_f dt^p_f, over the
  * FIT_POINTS smallest dt (the asymptotic range: at dt >= 0.02 some
  * observables are not monotonic in dt yet): the schemes share the dt -> 0
- * limit (the model of MODEL.md), each has its own error term. For a given
+ * limit (the model of models/MODEL.md), each has its own error term. For a given
  * O0 each scheme's best (p_f on a grid, c_f by least squares) is found on
  * its own, so chi^2 is profiled over O0 alone: a scan, then golden-section
  * refinement; O0's standard error is where the profile rises by 1. */
@@ -581,11 +581,12 @@ int main(int argc, char **argv)
     }
     cc_registry_free(reg);
 
-    printf("# Error against dt (MODEL.md §10 observables). err: relative to the dt -> 0 limit\n"
-           "# O0 of the joint fit O = O0 + c_f dt^p_f of every scheme f over the %d smallest dt;\n"
-           "# +- one standard error (the setting's SEM and the fit's).\n"
-           "# wall: seconds of one thread per simulated minute of one sample.\n",
-           FIT_POINTS);
+    printf(
+        "# Error against dt (models/MODEL.md §10 observables). err: relative to the dt -> 0 limit\n"
+        "# O0 of the joint fit O = O0 + c_f dt^p_f of every scheme f over the %d smallest dt;\n"
+        "# +- one standard error (the setting's SEM and the fit's).\n"
+        "# wall: seconds of one thread per simulated minute of one sample.\n",
+        FIT_POINTS);
     for (int o = 0; o < n_obs; o++) {
         const scene_spec *sc = obs_scene[o];
         if (stats[o][0][0].sim_minutes == 0) continue;

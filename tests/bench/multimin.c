@@ -1,5 +1,5 @@
 /* The paper solved mechanical equilibrium with a general-purpose optimiser;
- * we solve the tridiagonal system exactly (MODEL.md §3). This benchmark puts
+ * we solve the tridiagonal system exactly (models/MODEL.md §3). This benchmark puts
  * GSL's gradient minimisers (gsl_multimin_fdfminimizer: Fletcher-Reeves and
  * Polak-Ribiere conjugate gradients, vector_bfgs2) on the same quadratic
  * energy, built from real states of the 50-cell cluster mid-run:
