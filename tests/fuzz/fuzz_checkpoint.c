@@ -5,6 +5,7 @@
  * justify. The harness appends the SHA-256 of the bytes (the corpus holds
  * checkpoints without their last 32 bytes), so that mutations get past the
  * digest to the reader and the validator behind it. */
+#define _GNU_SOURCE /* mkstemps */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>

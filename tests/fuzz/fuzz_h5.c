@@ -493,8 +493,8 @@ static void read_everything(const unsigned char *img, size_t size, int draw)
         cc_ring_result ring;
         if (cc_analyze_ring(r, &ring, &err) == 0) cc_ring_result_free(&ring);
         if (draw) { /* drawing is slow: for a quarter of the inputs */
-            cc_plot_figure(r, "polarity", 0, scratch[0], &err);
-            cc_plot_figure(r, "spring-tension", 0, scratch[0], &err);
+            cc_plot_figure(r, "fuzz.h5", "polarity", 0, scratch[0], &err);
+            cc_plot_figure(r, "fuzz.h5", "spring-tension", 0, scratch[0], &err);
         }
     }
     cc_h5r_close(r);
