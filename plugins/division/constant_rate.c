@@ -7,6 +7,7 @@
 #include <stdio.h>
 
 #include "cellclutch/cellclutch.h"
+#include "division_warnings.h"
 
 typedef struct constant_rate_config {
     double k_div; /* division rate of every cell, 1/min */
@@ -32,14 +33,7 @@ static int constant_rate_create(const void *config, const cc_params *model, cons
     const constant_rate_config *cfg = config;
     (void)model;
     (void)err;
-    if (CC_HOST_HAS(host, exact_probability) && host->warn && !host->exact_probability &&
-        cfg->k_div * host->dt > 0.1 * (1 + 1e-9)) {
-        char text[256];
-        snprintf(text, sizeof text,
-                 "division probability min(1, k_div dt) is not small: k_div dt = %.3g",
-                 cfg->k_div * host->dt);
-        host->warn(host->context, "k_div", text);
-    }
+    division_warn_rate(host, cfg->k_div);
     *instance = (void *)cfg;
     return 0;
 }

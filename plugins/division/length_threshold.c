@@ -15,6 +15,7 @@
 #include <stdlib.h>
 
 #include "cellclutch/cellclutch.h"
+#include "division_warnings.h"
 
 typedef struct length_threshold_config {
     double L_div; /* threshold half-length, um; NAN: (1 - r_contr/2) L0 */
@@ -49,11 +50,6 @@ typedef struct length_threshold_instance {
     double L_div, k_div;
 } length_threshold_instance;
 
-static void warn(const cc_host *host, const char *param, const char *text)
-{
-    if (CC_HOST_HAS(host, exact_probability) && host->warn) host->warn(host->context, param, text);
-}
-
 static int length_threshold_create(const void *config, const cc_params *model, const cc_host *host,
                                    void **instance, cc_error *err)
 {
@@ -69,21 +65,15 @@ static int length_threshold_create(const void *config, const cc_params *model, c
                  "L_div = %g um exceeds the rest half-length L0 = %g um: no cell gets there, so "
                  "none divides",
                  L_div, model->L0);
-        warn(host, "L_div", text);
+        division_warn(host, "L_div", text);
     } else if (L_div <= floor_L) {
         snprintf(text, sizeof text,
                  "L_div = %g um is at or below the floor (1 - r_contr) L0 = %g um: every cell "
                  "divides at k_div whatever its length",
                  L_div, floor_L);
-        warn(host, "L_div", text);
+        division_warn(host, "L_div", text);
     }
-    if (CC_HOST_HAS(host, exact_probability) && !host->exact_probability &&
-        cfg->k_div * host->dt > 0.1 * (1 + 1e-9)) {
-        snprintf(text, sizeof text,
-                 "division probability min(1, k_div dt) is not small: k_div dt = %.3g",
-                 cfg->k_div * host->dt);
-        warn(host, "k_div", text);
-    }
+    division_warn_rate(host, cfg->k_div);
     *instance = self;
     return 0;
 }

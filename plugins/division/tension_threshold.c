@@ -10,6 +10,7 @@
 #include <stdlib.h>
 
 #include "cellclutch/cellclutch.h"
+#include "division_warnings.h"
 
 typedef struct tension_threshold_config {
     double T_div; /* division threshold tension, nN; NAN: 0.99 T_s */
@@ -43,11 +44,6 @@ typedef struct tension_threshold_instance {
     double T_div, k_div;
 } tension_threshold_instance;
 
-static void warn(const cc_host *host, const char *param, const char *text)
-{
-    if (CC_HOST_HAS(host, exact_probability) && host->warn) host->warn(host->context, param, text);
-}
-
 static int tension_threshold_create(const void *config, const cc_params *model, const cc_host *host,
                                     void **instance, cc_error *err)
 {
@@ -63,15 +59,9 @@ static int tension_threshold_create(const void *config, const cc_params *model, 
                  "T_div = %g nN exceeds the stall tension T_s = %g nN: tension rarely gets "
                  "there, so cells will seldom divide",
                  T_div, model->T_s);
-        warn(host, "T_div", text);
+        division_warn(host, "T_div", text);
     }
-    if (CC_HOST_HAS(host, exact_probability) && !host->exact_probability &&
-        cfg->k_div * host->dt > 0.1 * (1 + 1e-9)) {
-        snprintf(text, sizeof text,
-                 "division probability min(1, k_div dt) is not small: k_div dt = %.3g",
-                 cfg->k_div * host->dt);
-        warn(host, "k_div", text);
-    }
+    division_warn_rate(host, cfg->k_div);
     *instance = self;
     return 0;
 }
