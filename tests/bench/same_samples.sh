@@ -2,9 +2,9 @@
 # The engine's output, byte for byte, against a reference recorded earlier:
 # a refactoring that must not change the physics records the references
 # before and compares after. Every shipped model (and the variants below)
-# runs a short, fixed-seed ensemble; `compare` runs h5diff on /samples (and
-# /points of a sweep) of each against its reference and fails on the first
-# difference. Attributes of /parameters may move with the parameters.
+# runs a short, fixed-seed ensemble; `compare` runs h5diff on /samples (of
+# a sweep: every /points/N/samples) of each against its reference and fails
+# on a difference. Attributes of /parameters may move with the parameters.
 #
 # Usage: tests/bench/same_samples.sh record|compare REF_DIR [BUILD_DIR]
 set -euo pipefail
@@ -51,12 +51,18 @@ one() {
     cp "$out" "$ref/$name.h5"
     echo "recorded $name"
   else
-    local group=/samples
-    [ "$kind" = sweep ] && group=/points
-    if h5diff -q "$ref/$name.h5" "$out" "$group" "$group" >/dev/null; then
+    # a sweep's samples are under each point (its parameters beside them)
+    local groups=/samples group differs=""
+    if [ "$kind" = sweep ]; then
+      groups=$(h5ls "$ref/$name.h5/points" | awk '{print "/points/" $1 "/samples"}')
+    fi
+    for group in $groups; do
+      h5diff -q "$ref/$name.h5" "$out" "$group" "$group" >/dev/null || differs="$differs $group"
+    done
+    if [ -z "$differs" ]; then
       echo "same     $name"
     else
-      echo "DIFFERS  $name ($group; h5diff -r $ref/$name.h5 $out $group says how)"
+      echo "DIFFERS  $name ($differs; h5diff -r $ref/$name.h5 $out GROUP says how)"
       cp "$out" "$ref/$name.new.h5"
       status=1
     fi
