@@ -14,24 +14,8 @@
 #include <hdf5.h>
 
 #include "h5_compare.h"
+#include "scratch_folder.h"
 #include "test_util.h"
-
-static char dir[256];
-
-static char *at(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
-
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
 
 static int sh(const char *cmd)
 {
@@ -50,8 +34,7 @@ static int sh(const char *cmd)
 
 START_TEST(test_moving_walls_resume)
 {
-    snprintf(dir, sizeof dir, "/tmp/cc_boundary_resume_XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(dir));
+    make_dir("cc_boundary_resume");
     ck_assert_int_eq(sh(CC_EXE " run " CC_SOURCE_DIR "/models/moving_walls_compression.yaml "
                                "--set cells.count=30 --set run.steps=40000 --set "
                                "mechanisms.boundary.left_speed=0.02 --set "
@@ -85,9 +68,7 @@ START_TEST(test_moving_walls_resume)
     ck_assert_int_eq(sh(CC_EXE " resume i.h5.ckpt --summary i.json -q"), 0);
     ck_assert_msg(same_h5(at("ref.h5"), at("i.h5")), "interrupted and resumed: %s", difference);
     assert_same_summary(at("ref.json"), at("i.json"));
-    char cmd[512];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    ck_assert_int_eq(system(cmd), 0);
+    remove_dir();
 }
 END_TEST
 

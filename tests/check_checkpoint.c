@@ -19,30 +19,8 @@
 #include <hdf5.h>
 
 #include "h5_compare.h"
+#include "scratch_folder.h"
 #include "test_util.h"
-
-static char dir[256];
-
-static void make_dir(void)
-{
-    snprintf(dir, sizeof dir, "/tmp/cc_checkpoint_XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(dir));
-}
-
-static char *at(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
-
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
 
 /* Run a shell command in dir; its exit status. */
 static int sh(const char *fmt, const char *arg)
@@ -52,20 +30,6 @@ static int sh(const char *fmt, const char *arg)
     snprintf(cmd, sizeof cmd, "cd %s && %s >>log 2>&1", dir, inner);
     int rc = system(cmd);
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
-}
-
-/* Remove dir and everything in it. */
-static void remove_dir(void)
-{
-    char cmd[512];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    ck_assert_int_eq(system(cmd), 0);
-}
-
-static void sleep_ms(long ms)
-{
-    struct timespec ts = {ms / 1000, (ms % 1000) * 1000000L};
-    nanosleep(&ts, NULL);
 }
 
 #define RUN_ARGS                                                                                   \
@@ -143,7 +107,7 @@ static void copy_prefix(const char *from, const char *to, long drop)
 
 START_TEST(test_kill_interrupt_resume)
 {
-    make_dir();
+    make_dir("cc_checkpoint");
     const char *ref = CC_EXE " run " CC_SOURCE_DIR "/models/cluster50_random.yaml --set "
                              "run.steps=60000 --set output.every=40 --set "
                              "run.integrator=midstep --samples 2 -q";
@@ -208,7 +172,7 @@ END_TEST
 
 START_TEST(test_refused_options)
 {
-    make_dir();
+    make_dir("cc_checkpoint");
     const char *model = CC_EXE " run " CC_SOURCE_DIR "/models/single_cell.yaml";
     ck_assert_int_eq(sh("%s --samples 2 --threads 2 --checkpoint-every 10 -o a.h5", model), 2);
     ck_assert_int_eq(sh("grep -q 'checkpoint-every runs one sample at a time' log%s", ""), 0);

@@ -19,24 +19,8 @@
 #include <unistd.h>
 
 #include "checkpoint.h"
+#include "scratch_folder.h"
 #include "test_util.h"
-
-static char dir[256];
-
-static char *at(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
-
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
 
 /* Run a shell command in dir, its output into dir/log (replaced); its exit status. */
 static int sh(const char *cmd)
@@ -62,12 +46,6 @@ static int logged(const char *text)
 }
 
 #define ASSERT_LOGGED(text) ck_assert_msg(logged(text), "expected in the log: %s", text)
-
-static void sleep_ms(long ms)
-{
-    struct timespec ts = {ms / 1000, (ms % 1000) * 1000000L};
-    nanosleep(&ts, NULL);
-}
 
 /* ---- a real checkpoint ------------------------------------------------------- */
 
@@ -235,19 +213,6 @@ static void put_str(bytes *b, size_t o, const char *s)
     b->n = n;
 }
 
-static void make_dir(void)
-{
-    snprintf(dir, sizeof dir, "/tmp/cc_hostile_XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(dir));
-}
-
-static void remove_dir(void)
-{
-    char cmd[512];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    ck_assert_int_eq(system(cmd), 0);
-}
-
 static const char *const base_args[] = {"-o", "base.h5", "--summary", "base.json", NULL};
 
 /* ---- altered values ---------------------------------------------------------- */
@@ -371,7 +336,7 @@ static const hostile cases[] = {
 
 START_TEST(test_altered_values)
 {
-    make_dir();
+    make_dir("cc_hostile");
     interrupted_run("base.h5.ckpt", base_args);
     bytes whole = load("base.h5.ckpt");
     layout l = find_fields(&whole);
@@ -431,7 +396,7 @@ static int holds(const char *name, const char *text)
 
 START_TEST(test_altered_paths)
 {
-    make_dir();
+    make_dir("cc_hostile");
     interrupted_run("base.h5.ckpt", base_args);
     ck_assert_int_eq(mkdir(at("elsewhere"), 0755), 0);
     write_file("victim.txt", "precious");
@@ -487,7 +452,7 @@ END_TEST
 
 START_TEST(test_resume_targets)
 {
-    make_dir();
+    make_dir("cc_hostile");
     interrupted_run("base.h5.ckpt", base_args);
     /* the run's incomplete output and its checkpoint, to see they are left alone */
     ck_assert_int_eq(sh("cp base.h5.ckpt keep.ckpt && cp base.h5 keep.h5"), 0);
@@ -525,7 +490,7 @@ END_TEST
 
 START_TEST(test_changed_plugin)
 {
-    make_dir();
+    make_dir("cc_hostile");
     ck_assert_int_eq(sh("cp " CC_BUILD_PLUGIN_DIR "/division/none.so mine.so"), 0);
     const char *const args[] = {"--set", "mechanisms.division.plugin=./mine.so", "-o", "p.h5",
                                 NULL};
