@@ -19,6 +19,7 @@ static const struct {
     [CC_CALL_SPEED] = {CC_KIND_SPEED_LOAD, "speed", 1},
     [CC_CALL_HEAD_FACTOR] = {CC_KIND_CIL, "head_factor", 1},
     [CC_CALL_RELOCATION_RATE] = {CC_KIND_CIL, "relocation_rate", 1},
+    [CC_CALL_FLIP_RATE] = {CC_KIND_CIL, "flip_rate", 1},
     [CC_CALL_DIVISION_RATE] = {CC_KIND_DIVISION, "rate", 1},
     [CC_CALL_BOUNDARY_INIT] = {CC_KIND_BOUNDARY, "init", 0},
     [CC_CALL_BEGIN_STEP] = {CC_KIND_BOUNDARY, "begin_step", 1},

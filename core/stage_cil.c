@@ -122,7 +122,7 @@ int cc_stage_cil(cc_sim *sim, cc_error *err)
     }
     if (pairs == 0) return 0;
     int one = sim->cil->flip_rate != NULL;
-    cc_plugin_enter(&sim->call[CC_CALL_RELOCATION_RATE]);
+    cc_plugin_enter(&sim->call[one ? CC_CALL_FLIP_RATE : CC_CALL_RELOCATION_RATE]);
     (one ? sim->cil->flip_rate : sim->cil->relocation_rate)(sim->mech[CC_KIND_CIL].instance, pairs,
                                                             sim->pair_compression, sim->pair_rate);
     cc_plugin_leave();
