@@ -1,12 +1,11 @@
-/* `cellclutch merge OUT.h5 SHARD.h5...`: the shards of a sweep (run with
- * --shard I/N) combined into the file a single run would have written: the
- * root attributes and each point's attributes and parameters from the first
- * shard, then every (point, sample) group copied from the one shard that
- * holds it, in order. Every shard 0..N-1 must be given once, all from the
- * same model and sets, and every sample must be found exactly once; the
- * output is written under a temporary name and renamed when complete.
- * With --summary, the sweep summary is rebuilt from the merged file (its
- * wall_seconds is null: the shards ran apart). */
+/* The merge of a sweep's shards (merge.h; its command line is cli_merge.c):
+ * the shards of a sweep (run with --shard I/N) combined into the file a single run would have
+ * written: the root attributes and each point's attributes and parameters from the first shard,
+ * then every (point, sample) group copied from the one shard that holds it, in order. Every shard
+ * 0..N-1 must be given once, all from the same model and sets, and every sample must be found
+ * exactly once; the output is written under a temporary name and renamed when complete. With
+ * --summary, the sweep summary is rebuilt from the merged file (its wall_seconds is null: the
+ * shards ran apart). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -16,7 +15,7 @@
 
 #include <hdf5.h>
 
-#include "cli.h"
+#include "merge.h"
 #include "h5_check.h"
 #include "h5_read.h"
 #include "h5_util.h"
@@ -692,13 +691,10 @@ static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t sample
 
 static int merged_summary(const char *h5_path, const char *json_path, cc_error *err);
 
-/* merge's result when a shard is not one of the sweep's (bad input, exit 2) */
-#define MERGE_BAD_SHARDS (-2)
-
 static int merge(const char *out_path, const char *summary, shard *sh, size_t n, cc_error *err)
 {
     int64_t *samples = NULL;
-    if (check_shards(sh, n, &samples, err) != 0) return MERGE_BAD_SHARDS;
+    if (check_shards(sh, n, &samples, err) != 0) return CC_MERGE_BAD_SHARDS;
     cc_temp t;
     if (cc_temp_open(&t, "output", out_path, err) != 0) {
         free(samples);
@@ -837,58 +833,20 @@ static int distinct_paths(const char *out, const char *summary, const shard *sh,
     return rc;
 }
 
-int cc_cli_merge(int argc, char **argv)
+int cc_merge(const char *out_path, const char *summary, const char *const *shard_paths, size_t n,
+             cc_error *err)
 {
-    const char *out = NULL, *summary = NULL;
-    int quiet = 0;
-    shard *sh = calloc((size_t)argc + 1, sizeof *sh);
-    size_t n = 0;
-    if (!sh) return CC_EXIT_FAILURE;
-    for (int i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--summary")) {
-            if (i + 1 >= argc) {
-                fprintf(stderr, "cellclutch: --summary needs a value\n");
-                free(sh);
-                return CC_EXIT_USAGE;
-            }
-            summary = argv[++i];
-        } else if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) {
-            quiet = 1;
-        } else if (argv[i][0] == '-' && argv[i][1]) {
-            fprintf(stderr, "cellclutch: unknown option '%s' for merge\n", argv[i]);
-            free(sh);
-            return CC_EXIT_USAGE;
-        } else if (!out) {
-            out = argv[i];
-        } else {
-            sh[n++] = (shard){.path = argv[i], .file = H5I_INVALID_HID};
-        }
+    shard *sh = calloc(n + 1, sizeof *sh);
+    if (!sh) return cc_error_set(err, "out of memory");
+    for (size_t i = 0; i < n; i++)
+        sh[i] = (shard){.path = shard_paths[i], .file = H5I_INVALID_HID};
+    int rc = distinct_paths(out_path, summary, sh, n, err) != 0 ? CC_MERGE_BAD_SHARDS : 0;
+    if (rc == 0) {
+        cc_h5u_quiet();
+        rc = merge(out_path, summary, sh, n, err);
     }
-    if (!out || n == 0) {
-        fprintf(stderr, "usage: cellclutch merge OUT.h5 SHARD.h5... [--summary OUT.json]\n");
-        free(sh);
-        return CC_EXIT_USAGE;
-    }
-    cc_error err = {{0}};
-    if (distinct_paths(out, summary, sh, n, &err) != 0) {
-        fprintf(stderr, "cellclutch: merge: %s\n", err.message);
-        free(sh);
-        return CC_EXIT_USAGE;
-    }
-    cc_h5u_quiet();
-    int rc = merge(out, summary, sh, n, &err);
     for (size_t i = 0; i < n; i++)
         shard_free(&sh[i]);
     free(sh);
-    if (rc != 0) {
-        fprintf(stderr, "cellclutch: merge: %s\n", err.message);
-        return rc == MERGE_BAD_SHARDS ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
-    }
-    if (!quiet && (printf("merged %zu shard(s) into %s%s%s\n", n, out, summary ? ", summary " : "",
-                          summary ? summary : "") < 0 ||
-                   fflush(stdout) != 0)) {
-        fprintf(stderr, "cellclutch: merge: cannot write to standard output\n");
-        return CC_EXIT_FAILURE;
-    }
-    return CC_EXIT_OK;
+    return rc;
 }

@@ -1,0 +1,21 @@
+/* The shards of a sweep (run with --shard I/N) combined into the file a
+ * single run would have written (README "MPI and shards"). */
+#ifndef CC_MERGE_H
+#define CC_MERGE_H
+
+#include <stddef.h>
+
+#include "cellclutch/error.h"
+
+/* cc_merge's result when the inputs are not the shards of one sweep, or a
+ * path is given twice (bad input) */
+#define CC_MERGE_BAD_SHARDS (-2)
+
+/* Check every shard, then write out_path (and, when summary is not NULL,
+ * the sweep summary rebuilt from the merged file) under temporary names,
+ * published only when complete. Returns 0, CC_MERGE_BAD_SHARDS or -1 (an
+ * I/O failure), with a message. */
+int cc_merge(const char *out_path, const char *summary, const char *const *shard_paths, size_t n,
+             cc_error *err);
+
+#endif
