@@ -6,7 +6,7 @@
 #include <stdint.h>
 
 #include "rng.h"
-#include "sim.h"
+#include "stages.h"
 #include "truncnorm.h"
 
 void cc_place_adhesions(cc_sim *sim, size_t j)

@@ -30,7 +30,7 @@
 #include "checkpoint_internal.h"
 #include "interrupt.h"
 #include "output_h5.h"
-#include "plugin_registry.h"
+#include "plugin_kinds.h"
 #include "rng.h"
 #include "sample_buffer.h"
 #include "sha256_file.h"

@@ -17,7 +17,7 @@
 #include "checkpoint.h"
 #include "cli.h"
 #include "interrupt.h"
-#include "model.h"
+#include "model_load.h"
 #include "paths.h"
 #include "plugin_registry.h"
 #include "run.h"

@@ -7,7 +7,7 @@
 
 #include "cli.h"
 #include "embed.h"
-#include "model.h"
+#include "model_load.h"
 #include "model_warnings.h"
 #include "plugin_registry.h"
 #include "run.h"

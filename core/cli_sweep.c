@@ -13,7 +13,7 @@
 #include "cli.h"
 #include "ensemble.h"
 #include "interrupt.h"
-#include "model.h"
+#include "model_load.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
 #include "run.h"

@@ -7,7 +7,7 @@
 #include <stddef.h>
 
 #include "cellclutch/engine.h"
-#include "model.h"
+#include "model_load.h"
 #include "plugin_registry.h"
 #include "run.h"
 #include "sample_buffer.h"

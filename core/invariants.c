@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "sim.h"
+#include "sample.h"
 
 #define BALANCE_TOLERANCE  1e-9 /* relative to the force scale */
 #define GEOMETRY_TOLERANCE 1e-9 /* µm */

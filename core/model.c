@@ -3,7 +3,7 @@
  * the plugins' own schemas -> a filled cc_model (core/model.h). Every
  * problem is reported with FILE:LINE:COL; loading goes on after an error so
  * that one pass reports them all. */
-#include "model.h"
+#include "model_load.h"
 
 #include <errno.h>
 #include <math.h>

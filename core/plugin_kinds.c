@@ -2,6 +2,7 @@
 #include "plugin_kinds.h"
 
 #include <stdio.h>
+#include <string.h>
 
 #include "cellclutch/kinds.h"
 
@@ -39,4 +40,17 @@ const char *cc_kind_list(char *buf, size_t size, const char *sep)
         len += (size_t)n;
     }
     return buf;
+}
+
+const char *cc_kind_name(cc_kind kind)
+{
+    const cc_kind_info *k = cc_kind_info_of(kind);
+    return k ? k->name : NULL;
+}
+
+int cc_kind_from_name(const char *name)
+{
+    for (int k = 0; name && k < CC_KIND_COUNT; k++)
+        if (strcmp(name, cc_kind_info_of((cc_kind)k)->name) == 0) return k;
+    return -1;
 }

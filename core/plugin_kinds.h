@@ -27,4 +27,9 @@ const cc_kind_info *cc_kind_info_of(cc_kind kind);
  * buf; returns buf. */
 const char *cc_kind_list(char *buf, size_t size, const char *sep);
 
+/* The kind's name ("speed_load", "cil", ...); NULL when out of range. */
+const char *cc_kind_name(cc_kind kind);
+/* The kind of a name; -1 when unknown. */
+int cc_kind_from_name(const char *name);
+
 #endif

@@ -73,19 +73,6 @@ typedef struct adopted {
     _Alignas(max_align_t) unsigned char ops[];
 } adopted;
 
-const char *cc_kind_name(cc_kind kind)
-{
-    const cc_kind_info *k = cc_kind_info_of(kind);
-    return k ? k->name : NULL;
-}
-
-int cc_kind_from_name(const char *name)
-{
-    for (int k = 0; name && k < CC_KIND_COUNT; k++)
-        if (strcmp(name, cc_kind_info_of((cc_kind)k)->name) == 0) return k;
-    return -1;
-}
-
 /* The host-sized copy of validated descriptor d (made once per
  * descriptor); NULL when out of memory. */
 static const cc_plugin_descriptor *adopt(cc_plugin_registry *reg, const cc_plugin_descriptor *d)

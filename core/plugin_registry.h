@@ -28,6 +28,7 @@
 #include <stddef.h>
 
 #include "cellclutch/plugin.h"
+#include "plugin_kinds.h"
 
 typedef struct cc_plugin_registry cc_plugin_registry;
 
@@ -71,11 +72,6 @@ size_t cc_registry_list(cc_plugin_registry *reg, cc_kind kind, const cc_plugin_d
 
 /* The search path as one human-readable string (for error messages). */
 const char *cc_registry_search_path(cc_plugin_registry *reg);
-
-/* "speed_load", "cil", "division", "boundary", "substrate"; NULL when out of range. */
-const char *cc_kind_name(cc_kind kind);
-/* -1 when unknown. */
-int cc_kind_from_name(const char *name);
 
 /* Bytes (and, when align is not NULL, alignment) of a parameter of `type`
  * in a config struct; 0 for an unknown type. */

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 
 #include "plugin_guard.h"
-#include "plugin_registry.h"
-#include "sim.h"
+#include "plugin_kinds.h"
+#include "sample.h"
 
 /* Each call: the plugin kind it goes to, the operation's name, and whether
  * it runs inside the step loop (its messages then name the step). */

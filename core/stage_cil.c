@@ -18,7 +18,7 @@
 #include <stdint.h>
 
 #include "rng.h"
-#include "sim.h"
+#include "stages.h"
 #include "truncnorm.h"
 
 /* The back-half ratios of a cell (r <= 0) in increasing order, closed by

@@ -7,7 +7,7 @@
  * of the step in its first contraction [choice]. */
 #include <math.h>
 
-#include "sim.h"
+#include "stages.h"
 
 #define BLOCKED_MARGIN 1e-9 /* µm: a protrusion must gain more than this */
 

@@ -11,7 +11,7 @@
 #include <math.h>
 
 #include "rng.h"
-#include "sim.h"
+#include "stages.h"
 
 /* Place a daughter of the cell at index q on `side`; returns 1 when placed,
  * 0 when skipped, -1 when the substrate plugin failed at its midpoint. */

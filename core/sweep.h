@@ -20,7 +20,7 @@
 #include <stddef.h>
 
 #include "diag.h"
-#include "model.h"
+#include "model_load.h"
 #include "yaml_tree.h"
 
 typedef struct cc_sweep_factor {

@@ -10,6 +10,7 @@
 
 #include "rng.h"
 #include "sim.h"
+#include "stages.h"
 #include "sim_util.h"
 #include "test_util.h"
 #include "truncnorm.h"

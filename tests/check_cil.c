@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "sim.h"
+#include "stages.h"
 #include "boundary_util.h"
 #include "sim_util.h"
 #include "test_util.h"

@@ -14,7 +14,7 @@
 #include <hdf5.h>
 
 #include "h5_compare.h"
-#include "model.h"
+#include "model_load.h"
 #include "plugin_registry.h"
 #include "run.h"
 #include "sweep.h"

@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "cellclutch/cellclutch.h"
-#include "model.h"
+#include "model_load.h"
 #include "model_warnings.h"
 #include "plugin_registry.h"
 #include "sim.h"

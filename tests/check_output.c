@@ -23,7 +23,7 @@
 #include "h5_read.h"
 #include "h5_util.h"
 #include "json_writer.h"
-#include "model.h"
+#include "model_load.h"
 #include "output_h5.h"
 #include "paths.h"
 #include "plugin_registry.h"

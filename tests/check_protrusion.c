@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "sim.h"
+#include "stages.h"
 #include "boundary_util.h"
 #include "sim_util.h"
 #include "test_util.h"

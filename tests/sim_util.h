@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "model.h"
+#include "model_load.h"
 #include "plugin_registry.h"
 #include "sim.h"
 

@@ -11,7 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "model.h"
+#include "model_load.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
 

@@ -23,7 +23,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "model.h"
+#include "model_load.h"
 #include "plugin_registry.h"
 #include "sim.h"
 

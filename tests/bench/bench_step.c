@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "model.h"
+#include "model_load.h"
 #include "plugin_registry.h"
 #include "rng.h"
 #include "sim.h"

@@ -23,9 +23,10 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multimin.h>
 
-#include "model.h"
+#include "model_load.h"
 #include "plugin_registry.h"
 #include "sim.h"
+#include "stages.h"
 
 static double now(void)
 {

@@ -15,7 +15,7 @@
 #include "checkpoint.h"
 #include "checkpoint_internal.h"
 #include "diag.h"
-#include "model.h"
+#include "model_load.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
 #include "sim.h"

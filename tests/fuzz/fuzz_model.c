@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "diag.h"
-#include "model.h"
+#include "model_load.h"
 #include "plugin_registry.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
