@@ -86,9 +86,10 @@ foreach(src ${CC_PLUGIN_SOURCES})
   list(APPEND CC_STATIC_SOURCES ${src})
   list(APPEND CC_STATIC_ENTRIES "${src}|${entry}")
 endforeach()
-configure_file(${CMAKE_SOURCE_DIR}/core/static_plugins.c.in ${CMAKE_BINARY_DIR}/generated/static_plugins.c @ONLY)
+configure_file(${CMAKE_SOURCE_DIR}/core/model/static_plugins.c.in ${CMAKE_BINARY_DIR}/generated/static_plugins.c @ONLY)
 add_library(cellclutch_static_plugins STATIC ${CMAKE_BINARY_DIR}/generated/static_plugins.c)
-target_include_directories(cellclutch_static_plugins PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
+target_include_directories(cellclutch_static_plugins PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core/model
+  ${CMAKE_SOURCE_DIR}/core/engine)
 foreach(row ${CC_STATIC_ENTRIES})
   string(REPLACE "|" ";" parts ${row})
   list(GET parts 0 src)
@@ -102,82 +103,19 @@ foreach(row ${CC_STATIC_ENTRIES})
 endforeach()
 target_link_libraries(cellclutch_static_plugins PUBLIC m)
 
-# ---- the embedded default model -------------------------------------------
-set(CC_DEFAULT_MODEL ${CMAKE_SOURCE_DIR}/models/cluster50_random.yaml)
-add_custom_command(
-  OUTPUT ${CMAKE_BINARY_DIR}/generated/default_model.c
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${CC_DEFAULT_MODEL} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/default_model.c
-          -P ${CMAKE_SOURCE_DIR}/core/embed.cmake
-  DEPENDS ${CC_DEFAULT_MODEL} ${CMAKE_SOURCE_DIR}/core/embed.cmake
-  COMMENT "Embedding the default model")
-
-# ---- the starting files of `cellclutch new-plugin` ---------------------------
-set(CC_KINDS speed_load cil division boundary substrate)
-string(REPLACE ";" "," CC_KINDS_CSV "${CC_KINDS}")
-set(CC_TEMPLATE_FILES "")
-foreach(kind ${CC_KINDS})
-  list(APPEND CC_TEMPLATE_FILES ${CMAKE_SOURCE_DIR}/core/plugin_templates/${kind}.c)
-endforeach()
-add_custom_command(
-  OUTPUT ${CMAKE_BINARY_DIR}/generated/plugin_templates.c
-  COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${CMAKE_SOURCE_DIR}/core/plugin_templates
-          -DKINDS=${CC_KINDS_CSV} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/plugin_templates.c
-          -P ${CMAKE_SOURCE_DIR}/core/embed_templates.cmake
-  DEPENDS ${CC_TEMPLATE_FILES} ${CMAKE_SOURCE_DIR}/core/embed_templates.cmake
-  COMMENT "Embedding the plugin templates")
-
-# ---- core library and executable -----------------------------------------
-# The core is compiled once, with hidden visibility: into libcellclutch (the
-# shared library, which exports only include/cellclutch/engine.h's
+# ---- the core's rooms, libcellclutch and the executable ------------------------
+# core/CMakeLists.txt: one object library per folder of core/, each with the
+# include paths and libraries of the rooms it may use and no others, so the
+# build refuses an arrow the architecture does not draw (README "Layout").
+# The objects are compiled once, with hidden visibility: into libcellclutch
+# (the shared library, which exports only include/cellclutch/engine.h's
 # CELLCLUTCH_API functions) and into the static cellclutch_core the tests
-# link to reach its internals. The executable is core/program.c on top of
-# libcellclutch.
-file(GLOB CC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.c)
-list(REMOVE_ITEM CC_CORE_SOURCES ${CMAKE_SOURCE_DIR}/core/program.c)
+# link to reach its internals. The executable is core/cli/program.c on top
+# of libcellclutch.
 file(RELATIVE_PATH CC_PLUGIN_DIR_FROM_LIB /${CMAKE_INSTALL_LIBDIR} /${CC_PLUGIN_INSTALL_RELDIR})
-add_library(cellclutch_objects OBJECT ${CC_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_model.c
-  ${CMAKE_BINARY_DIR}/generated/plugin_templates.c)
-set_target_properties(cellclutch_objects PROPERTIES C_VISIBILITY_PRESET hidden)
-target_include_directories(cellclutch_objects PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core)
-target_compile_definitions(cellclutch_objects PRIVATE
-  CELLCLUTCH_BUILDING_LIBRARY=1
-  CELLCLUTCH_BUILD_DIR="${CMAKE_BINARY_DIR}"
-  CELLCLUTCH_BUILD_PLUGIN_DIR="${CC_PLUGIN_BUILD_DIR}"
-  CELLCLUTCH_INSTALL_PLUGIN_DIR="${CC_PLUGIN_INSTALL_DIR}"
-  CELLCLUTCH_PLUGIN_DIR_FROM_BIN="${CC_PLUGIN_DIR_FROM_BIN}"
-  CELLCLUTCH_PLUGIN_DIR_FROM_LIB="${CC_PLUGIN_DIR_FROM_LIB}"
-  CELLCLUTCH_PKGCONFIG_DIR_FROM_BIN="${CC_PKGCONFIG_DIR_FROM_BIN}")
-set(CC_CORE_LIBS PkgConfig::GSL PkgConfig::YAML PkgConfig::HDF5 PkgConfig::CAIRO PkgConfig::FONTCONFIG
-  PkgConfig::NETTLE Threads::Threads ${CMAKE_DL_LIBS} m)
-# Parallel samples (core/ensemble.c); without OpenMP everything runs on one thread.
-if(CELLCLUTCH_OPENMP)
-  find_package(OpenMP COMPONENTS C)
-  if(OpenMP_C_FOUND)
-    list(APPEND CC_CORE_LIBS OpenMP::OpenMP_C)
-  else()
-    message(STATUS "OpenMP not found: samples run on one thread")
-  endif()
-endif()
-if(CELLCLUTCH_MPI)
-  find_package(MPI REQUIRED COMPONENTS C)
-  list(APPEND CC_CORE_LIBS MPI::MPI_C)
-  target_compile_definitions(cellclutch_objects PUBLIC CC_HAVE_MPI=1)
-endif()
-target_link_libraries(cellclutch_objects PUBLIC ${CC_CORE_LIBS})
+add_subdirectory(core)
 
-add_library(cellclutch_core STATIC)
-target_link_libraries(cellclutch_core PUBLIC cellclutch_objects)
-
-add_library(libcellclutch SHARED $<TARGET_OBJECTS:cellclutch_objects>)
-add_library(cellclutch::cellclutch ALIAS libcellclutch)
-target_link_libraries(libcellclutch PRIVATE ${CC_CORE_LIBS})
-target_include_directories(libcellclutch INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_options(libcellclutch PRIVATE -Wl,--no-undefined)
-set_target_properties(libcellclutch PROPERTIES OUTPUT_NAME cellclutch EXPORT_NAME cellclutch
-  VERSION ${PROJECT_VERSION} SOVERSION 1)
-
-add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/program.c)
+add_executable(cellclutch ${CMAKE_SOURCE_DIR}/core/cli/program.c)
 target_include_directories(cellclutch PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(cellclutch PRIVATE libcellclutch)
 # The build's executable finds the build's library; the installed one the
@@ -200,8 +138,8 @@ file(RELATIVE_PATH CC_PREFIX_FROM_PKGCONFIG /${CC_PKGCONFIG_RELDIR} /)
 file(RELATIVE_PATH CC_PREFIX_FROM_CMAKECONFIG /${CC_CMAKECONFIG_RELDIR} /)
 string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_PKGCONFIG "${CC_PREFIX_FROM_PKGCONFIG}")
 string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_CMAKECONFIG "${CC_PREFIX_FROM_CMAKECONFIG}")
-configure_file(${CMAKE_SOURCE_DIR}/core/cellclutch.pc.in ${CMAKE_BINARY_DIR}/generated/cellclutch.pc @ONLY)
-configure_file(${CMAKE_SOURCE_DIR}/core/cellclutchConfig.cmake.in
+configure_file(${CMAKE_SOURCE_DIR}/core/library/cellclutch.pc.in ${CMAKE_BINARY_DIR}/generated/cellclutch.pc @ONLY)
+configure_file(${CMAKE_SOURCE_DIR}/core/library/cellclutchConfig.cmake.in
   ${CMAKE_BINARY_DIR}/generated/cellclutchConfig.cmake @ONLY)
 include(CMakePackageConfigHelpers)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/generated/cellclutchConfigVersion.cmake

@@ -1,4 +1,4 @@
-/* Tests of checkpoints (core/checkpoint.h) through the command line: a run
+/* Tests of checkpoints (core/run/checkpoint.h) through the command line: a run
  * killed with SIGKILL after a checkpoint, or stopped by SIGINT, and resumed
  * writes the HDF5 file (every dataset and attribute) and the summary (but
  * for wall_seconds) of an uninterrupted run; damaged checkpoints and

@@ -1,4 +1,4 @@
-/* Hostile checkpoints (core/checkpoint.h, core/cli_resume.c): a real
+/* Hostile checkpoints (core/run/checkpoint.h, core/cli/cli_resume.c): a real
  * checkpoint is altered field by field and sealed again with the right
  * SHA-256 (which anyone can compute), and `cellclutch resume` must refuse
  * it with exit 2 and a message naming the checkpoint and the field, or,

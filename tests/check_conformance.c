@@ -1,4 +1,4 @@
-/* Tests of the plugin conformance checks (core/plugin_conformance.c), the
+/* Tests of the plugin conformance checks (core/cli/plugin_conformance.c), the
  * ones `cellclutch plugin-check` runs: every shipped plugin passes them,
  * from the static table and from its .so; each deliberately broken test
  * plugin (tests/plugins/) fails the check meant to catch it, and only

@@ -1,4 +1,4 @@
-/* Tests of ensembles and sweeps (core/ensemble.h, core/sweep.h, merge):
+/* Tests of ensembles and sweeps (core/run/ensemble.h, core/model/sweep.h, merge):
  * results do not depend on the thread count (summaries byte-identical but
  * for wall_seconds, every HDF5 dataset and attribute identical), a sweep's
  * shards merged equal a single run, and the sweep block expands as product

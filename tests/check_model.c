@@ -1,4 +1,4 @@
-/* Tests of the model loader (core/model.c and its helpers): every kind of
+/* Tests of the model loader (core/model/model.c and its helpers): every kind of
  * bad input is reported at its exact FILE:LINE:COL with the words a user
  * needs (the key, the did-you-mean, the expected range, the plugin and its
  * path); an empty file gives the paper's defaults; --set overrides change

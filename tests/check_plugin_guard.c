@@ -1,5 +1,5 @@
 /* The last words of a process that dies inside a plugin call
- * (core/plugin_guard.h): a fatal signal names the plugin, the operation,
+ * (core/engine/plugin_guard.h): a fatal signal names the plugin, the operation,
  * the step as it is when the signal arrives and the sample, and still ends
  * the process with that signal; exit() inside a call is reported and turned
  * into status 1; outside a call the guard says nothing and changes

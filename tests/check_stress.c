@@ -492,7 +492,7 @@ START_TEST(test_long_single)
 }
 END_TEST
 
-/* Warnings of `cellclutch check` (core/model_warnings.c): none for the
+/* Warnings of `cellclutch check` (core/model/model_warnings.c): none for the
  * shipped models, and each unsound setting named with its number. */
 static void expect_warnings(const char *model, const char *const *sets, size_t n_sets, int count,
                             const char *const *texts)

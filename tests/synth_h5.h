@@ -1,7 +1,7 @@
 /* Synthetic output files with known answers for the analyze and plot tests:
  * a model loaded from YAML text (static plugin table) gives the file its
  * attributes and parameters; the test then writes frames and events it
- * made up through core/output_h5.h. */
+ * made up through core/io/output_h5.h. */
 #ifndef CC_SYNTH_H5_H
 #define CC_SYNTH_H5_H
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The host never names a plugin: no string literal of core/*.c or core/*.h
+# The host never names a plugin: no string literal of a C file of core/ (any room)
 # is the name of a shipped plugin (plugins/KIND/NAME.c), or spells one as
 # `plugin: NAME`. The one place default plugin names live is the table of
-# kinds, core/plugin_kinds.c, which this test skips. A few literals are the
+# kinds, core/engine/plugin_kinds.c, which this test skips. A few literals are the
 # same words in their ordinary sense; each is listed below with its reason.
 # Usage: host_names_no_plugin.sh CELLCLUTCH SOURCE_DIR
 set -uo pipefail
@@ -14,11 +14,11 @@ names=$(ls plugins/*/*.c | xargs -n1 basename | sed 's/\.c$//' | sort -u)
 
 # FILE|LITERAL|why it is not a plugin's name
 allowed=(
-  'core/model.c|"none"|the observables value `none` (no observables)'
-  'core/plugin_conformance.c|"none"|the text of an empty list of keys'
-  'core/plugin_registry.c|"none"|the text of an empty list of plugins or folders'
-  'core/cli_analyze.c|"ring"|the name of an analysis (--what ring), not of a plugin'
-  'core/analyze.c|"constant"|TODO(ABI 2): speed_ratio still compares the speed_load plugin name; it needs a recorded property of the law'
+  'core/model/model.c|"none"|the observables value `none` (no observables)'
+  'core/cli/plugin_conformance.c|"none"|the text of an empty list of keys'
+  'core/model/plugin_registry.c|"none"|the text of an empty list of plugins or folders'
+  'core/cli/cli_analyze.c|"ring"|the name of an analysis (--what ring), not of a plugin'
+  'core/analysis/analyze.c|"constant"|TODO(ABI 2): speed_ratio still compares the speed_load plugin name; it needs a recorded property of the law'
 )
 
 fail=0
@@ -34,12 +34,12 @@ literals=$(awk '
       print FILENAME "|" FNR "|" substr(line, RSTART, RLENGTH)
       line = substr(line, RSTART + RLENGTH)
     }
-  }' $(ls core/*.c core/*.h | grep -v '^core/plugin_kinds.c$'))
+  }' $(find core -name '*.[ch]' | sort | grep -v '^core/engine/plugin_kinds.c$'))
 while IFS='|' read -r f line lit; do
   for n in $names; do
     if [ "$lit" = "\"$n\"" ] || [[ "$lit" =~ plugin:\ $n([^a-z0-9_]|$) ]]; then
       if ! grep -qxF "$f|$lit" <<<"$allow"; then
-        echo "FAIL: $f:$line names the $n plugin in $lit; take it from the plugin (its ops or schema) or from the table of kinds (core/plugin_kinds.c)" >&2
+        echo "FAIL: $f:$line names the $n plugin in $lit; take it from the plugin (its ops or schema) or from the table of kinds (core/engine/plugin_kinds.c)" >&2
         fail=1
       fi
     fi
@@ -48,6 +48,6 @@ done <<<"$literals"
 
 # The test itself must see a violation: the table of kinds holds each
 # kind's default plugin.
-grep -q '"linear_clutch"' core/plugin_kinds.c || { echo "FAIL: core/plugin_kinds.c holds no default plugin name (is the scan still right?)" >&2; fail=1; }
+grep -q '"linear_clutch"' core/engine/plugin_kinds.c || { echo "FAIL: core/engine/plugin_kinds.c holds no default plugin name (is the scan still right?)" >&2; fail=1; }
 [ $fail = 0 ] && echo "host_names_no_plugin: ok"
 exit $fail

@@ -1,4 +1,4 @@
-/* Applying `--set KEY=VALUE` overrides to a model tree (core/model_set.h). */
+/* Applying `--set KEY=VALUE` overrides to a model tree (core/model/model_set.h). */
 #include "model_set.h"
 
 #include <stdlib.h>

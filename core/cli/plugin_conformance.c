@@ -1,4 +1,4 @@
-/* Conformance checks of a mechanism plugin (core/plugin_conformance.h): the
+/* Conformance checks of a mechanism plugin (core/cli/plugin_conformance.h): the
  * plugin is created and its operations run on standard inputs, as the
  * engine would, and every output is held to what kinds.h documents. */
 #include "plugin_conformance.h"

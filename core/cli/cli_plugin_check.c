@@ -1,6 +1,6 @@
 /* `cellclutch plugin-check PATH.so [--set KEY=VALUE]...`: open a plugin file
  * the way the host does and run the conformance checks
- * (core/plugin_conformance.h) on every descriptor it holds, one PASS or FAIL
+ * (core/cli/plugin_conformance.h) on every descriptor it holds, one PASS or FAIL
  * line per check. Exit 0 when every check passed, 1 when one failed or the
  * file cannot be used as a plugin, 2 on bad arguments. */
 #include <dlfcn.h>

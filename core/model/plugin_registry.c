@@ -1,4 +1,4 @@
-/* Finding, opening and vetting mechanism plugins (core/plugin_registry.h).
+/* Finding, opening and vetting mechanism plugins (core/model/plugin_registry.h).
  *
  * A registry owns every shared object it opened and the path strings it hands
  * out; both live until cc_registry_free. A descriptor is handed out only

@@ -1,5 +1,5 @@
 /* The model file's key tables (models/MODEL.md §9 for params) and the helpers that
- * turn an unknown key into a useful hint (core/model_schema.h). */
+ * turn an unknown key into a useful hint (core/model/model_schema.h). */
 #include "model_schema.h"
 
 #include <math.h>

@@ -1,5 +1,5 @@
 /* The starting file of each plugin kind, written by `cellclutch new-plugin`
- * (core/plugin_templates/KIND.c, embedded by the build). In a template the
+ * (core/cli/plugin_templates/KIND.c, embedded by the build). In a template the
  * plugin's name is spelled `template_name`; new-plugin replaces it. */
 #ifndef CC_PLUGIN_TEMPLATES_H
 #define CC_PLUGIN_TEMPLATES_H

@@ -1,4 +1,4 @@
-/* The table of plugin kinds (core/plugin_kinds.h). */
+/* The table of plugin kinds (core/engine/plugin_kinds.h). */
 #include "plugin_kinds.h"
 
 #include <stdio.h>

@@ -1,4 +1,4 @@
-/* Numerically unsound settings of a valid model (core/model_warnings.h).
+/* Numerically unsound settings of a valid model (core/model/model_warnings.h).
  *
  * The thresholds follow tests/bench/ACCURACY.md: at the paper's dt = 0.01
  * min the observables already carry a few per cent of time-step error, so

@@ -1,5 +1,5 @@
 /* `cellclutch new-plugin KIND NAME [DIR]`: write DIR/NAME.c, a commented
- * starting file for a plugin of that kind (core/plugin_templates/KIND.c with
+ * starting file for a plugin of that kind (core/cli/plugin_templates/KIND.c with
  * one example parameter), and say how to build, check and load it. Refuses
  * to overwrite a file; exit 2 on a bad kind, name or folder. */
 #define _XOPEN_SOURCE 700 /* realpath */

@@ -17,7 +17,7 @@ typedef struct cc_kind_info {
     const char *default_plugin; /* the paper's mechanism, used when a model names none */
     size_t min_ops_size;        /* the smallest operation table accepted (CC_*_OPS_SIZE_V2_0) */
     size_t ops_size;            /* the host's own table size; shorter tables are filled to it */
-    const char *template_file;  /* core/plugin_templates/FILE, for `new-plugin` */
+    const char *template_file;  /* core/cli/plugin_templates/FILE, for `new-plugin` */
 } cc_kind_info;
 
 /* The entry of `kind`; NULL when out of range. */

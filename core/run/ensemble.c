@@ -1,4 +1,4 @@
-/* Parallel samples with ordered output (core/ensemble.h).
+/* Parallel samples with ordered output (core/run/ensemble.h).
  *
  * Workers claim jobs in index order from a shared counter, but only while
  * the job lies inside a window of 2 x threads jobs past the last one

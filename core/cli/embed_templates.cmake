@@ -1,6 +1,6 @@
-# Turn core/plugin_templates/KIND.c into one C file with a function returning
+# Turn core/cli/plugin_templates/KIND.c into one C file with a function returning
 # each (the starting files `cellclutch new-plugin` writes).
-set(out "/* Generated from core/plugin_templates/KIND.c; do not edit. */\n#include <string.h>\n\n#include \"plugin_templates.h\"\n\n")
+set(out "/* Generated from core/cli/plugin_templates/KIND.c; do not edit. */\n#include <string.h>\n\n#include \"plugin_templates.h\"\n\n")
 set(body "")
 string(REPLACE "," ";" KINDS "${KINDS}")
 foreach(kind ${KINDS})

@@ -1,5 +1,5 @@
 /* Diagnostics for bad input: "FILE:LINE:COL: error: MESSAGE" lines collected
- * in one growable buffer, counted by severity (core/diag.h). */
+ * in one growable buffer, counted by severity (core/model/diag.h). */
 #include "diag.h"
 
 #include <stdarg.h>

@@ -1,6 +1,6 @@
 /* Loading a model: YAML text -> tree (yaml_tree.c) -> --set overrides
  * (model_set.c) -> every key checked against the schema (model_schema.c) and
- * the plugins' own schemas -> a filled cc_model (core/model.h). Every
+ * the plugins' own schemas -> a filled cc_model (core/engine/model.h). Every
  * problem is reported with FILE:LINE:COL; loading goes on after an error so
  * that one pass reports them all. */
 #include "model_load.h"

@@ -1,4 +1,4 @@
-/* The executable's folder and an output's folder (core/paths.h). */
+/* The executable's folder and an output's folder (core/system/paths.h). */
 #include "paths.h"
 
 #include <errno.h>

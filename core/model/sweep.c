@@ -1,4 +1,4 @@
-/* Reading and expanding a sweep: block (core/sweep.h). */
+/* Reading and expanding a sweep: block (core/model/sweep.h). */
 #include "sweep.h"
 
 #include <stdio.h>

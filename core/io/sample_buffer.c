@@ -1,4 +1,4 @@
-/* In-memory record of one sample (core/sample_buffer.h). Arrays grow by
+/* In-memory record of one sample (core/io/sample_buffer.h). Arrays grow by
  * doubling; a frame's cell and spring rows are contiguous, so replay hands
  * the writer pointers into the buffer without copying. */
 #include "sample_buffer.h"

@@ -1,5 +1,5 @@
 /* cellclutch: the command line (cellclutch_main, engine.h); dispatches to a
- * subcommand. The executable is core/program.c. */
+ * subcommand. The executable is core/cli/program.c. */
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>

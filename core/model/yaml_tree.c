@@ -1,5 +1,5 @@
 /* Reading YAML into a cc_ynode tree with libyaml's event parser, keeping
- * every node's position (core/yaml_tree.h). */
+ * every node's position (core/model/yaml_tree.h). */
 #include "yaml_tree.h"
 
 #include <errno.h>
