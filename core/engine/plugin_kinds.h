@@ -18,6 +18,9 @@ typedef struct cc_kind_info {
     size_t min_ops_size;        /* the smallest operation table accepted (CC_*_OPS_SIZE_V2_0) */
     size_t ops_size;            /* the host's own table size; shorter tables are filled to it */
     const char *template_file;  /* core/cli/plugin_templates/FILE, for `new-plugin` */
+    size_t required_op;         /* offset of the operation every plugin of the kind must
+                                   give (0: none is required) */
+    const char *required_op_name;
 } cc_kind_info;
 
 /* The entry of `kind`; NULL when out of range. */

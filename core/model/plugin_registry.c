@@ -399,10 +399,14 @@ int cc_descriptor_validate(const cc_plugin_descriptor *d, cc_error *err)
                             "%s plugin '%s': operation table of %zu bytes is smaller than the %zu "
                             "a %s plugin needs",
                             kn, nm, ops_size, kind_ops_min_size(d->kind), kn);
-    if (d->kind == CC_KIND_SPEED_LOAD && !((const cc_speed_load_ops *)d->ops)->speed)
-        return cc_error_set(err, "speed_load plugin '%s' has no speed operation", nm);
-    if (d->kind == CC_KIND_SUBSTRATE && !((const cc_substrate_ops *)d->ops)->evaluate)
-        return cc_error_set(err, "substrate plugin '%s' has no evaluate operation", nm);
+    const cc_kind_info *info = cc_kind_info_of(d->kind);
+    if (info->required_op) {
+        void (*op)(void);
+        memcpy(&op, (const unsigned char *)d->ops + info->required_op, sizeof op);
+        if (!op)
+            return cc_error_set(err, "%s plugin '%s' has no %s operation", kn, nm,
+                                info->required_op_name);
+    }
     return 0;
 }
 
