@@ -3,6 +3,7 @@
  * would run), and the suggestion comes from the folders' file names. Only
  * listing the plugins of a kind opens the files it lists. */
 #include <dlfcn.h>
+#include <stddef.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
@@ -116,12 +117,46 @@ START_TEST(test_listing_opens_the_files_it_lists)
 }
 END_TEST
 
+/* A plugin without the operation its kind requires (the kinds table's
+ * required_op) is refused with the plugin's and the operation's names; the
+ * same table without that operation missing passes. */
+START_TEST(test_required_operation)
+{
+    int checked = 0;
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        const cc_kind_info *info = cc_kind_info_of((cc_kind)k);
+        if (!info->required_op) continue;
+        _Alignas(max_align_t) unsigned char ops[512] = {0};
+        ck_assert_uint_le(info->ops_size, sizeof ops);
+        memcpy(ops, &info->ops_size, sizeof info->ops_size);
+        cc_plugin_descriptor d = {.size = sizeof d,
+                                  .abi_major = CC_ABI_MAJOR,
+                                  .kind = (cc_kind)k,
+                                  .name = "lacking",
+                                  .summary = "no required operation",
+                                  .ops = ops};
+        cc_error err = {{0}};
+        ck_assert_int_ne(cc_descriptor_validate(&d, &err), 0);
+        char want[128];
+        snprintf(want, sizeof want, "%s plugin 'lacking' has no %s operation", info->name,
+                 info->required_op_name);
+        ck_assert_msg(strstr(err.message, want), "%s: got '%s'", info->name, err.message);
+        void (*op)(void) = (void (*)(void))test_required_operation;
+        memcpy(ops + info->required_op, &op, sizeof op);
+        ck_assert_msg(cc_descriptor_validate(&d, &err) == 0, "%s: %s", info->name, err.message);
+        checked++;
+    }
+    ck_assert_int_ge(checked, 2); /* speed_load's speed, substrate's evaluate */
+}
+END_TEST
+
 static Suite *lookup_suite(void)
 {
     Suite *s = suite_create("plugin_lookup");
     TCase *tc = tcase_create("lookup");
     tcase_add_test(tc, test_typo_opens_nothing);
     tcase_add_test(tc, test_listing_opens_the_files_it_lists);
+    tcase_add_test(tc, test_required_operation);
     suite_add_tcase(s, tc);
     return s;
 }
