@@ -16,7 +16,17 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 
+#include "plugin_guard.h"
 #include "tridiag.h"
+
+/* The boundary's equilibrium operations, in the order of its slot's calls. */
+enum { BEGIN_SOLVE, ASSEMBLE, CHECK_SOLUTION, END_FORCES };
+
+/* Tell the crash guard which boundary operation runs (cc_boundary_slot). */
+static inline void enter(const cc_boundary_slot *b, int op)
+{
+    if (b->calls) cc_plugin_enter(&b->calls[op]);
+}
 
 void cc_eq_work_free(cc_eq_work *w)
 {
@@ -56,7 +66,9 @@ void cc_boundary_end_forces(const cc_state *st, double *left, double *right)
     const cc_boundary_slot *b = &st->boundary;
     if (st->n == 0 || !b->ops || !b->ops->end_forces) return;
     cc_cells_view cells = solve_view(st);
+    enter(b, END_FORCES);
     b->ops->end_forces(b->instance, b->state, &cells, left, right);
+    cc_plugin_leave();
 }
 
 /* Solve with cell 0 held where it is, then shift every cell so that the mean
@@ -122,7 +134,11 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, const cc_
      * cluster (on two cells, the same entry as off[0]). */
     cc_boundary_system sys = {.n = n, .diag = diag, .off = off, .rhs = rhs};
     const cc_boundary_slot *bs = &st->boundary;
-    if (bs->ops && bs->ops->assemble) bs->ops->assemble(bs->instance, bs->state, cells, &sys);
+    if (bs->ops && bs->ops->assemble) {
+        enter(bs, ASSEMBLE);
+        bs->ops->assemble(bs->instance, bs->state, cells, &sys);
+        cc_plugin_leave();
+    }
     int cyclic = bs->shape.closed && n >= 3;
     double corner = sys.corner;
     if (n == 2) off[0] += corner;
@@ -181,13 +197,19 @@ int cc_equilibrate_positions(cc_state *st, const cc_params *P, cc_eq_work *w, cc
     const cc_boundary_ops *ops = bs->ops;
     cc_cells_view cells = solve_view(st);
     void *state = bs->state;
-    if (ops && ops->begin_solve) ops->begin_solve(bs->instance, state, &cells);
+    if (ops && ops->begin_solve) {
+        enter(bs, BEGIN_SOLVE);
+        ops->begin_solve(bs->instance, state, &cells);
+        cc_plugin_leave();
+    }
     int final = !ops || !ops->check_solution;
     for (int solves = 1;; solves++) {
         if (solve_once(st, P, w, &cells, total_attached) != 0)
             return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
         if (final) return accept(st, w);
+        enter(bs, CHECK_SOLUTION);
         cc_boundary_contacts said = ops->check_solution(bs->instance, state, &cells, w->sol);
+        cc_plugin_leave();
         if (said == CC_BOUNDARY_CONSISTENT) return accept(st, w);
         if (said != CC_BOUNDARY_RETRY && said != CC_BOUNDARY_FINAL)
             return cc_error_set(err, "equilibrium: the boundary's check_solution returned %d",

@@ -41,6 +41,10 @@ typedef enum cc_plugin_call {
     CC_CALL_BOUNDARY_INIT,
     CC_CALL_BEGIN_STEP,
     CC_CALL_BOUNDARY_DESCRIBE,
+    CC_CALL_BEGIN_SOLVE, /* the four equilibrium operations, in this order */
+    CC_CALL_ASSEMBLE,
+    CC_CALL_CHECK_SOLUTION,
+    CC_CALL_END_FORCES,
     CC_CALL_EVALUATE_INITIAL,
     CC_CALL_EVALUATE,
     CC_CALL_EVALUATE_DAUGHTER,

@@ -69,6 +69,7 @@ static int create_instances(cc_sim *sim, cc_error *err)
     slot->ops = sim->boundary;
     slot->instance = sim->mech[CC_KIND_BOUNDARY].instance;
     slot->state_size = sim->boundary->state_size;
+    slot->calls = &sim->call[CC_CALL_BEGIN_SOLVE];
     return 0;
 }
 

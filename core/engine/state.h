@@ -18,6 +18,9 @@ typedef struct cc_boundary_slot {
     void *instance;
     cc_boundary_shape shape;
     size_t state_size;
+    /* what the crash guard says during begin_solve, assemble,
+     * check_solution and end_forces (in that order); NULL: nothing */
+    const struct cc_plugin_phase *calls;
     _Alignas(16) unsigned char state[CC_BOUNDARY_STATE_MAX];
 } cc_boundary_slot;
 

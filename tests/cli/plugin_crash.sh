@@ -40,6 +40,10 @@ dies 135 speed_load step_fault "${crash}BUS (bus error) during speed at step 1 o
 dies 136 speed_load step_fault "${crash}FPE (arithmetic fault) during speed at step 1 of sample 0" fault=2
 dies 132 speed_load step_fault "${crash}ILL (illegal instruction) during speed at step 1 of sample 0" fault=3
 dies 134 speed_load step_fault "${crash}ABRT (abort) during speed at step 4 of sample 0" fault=4 at_step=4
+# The boundary's equilibrium operations run inside the solver, not a stage:
+# a crash there is named too (assemble runs in every solve: its call 5 is
+# in step 1 of this model).
+dies 139 boundary assemble_segv "${crash}SEGV (invalid memory access or stack overflow) during assemble at step"
 # The handler runs on its own stack, so a stack overflow is reported too.
 dies 139 speed_load step_fault "${crash}SEGV (invalid memory access or stack overflow) during speed at step 1 of sample 0" fault=5
 
