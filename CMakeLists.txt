@@ -138,6 +138,9 @@ file(RELATIVE_PATH CC_PREFIX_FROM_PKGCONFIG /${CC_PKGCONFIG_RELDIR} /)
 file(RELATIVE_PATH CC_PREFIX_FROM_CMAKECONFIG /${CC_CMAKECONFIG_RELDIR} /)
 string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_PKGCONFIG "${CC_PREFIX_FROM_PKGCONFIG}")
 string(REGEX REPLACE "/$" "" CC_PREFIX_FROM_CMAKECONFIG "${CC_PREFIX_FROM_CMAKECONFIG}")
+# The plugin ABI's major version, from the header that defines it.
+file(STRINGS ${CMAKE_SOURCE_DIR}/include/cellclutch/plugin.h CC_ABI_LINE REGEX "^#define CC_ABI_MAJOR ")
+string(REGEX REPLACE "^#define CC_ABI_MAJOR ([0-9]+).*" "\\1" CC_ABI_MAJOR "${CC_ABI_LINE}")
 configure_file(${CMAKE_SOURCE_DIR}/core/library/cellclutch.pc.in ${CMAKE_BINARY_DIR}/generated/cellclutch.pc @ONLY)
 configure_file(${CMAKE_SOURCE_DIR}/core/library/cellclutchConfig.cmake.in
   ${CMAKE_BINARY_DIR}/generated/cellclutchConfig.cmake @ONLY)

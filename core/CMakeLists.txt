@@ -31,6 +31,7 @@ foreach(file ${CC_TEMPLATE_FILES})
   list(APPEND CC_KINDS ${kind})
 endforeach()
 string(REPLACE ";" "," CC_KINDS_CSV "${CC_KINDS}")
+set(CC_KINDS ${CC_KINDS} PARENT_SCOPE) # for the CMake package (cellclutchConfig.cmake.in)
 add_custom_command(
   OUTPUT ${CMAKE_BINARY_DIR}/generated/plugin_templates.c
   COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${CMAKE_SOURCE_DIR}/core/cli/plugin_templates
