@@ -7,11 +7,17 @@
 # (`cellclutch analyze --json`) and the plots (`cellclutch plot`) into
 # $REPRO_OUT (default repro-out/: h5/, json/, chart/ (CSV), fig/), then writes
 # models/README.md (or $REPRO_README) from the JSON with
-# models/reproduce_report.py.
-# --quick shrinks the sample counts and a few run lengths for a run of a
-# few minutes (its table says so); the full run's sizes are stated in the
-# table. THREADS (default 2) samples run in parallel. BUILD_DIR defaults to
-# build/. Needs bash and python3 (standard library only).
+# models/reproduce_report.py (per-sample statistics from the frames:
+# models/frame_stats.py).
+# The sample counts and run lengths come from models/claims.json ("runs":
+# [full, quick]), which also holds every row's rule; --quick takes the
+# quick sizes, for a run of a few minutes (its page says so). Every run that
+# feeds a row is made twice: with the paper's scheme (run.integrator=held,
+# dt = 0.01) and with run.integrator=midstep (tags ending in __mid), so the
+# page shows which verdicts depend on the time step. THREADS (default 2)
+# samples run in parallel. BUILD_DIR defaults to build/. Needs bash,
+# python3 (standard library only) and h5dump (hdf5-tools, for
+# models/frame_stats.py).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -21,7 +27,7 @@ for a in "$@"; do
     case $a in
     --quick) quick=1 ;;
     -h | --help)
-        sed -n '2,14p' "$0"
+        sed -n '2,20p' "$0"
         exit 0
         ;;
     *) build=$a ;;
@@ -35,245 +41,339 @@ exe=$build/cellclutch
 }
 out=${REPRO_OUT:-repro-out}
 threads=${THREADS:-2}
+command -v h5dump >/dev/null || {
+    echo "reproduce.sh: h5dump not found (Debian package hdf5-tools)" >&2
+    exit 2
+}
+rm -rf "$out/h5" "$out/json" "$out/fig" "$out/chart"
 mkdir -p "$out/h5" "$out/json" "$out/fig"
 start=$(date +%s)
+claims=$here/claims.json
+timings=$out/json/timings.tsv
+: >"$timings"
 
-# q FULL QUICK: the size for this mode
-q() { if [ "$quick" = 1 ]; then echo "$2"; else echo "$1"; fi; }
+# jget FILE EXPR: a value from a JSON file (python expression on d)
+jget() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
+# size GROUP samples|minutes: the size of a run group in this mode (claims.json)
+size() { jget "$claims" "d['runs']['$1']['$2'][$quick]"; }
+# steps GROUP: its run length in steps (dt = 0.01 min)
+steps() { echo $(($(size "$1" minutes) * 100)); }
 
-# run TAG MODEL [cellclutch run options]: one model into h5/TAG.h5 and
-# json/TAG.summary.json
+# the pass: held (the paper's) or midstep; SFX is appended to every tag
+INTEG=held
+SFX=""
+main_pass() { [ -z "$SFX" ]; }
+
+# run GROUP TAG MODEL [cellclutch run options]: one model into h5/TAG.h5 and
+# json/TAG.summary.json; its wall time goes to json/timings.tsv
 run() {
-    local tag=$1 model=$2
-    shift 2
+    local group=$1 tag=$2$SFX model=$3 t0
+    shift 3
+    t0=$(date +%s.%N)
     "$exe" run "$here/$model.yaml" -o "$out/h5/$tag.h5" --summary "$out/json/$tag.summary.json" \
-        --threads "$threads" --quiet "$@" 2> >(grep -v "sweep: block" >&2)
+        --threads "$threads" --quiet --set run.integrator=$INTEG "$@" 2> >(grep -v "sweep: block" >&2)
+    printf '%s\t%s\t%s\n' "$group" "$tag" "$(python3 -c "import sys; print(round(float(sys.argv[2]) - float(sys.argv[1]), 2))" "$t0" "$(date +%s.%N)")" >>"$timings"
     echo "  $tag" >&2
 }
 # an TAG WHAT [analyze options]: json/TAG.WHAT.json
 an() {
-    local tag=$1 what=$2
+    local tag=$1$SFX what=$2
     shift 2
     "$exe" analyze "$out/h5/$tag.h5" --what "$what" --json "$@" >"$out/json/$tag.$what.json"
 }
+# fst TAG KIND [options]: json/TAG.frames-KIND.json (models/frame_stats.py)
+fst() {
+    local tag=$1$SFX kind=$2
+    shift 2
+    python3 "$here/frame_stats.py" "$out/h5/$tag.h5" "$kind" "$@" >"$out/json/$tag.frames-$kind.json"
+}
 # fig TAG WHAT: fig/TAG-WHAT.png
-fig() { "$exe" plot "$out/h5/$1.h5" --what "$2" -o "$out/fig/$1-$2.png" >/dev/null; }
-# jget FILE EXPR: a number from a JSON file (python expression on d)
-jget() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
+fig() { main_pass || return 0; "$exe" plot "$out/h5/$1.h5" --what "$2" -o "$out/fig/$1-$2.png" >/dev/null; }
 
 ablate_cil=(head_stop_only none)
 
-echo "== SI Fig 5, single cell: v1 against k" >&2
-n=$(q 50 10)
-for k in 0.25 0.5 1 2 4; do
-    run "si5_k$k" si5_speed_vs_k --set params.k=$k --samples "$n" --set output.every=100
-    an "si5_k$k" speed
-done
-v1=$(jget "$out/json/si5_k1.speed.json" 'd["v1"]["mean"]')
-tc=$(jget "$out/json/si5_k1.speed.json" 'd["t_cycle"]["mean"]')
-for c in "${ablate_cil[@]}"; do
-    for k in 0.5 2; do
-        run "si5_k${k}_cil-$c" si5_speed_vs_k --set params.k=$k --samples "$(q 20 5)" \
-            --set mechanisms.cil.plugin="$c" --set output.every=100
-        an "si5_k${k}_cil-$c" speed
+si5() {
+    echo "== SI Fig 5, single cell: v1 against k ($INTEG)" >&2
+    local n k c
+    n=$(size si5 samples)
+    for k in 0.25 0.5 1 2 4; do
+        run si5 "si5_k$k" si5_speed_vs_k --set params.k=$k --samples "$n" --set output.every=100 \
+            --set run.steps="$(steps si5)"
+        an "si5_k$k" speed
     done
-done
-run single_cell single_cell --set run.steps=3000
-fig single_cell polarity
-
-echo "== SI Figs 1-2, head-on pair" >&2
-n=$(q 200 40)
-pair() { # TAG [sets]
-    local tag=$1
-    shift
-    run "$tag" two_cells_head_on --samples "$n" --set output.every=100 "$@"
-    an "$tag" domains
+    v1=$(jget "$out/json/si5_k1$SFX.speed.json" 'd["v1"]["mean"]')
+    tc=$(jget "$out/json/si5_k1$SFX.speed.json" 'd["t_cycle"]["mean"]')
+    if main_pass; then
+        for c in "${ablate_cil[@]}"; do
+            for k in 0.5 2; do
+                run ablation "si5_k${k}_cil-$c" si5_speed_vs_k --set params.k=$k --samples "$(size ablation samples)" \
+                    --set mechanisms.cil.plugin="$c" --set output.every=100
+                an "si5_k${k}_cil-$c" speed
+            done
+        done
+        run si5 single_cell single_cell --set run.steps=3000
+        fig single_cell polarity
+    fi
 }
-pair headon
-pair headon_flip_one --set mechanisms.cil.plugin=flip_one
-for c in "${ablate_cil[@]}"; do pair "headon_cil-$c" --set mechanisms.cil.plugin="$c"; done
-for s in 0.1 10; do
-    for cil in relocate flip_one; do
-        pair "headon_${cil}_Kp$s" --set mechanisms.cil.plugin=$cil --set mechanisms.cil.K_prime=$s
-        pair "headon_${cil}_Fcil$s" --set mechanisms.cil.plugin=$cil \
-            --set mechanisms.cil.F_CIL="$(python3 -c "print(1.5*$s)")"
+
+headon() {
+    echo "== SI Figs 1-2, head-on pair ($INTEG)" >&2
+    local n c s cil
+    n=$(size headon samples)
+    pair() { # GROUP TAG [sets]
+        local group=$1 tag=$2
+        shift 2
+        run "$group" "$tag" two_cells_head_on --samples "$n" --set output.every=100 \
+            --set run.steps="$(steps headon)" "$@"
+        an "$tag" domains
+    }
+    pair headon headon
+    pair headon headon_flip_one --set mechanisms.cil.plugin=flip_one
+    if main_pass; then
+        for c in "${ablate_cil[@]}"; do pair ablation "headon_cil-$c" --set mechanisms.cil.plugin="$c"; done
+        for s in 0.1 10; do
+            for cil in relocate flip_one; do
+                pair ablation "headon_${cil}_Kp$s" --set mechanisms.cil.plugin=$cil --set mechanisms.cil.K_prime=$s
+                pair ablation "headon_${cil}_Fcil$s" --set mechanisms.cil.plugin=$cil \
+                    --set mechanisms.cil.F_CIL="$(python3 -c "print(1.5*$s)")"
+            done
+        done
+        run headon headon_plot two_cells_head_on --set run.steps=500 --set output.every=1
+        for w in polarity tension; do fig headon_plot $w; done
+    fi
+}
+
+sizes() {
+    echo "== Fig 2 / SI §2: outcome against the colony size (relocate) ($INTEG)" >&2
+    local n N c s
+    n=$(size size samples)
+    for N in 20 50 100; do
+        run size "size$N" cluster50_random --set cells.count=$N --samples "$n" --set output.every=200 \
+            --set output.observables='[cells, events]' --set run.steps="$(steps size)"
+        an "size$N" domains
     done
-done
-run headon_plot two_cells_head_on --set run.steps=500 --set output.every=1
-for w in polarity tension; do fig headon_plot $w; done
-
-echo "== Fig 2 / SI §2: outcome against the colony size (relocate)" >&2
-n=$(q 64 12)
-for N in 20 50 100; do
-    run "size$N" cluster50_random --set cells.count=$N --samples "$n" --set output.every=200 \
-        --set output.observables='[cells, events]'
-    an "size$N" domains
-done
-for c in "${ablate_cil[@]}"; do
-    run "size50_cil-$c" cluster50_random --samples "$(q 32 8)" --set output.every=200 \
-        --set output.observables='[cells, events]' --set mechanisms.cil.plugin="$c"
-    an "size50_cil-$c" domains
-done
-
-echo "== SI Fig 3: final left portion against the colony size (flip_one)" >&2
-n=$(q 64 16)
-steps=$(q 40000 20000)
-for N in 10 20 40; do
-    run "si3_n$N" si3_domains --set cells.count=$N --samples "$n" --set run.steps="$steps"
-    an "si3_n$N" domains
-done
-for s in 0.1 10; do
-    run "si3_n20_Kp$s" si3_domains --samples "$(q 32 8)" --set run.steps="$steps" \
-        --set mechanisms.cil.K_prime=$s
-    an "si3_n20_Kp$s" domains
-    run "si3_n20_Fcil$s" si3_domains --samples "$(q 32 8)" --set run.steps="$steps" \
-        --set mechanisms.cil.F_CIL="$(python3 -c "print(1.5*$s)")"
-    an "si3_n20_Fcil$s" domains
-done
-for N in 20; do
-    run "si3_n${N}_relocate" si3_domains --set cells.count=$N --samples "$n" \
-        --set run.steps="$steps" --set mechanisms.cil.plugin=relocate
-    an "si3_n${N}_relocate" domains
-done
-
-echo "== Fig 2: the paper's sample and two-domain profiles" >&2
-run fig2 cluster50_random
-for w in polarity tension traction spring-tension half-length; do fig fig2 $w; done
-an fig2 domains
-n=$(q 16 4)
-profile() { # TAG STEPS [sets]
-    local tag=$1 steps=$2
-    shift 2
-    run "$tag" cluster50_random --set cells.polarity=split --samples "$n" --set run.steps="$steps" \
-        --set output.every=20 "$@"
-    an "$tag" traction-profile --cells 25
-    an "$tag" tension-profile --cells 25
-    an "$tag" com --times 21
-}
-profile fig2_split 20000
-profile fig2_split_half 10000
-for c in "${ablate_cil[@]}"; do profile "fig2_split_cil-$c" 20000 --set mechanisms.cil.plugin="$c"; done
-
-echo "== Fig 3: unequal domains and a thin domain" >&2
-n=$(q 8 2)
-for m in fig3_static_unequal fig3_translating; do
-    run "$m" "$m" --samples "$n"
-    an "$m" domains
-    an "$m" tension-profile --cells 25
-    for c in "${ablate_cil[@]}"; do
-        run "$m-cil-$c" "$m" --samples "$n" --set mechanisms.cil.plugin="$c" --set output.every=100
-        an "$m-cil-$c" domains
+    if main_pass; then
+        for c in "${ablate_cil[@]}"; do
+            run ablation "size50_cil-$c" cluster50_random --samples "$(size ablation samples)" --set output.every=200 \
+                --set output.observables='[cells, events]' --set mechanisms.cil.plugin="$c"
+            an "size50_cil-$c" domains
+        done
+    fi
+    echo "== SI Fig 3: final left portion against the colony size (flip_one) ($INTEG)" >&2
+    n=$(size si3 samples)
+    for N in 10 20 40 100; do
+        run si3 "si3_n$N" si3_domains --set cells.count=$N --samples "$n" --set run.steps="$(steps si3)"
+        an "si3_n$N" domains
     done
-done
-for w in polarity tension traction; do
-    fig fig3_static_unequal $w
-    fig fig3_translating $w
-done
-
-echo "== Fig 4(b, c, f): release wave" >&2
-n=$(q 8 2)
-release() { # TAG [sets]
-    local tag=$1
-    shift
-    run "$tag" fig4bc_release --samples "$n" "$@"
-    an "$tag" release-wave --v1 "$v1" --t-cycle "$tc"
+    if main_pass; then
+        for s in 0.1 10; do
+            run ablation "si3_n20_Kp$s" si3_domains --samples "$(size ablation samples)" \
+                --set run.steps="$(steps si3)" --set mechanisms.cil.K_prime=$s
+            an "si3_n20_Kp$s" domains
+            run ablation "si3_n20_Fcil$s" si3_domains --samples "$(size ablation samples)" \
+                --set run.steps="$(steps si3)" --set mechanisms.cil.F_CIL="$(python3 -c "print(1.5*$s)")"
+            an "si3_n20_Fcil$s" domains
+        done
+        run ablation si3_n20_relocate si3_domains --samples "$(size ablation samples)" \
+            --set run.steps="$(steps si3)" --set mechanisms.cil.plugin=relocate
+        an si3_n20_relocate domains
+    fi
 }
-release fig4bc
-for w in tension traction polarity spring-tension; do fig fig4bc $w; done
-for c in "${ablate_cil[@]}"; do release "fig4bc_cil-$c" --set mechanisms.cil.plugin="$c" --set run.steps=6000; done
-release fig4bc_div-none --set mechanisms.division.plugin=none --set run.steps=6000
 
-echo "== Fig 4(f, g): wave speeds over the SI §5 parameter sets" >&2
-# v1 and T_cycle depend on v_f only (the other changed settings act on
-# cells in contact): one single-cell run per v_f
-for vf in 2.5 3 5 7 10; do
-    run "single_vf$vf" single_cell --set params.v_f=$vf --samples "$(q 8 2)" --set run.steps=5000 \
-        --set output.every=100
-    an "single_vf$vf" speed
-done
-sc() { jget "$out/json/single_vf$1.speed.json" "d[\"$2\"][\"mean\"]"; }
-n=$(q 4 1)
-for vf in 5 3 7; do
-    for fhs in 1.5 1 2; do
-        for l0 in 10 8 12; do
-            tag="f4f_vf${vf}_Fhs${fhs}_l0$l0"
-            run "$tag" fig4bc_release --samples "$n" --set run.steps=6000 --set params.v_f=$vf \
-                --set params.F_hs=$fhs --set params.l0=$l0
-            an "$tag" release-wave --v1 "$(sc "$vf" v1)"
+fig2() {
+    echo "== Fig 2: the paper's sample and two-domain profiles ($INTEG)" >&2
+    local n c w st
+    if main_pass; then
+        run fig2 fig2 cluster50_random
+        for w in polarity tension traction spring-tension half-length; do fig fig2 $w; done
+        an fig2 domains
+    fi
+    n=$(size fig2 samples)
+    st=$(steps fig2)
+    profile() { # GROUP TAG STEPS [sets]
+        local group=$1 tag=$2 steps=$3
+        shift 3
+        run "$group" "$tag" cluster50_random --set cells.polarity=split --samples "$n" --set run.steps="$steps" \
+            --set output.every=20 "$@"
+        an "$tag" traction-profile --cells 25
+        an "$tag" tension-profile --cells 25
+        an "$tag" com --times 21
+    }
+    profile fig2 fig2_split "$st"
+    profile fig2 fig2_split_half $((st / 2))
+    if main_pass; then
+        for c in "${ablate_cil[@]}"; do profile ablation "fig2_split_cil-$c" "$st" --set mechanisms.cil.plugin="$c"; done
+    fi
+
+    echo "== Fig 3: unequal domains and a thin domain ($INTEG)" >&2
+    n=$(size fig3 samples)
+    for m in fig3_static_unequal fig3_translating; do
+        run fig3 "$m" "$m" --samples "$n" --set run.steps="$(steps fig3)"
+        an "$m" domains
+        an "$m" tension-profile --cells 25
+        if main_pass; then
+            for c in "${ablate_cil[@]}"; do
+                run ablation "$m-cil-$c" "$m" --samples "$(size ablation samples)" --set mechanisms.cil.plugin="$c" \
+                    --set output.every=100
+                an "$m-cil-$c" domains
+            done
+        fi
+    done
+    for w in polarity tension traction; do
+        fig fig3_static_unequal $w
+        fig fig3_translating $w
+    done
+}
+
+waves() {
+    echo "== Fig 4(b, c, f): release wave ($INTEG)" >&2
+    local n c w vf fhs l0 dx tag
+    release() { # GROUP TAG [sets]
+        local group=$1 tag=$2
+        shift 2
+        run "$group" "$tag" fig4bc_release "$@"
+        an "$tag" release-wave --v1 "$v1" --t-cycle "$tc"
+    }
+    release release fig4bc --samples "$(size release samples)" --set run.steps="$(steps release)"
+    fst fig4bc release
+    for w in tension traction polarity spring-tension; do fig fig4bc $w; done
+    if main_pass; then
+        for c in "${ablate_cil[@]}"; do
+            release ablation "fig4bc_cil-$c" --samples "$(size ablation samples)" --set mechanisms.cil.plugin="$c" \
+                --set run.steps=6000
+        done
+        release ablation fig4bc_div-none --samples "$(size ablation samples)" --set mechanisms.division.plugin=none \
+            --set run.steps=6000
+    fi
+
+    echo "== Fig 4(f, g): wave speeds over the SI §5 parameter sets ($INTEG)" >&2
+    # v1 and T_cycle depend on v_f only (the other changed settings act on
+    # cells in contact): one single-cell run per v_f
+    for vf in 2.5 3 5 7 10; do
+        run single_vf "single_vf$vf" single_cell --set params.v_f=$vf --samples "$(size single_vf samples)" \
+            --set run.steps="$(steps single_vf)" --set output.every=100
+        an "single_vf$vf" speed
+    done
+    sc() { jget "$out/json/single_vf$1$SFX.speed.json" "d[\"$2\"][\"mean\"]"; }
+    n=$(size f4f samples)
+    for vf in 5 3 7; do
+        for fhs in 1.5 1 2; do
+            for l0 in 10 8 12; do
+                tag="f4f_vf${vf}_Fhs${fhs}_l0$l0"
+                run f4f "$tag" fig4bc_release --samples "$n" --set run.steps="$(steps f4f)" --set params.v_f=$vf \
+                    --set params.F_hs=$fhs --set params.l0=$l0
+                an "$tag" release-wave --v1 "$(sc "$vf" v1)"
+            done
         done
     done
-done
-n=$(q 8 1)
-for vf in 5 2.5 10; do
-    for dx in 15 20 30; do
-        tag="f4g_vf${vf}_dx$dx"
-        run "$tag" fig4de_division_reduced --samples "$n" --set run.steps="$(q 20000 10000)" \
-            --set params.v_f=$vf --set cells.spacing=$dx --set params.l0=$((dx - 10))
-        an "$tag" division-wave --t-cycle "$(sc "$vf" t_cycle)"
+    n=$(size f4g samples)
+    for vf in 5 2.5 10; do
+        for dx in 15 20 30; do
+            tag="f4g_vf${vf}_dx$dx"
+            run f4g "$tag" fig4de_division_reduced --samples "$n" --set run.steps="$(steps f4g)" \
+                --set params.v_f=$vf --set cells.spacing=$dx --set params.l0=$((dx - 10))
+            an "$tag" division-wave --t-cycle "$(sc "$vf" t_cycle)"
+        done
     done
-done
-
-echo "== Fig 4(d, e, g, h): division" >&2
-n=$(q 8 2)
-division() { # TAG STEPS [sets]
-    local tag=$1 steps=$2
-    shift 2
-    run "$tag" fig4de_division_reduced --samples "$n" --set run.steps="$steps" "$@"
-    an "$tag" com --times 11
-    an "$tag" tension-profile --cells 25
-    an "$tag" division-wave --t-cycle "$tc"
 }
-for steps in 20000 10000; do
-    sfx=$([ "$steps" = 20000 ] && echo "" || echo "_half")
-    division "div_reduced$sfx" "$steps"
-    division "div_normal$sfx" "$steps" --set mechanisms.division.k_div=1
-    division "div_more$sfx" "$steps" --set mechanisms.division.k_div=1 --set mechanisms.division.T_div=9
-    division "div_none$sfx" "$steps" --set mechanisms.division.plugin=none
-    division "div_above$sfx" "$steps" --set mechanisms.division.k_div=1 --set mechanisms.division.T_div=10.5
-done
-for c in "${ablate_cil[@]}"; do
-    division "div_reduced_cil-$c" 20000 --set mechanisms.cil.plugin="$c"
-    division "div_normal_cil-$c" 20000 --set mechanisms.division.k_div=1 --set mechanisms.cil.plugin="$c"
-done
-run fig4d fig4de_division_reduced
-run fig4e fig4_division_more
-for t in fig4d fig4e; do for w in tension traction; do fig $t $w; done; done
 
-echo "== Fig 5: ring" >&2
-n=$(q 8 2)
-ring() { # TAG STEPS [sets]
-    local tag=$1 steps=$2
-    shift 2
-    run "$tag" fig5_ring --samples "$n" --set run.steps="$steps" "$@"
-    an "$tag" ring
-}
-ring ring 50000
-ring ring_short 25000
-for c in "${ablate_cil[@]}"; do ring "ring_cil-$c" 15000 --set mechanisms.cil.plugin="$c"; done
-ring ring_div-none 15000 --set mechanisms.division.plugin=none
-for w in polarity half-length tension spring-tension; do fig ring $w; done
-
-echo "== Fig 6: durotaxis" >&2
-n=$(q 32 8)
-duro() { # TAG MODEL [sets]: at 5000 and 10000 steps (the same samples, a prefix)
-    local tag=$1 model=$2
-    shift 2
-    run "$tag" "$model" --samples "$n" --set output.every=100 "$@"
-    an "$tag" com --times 11
-    run "${tag}_half" "$model" --samples "$n" --set output.every=100 --set run.steps=5000 "$@"
-}
-for g in k fd; do
-    for s in 0 1.5e-3 3e-3; do
-        duro "duro_${g}_s$s" "fig6_durotaxis_$g" --set mechanisms.substrate.slope=$s
+division() {
+    echo "== Fig 4(d, e, g, h): division ($INTEG)" >&2
+    local n st sfx steps c t w
+    n=$(size division samples)
+    st=$(steps division)
+    div() { # GROUP TAG STEPS [sets]
+        local group=$1 tag=$2 steps=$3
+        shift 3
+        run "$group" "$tag" fig4de_division_reduced --samples "$n" --set run.steps="$steps" "$@"
+        an "$tag" com --times 11
+        an "$tag" tension-profile --cells 25
+        an "$tag" division-wave --t-cycle "$tc"
+        fst "$tag" division
+    }
+    for steps in "$st" $((st / 2)); do
+        sfx=$([ "$steps" = "$st" ] && echo "" || echo "_half")
+        div division "div_reduced$sfx" "$steps"
+        div division "div_normal$sfx" "$steps" --set mechanisms.division.k_div=1
+        div division "div_more$sfx" "$steps" --set mechanisms.division.k_div=1 --set mechanisms.division.T_div=9
+        div division "div_none$sfx" "$steps" --set mechanisms.division.plugin=none
+        div division "div_above$sfx" "$steps" --set mechanisms.division.k_div=1 --set mechanisms.division.T_div=10.5
     done
-    duro "duro_${g}_s1.5e-3_div-none" "fig6_durotaxis_$g" --set mechanisms.division.plugin=none
-    for c in "${ablate_cil[@]}"; do
-        duro "duro_${g}_s1.5e-3_cil-$c" "fig6_durotaxis_$g" --set mechanisms.cil.plugin="$c"
+    if main_pass; then
+        n=$(size ablation samples)
+        for c in "${ablate_cil[@]}"; do
+            div ablation "div_reduced_cil-$c" "$st" --set mechanisms.cil.plugin="$c"
+            div ablation "div_normal_cil-$c" "$st" --set mechanisms.division.k_div=1 --set mechanisms.cil.plugin="$c"
+        done
+        run division fig4d fig4de_division_reduced
+        run division fig4e fig4_division_more
+        for t in fig4d fig4e; do for w in tension traction; do fig $t $w; done; done
+    fi
+}
+
+ring_section() {
+    echo "== Fig 5: ring ($INTEG)" >&2
+    local n c w st
+    n=$(size ring samples)
+    st=$(steps ring)
+    ring() { # GROUP TAG STEPS [sets]
+        local group=$1 tag=$2 steps=$3
+        shift 3
+        run "$group" "$tag" fig5_ring --samples "$n" --set run.steps="$steps" "$@"
+        an "$tag" ring
+        fst "$tag" ring
+    }
+    ring ring ring "$st"
+    ring ring ring_short $((st / 2))
+    if main_pass; then
+        n=$(size ablation samples)
+        for c in "${ablate_cil[@]}"; do ring ablation "ring_cil-$c" 15000 --set mechanisms.cil.plugin="$c"; done
+        ring ablation ring_div-none 15000 --set mechanisms.division.plugin=none
+        for w in polarity half-length tension spring-tension; do fig ring $w; done
+    fi
+}
+
+duro_section() {
+    echo "== Fig 6: durotaxis ($INTEG)" >&2
+    local n g s c st
+    n=$(size duro samples)
+    st=$(steps duro)
+    duro() { # TAG MODEL [sets]
+        local tag=$1 model=$2
+        shift 2
+        run duro "$tag" "$model" --samples "$n" --set output.every=100 --set run.steps="$st" "$@"
+        fst "$tag" com
+    }
+    for g in k fd; do
+        for s in 0 1.5e-3 3e-3; do
+            duro "duro_${g}_s$s" "fig6_durotaxis_$g" --set mechanisms.substrate.slope=$s
+        done
+        duro "duro_${g}_s1.5e-3_div-none" "fig6_durotaxis_$g" --set mechanisms.division.plugin=none
+        fst "duro_${g}_s1.5e-3_div-none" edge
+        if main_pass; then
+            for c in "${ablate_cil[@]}"; do
+                run ablation "duro_${g}_s1.5e-3_cil-$c" "fig6_durotaxis_$g" --samples "$(size ablation samples)" \
+                    --set output.every=100 --set run.steps="$st" --set mechanisms.cil.plugin="$c"
+            done
+        fi
+        fig "duro_${g}_s1.5e-3" com
+        fig "duro_${g}_s1.5e-3_div-none" com
     done
-    fig "duro_${g}_s1.5e-3" com
-    fig "duro_${g}_s1.5e-3_div-none" com
+    fig duro_k_s1.5e-3 polarity
+}
+
+for pass in held midstep; do
+    INTEG=$pass
+    SFX=$([ "$pass" = held ] && echo "" || echo "__mid")
+    si5
+    headon
+    sizes
+    fig2
+    waves
+    division
+    ring_section
+    duro_section
 done
-fig duro_k_s1.5e-3 polarity
 
 echo "== per-cell profiles and cross-run charts" >&2
 for t in fig2_split div_none div_reduced div_more; do fig $t tension-profile; done
@@ -287,7 +387,11 @@ chart si3-left-portion histogram
 chart si5-speed-vs-k errorbar
 
 end=$(date +%s)
+# the CPU time of every command this script ran (user + system)
+cpu=$(times | tail -1 | python3 -c "
+import re, sys
+print(round(sum(int(m) * 60 + float(s) for m, s in re.findall(r'(\d+)m([0-9.]+)s', sys.stdin.read()))))")
 echo "== report" >&2
 python3 "$here/reproduce_report.py" "$out" "${REPRO_README:-$here/README.md}" --seconds $((end - start)) \
-    --mode "$([ "$quick" = 1 ] && echo quick || echo full)"
+    --mode "$([ "$quick" = 1 ] && echo quick || echo full)" --threads "$threads" --cpu-seconds "$cpu"
 echo "done in $((end - start)) s: $out/, ${REPRO_README:-models/README.md}" >&2

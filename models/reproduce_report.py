@@ -4,10 +4,13 @@ models/reproduce.sh left in OUT/json (the summaries of `cellclutch run` and
 the outputs of `cellclutch analyze --json`).
 
 usage: reproduce_report.py OUT README.md [--seconds S] [--mode full|quick]
+                           [--threads T] [--charts-only]
 
-Every verdict ("agree?") is a fixed rule stated in its row, applied to the
-measured numbers; nothing here is fitted to the paper. Standard library
-only."""
+Every verdict ("agree?") is the rule of models/claims.json (its text and its
+numbers, "params"), fixed before the run and applied to the measured
+numbers, for the paper's scheme (held, dt = 0.01) and for midstep (the
+`__mid` tags). Nothing here is fitted to the paper, and no number on the page
+is typed by hand. Standard library only."""
 import argparse
 import json
 import math
@@ -80,6 +83,18 @@ class Data:
         return [s[key] for s in self.get(tag)["samples"]]
 
 
+SI3_N = [10, 20, 40, 100]
+
+
+def hist11(portions):
+    """11 bins of width 0.1 centred on 0, 0.1, …, 1 (0.9 and 1.0 apart)."""
+    h = [0] * 11
+    for p in portions:
+        if finite(p):
+            h[min(10, max(0, int(math.floor(p * 10 + 0.5))))] += 1
+    return h
+
+
 F4F_SETS = [(vf, fhs, l0) for vf in ["5", "3", "7"] for fhs in ["1.5", "1", "2"]
             for l0 in ["10", "8", "12"]]
 F4G_SETS = [(vf, dx) for vf in ["5", "2.5", "10"] for dx in ["15", "20", "30"]]
@@ -148,12 +163,11 @@ def f4f_g(D, cdir):
 
 def si3_si5(D, cdir):
     rows = []
-    for N in [10, 20, 40]:
-        d = D.get(f"si3_n{N}", "domains")
-        h = d["histogram"]
+    for N in SI3_N:
+        h = hist11(D.get(f"si3_n{N}", "domains")["left_portion_per_sample"])
         tot = sum(h)
         for i, c in enumerate(h):
-            rows.append((f"N = {N}", (i + 0.5) / len(h), c / tot if tot else math.nan, math.nan))
+            rows.append((f"N = {N}", i / 10, c / tot if tot else math.nan, math.nan))
     write_chart(os.path.join(cdir, "si3-left-portion.csv"),
                 "SI Fig 3: final portion of the left domain", "portion of cells polarised left",
                 "fraction of samples", rows)
@@ -178,12 +192,765 @@ def fig4h(D, cdir):
                 "cell counted from the edge (0 = outermost)", "midpoint tension T (nN)", rows)
 
 
+class V:
+    """The data of one pass: the paper's scheme (sfx "") or midstep ("__mid")."""
+
+    def __init__(self, D, sfx):
+        self.D, self.sfx = D, sfx
+
+    def get(self, tag, what="summary"):
+        return self.D.get(tag + self.sfx, what)
+
+    def samples(self, tag, key):
+        return [s[key] for s in self.get(tag)["samples"]]
+
+    def fr(self, tag, kind, key):
+        return [s[key] for s in self.get(tag, "frames-" + kind)["samples"]]
+
+
+def boot(values, fn, n, seed=1):
+    """Bootstrap SE of fn over resamples of values (a fixed seed: the page is
+    reproducible)."""
+    import random
+    rng = random.Random(seed)
+    v = list(values)
+    if len(v) < 2:
+        return math.nan
+    out = []
+    for _ in range(n):
+        r = [v[rng.randrange(len(v))] for _ in v]
+        x = fn(r)
+        if finite(x):
+            out.append(x)
+    if len(out) < 2:
+        return math.nan
+    m = sum(out) / len(out)
+    return math.sqrt(sum((x - m) ** 2 for x in out) / (len(out) - 1))
+
+
+def sd(v):
+    v = [x for x in v if finite(x)]
+    if len(v) < 2:
+        return math.nan
+    m = sum(v) / len(v)
+    return math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
+
+
+def median(v):
+    v = sorted(x for x in v if finite(x))
+    if not v:
+        return math.nan
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def f2(x, d=2):
+    return f"{x:.{d}f}" if finite(x) else "–"
+
+
+def hyp(*a):
+    return math.sqrt(sum(x * x for x in a if finite(x)))
+
+
+def corr(a, b):
+    if len(a) < 3:
+        return math.nan
+    ma, mb = sum(a) / len(a), sum(b) / len(b)
+    sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
+    sa = math.sqrt(sum((x - ma) ** 2 for x in a))
+    sb = math.sqrt(sum((y - mb) ** 2 for y in b))
+    return sab / (sa * sb) if sa > 0 and sb > 0 else math.nan
+
+
+# ---- the rows: one function per claim id, (V, params, main) -> dict with
+# m (measured), few (shorter / fewer, main pass only), short (for the dt
+# column) and ok (True, False, or None: the rule cannot be applied)
+ROWS = {}
+
+
+def rowfn(fn):
+    ROWS[fn.__name__] = fn
+    return fn
+
+
+@rowfn
+def si5_speed_k(v, p, main):
+    ks = ["0.25", "0.5", "1", "2", "4"]
+    vals = {k: v.get(f"si5_k{k}", "speed")["v1_per_sample"] for k in ks}
+
+    def rises(st):
+        d = st["4"][0] - st["0.25"][0]
+        se = hyp(st["4"][1], st["0.25"][1])
+        steps = all(st[ks[i + 1]][0] - st[ks[i]][0] > -p["se_step"] * hyp(st[ks[i + 1]][1], st[ks[i]][1])
+                    for i in range(len(ks) - 1))
+        return d > p["se_up"] * se and steps, d, se
+    full = {k: stat(vals[k]) for k in ks}
+    ok, d, se = rises(full)
+    few = {k: stat(half(vals[k])) for k in ks}
+    ok2, d2, se2 = rises(few)
+    return dict(m="v1 (µm/min) at k = " + ", ".join(f"{k}: {full[k][0]:.2f} ± {full[k][1]:.2f}" for k in ks)
+                + f"; v1(4) − v1(0.25) = {d:.2f} ± {se:.2f}",
+                few=f"{few['0.25'][2]} samples: {d2:.2f} ± {se2:.2f} ({yes(ok2)})",
+                short=f"{d:.2f} ± {se:.2f}", ok=ok)
+
+
+def headon_counts(v, tag):
+    d = v.get(tag, "domains")
+    p, srt = d["left_portion_per_sample"], d["sorted_per_sample"]
+    n = len(p)
+    trans = sum(1 for x in p if x in (0, 1))
+    static = sum(1 for x, s in zip(p, srt) if x == 0.5 and s)
+    return n, trans, static, n - trans - static
+
+
+def headon_text(v, tag):
+    n, t, s, u = headon_counts(v, tag)
+    return (f"translating {pmfrac(frac(t, n))}, static (tail to tail) {pmfrac(frac(s, n))}, "
+            f"still head on {u}/{n}")
+
+
+@rowfn
+def headon_outcomes(v, p, main):
+    n, t, s, u = headon_counts(v, "headon")
+    return dict(m="relocate: " + headon_text(v, "headon") + "; flip_one (one partner by construction): "
+                + headon_text(v, "headon_flip_one"),
+                few="– (a count)", short=f"static {s}/{n}", ok=u == 0 and t > 0 and s > 0)
+
+
+def static_frac(v, tag, fewer=False):
+    d = v.get(tag, "domains")
+    sp = d["com_speed_per_sample"]
+    if fewer:
+        sp = half(sp)
+    k = sum(1 for x in sp if finite(x) and abs(x) < d["static_speed"])
+    return frac(k, len(sp))
+
+
+@rowfn
+def size_static_grows(v, p, main):
+    sz = {N: static_frac(v, f"size{N}") for N in [20, 50, 100]}
+    szf = {N: static_frac(v, f"size{N}", True) for N in [20, 50, 100]}
+
+    def ok_(s):
+        return (s[100][0] - s[20][0] > p["se"] * hyp(s[100][1], s[20][1])
+                and p["lo50"] <= s[50][0] <= p["hi50"])
+    return dict(m="static: " + ", ".join(f"N = {N}: {pmfrac(sz[N])}" for N in sz),
+                few="half the samples: " + ", ".join(f"N = {N}: {szf[N][0]:.2f}" for N in szf)
+                + f" ({yes(ok_(szf))})",
+                short=", ".join(f"{sz[N][0]:.2f}" for N in sz), ok=ok_(sz))
+
+
+def minor_domains(v, tag, N):
+    """(smaller domain's cell count, static?) per sample."""
+    d = v.get(tag, "domains")
+    out = []
+    for por, sp in zip(d["left_portion_per_sample"], d["com_speed_per_sample"]):
+        if finite(por) and finite(sp):
+            left = round(por * N)
+            out.append((min(left, N - left), abs(sp) < d["static_speed"]))
+    return out
+
+
+def threshold(pairs):
+    """The smaller-domain size that best separates static (at or above) from
+    translating (below): fewest misclassified, midpoint of the best range."""
+    if not pairs or all(s for _, s in pairs) or not any(s for _, s in pairs):
+        return math.nan
+    hi = max(m for m, _ in pairs) + 1
+    errs = [(sum(1 for m, s in pairs if (m >= c) != s), c) for c in range(0, hi + 1)]
+    best = min(e for e, _ in errs)
+    cs = [c for e, c in errs if e == best]
+    return 0.5 * (cs[0] + cs[-1])
+
+
+@rowfn
+def min_domain(v, p, main):
+    res = {}
+    for N in [20, 50, 100]:
+        pr = minor_domains(v, f"size{N}", N)
+        res[N] = (threshold(pr), max(p["se_floor"], boot(pr, threshold, p["boot"])), len(pr))
+    ok = (all(finite(res[N][0]) and p["lo"] <= res[N][0] <= p["hi"] for N in [50, 100])
+          and abs(res[100][0] - res[50][0]) < p["se"] * hyp(res[100][1], res[50][1]))
+    fewres = {N: threshold(half(minor_domains(v, f"size{N}", N))) for N in [20, 50, 100]}
+    return dict(m="m* (cells): " + ", ".join(f"N = {N}: {f2(res[N][0], 1)} ± {f2(res[N][1], 1)}"
+                                          for N in res) + " (bootstrap SE, at least 1 cell)",
+                few="half the samples: " + ", ".join(f"N = {N}: {f2(fewres[N], 1)}" for N in fewres),
+                short=", ".join(f2(res[N][0], 1) for N in res), ok=ok)
+
+
+@rowfn
+def one_way_never_stall(v, p, main):
+    n = st = 0
+    parts = []
+    for tag in [f"size{N}" for N in [20, 50, 100]] + [f"si3_n{N}" for N in SI3_N]:
+        d = v.get(tag, "domains")
+        k = s_ = 0
+        for por, sp in zip(d["left_portion_per_sample"], d["com_speed_per_sample"]):
+            if por in (0, 1):
+                k += 1
+                s_ += finite(sp) and abs(sp) < d["static_speed"]
+        n += k
+        st += s_
+        parts.append(f"{tag}: {s_}/{k}")
+    ok = None if n < p["min_samples"] else st == 0
+    return dict(m=f"static among one-way samples: {st}/{n} ({', '.join(parts)})", few="– (a count)",
+                short=f"{st}/{n}", ok=ok)
+
+
+@rowfn
+def similar_domains(v, p, main):
+    d = v.get("size50", "domains")
+    sh = [min(por, 1 - por) for por, sp, srt in zip(d["left_portion_per_sample"], d["com_speed_per_sample"],
+                                                    d["sorted_per_sample"])
+          if finite(por) and finite(sp) and abs(sp) < d["static_speed"] and srt]
+    med, se = median(sh), boot(sh, median, p["boot"])
+    ok = None if len(sh) < p["min_samples"] else med >= p["min_share"]
+    return dict(m=f"median smaller share {f2(med)} ± {f2(se)} over {len(sh)} static sorted samples "
+                f"(of {d['n_samples']})", few=f"half the samples: {f2(median(half(sh)))}",
+                short=f2(med), ok=ok)
+
+
+@rowfn
+def si3_distribution(v, p, main):
+    res = {}
+    for N in SI3_N:
+        por = [x for x in v.get(f"si3_n{N}", "domains")["left_portion_per_sample"] if finite(x)]
+        res[N] = (sd(por), boot(por, sd, p["boot"]), hist11(por), len(por), sd(half(por)))
+    ok = all(abs(res[N][0] - res[10][0]) < p["se"] * hyp(res[N][1], res[10][1]) for N in SI3_N)
+    return dict(m="; ".join(f"N = {N} ({res[N][3]} samples): SD {res[N][0]:.3f} ± {res[N][1]:.3f}, "
+                            f"histogram {res[N][2]}" for N in SI3_N),
+                few="half the samples: " + ", ".join(f"N = {N}: SD {res[N][4]:.3f}" for N in SI3_N),
+                short=", ".join(f"{res[N][0]:.3f}" for N in SI3_N), ok=ok)
+
+
+def fig2_stats(v, tag):
+    tr = v.get(tag, "traction-profile")
+    te = v.get(tag, "tension-profile")
+    com = v.get(tag, "com")["rows"]
+    edge = 0.5 * (abs(tr["left"][0]) + abs(tr["right"][0]))
+    inner = [abs(x) for x in tr["left"][5:12] + tr["right"][5:12] if finite(x)]
+    deep = [abs(x) for x in tr["left"][12:] + tr["right"][12:] if finite(x)]
+    springs = [x for x in te["spring_left"] + te["spring_right"] if finite(x)]
+    w = [r["width"] for r in com]
+    i34 = round(0.75 * (len(w) - 1))
+    rms = []
+    for side in ["left", "right"]:
+        m, th = tr[side][:12], tr[side + "_theory"][:12]
+        e = [(x - y) ** 2 for x, y in zip(m, th) if finite(x) and finite(y)]
+        rms.append(math.sqrt(sum(e) / len(e)) / abs(m[0]) if e and m[0] else math.nan)
+    return dict(ratio=sum(inner) / len(inner) / edge if inner and edge > 0 else math.nan,
+                deep=sum(deep) / len(deep) / edge if deep and edge > 0 else math.nan,
+                peak=te["peak"], smin=min(springs) if springs else math.nan,
+                wgrow=(w[-1] - w[i34]) / w[-1], w=w[-1], rms=max(rms), tau0=edge)
+
+
+@rowfn
+def fig2_traction_edges(v, p, main):
+    F, H = fig2_stats(v, "fig2_split"), fig2_stats(v, "fig2_split_half")
+    return dict(m=f"edge |τ| {F['tau0']:.2f} nN; cells 5-11 / edge {F['ratio']:.3f}; cells 12-24 / edge "
+                f"{F['deep']:.4f}", few=f"100 min: {H['ratio']:.3f}, {H['deep']:.4f}",
+                short=f"{F['ratio']:.3f}", ok=F["ratio"] < p["max"])
+
+
+@rowfn
+def fig2_interior_stalls(v, p, main):
+    F, H = fig2_stats(v, "fig2_split"), fig2_stats(v, "fig2_split_half")
+    return dict(m=f"peak midpoint tension {F['peak']:.2f} nN = {F['peak'] / T_S:.2f} T_s",
+                few=f"100 min: {H['peak'] / T_S:.2f} T_s", short=f"{F['peak'] / T_S:.2f}",
+                ok=F["peak"] >= p["min"] * T_S)
+
+
+@rowfn
+def fig2_springs_tensile(v, p, main):
+    F, H = fig2_stats(v, "fig2_split"), fig2_stats(v, "fig2_split_half")
+    return dict(m=f"smallest mean spring tension {F['smin']:.2f} nN", few=f"100 min: {H['smin']:.2f} nN",
+                short=f"{F['smin']:.2f}", ok=F["smin"] > 0)
+
+
+@rowfn
+def fig2_width_saturates(v, p, main):
+    F, H = fig2_stats(v, "fig2_split"), fig2_stats(v, "fig2_split_half")
+    return dict(m=f"width {F['w']:.0f} µm; growth over the last quarter {100 * F['wgrow']:.2f} %",
+                few=f"100 min: {100 * H['wgrow']:.2f} %", short=f"{100 * F['wgrow']:.2f} %",
+                ok=F["wgrow"] < p["max"])
+
+
+@rowfn
+def fig2g_theory(v, p, main):
+    F, H = fig2_stats(v, "fig2_split"), fig2_stats(v, "fig2_split_half")
+    return dict(m=f"RMS(measured − theory)/|τ(0)| = {F['rms']:.3f}", few=f"100 min: {H['rms']:.3f}",
+                short=f"{F['rms']:.3f}", ok=F["rms"] < p["max"])
+
+
+def speeds(v, tag, fewer=False):
+    sp = v.get(tag, "domains")["com_speed_per_sample"]
+    return stat([abs(x) for x in (half(sp) if fewer else sp)])
+
+
+@rowfn
+def fig3_unequal_static(v, p, main):
+    su = speeds(v, "fig3_static_unequal")
+    pu = v.get("fig3_static_unequal", "tension-profile")["peak"]
+    return dict(m=f"|speed| {pm(su)} µm/min; peak tension {pu / T_S:.2f} T_s",
+                few=f"half the samples: {pm(speeds(v, 'fig3_static_unequal', True))}",
+                short=f"{su[0]:.3g}", ok=su[0] < p["max"])
+
+
+@rowfn
+def fig3_thin_translates(v, p, main):
+    st_ = speeds(v, "fig3_translating")
+    pt = v.get("fig3_translating", "tension-profile")["peak"]
+    return dict(m=f"|speed| {pm(st_)} µm/min; peak tension {pt / T_S:.2f} T_s",
+                few=f"half the samples: {pm(speeds(v, 'fig3_translating', True))}",
+                short=f"{st_[0]:.2f}, {pt / T_S:.2f} T_s", ok=st_[0] > p["min_speed"] and pt < p["max_peak"] * T_S)
+
+
+def release_stats(v, tag, fewer=False):
+    d = v.get(tag, "release-wave")
+    sp = d["speed_per_sample"]
+    act = d["activation_mean"]
+    n = len(act)
+    c = [act[n // 2 - 1], act[n // 2]] if n >= 2 else [math.nan]
+    centre = sum(c) / len(c) if all(finite(x) for x in c) else math.nan
+    edges_first = (n >= 2 and finite(act[0]) and finite(act[-1])
+                   and all(not finite(x) or x >= act[0] - 1e-9 for x in act[: n // 2])
+                   and all(not finite(x) or x >= act[-1] - 1e-9 for x in act[n // 2:]))
+    pos = all(finite(x) and x > 0 for x in d["speed_left"] + d["speed_right"])
+    return stat(half(sp) if fewer else sp), d, centre, edges_first and pos
+
+
+@rowfn
+def release_edges(v, p, main):
+    e = release_stats(v, "fig4bc")[3]
+    return dict(m=f"outermost first on both sides, later inward, both speeds > 0 in every sample: {yes(e)}",
+                few="–", short=yes(e), ok=e)
+
+
+@rowfn
+def release_cross_time(v, p, main):
+    c = release_stats(v, "fig4bc")[2]
+    return dict(m=f"central cells activate {f2(c)} min = {c / DT:.0f} steps after release" if finite(c)
+                else "central cells never activate", few="–", short=f"{c / DT:.0f} steps" if finite(c) else "–",
+                ok=finite(c) and p["lo"] <= c / DT <= p["hi"])
+
+
+@rowfn
+def release_speed(v, p, main):
+    rs, rd, _, _ = release_stats(v, "fig4bc")
+    rsf = release_stats(v, "fig4bc", True)[0]
+    b, n_ = rd["better_theory"], rd["naive_theory"]
+    ok = abs(rs[0] - b) < abs(rs[0] - n_) and abs(rs[0] - b) < p["tol"] * b
+    return dict(m=f"{pm(rs)} µm/min; better theory {b:.1f}, naive {n_:.1f}", few=f"half the samples: {pm(rsf)}",
+                short=f"{rs[0]:.1f} vs {b:.1f}", ok=ok)
+
+
+@rowfn
+def release_27_sets(v, p, main):
+    f4f = []
+    for vf, fhs, l0 in F4F_SETS:
+        d = v.get(f4f_tag(vf, fhs, l0), "release-wave")
+        f4f.append(((vf, fhs, l0), d["speed"]["mean"], d["better_theory"], d["naive_theory"], d["speed_per_sample"]))
+
+    def rel_rms(idx, fewer=False):
+        e = []
+        for r in f4f:
+            m = stat(r[4][:1])[0] if fewer else r[1]
+            if finite(m) and finite(r[idx]) and r[idx] > 0:
+                e.append((m / r[idx] - 1) ** 2)
+        return math.sqrt(sum(e) / len(e)) if e else math.nan
+    nearer = sum(1 for r in f4f if finite(r[1]) and abs(r[1] - r[2]) < abs(r[1] - r[3]))
+    rb, rn = rel_rms(2), rel_rms(3)
+    ok = rb < p["max_rms"] and rb < rn and nearer >= p["min_nearer"] * len(f4f)
+    return dict(m=f"RMS relative deviation from the better theory {rb:.3f}, from the naive {rn:.3f}; nearer the "
+                f"better in {nearer}/{len(f4f)}; fig/fig4f-release-wave.png",
+                few=f"first sample only: {rel_rms(2, True):.3f}, {rel_rms(3, True):.3f}",
+                short=f"{rb:.3f} vs {rn:.3f}", ok=ok)
+
+
+@rowfn
+def release_cross_no_echo(v, p, main):
+    r = stat(v.fr("fig4bc", "release", "restopped"))
+    ok = finite(r[0]) and r[0] + p["se"] * (r[1] if finite(r[1]) else 0) < p["max"]
+    return dict(m=f"share of cells stopped again after the waves meet: {pm(r)}",
+                few=f"half the samples: {pm(stat(half(v.fr('fig4bc', 'release', 'restopped'))))}",
+                short=f"{r[0]:.3f}", ok=ok)
+
+
+@rowfn
+def release_tension_centre_out(v, p, main):
+    sl = v.fr("fig4bc", "release", "tension_slope")
+    r = stat(sl)
+    cr = stat(v.fr("fig4bc", "release", "tension_corr"))
+    return dict(m=f"slope of the time to 0.5 T_s on the distance from the centre {pm(r)} min/cell "
+                f"(correlation {f2(cr[0])})", few=f"half the samples: {pm(stat(half(sl)))}",
+                short=f"{r[0]:.2f}", ok=finite(r[0]) and r[0] > p["se"] * (r[1] if finite(r[1]) else math.inf))
+
+
+def growth(v, tag):
+    return stat([x["cells_final"] - x["cells_initial"] for x in v.get(tag)["samples"]])
+
+
+@rowfn
+def div_growth(v, p, main):
+    g = {k: growth(v, f"div_{k}") for k in ["normal", "more", "above", "none"]}
+    late = stat([a - b for a, b in zip([x["cells_final"] for x in v.get("div_above")["samples"]],
+                                       [x["cells_final"] for x in v.get("div_above_half")["samples"]])])
+    t_half = v.get("div_above")["samples"][0]["time_final"] / 2
+    rate = (late[0] / t_half, late[1] / t_half if finite(late[1]) else math.nan, late[2])
+    ok = (g["normal"][0] > p["se"] * g["normal"][1] and g["more"][0] > g["normal"][0]
+          and abs(rate[0]) <= p["se_above"] * (rate[1] if finite(rate[1]) else 0))
+    gh = {k: growth(v, f"div_{k}_half") for k in ["normal", "more", "above"]}
+    return dict(m="cells gained: " + ", ".join(f"{k}: {pm(g[k])}" for k in g)
+                + f"; T_div 10.5 growth after the first half {pm(rate, 2)} cells/min "
+                "(the half-length run's samples are the same samples, a prefix)",
+                few="half the run: " + ", ".join(f"{k}: {gh[k][0]:.1f}" for k in gh),
+                short=f"normal {g['normal'][0]:.1f}, above rate {rate[0]:.3f}", ok=ok)
+
+
+@rowfn
+def div_no_reversal(v, p, main):
+    tags = ["div_reduced", "div_normal", "div_more", "div_above"]
+    fl = {t: sum(v.samples(t, "flips")) for t in tags}
+    n = sum(len(v.samples(t, "flips")) for t in tags)
+    bad = sum(1 for t in tags for x in v.samples(t, "flips") if x > 0)
+    return dict(m="flips: " + ", ".join(f"{t[4:]}: {fl[t]}" for t in tags) + f"; samples with a flip {bad}/{n}",
+                few="–", short=f"{bad}/{n}", ok=bad == 0)
+
+
+@rowfn
+def div_wave_speed(v, p, main):
+    dw = v.get("div_reduced", "division-wave")
+    dwh = v.get("div_reduced_half", "division-wave")
+    s = (dw["speed"]["mean"], dw["speed"]["se"], dw["speed"]["n"])
+    ok = dw["fits"] > 0 and finite(s[0]) and abs(s[0] - dw["estimate"]) < p["tol"] * dw["estimate"]
+    return dict(m=f"{dw['fits']} fits from {dw['divisions']} divisions: {pm(s)} µm/min; estimate "
+                f"{dw['estimate']:.1f}", few=f"100 min: {pm((dwh['speed']['mean'], dwh['speed']['se'], dwh['fits']))}",
+                short=f"{s[0]:.1f} vs {dw['estimate']:.1f}" if finite(s[0]) else "–", ok=ok)
+
+
+@rowfn
+def div_wave_9_sets(v, p, main):
+    f4g = []
+    for vf, dx in F4G_SETS:
+        d = v.get(f4g_tag(vf, dx), "division-wave")
+        f4g.append(((vf, dx), d["speed"]["mean"], d["fits"], d["estimate"]))
+    ok_sets = [r for r in f4g if finite(r[1]) and r[2] > 0 and r[3] > 0]
+    ratios = [r[1] / r[3] for r in ok_sets]
+    within = sum(1 for x in ratios if p["lo"] <= x <= p["hi"])
+    rr = corr([r[3] for r in ok_sets], [r[1] for r in ok_sets])
+    ok = len(ratios) == len(f4g) and within >= p["min_within"] and rr > p["min_corr"]
+    return dict(m="measured / estimate: " + ", ".join(
+        f"v_f {r[0][0]} Δx {r[0][1]}: {r[1]:.0f}/{r[3]:.0f}" if finite(r[1]) else f"v_f {r[0][0]} Δx {r[0][1]}: –"
+        for r in f4g) + f"; ratio in range in {within}/9, correlation {f2(rr)}; fig/fig4g-division-wave.png",
+        few="–", short=f"{within}/9, r {f2(rr)}", ok=ok)
+
+
+def tprof(v, tag):
+    d = v.get(tag, "tension-profile")
+    return (d["mean_tension"]["mean"], d["mean_tension"]["se"], d["mean_tension"]["n"])
+
+
+@rowfn
+def div_lowers_tension(v, p, main):
+    tp = {k: tprof(v, f"div_{k}") for k in ["none", "reduced", "normal", "more"]}
+    tph = {k: tprof(v, f"div_{k}_half") for k in tp}
+    ok = tp["more"][0] < tp["reduced"][0] - p["se"] * hyp(tp["more"][1], tp["reduced"][1])
+    return dict(m="mean T (nN): " + ", ".join(f"{k}: {pm(tp[k])}" for k in tp),
+                few="100 min: " + ", ".join(f"{k}: {tph[k][0]:.2f}" for k in tph),
+                short=f"{tp['more'][0]:.2f} vs {tp['reduced'][0]:.2f}", ok=ok)
+
+
+@rowfn
+def div_sharpens_peak(v, p, main):
+    pk = {k: stat(v.fr(f"div_{k}", "division", "peakedness")) for k in ["none", "reduced", "normal", "more"]}
+    ok = (pk["more"][0] - pk["reduced"][0] > p["se"] * hyp(pk["more"][1], pk["reduced"][1])
+          and pk["more"][0] > p["se"] * pk["more"][1])
+    pkh = {k: stat(v.fr(f"div_{k}_half", "division", "peakedness"))[0] for k in pk}
+    return dict(m="peakedness (nN, central 4 − next 4 each side): " + ", ".join(f"{k}: {pm(pk[k])}" for k in pk),
+                few="100 min: " + ", ".join(f"{k}: {pkh[k]:.2f}" for k in pkh),
+                short=f"{pk['more'][0]:.2f} vs {pk['reduced'][0]:.2f}", ok=ok)
+
+
+@rowfn
+def div_near_centre(v, p, main):
+    res = {k: stat(v.fr(f"div_{k}", "division", "division_position")) for k in ["normal", "more"]}
+    nd = {k: sum(v.fr(f"div_{k}", "division", "divisions")) for k in res}
+    ok = all(finite(res[k][0]) and res[k][0] < 0.5 - p["se"] * (res[k][1] if finite(res[k][1]) else math.inf)
+             for k in res)
+    return dict(m="mean |rank − centre| / half-width at division (0.5: no bias): "
+                + ", ".join(f"{k}: {pm(res[k])} ({nd[k]} divisions)" for k in res),
+                few="half the samples: " + ", ".join(
+                    f"{k}: {stat(half(v.fr(f'div_{k}', 'division', 'division_position')))[0]:.2f}" for k in res),
+                short=", ".join(f"{res[k][0]:.2f}" for k in res), ok=ok)
+
+
+@rowfn
+def div_interior_traction(v, p, main):
+    a = stat(v.fr("div_normal", "division", "interior_rms_traction"))
+    b = stat(v.fr("div_none", "division", "interior_rms_traction"))
+    ok = a[0] > p["factor"] * b[0] and a[0] - b[0] > p["se"] * hyp(a[1], b[1])
+    return dict(m=f"RMS traction of the middle half: k_div 1 {pm(a)} nN, no division {pm(b)} nN",
+                few="100 min: k_div 1 "
+                + f"{stat(v.fr('div_normal_half', 'division', 'interior_rms_traction'))[0]:.3f}, none "
+                + f"{stat(v.fr('div_none_half', 'division', 'interior_rms_traction'))[0]:.3f}",
+                short=f"{a[0]:.3f} vs {b[0]:.3f}", ok=ok)
+
+
+@rowfn
+def div_springs_tensile(v, p, main):
+    res = {}
+    for k in ["reduced", "normal", "more"]:
+        d = v.get(f"div_{k}", "tension-profile")
+        s = [x for x in d["spring_left"] + d["spring_right"] if finite(x)]
+        res[k] = min(s) if s else math.nan
+    return dict(m="smallest mean spring tension (nN): " + ", ".join(f"{k}: {f2(x)}" for k, x in res.items()),
+                few="–", short=", ".join(f2(x) for x in res.values()),
+                ok=all(finite(x) and x > 0 for x in res.values()))
+
+
+def ring_text(d):
+    return (f"order {d['order']['mean']:.3f} ± {d['order']['se'] or 0:.2g}, |rotation| "
+            f"{d['abs_speed']['mean']:.2f} ± {d['abs_speed']['se'] or 0:.2g} µm/min, along ⟨p⟩ in "
+            f"{d['direction_agrees']}/{d['n_samples']}")
+
+
+def ring_ok(d, p):
+    return (d["order"]["mean"] >= p["order"] and d["abs_speed"]["mean"] > p["speed"]
+            and d["direction_agrees"] == d["n_samples"])
+
+
+@rowfn
+def ring_one_way(v, p, main):
+    R, Rs = v.get("ring", "ring"), v.get("ring_short", "ring")
+    return dict(m=ring_text(R), few="250 min: " + ring_text(Rs) + f" ({yes(ring_ok(Rs, p))})",
+                short=f"{R['order']['mean']:.3f}, {R['direction_agrees']}/{R['n_samples']}", ok=ring_ok(R, p))
+
+
+@rowfn
+def ring_reversal_wave(v, p, main):
+    S = v.get("ring", "frames-ring")["samples"]
+    used = [s for s in S if s["cells_turned"] >= p["min_flips"]]
+    good = sum(1 for s in used if finite(s["wave_corr"]) and s["wave_corr"] >= p["min_corr"])
+    spd = stat([s["wave_speed_cells"] * s["spacing"] for s in used if finite(s["wave_speed_cells"])])
+    spacing = stat([s["spacing"] for s in S])[0]
+    ref = spacing * p["K_prime"]
+    ok = (len(used) > 0 and good == len(used) and finite(spd[0])
+          and ref / p["factor"] <= spd[0] <= ref * p["factor"])
+    per = ", ".join(f"{f2(s['wave_speed_cells'])} ± {f2(s['wave_speed_cells_se'])} (r {f2(s['wave_corr'])})"
+                    for s in S)
+    Ss = v.get("ring_short", "frames-ring")["samples"]
+    return dict(m=f"per sample (cells/min): {per}; |r| ≥ {p['min_corr']} in {good}/{len(used)}; mean "
+                f"{pm(spd)} µm/min against spacing × K' = {ref:.1f} µm/min",
+                few="250 min: " + ", ".join(f2(s["wave_speed_cells"]) for s in Ss),
+                short=f"{spd[0]:.2g} µm/min, {good}/{len(used)}", ok=ok)
+
+
+@rowfn
+def ring_zigzag(v, p, main):
+    S = v.get("ring", "frames-ring")["samples"]
+    z = sum(1 for s in S if s["flips_back"] > 0)
+    ok = None if len(S) < 2 else 0 < z < len(S)
+    return dict(m=f"samples whose border goes back: {z}/{len(S)} (flips away from the majority: "
+                + ", ".join(str(s["flips_back"]) for s in S) + ")", few="–", short=f"{z}/{len(S)}", ok=ok)
+
+
+@rowfn
+def ring_weakly_tensile(v, p, main):
+    R, Rs = v.get("ring", "ring"), v.get("ring_short", "ring")
+    sp_ = R["spring_tension"]
+    return dict(m=f"mean spring tension {sp_['mean']:.2f} ± {sp_['se'] or 0:.2g} nN, midpoint "
+                f"{R['tension']['mean']:.2f} nN", few=f"250 min: {Rs['spring_tension']['mean']:.2f} nN",
+                short=f"{sp_['mean']:.2f}", ok=0 < sp_["mean"] < p["max"] * T_S)
+
+
+@rowfn
+def ring_divisions_stop(v, p, main):
+    S = v.get("ring", "frames-ring")["samples"]
+    b = stat([s["div_rate_before"] for s in S])
+    a = stat([s["div_rate_after"] for s in S])
+    ok = finite(a[0]) and finite(b[0]) and a[0] + p["se"] * (a[1] if finite(a[1]) else 0) < p["factor"] * b[0]
+    return dict(m=f"divisions per cell per min: 20 min before closure {pm(b)}, after the reversal {pm(a)} "
+                f"({sum(s['divisions_after'] for s in S)} divisions after)", few="–",
+                short=f"{a[0]:.2g} vs {b[0]:.2g}", ok=ok)
+
+
+def duro_rates(v, tag):
+    d = v.get(tag, "frames-com")
+    r = [s["rates"] for s in d["samples"]]
+    return d["windows"], [stat([x[i] for x in r]) for i in range(len(d["windows"]))], [x[-1] for x in r]
+
+
+def rates_text(w, st):
+    return ", ".join(f"{lo}–{hi} min: {pm(s, 2)}" for (lo, hi), s in zip(w, st))
+
+
+def duro_shift(v, tag):
+    return v.fr(tag, "com", "shift")
+
+
+for g_, gl_ in [("k", "stiffness k"), ("fd", "detachment force F_d")]:
+    def make(g, gl):
+        base = f"duro_{g}_s1.5e-3"
+
+        def up(v, p, main):
+            s = stat(duro_shift(v, base))
+            return dict(m=f"shift at 300 min {pm(s)} µm", few=f"half the samples: {pm(stat(half(duro_shift(v, base))))}",
+                        short=f"{s[0]:.1f}", ok=s[0] > p["se"] * s[1])
+
+        def sustained(v, p, main):
+            w, st, last = duro_rates(v, base)
+            return dict(m="drift rate (µm/min): " + rates_text(w, st),
+                        few=f"half the samples, 200–300 min: {pm(stat(half(last)), 2)}",
+                        short=f"{st[-1][0]:.3f}", ok=st[-1][0] > p["se"] * st[-1][1])
+
+        def transient(v, p, main):
+            w, st, last = duro_rates(v, base + "_div-none")
+            ok = abs(st[-1][0]) <= p["se"] * st[-1][1]
+            m = "without division, drift rate (µm/min): " + rates_text(w, st)
+            if not ok:
+                m += (f"; the model keeps drifting at {st[-1][0]:.3f} ± {st[-1][1]:.2g} µm/min in 200–300 min, "
+                      "where the paper says the shift is only transient")
+            return dict(m=m, few=f"half the samples, 200–300 min: {pm(stat(half(last)), 2)}",
+                        short=f"{st[-1][0]:.3f}", ok=ok)
+
+        def slope(v, p, main):
+            sl = {s: stat(duro_shift(v, f"duro_{g}_s{s}")) for s in ["0", "1.5e-3", "3e-3"]}
+            ok = (sl["1.5e-3"][0] - sl["0"][0] > p["se"] * hyp(sl["1.5e-3"][1], sl["0"][1])
+                  and sl["3e-3"][0] - sl["1.5e-3"][0] > p["se"] * hyp(sl["3e-3"][1], sl["1.5e-3"][1]))
+            return dict(m=", ".join(f"S = {s}: {pm(sl[s])}" for s in sl), few="–",
+                        short=", ".join(f"{sl[s][0]:.1f}" for s in sl), ok=ok)
+
+        def saturates(v, p, main):
+            sl = {s: stat(duro_shift(v, f"duro_{g}_s{s}")) for s in ["0", "1.5e-3", "3e-3"]}
+            d = (sl["3e-3"][0] - sl["1.5e-3"][0]) - (sl["1.5e-3"][0] - sl["0"][0])
+            se = hyp(sl["3e-3"][1], 2 * sl["1.5e-3"][1], sl["0"][1])
+            return dict(m=f"second increment − first = {d:.1f} ± {se:.2g} µm", few="–", short=f"{d:.1f}",
+                        ok=d < -p["se"] * se)
+
+        def compliant(v, p, main):
+            d = v.get(base + "_div-none", "frames-edge")["samples"]
+            diff = stat([s["depth_left"] - s["depth_right"] for s in d
+                         if finite(s["depth_left"]) and finite(s["depth_right"])])
+            L = stat([s["depth_left"] for s in d])
+            R = stat([s["depth_right"] for s in d])
+            return dict(m=f"edge depth (cells): left {pm(L)}, right {pm(R)}; left − right {pm(diff)}",
+                        few="–", short=f"{diff[0]:.2f}", ok=diff[0] > p["se"] * diff[1])
+        for name, fn in [("up", up), ("sustained", sustained), ("transient", transient), ("slope", slope),
+                         ("saturates", saturates), ("compliant_edge", compliant)]:
+            ROWS[f"duro_{name}_{g}"] = fn
+    make(g_, gl_)
+
+
+def ablations(D):
+    v = V(D, "")
+    abl = []
+    for c in ["head_stop_only", "none"]:
+        lo = stat(D.get(f"si5_k0.5_cil-{c}", "speed")["v1_per_sample"])
+        hi = stat(D.get(f"si5_k2_cil-{c}", "speed")["v1_per_sample"])
+        dd, ss = hi[0] - lo[0], hyp(lo[1], hi[1])
+        abl.append(("speed rises with k", f"CIL {c}", f"v1(2) − v1(0.5) = {dd:.2f} ± {ss:.2f} µm/min",
+                    yes(dd > 4 * ss)))
+    for c in ["head_stop_only", "none"]:
+        n, t, s, u = headon_counts(v, f"headon_cil-{c}")
+        abl.append(("head-on pair: both outcomes", f"CIL {c}", headon_text(v, f"headon_cil-{c}"),
+                    yes(u == 0 and t > 0 and s > 0)))
+    for c in ["head_stop_only", "none"]:
+        f = static_frac(v, f"size50_cil-{c}")
+        d = D.get(f"size50_cil-{c}", "domains")
+        abl.append(("outcome at N = 50", f"CIL {c}", f"static {pmfrac(f)}; one domain wall in "
+                    f"{d['sorted']}/{d['n_samples']}", "no (the random domains never sort)"
+                    if d["sorted"] == 0 else "partly"))
+    for c in ["head_stop_only", "none"]:
+        A = fig2_stats(v, f"fig2_split_cil-{c}")
+        abl.append(("Fig 2 profiles", f"CIL {c}", f"traction cells 5-11/edge {A['ratio']:.3f}, peak T "
+                    f"{A['peak'] / T_S:.2f} T_s, min spring {A['smin']:.2f} nN, width growth "
+                    f"{100 * A['wgrow']:.2f} %, theory RMS {A['rms']:.3f}",
+                    yes(A["ratio"] < 0.1 and A["peak"] >= 0.8 * T_S and A["smin"] > 0 and A["wgrow"] < 0.02
+                        and A["rms"] < 0.2)))
+    for m, rule in [("fig3_static_unequal", lambda x: x < 0.5), ("fig3_translating", lambda x: x > 1)]:
+        for c in ["head_stop_only", "none"]:
+            s_ = speeds(v, f"{m}-cil-{c}")
+            abl.append((m.replace("fig3_", "Fig 3 "), f"CIL {c}", f"|speed| {pm(s_)} µm/min", yes(rule(s_[0]))))
+    better = D.get("fig4bc", "release-wave")["better_theory"]
+    for tag, label in [("fig4bc_cil-head_stop_only", "CIL head_stop_only"), ("fig4bc_cil-none", "CIL none"),
+                       ("fig4bc_div-none", "division none")]:
+        s_, d_, c_, e_ = release_stats(v, tag)
+        abl.append(("release wave", label, f"speed {pm(s_)} µm/min (better theory {better:.1f}), centre "
+                    f"{f2(c_ / DT, 0) if finite(c_) else '–'} steps, edges first {yes(e_)}",
+                    yes(e_ and finite(s_[0]) and abs(s_[0] - better) < 0.15 * better and finite(c_)
+                        and 500 <= c_ / DT <= 2000)))
+    for c in ["head_stop_only", "none"]:
+        gg = growth(v, f"div_normal_cil-{c}")
+        w_ = D.get(f"div_reduced_cil-{c}", "division-wave")
+        pk = stat(v.fr(f"div_normal_cil-{c}", "division", "division_position"))
+        abl.append(("division", f"CIL {c}", f"growth (k_div 1) {pm(gg)}; wave {pm((w_['speed']['mean'], w_['speed']['se'], w_['fits']))} "
+                    f"vs {w_['estimate']:.1f}; division position {pm(pk)}",
+                    yes(gg[0] > 4 * gg[1] and w_["fits"] > 0 and finite(w_["speed"]["mean"])
+                        and abs(w_["speed"]["mean"] - w_["estimate"]) < 0.3 * w_["estimate"])))
+    for tag, label in [("ring_cil-head_stop_only", "CIL head_stop_only (150 min)"),
+                       ("ring_cil-none", "CIL none (150 min)"), ("ring_div-none", "division none (150 min)")]:
+        d = D.get(tag, "ring")
+        abl.append(("ring rotation", label, ring_text(d) + f", spring {d['spring_tension']['mean']:.2f} nN",
+                    yes(ring_ok(d, {"order": 0.9, "speed": 1}))))
+    for g in ["k", "fd"]:
+        for c in ["head_stop_only", "none"]:
+            s_ = stat(v.samples(f"duro_{g}_s1.5e-3_cil-{c}", "com_shift"))
+            abl.append((f"durotaxis ({g})", f"CIL {c}", f"shift {pm(s_)} µm", yes(s_[0] > 4 * s_[1])))
+    return abl
+
+
+def scale_rows(D):
+    v = V(D, "")
+    out = []
+    for cil in ["relocate", "flip_one"]:
+        for par, name in [("Kp", "K'"), ("Fcil", "F_CIL")]:
+            for sc in ["0.1", "10"]:
+                out.append((f"head-on pair, {cil}", f"{name} × {sc}", headon_text(v, f"headon_{cil}_{par}{sc}")))
+    for par, name in [("Kp", "K'"), ("Fcil", "F_CIL")]:
+        for sc in ["0.1", "10"]:
+            tag = f"si3_n20_{par}{sc}"
+            por = D.get(tag, "domains")["left_portion_per_sample"]
+            out.append(("SI Fig 3, N = 20, flip_one", f"{name} × {sc}", f"SD of portion {sd(por):.3f}, "
+                        f"histogram {hist11(por)}, static {pmfrac(static_frac(v, tag))}"))
+    por = D.get("si3_n20_relocate", "domains")["left_portion_per_sample"]
+    out.append(("SI Fig 3, N = 20", "relocate instead of flip_one", f"SD of portion {sd(por):.3f}, histogram "
+                f"{hist11(por)}, static {pmfrac(static_frac(v, 'si3_n20_relocate'))}"))
+    return out
+
+
+def verdict(ok):
+    return "untested" if ok is None else yes(ok)
+
+
+def estimate(out, claims, mode):
+    """The full run's wall time from this run's per-run timings, each scaled by
+    the full/quick ratio of its group's samples and minutes."""
+    path = os.path.join(out, "json", "timings.tsv")
+    if not os.path.exists(path):
+        return math.nan, math.nan
+    tot = est = 0.0
+    for line in open(path):
+        g, tag, sec = line.rstrip("\n").split("\t")
+        sec = float(sec)
+        tot += sec
+        r = claims["runs"].get(g, {})
+        f = 1.0
+        if mode == "quick":
+            for k in ["samples", "minutes"]:
+                if k in r and r[k][1] > 0:
+                    f *= r[k][0] / r[k][1]
+        est += sec * f
+    return tot, est
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
     ap.add_argument("readme")
     ap.add_argument("--seconds", type=float, default=math.nan)
     ap.add_argument("--mode", default="full")
+    ap.add_argument("--threads", default="2")
+    ap.add_argument("--cpu-seconds", type=float, default=math.nan)
     ap.add_argument("--charts-only", action="store_true",
                     help="write OUT/chart/*.csv (for cellclutch plot) and stop")
     a = ap.parse_args()
@@ -191,548 +958,111 @@ def main():
     write_charts(D, a.out)
     if a.charts_only:
         return
-    rows = []  # (claim, model/command, measured, fewer/shorter, paper, agree)
-    abl = []  # (claim, variant, measured, survives)
-
-    def row(*r):
-        rows.append(r)
-
-    # ---- SI Fig 5: speed against k ----------------------------------------
-    ks = ["0.25", "0.5", "1", "2", "4"]
-    v = {k: D.get(f"si5_k{k}", "speed")["v1_per_sample"] for k in ks}
-    full = {k: stat(v[k]) for k in ks}
-    few = {k: stat(half(v[k])) for k in ks}
-
-    def rises(st):
-        lo, hi = st["0.25"], st["4"]
-        d = hi[0] - lo[0]
-        se = math.hypot(lo[1], hi[1])
-        steps = all(st[ks[i + 1]][0] - st[ks[i]][0] > -2 * math.hypot(st[ks[i + 1]][1], st[ks[i]][1])
-                    for i in range(len(ks) - 1))
-        return d > 4 * se and steps, d, se
-
-    ok, d, se = rises(full)
-    ok2, d2, se2 = rises(few)
-    row("Free-cell speed rises with k (SI Fig 5)",
-        "`si5_speed_vs_k.yaml`, `run --set params.k=K` for K = 0.25 … 4; `analyze --what speed`",
-        "v1 (µm/min) at k = " + ", ".join(f"{k}: {full[k][0]:.2f} ± {full[k][1]:.2f}" for k in ks)
-        + f"; v1(4) − v1(0.25) = {d:.2f} ± {se:.2f}",
-        f"{few['0.25'][2]} samples: v1(4) − v1(0.25) = {d2:.2f} ± {se2:.2f}",
-        "positive correlation of speed with k (50 samples per k)",
-        yes(ok) + " (rule: v1(4) − v1(0.25) > 4 SE, no step down by > 2 SE)")
-    for c in ["head_stop_only", "none"]:
-        lo = stat(D.get(f"si5_k0.5_cil-{c}", "speed")["v1_per_sample"])
-        hi = stat(D.get(f"si5_k2_cil-{c}", "speed")["v1_per_sample"])
-        dd, ss = hi[0] - lo[0], math.hypot(lo[1], hi[1])
-        abl.append(("speed rises with k", f"CIL {c}",
-                    f"v1(2) − v1(0.5) = {dd:.2f} ± {ss:.2f} µm/min", yes(dd > 4 * ss)))
-    v1 = full["1"][0]
-    tcyc = stat(D.get("si5_k1", "speed")["t_cycle_per_sample"])
-
-    # ---- head-on pair ------------------------------------------------------
-    def headon(tag):
-        # final polarities: both one way (portion 0 or 1) translating; [-1, 1]
-        # (tail to tail, sorted) static; [1, -1] still head on
-        d = D.get(tag, "domains")
-        p, srt = d["left_portion_per_sample"], d["sorted_per_sample"]
-        n = len(p)
-        trans = sum(1 for x in p if x in (0, 1))
-        static = sum(1 for x, s in zip(p, srt) if x == 0.5 and s)
-        return n, trans, static, n - trans - static
-
-    def headon_text(tag):
-        n, t, s, u = headon(tag)
-        return f"translating {t}/{n}, static (tail to tail) {s}/{n}, still head on {u}/{n}"
-
-    n, t, s, u = headon("headon")
-    row("Head-on pairs end translating (one flips) or static (both flip) (SI Figs 1-2)",
-        "`two_cells_head_on.yaml` (relocate), 100 min; `analyze --what domains`",
-        headon_text("headon") + "; flip_one: " + headon_text("headon_flip_one"),
-        "–(each sample resolves or not; the count is the statistic)",
-        "at least one cell flips; both may flip in the same step (static)",
-        yes(u == 0 and t > 0) + " (rule: none still head on, some translating)"
-        + ("" if s > 0 else "; no static pair seen"))
-    for c in ["head_stop_only", "none"]:
-        n, t, s, u = headon(f"headon_cil-{c}")
-        abl.append(("head-on pair resolves", f"CIL {c}", headon_text(f"headon_cil-{c}"),
-                    yes(u == 0 and t > 0)))
-    scale_rows = []
-    for cil in ["relocate", "flip_one"]:
-        for par, name in [("Kp", "K'"), ("Fcil", "F_CIL")]:
-            for sc in ["0.1", "10"]:
-                tag = f"headon_{cil}_{par}{sc}"
-                scale_rows.append((f"head-on pair, {cil}", f"{name} × {sc}", headon_text(tag)))
-
-    # ---- outcome against size (relocate) ------------------------------------
-    def static_frac(tag, fewer=False):
-        d = D.get(tag, "domains")
-        sp = d["com_speed_per_sample"]
-        if fewer:
-            sp = half(sp)
-        k = sum(1 for x in sp if finite(x) and abs(x) < d["static_speed"])
-        return frac(k, len(sp))
-
-    sz = {N: static_frac(f"size{N}") for N in [20, 50, 100]}
-    szf = {N: static_frac(f"size{N}", True) for N in [20, 50, 100]}
-    grow = sz[100][0] - sz[20][0] > 2 * math.hypot(sz[100][1], sz[20][1])
-    grow_f = szf[100][0] - szf[20][0] > 2 * math.hypot(szf[100][1], szf[20][1])
-    row("Tug-of-war (static) more likely as the cluster grows (Fig 2, SI §2)",
-        "`cluster50_random.yaml --set cells.count=N`, 200 min; `analyze --what domains` "
-        "(static: |centre-of-mass speed| < 0.5 µm/min over the last quarter)",
-        "static: " + ", ".join(f"N = {N}: {pmfrac(sz[N])}" for N in sz),
-        "half the samples: " + ", ".join(f"N = {N}: {szf[N][0]:.2f}" for N in szf)
-        + f" (grows: {yes(grow_f)})",
-        "tug-of-war increasingly likely with N; at N = 50 both outcomes about equally likely",
-        yes(grow and 0.3 <= sz[50][0] <= 0.7)
-        + " (rule: static(100) − static(20) > 2 SE and 0.3 ≤ static(50) ≤ 0.7)")
-    for c in ["head_stop_only", "none"]:
-        f = static_frac(f"size50_cil-{c}")
-        d = D.get(f"size50_cil-{c}", "domains")
-        abl.append(("outcome at N = 50", f"CIL {c}",
-                    f"static {pmfrac(f)}; one domain wall in {d['sorted']}/{d['n_samples']}",
-                    "no (no repolarisation: the random domains never sort)"
-                    if d["sorted"] == 0 else "partly"))
-
-    # ---- SI Fig 3 (flip_one) -------------------------------------------------
-    def portion_sd(tag, fewer=False):
-        p = D.get(tag, "domains")["left_portion_per_sample"]
-        if fewer:
-            p = half(p)
-        m, se, n = stat(p)
-        sd = se * math.sqrt(n) if n > 1 else math.nan
-        return sd, sd / math.sqrt(2 * (n - 1)) if n > 1 else math.nan, n
-
-    def unsettled(tag, steps_min):
-        d = D.get(tag, "domains")
-        lf = d["last_flip_per_sample"]
-        return sum(1 for x in lf if finite(x) and x > 0.75 * steps_min), len(lf)
-
-    si3 = {}
-    steps_si3 = D.get("si3_n10")["samples"][0]["time_final"]
-    for N in [10, 20, 40]:
-        d = D.get(f"si3_n{N}", "domains")
-        si3[N] = (portion_sd(f"si3_n{N}"), portion_sd(f"si3_n{N}", True), d["histogram"],
-                  unsettled(f"si3_n{N}", steps_si3), static_frac(f"si3_n{N}"))
-    sd10, sd40 = si3[10][0], si3[40][0]
-    same = abs(sd10[0] - sd40[0]) < 2 * math.hypot(sd10[1], sd40[1])
-    row("SI Fig 3: distribution of the final left-domain portion nearly unchanged with the "
-        "colony size (SI §2 scheme: flip one partner at random)",
-        "`si3_domains.yaml --set cells.count=N` (flip_one); `analyze --what domains`",
-        "; ".join(f"N = {N}: SD of portion {si3[N][0][0]:.3f} ± {si3[N][0][1]:.3f}, histogram "
-                  f"{si3[N][2]}, static {pmfrac(si3[N][4])}, last flip in the last quarter "
-                  f"{si3[N][3][0]}/{si3[N][3][1]}" for N in si3),
-        "half the samples: " + ", ".join(f"N = {N}: SD {si3[N][1][0]:.3f}" for N in si3),
-        "nearly unchanged distribution (1280 samples per size)",
-        yes(same) + " (rule: SD(N = 10) and SD(N = 40) within 2 SE)")
-    for par, name in [("Kp", "K'"), ("Fcil", "F_CIL")]:
-        for sc in ["0.1", "10"]:
-            tag = f"si3_n20_{par}{sc}"
-            sd = portion_sd(tag)
-            us = unsettled(tag, steps_si3)
-            scale_rows.append(("SI Fig 3, N = 20, flip_one", f"{name} × {sc}",
-                               f"SD of portion {sd[0]:.3f} ± {sd[1]:.3f}, histogram "
-                               f"{D.get(tag, 'domains')['histogram']}, static "
-                               f"{pmfrac(static_frac(tag))}, unsettled {us[0]}/{us[1]}"))
-    sd = portion_sd("si3_n20_relocate")
-    scale_rows.append(("SI Fig 3, N = 20", "relocate instead of flip_one",
-                       f"SD of portion {sd[0]:.3f} ± {sd[1]:.3f}, histogram "
-                       f"{D.get('si3_n20_relocate', 'domains')['histogram']}, static "
-                       f"{pmfrac(static_frac('si3_n20_relocate'))}"))
-
-    # ---- Fig 2 profiles -------------------------------------------------------
-    def fig2(tag):
-        tr = D.get(tag, "traction-profile")
-        te = D.get(tag, "tension-profile")
-        com = D.get(tag, "com")["rows"]
-        edge = 0.5 * (abs(tr["left"][0]) + abs(tr["right"][0]))
-        inner = [abs(x) for x in tr["left"][5:12] + tr["right"][5:12] if finite(x)]
-        ratio = (sum(inner) / len(inner)) / edge if inner and edge > 0 else math.nan
-        deep = [abs(x) for x in tr["left"][12:] + tr["right"][12:] if finite(x)]
-        deep_ratio = (sum(deep) / len(deep)) / edge if deep and edge > 0 else math.nan
-        springs = [x for x in te["spring_left"] + te["spring_right"] if finite(x)]
-        w = [r["width"] for r in com]
-        i34 = round(0.75 * (len(w) - 1))
-        wgrow = (w[-1] - w[i34]) / w[-1]
-        rms = []
-        for side in ["left", "right"]:
-            m, th = tr[side][:12], tr[side + "_theory"][:12]
-            e = [(x - y) ** 2 for x, y in zip(m, th) if finite(x) and finite(y)]
-            rms.append(math.sqrt(sum(e) / len(e)) / abs(m[0]) if e and m[0] else math.nan)
-        return dict(ratio=ratio, deep=deep_ratio, peak=te["peak"], smin=min(springs) if springs else math.nan,
-                    wgrow=wgrow, w=w[-1], rms=max(rms), tau0=edge, n=tr["n_samples"],
-                    interior=[x for x in te["left"][8:] if finite(x)])
-
-    F, Fh = fig2("fig2_split"), fig2("fig2_split_half")
-    cmd = "`cluster50_random.yaml --set cells.polarity=split` (two equal domains, 200 min)"
-    row("No division: traction confined to the edges (Fig 2c, e)",
-        cmd + "; `analyze --what traction-profile`",
-        f"edge |τ| = {F['tau0']:.2f} nN; mean |τ| of cells 5-11 from the edge / edge = "
-        f"{F['ratio']:.3f}; of cells 12-24 (the middle half) / edge = {F['deep']:.4f}",
-        f"100 min run: {Fh['ratio']:.3f}, {Fh['deep']:.4f}", "traction only at the edges; interior ~0",
-        yes(F["ratio"] < 0.1) + " (rule: cells 5-11 ratio < 0.1)")
-    row("No division: interior stalls near T_s (Fig 2b, d, f)",
-        cmd + "; `analyze --what tension-profile`",
-        f"peak midpoint tension {F['peak']:.2f} nN = {F['peak'] / T_S:.2f} T_s",
-        f"100 min run: {Fh['peak'] / T_S:.2f} T_s", "interior tension approaches T_s",
-        yes(F["peak"] >= 0.8 * T_S) + " (rule: ≥ 0.8 T_s)")
-    row("No division: springs tensile after transients (Fig 2f)",
-        cmd + "; `analyze --what tension-profile` (spring means, second half)",
-        f"smallest mean spring tension {F['smin']:.2f} nN",
-        f"100 min run: {Fh['smin']:.2f} nN", "inter-cellular springs tensile except early",
-        yes(F["smin"] > 0) + " (rule: every spring's mean > 0)")
-    row("No division: the width saturates (Fig 2)",
-        cmd + "; `analyze --what com` (width)",
-        f"width {F['w']:.0f} µm; growth over the last quarter {100 * F['wgrow']:.2f} %",
-        f"100 min run: {100 * Fh['wgrow']:.2f} %", "expansion slows and stops",
-        yes(F["wgrow"] < 0.02) + " (rule: < 2 % in the last quarter)")
-    row("Fig 2g: traction theory ⟨τ(i)⟩ = c f(Σ τ) matches",
-        cmd + "; `analyze --what traction-profile` (theory columns)",
-        f"RMS(measured − theory)/|τ(0)| = {F['rms']:.3f} over 12 cells per edge",
-        f"100 min run: {Fh['rms']:.3f}", "theory curve follows the measured profile",
-        yes(F["rms"] < 0.2) + " (rule: < 0.2)")
-    for c in ["head_stop_only", "none"]:
-        A = fig2(f"fig2_split_cil-{c}")
-        abl.append(("Fig 2 profiles", f"CIL {c}",
-                    f"traction cells 5-11/edge {A['ratio']:.3f}, middle half/edge {A['deep']:.4f}, peak T {A['peak'] / T_S:.2f} T_s, "
-                    f"min spring {A['smin']:.2f} nN, width growth {100 * A['wgrow']:.2f} %, "
-                    f"theory RMS {A['rms']:.3f}",
-                    yes(A["ratio"] < 0.1 and A["peak"] >= 0.8 * T_S and A["smin"] > 0
-                        and A["wgrow"] < 0.02 and A["rms"] < 0.2)))
-
-    # ---- Fig 3 -----------------------------------------------------------------
-    def speeds(tag, fewer=False):
-        sp = D.get(tag, "domains")["com_speed_per_sample"]
-        return stat([abs(x) for x in (half(sp) if fewer else sp)])
-
-    su, st_ = speeds("fig3_static_unequal"), speeds("fig3_translating")
-    pu = D.get("fig3_static_unequal", "tension-profile")["peak"]
-    pt = D.get("fig3_translating", "tension-profile")["peak"]
-    row("Unequal domains (18 | 32) stay static (Fig 3a-c)",
-        "`fig3_static_unequal.yaml`; `analyze --what domains` (late centre-of-mass speed)",
-        f"|speed| {pm(su)} µm/min; peak tension {pu / T_S:.2f} T_s",
-        f"half the samples: {pm(speeds('fig3_static_unequal', True))}",
-        "force-balanced, non-translating, interior stalled",
-        yes(su[0] < 0.5) + " (rule: < 0.5 µm/min)")
-    row("A thin domain (3 | 47) does not stall the interior: the cluster translates (Fig 3d-f)",
-        "`fig3_translating.yaml`; `analyze --what domains`",
-        f"|speed| {pm(st_)} µm/min (v1 = {v1:.2f}); peak tension {pt / T_S:.2f} T_s",
-        f"half the samples: {pm(speeds('fig3_translating', True))}",
-        "bulk translation, interior not stalled",
-        yes(st_[0] > 1 and pt < 0.8 * T_S) + " (rule: > 1 µm/min and peak < 0.8 T_s)")
-    for m, rule in [("fig3_static_unequal", lambda x: x < 0.5), ("fig3_translating", lambda x: x > 1)]:
-        for c in ["head_stop_only", "none"]:
-            s_ = speeds(f"{m}-cil-{c}")
-            abl.append((m.replace("fig3_", "Fig 3 "), f"CIL {c}", f"|speed| {pm(s_)} µm/min",
-                        yes(rule(s_[0]))))
-
-    # ---- release wave --------------------------------------------------------------
-    def release(tag, fewer=False):
-        d = D.get(tag, "release-wave")
-        sp = d["speed_per_sample"]
-        act = d["activation_mean"]
-        n = len(act)
-        c = [act[n // 2 - 1], act[n // 2]] if n >= 2 else [math.nan]
-        centre = sum(c) / len(c)
-        edges_first = (finite(act[0]) and finite(act[-1])
-                       and all(not finite(x) or x >= act[0] - 1e-9 for x in act[: n // 2])
-                       and all(not finite(x) or x >= act[-1] - 1e-9 for x in act[n // 2:]))
-        pos = all(finite(x) and x > 0 for x in d["speed_left"] + d["speed_right"])
-        return stat(half(sp) if fewer else sp), d, centre, edges_first and pos
-
-    rs, rd, centre, edges = release("fig4bc")
-    rsf = release("fig4bc", True)[0]
-    better, naive = rd["better_theory"], rd["naive_theory"]
-    row("Release waves start at both edges (Fig 4b, c)",
-        "`fig4bc_release.yaml`; `analyze --what release-wave --v1 V1`",
-        f"outermost cells activate first on both sides, activation later inward, both fitted "
-        f"speeds > 0 in every sample: {yes(edges)}", "–", "waves start at both edges",
-        yes(edges))
-    row("… and cross in the centre about 1000 steps after release",
-        "same", f"central cells activate {centre:.2f} min = {centre / DT:.0f} steps after release",
-        "–", "about 1000 steps", yes(500 <= centre / DT <= 2000) + " (rule: 500 … 2000 steps)")
-    row("… at the better theory's speed (Fig 4f)", "same",
-        f"{pm(rs)} µm/min; better theory {better:.1f}, naive {naive:.1f}",
-        f"half the samples: {pm(rsf)}", "measurements follow the better estimate",
-        yes(abs(rs[0] - better) < abs(rs[0] - naive) and abs(rs[0] - better) < 0.15 * better)
-        + " (rule: nearer the better theory, within 15 %)")
-    f4f = []  # (set, measured, better, naive)
-    for vf, fhs, l0 in F4F_SETS:
-        d = D.get(f4f_tag(vf, fhs, l0), "release-wave")
-        f4f.append(((vf, fhs, l0), d["speed"]["mean"], d["better_theory"], d["naive_theory"],
-                    d["speed_per_sample"]))
-
-    def rel_rms(idx, fewer=False):
-        e = []
-        for r in f4f:
-            m = stat(half(r[4]))[0] if fewer else r[1]
-            if finite(m) and finite(r[idx]) and r[idx] > 0:
-                e.append((m / r[idx] - 1) ** 2)
-        return math.sqrt(sum(e) / len(e)) if e else math.nan
-
-    nearer = sum(1 for r in f4f if finite(r[1]) and abs(r[1] - r[2]) < abs(r[1] - r[3]))
-    rb, rn = rel_rms(2), rel_rms(3)
-    worst = max(f4f, key=lambda r: abs(r[1] / r[2] - 1) if finite(r[1]) else math.inf)
-    row("Release-wave speed over 27 parameter sets follows the better theory (Fig 4f, SI §5)",
-        "`fig4bc_release.yaml --set params.v_f=V --set params.F_hs=F --set params.l0=L` "
-        "(V ∈ {5, 3, 7}, F ∈ {1.5, 1, 2}, L ∈ {10, 8, 12}; 60 min); v1 per v_f from "
-        "`single_cell.yaml --set params.v_f=V`; `analyze --what release-wave --v1 V1`",
-        f"RMS relative deviation from the better theory {rb:.3f}, from the naive {rn:.3f}; "
-        f"nearer the better theory in {nearer}/{len(f4f)}; largest deviation "
-        f"{worst[1]:.1f} vs {worst[2]:.1f} µm/min (v_f = {worst[0][0]}, F_hs = {worst[0][1]}, "
-        f"l0 = {worst[0][2]}); fig/fig4f-release-wave.png",
-        f"first sample only: RMS {rel_rms(2, True):.3f} (better), {rel_rms(3, True):.3f} (naive)",
-        "measurements follow the better estimate; the naive one overestimates",
-        yes(rb < 0.15 and rb < rn and nearer >= 0.8 * len(f4f))
-        + " (rule: RMS from the better theory < 0.15 and below the naive's, nearer in ≥ 80 % of "
-        "the sets)")
-    for tag, label in [("fig4bc_cil-head_stop_only", "CIL head_stop_only"),
-                       ("fig4bc_cil-none", "CIL none"), ("fig4bc_div-none", "division none")]:
-        s_, d_, c_, e_ = release(tag)
-        abl.append(("release wave", label,
-                    f"speed {pm(s_)} µm/min (better theory {d_['better_theory']:.1f}), centre "
-                    f"{c_ / DT:.0f} steps, edges first {yes(e_)}",
-                    yes(e_ and abs(s_[0] - better) < 0.15 * better and 500 <= c_ / DT <= 2000)))
-
-    # ---- division ----------------------------------------------------------------------
-    def growth(tag):
-        s = D.get(tag)["samples"]
-        return stat([x["cells_final"] - x["cells_initial"] for x in s])
-
-    g = {k: growth(f"div_{k}") for k in ["reduced", "normal", "more", "none", "above"]}
-    gh = {k: growth(f"div_{k}_half") for k in g}
-    row("Division makes the cluster grow when T_div < T_s (Fig 4)",
-        "`fig4de_division_reduced.yaml` with k_div = 1 (T_div 0.99 T_s), T_div = 0.9 T_s, "
-        "T_div = 1.05 T_s, division none; 200 min; cells gained",
-        ", ".join(f"{k}: {pm(g[k])}" for k in ["normal", "more", "above", "none"]),
-        "100 min: " + ", ".join(f"{k}: {gh[k][0]:.1f}" for k in ["normal", "more", "above"]),
-        "grows indefinitely as long as T_div < T_s",
-        yes(g["normal"][0] > 4 * g["normal"][1] and g["more"][0] > g["normal"][0]
-            and g["above"][0] < 0.25 * g["normal"][0])
-        + " (rule: normal > 4 SE, more > normal, T_div > T_s below a quarter of normal)")
-    dw = D.get("div_reduced", "division-wave")
-    dwh = D.get("div_reduced_half", "division-wave")
-    sdw = (dw["speed"]["mean"], dw["speed"]["se"], dw["speed"]["n"])
-    row("Division launches waves at the estimated speed (Fig 4d, g)",
-        "`fig4de_division_reduced.yaml` (k_div 0.005); `analyze --what division-wave --t-cycle T`",
-        f"{dw['fits']} fits from {dw['divisions']} divisions: {pm(sdw)} µm/min; estimate "
-        f"(l0 + T_s/k + 2L0)/T_cycle = {dw['estimate']:.1f}",
-        f"100 min: {dwh['speed']['mean']:.1f} ± {dwh['speed']['se']:.2g} (n = {dwh['fits']})",
-        "measured speeds follow the estimate",
-        yes(dw["fits"] > 0 and abs(sdw[0] - dw["estimate"]) < 0.3 * dw["estimate"])
-        + " (rule: within 30 % of the estimate)")
-
-    f4g = []
-    for vf, dx in F4G_SETS:
-        d = D.get(f4g_tag(vf, dx), "division-wave")
-        f4g.append(((vf, dx), d["speed"]["mean"], d["speed"]["se"], d["fits"], d["estimate"]))
-    ratios = [r[1] / r[4] for r in f4g if finite(r[1]) and r[3] > 0 and r[4] > 0]
-    rat = stat(ratios)
-    within = sum(1 for x in ratios if 0.5 <= x <= 1.5)
-    xs = [r[4] for r in f4g if finite(r[1]) and r[3] > 0]
-    ys = [r[1] for r in f4g if finite(r[1]) and r[3] > 0]
-
-    def corr(a, b):
-        if len(a) < 3:
-            return math.nan
-        ma, mb = sum(a) / len(a), sum(b) / len(b)
-        sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
-        sa = math.sqrt(sum((x - ma) ** 2 for x in a))
-        sb = math.sqrt(sum((y - mb) ** 2 for y in b))
-        return sab / (sa * sb) if sa > 0 and sb > 0 else math.nan
-
-    rr = corr(xs, ys)
-    row("Division-wave speed over 9 parameter sets follows the estimate (Fig 4g, SI §5)",
-        "`fig4de_division_reduced.yaml --set params.v_f=V --set cells.spacing=D --set "
-        "params.l0=D-10` (V ∈ {5, 2.5, 10}, D ∈ {15, 20, 30}; 200 min); T_cycle per v_f from "
-        "`single_cell.yaml`; `analyze --what division-wave --t-cycle T`",
-        "measured / estimate per set: "
-        + ", ".join(f"v_f {r[0][0]} Δx {r[0][1]}: {r[1]:.0f}/{r[4]:.0f} (n = {r[3]})"
-                    if finite(r[1]) else f"v_f {r[0][0]} Δx {r[0][1]}: –/{r[4]:.0f}" for r in f4g)
-        + f"; mean ratio {pm(rat)}, correlation {rr:.2f}; fig/fig4g-division-wave.png",
-        "–", "approximately agrees (the measurement can hardly be accurate)",
-        yes(len(ratios) == len(f4g) and within >= 7 and rr > 0.7)
-        + f" (rule: a fit in every set, ratio in 0.5 … 1.5 in ≥ 7 of 9 (here {within}), "
-        "correlation > 0.7)")
-
-    def tprof(tag):
-        d = D.get(tag, "tension-profile")
-        return (d["mean_tension"]["mean"], d["mean_tension"]["se"], d["mean_tension"]["n"]), \
-            d["rise"], d["peak"]
-
-    tp = {k: tprof(f"div_{k}") for k in ["none", "reduced", "normal", "more"]}
-    tph = {k: tprof(f"div_{k}_half") for k in tp}
-    lower = tp["more"][0][0] < tp["reduced"][0][0] - 2 * math.hypot(tp["more"][0][1],
-                                                                    tp["reduced"][0][1])
-    sharper = tp["more"][1] <= tp["reduced"][1]
-    row("Division lowers and sharpens the tension profile (Fig 4h, SI Fig 4)",
-        "the same runs; `analyze --what tension-profile`",
-        "; ".join(f"{k}: mean T {pm(tp[k][0])} nN, peak {tp[k][2]:.2f}, rise {tp[k][1]} cells"
-                  for k in tp),
-        "100 min: " + ", ".join(f"{k}: {tph[k][0][0]:.2f}/{tph[k][1]}" for k in tph),
-        "more division: lower tension, sharper profile",
-        yes(lower and sharper) + " (rule: mean T(more) < mean T(reduced) by 2 SE, "
-        "rise(more) ≤ rise(reduced))")
-    for c in ["head_stop_only", "none"]:
-        gg = growth(f"div_normal_cil-{c}")
-        w_ = D.get(f"div_reduced_cil-{c}", "division-wave")
-        t1, t2 = tprof(f"div_reduced_cil-{c}"), tprof(f"div_normal_cil-{c}")
-        abl.append(("division", f"CIL {c}",
-                    f"growth (k_div 1) {pm(gg)}; wave {w_['speed']['mean']:.1f} ± "
-                    f"{w_['speed']['se']:.2g} (n = {w_['fits']}) vs {w_['estimate']:.1f}; mean T "
-                    f"reduced {t1[0][0]:.2f}, normal {t2[0][0]:.2f}",
-                    yes(gg[0] > 4 * gg[1] and w_["fits"] > 0
-                        and abs(w_["speed"]["mean"] - w_["estimate"]) < 0.3 * w_["estimate"])))
-    abl.append(("division claims", "division none",
-                f"growth {pm(g['none'])}; mean T {tp['none'][0][0]:.2f} nN, rise {tp['none'][1]}",
-                "no (no growth, no division waves: by construction)"))
-
-    # ---- ring -------------------------------------------------------------------------------
-    def ring(tag):
-        d = D.get(tag, "ring")
-        return d
-
-    R, Rs = ring("ring"), ring("ring_short")
-
-    def ring_ok(d):
-        return (d["order"]["mean"] >= 0.9 and d["abs_speed"]["mean"] > 1
-                and d["direction_agrees"] == d["n_samples"])
-
-    def ring_text(d):
-        return (f"order |⟨p⟩| {d['order']['mean']:.3f} ± {d['order']['se'] or 0:.2g}, "
-                f"|rotation| {d['abs_speed']['mean']:.2f} ± {d['abs_speed']['se'] or 0:.2g} µm/min, "
-                f"along ⟨p⟩ in {d['direction_agrees']}/{d['n_samples']}")
-
-    row("Ring: one-way rotation after closure (Fig 5)",
-        "`fig5_ring.yaml --set run.steps=50000` (500 min); `analyze --what ring`", ring_text(R),
-        "250 min: " + ring_text(Rs), "the cluster chooses one polarity and revolves",
-        yes(ring_ok(R)) + " (rule: order ≥ 0.9, |speed| > 1 µm/min, along ⟨p⟩ in every sample)")
-    rev = R["reversal_time"]
-    flips = R["flips_after_closure"]
-    row("… through a polarity-reversal wave", "same",
-        f"|⟨p⟩| reaches 0.9 {rev['mean']:.1f} ± {rev['se'] or 0:.2g} min after closure "
-        f"({rev['n']}/{R['n_samples']} samples); flips after closure {flips}",
-        f"250 min: {Rs['reversal_time']['mean']:.1f} min ({Rs['reversal_time']['n']}/{Rs['n_samples']})", "reversal takes place in a wave",
-        yes(rev["n"] == R["n_samples"] and all(f > 0 for f in flips))
-        + " (rule: every sample reverses, by flips after closure; the wave's shape: "
-          "fig/ring-polarity.png)")
-    sp_ = R["spring_tension"]
-    row("… and stays weakly tensile", "same",
-        f"mean spring tension {sp_['mean']:.2f} ± {sp_['se'] or 0:.2g} nN, midpoint "
-        f"{R['tension']['mean']:.2f} nN (T_s = 10)",
-        f"250 min: {Rs['spring_tension']['mean']:.2f} nN", "weakly tensile",
-        yes(0 < sp_["mean"] < 0.5 * T_S) + " (rule: 0 < mean spring < 0.5 T_s)")
-    for tag, label in [("ring_cil-head_stop_only", "CIL head_stop_only (150 min)"),
-                       ("ring_cil-none", "CIL none (150 min)"),
-                       ("ring_div-none", "division none (150 min)")]:
-        d = ring(tag)
-        abl.append(("ring rotation", label, ring_text(d) + f", spring {d['spring_tension']['mean']:.2f} nN",
-                    yes(ring_ok(d))))
-
-    # ---- durotaxis --------------------------------------------------------------------------
-    def shift(tag):
-        return D.samples(tag, "com_shift")
-
-    for gname, gl in [("k", "stiffness k"), ("fd", "detachment force F_d")]:
-        base = f"duro_{gname}_s1.5e-3"
-        full_s = stat(shift(base))
-        half_s = stat(shift(base + "_half"))
-        inc = stat([a - b for a, b in zip(shift(base), shift(base + "_half"))])
-        nd = stat(shift(base + "_div-none"))
-        nd_inc = stat([a - b for a, b in zip(shift(base + "_div-none"), shift(base + "_div-none_half"))])
-        sl = {s: stat(shift(f"duro_{gname}_s{s}")) for s in ["0", "1.5e-3", "3e-3"]}
-        up = full_s[0] > 4 * full_s[1]
-        sustained = inc[0] > 4 * inc[1] and (abs(nd_inc[0]) < 2 * nd_inc[1] or nd_inc[0] < 0.25 * inc[0])
-        mono = (sl["1.5e-3"][0] - sl["0"][0] > 2 * math.hypot(sl["1.5e-3"][1], sl["0"][1])
-                and sl["3e-3"][0] - sl["1.5e-3"][0] > 2 * math.hypot(sl["3e-3"][1], sl["1.5e-3"][1]))
-        row(f"Durotaxis up a gradient of {gl} (Fig 6)",
-            f"`fig6_durotaxis_{gname}.yaml` (slope 1.5e-3, 100 min); summary `com_shift`",
-            f"shift {pm(full_s)} µm", f"50 min: {pm(half_s)} µm; half the samples: "
-            f"{pm(stat(half(shift(base))))}", "centre of mass moves up the gradient",
-            yes(up) + " (rule: > 4 SE)")
-        row(f"… sustained only with proliferation ({gl})",
-            "same, and `--set mechanisms.division.plugin=none`",
-            f"shift in the second 50 min: with division {pm(inc)}, without {pm(nd_inc)} µm "
-            f"(total without: {pm(nd)})", "–",
-            "sustained with proliferation; without it only during the initial transient",
-            yes(sustained) + " (rule: with > 4 SE; without within 2 SE of 0 or < a quarter)")
-        row(f"… growing with the slope ({gl})",
-            "`--set mechanisms.substrate.slope=S`, S = 0, 1.5e-3, 3e-3",
-            ", ".join(f"S = {s}: {pm(sl[s])}" for s in sl), "–",
-            "larger gradient, larger shift (tending to saturate)",
-            yes(mono) + " (rule: each step up by > 2 SE)")
-        for c in ["head_stop_only", "none"]:
-            s_ = stat(shift(f"{base}_cil-{c}"))
-            abl.append((f"durotaxis ({gname})", f"CIL {c}", f"shift {pm(s_)} µm", yes(s_[0] > 4 * s_[1])))
-        abl.append((f"durotaxis ({gname})", "division none",
-                    f"shift {pm(nd)} µm, second half {pm(nd_inc)} µm",
-                    yes(nd[0] > 4 * nd[1]) + " (transient only)"))
-
-    # ---- write --------------------------------------------------------------------------------
+    here = os.path.dirname(os.path.abspath(__file__))
+    claims = json.load(open(os.path.join(here, "claims.json")))
+    q = 1 if a.mode == "quick" else 0
+    rows = []
+    for c in claims["claims"]:
+        fn = ROWS[c["id"]]
+        r = fn(V(D, ""), c["params"], True)
+        rm = fn(V(D, "__mid"), c["params"], False) if c["quantitative"] else None
+        rows.append((c, r, rm))
+    tot, est = estimate(a.out, claims, a.mode)
+    agree = sum(1 for _, r, _ in rows if r["ok"] is True)
+    fail = sum(1 for _, r, _ in rows if r["ok"] is False)
+    untested = sum(1 for _, r, _ in rows if r["ok"] is None)
+    dtchg = [(c, r, rm) for c, r, rm in rows if rm is not None and rm["ok"] != r["ok"]]
+    changed = [(c, r) for c, r, _ in rows if c["previous"] is not None and verdict(r["ok"]).strip("*") != c["previous"]]
+    v1 = D.get("si5_k1", "speed")["v1"]["mean"]
+    tcyc = D.get("si5_k1", "speed")["t_cycle"]["mean"]
     with open(a.readme, "w") as f:
         w = f.write
         w("# Reproducing the paper\n\n")
-        w("Every claim of Deng, Levine, Mao & Sander (2021) that the models in this folder\n"
-          "address, measured with this code. Regenerate everything (runs, analyses, plots into\n"
-          "`repro-out/`, and this page) with\n\n"
-          "    bash models/reproduce.sh [BUILD_DIR] [--quick]\n\n")
-        w(f"This page was written by a **{a.mode}** run that took {a.seconds:.0f} s of wall time "
-          "on 2 threads. ")
+        w("Every claim of Deng, Levine, Mao & Sander (2021) that the models in this folder address, measured "
+          "with this code. Regenerate everything (runs, analyses, plots into `repro-out/`, and this page) with\n\n"
+          "    bash models/reproduce.sh [BUILD_DIR] [--quick]\n\n"
+          "(it needs `h5dump`, Debian package hdf5-tools, for `models/frame_stats.py`).\n\n")
         if a.mode == "quick":
-            w("The quick run uses far fewer samples (and a shorter SI Fig 3 run): its verdicts "
-              "are not the reference ones.\n\n")
+            w(f"**This page was written by a quick run** ({a.seconds:.0f} s of wall time on {a.threads} threads): "
+              "it uses the quick sizes of `models/claims.json` (far fewer samples, a shorter SI Fig 3), so its "
+              "verdicts are not the reference ones. ")
+            w(f"Scaled by the sizes of each run group, the full run would take about {est / 60:.0f} min on "
+              f"{a.threads} threads (an estimate from this run's per-run wall times).\n\n")
         else:
-            w("Sizes (the paper's, where it gives them, are larger): SI Fig 5 50 samples per k; "
-              "head-on pair 200 samples; outcome against size 64 samples per N; SI Fig 3 64 samples "
-              "per size at 400 min (paper: 1280); Fig 2 profiles 16 samples; Fig 3 8; release wave "
-              "8 (Fig 4f: 4 per set, 60 min); division 8 per variant (Fig 4g: 8 per set); single "
-              "cell per v_f 8 (50 min); ring 8 (500 min); durotaxis 32 per point (paper: 100). The second "
-              "number of each statistic (the \"shorter / fewer\" column) is the same statistic over "
-              "half the samples or half the run, to show it has settled.\n\n")
-        w("The verdict of every row is its stated rule applied to the numbers. The rules were\n"
-          "written before the full run, and no model parameter was changed to agree. One run\n"
-          "length was changed after a first full run: the ring ran 250 min and failed its rule\n"
-          "(two of eight samples not yet one-way), so it now runs 500 min, and the 250-min\n"
-          "numbers are in the \"shorter\" column. The rules of the Fig 4f and 4g rows (the 27\n"
-          "and 9 parameter sets) were written after a one-sample look at those sets, before\n"
-          "their full run.\n"
-          f"v1 = {v1:.3f} µm/min and T_cycle = {tcyc[0]:.4f} min (single cell, k = 1) feed the "
+            w(f"This page was written by a **full** run that took {a.seconds:.0f} s ({a.seconds / 60:.0f} min) "
+              f"of wall time on {a.threads} threads.\n\n")
+        w("Sizes of this run (samples, minutes per run group, from `models/claims.json`): "
+          + "; ".join(f"{g} {r['samples'][q]}" + (f" × {r['minutes'][q]} min" if "minutes" in r else "")
+                      for g, r in claims["runs"].items()) + ".\n\n")
+        w("Every row's rule (claim, the paper's words and where they are, model and command, statistic, rule, "
+          "sizes) is in `models/claims.json`, written before the run; `reproduce_report.py` applies it to the "
+          "numbers. A rule changed after a run is recorded there with the date and the reason, and is shown in "
+          "the row's last column. The \"shorter / fewer\" column is the same statistic over half the samples or "
+          "a run of half the length. The \"midstep\" column repeats the statistic with `run.integrator=midstep` "
+          "(the converged scheme, models/MODEL.md §6.9) at the same dt, against the paper's held scheme at "
+          f"dt = 0.01. v1 = {v1:.3f} µm/min and T_cycle = {tcyc:.4f} min (single cell, k = 1) feed the "
           "release-wave theories and the division-wave estimate.\n\n")
+        w("## Summary\n\n")
+        w(f"{len(rows)} rows: {agree} agree, {fail} do not, {untested} untested (too few samples for the rule). "
+          f"Wall time of this run: {a.seconds:.0f} s on {a.threads} threads ({a.cpu_seconds:.0f} s of CPU time: "
+          "the machine is shared, so the wall time is an upper bound)"
+          + (f"; estimated full run: about {est / 60:.0f} min" if a.mode == "quick" else "") + ".\n\n")
+        if changed:
+            w("Verdicts that differ from the page before these rules (and why; the reason is the rule change "
+              "recorded in `models/claims.json`, or none when the rule is the old one):\n\n")
+            for c, r in changed:
+                why = "; ".join(x["reason"] for x in c["changes"] if x["date"] == claims["written"])
+                why = why or ("the same rule, this run's data" + (" (a quick run: far fewer samples)"
+                                                                   if a.mode == "quick" else ""))
+                w(f"* {c['claim']}: was {c['previous']}, now {verdict(r['ok'])}: {why}.\n")
+            w("\n")
+        else:
+            w("No verdict differs from the page before these rules.\n\n")
+        if dtchg:
+            w("Rows whose verdict changes with the time-step scheme (held → midstep):\n\n")
+            for c, r, rm in dtchg:
+                w(f"* {c['claim']}: {verdict(r['ok'])} → {verdict(rm['ok'])} ({r['short']} → {rm['short']}).\n")
+            w("\n")
+        else:
+            w("No verdict changes between the held and the midstep scheme.\n\n")
         w("## Reproduction table\n\n")
-        w("| claim | model, command | measured | shorter / fewer | paper | agree? |\n")
-        w("|---|---|---|---|---|---|\n")
-        for r in rows:
-            w("| " + " | ".join(str(x).replace("|", "\\|").replace("\n", " ") for x in r) + " |\n")
+        w("| # | claim | paper (where) | model, command | statistic | measured | shorter / fewer | midstep | rule | agree? | rule changes |\n")
+        w("|---|---|---|---|---|---|---|---|---|---|---|\n")
+        for i, (c, r, rm) in enumerate(rows, 1):
+            mid = "–" if rm is None else f"{rm['short']}: {verdict(rm['ok'])}" + (
+                " (**verdict changes**)" if rm["ok"] != r["ok"] else "")
+            ch = "; ".join(f"{x['date']}: {x['reason']}" for x in c["changes"]) or "–"
+            cells = [str(i), c["claim"], f"\"{c['paper']['words']}\" ({c['paper']['where']})", c["model"],
+                     c["statistic"], r["m"], r["few"], mid, c["rule"], verdict(r["ok"]), ch]
+            w("| " + " | ".join(x.replace("|", "\\|").replace("\n", " ") for x in cells) + " |\n")
+        w("\n## Where the model and the paper differ\n\n"
+          "Generated from the rows above: each row that does not agree, with its measured numbers.\n\n")
+        for i, (c, r, rm) in enumerate(rows, 1):
+            if r["ok"] is not True:
+                w(f"* Row {i}, {c['claim']}: {verdict(r['ok'])}. Measured: {r['m']}. Rule: {c['rule']}.\n")
         w("\n## Ablations\n\n"
-          "Each claim rerun with CIL `head_stop_only` (head stop, no repolarisation) and `none`\n"
-          "(neither), and division `none` where division is involved (`--set\n"
-          "mechanisms.cil.plugin=...`, `--set mechanisms.division.plugin=none`). \"survives\" applies\n"
-          "the claim's rule to the ablated run.\n\n")
+          "Each claim rerun with CIL `head_stop_only` (head stop, no repolarisation) and `none` (neither), and "
+          "division `none` where division is involved. \"survives\" applies the claim's rule to the ablated "
+          "run (paper's scheme only).\n\n")
         w("| claim | variant | measured | survives? |\n|---|---|---|---|\n")
-        for r in abl:
+        for r in ablations(D):
             w("| " + " | ".join(str(x).replace("|", "\\|") for x in r) + " |\n")
         w("\n## CIL rates scaled\n\n"
-          "`K_prime` and `F_CIL` (not in the paper, models/MODEL.md §9 [choice]) scaled by 0.1 and 10: the\n"
-          "head-on pair (200 samples, 100 min) and the SI Fig 3 distribution (N = 20).\n\n")
+          "`K_prime` and `F_CIL` (not in the paper, models/MODEL.md §9 [choice]) scaled by 0.1 and 10: the "
+          "head-on pair and the SI Fig 3 distribution (N = 20).\n\n")
         w("| setting | scaled | outcome |\n|---|---|---|\n")
-        for r in scale_rows:
+        for r in scale_rows(D):
             w("| " + " | ".join(str(x).replace("|", "\\|") for x in r) + " |\n")
-        notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "reproduce_notes.md")
-        if os.path.exists(notes):
-            w("\n")
-            w(open(notes).read())
         w("\n## Figures\n\n`repro-out/fig/` after a run: ")
         figs = sorted(os.listdir(os.path.join(a.out, "fig")))
         w(", ".join(f"`{x}`" for x in figs) + ".\n")
-        w("\nKymographs are `OUT-KIND.png` (`cellclutch plot OUT.h5 --what KIND`); the per-cell "
-          "profiles from the edges `fig2_split-traction-profile.png` (with the Fig 2g theory, "
-          "dashed) and `*-tension-profile.png` (`--what traction-profile|tension-profile`). "
-          "The cross-run charts are drawn from the CSV files that this report writes into "
-          "`repro-out/chart/` (`cellclutch plot CHART.csv --what scatter|errorbar|histogram`): "
-          "`fig4f-release-wave.png` (the 27 sets' measured speed against the better and the "
-          "naive theory), `fig4g-division-wave.png` (the 9 sets against the estimate), "
-          "`fig4h-tension-profile.png` (tension profile by division frequency), "
-          "`si3-left-portion.png` (histogram of the final left-domain portion, N = 10, 20, 40) "
-          "and `si5-speed-vs-k.png` (v1 ± SE against k).\n")
+        w("\nKymographs are `OUT-KIND.png` (`cellclutch plot OUT.h5 --what KIND`); the per-cell profiles from "
+          "the edges `fig2_split-traction-profile.png` (with the Fig 2g theory, dashed) and "
+          "`*-tension-profile.png`. The cross-run charts are drawn from the CSV files that this report writes "
+          "into `repro-out/chart/` (`cellclutch plot CHART.csv --what scatter|errorbar|histogram`): "
+          "`fig4f-release-wave.png`, `fig4g-division-wave.png`, `fig4h-tension-profile.png`, "
+          "`si3-left-portion.png` (11 bins centred on 0, 0.1, …, 1; N = 10, 20, 40, 100) and "
+          "`si5-speed-vs-k.png`.\n")
 
 
 if __name__ == "__main__":

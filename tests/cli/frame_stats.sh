@@ -1,0 +1,83 @@
+# models/frame_stats.py (the per-sample statistics of the reproduction page
+# that no analyze kind gives) against what cellclutch itself reports for the
+# same runs, and models/reproduce_report.py's rules against models/claims.json.
+. "$(dirname "$0")/common.bash"
+command -v h5dump >/dev/null || fail "h5dump not found (hdf5-tools)"
+FS=$SRC/models/frame_stats.py
+
+# A release: the time the central cells activate is the release-wave
+# analysis's activation time of those cells; after the crossing, tension
+# builds from the centre outward.
+run_cc 0 run "$SRC/models/fig4bc_release.yaml" --samples 2 --set run.steps=4500 --set output.every=10 \
+    -o "$TMP/rel.h5" --summary "$TMP/rel.json" --quiet
+run_cc 0 analyze "$TMP/rel.h5" --what release-wave --json
+cp "$TMP/out" "$TMP/rel.wave.json"
+python3 "$FS" "$TMP/rel.h5" release >"$TMP/rel.fs.json" || fail "frame_stats.py release failed"
+python3 - "$TMP/rel.wave.json" "$TMP/rel.fs.json" <<'EOF' || fail "release statistics disagree"
+import json, sys
+w, f = (json.load(open(p)) for p in sys.argv[1:])
+S = f["samples"]
+assert len(S) == 2 == w["n_samples"], (len(S), w["n_samples"])
+act = w["activation_mean"]
+n = len(act)
+centre = max(act[n // 2 - 1], act[n // 2])
+mean_meet = sum(s["meet_time"] for s in S) / 2
+# the analysis averages each cell over samples; the mean of the per-sample
+# maxima of two cells is at least the larger of the two cells' means
+assert mean_meet >= centre - 1e-9, (mean_meet, centre)
+assert abs(mean_meet - centre) < 1.0, (mean_meet, centre)
+for s in S:
+    assert 0 <= s["restopped"] <= 1, s
+    assert s["tension_slope"] > 0, s
+print("release ok", mean_meet, centre)
+EOF
+
+# A dividing cluster: the centre of mass shift of frame_stats com is the
+# summary's com_shift; the divisions it places are the summary's divisions.
+run_cc 0 run "$SRC/models/fig4de_division_reduced.yaml" --samples 2 --set run.steps=3000 \
+    --set mechanisms.division.k_div=1 --set output.every=10 -o "$TMP/div.h5" --summary "$TMP/div.json" --quiet
+python3 "$FS" "$TMP/div.h5" com >"$TMP/div.com.json" || fail "frame_stats.py com failed"
+python3 "$FS" "$TMP/div.h5" division >"$TMP/div.div.json" || fail "frame_stats.py division failed"
+python3 - "$TMP/div.json" "$TMP/div.com.json" "$TMP/div.div.json" <<'EOF' || fail "division statistics disagree"
+import json, sys
+s, c, d = (json.load(open(p)) for p in sys.argv[1:])
+for a, b, e in zip(s["samples"], c["samples"], d["samples"]):
+    assert abs(a["com_shift"] - b["shift"]) < 1e-6 * max(1, abs(a["com_shift"])), (a["com_shift"], b["shift"])
+    assert e["divisions"] == a["divisions"] > 0, (e["divisions"], a["divisions"])
+    assert 0 <= e["division_position"] <= 1, e
+print("division ok")
+EOF
+
+# The report: one row function per claim, every claim complete, the rules'
+# helpers on data whose answer is known.
+python3 - "$SRC/models" <<'EOF' || fail "reproduce_report.py and claims.json disagree"
+import importlib.util, json, math, os, sys
+here = sys.argv[1]
+spec = importlib.util.spec_from_file_location("r", os.path.join(here, "reproduce_report.py"))
+r = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(r)
+cl = json.load(open(os.path.join(here, "claims.json")))
+ids = [c["id"] for c in cl["claims"]]
+assert len(ids) == len(set(ids)), "duplicate claim ids"
+assert set(ids) == set(r.ROWS), (set(ids) ^ set(r.ROWS))
+for c in cl["claims"]:
+    for k in ["claim", "paper", "model", "statistic", "rule", "params", "runs", "changes", "quantitative"]:
+        assert k in c, (c["id"], k)
+    assert c["paper"]["words"] and c["paper"]["where"], c["id"]
+    for g in c["runs"]:
+        assert g in cl["runs"], (c["id"], g)
+for g, v in cl["runs"].items():
+    assert len(v["samples"]) == 2 and v["samples"][0] >= v["samples"][1] > 0, g
+# 0.9 and 1.0 in different bins, 0 and 1 at the ends
+assert r.hist11([0, 0.9, 1.0, 1.0, 0.5]) == [1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 2]
+# the threshold that separates static (at or above) from translating
+pairs = [(m, m >= 6) for m in range(0, 11)] * 3
+assert r.threshold(pairs) == 6.0, r.threshold(pairs)
+# a bootstrap SE of the mean is close to SD / sqrt(n)
+v = [math.sin(7 * i) for i in range(400)]
+se = r.boot(v, lambda x: sum(x) / len(x), 400)
+want = r.sd(v) / math.sqrt(len(v))
+assert abs(se / want - 1) < 0.2, (se, want)
+print("report ok")
+EOF
+echo "ok: frame_stats.py and reproduce_report.py"
