@@ -257,6 +257,11 @@ def ring(h, a):
                 y.append(t)
         # the border(s) move away from the first cell turned: distance on time
         b, se, r = lsq(y, x)
+        # how far the turned cells lie from a straight border (cells)
+        rms = math.nan
+        if math.isfinite(b):
+            my, mx = sum(y) / len(y), sum(x) / len(x)
+            rms = math.sqrt(sum((xx - mx - b * (yy - my)) ** 2 for xx, yy in zip(x, y)) / len(x))
         before = [e for e in S.events if e[1] == 2 and tcl - a.before <= e[0] < tcl]
         after = [e for e in S.events if e[1] == 2 and math.isfinite(trev) and e[0] >= trev]
         ncl = len(S.cells(fcl, "id"))
@@ -265,6 +270,7 @@ def ring(h, a):
         out.append(dict(close_time=tcl, reversal_time=trev, cells_turned=len(x),
                         flips_back=back, wave_speed_cells=abs(b) if math.isfinite(b) else math.nan,
                         wave_speed_cells_se=se, wave_corr=abs(r) if math.isfinite(r) else math.nan,
+                        border_rms=rms,
                         spacing=spacing,
                         div_rate_before=len(before) / (a.before * ncl) if ncl else math.nan,
                         div_rate_after=(len(after) / ((t_end - trev) * nend)

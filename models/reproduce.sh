@@ -54,10 +54,37 @@ timings=$out/json/timings.tsv
 
 # jget FILE EXPR: a value from a JSON file (python expression on d)
 jget() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
+# every run group's size in this mode, read once: SIZE_<group>_samples, SIZE_<group>_minutes
+eval "$(python3 -c "
+import json, sys
+d = json.load(open(sys.argv[1]))
+for g, r in d['runs'].items():
+    for k in ['samples', 'minutes']:
+        if k in r:
+            print(f'SIZE_{g}_{k}={int(r[k][int(sys.argv[2])])}')
+" "$claims" "$quick")"
 # size GROUP samples|minutes: the size of a run group in this mode (claims.json)
-size() { jget "$claims" "d['runs']['$1']['$2'][$quick]"; }
+size() {
+    local v="SIZE_$1_$2"
+    [ -n "${!v:-}" ] || {
+        echo "reproduce.sh: no $2 for run group '$1' in $claims" >&2
+        exit 2
+    }
+    echo "${!v}"
+}
 # steps GROUP: its run length in steps (dt = 0.01 min)
 steps() { echo $(($(size "$1" minutes) * 100)); }
+# cpu_ms: sets CPU_MS to the CPU time (user + system, ms) of every command
+# this script has waited for (`times` in this shell, not in a subshell)
+cpu_ms() {
+    local l
+    times >"$out/json/.times"
+    l=$(tail -1 "$out/json/.times")
+    CPU_MS=0
+    [[ $l =~ ^([0-9]+)m([0-9]+)\.([0-9]{3})s\ ([0-9]+)m([0-9]+)\.([0-9]{3})s ]] || return 0
+    local r=("${BASH_REMATCH[@]}")
+    CPU_MS=$(((10#${r[1]} * 60 + 10#${r[2]}) * 1000 + 10#${r[3]} + (10#${r[4]} * 60 + 10#${r[5]}) * 1000 + 10#${r[6]}))
+}
 
 # the pass: held (the paper's) or midstep; SFX is appended to every tag
 INTEG=held
@@ -67,12 +94,21 @@ main_pass() { [ -z "$SFX" ]; }
 # run GROUP TAG MODEL [cellclutch run options]: one model into h5/TAG.h5 and
 # json/TAG.summary.json; its wall time goes to json/timings.tsv
 run() {
-    local group=$1 tag=$2$SFX model=$3 t0
+    local group=$1 tag=$2$SFX model=$3 t0 c0
     shift 3
-    t0=$(date +%s.%N)
+    t0=$(date +%s%N)
+    cpu_ms
+    c0=$CPU_MS
     "$exe" run "$here/$model.yaml" -o "$out/h5/$tag.h5" --summary "$out/json/$tag.summary.json" \
-        --threads "$threads" --quiet --set run.integrator=$INTEG "$@" 2> >(grep -v "sweep: block" >&2)
-    printf '%s\t%s\t%s\n' "$group" "$tag" "$(python3 -c "import sys; print(round(float(sys.argv[2]) - float(sys.argv[1]), 2))" "$t0" "$(date +%s.%N)")" >>"$timings"
+        --threads "$threads" --quiet --set run.integrator=$INTEG "$@" 2>"$out/json/.stderr" || {
+        cat "$out/json/.stderr" >&2
+        exit 1
+    }
+    grep -v "sweep: block" "$out/json/.stderr" >&2 || true
+    # group, tag, wall seconds, CPU seconds
+    cpu_ms
+    printf '%s\t%s\t%s\t%s\n' "$group" "$tag" "$((($(date +%s%N) - t0) / 1000000))e-3" \
+        "$((CPU_MS - c0))e-3" >>"$timings"
     echo "  $tag" >&2
 }
 # an TAG WHAT [analyze options]: json/TAG.WHAT.json
@@ -105,7 +141,7 @@ si5() {
     tc=$(jget "$out/json/si5_k1$SFX.speed.json" 'd["t_cycle"]["mean"]')
     if main_pass; then
         for c in "${ablate_cil[@]}"; do
-            for k in 0.5 2; do
+            for k in 0.25 0.5 1 2 4; do
                 run ablation "si5_k${k}_cil-$c" si5_speed_vs_k --set params.k=$k --samples "$(size ablation samples)" \
                     --set mechanisms.cil.plugin="$c" --set output.every=100
                 an "si5_k${k}_cil-$c" speed
@@ -213,9 +249,10 @@ fig2() {
         an "$m" tension-profile --cells 25
         if main_pass; then
             for c in "${ablate_cil[@]}"; do
-                run ablation "$m-cil-$c" "$m" --samples "$(size ablation samples)" --set mechanisms.cil.plugin="$c" \
-                    --set output.every=100
-                an "$m-cil-$c" domains
+                run ablation "${m}_cil-$c" "$m" --samples "$(size ablation samples)" --set mechanisms.cil.plugin="$c" \
+                    --set output.every=100 --set run.steps="$(steps fig3)"
+                an "${m}_cil-$c" domains
+                an "${m}_cil-$c" tension-profile --cells 25
             done
         fi
     done
@@ -244,6 +281,7 @@ waves() {
         done
         release ablation fig4bc_div-none --samples "$(size ablation samples)" --set mechanisms.division.plugin=none \
             --set run.steps=6000
+        for t in fig4bc_cil-head_stop_only fig4bc_cil-none fig4bc_div-none; do fst "$t" release; done
     fi
 
     echo "== Fig 4(f, g): wave speeds over the SI §5 parameter sets ($INTEG)" >&2
@@ -304,6 +342,8 @@ division() {
         for c in "${ablate_cil[@]}"; do
             div ablation "div_reduced_cil-$c" "$st" --set mechanisms.cil.plugin="$c"
             div ablation "div_normal_cil-$c" "$st" --set mechanisms.division.k_div=1 --set mechanisms.cil.plugin="$c"
+            div ablation "div_more_cil-$c" "$st" --set mechanisms.division.k_div=1 --set mechanisms.division.T_div=9 \
+                --set mechanisms.cil.plugin="$c"
         done
         run division fig4d fig4de_division_reduced
         run division fig4e fig4_division_more
@@ -354,6 +394,7 @@ duro_section() {
             for c in "${ablate_cil[@]}"; do
                 run ablation "duro_${g}_s1.5e-3_cil-$c" "fig6_durotaxis_$g" --samples "$(size ablation samples)" \
                     --set output.every=100 --set run.steps="$st" --set mechanisms.cil.plugin="$c"
+                fst "duro_${g}_s1.5e-3_cil-$c" com
             done
         fi
         fig "duro_${g}_s1.5e-3" com
@@ -388,9 +429,8 @@ chart si5-speed-vs-k errorbar
 
 end=$(date +%s)
 # the CPU time of every command this script ran (user + system)
-cpu=$(times | tail -1 | python3 -c "
-import re, sys
-print(round(sum(int(m) * 60 + float(s) for m, s in re.findall(r'(\d+)m([0-9.]+)s', sys.stdin.read()))))")
+cpu_ms
+cpu=$((CPU_MS / 1000))
 echo "== report" >&2
 python3 "$here/reproduce_report.py" "$out" "${REPRO_README:-$here/README.md}" --seconds $((end - start)) \
     --mode "$([ "$quick" = 1 ] && echo quick || echo full)" --threads "$threads" --cpu-seconds "$cpu"

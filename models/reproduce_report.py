@@ -312,8 +312,11 @@ def headon_text(v, tag):
 @rowfn
 def headon_outcomes(v, p, main):
     n, t, s, u = headon_counts(v, "headon")
-    return dict(m="relocate: " + headon_text(v, "headon") + "; flip_one (one partner by construction): "
-                + headon_text(v, "headon_flip_one"),
+    try:
+        fo = "; flip_one (one partner by construction): " + headon_text(v, "headon_flip_one")
+    except FileNotFoundError:
+        fo = ""
+    return dict(m="relocate: " + headon_text(v, "headon") + fo,
                 few="– (a count)", short=f"static {s}/{n}", ok=u == 0 and t > 0 and s > 0)
 
 
@@ -748,10 +751,12 @@ def ring_reversal_wave(v, p, main):
 @rowfn
 def ring_zigzag(v, p, main):
     S = v.get("ring", "frames-ring")["samples"]
-    z = sum(1 for s in S if s["flips_back"] > 0)
+    z = sum(1 for s in S if finite(s["border_rms"]) and s["border_rms"] > p["rms"])
     ok = None if len(S) < 2 else 0 < z < len(S)
-    return dict(m=f"samples whose border goes back: {z}/{len(S)} (flips away from the majority: "
-                + ", ".join(str(s["flips_back"]) for s in S) + ")", few="–", short=f"{z}/{len(S)}", ok=ok)
+    return dict(m=f"samples with a border off straight by more than {p['rms']:g} cells (RMS): {z}/{len(S)} "
+                "(RMS per sample: " + ", ".join(f2(s["border_rms"], 1) for s in S)
+                + "; flips away from the majority: " + ", ".join(str(s["flips_back"]) for s in S) + ")",
+                few="–", short=f"{z}/{len(S)}", ok=ok)
 
 
 @rowfn
@@ -841,62 +846,37 @@ for g_, gl_ in [("k", "stiffness k"), ("fd", "detachment force F_d")]:
     make(g_, gl_)
 
 
-def ablations(D):
-    v = V(D, "")
-    abl = []
-    for c in ["head_stop_only", "none"]:
-        lo = stat(D.get(f"si5_k0.5_cil-{c}", "speed")["v1_per_sample"])
-        hi = stat(D.get(f"si5_k2_cil-{c}", "speed")["v1_per_sample"])
-        dd, ss = hi[0] - lo[0], hyp(lo[1], hi[1])
-        abl.append(("speed rises with k", f"CIL {c}", f"v1(2) − v1(0.5) = {dd:.2f} ± {ss:.2f} µm/min",
-                    yes(dd > 4 * ss)))
-    for c in ["head_stop_only", "none"]:
-        n, t, s, u = headon_counts(v, f"headon_cil-{c}")
-        abl.append(("head-on pair: both outcomes", f"CIL {c}", headon_text(v, f"headon_cil-{c}"),
-                    yes(u == 0 and t > 0 and s > 0)))
-    for c in ["head_stop_only", "none"]:
-        f = static_frac(v, f"size50_cil-{c}")
-        d = D.get(f"size50_cil-{c}", "domains")
-        abl.append(("outcome at N = 50", f"CIL {c}", f"static {pmfrac(f)}; one domain wall in "
-                    f"{d['sorted']}/{d['n_samples']}", "no (the random domains never sort)"
-                    if d["sorted"] == 0 else "partly"))
-    for c in ["head_stop_only", "none"]:
-        A = fig2_stats(v, f"fig2_split_cil-{c}")
-        abl.append(("Fig 2 profiles", f"CIL {c}", f"traction cells 5-11/edge {A['ratio']:.3f}, peak T "
-                    f"{A['peak'] / T_S:.2f} T_s, min spring {A['smin']:.2f} nN, width growth "
-                    f"{100 * A['wgrow']:.2f} %, theory RMS {A['rms']:.3f}",
-                    yes(A["ratio"] < 0.1 and A["peak"] >= 0.8 * T_S and A["smin"] > 0 and A["wgrow"] < 0.02
-                        and A["rms"] < 0.2)))
-    for m, rule in [("fig3_static_unequal", lambda x: x < 0.5), ("fig3_translating", lambda x: x > 1)]:
-        for c in ["head_stop_only", "none"]:
-            s_ = speeds(v, f"{m}-cil-{c}")
-            abl.append((m.replace("fig3_", "Fig 3 "), f"CIL {c}", f"|speed| {pm(s_)} µm/min", yes(rule(s_[0]))))
-    better = D.get("fig4bc", "release-wave")["better_theory"]
-    for tag, label in [("fig4bc_cil-head_stop_only", "CIL head_stop_only"), ("fig4bc_cil-none", "CIL none"),
-                       ("fig4bc_div-none", "division none")]:
-        s_, d_, c_, e_ = release_stats(v, tag)
-        abl.append(("release wave", label, f"speed {pm(s_)} µm/min (better theory {better:.1f}), centre "
-                    f"{f2(c_ / DT, 0) if finite(c_) else '–'} steps, edges first {yes(e_)}",
-                    yes(e_ and finite(s_[0]) and abs(s_[0] - better) < 0.15 * better and finite(c_)
-                        and 500 <= c_ / DT <= 2000)))
-    for c in ["head_stop_only", "none"]:
-        gg = growth(v, f"div_normal_cil-{c}")
-        w_ = D.get(f"div_reduced_cil-{c}", "division-wave")
-        pk = stat(v.fr(f"div_normal_cil-{c}", "division", "division_position"))
-        abl.append(("division", f"CIL {c}", f"growth (k_div 1) {pm(gg)}; wave {pm((w_['speed']['mean'], w_['speed']['se'], w_['fits']))} "
-                    f"vs {w_['estimate']:.1f}; division position {pm(pk)}",
-                    yes(gg[0] > 4 * gg[1] and w_["fits"] > 0 and finite(w_["speed"]["mean"])
-                        and abs(w_["speed"]["mean"] - w_["estimate"]) < 0.3 * w_["estimate"])))
-    for tag, label in [("ring_cil-head_stop_only", "CIL head_stop_only (150 min)"),
-                       ("ring_cil-none", "CIL none (150 min)"), ("ring_div-none", "division none (150 min)")]:
-        d = D.get(tag, "ring")
-        abl.append(("ring rotation", label, ring_text(d) + f", spring {d['spring_tension']['mean']:.2f} nN",
-                    yes(ring_ok(d, {"order": 0.9, "speed": 1}))))
-    for g in ["k", "fd"]:
-        for c in ["head_stop_only", "none"]:
-            s_ = stat(v.samples(f"duro_{g}_s1.5e-3_cil-{c}", "com_shift"))
-            abl.append((f"durotaxis ({g})", f"CIL {c}", f"shift {pm(s_)} µm", yes(s_[0] > 4 * s_[1])))
-    return abl
+class VA(V):
+    """An ablated run in place of each tag: TAG + variant ("_cil-none", …);
+    a shorter or half-sample companion (TAG_half, ring_short) maps to the
+    ablated run itself (the ablation table shows only the statistic and the
+    verdict)."""
+
+    def __init__(self, D, variant):
+        super().__init__(D, "")
+        self.variant = variant
+
+    def get(self, tag, what="summary"):
+        base = tag[:-5] if tag.endswith("_half") else tag
+        base = "ring" if base == "ring_short" else base
+        return self.D.get(base + self.variant, what)
+
+
+ABLATIONS = [("_cil-head_stop_only", "CIL head_stop_only"), ("_cil-none", "CIL none"),
+             ("_div-none", "division none")]
+
+
+def ablations(D, claims):
+    """Every row whose runs have an ablated twin, its rule applied to it."""
+    out = []
+    for c in claims["claims"]:
+        for sfx, label in ABLATIONS:
+            try:
+                r = ROWS[c["id"]](VA(D, sfx), c["params"], False)
+            except (FileNotFoundError, KeyError, IndexError, TypeError, ValueError, ZeroDivisionError):
+                continue
+            out.append((c["claim"], label, r["short"], verdict(r["ok"])))
+    return out
 
 
 def scale_rows(D):
@@ -923,24 +903,28 @@ def verdict(ok):
 
 
 def estimate(out, claims, mode):
-    """The full run's wall time from this run's per-run timings, each scaled by
-    the full/quick ratio of its group's samples and minutes."""
+    """The full run's time from this run's per-run timings, each scaled by the
+    full/quick ratio of its group's samples and minutes: (wall seconds, CPU
+    seconds) of this run's runs, and the same scaled to the full sizes."""
     path = os.path.join(out, "json", "timings.tsv")
     if not os.path.exists(path):
-        return math.nan, math.nan
-    tot = est = 0.0
+        return math.nan, math.nan, math.nan, math.nan
+    wall = cpu = ewall = ecpu = 0.0
     for line in open(path):
-        g, tag, sec = line.rstrip("\n").split("\t")
-        sec = float(sec)
-        tot += sec
+        f_ = line.rstrip("\n").split("\t")
+        g, ws = f_[0], float(f_[2])
+        cs = float(f_[3]) if len(f_) > 3 else math.nan
         r = claims["runs"].get(g, {})
         f = 1.0
         if mode == "quick":
             for k in ["samples", "minutes"]:
                 if k in r and r[k][1] > 0:
                     f *= r[k][0] / r[k][1]
-        est += sec * f
-    return tot, est
+        wall += ws
+        cpu += cs
+        ewall += ws * f
+        ecpu += cs * f
+    return wall, cpu, ewall, ecpu
 
 
 def main():
@@ -967,7 +951,8 @@ def main():
         r = fn(V(D, ""), c["params"], True)
         rm = fn(V(D, "__mid"), c["params"], False) if c["quantitative"] else None
         rows.append((c, r, rm))
-    tot, est = estimate(a.out, claims, a.mode)
+    rwall, rcpu, est, ecpu = estimate(a.out, claims, a.mode)
+    th = float(a.threads)
     agree = sum(1 for _, r, _ in rows if r["ok"] is True)
     fail = sum(1 for _, r, _ in rows if r["ok"] is False)
     untested = sum(1 for _, r, _ in rows if r["ok"] is None)
@@ -986,8 +971,9 @@ def main():
             w(f"**This page was written by a quick run** ({a.seconds:.0f} s of wall time on {a.threads} threads): "
               "it uses the quick sizes of `models/claims.json` (far fewer samples, a shorter SI Fig 3), so its "
               "verdicts are not the reference ones. ")
-            w(f"Scaled by the sizes of each run group, the full run would take about {est / 60:.0f} min on "
-              f"{a.threads} threads (an estimate from this run's per-run wall times).\n\n")
+            w(f"Scaled by the sizes of each run group, the full run needs about {ecpu / 60:.0f} min of CPU time, "
+              f"so at least {ecpu / th / 60:.0f} min of wall time on {a.threads} threads; at this run's per-run "
+              f"wall times (a shared machine) about {est / 60:.0f} min, plus the analyses.\n\n")
         else:
             w(f"This page was written by a **full** run that took {a.seconds:.0f} s ({a.seconds / 60:.0f} min) "
               f"of wall time on {a.threads} threads.\n\n")
@@ -1002,29 +988,8 @@ def main():
           "(the converged scheme, models/MODEL.md §6.9) at the same dt, against the paper's held scheme at "
           f"dt = 0.01. v1 = {v1:.3f} µm/min and T_cycle = {tcyc:.4f} min (single cell, k = 1) feed the "
           "release-wave theories and the division-wave estimate.\n\n")
-        w("## Summary\n\n")
-        w(f"{len(rows)} rows: {agree} agree, {fail} do not, {untested} untested (too few samples for the rule). "
-          f"Wall time of this run: {a.seconds:.0f} s on {a.threads} threads ({a.cpu_seconds:.0f} s of CPU time: "
-          "the machine is shared, so the wall time is an upper bound)"
-          + (f"; estimated full run: about {est / 60:.0f} min" if a.mode == "quick" else "") + ".\n\n")
-        if changed:
-            w("Verdicts that differ from the page before these rules (and why; the reason is the rule change "
-              "recorded in `models/claims.json`, or none when the rule is the old one):\n\n")
-            for c, r in changed:
-                why = "; ".join(x["reason"] for x in c["changes"] if x["date"] == claims["written"])
-                why = why or ("the same rule, this run's data" + (" (a quick run: far fewer samples)"
-                                                                   if a.mode == "quick" else ""))
-                w(f"* {c['claim']}: was {c['previous']}, now {verdict(r['ok'])}: {why}.\n")
-            w("\n")
-        else:
-            w("No verdict differs from the page before these rules.\n\n")
-        if dtchg:
-            w("Rows whose verdict changes with the time-step scheme (held → midstep):\n\n")
-            for c, r, rm in dtchg:
-                w(f"* {c['claim']}: {verdict(r['ok'])} → {verdict(rm['ok'])} ({r['short']} → {rm['short']}).\n")
-            w("\n")
-        else:
-            w("No verdict changes between the held and the midstep scheme.\n\n")
+        w("The closing note at the end of this page sums up the rows, the verdicts that changed and the "
+          "rows where the time step changes the verdict.\n\n")
         w("## Reproduction table\n\n")
         w("| # | claim | paper (where) | model, command | statistic | measured | shorter / fewer | midstep | rule | agree? | rule changes |\n")
         w("|---|---|---|---|---|---|---|---|---|---|---|\n")
@@ -1042,10 +1007,13 @@ def main():
                 w(f"* Row {i}, {c['claim']}: {verdict(r['ok'])}. Measured: {r['m']}. Rule: {c['rule']}.\n")
         w("\n## Ablations\n\n"
           "Each claim rerun with CIL `head_stop_only` (head stop, no repolarisation) and `none` (neither), and "
-          "division `none` where division is involved. \"survives\" applies the claim's rule to the ablated "
-          "run (paper's scheme only).\n\n")
-        w("| claim | variant | measured | survives? |\n|---|---|---|---|\n")
-        for r in ablations(D):
+          "division `none` where division is involved, for every row whose runs have such a twin (the same "
+          "model with `--set mechanisms.cil.plugin=...` or `--set mechanisms.division.plugin=none`; sizes: the "
+          "ablation group of `models/claims.json`, some at shorter run lengths, see `models/reproduce.sh`). "
+          "\"survives\" applies the row's own rule to the ablated run (paper's scheme only); the measured column "
+          "is the row's short statistic, as in the midstep column.\n\n")
+        w("| claim | variant | statistic | survives? |\n|---|---|---|---|\n")
+        for r in ablations(D, claims):
             w("| " + " | ".join(str(x).replace("|", "\\|") for x in r) + " |\n")
         w("\n## CIL rates scaled\n\n"
           "`K_prime` and `F_CIL` (not in the paper, models/MODEL.md §9 [choice]) scaled by 0.1 and 10: the "
@@ -1064,6 +1032,34 @@ def main():
           "`si3-left-portion.png` (11 bins centred on 0, 0.1, …, 1; N = 10, 20, 40, 100) and "
           "`si5-speed-vs-k.png`.\n")
 
+        w("\n## Closing note\n\n")
+        w(f"{len(rows)} rows: {agree} agree, {fail} do not, {untested} untested (too few samples for the rule). "
+          f"Wall time of this run: {a.seconds:.0f} s on {a.threads} threads ({a.cpu_seconds:.0f} s of CPU time: "
+          "the machine is shared, so the wall time is an upper bound)"
+          + (f"; the simulations themselves {rwall:.0f} s of wall and {rcpu:.0f} s of CPU time. Estimated full "
+             f"run: about {ecpu / 60:.0f} min of CPU time, at least {ecpu / th / 60:.0f} min of wall time on "
+             f"{a.threads} threads (about {est / 60:.0f} min at this run's wall times)" if a.mode == "quick"
+             else "") + ".\n\n")
+        if changed:
+            w("Verdicts that differ from the page before these rules (and why; the reason is the rule change "
+              "recorded in `models/claims.json`, or none when the rule is the old one):\n\n")
+            for c, r in changed:
+                why = "; ".join(x["reason"] for x in c["changes"] if x["date"] == claims["written"])
+                why = why or ("the same rule, this run's data" + (" (a quick run: far fewer samples)"
+                                                                   if a.mode == "quick" else ""))
+                w(f"* {c['claim']}: was {c['previous']}, now {verdict(r['ok'])}: {why}.\n")
+            w("\n")
+        else:
+            w("No verdict differs from the page before these rules.\n\n")
+        if dtchg:
+            w("Rows whose verdict changes with the time-step scheme (held → midstep)"
+              + (" — in a quick run, with its few samples, a change can be sampling noise as much as a time-step "
+                 "effect" if a.mode == "quick" else "") + ":\n\n")
+            for c, r, rm in dtchg:
+                w(f"* {c['claim']}: {verdict(r['ok'])} → {verdict(rm['ok'])} ({r['short']} → {rm['short']}).\n")
+            w("\n")
+        else:
+            w("No verdict changes between the held and the midstep scheme.\n\n")
 
 if __name__ == "__main__":
     main()
