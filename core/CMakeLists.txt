@@ -8,7 +8,8 @@
 #   analysis  analyze and plot (cairo, fontconfig)
 #   run       run, ensembles (OpenMP, MPI), checkpointed runs
 #   model     YAML, the schema, --set, sweeps, the plugin registry (libyaml, dl)
-#   io        HDF5 writer and reader, merge, summary JSON, sample buffer (HDF5)
+#   io        HDF5 writer and reader, merge, summary JSON, sample buffer, the
+#             checkpoint file (HDF5)
 #   engine    state, stages, equilibrium, RNG, the kinds (GSL, include/ only)
 #   system    paths, temporary files, SHA-256, interrupts (nettle, dl)
 

@@ -11,7 +11,6 @@
 
 #include <limits.h>
 #include <stdint.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,89 +25,28 @@
 #endif
 
 #include "interrupt.h"
-#include "run.h"
+#include "sample_run.h"
 #include "sample_buffer.h"
-#include "wall_clock.h"
 
 /* ---- progress --------------------------------------------------------------- */
 
-struct cc_progress {
-    int enabled;
-    double started;
-    long total_steps, n_samples, n_points;
-    atomic_long steps, samples, points;
-    atomic_long last_draw_ms;
-    atomic_flag drawing;
-};
-
-static void draw(cc_progress *p, int final)
-{
-    double elapsed = cc_wall_seconds() - p->started;
-    long steps = atomic_load(&p->steps);
-    double frac = p->total_steps > 0 ? (double)steps / (double)p->total_steps : 1.0;
-    if (final) frac = 1.0;
-    if (frac > 1) frac = 1;
-    double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-    int width = 30, filled = (int)(frac * width);
-    char bar[31];
-    for (int i = 0; i < width; i++)
-        bar[i] = i < filled ? '#' : '.';
-    bar[width] = '\0';
-    char points[48] = "";
-    if (p->n_points > 0)
-        snprintf(points, sizeof points, "  %ld/%ld points", atomic_load(&p->points), p->n_points);
-    fprintf(stderr, "\r[%s] %5.1f%%  %ld/%ld samples%s  %s %6.1fs ", bar, 100.0 * frac,
-            atomic_load(&p->samples), p->n_samples, points, final ? "took" : "eta",
-            final ? elapsed : eta);
-    fflush(stderr);
-}
-
-static void maybe_draw(cc_progress *p)
-{
-    long now_ms = (long)((cc_wall_seconds() - p->started) * 1000.0);
-    if (now_ms - atomic_load(&p->last_draw_ms) < 100) return;
-    if (atomic_flag_test_and_set(&p->drawing)) return;
-    atomic_store(&p->last_draw_ms, now_ms);
-    draw(p, 0);
-    atomic_flag_clear(&p->drawing);
-}
-
-void cc_progress_steps(cc_progress *p, long steps)
-{
-    if (!p || !p->enabled) return;
-    atomic_fetch_add(&p->steps, steps);
-    maybe_draw(p);
-}
-
 static void progress_init(cc_progress *p, const cc_ensemble *e)
 {
-    p->enabled = e->progress;
-    p->started = cc_wall_seconds();
-    p->total_steps = 0;
+    long total_steps = 0, n_points = 0;
     for (size_t j = 0; j < e->n_jobs; j++)
-        p->total_steps += e->jobs[j].model->steps;
-    p->n_samples = (long)e->n_jobs;
-    p->n_points = 0;
+        total_steps += e->jobs[j].model->steps;
     if (e->n_points > 0 && e->n_jobs > 0) {
-        p->n_points = 1;
+        n_points = 1;
         for (size_t j = 1; j < e->n_jobs; j++)
-            if (e->jobs[j].point != e->jobs[j - 1].point) p->n_points++;
+            if (e->jobs[j].point != e->jobs[j - 1].point) n_points++;
     }
-    atomic_init(&p->steps, 0);
-    atomic_init(&p->samples, 0);
-    atomic_init(&p->points, 0);
-    atomic_init(&p->last_draw_ms, -1000);
-    atomic_flag_clear(&p->drawing);
+    cc_progress_init(p, e->progress, total_steps, (long)e->n_jobs, n_points);
 }
 
 /* Job j was written: count it, and its point when it was the point's last. */
 static void progress_committed(cc_progress *p, const cc_ensemble *e, size_t j)
 {
-    if (!p->enabled) return;
-    atomic_fetch_add(&p->samples, 1);
-    if (j + 1 == e->n_jobs || e->jobs[j + 1].point != e->jobs[j].point)
-        atomic_fetch_add(&p->points, 1);
-    maybe_draw(p);
+    cc_progress_sample(p, j + 1 == e->n_jobs || e->jobs[j + 1].point != e->jobs[j].point);
 }
 
 /* ---- one job ------------------------------------------------------------------ */
@@ -141,15 +79,20 @@ static int commit(const cc_ensemble *e, size_t j, const cc_sample_buffer *buf,
     return 0;
 }
 
-static int run_serial(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out,
-                      size_t *written, cc_error *err)
+/* The per-job function and its user pointer. */
+typedef struct job_runner {
+    cc_job_fn *run;
+    void *user;
+} job_runner;
+
+static int run_serial(const cc_ensemble *e, const job_runner *jr, cc_progress *prog,
+                      cc_sample_summary *out, size_t *written, cc_error *err)
 {
     for (size_t j = 0; j < e->n_jobs; j++) {
         const cc_job *job = &e->jobs[j];
         if (cc_interrupt_signal) return CC_RUN_INTERRUPTED;
         if (e->h5 && begin_sample(e, job, err) != 0) return -1;
-        int rc = cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, e->h5, NULL,
-                               prog, &out[j], err);
+        int rc = jr->run(jr->user, job, e->h5, NULL, prog, &out[j], err);
         if (rc < 0) return -1;
         if (e->h5 && cc_h5_end_sample(e->h5, &out[j], err) != 0) return -1;
         *written = j + 1;
@@ -173,7 +116,7 @@ typedef struct slot {
 
 #ifdef _OPENMP
 
-static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
+static int run_parallel(const cc_ensemble *e, const job_runner *jr, int threads, cc_progress *prog,
                         cc_sample_summary *out, size_t *written, cc_error *err)
 {
     size_t window = 2 * (size_t)threads;
@@ -207,8 +150,7 @@ static int run_parallel(const cc_ensemble *e, int threads, cc_progress *prog,
             const cc_job *job = &e->jobs[j];
             cc_sample_buffer buf = {0};
             cc_sample_summary summary;
-            int rc = cc_run_sample(job->model, job->seed, job->sample, e->check_invariants, NULL,
-                                   e->h5 ? &buf : NULL, prog, &summary, &mine);
+            int rc = jr->run(jr->user, job, NULL, e->h5 ? &buf : NULL, prog, &summary, &mine);
             if (rc == CC_RUN_INTERRUPTED) { /* written as far as it got */
                 rc = 0;
 #pragma omp atomic write
@@ -399,7 +341,7 @@ static int unpack(const unsigned char *in, size_t len, uint64_t *job, cc_sample_
     return at == len ? 0 : -1;
 }
 
-static int mpi_worker(const cc_ensemble *e)
+static int mpi_worker(const cc_ensemble *e, const job_runner *jr)
 {
     MPI_Send(NULL, 0, MPI_BYTE, 0, TAG_READY, MPI_COMM_WORLD);
     for (;;) {
@@ -411,8 +353,7 @@ static int mpi_worker(const cc_ensemble *e)
         cc_sample_buffer buf = {0};
         cc_sample_summary summary;
         cc_error err = {{0}};
-        int rc = cc_run_sample(j->model, j->seed, j->sample, e->check_invariants, NULL,
-                               e->recording ? &buf : NULL, NULL, &summary, &err);
+        int rc = jr->run(jr->user, j, NULL, e->recording ? &buf : NULL, NULL, &summary, &err);
         if (rc == CC_RUN_INTERRUPTED)
             snprintf(err.message, sizeof err.message, "sample %ld: stopped by signal %d", j->sample,
                      (int)cc_interrupt_signal);
@@ -524,19 +465,19 @@ static int mpi_master(const cc_ensemble *e, int ranks, cc_progress *prog, cc_sam
     return failed ? -1 : 0;
 }
 
-static int run_mpi(const cc_ensemble *e, cc_progress *prog, cc_sample_summary *out, size_t *written,
-                   cc_error *err)
+static int run_mpi(const cc_ensemble *e, const job_runner *jr, cc_progress *prog,
+                   cc_sample_summary *out, size_t *written, cc_error *err)
 {
     int rank, size;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     int rc;
     if (size < 2)
-        rc = run_serial(e, prog, out, written, err);
+        rc = run_serial(e, jr, prog, out, written, err);
     else if (rank == 0)
         rc = mpi_master(e, size, prog, out, err);
     else
-        rc = mpi_worker(e);
+        rc = mpi_worker(e, jr);
     /* every rank learns whether the run failed */
     int failed = rc != 0, any = 0;
     MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
@@ -560,8 +501,11 @@ int cc_mpi_all_ok(int ok)
 }
 #endif
 
-int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error *err)
+int cc_ensemble_run_jobs(const cc_ensemble *e, cc_job_fn *run_job, void *user,
+                         cc_sample_summary *summaries, cc_error *err)
 {
+    if (!run_job) return cc_error_set(err, "internal: an ensemble without a job function");
+    job_runner jr = {run_job, user};
     cc_progress prog;
     progress_init(&prog, e);
     size_t written_here = 0, *written = e->n_written ? e->n_written : &written_here;
@@ -571,9 +515,9 @@ int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error
     int rc;
 #ifdef CC_HAVE_MPI
     if (e->mpi) {
-        rc = run_mpi(e, &prog, summaries, written, err);
+        rc = run_mpi(e, &jr, &prog, summaries, written, err);
         if (prog.enabled) {
-            if (rc == 0) draw(&prog, 1);
+            if (rc == 0) cc_progress_draw(&prog, 1);
             fputc('\n', stderr);
         }
         return rc;
@@ -581,12 +525,12 @@ int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error
 #endif
 #ifdef _OPENMP
     if (threads > 1)
-        rc = run_parallel(e, threads, &prog, summaries, written, err);
+        rc = run_parallel(e, &jr, threads, &prog, summaries, written, err);
     else
 #endif
-        rc = run_serial(e, &prog, summaries, written, err);
+        rc = run_serial(e, &jr, &prog, summaries, written, err);
     if (prog.enabled) {
-        if (rc == 0) draw(&prog, 1);
+        if (rc == 0) cc_progress_draw(&prog, 1);
         fputc('\n', stderr);
     }
     return rc;

@@ -17,7 +17,9 @@
 #include "cellclutch/error.h"
 #include "model.h"
 #include "output_h5.h"
+#include "progress.h"
 #include "record.h"
+#include "sample_buffer.h"
 
 typedef struct cc_job {
     const cc_model *model;
@@ -29,9 +31,9 @@ typedef struct cc_job {
 typedef struct cc_ensemble {
     const cc_job *jobs; /* in the order they are written */
     size_t n_jobs;
-    int threads; /* <= 0: every core */
-    int check_invariants;
-    int progress;  /* draw a progress line on stderr */
+    int threads;          /* <= 0: every core */
+    int check_invariants; /* read by the per-job function of cc_ensemble_run (run_plain.h) */
+    int progress;         /* draw a progress line on stderr */
     long n_points; /* > 0: sweep layout (samples under /points/P) and points in the progress line */
     cc_h5 *h5;     /* NULL: nothing is recorded */
     int mpi;       /* run over the ranks of MPI_COMM_WORLD (builds with CELLCLUTCH_MPI) */
@@ -39,16 +41,20 @@ typedef struct cc_ensemble {
     size_t *n_written; /* when not NULL: receives the number of jobs written */
 } cc_ensemble;
 
-/* Progress of a run: steps, samples and points done, drawn on stderr with an
- * estimate of the time left, at most ten times a second, from any thread. */
-typedef struct cc_progress cc_progress;
-void cc_progress_steps(cc_progress *p, long steps);
+/* What the ensemble runs for each job (it knows no driver by name): simulate
+ * `job`, recording into h5 (its sample open) or else buf (NULL: nowhere),
+ * counting steps into prog (may be NULL). Returns 0 with the summary,
+ * CC_RUN_INTERRUPTED (sample_run.h) with the summary of the steps done, or
+ * -1 with a message naming the sample. Called from several threads at once
+ * (never with the same h5), and on the MPI ranks that simulate. */
+typedef int cc_job_fn(void *user, const cc_job *job, cc_h5 *h5, cc_sample_buffer *buf,
+                      cc_progress *prog, cc_sample_summary *summary, cc_error *err);
 
 /* The number of threads `requested` means here (<= 0: every core; 1 without
  * OpenMP). */
 int cc_ensemble_threads(int requested);
 
-/* Run every job; summaries (n_jobs entries) receive each job's scalars in
+/* Run every job with run_job(user, ...); summaries (n_jobs entries) receive each job's scalars in
  * job order. Returns 0, or -1 with a message naming the failing sample (the
  * HDF5 handle is then only fit to be aborted), or CC_RUN_INTERRUPTED when a
  * signal stopped the run (interrupt.h): no job starts after it, the running
@@ -60,7 +66,8 @@ int cc_ensemble_threads(int requested);
  * 2 (R-1) jobs past the last one written), receives their sample buffers
  * and writes them in job order to its h5, so the file is the one a serial
  * run writes. Other ranks pass h5 NULL and get no summaries. */
-int cc_ensemble_run(const cc_ensemble *e, cc_sample_summary *summaries, cc_error *err);
+int cc_ensemble_run_jobs(const cc_ensemble *e, cc_job_fn *run_job, void *user,
+                         cc_sample_summary *summaries, cc_error *err);
 
 /* MPI (builds with CELLCLUTCH_MPI): start MPI when launched by mpirun or
  * srun (not otherwise), and this process's rank and the number of ranks

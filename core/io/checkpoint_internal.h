@@ -1,12 +1,14 @@
-/* What checkpoint.c reads from a file and checkpoint_check.c validates:
- * the parts of a checkpoint as they were read, before anything trusts
- * them. */
+/* What checkpoint_file.c reads from a file and checkpoint_check.c
+ * validates: the parts of a checkpoint as they were read, before anything
+ * trusts them. The checkpointed driver (run/checkpoint_run.c) takes the
+ * run's options, finished samples and current state from them, and the
+ * fuzzer restores the current sample. */
 #ifndef CC_CHECKPOINT_INTERNAL_H
 #define CC_CHECKPOINT_INTERNAL_H
 
 #include <stdint.h>
 
-#include "checkpoint.h"
+#include "checkpoint_file.h"
 #include "record.h"
 #include "sample_buffer.h"
 #include "sha256_file.h"
@@ -19,13 +21,6 @@
 #define CC_CKPT_MAX_SAMPLES 1000000000L
 #define CC_CKPT_MAX_PLACE   1e12
 #define CC_CKPT_MAX_A       (1u << 20)
-
-/* One mechanism's plugin as the run loaded it. */
-typedef struct cc_plugin_identity {
-    char *name;                           /* the descriptor's name */
-    char *path;                           /* the file it was loaded from; NULL when built in */
-    unsigned char sha256[CC_SHA256_SIZE]; /* of that file; zero when built in */
-} cc_plugin_identity;
 
 /* The current sample's saved state (cc_sim and its cc_state). */
 typedef struct cc_saved_sim {

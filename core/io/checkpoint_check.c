@@ -2,7 +2,7 @@
  * model file is checked (checkpoint_internal.h): the finished samples'
  * summaries and records, and the current sample's cells, adhesions, sums,
  * boundary, random stream and totals. What --check-invariants verifies is
- * checked on the restored sim (checkpoint.c). */
+ * checked on the restored sim (cc_checkpoint_check, below). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -314,4 +314,24 @@ cc_sim *cc_ckpt_restore_sim(const cc_model *m, unsigned long long seed, long sam
     for (int i = 0; i < 4; i++)
         rng->s[i] = v->rng[i];
     return sim;
+}
+
+/* ---- checking against the model ---------------------------------------------- */
+
+int cc_checkpoint_check(cc_checkpoint *c, const cc_model *m, cc_error *err)
+{
+    char why[512];
+    if (cc_ckpt_check_state(c, m, why, sizeof why) != 0)
+        return cc_error_set(err, "checkpoint '%s' is refused: %s", c->path, why);
+    if (c->has_current) {
+        cc_error inner = {{0}};
+        cc_sim *sim = cc_ckpt_restore_sim(m, c->seed, c->current, 0, &c->sim, &inner);
+        int rc = sim ? cc_check_invariants(sim, "the checkpoint", &inner) : -1;
+        cc_sim_free(sim);
+        if (rc != 0)
+            return cc_error_set(err, "checkpoint '%s' is refused: sample %ld: %s", c->path,
+                                c->current, inner.message);
+    }
+    c->checked = 1;
+    return 0;
 }
