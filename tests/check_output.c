@@ -581,6 +581,108 @@ START_TEST(test_roundtrip)
 }
 END_TEST
 
+/* The recorded columns come from record.h's lists alone: the writer makes
+ * one dataset per listed column, in its group, with the listed unit and
+ * stored type and no other; the reader hands each back with the values of
+ * the frames written. */
+static size_t store_size(const char *store)
+{
+    return !strcmp(store, "I8") ? 1 : !strcmp(store, "I32") ? 4 : 8;
+}
+
+static void assert_column(hid_t file, const char *group, const char *name, const char *store,
+                          const char *unit)
+{
+    char path[128];
+    snprintf(path, sizeof path, "/samples/000000/%s/%s", group, name);
+    hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+    ck_assert_msg(d >= 0, "%s: no dataset for a listed column", path);
+    hid_t t = H5Dget_type(d);
+    ck_assert_msg(H5Tget_class(t) == (!strcmp(store, "F64") ? H5T_FLOAT : H5T_INTEGER),
+                  "%s: stored as another class than %s", path, store);
+    ck_assert_msg(H5Tget_size(t) == store_size(store), "%s: %zu bytes a value, %s listed", path,
+                  H5Tget_size(t), store);
+    H5Tclose(t);
+    htri_t has_unit = H5Aexists(d, "unit");
+    ck_assert_msg(has_unit == (unit != NULL), "%s: unit attribute %s", path,
+                  unit ? "missing" : "where none is listed");
+    H5Dclose(d);
+    if (unit) assert_attr_string(file, path, "unit", unit);
+}
+
+static hsize_t links_in(hid_t file, const char *path)
+{
+    H5G_info_t gi;
+    ck_assert(H5Gget_info_by_name(file, path, &gi, H5P_DEFAULT) >= 0);
+    return gi.nlinks;
+}
+
+START_TEST(test_columns_from_the_list)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "columns.h5");
+    cc_model m = make_model();
+    cc_error err = {{0}};
+    cc_h5 *h = cc_h5_create(path, &m, 1, &err);
+    ck_assert_msg(h != NULL, "%s", err.message);
+    ck_assert_int_eq(cc_h5_begin_sample(h, 0, &err), 0);
+    frame_store s;
+    enum { FRAMES = 2, CELLS = 3 };
+    for (long f = 0; f < FRAMES; f++) {
+        fill_frame(&s, 0, f, CELLS, CELLS - 1);
+        ck_assert_msg(cc_h5_frame(h, &s.frame, &err) == 0, "%s", err.message);
+    }
+    cc_sample_summary sum = summary_of(0);
+    sum.steps = 10;
+    ck_assert_msg(cc_h5_end_sample(h, &sum, &err) == 0, "%s", err.message);
+    ck_assert_msg(cc_h5_commit(h, &err) == 0, "%s", err.message);
+
+    hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    ck_assert(file >= 0);
+#define ASSERT_CELLS(field, name, type, store, unit)                                               \
+    assert_column(file, "cells", name, #store, unit);
+#define ASSERT_SPRINGS(field, name, type, store, unit)                                             \
+    assert_column(file, "springs", name, #store, unit);
+    CC_RECORD_CELL_COLUMNS(ASSERT_CELLS)
+    CC_RECORD_SPRING_COLUMNS(ASSERT_SPRINGS)
+#undef ASSERT_CELLS
+#undef ASSERT_SPRINGS
+    ck_assert_uint_eq(links_in(file, "/samples/000000/cells"), CC_CELL_COLUMN_COUNT);
+    ck_assert_uint_eq(links_in(file, "/samples/000000/springs"), CC_SPRING_COLUMN_COUNT);
+    H5Fclose(file);
+
+    cc_h5r *r = cc_h5r_open(path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    cc_h5r_sample got;
+    ck_assert_msg(cc_h5r_read_sample(r, 0, &got, &err) == 0, "%s", err.message);
+    ck_assert_uint_eq(got.n_rows, FRAMES * CELLS);
+    ck_assert_uint_eq(got.n_spring_rows, FRAMES * (CELLS - 1));
+    for (long f = 0; f < FRAMES; f++) {
+        fill_frame(&s, 0, f, CELLS, CELLS - 1);
+#define SAME_CELLS(field, name, type, store, unit)                                                 \
+    ck_assert_ptr_nonnull(got.field);                                                              \
+    for (size_t j = 0; j < CELLS; j++)                                                             \
+        ck_assert_msg((double)got.field[(size_t)f * CELLS + j] == (double)s.frame.field[j],        \
+                      "cells/%s: frame %ld row %zu differs", name, f, j);
+#define SAME_SPRINGS(field, name, type, store, unit)                                               \
+    ck_assert_ptr_nonnull(got.field);                                                              \
+    for (size_t j = 0; j + 1 < CELLS; j++)                                                         \
+        ck_assert_msg((double)got.field[(size_t)f * (CELLS - 1) + j] == (double)s.frame.field[j],  \
+                      "springs/%s: frame %ld row %zu differs", name, f, j);
+        CC_RECORD_CELL_COLUMNS(SAME_CELLS)
+        CC_RECORD_SPRING_COLUMNS(SAME_SPRINGS)
+#undef SAME_CELLS
+#undef SAME_SPRINGS
+    }
+    cc_h5r_sample_free(&got);
+    cc_h5r_close(r);
+    unlink(path);
+    rmdir(dir);
+    free(path);
+    free(dir);
+}
+END_TEST
+
 START_TEST(test_abort_leaves_nothing)
 {
     char *dir = scratch_dir();
@@ -1334,6 +1436,7 @@ static Suite *output_suite(void)
     TCase *tc = tcase_create("h5");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_roundtrip);
+    tcase_add_test(tc, test_columns_from_the_list);
     tcase_add_test(tc, test_abort_leaves_nothing);
     tcase_add_test(tc, test_interrupted_file);
     tcase_add_test(tc, test_create_in_missing_folder);

@@ -1,5 +1,18 @@
 /* What a run hands to its outputs: recorded frames, events and per-sample
- * scalars. Plain data, shared by the HDF5 writer and the JSON summary. */
+ * scalars. Plain data, shared by the HDF5 writer and the JSON summary.
+ *
+ * The recorded per-cell and per-spring columns are one list each,
+ * X(field, name, type, store, unit): the field of cc_frame (and of the
+ * sample buffer), the dataset's name under /samples/N/cells or .../springs,
+ * the C type of a value, how the file stores it (I8, I32, I64 or F64 of
+ * h5_util.h) and its unit attribute (NULL: none). The frame (below), the
+ * sample buffer (io/sample_buffer.c), the HDF5 writer and reader
+ * (io/output_h5.c, io/h5_read.c), the serializer of a sample that the
+ * checkpoint and MPI share (io/sample_bytes.c) and the embedding API's
+ * kept frames (library/embed_result.c) all come from these lists, in
+ * this order (which is the order of the datasets in the file). A new
+ * recorded column is one line here plus its computation in cc_sim_frame
+ * (engine/sim.c). */
 #ifndef CC_RECORD_H
 #define CC_RECORD_H
 
@@ -21,23 +34,39 @@ typedef struct cc_event {
     long other;
 } cc_event;
 
+#define CC_RECORD_CELL_COLUMNS(X)                                                                  \
+    X(id, "id", long, I64, NULL)                                                                   \
+    X(parent, "parent", long, I64, NULL) /* -1 for an initial cell */                              \
+    X(x, "x", double, F64, "um")                                                                   \
+    X(half_length, "half_length", double, F64, "um")                                               \
+    X(tension, "tension", double, F64, "nN")                                                       \
+    X(traction, "traction", double, F64, "nN")                                                     \
+    X(head_force, "head_force", double, F64, "nN")                                                 \
+    X(polarity, "polarity", int, I8, NULL)                                                         \
+    X(attached, "attached", int, I32, NULL)
+
+/* Spring j joins cell j and j+1 (mod n). */
+#define CC_RECORD_SPRING_COLUMNS(X) X(spring_tension, "tension", double, F64, "nN")
+
+/* The place of each column in its list: CC_CELL_COLUMN_id, ... */
+#define CC_RECORD_COLUMN_INDEX(field, name, type, store, unit) CC_CELL_COLUMN_##field,
+enum { CC_RECORD_CELL_COLUMNS(CC_RECORD_COLUMN_INDEX) CC_CELL_COLUMN_COUNT };
+#undef CC_RECORD_COLUMN_INDEX
+#define CC_RECORD_COLUMN_INDEX(field, name, type, store, unit) CC_SPRING_COLUMN_##field,
+enum { CC_RECORD_SPRING_COLUMNS(CC_RECORD_COLUMN_INDEX) CC_SPRING_COLUMN_COUNT };
+#undef CC_RECORD_COLUMN_INDEX
+
 /* One recorded state, after the last stage of step `step`. Arrays have n
  * (cells) or n_springs entries and are only read during the call. */
 typedef struct cc_frame {
     long step;
     double time;
     size_t n;
-    const long *id;
-    const long *parent; /* -1 for an initial cell */
-    const double *x;
-    const double *half_length;
-    const int *polarity;
-    const double *tension;
-    const double *traction;
-    const double *head_force;
-    const int *attached;
-    size_t n_springs;             /* n-1 open, n on a closed ring (last = closing spring) */
-    const double *spring_tension; /* spring j joins cell j and j+1 (mod n) */
+#define CC_FRAME_COLUMN(field, name, type, store, unit) const type *field;
+    CC_RECORD_CELL_COLUMNS(CC_FRAME_COLUMN)
+    size_t n_springs; /* n-1 open, n on a closed ring (last = closing spring) */
+    CC_RECORD_SPRING_COLUMNS(CC_FRAME_COLUMN)
+#undef CC_FRAME_COLUMN
 } cc_frame;
 
 typedef struct cc_sample_summary {

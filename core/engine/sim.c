@@ -348,6 +348,7 @@ int cc_sim_step(cc_sim *sim, cc_error *err)
     return 0;
 }
 
+/* The recorded columns (record.h) of the state: one line for each. */
 void cc_sim_frame(const cc_sim *sim, cc_frame *frame)
 {
     const cc_state *st = &sim->st;

@@ -301,29 +301,31 @@ enum { G_FRAMES, G_CELLS, G_SPRINGS, G_EVENTS, G_COUNT };
 static const char *const group_name[G_COUNT] = {"frames", "cells", "springs", "events"};
 
 typedef enum { T_I64, T_INT, T_F64 } col_type;
+/* How the columns of record.h are read: by their stored type. */
+#define T_I32 T_INT
+#define T_I8  T_INT
 
 enum {
     C_STEP,
     C_TIME,
     C_CELL_OFFSET,
     C_SPRING_OFFSET,
-    C_ID,
-    C_PARENT,
-    C_X,
-    C_HALF_LENGTH,
-    C_TENSION,
-    C_TRACTION,
-    C_HEAD_FORCE,
-    C_POLARITY,
-    C_ATTACHED,
-    C_SPRING_TENSION,
-    C_EV_STEP,
+#define C_CELL(field, name, type, store, unit)   C_CELL_##field,
+#define C_SPRING(field, name, type, store, unit) C_SPRING_##field,
+    CC_RECORD_CELL_COLUMNS(C_CELL) /* the columns of record.h */
+    CC_RECORD_SPRING_COLUMNS(C_SPRING)
+#undef C_CELL
+#undef C_SPRING
+        C_EV_STEP,
     C_EV_TIME,
     C_EV_KIND,
     C_EV_CELL,
     C_EV_OTHER,
     C_COUNT
 };
+
+/* The first column of the cells and of the springs. */
+enum { C_FIRST_CELL = C_SPRING_OFFSET + 1, C_FIRST_SPRING = C_FIRST_CELL + CC_CELL_COLUMN_COUNT };
 
 static const struct {
     int group;
@@ -334,17 +336,12 @@ static const struct {
     [C_TIME] = {G_FRAMES, "time", T_F64},
     [C_CELL_OFFSET] = {G_FRAMES, "cell_offset", T_I64},
     [C_SPRING_OFFSET] = {G_FRAMES, "spring_offset", T_I64},
-    [C_ID] = {G_CELLS, "id", T_I64},
-    [C_PARENT] = {G_CELLS, "parent", T_I64},
-    [C_X] = {G_CELLS, "x", T_F64},
-    [C_HALF_LENGTH] = {G_CELLS, "half_length", T_F64},
-    [C_TENSION] = {G_CELLS, "tension", T_F64},
-    [C_TRACTION] = {G_CELLS, "traction", T_F64},
-    [C_HEAD_FORCE] = {G_CELLS, "head_force", T_F64},
-    [C_POLARITY] = {G_CELLS, "polarity", T_INT},
-    [C_ATTACHED] = {G_CELLS, "attached", T_INT},
-    [C_SPRING_TENSION] = {G_SPRINGS, "tension", T_F64},
-    [C_EV_STEP] = {G_EVENTS, "step", T_I64},
+#define C_CELL(field, name, type, store, unit)   [C_CELL_##field] = {G_CELLS, name, T_##store},
+#define C_SPRING(field, name, type, store, unit) [C_SPRING_##field] = {G_SPRINGS, name, T_##store},
+    CC_RECORD_CELL_COLUMNS(C_CELL) CC_RECORD_SPRING_COLUMNS(C_SPRING)
+#undef C_CELL
+#undef C_SPRING
+        [C_EV_STEP] = {G_EVENTS, "step", T_I64},
     [C_EV_TIME] = {G_EVENTS, "time", T_F64},
     [C_EV_KIND] = {G_EVENTS, "kind", T_INT},
     [C_EV_CELL] = {G_EVENTS, "cell", T_I64},
@@ -436,7 +433,7 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
  * (frames: the offsets one more). */
 static int check_shapes(sample_sets *q, cc_error *err)
 {
-    int first[G_COUNT] = {C_STEP, C_ID, C_SPRING_TENSION, C_EV_STEP};
+    int first[G_COUNT] = {C_STEP, C_FIRST_CELL, C_FIRST_SPRING, C_EV_STEP};
     for (int gi = 0; gi < G_COUNT; gi++)
         q->present[gi] = q->d[first[gi]] >= 0;
     if (!q->present[G_FRAMES])
@@ -484,24 +481,20 @@ static void hand_over(sample_sets *q, cc_h5r_sample *s)
     s->time = b[C_TIME];
     s->cell_offset = b[C_CELL_OFFSET];
     s->spring_offset = b[C_SPRING_OFFSET];
-    s->id = b[C_ID];
-    s->parent = b[C_PARENT];
-    s->x = b[C_X];
-    s->half_length = b[C_HALF_LENGTH];
-    s->tension = b[C_TENSION];
-    s->traction = b[C_TRACTION];
-    s->head_force = b[C_HEAD_FORCE];
-    s->polarity = b[C_POLARITY];
-    s->attached = b[C_ATTACHED];
-    s->spring_tension = b[C_SPRING_TENSION];
+#define TAKE_CELL(field, name, type, store, unit)   s->field = b[C_CELL_##field];
+#define TAKE_SPRING(field, name, type, store, unit) s->field = b[C_SPRING_##field];
+    CC_RECORD_CELL_COLUMNS(TAKE_CELL)
+    CC_RECORD_SPRING_COLUMNS(TAKE_SPRING)
+#undef TAKE_CELL
+#undef TAKE_SPRING
     s->ev_step = b[C_EV_STEP];
     s->ev_time = b[C_EV_TIME];
     s->ev_kind = b[C_EV_KIND];
     s->ev_cell = b[C_EV_CELL];
     s->ev_other = b[C_EV_OTHER];
     s->n_frames = q->rows[C_STEP];
-    s->n_rows = q->present[G_CELLS] ? q->rows[C_ID] : 0;
-    s->n_spring_rows = q->present[G_SPRINGS] ? q->rows[C_SPRING_TENSION] : 0;
+    s->n_rows = q->present[G_CELLS] ? q->rows[C_FIRST_CELL] : 0;
+    s->n_spring_rows = q->present[G_SPRINGS] ? q->rows[C_FIRST_SPRING] : 0;
     s->n_events = q->present[G_EVENTS] ? q->rows[C_EV_STEP] : 0;
     memset(q->buf, 0, sizeof q->buf);
 }
@@ -687,10 +680,17 @@ static int check_values(const cc_h5r *r, const char *where, const sample_sets *q
 
 void cc_h5r_sample_free(cc_h5r_sample *s)
 {
-    void *all[] = {s->step,       s->time,     s->cell_offset, s->spring_offset,  s->id,
-                   s->parent,     s->x,        s->half_length, s->tension,        s->traction,
-                   s->head_force, s->polarity, s->attached,    s->spring_tension, s->ev_step,
-                   s->ev_cell,    s->ev_other, s->ev_time,     s->ev_kind};
+#define COLUMN(field, name, type, store, unit) s->field,
+    void *all[] = {s->step,
+                   s->time,
+                   s->cell_offset,
+                   s->spring_offset,
+                   CC_RECORD_CELL_COLUMNS(COLUMN) CC_RECORD_SPRING_COLUMNS(COLUMN) s->ev_step,
+                   s->ev_cell,
+                   s->ev_other,
+                   s->ev_time,
+                   s->ev_kind};
+#undef COLUMN
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         free(all[i]);
     memset(s, 0, sizeof *s);

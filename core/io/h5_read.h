@@ -17,6 +17,7 @@
 #include <stdint.h>
 
 #include "cellclutch/error.h"
+#include "record.h"
 
 typedef struct cc_h5r cc_h5r;
 
@@ -68,11 +69,16 @@ typedef struct cc_h5r_sample {
     int64_t *cell_offset;   /* n_frames + 1 */
     int64_t *spring_offset; /* n_frames + 1 */
     size_t n_rows;
-    int64_t *id, *parent;
-    double *x, *half_length, *tension, *traction, *head_force;
-    int *polarity, *attached;
+    /* the columns of record.h, as read: a long as int64_t */
+#define CC_H5R_TYPE_I64                               int64_t
+#define CC_H5R_TYPE_F64                               double
+#define CC_H5R_TYPE_I32                               int
+#define CC_H5R_TYPE_I8                                int
+#define CC_H5R_COLUMN(field, name, type, store, unit) CC_H5R_TYPE_##store *field;
+    CC_RECORD_CELL_COLUMNS(CC_H5R_COLUMN)
     size_t n_spring_rows;
-    double *spring_tension;
+    CC_RECORD_SPRING_COLUMNS(CC_H5R_COLUMN)
+#undef CC_H5R_COLUMN
     size_t n_events;
     int64_t *ev_step, *ev_cell, *ev_other;
     double *ev_time;

@@ -23,28 +23,37 @@
 #include "h5_util.h"
 #include "temp_file.h"
 
+/* A recorded column's values, written by the function of their C type. */
+#define COLUMN_WRITE(c, v, n, err)                                                                 \
+    _Generic((v),                                                                                  \
+        const long *: cc_h5u_column_long,                                                          \
+        const double *: cc_h5u_column_f64,                                                         \
+        const int *: cc_h5u_column_int)(c, v, n, err)
+
 /* Columns of one sample, by group. */
 enum {
     COL_FRAME_STEP,
     COL_FRAME_TIME,
     COL_CELL_OFFSET,
     COL_SPRING_OFFSET,
-    COL_CELL_ID,
-    COL_CELL_PARENT,
-    COL_CELL_X,
-    COL_CELL_HALF_LENGTH,
-    COL_CELL_TENSION,
-    COL_CELL_TRACTION,
-    COL_CELL_HEAD_FORCE,
-    COL_CELL_POLARITY,
-    COL_CELL_ATTACHED,
-    COL_SPRING_TENSION,
-    COL_EVENT_STEP,
+#define COL_CELL(field, name, type, store, unit)   COL_CELL_##field,
+#define COL_SPRING(field, name, type, store, unit) COL_SPRING_##field,
+    CC_RECORD_CELL_COLUMNS(COL_CELL) /* the columns of record.h */
+    CC_RECORD_SPRING_COLUMNS(COL_SPRING)
+#undef COL_CELL
+#undef COL_SPRING
+        COL_EVENT_STEP,
     COL_EVENT_TIME,
     COL_EVENT_KIND,
     COL_EVENT_CELL,
     COL_EVENT_OTHER,
     COL_COUNT
+};
+
+/* The first column of the cells and of the springs: there when its group is. */
+enum {
+    COL_FIRST_CELL = COL_SPRING_OFFSET + 1,
+    COL_FIRST_SPRING = COL_FIRST_CELL + CC_CELL_COLUMN_COUNT
 };
 
 enum { GROUP_FRAMES, GROUP_CELLS, GROUP_SPRINGS, GROUP_EVENTS, GROUP_COUNT };
@@ -61,17 +70,14 @@ static const struct {
     [COL_FRAME_TIME] = {GROUP_FRAMES, "time", CC_H5U_F64, "min"},
     [COL_CELL_OFFSET] = {GROUP_FRAMES, "cell_offset", CC_H5U_I64, NULL},
     [COL_SPRING_OFFSET] = {GROUP_FRAMES, "spring_offset", CC_H5U_I64, NULL},
-    [COL_CELL_ID] = {GROUP_CELLS, "id", CC_H5U_I64, NULL},
-    [COL_CELL_PARENT] = {GROUP_CELLS, "parent", CC_H5U_I64, NULL},
-    [COL_CELL_X] = {GROUP_CELLS, "x", CC_H5U_F64, "um"},
-    [COL_CELL_HALF_LENGTH] = {GROUP_CELLS, "half_length", CC_H5U_F64, "um"},
-    [COL_CELL_TENSION] = {GROUP_CELLS, "tension", CC_H5U_F64, "nN"},
-    [COL_CELL_TRACTION] = {GROUP_CELLS, "traction", CC_H5U_F64, "nN"},
-    [COL_CELL_HEAD_FORCE] = {GROUP_CELLS, "head_force", CC_H5U_F64, "nN"},
-    [COL_CELL_POLARITY] = {GROUP_CELLS, "polarity", CC_H5U_I8, NULL},
-    [COL_CELL_ATTACHED] = {GROUP_CELLS, "attached", CC_H5U_I32, NULL},
-    [COL_SPRING_TENSION] = {GROUP_SPRINGS, "tension", CC_H5U_F64, "nN"},
-    [COL_EVENT_STEP] = {GROUP_EVENTS, "step", CC_H5U_I64, NULL},
+#define COL_CELL(field, name, type, store, unit)                                                   \
+    [COL_CELL_##field] = {GROUP_CELLS, name, CC_H5U_##store, unit},
+#define COL_SPRING(field, name, type, store, unit)                                                 \
+    [COL_SPRING_##field] = {GROUP_SPRINGS, name, CC_H5U_##store, unit},
+    CC_RECORD_CELL_COLUMNS(COL_CELL) CC_RECORD_SPRING_COLUMNS(COL_SPRING)
+#undef COL_CELL
+#undef COL_SPRING
+        [COL_EVENT_STEP] = {GROUP_EVENTS, "step", CC_H5U_I64, NULL},
     [COL_EVENT_TIME] = {GROUP_EVENTS, "time", CC_H5U_F64, "min"},
     [COL_EVENT_KIND] = {GROUP_EVENTS, "kind", CC_H5U_I32, NULL},
     [COL_EVENT_CELL] = {GROUP_EVENTS, "cell", CC_H5U_I64, NULL},
@@ -516,13 +522,12 @@ int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
 {
     if (usable(h, 1, "frame", err) != 0) return -1;
     if (!f) return cc_error_set(err, "output '%s': frame is NULL", h->path);
-    int cells = h->have[COL_CELL_ID], springs = h->have[COL_SPRING_TENSION];
-    if (cells && f->n > 0 &&
-        (!f->id || !f->parent || !f->x || !f->half_length || !f->polarity || !f->tension ||
-         !f->traction || !f->head_force || !f->attached))
+    int cells = h->have[COL_FIRST_CELL], springs = h->have[COL_FIRST_SPRING];
+#define MISSING(field, name, type, store, unit) || !f->field
+    if (cells && f->n > 0 && (0 CC_RECORD_CELL_COLUMNS(MISSING)))
         return cc_error_set(err, "output '%s': frame at step %ld lacks a per-cell array", h->path,
                             f->step);
-    if (springs && f->n_springs > 0 && !f->spring_tension)
+    if (springs && f->n_springs > 0 && (0 CC_RECORD_SPRING_COLUMNS(MISSING)))
         return cc_error_set(err, "output '%s': frame at step %ld lacks spring tensions", h->path,
                             f->step);
     if (f->n_springs > f->n)
@@ -537,19 +542,18 @@ int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
     if (rc == 0) rc = cc_h5u_column_f64(&c[COL_FRAME_TIME], &f->time, 1, err);
     if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_CELL_OFFSET], h->cell_rows, err);
     if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_SPRING_OFFSET], h->spring_rows, err);
+#define WRITE_CELLS(field, name, type, store, unit)                                                \
+    if (rc == 0) rc = COLUMN_WRITE(&c[COL_CELL_##field], f->field, f->n, err);
+#define WRITE_SPRINGS(field, name, type, store, unit)                                              \
+    if (rc == 0) rc = COLUMN_WRITE(&c[COL_SPRING_##field], f->field, f->n_springs, err);
     if (cells && f->n > 0) {
-        if (rc == 0) rc = cc_h5u_column_long(&c[COL_CELL_ID], f->id, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_long(&c[COL_CELL_PARENT], f->parent, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_X], f->x, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_HALF_LENGTH], f->half_length, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_TENSION], f->tension, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_TRACTION], f->traction, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_HEAD_FORCE], f->head_force, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_int(&c[COL_CELL_POLARITY], f->polarity, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_int(&c[COL_CELL_ATTACHED], f->attached, f->n, err);
+        CC_RECORD_CELL_COLUMNS(WRITE_CELLS)
     }
-    if (springs && f->n_springs > 0 && rc == 0)
-        rc = cc_h5u_column_f64(&c[COL_SPRING_TENSION], f->spring_tension, f->n_springs, err);
+    if (springs && f->n_springs > 0) {
+        CC_RECORD_SPRING_COLUMNS(WRITE_SPRINGS)
+    }
+#undef WRITE_CELLS
+#undef WRITE_SPRINGS
     return rc == 0 ? 0 : fail(h);
 }
 

@@ -42,9 +42,8 @@ static int reserve_rows(cc_sample_buffer *b, size_t need)
 {
     if (need <= b->cap_rows) return 0;
     size_t c = next_cap(b->cap_rows, need);
-    if (GROW(id, c) || GROW(parent, c) || GROW(x, c) || GROW(half_length, c) || GROW(tension, c) ||
-        GROW(traction, c) || GROW(head_force, c) || GROW(polarity, c) || GROW(attached, c))
-        return -1;
+#define GROW_COLUMN(field, name, type, store, unit) GROW(field, c) ||
+    if (CC_RECORD_CELL_COLUMNS(GROW_COLUMN) 0) return -1;
     b->cap_rows = c;
     return 0;
 }
@@ -53,7 +52,7 @@ static int reserve_springs(cc_sample_buffer *b, size_t need)
 {
     if (need <= b->cap_spring_rows) return 0;
     size_t c = next_cap(b->cap_spring_rows, need);
-    if (GROW(spring_tension, c)) return -1;
+    if (CC_RECORD_SPRING_COLUMNS(GROW_COLUMN) 0) return -1;
     b->cap_spring_rows = c;
     return 0;
 }
@@ -76,16 +75,12 @@ int cc_sbuf_frame(cc_sample_buffer *b, const cc_frame *f, cc_error *err)
     b->n_cells[i] = f->n;
     b->n_springs[i] = f->n_springs;
     b->events_before[i] = b->n_events;
-    COPY(id, f->id, r, f->n);
-    COPY(parent, f->parent, r, f->n);
-    COPY(x, f->x, r, f->n);
-    COPY(half_length, f->half_length, r, f->n);
-    COPY(tension, f->tension, r, f->n);
-    COPY(traction, f->traction, r, f->n);
-    COPY(head_force, f->head_force, r, f->n);
-    COPY(polarity, f->polarity, r, f->n);
-    COPY(attached, f->attached, r, f->n);
-    COPY(spring_tension, f->spring_tension, s, f->n_springs);
+#define COPY_CELLS(field, name, type, store, unit)   COPY(field, f->field, r, f->n);
+#define COPY_SPRINGS(field, name, type, store, unit) COPY(field, f->field, s, f->n_springs);
+    CC_RECORD_CELL_COLUMNS(COPY_CELLS)
+    CC_RECORD_SPRING_COLUMNS(COPY_SPRINGS)
+#undef COPY_CELLS
+#undef COPY_SPRINGS
     b->n_rows += f->n;
     b->n_spring_rows += f->n_springs;
     return 0;
@@ -113,18 +108,14 @@ int cc_sbuf_replay(const cc_sample_buffer *b, cc_h5 *h, cc_error *err)
             .step = b->step[i],
             .time = b->time[i],
             .n = b->n_cells[i],
-            .id = b->id ? b->id + r : NULL,
-            .parent = b->parent ? b->parent + r : NULL,
-            .x = b->x ? b->x + r : NULL,
-            .half_length = b->half_length ? b->half_length + r : NULL,
-            .polarity = b->polarity ? b->polarity + r : NULL,
-            .tension = b->tension ? b->tension + r : NULL,
-            .traction = b->traction ? b->traction + r : NULL,
-            .head_force = b->head_force ? b->head_force + r : NULL,
-            .attached = b->attached ? b->attached + r : NULL,
             .n_springs = b->n_springs[i],
-            .spring_tension = b->spring_tension ? b->spring_tension + s : NULL,
         };
+#define AT_CELL(field, name, type, store, unit)   f.field = b->field ? b->field + r : NULL;
+#define AT_SPRING(field, name, type, store, unit) f.field = b->field ? b->field + s : NULL;
+        CC_RECORD_CELL_COLUMNS(AT_CELL)
+        CC_RECORD_SPRING_COLUMNS(AT_SPRING)
+#undef AT_CELL
+#undef AT_SPRING
         if (cc_h5_frame(h, &f, err) != 0) return -1;
         r += b->n_cells[i];
         s += b->n_springs[i];
@@ -136,9 +127,12 @@ int cc_sbuf_replay(const cc_sample_buffer *b, cc_h5 *h, cc_error *err)
 
 size_t cc_sbuf_bytes(const cc_sample_buffer *b)
 {
+#define COLUMN_SIZE(field, name, type, store, unit) +sizeof(type)
     return b->cap_frames * (sizeof(long) + sizeof(double) + 3 * sizeof(size_t)) +
-           b->cap_rows * (2 * sizeof(long) + 5 * sizeof(double) + 2 * sizeof(int)) +
-           b->cap_spring_rows * sizeof(double) + b->cap_events * sizeof(cc_event);
+           b->cap_rows * (0 CC_RECORD_CELL_COLUMNS(COLUMN_SIZE)) +
+           b->cap_spring_rows * (0 CC_RECORD_SPRING_COLUMNS(COLUMN_SIZE)) +
+           b->cap_events * sizeof(cc_event);
+#undef COLUMN_SIZE
 }
 
 void cc_sbuf_free(cc_sample_buffer *b)
@@ -149,16 +143,10 @@ void cc_sbuf_free(cc_sample_buffer *b)
     free(b->n_cells);
     free(b->n_springs);
     free(b->events_before);
-    free(b->id);
-    free(b->parent);
-    free(b->x);
-    free(b->half_length);
-    free(b->tension);
-    free(b->traction);
-    free(b->head_force);
-    free(b->polarity);
-    free(b->attached);
-    free(b->spring_tension);
+#define FREE_COLUMN(field, name, type, store, unit) free(b->field);
+    CC_RECORD_CELL_COLUMNS(FREE_COLUMN)
+    CC_RECORD_SPRING_COLUMNS(FREE_COLUMN)
+#undef FREE_COLUMN
     free(b->events);
     memset(b, 0, sizeof *b);
 }

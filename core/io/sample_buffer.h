@@ -19,14 +19,14 @@ typedef struct cc_sample_buffer {
     double *time;
     size_t *n_cells, *n_springs;
     size_t *events_before; /* events recorded before this frame */
-    /* per cell row, all frames concatenated */
+    /* per cell row, all frames concatenated: the columns of record.h */
     size_t n_rows, cap_rows;
-    long *id, *parent;
-    double *x, *half_length, *tension, *traction, *head_force;
-    int *polarity, *attached;
+#define CC_SBUF_COLUMN(field, name, type, store, unit) type *field;
+    CC_RECORD_CELL_COLUMNS(CC_SBUF_COLUMN)
     /* per spring row */
     size_t n_spring_rows, cap_spring_rows;
-    double *spring_tension;
+    CC_RECORD_SPRING_COLUMNS(CC_SBUF_COLUMN)
+#undef CC_SBUF_COLUMN
     /* events in the order they happened */
     size_t n_events, cap_events;
     cc_event *events;

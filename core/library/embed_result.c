@@ -39,18 +39,15 @@ int cc_kept_copy(cc_kept_sample *k, const cc_sample_buffer *b)
     c->n_springs = dup_array(b->n_springs, nf, sizeof *b->n_springs, &ok);
     c->events_before = dup_array(b->events_before, nf, sizeof *b->events_before, &ok);
     c->n_rows = c->cap_rows = nr;
-    c->id = dup_array(b->id, nr, sizeof *b->id, &ok);
-    c->parent = dup_array(b->parent, nr, sizeof *b->parent, &ok);
-    c->x = dup_array(b->x, nr, sizeof *b->x, &ok);
-    c->half_length = dup_array(b->half_length, nr, sizeof *b->half_length, &ok);
-    c->tension = dup_array(b->tension, nr, sizeof *b->tension, &ok);
-    c->traction = dup_array(b->traction, nr, sizeof *b->traction, &ok);
-    c->head_force = dup_array(b->head_force, nr, sizeof *b->head_force, &ok);
-    c->polarity = dup_array(b->polarity, nr, sizeof *b->polarity, &ok);
-    c->attached = dup_array(b->attached, nr, sizeof *b->attached, &ok);
     c->n_spring_rows = c->cap_spring_rows = b->n_spring_rows;
-    c->spring_tension =
-        dup_array(b->spring_tension, b->n_spring_rows, sizeof *b->spring_tension, &ok);
+#define DUP_CELLS(field, name, type, store, unit)                                                  \
+    c->field = dup_array(b->field, nr, sizeof *b->field, &ok);
+#define DUP_SPRINGS(field, name, type, store, unit)                                                \
+    c->field = dup_array(b->field, b->n_spring_rows, sizeof *b->field, &ok);
+    CC_RECORD_CELL_COLUMNS(DUP_CELLS)
+    CC_RECORD_SPRING_COLUMNS(DUP_SPRINGS)
+#undef DUP_CELLS
+#undef DUP_SPRINGS
     c->n_events = c->cap_events = b->n_events;
     c->events = dup_array(b->events, b->n_events, sizeof *b->events, &ok);
     k->cell_offsets = calloc(nf + 1, sizeof *k->cell_offsets);
@@ -175,55 +172,56 @@ const size_t *cellclutch_frame_spring_offsets(const cellclutch_result *r, long i
     return k && k->b.n_frames ? give(k->spring_offsets, k->b.n_frames + 1, n) : NULL;
 }
 
+/* The per-cell columns of engine.h are the columns of record.h, in order. */
+_Static_assert((int)CELLCLUTCH_CELL_ID == CC_CELL_COLUMN_id &&
+                   (int)CELLCLUTCH_CELL_PARENT == CC_CELL_COLUMN_parent &&
+                   (int)CELLCLUTCH_CELL_X == CC_CELL_COLUMN_x &&
+                   (int)CELLCLUTCH_CELL_HALF_LENGTH == CC_CELL_COLUMN_half_length &&
+                   (int)CELLCLUTCH_CELL_TENSION == CC_CELL_COLUMN_tension &&
+                   (int)CELLCLUTCH_CELL_TRACTION == CC_CELL_COLUMN_traction &&
+                   (int)CELLCLUTCH_CELL_HEAD_FORCE == CC_CELL_COLUMN_head_force &&
+                   (int)CELLCLUTCH_CELL_POLARITY == CC_CELL_COLUMN_polarity &&
+                   (int)CELLCLUTCH_CELL_ATTACHED == CC_CELL_COLUMN_attached,
+               "cellclutch_cell_column follows CC_RECORD_CELL_COLUMNS");
+
+/* Column c of a kept sample when it holds values of C type `type` (a
+ * pointer to that type), else NULL. */
+typedef enum { HOLDS_LONG, HOLDS_DOUBLE, HOLDS_INT } holds;
+#define HOLDS(type)                                                                                \
+    _Generic((type *)0, long * : HOLDS_LONG, double * : HOLDS_DOUBLE, int * : HOLDS_INT)
+
+static const void *cell_column(const cc_kept_sample *k, cellclutch_cell_column c, holds want)
+{
+    switch ((int)c) {
+#define CELL_CASE(field, name, type, store, unit)                                                  \
+    case CC_CELL_COLUMN_##field:                                                                   \
+        return HOLDS(type) == want ? (const void *)k->b.field : NULL;
+        CC_RECORD_CELL_COLUMNS(CELL_CASE)
+#undef CELL_CASE
+    default:
+        return NULL;
+    }
+}
+
 const long *cellclutch_cell_longs(const cellclutch_result *r, long i, cellclutch_cell_column c,
                                   size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    if (!k) return NULL;
-    switch (c) {
-    case CELLCLUTCH_CELL_ID:
-        return give(k->b.id, k->b.n_rows, n);
-    case CELLCLUTCH_CELL_PARENT:
-        return give(k->b.parent, k->b.n_rows, n);
-    default:
-        return NULL;
-    }
+    return k ? give(cell_column(k, c, HOLDS_LONG), k->b.n_rows, n) : NULL;
 }
 
 const double *cellclutch_cell_doubles(const cellclutch_result *r, long i, cellclutch_cell_column c,
                                       size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    if (!k) return NULL;
-    switch (c) {
-    case CELLCLUTCH_CELL_X:
-        return give(k->b.x, k->b.n_rows, n);
-    case CELLCLUTCH_CELL_HALF_LENGTH:
-        return give(k->b.half_length, k->b.n_rows, n);
-    case CELLCLUTCH_CELL_TENSION:
-        return give(k->b.tension, k->b.n_rows, n);
-    case CELLCLUTCH_CELL_TRACTION:
-        return give(k->b.traction, k->b.n_rows, n);
-    case CELLCLUTCH_CELL_HEAD_FORCE:
-        return give(k->b.head_force, k->b.n_rows, n);
-    default:
-        return NULL;
-    }
+    return k ? give(cell_column(k, c, HOLDS_DOUBLE), k->b.n_rows, n) : NULL;
 }
 
 const int *cellclutch_cell_ints(const cellclutch_result *r, long i, cellclutch_cell_column c,
                                 size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    if (!k) return NULL;
-    switch (c) {
-    case CELLCLUTCH_CELL_POLARITY:
-        return give(k->b.polarity, k->b.n_rows, n);
-    case CELLCLUTCH_CELL_ATTACHED:
-        return give(k->b.attached, k->b.n_rows, n);
-    default:
-        return NULL;
-    }
+    return k ? give(cell_column(k, c, HOLDS_INT), k->b.n_rows, n) : NULL;
 }
 
 const double *cellclutch_spring_tensions(const cellclutch_result *r, long i, size_t *n)
