@@ -27,6 +27,7 @@
 #include "plugin_kinds.h"
 #include "rng.h"
 #include "sample_buffer.h"
+#include "sample_bytes.h"
 #include "sha256_file.h"
 #include "sim.h"
 #include "temp_file.h"
@@ -98,47 +99,20 @@ static void put_str(writer *w, const char *s)
     put(w, s, n);
 }
 
-static void put_summary(writer *w, const cc_sample_summary *s)
+/* The writer as a sink of the serializer of a sample (sample_bytes.h). */
+static void sink_put(void *w, const void *p, size_t n)
 {
-    put_i64(w, s->sample);
-    put_i64(w, s->steps);
-    put_f64(w, s->time_final);
-    put_i64(w, s->cells_initial);
-    put_i64(w, s->cells_final);
-    put_f64(w, s->com_initial);
-    put_f64(w, s->com_final);
-    put_i64(w, s->protrusions);
-    put_f64(w, s->mean_cycle_time);
-    put_i64(w, s->flips);
-    put_f64(w, s->first_flip_time);
-    put_i64(w, s->divisions);
+    put(w, p, n);
 }
 
-#define SBUF_FRAME_ARRAYS(X) X(step) X(time) X(n_cells) X(n_springs) X(events_before)
-#define SBUF_ROW_ARRAYS(X)                                                                         \
-    X(id) X(parent) X(x) X(half_length) X(tension) X(traction) X(head_force) X(polarity) X(attached)
+static void put_summary(writer *w, const cc_sample_summary *s)
+{
+    cc_sample_bytes_put_summary(&(cc_byte_sink){sink_put, w}, s);
+}
 
 static void put_buffer(writer *w, const cc_sample_buffer *b)
 {
-    put_u64(w, b->n_frames);
-    put_u64(w, b->n_rows);
-    put_u64(w, b->n_spring_rows);
-    put_u64(w, b->n_events);
-#define PUT_FRAME(f) put(w, b->f, b->n_frames * sizeof *b->f);
-    SBUF_FRAME_ARRAYS(PUT_FRAME)
-#undef PUT_FRAME
-#define PUT_ROW(f) put(w, b->f, b->n_rows * sizeof *b->f);
-    SBUF_ROW_ARRAYS(PUT_ROW)
-#undef PUT_ROW
-    put(w, b->spring_tension, b->n_spring_rows * sizeof *b->spring_tension);
-    for (size_t e = 0; e < b->n_events; e++) { /* by field: the struct has padding */
-        const cc_event *ev = &b->events[e];
-        put_i64(w, ev->step);
-        put_f64(w, ev->time);
-        put_i64(w, ev->kind);
-        put_i64(w, ev->cell);
-        put_i64(w, ev->other);
-    }
+    cc_sample_bytes_put_buffer(&(cc_byte_sink){sink_put, w}, b);
 }
 
 static void put_sim(writer *w, const cc_sim *sim)
@@ -240,89 +214,14 @@ int cc_checkpoint_write(const char *path, const cc_checkpoint_contents *x, cc_er
 
 /* ---- reading -------------------------------------------------------------- */
 
-/* Reading n bytes of a checkpoint: the first problem found, naming the
- * field (and its sample) being read, ends it. */
-typedef struct reader {
-    const unsigned char *p;
-    size_t n, at;
-    const char *field; /* the field being read */
-    long sample;       /* its sample; -1 for the run's own fields */
-    char why[512];
-    int bad;
-} reader;
-
-static void refuse(reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void refuse(reader *r, const char *fmt, ...)
-{
-    if (r->bad) return;
-    r->bad = 1;
-    char what[384];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    if (r->sample >= 0)
-        snprintf(r->why, sizeof r->why, "sample %ld, field '%s': %s", r->sample, r->field, what);
-    else
-        snprintf(r->why, sizeof r->why, "field '%s': %s", r->field, what);
-}
-
-static size_t bytes_left(const reader *r)
-{
-    return r->n - r->at;
-}
-
-static void get(reader *r, void *out, size_t n)
-{
-    if (!r->bad && n > bytes_left(r))
-        refuse(r, "%zu bytes needed, %zu left in the file", n, bytes_left(r));
-    if (r->bad) {
-        if (out && n) memset(out, 0, n);
-        return;
-    }
-    if (n) memcpy(out, r->p + r->at, n);
-    r->at += n;
-}
-
-static int64_t get_i64(reader *r)
-{
-    int64_t v;
-    get(r, &v, sizeof v);
-    return v;
-}
-
-static uint64_t get_u64(reader *r)
-{
-    uint64_t v;
-    get(r, &v, sizeof v);
-    return v;
-}
-
-static double get_f64(reader *r)
-{
-    double v;
-    get(r, &v, sizeof v);
-    return v;
-}
-
 /* A signed count or flag in [lo, hi]; lo when bad. */
-static int64_t get_count(reader *r, const char *field, int64_t lo, int64_t hi)
+static int64_t get_count(cc_byte_reader *r, const char *field, int64_t lo, int64_t hi)
 {
     r->field = field;
-    int64_t v = get_i64(r);
+    int64_t v = cc_bytes_i64(r);
     if (!r->bad && (v < lo || v > hi))
-        refuse(r, "%lld, expected %lld to %lld", (long long)v, (long long)lo, (long long)hi);
-    return r->bad ? lo : v;
-}
-
-/* An unsigned size in [lo, hi]; lo when bad. */
-static uint64_t get_size(reader *r, const char *field, uint64_t lo, uint64_t hi)
-{
-    r->field = field;
-    uint64_t v = get_u64(r);
-    if (!r->bad && (v < lo || v > hi))
-        refuse(r, "%llu, expected %llu to %llu", (unsigned long long)v, (unsigned long long)lo,
-               (unsigned long long)hi);
+        cc_bytes_refuse(r, "%lld, expected %lld to %lld", (long long)v, (long long)lo,
+                        (long long)hi);
     return r->bad ? lo : v;
 }
 
@@ -339,30 +238,30 @@ static int allowed_char(unsigned char c, int kind)
 }
 
 /* A string (malloc'd; NULL for none or when bad). */
-static char *get_str(reader *r, const char *field, int kind, int may_be_none)
+static char *get_str(cc_byte_reader *r, const char *field, int kind, int may_be_none)
 {
     r->field = field;
-    uint64_t n = get_u64(r);
+    uint64_t n = cc_bytes_u64(r);
     if (r->bad) return NULL;
     if (n == UINT64_MAX) {
-        if (!may_be_none) refuse(r, "missing");
+        if (!may_be_none) cc_bytes_refuse(r, "missing");
         return NULL;
     }
-    if (n > bytes_left(r)) {
-        refuse(r, "a length of %llu bytes, %zu left in the file", (unsigned long long)n,
-               bytes_left(r));
+    if (n > cc_bytes_left(r)) {
+        cc_bytes_refuse(r, "a length of %llu bytes, %zu left in the file", (unsigned long long)n,
+                        cc_bytes_left(r));
         return NULL;
     }
     char *s = malloc(n + 1);
     if (!s) {
-        refuse(r, "out of memory for %llu bytes", (unsigned long long)n);
+        cc_bytes_refuse(r, "out of memory for %llu bytes", (unsigned long long)n);
         return NULL;
     }
-    get(r, s, n);
+    cc_bytes_get(r, s, n);
     s[n] = '\0';
     for (size_t i = 0; !r->bad && i < n; i++)
         if (!allowed_char((unsigned char)s[i], kind))
-            refuse(r, "byte %zu is %s", i, s[i] ? "a control character" : "NUL");
+            cc_bytes_refuse(r, "byte %zu is %s", i, s[i] ? "a control character" : "NUL");
     if (r->bad) {
         free(s);
         return NULL;
@@ -370,119 +269,40 @@ static char *get_str(reader *r, const char *field, int kind, int may_be_none)
     return s;
 }
 
-/* n elements of `size` bytes into a new array (NULL for none): refused
- * before anything is allocated when the file does not hold them. */
-static void *get_array(reader *r, const char *field, size_t n, size_t size)
+static void get_boundary(cc_byte_reader *r, cc_saved_sim *v)
 {
-    r->field = field;
-    if (r->bad || n == 0) return NULL;
-    if (n > bytes_left(r) / size) {
-        refuse(r, "%zu entries of %zu bytes, %zu bytes left in the file", n, size, bytes_left(r));
-        return NULL;
-    }
-    void *a = malloc(n * size);
-    if (!a) {
-        refuse(r, "out of memory for %zu entries", n);
-        return NULL;
-    }
-    get(r, a, n * size);
-    return a;
-}
-
-static void get_summary(reader *r, cc_sample_summary *s)
-{
-    r->field = "summary";
-    s->sample = get_i64(r);
-    s->steps = get_i64(r);
-    s->time_final = get_f64(r);
-    s->cells_initial = get_i64(r);
-    s->cells_final = get_i64(r);
-    s->com_initial = get_f64(r);
-    s->com_final = get_f64(r);
-    s->protrusions = get_i64(r);
-    s->mean_cycle_time = get_f64(r);
-    s->flips = get_i64(r);
-    s->first_flip_time = get_f64(r);
-    s->divisions = get_i64(r);
-}
-
-enum { EVENT_BYTES = 5 * 8 };
-
-static void get_events(reader *r, cc_sample_buffer *b)
-{
-    r->field = "events";
-    if (r->bad || b->n_events == 0) return;
-    if (b->n_events > bytes_left(r) / EVENT_BYTES) {
-        refuse(r, "%zu events of %d bytes, %zu bytes left in the file", b->n_events, EVENT_BYTES,
-               bytes_left(r));
-        return;
-    }
-    if (!(b->events = calloc(b->n_events, sizeof *b->events))) {
-        refuse(r, "out of memory for %zu events", b->n_events);
-        return;
-    }
-    for (size_t e = 0; e < b->n_events; e++) {
-        cc_event *ev = &b->events[e];
-        ev->step = get_i64(r);
-        ev->time = get_f64(r);
-        int64_t kind = get_i64(r);
-        ev->kind = kind < 0 || kind > CC_EVENT_RING_CLOSURE ? -1 : (int)kind; /* -1: refused */
-        ev->cell = get_i64(r);
-        ev->other = get_i64(r);
-    }
-}
-
-static void get_buffer(reader *r, cc_sample_buffer *b)
-{
-    memset(b, 0, sizeof *b);
-    b->n_frames = b->cap_frames = get_size(r, "frames", 0, SIZE_MAX);
-    b->n_rows = b->cap_rows = get_size(r, "cell rows", 0, SIZE_MAX);
-    b->n_spring_rows = b->cap_spring_rows = get_size(r, "spring rows", 0, SIZE_MAX);
-    b->n_events = b->cap_events = get_size(r, "events", 0, SIZE_MAX);
-#define GET_FRAME(f) b->f = get_array(r, "frame " #f, b->n_frames, sizeof *b->f);
-    SBUF_FRAME_ARRAYS(GET_FRAME)
-#undef GET_FRAME
-#define GET_ROW(f) b->f = get_array(r, "cell rows " #f, b->n_rows, sizeof *b->f);
-    SBUF_ROW_ARRAYS(GET_ROW)
-#undef GET_ROW
-    b->spring_tension =
-        get_array(r, "spring rows tension", b->n_spring_rows, sizeof *b->spring_tension);
-    get_events(r, b);
-    if (r->bad) cc_sbuf_free(b); /* its counts would not match its arrays */
-}
-
-static void get_boundary(reader *r, cc_saved_sim *v)
-{
-    v->boundary_state_size = get_size(r, "boundary state size", 0, CC_BOUNDARY_STATE_MAX);
+    v->boundary_state_size = cc_bytes_size(r, "boundary state size", 0, CC_BOUNDARY_STATE_MAX);
     r->field = "boundary state";
-    if (!r->bad) get(r, v->boundary_state, v->boundary_state_size);
+    if (!r->bad) cc_bytes_get(r, v->boundary_state, v->boundary_state_size);
 }
 
-static void get_sim(reader *r, cc_saved_sim *v)
+static void get_sim(cc_byte_reader *r, cc_saved_sim *v)
 {
     v->step = (long)get_count(r, "step", 0, INT64_MAX);
     r->field = "time";
-    v->time = get_f64(r);
-    get_summary(r, &v->totals);
+    v->time = cc_bytes_f64(r);
+    cc_sample_bytes_get_summary(r, &v->totals);
     r->field = "cycle times";
-    v->cycle_sum = get_f64(r);
+    v->cycle_sum = cc_bytes_f64(r);
     v->cycle_count = (long)get_count(r, "cycle count", 0, INT64_MAX);
     r->field = "random stream";
     for (int i = 0; i < 4; i++)
-        v->rng[i] = get_u64(r);
-    v->n = get_size(r, "cells", 1, CC_CKPT_MAX_CELLS);
-    v->A = get_size(r, "adhesions per cell", 1, CC_CKPT_MAX_A);
+        v->rng[i] = cc_bytes_u64(r);
+    v->n = cc_bytes_size(r, "cells", 1, CC_CKPT_MAX_CELLS);
+    v->A = cc_bytes_size(r, "adhesions per cell", 1, CC_CKPT_MAX_A);
     v->next_id = (long)get_count(r, "next cell id", 1, INT64_MAX);
     get_boundary(r, v);
     if (r->bad) return;
         /* n <= 10^7 and A <= 2^20: n A cannot overflow */
 #define GET_CELL(type, name)                                                                       \
-    if (strcmp(#name, "spring") != 0) v->name = get_array(r, "cell " #name, v->n, sizeof(type));
+    if (strcmp(#name, "spring") != 0)                                                              \
+        v->name = cc_bytes_array(r, "cell " #name, v->n, sizeof(type));
     STATE_CELL_ARRAYS(GET_CELL)
 #undef GET_CELL
-    v->spring = get_array(r, "cell spring", v->n, sizeof *v->spring); /* written after the rest */
+    v->spring =
+        cc_bytes_array(r, "cell spring", v->n, sizeof *v->spring); /* written after the rest */
 #define GET_ADHESIONS(type, name)                                                                  \
-    v->name = get_array(r, "adhesion " #name, v->n * v->A, sizeof(type));
+    v->name = cc_bytes_array(r, "adhesion " #name, v->n * v->A, sizeof(type));
     CC_STATE_ADHESION_ARRAYS(GET_ADHESIONS)
 #undef GET_ADHESIONS
 }
@@ -505,17 +325,17 @@ void cc_plugin_identities_free(cc_plugin_identity *plugins)
     }
 }
 
-static void get_plugins(reader *r, cc_plugin_identity *plugins)
+static void get_plugins(cc_byte_reader *r, cc_plugin_identity *plugins)
 {
-    get_size(r, "plugins", CC_KIND_COUNT, CC_KIND_COUNT);
+    cc_bytes_size(r, "plugins", CC_KIND_COUNT, CC_KIND_COUNT);
     static const unsigned char zero[CC_SHA256_SIZE];
     for (int k = 0; !r->bad && k < CC_KIND_COUNT; k++) {
         plugins[k].name = get_str(r, "plugin name", STR_NAME, REQUIRED);
         plugins[k].path = get_str(r, "plugin path", STR_NAME, MAY_BE_NONE);
         r->field = "plugin SHA-256";
-        get(r, plugins[k].sha256, CC_SHA256_SIZE);
+        cc_bytes_get(r, plugins[k].sha256, CC_SHA256_SIZE);
         if (!r->bad && !plugins[k].path && memcmp(plugins[k].sha256, zero, CC_SHA256_SIZE) != 0)
-            refuse(r, "a built-in %s plugin with a file digest", cc_kind_name((cc_kind)k));
+            cc_bytes_refuse(r, "a built-in %s plugin with a file digest", cc_kind_name((cc_kind)k));
     }
 }
 
@@ -543,54 +363,55 @@ void cc_checkpoint_free(cc_checkpoint *c)
 }
 
 /* The run's identity and options. */
-static void get_run(reader *r, cc_checkpoint *c)
+static void get_run(cc_byte_reader *r, cc_checkpoint *c)
 {
     c->folder = get_str(r, "folder", STR_NAME, REQUIRED);
     c->source = get_str(r, "model source", STR_NAME, REQUIRED);
     c->text = get_str(r, "model text", STR_TEXT, REQUIRED);
-    uint64_t n_sets = get_size(r, "--set options", 0, bytes_left(r) / 8);
+    uint64_t n_sets = cc_bytes_size(r, "--set options", 0, cc_bytes_left(r) / 8);
     if (!r->bad && n_sets && !(c->sets = calloc(n_sets, sizeof *c->sets)))
-        refuse(r, "out of memory");
+        cc_bytes_refuse(r, "out of memory");
     for (uint64_t i = 0; !r->bad && i < n_sets; i++) {
         c->sets[i] = get_str(r, "--set option", STR_NAME, REQUIRED);
         c->n_sets = i + 1;
     }
     r->field = "seed";
-    c->seed = get_u64(r);
+    c->seed = cc_bytes_u64(r);
     c->samples = (long)get_count(r, "samples", 1, CC_CKPT_MAX_SAMPLES);
     c->check_invariants = (int)get_count(r, "check_invariants", 0, 1);
     c->output_path = get_str(r, "output", STR_NAME, MAY_BE_NONE);
     c->summary_path = get_str(r, "summary", STR_NAME, MAY_BE_NONE);
     c->every = (long)get_count(r, "checkpoint_every", 1, (int64_t)1e15);
     r->field = "wall_seconds";
-    c->wall = get_f64(r);
-    if (!r->bad && !(c->wall >= 0 && c->wall <= 1e15)) refuse(r, "%g, expected 0 to 1e15", c->wall);
+    c->wall = cc_bytes_f64(r);
+    if (!r->bad && !(c->wall >= 0 && c->wall <= 1e15))
+        cc_bytes_refuse(r, "%g, expected 0 to 1e15", c->wall);
     get_plugins(r, c->plugins);
 }
 
 /* Each finished sample takes at least its summary and four counts. */
-enum { FINISHED_SAMPLE_BYTES = 12 * 8 + 4 * 8 };
+enum { FINISHED_SAMPLE_BYTES = CC_SAMPLE_BYTES_LEAST };
 
-static void get_samples(reader *r, cc_checkpoint *c)
+static void get_samples(cc_byte_reader *r, cc_checkpoint *c)
 {
-    uint64_t fit = bytes_left(r) / FINISHED_SAMPLE_BYTES;
+    uint64_t fit = cc_bytes_left(r) / FINISHED_SAMPLE_BYTES;
     c->n_done = (long)get_count(r, "finished samples", 0,
                                 (int64_t)(fit < (uint64_t)c->samples ? fit : (uint64_t)c->samples));
     if (!r->bad && c->n_done &&
         (!(c->sums = calloc((size_t)c->n_done, sizeof *c->sums)) ||
          !(c->bufs = calloc((size_t)c->n_done, sizeof *c->bufs))))
-        refuse(r, "out of memory for %ld samples", c->n_done);
+        cc_bytes_refuse(r, "out of memory for %ld samples", c->n_done);
     for (long s = 0; !r->bad && s < c->n_done; s++) {
         r->sample = s;
-        get_summary(r, &c->sums[s]);
-        get_buffer(r, &c->bufs[s]);
+        cc_sample_bytes_get_summary(r, &c->sums[s]);
+        cc_sample_bytes_get_buffer(r, &c->bufs[s]);
     }
     r->sample = -1;
     c->has_current = (int)get_count(r, "current sample", 0, c->n_done < c->samples ? 1 : 0);
     if (r->bad || !c->has_current) return;
     c->current = (long)get_count(r, "current sample index", c->n_done, c->n_done);
     r->sample = c->current;
-    get_buffer(r, &c->cur);
+    cc_sample_bytes_get_buffer(r, &c->cur);
     get_sim(r, &c->sim);
 }
 
@@ -631,7 +452,7 @@ cc_checkpoint *cc_checkpoint_read_bytes(const char *name, const unsigned char *b
         cc_error_set(err, "out of memory");
         return NULL;
     }
-    reader r = {.p = bytes, .n = n - DIGEST_SIZE, .at = 16, .sample = -1};
+    cc_byte_reader r = {.p = bytes, .n = n - DIGEST_SIZE, .at = 16, .sample = -1};
     char *made_by = get_str(&r, "cellclutch version", STR_NAME, REQUIRED);
     if (!r.bad && strcmp(made_by, CELLCLUTCH_VERSION) != 0) {
         cc_error_set(err,
@@ -647,7 +468,7 @@ cc_checkpoint *cc_checkpoint_read_bytes(const char *name, const unsigned char *b
     get_samples(&r, c);
     r.field = "end";
     r.sample = -1;
-    if (!r.bad && r.at != r.n) refuse(&r, "%zu bytes after the last field", r.n - r.at);
+    if (!r.bad && r.at != r.n) cc_bytes_refuse(&r, "%zu bytes after the last field", r.n - r.at);
     if (r.bad) {
         cc_error_set(err, "checkpoint '%s' is refused: %s", name, r.why);
         cc_checkpoint_free(c);

@@ -27,6 +27,7 @@
 #include "interrupt.h"
 #include "sample_run.h"
 #include "sample_buffer.h"
+#include "sample_bytes.h"
 
 /* ---- progress --------------------------------------------------------------- */
 
@@ -261,15 +262,16 @@ int cc_mpi_all_ok(int ok)
     return all;
 }
 
-/* A result as bytes: job index, summary, the four counts, then the arrays. */
+/* A result as bytes: the job index, then the sample (sample_bytes.h). */
 typedef struct packer {
-    unsigned char *p;
+    unsigned char *p; /* NULL: only count */
     size_t at;
 } packer;
 
-static void put(packer *k, const void *v, size_t n)
+static void pack_put(void *context, const void *v, size_t n)
 {
-    if (k->p && n) memcpy(k->p + k->at, v, n);
+    packer *k = context;
+    if (k->p) memcpy(k->p + k->at, v, n);
     k->at += n;
 }
 
@@ -277,68 +279,23 @@ static size_t pack(unsigned char *out, uint64_t job, const cc_sample_summary *s,
                    const cc_sample_buffer *b)
 {
     packer k = {out, 0};
-    uint64_t n[4] = {b->n_frames, b->n_rows, b->n_spring_rows, b->n_events};
-    put(&k, &job, sizeof job);
-    put(&k, s, sizeof *s);
-    put(&k, n, sizeof n);
-    put(&k, b->step, n[0] * sizeof *b->step);
-    put(&k, b->time, n[0] * sizeof *b->time);
-    put(&k, b->n_cells, n[0] * sizeof *b->n_cells);
-    put(&k, b->n_springs, n[0] * sizeof *b->n_springs);
-    put(&k, b->events_before, n[0] * sizeof *b->events_before);
-    put(&k, b->id, n[1] * sizeof *b->id);
-    put(&k, b->parent, n[1] * sizeof *b->parent);
-    put(&k, b->x, n[1] * sizeof *b->x);
-    put(&k, b->half_length, n[1] * sizeof *b->half_length);
-    put(&k, b->tension, n[1] * sizeof *b->tension);
-    put(&k, b->traction, n[1] * sizeof *b->traction);
-    put(&k, b->head_force, n[1] * sizeof *b->head_force);
-    put(&k, b->polarity, n[1] * sizeof *b->polarity);
-    put(&k, b->attached, n[1] * sizeof *b->attached);
-    put(&k, b->spring_tension, n[2] * sizeof *b->spring_tension);
-    put(&k, b->events, n[3] * sizeof *b->events);
+    cc_byte_sink sink = {pack_put, &k};
+    pack_put(&k, &job, sizeof job);
+    cc_sample_bytes_put_summary(&sink, s);
+    cc_sample_bytes_put_buffer(&sink, b);
     return k.at;
-}
-
-/* Take n elements of `size` bytes into a new array (NULL for none). */
-static int take(const unsigned char *in, size_t len, size_t *at, void **dst, size_t n, size_t size)
-{
-    *dst = NULL;
-    if (n == 0) return 0;
-    if (*at + n * size > len || !(*dst = malloc(n * size))) return -1;
-    memcpy(*dst, in + *at, n * size);
-    *at += n * size;
-    return 0;
 }
 
 static int unpack(const unsigned char *in, size_t len, uint64_t *job, cc_sample_summary *s,
                   cc_sample_buffer *b)
 {
-    size_t at = 0;
-    uint64_t n[4];
-    if (len < sizeof *job + sizeof *s + sizeof n) return -1;
-    memcpy(job, in, sizeof *job);
-    at += sizeof *job;
-    memcpy(s, in + at, sizeof *s);
-    at += sizeof *s;
-    memcpy(n, in + at, sizeof n);
-    at += sizeof n;
-    memset(b, 0, sizeof *b);
-    b->n_frames = b->cap_frames = n[0];
-    b->n_rows = b->cap_rows = n[1];
-    b->n_spring_rows = b->cap_spring_rows = n[2];
-    b->n_events = b->cap_events = n[3];
-#define TAKE(field, count) take(in, len, &at, (void **)&b->field, count, sizeof *b->field)
-    if (TAKE(step, n[0]) || TAKE(time, n[0]) || TAKE(n_cells, n[0]) || TAKE(n_springs, n[0]) ||
-        TAKE(events_before, n[0]) || TAKE(id, n[1]) || TAKE(parent, n[1]) || TAKE(x, n[1]) ||
-        TAKE(half_length, n[1]) || TAKE(tension, n[1]) || TAKE(traction, n[1]) ||
-        TAKE(head_force, n[1]) || TAKE(polarity, n[1]) || TAKE(attached, n[1]) ||
-        TAKE(spring_tension, n[2]) || TAKE(events, n[3])) {
-        cc_sbuf_free(b);
-        return -1;
-    }
-#undef TAKE
-    return at == len ? 0 : -1;
+    cc_byte_reader r = {.p = in, .n = len, .field = "job", .sample = -1};
+    *job = cc_bytes_u64(&r);
+    cc_sample_bytes_get_summary(&r, s);
+    cc_sample_bytes_get_buffer(&r, b);
+    if (!r.bad && r.at == len) return 0;
+    cc_sbuf_free(b);
+    return -1;
 }
 
 static int mpi_worker(const cc_ensemble *e, const job_runner *jr)
