@@ -7,6 +7,7 @@
 #include "h5_read.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,7 @@
 
 #include "h5_check.h"
 #include "h5_util.h"
+#include "plugin_kinds.h"
 
 /* Most bytes a dataset may expand to per byte of the file (deflate's
  * ratio is below 1032), plus a little for tiny files. */
@@ -132,24 +134,32 @@ static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
     return 0;
 }
 
+/* Where each kind's plugin name goes in cc_h5r_info (the names of the kinds
+ * come from the kinds table, plugin_kinds.h). */
+static const size_t plugin_field[CC_KIND_COUNT] = {
+    [CC_KIND_SPEED_LOAD] = offsetof(cc_h5r_info, speed_load),
+    [CC_KIND_CIL] = offsetof(cc_h5r_info, cil),
+    [CC_KIND_DIVISION] = offsetof(cc_h5r_info, division),
+    [CC_KIND_BOUNDARY] = offsetof(cc_h5r_info, boundary),
+    [CC_KIND_SUBSTRATE] = offsetof(cc_h5r_info, substrate),
+};
+
 /* The plugin names of the mechanisms, each optional. */
 static int read_plugins(cc_h5r *r, cc_error *err)
 {
-    cc_h5r_info *in = &r->info;
-    const char *kinds[5] = {"boundary", "substrate", "speed_load", "cil", "division"};
-    char *dest[5] = {in->boundary, in->substrate, in->speed_load, in->cil, in->division};
     char root[1100];
     snprintf(root, sizeof root, "%s:", r->path);
-    for (int k = 0; k < 5; k++) {
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
         char group[64], where[1200];
-        snprintf(group, sizeof group, "parameters/mechanisms/%s", kinds[k]);
+        char *dest = (char *)&r->info + plugin_field[k];
+        snprintf(group, sizeof group, "parameters/mechanisms/%s", cc_kind_name((cc_kind)k));
         snprintf(where, sizeof where, "%s:/%s", r->path, group);
         int e = cc_h5c_hard_path(r->file, group, root, err);
         if (e < 0) return -1;
         if (e == 0) continue;
         hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
         if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
-        int rc = cc_h5c_text(g, where, "plugin", dest[k], 64, err);
+        int rc = cc_h5c_text(g, where, "plugin", dest, 64, err);
         H5Gclose(g);
         if (rc < 0) return -1;
     }

@@ -21,6 +21,7 @@
 
 #include "cellclutch/cellclutch.h"
 #include "h5_util.h"
+#include "plugin_kinds.h"
 #include "temp_file.h"
 
 /* A recorded column's values, written by the function of their C type. */
@@ -86,9 +87,6 @@ static const struct {
 
 #define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
 
-static const char *const kind_names[CC_KIND_COUNT] = {"speed_load", "cil", "division", "boundary",
-                                                      "substrate"};
-
 struct cc_h5 {
     hid_t file;
     char *path;
@@ -151,10 +149,10 @@ static int write_parameters(hid_t file, const cc_params *p, cc_error *err)
 static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_error *err)
 {
     const cc_plugin_descriptor *d = m->descriptor;
-    hid_t g = cc_h5u_group_create(parent, kind_names[kind]);
+    const char *kind_name = cc_kind_name((cc_kind)kind); /* the kinds table (plugin_kinds.h) */
+    hid_t g = cc_h5u_group_create(parent, kind_name);
     if (g < 0)
-        return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms/%s'",
-                           kind_names[kind]);
+        return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms/%s'", kind_name);
     int rc = cc_h5u_attr_string(g, "plugin", d->name, err);
     if (rc == 0) rc = cc_h5u_attr_string(g, "path", m->path, err);
     for (size_t i = 0; rc == 0 && i < d->n_params && m->config; i++) {
@@ -163,7 +161,7 @@ static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_err
         int optional = (s->flags & CC_PARAM_OPTIONAL) != 0;
         if (!strcmp(s->name, "plugin") || !strcmp(s->name, "path")) {
             rc = cc_error_set(err, "mechanism %s: parameter name '%s' clashes with an attribute",
-                              kind_names[kind], s->name);
+                              kind_name, s->name);
         } else if (s->type == CC_PARAM_REAL) {
             rc = cc_h5u_attr_double(g, s->name, *(const double *)(const void *)field, err);
         } else if (s->type == CC_PARAM_INT) {
@@ -174,8 +172,8 @@ static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_err
             if (!(optional && (long)v == CC_PARAM_UNSET_INT))
                 rc = cc_h5u_attr_int(g, s->name, v, err);
         } else {
-            rc = cc_error_set(err, "mechanism %s: parameter '%s' has unknown type %d",
-                              kind_names[kind], s->name, (int)s->type);
+            rc = cc_error_set(err, "mechanism %s: parameter '%s' has unknown type %d", kind_name,
+                              s->name, (int)s->type);
         }
     }
     H5Gclose(g);
