@@ -21,7 +21,15 @@
 
 #include "cellclutch/cellclutch.h"
 #include "h5_util.h"
+#include "plugin_kinds.h"
 #include "temp_file.h"
+
+/* A recorded column's values, written by the function of their C type. */
+#define COLUMN_WRITE(c, v, n, err)                                                                 \
+    _Generic((v),                                                                                  \
+        const long *: cc_h5u_column_long,                                                          \
+        const double *: cc_h5u_column_f64,                                                         \
+        const int *: cc_h5u_column_int)(c, v, n, err)
 
 /* Columns of one sample, by group. */
 enum {
@@ -29,22 +37,24 @@ enum {
     COL_FRAME_TIME,
     COL_CELL_OFFSET,
     COL_SPRING_OFFSET,
-    COL_CELL_ID,
-    COL_CELL_PARENT,
-    COL_CELL_X,
-    COL_CELL_HALF_LENGTH,
-    COL_CELL_TENSION,
-    COL_CELL_TRACTION,
-    COL_CELL_HEAD_FORCE,
-    COL_CELL_POLARITY,
-    COL_CELL_ATTACHED,
-    COL_SPRING_TENSION,
-    COL_EVENT_STEP,
+#define COL_CELL(field, name, type, store, unit)   COL_CELL_##field,
+#define COL_SPRING(field, name, type, store, unit) COL_SPRING_##field,
+    CC_RECORD_CELL_COLUMNS(COL_CELL) /* the columns of record.h */
+    CC_RECORD_SPRING_COLUMNS(COL_SPRING)
+#undef COL_CELL
+#undef COL_SPRING
+        COL_EVENT_STEP,
     COL_EVENT_TIME,
     COL_EVENT_KIND,
     COL_EVENT_CELL,
     COL_EVENT_OTHER,
     COL_COUNT
+};
+
+/* The first column of the cells and of the springs: there when its group is. */
+enum {
+    COL_FIRST_CELL = COL_SPRING_OFFSET + 1,
+    COL_FIRST_SPRING = COL_FIRST_CELL + CC_CELL_COLUMN_COUNT
 };
 
 enum { GROUP_FRAMES, GROUP_CELLS, GROUP_SPRINGS, GROUP_EVENTS, GROUP_COUNT };
@@ -61,17 +71,14 @@ static const struct {
     [COL_FRAME_TIME] = {GROUP_FRAMES, "time", CC_H5U_F64, "min"},
     [COL_CELL_OFFSET] = {GROUP_FRAMES, "cell_offset", CC_H5U_I64, NULL},
     [COL_SPRING_OFFSET] = {GROUP_FRAMES, "spring_offset", CC_H5U_I64, NULL},
-    [COL_CELL_ID] = {GROUP_CELLS, "id", CC_H5U_I64, NULL},
-    [COL_CELL_PARENT] = {GROUP_CELLS, "parent", CC_H5U_I64, NULL},
-    [COL_CELL_X] = {GROUP_CELLS, "x", CC_H5U_F64, "um"},
-    [COL_CELL_HALF_LENGTH] = {GROUP_CELLS, "half_length", CC_H5U_F64, "um"},
-    [COL_CELL_TENSION] = {GROUP_CELLS, "tension", CC_H5U_F64, "nN"},
-    [COL_CELL_TRACTION] = {GROUP_CELLS, "traction", CC_H5U_F64, "nN"},
-    [COL_CELL_HEAD_FORCE] = {GROUP_CELLS, "head_force", CC_H5U_F64, "nN"},
-    [COL_CELL_POLARITY] = {GROUP_CELLS, "polarity", CC_H5U_I8, NULL},
-    [COL_CELL_ATTACHED] = {GROUP_CELLS, "attached", CC_H5U_I32, NULL},
-    [COL_SPRING_TENSION] = {GROUP_SPRINGS, "tension", CC_H5U_F64, "nN"},
-    [COL_EVENT_STEP] = {GROUP_EVENTS, "step", CC_H5U_I64, NULL},
+#define COL_CELL(field, name, type, store, unit)                                                   \
+    [COL_CELL_##field] = {GROUP_CELLS, name, CC_H5U_##store, unit},
+#define COL_SPRING(field, name, type, store, unit)                                                 \
+    [COL_SPRING_##field] = {GROUP_SPRINGS, name, CC_H5U_##store, unit},
+    CC_RECORD_CELL_COLUMNS(COL_CELL) CC_RECORD_SPRING_COLUMNS(COL_SPRING)
+#undef COL_CELL
+#undef COL_SPRING
+        [COL_EVENT_STEP] = {GROUP_EVENTS, "step", CC_H5U_I64, NULL},
     [COL_EVENT_TIME] = {GROUP_EVENTS, "time", CC_H5U_F64, "min"},
     [COL_EVENT_KIND] = {GROUP_EVENTS, "kind", CC_H5U_I32, NULL},
     [COL_EVENT_CELL] = {GROUP_EVENTS, "cell", CC_H5U_I64, NULL},
@@ -79,9 +86,6 @@ static const struct {
 };
 
 #define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
-
-static const char *const kind_names[CC_KIND_COUNT] = {"speed_load", "cil", "division", "boundary",
-                                                      "substrate"};
 
 struct cc_h5 {
     hid_t file;
@@ -145,10 +149,10 @@ static int write_parameters(hid_t file, const cc_params *p, cc_error *err)
 static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_error *err)
 {
     const cc_plugin_descriptor *d = m->descriptor;
-    hid_t g = cc_h5u_group_create(parent, kind_names[kind]);
+    const char *kind_name = cc_kind_name((cc_kind)kind); /* the kinds table (plugin_kinds.h) */
+    hid_t g = cc_h5u_group_create(parent, kind_name);
     if (g < 0)
-        return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms/%s'",
-                           kind_names[kind]);
+        return cc_h5u_fail(err, "cannot create group '/parameters/mechanisms/%s'", kind_name);
     int rc = cc_h5u_attr_string(g, "plugin", d->name, err);
     if (rc == 0) rc = cc_h5u_attr_string(g, "path", m->path, err);
     for (size_t i = 0; rc == 0 && i < d->n_params && m->config; i++) {
@@ -157,7 +161,7 @@ static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_err
         int optional = (s->flags & CC_PARAM_OPTIONAL) != 0;
         if (!strcmp(s->name, "plugin") || !strcmp(s->name, "path")) {
             rc = cc_error_set(err, "mechanism %s: parameter name '%s' clashes with an attribute",
-                              kind_names[kind], s->name);
+                              kind_name, s->name);
         } else if (s->type == CC_PARAM_REAL) {
             rc = cc_h5u_attr_double(g, s->name, *(const double *)(const void *)field, err);
         } else if (s->type == CC_PARAM_INT) {
@@ -168,8 +172,8 @@ static int write_mechanism(hid_t parent, int kind, const cc_mechanism *m, cc_err
             if (!(optional && (long)v == CC_PARAM_UNSET_INT))
                 rc = cc_h5u_attr_int(g, s->name, v, err);
         } else {
-            rc = cc_error_set(err, "mechanism %s: parameter '%s' has unknown type %d",
-                              kind_names[kind], s->name, (int)s->type);
+            rc = cc_error_set(err, "mechanism %s: parameter '%s' has unknown type %d", kind_name,
+                              s->name, (int)s->type);
         }
     }
     H5Gclose(g);
@@ -516,13 +520,12 @@ int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
 {
     if (usable(h, 1, "frame", err) != 0) return -1;
     if (!f) return cc_error_set(err, "output '%s': frame is NULL", h->path);
-    int cells = h->have[COL_CELL_ID], springs = h->have[COL_SPRING_TENSION];
-    if (cells && f->n > 0 &&
-        (!f->id || !f->parent || !f->x || !f->half_length || !f->polarity || !f->tension ||
-         !f->traction || !f->head_force || !f->attached))
+    int cells = h->have[COL_FIRST_CELL], springs = h->have[COL_FIRST_SPRING];
+#define MISSING(field, name, type, store, unit) || !f->field
+    if (cells && f->n > 0 && (0 CC_RECORD_CELL_COLUMNS(MISSING)))
         return cc_error_set(err, "output '%s': frame at step %ld lacks a per-cell array", h->path,
                             f->step);
-    if (springs && f->n_springs > 0 && !f->spring_tension)
+    if (springs && f->n_springs > 0 && (0 CC_RECORD_SPRING_COLUMNS(MISSING)))
         return cc_error_set(err, "output '%s': frame at step %ld lacks spring tensions", h->path,
                             f->step);
     if (f->n_springs > f->n)
@@ -537,19 +540,18 @@ int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
     if (rc == 0) rc = cc_h5u_column_f64(&c[COL_FRAME_TIME], &f->time, 1, err);
     if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_CELL_OFFSET], h->cell_rows, err);
     if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_SPRING_OFFSET], h->spring_rows, err);
+#define WRITE_CELLS(field, name, type, store, unit)                                                \
+    if (rc == 0) rc = COLUMN_WRITE(&c[COL_CELL_##field], f->field, f->n, err);
+#define WRITE_SPRINGS(field, name, type, store, unit)                                              \
+    if (rc == 0) rc = COLUMN_WRITE(&c[COL_SPRING_##field], f->field, f->n_springs, err);
     if (cells && f->n > 0) {
-        if (rc == 0) rc = cc_h5u_column_long(&c[COL_CELL_ID], f->id, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_long(&c[COL_CELL_PARENT], f->parent, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_X], f->x, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_HALF_LENGTH], f->half_length, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_TENSION], f->tension, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_TRACTION], f->traction, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_f64(&c[COL_CELL_HEAD_FORCE], f->head_force, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_int(&c[COL_CELL_POLARITY], f->polarity, f->n, err);
-        if (rc == 0) rc = cc_h5u_column_int(&c[COL_CELL_ATTACHED], f->attached, f->n, err);
+        CC_RECORD_CELL_COLUMNS(WRITE_CELLS)
     }
-    if (springs && f->n_springs > 0 && rc == 0)
-        rc = cc_h5u_column_f64(&c[COL_SPRING_TENSION], f->spring_tension, f->n_springs, err);
+    if (springs && f->n_springs > 0) {
+        CC_RECORD_SPRING_COLUMNS(WRITE_SPRINGS)
+    }
+#undef WRITE_CELLS
+#undef WRITE_SPRINGS
     return rc == 0 ? 0 : fail(h);
 }
 
