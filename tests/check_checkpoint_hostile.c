@@ -477,9 +477,9 @@ START_TEST(test_resume_targets)
     ck_assert_int_eq(sh(CC_EXE " resume keep.ckpt --no-output --no-summary --summary x.json"), 2);
     ASSERT_LOGGED("give a path or --no-output/--no-summary, not both");
     ck_assert_int_eq(sh(CC_EXE " resume keep.ckpt -o"), 2);
-    ASSERT_LOGGED("-o needs a path");
+    ASSERT_LOGGED("-o needs a value (OUT.h5)");
     ck_assert_int_eq(sh(CC_EXE " resume"), 2);
-    ASSERT_LOGGED("usage: cellclutch resume CHECKPOINT [-o OUT.h5 | --no-output]");
+    ASSERT_LOGGED("cellclutch resume: no checkpoint given (see cellclutch resume --help)");
     ck_assert_int_eq(sh(CC_EXE " resume keep.ckpt --output-folder x"), 2);
     ASSERT_LOGGED("unknown option '--output-folder'");
     remove_dir();

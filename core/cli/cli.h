@@ -6,6 +6,9 @@
 
 #include <stddef.h>
 
+struct cc_cli_spec;
+struct cc_model;
+
 enum { CC_EXIT_OK = 0, CC_EXIT_FAILURE = 1, CC_EXIT_USAGE = 2 };
 
 /* The largest --threads and --shard counts accepted. */
@@ -30,12 +33,16 @@ typedef struct cc_cli_options {
     long shard_count;
     long checkpoint_every;       /* --checkpoint-every N (run only); 0 when not given */
     const char *checkpoint_path; /* --checkpoint PATH */
+    int list_keys;               /* check --list-keys */
 } cc_cli_options;
 
-/* Parse argv (after the subcommand) into o; returns 0, or CC_EXIT_USAGE with
- * a message printed. o->sets points into a new array the caller frees.
- * allow_run_options: 1 for run's options, 2 for sweep's (run's and --shard). */
-int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o);
+/* Parse argv (after the subcommand `command`) by the options table of spec
+ * into o; returns 0, or the exit code with a message (or the help)
+ * printed: CC_EXIT_OK after --help, CC_EXIT_USAGE for bad input.
+ * o->sets points into a new array the caller frees. The caller returns on
+ * any nonzero result, and also when *done (the help was printed). */
+int cc_cli_parse(const char *command, const struct cc_cli_spec *spec, int argc, char **argv,
+                 cc_cli_options *o, int *done);
 
 int cc_cli_run(int argc, char **argv);
 int cc_cli_resume(int argc, char **argv); /* cli_resume.c */
@@ -56,5 +63,15 @@ int cc_cli_plot(int argc, char **argv);    /* cli_plot.c */
 int cc_cli_analyze(int argc, char **argv); /* cli_analyze.c */
 int cc_cli_sweep(int argc, char **argv);
 int cc_cli_merge(int argc, char **argv);
+/* `cellclutch __complete keys [MODEL]` and `__complete plugins KIND`: the
+ * words of the completion script (cli_complete.c). */
+int cc_cli_complete(int argc, char **argv);
+/* Every key `--set` accepts for m, one a line on stdout. */
+void cc_cli_list_keys(const struct cc_model *m);
+
+/* Each command's options and help (cli_table.h), next to its function. */
+extern const struct cc_cli_spec cc_cli_run_spec, cc_cli_check_spec, cc_cli_sweep_spec,
+    cc_cli_resume_spec, cc_cli_merge_spec, cc_cli_plugins_spec, cc_cli_new_plugin_spec,
+    cc_cli_plugin_check_spec, cc_cli_plot_spec, cc_cli_analyze_spec;
 
 #endif

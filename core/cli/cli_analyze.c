@@ -10,24 +10,55 @@
 
 #include "analyze.h"
 #include "cli.h"
+#include "cli_table.h"
 #include "h5_read.h"
 #include "json_writer.h"
 
-static const char analyze_usage[] =
-    "usage: cellclutch analyze OUT.h5 --what KIND [--json] [options]\n"
-    "  KIND: speed | com | traction-profile | release-wave | domains | tension-profile |\n"
-    "        division-wave | ring\n"
-    "  --transient MIN   speed: time left out at the start (default 10 min)\n"
-    "  --times N         com: rows of the table (default 11)\n"
-    "  --cells N         traction-profile, tension-profile: cells from each edge (default 12)\n"
-    "  --v1 V            release-wave: single-cell speed for the theories, um/min\n"
-    "  --t-cycle T       release-wave, division-wave: cycle time for the division-wave\n"
-    "                    estimate (l0 + T_s/k + 2 L0)/T_cycle, min\n"
-    "  --stalled MIN     division-wave: a cell counts when it has not protruded for this\n"
-    "                    long before the division (default 2 min)\n"
-    "  --static-speed V  domains: a sample is static when its centre of mass moves slower\n"
-    "                    than V over the last quarter of the run (default 0.5 um/min)\n"
-    "  --incomplete      also read the output of a run stopped by a signal\n";
+enum {
+    OPT_WHAT = 256,
+    OPT_JSON,
+    OPT_INCOMPLETE,
+    OPT_TRANSIENT,
+    OPT_TIMES,
+    OPT_CELLS,
+    OPT_V1,
+    OPT_T_CYCLE,
+    OPT_STALLED,
+    OPT_STATIC_SPEED
+};
+
+static void analyze_kinds(FILE *out);
+static void analyze_observables(FILE *out);
+
+static const cc_cli_option analyze_options_table[] = {
+    {"what", OPT_WHAT, "KIND", "the observable (below); required", analyze_kinds},
+    {"json", OPT_JSON, NULL, "print one JSON object instead of a table", NULL},
+    {"incomplete", OPT_INCOMPLETE, NULL, "also read the output of a run stopped by a signal", NULL},
+    {"transient", OPT_TRANSIENT, "MIN", "speed: time left out at the start (default 10 min)", NULL},
+    {"times", OPT_TIMES, "N", "com: rows of the table (default 11)", NULL},
+    {"cells", OPT_CELLS, "N",
+     "traction-profile, tension-profile: cells from each edge (default 12)", NULL},
+    {"v1", OPT_V1, "V", "release-wave: single-cell speed for the theories, um/min", NULL},
+    {"t-cycle", OPT_T_CYCLE, "T",
+     "release-wave, division-wave: cycle time for the division-wave\n"
+     "estimate (l0 + T_s/k + 2 L0)/T_cycle, min",
+     NULL},
+    {"stalled", OPT_STALLED, "MIN",
+     "division-wave: a cell counts when it has not protruded for this\n"
+     "long before the division (default 2 min)",
+     NULL},
+    {"static-speed", OPT_STATIC_SPEED, "V",
+     "domains: a sample is static when its centre of mass moves slower\n"
+     "than V over the last quarter of the run (default 0.5 um/min)",
+     NULL},
+    {0}};
+
+const cc_cli_spec cc_cli_analyze_spec = {"OUT.h5 --what KIND [--json] [OPTION]...",
+                                         "the paper's observables from a run, as a table or JSON",
+                                         analyze_options_table,
+                                         NULL,
+                                         "files",
+                                         analyze_observables};
 
 typedef struct analyze_options {
     const char *path, *what;
@@ -41,15 +72,17 @@ static int parse_number(const char *opt, const char *text, double *out)
     char *end;
     double v = text ? strtod(text, &end) : 0;
     if (!text || end == text || *end || !isfinite(v)) {
-        fprintf(stderr, "cellclutch analyze: %s needs a number, got '%s'\n", opt, text ? text : "");
+        fprintf(stderr, "cellclutch analyze: --%s needs a number, got '%s'\n", opt,
+                text ? text : "");
         return CC_EXIT_USAGE;
     }
     *out = v;
     return 0;
 }
 
-static int parse(int argc, char **argv, analyze_options *o)
+static int parse(int argc, char **argv, analyze_options *o, int *done)
 {
+    *done = 0;
     *o = (analyze_options){.transient = 10,
                            .v1 = NAN,
                            .t_cycle = NAN,
@@ -57,58 +90,62 @@ static int parse(int argc, char **argv, analyze_options *o)
                            .cells = 12,
                            .stalled = 2,
                            .static_speed = 0.5};
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i], *next = i + 1 < argc ? argv[i + 1] : NULL;
-        double v;
-        if (!strcmp(a, "--json")) {
+    cc_cli_parser p;
+    if (cc_cli_parser_init(&p, "analyze", &cc_cli_analyze_spec, argc, argv) != 0)
+        return CC_EXIT_FAILURE;
+    const char *next;
+    int c;
+    while ((c = cc_cli_next(&p, &next)) >= 0) {
+        double v = 0;
+        const char *a = "";
+        for (size_t i = 0; analyze_options_table[i].name; i++)
+            if (analyze_options_table[i].id == c) a = analyze_options_table[i].name;
+        if (c == OPT_JSON) {
             o->json = 1;
-        } else if (!strcmp(a, "--incomplete")) {
+        } else if (c == OPT_INCOMPLETE) {
             o->incomplete = 1;
-        } else if (!strcmp(a, "--what")) {
-            if (!next) break;
-            o->what = argv[++i];
-        } else if (!strcmp(a, "--transient") || !strcmp(a, "--v1") || !strcmp(a, "--t-cycle") ||
-                   !strcmp(a, "--times") || !strcmp(a, "--cells") || !strcmp(a, "--stalled") ||
-                   !strcmp(a, "--static-speed")) {
-            if (parse_number(a, next, &v) != 0) return CC_EXIT_USAGE;
-            i++;
-            if (!strcmp(a, "--transient")) o->transient = v;
-            if (!strcmp(a, "--v1")) o->v1 = v;
-            if (!strcmp(a, "--t-cycle")) o->t_cycle = v;
-            if (!strcmp(a, "--stalled")) o->stalled = v;
-            if (!strcmp(a, "--static-speed")) o->static_speed = v;
+        } else if (c == OPT_WHAT) {
+            o->what = next;
+        } else {
+            if (parse_number(a, next, &v) != 0) break;
+            if (c == OPT_TRANSIENT) o->transient = v;
+            if (c == OPT_V1) o->v1 = v;
+            if (c == OPT_T_CYCLE) o->t_cycle = v;
+            if (c == OPT_STALLED) o->stalled = v;
+            if (c == OPT_STATIC_SPEED) o->static_speed = v;
             /* physical quantities: a speed or a cycle time must be positive, a
              * duration or a threshold not negative */
-            int positive = !strcmp(a, "--v1") || !strcmp(a, "--t-cycle");
+            int positive = c == OPT_V1 || c == OPT_T_CYCLE;
             if ((positive && !(v > 0)) || (!positive && v < 0)) {
-                fprintf(stderr, "cellclutch analyze: %s needs a number %s 0, got '%s'\n", a,
+                fprintf(stderr, "cellclutch analyze: --%s needs a number %s 0, got '%s'\n", a,
                         positive ? ">" : ">=", next);
-                return CC_EXIT_USAGE;
+                c = CC_CLI_BAD;
+                break;
             }
-            if ((!strcmp(a, "--times") || !strcmp(a, "--cells")) && (v < 1 || v != floor(v))) {
-                fprintf(stderr, "cellclutch analyze: %s needs a whole number >= 1\n", a);
-                return CC_EXIT_USAGE;
+            if ((c == OPT_TIMES || c == OPT_CELLS) && (v < 1 || v != floor(v))) {
+                fprintf(stderr, "cellclutch analyze: --%s needs a whole number >= 1\n", a);
+                c = CC_CLI_BAD;
+                break;
             }
-            if (!strcmp(a, "--times")) o->times = (long)v;
-            if (!strcmp(a, "--cells")) o->cells = (long)v;
-        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            fputs(analyze_usage, stdout);
-            exit(CC_EXIT_OK);
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "cellclutch analyze: unknown option '%s'\n\n%s", a, analyze_usage);
-            return CC_EXIT_USAGE;
-        } else if (!o->path) {
-            o->path = a;
-        } else {
-            fprintf(stderr, "cellclutch analyze: more than one file ('%s', '%s')\n", o->path, a);
-            return CC_EXIT_USAGE;
+            if (c == OPT_TIMES) o->times = (long)v;
+            if (c == OPT_CELLS) o->cells = (long)v;
         }
     }
-    if (!o->path || !o->what) {
-        fprintf(stderr, "cellclutch analyze: %s\n\n%s",
-                !o->path ? "no output file given" : "--what KIND is required", analyze_usage);
-        return CC_EXIT_USAGE;
+    int n_operands = p.n_operands;
+    char **operands = p.operands;
+    cc_cli_parser_free(&p);
+    if (c >= 0) return CC_EXIT_USAGE; /* a bad number */
+    if (c != CC_CLI_END) {
+        *done = 1;
+        return cc_cli_stop_code(c);
     }
+    if (n_operands > 1)
+        return cc_cli_usage_error("analyze", "more than one file ('%s', '%s')", operands[0],
+                                  operands[1]);
+    if (n_operands == 1) o->path = operands[0];
+    if (!o->path || !o->what)
+        return cc_cli_usage_error("analyze", "%s",
+                                  !o->path ? "no output file given" : "--what KIND is required");
     return 0;
 }
 
@@ -558,66 +595,79 @@ static int stdout_flushed(int code)
     return CC_EXIT_FAILURE;
 }
 
+/* The observables: the name --what takes, the analysis and its help (the
+ * usage, the dispatch and the errors all come from here). */
+typedef struct observable {
+    const char *name;
+    int (*run)(cc_h5r *r, const analyze_options *o, cc_error *err);
+    const char *help;
+} observable;
+
+static const observable observables[] = {
+    {"speed", do_speed, "v1 and T_cycle, per sample and mean \xc2\xb1 SE (--transient)"},
+    {"com", do_com, "centre-of-mass shift against time, mean and SD; width, cells (--times)"},
+    {"traction-profile", do_traction,
+     "traction of the i-th cell from each edge, with the Fig 2g theory (--cells)"},
+    {"release-wave", do_release, "activation wave after a wall release (--v1, --t-cycle)"},
+    {"domains", do_domains, "polarity domains at the end; static or moving (--static-speed)"},
+    {"tension-profile", do_tension, "midpoint and spring tension from each edge (--cells)"},
+    {"division-wave", do_division_wave, "activation after divisions (--stalled, --t-cycle)"},
+    {"ring", do_ring, "order, rotation and tension after a ring closes"},
+};
+enum { N_OBSERVABLES = sizeof observables / sizeof observables[0] };
+
+static void analyze_kinds(FILE *out)
+{
+    for (size_t i = 0; i < N_OBSERVABLES; i++)
+        fprintf(out, "%s%s", i ? " " : "", observables[i].name);
+}
+
+static void analyze_observables(FILE *out)
+{
+    fprintf(out, "KIND:\n");
+    for (size_t i = 0; i < N_OBSERVABLES; i++)
+        fprintf(out, "  %-17s %s\n", observables[i].name, observables[i].help);
+}
+
+/* The row named what, or NULL with the message printed. */
+static const observable *find_observable(const char *what)
+{
+    const char *names[N_OBSERVABLES];
+    for (size_t i = 0; i < N_OBSERVABLES; i++) {
+        if (!strcmp(what, observables[i].name)) return &observables[i];
+        names[i] = observables[i].name;
+    }
+    const char *near = cc_cli_suggest(what, names, N_OBSERVABLES);
+    fprintf(stderr, "cellclutch analyze: unknown --what '%s'; ", what);
+    if (near) fprintf(stderr, "did you mean '%s'? ", near);
+    fprintf(stderr, "expected one of ");
+    for (size_t i = 0; i < N_OBSERVABLES; i++)
+        fprintf(stderr, "%s%s", i ? ", " : "", names[i]);
+    fputc('\n', stderr);
+    return NULL;
+}
+
 int cc_cli_analyze(int argc, char **argv)
 {
     analyze_options o;
-    int code = parse(argc, argv, &o);
-    if (code) return code;
-    static const char *const kinds[] = {"speed",         "com",     "traction-profile",
-                                        "release-wave",  "domains", "tension-profile",
-                                        "division-wave", "ring"};
-    int kind = -1;
-    for (int k = 0; k < 8; k++)
-        if (!strcmp(o.what, kinds[k])) kind = k;
-    if (kind < 0) {
-        fprintf(stderr,
-                "cellclutch analyze: unknown --what '%s'; expected one of speed, com, "
-                "traction-profile, release-wave, domains, tension-profile, division-wave, ring\n",
-                o.what);
-        return CC_EXIT_USAGE;
-    }
+    int done;
+    int code = parse(argc, argv, &o, &done);
+    if (code || done) return code;
+    const observable *what = find_observable(o.what);
+    if (!what) return CC_EXIT_USAGE;
     cc_error err = {{0}};
     cc_h5r *r = cc_h5r_open_ex(o.path, o.incomplete, &err);
     if (!r) {
-        /* a file that is there but is no valid output is bad input; a
-         * missing or unreadable one a failure */
-        struct stat st;
+        /* a file that is missing, unreadable or no valid output is bad input */
         fprintf(stderr, "cellclutch analyze: %s\n", err.message);
-        return stat(o.path, &st) == 0 && S_ISREG(st.st_mode) && access(o.path, R_OK) == 0
-                   ? CC_EXIT_USAGE
-                   : CC_EXIT_FAILURE;
+        return CC_EXIT_USAGE;
     }
     if (cc_h5r_get_info(r)->interrupted)
         fprintf(stderr,
                 "cellclutch analyze: warning: %s is the incomplete output of a run stopped by "
                 "signal %d; its last samples end early\n",
                 o.path, cc_h5r_get_info(r)->signal);
-    switch (kind) {
-    case 0:
-        code = do_speed(r, &o, &err);
-        break;
-    case 1:
-        code = do_com(r, &o, &err);
-        break;
-    case 2:
-        code = do_traction(r, &o, &err);
-        break;
-    case 3:
-        code = do_release(r, &o, &err);
-        break;
-    case 4:
-        code = do_domains(r, &o, &err);
-        break;
-    case 5:
-        code = do_tension(r, &o, &err);
-        break;
-    case 6:
-        code = do_division_wave(r, &o, &err);
-        break;
-    default:
-        code = do_ring(r, &o, &err);
-        break;
-    }
+    code = what->run(r, &o, &err);
     if (code != CC_EXIT_OK && err.message[0])
         fprintf(stderr, "cellclutch analyze: %s\n", err.message);
     cc_h5r_close(r);

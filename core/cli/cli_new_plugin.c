@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_table.h"
 #include "plugin_registry.h"
 #include "plugin_templates.h"
 #include "paths.h"
@@ -23,11 +24,17 @@
 
 #define NAME_MAX_LEN 64
 
-static const char new_plugin_usage[] =
-    "usage: cellclutch new-plugin KIND NAME [DIR]\n"
+static const cc_cli_option new_plugin_options[] = {{0}};
+
+const cc_cli_spec cc_cli_new_plugin_spec = {
+    "KIND NAME [DIR]",
+    "write DIR/NAME.c, a starting plugin file of KIND",
+    new_plugin_options,
     "  KIND   speed_load, cil, division, boundary or substrate\n"
     "  NAME   the plugin's name: a lower-case letter, then [a-z0-9_]\n"
-    "  DIR    an existing folder for NAME.c (default: the current folder)\n";
+    "  DIR    an existing folder for NAME.c (default: the current folder)\n",
+    "kinds",
+    NULL};
 
 /* NULL when valid, else why not. */
 static const char *name_problem(const char *name)
@@ -128,15 +135,19 @@ static char *installed_pkgconfig_dir(void)
 
 int cc_cli_new_plugin(int argc, char **argv)
 {
-    if (argc >= 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"))) {
-        fputs(new_plugin_usage, stdout);
-        return CC_EXIT_OK;
+    cc_cli_parser p;
+    if (cc_cli_parser_init(&p, "new-plugin", &cc_cli_new_plugin_spec, argc, argv) != 0)
+        return CC_EXIT_FAILURE;
+    const char *value;
+    int c;
+    while ((c = cc_cli_next(&p, &value)) >= 0) {
     }
-    if (argc < 2 || argc > 3) {
-        fprintf(stderr, "cellclutch: new-plugin: expected KIND NAME [DIR]\n%s", new_plugin_usage);
-        return CC_EXIT_USAGE;
-    }
-    const char *kind = argv[0], *name = argv[1], *dir = argc > 2 ? argv[2] : ".";
+    int n = p.n_operands;
+    char **ops = p.operands;
+    cc_cli_parser_free(&p);
+    if (c != CC_CLI_END) return cc_cli_stop_code(c);
+    if (n < 2 || n > 3) return cc_cli_usage_error("new-plugin", "expected KIND NAME [DIR]");
+    const char *kind = ops[0], *name = ops[1], *dir = n > 2 ? ops[2] : ".";
     int k = cc_kind_from_name(kind);
     const char *text = k >= 0 ? cc_plugin_template(kind) : NULL;
     if (!text) {

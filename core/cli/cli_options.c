@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_table.h"
 #include "model_schema.h"
 
 /* The decimal digits of `text` as a number: 0, or -1 when it has anything
@@ -61,97 +62,199 @@ static unsigned long long run_key_max(const char *key)
     return f ? (unsigned long long)f->max : 0;
 }
 
-int cc_cli_parse(int argc, char **argv, int allow_run_options, cc_cli_options *o)
+/* The ids of the long-only options. */
+enum {
+    OPT_SET = 256,
+    OPT_SEED,
+    OPT_SAMPLES,
+    OPT_NO_OUTPUT,
+    OPT_SUMMARY,
+    OPT_THREADS,
+    OPT_SHARD,
+    OPT_CHECKPOINT_EVERY,
+    OPT_CHECKPOINT,
+    OPT_CHECK_INVARIANTS,
+    OPT_LIST_KEYS
+};
+
+#define ROW_SET                                                                                    \
+    {                                                                                              \
+        "set", OPT_SET, "KEY=VALUE",                                                               \
+            "override one key of the model (repeatable), e.g. params.k=2 or\n"                     \
+            "mechanisms.cil.plugin=none",                                                          \
+            NULL                                                                                   \
+    }
+#define ROW_RUN                                                                                    \
+    {"seed", OPT_SEED, "N", "the seed of sample 0 (default: the model's run.seed)", NULL},         \
+        {"samples", OPT_SAMPLES, "N", "how many samples (default: the model's run.samples)",       \
+         NULL},                                                                                    \
+        {"threads", OPT_THREADS, "N",                                                              \
+         "samples run in parallel on N threads (default: every core)", NULL},                      \
+        {"output", 'o', "OUT.h5",                                                                  \
+         "the HDF5 output (default: the model's output.path, else\ncellclutch-out/NAME.h5)",       \
+         NULL},                                                                                    \
+        {"no-output", OPT_NO_OUTPUT, NULL, "write no HDF5 file", NULL},                            \
+        {"summary", OPT_SUMMARY, "OUT.json", "also write a JSON summary of every sample", NULL},   \
+    {                                                                                              \
+        "check-invariants", OPT_CHECK_INVARIANTS, NULL,                                            \
+            "verify force balance, order and finiteness after every stage", NULL                   \
+    }
+#define ROW_QUIET                                                                                  \
+    {                                                                                              \
+        "quiet", 'q', NULL, "print nothing but errors and warnings", NULL                          \
+    }
+
+static const cc_cli_option run_options[] = {
+    ROW_SET,
+    ROW_RUN,
+    {"checkpoint-every", OPT_CHECKPOINT_EVERY, "N", "save the whole state every N steps", NULL},
+    {"checkpoint", OPT_CHECKPOINT, "PATH",
+     "where the checkpoint goes (default OUT.h5.ckpt; needs\n--checkpoint-every)", NULL},
+    ROW_QUIET,
+    {0}};
+
+static const cc_cli_option sweep_options[] = {
+    ROW_SET,
+    ROW_RUN,
+    {"shard", OPT_SHARD, "I/N", "run shard I of N of the (point, sample) list (0 <= I < N)", NULL},
+    {"checkpoint-every", OPT_CHECKPOINT_EVERY, "N",
+     "refused: a sweep takes no checkpoints; run its points as shards", NULL},
+    {"checkpoint", OPT_CHECKPOINT, "PATH", "refused, as --checkpoint-every", NULL},
+    ROW_QUIET,
+    {0}};
+
+static const cc_cli_option check_options[] = {
+    ROW_SET,
+    {"list-keys", OPT_LIST_KEYS, NULL,
+     "print every key --set accepts for this model (the plugins' own\nparameters included) and "
+     "exit",
+     NULL},
+    ROW_QUIET,
+    {0}};
+
+const cc_cli_spec cc_cli_run_spec = {
+    "[MODEL.yaml] [OPTION]...",
+    "run a model (without MODEL: the embedded 50-cell default)",
+    run_options,
+    "Samples run in parallel; the same model, seed and sample index give\n"
+    "bit-identical output. A progress bar appears on a terminal only.\n",
+    "models",
+    NULL};
+
+const cc_cli_spec cc_cli_sweep_spec = {
+    "MODEL.yaml [OPTION]...",
+    "run every point of the model's sweep: block",
+    sweep_options,
+    "Every point is loaded and validated before anything runs. Shards are\n"
+    "combined by `cellclutch merge`.\n",
+    "models",
+    NULL};
+
+const cc_cli_spec cc_cli_check_spec = {
+    "[MODEL.yaml] [OPTION]...",
+    "validate a model and print its resolved plugins; run nothing",
+    check_options,
+    "Every problem found is reported in one pass: the model's keys and values\n"
+    "and the plugins it names.\n",
+    "models",
+    NULL};
+
+int cc_cli_parse(const char *command, const cc_cli_spec *spec, int argc, char **argv,
+                 cc_cli_options *o, int *done)
 {
     memset(o, 0, sizeof *o);
+    *done = 0;
     o->sets = calloc((size_t)argc + 1, sizeof *o->sets);
-    if (!o->sets) {
+    cc_cli_parser p;
+    if (!o->sets || cc_cli_parser_init(&p, command, spec, argc, argv) != 0) {
         fprintf(stderr, "cellclutch: out of memory\n");
         return CC_EXIT_FAILURE;
     }
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        const char *value = i + 1 < argc ? argv[i + 1] : NULL;
-#define NEEDS_VALUE                                                                                \
-    if (!value) {                                                                                  \
-        fprintf(stderr, "cellclutch: %s needs a value\n", a);                                      \
-        return CC_EXIT_USAGE;                                                                      \
-    }                                                                                              \
-    i++;
-        if (!strcmp(a, "--set")) {
-            NEEDS_VALUE
-            if (!strchr(value, '=')) {
-                fprintf(stderr, "cellclutch: --set %s: expected KEY=VALUE (e.g. params.k=2)\n",
-                        value);
-                return CC_EXIT_USAGE;
-            }
+    int c;
+    const char *value;
+    unsigned long long v, si, n;
+    char name[64];
+    while ((c = cc_cli_next(&p, &value)) >= 0) {
+        name[0] = '\0';
+        for (size_t i = 0; spec->options[i].name; i++)
+            if (spec->options[i].id == c)
+                snprintf(name, sizeof name, "--%s", spec->options[i].name);
+        switch (c) {
+        case OPT_SET: /* the loader reports a KEY=VALUE without '=' */
             o->sets[o->n_sets++] = value;
-        } else if (!strncmp(a, "--set=", 6)) {
-            o->sets[o->n_sets++] = a + 6;
-        } else if (allow_run_options && !strcmp(a, "--seed")) {
-            NEEDS_VALUE
-            unsigned long long v;
-            if (parse_integer(a, value, 0, ULLONG_MAX, &v)) return CC_EXIT_USAGE;
+            break;
+        case OPT_SEED:
+            if (parse_integer(name, value, 0, ULLONG_MAX, &v)) goto bad;
             o->seed = v;
             o->seed_given = 1;
-        } else if (allow_run_options && !strcmp(a, "--samples")) {
-            NEEDS_VALUE
-            unsigned long long v;
-            if (parse_integer(a, value, 1, run_key_max("samples"), &v)) return CC_EXIT_USAGE;
+            break;
+        case OPT_SAMPLES:
+            if (parse_integer(name, value, 1, run_key_max("samples"), &v)) goto bad;
             o->samples = (long)v;
-        } else if (allow_run_options && (!strcmp(a, "-o") || !strcmp(a, "--output"))) {
-            NEEDS_VALUE
+            break;
+        case 'o':
             o->output_path = value;
-        } else if (allow_run_options && !strcmp(a, "--no-output")) {
+            break;
+        case OPT_NO_OUTPUT:
             o->no_output = 1;
-        } else if (allow_run_options && !strcmp(a, "--summary")) {
-            NEEDS_VALUE
+            break;
+        case OPT_SUMMARY:
             o->summary_path = value;
-        } else if (allow_run_options && !strcmp(a, "--threads")) {
-            NEEDS_VALUE
-            unsigned long long v;
-            if (parse_integer(a, value, 0, CC_MAX_THREADS, &v)) return CC_EXIT_USAGE;
+            break;
+        case OPT_THREADS:
+            if (parse_integer(name, value, 0, CC_MAX_THREADS, &v)) goto bad;
             o->threads = (int)v;
-        } else if (allow_run_options == 2 && !strcmp(a, "--shard")) {
-            NEEDS_VALUE
-            unsigned long long si, n;
+            break;
+        case OPT_SHARD:
             if (parse_shard(value, &si, &n) != 0) {
                 fprintf(stderr,
                         "cellclutch: --shard %s: expected I/N with 0 <= I < N <= %d (e.g. "
                         "--shard 0/4)\n",
                         value, CC_MAX_SHARDS);
-                return CC_EXIT_USAGE;
+                goto bad;
             }
             o->shard_index = (long)si;
             o->shard_count = (long)n;
-        } else if (allow_run_options && !strcmp(a, "--checkpoint-every")) {
-            NEEDS_VALUE
-            unsigned long long v;
-            if (parse_integer(a, value, 1, run_key_max("steps"), &v)) return CC_EXIT_USAGE;
+            break;
+        case OPT_CHECKPOINT_EVERY:
+            if (parse_integer(name, value, 1, run_key_max("steps"), &v)) goto bad;
             o->checkpoint_every = (long)v;
-        } else if (allow_run_options && !strcmp(a, "--checkpoint")) {
-            NEEDS_VALUE
+            break;
+        case OPT_CHECKPOINT:
             o->checkpoint_path = value;
-        } else if (allow_run_options && !strcmp(a, "--check-invariants")) {
+            break;
+        case OPT_CHECK_INVARIANTS:
             o->check_invariants = 1;
-        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
+            break;
+        case OPT_LIST_KEYS:
+            o->list_keys = 1;
+            break;
+        case 'q':
             o->quiet = 1;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "cellclutch: unknown option '%s' (see cellclutch --help)\n", a);
-            return CC_EXIT_USAGE;
-        } else if (!o->model_path) {
-            o->model_path = a;
-        } else {
-            fprintf(stderr, "cellclutch: more than one model file given ('%s', '%s')\n",
-                    o->model_path, a);
-            return CC_EXIT_USAGE;
+            break;
+        default:
+            break;
         }
-#undef NEEDS_VALUE
     }
+    if (c != CC_CLI_END) {
+        cc_cli_parser_free(&p);
+        *done = 1;
+        return cc_cli_stop_code(c);
+    }
+    if (p.n_operands > 1) {
+        cc_cli_usage_error(command, "more than one model file given ('%s', '%s')", p.operands[0],
+                           p.operands[1]);
+        goto bad;
+    }
+    if (p.n_operands == 1) o->model_path = p.operands[0];
+    cc_cli_parser_free(&p);
     if (o->checkpoint_path && o->checkpoint_every == 0) {
-        fprintf(stderr, "cellclutch: --checkpoint %s needs --checkpoint-every N\n",
+        fprintf(stderr, "cellclutch %s: --checkpoint %s needs --checkpoint-every N\n", command,
                 o->checkpoint_path);
         return CC_EXIT_USAGE;
     }
     return 0;
+bad:
+    cc_cli_parser_free(&p);
+    return CC_EXIT_USAGE;
 }

@@ -10,14 +10,32 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "cli_table.h"
 #include "h5_read.h"
 #include "paths.h"
 #include "plot.h"
 #include "temp_file.h"
 
-static const char plot_usage[] =
-    "usage: cellclutch plot OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
-    "       cellclutch plot CHART.csv --what CHART [-o FILE.png|.svg|.pdf]\n"
+enum { OPT_WHAT = 256, OPT_SAMPLE };
+
+static void plot_kinds(FILE *out)
+{
+    fputs("polarity half-length tension traction spring-tension com traction-profile "
+          "tension-profile scatter errorbar histogram",
+          out);
+}
+
+static const cc_cli_option plot_options[] = {
+    {"what", OPT_WHAT, "KIND", "what to draw (below); required", plot_kinds},
+    {"sample", OPT_SAMPLE, "N", "the sample of a kymograph (default 0)", NULL},
+    {"output", 'o', "FILE", "the picture, .png, .svg or .pdf (default below)", NULL},
+    {0}};
+
+const cc_cli_spec cc_cli_plot_spec = {
+    "OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
+    "       cellclutch plot CHART.csv --what CHART [-o FILE.png|.svg|.pdf]",
+    "draw a kymograph, the centre of mass or a per-cell profile of a run, or a chart",
+    plot_options,
     "  KIND: polarity | half-length | tension | traction | spring-tension (kymographs of\n"
     "        one sample, default 0) | com (centre of mass, mean \xc2\xb1 1 SD over samples) |\n"
     "        traction-profile | tension-profile (per cell from the edges, mean \xc2\xb1 SE\n"
@@ -25,7 +43,9 @@ static const char plot_usage[] =
     "  CHART: scatter | errorbar | histogram, of a CSV file with '# title: ...', '# x: ...',\n"
     "        '# y: ...' (and '# diagonal: yes' for a y = x line) lines, the header\n"
     "        'series,x,y,yerr' and one row per point (models/reproduce_report.py writes them)\n"
-    "  default output: OUT-KIND.png beside OUT.h5, CHART.png beside CHART.csv\n";
+    "  default output: OUT-KIND.png beside OUT.h5, CHART.png beside CHART.csv\n",
+    "files",
+    NULL};
 
 static const char kinds_text[] = "polarity, half-length, tension, traction, spring-tension, com, "
                                  "traction-profile, tension-profile (of an HDF5 output), "
@@ -38,14 +58,14 @@ static int ends_with(const char *s, const char *suffix)
 }
 
 /* The input is a file that can be read to its end: a FIFO, a device or a
- * folder is refused (2) before anything opens it (opening a FIFO would
- * wait for a writer); a missing or unreadable file is a failure (1). */
+ * folder is refused before anything opens it (opening a FIFO would wait
+ * for a writer); so is a missing file. All are bad input (2). */
 static int input_status(const char *path)
 {
     struct stat st;
     if (stat(path, &st) != 0) {
         fprintf(stderr, "cellclutch plot: %s: cannot open: %s\n", path, strerror(errno));
-        return CC_EXIT_FAILURE;
+        return CC_EXIT_USAGE;
     }
     if (!S_ISREG(st.st_mode)) {
         fprintf(stderr, "cellclutch plot: %s: not a regular file (a folder, FIFO or device)\n",
@@ -81,58 +101,46 @@ static int finish(int rc, const char *out, const cc_error *err)
     return rc == CC_PLOT_BAD_DATA ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
 }
 
-/* An HDF5 file that exists but does not open as an output is bad input; a
- * missing or unreadable one a failure. */
-static int open_failed(const char *path, const cc_error *err)
+/* An HDF5 file that does not open as an output, is missing or cannot be
+ * read is bad input. */
+static int open_failed(const cc_error *err)
 {
-    struct stat st;
     fprintf(stderr, "cellclutch plot: %s\n", err->message);
-    return stat(path, &st) == 0 && S_ISREG(st.st_mode) ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
+    return CC_EXIT_USAGE;
 }
 
 int cc_cli_plot(int argc, char **argv)
 {
     const char *path = NULL, *what = NULL, *out = NULL;
     long sample = 0;
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i], *next = i + 1 < argc ? argv[i + 1] : NULL;
-        if ((!strcmp(a, "--what") || !strcmp(a, "-o") || !strcmp(a, "--output") ||
-             !strcmp(a, "--sample")) &&
-            !next) {
-            fprintf(stderr, "cellclutch plot: %s needs a value\n\n%s", a, plot_usage);
-            return CC_EXIT_USAGE;
-        }
-        if (!strcmp(a, "--what")) {
-            what = argv[++i];
-        } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
-            out = argv[++i];
-        } else if (!strcmp(a, "--sample")) {
+    cc_cli_parser p;
+    if (cc_cli_parser_init(&p, "plot", &cc_cli_plot_spec, argc, argv) != 0) return CC_EXIT_FAILURE;
+    const char *value;
+    int c;
+    while ((c = cc_cli_next(&p, &value)) >= 0) {
+        if (c == OPT_WHAT) what = value;
+        if (c == 'o') out = value;
+        if (c == OPT_SAMPLE) {
             char *end;
-            sample = strtol(next, &end, 10);
-            if (end == next || *end || sample < 0) {
-                fprintf(stderr, "cellclutch plot: --sample needs a whole number >= 0, got '%s'\n",
-                        next);
-                return CC_EXIT_USAGE;
+            sample = strtol(value, &end, 10);
+            if (end == value || *end || sample < 0) {
+                cc_cli_parser_free(&p);
+                return cc_cli_usage_error("plot", "--sample needs a whole number >= 0, got '%s'",
+                                          value);
             }
-            i++;
-        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            fputs(plot_usage, stdout);
-            return CC_EXIT_OK;
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "cellclutch plot: unknown option '%s'\n\n%s", a, plot_usage);
-            return CC_EXIT_USAGE;
-        } else if (!path) {
-            path = a;
-        } else {
-            fprintf(stderr, "cellclutch plot: more than one file ('%s', '%s')\n", path, a);
-            return CC_EXIT_USAGE;
         }
     }
-    if (!path || !what) {
-        fprintf(stderr, "cellclutch plot: %s\n\n%s",
-                !path ? "no output file given" : "--what KIND is required", plot_usage);
-        return CC_EXIT_USAGE;
-    }
+    int n_operands = p.n_operands;
+    char **operands = p.operands;
+    cc_cli_parser_free(&p);
+    if (c != CC_CLI_END) return cc_cli_stop_code(c);
+    if (n_operands > 1)
+        return cc_cli_usage_error("plot", "more than one file ('%s', '%s')", operands[0],
+                                  operands[1]);
+    if (n_operands == 1) path = operands[0];
+    if (!path || !what)
+        return cc_cli_usage_error("plot", "%s",
+                                  !path ? "no output file given" : "--what KIND is required");
     char default_out[4096];
     if (!out) {
         size_t len = strlen(path);
@@ -185,7 +193,7 @@ int cc_cli_plot(int argc, char **argv)
         return finish(rc, out, &err);
     }
     cc_h5r *r = cc_h5r_open(path, &err);
-    if (!r) return open_failed(path, &err);
+    if (!r) return open_failed(&err);
     if (sample >= cc_h5r_get_info(r)->samples) {
         fprintf(stderr, "cellclutch plot: --sample %ld: %s holds samples 0 ... %ld\n", sample, path,
                 cc_h5r_get_info(r)->samples - 1);

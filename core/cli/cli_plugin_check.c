@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "cli_table.h"
 #include "plugin_conformance.h"
 #include "plugin_registry.h"
 
@@ -28,9 +29,19 @@ static void print_check(void *context, const char *check, int passed, const char
     printf("%s %s %s: %s\n", passed ? "PASS" : "FAIL", c->who, check, detail);
 }
 
-static const char plugin_check_usage[] =
-    "usage: cellclutch plugin-check PATH.so [--set KEY=VALUE]...\n"
-    "  --set KEY=VALUE   a plugin parameter for the instances the checks create\n";
+enum { OPT_SET = 256 };
+
+static const cc_cli_option plugin_check_options[] = {
+    {"set", OPT_SET, "KEY=VALUE", "a plugin parameter for the instances the checks create", NULL},
+    {0}};
+
+const cc_cli_spec cc_cli_plugin_check_spec = {
+    "PATH.so [--set KEY=VALUE]...",
+    "run the conformance checks on a plugin file, one PASS/FAIL line each",
+    plugin_check_options,
+    "Exit status 1 when a check fails.\n",
+    "plugin-file",
+    NULL};
 
 /* Check every descriptor of an opened file; returns the exit code. */
 static int check_file(const char *path, cc_plugin_entry_fn entry, const char **sets, size_t n_sets)
@@ -84,35 +95,27 @@ int cc_cli_plugin_check(int argc, char **argv)
         fprintf(stderr, "cellclutch: out of memory\n");
         return CC_EXIT_FAILURE;
     }
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            fputs(plugin_check_usage, stdout);
-            free(sets);
-            return CC_EXIT_OK;
-        } else if (!strcmp(a, "--set") && i + 1 < argc) {
-            sets[n_sets++] = argv[++i];
-        } else if (!strncmp(a, "--set=", 6)) {
-            sets[n_sets++] = a + 6;
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "cellclutch: plugin-check: unknown option '%s'\n%s", a,
-                    plugin_check_usage);
-            free(sets);
-            return CC_EXIT_USAGE;
-        } else if (!path) {
-            path = a;
-        } else {
-            fprintf(stderr, "cellclutch: plugin-check: one plugin file at a time ('%s' and '%s')\n",
-                    path, a);
-            free(sets);
-            return CC_EXIT_USAGE;
-        }
-    }
-    if (!path) {
-        fputs(plugin_check_usage, stderr);
+    cc_cli_parser p;
+    if (cc_cli_parser_init(&p, "plugin-check", &cc_cli_plugin_check_spec, argc, argv) != 0) {
         free(sets);
-        return CC_EXIT_USAGE;
+        return CC_EXIT_FAILURE;
     }
+    const char *value;
+    int c;
+    while ((c = cc_cli_next(&p, &value)) >= 0)
+        if (c == OPT_SET) sets[n_sets++] = value;
+    int n_operands = p.n_operands;
+    char **operands = p.operands;
+    cc_cli_parser_free(&p);
+    if (c != CC_CLI_END || n_operands != 1) {
+        free(sets);
+        if (c != CC_CLI_END) return cc_cli_stop_code(c);
+        return n_operands == 0
+                   ? cc_cli_usage_error("plugin-check", "no plugin file given")
+                   : cc_cli_usage_error("plugin-check", "one plugin file at a time ('%s' and '%s')",
+                                        operands[0], operands[1]);
+    }
+    path = operands[0];
     for (size_t i = 0; i < n_sets; i++)
         if (!strchr(sets[i], '=')) {
             fprintf(stderr, "cellclutch: plugin-check: --set %s: expected KEY=VALUE\n", sets[i]);

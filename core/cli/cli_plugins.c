@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_table.h"
 #include "plugin_kinds.h"
 #include "plugin_registry.h"
 
@@ -130,22 +131,45 @@ static void md_header(void)
            "the README.\n\n");
 }
 
+enum { OPT_MARKDOWN = 256 };
+
+static const cc_cli_option plugins_options[] = {
+    {"markdown", OPT_MARKDOWN, NULL, "print the Markdown reference (plugins/README.md)", NULL},
+    {0}};
+
+const cc_cli_spec cc_cli_plugins_spec = {
+    "[KIND] [--markdown]",
+    "list the plugins the search path finds, with their parameters, units, defaults and ranges",
+    plugins_options,
+    "  KIND   speed_load, cil, division, boundary or substrate (default: every kind)\n",
+    "kinds",
+    NULL};
+
 int cc_cli_plugins(int argc, char **argv)
 {
     int only = -1, markdown = 0;
-    for (int i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--markdown")) {
-            markdown = 1;
-            continue;
-        }
-        only = cc_kind_from_name(argv[i]);
-        if (only < 0) {
-            char kinds[128];
-            fprintf(stderr,
-                    "cellclutch: plugins %s: unknown kind; expected one of %s (or --markdown)\n",
-                    argv[i], cc_kind_list(kinds, sizeof kinds, ", "));
-            return CC_EXIT_USAGE;
-        }
+    cc_cli_parser p;
+    if (cc_cli_parser_init(&p, "plugins", &cc_cli_plugins_spec, argc, argv) != 0)
+        return CC_EXIT_FAILURE;
+    const char *value;
+    int c;
+    while ((c = cc_cli_next(&p, &value)) >= 0)
+        if (c == OPT_MARKDOWN) markdown = 1;
+    int n_operands = p.n_operands;
+    char **ops = p.operands;
+    cc_cli_parser_free(&p);
+    if (c != CC_CLI_END) return cc_cli_stop_code(c);
+    if (n_operands > 1) return cc_cli_usage_error("plugins", "one KIND at a time");
+    if (n_operands == 1 && (only = cc_kind_from_name(ops[0])) < 0) {
+        char kinds[128];
+        const char *names[CC_KIND_COUNT];
+        for (int k = 0; k < CC_KIND_COUNT; k++)
+            names[k] = cc_kind_name((cc_kind)k);
+        const char *near = cc_cli_suggest(ops[0], names, CC_KIND_COUNT);
+        fprintf(stderr, "cellclutch plugins: unknown kind '%s'; %s%s%sexpected one of %s\n", ops[0],
+                near ? "did you mean '" : "", near ? near : "", near ? "'? " : "",
+                cc_kind_list(kinds, sizeof kinds, ", "));
+        return CC_EXIT_USAGE;
     }
     cc_plugin_registry *reg = cc_registry_new(NULL);
     if (markdown) {

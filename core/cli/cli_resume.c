@@ -16,6 +16,7 @@
 
 #include "checkpoint.h"
 #include "cli.h"
+#include "cli_table.h"
 #include "interrupt.h"
 #include "model_load.h"
 #include "paths.h"
@@ -44,8 +45,25 @@ int cc_cli_report_interrupted(const cc_model *m, const char *output_path, const 
     return cc_interrupt_exit_code(r->signal);
 }
 
-static const char USAGE[] = "usage: cellclutch resume CHECKPOINT [-o OUT.h5 | --no-output] "
-                            "[--summary OUT.json | --no-summary] [--quiet]\n";
+enum { OPT_NO_OUTPUT = 256, OPT_SUMMARY, OPT_NO_SUMMARY };
+
+static const cc_cli_option resume_options[] = {
+    {"output", 'o', "OUT.h5",
+     "the output (default: CHECKPOINT without .ckpt, when that is the\nname the run wrote)", NULL},
+    {"no-output", OPT_NO_OUTPUT, NULL, "write no HDF5 file", NULL},
+    {"summary", OPT_SUMMARY, "OUT.json", "write the JSON summary here", NULL},
+    {"no-summary", OPT_NO_SUMMARY, NULL, "drop the summary the run would have written", NULL},
+    {"quiet", 'q', NULL, "print nothing but errors and warnings", NULL},
+    {0}};
+
+const cc_cli_spec cc_cli_resume_spec = {
+    "CHECKPOINT [-o OUT.h5 | --no-output] [--summary OUT.json | --no-summary] [--quiet]",
+    "continue a checkpointed run",
+    resume_options,
+    "Its output is the one an uninterrupted run writes. Every path written\n"
+    "comes from this command line, never from the checkpoint.\n",
+    NULL,
+    NULL};
 
 typedef struct resume_args {
     const char *checkpoint;
@@ -53,41 +71,34 @@ typedef struct resume_args {
     int no_output, no_summary, quiet;
 } resume_args;
 
-static int parse_args(int argc, char **argv, resume_args *a)
+/* 0, or the exit code; *done after the help. */
+static int parse_args(int argc, char **argv, resume_args *a, int *done)
 {
-    for (int i = 0; i < argc; i++) {
-        const char *s = argv[i];
-        int takes_value = !strcmp(s, "-o") || !strcmp(s, "--output") || !strcmp(s, "--summary");
-        if (takes_value && i + 1 >= argc) {
-            fprintf(stderr, "cellclutch resume: %s needs a path\n", s);
-            return CC_EXIT_USAGE;
-        }
-        if (!strcmp(s, "--quiet") || !strcmp(s, "-q")) {
-            a->quiet = 1;
-        } else if (!strcmp(s, "-o") || !strcmp(s, "--output")) {
-            a->output = argv[++i];
-        } else if (!strcmp(s, "--summary")) {
-            a->summary = argv[++i];
-        } else if (!strcmp(s, "--no-output")) {
-            a->no_output = 1;
-        } else if (!strcmp(s, "--no-summary")) {
-            a->no_summary = 1;
-        } else if (s[0] == '-' && s[1]) {
-            fprintf(stderr, "cellclutch resume: unknown option '%s'\n", s);
-            return CC_EXIT_USAGE;
-        } else if (!a->checkpoint) {
-            a->checkpoint = s;
-        } else {
-            fprintf(stderr, "cellclutch resume: more than one checkpoint given\n");
-            return CC_EXIT_USAGE;
-        }
+    cc_cli_parser p;
+    *done = 0;
+    if (cc_cli_parser_init(&p, "resume", &cc_cli_resume_spec, argc, argv) != 0)
+        return CC_EXIT_FAILURE;
+    const char *value;
+    int c;
+    while ((c = cc_cli_next(&p, &value)) >= 0) {
+        if (c == 'q') a->quiet = 1;
+        if (c == 'o') a->output = value;
+        if (c == OPT_SUMMARY) a->summary = value;
+        if (c == OPT_NO_OUTPUT) a->no_output = 1;
+        if (c == OPT_NO_SUMMARY) a->no_summary = 1;
     }
+    int n = p.n_operands;
+    char **ops = p.operands;
+    cc_cli_parser_free(&p);
+    if (c != CC_CLI_END) {
+        *done = 1;
+        return cc_cli_stop_code(c);
+    }
+    if (n > 1) return cc_cli_usage_error("resume", "more than one checkpoint given");
+    if (n == 0) return cc_cli_usage_error("resume", "no checkpoint given");
+    a->checkpoint = ops[0];
     if ((a->output && a->no_output) || (a->summary && a->no_summary)) {
         fprintf(stderr, "cellclutch resume: give a path or --no-output/--no-summary, not both\n");
-        return CC_EXIT_USAGE;
-    }
-    if (!a->checkpoint) {
-        fputs(USAGE, stderr);
         return CC_EXIT_USAGE;
     }
     return 0;
@@ -220,8 +231,9 @@ static int run_resume(const resume_args *a, cc_checkpoint *c, const cc_model *m,
 int cc_cli_resume(int argc, char **argv)
 {
     resume_args a = {0};
-    int code = parse_args(argc, argv, &a);
-    if (code != 0) return code;
+    int done;
+    int code = parse_args(argc, argv, &a, &done);
+    if (code != 0 || done) return code;
     cc_error err = {{0}};
     cc_checkpoint *c = cc_checkpoint_read(a.checkpoint, &err);
     if (!c) {

@@ -118,8 +118,9 @@ static void print_run(const cellclutch_model *h, const cellclutch_run_request *r
 int cc_cli_run(int argc, char **argv)
 {
     cc_cli_options o;
-    int code = cc_cli_parse(argc, argv, 1, &o);
-    if (code) {
+    int done;
+    int code = cc_cli_parse("run", &cc_cli_run_spec, argc, argv, &o, &done);
+    if (code || done) {
         free(o.sets);
         return code;
     }
@@ -194,16 +195,17 @@ int cc_cli_run(int argc, char **argv)
 int cc_cli_check(int argc, char **argv)
 {
     cc_cli_options o;
-    int code = cc_cli_parse(argc, argv, 0, &o);
-    if (code) {
+    int done;
+    int code = cc_cli_parse("check", &cc_cli_check_spec, argc, argv, &o, &done);
+    if (code || done) {
         free(o.sets);
         return code;
     }
     cc_plugin_registry *reg = cc_registry_new(NULL);
     cc_model m;
     if ((code = load(&o, reg, &m)) == 0) {
-        code = probe(&m, m.seed);
-        if (code == 0 && !o.quiet) {
+        code = o.list_keys ? (cc_cli_list_keys(&m), 0) : probe(&m, m.seed);
+        if (code == 0 && !o.quiet && !o.list_keys) {
             printf("%s: ok\n", o.model_path ? o.model_path : "<embedded>");
             printf("  %ld cells, %ld steps of %g min, %ld sample(s), seed %llu, %s probabilities, "
                    "%s integrator\n",

@@ -262,8 +262,9 @@ int cc_cli_sweep(int argc, char **argv)
 static int sweep(int argc, char **argv, int rank, int ranks)
 {
     cc_cli_options o;
-    int code = cc_cli_parse(argc, argv, 2, &o);
-    if (code) {
+    int done;
+    int code = cc_cli_parse("sweep", &cc_cli_sweep_spec, argc, argv, &o, &done);
+    if (code || done) {
         free(o.sets);
         return code;
     }

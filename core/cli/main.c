@@ -8,76 +8,115 @@
 #include "cellclutch/cellclutch.h"
 #include "cellclutch/engine.h"
 #include "cli.h"
+#include "cli_table.h"
 #include "h5_util.h"
 
-static const char usage[] =
-    "usage: cellclutch COMMAND [ARGS]\n"
-    "\n"
-    "  run [MODEL.yaml] [--set KEY=VALUE]... [--seed N] [--samples N]\n"
-    "      [--threads N] [-o OUT.h5 | --no-output] [--summary OUT.json] [--check-invariants]\n"
-    "      [--quiet]\n"
-    "      [--checkpoint-every N [--checkpoint PATH]]\n"
-    "        run a model (without MODEL: the embedded 50-cell default); samples run\n"
-    "        in parallel on N threads (default: every core); with --checkpoint-every\n"
-    "        the whole state is saved every N steps (default PATH: OUT.h5.ckpt)\n"
-    "  resume CHECKPOINT [-o OUT.h5 | --no-output] [--summary OUT.json | --no-summary] [--quiet]\n"
-    "        continue a checkpointed run; its output is the one an uninterrupted run writes\n"
-    "  sweep MODEL.yaml [same options] [--shard I/N]\n"
-    "        run every point of the model's sweep: block (or shard I of N of them)\n"
-    "  merge OUT.h5 SHARD.h5... [--summary OUT.json]\n"
-    "        combine the shards of a sweep into the file one run would have written\n"
-    "  check MODEL.yaml [--set KEY=VALUE]...   validate a model, run nothing\n"
-    "  plugins [KIND] [--markdown]             list plugins with their parameters\n"
-    "  new-plugin KIND NAME [DIR]              write DIR/NAME.c, a starting plugin file\n"
-    "  plugin-check PATH.so [--set KEY=VALUE]...  run the conformance checks on a plugin\n"
-    "  plot OUT.h5 --what KIND [--sample N] [-o FILE.png|.svg|.pdf]\n"
-    "        kymograph (polarity, half-length, tension, traction, spring-tension) or com\n"
-    "  analyze OUT.h5 --what KIND [--json]\n"
-    "        speed, com, traction-profile, release-wave, domains, tension-profile,\n"
-    "        division-wave or ring\n"
-    "  --version, --help\n"
-    "\n"
-    "Exit status: 0 success, 1 runtime failure, 2 bad input; 130 or 143 when SIGINT or\n"
-    "SIGTERM stopped a run (what it computed is kept, marked incomplete).\n";
+/* The commands, in the order of the help. A new subcommand is one file
+ * (core/cli/cli_NAME.c, with its options table and cc_cli_spec) and one row
+ * here. Rows whose name begins with '_' are internal (left out of the help,
+ * the man page and the completion). */
+const cc_cli_command cc_cli_commands[] = {
+    {"run", cc_cli_run, &cc_cli_run_spec},
+    {"check", cc_cli_check, &cc_cli_check_spec},
+    {"sweep", cc_cli_sweep, &cc_cli_sweep_spec},
+    {"resume", cc_cli_resume, &cc_cli_resume_spec},
+    {"merge", cc_cli_merge, &cc_cli_merge_spec},
+    {"plugins", cc_cli_plugins, &cc_cli_plugins_spec},
+    {"new-plugin", cc_cli_new_plugin, &cc_cli_new_plugin_spec},
+    {"plugin-check", cc_cli_plugin_check, &cc_cli_plugin_check_spec},
+    {"plot", cc_cli_plot, &cc_cli_plot_spec},
+    {"analyze", cc_cli_analyze, &cc_cli_analyze_spec},
+    /* {"schema", cc_cli_schema, NULL}: comes with core/cli/cli_schema.c */
+    {"__complete", cc_cli_complete, NULL},
+};
+const size_t cc_cli_n_commands = sizeof cc_cli_commands / sizeof cc_cli_commands[0];
+
+static int print_version(void)
+{
+    printf("cellclutch %s (plugin ABI %d%s%s)\n", CELLCLUTCH_VERSION, CC_ABI_MAJOR,
+#ifdef _OPENMP
+           ", OpenMP",
+#else
+           "",
+#endif
+#ifdef CC_HAVE_MPI
+           ", MPI"
+#else
+           ""
+#endif
+    );
+    return CC_EXIT_OK;
+}
+
+/* A word that is no command: "unknown command 'rnu'; did you mean 'run'?". */
+static int unknown_command(const char *cmd)
+{
+    const char *names[64];
+    size_t n = 0;
+    for (size_t i = 0; i < cc_cli_n_commands && n < 60; i++)
+        if (cc_cli_commands[i].name[0] != '_') names[n++] = cc_cli_commands[i].name;
+    int option = cmd[0] == '-';
+    if (option) {
+        n = 0;
+        static const char *const globals[] = {"--help", "--version", "--man", "--completion"};
+        for (size_t i = 0; i < sizeof globals / sizeof globals[0]; i++)
+            names[n++] = globals[i];
+    }
+    const char *near = cc_cli_suggest(cmd, names, n);
+    if (near)
+        fprintf(stderr, "cellclutch: unknown %s '%s'; did you mean '%s'?\n",
+                option ? "option" : "command", cmd, near);
+    else
+        fprintf(stderr, "cellclutch: unknown %s '%s' (see cellclutch --help)\n",
+                option ? "option" : "command", cmd);
+    return CC_EXIT_USAGE;
+}
+
+/* `cellclutch help [COMMAND]`: what COMMAND --help prints. */
+static int help(int argc, char **argv)
+{
+    if (argc < 1) {
+        cc_cli_print_global_help(stdout);
+        return CC_EXIT_OK;
+    }
+    if (argc > 1) {
+        fprintf(stderr, "cellclutch help: one command at a time (see cellclutch --help)\n");
+        return CC_EXIT_USAGE;
+    }
+    const cc_cli_command *c = cc_cli_find_command(argv[0]);
+    if (!c || c->name[0] == '_') return unknown_command(argv[0]);
+    if (!c->spec) {
+        char *args[] = {(char *)"--help", NULL};
+        return c->main(1, args);
+    }
+    cc_cli_print_help(stdout, c->name, c->spec);
+    return CC_EXIT_OK;
+}
 
 static int dispatch(int argc, char **argv)
 {
     if (argc < 2) {
-        fputs(usage, stderr);
+        cc_cli_print_global_help(stderr);
         return CC_EXIT_USAGE;
     }
     const char *cmd = argv[1];
-    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
-        fputs(usage, stdout);
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
+        cc_cli_print_global_help(stdout);
         return CC_EXIT_OK;
     }
-    if (!strcmp(cmd, "--version")) {
-        printf("cellclutch %s (plugin ABI %d%s%s)\n", CELLCLUTCH_VERSION, CC_ABI_MAJOR,
-#ifdef _OPENMP
-               ", OpenMP",
-#else
-               "",
-#endif
-#ifdef CC_HAVE_MPI
-               ", MPI"
-#else
-               ""
-#endif
-        );
+    if (!strcmp(cmd, "help")) return help(argc - 2, argv + 2);
+    if (!strcmp(cmd, "--version")) return print_version();
+    if (!strcmp(cmd, "--man")) {
+        cc_cli_print_man(stdout);
         return CC_EXIT_OK;
     }
-    if (!strcmp(cmd, "run")) return cc_cli_run(argc - 2, argv + 2);
-    if (!strcmp(cmd, "resume")) return cc_cli_resume(argc - 2, argv + 2);
-    if (!strcmp(cmd, "sweep")) return cc_cli_sweep(argc - 2, argv + 2);
-    if (!strcmp(cmd, "merge")) return cc_cli_merge(argc - 2, argv + 2);
-    if (!strcmp(cmd, "check")) return cc_cli_check(argc - 2, argv + 2);
-    if (!strcmp(cmd, "plugins")) return cc_cli_plugins(argc - 2, argv + 2);
-    if (!strcmp(cmd, "new-plugin")) return cc_cli_new_plugin(argc - 2, argv + 2);
-    if (!strcmp(cmd, "plugin-check")) return cc_cli_plugin_check(argc - 2, argv + 2);
-    if (!strcmp(cmd, "plot")) return cc_cli_plot(argc - 2, argv + 2);
-    if (!strcmp(cmd, "analyze")) return cc_cli_analyze(argc - 2, argv + 2);
-    fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
-    return CC_EXIT_USAGE;
+    if (!strcmp(cmd, "--completion")) {
+        cc_cli_print_completion(stdout);
+        return CC_EXIT_OK;
+    }
+    const cc_cli_command *c = cc_cli_find_command(cmd);
+    if (!c) return unknown_command(cmd);
+    return c->main(argc - 2, argv + 2);
 }
 
 int cellclutch_main(int argc, char **argv)

@@ -85,6 +85,7 @@ set +e
 "$exe" plot "$dir/one.h5" --what tension -o "$dir/x.gif" 2>/dev/null; [ $? -eq 2 ] || fail "gif: want 2"
 "$exe" plot "$dir/one.h5" --what tension --sample 5 2>/dev/null; [ $? -eq 2 ] || fail "sample: want 2"
 "$exe" analyze "$dir/one.h5" 2>/dev/null; [ $? -eq 2 ] || fail "no --what: want 2"
-"$exe" analyze "$dir/none.h5" --what speed 2>/dev/null; [ $? -eq 1 ] || fail "missing file: want 1"
+"$exe" analyze "$dir/none.h5" --what speed 2>/dev/null; [ $? -eq 2 ] || fail "missing file: want 2 (bad input)"
+"$exe" plot "$dir/none.h5" --what com 2>/dev/null; [ $? -eq 2 ] || fail "plot of a missing file: want 2 (bad input)"
 "$exe" analyze "$dir/one.h5" --what release-wave 2>/dev/null; [ $? -eq 2 ] || fail "no release: want 2"
 echo ok
