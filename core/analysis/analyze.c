@@ -8,26 +8,29 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_rstat.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include "cellclutch/host.h"
 #include "cellclutch/kinds.h"
+#include "model_schema.h"
 #include "plugin_registry.h"
 
 cc_stat cc_stat_of(const double *v, size_t n)
 {
     cc_stat s = {0, NAN, NAN, NAN};
-    double sum = 0, sum_sq = 0;
+    double *finite = malloc((n ? n : 1) * sizeof *finite);
+    if (!finite) return s;
     for (size_t i = 0; i < n; i++)
-        if (isfinite(v[i])) {
-            sum += v[i];
-            s.n++;
-        }
-    if (s.n == 0) return s;
-    s.mean = sum / (double)s.n;
-    for (size_t i = 0; i < n; i++)
-        if (isfinite(v[i])) sum_sq += (v[i] - s.mean) * (v[i] - s.mean);
+        if (isfinite(v[i])) finite[s.n++] = v[i];
+    if (s.n > 0) s.mean = gsl_stats_mean(finite, 1, (size_t)s.n);
     if (s.n > 1) {
-        s.sd = sqrt(sum_sq / (double)(s.n - 1));
+        s.sd = gsl_stats_sd_m(finite, 1, (size_t)s.n, s.mean);
         s.se = s.sd / sqrt((double)s.n);
     }
+    free(finite);
     return s;
 }
 
@@ -62,10 +65,7 @@ static int need_cells(const cc_h5r_sample *s, cc_error *err)
 static double frame_com(const cc_h5r_sample *s, size_t f)
 {
     size_t a = (size_t)s->cell_offset[f], n = cc_h5r_frame_cells(s, f);
-    double sum = 0;
-    for (size_t i = 0; i < n; i++)
-        sum += s->x[a + i];
-    return n ? sum / (double)n : NAN;
+    return n ? gsl_stats_mean(s->x + a, 1, n) : NAN;
 }
 
 /* ---- speed -------------------------------------------------------------------- */
@@ -139,27 +139,50 @@ static double frame_width(const cc_h5r_sample *s, size_t f)
     return (s->x[a + n - 1] + L1) - (s->x[a] - L0);
 }
 
+/* Running statistics per frame (gsl_rstat): the centre-of-mass shift, the
+ * width and the cell count, 3 workspaces a frame; NULL when out of memory. */
+static gsl_rstat_workspace **rstats_new(size_t n)
+{
+    gsl_rstat_workspace **w = n <= SIZE_MAX / 3 / sizeof *w ? calloc(3 * n + 1, sizeof *w) : NULL;
+    for (size_t i = 0; w && i < 3 * n; i++)
+        if (!(w[i] = gsl_rstat_alloc())) {
+            for (size_t j = 0; j < i; j++)
+                gsl_rstat_free(w[j]);
+            free(w);
+            return NULL;
+        }
+    return w;
+}
+
+static void rstats_free(gsl_rstat_workspace **w, size_t n)
+{
+    for (size_t i = 0; w && i < 3 * n; i++)
+        gsl_rstat_free(w[i]);
+    free(w);
+}
+
 int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err)
 {
     memset(out, 0, sizeof *out);
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    double *acc = NULL; /* 5 sums per frame: com, com^2, width, width^2, cells */
+    gsl_rstat_workspace **acc = NULL; /* per frame: com shift, width, cells */
+    size_t n_acc = 0;
     out->n_samples = in->samples;
     for (long k = 0; k < in->samples; k++) {
         cc_h5r_sample s;
         if (cc_h5r_read_sample(r, k, &s, err) != 0 || need_cells(&s, err) != 0) {
             cc_h5r_sample_free(&s);
-            free(acc);
+            rstats_free(acc, n_acc);
             cc_com_result_free(out);
             return -1;
         }
         if (k == 0) {
-            out->n_frames = s.n_frames;
+            out->n_frames = n_acc = s.n_frames;
             out->time = malloc(s.n_frames * sizeof *out->time);
-            acc = s.n_frames <= SIZE_MAX / 5 ? calloc(5 * s.n_frames, sizeof *acc) : NULL;
+            acc = rstats_new(n_acc);
             if (!out->time || !acc) {
                 cc_h5r_sample_free(&s);
-                free(acc);
+                rstats_free(acc, acc ? n_acc : 0);
                 cc_com_result_free(out);
                 return cc_error_set(err, "out of memory");
             }
@@ -168,12 +191,9 @@ int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err)
         if (s.n_frames < out->n_frames) out->n_frames = s.n_frames;
         double c0 = frame_com(&s, 0);
         for (size_t f = 0; f < out->n_frames; f++) {
-            double d = frame_com(&s, f) - c0, w = frame_width(&s, f);
-            acc[5 * f] += d;
-            acc[5 * f + 1] += d * d;
-            acc[5 * f + 2] += w;
-            acc[5 * f + 3] += w * w;
-            acc[5 * f + 4] += (double)cc_h5r_frame_cells(&s, f);
+            gsl_rstat_add(frame_com(&s, f) - c0, acc[3 * f]);
+            gsl_rstat_add(frame_width(&s, f), acc[3 * f + 1]);
+            gsl_rstat_add((double)cc_h5r_frame_cells(&s, f), acc[3 * f + 2]);
         }
         cc_h5r_sample_free(&s);
     }
@@ -184,21 +204,19 @@ int cc_analyze_com(cc_h5r *r, cc_com_result *out, cc_error *err)
     out->width_sd = malloc((nf ? nf : 1) * sizeof *out->width_sd);
     out->cells = malloc((nf ? nf : 1) * sizeof *out->cells);
     if (!out->mean || !out->sd || !out->width || !out->width_sd || !out->cells) {
-        free(acc);
+        rstats_free(acc, n_acc);
         cc_com_result_free(out);
         return cc_error_set(err, "out of memory");
     }
-    double n = (double)in->samples;
     for (size_t f = 0; f < nf; f++) {
-        out->mean[f] = acc[5 * f] / n;
-        out->width[f] = acc[5 * f + 2] / n;
-        out->cells[f] = acc[5 * f + 4] / n;
-        double var = n > 1 ? (acc[5 * f + 1] - n * out->mean[f] * out->mean[f]) / (n - 1) : 0;
-        double wvar = n > 1 ? (acc[5 * f + 3] - n * out->width[f] * out->width[f]) / (n - 1) : 0;
-        out->sd[f] = n > 1 ? sqrt(var > 0 ? var : 0) : NAN;
-        out->width_sd[f] = n > 1 ? sqrt(wvar > 0 ? wvar : 0) : NAN;
+        int several = gsl_rstat_n(acc[3 * f]) > 1;
+        out->mean[f] = gsl_rstat_mean(acc[3 * f]);
+        out->width[f] = gsl_rstat_mean(acc[3 * f + 1]);
+        out->cells[f] = gsl_rstat_mean(acc[3 * f + 2]);
+        out->sd[f] = several ? gsl_rstat_sd(acc[3 * f]) : NAN;
+        out->width_sd[f] = several ? gsl_rstat_sd(acc[3 * f + 1]) : NAN;
     }
-    free(acc);
+    rstats_free(acc, n_acc);
     return 0;
 }
 
@@ -215,22 +233,98 @@ void cc_com_result_free(cc_com_result *res)
 
 /* ---- traction profile --------------------------------------------------------- */
 
-/* f(T)/f(0) of the run's speed-load law (linear_clutch; 1 for constant). */
-static double speed_ratio(const cc_h5r *r, double tension)
+/* The recorded run's speed-load law, made as a run makes it: the plugin the
+ * file names, looked up as a run looks it up, its config and the model's
+ * parameters from the values the file records (the schemas' defaults for
+ * any it does not). */
+typedef struct recorded_law {
+    cc_plugin_registry *reg;
+    const cc_plugin_descriptor *d;
+    void *config, *instance;
+    int created;
+    cc_params params;
+} recorded_law;
+
+static void law_log(void *context, int level, const char *message)
 {
-    if (!strcmp(cc_h5r_get_info(r)->speed_load, "constant")) return 1.0;
-    double t_s = 10;
-    cc_h5r_param(r, "T_s", &t_s);
-    if (tension <= 0) return 1.0;
-    return tension >= t_s ? 0.0 : 1.0 - tension / t_s;
+    (void)context, (void)level, (void)message;
 }
 
-static void traction_theory(const cc_h5r *r, const double *measured, double *theory, size_t n)
+static void set_param(const cc_param_spec *p, void *config, const cc_h5r *r)
+{
+    double v;
+    int unset = p->flags & CC_PARAM_OPTIONAL;
+    int given = cc_h5r_mechanism_param(r, "speed_load", p->name, &v) == 0;
+    if (!given) v = unset ? NAN : p->default_value;
+    char *at = (char *)config + p->offset;
+    if (p->type == CC_PARAM_REAL)
+        *(double *)(void *)at = v;
+    else if (p->type == CC_PARAM_INT)
+        *(long *)(void *)at = !given && unset ? CC_PARAM_UNSET_INT : (long)v;
+    else
+        *(int *)(void *)at = v != 0 && !isnan(v);
+}
+
+/* 0 with law made, or -1 (the plugin is not found or refuses). */
+static int law_open(const cc_h5r *r, recorded_law *law)
+{
+    memset(law, 0, sizeof *law);
+    law->params.size = sizeof law->params;
+    const cc_block *pb = cc_model_block("params");
+    for (size_t i = 0; pb && i < pb->n_fields; i++) {
+        const cc_field *f = &pb->fields[i];
+        double v = f->default_value;
+        cc_h5r_param(r, f->name, &v);
+        char *at = (char *)&law->params + f->offset;
+        if (f->type == CC_FIELD_REAL) *(double *)(void *)at = v;
+        if (f->type == CC_FIELD_INT) *(int *)(void *)at = (int)v;
+        if (f->type == CC_FIELD_LONG) *(long *)(void *)at = (long)v;
+    }
+    law->reg = cc_registry_new(NULL);
+    law->d = law->reg ? cc_registry_find(law->reg, CC_KIND_SPEED_LOAD,
+                                         cc_h5r_get_info(r)->speed_load, NULL, NULL)
+                      : NULL;
+    if (!law->d || !law->d->ops) return -1;
+    law->config = calloc(1, law->d->config_size ? law->d->config_size : 1);
+    if (!law->config) return -1;
+    for (size_t i = 0; i < law->d->n_params; i++)
+        set_param(&law->d->params[i], law->config, r);
+    law->instance = law->config;
+    if (law->d->create) {
+        cc_host host = {.size = sizeof host, .log = law_log};
+        cc_error err = {{0}};
+        if (law->d->create(law->config, &law->params, &host, &law->instance, &err) != 0) return -1;
+        law->created = 1;
+    }
+    return 0;
+}
+
+static void law_close(recorded_law *law)
+{
+    if (law->created && law->d->destroy) law->d->destroy(law->instance);
+    free(law->config);
+    cc_registry_free(law->reg);
+    memset(law, 0, sizeof *law);
+}
+
+/* f(T)/f(0) of the law; NaN when f(0) is not positive. */
+static double speed_ratio(const recorded_law *law, double tension)
+{
+    const cc_speed_load_ops *ops = law->d->ops;
+    double t[2] = {0, tension}, f[2] = {NAN, NAN};
+    ops->speed(law->instance, 2, t, f);
+    return f[0] > 0 ? f[1] / f[0] : NAN;
+}
+
+/* The theory of a profile under the recorded law; NaN throughout when the
+ * law cannot be made (its plugin is not on this machine). */
+static void traction_theory(const recorded_law *law, const double *measured, double *theory,
+                            size_t n)
 {
     if (n == 0) return;
     double tau0 = measured[0], sign = tau0 < 0 ? -1.0 : 1.0, tension = 0;
     for (size_t i = 0; i < n; i++) {
-        theory[i] = tau0 * speed_ratio(r, tension);
+        theory[i] = law ? tau0 * speed_ratio(law, tension) : NAN;
         tension += sign * theory[i];
     }
 }
@@ -311,8 +405,11 @@ int cc_analyze_traction(cc_h5r *r, size_t max_cells, cc_traction_result *out, cc
         out->right[i] = rr.mean;
         out->right_se[i] = rr.se;
     }
-    traction_theory(r, out->left, out->left_theory, cap);
-    traction_theory(r, out->right, out->right_theory, cap);
+    recorded_law law;
+    int have_law = law_open(r, &law) == 0;
+    traction_theory(have_law ? &law : NULL, out->left, out->left_theory, cap);
+    traction_theory(have_law ? &law : NULL, out->right, out->right_theory, cap);
+    law_close(&law);
     free(per_left);
     free(per_right);
     return 0;
@@ -331,25 +428,24 @@ void cc_traction_result_free(cc_traction_result *res)
 
 /* ---- release wave ------------------------------------------------------------- */
 
-/* Least-squares slope of d on t over the finite t; NaN with fewer than two. */
+/* Least-squares slope of d on t over the finite t (gsl_fit_linear); NaN
+ * with fewer than two or when every t is the same. */
 static double slope(const double *t, const double *d, size_t n)
 {
-    double st = 0, sd = 0;
-    long m = 0;
+    double *tt = malloc(2 * (n ? n : 1) * sizeof *tt), *dd = tt ? tt + (n ? n : 1) : NULL;
+    size_t m = 0;
+    if (!tt) return NAN;
     for (size_t i = 0; i < n; i++)
         if (isfinite(t[i])) {
-            st += t[i];
-            sd += d[i];
-            m++;
+            tt[m] = t[i];
+            dd[m++] = d[i];
         }
-    if (m < 2) return NAN;
-    double tm = st / (double)m, dm = sd / (double)m, num = 0, den = 0;
-    for (size_t i = 0; i < n; i++)
-        if (isfinite(t[i])) {
-            num += (t[i] - tm) * (d[i] - dm);
-            den += (t[i] - tm) * (t[i] - tm);
-        }
-    return den > 0 ? num / den : NAN;
+    double c0, c1 = NAN, cov00, cov01, cov11, sumsq;
+    if (m < 2 || gsl_stats_variance(tt, 1, m) <= 0 ||
+        gsl_fit_linear(tt, 1, dd, 1, m, &c0, &c1, &cov00, &cov01, &cov11, &sumsq) != GSL_SUCCESS)
+        c1 = NAN;
+    free(tt);
+    return c1;
 }
 
 /* Whether the recorded run's cil plugin stops heads (Eq 6): the plugin

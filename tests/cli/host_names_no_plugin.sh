@@ -18,7 +18,6 @@ allowed=(
   'core/cli/plugin_conformance.c|"none"|the text of an empty list of keys'
   'core/model/plugin_registry.c|"none"|the text of an empty list of plugins or folders'
   'core/cli/cli_analyze.c|"ring"|the name of an analysis (--what ring), not of a plugin'
-  'core/analysis/analyze.c|"constant"|TODO(ABI 2): speed_ratio still compares the speed_load plugin name; it needs a recorded property of the law'
 )
 
 fail=0
