@@ -722,8 +722,11 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
         read_block(&ld, cc_model_block("cells"), cc_ynode_get(top, "cells", NULL), (char *)m);
         read_block(&ld, cc_model_block("run"), cc_ynode_get(top, "run", NULL), (char *)m);
         read_block(&ld, cc_model_block("output"), cc_ynode_get(top, "output", NULL), (char *)m);
+        /* The combinations of keys depend on the keys' values only, so a
+         * wrong plugin name does not hide them: every problem in one pass. */
+        int key_errors = diag->errors - errors_before;
         read_mechanisms(&ld, cc_ynode_get(top, "mechanisms", NULL), top);
-        if (diag->errors == errors_before) check_consistency(&ld, top);
+        if (key_errors == 0) check_consistency(&ld, top);
     }
     for (size_t i = 0; labels && i < n_sets; i++)
         free(labels[i]);
