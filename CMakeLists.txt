@@ -123,6 +123,22 @@ target_link_libraries(cellclutch PRIVATE libcellclutch)
 file(RELATIVE_PATH CC_LIB_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(cellclutch PROPERTIES INSTALL_RPATH "$ORIGIN/${CC_LIB_DIR_FROM_BIN}")
 install(TARGETS cellclutch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The man page and the bash completion, printed by the executable from the
+# tables of its command line (core/cli/cli_table.h), so they cannot drift
+# from what it accepts.
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/cellclutch.1 ${CMAKE_BINARY_DIR}/cellclutch.bash
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cellclutch> -DMAN=${CMAKE_BINARY_DIR}/cellclutch.1
+          -DCOMPLETION=${CMAKE_BINARY_DIR}/cellclutch.bash
+          -P ${CMAKE_SOURCE_DIR}/core/cli/generate_docs.cmake
+  DEPENDS cellclutch ${CMAKE_SOURCE_DIR}/core/cli/generate_docs.cmake
+  COMMENT "Writing the man page and the bash completion")
+add_custom_target(cellclutch_docs ALL
+  DEPENDS ${CMAKE_BINARY_DIR}/cellclutch.1 ${CMAKE_BINARY_DIR}/cellclutch.bash)
+install(FILES ${CMAKE_BINARY_DIR}/cellclutch.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_BINARY_DIR}/cellclutch.bash
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME cellclutch)
 install(TARGETS libcellclutch EXPORT cellclutchTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT cellclutchTargets NAMESPACE cellclutch::

@@ -15,8 +15,14 @@ void cc_cli_list_keys(const cc_model *m)
 {
     for (size_t b = 0; b < cc_model_n_blocks; b++) {
         const cc_block *block = &cc_model_blocks[b];
-        for (size_t f = 0; f < block->n_fields; f++)
-            printf("%s%s%s\n", block->name, block->name[0] ? "." : "", block->fields[f].name);
+        for (size_t f = 0; f < block->n_fields; f++) {
+            const char *name = block->fields[f].name;
+            /* the top level's blocks are listed by their keys */
+            if (!block->name[0] &&
+                (cc_model_block(name) || !strcmp(name, "mechanisms") || !strcmp(name, "sweep")))
+                continue;
+            printf("%s%s%s\n", block->name, block->name[0] ? "." : "", name);
+        }
     }
     for (int k = 0; k < CC_KIND_COUNT; k++) {
         const char *kind = cc_kind_name((cc_kind)k);

@@ -331,11 +331,23 @@ void cc_cli_print_man(FILE *out)
     for (size_t i = 0; i < cc_cli_n_commands; i++) {
         const cc_cli_command *c = &cc_cli_commands[i];
         if (hidden(c) || !c->spec) continue;
-        fprintf(out, ".SS \"");
+        fprintf(out, ".SS ");
         roff_text(out, c->name);
-        fputc(' ', out);
-        roff_text(out, c->spec->usage);
-        fprintf(out, "\"\n");
+        fprintf(out, "\n.nf\n\\fBcellclutch ");
+        roff_text(out, c->name);
+        fprintf(out, "\\fR ");
+        /* a usage of several lines: each line as it is, without the indent */
+        for (const char *u = c->spec->usage; *u;) {
+            size_t n = strcspn(u, "\n");
+            char line[512];
+            snprintf(line, sizeof line, "%.*s", (int)n, u);
+            roff_text(out, line);
+            fputc('\n', out);
+            u += n;
+            while (*u == '\n' || *u == ' ')
+                u++;
+        }
+        fprintf(out, ".fi\n");
         roff_text(out, c->spec->summary);
         fprintf(out, ".\n");
         for (size_t k = 0; k < count_options(c->spec); k++) {
@@ -416,7 +428,8 @@ void cc_cli_print_completion(FILE *out)
             "        fi\n"
             "        return\n"
             "    fi\n"
-            "    COMPREPLY=($(compgen -W \"$(\"$exe\" __complete keys $model 2>/dev/null)\" -- "
+            "    COMPREPLY=($(compgen -W \"$(\"$exe\" __complete keys ${model:+\"$model\"} "
+            "2>/dev/null)\" -- "
             "\"$cur\"))\n"
             "    [ ${#COMPREPLY[@]} -gt 0 ] && type compopt >/dev/null 2>&1 && compopt -o nospace "
             "2>/dev/null\n"
