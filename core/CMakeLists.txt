@@ -103,8 +103,10 @@ foreach(room ${CC_ROOMS})
 endforeach()
 
 # Every room's objects, for the tests (which reach internals).
-add_library(cellclutch_core STATIC)
-target_link_libraries(cellclutch_core PUBLIC ${CC_ROOM_TARGETS})
+if(CELLCLUTCH_TESTS)
+  add_library(cellclutch_core STATIC)
+  target_link_libraries(cellclutch_core PUBLIC ${CC_ROOM_TARGETS})
+endif()
 
 add_library(libcellclutch SHARED)
 add_library(cellclutch::cellclutch ALIAS libcellclutch)
