@@ -96,7 +96,7 @@ int cc_cli_parser_init(cc_cli_parser *p, const char *command, const cc_cli_spec 
     p->spec = spec;
     size_t n = count_options(spec);
     struct option *lo = calloc(n + 2, sizeof *lo);
-    p->shortopts = calloc(3 * n + 4, 1);
+    p->shortopts = calloc(3 * n + 5, 1);
     p->argv = calloc((size_t)argc + 2, sizeof *p->argv);
     p->longopts = lo;
     if (!lo || !p->shortopts || !p->argv) {
@@ -104,8 +104,11 @@ int cc_cli_parser_init(cc_cli_parser *p, const char *command, const cc_cli_spec 
         cc_cli_parser_free(p);
         return -1;
     }
-    /* ':' first: a missing value is told apart from an unknown option */
+    /* '-' first: operands come back in order, mixed with the options,
+     * whatever POSIXLY_CORRECT says; ':' next: a missing value is told
+     * apart from an unknown option */
     char *s = p->shortopts;
+    *s++ = '-';
     *s++ = ':';
     for (size_t i = 0; i < n; i++) {
         const cc_cli_option *o = &spec->options[i];
@@ -193,13 +196,16 @@ static int bad_long_option(cc_cli_parser *p, const char *text)
 int cc_cli_next(cc_cli_parser *p, const char **arg)
 {
     *arg = NULL;
-    int c = getopt_long(p->argc, p->argv, p->shortopts, p->longopts, NULL);
+    int c;
+    /* the operands, in order, to the front of the caller's argv: they stay
+     * there after cc_cli_parser_free (a slot is written only after getopt
+     * has read the argument it held, from the copy) */
+    while ((c = getopt_long(p->argc, p->argv, p->shortopts, p->longopts, NULL)) == 1)
+        p->caller_argv[p->n_operands++] = optarg;
     if (c == -1) {
-        /* the operands, in order, to the front of the caller's argv: they
-         * stay there after cc_cli_parser_free */
-        p->n_operands = p->argc - optind;
-        for (int i = 0; i < p->n_operands; i++)
-            p->caller_argv[i] = p->argv[optind + i];
+        /* after "--", the rest are operands */
+        while (optind < p->argc)
+            p->caller_argv[p->n_operands++] = p->argv[optind++];
         p->operands = p->caller_argv;
         return CC_CLI_END;
     }

@@ -74,6 +74,11 @@ expect_in "$TMP/err" "cellclutch check: unknown option '--samples'"
 # a long option and its value may be one word; options may follow operands
 run_cc 0 check --set=run.steps=10 "$SRC/models/single_cell.yaml" -q
 [ -s "$TMP/out" ] && fail "check -q printed: $(cat "$TMP/out")"
+# ... whatever POSIXLY_CORRECT says
+POSIXLY_CORRECT=1 run_cc 0 check "$SRC/models/single_cell.yaml" --set run.steps=10 -q
+# after "--" a word starting with '-' is a file
+run_cc 2 check -- -no-such.yaml
+expect_in "$TMP/err" "-no-such.yaml"
 
 # A missing input file of any kind is bad input (2).
 run_cc 2 run no-such.yaml
