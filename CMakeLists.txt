@@ -86,22 +86,26 @@ foreach(src ${CC_PLUGIN_SOURCES})
   list(APPEND CC_STATIC_SOURCES ${src})
   list(APPEND CC_STATIC_ENTRIES "${src}|${entry}")
 endforeach()
-configure_file(${CMAKE_SOURCE_DIR}/core/model/static_plugins.c.in ${CMAKE_BINARY_DIR}/generated/static_plugins.c @ONLY)
-add_library(cellclutch_static_plugins STATIC ${CMAKE_BINARY_DIR}/generated/static_plugins.c)
-target_include_directories(cellclutch_static_plugins PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core/model
-  ${CMAKE_SOURCE_DIR}/core/engine)
-foreach(row ${CC_STATIC_ENTRIES})
-  string(REPLACE "|" ";" parts ${row})
-  list(GET parts 0 src)
-  list(GET parts 1 entry)
-  set(obj static_${entry})
-  add_library(${obj} OBJECT ${src})
-  target_include_directories(${obj} PRIVATE ${CMAKE_SOURCE_DIR}/include)
-  target_compile_definitions(${obj} PRIVATE CC_PLUGIN_STATIC_ENTRY=${entry})
-  set_target_properties(${obj} PROPERTIES C_VISIBILITY_PRESET hidden)
-  target_sources(cellclutch_static_plugins PRIVATE $<TARGET_OBJECTS:${obj}>)
-endforeach()
-target_link_libraries(cellclutch_static_plugins PUBLIC m)
+# Only the tests and fuzzers link the static table, so a build without them
+# (README command 1) compiles each plugin once.
+if(CELLCLUTCH_TESTS)
+  configure_file(${CMAKE_SOURCE_DIR}/core/model/static_plugins.c.in ${CMAKE_BINARY_DIR}/generated/static_plugins.c @ONLY)
+  add_library(cellclutch_static_plugins STATIC ${CMAKE_BINARY_DIR}/generated/static_plugins.c)
+  target_include_directories(cellclutch_static_plugins PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/core/model
+    ${CMAKE_SOURCE_DIR}/core/engine)
+  foreach(row ${CC_STATIC_ENTRIES})
+    string(REPLACE "|" ";" parts ${row})
+    list(GET parts 0 src)
+    list(GET parts 1 entry)
+    set(obj static_${entry})
+    add_library(${obj} OBJECT ${src})
+    target_include_directories(${obj} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+    target_compile_definitions(${obj} PRIVATE CC_PLUGIN_STATIC_ENTRY=${entry})
+    set_target_properties(${obj} PROPERTIES C_VISIBILITY_PRESET hidden)
+    target_sources(cellclutch_static_plugins PRIVATE $<TARGET_OBJECTS:${obj}>)
+  endforeach()
+  target_link_libraries(cellclutch_static_plugins PUBLIC m)
+endif()
 
 # ---- the core's rooms, libcellclutch and the executable ------------------------
 # core/CMakeLists.txt: one object library per folder of core/, each with the
@@ -123,6 +127,22 @@ target_link_libraries(cellclutch PRIVATE libcellclutch)
 file(RELATIVE_PATH CC_LIB_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(cellclutch PROPERTIES INSTALL_RPATH "$ORIGIN/${CC_LIB_DIR_FROM_BIN}")
 install(TARGETS cellclutch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The man page and the bash completion, printed by the executable from the
+# tables of its command line (core/cli/cli_table.h), so they cannot drift
+# from what it accepts.
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/cellclutch.1 ${CMAKE_BINARY_DIR}/cellclutch.bash
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cellclutch> -DMAN=${CMAKE_BINARY_DIR}/cellclutch.1
+          -DCOMPLETION=${CMAKE_BINARY_DIR}/cellclutch.bash
+          -P ${CMAKE_SOURCE_DIR}/core/cli/generate_docs.cmake
+  DEPENDS cellclutch ${CMAKE_SOURCE_DIR}/core/cli/generate_docs.cmake
+  COMMENT "Writing the man page and the bash completion")
+add_custom_target(cellclutch_docs ALL
+  DEPENDS ${CMAKE_BINARY_DIR}/cellclutch.1 ${CMAKE_BINARY_DIR}/cellclutch.bash)
+install(FILES ${CMAKE_BINARY_DIR}/cellclutch.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_BINARY_DIR}/cellclutch.bash
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME cellclutch)
 install(TARGETS libcellclutch EXPORT cellclutchTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT cellclutchTargets NAMESPACE cellclutch::
