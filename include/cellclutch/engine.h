@@ -275,6 +275,37 @@ typedef struct cellclutch_event {
 CELLCLUTCH_API const cellclutch_event *cellclutch_events(const cellclutch_result *result, long i,
                                                          size_t *n);
 
+/* ---- plugins and analyses as JSON (for bindings) --------------------------- */
+
+/* Free a text an API function returned (NULL: nothing). */
+CELLCLUTCH_API void cellclutch_text_free(char *text);
+
+/* Every plugin of `kind` ("speed_load", ...; NULL: every kind) found on the
+ * search path (`plugin_path` first, ':'-separated, NULL for none) as one JSON
+ * object: "search_path", and "plugins", one object per plugin with "kind",
+ * "name", "summary", "path" and "params" (each "name", "type" of "real",
+ * "integer", "boolean", "unit", "optional", "default" (null when optional),
+ * "min", "max" (null when unbounded), "min_exclusive", "max_exclusive",
+ * "help"). What `cellclutch plugins` prints, as data; it opens the same
+ * files. On CELLCLUTCH_OK *json is the text (free it with
+ * cellclutch_text_free); else *json is NULL and *messages says why. */
+CELLCLUTCH_API int cellclutch_plugins_json(const char *kind, const char *plugin_path, char **json,
+                                           cellclutch_messages **messages);
+
+/* `cellclutch analyze PATH --what WHAT --json` as a function: the same
+ * analysis (speed, com, traction-profile, release-wave, domains,
+ * tension-profile, division-wave, ring) of an output file, read by the same
+ * checked reader, as the same JSON object (plus "interrupted"). `options`
+ * are n_options "KEY=VALUE" strings: transient, v1, t_cycle, stalled,
+ * static_speed, cells (as the command's --transient ... --cells), times (com
+ * rows; 0: every frame) and incomplete (non-zero: read the output of a run
+ * stopped by a signal). On CELLCLUTCH_OK *json is the text (free it with
+ * cellclutch_text_free); else *json is NULL and *messages says why
+ * (CELLCLUTCH_BAD_INPUT: the options, the file or its contents). */
+CELLCLUTCH_API int cellclutch_analyze_json(const char *path, const char *what,
+                                           const char *const *options, size_t n_options,
+                                           char **json, cellclutch_messages **messages);
+
 /* ---- the command line ------------------------------------------------------ */
 
 /* Run the `cellclutch` command line with argv (argv[0] the program); returns
