@@ -215,6 +215,9 @@ install(FILES ${CMAKE_BINARY_DIR}/generated/cellclutchConfig.cmake
 if(CELLCLUTCH_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(NOT CELLCLUTCH_SANITIZE AND NOT CELLCLUTCH_FUZZ)
+    add_subdirectory(python) # the Python package's tests
+  endif()
   if(CELLCLUTCH_FUZZ)
     add_subdirectory(tests/fuzz)
   endif()

@@ -115,11 +115,16 @@ def model_text(model: ModelLike) -> tuple[str, str | None]:
 
 
 class Model:
-    """A model loaded and checked by the library (read-only)."""
+    """A model loaded and checked by the library (read-only): ``model`` and
+    ``set`` as :func:`cellclutch.run` takes them; a Model can be run many
+    times (``cellclutch.run(m, seed=...)``) without being checked again.
+    ``warnings`` holds the library's warnings (valid but numerically unsound
+    settings); ``name``, ``steps``, ``dt``, ``samples``, ``seed``,
+    ``record_every`` what it says."""
 
-    def __init__(self, model: ModelLike = None, sets: SetsLike = None,
+    def __init__(self, model: ModelLike = None, set: SetsLike = None,
                  plugin_path: str | None = None):
-        strings = set_strings(sets)
+        strings = set_strings(set)
         arr = (ctypes.c_char_p * max(1, len(strings)))(*[s.encode() for s in strings])
         handle = ctypes.c_void_p()
         msgs = ctypes.c_void_p()

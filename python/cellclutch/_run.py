@@ -6,7 +6,7 @@ import os
 import signal
 import sys
 import warnings
-from typing import Any
+from typing import Any, Callable
 
 from . import _lib
 from ._model import CellclutchError, Model, ModelLike, SetsLike
@@ -20,9 +20,10 @@ class _Progress:
     """A tqdm bar (tqdm.auto: a widget in Jupyter, text on a terminal) fed by
     the library's progress callback; nothing when tqdm is absent or unwanted."""
 
-    def __init__(self, want: bool | None, total_steps: int, name: str):
+    def __init__(self, want: Any, total_steps: int, name: str):
         self.bar = None
-        if want is False:
+        self.fn = want if callable(want) else None
+        if want is False or self.fn is not None:
             return
         try:
             from tqdm.auto import tqdm
@@ -33,11 +34,20 @@ class _Progress:
         self.bar = tqdm(total=total_steps, desc=name, unit=" steps", unit_scale=True,
                         leave=False)
 
-    def update(self, steps_done: int, samples_done: int, samples_total: int) -> None:
+    @property
+    def active(self) -> bool:
+        return self.bar is not None or self.fn is not None
+
+    def update(self, steps_done: int, steps_total: int, samples_done: int,
+               samples_total: int) -> bool:
+        """Show the progress; True asks the run to stop."""
+        if self.fn is not None:
+            return bool(self.fn(steps_done, steps_total, samples_done, samples_total))
         if self.bar is not None:
             self.bar.n = steps_done
             self.bar.set_postfix_str(f"{samples_done}/{samples_total} samples", refresh=False)
             self.bar.refresh()
+        return False
 
     def close(self) -> None:
         if self.bar is not None:
@@ -57,7 +67,7 @@ def _interactive() -> bool:
 def run(model: ModelLike = None, *, set: SetsLike = None, samples: int | None = None,
         seed: int | None = None, threads: int | None = None, output: str | os.PathLike | None = None,
         record_every: int | None = None, summary: str | os.PathLike | None = None,
-        frames: bool = True, progress: bool | None = None, check_invariants: bool = False,
+        frames: bool = True, progress: bool | Callable[[int, int, int, int], Any] | None = None, check_invariants: bool = False,
         plugin_path: str | None = None) -> Result:
     """Run a model's samples and return their :class:`Result`.
 
@@ -84,7 +94,12 @@ def run(model: ModelLike = None, *, set: SetsLike = None, samples: int | None = 
         ``springs()``, ``events()`` and plots); False keeps only summaries.
     progress
         A tqdm progress bar: None shows it in Jupyter and on a terminal when
-        tqdm is installed, True always (with tqdm), False never.
+        tqdm is installed, True always (with tqdm), False never. A callable
+        is called instead as ``progress(steps_done, steps_total,
+        samples_done, samples_total)`` (at most about ten times a second,
+        from a thread of the run); a true return value stops the run as
+        Ctrl-C does, without the KeyboardInterrupt: the Result holds the
+        samples finished, ``result.interrupted`` is True.
 
     The run releases the GIL. Ctrl-C (or Jupyter's interrupt) stops every
     sample at its next step: ``KeyboardInterrupt`` is raised with the
@@ -117,15 +132,14 @@ def run(model: ModelLike = None, *, set: SetsLike = None, samples: int | None = 
     bar = _Progress(progress, m.steps * n_samples, m.name)
     failure: list[BaseException] = []
 
-    def on_progress(_user, steps_done, _steps_total, samples_done, samples_total):
+    def on_progress(_user, steps_done, steps_total, samples_done, samples_total):
         try:
-            bar.update(steps_done, samples_done, samples_total)
+            return 1 if bar.update(steps_done, steps_total, samples_done, samples_total) else 0
         except BaseException as e:  # never let an exception cross into C
             failure.append(e)
             return 1
-        return 0
 
-    callback = _lib.PROGRESS_FN(on_progress) if bar.bar is not None else _lib.PROGRESS_FN()
+    callback = _lib.PROGRESS_FN(on_progress) if bar.active else _lib.PROGRESS_FN()
     rq.progress = callback
     handle = ctypes.c_void_p()
     msgs = ctypes.c_void_p()
@@ -142,17 +156,21 @@ def run(model: ModelLike = None, *, set: SetsLike = None, samples: int | None = 
     result = engine_result(_Handle(handle.value), m, m.sets)
     result.attrs["warnings"] = m.warnings
     if failure:
+        if isinstance(failure[0], KeyboardInterrupt):  # Ctrl-C while the progress was shown
+            last_result = failure[0].result = result  # type: ignore[attr-defined]
         raise failure[0]
     if status == _lib.STOPPED:
         sig = result.attrs["signal"]
-        if sig == signal.SIGINT or sig == 0:
+        if sig == signal.SIGINT:
             last_result = result
             e = KeyboardInterrupt(f"run of {m.name} stopped after {result.n_samples} of "
                                   f"{n_samples} sample(s); they are on this exception's .result")
             e.result = result  # type: ignore[attr-defined]
             raise e
-        warnings.warn(f"cellclutch: the run was stopped by signal {sig} after "
-                      f"{result.n_samples} of {n_samples} sample(s)", RuntimeWarning, stacklevel=2)
+        elif sig:
+            warnings.warn(f"cellclutch: the run was stopped by signal {sig} after "
+                          f"{result.n_samples} of {n_samples} sample(s)", RuntimeWarning,
+                          stacklevel=2)
     return result
 
 
@@ -166,12 +184,23 @@ def _as_argv(args: list[str]):
     return len(args), arr
 
 
-def main(*args: str) -> int:
-    """Run the ``cellclutch`` command line in this process (``main("plugins")``);
-    returns its exit status. It prints to the process's stdout and stderr."""
+def main(*args: str, plugin_path: str | None = None) -> int:
+    """Run the ``cellclutch`` command line in this process, e.g.
+    ``main("sweep", "m.yaml", "-o", "s.h5")``; returns its exit status. It
+    prints to the process's stdout and stderr (in Jupyter: the kernel's
+    terminal). Plugins are found as :func:`run` finds them."""
     sys.stdout.flush()
     sys.stderr.flush()
     argc, argv = _as_argv(["cellclutch", *args])
-    return _lib.lib.cellclutch_main(argc, argv)
-
-
+    saved = os.environ.get("CELLCLUTCH_PLUGIN_PATH")
+    search = _lib.plugin_search(plugin_path)
+    if search:
+        os.environ["CELLCLUTCH_PLUGIN_PATH"] = search + (":" + saved if saved else "")
+    try:
+        return _lib.lib.cellclutch_main(argc, argv)
+    finally:
+        if search:
+            if saved is None:
+                os.environ.pop("CELLCLUTCH_PLUGIN_PATH", None)
+            else:
+                os.environ["CELLCLUTCH_PLUGIN_PATH"] = saved

@@ -86,19 +86,8 @@ def sweep(model: ModelLike = None, product: Mapping[str, Sequence[Any]] | None =
         for opt, v in (("--samples", samples), ("--seed", seed), ("--threads", threads)):
             if v is not None:
                 args += [opt, str(v)]
-        env_saved = os.environ.get("CELLCLUTCH_PLUGIN_PATH")
-        search = _lib.plugin_search(plugin_path)
-        if search:
-            os.environ["CELLCLUTCH_PLUGIN_PATH"] = search + (":" + env_saved if env_saved else "")
-        try:
-            with _StderrCapture() as err:
-                code = main(*args)
-        finally:
-            if search:
-                if env_saved is None:
-                    os.environ.pop("CELLCLUTCH_PLUGIN_PATH", None)
-                else:
-                    os.environ["CELLCLUTCH_PLUGIN_PATH"] = env_saved
+        with _StderrCapture() as err:
+            code = main(*args, plugin_path=plugin_path)
         text = err.text if shown is None else err.text.replace(model_file, shown)
         lines = [ln for ln in text.splitlines() if ln.strip()]
         if code == 130:

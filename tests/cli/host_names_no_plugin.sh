@@ -18,6 +18,7 @@ allowed=(
   'core/plugin_conformance.c|"none"|the text of an empty list of keys'
   'core/plugin_registry.c|"none"|the text of an empty list of plugins or folders'
   'core/cli_analyze.c|"ring"|the name of an analysis (--what ring), not of a plugin'
+  'core/embed_analyze.c|"ring"|the name of an analysis (cellclutch_analyze_json what = ring), not of a plugin'
   'core/analyze.c|"constant"|TODO(ABI 2): speed_ratio still compares the speed_load plugin name; it needs a recorded property of the law'
 )
 
