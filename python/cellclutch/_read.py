@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from ._model import CellclutchError
-from ._result import SUMMARY_KEYS, Result, Sample
+from ._result import SUMMARY_KEYS, Result, Sample, _OneSample
 
 _CELL_NAMES = ("id", "parent", "x", "half_length", "polarity", "tension", "traction",
                "head_force", "attached")
@@ -63,6 +63,16 @@ def _load(path: str, group: str) -> dict:
     return out
 
 
+_SIZE_OF = {"cells": "cells/x", "springs": "springs/tension", "events": "events/kind"}
+
+
+def _rows(path: str, group: str, kind: str) -> int:
+    import h5py
+    with h5py.File(path, "r") as f:
+        d = f[group].get(_SIZE_OF[kind])
+        return 0 if d is None else int(d.shape[0])
+
+
 def _summary_row(a: dict) -> dict:
     row = {k: a.get(k, math.nan) for k in SUMMARY_KEYS}
     for k in ("com_initial", "com_final", "time_final", "mean_cycle_time", "first_flip_time"):
@@ -104,6 +114,7 @@ def read(path: str | os.PathLike) -> Result:
             raise CellclutchError(f"cellclutch.read: {path} holds neither /samples nor /points: "
                                   "not a cellclutch output")
         rows, samples, swept_keys = [], [], []
+        cache = _OneSample()
         for p, g in points:
             pa = _attrs(g) if p is not None else {}
             values = {}
@@ -124,7 +135,8 @@ def read(path: str | os.PathLike) -> Result:
                 row.update(_summary_row(sa))
                 rows.append(row)
                 group = g["samples"][name].name
-                samples.append(Sample(p, index, lambda group=group: _load(path, group)))
+                samples.append(Sample(p, index, lambda group=group: _load(path, group),
+                                      lambda kind, group=group: _rows(path, group, kind), cache))
     columns = (["point"] + swept_keys if kind == "sweep" else []) + list(SUMMARY_KEYS)
     summary = pd.DataFrame(rows, columns=columns)
     attrs["kind"] = kind

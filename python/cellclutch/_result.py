@@ -90,15 +90,46 @@ def _view(ptr, n: int, dtype, owner) -> np.ndarray:
 class Sample:
     """One sample's records: ``arrays()`` gives its flat columns (the HDF5
     layout: per-frame step/time/cell_offset/spring_offset, per-row cell
-    columns, spring tensions, events)."""
+    columns, spring tensions, events); ``rows(kind)`` the number of cell,
+    spring or event rows without reading them (for a file: from the
+    datasets' shapes). A run's arrays are views, kept; a file's are read on
+    demand and only the last sample read is kept (``cache``), so going
+    through a large file holds one sample at a time."""
 
-    def __init__(self, point: int | None, index: int, loader: Callable[[], dict]):
-        self.point, self.index, self._loader, self._cache = point, index, loader, None
+    def __init__(self, point: int | None, index: int, loader: Callable[[], dict],
+                 sizer: Callable[[str], int] | None = None, cache: "_OneSample | None" = None):
+        self.point, self.index, self._loader, self._sizer = point, index, loader, sizer
+        self._cache = cache
+        self._own = None
 
     def arrays(self) -> dict[str, np.ndarray]:
-        if self._cache is None:
-            self._cache = self._loader()
-        return self._cache
+        if self._cache is not None:
+            return self._cache.get(self, self._loader)
+        if self._own is None:
+            self._own = self._loader()
+        return self._own
+
+    def rows(self, kind: str) -> int:
+        """Rows of "cells", "springs" or "events"."""
+        if self._sizer is not None:
+            return self._sizer(kind)
+        a = self.arrays()
+        col = {"cells": "x", "springs": "spring_tension", "events": "event_kind"}[kind]
+        return 0 if a.get(col) is None else len(a[col])
+
+
+class _OneSample:
+    """A cache of one sample's arrays (the last one read)."""
+
+    def __init__(self):
+        self.key, self.value = None, None
+
+    def get(self, sample: Sample, loader: Callable[[], dict]) -> dict:
+        if self.key is not sample:
+            self.key, self.value = None, None  # free the previous sample first
+            self.value = loader()
+            self.key = sample
+        return self.value
 
 
 def engine_arrays(handle: _Handle, i: int) -> dict[str, np.ndarray]:
@@ -207,24 +238,48 @@ class Result:
         return rows[0][1].arrays()
 
     # ---- tables --------------------------------------------------------------
-    def _long(self, sample, point, build) -> pd.DataFrame:
-        parts = []
+    def _long(self, sample, point, build, kind) -> pd.DataFrame:
+        """A long table of every picked sample, built in place: the columns
+        are allocated once at their full length and filled sample by sample,
+        so memory is the table plus one sample's arrays."""
+        picked = [s for _, s in self._pick(sample, point)]
+        sizes = [s.rows(kind) for s in picked]
+        total = sum(sizes)
         sweep = self.attrs.get("kind") == "sweep"
-        for _, s in self._pick(sample, point):
-            a = s.arrays()
-            cols = build(a)
-            if cols is None:
+        cols: dict | None = None
+        at = 0
+        for s, n in zip(picked, sizes):
+            if n == 0:
                 continue
-            n = len(next(iter(cols.values()))) if cols else 0
-            head = {}
+            part = build(s.arrays())
+            if part is None:
+                continue
+            if len(picked) == 1 or n == total:  # one sample: its columns as they are
+                cols = {}
+                if sweep:
+                    cols["point"] = np.full(n, s.point, dtype=np.int64)
+                cols["sample"] = np.full(n, s.index, dtype=np.int64)
+                cols.update(part)
+                break
+            if cols is None:
+                cols = {}
+                if sweep:
+                    cols["point"] = np.empty(total, dtype=np.int64)
+                cols["sample"] = np.empty(total, dtype=np.int64)
+                for k, v in part.items():
+                    cols[k] = np.empty(total, dtype=np.asarray(v).dtype)
             if sweep:
-                head["point"] = np.full(n, s.point, dtype=np.int64)
-            head["sample"] = np.full(n, s.index, dtype=np.int64)
-            head.update(cols)
-            parts.append(pd.DataFrame(head, copy=False))
-        if not parts:
+                cols["point"][at:at + n] = s.point
+            cols["sample"][at:at + n] = s.index
+            for k, v in part.items():
+                cols[k][at:at + n] = v
+            at += n
+        if cols is None:
             return pd.DataFrame()
-        return parts[0] if len(parts) == 1 else pd.concat(parts, ignore_index=True)
+        if "kind" in cols and kind == "events":
+            cols["kind"] = pd.Categorical.from_codes(np.asarray(cols["kind"], dtype=np.int64),
+                                                     categories=list(EVENT_KINDS))
+        return pd.DataFrame(cols, copy=False)
 
     def frames(self, sample: int | None = None, point: int | None = None) -> pd.DataFrame:
         """Every recorded cell of every frame: one row per (sample, frame, cell)
@@ -239,7 +294,7 @@ class Result:
             for col, name, _ in CELL_COLUMNS:
                 cols[col] = a[name]
             return cols
-        df = self._long(sample, point, build)
+        df = self._long(sample, point, build, "cells")
         df.attrs["units"] = {k: UNITS[k] for k in df.columns if k in UNITS}
         return df
 
@@ -256,7 +311,7 @@ class Result:
             return {"step": np.repeat(a["step"], counts), "time": np.repeat(a["time"], counts),
                     "spring": np.arange(off[-1], dtype=np.int64) - starts,
                     "tension": a["spring_tension"]}
-        df = self._long(sample, point, build)
+        df = self._long(sample, point, build, "springs")
         df.attrs["units"] = {"time": "min", "tension": "nN"}
         return df
 
@@ -267,11 +322,9 @@ class Result:
         def build(a):
             if a.get("event_kind") is None:
                 return None
-            kinds = pd.Categorical.from_codes(np.asarray(a["event_kind"], dtype=np.int64),
-                                              categories=list(EVENT_KINDS))
-            return {"step": a["event_step"], "time": a["event_time"], "kind": kinds,
+            return {"step": a["event_step"], "time": a["event_time"], "kind": a["event_kind"],
                     "cell": a["event_cell"], "other": a["event_other"]}
-        df = self._long(sample, point, build)
+        df = self._long(sample, point, build, "events")
         df.attrs["units"] = {"time": "min"}
         return df
 

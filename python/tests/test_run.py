@@ -230,3 +230,20 @@ def test_output_and_summary_files_are_the_command_lines(small, tmp_path):
 def test_bad_output_path(small, tmp_path):
     with pytest.raises(ValueError):
         cellclutch.run(small, output=tmp_path)      # a folder
+
+
+def test_a_progress_bar_with_tqdm(small, capsys):
+    pytest.importorskip("tqdm")
+    r = cellclutch.run(small, samples=4, threads=2, progress=True)
+    err = capsys.readouterr().err
+    assert "small" in err and "samples" in err        # the bar's name and its postfix
+    assert len(r.summary) == 4
+    cellclutch.run(small, progress=False)
+    assert capsys.readouterr().err == ""
+
+
+def test_main_is_the_command_line(tmp_path, small, capfd):
+    model = write_model(tmp_path, small)
+    assert cellclutch.main("check", str(model)) == 0
+    assert cellclutch.main("run", str(tmp_path / "missing.yaml"), "--no-output") != 0
+    assert "missing.yaml" in capfd.readouterr().err
