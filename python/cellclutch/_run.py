@@ -17,7 +17,7 @@ last_result: Result | None = None
 
 
 class _Progress:
-    """A tqdm bar (tqdm.auto: a widget in Jupyter, text on a terminal) fed by
+    """A tqdm bar (a widget in Jupyter with ipywidgets, else text) fed by
     the library's progress callback; nothing when tqdm is absent or unwanted."""
 
     def __init__(self, want: Any, total_steps: int, name: str):
@@ -26,7 +26,10 @@ class _Progress:
         if want is False or self.fn is not None:
             return
         try:
-            from tqdm.auto import tqdm
+            if "ipykernel" in sys.modules and _has_widgets():
+                from tqdm.notebook import tqdm
+            else:
+                from tqdm import tqdm
         except ImportError:
             return
         if want is None and not _interactive():
@@ -52,6 +55,15 @@ class _Progress:
     def close(self) -> None:
         if self.bar is not None:
             self.bar.close()
+
+
+def _has_widgets() -> bool:
+    """ipywidgets, which a notebook's bar needs (else the bar is text)."""
+    try:
+        import ipywidgets  # noqa: F401
+        return True
+    except ImportError:
+        return False
 
 
 def _interactive() -> bool:
@@ -100,6 +112,11 @@ def run(model: ModelLike = None, *, set: SetsLike = None, samples: int | None = 
         from a thread of the run); a true return value stops the run as
         Ctrl-C does, without the KeyboardInterrupt: the Result holds the
         samples finished, ``result.interrupted`` is True.
+    check_invariants
+        Check the state after every stage (``--check-invariants``; slower).
+    plugin_path
+        Folders (``:``-separated) searched for plugins before the usual
+        path (README "Plugins"); the build's own plugins are always found.
 
     The run releases the GIL. Ctrl-C (or Jupyter's interrupt) stops every
     sample at its next step: ``KeyboardInterrupt`` is raised with the
