@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's Python install, in a fresh venv beside a copy of the package:
-#   python3 -m venv --system-site-packages .venv
+#   /usr/bin/python3 -m venv --system-site-packages .venv
 #   .venv/bin/pip install --no-build-isolation --no-index ./python
 # then `import cellclutch` in the venv's python finds the build's library
 # with no environment variable, runs the default model and reads a file.
