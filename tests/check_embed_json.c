@@ -27,15 +27,6 @@ static char *slurp_file(const char *path)
     return s;
 }
 
-/* text from the first line that starts with `"what"` on, for comparing the
- * analysis fields (the lines before name the file, which differs) */
-static const char *from_key(const char *text, const char *key)
-{
-    const char *p = strstr(text, key);
-    ck_assert_msg(p != NULL, "no %s in:\n%s", key, text);
-    return p;
-}
-
 START_TEST(plugins_with_their_schemas)
 {
     char *json = NULL;
@@ -102,21 +93,8 @@ START_TEST(analysis_is_the_command_lines)
             cellclutch_analyze_json(h5, kinds[k][0], opt, kinds[k][2] ? 1 : 0, &json, &msg),
             CELLCLUTCH_OK);
         ck_assert_ptr_nonnull(strstr(json, "\"interrupted\": false"));
-        /* the fields after n_samples, as the command line prints them */
-        const char *a = from_key(want, "\"n_samples\"");
-        const char *b = from_key(json, "\"n_samples\"");
-        const char *a_rest = strchr(a, '\n'), *b_rest = strstr(b, "\"interrupted\"");
-        ck_assert_ptr_nonnull(a_rest);
-        ck_assert_ptr_nonnull(b_rest);
-        b_rest = strchr(b_rest, '\n');
-        ck_assert_ptr_nonnull(b_rest);
-        size_t la = strlen(a_rest), lb = strlen(b_rest);
-        while (la && (a_rest[la - 1] == '\n'))
-            la--;
-        while (lb && (b_rest[lb - 1] == '\n'))
-            lb--;
-        ck_assert_msg(la == lb && memcmp(a_rest, b_rest, la) == 0, "%s differs:\n%s\nvs\n%s",
-                      kinds[k][0], a_rest, b_rest);
+        /* the same document as the command line prints, byte for byte */
+        ck_assert_msg(strcmp(want, json) == 0, "%s differs:\n%s\nvs\n%s", kinds[k][0], want, json);
         cellclutch_text_free(json);
         cellclutch_messages_free(msg);
         free(want);

@@ -59,7 +59,7 @@ def test_analyses_are_the_command_lines(ensemble, what, fn, kw, opts):
         return
     want = json.loads(p.stdout)
     got = fn(ensemble, **kw)
-    want.pop("file"), got.pop("file"), got.pop("interrupted")
+    want.pop("file"), got.pop("file")
     assert same(got, want)
 
 

@@ -1,0 +1,476 @@
+/* The observables' table and writers (observables.h). */
+#include "observables.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyze.h"
+
+void cc_analyze_options_init(cc_analyze_options *o)
+{
+    *o = (cc_analyze_options){.transient = 10,
+                              .v1 = NAN,
+                              .t_cycle = NAN,
+                              .stalled = 2,
+                              .static_speed = 0.5,
+                              .times = 11,
+                              .cells = 12};
+}
+
+/* "1.234 ± 0.056" with '-' for undefined parts. */
+static void print_pm(FILE *out, double mean, double err)
+{
+    if (!isfinite(mean))
+        fprintf(out, "%12s", "-");
+    else if (!isfinite(err))
+        fprintf(out, "%12.4g", mean);
+    else
+        fprintf(out, "%12.4g ± %-9.3g", mean, err);
+}
+
+static void json_stat(cc_json *j, const char *key, cc_stat s)
+{
+    cc_json_key(j, key);
+    cc_json_begin_object(j);
+    cc_json_key(j, "n");
+    cc_json_long(j, s.n);
+    cc_json_key(j, "mean");
+    cc_json_double(j, s.mean);
+    cc_json_key(j, "sd");
+    cc_json_double(j, s.sd);
+    cc_json_key(j, "se");
+    cc_json_double(j, s.se);
+    cc_json_end_object(j);
+}
+
+static void json_array(cc_json *j, const char *key, const double *v, size_t n)
+{
+    cc_json_key(j, key);
+    cc_json_begin_array(j);
+    for (size_t i = 0; i < n; i++)
+        cc_json_double(j, v[i]);
+    cc_json_end_array(j);
+}
+
+/* The model's name for the table: a control character (which a hostile
+ * file could use to drive the terminal) shown as '?'. */
+static const char *shown_name(const cc_h5r_info *in)
+{
+    static char name[sizeof in->model_name];
+    size_t i = 0;
+    for (; in->model_name[i] && i + 1 < sizeof name; i++) {
+        unsigned char c = (unsigned char)in->model_name[i];
+        name[i] = c < 0x20 || c == 0x7f ? '?' : (char)c;
+    }
+    name[i] = '\0';
+    return name;
+}
+
+static int speed(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    cc_speed_result res;
+    if (cc_analyze_speed(r, o->transient, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = 0;
+    if (j) {
+        cc_json_key(j, "transient");
+        cc_json_double(j, res.transient);
+        json_stat(j, "v1", res.v1_stat);
+        json_stat(j, "t_cycle", res.t_cycle_stat);
+        json_array(j, "v1_per_sample", res.v1, (size_t)res.n_samples);
+        json_array(j, "t_cycle_per_sample", res.t_cycle, (size_t)res.n_samples);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    } else {
+        fprintf(out, "%s: speed after a %g min transient, %ld sample(s)%s\n", shown_name(in),
+                res.transient, res.n_samples,
+                in->n_cells > 1 ? " (centre of mass of the cluster)" : "");
+        fprintf(out, "  %-24s %12s\n", "", "mean ± SE");
+        fprintf(out, "  %-24s", "v1 (um/min)");
+        print_pm(out, res.v1_stat.mean, res.v1_stat.se);
+        fprintf(out, "\n  %-24s", "T_cycle (min)");
+        print_pm(out, res.t_cycle_stat.mean, res.t_cycle_stat.se);
+        fprintf(out, "\n");
+    }
+    cc_speed_result_free(&res);
+    return code;
+}
+
+static int com(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    cc_com_result res;
+    if (cc_analyze_com(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t rows = o->times > 0 ? (size_t)o->times : res.n_frames; /* 0: every frame */
+    if (rows > res.n_frames) rows = res.n_frames;
+    int code = 0;
+    if (j) {
+        cc_json_key(j, "rows");
+        cc_json_begin_array(j);
+    } else {
+        fprintf(out, "%s: centre-of-mass shift over %ld sample(s)\n", shown_name(in),
+                res.n_samples);
+        fprintf(out, "  %10s %12s %12s %12s %8s\n", "time (min)", "mean (um)", "SD (um)",
+                "width (um)", "cells");
+    }
+    for (size_t i = 0; i < rows; i++) {
+        size_t f =
+            rows > 1 ? (size_t)llround((double)i * (double)(res.n_frames - 1) / (double)(rows - 1))
+                     : res.n_frames - 1;
+        if (j) {
+            cc_json_begin_object(j);
+            cc_json_key(j, "time");
+            cc_json_double(j, res.time[f]);
+            cc_json_key(j, "mean");
+            cc_json_double(j, res.mean[f]);
+            cc_json_key(j, "sd");
+            cc_json_double(j, res.sd[f]);
+            cc_json_key(j, "width");
+            cc_json_double(j, res.width[f]);
+            cc_json_key(j, "width_sd");
+            cc_json_double(j, res.width_sd[f]);
+            cc_json_key(j, "cells");
+            cc_json_double(j, res.cells[f]);
+            cc_json_end_object(j);
+        } else {
+            fprintf(out, "  %10.4g %12.4g", res.time[f], res.mean[f]);
+            if (isfinite(res.sd[f]))
+                fprintf(out, " %12.4g", res.sd[f]);
+            else
+                fprintf(out, " %12s", "-");
+            fprintf(out, " %12.4g %8.4g\n", res.width[f], res.cells[f]);
+        }
+    }
+    if (j) {
+        cc_json_end_array(j);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    }
+    cc_com_result_free(&res);
+    return code;
+}
+
+static int traction(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    cc_traction_result res;
+    if (cc_analyze_traction(r, (size_t)o->cells, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = 0;
+    if (j) {
+        json_array(j, "left", res.left, res.n);
+        json_array(j, "left_se", res.left_se, res.n);
+        json_array(j, "left_theory", res.left_theory, res.n);
+        json_array(j, "right", res.right, res.n);
+        json_array(j, "right_se", res.right_se, res.n);
+        json_array(j, "right_theory", res.right_theory, res.n);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    } else {
+        fprintf(out,
+                "%s: mean traction (nN, + = towards +x) over the second half of the run, "
+                "%ld sample(s);\n  cell i counted from the edge (0 = outermost); theory: "
+                "<tau> = c <f(T)>, T(i) = sum_{i'<i} |tau(i')|\n",
+                shown_name(in), res.n_samples);
+        fprintf(out, "  %4s %24s %12s %24s %12s\n", "i", "left edge (± SE)", "theory",
+                "right edge (± SE)", "theory");
+        for (size_t i = 0; i < res.n; i++) {
+            fprintf(out, "  %4zu ", i);
+            print_pm(out, res.left[i], res.left_se[i]);
+            fprintf(out, " %12.4g ", res.left_theory[i]);
+            print_pm(out, res.right[i], res.right_se[i]);
+            fprintf(out, " %12.4g\n", res.right_theory[i]);
+        }
+    }
+    cc_traction_result_free(&res);
+    return code;
+}
+
+static int release(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    cc_release_result res;
+    if (cc_analyze_release(r, o->v1, o->t_cycle, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = 0;
+    if (j) {
+        cc_json_key(j, "release_time");
+        cc_json_double(j, res.release_time);
+        cc_json_key(j, "spacing");
+        cc_json_double(j, res.spacing);
+        json_stat(j, "speed", res.speed_stat);
+        json_array(j, "speed_per_sample", res.speed, (size_t)res.n_samples);
+        json_array(j, "speed_left", res.speed_left, (size_t)res.n_samples);
+        json_array(j, "speed_right", res.speed_right, (size_t)res.n_samples);
+        json_array(j, "activation_mean", res.activation_mean, res.n_cells);
+        cc_json_key(j, "v1");
+        cc_json_double(j, res.v1);
+        cc_json_key(j, "naive_theory");
+        cc_json_double(j, res.naive);
+        cc_json_key(j, "better_theory");
+        cc_json_double(j, res.better);
+        cc_json_key(j, "t_cycle");
+        cc_json_double(j, res.t_cycle);
+        cc_json_key(j, "division_wave_estimate");
+        cc_json_double(j, res.division_wave);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    } else {
+        fprintf(out,
+                "%s: release wave after the wall release at t = %g min, %ld sample(s), initial "
+                "spacing %.4g um\n",
+                shown_name(in), res.release_time, res.n_samples, res.spacing);
+        fprintf(out, "  %-34s", "measured speed (um/min, ± SE)");
+        print_pm(out, res.speed_stat.mean, res.speed_stat.se);
+        fprintf(out, "\n");
+        if (isfinite(res.v1))
+            fprintf(out, "  %-34s%12.4g\n  %-34s%12.4g\n", "naive theory (um/min)", res.naive,
+                    "better theory (um/min)", res.better);
+        else
+            fprintf(out, "  theories: give --v1 (from `analyze SINGLE.h5 --what speed`)\n");
+        if (isfinite(res.t_cycle))
+            fprintf(out, "  %-34s%12.4g\n", "division-wave estimate (um/min)", res.division_wave);
+        fprintf(out, "  mean activation time after release (min), cell 0 ... %zu:\n   ",
+                res.n_cells ? res.n_cells - 1 : 0);
+        for (size_t i = 0; i < res.n_cells; i++)
+            fprintf(out, " %.3g%s", res.activation_mean[i],
+                    (i + 1) % 10 == 0 && i + 1 < res.n_cells ? "\n   " : "");
+        fprintf(out, "\n");
+    }
+    cc_release_result_free(&res);
+    return code;
+}
+
+static int domains(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    cc_domains_result res;
+    if (cc_analyze_domains_at(r, o->static_speed, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = 0;
+    if (j) {
+        json_stat(j, "left_portion", res.portion_stat);
+        json_array(j, "left_portion_per_sample", res.portion, (size_t)res.n_samples);
+        cc_json_key(j, "sorted");
+        cc_json_long(j, res.n_sorted);
+        cc_json_key(j, "histogram");
+        cc_json_begin_array(j);
+        for (int b = 0; b < 10; b++)
+            cc_json_long(j, res.histogram[b]);
+        cc_json_end_array(j);
+        cc_json_key(j, "static_speed");
+        cc_json_double(j, res.static_speed);
+        cc_json_key(j, "static");
+        cc_json_long(j, res.n_static);
+        json_array(j, "com_speed_per_sample", res.com_speed, (size_t)res.n_samples);
+        json_array(j, "last_flip_per_sample", res.last_flip, (size_t)res.n_samples);
+        cc_json_key(j, "sorted_per_sample");
+        cc_json_begin_array(j);
+        for (long k = 0; k < res.n_samples; k++)
+            cc_json_long(j, res.sorted[k]);
+        cc_json_end_array(j);
+        json_stat(j, "last_flip", res.last_flip_stat);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    } else {
+        fprintf(out, "%s: portion of cells in the left-polarity domain at the end, %ld sample(s)\n",
+                shown_name(in), res.n_samples);
+        fprintf(out, "  %-28s", "left portion (mean ± SD)");
+        print_pm(out, res.portion_stat.mean, res.portion_stat.sd);
+        fprintf(out, "\n  %-28s%12ld of %ld\n", "one domain wall (sorted)", res.n_sorted,
+                res.n_samples);
+        fprintf(out, "  %-28s%12ld of %ld (|com speed| < %g um/min over the last quarter)\n",
+                "static", res.n_static, res.n_samples, res.static_speed);
+        fprintf(out, "  %-28s", "last flip (min, mean ± SE)");
+        print_pm(out, res.last_flip_stat.mean, res.last_flip_stat.se);
+        fprintf(out, "\n");
+        if (res.n_samples <= 10) {
+            for (long k = 0; k < res.n_samples; k++)
+                fprintf(out, "  sample %-20ld%12.4g  com speed %8.3g um/min%s\n", k, res.portion[k],
+                        res.com_speed[k], res.sorted[k] ? "" : "  (not sorted)");
+        } else {
+            fprintf(out, "  histogram:\n");
+            for (int b = 0; b < 10; b++)
+                fprintf(out, "    [%.1f, %.1f%c %6ld\n", b / 10.0, (b + 1) / 10.0,
+                        b == 9 ? ']' : ')', res.histogram[b]);
+        }
+    }
+    cc_domains_result_free(&res);
+    return code;
+}
+
+static int tension(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    cc_tension_result res;
+    if (cc_analyze_tension_profile(r, (size_t)o->cells, &res, err) != 0)
+        return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = 0;
+    if (j) {
+        json_array(j, "left", res.left, res.n);
+        json_array(j, "left_se", res.left_se, res.n);
+        json_array(j, "right", res.right, res.n);
+        json_array(j, "right_se", res.right_se, res.n);
+        json_array(j, "spring_left", res.spring_left, res.n ? res.n - 1 : 0);
+        json_array(j, "spring_right", res.spring_right, res.n ? res.n - 1 : 0);
+        json_stat(j, "mean_tension", res.mean_stat);
+        json_array(j, "mean_tension_per_sample", res.mean_per_sample, (size_t)res.n_samples);
+        cc_json_key(j, "peak");
+        cc_json_double(j, res.peak);
+        cc_json_key(j, "rise");
+        cc_json_long(j, res.rise);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    } else {
+        fprintf(out,
+                "%s: mean midpoint tension T and spring tension (nN) over the second half of "
+                "the run, %ld sample(s);\n  cell i counted from the edge (0 = outermost), spring "
+                "i the i-th from the edge\n",
+                shown_name(in), res.n_samples);
+        fprintf(out, "  %4s %24s %24s %10s %10s\n", "i", "T left (± SE)", "T right (± SE)",
+                "spring L", "spring R");
+        for (size_t i = 0; i < res.n; i++) {
+            fprintf(out, "  %4zu ", i);
+            print_pm(out, res.left[i], res.left_se[i]);
+            fprintf(out, " ");
+            print_pm(out, res.right[i], res.right_se[i]);
+            fprintf(out, " %10.4g %10.4g\n", res.spring_left[i], res.spring_right[i]);
+        }
+        fprintf(out, "  %-34s", "mean T over all cells (± SE)");
+        print_pm(out, res.mean_stat.mean, res.mean_stat.se);
+        fprintf(out, "\n  %-34s%12.4g\n  %-34s%12ld\n", "peak of the edge-averaged profile",
+                res.peak, "rise: cells to 90% of the peak", res.rise);
+    }
+    cc_tension_result_free(&res);
+    return code;
+}
+
+static int division_wave(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out,
+                         cc_error *err)
+{
+    cc_division_wave_result res;
+    if (cc_analyze_division_wave(r, o->stalled, o->t_cycle, &res, err) != 0)
+        return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    int code = 0;
+    if (j) {
+        cc_json_key(j, "stalled");
+        cc_json_double(j, res.stalled);
+        cc_json_key(j, "divisions");
+        cc_json_long(j, res.n_divisions);
+        cc_json_key(j, "fits");
+        cc_json_long(j, res.n_fits);
+        json_stat(j, "speed", res.speed_stat);
+        json_array(j, "fit_speed", res.fit_speed, (size_t)res.n_fits);
+        cc_json_key(j, "t_cycle");
+        cc_json_double(j, res.t_cycle);
+        cc_json_key(j, "estimate");
+        cc_json_double(j, res.estimate);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    } else {
+        fprintf(out,
+                "%s: division waves, %ld sample(s), %ld division(s), %ld fit(s) of distance "
+                "from the mother on activation time\n",
+                shown_name(in), res.n_samples, res.n_divisions, res.n_fits);
+        fprintf(out, "  %-44s", "measured speed (um/min, mean ± SE over fits)");
+        print_pm(out, res.speed_stat.mean, res.speed_stat.se);
+        fprintf(out, "\n");
+        if (isfinite(res.t_cycle))
+            fprintf(out, "  %-44s%12.4g\n", "estimate (l0 + T_s/k + 2 L0)/T_cycle (um/min)",
+                    res.estimate);
+        else
+            fprintf(out, "  estimate: give --t-cycle (from `analyze SINGLE.h5 --what speed`)\n");
+    }
+    cc_division_wave_result_free(&res);
+    return code;
+}
+
+static int ring(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    (void)o;
+    cc_ring_result res;
+    if (cc_analyze_ring(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)res.n_samples;
+    int code = 0;
+    if (j) {
+        json_array(j, "close_time", res.close_time, ns);
+        json_stat(j, "order", res.order_stat);
+        json_stat(j, "speed", res.speed_stat);
+        json_stat(j, "abs_speed", res.abs_speed_stat);
+        json_stat(j, "spring_tension", res.spring_stat);
+        json_stat(j, "tension", res.tension_stat);
+        json_stat(j, "reversal_time", res.reversal_stat);
+        json_array(j, "order_per_sample", res.order, ns);
+        json_array(j, "speed_per_sample", res.speed, ns);
+        json_array(j, "reversal_per_sample", res.reversal, ns);
+        cc_json_key(j, "direction_agrees");
+        cc_json_long(j, res.n_agree);
+        cc_json_key(j, "flips_after_closure");
+        cc_json_begin_array(j);
+        for (size_t k = 0; k < ns; k++)
+            cc_json_long(j, res.flips[k]);
+        cc_json_end_array(j);
+        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+    } else {
+        fprintf(out,
+                "%s: after the ring closure (t = %g min in sample 0), %ld sample(s); "
+                "statistics over the last half of the frames after closure\n",
+                shown_name(in), ns ? res.close_time[0] : NAN, res.n_samples);
+        fprintf(out, "  %-42s", "polarity order |<p>| (± SE)");
+        print_pm(out, res.order_stat.mean, res.order_stat.se);
+        fprintf(out, "\n  %-42s", "rotation speed, d(com)/dt (um/min, ± SE)");
+        print_pm(out, res.speed_stat.mean, res.speed_stat.se);
+        fprintf(out, "\n  %-42s", "|rotation speed| (um/min, ± SE)");
+        print_pm(out, res.abs_speed_stat.mean, res.abs_speed_stat.se);
+        fprintf(out, "\n  %-42s%8ld of %ld\n", "rotation along the mean polarity", res.n_agree,
+                res.n_samples);
+        fprintf(out, "  %-42s", "mean spring tension (nN, ± SE)");
+        print_pm(out, res.spring_stat.mean, res.spring_stat.se);
+        fprintf(out, "\n  %-42s", "mean midpoint tension (nN, ± SE)");
+        print_pm(out, res.tension_stat.mean, res.tension_stat.se);
+        fprintf(out, "\n  %-42s", "reversal time to |<p>| >= 0.9 (min, ± SE)");
+        print_pm(out, res.reversal_stat.mean, res.reversal_stat.se);
+        fprintf(out, "\n");
+    }
+    cc_ring_result_free(&res);
+    return code;
+}
+
+const cc_observable cc_observables[] = {
+    {"speed", speed, "v1 and T_cycle, per sample and mean \xc2\xb1 SE (--transient)"},
+    {"com", com, "centre-of-mass shift against time, mean and SD; width, cells (--times)"},
+    {"traction-profile", traction,
+     "traction of the i-th cell from each edge, with the Fig 2g theory (--cells)"},
+    {"release-wave", release, "activation wave after a wall release (--v1, --t-cycle)"},
+    {"domains", domains, "polarity domains at the end; static or moving (--static-speed)"},
+    {"tension-profile", tension, "midpoint and spring tension from each edge (--cells)"},
+    {"division-wave", division_wave, "activation after divisions (--stalled, --t-cycle)"},
+    {"ring", ring, "order, rotation and tension after a ring closes"},
+};
+const size_t cc_n_observables = sizeof cc_observables / sizeof cc_observables[0];
+
+const cc_observable *cc_observable_find(const char *name)
+{
+    for (size_t i = 0; name && i < cc_n_observables; i++)
+        if (!strcmp(name, cc_observables[i].name)) return &cc_observables[i];
+    return NULL;
+}
+
+int cc_analyze_write(cc_h5r *r, const char *path, const cc_observable *ob,
+                     const cc_analyze_options *o, int json, FILE *out, cc_error *err)
+{
+    if (!json) return ob->write(r, o, NULL, out, err);
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    cc_json j;
+    cc_json_init(&j, out);
+    cc_json_begin_object(&j);
+    cc_json_key(&j, "file");
+    cc_json_string(&j, path);
+    cc_json_key(&j, "model");
+    cc_json_string(&j, in->model_name);
+    cc_json_key(&j, "what");
+    cc_json_string(&j, ob->name);
+    cc_json_key(&j, "n_samples");
+    cc_json_long(&j, in->samples);
+    cc_json_key(&j, "interrupted");
+    cc_json_bool(&j, in->interrupted != 0);
+    int rc = ob->write(r, o, &j, out, err);
+    if (rc != 0) return rc;
+    cc_json_end_object(&j);
+    fputc('\n', out);
+    return cc_json_failed(&j) || ferror(out) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+}
