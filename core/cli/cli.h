@@ -56,5 +56,6 @@ int cc_cli_plot(int argc, char **argv);    /* cli_plot.c */
 int cc_cli_analyze(int argc, char **argv); /* cli_analyze.c */
 int cc_cli_sweep(int argc, char **argv);
 int cc_cli_merge(int argc, char **argv);
+int cc_cli_schema(int argc, char **argv); /* cli_schema.c */
 
 #endif

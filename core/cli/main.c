@@ -76,6 +76,7 @@ static int dispatch(int argc, char **argv)
     if (!strcmp(cmd, "plugin-check")) return cc_cli_plugin_check(argc - 2, argv + 2);
     if (!strcmp(cmd, "plot")) return cc_cli_plot(argc - 2, argv + 2);
     if (!strcmp(cmd, "analyze")) return cc_cli_analyze(argc - 2, argv + 2);
+    if (!strcmp(cmd, "schema")) return cc_cli_schema(argc - 2, argv + 2);
     fprintf(stderr, "cellclutch: unknown command '%s'\n\n%s", cmd, usage);
     return CC_EXIT_USAGE;
 }

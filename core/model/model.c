@@ -280,14 +280,16 @@ static void read_polarity(loader *ld, const cc_ynode *v)
         }
         return;
     }
-    static const char *const rules[] = {"random", "split", "all_left", "all_right"};
-    int r = read_choice(ld, v, "polarity", rules, 4);
+    size_t n_rules;
+    const char *const *rules = cc_field_choices("cells", "polarity", &n_rules);
+    int r = read_choice(ld, v, "polarity", rules, n_rules);
     if (r >= 0) ld->m->polarity = (cc_polarity_rule)r;
 }
 
 static void read_observables(loader *ld, const cc_ynode *v)
 {
-    static const char *const names[] = {"cells", "springs", "events"};
+    size_t n_names;
+    const char *const *names = cc_field_choices("output", "observables", &n_names);
     static const unsigned bits[] = {CC_OBS_CELLS, CC_OBS_SPRINGS, CC_OBS_EVENTS};
     if (v->type == CC_YNODE_SCALAR && !cc_ynode_is_null(v)) {
         if (strcmp(v->value, "all") == 0) {
@@ -308,7 +310,7 @@ static void read_observables(loader *ld, const cc_ynode *v)
     }
     unsigned obs = 0;
     for (size_t i = 0; i < v->n; i++) {
-        int c = read_choice(ld, v->items[i], "observables", names, 3);
+        int c = read_choice(ld, v->items[i], "observables", names, n_names);
         if (c < 0) continue;
         if (obs & bits[c]) warning_at(ld, v->items[i], "'%s' is listed twice", names[c]);
         obs |= bits[c];
@@ -322,12 +324,14 @@ static void read_special(loader *ld, const char *block, const cc_field *f, const
     if (strcmp(block, "cells") == 0 && strcmp(f->name, "polarity") == 0) {
         read_polarity(ld, v);
     } else if (strcmp(block, "run") == 0 && strcmp(f->name, "detach_probability") == 0) {
-        static const char *const forms[] = {"linear", "exact"};
-        int r = read_choice(ld, v, "detach_probability", forms, 2);
+        size_t n;
+        const char *const *forms = cc_field_choices(block, f->name, &n);
+        int r = read_choice(ld, v, "detach_probability", forms, n);
         if (r >= 0) m->probability = (cc_probability_form)r;
     } else if (strcmp(block, "run") == 0 && strcmp(f->name, "integrator") == 0) {
-        static const char *const integrators[] = {"held", "midstep"};
-        int r = read_choice(ld, v, "integrator", integrators, 2);
+        size_t n;
+        const char *const *integrators = cc_field_choices(block, f->name, &n);
+        int r = read_choice(ld, v, "integrator", integrators, n);
         if (r >= 0) m->integrator = (cc_integrator)r;
     } else if (strcmp(block, "output") == 0 && strcmp(f->name, "path") == 0) {
         const char *s;

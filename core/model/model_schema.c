@@ -77,6 +77,34 @@ static const cc_field output_fields[] = {
 };
 
 #define N(a) (sizeof a / sizeof a[0])
+
+static const char *const polarity_rules[] = {"random", "split", "all_left", "all_right"};
+static const char *const probability_forms[] = {"linear", "exact"};
+static const char *const integrators[] = {"held", "midstep"};
+static const char *const observables[] = {"cells", "springs", "events"};
+
+static const struct {
+    const char *block, *field;
+    const char *const *words;
+    size_t n;
+} field_choices[] = {
+    {"cells", "polarity", polarity_rules, N(polarity_rules)},
+    {"run", "detach_probability", probability_forms, N(probability_forms)},
+    {"run", "integrator", integrators, N(integrators)},
+    {"output", "observables", observables, N(observables)},
+};
+
+const char *const *cc_field_choices(const char *block, const char *field, size_t *n)
+{
+    for (size_t i = 0; i < N(field_choices); i++)
+        if (!strcmp(field_choices[i].block, block) && !strcmp(field_choices[i].field, field)) {
+            *n = field_choices[i].n;
+            return field_choices[i].words;
+        }
+    *n = 0;
+    return NULL;
+}
+
 const cc_block cc_model_blocks[] = {
     {"", top_fields, N(top_fields)},
     {"params", param_fields, N(param_fields)},
@@ -186,4 +214,9 @@ const cc_moved_key *cc_moved_key_find(const char *key)
     for (size_t i = 0; i < sizeof moved_keys / sizeof moved_keys[0]; i++)
         if (strcmp(moved_keys[i].key, key) == 0) return &moved_keys[i];
     return NULL;
+}
+
+const cc_moved_key *cc_moved_key_at(size_t i)
+{
+    return i < sizeof moved_keys / sizeof moved_keys[0] ? &moved_keys[i] : NULL;
 }

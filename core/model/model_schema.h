@@ -45,6 +45,12 @@ extern const size_t cc_model_n_blocks;
 const cc_block *cc_model_block(const char *name);
 const cc_field *cc_block_field(const cc_block *b, const char *key);
 
+/* The words a CC_FIELD_SPECIAL field accepts as a scalar, in the order of
+ * its enum in model.h (polarity: random, split, ...), or NULL with *n = 0
+ * when it takes no fixed words. The loader reads with them and the JSON
+ * Schema (model_schema_json.h) lists them. */
+const char *const *cc_field_choices(const char *block, const char *field, size_t *n);
+
 /* Levenshtein distance between a and b. */
 size_t cc_edit_distance(const char *a, const char *b);
 /* The candidate closest to `key` when close enough to be a likely typo, else NULL. */
@@ -69,5 +75,7 @@ typedef struct cc_moved_key {
 
 /* The entry for `key`, or NULL. */
 const cc_moved_key *cc_moved_key_find(const char *key);
+/* The i-th entry, or NULL past the last. */
+const cc_moved_key *cc_moved_key_at(size_t i);
 
 #endif
