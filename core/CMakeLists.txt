@@ -10,6 +10,8 @@
 #   model     YAML, the schema, --set, sweeps, the plugin registry (libyaml, dl)
 #   io        HDF5 writer and reader, merge, summary JSON, sample buffer (HDF5)
 #   engine    state, stages, equilibrium, RNG, the kinds (GSL, include/ only)
+#   provenance  the build's commit, compiler and flags, the libraries' versions,
+#             plugin files' digests (GSL, HDF5, libyaml: their versions only)
 #   system    paths, temporary files, SHA-256, interrupts (nettle, dl)
 
 # ---- the embedded default model -------------------------------------------
@@ -38,6 +40,32 @@ add_custom_command(
           -P ${CMAKE_SOURCE_DIR}/core/cli/embed_templates.cmake
   DEPENDS ${CC_TEMPLATE_FILES} ${CMAKE_SOURCE_DIR}/core/cli/embed_templates.cmake
   COMMENT "Embedding the plugin templates")
+
+# ---- where the build came from (core/provenance) ------------------------------
+# The build type, compiler and flags at configure time; the source commit and
+# whether tracked files were modified at every build (build_info.cmake
+# rewrites generated/build_info.c only when they changed).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" cc_build_type_upper)
+get_directory_property(cc_compile_options COMPILE_OPTIONS)
+list(JOIN cc_compile_options " " cc_compile_options)
+set(CC_BUILD_FLAGS "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${cc_build_type_upper}} ${cc_compile_options}")
+string(REGEX REPLACE "  +" " " CC_BUILD_FLAGS "${CC_BUILD_FLAGS}")
+string(STRIP "${CC_BUILD_FLAGS}" CC_BUILD_FLAGS)
+string(REPLACE "\\" "\\\\" CC_BUILD_FLAGS "${CC_BUILD_FLAGS}")
+string(REPLACE "\"" "\\\"" CC_BUILD_FLAGS "${CC_BUILD_FLAGS}")
+set(CC_BUILD_TYPE "${CMAKE_BUILD_TYPE}")
+set(CC_BUILD_COMPILER "${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}")
+set(CC_GIT_COMMIT "@CC_GIT_COMMIT@")     # filled at build time
+set(CC_GIT_MODIFIED "@CC_GIT_MODIFIED@")
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/provenance/build_info.c.in
+  ${CMAKE_BINARY_DIR}/generated/build_info.c.in @ONLY)
+add_custom_target(cc_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DINPUT=${CMAKE_BINARY_DIR}/generated/build_info.c.in
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/build_info.c
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/provenance/build_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_info.c
+  COMMENT "Recording the source commit")
 
 # ---- the rooms -----------------------------------------------------------------
 set(CC_ROOM_DEFINITIONS
@@ -81,14 +109,17 @@ endif()
 
 cc_room(system LINKS PkgConfig::NETTLE ${CMAKE_DL_LIBS})
 cc_room(engine LINKS PkgConfig::GSL m)
-cc_room(io USES engine system LINKS PkgConfig::HDF5 m)
+cc_room(provenance SOURCES ${CMAKE_BINARY_DIR}/generated/build_info.c
+  USES system LINKS PkgConfig::GSL PkgConfig::HDF5 PkgConfig::YAML Threads::Threads)
+add_dependencies(cc_provenance cc_build_info)
+cc_room(io USES engine provenance system LINKS PkgConfig::HDF5 m)
 cc_room(model SOURCES ${CMAKE_BINARY_DIR}/generated/default_model.c
   USES engine system LINKS PkgConfig::YAML ${CMAKE_DL_LIBS} m)
 cc_room(run USES engine io system LINKS ${CC_RUN_LINKS})
 cc_room(analysis USES io model system LINKS PkgConfig::CAIRO PkgConfig::FONTCONFIG m)
 cc_room(library USES model run io engine system)
 cc_room(cli SOURCES ${CMAKE_BINARY_DIR}/generated/plugin_templates.c
-  USES library analysis model run io engine system)
+  USES library analysis model run io engine provenance system)
 if(CELLCLUTCH_MPI)
   # every room that asks whether MPI is there sees the same answer
   foreach(room run cli library)
@@ -96,7 +127,7 @@ if(CELLCLUTCH_MPI)
   endforeach()
 endif()
 
-set(CC_ROOMS system engine io model run analysis library cli)
+set(CC_ROOMS system provenance engine io model run analysis library cli)
 set(CC_ROOM_TARGETS "")
 foreach(room ${CC_ROOMS})
   list(APPEND CC_ROOM_TARGETS cc_${room})

@@ -1003,7 +1003,8 @@ START_TEST(test_summary_json)
     ck_assert_ptr_nonnull(strstr(json, "\"first_flip_time\": null,"));
     ck_assert_ptr_nonnull(strstr(json, "\"mean_cycle_time\": null,"));
     ck_assert_ptr_nonnull(strstr(json, "\"com_shift\": -3,"));
-    ck_assert_ptr_null(strstr(json, "nan"));
+    ck_assert_ptr_null(strstr(json, " nan")); /* as a value; "provenance" holds the letters */
+    ck_assert_ptr_null(strstr(json, "-nan"));
     ck_assert_ptr_null(strstr(json, "NaN"));
 
     /* Hand-computed mean and sem. */

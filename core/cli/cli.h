@@ -5,6 +5,7 @@
 #define CC_CLI_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 enum { CC_EXIT_OK = 0, CC_EXIT_FAILURE = 1, CC_EXIT_USAGE = 2 };
 
@@ -57,5 +58,8 @@ int cc_cli_analyze(int argc, char **argv); /* cli_analyze.c */
 int cc_cli_sweep(int argc, char **argv);
 int cc_cli_merge(int argc, char **argv);
 int cc_cli_schema(int argc, char **argv); /* cli_schema.c */
+/* The lines --version prints after its first: the build's provenance, the
+ * fields every output records (cli_version.c). */
+void cc_cli_print_provenance(FILE *out);
 
 #endif

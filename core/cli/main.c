@@ -64,6 +64,7 @@ static int dispatch(int argc, char **argv)
                ""
 #endif
         );
+        cc_cli_print_provenance(stdout);
         return CC_EXIT_OK;
     }
     if (!strcmp(cmd, "run")) return cc_cli_run(argc - 2, argv + 2);

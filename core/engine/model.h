@@ -76,6 +76,11 @@ typedef struct cc_model {
     char *output_path; /* NULL when the model names none */
     long record_every; /* record after every this many steps (>= 1) */
     unsigned observables;
+
+    /* The unit of a params: key ("um"; "" when dimensionless) from the
+     * loader's key table, for the outputs; NULL in a model the loader did
+     * not make. */
+    const char *(*param_unit)(const char *key);
 } cc_model;
 
 #endif

@@ -21,6 +21,7 @@
 
 #include "cellclutch/cellclutch.h"
 #include "h5_util.h"
+#include "provenance.h"
 #include "temp_file.h"
 
 /* Columns of one sample, by group. */
@@ -232,6 +233,91 @@ static int write_root(hid_t file, const cc_model *model, unsigned long long seed
     return rc;
 }
 
+/* ---- provenance (README "Output") ------------------------------------------ */
+
+/* The build and the libraries' versions, as root attributes. No clock: the
+ * same run writes the same bytes. */
+static int write_build(hid_t file, cc_error *err)
+{
+    cc_provenance p;
+    cc_provenance_get(&p);
+    int rc = 0;
+    for (int i = 0; rc == 0 && i < CC_PROVENANCE_FIELDS; i++)
+        rc = cc_h5u_attr_string(file, p.key[i], p.value[i], err);
+    return rc;
+}
+
+typedef struct attr_names {
+    char name[64][64];
+    int n;
+} attr_names;
+
+static herr_t collect_name(hid_t loc, const char *name, const H5A_info_t *info, void *data)
+{
+    (void)loc;
+    (void)info;
+    attr_names *a = data;
+    if (a->n < 64 && strlen(name) < sizeof a->name[0]) strcpy(a->name[a->n++], name);
+    return 0;
+}
+
+/* Beside each attribute NAME of group `g` that has a unit, NAME.unit. */
+static int write_units(hid_t g, const char *(*unit_of)(const void *ctx, const char *name),
+                       const void *ctx, cc_error *err)
+{
+    attr_names a = {.n = 0};
+    hsize_t idx = 0;
+    if (H5Aiterate2(g, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &a) < 0)
+        return cc_h5u_fail(err, "cannot list the attributes of the parameters");
+    int rc = 0;
+    for (int i = 0; rc == 0 && i < a.n; i++) {
+        const char *unit = unit_of(ctx, a.name[i]);
+        char name[80];
+        if (!unit || !unit[0]) continue;
+        snprintf(name, sizeof name, "%s.unit", a.name[i]);
+        rc = cc_h5u_attr_string(g, name, unit, err);
+    }
+    return rc;
+}
+
+static const char *model_unit(const void *ctx, const char *name)
+{
+    const cc_model *model = ctx;
+    return model->param_unit ? model->param_unit(name) : NULL;
+}
+
+static const char *plugin_unit(const void *ctx, const char *name)
+{
+    const cc_plugin_descriptor *d = ctx;
+    for (size_t i = 0; i < d->n_params; i++)
+        if (!strcmp(d->params[i].name, name)) return d->params[i].unit;
+    return NULL;
+}
+
+/* Under `where` (the root, or a sweep point's group): the unit of every
+ * parameter in parameters/ and parameters/mechanisms/KIND/, and the
+ * SHA-256 of each plugin file loaded. */
+static int write_units_and_digests(hid_t where, const cc_model *model, cc_error *err)
+{
+    hid_t g = H5Gopen2(where, "parameters", H5P_DEFAULT);
+    if (g < 0) return cc_h5u_fail(err, "cannot open group 'parameters'");
+    int rc = write_units(g, model_unit, model, err);
+    H5Gclose(g);
+    for (int k = 0; rc == 0 && k < CC_KIND_COUNT; k++) {
+        const cc_mechanism *m = &model->mechanism[k];
+        if (!m->descriptor) continue;
+        char path[96], hex[CC_SHA256_HEX_SIZE];
+        snprintf(path, sizeof path, "parameters/mechanisms/%s", kind_names[k]);
+        g = H5Gopen2(where, path, H5P_DEFAULT);
+        if (g < 0) return cc_h5u_fail(err, "cannot open group '%s'", path);
+        cc_provenance_plugin_sha256(m->path, hex);
+        rc = cc_h5u_attr_string(g, "sha256", hex, err);
+        if (rc == 0) rc = write_units(g, plugin_unit, m->descriptor, err);
+        H5Gclose(g);
+    }
+    return rc;
+}
+
 /* ---- lifecycle -------------------------------------------------------------- */
 
 static void free_handle(cc_h5 *h)
@@ -302,6 +388,7 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     int rc;
     if (sweep) {
         rc = write_identity(h->file, model, err);
+        if (rc == 0) rc = write_build(h->file, err);
         if (rc == 0) {
             hid_t g = cc_h5u_group_create(h->file, "points");
             if (g < 0)
@@ -311,6 +398,8 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
         }
     } else {
         rc = write_root(h->file, model, seed, err);
+        if (rc == 0) rc = write_build(h->file, err);
+        if (rc == 0) rc = write_units_and_digests(h->file, model, err);
     }
     if (rc != 0) {
         cc_h5_abort(h);
@@ -365,6 +454,7 @@ int cc_h5_add_point(cc_h5 *h, long point, const cc_model *model, unsigned long l
     int rc = cc_h5u_attr_int64(g, "point", point, err);
     if (rc == 0) rc = cc_h5u_attr_int64(g, "samples", samples, err);
     if (rc == 0) rc = write_run(g, model, seed, err);
+    if (rc == 0) rc = write_units_and_digests(g, model, err);
     /* The swept values: one attribute per key, and all of them as
      * KEY=VALUE lines, the form --set takes. */
     size_t len = 1;

@@ -12,6 +12,8 @@
 
 #include "cellclutch/cellclutch.h"
 #include "json_writer.h"
+#include "plugin_kinds.h"
+#include "provenance.h"
 #include "temp_file.h"
 
 /* The scalars averaged over samples, in the order they are written. */
@@ -73,6 +75,46 @@ static void aggregate(const cc_sample_summary *samples, size_t n_samples, double
     }
     for (int k = 0; k < STAT_COUNT; k++)
         sem[k] = count[k] >= 2 ? sqrt(ss[k] / (double)(count[k] - 1) / (double)count[k]) : NAN;
+}
+
+/* "provenance": the build, the libraries' versions (the fields the HDF5
+ * file and --version carry) and, for a run (model not NULL), each plugin
+ * file's SHA-256 (README "Summary"). A sweep's points may each load other
+ * plugins: their digests are in the HDF5 file, point by point. */
+static void write_provenance(cc_json *j, const cc_model *model)
+{
+    cc_provenance p;
+    cc_provenance_get(&p);
+    cc_json_key(j, "provenance");
+    cc_json_begin_object(j);
+    for (int i = 0; i < CC_PROVENANCE_FIELDS; i++) {
+        cc_json_key(j, p.key[i]);
+        cc_json_string(j, p.value[i]);
+    }
+    if (!model) {
+        cc_json_end_object(j);
+        return;
+    }
+    cc_json_key(j, "plugins");
+    cc_json_begin_array(j);
+    for (int k = 0; k < CC_KIND_COUNT; k++) {
+        const cc_mechanism *m = &model->mechanism[k];
+        if (!m->descriptor) continue;
+        char hex[CC_SHA256_HEX_SIZE];
+        cc_provenance_plugin_sha256(m->path, hex);
+        cc_json_begin_object(j);
+        cc_json_key(j, "kind");
+        cc_json_string(j, cc_kind_name((cc_kind)k));
+        cc_json_key(j, "plugin");
+        cc_json_string(j, m->descriptor->name);
+        cc_json_key(j, "path");
+        cc_json_string(j, m->path);
+        cc_json_key(j, "sha256");
+        cc_json_string(j, hex);
+        cc_json_end_object(j);
+    }
+    cc_json_end_array(j);
+    cc_json_end_object(j);
 }
 
 static void write_sets(cc_json *j, const char *sets)
@@ -230,6 +272,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
     cc_json_begin_object(&j);
     cc_json_key(&j, "cellclutch_version");
     cc_json_string(&j, CELLCLUTCH_VERSION);
+    write_provenance(&j, NULL);
     cc_json_key(&j, "model");
     cc_json_string(&j, base->name);
     cc_json_key(&j, "source");
@@ -338,6 +381,7 @@ int cc_summary_write_run(const char *path, const cc_model *model, unsigned long 
     cc_json_begin_object(&j);
     cc_json_key(&j, "cellclutch_version");
     cc_json_string(&j, CELLCLUTCH_VERSION);
+    write_provenance(&j, model);
     cc_json_key(&j, "model");
     cc_json_string(&j, model->name);
     cc_json_key(&j, "source");

@@ -664,6 +664,7 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
     m->observables = CC_OBS_ALL;
     m->probability = CC_PROBABILITY_LINEAR;
     m->integrator = CC_INTEGRATOR_HELD;
+    m->param_unit = cc_param_unit;
 
     int errors_before = diag->errors;
     cc_ynode *root = NULL;

@@ -128,6 +128,12 @@ const cc_field *cc_block_field(const cc_block *b, const char *key)
     return NULL;
 }
 
+const char *cc_param_unit(const char *key)
+{
+    const cc_field *f = cc_block_field(cc_model_block("params"), key);
+    return f ? f->unit : NULL;
+}
+
 size_t cc_edit_distance(const char *a, const char *b)
 {
     size_t n = strlen(a), m = strlen(b);

@@ -51,6 +51,10 @@ const cc_field *cc_block_field(const cc_block *b, const char *key);
  * Schema (model_schema_json.h) lists them. */
 const char *const *cc_field_choices(const char *block, const char *field, size_t *n);
 
+/* The unit of the params: field `key` ("" when dimensionless), or NULL
+ * when there is no such field (cc_model.param_unit). */
+const char *cc_param_unit(const char *key);
+
 /* Levenshtein distance between a and b. */
 size_t cc_edit_distance(const char *a, const char *b);
 /* The candidate closest to `key` when close enough to be a likely typo, else NULL. */

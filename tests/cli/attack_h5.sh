@@ -94,7 +94,7 @@ craft s1_key s1.h5 'f["points/000001/parameters"].attrs.modify("k", 7.0)'
 refused "s1_key.h5:/points/000001/parameters: attribute 'k' differs from that of s0.h5" \
     merge m.h5 s0.h5 s1_key.h5
 craft s1_more s1.h5 'f["points/000000/parameters/mechanisms/boundary"].attrs["extra"] = 1'
-refused "s1_more.h5:/points/000000/parameters/mechanisms/boundary: 3 attributes where 2" \
+refused "s1_more.h5:/points/000000/parameters/mechanisms/boundary: 4 attributes where 3" \
     merge m.h5 s0.h5 s1_more.h5
 [ ! -e m.h5 ] || fail "merge published from a refused shard"
 run_cc 0 merge m.h5 s0.h5 s1.h5
