@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "analyze.h"
+#include "csv.h"
 #include "plot.h"
 
 #define PAGE_W 960.0
@@ -121,7 +122,8 @@ static void legend(cc_plot *p, const cc_plot_area *a, int n, const char *const *
     }
 }
 
-/* ---- profiles ------------------------------------------------------------------ */
+/* ---- profiles
+ * ------------------------------------------------------------------ */
 
 int cc_plot_is_profile(const char *what)
 {
@@ -135,7 +137,8 @@ int cc_plot_traction_profile(cc_plot *p, const cc_traction_result *t, const char
     size_t n = t->n;
     double *buf = malloc(7 * n * sizeof *buf);
     if (!buf) return cc_error_set(err, "out of memory");
-    /* traction towards the cluster's outside: -tau on the left, +tau on the right */
+    /* traction towards the cluster's outside: -tau on the left, +tau on the right
+     */
     double *x = buf, *l = buf + n, *rt = buf + 2 * n, *lth = buf + 3 * n, *rth = buf + 4 * n;
     double *rx = buf + 5 * n, *lx = buf + 6 * n;
     for (size_t i = 0; i < n; i++) {
@@ -164,7 +167,8 @@ int cc_plot_traction_profile(cc_plot *p, const cc_traction_result *t, const char
     draw_series(p, &a, rx, rt, t->right_se, n, c[1], 1, 1);
     char title[256];
     snprintf(title, sizeof title,
-             "%s \xe2\x80\x94 traction from the edge, second half, mean \xc2\xb1 SE over %ld "
+             "%s \xe2\x80\x94 traction from the edge, second half, mean \xc2\xb1 "
+             "SE over %ld "
              "sample%s",
              model_name ? model_name : "", t->n_samples, t->n_samples == 1 ? "" : "s");
     cairo_set_source_rgb(p->cr, 0, 0, 0);
@@ -218,7 +222,8 @@ int cc_plot_tension_profile(cc_plot *p, const cc_tension_result *t, double t_s,
     draw_series(p, &a, rx, t->right, t->right_se, n, c[1], 1, 1);
     char title[256];
     snprintf(title, sizeof title,
-             "%s \xe2\x80\x94 tension from the edge, second half, mean \xc2\xb1 SE over %ld "
+             "%s \xe2\x80\x94 tension from the edge, second half, mean \xc2\xb1 "
+             "SE over %ld "
              "sample%s",
              model_name ? model_name : "", t->n_samples, t->n_samples == 1 ? "" : "s");
     cairo_set_source_rgb(p->cr, 0, 0, 0);
@@ -272,7 +277,8 @@ int cc_plot_profile(cc_h5r *r, const char *file, const char *what, const char *p
                                              : tension_figure(r, file, path, err);
 }
 
-/* ---- charts from CSV ---------------------------------------------------------- */
+/* ---- charts from CSV
+ * ---------------------------------------------------------- */
 
 #define CHART_MAX_SERIES 16
 #define CHART_MAX_POINTS 4096
@@ -303,43 +309,6 @@ static char *trim(char *s)
     return s;
 }
 
-/* A field without its CSV quotes ("a ""b""" -> a "b"), in place. */
-static char *unquote(char *s)
-{
-    size_t len = strlen(s);
-    if (len < 2 || s[0] != '"' || s[len - 1] != '"') return s;
-    char *out = s;
-    for (size_t i = 1; i + 1 < len; i++) {
-        if (s[i] == '"' && s[i + 1] == '"' && i + 2 < len) i++;
-        *out++ = s[i];
-    }
-    *out = 0;
-    return s;
-}
-
-/* One line of f into buf (its end of line dropped): 1, 0 at the end of the
- * file, CC_PLOT_BAD_DATA for a line too long or holding a NUL byte, -1 for
- * a read error. Reads at most `size` bytes of a line, whatever the file. */
-static int read_line(FILE *f, char *buf, size_t size, const char *name, long lineno, cc_error *err)
-{
-    size_t n = 0;
-    int c, any = 0;
-    while ((c = getc(f)) != EOF) {
-        any = 1;
-        if (c == '\n') break;
-        if (c == 0)
-            return cc_plot_bad(err, "%s:%ld: a NUL byte at column %zu (not a text file?)", name,
-                               lineno, n + 1);
-        if (n + 1 >= size)
-            return cc_plot_bad(err, "%s:%ld: line longer than %zu bytes", name, lineno, size - 1);
-        buf[n++] = (char)c;
-    }
-    buf[n] = 0;
-    if (ferror(f))
-        return cc_error_set(err, "%s:%ld: read error: %s", name, lineno, strerror(errno));
-    return any;
-}
-
 static int utf8_ok(const char *s, const char *name, long lineno, cc_error *err)
 {
     size_t n = strlen(s);
@@ -355,10 +324,9 @@ static int utf8_ok(const char *s, const char *name, long lineno, cc_error *err)
 
 /* A value of column `column`: a number within the range of a double, or nan
  * (any case) for none; not infinite. */
-static int parse_value(char *text, const char *column, double *v, const char *name, long lineno,
+static int parse_value(const char *s, const char *column, double *v, const char *name, long lineno,
                        cc_error *err)
 {
-    const char *s = unquote(trim(text));
     char *end;
     errno = 0;
     *v = strtod(s, &end);
@@ -394,32 +362,29 @@ static void comment_line(chart *c, char *s)
         c->diagonal = !strcmp(val, "yes");
 }
 
-/* a data row 'series,x,y,yerr' (series may hold commas: the numbers are
- * the last three fields) */
-static int data_row(chart *c, char *s, const char *name, long lineno, cc_error *err)
+/* a data row 'series,x,y,yerr' of n fields: the numbers are the last
+ * three, so that an unquoted series name may hold commas too (the leading
+ * fields joined again); a line break in a quoted name is drawn as a space */
+static int data_row(chart *c, char **field, int n, const char *record, const char *name,
+                    long lineno, cc_error *err)
 {
     static const char *const column[3] = {"x", "y", "yerr"};
-    char line[201]; /* for the message: the fields are cut out of s */
-    snprintf(line, sizeof line, "%s", s);
-    char *field[3];
-    for (int k = 2; k >= 0; k--) {
-        char *comma = strrchr(s, ',');
-        if (!comma)
-            return cc_plot_bad(err, "%s:%ld: expected 'series,x,y,yerr' (4 fields), got '%s'", name,
-                               lineno, line);
-        *comma = 0;
-        field[k] = comma + 1;
-    }
+    if (n < 4)
+        return cc_plot_bad(err, "%s:%ld: expected 'series,x,y,yerr' (4 fields), got '%.200s'", name,
+                           lineno, record);
     double v[3];
     for (int k = 0; k < 3; k++) {
-        int rc = parse_value(field[k], column[k], &v[k], name, lineno, err);
+        int rc = parse_value(field[n - 3 + k], column[k], &v[k], name, lineno, err);
         if (rc != 0) return rc;
     }
     if (c->n >= CHART_MAX_POINTS)
         return cc_plot_bad(err, "%s:%ld: more than %d points", name, lineno, CHART_MAX_POINTS);
-    const char *series = unquote(trim(s));
     char key[sizeof c->series[0]];
-    snprintf(key, sizeof key, "%s", series);
+    size_t len = 0;
+    for (int k = 0; k < n - 3 && len + 1 < sizeof key; k++)
+        len += (size_t)snprintf(key + len, sizeof key - len, "%s%s", k ? "," : "", field[k]);
+    for (char *p = key; *p; p++)
+        if (*p == '\n' || *p == '\r') *p = ' ';
     int si = 0;
     while (si < c->n_series && strcmp(c->series[si], key) != 0)
         si++;
@@ -436,14 +401,20 @@ static int data_row(chart *c, char *s, const char *name, long lineno, cc_error *
     return 0;
 }
 
+/* The chart file: '#' comment lines, the header, then the data rows, as
+ * RFC 4180 CSV (quoted fields, doubled quotes, CRLF or LF, line breaks in
+ * quotes); blank lines are skipped. Errors name the record's first line. */
 static int chart_read(FILE *f, const char *name, chart *c, cc_error *err)
 {
-    char *line = malloc(CHART_MAX_LINE + 1);
-    if (!line) return cc_error_set(err, "out of memory");
-    long lineno = 0;
-    int header = 0, rc = 0;
+    char *line = malloc(CHART_MAX_LINE + 1), *unquoted = malloc(CHART_MAX_LINE + 1);
+    char **field = malloc((CHART_MAX_LINE / 2 + 2) * sizeof *field);
+    int rc = 0;
+    if (!line || !unquoted || !field) rc = cc_error_set(err, "out of memory");
+    long lineno = 1, lines = 0;
+    int header = 0;
     while (rc == 0) {
-        rc = read_line(f, line, CHART_MAX_LINE + 1, name, ++lineno, err);
+        lineno += lines;
+        rc = cc_csv_read_record(f, line, CHART_MAX_LINE + 1, name, lineno, &lines, err);
         if (rc <= 0) break;
         rc = utf8_ok(line, name, lineno, err);
         if (rc != 0) break;
@@ -453,8 +424,14 @@ static int chart_read(FILE *f, const char *name, chart *c, cc_error *err)
             comment_line(c, s);
             continue;
         }
+        int n = cc_csv_split(s, unquoted, field, CHART_MAX_LINE / 2 + 2, name, lineno, err);
+        if (n < 0) {
+            rc = n;
+            break;
+        }
         if (!header) {
-            if (strcmp(s, "series,x,y,yerr") != 0) {
+            if (n != 4 || strcmp(field[0], "series") || strcmp(field[1], "x") ||
+                strcmp(field[2], "y") || strcmp(field[3], "yerr")) {
                 rc = cc_plot_bad(err, "%s:%ld: expected the header 'series,x,y,yerr', got '%.200s'",
                                  name, lineno, s);
                 break;
@@ -462,9 +439,11 @@ static int chart_read(FILE *f, const char *name, chart *c, cc_error *err)
             header = 1;
             continue;
         }
-        rc = data_row(c, s, name, lineno, err);
+        rc = data_row(c, field, n, s, name, lineno, err);
     }
     free(line);
+    free(unquoted);
+    free(field);
     if (rc == 0 && !header)
         rc = cc_plot_bad(err, "%s: no header 'series,x,y,yerr' (is it a chart CSV?)", name);
     if (rc == 0 && c->n == 0) rc = cc_plot_bad(err, "%s: no data rows", name);
