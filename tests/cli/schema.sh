@@ -26,9 +26,16 @@ import json, sys, yaml, jsonschema
 schema = json.load(open(sys.argv[1]))
 jsonschema.Draft202012Validator.check_schema(schema)
 v = jsonschema.Draft202012Validator(schema)
+# the keywords are draft-07's too, so an older language server reads the same
+old = dict(schema, **{"$schema": "http://json-schema.org/draft-07/schema#"})
+jsonschema.Draft7Validator.check_schema(old)
+v7 = jsonschema.Draft7Validator(old)
 for path in sys.argv[2:]:
     doc = yaml.safe_load(open(path))
     errs = sorted(v.iter_errors(doc), key=lambda e: list(e.absolute_path))
+    if bool(errs) != (not v7.is_valid(doc)):
+        print("bad", path + ": draft 2020-12 and draft-07 disagree")
+        continue
     if errs:
         # the deepest error of each says best what is wrong
         leaves = []
