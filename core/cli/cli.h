@@ -5,6 +5,7 @@
 #define CC_CLI_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 struct cc_cli_spec;
 struct cc_model;
@@ -72,6 +73,10 @@ void cc_cli_list_keys(const struct cc_model *m);
 /* Each command's options and help (cli_table.h), next to its function. */
 extern const struct cc_cli_spec cc_cli_run_spec, cc_cli_check_spec, cc_cli_sweep_spec,
     cc_cli_resume_spec, cc_cli_merge_spec, cc_cli_plugins_spec, cc_cli_new_plugin_spec,
-    cc_cli_plugin_check_spec, cc_cli_plot_spec, cc_cli_analyze_spec;
+    cc_cli_plugin_check_spec, cc_cli_plot_spec, cc_cli_analyze_spec, cc_cli_schema_spec;
+int cc_cli_schema(int argc, char **argv); /* cli_schema.c */
+/* The lines --version prints after its first: the build's provenance, the
+ * fields every output records (cli_version.c). */
+void cc_cli_print_provenance(FILE *out);
 
 #endif

@@ -26,7 +26,7 @@ const cc_cli_command cc_cli_commands[] = {
     {"plugin-check", cc_cli_plugin_check, &cc_cli_plugin_check_spec},
     {"plot", cc_cli_plot, &cc_cli_plot_spec},
     {"analyze", cc_cli_analyze, &cc_cli_analyze_spec},
-    /* {"schema", cc_cli_schema, NULL}: comes with core/cli/cli_schema.c */
+    {"schema", cc_cli_schema, &cc_cli_schema_spec},
     {"__complete", cc_cli_complete, NULL},
 };
 const size_t cc_cli_n_commands = sizeof cc_cli_commands / sizeof cc_cli_commands[0];
@@ -45,6 +45,7 @@ static int print_version(void)
            ""
 #endif
     );
+    cc_cli_print_provenance(stdout);
     return CC_EXIT_OK;
 }
 

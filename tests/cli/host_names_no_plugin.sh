@@ -17,8 +17,7 @@ allowed=(
   'core/model/model.c|"none"|the observables value `none` (no observables)'
   'core/cli/plugin_conformance.c|"none"|the text of an empty list of keys'
   'core/model/plugin_registry.c|"none"|the text of an empty list of plugins or folders'
-  'core/cli/cli_analyze.c|"ring"|the name of an analysis (--what ring), not of a plugin'
-  'core/library/embed_analyze.c|"ring"|the name of an analysis (cellclutch_analyze_json what = ring), not of a plugin'
+  'core/analysis/observables.c|"ring"|the name of an analysis (analyze --what ring), not of a plugin'
 )
 
 fail=0
