@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The rooms of the core, one object library per folder. Each room names the
 # rooms it may use (its include paths come only from them) and the system
 # libraries it links; the arrows point down this list, and nothing points at

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Per-sample statistics from the recorded frames and events of a run, for
 the rows of models/README.md that no `cellclutch analyze` kind measures.
 

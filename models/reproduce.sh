@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Regenerate every figure and the reproduction table of models/README.md.
 #
 #   bash models/reproduce.sh [BUILD_DIR] [--quick]
@@ -27,7 +28,7 @@ for a in "$@"; do
     case $a in
     --quick) quick=1 ;;
     -h | --help)
-        sed -n '2,20p' "$0"
+        sed -n '3,21p' "$0"
         exit 0
         ;;
     *) build=$a ;;

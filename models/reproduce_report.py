@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Write models/README.md, the reproduction table, from the JSON that
 models/reproduce.sh left in OUT/json (the summaries of `cellclutch run` and
 the outputs of `cellclutch analyze --json`).

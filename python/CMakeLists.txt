@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Python package's tests (python/tests, pytest), its example notebook
 # executed (nbclient), and the README's install command in a fresh venv.
 # They need Debian's python3 with the packages of .ci/packages. Not in a

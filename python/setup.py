@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Installs the cellclutch package and records where libcellclutch.so.1 is:
 $CELLCLUTCH_LIBRARY, else the repository's build/libcellclutch.so.1 when it
 has been built there, else none (the package then finds an installed

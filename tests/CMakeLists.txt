@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Check unit and model-level tests (tests/check_*.c), deliberately broken
 # plugins for the loader (tests/plugins/*.c), and CLI tests (tests/cli/*.sh).
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Bind a shipped boundary plugin to a bare cc_state, for tests of the
  * equilibrium and of single stages: its parameters set by name (the rest
  * at their defaults), its instance created, its init run on the state's

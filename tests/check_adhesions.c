@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Adhesions against models/MODEL.md: the truncated normal (its samples against its
  * moments), Eq 3 placement at the start of a contraction cycle, and the
  * per-step probabilities of detachment (Eq 4) and attachment in both forms

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of the observables (analyze.h) and the reader (h5_read.h) on
  * synthetic output files whose answers are known by construction: a cell
  * moving at a set speed with protrusions at a set period, centres of mass

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The boundary plugin's state block survives a checkpoint: a run with
  * moving walls (their places, contact set and release all in the plugin's
  * state), stopped by SIGINT while the walls move and resumed, writes the

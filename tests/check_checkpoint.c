@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of checkpoints (core/run/checkpoint.h) through the command line: a run
  * killed with SIGKILL after a checkpoint, or stopped by SIGINT, and resumed
  * writes the HDF5 file (every dataset and attribute) and the summary (but

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Hostile checkpoints (core/run/checkpoint.h, core/cli/cli_resume.c): a real
  * checkpoint is altered field by field and sealed again with the right
  * SHA-256 (which anyone can compute), and `cellclutch resume` must refuse

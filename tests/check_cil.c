@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stage 4 of models/MODEL.md §6 (CIL, Eq 7) on states built by hand: which pairs
  * are eligible, which adhesions relocate and where to, when a cell flips and
  * what a flip keeps; head_stop_only never flips. */

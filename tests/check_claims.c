@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Small statistical versions of three of the paper's claims, with fixed
  * seeds and tolerances from standard errors, each a few seconds: a free
  * cell moves faster on a stiffer substrate (SI Fig 5); a head-on pair always

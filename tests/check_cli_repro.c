@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reproducibility through the command line: `cellclutch run` twice with the
  * same seed writes HDF5 files whose every dataset and attribute are equal
  * (the files themselves differ in HDF5's object timestamps, so they are

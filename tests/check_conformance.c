@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of the plugin conformance checks (core/cli/plugin_conformance.c), the
  * ones `cellclutch plugin-check` runs: every shipped plugin passes them,
  * from the static table and from its .so; each deliberately broken test

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of the RFC 4180 reader of chart files (core/analysis/csv.h):
  * quoted fields with commas, doubled quotes and line breaks, CRLF, a quote
  * inside an unquoted field, comment lines, line numbers after a record of

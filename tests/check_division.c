@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stage 5 of models/MODEL.md §6 (division) on states built by hand: where the
  * daughter goes and how long it is, ids and parent ids, skipped divisions,
  * the tension threshold, and the per-step probability in both forms. */

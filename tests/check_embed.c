@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's embedding API (include/cellclutch/engine.h): errors come
  * back as FILE:LINE:COL messages; a run's summaries are those of `cellclutch
  * run --summary` for the same model and seed; the frames kept in memory are

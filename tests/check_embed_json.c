@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's JSON functions for bindings (include/cellclutch/engine.h):
  * cellclutch_plugins_json lists the plugins with their schemas;
  * cellclutch_analyze_json is `cellclutch analyze --json`, the same text but

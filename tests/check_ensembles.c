@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of ensembles and sweeps (core/run/ensemble.h, core/model/sweep.h, merge):
  * results do not depend on the thread count (summaries byte-identical but
  * for wall_seconds, every HDF5 dataset and attribute identical), a sweep's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The exact equilibrium solve (models/MODEL.md §3) against an independent dense
  * solve on random systems: open chains, walls and closed rings, and the
  * floating cluster that keeps its mean; and the two-ended tridiagonal

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Hostile HDF5 inputs that h5py cannot write easily, through the HDF5 C
  * API: NULL variable-length strings, fixed-length strings without a
  * terminator and longer than the reader's buffer, strings in odd

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of the model loader (core/model/model.c and its helpers): every kind of
  * bad input is reported at its exact FILE:LINE:COL with the words a user
  * needs (the key, the did-you-mean, the expected range, the plugin and its

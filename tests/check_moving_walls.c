@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* moving_walls (plugins/boundary/moving_walls.c), a boundary written on the
  * boundary ops alone: with speed 0 it is `walls` byte for byte; walls that
  * close in compress the cluster, so the contact force grows; after the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of the HDF5 output (output_h5.h) and the JSON summary
  * (summary_json.h): everything written reads back exactly with the plain
  * HDF5 C API, files appear only on commit, misuse is refused, and the

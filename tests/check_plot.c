@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of `plot` (plot.h): every kind writes a valid PNG, SVG and PDF
  * (signature bytes; PNG size from its IHDR chunk), on a synthetic file with
  * a wall release, and so do the profiles and the CSV charts; bad names,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The last words of a process that dies inside a plugin call
  * (core/engine/plugin_guard.h): a fatal signal names the plugin, the operation,
  * the step as it is when the signal arrives and the sample, and still ends

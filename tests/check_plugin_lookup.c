@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Looking a plugin up by name opens only the files of that name: a
  * misspelt name opens no library on the search path (their constructors
  * would run), and the suggestion comes from the folders' file names. Only

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of the shipped mechanism plugins: a contract every plugin of the
  * static table must meet (descriptor, schema, lifecycle, finite outputs in
  * their documented ranges, no shared state, the same plugin from its .so),

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stage 1 of models/MODEL.md §6 on small states built by hand: the contraction law
  * L <- max(L - dt f(T) g(F_h), (1 - r_contr) L0), and the protrusion rules:
  * the new back end at the rear-most attached adhesion, the front 2 L0

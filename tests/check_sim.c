@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Whole samples against models/MODEL.md: bit-identical reproducibility per (seed,
  * sample), a 50-cell cluster with division under the invariant checker, the
  * single-cell speed v1 and cycle time T_cycle against an analytic limit, and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Numerical stress: settings at the edges of what the model allows must end
  * with a clear error or a valid result, never a NaN, a crash or a hang.
  * Forces that overflow exp (tiny F_d, huge k), k dt > 1, one and two cells,

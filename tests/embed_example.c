@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A program that embeds the engine: load a model from a file with a --set,
  * run two samples keeping their frames, and print what came back. Built
  * against the installed libcellclutch (tests/cli/embed_install.sh).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Whole-file comparisons for the tests: two HDF5 files with the same groups,
  * datasets (types, shapes, values) and attributes, and two summary JSON
  * files that are the same but for their wall_seconds line. */

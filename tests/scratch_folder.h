@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One scratch folder for the tests of a file that run cellclutch in a shell
  * (`dir`), with names in it, made and removed around each test. */
 #ifndef CC_SCRATCH_FOLDER_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Helpers for the engine tests: load a model of models/ with --set style
  * overrides through the static plugin table, and make a sample from it. */
 #ifndef CC_SIM_UTIL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Synthetic output files with known answers for the analyze and plot tests:
  * a model loaded from YAML text (static plugin table) gives the file its
  * attributes and parameters; the test then writes frames and events it

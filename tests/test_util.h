@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Shared helpers for the Check tests. */
 #ifndef CC_TEST_UTIL_H
 #define CC_TEST_UTIL_H

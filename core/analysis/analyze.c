@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The paper's observables from an output file (analyze.h, models/MODEL.md §10).
  * Each analysis reads one sample at a time, so memory stays that of one
  * sample whatever the number of samples. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The paper's observables (models/MODEL.md §10) computed from an output file, one
  * sample at a time, for `cellclutch analyze` and `cellclutch plot --what
  * com`. Every function fills a caller-owned result (free it with the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* RFC 4180 CSV records, for the chart files of `cellclutch plot CHART.csv`
  * (plot_charts.c): fields separated by commas, records ended by CRLF or LF;
  * a field in double quotes may hold commas, line breaks and doubled quotes

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The observables' table and writers (observables.h). */
 #include "observables.h"
 

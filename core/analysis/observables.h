@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The observables of `cellclutch analyze` and of libcellclutch's
  * cellclutch_analyze_json, one table (name, what it computes, help) that
  * drives the CLI's usage, dispatch and errors and the library's dispatch,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Drawing with cairo for `cellclutch plot`: a page in PNG, SVG or PDF
  * (chosen by the file's extension), a plot area mapping data to the page,
  * axes with ticks and labels, colour maps and a colour bar (plot_axes.c),

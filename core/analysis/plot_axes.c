@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Drawing helpers (plot.h): the page, text, axes with nice ticks, colour
  * maps and the colour bar. The colour maps are piecewise linear through a
  * few anchor colours: a diverging blue-white-red (ColorBrewer RdBu) and a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Profiles and cross-run charts of `cellclutch plot` (plot.h): the per-cell
  * traction and tension profiles from the edges of one output file, and
  * charts (scatter, error bars, histogram) of a small CSV file that

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The figures of `cellclutch plot` (plot.h): kymographs in position-time,
  * each cell a bar from x - L to x + L in its frame's time row (a spring a
  * bar from one cell's right end to the next one's left end), coloured by a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The command-line interface (README "Command line"): one function per
  * subcommand, each returning the process exit code (0 success, 1 runtime
  * failure, 2 bad input). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch analyze OUT.h5 --what KIND [--json]`: the paper's observables
  * (analyze.h) as a readable table, or as JSON for scripts. */
 #include <errno.h>

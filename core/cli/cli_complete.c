@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch __complete keys [MODEL]` and `cellclutch __complete plugins
  * KIND`: the words the completion script (cellclutch --completion) asks
  * for, one a line: the keys --set accepts for MODEL (else the embedded

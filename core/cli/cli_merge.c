@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch merge OUT.h5 SHARD.h5... [--summary OUT.json] [--quiet]`:
  * the command line of cc_merge (merge.h). */
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch new-plugin KIND NAME [DIR]`: write DIR/NAME.c, a commented
  * starting file for a plugin of that kind (core/cli/plugin_templates/KIND.c with
  * one example parameter), and say how to build, check and load it. Refuses

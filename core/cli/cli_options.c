@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Parsing of the options that run and check share. */
 #include <errno.h>
 #include <limits.h>

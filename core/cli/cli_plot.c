@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch plot OUT.h5 --what KIND [--sample N] [-o FILE]`: draws one
  * figure (plot.h) to PNG, SVG or PDF; by default OUT-KIND.png beside the
  * HDF5 file (OUT-KIND-sN.png for a sample N other than 0). The chart kinds

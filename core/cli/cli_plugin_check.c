@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch plugin-check PATH.so [--set KEY=VALUE]...`: open a plugin file
  * the way the host does and run the conformance checks
  * (core/cli/plugin_conformance.h) on every descriptor it holds, one PASS or FAIL

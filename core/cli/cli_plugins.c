@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch plugins [KIND] [--markdown]`: every plugin the search path
  * finds, with its parameters, units, defaults and ranges, generated from its
  * schema; --markdown prints the same as the Markdown reference committed as

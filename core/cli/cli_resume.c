@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch resume`, and what run and resume say when a signal stopped
  * them.
  *

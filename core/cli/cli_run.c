@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch run` and `cellclutch check`. */
 #include <errno.h>
 #include <stdio.h>

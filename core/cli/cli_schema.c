@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch schema [--plugins]`: the JSON Schema (draft 2020-12) of model
  * files on standard output, generated from the key table and, with
  * --plugins, from the schema of every plugin on the search path

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `cellclutch sweep`: every point of the model's sweep: block times its
  * samples, on every core, optionally one shard of the (point, sample) list
  * (README "Ensembles, sweeps, shards and MPI"). Every point is loaded and validated before anything

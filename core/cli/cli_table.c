@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The command-line layer (cli_table.h): getopt_long over each subcommand's
  * table of options, its help, the global help, the man page and the bash
  * completion script, all printed from the same tables. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The command-line layer: each subcommand describes its options in one
  * table (name, argument, help), and that table is parsed with getopt_long
  * and printed as `cellclutch COMMAND --help`, `cellclutch help COMMAND`, the

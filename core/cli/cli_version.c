@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What `cellclutch --version` prints after the version line: one
  * "KEY: VALUE" line per provenance field, the keys and values every output
  * records (README "Output"). */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Turn core/cli/plugin_templates/KIND.c into one C file with a function returning
 # each (the starting files `cellclutch new-plugin` writes).
 set(out "/* Generated from core/cli/plugin_templates/KIND.c; do not edit. */\n#include <string.h>\n\n#include \"plugin_templates.h\"\n\n")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Writes the man page and the bash completion script that the executable
 # prints from the tables of its command line (cellclutch --man and
 # --completion): cmake -DEXE=... -DMAN=... -DCOMPLETION=... -P generate_docs.cmake

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cellclutch: the command line (cellclutch_main, engine.h); dispatches to a
  * subcommand. The executable is core/cli/program.c. */
 #include <signal.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Conformance checks of a mechanism plugin (core/cli/plugin_conformance.h): the
  * plugin is created and its operations run on standard inputs, as the
  * engine would, and every output is held to what kinds.h documents. */

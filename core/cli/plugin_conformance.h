@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Conformance checks of a mechanism plugin: the contract of plugin.h and
  * kinds.h, checked by running the plugin rather than by reading it.
  *

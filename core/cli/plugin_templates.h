@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The starting file of each plugin kind, written by `cellclutch new-plugin`
  * (core/cli/plugin_templates/KIND.c, embedded by the build). In a template the
  * plugin's name is spelled `template_name`; new-plugin replaces it. */

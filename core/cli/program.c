@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The cellclutch executable: the command line of libcellclutch. */
 #include "cellclutch/engine.h"
 

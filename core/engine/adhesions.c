@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Cell-substrate adhesions: placement at the start of a contraction cycle
  * (Eq 3), detachment (Eq 4) and attachment (models/MODEL.md §6 stages 2-3). The
  * detach and attach loops are the hot loops of the model: flat arrays, one

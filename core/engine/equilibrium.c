@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Exact equilibrium: assemble the symmetric (cyclic) tridiagonal system of
  * models/MODEL.md §3 and solve it: the open chain by two-ended elimination
  * (tridiag.h), a closed cluster with GSL's cyclic solver.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Mechanical equilibrium (models/MODEL.md §3) and the derived forces (§4).
  *
  * With every L, p, r and anchor held, the energy is quadratic in the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The --check-invariants debug mode: after every stage, force balance
  * (with the boundary's end forces, which must be the forces of the terms
  * the boundary adds to the equilibrium system), no overlap, ordering,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A validated model: everything a run needs (models/MODEL.md, README "Model
  * files"). The engine reads it; model_load.h makes one from YAML, checking
  * every key, type and range before anything runs. */

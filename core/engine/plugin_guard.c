@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The fatal-signal and exit handlers that name the plugin a process died in
  * (plugin_guard.h). Everything the signal handler does is async-signal-safe:
  * it reads the thread's phase, copies strings formatted beforehand into a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Last words for a plugin that ends the process from inside a call.
  *
  * A plugin runs in the host's process: when it crashes (SIGSEGV, SIGBUS,

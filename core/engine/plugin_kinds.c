@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The table of plugin kinds (core/engine/plugin_kinds.h). */
 #include "plugin_kinds.h"
 

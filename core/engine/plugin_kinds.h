@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The one table of plugin kinds: every place of the host that spells out a
  * kind's name, what it decides, its default plugin, the smallest operation
  * table it accepts or its template reads it from here. It is also the only

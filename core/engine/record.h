@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What a run hands to its outputs: recorded frames, events and per-sample
  * scalars. Plain data, shared by the HDF5 writer and the JSON summary.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Seeding of the per-sample streams and their gsl_rng wrapper. A stream's
  * 256-bit state is filled by splitmix64 from a 64-bit key that hashes the
  * seed and the sample index together; distinct (seed, sample) keys give

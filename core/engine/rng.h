@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Random streams. Every sample owns one stream, derived only from
  * (seed, sample), so a result never depends on thread count or on which
  * process ran which sample. The stream is a xoshiro256++ generator: inlined

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One simulated sample: its state, its plugin instances, its random stream
  * and the run plan (models/MODEL.md §6), and the services its stages share
  * (sample_services.c, sim_plugin_calls.c, invariants.c). The stages

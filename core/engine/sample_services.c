@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The services of one sample that its stages share (sample.h): scratch
  * space, the step's events, the check of a plugin's values. Below the
  * stages: the step loop (sim.c) calls the stages, and both call these. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One sample: creation of the initial state and plugin instances, the run
  * plan, and the step loop (models/MODEL.md §6). */
 #include "sim.h"

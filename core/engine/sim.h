@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One sample advanced one step at a time (models/MODEL.md §6): creation of
  * its initial state and plugin instances, the step loop, its frames and
  * summary. The sample's data and services are in sample.h. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The plugin calls of one sample, described for the guard before any of
  * them runs (plugin_guard.h, sim.h): who each plugin is and what each call
  * does, so that a crash or an exit inside one can be named from a signal or

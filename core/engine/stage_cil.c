@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stage 4: contact inhibition of locomotion by relocation (Eq 7, models/MODEL.md
  * §6 stage 4).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stage 1: contract and protrude (Eq 1, models/MODEL.md §6 stage 1).
  *
  * Every decision uses the stage-start state: speeds from the stage-start

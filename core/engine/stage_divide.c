@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stage 5: division (models/MODEL.md §6 stage 5).
  *
  * The division plugin gives each cell a rate from the stage-start state; the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The stages of a step (models/MODEL.md §6), each in its own file, called
  * by the step loop (sim.c) in order. */
 #ifndef CC_STAGES_H

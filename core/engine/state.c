@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Allocation and growth of the flat state arrays. */
 #include "state.h"
 

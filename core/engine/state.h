@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The state of one cluster, as flat arrays: a structure of arrays over cells
  * (index j = 0 .. n-1, left to right) and one flat adhesion array with A =
  * N_back + N_front slots per cell (cell j owns slots j*A .. j*A + A-1). Cell

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Two-ended elimination of a symmetric tridiagonal system (tridiag.h). */
 #include "tridiag.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The symmetric tridiagonal solve of the open chain's equilibrium.
  *
  * Two-ended ("twisted") elimination: rows are eliminated from the top and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Truncated normal variates: plain rejection from GSL's Gaussian while the
  * interval holds a fair share of the mass, otherwise inversion of the CDF on
  * the retained range. */

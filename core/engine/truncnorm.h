@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The normal distribution truncated to an interval (Eq 3 placement, Eq 7
  * relocation). */
 #ifndef CC_TRUNCNORM_H

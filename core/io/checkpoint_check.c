@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A checkpoint's saved state checked against its model, as strictly as a
  * model file is checked (checkpoint_internal.h): the finished samples'
  * summaries and records, and the current sample's cells, adhesions, sums,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The checkpoint file (core/io/checkpoint_file.h).
  *
  * The file: the magic "CCCKPT01", a format version, then fields in native

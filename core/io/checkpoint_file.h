@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The checkpoint file: writing one, reading one back as hostile, sealing
  * it with its digest, and checking what it holds against the model and the
  * plugins loaded. It knows nothing of how a run goes on: the checkpointed

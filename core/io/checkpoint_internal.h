@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What checkpoint_file.c reads from a file and checkpoint_check.c
  * validates: the parts of a checkpoint as they were read, before anything
  * trusts them. The checkpointed driver (run/checkpoint_run.c) takes the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Checked attribute reads (h5_check.h). */
 #include "h5_check.h"
 

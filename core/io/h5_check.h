@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Checked reads of single HDF5 attributes from a file that may be hostile:
  * the attribute must hold exactly one value (a scalar, or a simple
  * dataspace of one point) of the expected type class, in range, before its

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reading an output file back (h5_read.h), checking everything before use:
  * root attributes and the parameters the analyses use when the file is
  * opened; per sample, the shape of every dataset (type class, rank, rows,

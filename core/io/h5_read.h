@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reading a cellclutch HDF5 output file (layout in README "Output") back
  * with the HDF5 C API, for `plot` and `analyze`: the root attributes, the
  * parameters, the mechanisms' plugin parameters, and one sample at a time

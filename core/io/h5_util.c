@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* HDF5 attribute and buffered-column helpers (h5_util.h). */
 #include "h5_util.h"
 

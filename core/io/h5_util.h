@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Small HDF5 helpers for the output file: attributes of the scalar types
  * the layout uses, and buffered extendible 1-D datasets ("columns") that
  * collect rows in memory and write them in blocks. Every helper reports a

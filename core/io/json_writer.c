@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The streaming JSON writer (json_writer.h). */
 #include "json_writer.h"
 

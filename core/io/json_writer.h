@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A small streaming JSON writer: objects, arrays, escaped strings (always
  * valid UTF-8: an ill-formed byte becomes U+FFFD), integers
  * and doubles written in the shortest form that reads back to the same

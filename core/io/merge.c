@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The merge of a sweep's shards (merge.h; its command line is cli_merge.c):
  * the shards of a sweep (run with --shard I/N) combined into the file a single run would have
  * written: the root attributes and each point's attributes and parameters from the first shard,

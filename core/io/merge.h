@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The shards of a sweep (run with --shard I/N) combined into the file a
  * single run would have written (README "MPI and shards"). */
 #ifndef CC_MERGE_H

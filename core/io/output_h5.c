@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The HDF5 output file (output_h5.h; layout in README "Output").
  *
  * The file is created as PATH.tmp.PID. Per sample, every dataset is a

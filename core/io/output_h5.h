@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The HDF5 output file (layout in README "Output"). The file is written
  * under a temporary name beside the final one and renamed only by
  * cc_h5_commit: a failed or aborted run never leaves a file that looks

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* In-memory record of one sample (core/io/sample_buffer.h). Arrays grow by
  * doubling; a frame's cell and spring rows are contiguous, so replay hands
  * the writer pointers into the buffer without copying. */

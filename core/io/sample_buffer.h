@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One sample's recorded frames and events held in memory, so that samples
  * simulated in parallel can be written to the HDF5 file later, in sample
  * order, by one writer. Replaying a buffer makes exactly the calls to the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The serializer of a sample (core/io/sample_bytes.h): fields in native
  * byte order, a summary field by field (the struct has no padding to
  * carry), a buffer as its four counts then its arrays, events field by

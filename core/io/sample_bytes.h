@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The one serializer of a sample: its summary and its record (the frames
  * and events of a sample buffer) as bytes, and back. The checkpoint file
  * (checkpoint_file.c) holds its finished samples and the current one's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The --summary JSON file (summary_json.h; keys in README "Summary"): the
  * run's identity, every sample's scalars, and their mean and standard error
  * over samples. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The --summary JSON file (keys in README "Summary"). Written to a temporary
  * name and renamed when complete. */
 #ifndef CC_SUMMARY_JSON_H

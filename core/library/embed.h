@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The parts of libcellclutch's handles (include/cellclutch/engine.h) that its
  * own files share, and that the command line reads besides the API. */
 #ifndef CC_EMBED_H

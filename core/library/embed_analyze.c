@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's analyses (engine.h): `cellclutch analyze FILE --what KIND
  * --json` as a function returning the JSON text: the same table of
  * observables and the same writer (observables.h) on the file read by the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's versions, status words and message lists (engine.h). */
 #include <stdlib.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's models (engine.h): loaded and checked as `cellclutch run`
  * loads them, with the diagnostics returned instead of printed. */
 #include <stdio.h>

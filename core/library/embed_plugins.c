@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's plugin listing (engine.h): every plugin the search path
  * finds, with its parameter schema, as one JSON document (what `cellclutch
  * plugins` prints as a table), for bindings that want the schemas as data. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's results (engine.h): the summaries of a run and the frames
  * kept, read in place. */
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch's runs (engine.h): the request turned into the run's
  * options, the progress callback and the frames kept followed through the
  * run's hooks (run.h). */

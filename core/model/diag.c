@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Diagnostics for bad input: "FILE:LINE:COL: error: MESSAGE" lines collected
  * in one growable buffer, counted by severity (core/model/diag.h). */
 #include "diag.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Diagnostics for bad input: every message says where (FILE:LINE:COL, or the
  * option at fault) and what was expected. Messages accumulate in a buffer so
  * the CLI can print them and tests can read them. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Loading a model: YAML text -> tree (yaml_tree.c) -> --set overrides
  * (model_set.c) -> every key checked against the schema (model_schema.c) and
  * the plugins' own schemas -> a filled cc_model (core/engine/model.h). Every

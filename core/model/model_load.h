@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Loading a model from YAML (models/MODEL.md, README "Model files"): every
  * key, type and range is checked before anything runs, and each problem is
  * reported as FILE:LINE:COL in a cc_diag. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The model file's key tables (models/MODEL.md §9 for params) and the helpers that
  * turn an unknown key into a useful hint (core/model/model_schema.h). */
 #include "model_schema.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The keys a model file may hold: the blocks, their fields with types,
  * defaults and ranges, and help for unknown keys (did-you-mean by edit
  * distance, keys that belong in another block). One table is the truth for

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The JSON Schema of model files (model_schema_json.h). Every key, type,
  * range, unit, default and help comes from the key table (model_schema.c)
  * and the plugins' schemas; only the shapes of the fields the loader reads

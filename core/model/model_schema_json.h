@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The JSON Schema (draft 2020-12) of model files, generated from the key
  * table (model_schema.c) and, on request, from the schema of every plugin
  * the registry finds: what `cellclutch schema [--plugins]` prints, for

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Applying `--set KEY=VALUE` overrides to a model tree (core/model/model_set.h). */
 #include "model_set.h"
 

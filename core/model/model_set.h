@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `--set KEY=VALUE` overrides applied to a parsed model tree before it is
  * validated, so an override is checked exactly like the file. */
 #ifndef CC_MODEL_SET_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Numerically unsound settings of a valid model (core/model/model_warnings.h).
  *
  * The thresholds follow tests/bench/ACCURACY.md: at the paper's dt = 0.01

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Warnings for settings that are valid but numerically unsound: a time step
  * too coarse for the rates it must resolve, walls too soft to stop a head,
  * springs too short to keep neighbours apart. `cellclutch check` prints

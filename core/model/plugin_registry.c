@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Finding, opening and vetting mechanism plugins (core/model/plugin_registry.h).
  *
  * A registry owns every shared object it opened and the path strings it hands

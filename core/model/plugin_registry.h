@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Finding and opening mechanism plugins.
  *
  * A plugin is named by kind and name (`linear_clutch`) or by a path to a

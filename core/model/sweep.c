@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reading and expanding a sweep: block (core/model/sweep.h). */
 #include "sweep.h"
 

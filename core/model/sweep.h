@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The sweep: block of a model file (README "Ensembles, sweeps, shards and MPI"): lists of values
  * for dotted keys, combined as a Cartesian product, optionally with groups of lists of equal length
  * that advance together (zip):

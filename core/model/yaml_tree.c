@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reading YAML into a cc_ynode tree with libyaml's event parser, keeping
  * every node's position (core/model/yaml_tree.h). */
 #include "yaml_tree.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A parsed YAML document as a plain tree of nodes that remember where they
  * came from (origin label, 1-based line and column), so that every later
  * check can point at the text at fault. Mapping keys are scalars and unique

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Run by every build (core/CMakeLists.txt): the commit of SOURCE_DIR and
 # whether tracked files differ from it, into OUTPUT from INPUT (the build's
 # type, compiler and flags already filled in at configure time). The file

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The provenance fields (provenance.h). This room links GSL, HDF5 and
  * libyaml only to ask their versions. */
 #include "provenance.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Where a run's program came from (README "Output": provenance): the source
  * commit and whether the tree was modified (when built from git; else
  * "unknown"), the build type, compiler and flags, captured by the build

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Checkpointed runs: a run that writes its whole state every N steps
  * (the file: io/checkpoint_file.h), so that `cellclutch resume` can
  * continue it after a crash, a kill or a signal and write the same output

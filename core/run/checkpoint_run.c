@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The checkpointed driver (core/run/checkpoint.h).
  *
  * A run records each sample into the HDF5 file and into a sample buffer;

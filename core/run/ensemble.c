@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Parallel samples with ordered output (core/run/ensemble.h).
  *
  * Workers claim jobs in index order from a shared counter, but only while

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Running many samples (of one model, or of every point of a sweep) on
  * several threads with output that does not depend on the thread count.
  *

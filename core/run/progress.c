@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The progress line (core/run/progress.h). */
 #include "progress.h"
 

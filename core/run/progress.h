@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The progress line of a run: steps, samples and points done, drawn on
  * stderr with an estimate of the time left, at most ten times a second,
  * from any thread. The sample driver (sample_run.c) counts steps into it as

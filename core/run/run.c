@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The run (core/run/run.h): the one place that chooses between a plain and
  * a checkpointed run. */
 #include "run.h"

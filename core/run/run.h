@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Running a model's samples and writing their outputs: the run room's
  * front. cc_run chooses once between the plain driver (run_plain.h) and
  * the checkpointed one (checkpoint.h); below both sit the ensemble

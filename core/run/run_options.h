@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What a run is asked to do and what it hands back: the options of cc_run
  * (run.h) and its result, shared by the plain driver (run_plain.c), the
  * checkpointed driver (checkpoint_run.c) and the output lifecycle

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The outputs of a run (core/run/run_outputs.h). */
 #include "run_outputs.h"
 

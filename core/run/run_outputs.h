@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The outputs of a run, from before it starts to after it ends: checking
  * that they can be written, committing them (the HDF5 file, whole or marked
  * interrupted, and the JSON summary), or abandoning them after a failure.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The plain run (core/run/run_plain.h): the samples in parallel (ensemble.c
  * writes them in sample order), then the HDF5 file committed and the JSON
  * summary written. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The plain run: every sample as one job of the ensemble (ensemble.h),
  * each simulated whole by the sample driver (sample_run.h) and written in
  * sample order, then the outputs committed (run_outputs.h). cc_run

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One sample (core/run/sample_run.h): frames recorded every `record_every`
  * steps (and the initial state), events as they happen. */
 #include "sample_run.h"

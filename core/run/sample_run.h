@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One sample, start to end: its first frame, its steps (with pauses for
  * checkpoints), the frame it stopped on after a signal, and the whole of
  * it. It sits below every driver: the ensemble runs it as its per-job

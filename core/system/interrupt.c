@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* SIGINT and SIGTERM handlers that ask the run to stop (interrupt.h). */
 #include "interrupt.h"
 

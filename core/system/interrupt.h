@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stopping a run cleanly on SIGINT or SIGTERM. The handler only records the
  * signal; the step loops (serial and parallel) look at it at every step
  * boundary, stop there, and the run writes what it computed as an output

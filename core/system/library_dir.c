@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The folder of the file the core's code was loaded from (library_dir.h). */
 #define _GNU_SOURCE /* dladdr */
 #include "library_dir.h"

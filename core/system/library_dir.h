@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Where the core's own code lies: the folder of libcellclutch.so when the
  * core is that shared library, of the executable when it is linked in. The
  * installed library finds the installed plugins from there, whichever

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The executable's folder and an output's folder (core/system/paths.h). */
 #include "paths.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Where things are on disk: the executable's folder (for plugin and
  * pkg-config folders relative to it) and the folder an output goes into. */
 #ifndef CC_PATHS_H

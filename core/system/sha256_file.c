@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* SHA-256 of files and bytes (sha256_file.h), with nettle's sha256. */
 #include "sha256_file.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* SHA-256 digests (nettle): of a file read by path in chunks, of bytes in
  * memory, and as text. A digest tells whether two files hold the same
  * bytes; it proves nothing about who wrote them. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Output targets and their temporary files (temp_file.h). */
 #define _GNU_SOURCE /* mkostemps */
 #include "temp_file.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Writing a file safely. An output target must be a regular file or a new
  * name: device nodes, FIFOs, sockets, dangling symbolic links and anything
  * under /dev are refused. The data goes to a temporary file created beside

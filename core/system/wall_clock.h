@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Wall time for run reports and progress bars: seconds on the monotonic
  * clock (only differences mean anything). */
 #ifndef CC_WALL_CLOCK_H

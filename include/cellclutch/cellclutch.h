@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cellclutch: everything a mechanism plugin includes. */
 #ifndef CELLCLUTCH_CELLCLUTCH_H
 #define CELLCLUTCH_CELLCLUTCH_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libcellclutch: the cellclutch engine as a library (README "Embedding:
  * libcellclutch").
  *

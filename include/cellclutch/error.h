@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Error records: how a plugin (or any part of the host) reports what went
  * wrong. A function that can fail returns a status (0 = success) and writes a
  * human-readable message into a caller-owned cc_error; the host prefixes it

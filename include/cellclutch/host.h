@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Services the host hands to a plugin at create time. A plugin reaches the
  * host only through this table (it never links against the host). Fields are
  * only ever appended; a plugin MUST check `size` before using a field added

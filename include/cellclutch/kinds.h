@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The operation table of each plugin kind. Every table starts with its own
  * size; fields are only appended, and the host reads none past `size`.
  *

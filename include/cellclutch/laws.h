@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The paper's laws (Deng et al. 2021; models/MODEL.md §5) as inline functions of
  * one cell or pair, for plugins to build their operations from: every
  * plugin that uses a law computes it the same way. Each returns a finite

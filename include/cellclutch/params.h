@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The model's physical parameters shared by the host and several plugins
  * (models/MODEL.md §9, the paper's Table 1 plus the choices it leaves open). Units:
  * µm, min, nN, nN/µm. The host fills this from the YAML `params:` block;

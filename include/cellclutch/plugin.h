@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The plugin ABI: what a mechanism plugin exports and what the host promises.
  *
  * A plugin is one shared object exporting one symbol, `cc_plugin_entry`,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Read-only views of the simulation state handed to plugins. Arrays are
  * indexed by cell position j = 0 .. n-1, left to right. A view is valid only
  * during the call it is passed to; a plugin MUST NOT keep its pointers.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* free: open ends, the default boundary (models/MODEL.md §7). Nothing meets the
  * outermost cells: the plugin adds no term to the equilibrium system and
  * no end force, its shape is a line with nothing at the ends, and it never

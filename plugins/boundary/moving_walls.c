@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* moving_walls: two one-sided harmonic walls of stiffness k_w (as `walls`,
  * models/MODEL.md §7) that move at set speeds: compression (walls approaching)
  * or expansion (receding) experiments, optionally followed by a release.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* ring: a cluster that closes into a ring (models/MODEL.md §2, §7; the paper closes
  * it at step 5000). The ring is open until it closes, then periodic: a
  * closing spring joins the right end of cell N-1 to the left end of cell 0

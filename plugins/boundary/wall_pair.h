@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Two one-sided harmonic walls (models/MODEL.md §2, §7), shared by the `walls` and
  * `moving_walls` plugins: their state block, their terms of the equilibrium
  * system, their contact set, forces and limits. The left wall at W_L pushes

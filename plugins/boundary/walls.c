@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* walls: pre-confinement between two one-sided harmonic walls of stiffness
  * k_w (models/MODEL.md §2, §7; the paper's Fig 4). The left wall at W_L pushes cell
  * 0 by k_w max(0, W_L - a_0), the right wall at W_R pushes cell N-1 by

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the CIL plugins built on Eq 7 share (relocate, flip_one): the
  * parameters K' and F_CIL, an instance holding them with the model's F_hs,
  * the head factor of Eq 6 and the pair rate K' exp(|t|/F_CIL) of Eq 7. The

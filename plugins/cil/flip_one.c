@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flip_one: contact inhibition of locomotion by the abstract scheme of the
  * paper's SI §2 (Deng et al. 2021): a compressed front stalls the contraction
  * through the head factor g(F_h) of Eq 6, and a head-to-head pair

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* head_stop_only: contact inhibition reduced to head stopping (Deng et al.
  * 2021, Eq 6). A compressed front slows and stalls the contraction through
  * g(F_h), but adhesions never relocate, so cells never repolarise: an

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* none: no contact inhibition of locomotion. The head factor is 1 for every
  * cell (no head stopping, Eq 6 switched off) and there is no relocation stage
  * (Eq 7 switched off), so the host computes neither head factors nor

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* relocate: the paper's contact inhibition of locomotion (Deng et al. 2021).
  * A compressed front stalls the contraction through the head factor g(F_h)
  * of Eq 6, and in a head-to-head pair each eligible detached front-half

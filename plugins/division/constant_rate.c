@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* constant_rate: every cell divides at the same rate k_div, whatever its
  * tension. A control for the paper's tension-triggered division: it keeps the
  * mean growth rate but removes the coupling of division to mechanics. k_div

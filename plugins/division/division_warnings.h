@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Warnings every division rule shares, raised from its create through the
  * host's warn service (a header of this folder's plugins, like
  * boundary/wall_pair.h: each plugin still builds into one shared object). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* length_threshold: a cell divides at the rate k_div while its half-length
  * L_j is at least L_div, and never once it has contracted below L_div. It
  * couples division to the contraction cycle instead of to tension: a cell

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* none: cells never divide. The rate operation is NULL, as kinds.h allows,
  * so the host runs no division stage; the plugin keeps no state. */
 #include <stddef.h>

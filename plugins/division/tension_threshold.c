@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tension_threshold: the paper's division rule (Deng et al. 2021). A cell
  * whose midpoint tension has reached the threshold T_div divides at the rate
  * k_div; below it, never. The host draws the events with the run's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* constant: a load-independent contraction speed, f(T) = v_f for every
  * tension. It is the T_s -> infinity limit of Eq 2 (Deng et al. 2021), the
  * behaviour of the older clutch models without a stall tension, and serves

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* hill: a nonlinear force-velocity law of Hill's type for the contraction of
  * the half-length (A. V. Hill, Proc R Soc B 126:136, 1938, in the normalised
  * form of muscle mechanics): f(T) = v_f (1 - T/T_s) / (1 + c T/T_s) for

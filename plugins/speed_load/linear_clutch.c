@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* linear_clutch: the paper's speed-load law (Deng et al. 2021, Eq 2). A cell
  * contracts its half-length at the free speed v_f while its midpoint tension
  * is not tensile, linearly slower as the tension rises, and stalls at the

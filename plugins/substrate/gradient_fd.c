@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gradient_fd: a gradient of the critical detachment force (models/MODEL.md §8; the
  * paper's Fig 6 alternative to a stiffness gradient). The force scale of
  * Eq 4 rises linearly along x, F_d,j = max(F_min, F_0 + slope x_j),

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gradient_k: a stiffness gradient for durotaxis (models/MODEL.md §8; the paper's
  * Fig 6). The cell-substrate adhesion stiffness rises linearly along x,
  * k_j = max(k_min, k_0 + slope x_j), evaluated at each cell's midpoint at the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* stiffness_step: a substrate whose adhesion stiffness jumps at x_step, soft
  * on the left and stiff on the right by default (models/MODEL.md §8, the sharp-edge
  * counterpart of gradient_k): k_j = k_left for x_j < x_step, k_right

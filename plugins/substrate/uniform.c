@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* uniform: a homogeneous substrate (models/MODEL.md §8), the default. Every cell has
  * the adhesion stiffness k and the detachment force F_d of the model
  * parameters (Eq 4), wherever it is; the plugin flags itself

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """cellclutch: the 1-D molecular-clutch model of collective cell motility
 (Deng, Levine, Mao & Sander 2021) from Python, over libcellclutch.
 

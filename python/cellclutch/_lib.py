@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The ctypes declarations of libcellclutch (include/cellclutch/engine.h).
 
 Every foreign call made through ctypes releases the GIL for its duration, so

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Models: a path, YAML text or a dict, loaded and checked by libcellclutch
 exactly as `cellclutch run` loads a file."""
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Plotting helpers (matplotlib): ``result.plot.kymograph(...)`` and
 ``result.plot.com()``, drawn from the Result's own frames."""
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """read(): any HDF5 file the command line writes (a run, an ensemble, a
 sweep, a shard, a merged file, an interrupted file) as a Result, through
 h5py. Only summaries and attributes are read at once; a sample's arrays are

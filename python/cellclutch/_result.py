@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Results: the samples of a run (in the library's memory) or of a file the
 command line wrote (read with h5py), with the same tables either way."""
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """run(): a model's samples run by libcellclutch, the GIL released."""
 from __future__ import annotations
 

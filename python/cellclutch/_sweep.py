@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """sweep() and plugins(): the command line's sweep run in this process, and
 the plugin schemas the library lists, as tidy DataFrames."""
 from __future__ import annotations

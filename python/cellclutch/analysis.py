@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The analyses of ``cellclutch analyze`` (README "Plots and analysis"),
 computed by the library's C code (core/analyze.c) on an output file and
 returned as dicts: statistics as ``{n, mean, sd, se}``, undefined numbers as

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Shared fixtures: the build's command line and the repository's models.
 CTest sets CELLCLUTCH_LIBRARY, CELLCLUTCH_EXE and CELLCLUTCH_SOURCE_DIR."""
 import os

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The README's Python install, in a fresh venv beside a copy of the package:
 #   /usr/bin/python3 -m venv --system-site-packages .venv
 #   .venv/bin/pip install --no-build-isolation --no-index ./python

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Execute a notebook top to bottom with nbclient (as CI does, so the
 example cannot rot): python3 run_notebook.py NOTEBOOK.ipynb OUT_DIR.
 The kernel is this interpreter's (its folder first on PATH), run in OUT_DIR;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The README's Python block runs as shown (from the top of the repository)."""
 import os
 import re

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Models as dicts, YAML text and paths, and their errors."""
 import json
 

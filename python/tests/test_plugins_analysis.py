@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """plugins(), the analyses (the library's C code) and the plots."""
 import json
 import math

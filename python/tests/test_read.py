@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """read() of every kind of file the command line writes."""
 import json
 import math

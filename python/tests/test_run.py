@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """run(): summaries against the command line, frames against the HDF5 file."""
 import json
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """sweep(): one tidy table, the command line's sweep."""
 import json
 

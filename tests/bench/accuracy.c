@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Systematic error against the time step, for every scheme: the two
  * probability forms (run.detach_probability: linear, exact) under the two
  * integrators (run.integrator: held, midstep).

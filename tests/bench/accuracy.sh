@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Error against dt for every scheme (both probability forms, both
 # integrators), and GSL's minimisers against
 # the exact equilibrium solve (tests/bench/ACCURACY.md). One thread each;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Speed of the time step against cluster size, and against a floor.
  *
  * For N = 10 ... 1e5 cells (the default model's mechanics, no division,

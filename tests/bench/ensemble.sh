@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Throughput of a Fig 6-like ensemble (models/durotaxis_small.yaml: gradient_k
 # substrate, tension_threshold division) in samples per second on 1 and 2
 # threads (or THREADS="1 2 4"), with and without HDF5 output, and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The paper solved mechanical equilibrium with a general-purpose optimiser;
  * we solve the tridiagonal system exactly (models/MODEL.md §3). This benchmark puts
  * GSL's gradient minimisers (gsl_multimin_fdfminimizer: Fletcher-Reeves and

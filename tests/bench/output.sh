@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # What recording costs: the default model (models/cluster50_random.yaml,
 # one sample, one thread) run with its HDF5 output and with --no-output,
 # alternated in pairs so that both see the same machine, REPEAT times

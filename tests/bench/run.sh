@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Rerun every benchmark and print the results (README "Performance",
 # tests/bench/ACCURACY.md).
 # Usage: tests/bench/run.sh [BUILD_DIR]   (default: build, configured Release)

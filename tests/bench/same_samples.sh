@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The engine's output, byte for byte, against a reference recorded earlier:
 # a refactoring that must not change the physics records the references
 # before and compares after. Every shipped model (and the variants below)

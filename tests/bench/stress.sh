@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Long numerical stress cases (the fast ones are the ctest check_stress):
 # 2000 random valid parameter sets of 1000 steps and 10^6 steps of one cell
 # (tests/check_stress.c), and 10^5 cells under the invariant checker, open

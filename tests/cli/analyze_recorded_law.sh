@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # analyze --what traction-profile's theory uses the recorded run's own
 # speed-load law (its plugin, made from the parameters the file records):
 # tau(i) = tau(0) f(T(i))/f(0), T(i) the sum of the theory's outer |tau|.

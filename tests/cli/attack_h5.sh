@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Hostile HDF5 files a colleague could hand over that the structural checks
 # once let through: one object linked under two names (two samples that are
 # one, a sweep point whose sample is another point's, a cycle) and links

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Bad input exits 2 with a message that names FILE:LINE:COL or the option at
 # fault, and a failed run leaves no output file behind.
 . "$(dirname "$0")/common.bash"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every model shipped in models/ validates, with its plugins created.
 . "$(dirname "$0")/common.bash"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `cellclutch check` reports every problem it can find in one pass: a wrong
 # plugin name does not hide an error of the model's keys or of their
 # combination (a polarity list of the wrong length), nor the other way

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `cellclutch check` warns about numerically unsound settings, with the
 # number, and still exits 0 (the model is valid).
 . "$(dirname "$0")/common.bash"

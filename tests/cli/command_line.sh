@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The command-line layer: every command's --help and `help COMMAND` (exit 0,
 # on stdout, naming each option of its table), did-you-mean for commands and
 # options, and exit 2 for every bad input, a missing input file included.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Shared by the CLI tests (sourced, not run): arguments, a scratch folder
 # removed on exit, and assertions that stop the script with a clear message.
 set -u

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # An embedding program's path, against an installed cellclutch only:
 # `cmake --install` to a temporary prefix; libcellclutch is there with its
 # SONAME and exports only the API; tests/embed_example.c builds by

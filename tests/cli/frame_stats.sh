@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # models/frame_stats.py (the per-sample statistics of the reproduction page
 # that no analyze kind gives) against what cellclutch itself reports for the
 # same runs, and models/reproduce_report.py's rules against models/claims.json.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The host never names a plugin: no string literal of a C file of core/ (any room)
 # is the name of a shipped plugin (plugins/KIND/NAME.c), or spells one as
 # `plugin: NAME`. The one place default plugin names live is the table of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Hostile HDF5 files for analyze, plot and merge, crafted with h5py from a
 # real output: each is refused with exit 1 (never a signal), naming the
 # file, the object inside it and what was expected; merge checks its paths

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Hostile command lines and model files are bad input (exit 2) with a
 # message that says what was expected, found before anything runs or is
 # written: integer options out of their one range (junk, negative,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Hostile output targets: every output of every command (run's -o,
 # --summary, --checkpoint; sweep's -o and --summary; new-plugin's file) is
 # written only to a regular file or a new name. A device, a FIFO, a socket,

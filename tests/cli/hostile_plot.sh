@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `plot` on hostile files: HDF5 outputs holding values that are not finite
 # (edited with h5py), extreme but finite data, hostile chart CSV files, and
 # outputs that are devices, FIFOs, folders or the input itself. Every case

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # SIGINT and SIGTERM stop a run at the next step boundary: exit 130 or 143,
 # the samples so far kept in the output under its final name, marked
 # incomplete (complete = 0, interrupted, signal, stopped_at_step), which

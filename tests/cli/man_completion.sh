@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The man page and the bash completion come from the tables of the command
 # line: the build writes build/cellclutch.1 and build/cellclutch.bash (what
 # `cellclutch --man` and `--completion` print); the page renders and names

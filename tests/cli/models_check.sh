@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every shipped model passes `cellclutch check`.
 # usage: bash models_check.sh PATH_TO_cellclutch SOURCE_DIR
 set -u

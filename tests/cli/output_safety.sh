@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Output safety: a path that cannot be written is bad input found before the
 # run starts (exit 2, the path named); a write that fails during the run
 # (the file size limit, a full disk) is reported (exit 1) and leaves no file

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `plot` and `analyze` from the command line on a short run: default picture
 # name beside the HDF5 file, -o with each format, every analysis in table
 # and JSON form, and exit status 2 on bad input.

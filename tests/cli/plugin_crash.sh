@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A plugin that crashes (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, a stack
 # overflow) or calls exit() while the host runs its code leaves a last
 # message naming the plugin's kind and name, its path, the phase (loading,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A plugin author's path, end to end, against an installed cellclutch only:
 # `cmake --install` to a temporary prefix; `new-plugin` for every kind; build
 # each with the README's one-line command and pkg-config (and with strict

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A plugin named in a model is looked up by file name only (DIR/KIND/NAME.so,
 # then DIR/NAME.so, folder by folder): a misspelt name opens no library, and
 # its "did you mean" comes from the folders' file names. Only `plugins`,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A plugin that returns NaN, a negative rate or a value outside its range at
 # run time stops the run (exit 1) with the plugin's kind, name and path,
 # what it returned, for which cell and at which step, and the search path;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `cellclutch plugins` lists every shipped plugin under its kind, with each
 # parameter's default, unit and range from its schema.
 . "$(dirname "$0")/common.bash"

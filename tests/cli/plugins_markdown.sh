@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # plugins/README.md is the output of `cellclutch plugins --markdown`, committed;
 # this fails when a plugin's schema changed and the page was not regenerated.
 # Usage: bash plugins_markdown.sh PATH_TO_cellclutch SOURCE_DIR

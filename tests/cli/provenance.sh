@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Provenance: --version, the HDF5 root attributes and the summary's
 # "provenance" carry the same build fields (the commit is this tree's when
 # built from git, else "unknown"; the library versions are the installed

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The README's "Writing a plugin" section must work as written: run its
 # ```sh blocks, in order, in a scratch folder standing in for the top of the
 # repository (with `build` pointing at this build and `models` at the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The rooms of core/ (README "The rooms of core/"): the uses that
 # core/CMakeLists.txt gives each room (`cc_room(NAME ... USES ...)`) have no
 # circle, the engine and system rooms use no other room, every folder of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A short run writes its HDF5 file and the summary JSON with the documented
 # keys; the same seed gives the same results, byte for byte.
 . "$(dirname "$0")/common.bash"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `cellclutch schema [--plugins]`: the exported JSON Schema is a valid draft
 # 2020-12 schema, every shipped model passes it under an independent
 # validator (Debian's python3-jsonschema), models with a misspelt key, an

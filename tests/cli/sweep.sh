@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CLI contract of `cellclutch sweep` and `merge`: bad sweep entries exit 2
 # with FILE:LINE:COL, run warns about a sweep block, shards cover every
 # sample once, bad --shard and --threads values are refused.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # valgrind memcheck finds no invalid access and no definite or indirect leak
 # in a short run with output and summary, a parallel run, a checkpointed run
 # stopped by SIGINT and resumed, and a run that a broken plugin stops.

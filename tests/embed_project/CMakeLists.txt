@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tests/embed_example.c built against an installed cellclutch through its
 # CMake package (tests/cli/embed_install.sh).
 cmake_minimum_required(VERSION 3.18)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The loader fuzzer (-DCELLCLUTCH_FUZZ=ON, clang only): see README "Fuzzing".
 add_executable(fuzz_model fuzz_model.c)
 target_link_libraries(fuzz_model PRIVATE cellclutch_core cellclutch_static_plugins)

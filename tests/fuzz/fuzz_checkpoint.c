@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer harness for the checkpoint reader: arbitrary bytes as the body
  * of a checkpoint -> a checkpoint refused with a message, or one whose
  * saved state fits its model and can be replayed and stepped; never a

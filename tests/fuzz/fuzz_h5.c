@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer harness for the HDF5 readers (`analyze`, `plot`, `merge`): a
  * hostile file gives a refusal with a message, never a crash, a leak,
  * undefined behaviour or an out-of-bounds access.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer harness for the model loader: YAML text and --set overrides ->
  * validated model or diagnostics, never a crash, a leak or undefined
  * behaviour. Input: the YAML text, then optionally a NUL byte followed by

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer harness for `plot`: hostile data -> a picture or a refusal,
  * never a crash, a hang, undefined behaviour or a cairo error. Drawn on a
  * small image in memory through the functions the command uses.

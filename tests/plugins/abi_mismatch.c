@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A broken test plugin: built for a future ABI (99). */
 #include <stddef.h>
 

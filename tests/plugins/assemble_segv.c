@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: a boundary whose assemble writes through a null
  * pointer on its call number `at_call` (assemble runs in every solve), so
  * the host's last message must name assemble, an equilibrium operation

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (plugin-check must catch it): a head factor of 2 when
  * the front is pulled forward, outside [0, 1]. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A broken test plugin: the default of `gain` lies outside its range. */
 #include <stddef.h>
 

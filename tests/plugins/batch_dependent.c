@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (plugin-check must catch it): the speed depends on how
  * many cells are in the call, so batching changes the result. */
 #include <math.h>

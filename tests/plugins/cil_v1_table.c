@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A cil test plugin whose table is truncated to the ABI 2.0 minimum
  * (CC_CIL_OPS_SIZE_V2_0): it ends after relocation_rate, before the
  * appended flip_rate, and says so in `size`. The host must load it, fill

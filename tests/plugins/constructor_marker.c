@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Not a plugin: a library whose constructor creates the file named by
  * CC_TEST_MARKER when it is loaded. Put on a plugin search path, it shows
  * whether looking a plugin up ran the code of unrelated libraries. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: create calls exit(0), which without the host's guard
  * ends the run with status 0 and no output, as if it had succeeded. */
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A test plugin whose create always fails with a message (for the host's
  * handling of a refused configuration). */
 #include <stddef.h>

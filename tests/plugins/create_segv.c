@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: create writes through a null pointer (SIGSEGV). The
  * host must name the plugin, its path and the phase before the process
  * dies of the signal. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: the entry point itself writes through a null pointer,
  * so the host dies while reading the file's descriptors. */
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (plugin-check must catch it): each call slows the next,
  * through a counter in the instance. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (plugin-check must catch it): create keeps the free
  * speed in a static variable, so the last instance made decides the speed
  * of every instance. */

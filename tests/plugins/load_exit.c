@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: a constructor that calls exit(0) while the host opens
  * the file, before any of its plugin code is asked for. */
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (the run must stop with its name): the paper's head
  * stop, but a relocation rate of NaN for every head-to-head pair. */
 #include <math.h>

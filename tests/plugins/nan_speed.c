@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (plugin-check must catch it): the speed is NaN under
  * any tensile load. */
 #include <math.h>

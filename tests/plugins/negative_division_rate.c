@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (the run must stop with its name): a division rate of
  * -1/min for every cell once the run has passed step 10. */
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A broken test plugin: a shared object without the cc_plugin_entry symbol. */
 #include "cellclutch/cellclutch.h"
 

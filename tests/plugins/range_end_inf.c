@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (plugin-check must catch it): fine at its default, but
  * k = 1/softness is infinite at the lower end of the range its schema
  * allows. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A broken test plugin: its speed_load table ends before `speed`, smaller
  * than the ABI 2.0 minimum (CC_SPEED_LOAD_OPS_SIZE_V2_0). */
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A broken test plugin: its descriptor claims fewer bytes than this ABI needs. */
 #include <stddef.h>
 

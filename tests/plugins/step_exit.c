@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: a division plugin whose rate calls exit(code) on its
  * call of step `at_step` (rate is called once per step, from step 0). */
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: speed dies of a chosen fault on its call of step
  * `at_step`: 1 SIGBUS (a read past the end of a mapped empty file), 2
  * SIGFPE (an integer division by zero), 3 SIGILL (a trap instruction), 4

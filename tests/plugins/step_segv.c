@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose: speed writes through a null pointer on its call of
  * step `at_step` (speed is called once per step, from step 0), so the
  * host's message must name that step. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A sound speed_load test plugin: f(T) = gain * max(0, v0 - T). Two
  * descriptors, so a file holding several variants can be proven; the second
  * one (test_speed_env) exists only to be found through

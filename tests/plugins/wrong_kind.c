@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A test plugin of kind cil, used where a speed_load plugin is expected. */
 #include <stddef.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Broken on purpose (the run must stop with its name): k = 1 nN/um left of
  * x = 20 um and k = 0 from there on, F_d = 1 nN everywhere. */
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* template_name: a boundary plugin for cellclutch: what the ends of the
  * cluster meet (walls, a ring, nothing). The plugin owns the boundary's
  * physics: it adds its own terms to the equilibrium system, gives the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* template_name: a cil plugin for cellclutch: contact inhibition of
  * locomotion, the head factor g(F_h) that stops a pushed front (models/MODEL.md
  * Eq 6) and the relocation rate that repolarises a cell in a head-on

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* template_name: a division plugin for cellclutch: the rate at which each
  * cell divides (models/MODEL.md §6 stage 5; the host draws the events and places
  * the daughters). Replace this paragraph with what your rule models and cite

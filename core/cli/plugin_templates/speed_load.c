@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* template_name: a speed_load plugin for cellclutch: the contraction speed
  * of a cell's half-length from its midpoint tension, f(T) (models/MODEL.md Eq 1-2).
  * Replace this paragraph with what your law models and cite its source.

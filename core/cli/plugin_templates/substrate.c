@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* template_name: a substrate plugin for cellclutch: the adhesion stiffness k
  * and detachment force F_d each cell feels, from its midpoint (models/MODEL.md §8).
  * Replace this paragraph with what your substrate models and cite its
