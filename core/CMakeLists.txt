@@ -118,7 +118,7 @@ add_dependencies(cc_provenance cc_build_info)
 cc_room(io USES engine provenance system LINKS PkgConfig::HDF5 m)
 cc_room(model SOURCES ${CMAKE_BINARY_DIR}/generated/default_model.c
   USES engine system LINKS PkgConfig::YAML ${CMAKE_DL_LIBS} m)
-cc_room(run USES engine io system LINKS ${CC_RUN_LINKS})
+cc_room(run USES engine io provenance system LINKS ${CC_RUN_LINKS})
 cc_room(analysis USES io model system LINKS PkgConfig::CAIRO PkgConfig::FONTCONFIG m)
 cc_room(library USES analysis model run io engine system)
 cc_room(cli SOURCES ${CMAKE_BINARY_DIR}/generated/plugin_templates.c

@@ -20,6 +20,8 @@
 #include <unistd.h>
 
 #include "checkpoint.h"
+#include "checkpoint_file.h"
+#include "provenance.h"
 #include "scratch_folder.h"
 #include "test_util.h"
 
@@ -117,9 +119,9 @@ static void save(const char *name, const bytes *b, int seal)
     fclose(f);
 }
 
-/* Where the fields are (format 4, checkpoint.c). */
+/* Where the fields are (format 5, io/checkpoint_file.c). */
 typedef struct layout {
-    size_t version, made_by, folder, samples, output, summary, plugin_sha, n_done;
+    size_t version, made_by, provenance, folder, samples, output, summary, plugin_sha, n_done;
     size_t cur_frames, cur_n_cells, step, rng, n, A, boundary, x, L, p, sum_r;
     uint64_t cells, adhesions;
 } layout;
@@ -147,6 +149,11 @@ static layout find_fields(const bytes *b)
 {
     layout l = {.version = 8, .made_by = 16};
     size_t o = skip_str(b, l.made_by);
+    l.provenance = o; /* a count, then that many key and value strings */
+    uint64_t fields = u64_at(b, o);
+    o += 8;
+    for (uint64_t i = 0; i < 2 * fields; i++)
+        o = skip_str(b, o);
     l.folder = o;
     o = skip_str(b, skip_str(b, skip_str(b, o))); /* folder, source, text */
     uint64_t sets = u64_at(b, o);
@@ -286,6 +293,10 @@ static void other_build(bytes *b, const layout *l)
 {
     put_str(b, l->made_by, "9.9.9");
 }
+static void provenance_count(bytes *b, const layout *l)
+{
+    put_u64(b, l->provenance, 7);
+}
 static void escape_in_name(bytes *b, const layout *l)
 {
     put_str(b, l->summary, "x\033]0;owned\007.json");
@@ -328,6 +339,8 @@ static const hostile cases[] = {
     {"zero_samples", zero_samples, "is refused: field 'samples': 0, expected 1 to 1000000000"},
     {"old_version", old_version, "is of format 2; this is cellclutch"},
     {"other_build", other_build, "was written by cellclutch 9.9.9"},
+    {"provenance_count", provenance_count,
+     "is refused: field 'provenance': 7 provenance fields where 8"},
     {"escape_in_name", escape_in_name,
      "is refused: field 'summary': byte 1 is a control character"},
     {"cut_body", cut_body,
@@ -342,6 +355,19 @@ START_TEST(test_altered_values)
     bytes whole = load("base.h5.ckpt");
     layout l = find_fields(&whole);
     ck_assert_uint_eq(l.cells, 2);
+    /* it records the provenance of the program that wrote it */
+    cc_error err = {{0}};
+    cc_checkpoint *c = cc_checkpoint_read(at("base.h5.ckpt"), &err);
+    ck_assert_msg(c != NULL, "%s", err.message);
+    cc_provenance prov;
+    cc_provenance_get(&prov);
+    for (int i = 0; i < CC_PROVENANCE_FIELDS; i++) {
+        const char *got = cc_checkpoint_provenance(c, prov.key[i]);
+        ck_assert_msg(got && !strcmp(got, prov.value[i]), "%s: '%s' where '%s'", prov.key[i],
+                      got ? got : "(none)", prov.value[i]);
+    }
+    ck_assert_ptr_null(cc_checkpoint_provenance(c, "no_such_field"));
+    cc_checkpoint_free(c);
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
         const hostile *h = &cases[i];
         bytes b = {malloc(whole.n), whole.n};

@@ -34,7 +34,7 @@
 #include "temp_file.h"
 
 #define MAGIC          "CCCKPT01"
-#define FORMAT_VERSION 4 /* 4: the boundary plugin's state block */
+#define FORMAT_VERSION 5 /* 4: the boundary plugin's state block; 5: the provenance */
 #define DIGEST_SIZE    CC_CHECKPOINT_DIGEST_SIZE
 _Static_assert(DIGEST_SIZE == SHA256_DIGEST_SIZE, "the checkpoint ends with a SHA-256");
 /* Every array of cc_state comes from its lists (state.h); the assertions
@@ -170,6 +170,13 @@ int cc_checkpoint_write(const char *path, const cc_checkpoint_contents *x, cc_er
     put(&w, MAGIC, 8);
     put_u64(&w, FORMAT_VERSION);
     put_str(&w, CELLCLUTCH_VERSION);
+    cc_provenance prov;
+    cc_provenance_get(&prov);
+    put_u64(&w, CC_PROVENANCE_FIELDS);
+    for (int i = 0; i < CC_PROVENANCE_FIELDS; i++) {
+        put_str(&w, prov.key[i]);
+        put_str(&w, prov.value[i]);
+    }
     put_str(&w, x->folder);
     put_str(&w, x->model->source);
     put_str(&w, x->model->text);
@@ -352,6 +359,10 @@ void cc_checkpoint_free(cc_checkpoint *c)
     free(c->sets);
     free(c->output_path);
     free(c->summary_path);
+    for (int i = 0; i < CC_PROVENANCE_FIELDS; i++) {
+        free(c->provenance_key[i]);
+        free(c->provenance_value[i]);
+    }
     cc_plugin_identities_free(c->plugins);
     if (c->bufs)
         for (long s = 0; s < c->n_done; s++)
@@ -465,6 +476,16 @@ cc_checkpoint *cc_checkpoint_read_bytes(const char *name, const unsigned char *b
         return NULL;
     }
     free(made_by);
+    /* the provenance of the program that wrote it, the fields of provenance.h */
+    r.field = "provenance";
+    uint64_t n_prov = cc_bytes_u64(&r);
+    if (!r.bad && n_prov != CC_PROVENANCE_FIELDS)
+        cc_bytes_refuse(&r, "%llu provenance fields where %d", (unsigned long long)n_prov,
+                        CC_PROVENANCE_FIELDS);
+    for (int i = 0; !r.bad && i < CC_PROVENANCE_FIELDS; i++) {
+        c->provenance_key[i] = get_str(&r, "provenance key", STR_NAME, REQUIRED);
+        c->provenance_value[i] = get_str(&r, "provenance value", STR_NAME, REQUIRED);
+    }
     get_run(&r, c);
     get_samples(&r, c);
     r.field = "end";
@@ -622,4 +643,12 @@ int cc_checkpoint_check_plugins(const cc_checkpoint *c, const cc_model *m, cc_er
     for (int k = 0; k < CC_KIND_COUNT; k++)
         if (same_plugin(m, k, &c->plugins[k], c->path, err) != 0) return -1;
     return 0;
+}
+
+const char *cc_checkpoint_provenance(const cc_checkpoint *c, const char *key)
+{
+    for (int i = 0; key && i < CC_PROVENANCE_FIELDS; i++)
+        if (c->provenance_key[i] && !strcmp(c->provenance_key[i], key))
+            return c->provenance_value[i];
+    return NULL;
 }

@@ -121,4 +121,8 @@ const char *cc_checkpoint_summary(const cc_checkpoint *c);
 long cc_checkpoint_sample(const cc_checkpoint *c);
 long cc_checkpoint_step(const cc_checkpoint *c);
 
+/* A field of the provenance of the program that wrote c (the keys of
+ * provenance.h: "build_commit", ...); NULL for another key. */
+const char *cc_checkpoint_provenance(const cc_checkpoint *c, const char *key);
+
 #endif

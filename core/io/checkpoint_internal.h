@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "checkpoint_file.h"
+#include "provenance.h"
 #include "record.h"
 #include "sample_buffer.h"
 #include "sha256_file.h"
@@ -43,6 +44,8 @@ typedef struct cc_saved_sim {
 
 struct cc_checkpoint {
     char *path;
+    /* the provenance of the program that wrote it (provenance.h) */
+    char *provenance_key[CC_PROVENANCE_FIELDS], *provenance_value[CC_PROVENANCE_FIELDS];
     char *folder, *source, *text; /* folder and source: for messages only */
     char **sets;
     size_t n_sets;
