@@ -27,15 +27,22 @@
 
 static const cc_cli_option new_plugin_options[] = {{0}};
 
-const cc_cli_spec cc_cli_new_plugin_spec = {
-    "KIND NAME [DIR]",
-    "write DIR/NAME.c, a starting plugin file of KIND",
-    new_plugin_options,
-    "  KIND   speed_load, cil, division, boundary or substrate\n"
-    "  NAME   the plugin's name: a lower-case letter, then [a-z0-9_]\n"
-    "  DIR    an existing folder for NAME.c (default: the current folder)\n",
-    "kinds",
-    NULL};
+/* The operands, the kinds from the table of kinds. */
+static void new_plugin_operands(FILE *out)
+{
+    char kinds[128];
+    fprintf(out, "  KIND   %s\n", cc_kind_list(kinds, sizeof kinds, ", "));
+    fputs("  NAME   the plugin's name: a lower-case letter, then [a-z0-9_]\n"
+          "  DIR    an existing folder for NAME.c (default: the current folder)\n",
+          out);
+}
+
+const cc_cli_spec cc_cli_new_plugin_spec = {"KIND NAME [DIR]",
+                                            "write DIR/NAME.c, a starting plugin file of KIND",
+                                            new_plugin_options,
+                                            NULL,
+                                            "kinds",
+                                            new_plugin_operands};
 
 /* NULL when valid, else why not. */
 static const char *name_problem(const char *name)
@@ -152,10 +159,9 @@ int cc_cli_new_plugin(int argc, char **argv)
     int k = cc_kind_from_name(kind);
     const char *text = k >= 0 ? cc_plugin_template(kind) : NULL;
     if (!text) {
-        fprintf(stderr,
-                "cellclutch: new-plugin: unknown kind '%s'; expected one of speed_load, cil, "
-                "division, boundary, substrate\n",
-                kind);
+        char kinds[128];
+        fprintf(stderr, "cellclutch: new-plugin: unknown kind '%s'; expected one of %s\n", kind,
+                cc_kind_list(kinds, sizeof kinds, ", "));
         return CC_EXIT_USAGE;
     }
     const char *why = name_problem(name);

@@ -138,13 +138,20 @@ static const cc_cli_option plugins_options[] = {
     {"markdown", OPT_MARKDOWN, NULL, "print the Markdown reference (plugins/README.md)", NULL},
     {0}};
 
+/* The operand, the kinds from the table of kinds. */
+static void plugins_operand(FILE *out)
+{
+    char kinds[128];
+    fprintf(out, "  KIND   %s (default: every kind)\n", cc_kind_list(kinds, sizeof kinds, ", "));
+}
+
 const cc_cli_spec cc_cli_plugins_spec = {
     "[KIND] [--markdown]",
     "list the plugins the search path finds, with their parameters, units, defaults and ranges",
     plugins_options,
-    "  KIND   speed_load, cil, division, boundary or substrate (default: every kind)\n",
+    NULL,
     "kinds",
-    NULL};
+    plugins_operand};
 
 int cc_cli_plugins(int argc, char **argv)
 {
