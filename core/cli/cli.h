@@ -64,6 +64,12 @@ int cc_cli_new_plugin(int argc, char **argv);
 int cc_cli_plot(int argc, char **argv);    /* cli_plot.c */
 int cc_cli_analyze(int argc, char **argv); /* cli_analyze.c */
 int cc_cli_sweep(int argc, char **argv);
+/* For check on a model with a sweep: block (cli_sweep.c): load every
+ * point and print its errors and numerical warnings, each with the point's
+ * values (stderr); with `list`, print the list of points instead (stdout,
+ * unless o->quiet). Returns the exit code. */
+struct cc_plugin_registry;
+int cc_cli_sweep_check(const cc_cli_options *o, struct cc_plugin_registry *reg, int list);
 int cc_cli_merge(int argc, char **argv);
 /* `cellclutch __complete keys [MODEL]` and `__complete plugins KIND`: the
  * words of the completion script (cli_complete.c). */

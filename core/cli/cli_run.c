@@ -115,6 +115,19 @@ static void print_run(const cellclutch_model *h, const cellclutch_run_request *r
     if (rq->summary_path) printf("  summary: %s\n", rq->summary_path);
 }
 
+/* Whether the model (with its --set options) has a sweep: block, or one
+ * that cannot be read (cc_cli_sweep_check then reports why). */
+static int has_sweep(const cc_model *m, const cc_cli_options *o)
+{
+    cc_sweep sw;
+    cc_diag sd = {0};
+    int read = cc_sweep_read(&sw, m->source, m->text, o->sets, o->n_sets, &sd) == 0;
+    int present = !read || sw.present;
+    cc_sweep_free(&sw);
+    cc_diag_free(&sd);
+    return present;
+}
+
 /* `cellclutch run`: the options made into a request of the library's. */
 int cc_cli_run(int argc, char **argv)
 {
@@ -206,6 +219,9 @@ int cc_cli_check(int argc, char **argv)
     cc_model m;
     if ((code = load(&o, reg, &m)) == 0) {
         code = o.list_keys ? (cc_cli_list_keys(&m), 0) : probe(&m, m.seed);
+        /* a sweep: every point must load; its errors and warnings name it */
+        int sweep = code == 0 && !o.list_keys && o.model_path && has_sweep(&m, &o);
+        if (sweep) code = cc_cli_sweep_check(&o, reg, 0);
         if (code == 0 && !o.quiet && !o.list_keys) {
             printf("%s: ok\n", o.model_path ? o.model_path : "<embedded>");
             printf("  %ld cells, %ld steps of %g min, %ld sample(s), seed %llu, %s probabilities, "
@@ -217,6 +233,7 @@ int cc_cli_check(int argc, char **argv)
                 printf("  %-10s %s (%s)\n", cc_kind_name((cc_kind)k),
                        m.mechanism[k].descriptor->name, m.mechanism[k].path);
         }
+        if (sweep && code == 0) code = cc_cli_sweep_check(&o, reg, 1); /* the points */
         cc_model_free(&m);
     }
     cc_registry_free(reg);

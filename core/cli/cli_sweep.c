@@ -15,6 +15,7 @@
 #include "ensemble.h"
 #include "interrupt.h"
 #include "model_load.h"
+#include "model_warnings.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
 #include "run.h"
@@ -141,6 +142,76 @@ static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_r
         return CC_EXIT_USAGE;
     }
     return 0;
+}
+
+/* "params.k=4, params.K=1" for point p, into buf. */
+static const char *point_values(const sweep_run *r, size_t p, char *buf, size_t size)
+{
+    size_t len = 0;
+    buf[0] = '\0';
+    for (size_t k = 0; k < r->sw.n_keys && len < size; k++) {
+        int n = snprintf(buf + len, size - len, "%s%s=%s", k ? ", " : "", r->sw.keys[k],
+                         r->values[p * r->sw.n_keys + k] ? r->values[p * r->sw.n_keys + k] : "?");
+        if (n < 0) break;
+        len += (size_t)n;
+    }
+    return buf;
+}
+
+/* The warnings of settings that are valid but numerically unsound
+ * (model_warnings.h), point by point: once at the top the count of points
+ * that have any, then each such point with its values and its warnings.
+ * Returns that count. */
+static size_t point_warnings(const char *source, const sweep_run *r, FILE *out)
+{
+    size_t flagged = 0;
+    char *block = NULL;
+    size_t size = 0;
+    FILE *b = open_memstream(&block, &size);
+    if (!b) return 0;
+    for (size_t p = 0; p < r->n_points; p++) {
+        cc_diag w = {0};
+        if (cc_model_warnings(&r->models[p], &w) > 0) {
+            char values[1024];
+            flagged++;
+            fprintf(b, "  point %zu (%s):\n", p, point_values(r, p, values, sizeof values));
+            for (const char *line = cc_diag_text(&w); *line;) {
+                const char *nl = strchr(line, '\n');
+                size_t n = nl ? (size_t)(nl - line) + 1 : strlen(line);
+                fprintf(b, "    %.*s", (int)n, line);
+                if (!nl) fputc('\n', b);
+                line += n;
+            }
+        }
+        cc_diag_free(&w);
+    }
+    fclose(b);
+    if (flagged)
+        fprintf(out,
+                "%s: warning: %zu of %zu sweep point(s) have settings that are valid but "
+                "numerically unsound:\n%s",
+                source, flagged, r->n_points, block);
+    free(block);
+    return flagged;
+}
+
+int cc_cli_sweep_check(const cc_cli_options *o, cc_plugin_registry *reg, int list)
+{
+    sweep_run r = {0};
+    int code = load_points(o, reg, &r, !list);
+    if (code == 0) {
+        if (!list) point_warnings(o->model_path, &r, stderr);
+        if (list && !o->quiet) {
+            printf("  %zu sweep point(s):\n", r.n_points);
+            for (size_t p = 0; p < r.n_points; p++) {
+                char values[1024];
+                printf("    point %zu: %s (%ld sample(s), seed %llu)\n", p,
+                       point_values(&r, p, values, sizeof values), r.samples[p], r.seeds[p]);
+            }
+        }
+    }
+    sweep_run_free(&r);
+    return code;
 }
 
 /* The (point, sample) list of this shard: item g of the whole list belongs
@@ -284,7 +355,9 @@ static int sweep(int argc, char **argv, int rank, int ranks)
     }
     cc_plugin_registry *reg = cc_registry_new(NULL);
     sweep_run r = {0};
-    if ((code = load_points(&o, reg, &r, rank == 0)) != 0 || (code = make_jobs(&o, &r)) != 0) {
+    if ((code = load_points(&o, reg, &r, rank == 0)) == 0 && rank == 0)
+        point_warnings(o.model_path, &r, stderr);
+    if (code != 0 || (code = make_jobs(&o, &r)) != 0) {
         sweep_run_free(&r);
         cc_registry_free(reg);
         free(o.sets);
