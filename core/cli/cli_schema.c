@@ -22,7 +22,11 @@ static const cc_cli_option schema_options[] = {
 
 const cc_cli_spec cc_cli_schema_spec = {
     "[--plugins] > cellclutch.schema.json",
-    "the JSON Schema (draft 2020-12) of model files, for editors", schema_options, NULL, NULL, NULL};
+    "the JSON Schema (draft 2020-12) of model files, for editors",
+    schema_options,
+    NULL,
+    NULL,
+    NULL};
 
 int cc_cli_schema(int argc, char **argv)
 {
