@@ -16,20 +16,6 @@
 
 #define MODEL CC_SOURCE_DIR "/models/two_cells_head_on.yaml"
 
-static char *slurp_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) n = 0;
-    if (s) s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
 /* The number after "key": in text from `from` on (NAN for null). */
 static double json_number(const char *from, const char *key)
 {
@@ -118,7 +104,7 @@ START_TEST(summary_is_the_command_lines)
              "%s run %s --set run.steps=2000 --samples 3 --seed 11 --no-output -q --summary %s",
              CC_EXE, MODEL, json);
     ck_assert_int_eq(system(cmd), 0);
-    char *text = slurp_file(json);
+    char *text = cc_test_slurp(json);
     ck_assert_ptr_nonnull(text);
 
     const char *sets[] = {"run.steps=2000"};

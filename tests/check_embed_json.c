@@ -14,20 +14,6 @@
 
 #define MODEL CC_SOURCE_DIR "/models/two_cells_head_on.yaml"
 
-static char *slurp_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) n = 0;
-    if (s) s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
 START_TEST(plugins_with_their_schemas)
 {
     char *json = NULL;
@@ -85,7 +71,7 @@ START_TEST(analysis_is_the_command_lines)
         snprintf(cmd, sizeof cmd, "%s analyze %s --what %s --json %s > %s", CC_EXE, h5, kinds[k][0],
                  kinds[k][1], out);
         ck_assert_int_eq(system(cmd), 0);
-        char *want = slurp_file(out);
+        char *want = cc_test_slurp(out);
         ck_assert_ptr_nonnull(want);
         const char *opt[] = {kinds[k][2]};
         char *json = NULL;

@@ -996,20 +996,6 @@ END_TEST
 
 /* ---- summary JSON -------------------------------------------------------------- */
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    ck_assert_ptr_nonnull(f);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    ck_assert_uint_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
-    buf[n] = '\0';
-    fclose(f);
-    return buf;
-}
-
 /* The text of the object after `"key": ` (from its '{' to the matching '}'). */
 static char *object_of(const char *json, const char *key)
 {
@@ -1091,7 +1077,7 @@ START_TEST(test_summary_json)
     cc_error err = {{0}};
     ck_assert_msg(cc_summary_write(path, &m, 99, 1.25, s, 3, &err) == 0, "%s", err.message);
     ck_assert_int_eq(temps_in(dir), 0);
-    char *json = slurp(path);
+    char *json = cc_test_slurp(path);
 
     ck_assert_ptr_nonnull(strstr(json, "\"cellclutch_version\": \"" CELLCLUTCH_VERSION "\""));
     ck_assert_ptr_nonnull(strstr(json, "\"model\": \"toy \\\"model\\\"\""));
@@ -1149,7 +1135,7 @@ START_TEST(test_summary_json)
     /* One sample with no flip: its mean is null, and so is every sem. */
     s[1].sample = 0;
     ck_assert_int_eq(cc_summary_write(path, &m, 99, 0.5, &s[1], 1, &err), 0);
-    json = slurp(path);
+    json = cc_test_slurp(path);
     mean = object_of(json, "mean");
     sem = object_of(json, "sem");
     ck_assert(isnan(number_of(mean, "first_flip_time")));

@@ -12,6 +12,8 @@
 
 #include <hdf5.h>
 
+#include "test_util.h"
+
 /* What differed, for the failure message. */
 static char difference[1024];
 
@@ -145,23 +147,10 @@ static inline int same_h5(const char *pa, const char *pb)
     return !d;
 }
 
-static inline char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    ck_assert_msg(f != NULL, "cannot open %s", path);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = calloc(1, (size_t)n + 1);
-    ck_assert_int_eq(fread(s, 1, (size_t)n, f), (size_t)n);
-    fclose(f);
-    return s;
-}
-
 /* The file's text without the line holding "wall_seconds". */
 static inline char *without_wall(const char *path)
 {
-    char *s = slurp(path);
+    char *s = cc_test_slurp(path);
     char *w = strstr(s, "\"wall_seconds\"");
     ck_assert_ptr_nonnull(w);
     char *line = w;

@@ -4,6 +4,7 @@
 #define CC_TEST_UTIL_H
 
 #include <check.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 /* main() for a test file whose suite is made by `make_suite`. */
@@ -23,6 +24,22 @@ static inline double cc_test_sem(double sum, double sum_sq, long n)
     double mean = sum / (double)n;
     double var = (sum_sq - (double)n * mean * mean) / (double)(n - 1);
     return var > 0 ? __builtin_sqrt(var / (double)n) : 0.0;
+}
+
+/* The whole file at path, NUL-terminated and malloc'd; the test fails when
+ * it cannot be read. */
+static inline char *cc_test_slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    ck_assert_msg(f != NULL, "cannot open %s", path);
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = calloc(1, (size_t)n + 1);
+    ck_assert_ptr_nonnull(s);
+    ck_assert_int_eq(fread(s, 1, (size_t)n, f), (size_t)n);
+    fclose(f);
+    return s;
 }
 
 #endif
