@@ -9,6 +9,8 @@
 # dlopens the library (Python's ctypes) runs a model too.
 # Usage: bash embed_install.sh PATH_TO_cellclutch SOURCE_DIR   (cwd: build/tests)
 set -euo pipefail
+# (grep without -q after a pipe: with pipefail, grep -q leaving early can
+# kill the writer with SIGPIPE and turn a match into a failure)
 exe=$1
 src=$2
 build=$(cd "$(dirname "$exe")" && pwd)
@@ -28,11 +30,11 @@ lib=$(find "$prefix" -name 'libcellclutch.so.1' | head -1)
 test -n "$lib" || fail "no libcellclutch.so.1 installed"
 libdir=$(dirname "$lib")
 test -L "$libdir/libcellclutch.so" || fail "no libcellclutch.so link for -lcellclutch"
-readelf -d "$lib" | grep -q 'SONAME.*\[libcellclutch\.so\.1\]' || fail "SONAME is not libcellclutch.so.1"
+readelf -d "$lib" | grep 'SONAME.*\[libcellclutch\.so\.1\]' >/dev/null || fail "SONAME is not libcellclutch.so.1"
 # only the API is exported (and OpenMP's names for its critical sections)
 others=$(nm -D --defined-only "$lib" | awk '{print $3}' | grep -v '^cellclutch_' | grep -v '^\.gomp_critical' || true)
 test -z "$others" || fail "libcellclutch exports more than its API: $others"
-nm -D --defined-only "$lib" | grep -q ' cellclutch_run$' || fail "cellclutch_run is not exported"
+nm -D --defined-only "$lib" | grep ' cellclutch_run$' >/dev/null || fail "cellclutch_run is not exported"
 
 # the installed executable uses the installed library
 test "$(loaded_lib "$prefix/bin/cellclutch")" = "$(readlink -f "$lib")" ||
@@ -44,7 +46,7 @@ model=$src/models/single_cell.yaml
 # A sanitizer build's library needs the sanitizer runtime first: programs
 # built against it are built with the same flags, and none is dlopen'ed.
 san_flags=
-if ldd "$lib" | grep -q libasan; then san_flags="-fsanitize=address,undefined"; fi
+if ldd "$lib" | grep libasan >/dev/null; then san_flags="-fsanitize=address,undefined"; fi
 # ---- by pkg-config ----------------------------------------------------------
 pc=$(find "$prefix" -name cellclutch.pc)
 export PKG_CONFIG_PATH=$(dirname "$pc")

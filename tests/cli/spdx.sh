@@ -16,7 +16,7 @@ fi
 n=0 fail=0
 for f in $files; do
     n=$((n + 1))
-    head -n 3 "$f" | grep -qF "$tag" || { echo "FAIL: $f has no '$tag' in its first lines" >&2; fail=1; }
+    head -n 3 "$f" | grep -F "$tag" >/dev/null || { echo "FAIL: $f has no '$tag' in its first lines" >&2; fail=1; }
 done
 [ "$n" -gt 100 ] || { echo "FAIL: only $n source files found (is the scan still right?)" >&2; fail=1; }
 [ $fail = 0 ] && echo "spdx: ok ($n files)"
