@@ -31,18 +31,26 @@ static void print_pm(FILE *out, double mean, double err)
         fprintf(out, "%12.4g ± %-9.3g", mean, err);
 }
 
+static void json_number(cc_json *j, const char *key, double v)
+{
+    cc_json_key(j, key);
+    cc_json_double(j, v);
+}
+
+static void json_whole(cc_json *j, const char *key, long long v)
+{
+    cc_json_key(j, key);
+    cc_json_long(j, v);
+}
+
 static void json_stat(cc_json *j, const char *key, cc_stat s)
 {
     cc_json_key(j, key);
     cc_json_begin_object(j);
-    cc_json_key(j, "n");
-    cc_json_long(j, s.n);
-    cc_json_key(j, "mean");
-    cc_json_double(j, s.mean);
-    cc_json_key(j, "sd");
-    cc_json_double(j, s.sd);
-    cc_json_key(j, "se");
-    cc_json_double(j, s.se);
+    json_whole(j, "n", s.n);
+    json_number(j, "mean", s.mean);
+    json_number(j, "sd", s.sd);
+    json_number(j, "se", s.se);
     cc_json_end_object(j);
 }
 
@@ -74,15 +82,12 @@ static int speed(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, 
     cc_speed_result res;
     if (cc_analyze_speed(r, o->transient, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    int code = 0;
     if (j) {
-        cc_json_key(j, "transient");
-        cc_json_double(j, res.transient);
+        json_number(j, "transient", res.transient);
         json_stat(j, "v1", res.v1_stat);
         json_stat(j, "t_cycle", res.t_cycle_stat);
         json_array(j, "v1_per_sample", res.v1, (size_t)res.n_samples);
         json_array(j, "t_cycle_per_sample", res.t_cycle, (size_t)res.n_samples);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
     } else {
         fprintf(out, "%s: speed after a %g min transient, %ld sample(s)%s\n", shown_name(in),
                 res.transient, res.n_samples,
@@ -95,7 +100,7 @@ static int speed(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, 
         fprintf(out, "\n");
     }
     cc_speed_result_free(&res);
-    return code;
+    return 0;
 }
 
 static int com(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
@@ -105,7 +110,6 @@ static int com(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc
     const cc_h5r_info *in = cc_h5r_get_info(r);
     size_t rows = o->times > 0 ? (size_t)o->times : res.n_frames; /* 0: every frame */
     if (rows > res.n_frames) rows = res.n_frames;
-    int code = 0;
     if (j) {
         cc_json_key(j, "rows");
         cc_json_begin_array(j);
@@ -121,18 +125,12 @@ static int com(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc
                      : res.n_frames - 1;
         if (j) {
             cc_json_begin_object(j);
-            cc_json_key(j, "time");
-            cc_json_double(j, res.time[f]);
-            cc_json_key(j, "mean");
-            cc_json_double(j, res.mean[f]);
-            cc_json_key(j, "sd");
-            cc_json_double(j, res.sd[f]);
-            cc_json_key(j, "width");
-            cc_json_double(j, res.width[f]);
-            cc_json_key(j, "width_sd");
-            cc_json_double(j, res.width_sd[f]);
-            cc_json_key(j, "cells");
-            cc_json_double(j, res.cells[f]);
+            json_number(j, "time", res.time[f]);
+            json_number(j, "mean", res.mean[f]);
+            json_number(j, "sd", res.sd[f]);
+            json_number(j, "width", res.width[f]);
+            json_number(j, "width_sd", res.width_sd[f]);
+            json_number(j, "cells", res.cells[f]);
             cc_json_end_object(j);
         } else {
             fprintf(out, "  %10.4g %12.4g", res.time[f], res.mean[f]);
@@ -145,10 +143,9 @@ static int com(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc
     }
     if (j) {
         cc_json_end_array(j);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
     }
     cc_com_result_free(&res);
-    return code;
+    return 0;
 }
 
 static int traction(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
@@ -156,7 +153,6 @@ static int traction(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *ou
     cc_traction_result res;
     if (cc_analyze_traction(r, (size_t)o->cells, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    int code = 0;
     if (j) {
         json_array(j, "left", res.left, res.n);
         json_array(j, "left_se", res.left_se, res.n);
@@ -164,7 +160,6 @@ static int traction(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *ou
         json_array(j, "right", res.right, res.n);
         json_array(j, "right_se", res.right_se, res.n);
         json_array(j, "right_theory", res.right_theory, res.n);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
     } else {
         fprintf(out,
                 "%s: mean traction (nN, + = towards +x) over the second half of the run, "
@@ -182,7 +177,7 @@ static int traction(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *ou
         }
     }
     cc_traction_result_free(&res);
-    return code;
+    return 0;
 }
 
 static int release(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
@@ -190,28 +185,19 @@ static int release(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
     cc_release_result res;
     if (cc_analyze_release(r, o->v1, o->t_cycle, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    int code = 0;
     if (j) {
-        cc_json_key(j, "release_time");
-        cc_json_double(j, res.release_time);
-        cc_json_key(j, "spacing");
-        cc_json_double(j, res.spacing);
+        json_number(j, "release_time", res.release_time);
+        json_number(j, "spacing", res.spacing);
         json_stat(j, "speed", res.speed_stat);
         json_array(j, "speed_per_sample", res.speed, (size_t)res.n_samples);
         json_array(j, "speed_left", res.speed_left, (size_t)res.n_samples);
         json_array(j, "speed_right", res.speed_right, (size_t)res.n_samples);
         json_array(j, "activation_mean", res.activation_mean, res.n_cells);
-        cc_json_key(j, "v1");
-        cc_json_double(j, res.v1);
-        cc_json_key(j, "naive_theory");
-        cc_json_double(j, res.naive);
-        cc_json_key(j, "better_theory");
-        cc_json_double(j, res.better);
-        cc_json_key(j, "t_cycle");
-        cc_json_double(j, res.t_cycle);
-        cc_json_key(j, "division_wave_estimate");
-        cc_json_double(j, res.division_wave);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+        json_number(j, "v1", res.v1);
+        json_number(j, "naive_theory", res.naive);
+        json_number(j, "better_theory", res.better);
+        json_number(j, "t_cycle", res.t_cycle);
+        json_number(j, "division_wave_estimate", res.division_wave);
     } else {
         fprintf(out,
                 "%s: release wave after the wall release at t = %g min, %ld sample(s), initial "
@@ -235,7 +221,7 @@ static int release(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
         fprintf(out, "\n");
     }
     cc_release_result_free(&res);
-    return code;
+    return 0;
 }
 
 static int domains(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
@@ -243,21 +229,17 @@ static int domains(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
     cc_domains_result res;
     if (cc_analyze_domains_at(r, o->static_speed, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    int code = 0;
     if (j) {
         json_stat(j, "left_portion", res.portion_stat);
         json_array(j, "left_portion_per_sample", res.portion, (size_t)res.n_samples);
-        cc_json_key(j, "sorted");
-        cc_json_long(j, res.n_sorted);
+        json_whole(j, "sorted", res.n_sorted);
         cc_json_key(j, "histogram");
         cc_json_begin_array(j);
         for (int b = 0; b < 10; b++)
             cc_json_long(j, res.histogram[b]);
         cc_json_end_array(j);
-        cc_json_key(j, "static_speed");
-        cc_json_double(j, res.static_speed);
-        cc_json_key(j, "static");
-        cc_json_long(j, res.n_static);
+        json_number(j, "static_speed", res.static_speed);
+        json_whole(j, "static", res.n_static);
         json_array(j, "com_speed_per_sample", res.com_speed, (size_t)res.n_samples);
         json_array(j, "last_flip_per_sample", res.last_flip, (size_t)res.n_samples);
         cc_json_key(j, "sorted_per_sample");
@@ -266,7 +248,6 @@ static int domains(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
             cc_json_long(j, res.sorted[k]);
         cc_json_end_array(j);
         json_stat(j, "last_flip", res.last_flip_stat);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
     } else {
         fprintf(out, "%s: portion of cells in the left-polarity domain at the end, %ld sample(s)\n",
                 shown_name(in), res.n_samples);
@@ -291,7 +272,7 @@ static int domains(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
         }
     }
     cc_domains_result_free(&res);
-    return code;
+    return 0;
 }
 
 static int tension(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
@@ -300,7 +281,6 @@ static int tension(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
     if (cc_analyze_tension_profile(r, (size_t)o->cells, &res, err) != 0)
         return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    int code = 0;
     if (j) {
         json_array(j, "left", res.left, res.n);
         json_array(j, "left_se", res.left_se, res.n);
@@ -310,11 +290,8 @@ static int tension(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
         json_array(j, "spring_right", res.spring_right, res.n ? res.n - 1 : 0);
         json_stat(j, "mean_tension", res.mean_stat);
         json_array(j, "mean_tension_per_sample", res.mean_per_sample, (size_t)res.n_samples);
-        cc_json_key(j, "peak");
-        cc_json_double(j, res.peak);
-        cc_json_key(j, "rise");
-        cc_json_long(j, res.rise);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+        json_number(j, "peak", res.peak);
+        json_whole(j, "rise", res.rise);
     } else {
         fprintf(out,
                 "%s: mean midpoint tension T and spring tension (nN) over the second half of "
@@ -336,7 +313,7 @@ static int tension(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out
                 res.peak, "rise: cells to 90% of the peak", res.rise);
     }
     cc_tension_result_free(&res);
-    return code;
+    return 0;
 }
 
 static int division_wave(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out,
@@ -346,21 +323,14 @@ static int division_wave(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FIL
     if (cc_analyze_division_wave(r, o->stalled, o->t_cycle, &res, err) != 0)
         return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    int code = 0;
     if (j) {
-        cc_json_key(j, "stalled");
-        cc_json_double(j, res.stalled);
-        cc_json_key(j, "divisions");
-        cc_json_long(j, res.n_divisions);
-        cc_json_key(j, "fits");
-        cc_json_long(j, res.n_fits);
+        json_number(j, "stalled", res.stalled);
+        json_whole(j, "divisions", res.n_divisions);
+        json_whole(j, "fits", res.n_fits);
         json_stat(j, "speed", res.speed_stat);
         json_array(j, "fit_speed", res.fit_speed, (size_t)res.n_fits);
-        cc_json_key(j, "t_cycle");
-        cc_json_double(j, res.t_cycle);
-        cc_json_key(j, "estimate");
-        cc_json_double(j, res.estimate);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
+        json_number(j, "t_cycle", res.t_cycle);
+        json_number(j, "estimate", res.estimate);
     } else {
         fprintf(out,
                 "%s: division waves, %ld sample(s), %ld division(s), %ld fit(s) of distance "
@@ -376,7 +346,7 @@ static int division_wave(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FIL
             fprintf(out, "  estimate: give --t-cycle (from `analyze SINGLE.h5 --what speed`)\n");
     }
     cc_division_wave_result_free(&res);
-    return code;
+    return 0;
 }
 
 static int ring(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
@@ -386,7 +356,6 @@ static int ring(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, c
     if (cc_analyze_ring(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     size_t ns = (size_t)res.n_samples;
-    int code = 0;
     if (j) {
         json_array(j, "close_time", res.close_time, ns);
         json_stat(j, "order", res.order_stat);
@@ -398,14 +367,12 @@ static int ring(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, c
         json_array(j, "order_per_sample", res.order, ns);
         json_array(j, "speed_per_sample", res.speed, ns);
         json_array(j, "reversal_per_sample", res.reversal, ns);
-        cc_json_key(j, "direction_agrees");
-        cc_json_long(j, res.n_agree);
+        json_whole(j, "direction_agrees", res.n_agree);
         cc_json_key(j, "flips_after_closure");
         cc_json_begin_array(j);
         for (size_t k = 0; k < ns; k++)
             cc_json_long(j, res.flips[k]);
         cc_json_end_array(j);
-        code = cc_json_failed(j) ? CC_ANALYZE_OUTPUT_FAILED : 0;
     } else {
         fprintf(out,
                 "%s: after the ring closure (t = %g min in sample 0), %ld sample(s); "
@@ -428,7 +395,7 @@ static int ring(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, c
         fprintf(out, "\n");
     }
     cc_ring_result_free(&res);
-    return code;
+    return 0;
 }
 
 const cc_observable cc_observables[] = {
