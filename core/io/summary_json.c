@@ -259,6 +259,22 @@ static void write_counts(cc_json *j, const long *count)
     cc_json_end_object(j);
 }
 
+/* The members every summary starts with: the version, the provenance (with
+ * the plugins of `plugins_of`; NULL: none), the model's name, source and
+ * --set options. */
+static void write_head(cc_json *j, const cc_model *m, const cc_model *plugins_of)
+{
+    cc_json_key(j, "cellclutch_version");
+    cc_json_string(j, CELLCLUTCH_VERSION);
+    write_provenance(j, plugins_of);
+    cc_json_key(j, "model");
+    cc_json_string(j, m->name);
+    cc_json_key(j, "source");
+    cc_json_string(j, m->source);
+    cc_json_key(j, "sets");
+    write_sets(j, m->sets);
+}
+
 int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_seconds,
                            const char *const *keys, size_t n_keys, const cc_summary_point *points,
                            size_t n_points, long shard_index, long shard_count, cc_error *err)
@@ -271,15 +287,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
     cc_json j;
     cc_json_init(&j, f);
     cc_json_begin_object(&j);
-    cc_json_key(&j, "cellclutch_version");
-    cc_json_string(&j, CELLCLUTCH_VERSION);
-    write_provenance(&j, NULL);
-    cc_json_key(&j, "model");
-    cc_json_string(&j, base->name);
-    cc_json_key(&j, "source");
-    cc_json_string(&j, base->source);
-    cc_json_key(&j, "sets");
-    write_sets(&j, base->sets);
+    write_head(&j, base, NULL);
     cc_json_key(&j, "wall_seconds");
     cc_json_double(&j, wall_seconds);
     cc_json_key(&j, "shard");
@@ -380,15 +388,7 @@ int cc_summary_write_run(const char *path, const cc_model *model, unsigned long 
     cc_json j;
     cc_json_init(&j, f);
     cc_json_begin_object(&j);
-    cc_json_key(&j, "cellclutch_version");
-    cc_json_string(&j, CELLCLUTCH_VERSION);
-    write_provenance(&j, model);
-    cc_json_key(&j, "model");
-    cc_json_string(&j, model->name);
-    cc_json_key(&j, "source");
-    cc_json_string(&j, model->source);
-    cc_json_key(&j, "sets");
-    write_sets(&j, model->sets);
+    write_head(&j, model, model);
     cc_json_key(&j, "seed");
     cc_json_ulong(&j, seed);
     cc_json_key(&j, "wall_seconds");
