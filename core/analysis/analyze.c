@@ -254,16 +254,9 @@ static void law_log(void *context, int level, const char *message)
 static void set_param(const cc_param_spec *p, void *config, const cc_h5r *r)
 {
     double v;
-    int unset = p->flags & CC_PARAM_OPTIONAL;
-    int given = cc_h5r_mechanism_param(r, "speed_load", p->name, &v) == 0;
-    if (!given) v = unset ? NAN : p->default_value;
-    char *at = (char *)config + p->offset;
-    if (p->type == CC_PARAM_REAL)
-        *(double *)(void *)at = v;
-    else if (p->type == CC_PARAM_INT)
-        *(long *)(void *)at = !given && unset ? CC_PARAM_UNSET_INT : (long)v;
-    else
-        *(int *)(void *)at = v != 0 && !isnan(v);
+    if (cc_h5r_mechanism_param(r, "speed_load", p->name, &v) != 0)
+        v = p->flags & CC_PARAM_OPTIONAL ? NAN : p->default_value;
+    cc_param_store(p, config, v);
 }
 
 /* 0 with law made, or -1 (the plugin is not found or refuses). */
@@ -276,10 +269,7 @@ static int law_open(const cc_h5r *r, recorded_law *law)
         const cc_field *f = &pb->fields[i];
         double v = f->default_value;
         cc_h5r_param(r, f->name, &v);
-        char *at = (char *)&law->params + f->offset;
-        if (f->type == CC_FIELD_REAL) *(double *)(void *)at = v;
-        if (f->type == CC_FIELD_INT) *(int *)(void *)at = (int)v;
-        if (f->type == CC_FIELD_LONG) *(long *)(void *)at = (long)v;
+        cc_field_store(f, &law->params, v);
     }
     law->reg = cc_registry_new(NULL);
     law->d = law->reg ? cc_registry_find(law->reg, CC_KIND_SPEED_LOAD,

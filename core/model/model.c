@@ -153,23 +153,7 @@ static int expect_map(loader *ld, const cc_ynode *v, const char *what)
 
 static void set_field_default(const cc_field *f, char *base)
 {
-    void *p = base + f->offset;
-    switch (f->type) {
-    case CC_FIELD_REAL:
-        *(double *)p = f->default_value;
-        break;
-    case CC_FIELD_INT:
-        *(int *)p = (int)f->default_value;
-        break;
-    case CC_FIELD_LONG:
-        *(long *)p = (long)f->default_value;
-        break;
-    case CC_FIELD_U64:
-        *(unsigned long long *)p = (unsigned long long)f->default_value;
-        break;
-    case CC_FIELD_SPECIAL:
-        break;
-    }
+    cc_field_store(f, base, f->default_value);
 }
 
 static void read_field(loader *ld, const cc_field *f, const cc_ynode *v, char *base)
@@ -352,19 +336,7 @@ static void read_special(loader *ld, const char *block, const cc_field *f, const
 
 static void fill_plugin_default(const cc_param_spec *p, char *config)
 {
-    void *at = config + p->offset;
-    int unset = (p->flags & CC_PARAM_OPTIONAL) != 0;
-    switch (p->type) {
-    case CC_PARAM_REAL:
-        *(double *)at = unset ? NAN : p->default_value;
-        break;
-    case CC_PARAM_INT:
-        *(long *)at = unset ? CC_PARAM_UNSET_INT : (long)p->default_value;
-        break;
-    case CC_PARAM_BOOL:
-        *(int *)at = unset ? 0 : p->default_value != 0;
-        break;
-    }
+    cc_param_store(p, config, (p->flags & CC_PARAM_OPTIONAL) ? NAN : p->default_value);
 }
 
 static void set_place(cc_place *pl, const cc_ynode *n)
@@ -378,7 +350,6 @@ static void set_place(cc_place *pl, const cc_ynode *n)
 static void read_plugin_param(loader *ld, const cc_plugin_descriptor *desc, const cc_param_spec *p,
                               const cc_ynode *v, char *config)
 {
-    void *at = config + p->offset;
     if (p->type == CC_PARAM_BOOL) {
         int b;
         if (v->type != CC_YNODE_SCALAR || !v->plain || !cc_yaml_bool(v->value, &b)) {
@@ -386,7 +357,7 @@ static void read_plugin_param(loader *ld, const cc_plugin_descriptor *desc, cons
                      desc->name, cc_ynode_describe(v));
             return;
         }
-        *(int *)at = b;
+        cc_param_store(p, config, b);
         return;
     }
     double x;
@@ -394,10 +365,7 @@ static void read_plugin_param(loader *ld, const cc_plugin_descriptor *desc, cons
     if (check_range(ld, v, p->name, x, p->min, p->max, (p->flags & CC_PARAM_MIN_EXCLUSIVE) != 0,
                     (p->flags & CC_PARAM_MAX_EXCLUSIVE) != 0) != 0)
         return;
-    if (p->type == CC_PARAM_REAL)
-        *(double *)at = x;
-    else
-        *(long *)at = (long)x;
+    cc_param_store(p, config, x);
 }
 
 static const cc_param_spec *plugin_param(const cc_plugin_descriptor *desc, const char *key)

@@ -122,6 +122,43 @@ const cc_block *cc_model_block(const char *name)
     return NULL;
 }
 
+void cc_field_store(const cc_field *f, void *base, double v)
+{
+    void *at = (char *)base + f->offset;
+    switch (f->type) {
+    case CC_FIELD_REAL:
+        *(double *)at = v;
+        break;
+    case CC_FIELD_INT:
+        *(int *)at = (int)v;
+        break;
+    case CC_FIELD_LONG:
+        *(long *)at = (long)v;
+        break;
+    case CC_FIELD_U64:
+        *(unsigned long long *)at = (unsigned long long)v;
+        break;
+    case CC_FIELD_SPECIAL:
+        break;
+    }
+}
+
+void cc_param_store(const cc_param_spec *p, void *config, double v)
+{
+    void *at = (char *)config + p->offset;
+    switch (p->type) {
+    case CC_PARAM_REAL:
+        *(double *)at = v;
+        break;
+    case CC_PARAM_INT:
+        *(long *)at = isnan(v) ? CC_PARAM_UNSET_INT : (long)v;
+        break;
+    case CC_PARAM_BOOL:
+        *(int *)at = !isnan(v) && v != 0;
+        break;
+    }
+}
+
 const cc_field *cc_block_field(const cc_block *b, const char *key)
 {
     for (size_t i = 0; b && i < b->n_fields; i++)

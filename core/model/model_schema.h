@@ -46,6 +46,14 @@ extern const size_t cc_model_n_blocks;
 const cc_block *cc_model_block(const char *name);
 const cc_field *cc_block_field(const cc_block *b, const char *key);
 
+/* Store v in the field f of the struct at base, as f's type (CC_FIELD_SPECIAL
+ * fields are left as they are). */
+void cc_field_store(const cc_field *f, void *base, double v);
+/* Store v in a plugin's config as the parameter p's type; NAN stores "not
+ * given": NAN for a real, CC_PARAM_UNSET_INT for an integer, 0 (false) for a
+ * boolean. */
+void cc_param_store(const cc_param_spec *p, void *config, double v);
+
 /* The words a CC_FIELD_SPECIAL field accepts as a scalar, in the order of
  * its enum in model.h (polarity: random, split, ...), or NULL with *n = 0
  * when it takes no fixed words. The loader reads with them and the JSON
