@@ -26,7 +26,9 @@
 
 struct cc_h5r {
     hid_t file;
+    hid_t loc; /* the run's group: the file itself, or /points/NNNNNN of a sweep */
     char path[1024];
+    char at[1100]; /* "FILE:" or "FILE:/points/NNNNNN": what object paths in messages follow */
     hsize_t file_size;
     cc_h5r_info info;
 };
@@ -80,18 +82,15 @@ static int read_status(cc_h5r *r, const char *where, int allow_incomplete, cc_er
 /* How many links the group /samples holds (an upper bound for samples). */
 static int sample_groups(cc_h5r *r, hsize_t *n, cc_error *err)
 {
-    char root[1100];
-    snprintf(root, sizeof root, "%s:", r->path);
-    int e = cc_h5c_hard_path(r->file, "samples", root, err);
+    int e = cc_h5c_hard_path(r->loc, "samples", r->at, err);
     if (e < 0) return -1;
-    if (e == 0)
-        return cc_error_set(err, "%s:/samples: no such group (expected the samples)", r->path);
+    if (e == 0) return cc_error_set(err, "%s/samples: no such group (expected the samples)", r->at);
     H5O_info_t oi;
-    if (H5Oget_info_by_name(r->file, "samples", &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_GROUP)
-        return cc_error_set(err, "%s:/samples: not a group (expected the samples)", r->path);
+    if (H5Oget_info_by_name(r->loc, "samples", &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_GROUP)
+        return cc_error_set(err, "%s/samples: not a group (expected the samples)", r->at);
     H5G_info_t gi;
-    if (H5Gget_info_by_name(r->file, "samples", &gi, H5P_DEFAULT) < 0)
-        return cc_h5u_fail(err, "%s:/samples: cannot list", r->path);
+    if (H5Gget_info_by_name(r->loc, "samples", &gi, H5P_DEFAULT) < 0)
+        return cc_h5u_fail(err, "%s/samples: cannot list", r->at);
     *n = gi.nlinks;
     return 0;
 }
@@ -99,20 +98,20 @@ static int sample_groups(cc_h5r *r, hsize_t *n, cc_error *err)
 static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
 {
     cc_h5r_info *in = &r->info;
-    int rc = cc_h5c_real(r->file, where, "dt", 1, &in->dt, err);
+    int rc = cc_h5c_real(r->loc, where, "dt", 1, &in->dt, err);
     if (rc == 1) return cc_h5c_missing(err, where, "dt", "one finite number > 0");
     if (rc != 0) return -1;
     if (!(in->dt > 0))
         return cc_error_set(err, "%s: attribute 'dt' is %g where a time step > 0 was expected",
                             where, in->dt);
     hsize_t groups = 0;
-    if (root_long(r->file, where, "steps", 0, INT64_MAX / 2, &in->steps, err) != 0 ||
-        root_long(r->file, where, "record_every", 1, INT64_MAX / 2, &in->record_every, err) != 0 ||
-        root_long(r->file, where, "n_cells", 1, CC_H5R_MAX_CELLS, &in->n_cells, err) != 0 ||
+    if (root_long(r->loc, where, "steps", 0, INT64_MAX / 2, &in->steps, err) != 0 ||
+        root_long(r->loc, where, "record_every", 1, INT64_MAX / 2, &in->record_every, err) != 0 ||
+        root_long(r->loc, where, "n_cells", 1, CC_H5R_MAX_CELLS, &in->n_cells, err) != 0 ||
         sample_groups(r, &groups, err) != 0)
         return -1;
     long long samples = 0;
-    rc = cc_h5c_long(r->file, where, "samples", 0, INT32_MAX, &samples, err);
+    rc = cc_h5c_long(r->loc, where, "samples", 0, INT32_MAX, &samples, err);
     if (rc == 1) return cc_h5c_missing(err, where, "samples", "the number of samples written");
     if (rc != 0) return -1;
     if (!isfinite(in->dt * (double)in->record_every))
@@ -125,13 +124,16 @@ static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
                             "%s: attribute 'samples' is %lld, more than a file of %llu bytes "
                             "can hold",
                             where, samples, (unsigned long long)r->file_size);
+    /* A stopped sweep's point claims the samples it was to have; it holds
+     * those written. */
+    if (in->point >= 0 && in->interrupted && (hsize_t)samples > groups) samples = (long long)groups;
     if ((hsize_t)samples > groups)
         return cc_error_set(err,
                             "%s: attribute 'samples' is %lld but /samples holds %llu groups (one "
                             "per sample expected)",
                             where, samples, (unsigned long long)groups);
     in->samples = (long)samples;
-    if (in->samples <= 0) return cc_error_set(err, "%s: holds no samples", r->path);
+    if (in->samples <= 0) return cc_error_set(err, "%s: holds no samples", where);
     return 0;
 }
 
@@ -148,17 +150,15 @@ static const size_t plugin_field[CC_KIND_COUNT] = {
 /* The plugin names of the mechanisms, each optional. */
 static int read_plugins(cc_h5r *r, cc_error *err)
 {
-    char root[1100];
-    snprintf(root, sizeof root, "%s:", r->path);
     for (int k = 0; k < CC_KIND_COUNT; k++) {
         char group[64], where[1200];
         char *dest = (char *)&r->info + plugin_field[k];
         snprintf(group, sizeof group, "parameters/mechanisms/%s", cc_kind_name((cc_kind)k));
-        snprintf(where, sizeof where, "%s:/%s", r->path, group);
-        int e = cc_h5c_hard_path(r->file, group, root, err);
+        snprintf(where, sizeof where, "%s/%s", r->at, group);
+        int e = cc_h5c_hard_path(r->loc, group, r->at, err);
         if (e < 0) return -1;
         if (e == 0) continue;
-        hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
+        hid_t g = H5Gopen2(r->loc, group, H5P_DEFAULT);
         if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
         int rc = cc_h5c_text(g, where, "plugin", dest, 64, err);
         H5Gclose(g);
@@ -173,11 +173,10 @@ static int check_params(cc_h5r *r, cc_error *err)
 {
     static const char *const used[] = {"L0", "r_contr", "T_s", "F_hs", "l0", "k"};
     char where[1200];
-    snprintf(where, sizeof where, "%s:", r->path);
-    int e = cc_h5c_hard_path(r->file, "parameters", where, err);
+    int e = cc_h5c_hard_path(r->loc, "parameters", r->at, err);
     if (e <= 0) return e;
-    snprintf(where, sizeof where, "%s:/parameters", r->path);
-    hid_t g = H5Gopen2(r->file, "parameters", H5P_DEFAULT);
+    snprintf(where, sizeof where, "%s/parameters", r->at);
+    hid_t g = H5Gopen2(r->loc, "parameters", H5P_DEFAULT);
     if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
     int rc = 0;
     for (size_t i = 0; rc == 0 && i < sizeof used / sizeof used[0]; i++) {
@@ -193,23 +192,132 @@ static int check_params(cc_h5r *r, cc_error *err)
     return rc;
 }
 
-static cc_h5r *open_checked(cc_h5r *r, int allow_incomplete, cc_error *err)
+/* Whether the file is a sweep's: its runs under /points, none at the root. */
+static int is_sweep(const cc_h5r *r)
+{
+    return H5Lexists(r->file, "points", H5P_DEFAULT) > 0 && H5Aexists(r->file, "dt") <= 0;
+}
+
+/* The root attribute `points` of a sweep file, at most the groups under
+ * /points; a shard of several is refused (its points hold only some of
+ * their samples). */
+static int count_points(const cc_h5r *r, long *points, cc_error *err)
+{
+    char root[1100], where[1100];
+    snprintf(root, sizeof root, "%s:", r->path);
+    snprintf(where, sizeof where, "%s:/", r->path);
+    long long shards = 1;
+    if (cc_h5c_long(r->file, where, "shard_count", 1, INT32_MAX, &shards, err) < 0) return -1;
+    if (shards != 1)
+        return cc_error_set(err,
+                            "%s: one shard of a sweep run in %lld (`sweep --shard`); merge the "
+                            "shards first (`cellclutch merge`)",
+                            r->path, shards);
+    int e = cc_h5c_hard_path(r->file, "points", root, err);
+    if (e < 0) return -1;
+    H5O_info_t oi;
+    if (e == 0 || H5Oget_info_by_name(r->file, "points", &oi, H5P_DEFAULT) < 0 ||
+        oi.type != H5O_TYPE_GROUP)
+        return cc_error_set(err, "%s:/points: not a group (expected the sweep's points)", r->path);
+    H5G_info_t gi;
+    if (H5Gget_info_by_name(r->file, "points", &gi, H5P_DEFAULT) < 0)
+        return cc_h5u_fail(err, "%s:/points: cannot list", r->path);
+    long long most = gi.nlinks < (hsize_t)INT32_MAX ? (long long)gi.nlinks : INT32_MAX;
+    long long n = 0;
+    int rc = cc_h5c_long(r->file, where, "points", 1, most > 1 ? most : 1, &n, err);
+    if (rc == 1) return cc_h5c_missing(err, where, "points", "the number of points of the sweep");
+    if (rc != 0) return -1;
+    if (n > most)
+        return cc_error_set(err,
+                            "%s: attribute 'points' is %lld but /points holds %lld groups (one "
+                            "per point expected)",
+                            where, n, most);
+    *points = (long)n;
+    return 0;
+}
+
+/* The label of a point: its KEY=VALUE lines joined by ", ", any other
+ * control character shown as '?'. */
+static void point_label(char *dest, size_t size, const char *text)
+{
+    size_t o = 0;
+    for (const char *c = text; *c && o + 1 < size; c++) {
+        if (*c == '\n') {
+            if (o + 3 >= size) break;
+            dest[o++] = ',';
+            dest[o++] = ' ';
+        } else {
+            dest[o++] = (unsigned char)*c < 0x20 || *c == 0x7f ? '?' : *c;
+        }
+    }
+    dest[o] = '\0';
+}
+
+/* Make point `point` the run every later read is relative to. */
+static int enter_point(cc_h5r *r, long point, cc_error *err)
 {
     cc_h5r_info *in = &r->info;
-    char where[1100];
+    long points = 0;
+    if (count_points(r, &points, err) != 0) return -1;
+    char gpath[32], root[1100];
+    snprintf(gpath, sizeof gpath, "points/%06ld", point);
+    snprintf(root, sizeof root, "%s:", r->path);
+    if (point < 0 || point >= points)
+        return cc_error_set(err, "%s:/%s: no such point (the file holds %ld, 0 to %ld)", r->path,
+                            gpath, points, points - 1);
+    int e = cc_h5c_hard_path(r->file, gpath, root, err);
+    if (e < 0) return -1;
+    H5O_info_t oi;
+    if (e == 0 || H5Oget_info_by_name(r->file, gpath, &oi, H5P_DEFAULT) < 0 ||
+        oi.type != H5O_TYPE_GROUP)
+        return cc_error_set(err, "%s:/%s: no such group (expected point %ld of %ld)", r->path,
+                            gpath, point, points);
+    r->loc = H5Gopen2(r->file, gpath, H5P_DEFAULT);
+    if (r->loc < 0) return cc_h5u_fail(err, "%s:/%s: cannot open", r->path, gpath);
+    snprintf(r->at, sizeof r->at, "%s:/%s", r->path, gpath);
+    long long index = 0;
+    int rc = cc_h5c_long(r->loc, r->at, "point", point, point, &index, err);
+    if (rc == 1) {
+        char what[64];
+        snprintf(what, sizeof what, "the point's index %ld", point);
+        return cc_h5c_missing(err, r->at, "point", what);
+    }
+    if (rc != 0) return -1;
+    char *text = NULL;
+    rc = cc_h5c_text_dup(r->loc, r->at, "sweep", &text, err);
+    if (rc == 1) return cc_h5c_missing(err, r->at, "sweep", "the swept values, KEY=VALUE lines");
+    if (rc != 0) return -1;
+    point_label(in->sweep, sizeof in->sweep, text);
+    free(text);
+    in->point = point;
+    in->points = points;
+    return 0;
+}
+
+/* point -1: the file of one run; else that point of a sweep file. */
+static cc_h5r *open_checked(cc_h5r *r, long point, int allow_incomplete, cc_error *err)
+{
+    cc_h5r_info *in = &r->info;
+    char where[1100], run_where[1100];
     snprintf(where, sizeof where, "%s:/", r->path);
+    in->point = -1;
     int rc = read_status(r, where, allow_incomplete, err);
-    /* A sweep (or shard, or merged sweep) holds its runs under /points and
-     * no run's attributes at the root. */
-    if (rc == 0 && H5Lexists(r->file, "points", H5P_DEFAULT) > 0 && H5Aexists(r->file, "dt") <= 0)
+    int sweep = rc == 0 && is_sweep(r);
+    if (rc == 0 && sweep && point < 0)
         rc = cc_error_set(err,
                           "%s: a sweep file (its points under /points) where the output of one "
                           "run (`cellclutch run`) was expected",
                           r->path);
+    if (rc == 0 && !sweep && point >= 0)
+        rc = cc_error_set(err,
+                          "%s: the output of one run, which has no points (asked for point %ld)",
+                          r->path, point);
+    if (rc == 0 && sweep) rc = enter_point(r, point, err);
+    snprintf(run_where, sizeof run_where, "%s", sweep ? r->at : where);
     if (rc == 0 &&
         cc_h5c_text(r->file, where, "model_name", in->model_name, sizeof in->model_name, err) < 0)
         rc = -1;
-    if (rc == 0) rc = read_sizes(r, where, err);
+    if (rc == 0) rc = read_sizes(r, run_where, err);
     if (rc == 0) rc = read_plugins(r, err);
     if (rc == 0) rc = check_params(r, err);
     if (rc != 0) {
@@ -228,7 +336,23 @@ static cc_h5r *new_reader(const char *name, cc_error *err)
         return NULL;
     }
     r->file = H5I_INVALID_HID;
+    r->loc = H5I_INVALID_HID;
     snprintf(r->path, sizeof r->path, "%s", name);
+    snprintf(r->at, sizeof r->at, "%s:", name);
+    return r;
+}
+
+static cc_h5r *open_file(const char *path, cc_error *err)
+{
+    cc_h5r *r = new_reader(path, err);
+    if (!r) return NULL;
+    r->file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (r->file < 0 || H5Fget_filesize(r->file, &r->file_size) < 0) {
+        cc_h5u_fail(err, "%s: cannot open as HDF5", path);
+        cc_h5r_close(r);
+        return NULL;
+    }
+    r->loc = r->file;
     return r;
 }
 
@@ -239,19 +363,38 @@ cc_h5r *cc_h5r_open(const char *path, cc_error *err)
 
 cc_h5r *cc_h5r_open_ex(const char *path, int allow_incomplete, cc_error *err)
 {
-    cc_h5r *r = new_reader(path, err);
-    if (!r) return NULL;
-    r->file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (r->file < 0 || H5Fget_filesize(r->file, &r->file_size) < 0) {
-        cc_h5u_fail(err, "%s: cannot open as HDF5", path);
-        cc_h5r_close(r);
+    cc_h5r *r = open_file(path, err);
+    return r ? open_checked(r, -1, allow_incomplete, err) : NULL;
+}
+
+cc_h5r *cc_h5r_open_point(const char *path, long point, int allow_incomplete, cc_error *err)
+{
+    if (point < 0) {
+        cc_error_set(err, "%s: point %ld asked for (points are numbered from 0)", path, point);
         return NULL;
     }
-    return open_checked(r, allow_incomplete, err);
+    cc_h5r *r = open_file(path, err);
+    return r ? open_checked(r, point, allow_incomplete, err) : NULL;
+}
+
+long cc_h5r_points(const char *path, cc_error *err)
+{
+    cc_h5r *r = open_file(path, err);
+    if (!r) return -1;
+    long points = 0;
+    int rc = is_sweep(r) ? count_points(r, &points, err) : 0;
+    cc_h5r_close(r);
+    return rc == 0 ? points : -1;
 }
 
 cc_h5r *cc_h5r_open_image(const void *image, size_t size, const char *name, int allow_incomplete,
                           cc_error *err)
+{
+    return cc_h5r_open_image_point(image, size, name, -1, allow_incomplete, err);
+}
+
+cc_h5r *cc_h5r_open_image_point(const void *image, size_t size, const char *name, long point,
+                                int allow_incomplete, cc_error *err)
 {
     cc_h5r *r = new_reader(name, err);
     if (!r) return NULL;
@@ -266,12 +409,14 @@ cc_h5r *cc_h5r_open_image(const void *image, size_t size, const char *name, int 
         cc_h5r_close(r);
         return NULL;
     }
-    return open_checked(r, allow_incomplete, err);
+    r->loc = r->file;
+    return open_checked(r, point, allow_incomplete, err);
 }
 
 void cc_h5r_close(cc_h5r *r)
 {
     if (!r) return;
+    if (r->loc >= 0 && r->loc != r->file) H5Gclose(r->loc);
     if (r->file >= 0) H5Fclose(r->file);
     free(r);
 }
@@ -283,8 +428,8 @@ const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r)
 
 static int group_attr(const cc_h5r *r, const char *group, const char *name, double *value)
 {
-    if (cc_h5c_hard_path(r->file, group, "", NULL) != 1) return -1;
-    hid_t g = H5Gopen2(r->file, group, H5P_DEFAULT);
+    if (cc_h5c_hard_path(r->loc, group, "", NULL) != 1) return -1;
+    hid_t g = H5Gopen2(r->loc, group, H5P_DEFAULT);
     if (g < 0) return -1;
     double v;
     int rc = cc_h5c_real(g, group, name, 1, &v, NULL);
@@ -715,10 +860,8 @@ int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
     memset(s, 0, sizeof *s);
     char where[1200], gpath[32];
     snprintf(gpath, sizeof gpath, "samples/%06ld", index);
-    snprintf(where, sizeof where, "%s:/%s", r->path, gpath);
-    char root[1100];
-    snprintf(root, sizeof root, "%s:", r->path);
-    int e = index < 0 || index >= r->info.samples ? 0 : cc_h5c_hard_path(r->file, gpath, root, err);
+    snprintf(where, sizeof where, "%s/%s", r->at, gpath);
+    int e = index < 0 || index >= r->info.samples ? 0 : cc_h5c_hard_path(r->loc, gpath, r->at, err);
     if (e < 0) return -1;
     if (e == 0)
         return cc_error_set(err, "%s: no such sample (the file holds %ld)", where, r->info.samples);
@@ -728,8 +871,9 @@ int cc_h5r_read_sample(cc_h5r *r, long index, cc_h5r_sample *s, cc_error *err)
 int cc_h5r_check_sample_group(hid_t file, const char *name, const char *gpath, long n_cells,
                               cc_error *err)
 {
-    cc_h5r r = {.file = file};
+    cc_h5r r = {.file = file, .loc = file};
     snprintf(r.path, sizeof r.path, "%s", name);
+    snprintf(r.at, sizeof r.at, "%s:", name);
     if (H5Fget_filesize(file, &r.file_size) < 0)
         return cc_h5u_fail(err, "%s: cannot tell its size", name);
     r.info.n_cells = n_cells;
@@ -740,12 +884,12 @@ int cc_h5r_check_sample_group(hid_t file, const char *name, const char *gpath, l
     return rc;
 }
 
-/* The sample in group gpath of r->file (its path checked). */
+/* The sample in group gpath of r->loc (its path checked). */
 static int read_sample_at(cc_h5r *r, const char *gpath, long index, cc_h5r_sample *s, cc_error *err)
 {
     char where[1200];
-    snprintf(where, sizeof where, "%s:/%s", r->path, gpath[0] == '/' ? gpath + 1 : gpath);
-    hid_t g = H5Gopen2(r->file, gpath, H5P_DEFAULT);
+    snprintf(where, sizeof where, "%s/%s", r->at, gpath[0] == '/' ? gpath + 1 : gpath);
+    hid_t g = H5Gopen2(r->loc, gpath, H5P_DEFAULT);
     if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
     s->index = index;
     sample_sets q = {.r = r, .where = where};

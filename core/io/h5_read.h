@@ -5,6 +5,13 @@
  * (frames, per-cell rows, springs and events as flat arrays). A group the
  * run did not record (output.observables) reads as zero rows.
  *
+ * A sweep file (`cellclutch sweep`, or `merge` of its shards) holds one
+ * run per point, in the group /points/NNNNNN laid out like the root of a
+ * run's file (run attributes, parameters, samples); the file's identity
+ * (model_name) and status (complete, interrupted) stay at the root. A
+ * reader opened on a point (cc_h5r_open_point) reads that point's run as
+ * if it were a file of its own: every read below is relative to it.
+ *
  * Every file is treated as hostile until checked: each attribute and
  * dataset is checked for its type class, rank, shape and range before it
  * is used, sizes are computed with overflow checks and capped by what the
@@ -37,6 +44,12 @@ typedef struct cc_h5r_info {
     int complete;    /* root attribute complete (1: the run finished) */
     int interrupted; /* 1 when a signal stopped the run (then complete = 0) */
     int signal;      /* that signal */
+    /* of a sweep file's point (cc_h5r_open_point); of a run's file -1, 0, "" */
+    long point;      /* the point read, 0 ... points - 1 */
+    long points;     /* the points the file holds, >= 1 */
+    char sweep[512]; /* its swept values as a label: the KEY=VALUE lines of the
+                        point's attribute 'sweep' joined by ", " (e.g.
+                        "params.k=4"), control characters as '?', truncated */
 } cc_h5r_info;
 
 /* Initial cells a file may claim. */
@@ -88,7 +101,8 @@ typedef struct cc_h5r_sample {
 } cc_h5r_sample;
 
 /* Open path read-only; refuses a file whose root attribute complete != 1
- * (saying so when a signal stopped its run). */
+ * (saying so when a signal stopped its run), and a sweep file (open its
+ * points with cc_h5r_open_point). */
 cc_h5r *cc_h5r_open(const char *path, cc_error *err);
 /* The same, but with allow_incomplete also opens the file of a run stopped
  * by a signal (info.interrupted = 1): its last samples may end early (each
@@ -98,6 +112,22 @@ cc_h5r *cc_h5r_open_ex(const char *path, int allow_incomplete, cc_error *err);
  * in messages. */
 cc_h5r *cc_h5r_open_image(const void *image, size_t size, const char *name, int allow_incomplete,
                           cc_error *err);
+/* The number of points of a sweep or merged-sweep file (>= 1; its root
+ * attribute 'points', checked against the groups under /points), 0 for
+ * the file of one run, -1 with err set when path is neither (or one shard
+ * of several: those are merged first). */
+long cc_h5r_points(const char *path, cc_error *err);
+/* Open point `point` (0 ... points - 1) of a sweep or merged-sweep file:
+ * info, parameters and samples are then that point's (info.point,
+ * info.points, info.sweep say which). Every check of cc_h5r_open_ex holds,
+ * and the point group must be a group of its own with attribute 'point' =
+ * its index and a string attribute 'sweep'. Refuses the file of one run.
+ * With allow_incomplete, a point of a stopped sweep holds the samples
+ * written (its attribute 'samples' is the number it was to have). */
+cc_h5r *cc_h5r_open_point(const char *path, long point, int allow_incomplete, cc_error *err);
+/* cc_h5r_open_image, of point `point` (-1: the file of one run). */
+cc_h5r *cc_h5r_open_image_point(const void *image, size_t size, const char *name, long point,
+                                int allow_incomplete, cc_error *err);
 void cc_h5r_close(cc_h5r *r);
 const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r);
 

@@ -16,8 +16,9 @@
  * short ctest pass: HDF5 1.10 itself overflows or hangs on some corrupt
  * bytes, so the reproducible pass keeps to files HDF5 wrote).
  *
- * The result is opened with cc_h5r_open_image (incomplete files allowed);
- * every sample is read and checked against the reader's guarantees
+ * The result is opened with cc_h5r_open_image_point (incomplete files
+ * allowed) as the file of one run and at its first three points; of each
+ * that opens, every sample is read and checked against the reader's guarantees
  * (h5_read.h), every analysis runs, two kymographs are drawn, and the
  * image is merged as a one-shard sweep (cellclutch merge) when it is one. */
 #include <dirent.h>
@@ -454,16 +455,19 @@ static void check_guarantees(const cc_h5r_sample *s)
 
 static char scratch[3][256];
 
-static void read_everything(const unsigned char *img, size_t size, int draw)
+/* The run of the image (point -1) or of one of its sweep's points. */
+static void read_run(const unsigned char *img, size_t size, long point, int draw)
 {
     cc_error err = {{0}};
-    cc_h5r *r = cc_h5r_open_image(img, size, "fuzz.h5", 1, &err);
+    cc_h5r *r = cc_h5r_open_image_point(img, size, "fuzz.h5", point, 1, &err);
     if (!r) {
         REQUIRE(err.message[0]);
         return;
     }
     const cc_h5r_info *in = cc_h5r_get_info(r);
     REQUIRE(in->samples >= 1 && in->dt > 0 && in->record_every >= 1);
+    REQUIRE(point < 0 ? in->point == -1 && in->points == 0 && !in->sweep[0]
+                      : in->point == point && in->points > point);
     int all_read = 1;
     for (long k = 0; k < in->samples && k < 8; k++) {
         cc_h5r_sample s;
@@ -501,6 +505,13 @@ static void read_everything(const unsigned char *img, size_t size, int draw)
     cc_h5r_close(r);
     /* every identifier the reader opened was closed (else the file stays open) */
     REQUIRE(H5Fget_obj_count((hid_t)H5F_OBJ_ALL, H5F_OBJ_ALL) == 0);
+}
+
+/* The run of a run's file, or the first points of a sweep's. */
+static void read_everything(const unsigned char *img, size_t size, int draw)
+{
+    for (long point = -1; point < 3; point++)
+        read_run(img, size, point, draw);
 }
 
 /* Whether the image is a shard of a sweep (merge writes and syncs files:
