@@ -18,6 +18,7 @@
 #include "cellclutch/kinds.h"
 #include "model_schema.h"
 #include "plugin_registry.h"
+#include "recorded_warnings.h"
 
 cc_stat cc_stat_of(const double *v, size_t n)
 {
@@ -263,18 +264,12 @@ static void set_param(const cc_param_spec *p, void *config, const cc_h5r *r)
 static int law_open(const cc_h5r *r, recorded_law *law)
 {
     memset(law, 0, sizeof *law);
-    law->params.size = sizeof law->params;
-    const cc_block *pb = cc_model_block("params");
-    for (size_t i = 0; pb && i < pb->n_fields; i++) {
-        const cc_field *f = &pb->fields[i];
-        double v = f->default_value;
-        cc_h5r_param(r, f->name, &v);
-        cc_field_store(f, &law->params, v);
-    }
+    cc_recorded_params(r, &law->params);
+    /* by name only: a path the file names is never opened */
+    const char *name = cc_h5r_get_info(r)->speed_load;
+    if (strchr(name, '/')) return -1;
     law->reg = cc_registry_new(NULL);
-    law->d = law->reg ? cc_registry_find(law->reg, CC_KIND_SPEED_LOAD,
-                                         cc_h5r_get_info(r)->speed_load, NULL, NULL)
-                      : NULL;
+    law->d = law->reg ? cc_registry_find(law->reg, CC_KIND_SPEED_LOAD, name, NULL, NULL) : NULL;
     if (!law->d || !law->d->ops) return -1;
     law->config = calloc(1, law->d->config_size ? law->d->config_size : 1);
     if (!law->config) return -1;

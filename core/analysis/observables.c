@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "analyze.h"
+#include "overview.h"
 
 void cc_analyze_options_init(cc_analyze_options *o)
 {
@@ -398,16 +399,184 @@ static int ring(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, c
     return 0;
 }
 
+static int overview(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    cc_overview_result res;
+    if (cc_analyze_overview(r, o->transient, o->static_speed, &res, err) != 0)
+        return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    if (j) {
+        json_number(j, "transient", res.transient);
+        json_number(j, "static_speed", res.static_speed);
+        for (int q = 0; q < CC_OV_COUNT; q++)
+            json_stat(j, cc_overview_names[q], res.stat[q]);
+        for (int q = 0; q < CC_OV_COUNT; q++) {
+            char key[64];
+            snprintf(key, sizeof key, "%s_per_sample", cc_overview_names[q]);
+            json_array(j, key, res.value[q], (size_t)res.n_samples);
+        }
+    } else {
+        fprintf(out,
+                "%s: overview, %ld sample(s); v1 and T_cycle after a %g min transient, static "
+                "below %g um/min\n",
+                shown_name(in), res.n_samples, res.transient, res.static_speed);
+        fprintf(out, "  %-24s %12s %6s\n", "", "mean ± SE", "n");
+        for (int q = 0; q < CC_OV_COUNT; q++) {
+            char label[64];
+            snprintf(label, sizeof label, "%s%s%s%s", cc_overview_names[q],
+                     cc_overview_units[q][0] ? " (" : "", cc_overview_units[q],
+                     cc_overview_units[q][0] ? ")" : "");
+            fprintf(out, "  %-24s", label);
+            print_pm(out, res.stat[q].mean, res.stat[q].se);
+            fprintf(out, " %6ld\n", res.stat[q].n);
+        }
+    }
+    cc_overview_result_free(&res);
+    return 0;
+}
+
+/* ---- headlines ------------------------------------------------------------------- */
+
+static void headline(cc_headline *h, const char *name, const char *unit, cc_stat s)
+{
+    snprintf(h->name, sizeof h->name, "%s", name);
+    h->unit = unit;
+    h->stat = s;
+}
+
+/* The statistics of a mean that has an SD over n samples. */
+static cc_stat stat_sd(double mean, double sd, long n)
+{
+    cc_stat s = {n, mean, sd, n > 1 && isfinite(sd) ? sd / sqrt((double)n) : NAN};
+    return s;
+}
+
+static int speed_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    cc_speed_result res;
+    if (cc_analyze_speed(r, o->transient, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    headline(&h[0], "v1", "um/min", res.v1_stat);
+    headline(&h[1], "T_cycle", "min", res.t_cycle_stat);
+    cc_speed_result_free(&res);
+    return 2;
+}
+
+static int com_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    (void)o;
+    cc_com_result res;
+    if (cc_analyze_com(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    size_t f = res.n_frames - 1;
+    headline(&h[0], "com shift at the end", "um", stat_sd(res.mean[f], res.sd[f], res.n_samples));
+    headline(&h[1], "width at the end", "um",
+             stat_sd(res.width[f], res.width_sd[f], res.n_samples));
+    cc_com_result_free(&res);
+    return 2;
+}
+
+static int traction_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    cc_traction_result res;
+    if (cc_analyze_traction(r, (size_t)o->cells, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    int n = 0;
+    if (res.n > 0) {
+        long ns = res.n_samples;
+        cc_stat l = {ns, res.left[0], NAN, res.left_se[0]};
+        cc_stat rr = {ns, res.right[0], NAN, res.right_se[0]};
+        headline(&h[n++], "traction, left edge cell", "nN", l);
+        headline(&h[n++], "traction, right edge cell", "nN", rr);
+    }
+    cc_traction_result_free(&res);
+    return n;
+}
+
+static int release_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    cc_release_result res;
+    if (cc_analyze_release(r, o->v1, o->t_cycle, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    headline(&h[0], "release-wave speed", "um/min", res.speed_stat);
+    cc_release_result_free(&res);
+    return 1;
+}
+
+static int domains_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    cc_domains_result res;
+    if (cc_analyze_domains_at(r, o->static_speed, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    double *st = malloc((size_t)(res.n_samples ? res.n_samples : 1) * sizeof *st);
+    if (!st) {
+        cc_domains_result_free(&res);
+        cc_error_set(err, "out of memory");
+        return CC_ANALYZE_BAD_INPUT;
+    }
+    for (long k = 0; k < res.n_samples; k++)
+        st[k] = isfinite(res.com_speed[k]) ? res.is_static[k] : NAN;
+    headline(&h[0], "left portion", "", res.portion_stat);
+    headline(&h[1], "static (portion of samples)", "", cc_stat_of(st, (size_t)res.n_samples));
+    headline(&h[2], "last flip", "min", res.last_flip_stat);
+    free(st);
+    cc_domains_result_free(&res);
+    return 3;
+}
+
+static int tension_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    cc_tension_result res;
+    if (cc_analyze_tension_profile(r, (size_t)o->cells, &res, err) != 0)
+        return CC_ANALYZE_BAD_INPUT;
+    headline(&h[0], "mean midpoint tension", "nN", res.mean_stat);
+    cc_tension_result_free(&res);
+    return 1;
+}
+
+static int division_wave_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    cc_division_wave_result res;
+    if (cc_analyze_division_wave(r, o->stalled, o->t_cycle, &res, err) != 0)
+        return CC_ANALYZE_BAD_INPUT;
+    headline(&h[0], "division-wave speed (over fits)", "um/min", res.speed_stat);
+    cc_division_wave_result_free(&res);
+    return 1;
+}
+
+static int ring_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    (void)o;
+    cc_ring_result res;
+    if (cc_analyze_ring(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    headline(&h[0], "order |<p>|", "", res.order_stat);
+    headline(&h[1], "rotation speed", "um/min", res.speed_stat);
+    headline(&h[2], "|rotation speed|", "um/min", res.abs_speed_stat);
+    headline(&h[3], "reversal time", "min", res.reversal_stat);
+    cc_ring_result_free(&res);
+    return 4;
+}
+
+static int overview_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    cc_overview_result res;
+    if (cc_analyze_overview(r, o->transient, o->static_speed, &res, err) != 0)
+        return CC_ANALYZE_BAD_INPUT;
+    for (int q = 0; q < CC_OV_COUNT; q++)
+        headline(&h[q], cc_overview_names[q], cc_overview_units[q], res.stat[q]);
+    cc_overview_result_free(&res);
+    return CC_OV_COUNT;
+}
+
 const cc_observable cc_observables[] = {
-    {"speed", speed, "v1 and T_cycle, per sample and mean \xc2\xb1 SE (--transient)"},
-    {"com", com, "centre-of-mass shift against time, mean and SD; width, cells (--times)"},
-    {"traction-profile", traction,
+    {"speed", speed, speed_h, "v1 and T_cycle, per sample and mean \xc2\xb1 SE (--transient)"},
+    {"com", com, com_h, "centre-of-mass shift against time, mean and SD; width, cells (--times)"},
+    {"traction-profile", traction, traction_h,
      "traction of the i-th cell from each edge, with the Fig 2g theory (--cells)"},
-    {"release-wave", release, "activation wave after a wall release (--v1, --t-cycle)"},
-    {"domains", domains, "polarity domains at the end; static or moving (--static-speed)"},
-    {"tension-profile", tension, "midpoint and spring tension from each edge (--cells)"},
-    {"division-wave", division_wave, "activation after divisions (--stalled, --t-cycle)"},
-    {"ring", ring, "order, rotation and tension after a ring closes"},
+    {"release-wave", release, release_h, "activation wave after a wall release (--v1, --t-cycle)"},
+    {"domains", domains, domains_h,
+     "polarity domains at the end; static or moving (--static-speed)"},
+    {"tension-profile", tension, tension_h, "midpoint and spring tension from each edge (--cells)"},
+    {"division-wave", division_wave, division_wave_h,
+     "activation after divisions (--stalled, --t-cycle)"},
+    {"ring", ring, ring_h, "order, rotation and tension after a ring closes"},
+    {"overview", overview, overview_h,
+     "v1, T_cycle, outcome, cells gained, first flip, com shift (the sweep summary's)"},
 };
 const size_t cc_n_observables = sizeof cc_observables / sizeof cc_observables[0];
 
@@ -421,8 +590,12 @@ const cc_observable *cc_observable_find(const char *name)
 int cc_analyze_write(cc_h5r *r, const char *path, const cc_observable *ob,
                      const cc_analyze_options *o, int json, FILE *out, cc_error *err)
 {
-    if (!json) return ob->write(r, o, NULL, out, err);
     const cc_h5r_info *in = cc_h5r_get_info(r);
+    if (!json) {
+        if (in->point >= 0)
+            fprintf(out, "%s, point %ld of %ld: %s\n", path, in->point, in->points, in->sweep);
+        return ob->write(r, o, NULL, out, err);
+    }
     cc_json j;
     cc_json_init(&j, out);
     cc_json_begin_object(&j);
@@ -436,6 +609,11 @@ int cc_analyze_write(cc_h5r *r, const char *path, const cc_observable *ob,
     cc_json_long(&j, in->samples);
     cc_json_key(&j, "interrupted");
     cc_json_bool(&j, in->interrupted != 0);
+    if (in->point >= 0) {
+        json_whole(&j, "point", in->point);
+        cc_json_key(&j, "sweep");
+        cc_json_string(&j, in->sweep);
+    }
     int rc = ob->write(r, o, &j, out, err);
     if (rc != 0) return rc;
     cc_json_end_object(&j);

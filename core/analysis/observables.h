@@ -10,6 +10,7 @@
 
 #include <stdio.h>
 
+#include "analyze.h"
 #include "cellclutch/error.h"
 #include "h5_read.h"
 #include "json_writer.h"
@@ -33,11 +34,24 @@ void cc_analyze_options_init(cc_analyze_options *o);
 #define CC_ANALYZE_BAD_INPUT     (-1) /* the file cannot give it (message in err) */
 #define CC_ANALYZE_OUTPUT_FAILED (-2) /* the output could not be written */
 
+/* One number that stands for an observable: its mean, SE and count over
+ * samples (fits, for division-wave). A row of a sweep's table and of a
+ * comparison of two files shows these. */
+typedef struct cc_headline {
+    char name[48];    /* "v1", "left edge traction", ... */
+    const char *unit; /* "um/min"; "" when none */
+    cc_stat stat;
+} cc_headline;
+#define CC_MAX_HEADLINES 8
+
 typedef struct cc_observable {
     const char *name; /* what --what and cellclutch_analyze_json take */
     /* The observable of r into j (JSON members) when j is not NULL, else
      * as a readable table into out. */
     int (*write)(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err);
+    /* Its headline numbers into h (at most CC_MAX_HEADLINES): how many, or
+     * CC_ANALYZE_BAD_INPUT with err set. */
+    int (*headline)(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err);
     const char *help; /* one line, with the options it reads */
 } cc_observable;
 
@@ -49,8 +63,9 @@ const cc_observable *cc_observable_find(const char *name);
 
 /* The whole document of `ob` for the file `path` (open as r) into out: as
  * JSON (json != 0: one object with file, model, what, n_samples,
- * interrupted and the observable's members, and a newline) or as a table.
- * 0, CC_ANALYZE_BAD_INPUT or CC_ANALYZE_OUTPUT_FAILED. */
+ * interrupted, for a sweep's point also point and sweep (its label), and
+ * the observable's members, and a newline) or as a table. 0,
+ * CC_ANALYZE_BAD_INPUT or CC_ANALYZE_OUTPUT_FAILED. */
 int cc_analyze_write(cc_h5r *r, const char *path, const cc_observable *ob,
                      const cc_analyze_options *o, int json, FILE *out, cc_error *err);
 

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* `cellclutch analyze OUT.h5 --what KIND [--json]`: the paper's observables
- * (analyze.h) as a readable table, or as JSON for scripts. */
+/* `cellclutch analyze OUT.h5 [B.h5] --what KIND [--point N[,M]] [--json]`:
+ * the paper's observables (analyze.h) of a run, of a sweep's points (one
+ * row per point), or of two runs side by side (analyze_files.h), as a
+ * readable table or as JSON for scripts. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -10,6 +12,7 @@
 #include <unistd.h>
 
 #include "analyze.h"
+#include "analyze_files.h"
 #include "cli.h"
 #include "cli_table.h"
 #include "h5_read.h"
@@ -25,7 +28,8 @@ enum {
     OPT_V1,
     OPT_T_CYCLE,
     OPT_STALLED,
-    OPT_STATIC_SPEED
+    OPT_STATIC_SPEED,
+    OPT_POINT
 };
 
 static void analyze_kinds(FILE *out);
@@ -34,6 +38,10 @@ static void analyze_observables(FILE *out);
 static const cc_cli_option analyze_options_table[] = {
     {"what", OPT_WHAT, "KIND", "the observable (below); required", analyze_kinds},
     {"json", OPT_JSON, NULL, "print one JSON object instead of a table", NULL},
+    {"point", OPT_POINT, "N[,M]",
+     "of a sweep file, point N only (default: every point, one row each);\n"
+     "comparing two files, point N of the first and M (default N) of the second",
+     NULL},
     {"incomplete", OPT_INCOMPLETE, NULL, "also read the output of a run stopped by a signal", NULL},
     {"transient", OPT_TRANSIENT, "MIN", "speed: time left out at the start (default 10 min)", NULL},
     {"times", OPT_TIMES, "N", "com: rows of the table (default 11)", NULL},
@@ -54,15 +62,17 @@ static const cc_cli_option analyze_options_table[] = {
      NULL},
     {0}};
 
-const cc_cli_spec cc_cli_analyze_spec = {"OUT.h5 --what KIND [--json] [OPTION]...",
-                                         "the paper's observables from a run, as a table or JSON",
+const cc_cli_spec cc_cli_analyze_spec = {"OUT.h5 [B.h5] --what KIND [--json] [OPTION]...",
+                                         "the paper's observables of a run, of a sweep's points "
+                                         "or of two runs side by side, as a table or JSON",
                                          analyze_options_table,
                                          NULL,
                                          "files",
                                          analyze_observables};
 
 typedef struct analyze_options {
-    const char *path, *what;
+    const char *path, *path_b, *what;
+    long point, point_b; /* CC_ANALYZE_EVERY_POINT: not given */
     int json;
     cc_analyze_options an; /* what the observable reads (observables.h) */
 } analyze_options;
@@ -80,10 +90,33 @@ static int parse_number(const char *opt, const char *text, double *out)
     return 0;
 }
 
+/* "N" or "N,M": whole numbers >= 0 (M defaults to N). */
+static int parse_points(const char *text, long *a, long *b)
+{
+    char *end;
+    errno = 0;
+    long n = text ? strtol(text, &end, 10) : -1;
+    long m = n;
+    if (text && end != text && *end == ',') {
+        const char *second = end + 1;
+        m = strtol(second, &end, 10);
+        if (end == second) m = -1;
+    }
+    if (!text || end == text || *end || errno || n < 0 || m < 0) {
+        fprintf(stderr,
+                "cellclutch analyze: --point needs N or N,M (whole numbers >= 0), got '%s'\n",
+                text ? text : "");
+        return -1;
+    }
+    *a = n;
+    *b = m;
+    return 0;
+}
+
 static int parse(int argc, char **argv, analyze_options *o, int *done)
 {
     *done = 0;
-    *o = (analyze_options){0};
+    *o = (analyze_options){.point = CC_ANALYZE_EVERY_POINT, .point_b = CC_ANALYZE_EVERY_POINT};
     cc_analyze_options_init(&o->an);
     cc_cli_parser p;
     if (cc_cli_parser_init(&p, "analyze", &cc_cli_analyze_spec, argc, argv) != 0)
@@ -101,6 +134,11 @@ static int parse(int argc, char **argv, analyze_options *o, int *done)
             o->an.incomplete = 1;
         } else if (c == OPT_WHAT) {
             o->what = next;
+        } else if (c == OPT_POINT) {
+            if (parse_points(next, &o->point, &o->point_b) != 0) {
+                c = CC_CLI_BAD;
+                break;
+            }
         } else {
             if (parse_number(a, next, &v) != 0) break;
             if (c == OPT_TRANSIENT) o->an.transient = v;
@@ -134,10 +172,11 @@ static int parse(int argc, char **argv, analyze_options *o, int *done)
         *done = 1;
         return cc_cli_stop_code(c);
     }
-    if (n_operands > 1)
-        return cc_cli_usage_error("analyze", "more than one file ('%s', '%s')", operands[0],
-                                  operands[1]);
-    if (n_operands == 1) o->path = operands[0];
+    if (n_operands > 2)
+        return cc_cli_usage_error("analyze", "more than two files ('%s', '%s', '%s')", operands[0],
+                                  operands[1], operands[2]);
+    if (n_operands >= 1) o->path = operands[0];
+    if (n_operands == 2) o->path_b = operands[1];
     if (!o->path || !o->what)
         return cc_cli_usage_error("analyze", "%s",
                                   !o->path ? "no output file given" : "--what KIND is required");
@@ -185,6 +224,22 @@ static const cc_observable *find_observable(const char *what)
     return NULL;
 }
 
+/* Say so when the file is of a run (or sweep) stopped by a signal. */
+static void warn_interrupted(const analyze_options *o)
+{
+    if (!o->an.incomplete) return;
+    cc_error err = {{0}};
+    long points = cc_h5r_points(o->path, &err);
+    cc_h5r *r = points > 0 ? cc_h5r_open_point(o->path, o->point >= 0 ? o->point : 0, 1, &err)
+                           : cc_h5r_open_ex(o->path, 1, &err);
+    if (r && cc_h5r_get_info(r)->interrupted)
+        fprintf(stderr,
+                "cellclutch analyze: warning: %s is the incomplete output of a run stopped by "
+                "signal %d; its last samples end early\n",
+                o->path, cc_h5r_get_info(r)->signal);
+    cc_h5r_close(r);
+}
+
 int cc_cli_analyze(int argc, char **argv)
 {
     analyze_options o;
@@ -194,21 +249,21 @@ int cc_cli_analyze(int argc, char **argv)
     const cc_observable *what = find_observable(o.what);
     if (!what) return CC_EXIT_USAGE;
     cc_error err = {{0}};
-    cc_h5r *r = cc_h5r_open_ex(o.path, o.an.incomplete, &err);
-    if (!r) {
-        /* a file that is missing, unreadable or no valid output is bad input */
-        fprintf(stderr, "cellclutch analyze: %s\n", err.message);
-        return CC_EXIT_USAGE;
+    int rc;
+    if (o.path_b) {
+        rc = cc_analyze_compare(o.path, o.point, o.path_b, o.point_b, what, &o.an, o.json, stdout,
+                                stderr, &err);
+    } else {
+        if (o.point_b != o.point) {
+            fprintf(stderr, "cellclutch analyze: --point N,M is for two files; one was given\n");
+            return CC_EXIT_USAGE;
+        }
+        warn_interrupted(&o);
+        rc = cc_analyze_path(o.path, o.point, what, &o.an, o.json, stdout, stderr, &err);
     }
-    if (cc_h5r_get_info(r)->interrupted)
-        fprintf(stderr,
-                "cellclutch analyze: warning: %s is the incomplete output of a run stopped by "
-                "signal %d; its last samples end early\n",
-                o.path, cc_h5r_get_info(r)->signal);
-    int rc = cc_analyze_write(r, o.path, what, &o.an, o.json, stdout, &err);
+    /* a file that is missing, unreadable or no valid output is bad input */
     code = rc == 0 ? CC_EXIT_OK : rc == CC_ANALYZE_OUTPUT_FAILED ? CC_EXIT_FAILURE : CC_EXIT_USAGE;
     if (rc == CC_ANALYZE_BAD_INPUT && err.message[0])
         fprintf(stderr, "cellclutch analyze: %s\n", err.message);
-    cc_h5r_close(r);
     return stdout_flushed(code);
 }

@@ -137,6 +137,20 @@ static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
     return 0;
 }
 
+/* An optional string attribute that is one of two words: *value 0 for
+ * `off` (also when absent), 1 for `on`. */
+static int read_choice(const cc_h5r *r, const char *where, const char *name, const char *off,
+                       const char *on, int *value, cc_error *err)
+{
+    char text[32] = "";
+    int rc = cc_h5c_text(r->loc, where, name, text, sizeof text, err);
+    if (rc < 0) return -1;
+    *value = rc == 0 && !strcmp(text, on);
+    if (rc == 0 && !*value && strcmp(text, off) != 0)
+        return cc_error_set(err, "%s: attribute '%s' is not '%s' or '%s'", where, name, off, on);
+    return 0;
+}
+
 /* Where each kind's plugin name goes in cc_h5r_info (the names of the kinds
  * come from the kinds table, plugin_kinds.h). */
 static const size_t plugin_field[CC_KIND_COUNT] = {
@@ -318,6 +332,10 @@ static cc_h5r *open_checked(cc_h5r *r, long point, int allow_incomplete, cc_erro
         cc_h5c_text(r->file, where, "model_name", in->model_name, sizeof in->model_name, err) < 0)
         rc = -1;
     if (rc == 0) rc = read_sizes(r, run_where, err);
+    if (rc == 0)
+        rc = read_choice(r, run_where, "detach_probability", "linear", "exact",
+                         &in->exact_probability, err);
+    if (rc == 0) rc = read_choice(r, run_where, "integrator", "held", "midstep", &in->midstep, err);
     if (rc == 0) rc = read_plugins(r, err);
     if (rc == 0) rc = check_params(r, err);
     if (rc != 0) {

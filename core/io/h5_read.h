@@ -41,9 +41,12 @@ typedef struct cc_h5r_info {
     char speed_load[64];
     char cil[64];
     char division[64];
-    int complete;    /* root attribute complete (1: the run finished) */
-    int interrupted; /* 1 when a signal stopped the run (then complete = 0) */
-    int signal;      /* that signal */
+    int exact_probability; /* detach_probability: 1 exact, 0 linear (the paper's; also when absent)
+                            */
+    int midstep;           /* integrator: 1 midstep, 0 held (also when absent) */
+    int complete;          /* root attribute complete (1: the run finished) */
+    int interrupted;       /* 1 when a signal stopped the run (then complete = 0) */
+    int signal;            /* that signal */
     /* of a sweep file's point (cc_h5r_open_point); of a run's file -1, 0, "" */
     long point;      /* the point read, 0 ... points - 1 */
     long points;     /* the points the file holds, >= 1 */

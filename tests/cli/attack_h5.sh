@@ -99,8 +99,14 @@ refused "s1_more.h5:/points/000000/parameters/mechanisms/boundary: 4 attributes 
     merge m.h5 s0.h5 s1_more.h5
 [ ! -e m.h5 ] || fail "merge published from a refused shard"
 run_cc 0 merge m.h5 s0.h5 s1.h5
-# A sweep file is not one run's output: say so, not "no attribute 'dt'".
-refused "m.h5: a sweep file (its points under /points)" analyze m.h5 --what speed
+# A merged sweep is read point by point; one shard of several is not (its
+# points hold only some of their samples): say so, not "no attribute 'dt'".
+run_cc 0 analyze m.h5 --what speed
+expect_in "$TMP/out" "params.k=0.5"
+refused "s0.h5: one shard of a sweep run in 2" analyze s0.h5 --what speed
+craft m_soft m.h5 'del f["points/000001"]
+f["points/000001"] = h5py.SoftLink("/points/000000")'
+refused "m_soft.h5:/points/000001: a soft link" analyze m_soft.h5 --what speed
 refused "s0.h5: a sweep file" plot s0.h5 --what com -o s0.png
 run_cc 0 analyze base.h5 --what speed
 echo "attack_h5: ok"
