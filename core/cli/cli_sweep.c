@@ -11,11 +11,13 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "analyze.h"
 #include "cli.h"
 #include "ensemble.h"
 #include "interrupt.h"
 #include "model_load.h"
 #include "model_warnings.h"
+#include "overview.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
 #include "run.h"
@@ -236,25 +238,87 @@ static int make_jobs(const cc_cli_options *o, sweep_run *r)
     return 0;
 }
 
-static int write_summary(const cc_cli_options *o, sweep_run *r, double wall, cc_error *err)
+/* The observables of every point (overview.h), read back from the file the
+ * sweep wrote: the run room records, the analysis room reads, and a
+ * summary's observables are those `analyze OUT.h5 --what overview`
+ * prints. Without the whole file (--no-output, one shard of several) obs
+ * says why there are none. values: n_points arrays, freed by the caller. */
+static void observe_points(const cc_cli_options *o, const sweep_run *r, const char *out,
+                           double **values, cc_summary_observables *obs)
+{
+    static const char *const *names = cc_overview_names;
+    *obs = (cc_summary_observables){.transient = 10, .static_speed = 0.5};
+    if (!out) {
+        obs->note = "no output file (--no-output): the observables are computed from the recorded "
+                    "file; run with -o OUT.h5";
+        return;
+    }
+    if (o->shard_count > 1) {
+        obs->note = "one shard of several: merge the shards (`cellclutch merge`), then `cellclutch "
+                    "analyze MERGED.h5 --what overview`";
+        return;
+    }
+    cc_error err = {{0}};
+    for (size_t p = 0; p < r->n_points; p++) {
+        cc_h5r *h = cc_h5r_open_point(out, (long)p, 0, &err);
+        cc_overview_result res;
+        int rc = h ? cc_analyze_overview(h, obs->transient, obs->static_speed, &res, &err) : -1;
+        cc_h5r_close(h);
+        if (rc == 0)
+            values[p] =
+                malloc((size_t)(res.n_samples ? res.n_samples : 1) * CC_OV_COUNT * sizeof(double));
+        if (rc != 0 || !values[p]) {
+            if (rc == 0) cc_overview_result_free(&res);
+            static char note[sizeof err.message + 64];
+            snprintf(note, sizeof note, "not computed: %s", rc ? err.message : "out of memory");
+            obs->note = note;
+            for (size_t q = 0; q <= p; q++) {
+                free(values[q]);
+                values[q] = NULL;
+            }
+            return;
+        }
+        for (long k = 0; k < res.n_samples; k++)
+            for (int q = 0; q < CC_OV_COUNT; q++)
+                values[p][(size_t)k * CC_OV_COUNT + (size_t)q] = res.value[q][k];
+        cc_overview_result_free(&res);
+    }
+    obs->names = names;
+    obs->n = CC_OV_COUNT;
+    obs->source = out;
+}
+
+static int write_summary(const cc_cli_options *o, sweep_run *r, const char *out, double wall,
+                         cc_error *err)
 {
     cc_summary_point *pts = calloc(r->n_points ? r->n_points : 1, sizeof *pts);
-    if (!pts) return cc_error_set(err, "out of memory");
+    double **values = calloc(r->n_points ? r->n_points : 1, sizeof *values);
+    if (!pts || !values) {
+        free(pts);
+        free(values);
+        return cc_error_set(err, "out of memory");
+    }
+    cc_summary_observables obs;
+    observe_points(o, r, out, values, &obs);
     size_t j = 0;
     for (size_t p = 0; p < r->n_points; p++) {
         pts[p] = (cc_summary_point){.point = (long)p,
                                     .values = (const char *const *)&r->values[p * r->sw.n_keys],
                                     .seed = r->seeds[p],
                                     .samples_total = r->samples[p],
-                                    .samples = &r->summaries[j]};
+                                    .samples = &r->summaries[j],
+                                    .observables = values[p]};
         while (j < r->n_jobs && r->jobs[j].point == (long)p) {
             pts[p].n_samples++;
             j++;
         }
     }
-    int rc = cc_summary_write_sweep(o->summary_path, &r->models[0], wall,
-                                    (const char *const *)r->sw.keys, r->sw.n_keys, pts, r->n_points,
-                                    o->shard_index, o->shard_count, err);
+    int rc = cc_summary_write_sweep_observed(
+        o->summary_path, &r->models[0], wall, (const char *const *)r->sw.keys, r->sw.n_keys, pts,
+        r->n_points, o->shard_index, o->shard_count, &obs, err);
+    for (size_t p = 0; p < r->n_points; p++)
+        free(values[p]);
+    free(values);
     free(pts);
     return rc;
 }
@@ -448,7 +512,7 @@ static int sweep(int argc, char **argv, int rank, int ranks)
         else
             cc_run_abandon(h5, &err); /* names the file when writing it failed */
     }
-    if (rc == 0 && o.summary_path && rank == 0) rc = write_summary(&o, &r, wall, &err);
+    if (rc == 0 && o.summary_path && rank == 0) rc = write_summary(&o, &r, out, wall, &err);
     if (rc != 0) {
         if (rank == 0)
             fprintf(stderr, "cellclutch: %s%s\n", bad_path ? "error: " : "", err.message);

@@ -279,6 +279,95 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
                            const char *const *keys, size_t n_keys, const cc_summary_point *points,
                            size_t n_points, long shard_index, long shard_count, cc_error *err)
 {
+    cc_summary_observables none = {
+        .note = "not computed here: `cellclutch analyze FILE.h5 --what overview` gives them"};
+    return cc_summary_write_sweep_observed(path, base, wall_seconds, keys, n_keys, points, n_points,
+                                           shard_index, shard_count, &none, err);
+}
+
+/* The observables' header: where they come from, or why there are none. */
+static void write_observables_head(cc_json *j, const cc_summary_observables *obs)
+{
+    cc_json_key(j, "observables");
+    if (!obs->names) {
+        cc_json_null(j);
+        cc_json_key(j, "observables_note");
+        cc_json_string(j, obs->note);
+        return;
+    }
+    cc_json_begin_object(j);
+    cc_json_key(j, "source");
+    cc_json_string(j, obs->source);
+    cc_json_key(j, "transient");
+    cc_json_double(j, obs->transient);
+    cc_json_key(j, "static_speed");
+    cc_json_double(j, obs->static_speed);
+    cc_json_key(j, "keys");
+    cc_json_begin_array(j);
+    for (size_t q = 0; q < obs->n; q++)
+        cc_json_string(j, obs->names[q]);
+    cc_json_end_array(j);
+    cc_json_end_object(j);
+}
+
+/* Sample i's observables, as one object. */
+static void write_sample_observables(cc_json *j, const cc_summary_observables *obs,
+                                     const cc_summary_point *pt, size_t i)
+{
+    if (!obs->names || !pt->observables) return;
+    cc_json_key(j, "observables");
+    cc_json_begin_object(j);
+    for (size_t q = 0; q < obs->n; q++) {
+        cc_json_key(j, obs->names[q]);
+        cc_json_double(j, pt->observables[i * obs->n + q]);
+    }
+    cc_json_end_object(j);
+}
+
+/* Per point, each observable's mean, standard error and count over its
+ * finite values (NaN mean when none, NaN se below two). */
+static void write_point_observables(cc_json *j, const cc_summary_observables *obs,
+                                    const cc_summary_point *pt)
+{
+    if (!obs->names || !pt->observables) return;
+    cc_json_key(j, "observables");
+    cc_json_begin_object(j);
+    for (size_t q = 0; q < obs->n; q++) {
+        double sum = 0, ss = 0;
+        long n = 0;
+        for (size_t i = 0; i < pt->n_samples; i++) {
+            double v = pt->observables[i * obs->n + q];
+            if (isfinite(v)) {
+                sum += v;
+                n++;
+            }
+        }
+        double mean = n ? sum / (double)n : NAN;
+        for (size_t i = 0; i < pt->n_samples; i++) {
+            double v = pt->observables[i * obs->n + q];
+            if (isfinite(v)) ss += (v - mean) * (v - mean);
+        }
+        cc_json_key(j, obs->names[q]);
+        cc_json_begin_object(j);
+        cc_json_key(j, "mean");
+        cc_json_double(j, mean);
+        cc_json_key(j, "se");
+        cc_json_double(j, n > 1 ? sqrt(ss / (double)(n - 1) / (double)n) : NAN);
+        cc_json_key(j, "n");
+        cc_json_long(j, n);
+        cc_json_end_object(j);
+    }
+    cc_json_end_object(j);
+}
+
+int cc_summary_write_sweep_observed(const char *path, const cc_model *base, double wall_seconds,
+                                    const char *const *keys, size_t n_keys,
+                                    const cc_summary_point *points, size_t n_points,
+                                    long shard_index, long shard_count,
+                                    const cc_summary_observables *obs, cc_error *err)
+{
+    static const cc_summary_observables none = {.note = "not computed"};
+    if (!obs) obs = &none;
     if (!path || !base || (n_points > 0 && !points))
         return cc_error_set(err, "summary: missing path, model or points");
     cc_temp tmp;
@@ -313,6 +402,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
     cc_json_long(&j, (long long)n_points);
     cc_json_key(&j, "n_samples");
     cc_json_long(&j, (long long)total);
+    write_observables_head(&j, obs);
     /* One row per (point, sample), flat so that it reads as a table. */
     cc_json_key(&j, "samples");
     cc_json_begin_array(&j);
@@ -328,6 +418,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
             cc_json_key(&j, "seed");
             cc_json_ulong(&j, points[p].seed);
             write_sample_fields(&j, &points[p].samples[i]);
+            write_sample_observables(&j, obs, &points[p], i);
             cc_json_end_object(&j);
         }
     cc_json_end_array(&j);
@@ -357,6 +448,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
         write_stats(&j, "mean", mean);
         write_stats(&j, "sem", sem);
         write_counts(&j, count);
+        write_point_observables(&j, obs, pt);
         cc_json_end_object(&j);
     }
     cc_json_end_array(&j);

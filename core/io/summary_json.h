@@ -27,7 +27,20 @@ typedef struct cc_summary_point {
     long samples_total;               /* samples the point has in all (all shards) */
     const cc_sample_summary *samples; /* the samples written here, in order */
     size_t n_samples;
+    /* n_samples x the observables' count, sample by sample (NaN: none);
+     * NULL when the sweep has no observables */
+    const double *observables;
 } cc_summary_point;
+
+/* The paper's observables of a sweep's samples, computed by `analyze`'s
+ * code from the recorded file (the io room does not compute them). */
+typedef struct cc_summary_observables {
+    const char *const *names; /* n keys ("v1", ...); NULL: none, see note */
+    size_t n;
+    const char *source; /* the file they were read from */
+    double transient, static_speed;
+    const char *note; /* why there are none (names NULL) */
+} cc_summary_observables;
 
 /* The sweep summary: one row per (point, sample) with the point's values,
  * and per point the mean, standard error and count of each statistic.
@@ -35,5 +48,15 @@ typedef struct cc_summary_point {
 int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_seconds,
                            const char *const *keys, size_t n_keys, const cc_summary_point *points,
                            size_t n_points, long shard_index, long shard_count, cc_error *err);
+/* The same with the observables (obs NULL: as cc_summary_write_sweep,
+ * "observables": null): per (point, sample) row an object observables
+ * {NAME: value}, per point observables {NAME: {mean, se, n}}, and at the
+ * top observables {source, transient, static_speed, keys} or null with
+ * observables_note. */
+int cc_summary_write_sweep_observed(const char *path, const cc_model *base, double wall_seconds,
+                                    const char *const *keys, size_t n_keys,
+                                    const cc_summary_point *points, size_t n_points,
+                                    long shard_index, long shard_count,
+                                    const cc_summary_observables *obs, cc_error *err);
 
 #endif
