@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "cli_table.h"
 #include "merge.h"
+#include "sweep_observables.h"
 
 enum { OPT_SUMMARY = 256 };
 
@@ -50,7 +51,7 @@ int cc_cli_merge(int argc, char **argv)
         return cc_cli_usage_error("merge", "expected OUT.h5 and at least one SHARD.h5");
     }
     cc_error err = {{0}};
-    int rc = cc_merge(out, summary, shards, n, &err);
+    int rc = cc_merge_observed(out, summary, shards, n, cc_sweep_observe, &err);
     free(shards);
     if (rc != 0) {
         fprintf(stderr, "cellclutch: merge: %s\n", err.message);

@@ -11,13 +11,12 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "analyze.h"
 #include "cli.h"
 #include "ensemble.h"
 #include "interrupt.h"
 #include "model_load.h"
 #include "model_warnings.h"
-#include "overview.h"
+#include "sweep_observables.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
 #include "run.h"
@@ -238,54 +237,21 @@ static int make_jobs(const cc_cli_options *o, sweep_run *r)
     return 0;
 }
 
-/* The observables of every point (overview.h), read back from the file the
- * sweep wrote: the run room records, the analysis room reads, and a
- * summary's observables are those `analyze OUT.h5 --what overview`
- * prints. Without the whole file (--no-output, one shard of several) obs
- * says why there are none. values: n_points arrays, freed by the caller. */
+/* The observables of every point, from the file the sweep wrote
+ * (sweep_observables.h); without the whole file (--no-output, one shard of
+ * several) obs says why there are none. */
 static void observe_points(const cc_cli_options *o, const sweep_run *r, const char *out,
                            double **values, cc_summary_observables *obs)
 {
-    static const char *const *names = cc_overview_names;
     *obs = (cc_summary_observables){.transient = 10, .static_speed = 0.5};
-    if (!out) {
+    if (!out)
         obs->note = "no output file (--no-output): the observables are computed from the recorded "
                     "file; run with -o OUT.h5";
-        return;
-    }
-    if (o->shard_count > 1) {
-        obs->note = "one shard of several: merge the shards (`cellclutch merge`), then `cellclutch "
-                    "analyze MERGED.h5 --what overview`";
-        return;
-    }
-    cc_error err = {{0}};
-    for (size_t p = 0; p < r->n_points; p++) {
-        cc_h5r *h = cc_h5r_open_point(out, (long)p, 0, &err);
-        cc_overview_result res;
-        int rc = h ? cc_analyze_overview(h, obs->transient, obs->static_speed, &res, &err) : -1;
-        cc_h5r_close(h);
-        if (rc == 0)
-            values[p] =
-                malloc((size_t)(res.n_samples ? res.n_samples : 1) * CC_OV_COUNT * sizeof(double));
-        if (rc != 0 || !values[p]) {
-            if (rc == 0) cc_overview_result_free(&res);
-            static char note[sizeof err.message + 64];
-            snprintf(note, sizeof note, "not computed: %s", rc ? err.message : "out of memory");
-            obs->note = note;
-            for (size_t q = 0; q <= p; q++) {
-                free(values[q]);
-                values[q] = NULL;
-            }
-            return;
-        }
-        for (long k = 0; k < res.n_samples; k++)
-            for (int q = 0; q < CC_OV_COUNT; q++)
-                values[p][(size_t)k * CC_OV_COUNT + (size_t)q] = res.value[q][k];
-        cc_overview_result_free(&res);
-    }
-    obs->names = names;
-    obs->n = CC_OV_COUNT;
-    obs->source = out;
+    else if (o->shard_count > 1)
+        obs->note = "one shard of several: merge the shards (`cellclutch merge`, whose summary has "
+                    "them)";
+    else
+        cc_sweep_observe(out, r->n_points, values, obs);
 }
 
 static int write_summary(const cc_cli_options *o, sweep_run *r, const char *out, double wall,

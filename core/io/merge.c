@@ -690,9 +690,11 @@ static int merge_point(hid_t out, shard *sh, size_t n, int64_t p, int64_t sample
     return rc;
 }
 
-static int merged_summary(const char *h5_path, const char *json_path, cc_error *err);
+static int merged_summary(const char *h5_path, const char *json_path, cc_merge_observer observe,
+                          cc_error *err);
 
-static int merge(const char *out_path, const char *summary, shard *sh, size_t n, cc_error *err)
+static int merge(const char *out_path, const char *summary, shard *sh, size_t n,
+                 cc_merge_observer observe, cc_error *err)
 {
     int64_t *samples = NULL;
     if (check_shards(sh, n, &samples, err) != 0) return CC_MERGE_BAD_SHARDS;
@@ -727,7 +729,7 @@ static int merge(const char *out_path, const char *summary, shard *sh, size_t n,
     if (rc == 0) rc = cc_h5u_attr_int(out, "complete", 1, err);
     if (H5Fclose(out) < 0 && rc == 0) rc = cc_h5u_fail(err, "cannot close '%s'", tmp);
     /* the summary from the finished temporary, so a failure publishes nothing */
-    if (rc == 0 && summary) rc = merged_summary(tmp, summary, err);
+    if (rc == 0 && summary) rc = merged_summary(tmp, summary, observe, err);
     if (rc == 0) return cc_temp_publish(&t, err);
     cc_temp_discard(&t);
     return rc;
@@ -735,7 +737,8 @@ static int merge(const char *out_path, const char *summary, shard *sh, size_t n,
 
 /* ---- the summary of a merged file ----------------------------------------- */
 
-static int merged_summary(const char *h5_path, const char *json_path, cc_error *err)
+static int merged_summary(const char *h5_path, const char *json_path, cc_merge_observer observe,
+                          cc_error *err)
 {
     hid_t f = H5Fopen(h5_path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0) return cc_h5u_fail(err, "cannot open '%s'", h5_path);
@@ -802,9 +805,17 @@ static int merged_summary(const char *h5_path, const char *json_path, cc_error *
         }
     }
     H5Fclose(f);
+    cc_summary_observables obs = {.note = "not computed"};
+    double **values = rc == 0 && observe ? calloc(np + 1, sizeof *values) : NULL;
+    if (values) observe(h5_path, np, values, &obs);
+    for (size_t p = 0; values && p < np; p++)
+        pts[p].observables = values[p];
     if (rc == 0)
-        rc = cc_summary_write_sweep(json_path, &base, NAN, (const char *const *)keys, n_keys, pts,
-                                    np, 0, 0, err);
+        rc = cc_summary_write_sweep_observed(json_path, &base, NAN, (const char *const *)keys,
+                                             n_keys, pts, np, 0, 0, observe ? &obs : NULL, err);
+    for (size_t p = 0; values && p < np; p++)
+        free(values[p]);
+    free(values);
     for (size_t p = 0; pts && p < np; p++) {
         free((void *)pts[p].samples);
         if (sweeps) free(sweeps[p]);
@@ -837,6 +848,12 @@ static int distinct_paths(const char *out, const char *summary, const shard *sh,
 int cc_merge(const char *out_path, const char *summary, const char *const *shard_paths, size_t n,
              cc_error *err)
 {
+    return cc_merge_observed(out_path, summary, shard_paths, n, NULL, err);
+}
+
+int cc_merge_observed(const char *out_path, const char *summary, const char *const *shard_paths,
+                      size_t n, cc_merge_observer observe, cc_error *err)
+{
     shard *sh = calloc(n + 1, sizeof *sh);
     if (!sh) return cc_error_set(err, "out of memory");
     for (size_t i = 0; i < n; i++)
@@ -844,7 +861,7 @@ int cc_merge(const char *out_path, const char *summary, const char *const *shard
     int rc = distinct_paths(out_path, summary, sh, n, err) != 0 ? CC_MERGE_BAD_SHARDS : 0;
     if (rc == 0) {
         cc_h5u_quiet();
-        rc = merge(out_path, summary, sh, n, err);
+        rc = merge(out_path, summary, sh, n, observe, err);
     }
     for (size_t i = 0; i < n; i++)
         shard_free(&sh[i]);

@@ -296,8 +296,6 @@ static void write_observables_head(cc_json *j, const cc_summary_observables *obs
         return;
     }
     cc_json_begin_object(j);
-    cc_json_key(j, "source");
-    cc_json_string(j, obs->source);
     cc_json_key(j, "transient");
     cc_json_double(j, obs->transient);
     cc_json_key(j, "static_speed");

@@ -51,7 +51,7 @@ int cc_summary_write_sweep(const char *path, const cc_model *base, double wall_s
 /* The same with the observables (obs NULL: as cc_summary_write_sweep,
  * "observables": null): per (point, sample) row an object observables
  * {NAME: value}, per point observables {NAME: {mean, se, n}}, and at the
- * top observables {source, transient, static_speed, keys} or null with
+ * top observables {transient, static_speed, keys} or null with
  * observables_note. */
 int cc_summary_write_sweep_observed(const char *path, const cc_model *base, double wall_seconds,
                                     const char *const *keys, size_t n_keys,
