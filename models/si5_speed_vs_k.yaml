@@ -1,11 +1,16 @@
 # Paper SI Fig 5: the speed of a free single cell against the cell-substrate
 # adhesion stiffness k (50 samples per value, as in the paper). A larger k
-# detaches adhesions faster, so the cell moves faster. Sweep k with --set:
-#   for k in 0.25 0.5 1 2 4; do
-#     cellclutch run models/si5_speed_vs_k.yaml --set params.k=$k -o si5-k$k.h5 --quiet
-#     cellclutch analyze si5-k$k.h5 --what speed
-#   done
-# Not in the paper: the values of k (here 1, Table 1; the loop above is a
+# detaches adhesions faster, so the cell moves faster. A sweep:
+#   cellclutch sweep models/si5_speed_vs_k.yaml -o si5.h5 --summary si5.json
+#   cellclutch analyze si5.h5 --what speed
+# prints v1 and T_cycle (mean +- SE) with one row per point.
+# At the paper's dt = 0.01 min detachment is not resolved for k = 2 and 4
+# (k_off dt > 1, so min(1, k_off dt) saturates: `check` and `analyze` warn of
+# those points); the last two points run them again at a time step that
+# resolves them (as `check` suggests: dt below 0.00695 and 0.000483 min),
+# over the same 50 min and recording every 0.1 min, so the table shows the
+# paper's scheme and the converged answer side by side.
+# Not in the paper: the values of k (here 1, Table 1; the sweep's are a
 # choice) and the run length (5000 steps, 50 min; v1 is measured after a
 # 10 min transient).
 name: si5_speed_vs_k
@@ -26,3 +31,9 @@ run:
   samples: 50
 output:
   every: 10
+sweep:
+  zip:
+    params.k:     [0.25, 0.5, 1, 2, 4, 2, 4]
+    run.dt:       [0.01, 0.01, 0.01, 0.01, 0.01, 0.005, 0.0004]
+    run.steps:    [5000, 5000, 5000, 5000, 5000, 10000, 125000]
+    output.every: [10, 10, 10, 10, 10, 20, 250]

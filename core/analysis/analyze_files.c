@@ -148,7 +148,7 @@ static void print_table(const char *path, const char *model, long points, const 
     int width = 12;
     for (long p = 0; p < points; p++) {
         int n = (int)strlen(rows[p].label);
-        if (n > width) width = n < 48 ? n : 48;
+        if (n > width) width = n < 72 ? n : 72;
     }
     fprintf(out, "%s: %s, %ld point(s) of %s; mean ± SE over the samples\n", model, ob->name,
             points, path);

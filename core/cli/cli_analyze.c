@@ -40,7 +40,8 @@ static const cc_cli_option analyze_options_table[] = {
     {"json", OPT_JSON, NULL, "print one JSON object instead of a table", NULL},
     {"point", OPT_POINT, "N[,M]",
      "of a sweep file, point N only (default: every point, one row each);\n"
-     "comparing two files, point N of the first and M (default N) of the second",
+     "comparing two files, point N of the first and M of the second (N alone:\n"
+     "point N of each that is a sweep's)",
      NULL},
     {"incomplete", OPT_INCOMPLETE, NULL, "also read the output of a run stopped by a signal", NULL},
     {"transient", OPT_TRANSIENT, "MIN", "speed: time left out at the start (default 10 min)", NULL},
@@ -251,6 +252,11 @@ int cc_cli_analyze(int argc, char **argv)
     cc_error err = {{0}};
     int rc;
     if (o.path_b) {
+        /* --point N (one number) picks a point of each file that is a sweep's */
+        if (o.point == o.point_b && o.point >= 0) {
+            if (cc_h5r_points(o.path, &err) == 0) o.point = CC_ANALYZE_EVERY_POINT;
+            if (cc_h5r_points(o.path_b, &err) == 0) o.point_b = CC_ANALYZE_EVERY_POINT;
+        }
         rc = cc_analyze_compare(o.path, o.point, o.path_b, o.point_b, what, &o.an, o.json, stdout,
                                 stderr, &err);
     } else {
