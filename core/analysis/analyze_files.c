@@ -169,8 +169,8 @@ static void print_table(const char *path, const char *model, long points, const 
     }
     if (!flagged) return;
     fprintf(out,
-            "  (!) %ld of %ld point(s) have settings that are valid but numerically unsound; "
-            "their numbers carry the time-step error:\n",
+            "  (!) %ld of %ld point(s) have settings that are valid but numerically unsound, "
+            "so their numbers may not be the model's:\n",
             flagged, points);
     for (long p = 0; p < points; p++)
         if (rows[p].warnings.warnings > 0) {

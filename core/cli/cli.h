@@ -36,6 +36,7 @@ typedef struct cc_cli_options {
     long checkpoint_every;       /* --checkpoint-every N (run only); 0 when not given */
     const char *checkpoint_path; /* --checkpoint PATH */
     int list_keys;               /* check --list-keys */
+    const char *ablate;          /* run --ablate KIND[,KIND]...; NULL when not given */
 } cc_cli_options;
 
 /* Parse argv (after the subcommand `command`) by the options table of spec

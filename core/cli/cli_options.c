@@ -75,7 +75,8 @@ enum {
     OPT_CHECKPOINT_EVERY,
     OPT_CHECKPOINT,
     OPT_CHECK_INVARIANTS,
-    OPT_LIST_KEYS
+    OPT_LIST_KEYS,
+    OPT_ABLATE
 };
 
 #define ROW_SET                                                                                    \
@@ -111,6 +112,10 @@ static const cc_cli_option run_options[] = {
     {"checkpoint-every", OPT_CHECKPOINT_EVERY, "N", "save the whole state every N steps", NULL},
     {"checkpoint", OPT_CHECKPOINT, "PATH",
      "where the checkpoint goes (default OUT.h5.ckpt; needs\n--checkpoint-every)", NULL},
+    {"ablate", OPT_ABLATE, "KIND[,KIND]...",
+     "run the model and, for each KIND, the model with that mechanism\n"
+     "set to its none plugin, as the points of one sweep file",
+     NULL},
     ROW_QUIET,
     {0}};
 
@@ -229,6 +234,9 @@ int cc_cli_parse(const char *command, const cc_cli_spec *spec, int argc, char **
             break;
         case OPT_LIST_KEYS:
             o->list_keys = 1;
+            break;
+        case OPT_ABLATE:
+            o->ablate = value;
             break;
         case 'q':
             o->quiet = 1;

@@ -15,6 +15,7 @@
 #include "sim.h"
 #include "sweep.h"
 #include "paths.h"
+#include "plugin_kinds.h"
 
 /* Load the model named by o (or the embedded default); prints diagnostics
  * and the warnings of settings that are valid but numerically unsound.
@@ -128,6 +129,74 @@ static int has_sweep(const cc_model *m, const cc_cli_options *o)
     return present;
 }
 
+/* `run MODEL --ablate cil,division`: the model and each ablation (that
+ * mechanism set to its `none` plugin) as the points of one sweep, run by
+ * `sweep` with the same options and a --set that gives the sweep block;
+ * `analyze OUT.h5 --what KIND` then has a row per point, `analyze OUT.h5
+ * OUT.h5 --point 0,I` sets the base and ablation I side by side. */
+static int ablate(const cc_cli_options *o, const cellclutch_model *h, int argc, char **argv)
+{
+    if (has_sweep(&h->model, o)) {
+        fprintf(stderr,
+                "cellclutch: --ablate: %s has a sweep: block; ablate by adding the mechanisms "
+                "to it (mechanisms.KIND: [BASE, none]) and run `cellclutch sweep`\n",
+                h->model.source);
+        return CC_EXIT_USAGE;
+    }
+    char *list = strdup(o->ablate);
+    const char *kinds[CC_KIND_COUNT], *bases[CC_KIND_COUNT];
+    size_t n = 0;
+    int code = list ? 0 : CC_EXIT_FAILURE;
+    for (char *save = NULL, *k = list ? strtok_r(list, ",", &save) : NULL; k && code == 0;
+         k = strtok_r(NULL, ",", &save)) {
+        int kind = cc_kind_from_name(k);
+        if (kind < 0 || n == CC_KIND_COUNT) {
+            char names[256];
+            fprintf(stderr, "cellclutch: --ablate: '%s' is not a mechanism kind; expected %s\n", k,
+                    cc_kind_list(names, sizeof names, ", "));
+            code = CC_EXIT_USAGE;
+            break;
+        }
+        kinds[n] = cc_kind_name((cc_kind)kind);
+        bases[n++] = h->model.mechanism[kind].descriptor->name;
+    }
+    if (code == 0 && n == 0) {
+        fprintf(stderr, "cellclutch: --ablate needs KIND[,KIND]... (e.g. --ablate cil,division)\n");
+        code = CC_EXIT_USAGE;
+    }
+    cc_diag d = {0};
+    char *set = code == 0 ? cc_sweep_ablation_set(h->model.source, h->model.text, o->sets,
+                                                  o->n_sets, kinds, bases, n, &d)
+                          : NULL;
+    if (code == 0 && !set) code = CC_EXIT_USAGE;
+    fputs(cc_diag_text(&d), stderr);
+    cc_diag_free(&d);
+    /* the same arguments but --ablate, then the sweep block */
+    char **args = code == 0 ? calloc((size_t)argc + 3, sizeof *args) : NULL;
+    if (code == 0 && !args) code = CC_EXIT_FAILURE;
+    if (code == 0) {
+        int m = 0;
+        for (int i = 0; i < argc; i++) {
+            if (!strcmp(argv[i], "--ablate")) {
+                i++;
+                continue;
+            }
+            if (!strncmp(argv[i], "--ablate=", 9)) continue;
+            args[m++] = argv[i];
+        }
+        args[m++] = "--set";
+        args[m++] = set;
+        code = cc_cli_sweep(m, args);
+        if (code == 0 && !o->quiet)
+            printf("  point 0 is the model; point I the ablation of the I-th kind: `cellclutch "
+                   "analyze OUT.h5 OUT.h5 --what speed --point 0,I` sets them side by side\n");
+    }
+    free(args);
+    free(set);
+    free(list);
+    return code;
+}
+
 /* `cellclutch run`: the options made into a request of the library's. */
 int cc_cli_run(int argc, char **argv)
 {
@@ -140,6 +209,12 @@ int cc_cli_run(int argc, char **argv)
     }
     cellclutch_model *h = NULL;
     if ((code = load_model(&o, &h)) != 0) {
+        free(o.sets);
+        return code;
+    }
+    if (o.ablate) {
+        code = ablate(&o, h, argc, argv);
+        cellclutch_model_free(h);
         free(o.sets);
         return code;
     }

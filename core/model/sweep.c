@@ -2,6 +2,7 @@
 /* Reading and expanding a sweep: block (core/model/sweep.h). */
 #include "sweep.h"
 
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -287,4 +288,84 @@ void cc_sweep_free(cc_sweep *s)
         free(s->labels[i]);
     free(s->labels);
     memset(s, 0, sizeof *s);
+}
+
+/* A growing string; failed once memory ran out. */
+typedef struct text_buf {
+    char *s;
+    size_t len, cap;
+    int failed;
+} text_buf;
+
+static void put(text_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void put(text_buf *b, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    if (b->failed || n < 0) return;
+    if (b->len + (size_t)n + 1 > b->cap) {
+        size_t cap = b->cap ? b->cap : 64;
+        while (b->len + (size_t)n + 1 > cap)
+            cap *= 2;
+        char *g = realloc(b->s, cap);
+        if (!g) {
+            b->failed = 1;
+            return;
+        }
+        b->s = g;
+        b->cap = cap;
+    }
+    va_start(ap, fmt);
+    vsnprintf(b->s + b->len, b->cap - b->len, fmt, ap);
+    va_end(ap);
+    b->len += (size_t)n;
+}
+
+char *cc_sweep_ablation_set(const char *source, const char *text, const char *const *sets,
+                            size_t n_sets, const char *const *kinds, const char *const *base_names,
+                            size_t n, cc_diag *d)
+{
+    /* the tree with the sets applied (its sweep block, if any, unused) */
+    cc_sweep s;
+    cc_diag scratch = {0};
+    cc_sweep_read(&s, source, text, sets, n_sets, &scratch);
+    cc_diag_free(&scratch);
+    const cc_ynode *mech =
+        s.root && s.root->type == CC_YNODE_MAP ? cc_ynode_get(s.root, "mechanisms", NULL) : NULL;
+    if (mech && mech->type != CC_YNODE_MAP) mech = NULL;
+    text_buf b = {0};
+    int bad = 0;
+    put(&b, "sweep={zip: {");
+    for (size_t i = 0; i < n && !bad; i++) {
+        for (size_t j = 0; j < i; j++)
+            if (!strcmp(kinds[i], kinds[j])) {
+                cc_diag_error(d, source, 0, 0, "--ablate names '%s' twice", kinds[i]);
+                bad = 1;
+            }
+        char base[4096];
+        const cc_ynode *block = mech ? cc_ynode_get(mech, kinds[i], NULL) : NULL;
+        if (block && !cc_ynode_is_null(block))
+            cc_ynode_flow(block, base, sizeof base);
+        else
+            snprintf(base, sizeof base, "%s", base_names[i]);
+        if (!bad && strlen(base) + 1 >= sizeof base) {
+            cc_diag_error(d, source, 0, 0, "--ablate: the mechanisms.%s block is too long",
+                          kinds[i]);
+            bad = 1;
+        }
+        put(&b, "%smechanisms.%s: [%s", i ? ", " : "", kinds[i], base);
+        for (size_t p = 0; p < n; p++)
+            put(&b, ", %s", p == i ? "none" : base);
+        put(&b, "]");
+    }
+    put(&b, "}}");
+    cc_sweep_free(&s);
+    if (b.failed && !bad) cc_diag_error(d, source, 0, 0, "out of memory");
+    if (bad || b.failed) {
+        free(b.s);
+        return NULL;
+    }
+    return b.s;
 }

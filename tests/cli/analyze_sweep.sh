@@ -98,4 +98,41 @@ run_cc 0 sweep k.yaml --no-output --summary n.json --quiet
 import json; s = json.load(open("n.json"))
 assert s["observables"] is None and "--no-output" in s["observables_note"]
 assert "observables" not in s["points"][0]' || fail "a summary without a file claims observables"
+# run --ablate: the model and each mechanism set to none, one sweep file.
+cat >abl.yaml <<'YAML'
+name: abl
+cells: {count: 6, polarity: random}
+mechanisms:
+  cil: relocate
+  division: {plugin: tension_threshold, T_div: 5}
+run: {steps: 400, samples: 3, seed: 2}
+output: {every: 20}
+YAML
+run_cc 0 run abl.yaml --ablate cil,division -o abl.h5 --summary abl.json --quiet
+run_cc 0 analyze abl.h5 --what overview --json
+cp "$TMP/out" abl_all.json
+run_cc 0 run abl.yaml -o base.h5 --quiet
+run_cc 0 analyze base.h5 --what overview --json
+cp "$TMP/out" base.json
+/usr/bin/python3 - <<'PY' || fail "run --ablate did not run the model and its ablations"
+import json
+a = json.load(open("abl_all.json")); base = json.load(open("base.json"))
+s = json.load(open("abl.json"))
+labels = [p["sweep"] for p in a["points"]]
+assert len(labels) == 3, labels
+assert "mechanisms.cil=relocate" in labels[0] and "tension_threshold" in labels[0], labels
+assert "mechanisms.cil=none" in labels[1] and "tension_threshold" in labels[1], labels
+assert "mechanisms.cil=relocate" in labels[2] and "mechanisms.division=none" in labels[2], labels
+# point 0 is the model itself: the same samples as `run`
+for key in ("com_shift_per_sample", "cells_gained_per_sample", "v1_per_sample"):
+    assert a["points"][0][key] == base[key], key
+# no division, no cells gained
+assert all(v == 0 for v in a["points"][2]["cells_gained_per_sample"])
+assert s["n_points"] == 3 and s["observables"] is not None
+PY
+run_cc 2 run abl.yaml --ablate cil,walls -o x.h5 --quiet
+expect_in "$TMP/err" "--ablate: 'walls' is not a mechanism kind"
+run_cc 2 run k.yaml --ablate cil -o x.h5 --quiet
+expect_in "$TMP/err" "has a sweep: block"
+[ ! -e x.h5 ] || fail "a refused --ablate wrote a file"
 echo "analyze_sweep: ok"
