@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "analyze.h"
+#include "analyze_files.h"
 #include "embed.h"
 #include "observables.h"
 
@@ -18,10 +19,11 @@ static void add(cellclutch_messages **messages, const char *line)
 }
 
 /* "KEY=VALUE" options into o; 0, or -1 with a message. */
-static int parse_options(const char *const *options, size_t n, cc_analyze_options *o,
+static int parse_options(const char *const *options, size_t n, cc_analyze_options *o, long *point,
                          cellclutch_messages **messages)
 {
     cc_analyze_options_init(o);
+    *point = CC_ANALYZE_EVERY_POINT;
     char line[320];
     for (size_t i = 0; i < n; i++) {
         const char *eq = options[i] ? strchr(options[i], '=') : NULL;
@@ -61,10 +63,12 @@ static int parse_options(const char *const *options, size_t n, cc_analyze_option
             whole = 2;
         else if (!strcmp(key, "incomplete"))
             o->incomplete = v != 0;
+        else if (!strcmp(key, "point"))
+            whole = 3;
         else {
             snprintf(line, sizeof line,
                      "unknown analysis option '%s'; expected transient, v1, t_cycle, stalled, "
-                     "static_speed, times, cells or incomplete",
+                     "static_speed, times, cells, incomplete or point",
                      key);
             add(messages, line);
             return -1;
@@ -83,6 +87,7 @@ static int parse_options(const char *const *options, size_t n, cc_analyze_option
         }
         if (whole == 1) o->times = (long)v;
         if (whole == 2) o->cells = (long)v;
+        if (whole == 3) *point = (long)v;
     }
     return 0;
 }
@@ -107,23 +112,18 @@ int cellclutch_analyze_json(const char *path, const char *what, const char *cons
         return CELLCLUTCH_BAD_INPUT;
     }
     cc_analyze_options o;
-    if (parse_options(options, n_options, &o, messages) != 0) return CELLCLUTCH_BAD_INPUT;
+    long point;
+    if (parse_options(options, n_options, &o, &point, messages) != 0) return CELLCLUTCH_BAD_INPUT;
     cc_error err = {{0}};
-    cc_h5r *r = cc_h5r_open_ex(path, o.incomplete, &err);
-    if (!r) {
-        add(messages, err.message);
-        return CELLCLUTCH_BAD_INPUT;
-    }
     char *buf = NULL;
     size_t size = 0;
     FILE *out = open_memstream(&buf, &size);
     if (!out) {
-        cc_h5r_close(r);
         add(messages, "out of memory for the analysis");
         return CELLCLUTCH_FAILED;
     }
-    int rc = cc_analyze_write(r, path, ob, &o, 1, out, &err);
-    cc_h5r_close(r);
+    /* a run's file, one point of a sweep's, or every point */
+    int rc = cc_analyze_path(path, point, ob, &o, 1, out, NULL, &err);
     int failed = rc == CC_ANALYZE_OUTPUT_FAILED;
     if (fclose(out) != 0) failed = 1;
     if (rc == CC_ANALYZE_OUTPUT_FAILED) rc = 0;

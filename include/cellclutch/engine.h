@@ -295,12 +295,14 @@ CELLCLUTCH_API int cellclutch_plugins_json(const char *kind, const char *plugin_
 
 /* `cellclutch analyze PATH --what WHAT --json` as a function: the same
  * analysis (speed, com, traction-profile, release-wave, domains,
- * tension-profile, division-wave, ring) of an output file, read by the same
+ * tension-profile, division-wave, ring, overview) of an output file, read by the same
  * checked reader, as the same JSON object (plus "interrupted"). `options`
  * are n_options "KEY=VALUE" strings: transient, v1, t_cycle, stalled,
  * static_speed, cells (as the command's --transient ... --cells), times (com
- * rows; 0: every frame) and incomplete (non-zero: read the output of a run
- * stopped by a signal). On CELLCLUTCH_OK *json is the text (free it with
+ * rows; 0: every frame), incomplete (non-zero: read the output of a run
+ * stopped by a signal) and point (of a sweep file: that point; without it
+ * a sweep file gives {n_points, points: [...]}, one document per point, as
+ * `analyze --json` does). On CELLCLUTCH_OK *json is the text (free it with
  * cellclutch_text_free); else *json is NULL and *messages says why
  * (CELLCLUTCH_BAD_INPUT: the options, the file or its contents). */
 CELLCLUTCH_API int cellclutch_analyze_json(const char *path, const char *what,

@@ -58,12 +58,15 @@ def sweep(model: ModelLike = None, product: Mapping[str, Sequence[Any]] | None =
     ``run.samples``); every point uses the same seed unless ``run.seed`` is
     swept. The result has one row per (point, sample): ``point``, the swept
     keys, ``seed`` and the ``--summary`` keys of the sample (``mean_speed``,
-    ``com_shift``, ``flips``, ...); ``.attrs["points"]`` holds each point's
-    values, mean and SEM. With ``output`` the sweep's HDF5 file is kept
+    ``com_shift``, ``flips``, ...) and the paper's observables of ``analyze
+    --what overview`` as ``observables.v1``, ``observables.t_cycle``, ...
+    (``observables.static``, ``.translating``, ``.head_on`` 1 for the
+    sample's outcome); ``.attrs["points"]`` holds each point's values, mean
+    and SEM. With ``output`` the sweep's HDF5 file is kept
     there (read it with :func:`cellclutch.read`).
 
     >>> t = cellclutch.sweep("models/single_cell.yaml", product={"params.k": [0.5, 1, 2]}, samples=8)
-    >>> t.groupby("params.k")["mean_speed"].mean()
+    >>> t.groupby("params.k")["observables.v1"].agg(["mean", "sem"])
     """
     sets = set_strings(set)
     if product is not None:
@@ -104,7 +107,13 @@ def sweep(model: ModelLike = None, product: Mapping[str, Sequence[Any]] | None =
             print(ln, file=sys.stderr)
         with open(summary) as f:
             doc = json.load(f)
-    table = pd.DataFrame(doc["samples"])
+    rows = []
+    for row in doc["samples"]:  # the paper's observables as columns observables.v1, ...
+        row = dict(row)
+        for k, v in (row.pop("observables", None) or {}).items():
+            row["observables." + k] = v
+        rows.append(row)
+    table = pd.DataFrame(rows)
     for k in table.columns:  # JSON null (undefined) -> NaN
         if table[k].dtype == object and table[k].isna().any():
             table[k] = pd.to_numeric(table[k], errors="ignore")

@@ -42,9 +42,11 @@ def _nan(v: Any) -> Any:
 def analyze(source: Source, what: str, **options: Any) -> dict:
     """``cellclutch analyze FILE --what WHAT --json`` as a dict. ``what``:
     speed, com, traction-profile, release-wave, domains, tension-profile,
-    division-wave, ring (``_`` for ``-`` is accepted). ``options``:
+    division-wave, ring, overview (``_`` for ``-`` is accepted). ``options``:
     transient, v1, t_cycle, stalled, static_speed, cells, times (com: rows,
-    0 every frame), incomplete (True: a file of an interrupted run)."""
+    0 every frame), incomplete (True: a file of an interrupted run), point
+    (of a sweep file: that point; without it a sweep file gives
+    ``n_points`` and ``points``, one dict per point)."""
     if not _lib.has_analyze:
         raise RuntimeError(f"{_lib.library_path} has no cellclutch_analyze_json: rebuild it")
     path = _path(source)

@@ -64,7 +64,7 @@ def test_a_sweep_has_the_swept_values_as_columns(small, tmp_path):
     assert len(r.summary) == 2 * 3 * 2 == len(doc["samples"])
     for row, want in zip(r.summary.to_dict("records"), doc["samples"]):
         for k, v in want.items():
-            if k != "seed":
+            if k not in ("seed", "observables"):  # the observables are analyze's, not read()'s
                 assert close(row[k], v), k
     f = r.frames()
     assert {"point", "sample"} <= set(f.columns)

@@ -18,6 +18,16 @@ def test_a_sweep_table(small, tmp_path):
     assert {"mean_speed", "com_shift", "flips", "sample", "seed"} <= set(t.columns)
     speed = t.groupby("params.k")["mean_speed"].mean()
     assert speed.index.tolist() == [0.5, 1, 2]
+    # the paper's observables, analyze's: those of `analyze --what overview` per point
+    assert {"observables.v1", "observables.com_shift", "observables.head_on"} <= set(t.columns)
+    for p in range(3):
+        ov = cellclutch.analyze(tmp_path / "s.h5", "overview", point=p)
+        assert ov["point"] == p
+        got = t[t["point"] == p]["observables.com_shift"].tolist()
+        assert got == ov["com_shift_per_sample"]
+    every = cellclutch.analyze(tmp_path / "s.h5", "speed")
+    assert every["n_points"] == 3 and [q["sweep"] for q in every["points"]] == \
+        ["params.k=0.5", "params.k=1", "params.k=2"]
     # the same as the file it wrote, and as the command line's sweep
     r = cellclutch.read(tmp_path / "s.h5")
     pd.testing.assert_series_equal(r.summary["com_final"], t["com_final"], check_names=False)
