@@ -130,7 +130,7 @@ static int has_sweep(const cc_model *m, const cc_cli_options *o)
 }
 
 /* `run MODEL --ablate cil,division`: the model and each ablation (that
- * mechanism set to its `none` plugin) as the points of one sweep, run by
+ * mechanism switched off: the kinds table's off_plugin) as the points of one sweep, run by
  * `sweep` with the same options and a --set that gives the sweep block;
  * `analyze OUT.h5 --what KIND` then has a row per point, `analyze OUT.h5
  * OUT.h5 --point 0,I` sets the base and ablation I side by side. */
@@ -144,7 +144,7 @@ static int ablate(const cc_cli_options *o, const cellclutch_model *h, int argc, 
         return CC_EXIT_USAGE;
     }
     char *list = strdup(o->ablate);
-    const char *kinds[CC_KIND_COUNT], *bases[CC_KIND_COUNT];
+    const char *kinds[CC_KIND_COUNT], *bases[CC_KIND_COUNT], *offs[CC_KIND_COUNT];
     size_t n = 0;
     int code = list ? 0 : CC_EXIT_FAILURE;
     for (char *save = NULL, *k = list ? strtok_r(list, ",", &save) : NULL; k && code == 0;
@@ -157,7 +157,14 @@ static int ablate(const cc_cli_options *o, const cellclutch_model *h, int argc, 
             code = CC_EXIT_USAGE;
             break;
         }
-        kinds[n] = cc_kind_name((cc_kind)kind);
+        const cc_kind_info *info = cc_kind_info_of((cc_kind)kind);
+        if (!info->off_plugin) {
+            fprintf(stderr, "cellclutch: --ablate: the %s mechanism cannot be switched off\n", k);
+            code = CC_EXIT_USAGE;
+            break;
+        }
+        kinds[n] = info->name;
+        offs[n] = info->off_plugin;
         bases[n++] = h->model.mechanism[kind].descriptor->name;
     }
     if (code == 0 && n == 0) {
@@ -166,7 +173,7 @@ static int ablate(const cc_cli_options *o, const cellclutch_model *h, int argc, 
     }
     cc_diag d = {0};
     char *set = code == 0 ? cc_sweep_ablation_set(h->model.source, h->model.text, o->sets,
-                                                  o->n_sets, kinds, bases, n, &d)
+                                                  o->n_sets, kinds, bases, offs, n, &d)
                           : NULL;
     if (code == 0 && !set) code = CC_EXIT_USAGE;
     fputs(cc_diag_text(&d), stderr);

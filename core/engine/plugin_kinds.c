@@ -12,21 +12,21 @@ static const cc_kind_info kinds[CC_KIND_COUNT] = {
     {CC_KIND_SPEED_LOAD, "speed_load",
      "Contraction speed of the half-length from the midpoint tension, f(T) (Eq 1-2).",
      "linear_clutch", CC_SPEED_LOAD_OPS_SIZE_V2_0, sizeof(cc_speed_load_ops), "speed_load.c",
-     offsetof(cc_speed_load_ops, speed), "speed"},
+     offsetof(cc_speed_load_ops, speed), "speed", NULL},
     {CC_KIND_CIL, "cil",
      "Contact inhibition of locomotion: the head factor g(F_h) (Eq 6) and the relocation "
      "rate that repolarises colliding cells (Eq 7).",
-     "relocate", CC_CIL_OPS_SIZE_V2_0, sizeof(cc_cil_ops), "cil.c", 0, NULL},
+     "relocate", CC_CIL_OPS_SIZE_V2_0, sizeof(cc_cil_ops), "cil.c", 0, NULL, "none"},
     {CC_KIND_DIVISION, "division", "Which cells divide, at what rate (models/MODEL.md §6 stage 5).",
-     "none", CC_DIVISION_OPS_SIZE_V2_0, sizeof(cc_division_ops), "division.c", 0, NULL},
+     "none", CC_DIVISION_OPS_SIZE_V2_0, sizeof(cc_division_ops), "division.c", 0, NULL, "none"},
     {CC_KIND_BOUNDARY, "boundary",
      "What the ends of the cluster meet: walls, a ring, nothing (models/MODEL.md §7).", "free",
-     sizeof(cc_boundary_ops), sizeof(cc_boundary_ops), "boundary.c", 0, NULL},
+     sizeof(cc_boundary_ops), sizeof(cc_boundary_ops), "boundary.c", 0, NULL, "free"},
     {CC_KIND_SUBSTRATE, "substrate",
      "Per-cell adhesion stiffness k and detachment force F_d from the position (models/MODEL.md "
      "§8).",
      "uniform", CC_SUBSTRATE_OPS_SIZE_V2_0, sizeof(cc_substrate_ops), "substrate.c",
-     offsetof(cc_substrate_ops, evaluate), "evaluate"},
+     offsetof(cc_substrate_ops, evaluate), "evaluate", "uniform"},
 };
 
 const cc_kind_info *cc_kind_info_of(cc_kind kind)

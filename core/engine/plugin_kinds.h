@@ -22,6 +22,7 @@ typedef struct cc_kind_info {
     size_t required_op;         /* offset of the operation every plugin of the kind must
                                    give (0: none is required) */
     const char *required_op_name;
+    const char *off_plugin; /* what switches the mechanism off (run --ablate); NULL: nothing */
 } cc_kind_info;
 
 /* The entry of `kind`; NULL when out of range. */

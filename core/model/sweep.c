@@ -325,7 +325,7 @@ static void put(text_buf *b, const char *fmt, ...)
 
 char *cc_sweep_ablation_set(const char *source, const char *text, const char *const *sets,
                             size_t n_sets, const char *const *kinds, const char *const *base_names,
-                            size_t n, cc_diag *d)
+                            const char *const *off_names, size_t n, cc_diag *d)
 {
     /* the tree with the sets applied (its sweep block, if any, unused) */
     cc_sweep s;
@@ -357,7 +357,7 @@ char *cc_sweep_ablation_set(const char *source, const char *text, const char *co
         }
         put(&b, "%smechanisms.%s: [%s", i ? ", " : "", kinds[i], base);
         for (size_t p = 0; p < n; p++)
-            put(&b, ", %s", p == i ? "none" : base);
+            put(&b, ", %s", p == i ? off_names[i] : base);
         put(&b, "]");
     }
     put(&b, "}}");

@@ -54,13 +54,14 @@ void cc_sweep_point(const cc_sweep *s, size_t p, cc_model_override *out);
 void cc_sweep_free(cc_sweep *s);
 
 /* The --set option that makes the model an ablation sweep: point 0 the
- * model itself, point i the model with mechanism kinds[i-1] set to `none`:
- * "sweep={zip: {mechanisms.K: [BASE, none, BASE, ...], ...}}", BASE the
+ * model itself, point i the model with mechanism kinds[i-1] set to the
+ * plugin off_names[i-1] (the kinds table's off_plugin):
+ * "sweep={zip: {mechanisms.K: [BASE, OFF, BASE, ...], ...}}", BASE the
  * model's block of that kind after the sets (as flow YAML), or
  * base_names[i] when it has none (the default plugin). malloc'd; NULL
  * after reporting to d (a kind given twice, a block too long). */
 char *cc_sweep_ablation_set(const char *source, const char *text, const char *const *sets,
                             size_t n_sets, const char *const *kinds, const char *const *base_names,
-                            size_t n, cc_diag *d);
+                            const char *const *off_names, size_t n, cc_diag *d);
 
 #endif
