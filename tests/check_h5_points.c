@@ -74,6 +74,8 @@ START_TEST(test_points_read_as_runs)
         ck_assert_str_eq(in->sweep, labels[p]);
         ck_assert_int_eq(in->samples, 2);
         ck_assert_str_eq(in->model_name, "pts");
+        ck_assert_int_eq(in->exact_probability, 0); /* the paper's linear form, held steps */
+        ck_assert_int_eq(in->midstep, 0);
         double k = 0;
         ck_assert_int_eq(cc_h5r_param(r, "k", &k), 0);
         ck_assert_double_eq(k, p == 0 ? 0.5 : p == 1 ? 2 : 4);
@@ -192,6 +194,21 @@ START_TEST(test_hostile_points)
     H5Ldelete(f, "points/000001/samples/000001", H5P_DEFAULT);
     H5Fclose(f);
     refused(1, "bad.h5:/points/000001: attribute 'samples' is 2 but /samples holds 1 groups");
+
+    fresh_copy(); /* a detachment form that is neither */
+    f = open_rw();
+    g = H5Gopen2(f, "points/000001", H5P_DEFAULT);
+    H5Adelete(g, "detach_probability");
+    hid_t t = H5Tcopy(H5T_C_S1), sp = H5Screate(H5S_SCALAR);
+    H5Tset_size(t, 6);
+    hid_t a = H5Acreate2(g, "detach_probability", t, sp, H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert(a >= 0 && H5Awrite(a, t, "poison") >= 0);
+    H5Aclose(a);
+    H5Sclose(sp);
+    H5Tclose(t);
+    H5Gclose(g);
+    H5Fclose(f);
+    refused(1, "bad.h5:/points/000001: attribute 'detach_probability' is not 'linear' or 'exact'");
 
     fresh_copy(); /* one shard of two */
     f = open_rw();

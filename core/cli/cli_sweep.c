@@ -485,7 +485,10 @@ static int sweep(int argc, char **argv, int rank, int ranks)
         code = bad_path ? CC_EXIT_USAGE : CC_EXIT_FAILURE;
     } else if (!o.quiet) {
         print_points(&o, &r, wall);
-        if (out) printf("  output: %s\n", out);
+        if (out)
+            printf("  output: %s (the paper's observables per point: `cellclutch analyze %s "
+                   "--what overview`)\n",
+                   out, out);
         if (o.summary_path) printf("  summary: %s\n", o.summary_path);
     }
     sweep_run_free(&r);
