@@ -131,7 +131,8 @@ static int point_rows(const char *path, long points, const cc_observable *ob,
         rows[p].n_samples = in->samples;
         *interrupted = in->interrupted;
         run_warnings(r, path, &rows[p].warnings);
-        rows[p].n = ob->headline(r, o, rows[p].h, err);
+        /* a point a stopped sweep did not reach has no numbers */
+        rows[p].n = in->samples > 0 ? ob->headline(r, o, rows[p].h, err) : 0;
         cc_h5r_close(r);
         if (rows[p].n < 0) {
             char why[sizeof err->message];
@@ -153,9 +154,12 @@ static void print_table(const char *path, const char *model, long points, const 
     fprintf(out, "%s: %s, %ld point(s) of %s; mean ± SE over the samples\n", model, ob->name,
             points, path);
     fprintf(out, "  %5s  %-*s %4s", "point", width, "swept values", "n");
-    for (int q = 0; q < rows[0].n; q++) {
+    long first = 0;
+    while (first + 1 < points && rows[first].n == 0)
+        first++;
+    for (int q = 0; q < rows[first].n; q++) {
         char head[96];
-        fprintf(out, "  %-*s", PM_WIDTH, with_unit(head, sizeof head, &rows[0].h[q]));
+        fprintf(out, "  %-*s", PM_WIDTH, with_unit(head, sizeof head, &rows[first].h[q]));
     }
     fprintf(out, "\n");
     long flagged = 0;
@@ -163,6 +167,7 @@ static void print_table(const char *path, const char *model, long points, const 
         int warned = rows[p].warnings.warnings > 0;
         flagged += warned;
         fprintf(out, "  %5ld  %-*.*s %4ld", p, width, width, rows[p].label, rows[p].n_samples);
+        if (rows[p].n_samples == 0) fprintf(out, "  (not reached before the sweep was stopped)");
         for (int q = 0; q < rows[p].n; q++)
             print_pm_cell(out, rows[p].h[q].stat);
         fprintf(out, "%s\n", warned ? "  (!)" : "");
@@ -213,7 +218,7 @@ static int points_json(const char *path, const char *model, long points, const c
         run_warnings(r, path, &d);
         json_lines(&j, "warnings", &d);
         cc_diag_free(&d);
-        int rc = ob->write(r, o, &j, out, err);
+        int rc = in->samples > 0 ? ob->write(r, o, &j, out, err) : 0;
         cc_h5r_close(r);
         if (rc != 0) {
             if (rc == CC_ANALYZE_BAD_INPUT) {
@@ -288,6 +293,12 @@ static int side_read(side *s, const cc_observable *ob, const cc_analyze_options 
     snprintf(s->model, sizeof s->model, "%s", in->model_name);
     s->n_samples = in->samples;
     run_warnings(r, s->path, &s->warnings);
+    if (in->samples == 0) {
+        cc_error_set(err, "%s: point %ld holds no samples (its sweep was stopped before it)",
+                     s->path, s->point);
+        cc_h5r_close(r);
+        return CC_ANALYZE_BAD_INPUT;
+    }
     s->n = ob->headline(r, o, s->h, err);
     cc_h5r_close(r);
     return s->n < 0 ? CC_ANALYZE_BAD_INPUT : 0;

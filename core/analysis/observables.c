@@ -591,6 +591,11 @@ int cc_analyze_write(cc_h5r *r, const char *path, const cc_observable *ob,
                      const cc_analyze_options *o, int json, FILE *out, cc_error *err)
 {
     const cc_h5r_info *in = cc_h5r_get_info(r);
+    if (in->samples == 0) {
+        cc_error_set(err, "%s: point %ld holds no samples (its sweep was stopped before it)", path,
+                     in->point);
+        return CC_ANALYZE_BAD_INPUT;
+    }
     if (!json) {
         if (in->point >= 0)
             fprintf(out, "%s, point %ld of %ld: %s\n", path, in->point, in->points, in->sweep);

@@ -133,7 +133,9 @@ static int read_sizes(cc_h5r *r, const char *where, cc_error *err)
                             "per sample expected)",
                             where, samples, (unsigned long long)groups);
     in->samples = (long)samples;
-    if (in->samples <= 0) return cc_error_set(err, "%s: holds no samples", where);
+    /* a point a stopped sweep did not reach reads as no samples */
+    if (in->samples <= 0 && !(in->point >= 0 && in->interrupted))
+        return cc_error_set(err, "%s: holds no samples", where);
     return 0;
 }
 

@@ -35,7 +35,8 @@ typedef struct cc_h5r_info {
     long steps;           /* per sample, >= 0 */
     long record_every;    /* steps between recorded frames, >= 1 */
     long n_cells;         /* initial cells, 1 ... CC_H5R_MAX_CELLS */
-    long samples;         /* samples written, >= 1 and at most the groups under /samples */
+    long samples;         /* samples written, >= 1 and at most the groups under /samples
+                             (0 only for a point a stopped sweep did not reach) */
     char boundary[64];    /* plugin names of the mechanisms */
     char substrate[64];
     char speed_load[64];

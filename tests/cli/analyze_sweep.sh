@@ -135,4 +135,32 @@ expect_in "$TMP/err" "--ablate: 'walls' is not a mechanism kind"
 run_cc 2 run k.yaml --ablate cil -o x.h5 --quiet
 expect_in "$TMP/err" "has a sweep: block"
 [ ! -e x.h5 ] || fail "a refused --ablate wrote a file"
+# A stopped sweep: with --incomplete the points it reached are read, the
+# others are rows without numbers.
+cat >long.yaml <<'YAML'
+name: long
+cells: {count: 20}
+run: {steps: 10000000, samples: 1}
+output: {every: 1000}
+sweep:
+  product:
+    params.k: [0.5, 1, 2]
+YAML
+"$EXE" sweep long.yaml -o long.h5 --threads 1 --quiet >"$TMP/out" 2>"$TMP/err" &
+pid=$!
+for i in $(seq 100); do # the temporary file exists once the sweep began
+    ls long.h5.*.tmp >/dev/null 2>&1 && break
+    sleep 0.1
+done
+sleep 0.5
+kill -s INT "$pid"
+wait "$pid"
+[ $? -eq 130 ] || fail "the sweep did not stop on SIGINT: $(cat "$TMP/err")"
+run_cc 2 analyze long.h5 --what speed
+expect_in "$TMP/err" "long.h5: incomplete output of a run stopped by signal 2"
+run_cc 0 analyze long.h5 --what speed --incomplete
+expect_in "$TMP/out" "(not reached before the sweep was stopped)"
+grep -F "params.k=0.5 " "$TMP/out" | grep -F "not reached" >/dev/null && fail "point 0 was reached"
+run_cc 2 analyze long.h5 --what speed --incomplete --point 2
+expect_in "$TMP/err" "point 2 holds no samples (its sweep was stopped before it)"
 echo "analyze_sweep: ok"

@@ -465,7 +465,8 @@ static void read_run(const unsigned char *img, size_t size, long point, int draw
         return;
     }
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    REQUIRE(in->samples >= 1 && in->dt > 0 && in->record_every >= 1);
+    REQUIRE((in->samples >= 1 || (point >= 0 && in->interrupted)) && in->dt > 0 &&
+            in->record_every >= 1);
     REQUIRE(point < 0 ? in->point == -1 && in->points == 0 && !in->sweep[0]
                       : in->point == point && in->points > point);
     int all_read = 1;
@@ -479,7 +480,7 @@ static void read_run(const unsigned char *img, size_t size, long point, int draw
         }
         cc_h5r_sample_free(&s);
     }
-    if (all_read && in->samples <= 8) {
+    if (all_read && in->samples >= 1 && in->samples <= 8) {
         cc_speed_result sp;
         if (cc_analyze_speed(r, 0.1, &sp, &err) == 0) cc_speed_result_free(&sp);
         cc_com_result com;
