@@ -4,12 +4,14 @@
 #   cellclutch sweep models/si5_speed_vs_k.yaml -o si5.h5 --summary si5.json
 #   cellclutch analyze si5.h5 --what speed
 # prints v1 and T_cycle (mean +- SE) with one row per point.
-# At the paper's dt = 0.01 min detachment is not resolved for k = 2 and 4
-# (k_off dt > 1, so min(1, k_off dt) saturates: `check` and `analyze` warn of
-# those points); the last two points run them again at a time step that
-# resolves them (as `check` suggests: dt below 0.00695 and 0.000483 min),
-# over the same 50 min and recording every 0.1 min, so the table shows the
-# paper's scheme and the converged answer side by side.
+# Points 0-4 are the paper's scheme, dt = 0.01 min. There detachment is not
+# resolved for k = 2 and 4 (k_off dt > 1, so min(1, k_off dt) saturates:
+# `check` and `analyze` flag those points), and every k carries the time
+# step's error (v1 comes out low). Points 5-9 run the same k again at a
+# time step that resolves them and where v1 no longer moves with dt beyond
+# its SE: dt = 0.001 min, and 0.0001 min for k = 4, whose detachment needs
+# it; over the same 50 min, recording every 0.1 min. The table thus shows
+# the paper's scheme and the converged answer side by side.
 # Not in the paper: the values of k (here 1, Table 1; the sweep's are a
 # choice) and the run length (5000 steps, 50 min; v1 is measured after a
 # 10 min transient).
@@ -33,7 +35,7 @@ output:
   every: 10
 sweep:
   zip:
-    params.k:     [0.25, 0.5, 1, 2, 4, 2, 4]
-    run.dt:       [0.01, 0.01, 0.01, 0.01, 0.01, 0.005, 0.0004]
-    run.steps:    [5000, 5000, 5000, 5000, 5000, 10000, 125000]
-    output.every: [10, 10, 10, 10, 10, 20, 250]
+    params.k:     [0.25, 0.5, 1, 2, 4, 0.25, 0.5, 1, 2, 4]
+    run.dt:       [0.01, 0.01, 0.01, 0.01, 0.01, 0.001, 0.001, 0.001, 0.001, 0.0001]
+    run.steps:    [5000, 5000, 5000, 5000, 5000, 50000, 50000, 50000, 50000, 500000]
+    output.every: [10, 10, 10, 10, 10, 100, 100, 100, 100, 1000]

@@ -11,7 +11,7 @@ for model in "$SRC"/models/*.yaml; do
         # Its points at the paper's dt for k = 2 and 4 are unresolved on
         # purpose (beside the same k at a dt that resolves them): those
         # warnings and no other.
-        expect_in "$TMP/err" "warning: 2 of 7 sweep point(s) have settings that are valid but numerically unsound"
+        expect_in "$TMP/err" "warning: 2 of 10 sweep point(s) have settings that are valid but numerically unsound"
         grep -v -e "sweep point(s) have settings" -e "^  point [34] (params.k=[24], run.dt=0.01," \
             -e "warning: detachment at the typical force k r_contr L0 = [24] nN is not resolved" \
             "$TMP/err" >"$TMP/rest"
