@@ -4,7 +4,9 @@
 # whose dt does not resolve detachment flagged with their warning; each
 # point's numbers are those of `run --set` of its values (the same seed),
 # and of `--point N`; the sweep summary's observables are analyze's
-# (overview); two files side by side give B - A with sqrt(SE_A^2 + SE_B^2).
+# (overview), whose outcomes are the figures' (static, translating, head-on);
+# two files side by side give B - A with sqrt(SE_A^2 + SE_B^2); run --ablate;
+# a stopped sweep with --incomplete.
 . "$(dirname "$0")/common.bash"
 cd "$TMP" || fail "cannot enter $TMP"
 
@@ -135,6 +137,38 @@ expect_in "$TMP/err" "--ablate: 'walls' is not a mechanism kind"
 run_cc 2 run k.yaml --ablate cil -o x.h5 --quiet
 expect_in "$TMP/err" "has a sweep: block"
 [ ! -e x.h5 ] || fail "a refused --ablate wrote a file"
+# The domain outcome: a static tug-of-war (Fig 3a-c), a translating
+# cluster (Fig 3d-f), and a head-on pair that never repolarises (a head
+# stop without flips) against one that flips and leaves.
+run_cc 0 run "$SRC/models/fig3_static_unequal.yaml" --samples 2 -o st.h5 --quiet
+run_cc 0 run "$SRC/models/fig3_translating.yaml" --samples 2 -o tr.h5 --quiet
+cat >pair.yaml <<'YAML'
+name: pair
+cells: {count: 2, polarity: [1, -1]}
+run: {steps: 3000, samples: 4}
+output: {every: 10}
+sweep:
+  product:
+    mechanisms.cil: [relocate, head_stop_only]
+YAML
+run_cc 0 sweep pair.yaml -o pair.h5 --summary pair.json --quiet
+for f in st tr; do
+    run_cc 0 analyze $f.h5 --what overview --json
+    cp "$TMP/out" $f.json
+done
+/usr/bin/python3 - <<'PY' || fail "the domain outcomes are not the figures'"
+import json
+st, tr = json.load(open("st.json")), json.load(open("tr.json"))
+assert st["static_per_sample"] == [1, 1] and st["translating_per_sample"] == [0, 0], st
+assert tr["translating_per_sample"] == [1, 1] and tr["static_per_sample"] == [0, 0], tr
+s = json.load(open("pair.json"))
+flip, stop = s["points"][0]["observables"], s["points"][1]["observables"]
+assert flip["translating"] == {"mean": 1, "se": 0, "n": 4}, flip
+assert flip["first_flip_time"]["n"] == 4 and flip["first_flip_time"]["mean"] > 0, flip
+assert stop["head_on"] == {"mean": 1, "se": 0, "n": 4}, stop
+assert stop["first_flip_time"]["n"] == 0 and stop["first_flip_time"]["mean"] is None, stop
+PY
+
 # A stopped sweep: with --incomplete the points it reached are read, the
 # others are rows without numbers.
 cat >long.yaml <<'YAML'
