@@ -238,8 +238,46 @@ static int points_json(const char *path, const char *model, long points, const c
     return output_failed(&j, out);
 }
 
+static int analyze_path(const char *path, long point, const cc_observable *ob,
+                        const cc_analyze_options *o, int json, FILE *out, FILE *warn,
+                        cc_error *err);
+
+/* The document rendered in memory, then written whole: a refusal half-way
+ * leaves nothing on out. */
+typedef struct rendered {
+    char *text;
+    size_t size;
+    FILE *mem;
+} rendered;
+
+static FILE *render_begin(rendered *m, cc_error *err)
+{
+    *m = (rendered){0};
+    m->mem = open_memstream(&m->text, &m->size);
+    if (!m->mem) cc_error_set(err, "out of memory for the analysis");
+    return m->mem;
+}
+
+static int render_end(rendered *m, int rc, FILE *out)
+{
+    if (fclose(m->mem) != 0 && rc == 0) rc = CC_ANALYZE_OUTPUT_FAILED;
+    if (rc == 0 && m->size && fwrite(m->text, 1, m->size, out) != m->size)
+        rc = CC_ANALYZE_OUTPUT_FAILED;
+    if (rc == 0 && ferror(out)) rc = CC_ANALYZE_OUTPUT_FAILED;
+    free(m->text);
+    return rc;
+}
+
 int cc_analyze_path(const char *path, long point, const cc_observable *ob,
                     const cc_analyze_options *o, int json, FILE *out, FILE *warn, cc_error *err)
+{
+    rendered m;
+    if (!render_begin(&m, err)) return CC_ANALYZE_BAD_INPUT;
+    return render_end(&m, analyze_path(path, point, ob, o, json, m.mem, warn, err), out);
+}
+
+static int analyze_path(const char *path, long point, const cc_observable *ob,
+                        const cc_analyze_options *o, int json, FILE *out, FILE *warn, cc_error *err)
 {
     if (point >= 0) return one_run(path, point, ob, o, json, out, warn, err);
     long points = cc_h5r_points(path, err);
@@ -440,7 +478,9 @@ int cc_analyze_compare(const char *path_a, long point_a, const char *path_b, lon
     side a = {.path = path_a, .point = point_a}, b = {.path = path_b, .point = point_b};
     int rc = side_read(&a, ob, o, err);
     if (rc == 0) rc = side_read(&b, ob, o, err);
-    if (rc == 0) rc = compare_out(&a, &b, ob, json, out);
+    rendered m;
+    if (rc == 0 && !render_begin(&m, err)) rc = CC_ANALYZE_BAD_INPUT;
+    if (rc == 0) rc = render_end(&m, compare_out(&a, &b, ob, json, m.mem), out);
     cc_diag_free(&a.warnings);
     cc_diag_free(&b.warnings);
     return rc;

@@ -107,6 +107,8 @@ refused "s0.h5: one shard of a sweep run in 2" analyze s0.h5 --what speed
 craft m_soft m.h5 'del f["points/000001"]
 f["points/000001"] = h5py.SoftLink("/points/000000")'
 refused "m_soft.h5:/points/000001: a soft link" analyze m_soft.h5 --what speed
+refused "m_soft.h5:/points/000001: a soft link" analyze m_soft.h5 --what speed --json
+[ ! -s "$TMP/out" ] || fail "a refused point left half a document on stdout: $(cat "$TMP/out")"
 refused "s0.h5: a sweep file" plot s0.h5 --what com -o s0.png
 run_cc 0 analyze base.h5 --what speed
 echo "attack_h5: ok"
