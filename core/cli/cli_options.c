@@ -114,7 +114,7 @@ static const cc_cli_option run_options[] = {
      "where the checkpoint goes (default OUT.h5.ckpt; needs\n--checkpoint-every)", NULL},
     {"ablate", OPT_ABLATE, "KIND[,KIND]...",
      "run the model and, for each KIND, the model with that mechanism\n"
-     "set to its none plugin, as the points of one sweep file",
+     "switched off, as the points of one sweep file",
      NULL},
     ROW_QUIET,
     {0}};
