@@ -47,6 +47,12 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)           # `plot` only
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)         # SHA-256 of checkpoints and plugin files
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig) # comes with libcairo2-dev
+# The output's chunks are compressed with libdeflate into standard zlib streams
+# (HDF5's own deflate filter reads them).
+pkg_check_modules(DEFLATE IMPORTED_TARGET libdeflate)
+if(NOT DEFLATE_FOUND)
+  message(FATAL_ERROR "libdeflate not found (pkg-config libdeflate): apt-get install libdeflate-dev")
+endif()
 if(CELLCLUTCH_TESTS)
   pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 endif()

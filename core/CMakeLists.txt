@@ -115,7 +115,7 @@ cc_room(engine LINKS PkgConfig::GSL m)
 cc_room(provenance SOURCES ${CMAKE_BINARY_DIR}/generated/build_info.c
   USES system LINKS PkgConfig::GSL PkgConfig::HDF5 PkgConfig::YAML Threads::Threads)
 add_dependencies(cc_provenance cc_build_info)
-cc_room(io USES engine provenance system LINKS PkgConfig::HDF5 m)
+cc_room(io USES engine provenance system LINKS PkgConfig::HDF5 PkgConfig::DEFLATE m)
 cc_room(model SOURCES ${CMAKE_BINARY_DIR}/generated/default_model.c
   USES engine system LINKS PkgConfig::YAML ${CMAKE_DL_LIBS} m)
 cc_room(run USES engine io provenance system LINKS ${CC_RUN_LINKS})

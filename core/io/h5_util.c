@@ -1,11 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* HDF5 attribute and buffered-column helpers (h5_util.h). */
+/* HDF5 attribute helpers, and columns written a chunk at a time (h5_util.h). */
 #include "h5_util.h"
 
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <libdeflate.h>
 
 void cc_h5u_quiet(void)
 {
@@ -198,53 +200,88 @@ static hid_t file_type(cc_h5u_type t)
     return H5I_INVALID_HID;
 }
 
-static hid_t mem_type(cc_h5u_type t)
+/* ---- packing chunks ------------------------------------------------------------ */
+
+int cc_h5u_packer_init(cc_h5u_packer *p, int level, cc_error *err)
 {
-    switch (t) {
-    case CC_H5U_I8:
-        return H5T_NATIVE_INT8;
-    case CC_H5U_I32:
-        return H5T_NATIVE_INT32;
-    case CC_H5U_I64:
-        return H5T_NATIVE_INT64;
-    case CC_H5U_F64:
-        return H5T_NATIVE_DOUBLE;
+    memset(p, 0, sizeof *p);
+    if (level < 0 || level > CC_H5U_LEVEL_MAX)
+        return cc_error_set(err, "compression level %d is not 0 to %d", level, CC_H5U_LEVEL_MAX);
+    p->level = level;
+    if (level == 0) return 0;
+    p->deflate = libdeflate_alloc_compressor(level);
+    if (p->deflate) p->packed_size = libdeflate_zlib_compress_bound(p->deflate, CC_H5U_BLOCK_BYTES);
+    p->shuffled = p->deflate ? malloc(CC_H5U_BLOCK_BYTES) : NULL;
+    p->packed = p->shuffled ? malloc(p->packed_size) : NULL;
+    if (!p->packed) {
+        cc_h5u_packer_free(p);
+        return cc_error_set(err, "out of memory for the compressor of level %d", level);
     }
-    return H5I_INVALID_HID;
+    return 0;
 }
 
-int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const char *path,
-                         cc_h5u_type type, const char *unit, int compress, cc_error *err)
+void cc_h5u_packer_free(cc_h5u_packer *p)
 {
+    if (p->deflate) libdeflate_free_compressor(p->deflate);
+    free(p->shuffled);
+    free(p->packed);
+    memset(p, 0, sizeof *p);
+}
+
+/* HDF5's shuffle: byte j of element i goes to j * n + i. */
+static void shuffle(unsigned char *restrict out, const unsigned char *restrict in, size_t n,
+                    size_t size)
+{
+    for (size_t j = 0; j < size; j++) {
+        unsigned char *o = out + j * n;
+        const unsigned char *b = in + j;
+        for (size_t i = 0; i < n; i++)
+            o[i] = b[i * size];
+    }
+}
+
+/* ---- columns ------------------------------------------------------------------ */
+
+int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const char *path,
+                         cc_h5u_type type, const char *unit, cc_h5u_packer *packer, cc_error *err)
+{
+    int compress = packer->level > 0;
+    size_t chunk_bytes = compress ? CC_H5U_BLOCK_BYTES : CC_H5U_PLAIN_CHUNK_BYTES;
+    unsigned char *buf = c->buf;
+    size_t buf_bytes = c->buf_bytes;
+    if (buf && buf_bytes != chunk_bytes) {
+        free(buf);
+        buf = NULL;
+    }
+    if (!buf && !(buf = malloc(chunk_bytes)))
+        return cc_error_set(err, "cannot buffer dataset '%s': out of memory", path);
     memset(c, 0, sizeof *c);
+    c->buf = buf;
+    c->buf_bytes = chunk_bytes;
     c->dset = H5I_INVALID_HID;
     c->type = type;
     c->elem_size = type_size(type);
-    c->cap = CC_H5U_BLOCK_BYTES / c->elem_size;
+    c->cap = chunk_bytes / c->elem_size;
+    c->packer = packer;
     snprintf(c->path, sizeof c->path, "%s", path);
-    c->buf = malloc(c->cap * c->elem_size);
-    if (!c->buf) return cc_error_set(err, "cannot buffer dataset '%s': out of memory", path);
 
     /* Chunks of 32 KiB compress well; without compression smaller chunks
-     * keep the padding of short datasets small. Either divides a block. */
-    hsize_t chunk = (compress ? 32768 : 8192) / c->elem_size;
+     * keep the padding of short datasets small. */
+    hsize_t chunk = c->cap;
     hsize_t zero = 0, unlimited = H5S_UNLIMITED;
     hid_t space = H5Screate_simple(1, &zero, &unlimited);
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     /* No modification times: the same run must give the same bytes. */
     int ok = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, 1, &chunk) >= 0 &&
              H5Pset_obj_track_times(dcpl, 0) >= 0;
-    if (ok && compress) ok = H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, 1) >= 0;
+    if (ok && compress)
+        ok = H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, (unsigned)packer->level) >= 0;
     if (ok)
         c->dset = H5Dcreate2(group, name, file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
     int rc = c->dset < 0 ? cc_h5u_fail(err, "cannot create dataset '%s'", path) : 0;
     if (dcpl >= 0) H5Pclose(dcpl);
     if (space >= 0) H5Sclose(space);
-    if (rc != 0) {
-        free(c->buf);
-        c->buf = NULL;
-        return -1;
-    }
+    if (rc != 0) return -1;
     if (unit && cc_h5u_attr_string(c->dset, "unit", unit, err) != 0) {
         cc_h5u_column_discard(c);
         return -1;
@@ -252,31 +289,50 @@ int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const 
     return 0;
 }
 
-int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
+/* The bytes of the chunk held (its rows past n_buf zero, as HDF5 fills
+ * them), encoded as the dataset's filters would: into *out, *size bytes. */
+static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
 {
-    if (c->n_buf == 0) return 0;
-    hsize_t start = c->n_file, count = c->n_buf, size = c->n_file + c->n_buf;
-    if (H5Dset_extent(c->dset, &size) < 0)
-        return cc_h5u_fail(err, "cannot extend dataset '%s' to %llu rows", c->path,
-                           (unsigned long long)size);
-    hid_t fspace = H5Dget_space(c->dset);
-    hid_t mspace = H5Screate_simple(1, &count, NULL);
-    herr_t rc = fspace < 0 || mspace < 0
-                    ? -1
-                    : H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, NULL, &count, NULL);
-    if (rc >= 0) rc = H5Dwrite(c->dset, mem_type(c->type), mspace, fspace, H5P_DEFAULT, c->buf);
-    if (rc < 0)
-        cc_h5u_fail(err, "cannot write %llu rows to dataset '%s'", (unsigned long long)count,
-                    c->path);
-    if (mspace >= 0) H5Sclose(mspace);
-    if (fspace >= 0) H5Sclose(fspace);
-    if (rc < 0) return -1;
-    c->n_file = size;
-    c->n_buf = 0;
+    size_t used = c->n_buf * c->elem_size;
+    memset(c->buf + used, 0, c->buf_bytes - used);
+    cc_h5u_packer *p = c->packer;
+    if (p->level == 0) {
+        *out = c->buf;
+        *size = c->buf_bytes;
+        return 0;
+    }
+    const unsigned char *in = c->buf;
+    if (c->elem_size > 1) { /* shuffling bytes of size 1 changes nothing */
+        shuffle(p->shuffled, c->buf, c->cap, c->elem_size);
+        in = p->shuffled;
+    }
+    *size = libdeflate_zlib_compress(p->deflate, in, c->buf_bytes, p->packed, p->packed_size);
+    *out = p->packed;
+    if (*size == 0) return cc_error_set(err, "cannot compress a chunk of dataset '%s'", c->path);
     return 0;
 }
 
-/* Room for at least one row: flush when the buffer is full. Returns the
+int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
+{
+    if (c->n_buf == 0) return 0;
+    hsize_t size = c->n_file + c->n_buf, offset = c->n_file;
+    if (size > c->extent && H5Dset_extent(c->dset, &size) < 0)
+        return cc_h5u_fail(err, "cannot extend dataset '%s' to %llu rows", c->path,
+                           (unsigned long long)size);
+    c->extent = size;
+    const void *bytes;
+    size_t n_bytes;
+    if (pack(c, &bytes, &n_bytes, err) != 0) return -1;
+    if (H5Dwrite_chunk(c->dset, H5P_DEFAULT, 0, &offset, n_bytes, bytes) < 0)
+        return cc_h5u_fail(err, "cannot write %zu rows to dataset '%s'", c->n_buf, c->path);
+    if (c->n_buf == c->cap) { /* a full chunk: the next one starts empty */
+        c->n_file = size;
+        c->n_buf = 0;
+    }
+    return 0;
+}
+
+/* Room for at least one row: write the chunk when it is full. Returns the
  * number of free rows, 0 on failure. */
 static size_t room(cc_h5u_column *c, cc_error *err)
 {
@@ -349,8 +405,7 @@ int cc_h5u_column_close(cc_h5u_column *c, cc_error *err)
     int rc = cc_h5u_column_flush(c, err);
     if (H5Dclose(c->dset) < 0 && rc == 0) rc = cc_h5u_fail(err, "cannot close '%s'", c->path);
     c->dset = H5I_INVALID_HID;
-    free(c->buf);
-    c->buf = NULL;
+    c->n_buf = 0;
     return rc;
 }
 
@@ -358,9 +413,14 @@ void cc_h5u_column_discard(cc_h5u_column *c)
 {
     if (c->dset >= 0) H5Dclose(c->dset);
     c->dset = H5I_INVALID_HID;
+    c->n_buf = 0;
+}
+
+void cc_h5u_column_free(cc_h5u_column *c)
+{
     free(c->buf);
     c->buf = NULL;
-    c->n_buf = 0;
+    c->buf_bytes = 0;
 }
 
 hid_t cc_h5u_group_create(hid_t loc, const char *name)

@@ -14,8 +14,14 @@
 
 #include "cellclutch/error.h"
 
-/* Bytes of rows a column holds in memory before it writes them. */
-#define CC_H5U_BLOCK_BYTES 65536
+/* Bytes of a chunk of a compressed column: the rows it holds in memory
+ * before it writes them as one chunk. Uncompressed columns use chunks of
+ * CC_H5U_PLAIN_CHUNK_BYTES, so that short datasets pad little. */
+#define CC_H5U_BLOCK_BYTES       32768
+#define CC_H5U_PLAIN_CHUNK_BYTES 8192
+
+/* The deflate levels a packer takes (0: no compression). */
+#define CC_H5U_LEVEL_MAX 12
 
 /* Silence HDF5's automatic error printing; failures are reported through
  * cc_error instead. */
@@ -48,34 +54,61 @@ int cc_h5u_attr_int64_array(hid_t loc, const char *name, const int64_t *values, 
 
 typedef enum { CC_H5U_I8, CC_H5U_I32, CC_H5U_I64, CC_H5U_F64 } cc_h5u_type;
 
+/* How a file's columns encode their chunks, made once per file: level 0
+ * stores them as they are; 1..CC_H5U_LEVEL_MAX shuffles each chunk's bytes
+ * and deflates them (libdeflate, a zlib stream) into the chunk HDF5's
+ * shuffle + deflate filters would read back, written with H5Dwrite_chunk.
+ * The datasets declare those standard filters, so any HDF5 reader decodes
+ * them. The buffers are the size of a chunk, shared by the columns. */
+struct libdeflate_compressor;
+typedef struct cc_h5u_packer {
+    int level;
+    struct libdeflate_compressor *deflate;
+    unsigned char *shuffled, *packed; /* a chunk's shuffled bytes; its stream */
+    size_t packed_size;
+} cc_h5u_packer;
+
+int cc_h5u_packer_init(cc_h5u_packer *p, int level, cc_error *err);
+void cc_h5u_packer_free(cc_h5u_packer *p);
+
+/* An extendible 1-D dataset written one chunk at a time. Its chunk buffer
+ * is kept across cc_h5u_column_create calls on the same struct (zeroed
+ * once by the caller) and freed by cc_h5u_column_free. */
 typedef struct cc_h5u_column {
     hid_t dset; /* H5I_INVALID_HID when not open */
     cc_h5u_type type;
     size_t elem_size;
     char path[96];      /* for messages, e.g. "/samples/000001/cells/x" */
-    unsigned char *buf; /* cap rows */
+    unsigned char *buf; /* one chunk: cap rows */
     size_t n_buf, cap;  /* rows held, rows that fit */
-    hsize_t n_file;     /* rows already in the file */
+    size_t buf_bytes;   /* bytes allocated at buf */
+    hsize_t n_file;     /* rows in the file's full chunks before buf */
+    hsize_t extent;     /* the dataset's current size */
+    cc_h5u_packer *packer;
 } cc_h5u_column;
 
 /* Create the empty dataset `name` in `group` (chunked, unlimited, with
- * shuffle + deflate level 1 when `compress`), with a `unit` attribute when
- * unit is not NULL. `path` names it in messages. */
+ * shuffle + deflate when the packer compresses), with a `unit` attribute
+ * when unit is not NULL. `path` names it in messages. */
 int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const char *path,
-                         cc_h5u_type type, const char *unit, int compress, cc_error *err);
+                         cc_h5u_type type, const char *unit, cc_h5u_packer *packer, cc_error *err);
 /* Append n rows converted from the caller's type. */
 int cc_h5u_column_f64(cc_h5u_column *c, const double *v, size_t n, cc_error *err);
 int cc_h5u_column_long(cc_h5u_column *c, const long *v, size_t n, cc_error *err); /* I64 */
 int cc_h5u_column_int(cc_h5u_column *c, const int *v, size_t n, cc_error *err);   /* I8, I32 */
 int cc_h5u_column_one_i64(cc_h5u_column *c, int64_t v, cc_error *err);
-/* Write the rows held in memory. */
+/* Write the rows held in memory (a partial chunk is written again when
+ * more rows fill it). */
 int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err);
 /* Flush and close; closes even when the flush fails. */
 int cc_h5u_column_close(cc_h5u_column *c, cc_error *err);
 /* Close without writing what is held (after a failure). */
 void cc_h5u_column_discard(cc_h5u_column *c);
+/* Free the chunk buffer (after close or discard). */
+void cc_h5u_column_free(cc_h5u_column *c);
 
-/* Whether shuffle and deflate can both encode in this HDF5 library. */
+/* Whether shuffle and deflate can both encode in this HDF5 library (a
+ * dataset declaring them cannot be created otherwise). */
 int cc_h5u_compression_available(void);
 
 #endif

@@ -94,10 +94,10 @@ struct cc_h5 {
     char *path;
     cc_temp tmp; /* the file written until commit */
     unsigned observables;
-    int compress;
-    int broken;      /* a write failed: only abort is possible */
-    long n_samples;  /* samples ended */
-    int sample_open; /* between begin_sample and end_sample */
+    cc_h5u_packer packer; /* the columns' chunk encoder, made once per file */
+    int broken;           /* a write failed: only abort is possible */
+    long n_samples;       /* samples ended */
+    int sample_open;      /* between begin_sample and end_sample */
     long sample;
     char sample_path[64];
     long n_points;       /* sweep files: points added */
@@ -327,6 +327,9 @@ static int write_units_and_digests(hid_t where, const cc_model *model, cc_error 
 
 static void free_handle(cc_h5 *h)
 {
+    for (int c = 0; c < COL_COUNT; c++)
+        cc_h5u_column_free(&h->col[c]);
+    cc_h5u_packer_free(&h->packer);
     free(h->point_obs);
     free(h->path);
     cc_temp_discard(&h->tmp);
@@ -367,7 +370,10 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     h->file = H5I_INVALID_HID;
     h->sample_group = H5I_INVALID_HID;
     h->observables = model->observables;
-    h->compress = cc_h5u_compression_available();
+    if (cc_h5u_packer_init(&h->packer, cc_h5u_compression_available() ? 1 : 0, err) != 0) {
+        free_handle(h);
+        return NULL;
+    }
     h->tmp.fd = -1;
     if (cc_temp_open(&h->tmp, "output", path, err) != 0) {
         free_handle(h);
@@ -539,7 +545,7 @@ static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
         snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, group_names[columns[c].group],
                  columns[c].name);
         if (cc_h5u_column_create(&h->col[c], g, columns[c].name, full, columns[c].type,
-                                 columns[c].unit, h->compress, err) != 0)
+                                 columns[c].unit, &h->packer, err) != 0)
             return -1;
         h->have[c] = 1;
     }
