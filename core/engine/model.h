@@ -38,6 +38,13 @@ typedef enum {
 #define CC_OBS_EVENTS  0x4u /* protrusions, flips, divisions, boundary events */
 #define CC_OBS_ALL     (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
 
+/* output.compression: default (0, so that a zeroed model has it), fast,
+ * none, or a deflate level 1..CC_COMPRESSION_LEVEL_MAX. */
+#define CC_COMPRESSION_DEFAULT   0
+#define CC_COMPRESSION_FAST      (-1)
+#define CC_COMPRESSION_NONE      (-2)
+#define CC_COMPRESSION_LEVEL_MAX 12
+
 /* Where a key of the model was given (FILE:LINE:COL, or "--set ..."). */
 typedef struct cc_place {
     char *origin; /* owned; NULL when not given */
@@ -77,6 +84,7 @@ typedef struct cc_model {
     char *output_path; /* NULL when the model names none */
     long record_every; /* record after every this many steps (>= 1) */
     unsigned observables;
+    int compression; /* CC_COMPRESSION_*, or a deflate level */
 
     /* The unit of a params: key ("um"; "" when dimensionless) from the
      * loader's key table, for the outputs; NULL in a model the loader did

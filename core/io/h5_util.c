@@ -2,6 +2,7 @@
 /* HDF5 attribute helpers, and columns written a chunk at a time (h5_util.h). */
 #include "h5_util.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,9 +10,14 @@
 
 #include <libdeflate.h>
 
+/* HDF5 keeps the setting per thread: once on each is enough. */
+static _Thread_local int quiet;
+
 void cc_h5u_quiet(void)
 {
+    if (quiet) return;
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    quiet = 1;
 }
 
 typedef struct {
@@ -202,18 +208,25 @@ static hid_t file_type(cc_h5u_type t)
 
 /* ---- packing chunks ------------------------------------------------------------ */
 
-int cc_h5u_packer_init(cc_h5u_packer *p, int level, cc_error *err)
+int cc_h5u_packer_init(cc_h5u_packer *p, int level, double noise, cc_error *err)
 {
     memset(p, 0, sizeof *p);
+    p->noise = noise;
     if (level < 0 || level > CC_H5U_LEVEL_MAX)
         return cc_error_set(err, "compression level %d is not 0 to %d", level, CC_H5U_LEVEL_MAX);
     p->level = level;
     if (level == 0) return 0;
     p->deflate = libdeflate_alloc_compressor(level);
-    if (p->deflate) p->packed_size = libdeflate_zlib_compress_bound(p->deflate, CC_H5U_BLOCK_BYTES);
+    if (p->deflate) /* the stored planes add 5 bytes each to what deflate would take */
+        p->packed_size = libdeflate_zlib_compress_bound(p->deflate, CC_H5U_BLOCK_BYTES) + 64 * 5;
     p->shuffled = p->deflate ? malloc(CC_H5U_BLOCK_BYTES) : NULL;
     p->packed = p->shuffled ? malloc(p->packed_size) : NULL;
-    if (!p->packed) {
+    /* a byte plane of elements of 2 or more bytes holds at most half a chunk */
+    size_t most = CC_H5U_BLOCK_BYTES / 2;
+    p->c_log2_c = p->packed ? malloc((most + 1) * sizeof *p->c_log2_c) : NULL;
+    for (size_t c = 0; p->c_log2_c && c <= most; c++)
+        p->c_log2_c[c] = c ? (double)c * log2((double)c) : 0;
+    if (!p->c_log2_c) {
         cc_h5u_packer_free(p);
         return cc_error_set(err, "out of memory for the compressor of level %d", level);
     }
@@ -225,18 +238,31 @@ void cc_h5u_packer_free(cc_h5u_packer *p)
     if (p->deflate) libdeflate_free_compressor(p->deflate);
     free(p->shuffled);
     free(p->packed);
+    free(p->c_log2_c);
     memset(p, 0, sizeof *p);
 }
 
-/* HDF5's shuffle: byte j of element i goes to j * n + i. */
+/* HDF5's shuffle: byte j of element i goes to j * n + i. Elements of 8
+ * bytes go 8 at a time, as an 8 x 8 transpose of bytes. */
 static void shuffle(unsigned char *restrict out, const unsigned char *restrict in, size_t n,
                     size_t size)
 {
+    size_t i = 0;
+    if (size == 8) {
+        for (; i + 8 <= n; i += 8) {
+            unsigned char t[8][8];
+            for (size_t e = 0; e < 8; e++)
+                for (size_t j = 0; j < 8; j++)
+                    t[j][e] = in[(i + e) * 8 + j];
+            for (size_t j = 0; j < 8; j++)
+                memcpy(out + j * n + i, t[j], 8);
+        }
+    }
     for (size_t j = 0; j < size; j++) {
         unsigned char *o = out + j * n;
         const unsigned char *b = in + j;
-        for (size_t i = 0; i < n; i++)
-            o[i] = b[i * size];
+        for (size_t k = i; k < n; k++)
+            o[k] = b[k * size];
     }
 }
 
@@ -289,6 +315,65 @@ int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const 
     return 0;
 }
 
+/* Whether a byte plane of n bytes is noise to deflate: its bytes' order-0
+ * entropy leaves it less than the share `noise` to save (the low bytes of
+ * a double's mantissa). Deflate spends most of its time on such bytes, for
+ * next to nothing. */
+static int is_noise(const cc_h5u_packer *p, const unsigned char *plane, size_t n)
+{
+    unsigned count[256] = {0};
+    for (size_t i = 0; i < n; i++)
+        count[plane[i]]++;
+    /* n times the entropy in bits: n log2 n - sum of c log2 c */
+    double bits = p->c_log2_c[n];
+    for (int v = 0; v < 256; v++)
+        bits -= p->c_log2_c[count[v]];
+    return bits >= (double)n * 8 * (1 - p->noise);
+}
+
+/* The zlib stream of the n shuffled bytes at `in` (planes of `plane` bytes)
+ * into out (room: out_size): every plane up to the last one that is noise
+ * as stored deflate blocks, the rest deflated by libdeflate, which ends the
+ * stream. Returns its size, 0 when it does not fit. */
+static size_t zlib_planes(cc_h5u_packer *p, const unsigned char *in, size_t n, size_t plane,
+                          unsigned char *out, size_t out_size)
+{
+    size_t at = 0, done = 0, stored = 0;
+    if (out_size < 2 + 4) return 0;
+    out[at++] = 0x78; /* deflate, 32 KiB window */
+    out[at++] = 0x01; /* no dictionary, fastest; (0x78 * 256 + 0x01) % 31 == 0 */
+    /* the last noise plane, looking from the last plane back */
+    if (plane > 1 && plane <= CC_H5U_BLOCK_BYTES / 2 && n % plane == 0)
+        for (size_t from = n; from > 0 && stored == 0; from -= plane)
+            if (is_noise(p, in + from - plane, plane)) stored = from;
+    while (done < stored) {
+        if (out_size - at < plane + 5 + 4) return 0;
+        out[at++] = 0x00; /* not final, stored; the rest of the byte is padding */
+        out[at++] = (unsigned char)(plane & 0xff);
+        out[at++] = (unsigned char)(plane >> 8);
+        out[at++] = (unsigned char)(~plane & 0xff);
+        out[at++] = (unsigned char)((~plane >> 8) & 0xff);
+        memcpy(out + at, in + done, plane);
+        at += plane;
+        done += plane;
+    }
+    if (done < n) {
+        size_t m = libdeflate_deflate_compress(p->deflate, in + done, n - done, out + at,
+                                               out_size - at - 4);
+        if (m == 0) return 0;
+        at += m;
+    } else { /* every plane was stored: an empty final block */
+        if (out_size - at < 5 + 4) return 0;
+        const unsigned char last[5] = {0x01, 0x00, 0x00, 0xff, 0xff};
+        memcpy(out + at, last, sizeof last);
+        at += sizeof last;
+    }
+    uint32_t adler = libdeflate_adler32(1, in, n);
+    for (int i = 3; i >= 0; i--)
+        out[at++] = (unsigned char)(adler >> (8 * i));
+    return at;
+}
+
 /* The bytes of the chunk held (its rows past n_buf zero, as HDF5 fills
  * them), encoded as the dataset's filters would: into *out, *size bytes. */
 static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
@@ -306,7 +391,8 @@ static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
         shuffle(p->shuffled, c->buf, c->cap, c->elem_size);
         in = p->shuffled;
     }
-    *size = libdeflate_zlib_compress(p->deflate, in, c->buf_bytes, p->packed, p->packed_size);
+    *size =
+        zlib_planes(p, in, c->buf_bytes, c->elem_size > 1 ? c->cap : 0, p->packed, p->packed_size);
     *out = p->packed;
     if (*size == 0) return cc_error_set(err, "cannot compress a chunk of dataset '%s'", c->path);
     return 0;

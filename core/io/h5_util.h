@@ -63,12 +63,14 @@ typedef enum { CC_H5U_I8, CC_H5U_I32, CC_H5U_I64, CC_H5U_F64 } cc_h5u_type;
 struct libdeflate_compressor;
 typedef struct cc_h5u_packer {
     int level;
+    double noise; /* byte planes deflate would save less of are stored as they are */
     struct libdeflate_compressor *deflate;
     unsigned char *shuffled, *packed; /* a chunk's shuffled bytes; its stream */
     size_t packed_size;
+    double *c_log2_c; /* c log2 c for the counts of a byte plane */
 } cc_h5u_packer;
 
-int cc_h5u_packer_init(cc_h5u_packer *p, int level, cc_error *err);
+int cc_h5u_packer_init(cc_h5u_packer *p, int level, double noise, cc_error *err);
 void cc_h5u_packer_free(cc_h5u_packer *p);
 
 /* An extendible 1-D dataset written one chunk at a time. Its chunk buffer

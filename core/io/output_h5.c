@@ -87,6 +87,11 @@ static const struct {
     [COL_EVENT_OTHER] = {GROUP_EVENTS, "other", CC_H5U_I64, NULL},
 };
 
+/* The deflate level of output.compression: default. */
+#ifndef DEFAULT_LEVEL
+#define DEFAULT_LEVEL 1
+#endif
+
 #define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
 
 struct cc_h5 {
@@ -353,6 +358,24 @@ static void close_quietly(cc_h5 *h)
 static int usable(const cc_h5 *h, int need_sample, const char *what, cc_error *err);
 static int fail(cc_h5 *h);
 
+/* output.compression as a packer's deflate level (0: none) and the share
+ * below which deflate's saving on a byte plane is not worth its time. */
+static void compression_of(int compression, int *level, double *noise)
+{
+    *noise = 1.0 / 64;
+    if (compression == CC_COMPRESSION_DEFAULT) {
+        *level = DEFAULT_LEVEL;
+    } else if (compression == CC_COMPRESSION_FAST) {
+        *level = 1;
+        *noise = 1.0 / 8;
+    } else if (compression >= 1 && compression <= CC_H5U_LEVEL_MAX) {
+        *level = compression;
+    } else {
+        *level = 0;
+    }
+    if (!cc_h5u_compression_available()) *level = 0;
+}
+
 static cc_h5 *create(const char *path, const cc_model *model, unsigned long long seed, int sweep,
                      cc_error *err)
 {
@@ -370,7 +393,10 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     h->file = H5I_INVALID_HID;
     h->sample_group = H5I_INVALID_HID;
     h->observables = model->observables;
-    if (cc_h5u_packer_init(&h->packer, cc_h5u_compression_available() ? 1 : 0, err) != 0) {
+    int level;
+    double noise;
+    compression_of(model->compression, &level, &noise);
+    if (cc_h5u_packer_init(&h->packer, level, noise, err) != 0) {
         free_handle(h);
         return NULL;
     }

@@ -303,6 +303,26 @@ static void read_observables(loader *ld, const cc_ynode *v)
     ld->m->observables = obs;
 }
 
+/* output.compression: a word, or a deflate level. */
+static void read_compression(loader *ld, const cc_ynode *v)
+{
+    if (v->type == CC_YNODE_SCALAR && v->value && v->value[0] >= '0' && v->value[0] <= '9') {
+        char *end;
+        long level = strtol(v->value, &end, 10);
+        if (*end || level < 1 || level > CC_COMPRESSION_LEVEL_MAX)
+            error_at(ld, v, "'compression' = '%s' is not allowed; expected a deflate level 1 to %d",
+                     v->value, CC_COMPRESSION_LEVEL_MAX);
+        else
+            ld->m->compression = (int)level;
+        return;
+    }
+    size_t n;
+    const char *const *words = cc_field_choices("output", "compression", &n);
+    static const int values[] = {CC_COMPRESSION_DEFAULT, CC_COMPRESSION_FAST, CC_COMPRESSION_NONE};
+    int r = read_choice(ld, v, "compression", words, n);
+    if (r >= 0) ld->m->compression = values[r];
+}
+
 static void read_special(loader *ld, const char *block, const cc_field *f, const cc_ynode *v)
 {
     cc_model *m = ld->m;
@@ -329,6 +349,8 @@ static void read_special(loader *ld, const char *block, const cc_field *f, const
         }
     } else if (strcmp(block, "output") == 0 && strcmp(f->name, "observables") == 0) {
         read_observables(ld, v);
+    } else if (strcmp(block, "output") == 0 && strcmp(f->name, "compression") == 0) {
+        read_compression(ld, v);
     }
 }
 

@@ -75,6 +75,9 @@ static const cc_field output_fields[] = {
      "Record after every this many steps."},
     {"observables", CC_FIELD_SPECIAL, M(observables), 0, 0, 0, 0, "",
      "List of cells, springs, events (default all)."},
+    {"compression", CC_FIELD_SPECIAL, M(compression), 0, 0, 0, 0, "",
+     "How the recorded datasets are compressed: default | fast (larger files, less time) | none "
+     "| a deflate level 1 to 12."},
 };
 
 #define N(a) (sizeof a / sizeof a[0])
@@ -83,6 +86,7 @@ static const char *const polarity_rules[] = {"random", "split", "all_left", "all
 static const char *const probability_forms[] = {"linear", "exact"};
 static const char *const integrators[] = {"held", "midstep"};
 static const char *const observables[] = {"cells", "springs", "events"};
+static const char *const compressions[] = {"default", "fast", "none"};
 
 static const struct {
     const char *block, *field;
@@ -93,6 +97,7 @@ static const struct {
     {"run", "detach_probability", probability_forms, N(probability_forms)},
     {"run", "integrator", integrators, N(integrators)},
     {"output", "observables", observables, N(observables)},
+    {"output", "compression", compressions, N(compressions)},
 };
 
 const char *const *cc_field_choices(const char *block, const char *field, size_t *n)

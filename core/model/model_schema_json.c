@@ -320,6 +320,20 @@ static int special_schema(jw *j, const char *block, const cc_field *f)
         END(j);
         END(j);
         ENDA(j);
+    } else if (!strcmp(block, "output") && !strcmp(f->name, "compression") && words) {
+        key(j, "anyOf");
+        ARR(j);
+        OBJ(j);
+        kv_str(j, "type", "string");
+        enum_of(j, words, n);
+        END(j);
+        OBJ(j);
+        kv_str(j, "type", "integer");
+        kv_raw(j, "minimum", "1");
+        key(j, "maximum");
+        num(j, CC_COMPRESSION_LEVEL_MAX);
+        END(j);
+        ENDA(j);
     } else if (!strcmp(block, "output") && !strcmp(f->name, "path")) {
         key(j, "anyOf");
         ARR(j);
