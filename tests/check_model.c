@@ -193,6 +193,29 @@ START_TEST(test_unknown_key_output)
 }
 END_TEST
 
+/* output.compression: the words, a level, and what is refused. */
+START_TEST(test_compression_key)
+{
+    const char *yaml[] = {"output:\n  compression: default\n", "output:\n  compression: fast\n",
+                          "output:\n  compression: none\n", "output:\n  compression: 7\n",
+                          "name: x\n"};
+    const int want[] = {CC_COMPRESSION_DEFAULT, CC_COMPRESSION_FAST, CC_COMPRESSION_NONE, 7,
+                        CC_COMPRESSION_DEFAULT};
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        cc_model m;
+        cc_diag d;
+        cc_plugin_registry *reg;
+        load_ok(yaml[i], NULL, 0, &m, &reg, &d);
+        ck_assert_int_eq(m.compression, want[i]);
+        done(&m, reg, &d);
+    }
+    EXPECT_ERROR("output:\n  compression: 13\n", SRC ":2:16: error: ", "'13'", "1 to 12");
+    EXPECT_ERROR("output:\n  compression: 0\n", SRC ":2:16: error: ", "'0'", "1 to 12");
+    EXPECT_ERROR("output:\n  compression: fastest\n", SRC ":2:16: error: ", "'fastest'",
+                 "did you mean 'fast'?");
+}
+END_TEST
+
 START_TEST(test_unknown_mechanism_kind)
 {
     EXPECT_ERROR("mechanisms:\n  divison: none\n", SRC ":2:3: error: ", "unknown key 'divison'",
@@ -1115,6 +1138,7 @@ static Suite *model_suite(void)
     tcase_add_test(keys, test_unknown_key_cells);
     tcase_add_test(keys, test_unknown_key_run);
     tcase_add_test(keys, test_unknown_key_output);
+    tcase_add_test(keys, test_compression_key);
     tcase_add_test(keys, test_unknown_mechanism_kind);
     tcase_add_test(keys, test_unknown_plugin_parameter);
     tcase_add_test(keys, test_key_in_wrong_block);

@@ -1418,6 +1418,186 @@ START_TEST(test_interrupted_last_frame)
 }
 END_TEST
 
+/* Chunks the writer packs itself (shuffle and deflate by libdeflate, the
+ * noise planes stored) read back through HDF5's own filters bit for bit:
+ * random doubles (whose low bytes are stored), structured integers, a
+ * short column and one of several chunks and a partial one, at every
+ * setting. */
+static uint64_t lcg(uint64_t *state)
+{
+    *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return *state >> 11;
+}
+
+START_TEST(test_packed_chunks_read_back)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "packed.h5");
+    const struct {
+        int level;
+        double noise;
+    } settings[] = {{0, 1.0 / 64}, {1, 1.0 / 64}, {1, 1.0 / 8}, {6, 1.0 / 64}, {12, 1.0 / 64}};
+    enum { ROWS = 3 * (CC_H5U_BLOCK_BYTES / 8) + 123 };
+    double *noise = malloc(ROWS * sizeof *noise), *steps = malloc(ROWS * sizeof *steps);
+    long *ids = malloc(ROWS * sizeof *ids);
+    int *small = malloc(ROWS * sizeof *small);
+    uint64_t state = 1;
+    for (size_t i = 0; i < ROWS; i++) {
+        noise[i] = (double)lcg(&state) / 9007199254740992.0 * 300 - 150;
+        steps[i] = (double)i * 0.25;
+        ids[i] = (long)(i % 50) - (i % 7 == 0 ? 60 : 0);
+        small[i] = (int)(lcg(&state) % 9) - 1;
+    }
+    for (size_t k = 0; k < sizeof settings / sizeof settings[0]; k++) {
+        if (settings[k].level > 0 && !cc_h5u_compression_available()) continue;
+        cc_error err = {{0}};
+        cc_h5u_packer packer;
+        ck_assert_int_eq(cc_h5u_packer_init(&packer, settings[k].level, settings[k].noise, &err),
+                         0);
+        hid_t file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        ck_assert(file >= 0);
+        cc_h5u_column c[6];
+        memset(c, 0, sizeof c);
+        const char *names[6] = {"noise", "steps", "ids", "i8", "i32", "short"};
+        const cc_h5u_type types[6] = {CC_H5U_F64, CC_H5U_F64, CC_H5U_I64,
+                                      CC_H5U_I8,  CC_H5U_I32, CC_H5U_F64};
+        for (int i = 0; i < 6; i++)
+            ck_assert_msg(cc_h5u_column_create(&c[i], file, names[i], names[i], types[i], NULL,
+                                               &packer, &err) == 0,
+                          "%s", err.message);
+        /* in uneven pieces, so that chunks fill across calls */
+        for (size_t at = 0; at < ROWS;) {
+            size_t n = at % 3 == 0 ? 1 : 997;
+            if (n > ROWS - at) n = ROWS - at;
+            ck_assert_int_eq(cc_h5u_column_f64(&c[0], noise + at, n, &err), 0);
+            ck_assert_int_eq(cc_h5u_column_f64(&c[1], steps + at, n, &err), 0);
+            ck_assert_int_eq(cc_h5u_column_long(&c[2], ids + at, n, &err), 0);
+            ck_assert_int_eq(cc_h5u_column_int(&c[3], small + at, n, &err), 0);
+            ck_assert_int_eq(cc_h5u_column_int(&c[4], small + at, n, &err), 0);
+            at += n;
+        }
+        ck_assert_int_eq(cc_h5u_column_f64(&c[5], noise, 5, &err), 0);
+        ck_assert_int_eq(cc_h5u_column_flush(&c[5], &err), 0); /* partial, then rewritten */
+        ck_assert_int_eq(cc_h5u_column_f64(&c[5], noise + 5, 2, &err), 0);
+        for (int i = 0; i < 6; i++) {
+            ck_assert_int_eq(cc_h5u_column_close(&c[i], &err), 0);
+            cc_h5u_column_free(&c[i]);
+        }
+        cc_h5u_packer_free(&packer);
+        ck_assert(H5Fclose(file) >= 0);
+
+        file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+        ck_assert(file >= 0);
+        hsize_t n;
+        double *x = read_f64(file, "/noise", &n);
+        ck_assert_uint_eq(n, ROWS);
+        ck_assert(memcmp(x, noise, ROWS * sizeof *x) == 0);
+        free(x);
+        x = read_f64(file, "/steps", &n);
+        ck_assert_uint_eq(n, ROWS);
+        ck_assert(memcmp(x, steps, ROWS * sizeof *x) == 0);
+        free(x);
+        x = read_f64(file, "/short", &n);
+        ck_assert_uint_eq(n, 7);
+        ck_assert(memcmp(x, noise, 7 * sizeof *x) == 0);
+        free(x);
+        int64_t *id = read_i64(file, "/ids", &n);
+        ck_assert_uint_eq(n, ROWS);
+        for (size_t i = 0; i < ROWS; i++)
+            ck_assert_int_eq(id[i], ids[i]);
+        free(id);
+        int8_t *i8 = read_all(file, "/i8", H5T_NATIVE_INT8, 1, &n);
+        ck_assert_uint_eq(n, ROWS);
+        int32_t *i32 = read_all(file, "/i32", H5T_NATIVE_INT32, 4, &n);
+        ck_assert_uint_eq(n, ROWS);
+        for (size_t i = 0; i < ROWS; i++) {
+            ck_assert_int_eq(i8[i], small[i]);
+            ck_assert_int_eq(i32[i], small[i]);
+        }
+        free(i8);
+        free(i32);
+
+        /* The filters declared are the standard ones, at the level; the
+         * random doubles' first chunk opens with a stored block (its low
+         * bytes are noise) and takes more than their 5 noise planes. */
+        hid_t d = H5Dopen2(file, "/noise", H5P_DEFAULT);
+        hid_t dcpl = H5Dget_create_plist(d);
+        if (settings[k].level == 0) {
+            ck_assert_int_eq(H5Pget_nfilters(dcpl), 0);
+        } else {
+            ck_assert_int_eq(H5Pget_nfilters(dcpl), 2);
+            unsigned flags, cd[4];
+            size_t ncd = 4;
+            ck_assert_int_eq(H5Pget_filter2(dcpl, 1, &flags, &ncd, cd, 0, NULL, NULL),
+                             H5Z_FILTER_DEFLATE);
+            ck_assert_uint_eq(cd[0], (unsigned)(settings[k].level < 9 ? settings[k].level : 9));
+            hsize_t offset = 0;
+            uint32_t mask = 1;
+            unsigned char *raw = malloc(2 * CC_H5U_BLOCK_BYTES);
+            hsize_t bytes = 0;
+            ck_assert(H5Dget_chunk_storage_size(d, &offset, &bytes) >= 0);
+            ck_assert(bytes > 5 * CC_H5U_BLOCK_BYTES / 8 && bytes < CC_H5U_BLOCK_BYTES);
+            ck_assert(H5Dread_chunk(d, H5P_DEFAULT, &offset, &mask, raw) >= 0);
+            ck_assert_uint_eq(mask, 0);
+            ck_assert_uint_eq(raw[0], 0x78);
+            ck_assert_uint_eq(raw[2], 0x00); /* not final, stored */
+            free(raw);
+        }
+        H5Pclose(dcpl);
+        H5Dclose(d);
+        H5Fclose(file);
+    }
+    free(noise);
+    free(steps);
+    free(ids);
+    free(small);
+    unlink(path);
+    rmdir(dir);
+    free(path);
+    free(dir);
+}
+END_TEST
+
+/* output.compression reaches the file: none declares no filters, a level
+ * declares deflate at that level. */
+START_TEST(test_compression_setting)
+{
+    char *dir = scratch_dir();
+    char *path = join(dir, "c.h5");
+    const int settings[] = {CC_COMPRESSION_NONE, 6, CC_COMPRESSION_FAST, CC_COMPRESSION_DEFAULT};
+    const int filters[] = {0, 2, 2, 2}, levels[] = {0, 6, 1, 1};
+    for (size_t k = 0; k < sizeof settings / sizeof settings[0]; k++) {
+        if (settings[k] != CC_COMPRESSION_NONE && !cc_h5u_compression_available()) continue;
+        cc_model m = make_model();
+        m.compression = settings[k];
+        cc_error err = {{0}};
+        cc_h5 *h = cc_h5_create(path, &m, 7, &err);
+        ck_assert_ptr_nonnull(h);
+        write_sample(h, 0);
+        ck_assert_msg(cc_h5_commit(h, &err) == 0, "%s", err.message);
+        hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+        check_sample(file, 0);
+        hid_t d = H5Dopen2(file, "/samples/000000/cells/x", H5P_DEFAULT);
+        hid_t dcpl = H5Dget_create_plist(d);
+        ck_assert_int_eq(H5Pget_nfilters(dcpl), filters[k]);
+        if (filters[k]) {
+            unsigned flags, cd[4];
+            size_t ncd = 4;
+            ck_assert_int_eq(H5Pget_filter2(dcpl, 1, &flags, &ncd, cd, 0, NULL, NULL),
+                             H5Z_FILTER_DEFLATE);
+            ck_assert_uint_eq(cd[0], (unsigned)levels[k]);
+        }
+        H5Pclose(dcpl);
+        H5Dclose(d);
+        H5Fclose(file);
+        unlink(path);
+    }
+    rmdir(dir);
+    free(path);
+    free(dir);
+}
+END_TEST
+
 static Suite *output_suite(void)
 {
     Suite *s = suite_create("output");
@@ -1431,6 +1611,8 @@ static Suite *output_suite(void)
     tcase_add_test(tc, test_misuse_is_refused);
     tcase_add_test(tc, test_hdf5_failure_reported);
     tcase_add_test(tc, test_block_flushing);
+    tcase_add_test(tc, test_packed_chunks_read_back);
+    tcase_add_test(tc, test_compression_setting);
     suite_add_tcase(s, tc);
     TCase *tj = tcase_create("summary");
     tcase_add_test(tj, test_summary_json);

@@ -300,8 +300,9 @@ int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const 
     /* No modification times: the same run must give the same bytes. */
     int ok = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, 1, &chunk) >= 0 &&
              H5Pset_obj_track_times(dcpl, 0) >= 0;
-    if (ok && compress)
-        ok = H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, (unsigned)packer->level) >= 0;
+    if (ok && compress) /* HDF5's levels end at 9: libdeflate's 10 to 12 read back the same */
+        ok = H5Pset_shuffle(dcpl) >= 0 &&
+             H5Pset_deflate(dcpl, (unsigned)(packer->level < 9 ? packer->level : 9)) >= 0;
     if (ok)
         c->dset = H5Dcreate2(group, name, file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
     int rc = c->dset < 0 ? cc_h5u_fail(err, "cannot create dataset '%s'", path) : 0;
