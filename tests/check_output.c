@@ -1434,16 +1434,19 @@ START_TEST(test_packed_chunks_read_back)
     char *dir = scratch_dir();
     char *path = join(dir, "packed.h5");
     const struct {
-        int level;
+        int level, by_planes;
         double noise;
-    } settings[] = {{0, 1.0 / 64}, {1, 1.0 / 64}, {1, 1.0 / 8}, {6, 1.0 / 64}, {12, 1.0 / 64}};
+    } settings[] = {{0, 0, 1.0 / 64}, {1, 0, 1.0 / 64}, {1, 1, 1.0 / 64},
+                    {1, 1, 1.0 / 8},  {6, 0, 1.0 / 64}, {12, 0, 1.0 / 64}};
     enum { ROWS = 3 * (CC_H5U_BLOCK_BYTES / 8) + 123 };
     double *noise = malloc(ROWS * sizeof *noise), *steps = malloc(ROWS * sizeof *steps);
     long *ids = malloc(ROWS * sizeof *ids);
     int *small = malloc(ROWS * sizeof *small);
     uint64_t state = 1;
     for (size_t i = 0; i < ROWS; i++) {
-        noise[i] = (double)lcg(&state) / 9007199254740992.0 * 300 - 150;
+        /* a random mantissa: its six low bytes are noise */
+        uint64_t bits = (uint64_t)(1023 + i % 4) << 52 | (lcg(&state) & ((1ULL << 52) - 1));
+        memcpy(&noise[i], &bits, sizeof bits);
         steps[i] = (double)i * 0.25;
         ids[i] = (long)(i % 50) - (i % 7 == 0 ? 60 : 0);
         small[i] = (int)(lcg(&state) % 9) - 1;
@@ -1452,7 +1455,8 @@ START_TEST(test_packed_chunks_read_back)
         if (settings[k].level > 0 && !cc_h5u_compression_available()) continue;
         cc_error err = {{0}};
         cc_h5u_packer packer;
-        ck_assert_int_eq(cc_h5u_packer_init(&packer, settings[k].level, settings[k].noise, &err),
+        ck_assert_int_eq(cc_h5u_packer_init(&packer, settings[k].level, settings[k].by_planes,
+                                            settings[k].noise, &err),
                          0);
         hid_t file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
         ck_assert(file >= 0);
@@ -1465,6 +1469,7 @@ START_TEST(test_packed_chunks_read_back)
             ck_assert_msg(cc_h5u_column_create(&c[i], file, names[i], names[i], types[i], NULL,
                                                &packer, &err) == 0,
                           "%s", err.message);
+        c[2].period = c[3].period = 50; /* repeats one and two periods back */
         /* in uneven pieces, so that chunks fill across calls */
         for (size_t at = 0; at < ROWS;) {
             size_t n = at % 3 == 0 ? 1 : 997;
@@ -1540,7 +1545,7 @@ START_TEST(test_packed_chunks_read_back)
             ck_assert(H5Dread_chunk(d, H5P_DEFAULT, &offset, &mask, raw) >= 0);
             ck_assert_uint_eq(mask, 0);
             ck_assert_uint_eq(raw[0], 0x78);
-            ck_assert_uint_eq(raw[2], 0x00); /* not final, stored */
+            ck_assert_msg(raw[2] == 0x00, "setting %zu: block header 0x%02x", k, raw[2]);
             free(raw);
         }
         H5Pclose(dcpl);

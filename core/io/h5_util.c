@@ -10,6 +10,8 @@
 
 #include <libdeflate.h>
 
+#include "plane_deflate.h"
+
 /* HDF5 keeps the setting per thread: once on each is enough. */
 static _Thread_local int quiet;
 
@@ -208,7 +210,7 @@ static hid_t file_type(cc_h5u_type t)
 
 /* ---- packing chunks ------------------------------------------------------------ */
 
-int cc_h5u_packer_init(cc_h5u_packer *p, int level, double noise, cc_error *err)
+int cc_h5u_packer_init(cc_h5u_packer *p, int level, int by_planes, double noise, cc_error *err)
 {
     memset(p, 0, sizeof *p);
     p->noise = noise;
@@ -226,7 +228,16 @@ int cc_h5u_packer_init(cc_h5u_packer *p, int level, double noise, cc_error *err)
     p->c_log2_c = p->packed ? malloc((most + 1) * sizeof *p->c_log2_c) : NULL;
     for (size_t c = 0; p->c_log2_c && c <= most; c++)
         p->c_log2_c[c] = c ? (double)c * log2((double)c) : 0;
-    if (!p->c_log2_c) {
+    if (p->c_log2_c && by_planes) {
+        p->planes = cc_plane_coder_new(CC_H5U_BLOCK_BYTES, noise);
+        size_t bound = cc_plane_deflate_bound(CC_H5U_BLOCK_BYTES, 1);
+        if (bound > p->packed_size) {
+            free(p->packed);
+            p->packed = malloc(bound);
+            p->packed_size = bound;
+        }
+    }
+    if (!p->c_log2_c || (by_planes && (!p->planes || !p->packed))) {
         cc_h5u_packer_free(p);
         return cc_error_set(err, "out of memory for the compressor of level %d", level);
     }
@@ -236,6 +247,7 @@ int cc_h5u_packer_init(cc_h5u_packer *p, int level, double noise, cc_error *err)
 void cc_h5u_packer_free(cc_h5u_packer *p)
 {
     if (p->deflate) libdeflate_free_compressor(p->deflate);
+    cc_plane_coder_free(p->planes);
     free(p->shuffled);
     free(p->packed);
     free(p->c_log2_c);
@@ -392,8 +404,13 @@ static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
         shuffle(p->shuffled, c->buf, c->cap, c->elem_size);
         in = p->shuffled;
     }
-    *size =
-        zlib_planes(p, in, c->buf_bytes, c->elem_size > 1 ? c->cap : 0, p->packed, p->packed_size);
+    if (p->planes)
+        *size =
+            cc_plane_deflate(p->planes, in, c->buf_bytes, c->elem_size > 1 ? c->cap : c->buf_bytes,
+                             c->period, p->packed, p->packed_size);
+    else
+        *size = zlib_planes(p, in, c->buf_bytes, c->elem_size > 1 ? c->cap : 0, p->packed,
+                            p->packed_size);
     *out = p->packed;
     if (*size == 0) return cc_error_set(err, "cannot compress a chunk of dataset '%s'", c->path);
     return 0;

@@ -61,16 +61,18 @@ typedef enum { CC_H5U_I8, CC_H5U_I32, CC_H5U_I64, CC_H5U_F64 } cc_h5u_type;
  * The datasets declare those standard filters, so any HDF5 reader decodes
  * them. The buffers are the size of a chunk, shared by the columns. */
 struct libdeflate_compressor;
+struct cc_plane_coder;
 typedef struct cc_h5u_packer {
     int level;
     double noise; /* byte planes deflate would save less of are stored as they are */
     struct libdeflate_compressor *deflate;
     unsigned char *shuffled, *packed; /* a chunk's shuffled bytes; its stream */
     size_t packed_size;
-    double *c_log2_c; /* c log2 c for the counts of a byte plane */
+    double *c_log2_c;              /* c log2 c for the counts of a byte plane */
+    struct cc_plane_coder *planes; /* by_planes: plane_deflate.h instead of libdeflate */
 } cc_h5u_packer;
 
-int cc_h5u_packer_init(cc_h5u_packer *p, int level, double noise, cc_error *err);
+int cc_h5u_packer_init(cc_h5u_packer *p, int level, int by_planes, double noise, cc_error *err);
 void cc_h5u_packer_free(cc_h5u_packer *p);
 
 /* An extendible 1-D dataset written one chunk at a time. Its chunk buffer
@@ -86,6 +88,7 @@ typedef struct cc_h5u_column {
     size_t buf_bytes;   /* bytes allocated at buf */
     hsize_t n_file;     /* rows in the file's full chunks before buf */
     hsize_t extent;     /* the dataset's current size */
+    size_t period;      /* rows after which values tend to repeat (0: none) */
     cc_h5u_packer *packer;
 } cc_h5u_column;
 

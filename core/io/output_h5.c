@@ -87,11 +87,6 @@ static const struct {
     [COL_EVENT_OTHER] = {GROUP_EVENTS, "other", CC_H5U_I64, NULL},
 };
 
-/* The deflate level of output.compression: default. */
-#ifndef DEFAULT_LEVEL
-#define DEFAULT_LEVEL 1
-#endif
-
 #define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
 
 struct cc_h5 {
@@ -360,13 +355,16 @@ static int fail(cc_h5 *h);
 
 /* output.compression as a packer's deflate level (0: none) and the share
  * below which deflate's saving on a byte plane is not worth its time. */
-static void compression_of(int compression, int *level, double *noise)
+static void compression_of(int compression, int *level, int *by_planes, double *noise)
 {
     *noise = 1.0 / 64;
+    *by_planes = 0;
     if (compression == CC_COMPRESSION_DEFAULT) {
-        *level = DEFAULT_LEVEL;
+        *level = 1;
+        *by_planes = 1;
     } else if (compression == CC_COMPRESSION_FAST) {
         *level = 1;
+        *by_planes = 1;
         *noise = 1.0 / 8;
     } else if (compression >= 1 && compression <= CC_H5U_LEVEL_MAX) {
         *level = compression;
@@ -393,10 +391,10 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     h->file = H5I_INVALID_HID;
     h->sample_group = H5I_INVALID_HID;
     h->observables = model->observables;
-    int level;
+    int level, by_planes;
     double noise;
-    compression_of(model->compression, &level, &noise);
-    if (cc_h5u_packer_init(&h->packer, level, noise, err) != 0) {
+    compression_of(model->compression, &level, &by_planes, &noise);
+    if (cc_h5u_packer_init(&h->packer, level, by_planes, noise, err) != 0) {
         free_handle(h);
         return NULL;
     }
@@ -667,6 +665,16 @@ int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
     if (rc == 0) rc = COLUMN_WRITE(&c[COL_CELL_##field], f->field, f->n, err);
 #define WRITE_SPRINGS(field, name, type, store, unit)                                              \
     if (rc == 0) rc = COLUMN_WRITE(&c[COL_SPRING_##field], f->field, f->n_springs, err);
+#define PERIOD_CELLS(field, name, type, store, unit)   c[COL_CELL_##field].period = f->n;
+#define PERIOD_SPRINGS(field, name, type, store, unit) c[COL_SPRING_##field].period = f->n_springs;
+    if (cells) {
+        CC_RECORD_CELL_COLUMNS(PERIOD_CELLS)
+    }
+    if (springs) {
+        CC_RECORD_SPRING_COLUMNS(PERIOD_SPRINGS)
+    }
+#undef PERIOD_CELLS
+#undef PERIOD_SPRINGS
     if (cells && f->n > 0) {
         CC_RECORD_CELL_COLUMNS(WRITE_CELLS)
     }
