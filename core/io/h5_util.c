@@ -254,22 +254,52 @@ void cc_h5u_packer_free(cc_h5u_packer *p)
     memset(p, 0, sizeof *p);
 }
 
+/* One exchange of the 8 x 8 byte transpose: the bits of mask in b with
+ * those `shift` higher in a. */
+#define EXCHANGE(a, b, shift, mask)                                                                \
+    do {                                                                                           \
+        uint64_t t_ = (((a) >> (shift)) ^ (b)) & (mask);                                           \
+        (a) ^= t_ << (shift);                                                                      \
+        (b) ^= t_;                                                                                 \
+    } while (0)
+
 /* HDF5's shuffle: byte j of element i goes to j * n + i. Elements of 8
- * bytes go 8 at a time, as an 8 x 8 transpose of bytes. */
+ * bytes go 8 at a time, as an 8 x 8 transpose of bytes in 64-bit words. */
 static void shuffle(unsigned char *restrict out, const unsigned char *restrict in, size_t n,
                     size_t size)
 {
     size_t i = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
     if (size == 8) {
         for (; i + 8 <= n; i += 8) {
-            unsigned char t[8][8];
-            for (size_t e = 0; e < 8; e++)
-                for (size_t j = 0; j < 8; j++)
-                    t[j][e] = in[(i + e) * 8 + j];
-            for (size_t j = 0; j < 8; j++)
-                memcpy(out + j * n + i, t[j], 8);
+            uint64_t r[8];
+            memcpy(r, in + i * 8, sizeof r);
+            const uint64_t m32 = 0x00000000ffffffffULL, m16 = 0x0000ffff0000ffffULL,
+                           m8 = 0x00ff00ff00ff00ffULL;
+            EXCHANGE(r[0], r[4], 32, m32);
+            EXCHANGE(r[1], r[5], 32, m32);
+            EXCHANGE(r[2], r[6], 32, m32);
+            EXCHANGE(r[3], r[7], 32, m32);
+            EXCHANGE(r[0], r[2], 16, m16);
+            EXCHANGE(r[1], r[3], 16, m16);
+            EXCHANGE(r[4], r[6], 16, m16);
+            EXCHANGE(r[5], r[7], 16, m16);
+            EXCHANGE(r[0], r[1], 8, m8);
+            EXCHANGE(r[2], r[3], 8, m8);
+            EXCHANGE(r[4], r[5], 8, m8);
+            EXCHANGE(r[6], r[7], 8, m8);
+            unsigned char *o = out + i;
+            memcpy(o, &r[0], 8);
+            memcpy(o + n, &r[1], 8);
+            memcpy(o + 2 * n, &r[2], 8);
+            memcpy(o + 3 * n, &r[3], 8);
+            memcpy(o + 4 * n, &r[4], 8);
+            memcpy(o + 5 * n, &r[5], 8);
+            memcpy(o + 6 * n, &r[6], 8);
+            memcpy(o + 7 * n, &r[7], 8);
         }
     }
+#endif
     for (size_t j = 0; j < size; j++) {
         unsigned char *o = out + j * n;
         const unsigned char *b = in + j;
@@ -387,12 +417,31 @@ static size_t zlib_planes(cc_h5u_packer *p, const unsigned char *in, size_t n, s
     return at;
 }
 
+/* The file's types are little-endian: on a big-endian machine, swap the
+ * bytes of the chunk's values (twice: before packing and after). */
+static void swap_on_big_endian(cc_h5u_column *c)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    for (size_t e = 0; e < c->cap; e++) {
+        unsigned char *v = c->buf + e * c->elem_size;
+        for (size_t a = 0, z = c->elem_size - 1; a < z; a++, z--) {
+            unsigned char t = v[a];
+            v[a] = v[z];
+            v[z] = t;
+        }
+    }
+#else
+    (void)c;
+#endif
+}
+
 /* The bytes of the chunk held (its rows past n_buf zero, as HDF5 fills
  * them), encoded as the dataset's filters would: into *out, *size bytes. */
 static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
 {
     size_t used = c->n_buf * c->elem_size;
     memset(c->buf + used, 0, c->buf_bytes - used);
+    swap_on_big_endian(c); /* and back after the write: more rows may follow */
     cc_h5u_packer *p = c->packer;
     if (p->level == 0) {
         *out = c->buf;
@@ -426,9 +475,11 @@ int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
     c->extent = size;
     const void *bytes;
     size_t n_bytes;
-    if (pack(c, &bytes, &n_bytes, err) != 0) return -1;
-    if (H5Dwrite_chunk(c->dset, H5P_DEFAULT, 0, &offset, n_bytes, bytes) < 0)
-        return cc_h5u_fail(err, "cannot write %zu rows to dataset '%s'", c->n_buf, c->path);
+    int rc = pack(c, &bytes, &n_bytes, err);
+    if (rc == 0 && H5Dwrite_chunk(c->dset, H5P_DEFAULT, 0, &offset, n_bytes, bytes) < 0)
+        rc = cc_h5u_fail(err, "cannot write %zu rows to dataset '%s'", c->n_buf, c->path);
+    swap_on_big_endian(c);
+    if (rc != 0) return -1;
     if (c->n_buf == c->cap) { /* a full chunk: the next one starts empty */
         c->n_file = size;
         c->n_buf = 0;

@@ -362,10 +362,11 @@ static void compression_of(int compression, int *level, int *by_planes, double *
     if (compression == CC_COMPRESSION_DEFAULT) {
         *level = 1;
         *by_planes = 1;
+        *noise = 1.0 / 8;
     } else if (compression == CC_COMPRESSION_FAST) {
         *level = 1;
         *by_planes = 1;
-        *noise = 1.0 / 8;
+        *noise = 1.0 / 4;
     } else if (compression >= 1 && compression <= CC_H5U_LEVEL_MAX) {
         *level = compression;
     } else {

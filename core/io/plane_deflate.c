@@ -17,7 +17,7 @@ enum {
     N_CODELEN = 19,
     MAX_STORED = 65535,
     MAX_PLANES = 16,
-    LEAST_NOISE_PLANE = 1024, /* smaller planes are never worth storing */
+    NOISE_SAMPLE = 512, /* bytes of a plane that tell noise; smaller planes are coded */
 };
 
 static const unsigned short len_base[29] = {3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
@@ -50,7 +50,7 @@ cc_plane_coder *cc_plane_coder_new(size_t max_bytes, double noise)
     c->noise = noise;
     c->max_bytes = max_bytes;
     c->sym = malloc(max_bytes * sizeof *c->sym);
-    size_t most = max_bytes / 2; /* a plane of elements of two or more bytes */
+    size_t most = NOISE_SAMPLE;
     c->c_log2_c = malloc((most + 1) * sizeof *c->c_log2_c);
     if (!c->sym || !c->c_log2_c) {
         cc_plane_coder_free(c);
@@ -240,10 +240,13 @@ static void codes_of(const unsigned char *len, int n, uint16_t *code)
             code[i] = 0;
             continue;
         }
-        uint32_t v = next[len[i]]++, r = 0;
-        for (int k = 0; k < len[i]; k++)
-            r |= ((v >> k) & 1u) << (len[i] - 1 - k);
-        code[i] = (uint16_t)r;
+        uint32_t v = next[len[i]]++;
+        /* reverse the 16 bits, then drop the 16 - len low ones */
+        v = ((v & 0x5555u) << 1) | ((v >> 1) & 0x5555u);
+        v = ((v & 0x3333u) << 2) | ((v >> 2) & 0x3333u);
+        v = ((v & 0x0f0fu) << 4) | ((v >> 4) & 0x0f0fu);
+        v = ((v & 0x00ffu) << 8) | ((v >> 8) & 0x00ffu);
+        code[i] = (uint16_t)(v >> (16 - len[i]));
     }
 }
 
@@ -315,8 +318,27 @@ typedef struct block_code {
     int n_cand;
 } block_code;
 
-/* The block's literals and matches into c->sym (a literal: its byte; a
- * match: length << 16 | 256 + candidate); returns their number. */
+/* A block's symbols: a match is length << 16 | 256 + its candidate; a run
+ * of literals (the bytes from `at` on) is LITERALS | n << 15 | at. */
+#define LITERALS 0x80000000u
+
+/* n literals from `at` on after the n_sym symbols: the last run grows when
+ * they follow it. Returns the number of symbols. */
+static inline size_t literals(uint32_t *sym, size_t n_sym, size_t at, size_t n)
+{
+    if (n == 0) return n_sym;
+    if (n_sym > 0 && (sym[n_sym - 1] & LITERALS)) {
+        uint32_t last = sym[n_sym - 1], len = (last >> 15) & 0xffff;
+        if ((last & 0x7fff) + len == at) {
+            sym[n_sym - 1] = LITERALS | (uint32_t)(len + n) << 15 | (last & 0x7fff);
+            return n_sym;
+        }
+    }
+    sym[n_sym++] = LITERALS | (uint32_t)n << 15 | (uint32_t)at;
+    return n_sym;
+}
+
+/* The block's literals and matches into c->sym; returns their number. */
 static size_t find_matches(cc_plane_coder *c, const unsigned char *in, size_t from, size_t to,
                            size_t period, block_code *bc)
 {
@@ -344,10 +366,9 @@ static size_t find_matches(cc_plane_coder *c, const unsigned char *in, size_t fr
             }
             starts &= 0x0000808080808080ULL;
             size_t run = starts ? (size_t)(__builtin_ctzll(starts) >> 3) : 6;
-            for (size_t j = 0; j < run; j++) {
-                sym[n_sym++] = p[j];
+            for (size_t j = 0; j < run; j++)
                 bc->freq[p[j]]++;
-            }
+            n_sym = literals(sym, n_sym, i, run);
             i += run;
             if (run == 6) continue;
             p = in + i;
@@ -373,7 +394,7 @@ static size_t find_matches(cc_plane_coder *c, const unsigned char *in, size_t fr
             bc->dfreq[bc->cand_code[best_k]]++;
             i += best;
         } else {
-            sym[n_sym++] = p[0];
+            n_sym = literals(sym, n_sym, i, 1);
             bc->freq[p[0]]++;
             i++;
         }
@@ -462,8 +483,8 @@ static uint64_t make_codes(block_code *bc)
     return size;
 }
 
-static void put_block(bits *b, const cc_plane_coder *c, const block_code *bc, size_t n_sym,
-                      int final)
+static void put_block(bits *b, const cc_plane_coder *c, const block_code *bc,
+                      const unsigned char *in, size_t n_sym, int final)
 {
     static const unsigned char rle_bits[3] = {2, 3, 7};
     put(b, final, 1);
@@ -480,8 +501,14 @@ static void put_block(bits *b, const cc_plane_coder *c, const block_code *bc, si
     }
     for (size_t i = 0; i < n_sym; i++) {
         uint32_t s = c->sym[i];
-        if (s < 256) {
-            put(b, bc->code[s], bc->len[s]);
+        if (s & LITERALS) { /* two codes a call: at most 30 bits */
+            const unsigned char *p = in + (s & 0x7fff);
+            size_t n = (s >> 15) & 0xffff, j = 0;
+            for (; j + 2 <= n; j += 2) {
+                unsigned a = p[j], z = p[j + 1];
+                put(b, bc->code[a] | (uint32_t)bc->code[z] << bc->len[a], bc->len[a] + bc->len[z]);
+            }
+            if (j < n) put(b, bc->code[p[j]], bc->len[p[j]]);
             continue;
         }
         unsigned len = s >> 16, k = (s & 0xffff) - 256, d = bc->cand[k];
@@ -497,25 +524,22 @@ static void put_block(bits *b, const cc_plane_coder *c, const block_code *bc, si
 /* ---- planes ------------------------------------------------------------------------- */
 
 /* Whether deflate would save less than c->noise of a plane of n bytes, by
- * its bytes' order-0 entropy. The distinct values among its first 256
- * bytes settle most planes at once: noise shows about 162 of them. */
+ * the order-0 entropy of its first NOISE_SAMPLE bytes (corrected for the
+ * bias of so small a sample, (K - 1) / (2 N ln 2) bits for K values seen). */
 static int is_noise(const cc_plane_coder *c, const unsigned char *p, size_t n)
 {
-    if (n < LEAST_NOISE_PLANE || n > c->max_bytes / 2) return 0;
-    unsigned char seen[256] = {0};
-    int distinct = 0;
-    for (int i = 0; i < 256; i++) {
-        distinct += !seen[p[i]];
-        seen[p[i]] = 1;
-    }
-    if (distinct < 140) return 0;
+    if (n < NOISE_SAMPLE) return 0;
     unsigned count[256] = {0};
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < NOISE_SAMPLE; i++)
         count[p[i]]++;
-    double bits_ = c->c_log2_c[n]; /* n times the entropy: n log2 n - sum c log2 c */
-    for (int v = 0; v < 256; v++)
+    double bits_ = c->c_log2_c[NOISE_SAMPLE]; /* N log2 N - sum c log2 c: N times the entropy */
+    int values = 0;
+    for (int v = 0; v < 256; v++) {
         bits_ -= c->c_log2_c[count[v]];
-    return bits_ >= (double)n * 8 * (1 - c->noise);
+        values += count[v] != 0;
+    }
+    double bias = (values - 1) / (2 * NOISE_SAMPLE * log(2.0));
+    return bits_ / NOISE_SAMPLE + bias >= 8 * (1 - c->noise);
 }
 
 size_t cc_plane_deflate(cc_plane_coder *c, const unsigned char *in, size_t n, size_t plane,
@@ -547,7 +571,7 @@ size_t cc_plane_deflate(cc_plane_coder *c, const unsigned char *in, size_t n, si
             uint64_t dynamic = make_codes(&bc);
             uint64_t stored = 8 * ((uint64_t)m + 5 * (m / MAX_STORED + 1)) + 10;
             if (dynamic < stored)
-                put_block(&b, c, &bc, n_sym, final);
+                put_block(&b, c, &bc, in, n_sym, final);
             else
                 put_stored(&b, p, m, final);
         }
