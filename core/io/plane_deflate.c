@@ -319,8 +319,12 @@ typedef struct block_code {
 } block_code;
 
 /* A block's symbols: a match is length << 16 | 256 + its candidate; a run
- * of literals (the bytes from `at` on) is LITERALS | n << 15 | at. */
-#define LITERALS 0x80000000u
+ * of n < 2^15 literals (the bytes from `at` < 2^16 on) is
+ * LITERALS | n << 16 | at. */
+#define LITERALS    0x80000000u
+#define RUN_MAX     0x7fffu
+#define RUN_OF(s)   (((s) >> 16) & RUN_MAX)
+#define RUN_FROM(s) ((s)&0xffffu)
 
 /* n literals from `at` on after the n_sym symbols: the last run grows when
  * they follow it. Returns the number of symbols. */
@@ -328,13 +332,13 @@ static inline size_t literals(uint32_t *sym, size_t n_sym, size_t at, size_t n)
 {
     if (n == 0) return n_sym;
     if (n_sym > 0 && (sym[n_sym - 1] & LITERALS)) {
-        uint32_t last = sym[n_sym - 1], len = (last >> 15) & 0xffff;
-        if ((last & 0x7fff) + len == at) {
-            sym[n_sym - 1] = LITERALS | (uint32_t)(len + n) << 15 | (last & 0x7fff);
+        uint32_t last = sym[n_sym - 1], len = RUN_OF(last);
+        if (RUN_FROM(last) + len == at && len + n <= RUN_MAX) {
+            sym[n_sym - 1] = LITERALS | (uint32_t)(len + n) << 16 | RUN_FROM(last);
             return n_sym;
         }
     }
-    sym[n_sym++] = LITERALS | (uint32_t)n << 15 | (uint32_t)at;
+    sym[n_sym++] = LITERALS | (uint32_t)n << 16 | (uint32_t)at;
     return n_sym;
 }
 
@@ -502,8 +506,8 @@ static void put_block(bits *b, const cc_plane_coder *c, const block_code *bc,
     for (size_t i = 0; i < n_sym; i++) {
         uint32_t s = c->sym[i];
         if (s & LITERALS) { /* two codes a call: at most 30 bits */
-            const unsigned char *p = in + (s & 0x7fff);
-            size_t n = (s >> 15) & 0xffff, j = 0;
+            const unsigned char *p = in + RUN_FROM(s);
+            size_t n = RUN_OF(s), j = 0;
             for (; j + 2 <= n; j += 2) {
                 unsigned a = p[j], z = p[j + 1];
                 put(b, bc->code[a] | (uint32_t)bc->code[z] << bc->len[a], bc->len[a] + bc->len[z]);
@@ -525,13 +529,22 @@ static void put_block(bits *b, const cc_plane_coder *c, const block_code *bc,
 
 /* Whether deflate would save less than c->noise of a plane of n bytes, by
  * the order-0 entropy of its first NOISE_SAMPLE bytes (corrected for the
- * bias of so small a sample, (K - 1) / (2 N ln 2) bits for K values seen). */
-static int is_noise(const cc_plane_coder *c, const unsigned char *p, size_t n)
+ * bias of so small a sample, (K - 1) / (2 N ln 2) bits for K values seen),
+ * unless they repeat. */
+static int is_noise(const cc_plane_coder *c, const unsigned char *p, size_t n, size_t period)
 {
     if (n < NOISE_SAMPLE) return 0;
     unsigned count[256] = {0};
     for (size_t i = 0; i < NOISE_SAMPLE; i++)
         count[p[i]]++;
+    /* bytes equal to the one before or a period back: runs and repeats,
+     * which deflate codes in a few bits whatever their entropy (noise
+     * shows 1 or 2 in 256) */
+    size_t back = period >= 2 && period < n - NOISE_SAMPLE ? period : 1, repeats = 0;
+    const unsigned char *q = p + back; /* the sample starts `back` in */
+    for (size_t i = 0; i < NOISE_SAMPLE; i++)
+        repeats += (q[i] == q[i - 1]) | (q[i] == q[i - back]);
+    if (repeats > NOISE_SAMPLE / 4) return 0;
     double bits_ = c->c_log2_c[NOISE_SAMPLE]; /* N log2 N - sum c log2 c: N times the entropy */
     int values = 0;
     for (int v = 0; v < 256; v++) {
@@ -545,12 +558,13 @@ static int is_noise(const cc_plane_coder *c, const unsigned char *p, size_t n)
 size_t cc_plane_deflate(cc_plane_coder *c, const unsigned char *in, size_t n, size_t plane,
                         size_t period, unsigned char *out, size_t out_size)
 {
-    if (n == 0 || n > c->max_bytes || plane == 0 || n % plane != 0 || n / plane > MAX_PLANES)
+    if (n == 0 || n > c->max_bytes || n > 65536 || plane == 0 || n % plane != 0 ||
+        n / plane > MAX_PLANES)
         return 0;
     size_t planes = n / plane;
     int noise[MAX_PLANES];
     for (size_t j = 0; j < planes; j++)
-        noise[j] = is_noise(c, in + j * plane, plane);
+        noise[j] = is_noise(c, in + j * plane, plane, period);
     bits b = {.out = out, .size = out_size};
     if (out_size < 6) return 0;
     put(&b, 0x78, 8); /* deflate, 32 KiB window */

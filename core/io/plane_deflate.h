@@ -30,7 +30,7 @@ void cc_plane_coder_free(cc_plane_coder *c);
 /* The most bytes the stream of n input bytes in planes of `plane` takes. */
 size_t cc_plane_deflate_bound(size_t n, size_t plane);
 
-/* The zlib stream of the n bytes at `in`, planes of `plane` bytes (n a
+/* The zlib stream of the n <= 65536 bytes at `in`, planes of `plane` bytes (n a
  * multiple of it; plane == n: one plane), into out (room: out_size, at
  * least the bound). `period` (0: none) is the distance in a plane at which
  * its bytes tend to repeat. Returns the stream's size, 0 when it did not
