@@ -454,9 +454,9 @@ static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
         in = p->shuffled;
     }
     if (p->planes)
-        *size =
-            cc_plane_deflate(p->planes, in, c->buf_bytes, c->elem_size > 1 ? c->cap : c->buf_bytes,
-                             c->period, p->packed, p->packed_size);
+        *size = cc_plane_deflate(
+            p->planes, in, c->buf_bytes, c->elem_size > 1 ? c->cap : c->buf_bytes,
+            c->elem_size > 1 ? c->n_buf : used, c->period, p->packed, p->packed_size);
     else
         *size = zlib_planes(p, in, c->buf_bytes, c->elem_size > 1 ? c->cap : 0, p->packed,
                             p->packed_size);

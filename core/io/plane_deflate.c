@@ -533,7 +533,7 @@ static void put_block(bits *b, const cc_plane_coder *c, const block_code *bc,
  * unless they repeat. */
 static int is_noise(const cc_plane_coder *c, const unsigned char *p, size_t n, size_t period)
 {
-    if (n < NOISE_SAMPLE) return 0;
+    if (n <= NOISE_SAMPLE) return 0;
     unsigned count[256] = {0};
     for (size_t i = 0; i < NOISE_SAMPLE; i++)
         count[p[i]]++;
@@ -556,32 +556,44 @@ static int is_noise(const cc_plane_coder *c, const unsigned char *p, size_t n, s
 }
 
 size_t cc_plane_deflate(cc_plane_coder *c, const unsigned char *in, size_t n, size_t plane,
-                        size_t period, unsigned char *out, size_t out_size)
+                        size_t used, size_t period, unsigned char *out, size_t out_size)
 {
     if (n == 0 || n > c->max_bytes || n > 65536 || plane == 0 || n % plane != 0 ||
-        n / plane > MAX_PLANES)
+        n / plane > MAX_PLANES || used > plane)
         return 0;
-    size_t planes = n / plane;
-    int noise[MAX_PLANES];
-    for (size_t j = 0; j < planes; j++)
-        noise[j] = is_noise(c, in + j * plane, plane, period);
+    /* The segments to code, in order: a plane of noise is stored up to its
+     * used bytes, and the zeros past them join the coded bytes. */
+    size_t planes = n / plane, n_seg = 0, seg_end[2 * MAX_PLANES];
+    int seg_noise[2 * MAX_PLANES];
+    for (size_t j = 0; j < planes; j++) {
+        size_t from = j * plane;
+        int noise = used > NOISE_SAMPLE && is_noise(c, in + from, used, period);
+        size_t ends[2] = {from + (noise ? used : plane), from + plane};
+        int kinds[2] = {noise, 0};
+        for (int k = 0; k < 2; k++) {
+            if (k == 1 && ends[1] == ends[0]) break;
+            if (n_seg > 0 && seg_noise[n_seg - 1] == kinds[k])
+                seg_end[n_seg - 1] = ends[k];
+            else {
+                seg_end[n_seg] = ends[k];
+                seg_noise[n_seg++] = kinds[k];
+            }
+        }
+    }
     bits b = {.out = out, .size = out_size};
     if (out_size < 6) return 0;
     put(&b, 0x78, 8); /* deflate, 32 KiB window */
     put(&b, 0x01, 8); /* fastest, no dictionary: (0x78 * 256 + 0x01) % 31 == 0 */
     block_code bc;
-    for (size_t j = 0; j < planes;) {
-        size_t k = j;
-        while (k < planes && noise[k] == noise[j])
-            k++;
-        const unsigned char *p = in + j * plane;
-        size_t m = (k - j) * plane;
-        int final = k == planes;
-        if (noise[j]) {
+    for (size_t s = 0, from = 0; s < n_seg; from = seg_end[s++]) {
+        const unsigned char *p = in + from;
+        size_t m = seg_end[s] - from;
+        int final = s + 1 == n_seg;
+        if (seg_noise[s]) {
             put_stored(&b, p, m, final);
         } else {
             memset(&bc, 0, sizeof bc);
-            size_t n_sym = find_matches(c, in, j * plane, k * plane, period, &bc);
+            size_t n_sym = find_matches(c, in, from, seg_end[s], period, &bc);
             uint64_t dynamic = make_codes(&bc);
             uint64_t stored = 8 * ((uint64_t)m + 5 * (m / MAX_STORED + 1)) + 10;
             if (dynamic < stored)
@@ -589,7 +601,6 @@ size_t cc_plane_deflate(cc_plane_coder *c, const unsigned char *in, size_t n, si
             else
                 put_stored(&b, p, m, final);
         }
-        j = k;
     }
     align(&b);
     uint32_t adler = libdeflate_adler32(1, in, n);

@@ -30,12 +30,13 @@ void cc_plane_coder_free(cc_plane_coder *c);
 /* The most bytes the stream of n input bytes in planes of `plane` takes. */
 size_t cc_plane_deflate_bound(size_t n, size_t plane);
 
-/* The zlib stream of the n <= 65536 bytes at `in`, planes of `plane` bytes (n a
- * multiple of it; plane == n: one plane), into out (room: out_size, at
- * least the bound). `period` (0: none) is the distance in a plane at which
- * its bytes tend to repeat. Returns the stream's size, 0 when it did not
- * fit. */
+/* The zlib stream of the n <= 65536 bytes at `in`, planes of `plane` bytes
+ * (n a multiple of it; plane == n: one plane) of which the first `used`
+ * hold data (the rest zeros: a chunk's last rows), into out (room:
+ * out_size, at least the bound). `period` (0: none) is the distance in a
+ * plane at which its bytes tend to repeat. Returns the stream's size, 0
+ * when it did not fit. */
 size_t cc_plane_deflate(cc_plane_coder *c, const unsigned char *in, size_t n, size_t plane,
-                        size_t period, unsigned char *out, size_t out_size);
+                        size_t used, size_t period, unsigned char *out, size_t out_size);
 
 #endif
