@@ -16,6 +16,7 @@ names=$(ls plugins/*/*.c | xargs -n1 basename | sed 's/\.c$//' | sort -u)
 # FILE|LITERAL|why it is not a plugin's name
 allowed=(
   'core/model/model.c|"none"|the observables value `none` (no observables)'
+  'core/model/model_schema.c|"none"|the output.compression value `none` (no filters)'
   'core/cli/plugin_conformance.c|"none"|the text of an empty list of keys'
   'core/model/plugin_registry.c|"none"|the text of an empty list of plugins or folders'
   'core/analysis/observables.c|"ring"|the name of an analysis (analyze --what ring), not of a plugin'
