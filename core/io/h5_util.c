@@ -1,15 +1,25 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* HDF5 attribute and buffered-column helpers (h5_util.h). */
+/* HDF5 attribute helpers, and columns written a chunk at a time (h5_util.h). */
 #include "h5_util.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <libdeflate.h>
+
+#include "plane_deflate.h"
+
+/* HDF5 keeps the setting per thread: once on each is enough. */
+static _Thread_local int quiet;
+
 void cc_h5u_quiet(void)
 {
+    if (quiet) return;
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    quiet = 1;
 }
 
 typedef struct {
@@ -198,53 +208,149 @@ static hid_t file_type(cc_h5u_type t)
     return H5I_INVALID_HID;
 }
 
-static hid_t mem_type(cc_h5u_type t)
+/* ---- packing chunks ------------------------------------------------------------ */
+
+int cc_h5u_packer_init(cc_h5u_packer *p, int level, int by_planes, double noise, cc_error *err)
 {
-    switch (t) {
-    case CC_H5U_I8:
-        return H5T_NATIVE_INT8;
-    case CC_H5U_I32:
-        return H5T_NATIVE_INT32;
-    case CC_H5U_I64:
-        return H5T_NATIVE_INT64;
-    case CC_H5U_F64:
-        return H5T_NATIVE_DOUBLE;
+    memset(p, 0, sizeof *p);
+    p->noise = noise;
+    if (level < 0 || level > CC_H5U_LEVEL_MAX)
+        return cc_error_set(err, "compression level %d is not 0 to %d", level, CC_H5U_LEVEL_MAX);
+    p->level = level;
+    if (level == 0) return 0;
+    p->deflate = libdeflate_alloc_compressor(level);
+    if (p->deflate) /* the stored planes add 5 bytes each to what deflate would take */
+        p->packed_size = libdeflate_zlib_compress_bound(p->deflate, CC_H5U_BLOCK_BYTES) + 64 * 5;
+    p->shuffled = p->deflate ? malloc(CC_H5U_BLOCK_BYTES) : NULL;
+    p->packed = p->shuffled ? malloc(p->packed_size) : NULL;
+    /* a byte plane of elements of 2 or more bytes holds at most half a chunk */
+    size_t most = CC_H5U_BLOCK_BYTES / 2;
+    p->c_log2_c = p->packed ? malloc((most + 1) * sizeof *p->c_log2_c) : NULL;
+    for (size_t c = 0; p->c_log2_c && c <= most; c++)
+        p->c_log2_c[c] = c ? (double)c * log2((double)c) : 0;
+    if (p->c_log2_c && by_planes) {
+        p->planes = cc_plane_coder_new(CC_H5U_BLOCK_BYTES, noise);
+        size_t bound = cc_plane_deflate_bound(CC_H5U_BLOCK_BYTES, 1);
+        if (bound > p->packed_size) {
+            free(p->packed);
+            p->packed = malloc(bound);
+            p->packed_size = bound;
+        }
     }
-    return H5I_INVALID_HID;
+    if (!p->c_log2_c || (by_planes && (!p->planes || !p->packed))) {
+        cc_h5u_packer_free(p);
+        return cc_error_set(err, "out of memory for the compressor of level %d", level);
+    }
+    return 0;
 }
 
-int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const char *path,
-                         cc_h5u_type type, const char *unit, int compress, cc_error *err)
+void cc_h5u_packer_free(cc_h5u_packer *p)
 {
+    if (p->deflate) libdeflate_free_compressor(p->deflate);
+    cc_plane_coder_free(p->planes);
+    free(p->shuffled);
+    free(p->packed);
+    free(p->c_log2_c);
+    memset(p, 0, sizeof *p);
+}
+
+/* One exchange of the 8 x 8 byte transpose: the bits of mask in b with
+ * those `shift` higher in a. */
+#define EXCHANGE(a, b, shift, mask)                                                                \
+    do {                                                                                           \
+        uint64_t t_ = (((a) >> (shift)) ^ (b)) & (mask);                                           \
+        (a) ^= t_ << (shift);                                                                      \
+        (b) ^= t_;                                                                                 \
+    } while (0)
+
+/* HDF5's shuffle: byte j of element i goes to j * n + i. Elements of 8
+ * bytes go 8 at a time, as an 8 x 8 transpose of bytes in 64-bit words. */
+static void shuffle(unsigned char *restrict out, const unsigned char *restrict in, size_t n,
+                    size_t size)
+{
+    size_t i = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    if (size == 8) {
+        for (; i + 8 <= n; i += 8) {
+            uint64_t r[8];
+            memcpy(r, in + i * 8, sizeof r);
+            const uint64_t m32 = 0x00000000ffffffffULL, m16 = 0x0000ffff0000ffffULL,
+                           m8 = 0x00ff00ff00ff00ffULL;
+            EXCHANGE(r[0], r[4], 32, m32);
+            EXCHANGE(r[1], r[5], 32, m32);
+            EXCHANGE(r[2], r[6], 32, m32);
+            EXCHANGE(r[3], r[7], 32, m32);
+            EXCHANGE(r[0], r[2], 16, m16);
+            EXCHANGE(r[1], r[3], 16, m16);
+            EXCHANGE(r[4], r[6], 16, m16);
+            EXCHANGE(r[5], r[7], 16, m16);
+            EXCHANGE(r[0], r[1], 8, m8);
+            EXCHANGE(r[2], r[3], 8, m8);
+            EXCHANGE(r[4], r[5], 8, m8);
+            EXCHANGE(r[6], r[7], 8, m8);
+            unsigned char *o = out + i;
+            memcpy(o, &r[0], 8);
+            memcpy(o + n, &r[1], 8);
+            memcpy(o + 2 * n, &r[2], 8);
+            memcpy(o + 3 * n, &r[3], 8);
+            memcpy(o + 4 * n, &r[4], 8);
+            memcpy(o + 5 * n, &r[5], 8);
+            memcpy(o + 6 * n, &r[6], 8);
+            memcpy(o + 7 * n, &r[7], 8);
+        }
+    }
+#endif
+    for (size_t j = 0; j < size; j++) {
+        unsigned char *o = out + j * n;
+        const unsigned char *b = in + j;
+        for (size_t k = i; k < n; k++)
+            o[k] = b[k * size];
+    }
+}
+
+/* ---- columns ------------------------------------------------------------------ */
+
+int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const char *path,
+                         cc_h5u_type type, const char *unit, cc_h5u_packer *packer, cc_error *err)
+{
+    int compress = packer->level > 0;
+    size_t chunk_bytes = compress ? CC_H5U_BLOCK_BYTES : CC_H5U_PLAIN_CHUNK_BYTES;
+    unsigned char *buf = c->buf;
+    size_t buf_bytes = c->buf_bytes;
+    if (buf && buf_bytes != chunk_bytes) {
+        free(buf);
+        buf = NULL;
+    }
+    if (!buf && !(buf = malloc(chunk_bytes)))
+        return cc_error_set(err, "cannot buffer dataset '%s': out of memory", path);
     memset(c, 0, sizeof *c);
+    c->buf = buf;
+    c->buf_bytes = chunk_bytes;
     c->dset = H5I_INVALID_HID;
     c->type = type;
     c->elem_size = type_size(type);
-    c->cap = CC_H5U_BLOCK_BYTES / c->elem_size;
+    c->cap = chunk_bytes / c->elem_size;
+    c->packer = packer;
     snprintf(c->path, sizeof c->path, "%s", path);
-    c->buf = malloc(c->cap * c->elem_size);
-    if (!c->buf) return cc_error_set(err, "cannot buffer dataset '%s': out of memory", path);
 
     /* Chunks of 32 KiB compress well; without compression smaller chunks
-     * keep the padding of short datasets small. Either divides a block. */
-    hsize_t chunk = (compress ? 32768 : 8192) / c->elem_size;
+     * keep the padding of short datasets small. */
+    hsize_t chunk = c->cap;
     hsize_t zero = 0, unlimited = H5S_UNLIMITED;
     hid_t space = H5Screate_simple(1, &zero, &unlimited);
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     /* No modification times: the same run must give the same bytes. */
     int ok = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, 1, &chunk) >= 0 &&
              H5Pset_obj_track_times(dcpl, 0) >= 0;
-    if (ok && compress) ok = H5Pset_shuffle(dcpl) >= 0 && H5Pset_deflate(dcpl, 1) >= 0;
+    if (ok && compress) /* HDF5's levels end at 9: libdeflate's 10 to 12 read back the same */
+        ok = H5Pset_shuffle(dcpl) >= 0 &&
+             H5Pset_deflate(dcpl, (unsigned)(packer->level < 9 ? packer->level : 9)) >= 0;
     if (ok)
         c->dset = H5Dcreate2(group, name, file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
     int rc = c->dset < 0 ? cc_h5u_fail(err, "cannot create dataset '%s'", path) : 0;
     if (dcpl >= 0) H5Pclose(dcpl);
     if (space >= 0) H5Sclose(space);
-    if (rc != 0) {
-        free(c->buf);
-        c->buf = NULL;
-        return -1;
-    }
+    if (rc != 0) return -1;
     if (unit && cc_h5u_attr_string(c->dset, "unit", unit, err) != 0) {
         cc_h5u_column_discard(c);
         return -1;
@@ -252,31 +358,136 @@ int cc_h5u_column_create(cc_h5u_column *c, hid_t group, const char *name, const 
     return 0;
 }
 
-int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
+/* Whether a byte plane of n bytes is noise to deflate: its bytes' order-0
+ * entropy leaves it less than the share `noise` to save (the low bytes of
+ * a double's mantissa). Deflate spends most of its time on such bytes, for
+ * next to nothing. */
+static int is_noise(const cc_h5u_packer *p, const unsigned char *plane, size_t n)
 {
-    if (c->n_buf == 0) return 0;
-    hsize_t start = c->n_file, count = c->n_buf, size = c->n_file + c->n_buf;
-    if (H5Dset_extent(c->dset, &size) < 0)
-        return cc_h5u_fail(err, "cannot extend dataset '%s' to %llu rows", c->path,
-                           (unsigned long long)size);
-    hid_t fspace = H5Dget_space(c->dset);
-    hid_t mspace = H5Screate_simple(1, &count, NULL);
-    herr_t rc = fspace < 0 || mspace < 0
-                    ? -1
-                    : H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, NULL, &count, NULL);
-    if (rc >= 0) rc = H5Dwrite(c->dset, mem_type(c->type), mspace, fspace, H5P_DEFAULT, c->buf);
-    if (rc < 0)
-        cc_h5u_fail(err, "cannot write %llu rows to dataset '%s'", (unsigned long long)count,
-                    c->path);
-    if (mspace >= 0) H5Sclose(mspace);
-    if (fspace >= 0) H5Sclose(fspace);
-    if (rc < 0) return -1;
-    c->n_file = size;
-    c->n_buf = 0;
+    unsigned count[256] = {0};
+    for (size_t i = 0; i < n; i++)
+        count[plane[i]]++;
+    /* n times the entropy in bits: n log2 n - sum of c log2 c */
+    double bits = p->c_log2_c[n];
+    for (int v = 0; v < 256; v++)
+        bits -= p->c_log2_c[count[v]];
+    return bits >= (double)n * 8 * (1 - p->noise);
+}
+
+/* The zlib stream of the n shuffled bytes at `in` (planes of `plane` bytes)
+ * into out (room: out_size): every plane up to the last one that is noise
+ * as stored deflate blocks, the rest deflated by libdeflate, which ends the
+ * stream. Returns its size, 0 when it does not fit. */
+static size_t zlib_planes(cc_h5u_packer *p, const unsigned char *in, size_t n, size_t plane,
+                          unsigned char *out, size_t out_size)
+{
+    size_t at = 0, done = 0, stored = 0;
+    if (out_size < 2 + 4) return 0;
+    out[at++] = 0x78; /* deflate, 32 KiB window */
+    out[at++] = 0x01; /* no dictionary, fastest; (0x78 * 256 + 0x01) % 31 == 0 */
+    /* the last noise plane, looking from the last plane back */
+    if (plane > 1 && plane <= CC_H5U_BLOCK_BYTES / 2 && n % plane == 0)
+        for (size_t from = n; from > 0 && stored == 0; from -= plane)
+            if (is_noise(p, in + from - plane, plane)) stored = from;
+    while (done < stored) {
+        if (out_size - at < plane + 5 + 4) return 0;
+        out[at++] = 0x00; /* not final, stored; the rest of the byte is padding */
+        out[at++] = (unsigned char)(plane & 0xff);
+        out[at++] = (unsigned char)(plane >> 8);
+        out[at++] = (unsigned char)(~plane & 0xff);
+        out[at++] = (unsigned char)((~plane >> 8) & 0xff);
+        memcpy(out + at, in + done, plane);
+        at += plane;
+        done += plane;
+    }
+    if (done < n) {
+        size_t m = libdeflate_deflate_compress(p->deflate, in + done, n - done, out + at,
+                                               out_size - at - 4);
+        if (m == 0) return 0;
+        at += m;
+    } else { /* every plane was stored: an empty final block */
+        if (out_size - at < 5 + 4) return 0;
+        const unsigned char last[5] = {0x01, 0x00, 0x00, 0xff, 0xff};
+        memcpy(out + at, last, sizeof last);
+        at += sizeof last;
+    }
+    uint32_t adler = libdeflate_adler32(1, in, n);
+    for (int i = 3; i >= 0; i--)
+        out[at++] = (unsigned char)(adler >> (8 * i));
+    return at;
+}
+
+/* The file's types are little-endian: on a big-endian machine, swap the
+ * bytes of the chunk's values (twice: before packing and after). */
+static void swap_on_big_endian(cc_h5u_column *c)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    for (size_t e = 0; e < c->cap; e++) {
+        unsigned char *v = c->buf + e * c->elem_size;
+        for (size_t a = 0, z = c->elem_size - 1; a < z; a++, z--) {
+            unsigned char t = v[a];
+            v[a] = v[z];
+            v[z] = t;
+        }
+    }
+#else
+    (void)c;
+#endif
+}
+
+/* The bytes of the chunk held (its rows past n_buf zero, as HDF5 fills
+ * them), encoded as the dataset's filters would: into *out, *size bytes. */
+static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
+{
+    size_t used = c->n_buf * c->elem_size;
+    memset(c->buf + used, 0, c->buf_bytes - used);
+    swap_on_big_endian(c); /* and back after the write: more rows may follow */
+    cc_h5u_packer *p = c->packer;
+    if (p->level == 0) {
+        *out = c->buf;
+        *size = c->buf_bytes;
+        return 0;
+    }
+    const unsigned char *in = c->buf;
+    if (c->elem_size > 1) { /* shuffling bytes of size 1 changes nothing */
+        shuffle(p->shuffled, c->buf, c->cap, c->elem_size);
+        in = p->shuffled;
+    }
+    if (p->planes)
+        *size = cc_plane_deflate(
+            p->planes, in, c->buf_bytes, c->elem_size > 1 ? c->cap : c->buf_bytes,
+            c->elem_size > 1 ? c->n_buf : used, c->period, p->packed, p->packed_size);
+    else
+        *size = zlib_planes(p, in, c->buf_bytes, c->elem_size > 1 ? c->cap : 0, p->packed,
+                            p->packed_size);
+    *out = p->packed;
+    if (*size == 0) return cc_error_set(err, "cannot compress a chunk of dataset '%s'", c->path);
     return 0;
 }
 
-/* Room for at least one row: flush when the buffer is full. Returns the
+int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
+{
+    if (c->n_buf == 0) return 0;
+    hsize_t size = c->n_file + c->n_buf, offset = c->n_file;
+    if (size > c->extent && H5Dset_extent(c->dset, &size) < 0)
+        return cc_h5u_fail(err, "cannot extend dataset '%s' to %llu rows", c->path,
+                           (unsigned long long)size);
+    c->extent = size;
+    const void *bytes;
+    size_t n_bytes;
+    int rc = pack(c, &bytes, &n_bytes, err);
+    if (rc == 0 && H5Dwrite_chunk(c->dset, H5P_DEFAULT, 0, &offset, n_bytes, bytes) < 0)
+        rc = cc_h5u_fail(err, "cannot write %zu rows to dataset '%s'", c->n_buf, c->path);
+    swap_on_big_endian(c);
+    if (rc != 0) return -1;
+    if (c->n_buf == c->cap) { /* a full chunk: the next one starts empty */
+        c->n_file = size;
+        c->n_buf = 0;
+    }
+    return 0;
+}
+
+/* Room for at least one row: write the chunk when it is full. Returns the
  * number of free rows, 0 on failure. */
 static size_t room(cc_h5u_column *c, cc_error *err)
 {
@@ -349,8 +560,7 @@ int cc_h5u_column_close(cc_h5u_column *c, cc_error *err)
     int rc = cc_h5u_column_flush(c, err);
     if (H5Dclose(c->dset) < 0 && rc == 0) rc = cc_h5u_fail(err, "cannot close '%s'", c->path);
     c->dset = H5I_INVALID_HID;
-    free(c->buf);
-    c->buf = NULL;
+    c->n_buf = 0;
     return rc;
 }
 
@@ -358,9 +568,14 @@ void cc_h5u_column_discard(cc_h5u_column *c)
 {
     if (c->dset >= 0) H5Dclose(c->dset);
     c->dset = H5I_INVALID_HID;
+    c->n_buf = 0;
+}
+
+void cc_h5u_column_free(cc_h5u_column *c)
+{
     free(c->buf);
     c->buf = NULL;
-    c->n_buf = 0;
+    c->buf_bytes = 0;
 }
 
 hid_t cc_h5u_group_create(hid_t loc, const char *name)

@@ -94,10 +94,10 @@ struct cc_h5 {
     char *path;
     cc_temp tmp; /* the file written until commit */
     unsigned observables;
-    int compress;
-    int broken;      /* a write failed: only abort is possible */
-    long n_samples;  /* samples ended */
-    int sample_open; /* between begin_sample and end_sample */
+    cc_h5u_packer packer; /* the columns' chunk encoder, made once per file */
+    int broken;           /* a write failed: only abort is possible */
+    long n_samples;       /* samples ended */
+    int sample_open;      /* between begin_sample and end_sample */
     long sample;
     char sample_path[64];
     long n_points;       /* sweep files: points added */
@@ -327,6 +327,9 @@ static int write_units_and_digests(hid_t where, const cc_model *model, cc_error 
 
 static void free_handle(cc_h5 *h)
 {
+    for (int c = 0; c < COL_COUNT; c++)
+        cc_h5u_column_free(&h->col[c]);
+    cc_h5u_packer_free(&h->packer);
     free(h->point_obs);
     free(h->path);
     cc_temp_discard(&h->tmp);
@@ -350,6 +353,28 @@ static void close_quietly(cc_h5 *h)
 static int usable(const cc_h5 *h, int need_sample, const char *what, cc_error *err);
 static int fail(cc_h5 *h);
 
+/* output.compression as a packer's deflate level (0: none) and the share
+ * below which deflate's saving on a byte plane is not worth its time. */
+static void compression_of(int compression, int *level, int *by_planes, double *noise)
+{
+    *noise = 1.0 / 64;
+    *by_planes = 0;
+    if (compression == CC_COMPRESSION_DEFAULT) {
+        *level = 1;
+        *by_planes = 1;
+        *noise = 1.0 / 8;
+    } else if (compression == CC_COMPRESSION_FAST) {
+        *level = 1;
+        *by_planes = 1;
+        *noise = 1.0 / 4;
+    } else if (compression >= 1 && compression <= CC_H5U_LEVEL_MAX) {
+        *level = compression;
+    } else {
+        *level = 0;
+    }
+    if (!cc_h5u_compression_available()) *level = 0;
+}
+
 static cc_h5 *create(const char *path, const cc_model *model, unsigned long long seed, int sweep,
                      cc_error *err)
 {
@@ -367,7 +392,13 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     h->file = H5I_INVALID_HID;
     h->sample_group = H5I_INVALID_HID;
     h->observables = model->observables;
-    h->compress = cc_h5u_compression_available();
+    int level, by_planes;
+    double noise;
+    compression_of(model->compression, &level, &by_planes, &noise);
+    if (cc_h5u_packer_init(&h->packer, level, by_planes, noise, err) != 0) {
+        free_handle(h);
+        return NULL;
+    }
     h->tmp.fd = -1;
     if (cc_temp_open(&h->tmp, "output", path, err) != 0) {
         free_handle(h);
@@ -539,7 +570,7 @@ static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
         snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, group_names[columns[c].group],
                  columns[c].name);
         if (cc_h5u_column_create(&h->col[c], g, columns[c].name, full, columns[c].type,
-                                 columns[c].unit, h->compress, err) != 0)
+                                 columns[c].unit, &h->packer, err) != 0)
             return -1;
         h->have[c] = 1;
     }
@@ -635,6 +666,16 @@ int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
     if (rc == 0) rc = COLUMN_WRITE(&c[COL_CELL_##field], f->field, f->n, err);
 #define WRITE_SPRINGS(field, name, type, store, unit)                                              \
     if (rc == 0) rc = COLUMN_WRITE(&c[COL_SPRING_##field], f->field, f->n_springs, err);
+#define PERIOD_CELLS(field, name, type, store, unit)   c[COL_CELL_##field].period = f->n;
+#define PERIOD_SPRINGS(field, name, type, store, unit) c[COL_SPRING_##field].period = f->n_springs;
+    if (cells) {
+        CC_RECORD_CELL_COLUMNS(PERIOD_CELLS)
+    }
+    if (springs) {
+        CC_RECORD_SPRING_COLUMNS(PERIOD_SPRINGS)
+    }
+#undef PERIOD_CELLS
+#undef PERIOD_SPRINGS
     if (cells && f->n > 0) {
         CC_RECORD_CELL_COLUMNS(WRITE_CELLS)
     }
