@@ -113,7 +113,7 @@ endif()
 cc_room(system LINKS PkgConfig::NETTLE ${CMAKE_DL_LIBS})
 cc_room(engine LINKS PkgConfig::GSL m)
 cc_room(provenance SOURCES ${CMAKE_BINARY_DIR}/generated/build_info.c
-  USES system LINKS PkgConfig::GSL PkgConfig::HDF5 PkgConfig::YAML Threads::Threads)
+  USES system LINKS PkgConfig::GSL PkgConfig::HDF5 PkgConfig::YAML PkgConfig::DEFLATE Threads::Threads)
 add_dependencies(cc_provenance cc_build_info)
 cc_room(io USES engine provenance system LINKS PkgConfig::HDF5 PkgConfig::DEFLATE m)
 cc_room(model SOURCES ${CMAKE_BINARY_DIR}/generated/default_model.c

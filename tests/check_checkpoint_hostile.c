@@ -119,7 +119,7 @@ static void save(const char *name, const bytes *b, int seal)
     fclose(f);
 }
 
-/* Where the fields are (format 5, io/checkpoint_file.c). */
+/* Where the fields are (format 6, io/checkpoint_file.c). */
 typedef struct layout {
     size_t version, made_by, provenance, folder, samples, output, summary, plugin_sha, n_done;
     size_t cur_frames, cur_n_cells, step, rng, n, A, boundary, x, L, p, sum_r;
@@ -295,7 +295,7 @@ static void other_build(bytes *b, const layout *l)
 }
 static void provenance_count(bytes *b, const layout *l)
 {
-    put_u64(b, l->provenance, 7);
+    put_u64(b, l->provenance, 8);
 }
 static void escape_in_name(bytes *b, const layout *l)
 {
@@ -340,7 +340,7 @@ static const hostile cases[] = {
     {"old_version", old_version, "is of format 2; this is cellclutch"},
     {"other_build", other_build, "was written by cellclutch 9.9.9"},
     {"provenance_count", provenance_count,
-     "is refused: field 'provenance': 7 provenance fields where 8"},
+     "is refused: field 'provenance': 8 provenance fields where 9"},
     {"escape_in_name", escape_in_name,
      "is refused: field 'summary': byte 1 is a control character"},
     {"cut_body", cut_body,

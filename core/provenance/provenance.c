@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The provenance fields (provenance.h). This room links GSL, HDF5 and
- * libyaml only to ask their versions. */
+/* The provenance fields (provenance.h). This room links GSL, HDF5,
+ * libyaml and libdeflate only to ask their versions. */
 #include "provenance.h"
 
 #include <pthread.h>
@@ -10,6 +10,7 @@
 
 #include <gsl/gsl_version.h>
 #include <hdf5.h>
+#include <libdeflate.h>
 #include <yaml.h>
 
 void cc_provenance_get(cc_provenance *p)
@@ -21,13 +22,15 @@ void cc_provenance_get(cc_provenance *p)
     else
         snprintf(p->hdf5, sizeof p->hdf5, "unknown");
     snprintf(p->libyaml, sizeof p->libyaml, "%s", yaml_get_version_string());
+    /* libdeflate has no run-time version call: the version it was built
+     * against */
+    snprintf(p->libdeflate, sizeof p->libdeflate, "%s", LIBDEFLATE_VERSION_STRING);
     static const char *const keys[CC_PROVENANCE_FIELDS] = {
-        "build_commit", "build_tree_modified", "build_type",   "build_compiler",
-        "build_flags",  "gsl_version",         "hdf5_version", "libyaml_version"};
-    const char *values[CC_PROVENANCE_FIELDS] = {cc_build_commit, cc_build_tree_modified,
-                                                cc_build_type,   cc_build_compiler,
-                                                cc_build_flags,  p->gsl,
-                                                p->hdf5,         p->libyaml};
+        "build_commit",    "build_tree_modified", "build_type",   "build_compiler", "build_flags",
+        "gsl_version",     "hdf5_version",        "libyaml_version", "libdeflate_version"};
+    const char *values[CC_PROVENANCE_FIELDS] = {
+        cc_build_commit, cc_build_tree_modified, cc_build_type, cc_build_compiler, cc_build_flags,
+        p->gsl,          p->hdf5,                p->libyaml,    p->libdeflate};
     for (int i = 0; i < CC_PROVENANCE_FIELDS; i++) {
         p->key[i] = keys[i];
         p->value[i] = values[i][0] ? values[i] : "unknown";

@@ -19,17 +19,17 @@ extern const char cc_build_type[];          /* CMAKE_BUILD_TYPE */
 extern const char cc_build_compiler[];      /* "GNU 12.2.0" */
 extern const char cc_build_flags[];         /* the C flags of the build type and options */
 
-#define CC_PROVENANCE_FIELDS 8
+#define CC_PROVENANCE_FIELDS 9
 
 typedef struct cc_provenance {
     const char *key[CC_PROVENANCE_FIELDS];
     const char *value[CC_PROVENANCE_FIELDS];
-    char gsl[32], hdf5[32], libyaml[32];
+    char gsl[32], hdf5[32], libyaml[32], libdeflate[32];
 } cc_provenance;
 
 /* Fill p: key[i] = value[i] for build_commit, build_tree_modified,
  * build_type, build_compiler, build_flags, gsl_version, hdf5_version,
- * libyaml_version. The values point into p or at constants. */
+ * libyaml_version, libdeflate_version. The values point into p or at constants. */
 void cc_provenance_get(cc_provenance *p);
 
 /* The SHA-256 of the plugin file at `path` as 64 hex digits in hex;

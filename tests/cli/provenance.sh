@@ -15,7 +15,7 @@ run_cc 0 --version
 cp out version.txt
 head -1 version.txt | grep -q '^cellclutch [0-9]' || fail "--version's first line: $(head -1 version.txt)"
 field() { sed -n "s/^$1: //p" version.txt; }
-keys="build_commit build_tree_modified build_type build_compiler build_flags gsl_version hdf5_version libyaml_version"
+keys="build_commit build_tree_modified build_type build_compiler build_flags gsl_version hdf5_version libyaml_version libdeflate_version"
 for k in $keys; do
     [ "$(grep -c "^$k: " version.txt)" -eq 1 ] || fail "--version has no single '$k:' line"
 done
@@ -43,6 +43,7 @@ field build_flags | grep -q -- '-Wall' || fail "build_flags lack the build's -Wa
 # the versions the libraries report are the installed ones
 [ "$(field gsl_version)" = "$(pkg-config --modversion gsl)" ] || fail "gsl_version $(field gsl_version)"
 [ "$(field libyaml_version)" = "$(pkg-config --modversion yaml-0.1)" ] || fail "libyaml_version $(field libyaml_version)"
+[ "$(field libdeflate_version)" = "$(pkg-config --modversion libdeflate)" ] || fail "libdeflate_version $(field libdeflate_version)"
 h5v=$("$PY" -c 'import h5py; print(h5py.version.hdf5_version)')
 [ "$(field hdf5_version)" = "$h5v" ] || fail "hdf5_version $(field hdf5_version), h5py's HDF5 is $h5v"
 
