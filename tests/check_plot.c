@@ -68,8 +68,8 @@ static uint32_t be32(const unsigned char *p)
     return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3];
 }
 
-static const char *const kinds[] = {"polarity", "half-length",    "tension",
-                                    "traction", "spring-tension", "com"};
+static const char *const kinds[] = {"polarity",       "half-length", "tension", "traction",
+                                    "spring-tension", "com",         "speed"};
 
 /* a PNG of 960 x 640: signature and IHDR size */
 static void check_png(const char *path)
@@ -113,7 +113,8 @@ START_TEST(test_every_kind_every_format)
                 head[n < sizeof head ? n : sizeof head - 1] = 0;
                 ck_assert_msg(!memcmp(head, "<?xml", 5) && strstr((char *)head, "<svg"),
                               "%s: not SVG", out);
-                ck_assert_msg(strstr((char *)head, "width=\"960") != NULL, "%s: width", out);
+                /* the default page, 10 in wide: 720 pt */
+                ck_assert_msg(strstr((char *)head, "width=\"720pt") != NULL, "%s: width", out);
             } else {
                 ck_assert_msg(n > 5 && !memcmp(head, "%PDF-", 5), "%s: not PDF", out);
             }

@@ -18,9 +18,6 @@
 #include "csv.h"
 #include "plot.h"
 
-#define PAGE_W 960.0
-#define PAGE_H 640.0
-
 /* a + b kept finite */
 static double clamped_sum(double a, double b)
 {
@@ -38,9 +35,38 @@ static void y_range(const double *y, const double *e, size_t n, double *lo, doub
     }
 }
 
+/* widen [lo, hi] to the positive y ± e (y - e only where it is positive) */
+static void y_range_log(const double *y, const double *e, size_t n, double *lo, double *hi)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (!(y[i] > 0) || !isfinite(y[i])) continue;
+        double d = e && isfinite(e[i]) ? fabs(e[i]) : 0;
+        double low = y[i] - d > 0 ? y[i] - d : y[i];
+        *lo = fmin(*lo, low);
+        *hi = fmax(*hi, clamped_sum(y[i], d));
+    }
+}
+
 static void pad_range(double *lo, double *hi, int zero)
 {
     cc_plot_range(lo, hi, 0.06, zero);
+}
+
+/* The y range of an area: linear (from lo, hi) or, with the style's logy,
+ * of the positive values (from llo, lhi). */
+static void area_y(const cc_plot *p, cc_plot_area *a, double lo, double hi, double llo, double lhi,
+                   int zero)
+{
+    a->logy = p->style.logy;
+    if (a->logy) {
+        cc_plot_log_range(&llo, &lhi, 0.04);
+        a->ymin = llo;
+        a->ymax = lhi;
+    } else {
+        pad_range(&lo, &hi, zero);
+        a->ymin = lo;
+        a->ymax = hi;
+    }
 }
 
 /* line: 0 none, 1 solid, 2 dashed; markers: shape, or -1 for none */
@@ -55,7 +81,7 @@ static void draw_series(cc_plot *p, const cc_plot_area *a, const double *x, cons
         cairo_new_path(cr);
         int pen = 0;
         for (size_t i = 0; i < n; i++) {
-            if (!isfinite(x[i]) || !isfinite(y[i])) {
+            if (!isfinite(x[i]) || !cc_plot_y_shown(a, y[i])) {
                 pen = 0;
                 continue;
             }
@@ -68,19 +94,16 @@ static void draw_series(cc_plot *p, const cc_plot_area *a, const double *x, cons
         }
         cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
         cairo_set_line_width(cr, line == 2 ? 2 : 1.5);
-        if (line == 2) {
-            const double dash[] = {7, 4};
-            cairo_set_dash(cr, dash, 2, 0);
-        }
+        cc_plot_set_line_style(p, line);
         cairo_stroke(cr);
         cairo_set_dash(cr, NULL, 0, 0);
     }
     for (size_t i = 0; e && i < n; i++)
-        if (isfinite(x[i]) && isfinite(y[i]) && isfinite(e[i]) && e[i] > 0)
+        if (isfinite(x[i]) && cc_plot_y_shown(a, y[i]) && isfinite(e[i]) && e[i] > 0)
             cc_plot_error_bar(p, cc_plot_px(a, x[i]), cc_plot_py(a, clamped_sum(y[i], -e[i])),
                               cc_plot_py(a, clamped_sum(y[i], e[i])), rgb);
     for (size_t i = 0; shape >= 0 && i < n; i++)
-        if (isfinite(x[i]) && isfinite(y[i]))
+        if (isfinite(x[i]) && cc_plot_y_shown(a, y[i]))
             cc_plot_marker(p, cc_plot_px(a, x[i]), cc_plot_py(a, y[i]), shape, rgb);
     cairo_restore(cr);
 }
@@ -88,7 +111,7 @@ static void draw_series(cc_plot *p, const cc_plot_area *a, const double *x, cons
 /* a horizontal reference line at y, grey, dotted when dotted */
 static void hline(cc_plot *p, const cc_plot_area *a, double y, int dotted)
 {
-    if (!(y >= a->ymin && y <= a->ymax)) return;
+    if (!(y >= a->ymin && y <= a->ymax) || !cc_plot_y_shown(a, y)) return;
     cairo_t *cr = p->cr;
     cairo_save(cr);
     cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
@@ -102,25 +125,6 @@ static void hline(cc_plot *p, const cc_plot_area *a, double y, int dotted)
     cairo_line_to(cr, a->x1, py);
     cairo_stroke(cr);
     cairo_restore(cr);
-}
-
-/* legend entries at the right of the area, one row each, at its top (or
- * its bottom when bottom is set) */
-static void legend(cc_plot *p, const cc_plot_area *a, int n, const char *const *text,
-                   const double (*rgb)[3], double width, int bottom)
-{
-    double top = bottom ? a->y1 - 14 - 22.0 * n : a->y0 + 6;
-    double x = a->x1 - width, y = top + 12;
-    cairo_t *cr = p->cr;
-    cairo_save(cr);
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-    cairo_rectangle(cr, x - 8, top, width, 22.0 * n + 4);
-    cairo_fill(cr);
-    cairo_restore(cr);
-    for (int i = 0; i < n; i++) {
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        cc_plot_swatch(p, x, y + 22.0 * i, rgb[i], text[i]);
-    }
 }
 
 /* ---- profiles
@@ -156,8 +160,13 @@ int cc_plot_traction_profile(cc_plot *p, const cc_traction_result *t, const char
     y_range(rt, t->right_se, n, &lo, &hi);
     y_range(lth, NULL, n, &lo, &hi);
     y_range(rth, NULL, n, &lo, &hi);
-    pad_range(&lo, &hi, 1);
-    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, (double)n - 0.5, lo, hi};
+    double llo = INFINITY, lhi = -INFINITY;
+    y_range_log(l, t->left_se, n, &llo, &lhi);
+    y_range_log(rt, t->right_se, n, &llo, &lhi);
+    y_range_log(lth, NULL, n, &llo, &lhi);
+    y_range_log(rth, NULL, n, &llo, &lhi);
+    cc_plot_area a = {90, 56, p->width - 40, p->height - 66, -0.5, (double)n - 0.5, 0, 1, 0};
+    area_y(p, &a, lo, hi, llo, lhi, 1);
     double c[4][3];
     for (int k = 0; k < 2; k++)
         cc_plot_series_colour(k, c[k]);
@@ -180,7 +189,10 @@ int cc_plot_traction_profile(cc_plot *p, const cc_traction_result *t, const char
     double grey[3] = {0.5, 0.5, 0.5};
     const double rgb[3][3] = {
         {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {grey[0], grey[1], grey[2]}};
-    legend(p, &a, 3, names, rgb, 320, 0);
+    const cc_plot_glyph glyph[3] = {
+        {CC_GLYPH_LINE_MARKER, 0}, {CC_GLYPH_LINE_MARKER, 1}, {CC_GLYPH_DASHED, 0}};
+    cc_plot_legend(p, &a, 3, names, rgb, glyph, 330, 0);
+    cc_plot_few_samples(p, t->n_samples, "mean \xc2\xb1 SE");
     free(buf);
     return 0;
 }
@@ -204,8 +216,14 @@ int cc_plot_tension_profile(cc_plot *p, const cc_tension_result *t, double t_s,
     y_range(t->spring_left, NULL, n - 1, &lo, &hi);
     y_range(t->spring_right, NULL, n - 1, &lo, &hi);
     if (isfinite(t_s) && t_s > hi) hi = t_s;
-    pad_range(&lo, &hi, 1);
-    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, -0.5, (double)n - 0.5, lo, hi};
+    double llo = INFINITY, lhi = -INFINITY;
+    y_range_log(t->left, t->left_se, n, &llo, &lhi);
+    y_range_log(t->right, t->right_se, n, &llo, &lhi);
+    y_range_log(t->spring_left, NULL, n - 1, &llo, &lhi);
+    y_range_log(t->spring_right, NULL, n - 1, &llo, &lhi);
+    if (isfinite(t_s) && t_s > lhi) lhi = t_s;
+    cc_plot_area a = {90, 56, p->width - 40, p->height - 66, -0.5, (double)n - 0.5, 0, 1, 0};
+    area_y(p, &a, lo, hi, llo, lhi, 1);
     double c[2][3];
     for (int k = 0; k < 2; k++)
         cc_plot_series_colour(k, c[k]);
@@ -233,49 +251,62 @@ int cc_plot_tension_profile(cc_plot *p, const cc_tension_result *t, double t_s,
                            "dashed: springs between cells, per edge"};
     const double rgb[3][3] = {
         {c[0][0], c[0][1], c[0][2]}, {c[1][0], c[1][1], c[1][2]}, {0.5, 0.5, 0.5}};
-    legend(p, &a, 3, names, rgb, 300, 1);
+    const cc_plot_glyph glyph[3] = {
+        {CC_GLYPH_LINE_MARKER, 0}, {CC_GLYPH_LINE_MARKER, 1}, {CC_GLYPH_DASHED, 0}};
+    cc_plot_legend(p, &a, 3, names, rgb, glyph, 310, 1);
+    cc_plot_few_samples(p, t->n_samples, "mean \xc2\xb1 SE");
     free(buf);
     return 0;
 }
 
-static int traction_figure(cc_h5r *r, const char *file, const char *path, cc_error *err)
+static int traction_figure(const cc_plot_source *src, const char *path, const cc_plot_style *style,
+                           cc_error *err)
 {
     cc_traction_result t;
-    if (cc_analyze_traction(r, 1000, &t, err) != 0) return cc_plot_refused(file, err);
+    if (cc_analyze_traction(src->r, 1000, &t, err) != 0) return cc_plot_refused(src->file, err);
     cc_plot p;
-    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    int rc = cc_plot_open_style(&p, path, style, err);
     if (rc == 0)
-        rc = cc_plot_end(&p, cc_plot_traction_profile(&p, &t, cc_h5r_get_info(r)->model_name, err),
-                         err);
+        rc = cc_plot_end(&p, cc_plot_traction_profile(&p, &t, cc_plot_source_name(src), err), err);
     cc_traction_result_free(&t);
     return rc;
 }
 
-static int tension_figure(cc_h5r *r, const char *file, const char *path, cc_error *err)
+static int tension_figure(const cc_plot_source *src, const char *path, const cc_plot_style *style,
+                          cc_error *err)
 {
     cc_tension_result t;
-    if (cc_analyze_tension_profile(r, 1000, &t, err) != 0) return cc_plot_refused(file, err);
+    if (cc_analyze_tension_profile(src->r, 1000, &t, err) != 0)
+        return cc_plot_refused(src->file, err);
     double t_s = NAN;
-    cc_h5r_param(r, "T_s", &t_s);
+    cc_h5r_param(src->r, "T_s", &t_s);
     cc_plot p;
-    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    int rc = cc_plot_open_style(&p, path, style, err);
     if (rc == 0)
-        rc = cc_plot_end(
-            &p, cc_plot_tension_profile(&p, &t, t_s, cc_h5r_get_info(r)->model_name, err), err);
+        rc = cc_plot_end(&p, cc_plot_tension_profile(&p, &t, t_s, cc_plot_source_name(src), err),
+                         err);
     cc_tension_result_free(&t);
     return rc;
 }
 
-int cc_plot_profile(cc_h5r *r, const char *file, const char *what, const char *path, cc_error *err)
+int cc_plot_profile_style(const cc_plot_source *src, const char *what, const char *path,
+                          const cc_plot_style *style, cc_error *err)
 {
     if (!cc_plot_is_profile(what))
         return cc_error_set(err,
                             "unknown profile '%s'; expected traction-profile or "
                             "tension-profile",
                             what);
-    if (!file) file = "(file)";
-    return !strcmp(what, "traction-profile") ? traction_figure(r, file, path, err)
-                                             : tension_figure(r, file, path, err);
+    cc_plot_source s = *src;
+    if (!s.file) s.file = "(file)";
+    return !strcmp(what, "traction-profile") ? traction_figure(&s, path, style, err)
+                                             : tension_figure(&s, path, style, err);
+}
+
+int cc_plot_profile(cc_h5r *r, const char *file, const char *what, const char *path, cc_error *err)
+{
+    cc_plot_source s = {r, file, NULL, NULL};
+    return cc_plot_profile_style(&s, what, path, NULL, err);
 }
 
 /* ---- charts from CSV
@@ -508,7 +539,13 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
         yhi = clamped_sum(yhi, 0.07 * c->n_series * (0.5 * yhi - 0.5 * ylo) * 2);
     if (!hist) pad_range(&xlo, &xhi, 0);
     if (scatter && c->diagonal) xlo = ylo, xhi = yhi;
-    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, xlo, xhi, ylo, yhi};
+    cc_plot_area a = {90, 56, p->width - 40, p->height - 66, xlo, xhi, ylo, yhi, 0};
+    int log_ignored = p->style.logy && (hist || (scatter && c->diagonal));
+    if (p->style.logy && !log_ignored) {
+        double llo = INFINITY, lhi = -INFINITY;
+        y_range_log(c->y, c->e, c->n, &llo, &lhi);
+        area_y(p, &a, 0, 1, llo, lhi, 0);
+    }
     cairo_t *cr = p->cr;
     if (scatter && c->diagonal) {
         cairo_save(cr);
@@ -524,10 +561,13 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
         cairo_restore(cr);
     }
     double rgb[CHART_MAX_SERIES][3];
+    cc_plot_glyph glyph[CHART_MAX_SERIES];
     const char *names[CHART_MAX_SERIES + 1];
     double maxlen = 0;
     for (int s = 0; s < c->n_series; s++) {
         cc_plot_series_colour(s, rgb[s]);
+        glyph[s].kind = hist ? CC_GLYPH_SWATCH : scatter ? CC_GLYPH_MARKER : CC_GLYPH_LINE_MARKER;
+        glyph[s].shape = s;
         names[s] = c->series[s];
         double len = 7.5 * (double)strlen(c->series[s]);
         if (len > maxlen) maxlen = len;
@@ -577,8 +617,10 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
     if (scatter && c->diagonal) {
         static const double grey[3] = {0.55, 0.55, 0.55};
         names[n_leg] = "measured = theory (dashed)";
+        int last = n_leg < CHART_MAX_SERIES ? n_leg : CHART_MAX_SERIES - 1;
         for (int k = 0; k < 3; k++)
-            rgb[n_leg < CHART_MAX_SERIES ? n_leg : CHART_MAX_SERIES - 1][k] = grey[k];
+            rgb[last][k] = grey[k];
+        glyph[last].kind = CC_GLYPH_DASHED;
         if (n_leg < CHART_MAX_SERIES) n_leg++;
         if (maxlen < 200) maxlen = 200;
     }
@@ -595,14 +637,17 @@ static int chart_draw(cc_plot *p, const chart *c, const char *what)
             for (size_t i = 0; i < c->n; i++) {
                 if (!isfinite(c->x[i]) || !isfinite(c->y[i])) continue;
                 double px = cc_plot_px(&a, c->x[i]), py = cc_plot_py(&a, c->y[i]);
-                if (px < lx) continue;
+                if (px < lx || !cc_plot_y_shown(&a, c->y[i])) continue;
                 top_hits += py < a.y0 + h;
                 bottom_hits += py > a.y1 - h;
             }
             bottom = !hist && bottom_hits < top_hits;
         }
-        legend(p, &la, n_leg, names, (const double(*)[3])rgb, maxlen + 40, bottom);
+        cc_plot_legend(p, &la, n_leg, names, (const double(*)[3])rgb, glyph, maxlen + 44, bottom);
     }
+    if (log_ignored)
+        cc_plot_caption(p, 1, "warning: --logy does not apply to %s; the y axis is linear",
+                        hist ? "a histogram" : "a scatter with equal axes");
     return 0;
 }
 
@@ -644,6 +689,12 @@ static int open_regular(const char *path, FILE **f, cc_error *err)
 
 int cc_plot_chart(const char *csv, const char *what, const char *path, cc_error *err)
 {
+    return cc_plot_chart_style(csv, what, path, NULL, err);
+}
+
+int cc_plot_chart_style(const char *csv, const char *what, const char *path,
+                        const cc_plot_style *style, cc_error *err)
+{
     if (!cc_plot_is_chart(what))
         return cc_error_set(err, "unknown chart '%s'; expected scatter, errorbar or histogram",
                             what);
@@ -651,7 +702,7 @@ int cc_plot_chart(const char *csv, const char *what, const char *path, cc_error 
     int rc = open_regular(csv, &f, err);
     if (rc != 0) return rc;
     cc_plot p;
-    rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    rc = cc_plot_open_style(&p, path, style, err);
     if (rc == 0) rc = cc_plot_end(&p, cc_plot_chart_stream(&p, f, csv, what, err), err);
     fclose(f);
     return rc;

@@ -2,8 +2,9 @@
 /* The figures of `cellclutch plot` (plot.h): kymographs in position-time,
  * each cell a bar from x - L to x + L in its frame's time row (a spring a
  * bar from one cell's right end to the next one's left end), coloured by a
- * quantity; and the centre of mass against time with its ±1 SD band over
- * samples. Boundary events (wall release, ring closure) are dashed lines. */
+ * quantity, with a colour bar that shows when values lie beyond its range.
+ * Boundary events (wall release, ring closure) are dashed lines. The
+ * centre of mass and its speed are curves (plot_curves.c). */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -13,10 +14,15 @@
 #include "analyze.h"
 #include "plot.h"
 
-#define PAGE_W 960.0
-#define PAGE_H 640.0
-
-typedef enum { Q_POLARITY, Q_HALF_LENGTH, Q_TENSION, Q_TRACTION, Q_SPRING, Q_COM } quantity;
+typedef enum {
+    Q_POLARITY,
+    Q_HALF_LENGTH,
+    Q_TENSION,
+    Q_TRACTION,
+    Q_SPRING,
+    Q_COM,
+    Q_SPEED
+} quantity;
 
 static const struct {
     const char *name, *title, *bar_label;
@@ -28,11 +34,12 @@ static const struct {
                     "traction \xcf\x84 (nN, + towards +x)"},
     [Q_SPRING] = {"spring-tension", "inter-cellular spring tension", "spring tension t (nN)"},
     [Q_COM] = {"com", "centre-of-mass shift", NULL},
+    [Q_SPEED] = {"speed", "centre-of-mass speed", NULL},
 };
 
 static int quantity_of(const char *what)
 {
-    for (int q = 0; q <= Q_COM; q++)
+    for (int q = 0; q <= Q_SPEED; q++)
         if (!strcmp(what, quantities[q].name)) return q;
     return -1;
 }
@@ -40,7 +47,7 @@ static int quantity_of(const char *what)
 int cc_plot_is_kymograph(const char *what)
 {
     int q = quantity_of(what);
-    return q >= 0 && q != Q_COM;
+    return q >= 0 && q < Q_COM;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -123,7 +130,7 @@ static int offsets_ok(cc_error *err, const char *file, const cc_h5r_sample *s, c
 /* The frames and cells every figure of a sample uses: times finite and
  * never decreasing, cell offsets consistent, positions and half-lengths
  * finite. */
-static int frames_ok(const cc_h5r_sample *s, const char *file, cc_error *err)
+int cc_plot_frames_ok(const cc_h5r_sample *s, const char *file, cc_error *err)
 {
     if (s->n_frames == 0 || !s->time || !s->x || !s->half_length || s->n_rows == 0)
         return cc_plot_bad(err,
@@ -189,7 +196,7 @@ static int quantity_ok(const cc_h5r_sample *s, quantity q, const char *file, cc_
 
 /* ---- drawing ------------------------------------------------------------------ */
 
-static void event_lines(cc_plot *p, const cc_plot_area *a, const cc_h5r_sample *s, int horizontal)
+void cc_plot_event_lines(cc_plot *p, const cc_plot_area *a, const cc_h5r_sample *s, int horizontal)
 {
     cairo_t *cr = p->cr;
     if (!s->ev_kind || !s->ev_time) return;
@@ -255,10 +262,22 @@ static double row_interval(const cc_h5r_sample *s, const cc_plot_kymo_info *info
     return 1;
 }
 
-/* The colour scale of quantity q: map and range. */
-static void colour_scale(const cc_h5r_sample *s, quantity q, const cc_plot_kymo_info *info,
-                         cc_cmap *map, double *vmin, double *vmax)
+/* The values of v[0 .. n-1] below lo and above hi. */
+static void count_beyond(const double *v, size_t n, double lo, double hi, size_t *below,
+                         size_t *above)
 {
+    for (size_t i = 0; i < n; i++) {
+        *below += v[i] < lo;
+        *above += v[i] > hi;
+    }
+}
+
+/* The colour scale of quantity q: map and range, and how many values lie
+ * below and above it (drawn in the end colours). */
+static void colour_scale(const cc_h5r_sample *s, quantity q, const cc_plot_kymo_info *info,
+                         cc_cmap *map, double *vmin, double *vmax, size_t *below, size_t *above)
+{
+    *below = *above = 0;
     *map = CC_CMAP_DIVERGING;
     *vmin = 0;
     *vmax = 1;
@@ -280,8 +299,12 @@ static void colour_scale(const cc_h5r_sample *s, quantity q, const cc_plot_kymo_
         size_t n = q == Q_SPRING ? s->n_spring_rows : s->n_rows;
         *vmax = nice_ceil(abs_quantile(v, n, q == Q_TRACTION ? 0.995 : 1.0));
         *vmin = -*vmax;
+        cc_plot_range(vmin, vmax, 0, 0);
+        count_beyond(v, n, *vmin, *vmax, below, above);
+        return;
     }
     cc_plot_range(vmin, vmax, 0, 0);
+    if (q == Q_HALF_LENGTH) count_beyond(s->half_length, s->n_rows, *vmin, *vmax, below, above);
 }
 
 /* a bar from page x xl to xr between rows y_top and y_bot, at least min_w wide */
@@ -344,14 +367,32 @@ static void cell_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *s,
     }
 }
 
+/* v in 4 significant digits, with a proper minus sign */
+static void value_text(char *buf, size_t size, double v)
+{
+    snprintf(buf, size, "%s%.4g", v < 0 ? "\xe2\x88\x92" : "", fabs(v));
+}
+
 static void kymograph_legend(cc_plot *p, const cc_plot_area *a, quantity q, cc_cmap map,
-                             double vmin, double vmax)
+                             double vmin, double vmax, size_t below, size_t above, size_t n)
 {
     cairo_t *cr = p->cr;
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (q != Q_POLARITY) {
-        cc_plot_colorbar(p, a->x1 + 22, a->y0, 18, a->y1 - a->y0, map, vmin, vmax,
-                         quantities[q].bar_label);
+        /* room for the extend triangles at the ends */
+        cc_plot_colorbar_extend(p, a->x1 + 22, a->y0 + 20, 18, a->y1 - a->y0 - 40, map, vmin, vmax,
+                                quantities[q].bar_label, below > 0, above > 0);
+        char lo[64], hi[64];
+        value_text(lo, sizeof lo, vmin);
+        value_text(hi, sizeof hi, vmax);
+        if (below + above > 0)
+            cc_plot_caption(p, 0,
+                            "colour range %s ... %s%s; %zu of %zu values (%.2g %%) beyond it, "
+                            "drawn in the end colours (arrows)",
+                            lo, hi, q == Q_TRACTION ? " (99.5th percentile of |Ï|)" : "",
+                            below + above, n, 100.0 * (double)(below + above) / (double)n);
+        else
+            cc_plot_caption(p, 0, "colour range %s ... %s: every value within it", lo, hi);
         return;
     }
     double red[3], blue[3];
@@ -369,10 +410,10 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
                       const cc_plot_kymo_info *info, cc_error *err)
 {
     int qi = quantity_of(what);
-    if (qi < 0 || qi == Q_COM) return cc_error_set(err, "unknown kymograph '%s'", what);
+    if (qi < 0 || qi >= Q_COM) return cc_error_set(err, "unknown kymograph '%s'", what);
     quantity q = (quantity)qi;
     const char *file = info->file ? info->file : "(data)";
-    int rc = frames_ok(s, file, err);
+    int rc = cc_plot_frames_ok(s, file, err);
     if (rc == 0) rc = quantity_ok(s, q, file, err);
     if (rc == 0) rc = events_ok(s, file, err);
     if (rc != 0) return rc;
@@ -386,10 +427,11 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
     double row_dt = row_interval(s, info);
     double tmin = s->time[0], tmax = clamped_sum(s->time[s->n_frames - 1], row_dt);
     cc_plot_range(&tmin, &tmax, 0, 0);
-    cc_plot_area a = {90, 56, PAGE_W - 170, PAGE_H - 66, xmin, xmax, tmin, tmax};
+    cc_plot_area a = {90, 56, p->width - 170, p->height - 66, xmin, xmax, tmin, tmax, 0};
     cc_cmap map;
     double vmin, vmax;
-    colour_scale(s, q, info, &map, &vmin, &vmax);
+    size_t below, above;
+    colour_scale(s, q, info, &map, &vmin, &vmax, &below, &above);
 
     char title[256];
     snprintf(title, sizeof title, "%s \xe2\x80\x94 %s (sample %ld)",
@@ -413,164 +455,66 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
             cell_row(cr, &a, s, f, y_top, y_bot, q, map, vmin, vmax);
     }
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
-    event_lines(p, &a, s, 1);
+    cc_plot_event_lines(p, &a, s, 1);
     cairo_restore(cr);
 
     cairo_set_source_rgb(cr, 0, 0, 0);
     cc_plot_axes(p, &a, "position x (\xc2\xb5m)", "time t (min)", title);
-    kymograph_legend(p, &a, q, map, vmin, vmax);
+    kymograph_legend(p, &a, q, map, vmin, vmax, below, above,
+                     q == Q_SPRING ? s->n_spring_rows : s->n_rows);
     return 0;
 }
 
-/* a polyline through the finite points (page coordinates), broken at the
- * others; continues the current path when join is set (for a band) */
-static void polyline(cairo_t *cr, const cc_plot_area *a, const double *t, const double *y,
-                     const double *dy, double sign, size_t n, int backwards, int join)
+static int kymograph_figure(const cc_plot_source *src, const char *what, long sample,
+                            const char *path, const cc_plot_style *style, cc_error *err)
 {
-    int pen = join;
-    for (size_t k = 0; k < n; k++) {
-        size_t f = backwards ? n - 1 - k : k;
-        double v = dy ? y[f] + sign * dy[f] : y[f];
-        if (!isfinite(t[f]) || !isfinite(v)) {
-            pen = join;
-            continue;
-        }
-        if (pen)
-            cairo_line_to(cr, cc_plot_px(a, t[f]), cc_plot_py(a, v));
-        else
-            cairo_move_to(cr, cc_plot_px(a, t[f]), cc_plot_py(a, v));
-        pen = 1;
-    }
-}
-
-int cc_plot_com(cc_plot *p, const cc_com_result *c, const cc_h5r_sample *events, const char *file,
-                const char *model_name, cc_error *err)
-{
-    if (!file) file = "(data)";
-    double tmin = INFINITY, tmax = -INFINITY, ymin = 0, ymax = 0;
-    size_t shown = 0;
-    for (size_t f = 0; f < c->n_frames; f++) {
-        if (!isfinite(c->time[f]) || !isfinite(c->mean[f])) continue;
-        shown++;
-        tmin = fmin(tmin, c->time[f]);
-        tmax = fmax(tmax, c->time[f]);
-        double sd = isfinite(c->sd[f]) ? c->sd[f] : 0;
-        ymin = fmin(ymin, clamped_sum(c->mean[f], -sd));
-        ymax = fmax(ymax, clamped_sum(c->mean[f], sd));
-    }
-    if (shown == 0)
-        return cc_plot_bad(err,
-                           "%s: the centre of mass is not finite at any recorded time "
-                           "(frames/time, cells/x)",
-                           file);
-    cc_plot_range(&tmin, &tmax, 0, 0);
-    cc_plot_range(&ymin, &ymax, 0.06, 0);
-    cc_plot_area a = {90, 56, PAGE_W - 40, PAGE_H - 66, tmin, tmax, ymin, ymax};
-    cairo_t *cr = p->cr;
-    cairo_save(cr);
-    cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
-    cairo_clip(cr);
-    /* zero line */
-    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
-    cairo_set_line_width(cr, 1);
-    cairo_move_to(cr, a.x0, floor(cc_plot_py(&a, 0)) + 0.5);
-    cairo_line_to(cr, a.x1, floor(cc_plot_py(&a, 0)) + 0.5);
-    cairo_stroke(cr);
-    int band = c->n_samples > 1;
-    if (band) {
-        cairo_new_path(cr);
-        polyline(cr, &a, c->time, c->mean, c->sd, 1, c->n_frames, 0, 1);
-        polyline(cr, &a, c->time, c->mean, c->sd, -1, c->n_frames, 1, 1);
-        cairo_close_path(cr);
-        cairo_set_source_rgba(cr, 0.26, 0.58, 0.77, 0.35);
-        cairo_fill(cr);
-    }
-    cairo_new_path(cr);
-    polyline(cr, &a, c->time, c->mean, NULL, 0, c->n_frames, 0, 0);
-    cairo_set_source_rgb(cr, 0.02, 0.19, 0.38);
-    cairo_set_line_width(cr, 2);
-    cairo_stroke(cr);
-    if (events) event_lines(p, &a, events, 0); /* the boundary events of sample 0 */
-    cairo_restore(cr);
-    char title[256];
-    if (!model_name) model_name = "";
-    if (band)
-        snprintf(title, sizeof title,
-                 "%s \xe2\x80\x94 centre-of-mass shift, mean \xc2\xb1 1 SD "
-                 "over %ld samples",
-                 model_name, c->n_samples);
-    else
-        snprintf(title, sizeof title, "%s \xe2\x80\x94 centre-of-mass shift (1 sample)",
-                 model_name);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cc_plot_axes(p, &a, "time t (min)", "centre-of-mass shift (\xc2\xb5m)", title);
-    return 0;
-}
-
-/* Why the centre of mass of r is not finite everywhere: the first value of
- * a sample that is not (CC_PLOT_BAD_DATA), or 0 when every value is finite
- * (a sum overflowed). */
-static int find_non_finite(cc_h5r *r, const char *file, cc_error *err)
-{
-    for (long k = 0; k < cc_h5r_get_info(r)->samples; k++) {
-        cc_h5r_sample s;
-        if (cc_h5r_read_sample(r, k, &s, err) != 0) return cc_plot_refused(file, err);
-        int rc = frames_ok(&s, file, err);
-        cc_h5r_sample_free(&s);
-        if (rc != 0) return rc;
-    }
-    return 0;
-}
-
-static int com_figure(cc_h5r *r, const char *file, const char *path, cc_error *err)
-{
-    cc_com_result c;
-    if (cc_analyze_com(r, &c, err) != 0) return cc_plot_refused(file, err);
-    int rc = 0;
-    for (size_t f = 0; rc == 0 && f < c.n_frames; f++)
-        if (!isfinite(c.time[f]) || !isfinite(c.mean[f])) rc = find_non_finite(r, file, err);
-    cc_h5r_sample s, *events = NULL;
-    if (rc == 0 && cc_h5r_read_sample(r, 0, &s, err) == 0) events = &s;
-    cc_plot p;
-    if (rc == 0) rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
-    if (rc == 0) {
-        rc = cc_plot_com(&p, &c, events, file, cc_h5r_get_info(r)->model_name, err);
-        rc = cc_plot_end(&p, rc, err);
-    }
-    if (events) cc_h5r_sample_free(events);
-    cc_com_result_free(&c);
-    return rc;
-}
-
-static int kymograph_figure(cc_h5r *r, const char *file, const char *what, long sample,
-                            const char *path, cc_error *err)
-{
+    cc_h5r *r = src->r;
     const cc_h5r_info *in = cc_h5r_get_info(r);
-    cc_plot_kymo_info info = {file, in->model_name, in->dt * (double)in->record_every, NAN, NAN};
+    cc_plot_kymo_info info = {src->file, cc_plot_source_name(src),
+                              in->dt * (double)in->record_every, NAN, NAN};
     if (cc_h5r_param(r, "L0", &info.L0) != 0) info.L0 = NAN;
     if (cc_h5r_param(r, "r_contr", &info.r_contr) != 0) info.r_contr = NAN;
     cc_h5r_sample s;
-    if (cc_h5r_read_sample(r, sample, &s, err) != 0) return cc_plot_refused(file, err);
+    if (cc_h5r_read_sample(r, sample, &s, err) != 0) return cc_plot_refused(src->file, err);
     cc_plot p;
-    int rc = cc_plot_open(&p, path, PAGE_W, PAGE_H, err);
+    int rc = cc_plot_open_style(&p, path, style, err);
     if (rc == 0) rc = cc_plot_end(&p, cc_plot_kymograph(&p, &s, what, &info, err), err);
     cc_h5r_sample_free(&s);
     return rc;
 }
 
-int cc_plot_figure(cc_h5r *r, const char *file, const char *what, long sample, const char *path,
-                   cc_error *err)
+const char *cc_plot_source_name(const cc_plot_source *src)
+{
+    return src->name ? src->name : cc_h5r_get_info(src->r)->model_name;
+}
+
+int cc_plot_figure_style(const cc_plot_source *src, const char *what, long sample, const char *path,
+                         const cc_plot_style *style, cc_error *err)
 {
     int q = quantity_of(what);
     if (q < 0)
         return cc_error_set(err,
                             "unknown --what '%s'; expected one of polarity, half-length, "
-                            "tension, traction, spring-tension, com",
+                            "tension, traction, spring-tension, com, speed",
                             what);
-    if (sample < 0 || sample >= cc_h5r_get_info(r)->samples)
+    if (sample < 0 || sample >= cc_h5r_get_info(src->r)->samples)
         return cc_error_set(err, "--sample %ld: the file holds samples 0 ... %ld", sample,
-                            cc_h5r_get_info(r)->samples - 1);
-    if (!file) file = "(file)";
-    return q == Q_COM ? com_figure(r, file, path, err)
-                      : kymograph_figure(r, file, what, sample, path, err);
+                            cc_h5r_get_info(src->r)->samples - 1);
+    cc_plot_source s = *src;
+    if (!s.file) s.file = "(file)";
+    return q == Q_COM || q == Q_SPEED ? cc_plot_curves(&s, 1, NULL, what, path, style, err)
+                                      : kymograph_figure(&s, what, sample, path, style, err);
+}
+
+int cc_plot_figure(cc_h5r *r, const char *file, const char *what, long sample, const char *path,
+                   cc_error *err)
+{
+    cc_plot_source s = {r, file, NULL, NULL};
+    return cc_plot_figure_style(&s, what, sample, path, NULL, err);
+}
+
+int cc_plot_is_curve(const char *what)
+{
+    int q = quantity_of(what);
+    return q == Q_COM || q == Q_SPEED;
 }
