@@ -668,6 +668,39 @@ static void tick_set_of(tick_set *t, double lo, double hi, int target)
     if (t->ends) t->step = fmax((0.5 * hi - 0.5 * lo) / 5, 0);
 }
 
+static double advance_of(cc_plot *p, const char *text, double size, int bold)
+{
+    cairo_save(p->cr);
+    cairo_select_font_face(p->cr, CC_PLOT_FONT, CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(p->cr, size);
+    cairo_text_extents_t te;
+    cairo_text_extents(p->cr, text, &te);
+    cairo_restore(p->cr);
+    return te.x_advance;
+}
+
+/* text made to fit in `room` layout units: at a size from `size` down to
+ * half of it, and when it does not fit even so, cut at a character with
+ * "..." after it; the size, the text in out. */
+static double fitting(cc_plot *p, const char *text, double size, int bold, double room, char *out,
+                      size_t out_size)
+{
+    displayable(out, out_size, text);
+    double w = advance_of(p, out, size, bold);
+    if (w <= room || !(w > 0)) return size;
+    double fit = fmax(size * room / w, 0.5 * size);
+    size_t len = strlen(out);
+    while (len > 0 && advance_of(p, out, fit, bold) > room) {
+        do /* back to the start of a character */
+            len--;
+        while (len > 0 && ((unsigned char)out[len] & 0xc0) == 0x80);
+        if (len + 4 > out_size) continue;
+        memcpy(out + len, "\xe2\x80\xa6", 4); /* an ellipsis */
+    }
+    return fit;
+}
+
 void cc_plot_log_range(double *lo, double *hi, double pad)
 {
     if (!(*hi > 0) || !isfinite(*hi)) *lo = 1, *hi = 10;
@@ -749,7 +782,11 @@ void cc_plot_axes(cc_plot *p, const cc_plot_area *a, const char *xlabel, const c
     if (xlabel) cc_plot_text(p, 0.5 * (a->x0 + a->x1), a->y1 + 30, 14, 0.5, 0, 0, 0, xlabel);
     if (ylabel) cc_plot_text(p, a->x0 - 62, 0.5 * (a->y0 + a->y1), 14, 0.5, 0, 1, 0, ylabel);
     if (p->style.title) title = p->style.title;
-    if (title && !p->style.no_title) cc_plot_text(p, a->x0, a->y0 - 14, 15, 0, 1, 0, 1, title);
+    if (title && !p->style.no_title) { /* smaller when long, to stay on the page */
+        char shown[1024];
+        double size = fitting(p, title, 15, 1, p->width - a->x0 - 6, shown, sizeof shown);
+        cc_plot_text(p, a->x0, a->y0 - 14, size, 0, 1, 0, 1, shown);
+    }
 }
 
 static const double diverging[][3] = {
@@ -905,7 +942,9 @@ void cc_plot_caption(cc_plot *p, int warning, const char *fmt, ...)
         cairo_set_source_rgb(p->cr, 0.80, 0.25, 0.0);
     else
         cairo_set_source_rgb(p->cr, 0.25, 0.25, 0.25);
-    cc_plot_text(p, 8, p->height - 6 - 14.0 * p->n_captions, 11, 0, 1, 0, 0, line);
+    char shown[1024];
+    double size = fitting(p, line, 11, 0, p->width - 16, shown, sizeof shown);
+    cc_plot_text(p, 8, p->height - 6 - 14.0 * p->n_captions, size, 0, 1, 0, 0, shown);
     cairo_restore(p->cr);
     p->n_captions++;
 }

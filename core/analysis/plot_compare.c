@@ -162,6 +162,11 @@ static int draw(cc_plot *pl, const profile *p, int n, const char *const *labels,
         cairo_line_to(cr, a.x1, floor(cc_plot_py(&a, v)) + 0.5);
         cairo_stroke(cr);
         cairo_set_dash(cr, NULL, 0, 0);
+        if (dotted_ts) {
+            cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+            cc_plot_text(pl, a.x0 + 6, cc_plot_py(&a, v) - 4, 12, 0, 1, 0, 0,
+                         "T_s (stall tension)");
+        }
     }
     double offset_step = n > 1 ? fmin(0.3 / (n - 1), 0.1) : 0;
     for (int k = 0; k < n; k++) {
@@ -219,7 +224,18 @@ static int draw(cc_plot *pl, const profile *p, int n, const char *const *labels,
     rgb[n][0] = rgb[n][1] = rgb[n][2] = 0.5;
     glyph[n] = (cc_plot_glyph){CC_GLYPH_DASHED, 0};
     width = fmin(fmax(width, 250) + 48, a.x1 - a.x0);
-    cc_plot_legend(pl, &a, n + 1, text, (const double(*)[3])rgb, glyph, width, !traction);
+    /* the legend where it hides fewer points: top or bottom right */
+    long top = 0, bottom = 0;
+    double h = 22.0 * (n + 1) + 18;
+    for (int k = 0; k < n; k++)
+        for (size_t i = 0; i < p[k].n; i++) {
+            if (!cc_plot_y_shown(&a, p[k].y[i]) || cc_plot_px(&a, p[k].x[i]) < a.x1 - width - 8)
+                continue;
+            double py = cc_plot_py(&a, p[k].y[i]);
+            top += py < a.y0 + h;
+            bottom += py > a.y1 - h;
+        }
+    cc_plot_legend(pl, &a, n + 1, text, (const double(*)[3])rgb, glyph, width, bottom < top);
     cc_plot_caption(pl, 0,
                     "mean over samples of the two edges' mean; error bar: the mean of the two "
                     "edges' SE (a bound on the SE of their mean)");

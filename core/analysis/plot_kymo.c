@@ -389,7 +389,7 @@ static void kymograph_legend(cc_plot *p, const cc_plot_area *a, quantity q, cc_c
             cc_plot_caption(p, 0,
                             "colour range %s ... %s%s; %zu of %zu values (%.2g %%) beyond it, "
                             "drawn in the end colours (arrows)",
-                            lo, hi, q == Q_TRACTION ? " (99.5th percentile of |Ï|)" : "",
+                            lo, hi, q == Q_TRACTION ? " (99.5th percentile of |\xcf\x84|)" : "",
                             below + above, n, 100.0 * (double)(below + above) / (double)n);
         else
             cc_plot_caption(p, 0, "colour range %s ... %s: every value within it", lo, hi);

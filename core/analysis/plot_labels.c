@@ -195,13 +195,31 @@ static void append(char *buf, size_t size, const char *sep, const char *text)
     snprintf(buf + len, size - len, "%s%s", len ? sep : "", text);
 }
 
+/* Whether fact i of f is one of the swept values of f's point (its sweep
+ * fact, "KEY=VALUE, KEY=VALUE"), so that it is not said twice. */
+static int swept(const cc_plot_facts *f, int i)
+{
+    char item[700];
+    snprintf(item, sizeof item, "%s=%s", f->key[i], f->value[i]);
+    size_t len = strlen(item);
+    for (int j = 0; j < f->n; j++) {
+        if (j == i || strcmp(f->key[j], "sweep")) continue;
+        for (const char *s = strstr(f->value[j], item); s; s = strstr(s + 1, item)) {
+            int starts = s == f->value[j] || (s - f->value[j] >= 2 && !strncmp(s - 2, ", ", 2));
+            int ends = s[len] == 0 || !strncmp(s + len, ", ", 2);
+            if (starts && ends) return 1;
+        }
+    }
+    return 0;
+}
+
 void cc_plot_label(const cc_plot_facts *all, int n, int which, const char *file, char *buf,
                    size_t size)
 {
     buf[0] = 0;
     const cc_plot_facts *f = &all[which];
     for (int i = 0; i < f->n; i++) {
-        if (shared(all, n, f->key[i], f->value[i])) continue;
+        if (shared(all, n, f->key[i], f->value[i]) || swept(f, i)) continue;
         char item[512];
         if (!strcmp(f->key[i], "model") || !strcmp(f->key[i], "sweep"))
             snprintf(item, sizeof item, "%s", f->value[i]);
@@ -237,7 +255,7 @@ void cc_plot_title_name(const cc_plot_facts *all, int n, char *buf, size_t size)
     }
     /* what --set changed in a mechanism is its plugin */
     for (int i = f->first_mechanism; i < f->n; i++)
-        if (f->set_mechanism[i] && shared(all, n, f->key[i], f->value[i])) {
+        if (f->set_mechanism[i] && shared(all, n, f->key[i], f->value[i]) && !swept(f, i)) {
             char item[512];
             snprintf(item, sizeof item, "%s=%s", f->key[i], f->value[i]);
             append(sets, sizeof sets, ", ", item);
