@@ -37,6 +37,9 @@ static const struct {
     [Q_SPEED] = {"speed", "centre-of-mass speed", NULL},
 };
 
+/* Device pixels per point of the image of a kymograph's bars in SVG and PDF. */
+#define KYMO_RASTER 3.0
+
 static int quantity_of(const char *what)
 {
     for (int q = 0; q <= Q_SPEED; q++)
@@ -441,7 +444,22 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
     cairo_save(cr);
     cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
     cairo_clip(cr);
-    if (p->format == CC_PLOT_PNG) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    /* SVG and PDF get the bars as one embedded image, at KYMO_RASTER device
+     * pixels per point: thousands of rectangles would make a file of
+     * megabytes that editors open slowly */
+    cairo_t *bars = cr;
+    cairo_surface_t *raster = NULL;
+    double ppu = KYMO_RASTER * p->unit; /* raster pixels per layout unit */
+    int rw = (int)ceil((a.x1 - a.x0) * ppu), rh = (int)ceil((a.y1 - a.y0) * ppu);
+    if (p->format != CC_PLOT_PNG && rw > 0 && rh > 0 && rw <= 8192 && rh <= 8192) {
+        raster = cairo_image_surface_create(CAIRO_FORMAT_RGB24, rw, rh);
+        bars = cairo_create(raster);
+        cairo_set_source_rgb(bars, 1, 1, 1);
+        cairo_paint(bars);
+        cairo_scale(bars, ppu, ppu);
+        cairo_translate(bars, -a.x0, -a.y0);
+    }
+    cairo_set_antialias(bars, CAIRO_ANTIALIAS_NONE);
     /* at most about one frame per pixel row */
     size_t stride = (size_t)ceil((double)s->n_frames / (a.y1 - a.y0));
     if (stride < 1) stride = 1;
@@ -450,9 +468,26 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
         double t_top = g < s->n_frames ? s->time[g] : tmax;
         double y_top = cc_plot_py(&a, t_top), y_bot = cc_plot_py(&a, s->time[f]);
         if (q == Q_SPRING)
-            spring_row(cr, &a, s, f, y_top, y_bot, map, vmin, vmax);
+            spring_row(bars, &a, s, f, y_top, y_bot, map, vmin, vmax);
         else
-            cell_row(cr, &a, s, f, y_top, y_bot, q, map, vmin, vmax);
+            cell_row(bars, &a, s, f, y_top, y_bot, q, map, vmin, vmax);
+    }
+    if (raster) {
+        cairo_status_t st = cairo_status(bars);
+        cairo_destroy(bars);
+        cairo_surface_flush(raster);
+        cairo_save(cr);
+        cairo_translate(cr, a.x0, a.y0);
+        cairo_scale(cr, 1 / ppu, 1 / ppu);
+        cairo_set_source_surface(cr, raster, 0, 0);
+        cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+        if (st == CAIRO_STATUS_SUCCESS) cairo_paint(cr);
+        cairo_restore(cr);
+        cairo_surface_destroy(raster);
+        if (st != CAIRO_STATUS_SUCCESS) {
+            cairo_restore(cr);
+            return cc_error_set(err, "cannot draw the kymograph: %s", cairo_status_to_string(st));
+        }
     }
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
     cc_plot_event_lines(p, &a, s, 1);
