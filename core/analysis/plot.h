@@ -354,7 +354,7 @@ void cc_plot_event_lines(cc_plot *p, const cc_plot_area *a, const cc_h5r_sample 
  * mean shift over a window of CC_PLOT_SPEED_WINDOW of the run), one curve
  * per source, labelled in a legend when there are several (each source's
  * label, else its name). A single source also shows its boundary events. */
-#define CC_PLOT_SPEED_WINDOW 0.04
+#define CC_PLOT_SPEED_WINDOW 0.1
 /* The most curves (inputs, sweep points) one figure overlays. */
 #define CC_PLOT_MAX_CURVES 16
 /* name: of the title (NULL: the source's name when there is one, else none). */

@@ -212,8 +212,6 @@ int cc_plot_curves_draw(cc_plot *p, const cc_com_result *c, const char *const *l
         snprintf(spread, sizeof spread, ", mean \xc2\xb1 1 SD over samples");
     else if (n == 1 && c[0].n_samples == 1)
         snprintf(spread, sizeof spread, " (1 sample)");
-    else
-        snprintf(spread, sizeof spread, " of the mean over samples");
     snprintf(title, sizeof title, "%s%s%s%s", name, *name ? " \xe2\x80\x94 " : "",
              speed ? "centre-of-mass speed" : "centre-of-mass shift", spread);
     cairo_set_source_rgb(cr, 0, 0, 0);
