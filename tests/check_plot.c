@@ -599,6 +599,197 @@ START_TEST(test_failed_plot_keeps_picture)
 }
 END_TEST
 
+START_TEST(test_sizes_parsed)
+{
+    cc_error err = {{0}};
+    double w, h;
+    ck_assert_int_eq(cc_plot_parse_size("6x4in", 0, &w, &h, &err), 0);
+    ck_assert(w == 6 && h == 4);
+    ck_assert_int_eq(cc_plot_parse_size("15x10cm", 0, &w, &h, &err), 0);
+    ck_assert(fabs(w - 15 / 2.54) < 1e-12 && fabs(h - 10 / 2.54) < 1e-12);
+    ck_assert_int_eq(cc_plot_parse_size("1200x800px", 0, &w, &h, &err), 0);
+    ck_assert(fabs(w - 12.5) < 1e-12 && fabs(h - 800 / 96.0) < 1e-12);
+    ck_assert_int_eq(cc_plot_parse_size("600x300", 300, &w, &h, &err), 0); /* px at 300 dpi */
+    ck_assert(w == 2 && h == 1);
+    ck_assert_int_ne(cc_plot_parse_size("6x4", 0, &w, &h, &err), 0);
+    ck_assert_msg(strstr(err.message, "did you mean 6x4in?") != NULL, "%s", err.message);
+    static const char *const bad[] = {"",          "x",       "6x",     "x4in",
+                                      "6x4ft",     "0x4in",   "-6x4in", "6x4inch",
+                                      "nanxnanin", "infx4in", "6 x 4in"};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++)
+        ck_assert_msg(cc_plot_parse_size(bad[k], 0, &w, &h, &err) != 0, "'%s' accepted", bad[k]);
+    cc_plot_style in = {0}, out;
+    ck_assert_int_eq(cc_plot_style_check(&in, &out, &err), 0);
+    ck_assert(out.width == CC_PLOT_DEFAULT_WIDTH && out.dpi == CC_PLOT_DEFAULT_DPI &&
+              out.font_size == CC_PLOT_DEFAULT_FONT);
+    in.width = 0.5, in.height = 4;
+    ck_assert_int_ne(cc_plot_style_check(&in, &out, &err), 0);
+    in.width = 4, in.dpi = 5;
+    ck_assert_int_ne(cc_plot_style_check(&in, &out, &err), 0);
+    in.dpi = 2400, in.width = 8; /* 19200 px */
+    ck_assert_int_ne(cc_plot_style_check(&in, &out, &err), 0);
+    in.dpi = 300, in.font_size = 100;
+    ck_assert_int_ne(cc_plot_style_check(&in, &out, &err), 0);
+}
+END_TEST
+
+/* a PNG of --size 2x1.5in at 150 dpi: 300 x 225 pixels, and the pHYs chunk
+ * after the header saying 150 dpi (5906 pixels per metre) */
+START_TEST(test_png_size_and_dpi)
+{
+    make_file();
+    cc_error err = {{0}};
+    cc_h5r *r = cc_h5r_open(h5_path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    cc_plot_source src = {r, h5_path, NULL, NULL};
+    cc_plot_style style = {.width = 2, .height = 1.5, .dpi = 150, .font_size = 6};
+    char out[64];
+    snprintf(out, sizeof out, "dpi-%ld.png", (long)getpid());
+    const char *const what[] = {"tension", "com", "speed", "tension-profile"};
+    for (int k = 0; k < 4; k++) {
+        int rc = k == 3 ? cc_plot_profile_style(&src, what[k], out, &style, &err)
+                        : cc_plot_figure_style(&src, what[k], 0, out, &style, &err);
+        ck_assert_msg(rc == 0, "%s: %s", what[k], err.message);
+        unsigned char head[64];
+        ck_assert_uint_ge(read_head(out, head, sizeof head), 54);
+        ck_assert_uint_eq(be32(head + 16), 300);
+        ck_assert_uint_eq(be32(head + 20), 225);
+        ck_assert_uint_eq(be32(head + 33), 9);
+        ck_assert(!memcmp(head + 37, "pHYs", 4));
+        ck_assert_uint_eq(be32(head + 41), 5906);
+        ck_assert_uint_eq(be32(head + 45), 5906);
+        ck_assert_uint_eq(head[49], 1);
+        /* cairo reads it back: the chunk does not break the file */
+        cairo_surface_t *img = cairo_image_surface_create_from_png(out);
+        ck_assert_int_eq(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);
+        ck_assert_int_eq(cairo_image_surface_get_width(img), 300);
+        cairo_surface_destroy(img);
+    }
+    unlink(out);
+    cc_h5r_close(r);
+    unlink(h5_path);
+    cc_plot_release_caches();
+}
+END_TEST
+
+static size_t count_of(const char *text, const char *word)
+{
+    size_t n = 0;
+    for (const char *s = strstr(text, word); s; s = strstr(s + 1, word))
+        n++;
+    return n;
+}
+
+/* SVG text is <text> elements, XML-escaped, with no glyph outlines; a
+ * title's control characters are shown as '?'; several sources give one
+ * legend entry each */
+START_TEST(test_svg_text)
+{
+    make_file();
+    cc_error err = {{0}};
+    cc_h5r *r = cc_h5r_open(h5_path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    char out[64];
+    snprintf(out, sizeof out, "text-%ld.svg", (long)getpid());
+    cc_plot_style style = {.title = "T < 1 & x > \"2\"\x01"};
+    cc_plot_source src[3] = {{r, h5_path, NULL, "first run"},
+                             {r, h5_path, NULL, "second run"},
+                             {r, h5_path, NULL, "third run"}};
+    for (int k = 0; k < 3; k++) {
+        int rc = k == 0   ? cc_plot_figure_style(&src[0], "traction", 0, out, &style, &err)
+                 : k == 1 ? cc_plot_curves(src, 3, "overlay", "com", out, NULL, &err)
+                          : cc_plot_profiles(src, 3, NULL, "traction-profile", out, NULL, &err);
+        ck_assert_msg(rc == 0, "%d: %s", k, err.message);
+        char *svg = cc_test_slurp(out);
+        ck_assert_msg(svg != NULL, "%s", out);
+        ck_assert_msg(strstr(svg, "glyph") == NULL, "%d: glyph outlines", k);
+        ck_assert_uint_ge(count_of(svg, "<text "), 10);
+        ck_assert_uint_eq(count_of(svg, "<text "), count_of(svg, "</text>"));
+        if (k == 0) {
+            ck_assert_msg(strstr(svg, ">T &lt; 1 &amp; x &gt; &quot;2&quot;?</text>") != NULL,
+                          "the title as XML text");
+            ck_assert(strstr(svg, "colour range") != NULL);
+        } else {
+            for (int i = 0; i < 3; i++) {
+                char entry[64];
+                snprintf(entry, sizeof entry, ">%s</text>", src[i].label);
+                ck_assert_uint_eq(count_of(svg, entry), 1);
+            }
+            /* the synthetic file has 2 samples: a warning line */
+            ck_assert(strstr(svg, "warning: mean \xc2\xb1 ") != NULL);
+        }
+        free(svg);
+    }
+    /* more curves than a figure takes */
+    cc_plot_source many[CC_PLOT_MAX_CURVES + 1];
+    for (int i = 0; i <= CC_PLOT_MAX_CURVES; i++)
+        many[i] = src[0];
+    ck_assert_int_ne(cc_plot_curves(many, CC_PLOT_MAX_CURVES + 1, NULL, "com", out, NULL, &err), 0);
+    unlink(out);
+    cc_h5r_close(r);
+    unlink(h5_path);
+    cc_plot_release_caches();
+}
+END_TEST
+
+static void fact(cc_plot_facts *f, const char *key, const char *value)
+{
+    snprintf(f->key[f->n], sizeof f->key[0], "%s", key);
+    snprintf(f->value[f->n], sizeof f->value[0], "%s", value);
+    f->n++;
+}
+
+/* labels say what differs, titles what is shared */
+START_TEST(test_labels)
+{
+    static cc_plot_facts f[3];
+    static const char *const cil[3] = {"relocate", "head_stop_only", "none"};
+    for (int i = 0; i < 3; i++) {
+        memset(&f[i], 0, sizeof f[i]);
+        snprintf(f[i].model, sizeof f[i].model, "cluster50_random");
+        fact(&f[i], "model", "cluster50_random");
+        fact(&f[i], "run.steps", "5000");
+        f[i].first_mechanism = f[i].n;
+        f[i].set_mechanism[f[i].n] = i > 0;
+        fact(&f[i], "mechanisms.cil.plugin", cil[i]);
+        fact(&f[i], "mechanisms.division.plugin", "none");
+    }
+    char buf[512];
+    for (int i = 0; i < 3; i++) {
+        cc_plot_label(f, 3, i, "dir/x.h5", buf, sizeof buf);
+        char want[128];
+        snprintf(want, sizeof want, "mechanisms.cil.plugin=%s", cil[i]);
+        ck_assert_str_eq(buf, want);
+    }
+    cc_plot_title_name(f, 3, buf, sizeof buf);
+    ck_assert_str_eq(buf, "cluster50_random [run.steps=5000]");
+    /* one source: its sets and the plugin --set chose */
+    cc_plot_title_name(&f[2], 1, buf, sizeof buf);
+    ck_assert_str_eq(buf, "cluster50_random [run.steps=5000, mechanisms.cil.plugin=none]");
+    /* nothing differs: the file's name */
+    cc_plot_facts same[2] = {f[0], f[0]};
+    cc_plot_label(same, 2, 1, "dir/x.h5", buf, sizeof buf);
+    ck_assert_str_eq(buf, "x.h5");
+    /* a sweep point's values are said once */
+    cc_plot_facts pt[2] = {f[0], f[2]};
+    for (int i = 0; i < 2; i++) {
+        cc_plot_facts *p = &pt[i];
+        memmove(&p->key[2], &p->key[1], (size_t)(p->n - 1) * sizeof p->key[0]);
+        memmove(&p->value[2], &p->value[1], (size_t)(p->n - 1) * sizeof p->value[0]);
+        memmove(&p->set_mechanism[2], &p->set_mechanism[1],
+                (size_t)(p->n - 1) * sizeof p->set_mechanism[0]);
+        snprintf(p->key[1], sizeof p->key[1], "sweep");
+        snprintf(p->value[1], sizeof p->value[1], "mechanisms.cil.plugin=%s, params.k=2",
+                 i ? "none" : "relocate");
+        p->set_mechanism[1] = 0;
+        p->n++;
+        p->first_mechanism++;
+    }
+    cc_plot_label(pt, 2, 1, "s.h5", buf, sizeof buf);
+    ck_assert_str_eq(buf, "mechanisms.cil.plugin=none, params.k=2");
+}
+END_TEST
+
 static Suite *plot_suite(void)
 {
     Suite *s = suite_create("plot");
@@ -614,6 +805,10 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_non_finite_refused);
     tcase_add_test(tc, test_hostile_csv);
     tcase_add_test(tc, test_failed_plot_keeps_picture);
+    tcase_add_test(tc, test_sizes_parsed);
+    tcase_add_test(tc, test_png_size_and_dpi);
+    tcase_add_test(tc, test_svg_text);
+    tcase_add_test(tc, test_labels);
     suite_add_tcase(s, tc);
     return s;
 }
