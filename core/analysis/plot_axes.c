@@ -789,12 +789,13 @@ void cc_plot_axes(cc_plot *p, const cc_plot_area *a, const char *xlabel, const c
     }
 }
 
-static const double diverging[][3] = {
+#define CMAP_ANCHORS 11 /* colours of each map, evenly spaced from 0 to 1 */
+static const double diverging[CMAP_ANCHORS][3] = {
     {0.020, 0.188, 0.380}, {0.129, 0.400, 0.675}, {0.263, 0.576, 0.765}, {0.573, 0.773, 0.871},
     {0.820, 0.898, 0.941}, {0.969, 0.969, 0.969}, {0.992, 0.859, 0.780}, {0.957, 0.647, 0.510},
     {0.839, 0.376, 0.302}, {0.698, 0.094, 0.169}, {0.404, 0.000, 0.122},
 };
-static const double sequential[][3] = {
+static const double sequential[CMAP_ANCHORS][3] = {
     {0.267, 0.005, 0.329}, {0.283, 0.141, 0.458}, {0.254, 0.265, 0.530}, {0.207, 0.372, 0.553},
     {0.164, 0.471, 0.558}, {0.128, 0.567, 0.551}, {0.135, 0.659, 0.518}, {0.267, 0.749, 0.441},
     {0.478, 0.821, 0.318}, {0.741, 0.873, 0.150}, {0.993, 0.906, 0.144},
@@ -803,7 +804,7 @@ static const double sequential[][3] = {
 void cc_plot_cmap(cc_cmap map, double t, double rgb[3])
 {
     const double(*c)[3] = map == CC_CMAP_DIVERGING ? diverging : sequential;
-    const int n = 11;
+    const int n = CMAP_ANCHORS;
     if (!(t > 0)) t = 0;
     if (t > 1) t = 1;
     double u = t * (n - 1);
@@ -820,15 +821,17 @@ void cc_plot_colorbar_extend(cc_plot *p, double x, double y, double w, double h,
 {
     cairo_t *cr = p->cr;
     cairo_save(cr);
-    int steps = h >= 1 && h <= 4096 ? (int)h : 1;
-    for (int i = 0; i < steps; i++) {
-        double rgb[3];
-        cc_plot_cmap(map, (i + 0.5) / steps, rgb);
-        cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-        double y0 = y + h - (i + 1) * h / steps;
-        cairo_rectangle(cr, x, y0, w, h / steps + 0.6);
-        cairo_fill(cr);
+    /* the map is linear between its anchors: a gradient through them is exact */
+    cairo_pattern_t *grad = cairo_pattern_create_linear(0, y + h, 0, y);
+    for (int i = 0; i <= CMAP_ANCHORS - 1; i++) {
+        double rgb[3], t = (double)i / (CMAP_ANCHORS - 1);
+        cc_plot_cmap(map, t, rgb);
+        cairo_pattern_add_color_stop_rgb(grad, t, rgb[0], rgb[1], rgb[2]);
     }
+    cairo_set_source(cr, grad);
+    cairo_rectangle(cr, x, y, w, h);
+    cairo_fill(cr);
+    cairo_pattern_destroy(grad);
     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
     cairo_set_line_width(cr, 1);
     cairo_rectangle(cr, floor(x) + 0.5, floor(y) + 0.5, w, h);

@@ -265,13 +265,15 @@ static double row_interval(const cc_h5r_sample *s, const cc_plot_kymo_info *info
     return 1;
 }
 
-/* The values of v[0 .. n-1] below lo and above hi. */
+/* The values of v[0 .. n-1] below lo and above hi, by more than rounding
+ * (a billionth of the range: a half-length of L0 + 1e-14 is L0). */
 static void count_beyond(const double *v, size_t n, double lo, double hi, size_t *below,
                          size_t *above)
 {
+    double tol = 1e-9 * (0.5 * hi - 0.5 * lo);
     for (size_t i = 0; i < n; i++) {
-        *below += v[i] < lo;
-        *above += v[i] > hi;
+        *below += v[i] < lo - tol;
+        *above += v[i] > hi + tol;
     }
 }
 

@@ -101,6 +101,6 @@ refused "s1_more.h5:/points/000000/parameters/mechanisms/boundary: 4 attributes 
 run_cc 0 merge m.h5 s0.h5 s1.h5
 # A sweep file is not one run's output: say so, not "no attribute 'dt'".
 refused "m.h5: a sweep file (its points under /points)" analyze m.h5 --what speed
-refused "s0.h5: a sweep file" plot s0.h5 --what com -o s0.png
+refused "s0.h5: one shard of a sweep run in 2" plot s0.h5 --what com -o s0.png
 run_cc 0 analyze base.h5 --what speed
 echo "attack_h5: ok"

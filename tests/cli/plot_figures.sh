@@ -5,7 +5,8 @@
 # drawn: no glyph outlines); titles that say what --set changed; PNG pixel
 # sizes and the dpi recorded (pHYs, every chunk's CRC checked with zlib) for
 # --size and --dpi; the colour bar's caption counting the values beyond
-# its range; the warning line under 3 samples; log axes; and the refusals
+# its range; a kymograph's bars as one image in SVG; the warning line
+# under 3 samples; log axes; and the refusals
 # (--point on a run's file, a kymograph of a whole sweep, --label counts,
 # sizes, a model_sets attribute that is not a string).
 # usage: bash plot_figures.sh PATH_TO_cellclutch SOURCE_DIR
@@ -163,8 +164,14 @@ m = re.search(r"; (\d+) of (\d+) values", line)
 beyond, total = int(m.group(1)), int(m.group(2))
 assert 0 < beyond <= 0.005 * total, line
 PY
+# the bars are one embedded image, not a path per cell and frame
+[ "$(grep -c '<image' tr.svg)" -eq 1 ] || fail "a kymograph's bars are not one image"
+[ "$(grep -o '<path' tr.svg | wc -l)" -lt 300 ] || fail "a kymograph drawn as thousands of paths"
 run_cc 0 plot one.h5 --what tension -o te.svg
 svg_texts te.svg | grep -F "every value within it" >/dev/null || fail "tension's range is its maximum"
+# half-lengths reach L0 up to rounding: not beyond the range L0 ends
+run_cc 0 plot one.h5 --what half-length -o hl.svg
+svg_texts hl.svg | grep -F "every value within it" >/dev/null || fail "half-length: $(grep -o 'colour range[^<]*' hl.svg)"
 svg_texts cmp.svg | grep -F "warning" >/dev/null && fail "warned of 4 samples"
 run_cc 0 plot one.h5 --what com -o w.svg
 svg_texts w.svg | grep -F "warning: mean ± 1 SD over 1 sample" >/dev/null ||
