@@ -746,6 +746,7 @@ START_TEST(test_labels)
     static const char *const cil[3] = {"relocate", "head_stop_only", "none"};
     for (int i = 0; i < 3; i++) {
         memset(&f[i], 0, sizeof f[i]);
+        f[i].point = -1;
         snprintf(f[i].model, sizeof f[i].model, "cluster50_random");
         fact(&f[i], "model", "cluster50_random");
         fact(&f[i], "run.steps", "5000");
@@ -754,39 +755,53 @@ START_TEST(test_labels)
         fact(&f[i], "mechanisms.cil.plugin", cil[i]);
         fact(&f[i], "mechanisms.division.plugin", "none");
     }
-    char buf[512];
+    static char labels[3][CC_PLOT_LABEL_SIZE];
+    const char *files[3] = {"dir/a.h5", "dir/b.h5", "dir/c.h5"};
+    cc_plot_labels(f, 3, files, labels);
     for (int i = 0; i < 3; i++) {
-        cc_plot_label(f, 3, i, "dir/x.h5", buf, sizeof buf);
         char want[128];
         snprintf(want, sizeof want, "mechanisms.cil.plugin=%s", cil[i]);
-        ck_assert_str_eq(buf, want);
+        ck_assert_str_eq(labels[i], want);
     }
+    char buf[512];
     cc_plot_title_name(f, 3, buf, sizeof buf);
     ck_assert_str_eq(buf, "cluster50_random [run.steps=5000]");
     /* one source: its sets and the plugin --set chose */
     cc_plot_title_name(&f[2], 1, buf, sizeof buf);
     ck_assert_str_eq(buf, "cluster50_random [run.steps=5000, mechanisms.cil.plugin=none]");
-    /* nothing differs: the file's name */
+    /* nothing differs: the files' names */
     cc_plot_facts same[2] = {f[0], f[0]};
-    cc_plot_label(same, 2, 1, "dir/x.h5", buf, sizeof buf);
-    ck_assert_str_eq(buf, "x.h5");
-    /* a sweep point's values are said once */
-    cc_plot_facts pt[2] = {f[0], f[2]};
-    for (int i = 0; i < 2; i++) {
-        cc_plot_facts *p = &pt[i];
-        memmove(&p->key[2], &p->key[1], (size_t)(p->n - 1) * sizeof p->key[0]);
-        memmove(&p->value[2], &p->value[1], (size_t)(p->n - 1) * sizeof p->value[0]);
-        memmove(&p->set_mechanism[2], &p->set_mechanism[1],
-                (size_t)(p->n - 1) * sizeof p->set_mechanism[0]);
-        snprintf(p->key[1], sizeof p->key[1], "sweep");
-        snprintf(p->value[1], sizeof p->value[1], "mechanisms.cil.plugin=%s, params.k=2",
-                 i ? "none" : "relocate");
-        p->set_mechanism[1] = 0;
-        p->n++;
-        p->first_mechanism++;
+    cc_plot_labels(same, 2, files, labels);
+    ck_assert_str_eq(labels[0], "a.h5");
+    ck_assert_str_eq(labels[1], "b.h5");
+    /* swept values that only name a plugin (raw) tell apart two points
+     * whose plugins are the same; a third point differs by its plugin */
+    cc_plot_facts pt[3] = {f[0], f[2], f[0]};
+    static const char *const spelt[3] = {"{plugin: none}", "none", "none"};
+    for (int i = 0; i < 3; i++) {
+        pt[i].point = i;
+        pt[i].raw[pt[i].n] = 1;
+        fact(&pt[i], "mechanisms.division", spelt[i]);
     }
-    cc_plot_label(pt, 2, 1, "s.h5", buf, sizeof buf);
-    ck_assert_str_eq(buf, "mechanisms.cil.plugin=none, params.k=2");
+    pt[2].raw[1] = 0; /* run.steps differs at point 2 */
+    snprintf(pt[2].value[1], sizeof pt[2].value[1], "100");
+    cc_plot_labels(pt, 3, files, labels);
+    ck_assert_str_eq(labels[0], "run.steps=5000, mechanisms.cil.plugin=relocate");
+    ck_assert_str_eq(labels[1], "run.steps=5000, mechanisms.cil.plugin=none");
+    ck_assert_str_eq(labels[2], "run.steps=100, mechanisms.cil.plugin=relocate");
+    pt[2] = pt[0];
+    pt[2].point = 2;
+    snprintf(pt[2].value[pt[2].n - 1], sizeof pt[2].value[0], "none");
+    cc_plot_labels(pt, 3, files, labels);
+    ck_assert_str_eq(labels[0],
+                     "mechanisms.cil.plugin=relocate, mechanisms.division={plugin: none}");
+    ck_assert_str_eq(labels[2], "mechanisms.cil.plugin=relocate, mechanisms.division=none");
+    /* the same in every way: the file and point */
+    pt[2] = pt[0];
+    pt[2].point = 2;
+    cc_plot_labels(pt, 3, files, labels);
+    ck_assert_str_eq(labels[0], "mechanisms.cil.plugin=relocate (a.h5 point 0)");
+    ck_assert_str_eq(labels[2], "mechanisms.cil.plugin=relocate (c.h5 point 2)");
 }
 END_TEST
 

@@ -298,7 +298,9 @@ typedef struct cc_plot_facts {
     int n;
     char key[CC_PLOT_MAX_FACTS][128];
     char value[CC_PLOT_MAX_FACTS][512];
-    int set_mechanism[CC_PLOT_MAX_FACTS]; /* a mechanism's plugin that --set chose */
+    int set_mechanism[CC_PLOT_MAX_FACTS]; /* a mechanism's plugin --set or the sweep chose */
+    int raw[CC_PLOT_MAX_FACTS];           /* a swept value that only names a plugin */
+    long point;                           /* of a sweep, else -1 */
     int first_mechanism;                  /* the facts from here on are the plugins */
 } cc_plot_facts;
 /* The facts of the reader r of the file at path (NULL: none from the file
@@ -306,13 +308,17 @@ typedef struct cc_plot_facts {
  * the file when its model_sets attribute is not one string (of at most
  * 64 KiB), -1 when out of memory. */
 int cc_plot_facts_read(cc_plot_facts *f, const char *path, const cc_h5r *r, cc_error *err);
-/* The label of source `which` of n: its facts that not every source shares
- * ("mechanisms.cil.plugin=none"; a sweep point's values as they are), or
- * its file's name when none. */
-void cc_plot_label(const cc_plot_facts *all, int n, int which, const char *file, char *buf,
-                   size_t size);
+/* The labels of n sources (at most CC_PLOT_MAX_CURVES): each one's facts
+ * that not every source shares ("mechanisms.cil.plugin=none",
+ * "params.k=2"); where two labels are the same, or one is empty, the
+ * swept values that differ only in how they spell a plugin are added, then
+ * the file's name (and point). files[i] names source i's file. */
+#define CC_PLOT_LABEL_SIZE 512
+void cc_plot_labels(const cc_plot_facts *all, int n, const char *const *files,
+                    char (*labels)[CC_PLOT_LABEL_SIZE]);
 /* The title's subject of n sources: the model name when they share it, and
- * in brackets the --set lines and sweep values they all share. */
+ * in brackets the --set lines and sweep values they all share (a
+ * mechanism's plugin when --set or the sweep chose it). */
 void cc_plot_title_name(const cc_plot_facts *all, int n, char *buf, size_t size);
 
 /* The figures (plot_kymo.c). `what` is one of polarity, half-length,

@@ -119,6 +119,85 @@ static int has_key(const cc_plot_facts *f, const char *key)
     return 0;
 }
 
+/* The plugin name a mechanism's value names alone ("none", "{plugin:
+ * none}") into name; 0 when it sets more than its plugin. */
+static int plugin_only(const char *value, char *name, size_t size)
+{
+    const char *v = value;
+    size_t len = strlen(v);
+    if (len > 2 && v[0] == '{' && v[len - 1] == '}') {
+        char inner[256];
+        snprintf(inner, sizeof inner, "%.*s", (int)(len - 2), v + 1);
+        char *k = inner;
+        while (*k == ' ')
+            k++;
+        if (strncmp(k, "plugin:", 7) != 0) return 0;
+        k += 7;
+        while (*k == ' ')
+            k++;
+        size_t n = strlen(k);
+        while (n > 0 && k[n - 1] == ' ')
+            k[--n] = 0;
+        v = k;
+        len = n;
+        if (strpbrk(v, ",:{}[]")) return 0;
+        snprintf(name, size, "%s", v);
+        return len > 0;
+    }
+    if (len == 0 || strpbrk(v, ",:{}[] ")) return 0;
+    snprintf(name, size, "%s", v);
+    return 1;
+}
+
+/* A sweep point's values ("KEY=VALUE, KEY=VALUE", a value's own ", " inside
+ * braces, brackets or quotes) as facts of their own. A value that only
+ * chooses a mechanism's plugin is kept as a `raw` fact, since the plugin
+ * loaded (a fact of its own) says the same in one spelling; its key goes
+ * to plugins[] (at most 8). The count of those keys. */
+static int add_swept(cc_plot_facts *f, char *sweep, char plugins[8][64])
+{
+    int n_plugins = 0;
+    char *item = sweep;
+    while (item && *item) {
+        int depth = 0, quote = 0;
+        char *c = item, *next = NULL;
+        for (; *c; c++) {
+            if (quote) {
+                quote = *c != quote;
+                continue;
+            }
+            if (*c == '"' || *c == '\'') quote = *c;
+            if (*c == '{' || *c == '[') depth++;
+            if ((*c == '}' || *c == ']') && depth > 0) depth--;
+            if (depth == 0 && c[0] == ',' && c[1] == ' ') {
+                *c = 0;
+                next = c + 2;
+                break;
+            }
+        }
+        char *eq = strchr(item, '=');
+        if (eq && eq != item) {
+            *eq = 0;
+            const char *key = item, *value = eq + 1;
+            char kind[64], plugin[64];
+            size_t klen = strlen(key);
+            int mech = !strncmp(key, "mechanisms.", 11) && !strchr(key + 11, '.');
+            int mech_plugin = !strncmp(key, "mechanisms.", 11) && klen > 7 &&
+                              !strcmp(key + klen - 7, ".plugin") &&
+                              strchr(key + 11, '.') == key + klen - 7;
+            if ((mech || mech_plugin) && plugin_only(value, plugin, sizeof plugin)) {
+                snprintf(kind, sizeof kind, "%.*s.plugin", (int)(mech_plugin ? klen - 7 : klen),
+                         key);
+                if (n_plugins < 8) snprintf(plugins[n_plugins++], 64, "%s", kind);
+                if (f->n < CC_PLOT_MAX_FACTS) f->raw[f->n] = 1;
+            }
+            add_fact(f, key, value);
+        }
+        item = next;
+    }
+    return n_plugins;
+}
+
 int cc_plot_facts_read(cc_plot_facts *f, const char *path, const cc_h5r *r, cc_error *err)
 {
     memset(f, 0, sizeof *f);
@@ -127,12 +206,15 @@ int cc_plot_facts_read(cc_plot_facts *f, const char *path, const cc_h5r *r, cc_e
     snprintf(name, sizeof name, "%s", in->model_name);
     printable(name);
     snprintf(f->model, sizeof f->model, "%s", name);
+    f->point = in->point;
     add_fact(f, "model", name);
+    char swept_plugin[8][64];
+    int n_swept_plugin = 0;
     if (in->point >= 0) {
         char sweep[sizeof in->sweep];
         snprintf(sweep, sizeof sweep, "%s", in->sweep);
         printable(sweep);
-        add_fact(f, "sweep", sweep);
+        n_swept_plugin = add_swept(f, sweep, swept_plugin);
     }
     char *sets = path ? read_sets(path, err) : strdup("");
     if (!sets) return path ? CC_PLOT_BAD_DATA : cc_error_set(err, "out of memory");
@@ -147,6 +229,7 @@ int cc_plot_facts_read(cc_plot_facts *f, const char *path, const cc_h5r *r, cc_e
         *eq = 0;
         const char *key = line, *value = eq + 1;
         size_t klen = strlen(key);
+        if (!strcmp(key, "sweep") || !strncmp(key, "sweep.", 6)) continue; /* not a point's */
         if (strncmp(key, "mechanisms.", 11) == 0 && klen > 7 &&
             !strcmp(key + klen - 7, ".plugin")) {
             if (n_set_plugin < 8) snprintf(set_plugin[n_set_plugin++], 64, "%s", key);
@@ -170,6 +253,8 @@ int cc_plot_facts_read(cc_plot_facts *f, const char *path, const cc_h5r *r, cc_e
         if (!v[0] || f->n >= CC_PLOT_MAX_FACTS) continue;
         for (int j = 0; j < n_set_plugin; j++)
             if (!strcmp(set_plugin[j], mech[k].key)) f->set_mechanism[f->n] = 1;
+        for (int j = 0; j < n_swept_plugin; j++)
+            if (!strcmp(swept_plugin[j], mech[k].key)) f->set_mechanism[f->n] = 1;
         add_fact(f, mech[k].key, v);
     }
     return 0;
@@ -191,49 +276,92 @@ static int shared(const cc_plot_facts *all, int n, const char *key, const char *
 static void append(char *buf, size_t size, const char *sep, const char *text)
 {
     size_t len = strlen(buf);
-    if (len + 1 >= size) return;
-    snprintf(buf + len, size - len, "%s%s", len ? sep : "", text);
+    /* cut at the end of buf (possibly inside a character: drawn as '?') */
+    for (const char *part[2] = {len ? sep : "", text}, **q = part; q < part + 2; q++)
+        for (const char *c = *q; *c && len + 1 < size; c++)
+            buf[len++] = *c;
+    buf[len] = 0;
 }
 
-/* Whether fact i of f is one of the swept values of f's point (its sweep
- * fact, "KEY=VALUE, KEY=VALUE"), so that it is not said twice. */
-static int swept(const cc_plot_facts *f, int i)
-{
-    char item[700];
-    snprintf(item, sizeof item, "%s=%s", f->key[i], f->value[i]);
-    size_t len = strlen(item);
-    for (int j = 0; j < f->n; j++) {
-        if (j == i || strcmp(f->key[j], "sweep")) continue;
-        for (const char *s = strstr(f->value[j], item); s; s = strstr(s + 1, item)) {
-            int starts = s == f->value[j] || (s - f->value[j] >= 2 && !strncmp(s - 2, ", ", 2));
-            int ends = s[len] == 0 || !strncmp(s + len, ", ", 2);
-            if (starts && ends) return 1;
-        }
-    }
-    return 0;
-}
-
-void cc_plot_label(const cc_plot_facts *all, int n, int which, const char *file, char *buf,
-                   size_t size)
+/* The facts of f not shared by all n, as "KEY=VALUE, ..." (the model's
+ * name as it is) into buf: the raw ones (raw = 1) or the others. */
+static void differing(const cc_plot_facts *all, int n, const cc_plot_facts *f, int raw, char *buf,
+                      size_t size)
 {
     buf[0] = 0;
-    const cc_plot_facts *f = &all[which];
     for (int i = 0; i < f->n; i++) {
-        if (shared(all, n, f->key[i], f->value[i]) || swept(f, i)) continue;
-        char item[512];
-        if (!strcmp(f->key[i], "model") || !strcmp(f->key[i], "sweep"))
+        if (f->raw[i] != raw || shared(all, n, f->key[i], f->value[i])) continue;
+        char item[700];
+        if (!strcmp(f->key[i], "model"))
             snprintf(item, sizeof item, "%s", f->value[i]);
         else
             snprintf(item, sizeof item, "%s=%s", f->key[i], f->value[i]);
         append(buf, size, ", ", item);
     }
-    if (!buf[0]) { /* nothing tells it apart from the others: its file */
-        const char *base = file ? strrchr(file, '/') : NULL;
-        snprintf(buf, size, "%s", base ? base + 1 : file ? file : "(file)");
-        char tmp[512];
-        snprintf(tmp, sizeof tmp, "%s", buf);
-        printable(tmp);
-        snprintf(buf, size, "%s", tmp);
+}
+
+/* source i's file name (and point) into buf */
+static void file_label(const cc_plot_facts *f, const char *file, char *buf, size_t size)
+{
+    const char *base = file ? strrchr(file, '/') : NULL;
+    char tmp[512];
+    snprintf(tmp, sizeof tmp, "%s", base ? base + 1 : file ? file : "(file)");
+    printable(tmp);
+    buf[0] = 0;
+    append(buf, size, "", tmp);
+    if (f->point >= 0) {
+        char point[32];
+        snprintf(point, sizeof point, " point %ld", f->point);
+        append(buf, size, "", point);
+    }
+}
+
+static int duplicate(char (*labels)[CC_PLOT_LABEL_SIZE], int n, int i)
+{
+    for (int j = 0; j < n; j++)
+        if (j != i && !strcmp(labels[i], labels[j])) return 1;
+    return 0;
+}
+
+void cc_plot_labels(const cc_plot_facts *all, int n, const char *const *files,
+                    char (*labels)[CC_PLOT_LABEL_SIZE])
+{
+    for (int i = 0; i < n; i++)
+        differing(all, n, &all[i], 0, labels[i], CC_PLOT_LABEL_SIZE);
+    /* the same label twice: the swept values as they were spelt, then the file */
+    int dup[CC_PLOT_MAX_CURVES] = {0};
+    for (int i = 0; i < n && i < CC_PLOT_MAX_CURVES; i++)
+        dup[i] = !labels[i][0] || duplicate(labels, n, i);
+    char(*raw)[CC_PLOT_LABEL_SIZE] = calloc((size_t)n, sizeof *raw);
+    cc_plot_facts *group = malloc((size_t)n * sizeof *group);
+    for (int i = 0; raw && group && i < n && i < CC_PLOT_MAX_CURVES; i++) {
+        if (!dup[i]) continue;
+        /* what tells it apart from those of the same label */
+        int m = 0, self = 0;
+        for (int j = 0; j < n; j++)
+            if (!strcmp(labels[j], labels[i])) {
+                if (j == i) self = m;
+                group[m++] = all[j];
+            }
+        differing(group, m, &group[self], 1, raw[i], sizeof raw[i]);
+    }
+    for (int i = 0; raw && i < n && i < CC_PLOT_MAX_CURVES; i++)
+        if (dup[i] && raw[i][0]) append(labels[i], CC_PLOT_LABEL_SIZE, ", ", raw[i]);
+    free(raw);
+    free(group);
+    for (int i = 0; i < n && i < CC_PLOT_MAX_CURVES; i++)
+        dup[i] = !labels[i][0] || duplicate(labels, n, i);
+    for (int i = 0; i < n && i < CC_PLOT_MAX_CURVES; i++) {
+        if (!dup[i]) continue;
+        char name[CC_PLOT_LABEL_SIZE];
+        file_label(&all[i], files ? files[i] : NULL, name, sizeof name);
+        if (labels[i][0]) {
+            char tmp[CC_PLOT_LABEL_SIZE + 8];
+            snprintf(tmp, sizeof tmp, " (%s)", name);
+            append(labels[i], CC_PLOT_LABEL_SIZE, "", tmp);
+        } else {
+            snprintf(labels[i], CC_PLOT_LABEL_SIZE, "%s", name);
+        }
     }
 }
 
@@ -244,22 +372,14 @@ void cc_plot_title_name(const cc_plot_facts *all, int n, char *buf, size_t size)
     if (shared(all, n, "model", f->model)) append(buf, size, "", f->model);
     char sets[1024] = "";
     for (int i = 0; i < f->n; i++) {
-        if (!strcmp(f->key[i], "model") || i >= f->first_mechanism) continue;
+        if (!strcmp(f->key[i], "model") || f->raw[i]) continue;
+        /* a mechanism's plugin when --set or the sweep chose it */
+        if (i >= f->first_mechanism && !f->set_mechanism[i]) continue;
         if (!shared(all, n, f->key[i], f->value[i])) continue;
-        char item[512];
-        if (!strcmp(f->key[i], "sweep"))
-            snprintf(item, sizeof item, "%s", f->value[i]);
-        else
-            snprintf(item, sizeof item, "%s=%s", f->key[i], f->value[i]);
+        char item[700];
+        snprintf(item, sizeof item, "%s=%s", f->key[i], f->value[i]);
         append(sets, sizeof sets, ", ", item);
     }
-    /* what --set changed in a mechanism is its plugin */
-    for (int i = f->first_mechanism; i < f->n; i++)
-        if (f->set_mechanism[i] && shared(all, n, f->key[i], f->value[i]) && !swept(f, i)) {
-            char item[512];
-            snprintf(item, sizeof item, "%s=%s", f->key[i], f->value[i]);
-            append(sets, sizeof sets, ", ", item);
-        }
     if (sets[0]) {
         char tmp[1100];
         snprintf(tmp, sizeof tmp, " [%s]", sets);

@@ -261,7 +261,7 @@ typedef struct inputs {
     int n;
     cc_plot_source src[CC_PLOT_MAX_CURVES];
     cc_plot_facts *facts; /* n */
-    char label[CC_PLOT_MAX_CURVES][512];
+    char label[CC_PLOT_MAX_CURVES][CC_PLOT_LABEL_SIZE];
     char name[1024];
 } inputs;
 
@@ -398,11 +398,12 @@ int cc_cli_plot(int argc, char **argv)
         return rc;
     }
     cc_plot_title_name(in.facts, in.n, in.name, sizeof in.name);
+    const char *names[CC_PLOT_MAX_CURVES];
+    for (int i = 0; i < in.n; i++)
+        names[i] = in.src[i].file;
+    cc_plot_labels(in.facts, in.n, names, in.label);
     for (int i = 0; i < in.n; i++) {
-        if (a.n_labels > 0)
-            snprintf(in.label[i], sizeof in.label[i], "%s", a.label[i]);
-        else
-            cc_plot_label(in.facts, in.n, i, in.src[i].file, in.label[i], sizeof in.label[i]);
+        if (a.n_labels > 0) snprintf(in.label[i], sizeof in.label[i], "%s", a.label[i]);
         in.src[i].label = in.label[i];
         if (in.n == 1) in.src[i].name = in.name;
     }
