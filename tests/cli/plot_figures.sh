@@ -136,6 +136,14 @@ run_cc 2 plot cil.h5 --what com --point 3
 expect_in "$TMP/err" "holds points 0 ... 2"
 run_cc 2 plot one.h5 --what com --point 0
 expect_in "$TMP/err" "is the file of one run, not a sweep"
+# run --ablate: the model and its ablation, told apart by the plugin loaded
+run_cc 0 run "$SRC/models/cluster50_random.yaml" --ablate cil --set run.steps=1000 -o abl.h5 --quiet
+run_cc 0 plot abl.h5 --what com -o abl.svg
+svg_texts abl.svg >abl.txt
+for cil in relocate none; do
+    [ "$(grep -cxF "mechanisms.cil.plugin=$cil" abl.txt)" -eq 1 ] ||
+        fail "the ablation's legend lacks $cil once: $(cat abl.txt)"
+done
 
 # --- sizes and dpi --------------------------------------------------------
 run_cc 0 plot one.h5 --what com -o d.png

@@ -11,9 +11,10 @@ sed -n '/^\*\*Comparing runs/,/^\*\*Figure options/p' "$SRC/README.md" >section.
 awk '/^```sh$/ {on = 1; next} /^```$/ {on = 0} on' section.md >blocks.sh
 [ "$(grep -c 'cellclutch' blocks.sh)" -ge 4 ] || fail "the README's comparison commands were not found"
 sed -e "s|\./build/cellclutch|\"$EXE\"|g" -e "s|docs/gallery/|$SRC/docs/gallery/|g" \
+    -e "s| models/| $SRC/models/|g" \
     -e "s|--quiet|--quiet --set run.steps=2000|" blocks.sh >run.sh
 bash -e run.sh >out.txt 2>err.txt || { cat err.txt >&2; fail "the README's comparison commands"; }
-for picture in cil-com.png cil-polarity-p2.png; do
+for picture in cil-com.png cil-polarity-p2.png ablate-com.png; do
     grep -xF "wrote $picture" out.txt >/dev/null || fail "no 'wrote $picture': $(cat out.txt)"
     [ -s "$picture" ] || fail "$picture was not written"
 done
