@@ -131,7 +131,8 @@ static int point_rows(const char *path, long points, const cc_observable *ob,
         rows[p].n_samples = in->samples;
         *interrupted = in->interrupted;
         run_warnings(r, path, &rows[p].warnings);
-        rows[p].n = ob->headline(r, o, rows[p].h, err);
+        /* a point a stopped sweep did not reach has no numbers */
+        rows[p].n = in->samples > 0 ? ob->headline(r, o, rows[p].h, err) : 0;
         cc_h5r_close(r);
         if (rows[p].n < 0) {
             char why[sizeof err->message];
@@ -153,9 +154,12 @@ static void print_table(const char *path, const char *model, long points, const 
     fprintf(out, "%s: %s, %ld point(s) of %s; mean ± SE over the samples\n", model, ob->name,
             points, path);
     fprintf(out, "  %5s  %-*s %4s", "point", width, "swept values", "n");
-    for (int q = 0; q < rows[0].n; q++) {
+    long first = 0;
+    while (first + 1 < points && rows[first].n == 0)
+        first++;
+    for (int q = 0; q < rows[first].n; q++) {
         char head[96];
-        fprintf(out, "  %-*s", PM_WIDTH, with_unit(head, sizeof head, &rows[0].h[q]));
+        fprintf(out, "  %-*s", PM_WIDTH, with_unit(head, sizeof head, &rows[first].h[q]));
     }
     fprintf(out, "\n");
     long flagged = 0;
@@ -163,6 +167,7 @@ static void print_table(const char *path, const char *model, long points, const 
         int warned = rows[p].warnings.warnings > 0;
         flagged += warned;
         fprintf(out, "  %5ld  %-*.*s %4ld", p, width, width, rows[p].label, rows[p].n_samples);
+        if (rows[p].n_samples == 0) fprintf(out, "  (not reached before the sweep was stopped)");
         for (int q = 0; q < rows[p].n; q++)
             print_pm_cell(out, rows[p].h[q].stat);
         fprintf(out, "%s\n", warned ? "  (!)" : "");
@@ -213,7 +218,7 @@ static int points_json(const char *path, const char *model, long points, const c
         run_warnings(r, path, &d);
         json_lines(&j, "warnings", &d);
         cc_diag_free(&d);
-        int rc = ob->write(r, o, &j, out, err);
+        int rc = in->samples > 0 ? ob->write(r, o, &j, out, err) : 0;
         cc_h5r_close(r);
         if (rc != 0) {
             if (rc == CC_ANALYZE_BAD_INPUT) {
@@ -233,8 +238,46 @@ static int points_json(const char *path, const char *model, long points, const c
     return output_failed(&j, out);
 }
 
+static int analyze_path(const char *path, long point, const cc_observable *ob,
+                        const cc_analyze_options *o, int json, FILE *out, FILE *warn,
+                        cc_error *err);
+
+/* The document rendered in memory, then written whole: a refusal half-way
+ * leaves nothing on out. */
+typedef struct rendered {
+    char *text;
+    size_t size;
+    FILE *mem;
+} rendered;
+
+static FILE *render_begin(rendered *m, cc_error *err)
+{
+    *m = (rendered){0};
+    m->mem = open_memstream(&m->text, &m->size);
+    if (!m->mem) cc_error_set(err, "out of memory for the analysis");
+    return m->mem;
+}
+
+static int render_end(rendered *m, int rc, FILE *out)
+{
+    if (fclose(m->mem) != 0 && rc == 0) rc = CC_ANALYZE_OUTPUT_FAILED;
+    if (rc == 0 && m->size && fwrite(m->text, 1, m->size, out) != m->size)
+        rc = CC_ANALYZE_OUTPUT_FAILED;
+    if (rc == 0 && ferror(out)) rc = CC_ANALYZE_OUTPUT_FAILED;
+    free(m->text);
+    return rc;
+}
+
 int cc_analyze_path(const char *path, long point, const cc_observable *ob,
                     const cc_analyze_options *o, int json, FILE *out, FILE *warn, cc_error *err)
+{
+    rendered m;
+    if (!render_begin(&m, err)) return CC_ANALYZE_BAD_INPUT;
+    return render_end(&m, analyze_path(path, point, ob, o, json, m.mem, warn, err), out);
+}
+
+static int analyze_path(const char *path, long point, const cc_observable *ob,
+                        const cc_analyze_options *o, int json, FILE *out, FILE *warn, cc_error *err)
 {
     if (point >= 0) return one_run(path, point, ob, o, json, out, warn, err);
     long points = cc_h5r_points(path, err);
@@ -288,6 +331,12 @@ static int side_read(side *s, const cc_observable *ob, const cc_analyze_options 
     snprintf(s->model, sizeof s->model, "%s", in->model_name);
     s->n_samples = in->samples;
     run_warnings(r, s->path, &s->warnings);
+    if (in->samples == 0) {
+        cc_error_set(err, "%s: point %ld holds no samples (its sweep was stopped before it)",
+                     s->path, s->point);
+        cc_h5r_close(r);
+        return CC_ANALYZE_BAD_INPUT;
+    }
     s->n = ob->headline(r, o, s->h, err);
     cc_h5r_close(r);
     return s->n < 0 ? CC_ANALYZE_BAD_INPUT : 0;
@@ -429,7 +478,9 @@ int cc_analyze_compare(const char *path_a, long point_a, const char *path_b, lon
     side a = {.path = path_a, .point = point_a}, b = {.path = path_b, .point = point_b};
     int rc = side_read(&a, ob, o, err);
     if (rc == 0) rc = side_read(&b, ob, o, err);
-    if (rc == 0) rc = compare_out(&a, &b, ob, json, out);
+    rendered m;
+    if (rc == 0 && !render_begin(&m, err)) rc = CC_ANALYZE_BAD_INPUT;
+    if (rc == 0) rc = render_end(&m, compare_out(&a, &b, ob, json, m.mem), out);
     cc_diag_free(&a.warnings);
     cc_diag_free(&b.warnings);
     return rc;

@@ -4,7 +4,9 @@
 # whose dt does not resolve detachment flagged with their warning; each
 # point's numbers are those of `run --set` of its values (the same seed),
 # and of `--point N`; the sweep summary's observables are analyze's
-# (overview); two files side by side give B - A with sqrt(SE_A^2 + SE_B^2).
+# (overview), whose outcomes are the figures' (static, translating, head-on);
+# two files side by side give B - A with sqrt(SE_A^2 + SE_B^2); run --ablate;
+# a stopped sweep with --incomplete.
 . "$(dirname "$0")/common.bash"
 cd "$TMP" || fail "cannot enter $TMP"
 
@@ -135,4 +137,64 @@ expect_in "$TMP/err" "--ablate: 'walls' is not a mechanism kind"
 run_cc 2 run k.yaml --ablate cil -o x.h5 --quiet
 expect_in "$TMP/err" "has a sweep: block"
 [ ! -e x.h5 ] || fail "a refused --ablate wrote a file"
+# The domain outcome: a static tug-of-war (Fig 3a-c), a translating
+# cluster (Fig 3d-f), and a head-on pair that never repolarises (a head
+# stop without flips) against one that flips and leaves.
+run_cc 0 run "$SRC/models/fig3_static_unequal.yaml" --samples 2 -o st.h5 --quiet
+run_cc 0 run "$SRC/models/fig3_translating.yaml" --samples 2 -o tr.h5 --quiet
+cat >pair.yaml <<'YAML'
+name: pair
+cells: {count: 2, polarity: [1, -1]}
+run: {steps: 3000, samples: 4}
+output: {every: 10}
+sweep:
+  product:
+    mechanisms.cil: [relocate, head_stop_only]
+YAML
+run_cc 0 sweep pair.yaml -o pair.h5 --summary pair.json --quiet
+for f in st tr; do
+    run_cc 0 analyze $f.h5 --what overview --json
+    cp "$TMP/out" $f.json
+done
+/usr/bin/python3 - <<'PY' || fail "the domain outcomes are not the figures'"
+import json
+st, tr = json.load(open("st.json")), json.load(open("tr.json"))
+assert st["static_per_sample"] == [1, 1] and st["translating_per_sample"] == [0, 0], st
+assert tr["translating_per_sample"] == [1, 1] and tr["static_per_sample"] == [0, 0], tr
+s = json.load(open("pair.json"))
+flip, stop = s["points"][0]["observables"], s["points"][1]["observables"]
+assert flip["translating"] == {"mean": 1, "se": 0, "n": 4}, flip
+assert flip["first_flip_time"]["n"] == 4 and flip["first_flip_time"]["mean"] > 0, flip
+assert stop["head_on"] == {"mean": 1, "se": 0, "n": 4}, stop
+assert stop["first_flip_time"]["n"] == 0 and stop["first_flip_time"]["mean"] is None, stop
+PY
+
+# A stopped sweep: with --incomplete the points it reached are read, the
+# others are rows without numbers.
+cat >long.yaml <<'YAML'
+name: long
+cells: {count: 20}
+run: {steps: 10000000, samples: 1}
+output: {every: 1000}
+sweep:
+  product:
+    params.k: [0.5, 1, 2]
+YAML
+"$EXE" sweep long.yaml -o long.h5 --threads 1 --quiet >"$TMP/out" 2>"$TMP/err" &
+pid=$!
+for i in $(seq 100); do # the temporary file exists once the sweep began
+    ls long.h5.*.tmp >/dev/null 2>&1 && break
+    sleep 0.1
+done
+sleep 0.5
+kill -s INT "$pid"
+wait "$pid"
+[ $? -eq 130 ] || fail "the sweep did not stop on SIGINT: $(cat "$TMP/err")"
+run_cc 2 analyze long.h5 --what speed
+expect_in "$TMP/err" "long.h5: incomplete output of a run stopped by signal 2"
+run_cc 0 analyze long.h5 --what speed --incomplete
+expect_in "$TMP/out" "(not reached before the sweep was stopped)"
+grep -F "params.k=0.5 " "$TMP/out" | grep -F "not reached" >/dev/null && fail "point 0 was reached"
+run_cc 2 analyze long.h5 --what speed --incomplete --point 2
+expect_in "$TMP/err" "point 2 holds no samples (its sweep was stopped before it)"
 echo "analyze_sweep: ok"
