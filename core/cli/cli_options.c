@@ -148,11 +148,12 @@ const cc_cli_spec cc_cli_run_spec = {
     NULL};
 
 const cc_cli_spec cc_cli_sweep_spec = {
-    "MODEL.yaml [OPTION]...",
+    "[MODEL.yaml] [OPTION]...",
     "run every point of the model's sweep: block",
     sweep_options,
     "Every point is loaded and validated before anything runs. Shards are\n"
-    "combined by `cellclutch merge`.\n",
+    "combined by `cellclutch merge`. Without MODEL: the embedded default,\n"
+    "whose sweep block a --set gives (--set 'sweep.product={params.k: [1, 2]}').\n",
     "models",
     NULL};
 

@@ -58,6 +58,7 @@ static void add_unique_lines(char **all, size_t *len, const char *text)
 
 typedef struct sweep_run {
     cc_sweep sw;
+    const char *source; /* the model file, or "<embedded>" without one */
     char *text;
     size_t n_points;
     cc_model *models;
@@ -89,8 +90,12 @@ static void sweep_run_free(sweep_run *r)
 static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_run *r, int speak)
 {
     cc_diag d = {0};
-    r->text = cc_model_read_file(o->model_path, &d);
-    if (!r->text || cc_sweep_read(&r->sw, o->model_path, r->text, o->sets, o->n_sets, &d) != 0) {
+    /* without a file, the embedded default model, as for `run`: its sweep
+     * block then comes from --set (as `run --ablate` gives it) */
+    r->source = o->model_path ? o->model_path : "<embedded>";
+    r->text = o->model_path ? cc_model_read_file(o->model_path, &d)
+                            : strdup(cc_model_default_text());
+    if (!r->text || cc_sweep_read(&r->sw, r->source, r->text, o->sets, o->n_sets, &d) != 0) {
         if (speak) fputs(cc_diag_text(&d), stderr);
         cc_diag_free(&d);
         return CC_EXIT_USAGE;
@@ -113,11 +118,11 @@ static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_r
     int failed = 0;
     if (!r->sw.present && speak)
         fprintf(stderr, "%s: warning: no sweep: block; running the model as one point\n",
-                o->model_path);
+                r->source);
     for (size_t p = 0; p < r->n_points; p++) {
         cc_diag pd = {0};
         cc_sweep_point(&r->sw, p, ov);
-        int rc = cc_model_load_text_with(&r->models[p], o->model_path, r->text, o->sets, o->n_sets,
+        int rc = cc_model_load_text_with(&r->models[p], r->source, r->text, o->sets, o->n_sets,
                                          ov, nk, reg, &pd);
         add_unique_lines(&messages, &len, cc_diag_text(&pd));
         cc_diag_free(&pd);
@@ -201,7 +206,7 @@ int cc_cli_sweep_check(const cc_cli_options *o, cc_plugin_registry *reg, int lis
     sweep_run r = {0};
     int code = load_points(o, reg, &r, !list);
     if (code == 0) {
-        if (!list) point_warnings(o->model_path, &r, stderr);
+        if (!list) point_warnings(r.source, &r, stderr);
         if (list && !o->quiet) {
             printf("  %zu sweep point(s):\n", r.n_points);
             for (size_t p = 0; p < r.n_points; p++) {
@@ -378,15 +383,10 @@ static int sweep(int argc, char **argv, int rank, int ranks)
         free(o.sets);
         return CC_EXIT_USAGE;
     }
-    if (!o.model_path) {
-        fprintf(stderr, "cellclutch: sweep needs a MODEL.yaml with a sweep: block\n");
-        free(o.sets);
-        return CC_EXIT_USAGE;
-    }
     cc_plugin_registry *reg = cc_registry_new(NULL);
     sweep_run r = {0};
     if ((code = load_points(&o, reg, &r, rank == 0)) == 0 && rank == 0)
-        point_warnings(o.model_path, &r, stderr);
+        point_warnings(r.source, &r, stderr);
     if (code != 0 || (code = make_jobs(&o, &r)) != 0) {
         sweep_run_free(&r);
         cc_registry_free(reg);

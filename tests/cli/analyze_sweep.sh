@@ -132,6 +132,15 @@ for key in ("com_shift_per_sample", "cells_gained_per_sample", "v1_per_sample"):
 assert all(v == 0 for v in a["points"][2]["cells_gained_per_sample"])
 assert s["n_points"] == 3 and s["observables"] is not None
 PY
+# without a model file: the embedded default, as for run (and sweep)
+run_cc 0 run --ablate cil --set cells.count=6 --set run.steps=200 -o emb.h5 --quiet
+run_cc 0 analyze emb.h5 --what speed --json
+/usr/bin/python3 -c '
+import json, sys
+a = json.load(open(sys.argv[1]))
+labels = [p["sweep"] for p in a["points"]]
+assert len(labels) == 2 and "mechanisms.cil=none" in labels[1], labels' "$TMP/out" ||
+    fail "run --ablate without a model did not ablate the embedded default"
 run_cc 2 run abl.yaml --ablate cil,walls -o x.h5 --quiet
 expect_in "$TMP/err" "--ablate: 'walls' is not a mechanism kind"
 run_cc 2 run k.yaml --ablate cil -o x.h5 --quiet
