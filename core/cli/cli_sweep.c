@@ -93,8 +93,8 @@ static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_r
     /* without a file, the embedded default model, as for `run`: its sweep
      * block then comes from --set (as `run --ablate` gives it) */
     r->source = o->model_path ? o->model_path : "<embedded>";
-    r->text = o->model_path ? cc_model_read_file(o->model_path, &d)
-                            : strdup(cc_model_default_text());
+    r->text =
+        o->model_path ? cc_model_read_file(o->model_path, &d) : strdup(cc_model_default_text());
     if (!r->text || cc_sweep_read(&r->sw, r->source, r->text, o->sets, o->n_sets, &d) != 0) {
         if (speak) fputs(cc_diag_text(&d), stderr);
         cc_diag_free(&d);
@@ -122,8 +122,8 @@ static int load_points(const cc_cli_options *o, cc_plugin_registry *reg, sweep_r
     for (size_t p = 0; p < r->n_points; p++) {
         cc_diag pd = {0};
         cc_sweep_point(&r->sw, p, ov);
-        int rc = cc_model_load_text_with(&r->models[p], r->source, r->text, o->sets, o->n_sets,
-                                         ov, nk, reg, &pd);
+        int rc = cc_model_load_text_with(&r->models[p], r->source, r->text, o->sets, o->n_sets, ov,
+                                         nk, reg, &pd);
         add_unique_lines(&messages, &len, cc_diag_text(&pd));
         cc_diag_free(&pd);
         if (rc != 0) {

@@ -33,10 +33,10 @@
 #include "sim.h"
 #include "temp_file.h"
 
-#define MAGIC          "CCCKPT01"
+#define MAGIC "CCCKPT01"
 #define FORMAT_VERSION                                                                             \
     6 /* 4: the boundary plugin's state block; 5: the provenance; 6: libdeflate's version in it */
-#define DIGEST_SIZE    CC_CHECKPOINT_DIGEST_SIZE
+#define DIGEST_SIZE CC_CHECKPOINT_DIGEST_SIZE
 _Static_assert(DIGEST_SIZE == SHA256_DIGEST_SIZE, "the checkpoint ends with a SHA-256");
 /* Every array of cc_state comes from its lists (state.h); the assertions
  * below fail to compile when cc_state gains a field outside them, so the

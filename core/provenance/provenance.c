@@ -26,11 +26,14 @@ void cc_provenance_get(cc_provenance *p)
      * against */
     snprintf(p->libdeflate, sizeof p->libdeflate, "%s", LIBDEFLATE_VERSION_STRING);
     static const char *const keys[CC_PROVENANCE_FIELDS] = {
-        "build_commit",    "build_tree_modified", "build_type",   "build_compiler", "build_flags",
-        "gsl_version",     "hdf5_version",        "libyaml_version", "libdeflate_version"};
-    const char *values[CC_PROVENANCE_FIELDS] = {
-        cc_build_commit, cc_build_tree_modified, cc_build_type, cc_build_compiler, cc_build_flags,
-        p->gsl,          p->hdf5,                p->libyaml,    p->libdeflate};
+        "build_commit",   "build_tree_modified", "build_type",
+        "build_compiler", "build_flags",         "gsl_version",
+        "hdf5_version",   "libyaml_version",     "libdeflate_version"};
+    const char *values[CC_PROVENANCE_FIELDS] = {cc_build_commit, cc_build_tree_modified,
+                                                cc_build_type,   cc_build_compiler,
+                                                cc_build_flags,  p->gsl,
+                                                p->hdf5,         p->libyaml,
+                                                p->libdeflate};
     for (int i = 0; i < CC_PROVENANCE_FIELDS; i++) {
         p->key[i] = keys[i];
         p->value[i] = values[i][0] ? values[i] : "unknown";
