@@ -9,7 +9,9 @@ KIND: release | division | ring | com | edge. Prints one JSON object: per
 sample the numbers named in models/claims.json, which
 models/reproduce_report.py turns into mean ± SE. Reads the HDF5 file with
 `h5dump -b` (hdf5-tools) into raw little-endian arrays; python3 standard
-library only."""
+library only; with h5py importable it reads through h5py instead, which
+gives the same arrays (so the same numbers) without a process per
+dataset."""
 import argparse
 import array
 import json
@@ -21,6 +23,38 @@ import sys
 import tempfile
 
 TYPES = {"H5T_IEEE_F64LE": "d", "H5T_STD_I64LE": "q", "H5T_STD_I32LE": "i", "H5T_STD_I8LE": "b"}
+
+
+class H5py:
+    """The reader below, through h5py: the same arrays, typecode for typecode."""
+
+    def __init__(self, path, h5py):
+        self.f = h5py.File(path, "r")
+        self.samples = int(self.f.attrs["samples"])
+
+    def read(self, sample, name):
+        d = self.f[f"/samples/{sample:06d}/{name}"]
+        code = TYPES[{("f", 8): "H5T_IEEE_F64LE", ("i", 8): "H5T_STD_I64LE",
+                      ("i", 4): "H5T_STD_I32LE", ("i", 1): "H5T_STD_I8LE"}[(d.dtype.kind,
+                                                                            d.dtype.itemsize)]]
+        a = array.array(code)
+        a.frombytes(d[...].astype(d.dtype.newbyteorder("=")).tobytes())
+        return a
+
+    def close(self):
+        self.f.close()
+
+
+def open_h5(path):
+    """h5py's reader when h5py is there (and FRAME_STATS_READER is not
+    "h5dump"), else h5dump's."""
+    if os.environ.get("FRAME_STATS_READER") == "h5dump":
+        return H5(path)
+    try:
+        import h5py
+    except ImportError:
+        return H5(path)
+    return H5py(path, h5py)
 
 
 class H5:
@@ -333,7 +367,7 @@ def main():
     ap.add_argument("--cells", type=int, default=12)
     ap.add_argument("--T-goal", type=float, default=5.0, dest="T_goal")
     a = ap.parse_args()
-    h = H5(a.h5)
+    h = open_h5(a.h5)
     try:
         d = globals()[a.kind](h, a)
     finally:

@@ -18,7 +18,7 @@
 # page shows which verdicts depend on the time step. THREADS (default 2)
 # samples run in parallel. BUILD_DIR defaults to build/. Needs bash,
 # python3 (standard library only) and h5dump (hdf5-tools, for
-# models/frame_stats.py).
+# models/frame_stats.py; a python3 with h5py reads far faster).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -118,11 +118,21 @@ an() {
     shift 2
     "$exe" analyze "$out/h5/$tag.h5" --what "$what" --json "$@" >"$out/json/$tag.$what.json"
 }
+# The python for models/frame_stats.py: the first of python3 and Debian's
+# /usr/bin/python3 that has h5py (about 90 times faster than reading through
+# h5dump, the same numbers), else python3.
+fs_python=python3
+for p in python3 /usr/bin/python3; do
+    if command -v "$p" >/dev/null && "$p" -c 'import h5py' 2>/dev/null; then
+        fs_python=$p
+        break
+    fi
+done
 # fst TAG KIND [options]: json/TAG.frames-KIND.json (models/frame_stats.py)
 fst() {
     local tag=$1$SFX kind=$2
     shift 2
-    python3 "$here/frame_stats.py" "$out/h5/$tag.h5" "$kind" "$@" >"$out/json/$tag.frames-$kind.json"
+    "$fs_python" "$here/frame_stats.py" "$out/h5/$tag.h5" "$kind" "$@" >"$out/json/$tag.frames-$kind.json"
 }
 # fig TAG WHAT: fig/TAG-WHAT.png
 fig() { main_pass || return 0; "$exe" plot "$out/h5/$1.h5" --what "$2" -o "$out/fig/$1-$2.png" >/dev/null; }

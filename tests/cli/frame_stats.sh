@@ -49,6 +49,16 @@ for a, b, e in zip(s["samples"], c["samples"], d["samples"]):
 print("division ok")
 EOF
 
+# Both readers, h5py's and h5dump's, give the same numbers, byte for byte.
+for k in "rel.h5 release" "div.h5 com" "div.h5 division" "div.h5 edge"; do
+    set -- $k
+    /usr/bin/python3 -c 'import h5py' 2>/dev/null || fail "Debian's python3-h5py is missing"
+    /usr/bin/python3 "$FS" "$TMP/$1" "$2" >"$TMP/fs.h5py.json" || fail "frame_stats.py $2 (h5py) failed"
+    FRAME_STATS_READER=h5dump /usr/bin/python3 "$FS" "$TMP/$1" "$2" >"$TMP/fs.h5dump.json" ||
+        fail "frame_stats.py $2 (h5dump) failed"
+    cmp -s "$TMP/fs.h5py.json" "$TMP/fs.h5dump.json" || fail "frame_stats.py $2: the readers differ"
+done
+
 # The report: one row function per claim, every claim complete, the rules'
 # helpers on data whose answer is known.
 python3 - "$SRC/models" <<'EOF' || fail "reproduce_report.py and claims.json disagree"
