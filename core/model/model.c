@@ -192,19 +192,7 @@ static void read_field(loader *ld, const cc_field *f, const cc_ynode *v, char *b
     if (check_range(ld, v, f->name, x, f->min, f->max, (f->flags & CC_FIELD_MIN_EXCLUSIVE) != 0,
                     (f->flags & CC_FIELD_MAX_EXCLUSIVE) != 0) != 0)
         return;
-    switch (f->type) {
-    case CC_FIELD_REAL:
-        *(double *)p = x;
-        break;
-    case CC_FIELD_INT:
-        *(int *)p = (int)x;
-        break;
-    case CC_FIELD_LONG:
-        *(long *)p = (long)x;
-        break;
-    default:
-        break;
-    }
+    cc_field_store(f, base, x);
 }
 
 static void read_special(loader *ld, const char *block, const cc_field *f, const cc_ynode *v);
