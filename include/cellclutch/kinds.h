@@ -68,7 +68,39 @@ typedef struct cc_substrate_ops {
     unsigned flags; /* CC_SUBSTRATE_* */
     /* k[j] > 0 (nN/µm) and F_d[j] > 0 (nN) at midpoints x[j], j < n. */
     void (*evaluate)(void *instance, size_t n, const double *x, double *k, double *F_d);
+
+    /* Appended after the minimum (a table that ends before them has them
+     * NULL). An elastic substrate (models/MODEL.md §8.1): the substrate
+     * under an attached adhesion is displaced by u(a) from its rest place a
+     * (the anchor), so the adhesion's force is k (a + u(a) - z); u is the
+     * substrate's linear response to the forces of every attached
+     * adhesion, and the host solves for it together with the midpoints in
+     * every equilibrium. Both operations are given the anchors of the
+     * attached adhesions as points a[0] < a[1] < ... < a[m-1] of the
+     * undeformed substrate (sorted, distinct: the host merges anchors
+     * closer than CC_SUBSTRATE_MERGE_DISTANCE into one point), m >= 1, with
+     * every other point of the substrate free of force. Both NULL: a rigid
+     * substrate (u = 0). A plugin gives both or neither.
+     *
+     * layer_stiffness: the substrate's stiffness matrix K at those points,
+     * nN/µm: the forces -K u the substrate exerts at the points when
+     * displaced there by u, every other point relaxed. K must be symmetric
+     * tridiagonal (the substrate couples only neighbouring points) and
+     * positive definite, with non-positive off-diagonal entries:
+     * diag[0..m-1], off[0..m-2] (off[i] couples points i and i+1). Called
+     * once per equilibrium solve. */
+    void (*layer_stiffness)(void *instance, size_t m, const double *a, double *diag, double *off);
+    /* layer_displacement: the displacement out[q] at the n points x[q] (any
+     * order, anywhere) of the relaxed substrate whose displacement at the
+     * points a is u[0..m-1]. Called when adhesions attach (to place each
+     * where the substrate now is, with no force) and when frames are
+     * recorded (the displacement on a regular grid). */
+    void (*layer_displacement)(void *instance, size_t m, const double *a, const double *u, size_t n,
+                               const double *x, double *out);
 } cc_substrate_ops;
+
+/* Anchors of an elastic substrate closer than this (µm) are one point. */
+#define CC_SUBSTRATE_MERGE_DISTANCE 1e-6
 
 /* The smallest table of each kind the host accepts: the first ABI-2
  * version. A table at least this large is accepted; the host reads no field
