@@ -142,7 +142,7 @@ static size_t skip_str(const bytes *b, size_t o)
 static size_t skip_buffer(const bytes *b, size_t o)
 {
     uint64_t f = u64_at(b, o), r = u64_at(b, o + 8), sr = u64_at(b, o + 16), e = u64_at(b, o + 24);
-    return o + 32 + f * 40 + r * 64 + sr * 8 + e * 40;
+    return o + 32 + f * 40 + r * 80 + sr * 8 + e * 40; /* a cell row: record.h's columns */
 }
 
 static layout find_fields(const bytes *b)

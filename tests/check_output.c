@@ -186,6 +186,7 @@ static size_t cells_in_frame(long f)
 typedef struct frame_store {
     long id[MAXC], parent[MAXC];
     double x[MAXC], half[MAXC], tension[MAXC], traction[MAXC], head[MAXC], spring[MAXC];
+    double substrate_u[MAXC], strain_energy[MAXC];
     int polarity[MAXC], attached[MAXC];
     cc_frame frame;
 } frame_store;
@@ -202,6 +203,8 @@ static void fill_frame(frame_store *s, long sample, long f, size_t n, size_t n_s
         s->head[j] = cell_value(sample, f, (long)j, 4);
         s->polarity[j] = ((j + (size_t)f) % 2) ? 1 : -1;
         s->attached[j] = (int)((j * 3 + (size_t)f) % 10);
+        s->substrate_u[j] = cell_value(sample, f, (long)j, 6);
+        s->strain_energy[j] = cell_value(sample, f, (long)j, 7);
     }
     for (size_t j = 0; j < n_springs; j++)
         s->spring[j] = cell_value(sample, f, (long)j, 5);
@@ -217,6 +220,8 @@ static void fill_frame(frame_store *s, long sample, long f, size_t n, size_t n_s
                           .traction = s->traction,
                           .head_force = s->head,
                           .attached = s->attached,
+                          .substrate_u = s->substrate_u,
+                          .strain_energy = s->strain_energy,
                           .n_springs = n_springs,
                           .spring_tension = s->spring};
 }
@@ -393,10 +398,11 @@ static void check_sample(hid_t file, long sample)
     ck_assert_uint_eq(n, rows);
     int64_t *parent = read_i64(file, P("cells/parent"), &n);
     ck_assert_uint_eq(n, rows);
-    const char *fields[5] = {"cells/x", "cells/half_length", "cells/tension", "cells/traction",
-                             "cells/head_force"};
-    double *val[5];
-    for (int k = 0; k < 5; k++) {
+    const char *fields[7] = {
+        "cells/x",          "cells/half_length", "cells/tension",      "cells/traction",
+        "cells/head_force", "cells/substrate_u", "cells/strain_energy"};
+    double *val[7];
+    for (int k = 0; k < 7; k++) {
         val[k] = read_f64(file, P(fields[k]), &n);
         ck_assert_uint_eq(n, rows);
     }
@@ -419,6 +425,8 @@ static void check_sample(hid_t file, long sample)
             ck_assert(val[2][r] == s.tension[j]);
             ck_assert(val[3][r] == s.traction[j]);
             ck_assert(val[4][r] == s.head[j]);
+            ck_assert(val[5][r] == s.substrate_u[j]);
+            ck_assert(val[6][r] == s.strain_energy[j]);
             ck_assert_int_eq(pol[r], s.polarity[j]);
             ck_assert_int_eq(att[r], s.attached[j]);
         }
@@ -479,7 +487,7 @@ static void check_sample(hid_t file, long sample)
 #undef P
     free(step), free(time), free(coff), free(soff), free(id), free(parent), free(pol), free(att),
         free(spring), free(es), free(et), free(ek), free(ec), free(eo);
-    for (int k = 0; k < 5; k++)
+    for (int k = 0; k < 7; k++)
         free(val[k]);
 }
 

@@ -70,10 +70,11 @@ static inline void synth_frame_write(synth_file *s, const synth_frame *f)
 {
     long parent[SYNTH_MAX_CELLS];
     int attached[SYNTH_MAX_CELLS];
-    double spring[SYNTH_MAX_CELLS];
+    double spring[SYNTH_MAX_CELLS], zero[SYNTH_MAX_CELLS];
     for (size_t i = 0; i < f->n; i++) {
         parent[i] = -1;
         attached[i] = 18;
+        zero[i] = 0; /* a rigid substrate */
         if (i + 1 < f->n)
             spring[i] = s->k_cc * ((f->x[i + 1] - f->half_length[i + 1]) -
                                    (f->x[i] + f->half_length[i]) - s->l0);
@@ -90,6 +91,8 @@ static inline void synth_frame_write(synth_file *s, const synth_frame *f)
                    .traction = f->traction,
                    .head_force = f->head_force,
                    .attached = attached,
+                   .substrate_u = zero,
+                   .strain_energy = zero,
                    .n_springs = f->n ? f->n - 1 : 0,
                    .spring_tension = spring};
     cc_error err = {{0}};

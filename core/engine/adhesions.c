@@ -28,6 +28,8 @@ void cc_place_adhesions(cc_sim *sim, size_t j)
     double x = st->x[j], pL = st->p[j] * st->L[j];
     for (size_t i = 0; i < A; i++) {
         st->s[base + i] = x + pL * r[i]; /* at rest */
+        st->anchor[base + i] = NAN;      /* an elastic substrate places it (layer.h) */
+        st->u[base + i] = 0;
         st->att[base + i] = 1;
         st->recent[base + i] = 0; /* placed, not attached by the attach stage */
     }
@@ -192,6 +194,8 @@ void cc_stage_attach(cc_sim *sim)
         st->att[j * A + i] = 1;
         st->recent[j * A + i] = (unsigned char)midstep;
         st->s[j * A + i] = st->x[j] + st->p[j] * st->L[j] * st->r[j * A + i]; /* no force */
+        st->anchor[j * A + i] = NAN; /* an elastic substrate places it (layer.h) */
+        st->u[j * A + i] = 0;
         size_t first = (size_t)st->attached[j];
         cc_sums_change(st, j, j * A + i, +1);
         order[k] = order[first];

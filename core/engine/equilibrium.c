@@ -37,6 +37,7 @@ void cc_eq_work_free(cc_eq_work *w)
     free(w->sol);
     free(w->inv_pivot);
     free(w->partial);
+    cc_layer_work_free(&w->layer);
     *w = (cc_eq_work){0};
 }
 
@@ -100,10 +101,15 @@ static int solve_floating(cc_state *st, cc_eq_work *w, size_t n, int cyclic, dou
     return 0;
 }
 
+static int singular(cc_error *err, size_t n)
+{
+    return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
+}
+
 /* Assemble the cells' rows, add the boundary's terms for its current
  * contact set, and solve once. */
 static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, const cc_cells_view *cells,
-                      size_t total_attached)
+                      size_t total_attached, cc_error *err)
 {
     size_t n = st->n;
     double kcc = P->k_cc, l0 = P->l0;
@@ -142,6 +148,14 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, const cc_
     }
     int cyclic = bs->shape.closed && n >= 3;
     double corner = sys.corner;
+    w->layer_solved = 0;
+    if (st->layer.ops && total_attached > 0) { /* an elastic substrate (layer.h) */
+        if (bs->shape.closed)
+            return cc_error_set(err, "equilibrium: an elastic substrate under a closed ring is "
+                                     "not supported");
+        w->layer_solved = 1;
+        return cc_layer_solve(st, &w->layer, diag, off, rhs, w->sol, err);
+    }
     if (n == 2) off[0] += corner;
 
     if (total_attached == 0 && !sys.anchored) {
@@ -149,28 +163,37 @@ static int solve_once(cc_state *st, const cc_params *P, cc_eq_work *w, const cc_
             w->sol[0] = st->x[0];
             return 0;
         }
-        return solve_floating(st, w, n, cyclic, corner);
+        return solve_floating(st, w, n, cyclic, corner) == 0 ? 0 : singular(err, n);
     }
     if (n == 1) {
         w->sol[0] = w->rhs[0] / w->diag[0];
         return 0;
     }
     if (!cyclic)
-        return cc_tridiag_solve(n, w->diag, w->off, w->rhs, w->sol, w->inv_pivot, w->partial);
+        return cc_tridiag_solve(n, w->diag, w->off, w->rhs, w->sol, w->inv_pivot, w->partial) == 0
+                   ? 0
+                   : singular(err, n);
     /* The closed ring: GSL's cyclic solve. */
     gsl_vector_view d = gsl_vector_view_array(w->diag, n);
     gsl_vector_view b = gsl_vector_view_array(w->rhs, n);
     gsl_vector_view xs = gsl_vector_view_array(w->sol, n);
     w->off[n - 1] = corner;
     gsl_vector_view e = gsl_vector_view_array(w->off, n);
-    return gsl_linalg_solve_symm_cyc_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector) == 0 ? 0
-                                                                                               : -1;
+    return gsl_linalg_solve_symm_cyc_tridiag(&d.vector, &e.vector, &b.vector, &xs.vector) == 0
+               ? 0
+               : singular(err, n);
 }
 
-static int accept(cc_state *st, const cc_eq_work *w)
+static int accept(cc_state *st, cc_eq_work *w)
 {
     for (size_t j = 0; j < st->n; j++)
         st->x[j] = w->sol[j];
+    if (w->layer_solved) {
+        cc_layer_accept(st, &w->layer);
+    } else if (st->layer.ops) { /* nothing attached: the substrate is at rest */
+        w->layer.m = 0;
+        w->layer.field_valid = 1;
+    }
     return 0;
 }
 
@@ -205,8 +228,7 @@ int cc_equilibrate_positions(cc_state *st, const cc_params *P, cc_eq_work *w, cc
     }
     int final = !ops || !ops->check_solution;
     for (int solves = 1;; solves++) {
-        if (solve_once(st, P, w, &cells, total_attached) != 0)
-            return cc_error_set(err, "equilibrium: the linear system of %zu cells is singular", n);
+        if (solve_once(st, P, w, &cells, total_attached, err) != 0) return -1;
         if (final) return accept(st, w);
         enter(bs, CHECK_SOLUTION);
         cc_boundary_contacts said = ops->check_solution(bs->instance, state, &cells, w->sol);

@@ -6,18 +6,22 @@
  * closed cluster), exact to rounding, O(N). The boundary plugin adds its
  * terms and settles its contact set (one-sided walls) through the protocol
  * of kinds.h; a cluster with no attached adhesion and no anchoring boundary
- * term keeps its mean position [choice]. */
+ * term keeps its mean position [choice]. An elastic substrate adds its
+ * displacement under the adhesions to the unknowns (layer.h). */
 #ifndef CC_EQUILIBRIUM_H
 #define CC_EQUILIBRIUM_H
 
 #include "cellclutch/error.h"
 #include "cellclutch/params.h"
+#include "layer.h"
 #include "state.h"
 
 typedef struct cc_eq_work {
     size_t cap;
     double *diag, *off, *rhs, *sol; /* the linear system */
     double *inv_pivot, *partial;    /* the solver's work (tridiag.h) */
+    cc_layer_work layer;            /* an elastic substrate's (layer.h) */
+    int layer_solved;               /* the last solve was the elastic one */
 } cc_eq_work;
 
 void cc_eq_work_free(cc_eq_work *w);

@@ -2,7 +2,8 @@
 /* The --check-invariants debug mode: after every stage, force balance
  * (with the boundary's end forces, which must be the forces of the terms
  * the boundary adds to the equilibrium system), no overlap, ordering,
- * lengths within the cycle's bounds and finite values. A broken invariant
+ * lengths within the cycle's bounds and finite values; on an elastic
+ * substrate, the balance of its points too. A broken invariant
  * stops the run naming the step, stage and cell. */
 #include <float.h>
 #include <math.h>
@@ -158,5 +159,17 @@ int cc_check_invariants(const cc_sim *sim, const char *stage, cc_error *err)
              "forces of its terms)",
              found, expected);
 #undef FAIL
+    if (st->layer.ops) { /* the elastic substrate's points (layer.h) */
+        double worst, point_scale;
+        if (cc_layer_balance(st, &worst, &point_scale) != 0)
+            return cc_error_set(err, "invariant check: out of memory");
+        if (worst >
+            BALANCE_TOLERANCE * fmax(scale, point_scale) +
+                ROUNDING_ALLOWANCE * point_scale * (1 + fabs(st->x[0]) + fabs(st->x[n - 1])))
+            return cc_error_set(err,
+                                "invariant broken at step %ld after stage '%s': a substrate "
+                                "point is out of balance by %.3g nN (force scale %.3g nN)",
+                                sim->step, stage, worst, point_scale);
+    }
     return 0;
 }

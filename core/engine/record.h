@@ -44,7 +44,9 @@ typedef struct cc_event {
     X(traction, "traction", double, F64, "nN")                                                     \
     X(head_force, "head_force", double, F64, "nN")                                                 \
     X(polarity, "polarity", int, I8, NULL)                                                         \
-    X(attached, "attached", int, I32, NULL)
+    X(attached, "attached", int, I32, NULL)                                                        \
+    X(substrate_u, "substrate_u", double, F64, "um") /* 0 on a rigid substrate */                  \
+    X(strain_energy, "strain_energy", double, F64, "nN um")
 
 /* Spring j joins cell j and j+1 (mod n). */
 #define CC_RECORD_SPRING_COLUMNS(X) X(spring_tension, "tension", double, F64, "nN")

@@ -49,6 +49,8 @@ typedef enum cc_plugin_call {
     CC_CALL_EVALUATE_INITIAL,
     CC_CALL_EVALUATE,
     CC_CALL_EVALUATE_DAUGHTER,
+    CC_CALL_LAYER_STIFFNESS, /* the elastic layer's two operations, in this order */
+    CC_CALL_LAYER_DISPLACEMENT,
     CC_CALL_CREATE,                                   /* + the kind */
     CC_CALL_DESTROY = CC_CALL_CREATE + CC_KIND_COUNT, /* + the kind */
     CC_CALL_COUNT = CC_CALL_DESTROY + CC_KIND_COUNT
@@ -84,6 +86,7 @@ typedef struct cc_sim {
     /* scratch, one entry per cell (grown with the state) */
     size_t scratch_cap;
     double *speed, *g, *rate, *old_L, *new_L, *new_x, *sub_k, *sub_F_d;
+    double *substrate_u, *strain_energy; /* the recorded substrate columns */
     unsigned char *at_floor;
     size_t *pair_cell; /* left cell of each head-to-head pair */
     double *pair_compression, *pair_rate;

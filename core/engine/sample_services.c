@@ -14,10 +14,10 @@ int cc_sim_reserve(cc_sim *sim)
 {
     size_t cap = sim->st.cap;
     if (cap <= sim->scratch_cap) return 0;
-    double **d[] = {&sim->speed,    &sim->g,       &sim->rate,
-                    &sim->old_L,    &sim->new_L,   &sim->new_x,
-                    &sim->sub_k,    &sim->sub_F_d, &sim->pair_compression,
-                    &sim->pair_rate};
+    double **d[] = {&sim->speed,     &sim->g,           &sim->rate,
+                    &sim->old_L,     &sim->new_L,       &sim->new_x,
+                    &sim->sub_k,     &sim->sub_F_d,     &sim->pair_compression,
+                    &sim->pair_rate, &sim->substrate_u, &sim->strain_energy};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
         double *q = realloc(*d[i], cap * sizeof(double));
         if (!q) return -1;

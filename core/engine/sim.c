@@ -57,6 +57,15 @@ static int create_instances(cc_sim *sim, cc_error *err)
     if (!sim->substrate->evaluate)
         return cc_error_set(err, "substrate plugin '%s' has no evaluate operation",
                             sim->mech[CC_KIND_SUBSTRATE].descriptor->name);
+    if ((sim->substrate->layer_stiffness == NULL) != (sim->substrate->layer_displacement == NULL))
+        return cc_error_set(err,
+                            "substrate plugin '%s' gives one of layer_stiffness and "
+                            "layer_displacement but not the other (kinds.h: both or neither)",
+                            sim->mech[CC_KIND_SUBSTRATE].descriptor->name);
+    if (sim->substrate->layer_stiffness)
+        sim->st.layer = (cc_layer_slot){.ops = sim->substrate,
+                                        .instance = sim->mech[CC_KIND_SUBSTRATE].instance,
+                                        .calls = &sim->call[CC_CALL_LAYER_STIFFNESS]};
     sim->plan.head_factor = sim->cil->head_factor != NULL;
     sim->plan.cil_stage = sim->cil->relocation_rate != NULL || sim->cil->flip_rate != NULL;
     sim->plan.division_stage = sim->division->rate != NULL;
@@ -224,6 +233,8 @@ void cc_sim_free(cc_sim *sim)
     free(sim->new_x);
     free(sim->sub_k);
     free(sim->sub_F_d);
+    free(sim->substrate_u);
+    free(sim->strain_energy);
     free(sim->pair_compression);
     free(sim->pair_rate);
     free(sim->at_floor);
@@ -331,6 +342,10 @@ static int begin_step(cc_sim *sim, cc_error *err)
 int cc_sim_step(cc_sim *sim, cc_error *err)
 {
     sim->n_events = 0;
+    /* A restored state: the substrate's field from it, before stage 1 can
+     * move an adhesion (layer.h). */
+    if (sim->st.layer.ops && cc_layer_field(&sim->st, &sim->eq.layer) != 0)
+        return cc_error_set(err, "out of memory for the substrate's field");
     if (begin_step(sim, err) != 0) return -1;
     if (settle_with(sim, cc_stage_contract(sim, err), "contract and protrude", 0, err) != 0)
         return -1;
@@ -351,9 +366,16 @@ int cc_sim_step(cc_sim *sim, cc_error *err)
 }
 
 /* The recorded columns (record.h) of the state: one line for each. */
-void cc_sim_frame(const cc_sim *sim, cc_frame *frame)
+int cc_sim_frame(cc_sim *sim, cc_frame *frame)
 {
-    const cc_state *st = &sim->st;
+    cc_state *st = &sim->st;
+    int rc = 0;
+    if (st->layer.ops) {
+        rc = cc_layer_cell_columns(st, &sim->eq.layer, sim->substrate_u, sim->strain_energy);
+    } else {
+        for (size_t j = 0; j < st->n; j++)
+            sim->substrate_u[j] = sim->strain_energy[j] = 0;
+    }
     *frame = (cc_frame){
         .step = sim->step,
         .time = sim->time,
@@ -367,9 +389,17 @@ void cc_sim_frame(const cc_sim *sim, cc_frame *frame)
         .traction = st->traction,
         .head_force = st->head_force,
         .attached = st->attached,
+        .substrate_u = sim->substrate_u,
+        .strain_energy = sim->strain_energy,
         .n_springs = cc_spring_count(st),
         .spring_tension = st->spring,
     };
+    return rc;
+}
+
+void cc_sim_state_replaced(cc_sim *sim)
+{
+    cc_layer_forget_field(&sim->eq.layer);
 }
 
 void cc_sim_summary(const cc_sim *sim, cc_sample_summary *s)

@@ -23,7 +23,12 @@ int cc_sim_step(cc_sim *sim, cc_error *err);
 void cc_sim_boundary_describe(cc_sim *sim);
 
 /* The current state as a frame (valid until the next step). */
-void cc_sim_frame(const cc_sim *sim, cc_frame *frame);
+/* The recorded frame of the current state (its arrays valid until the next
+ * step). Returns 0, or -1 when out of memory. */
+int cc_sim_frame(cc_sim *sim, cc_frame *frame);
+/* The state was replaced behind the engine's back (a restored checkpoint):
+ * forget what it derived from the old one. */
+void cc_sim_state_replaced(cc_sim *sim);
 
 /* The summary so far. */
 void cc_sim_summary(const cc_sim *sim, cc_sample_summary *summary);

@@ -32,6 +32,8 @@ static const struct {
     [CC_CALL_EVALUATE_INITIAL] = {CC_KIND_SUBSTRATE, "evaluate (the initial state)", 0},
     [CC_CALL_EVALUATE] = {CC_KIND_SUBSTRATE, "evaluate", 1},
     [CC_CALL_EVALUATE_DAUGHTER] = {CC_KIND_SUBSTRATE, "evaluate (a daughter's midpoint)", 1},
+    [CC_CALL_LAYER_STIFFNESS] = {CC_KIND_SUBSTRATE, "layer_stiffness", 1},
+    [CC_CALL_LAYER_DISPLACEMENT] = {CC_KIND_SUBSTRATE, "layer_displacement", 1},
 };
 
 int cc_sim_prepare_plugin_calls(cc_sim *sim)

@@ -68,25 +68,18 @@ void cc_state_insert_gap(cc_state *st, size_t j)
     st->n++;
 }
 
-void cc_sums_refresh(cc_state *st, size_t j)
+void cc_sums_recount(cc_state *st, size_t j)
 {
     size_t A = st->A;
     const double *r = st->r + j * A, *s = st->s + j * A;
-    const unsigned char *att = st->att + j * A;
-    unsigned *order = st->order + j * A;
+    const unsigned *order = st->order + j * A;
     double ref = st->x[j], S = 0, R = 0, FS = 0, FR = 0;
-    int n = 0, nf = 0;
-    size_t back = A; /* detached slots fill the order from its end */
-    for (size_t i = 0; i < A; i++) {
-        if (!att[i]) {
-            order[--back] = (unsigned)i;
-            continue;
-        }
-        order[n] = (unsigned)i;
+    int n = st->attached[j], nf = 0;
+    for (int k = 0; k < n; k++) {
+        unsigned i = order[k];
         double ds = s[i] - ref;
         S += ds;
         R += r[i];
-        n++;
         if (r[i] > 0) {
             FS += ds;
             FR += r[i];
@@ -98,8 +91,24 @@ void cc_sums_refresh(cc_state *st, size_t j)
     st->sum_r[j] = R;
     st->front_s[j] = FS;
     st->front_r[j] = FR;
-    st->attached[j] = n;
     st->front_n[j] = nf;
+}
+
+void cc_sums_refresh(cc_state *st, size_t j)
+{
+    size_t A = st->A;
+    const unsigned char *att = st->att + j * A;
+    unsigned *order = st->order + j * A;
+    int n = 0;
+    size_t back = A; /* detached slots fill the order from its end */
+    for (size_t i = 0; i < A; i++) {
+        if (att[i])
+            order[n++] = (unsigned)i;
+        else
+            order[--back] = (unsigned)i;
+    }
+    st->attached[j] = n;
+    cc_sums_recount(st, j);
 }
 
 void cc_sums_refresh_all(cc_state *st)

@@ -25,6 +25,15 @@ typedef struct cc_boundary_slot {
     _Alignas(16) unsigned char state[CC_BOUNDARY_STATE_MAX];
 } cc_boundary_slot;
 
+/* The substrate plugin's elastic layer (kinds.h), when it has one: its
+ * operations, instance and what the crash guard says during
+ * layer_stiffness and layer_displacement (in that order). ops NULL: rigid. */
+typedef struct cc_layer_slot {
+    const cc_substrate_ops *ops;
+    void *instance;
+    const struct cc_plugin_phase *calls;
+} cc_layer_slot;
+
 typedef struct cc_state {
     size_t n;   /* cells */
     size_t cap; /* allocated cells */
@@ -67,6 +76,12 @@ typedef struct cc_state {
     /* run.integrator: midstep (adhesions.c): 1 when it attached in the last
      * attach stage */
     unsigned char *recent;
+    /* An elastic substrate (layer.h): the adhesion's anchor, its rest place
+     * on the undeformed substrate (NAN until the next equilibrium places it
+     * where the substrate is: pending), and the substrate's displacement
+     * there after the last equilibrium, so that s = anchor + u. A rigid
+     * substrate leaves anchor NAN and u 0. */
+    double *anchor, *u;
     /* Per cell, a permutation of its slots 0..A-1 whose first attached[j]
      * entries are the attached ones: the detach and attach loops visit
      * exactly the adhesions they test, with no unpredictable branch on att. */
@@ -74,6 +89,7 @@ typedef struct cc_state {
 
     long next_id;
     cc_boundary_slot boundary;
+    cc_layer_slot layer;
 } cc_state;
 
 /* Every array of cc_state as X(type, name): per cell (cap entries), and per
@@ -105,6 +121,8 @@ typedef struct cc_state {
     X(double, s)                                                                                   \
     X(unsigned char, att)                                                                          \
     X(unsigned char, recent)                                                                       \
+    X(double, anchor)                                                                              \
+    X(double, u)                                                                                   \
     X(unsigned, order)
 
 int cc_state_init(cc_state *st, size_t n, size_t A);
@@ -141,6 +159,9 @@ static inline size_t cc_spring_count(const cc_state *st)
 /* Rebuild cell j's adhesion sums, attached count and order from its arrays;
  * after any change other than single attach/detach events. */
 void cc_sums_refresh(cc_state *st, size_t j);
+/* Rebuild only cell j's sums from the attached prefix of its order (after
+ * the anchors s moved, as an elastic substrate's do at every equilibrium). */
+void cc_sums_recount(cc_state *st, size_t j);
 void cc_sums_refresh_all(cc_state *st);
 
 /* Adhesion a (flat index) of cell j joins (sign +1) or leaves (-1) the

@@ -194,6 +194,11 @@ static int check_adhesions(const cc_saved_sim *v, size_t j, long sample, char *w
         if (v->att[a] && !finite_place(v->s[a]))
             return REFUSE("sample %ld, cell %zu, adhesion %zu, field 's': %g", sample, j, i,
                           v->s[a]);
+        /* an elastic substrate's anchor (NAN: placed at the next equilibrium) and displacement */
+        if (v->att[a] && ((v->anchor[a] == v->anchor[a] && !finite_place(v->anchor[a])) ||
+                          !finite_place(v->u[a])))
+            return REFUSE("sample %ld, cell %zu, adhesion %zu, field 'anchor' or 'u': %g, %g",
+                          sample, j, i, v->anchor[a], v->u[a]);
         attached += v->att[a];
     }
     if (v->attached[j] < 0 || (size_t)v->attached[j] != attached)
@@ -306,6 +311,7 @@ cc_sim *cc_ckpt_restore_sim(const cc_model *m, unsigned long long seed, long sam
     }
     memcpy(st->boundary.state, v->boundary_state, v->boundary_state_size);
     cc_sim_boundary_describe(sim);
+    cc_sim_state_replaced(sim);
     sim->step = v->step;
     sim->time = v->time;
     sim->totals = v->totals;

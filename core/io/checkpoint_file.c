@@ -35,7 +35,8 @@
 
 #define MAGIC "CCCKPT01"
 #define FORMAT_VERSION                                                                             \
-    6 /* 4: the boundary plugin's state block; 5: the provenance; 6: libdeflate's version in it */
+    7 /* 4: the boundary plugin's state block; 5: the provenance; 6: libdeflate's version in it;   \
+         7: the adhesions' anchors and displacements on an elastic substrate */
 #define DIGEST_SIZE CC_CHECKPOINT_DIGEST_SIZE
 _Static_assert(DIGEST_SIZE == SHA256_DIGEST_SIZE, "the checkpoint ends with a SHA-256");
 /* Every array of cc_state comes from its lists (state.h); the assertions
@@ -50,8 +51,13 @@ _Static_assert(offsetof(cc_state, order) - offsetof(cc_state, x) ==
                    (STATE_ARRAY_COUNT - 1) * sizeof(void *),
                "cc_state has arrays that its lists in state.h do not name");
 _Static_assert(offsetof(cc_state, next_id) == offsetof(cc_state, order) + sizeof(void *) &&
-                   sizeof(cc_state) == offsetof(cc_state, boundary) + sizeof(cc_boundary_slot),
+                   offsetof(cc_state, layer) ==
+                       offsetof(cc_state, boundary) + sizeof(cc_boundary_slot) &&
+                   sizeof(cc_state) - (offsetof(cc_state, layer) + sizeof(cc_layer_slot)) <
+                       _Alignof(cc_state), /* then only the padding */
                "cc_state has fields that the checkpoint does not save");
+/* The layer slot is the substrate plugin's operations, bound again when the
+ * sample is restored: nothing of it is saved. */
 /* Of the boundary slot the checkpoint saves the state block; the plugin is
  * bound again and its shape described again when the sample is restored. */
 _Static_assert(offsetof(cc_boundary_slot, state_size) ==

@@ -182,7 +182,10 @@ _Static_assert((int)CELLCLUTCH_CELL_ID == CC_CELL_COLUMN_id &&
                    (int)CELLCLUTCH_CELL_TRACTION == CC_CELL_COLUMN_traction &&
                    (int)CELLCLUTCH_CELL_HEAD_FORCE == CC_CELL_COLUMN_head_force &&
                    (int)CELLCLUTCH_CELL_POLARITY == CC_CELL_COLUMN_polarity &&
-                   (int)CELLCLUTCH_CELL_ATTACHED == CC_CELL_COLUMN_attached,
+                   (int)CELLCLUTCH_CELL_ATTACHED == CC_CELL_COLUMN_attached &&
+                   (int)CELLCLUTCH_CELL_SUBSTRATE_U == CC_CELL_COLUMN_substrate_u &&
+                   (int)CELLCLUTCH_CELL_STRAIN_ENERGY == CC_CELL_COLUMN_strain_energy &&
+                   CC_CELL_COLUMN_COUNT == CELLCLUTCH_CELL_STRAIN_ENERGY + 1,
                "cellclutch_cell_column follows CC_RECORD_CELL_COLUMNS");
 
 /* Column c of a kept sample when it holds values of C type `type` (a

@@ -24,7 +24,7 @@ int cc_sample_first_frame(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_erro
     const cc_model *m = sim->model;
     if (!(h5 || buf) || !(m->observables & (CC_OBS_CELLS | CC_OBS_SPRINGS))) return 0;
     cc_frame frame;
-    cc_sim_frame(sim, &frame);
+    if (cc_sim_frame(sim, &frame) != 0) return cc_error_set(err, "out of memory for a frame");
     return record_frame(h5, buf, &frame, err);
 }
 
@@ -56,8 +56,9 @@ int cc_sample_steps(cc_sim *sim, cc_h5 *h5, cc_sample_buffer *buf, cc_progress *
         for (size_t e = 0; record_events && status == 0 && e < sim->n_events; e++)
             status = record_event(h5, buf, &sim->events[e], err);
         if (status == 0 && record_cells && sim->step % m->record_every == 0) {
-            cc_sim_frame(sim, &frame);
-            status = record_frame(h5, buf, &frame, err);
+            status = cc_sim_frame(sim, &frame) == 0
+                         ? record_frame(h5, buf, &frame, err)
+                         : cc_error_set(err, "out of memory for a frame");
         }
         if (++unreported == 64) {
             cc_progress_steps(prog, unreported);

@@ -240,7 +240,12 @@ typedef enum cellclutch_cell_column {
     CELLCLUTCH_CELL_TRACTION,    /* double */
     CELLCLUTCH_CELL_HEAD_FORCE,  /* double */
     CELLCLUTCH_CELL_POLARITY,    /* int: +1 or -1 */
-    CELLCLUTCH_CELL_ATTACHED     /* int: attached adhesions */
+    CELLCLUTCH_CELL_ATTACHED,    /* int: attached adhesions */
+    /* double: an elastic substrate's displacement at the midpoint, um (0 on a
+     * rigid one) */
+    CELLCLUTCH_CELL_SUBSTRATE_U,
+    /* double: the cell's share of the substrate's elastic energy, nN um */
+    CELLCLUTCH_CELL_STRAIN_ENERGY
 } cellclutch_cell_column;
 
 /* A column of the type it holds; NULL (and *n = 0) for a column of another

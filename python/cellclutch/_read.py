@@ -16,7 +16,7 @@ from ._model import CellclutchError
 from ._result import SUMMARY_KEYS, Result, Sample, _OneSample
 
 _CELL_NAMES = ("id", "parent", "x", "half_length", "polarity", "tension", "traction",
-               "head_force", "attached")
+               "head_force", "attached", "substrate_u", "strain_energy")
 _EVENT_NAMES = ("step", "time", "kind", "cell", "other")
 
 

@@ -24,10 +24,13 @@ CELL_COLUMNS = (
     ("polarity", "polarity", _lib.CELL_POLARITY), ("tension", "tension", _lib.CELL_TENSION),
     ("traction", "traction", _lib.CELL_TRACTION),
     ("head_force", "head_force", _lib.CELL_HEAD_FORCE),
-    ("attached", "attached", _lib.CELL_ATTACHED))
+    ("attached", "attached", _lib.CELL_ATTACHED),
+    ("substrate_u", "substrate_u", _lib.CELL_SUBSTRATE_U),
+    ("strain_energy", "strain_energy", _lib.CELL_STRAIN_ENERGY))
 
 UNITS = {"time": "min", "x": "um", "L": "um", "tension": "nN", "traction": "nN",
          "head_force": "nN", "polarity": "+1 right, -1 left", "attached": "adhesions",
+         "substrate_u": "um", "strain_energy": "nN um",
          "time_final": "min", "com_initial": "um", "com_final": "um", "com_shift": "um",
          "mean_speed": "um/min", "mean_cycle_time": "min", "first_flip_time": "min"}
 
@@ -229,7 +232,8 @@ class Result:
         """Sample ``sample``'s flat arrays, by their HDF5 names: ``step``,
         ``time``, ``cell_offset``, ``spring_offset`` (frames + 1), the cell
         columns ``id``, ``parent``, ``x``, ``half_length``, ``polarity``,
-        ``tension``, ``traction``, ``head_force``, ``attached``,
+        ``tension``, ``traction``, ``head_force``, ``attached``, ``substrate_u``,
+        ``strain_energy``,
         ``spring_tension`` and ``event_step``, ``event_time``, ``event_kind``,
         ``event_cell``, ``event_other``. For a run they are read-only views of
         the library's memory (no copy); they stay valid while any of them lives."""
@@ -285,7 +289,8 @@ class Result:
     def frames(self, sample: int | None = None, point: int | None = None) -> pd.DataFrame:
         """Every recorded cell of every frame: one row per (sample, frame, cell)
         with ``sample, step, time, cell, parent, x, L, polarity, tension,
-        traction, head_force, attached`` (``point`` first for a sweep); units in
+        traction, head_force, attached, substrate_u, strain_energy`` (``point`` first
+        for a sweep); units in
         ``.attrs["units"]``. ``sample`` (and ``point``) pick one sample."""
         def build(a):
             if "x" not in a or a["x"] is None:
@@ -331,7 +336,8 @@ class Result:
 
     def cell(self, cell: int, sample: int = 0, point: int | None = None) -> pd.DataFrame:
         """One cell (by id) over time: a DataFrame indexed by ``time`` (min)
-        with ``step, x, L, polarity, tension, traction, head_force, attached``,
+        with ``step, x, L, polarity, tension, traction, head_force, attached,
+        substrate_u, strain_energy``,
         so ``result.cell(10)["tension"]`` is its tension as a Series."""
         a = self.arrays(sample, point)
         if a.get("id") is None or len(a["id"]) == 0:

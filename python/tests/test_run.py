@@ -55,7 +55,7 @@ def test_frames_round_trip_against_h5py(small, tmp_path):
             for name in ("step", "time", "cell_offset", "spring_offset"):
                 np.testing.assert_array_equal(a[name], g["frames/" + name][()])
             for name in ("id", "parent", "x", "half_length", "polarity", "tension", "traction",
-                         "head_force", "attached"):
+                         "head_force", "attached", "substrate_u", "strain_energy"):
                 np.testing.assert_array_equal(a[name], g["cells/" + name][()])
             np.testing.assert_array_equal(a["spring_tension"], g["springs/tension"][()])
             for name in ("step", "time", "kind", "cell", "other"):
@@ -86,7 +86,8 @@ def test_frames_table(small):
     r = cellclutch.run(small, samples=2)
     f = r.frames()
     assert list(f.columns) == ["sample", "step", "time", "cell", "parent", "x", "L", "polarity",
-                               "tension", "traction", "head_force", "attached"]
+                               "tension", "traction", "head_force", "attached", "substrate_u",
+                               "strain_energy"]
     assert f.attrs["units"]["x"] == "um" and f.attrs["units"]["tension"] == "nN"
     frames_per_sample = 2000 // 20 + 1
     assert len(f) == 2 * 3 * frames_per_sample

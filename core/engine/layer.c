@@ -1,0 +1,428 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The elastic substrate in the equilibrium (layer.h). */
+#include "layer.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plugin_guard.h"
+
+enum { STIFFNESS, DISPLACEMENT };
+
+/* Most fixed-point iterations for a pending anchor: each shrinks the error
+ * by the substrate's strain |u'|, far below 1 in a linear layer. */
+#define PENDING_ITERATIONS 100
+
+static void call(const cc_layer_slot *layer, int op)
+{
+    if (layer->calls) cc_plugin_enter(&layer->calls[op]);
+}
+
+void cc_layer_work_free(cc_layer_work *w)
+{
+    if (!w) return;
+    free(w->point);
+    free(w->point_u);
+    free(w->a_now);
+    free(w->u_now);
+    free(w->K_diag);
+    free(w->K_off);
+    free(w->adh);
+    free(w->adh_point);
+    free(w->pending);
+    free(w->target);
+    free(w->guess);
+    free(w->shift);
+    free(w->row_of_point);
+    free(w->row_of_cell);
+    free(w->first);
+    free(w->has_point);
+    free(w->rhs);
+    cc_envelope_free(&w->env);
+    memset(w, 0, sizeof *w);
+}
+
+/* Room for n cells and `adhesions` attached adhesions in every array. */
+static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
+{
+    size_t need = adhesions + 1;
+    if (need > w->cap_adh) {
+        size_t c = need * 2;
+        double **d[] = {&w->a_now, &w->u_now, &w->K_diag, &w->K_off,  &w->target,
+                        &w->guess, &w->shift, &w->point,  &w->point_u};
+        for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
+            double *q = realloc(*d[i], c * sizeof(double));
+            if (!q) return -1;
+            *d[i] = q;
+        }
+        size_t **z[] = {&w->adh, &w->adh_point, &w->pending, &w->row_of_point};
+        for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
+            size_t *q = realloc(*z[i], c * sizeof(size_t));
+            if (!q) return -1;
+            *z[i] = q;
+        }
+        w->cap_adh = c;
+    }
+    need = n + adhesions + 1;
+    if (need > w->cap_rows) {
+        size_t c = need * 2;
+        size_t **z[] = {&w->row_of_cell, &w->first, &w->has_point};
+        for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
+            size_t *q = realloc(*z[i], c * sizeof(size_t));
+            if (!q) return -1;
+            *z[i] = q;
+        }
+        double *q = realloc(w->rhs, c * sizeof(double));
+        if (!q) return -1;
+        w->rhs = q;
+        w->cap_rows = c;
+    }
+    return 0;
+}
+
+static size_t attached_total(const cc_state *st)
+{
+    size_t total = 0;
+    for (size_t j = 0; j < st->n; j++)
+        total += (size_t)st->attached[j];
+    return total;
+}
+
+/* Sort adhesion slots by anchor, ties by slot: deterministic, so that the
+ * field rebuilt from a restored state is the one the run had. */
+static _Thread_local const double *thread_anchor;
+static int by_anchor(const void *pa, const void *pb)
+{
+    size_t a = *(const size_t *)pa, b = *(const size_t *)pb;
+    double x = thread_anchor[a], y = thread_anchor[b];
+    if (x < y) return -1;
+    if (x > y) return 1;
+    return (a > b) - (a < b);
+}
+
+static int before(const double *anchor, size_t a, size_t b)
+{
+    return anchor[a] < anchor[b] || (anchor[a] == anchor[b] && a < b);
+}
+
+/* Insertion sort of each cell's run (a cell's anchors are nearly sorted and
+ * few), then one pass; a run that overlaps the next falls back to qsort. */
+static void sort_slots(const double *anchor, size_t *slot, size_t n, const size_t *run_end,
+                       size_t runs)
+{
+    size_t begin = 0;
+    for (size_t q = 0; q < runs; q++) {
+        size_t end = run_end[q];
+        for (size_t i = begin + 1; i < end; i++) {
+            size_t v = slot[i], k = i;
+            while (k > begin && before(anchor, v, slot[k - 1])) {
+                slot[k] = slot[k - 1];
+                k--;
+            }
+            slot[k] = v;
+        }
+        begin = end;
+    }
+    for (size_t i = 1; i < n; i++)
+        if (before(anchor, slot[i], slot[i - 1])) {
+            thread_anchor = anchor;
+            qsort(slot, n, sizeof *slot, by_anchor);
+            return;
+        }
+}
+
+/* The attached adhesions with an anchor, sorted, and their points (merged
+ * within CC_SUBSTRATE_MERGE_DISTANCE): w->adh, w->adh_point, w->a_now,
+ * w->m_now. Each cell's run ends at w->first[j] (scratch until the solve
+ * uses it for the envelopes). */
+static int collect_points(const cc_state *st, cc_layer_work *w)
+{
+    size_t n = st->n, A = st->A;
+    if (reserve(w, n, attached_total(st)) != 0) return -1;
+    size_t count = 0;
+    for (size_t j = 0; j < n; j++) {
+        const unsigned *order = st->order + j * A;
+        for (int k = 0; k < st->attached[j]; k++) {
+            size_t a = j * A + order[k];
+            if (st->anchor[a] == st->anchor[a]) w->adh[count++] = a;
+        }
+        w->first[j] = count;
+    }
+    w->n_adh = count;
+    sort_slots(st->anchor, w->adh, count, w->first, n);
+    size_t m = 0;
+    for (size_t t = 0; t < count; t++) {
+        double a = st->anchor[w->adh[t]];
+        if (m == 0 || a - w->a_now[m - 1] > CC_SUBSTRATE_MERGE_DISTANCE) w->a_now[m++] = a;
+        w->adh_point[t] = m - 1;
+    }
+    w->m_now = m;
+    return 0;
+}
+
+/* The field of the state: its points and the displacement there. */
+static int rebuild_field(cc_state *st, cc_layer_work *w)
+{
+    if (collect_points(st, w) != 0) return -1;
+    size_t m = w->m_now;
+    for (size_t v = 0; v < m; v++)
+        w->point[v] = w->a_now[v];
+    for (size_t t = w->n_adh; t-- > 0;) /* the first adhesion of each point gives its u */
+        w->point_u[w->adh_point[t]] = st->u[w->adh[t]];
+    w->m = m;
+    w->field_valid = 1;
+    return 0;
+}
+
+/* Displacement of the last field at the n places x (0 with no point). */
+static void field_at(const cc_layer_slot *layer, const cc_layer_work *w, size_t n, const double *x,
+                     double *out)
+{
+    if (w->m == 0) {
+        for (size_t q = 0; q < n; q++)
+            out[q] = 0;
+        return;
+    }
+    call(layer, DISPLACEMENT);
+    layer->ops->layer_displacement(layer->instance, w->m, w->point, w->point_u, n, x, out);
+    cc_plugin_leave();
+}
+
+/* Give every pending anchor its place: a + u(a) = s on the last field. */
+static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
+{
+    size_t n = st->n, A = st->A, count = 0;
+    if (reserve(w, n, attached_total(st)) != 0)
+        return cc_error_set(err, "equilibrium: out of memory");
+    for (size_t j = 0; j < n; j++) {
+        const unsigned *order = st->order + j * A;
+        for (int k = 0; k < st->attached[j]; k++) {
+            size_t a = j * A + order[k];
+            if (st->anchor[a] != st->anchor[a]) w->pending[count++] = a;
+        }
+    }
+    if (count == 0) return 0;
+    for (size_t q = 0; q < count; q++)
+        w->target[q] = w->guess[q] = st->s[w->pending[q]];
+    int settled = w->m == 0;
+    for (int it = 0; it < PENDING_ITERATIONS && !settled; it++) {
+        field_at(&st->layer, w, count, w->guess, w->shift);
+        settled = 1;
+        for (size_t q = 0; q < count; q++) {
+            double next = w->target[q] - w->shift[q];
+            if (!isfinite(next))
+                return cc_error_set(err, "equilibrium: the substrate plugin gave a non-finite "
+                                         "displacement");
+            if (fabs(next - w->guess[q]) > 1e-12 * fmax(1.0, fabs(w->target[q]))) settled = 0;
+            w->guess[q] = next;
+        }
+    }
+    if (!settled)
+        return cc_error_set(err,
+                            "equilibrium: a new adhesion's anchor did not settle in %d "
+                            "iterations: the substrate strains by 1 or more there, beyond a "
+                            "linear layer",
+                            PENDING_ITERATIONS);
+    for (size_t q = 0; q < count; q++) {
+        size_t a = w->pending[q];
+        st->anchor[a] = w->guess[q];
+        st->u[a] = w->target[q] - w->guess[q]; /* s = anchor + u stays the place it was given */
+    }
+    return 0;
+}
+
+int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
+                   const double *rhs, double *x, cc_error *err)
+{
+    size_t n = st->n, A = st->A;
+    if (!w->field_valid && rebuild_field(st, w) != 0)
+        return cc_error_set(err, "equilibrium: out of memory");
+    if (place_pending(st, w, err) != 0) return -1;
+    if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
+    size_t m = w->m_now, count = w->n_adh;
+    /* The substrate's stiffness at the points. */
+    call(&st->layer, STIFFNESS);
+    st->layer.ops->layer_stiffness(st->layer.instance, m, w->a_now, w->K_diag, w->K_off);
+    cc_plugin_leave();
+    for (size_t v = 0; v < m; v++)
+        if (!(isfinite(w->K_diag[v]) && w->K_diag[v] > 0) ||
+            (v + 1 < m && !(isfinite(w->K_off[v]) && w->K_off[v] <= 0)))
+            return cc_error_set(err,
+                                "equilibrium: the substrate plugin's layer_stiffness gave "
+                                "diag[%zu] = %g, off[%zu] = %g: expected a finite positive "
+                                "diagonal and finite non-positive off-diagonal",
+                                v, w->K_diag[v], v, v + 1 < m ? w->K_off[v] : 0.0);
+
+    /* The order along x: cell j right after the last point of its
+     * adhesions, never before the cell on its left. */
+    size_t rows = m + n;
+    size_t *key = w->row_of_cell, *has = w->has_point; /* key of each cell, then its row */
+    for (size_t j = 0; j < n; j++)
+        key[j] = has[j] = 0;
+    for (size_t t = 0; t < count; t++) {
+        size_t j = w->adh[t] / A, v = w->adh_point[t];
+        if (!has[j] || v > key[j]) key[j] = v;
+        has[j] = 1;
+    }
+    /* Monotone keys; a cell with no point goes right after the one on its
+     * left (key = that cell's key), the first ones before every point. */
+    long last = -1;
+    for (size_t j = 0; j < n; j++) {
+        long k = has[j] ? (long)key[j] : last;
+        if (k < last) k = last;
+        key[j] = (size_t)(k + 1); /* cells go after point k: before point k + 1 */
+        last = k;
+    }
+    /* Rows: walk points and cells together. */
+    size_t r = 0, j = 0;
+    for (size_t v = 0; v <= m; v++) {
+        while (j < n && key[j] == v)
+            key[j++] = r++; /* key becomes the cell's row */
+        if (v < m) w->row_of_point[v] = r++;
+    }
+    size_t *row_of_cell = key;
+    /* Envelopes: a point reaches back to the point before it; a cell to the
+     * cell on its left and to its first point. */
+    size_t *first = w->first;
+    for (size_t v = 0; v < m; v++)
+        first[w->row_of_point[v]] = v ? w->row_of_point[v - 1] : w->row_of_point[v];
+    for (size_t c = 0; c < n; c++)
+        first[row_of_cell[c]] = c ? row_of_cell[c - 1] : row_of_cell[c];
+    for (size_t t = 0; t < count; t++) {
+        size_t c = w->adh[t] / A, rc = row_of_cell[c], rp = w->row_of_point[w->adh_point[t]];
+        if (rp < first[rc]) first[rc] = rp;
+    }
+    if (cc_envelope_shape(&w->env, rows, first) != 0)
+        return cc_error_set(err, "equilibrium: out of memory");
+    cc_envelope *e = &w->env;
+    double *b = w->rhs;
+    /* Cell rows: the rigid ones, with anchors for the places s. */
+    for (size_t c = 0; c < n; c++) {
+        size_t rc = row_of_cell[c];
+        e->diag[rc] = diag[c];
+        b[rc] = rhs[c];
+        if (c > 0) *cc_envelope_entry(e, rc, row_of_cell[c - 1]) = off[c - 1];
+    }
+    /* Point rows: the substrate's stiffness. */
+    for (size_t v = 0; v < m; v++) {
+        size_t rp = w->row_of_point[v];
+        e->diag[rp] = w->K_diag[v];
+        b[rp] = 0;
+        if (v > 0) *cc_envelope_entry(e, rp, w->row_of_point[v - 1]) = w->K_off[v - 1];
+    }
+    /* Each adhesion: k_j between its cell and its point, and its rest
+     * offset a_i - p r_i L_j on both right-hand sides. */
+    for (size_t t = 0; t < count; t++) {
+        size_t a = w->adh[t], c = a / A, rc = row_of_cell[c];
+        size_t rp = w->row_of_point[w->adh_point[t]];
+        double k = st->k[c];
+        double rest = st->anchor[a] - st->p[c] * st->L[c] * st->r[a];
+        e->diag[rp] += k;
+        b[rp] -= k * rest;
+        b[rc] -= k * (st->s[a] - st->anchor[a]); /* the rigid row used s */
+        *cc_envelope_entry(e, rc, rp) -= k;      /* a cell's row comes after its points' */
+    }
+    if (cc_envelope_factor(e) != 0)
+        return cc_error_set(err,
+                            "equilibrium: the system of %zu cells and %zu substrate points "
+                            "is not positive definite",
+                            n, m);
+    cc_envelope_solve(e, b);
+    for (size_t c = 0; c < n; c++)
+        x[c] = b[row_of_cell[c]];
+    for (size_t v = 0; v < m; v++)
+        w->u_now[v] = b[w->row_of_point[v]];
+    return 0;
+}
+
+void cc_layer_accept(cc_state *st, cc_layer_work *w)
+{
+    for (size_t t = 0; t < w->n_adh; t++) {
+        size_t a = w->adh[t];
+        double u = w->u_now[w->adh_point[t]];
+        st->u[a] = u;
+        st->s[a] = st->anchor[a] + u;
+    }
+    for (size_t v = 0; v < w->m_now; v++) {
+        w->point[v] = w->a_now[v];
+        w->point_u[v] = w->u_now[v];
+    }
+    w->m = w->m_now;
+    w->field_valid = 1;
+    for (size_t j = 0; j < st->n; j++)
+        cc_sums_recount(st, j);
+}
+
+void cc_layer_forget_field(cc_layer_work *w)
+{
+    w->field_valid = 0;
+}
+
+int cc_layer_field(cc_state *st, cc_layer_work *w)
+{
+    return w->field_valid ? 0 : rebuild_field(st, w);
+}
+
+int cc_layer_cell_columns(cc_state *st, cc_layer_work *w, double *substrate_u,
+                          double *strain_energy)
+{
+    size_t n = st->n, A = st->A;
+    if (!w->field_valid && rebuild_field(st, w) != 0) return -1;
+    field_at(&st->layer, w, n, st->x, substrate_u);
+    for (size_t j = 0; j < n; j++) {
+        const unsigned *order = st->order + j * A;
+        double pL = st->p[j] * st->L[j], energy = 0;
+        for (int k = 0; k < st->attached[j]; k++) {
+            size_t a = j * A + order[k];
+            if (st->anchor[a] != st->anchor[a]) continue; /* pending: no force */
+            double f = st->k[j] * (st->s[a] - (st->x[j] + pL * st->r[a]));
+            energy -= 0.5 * st->u[a] * f;
+        }
+        strain_energy[j] = energy;
+    }
+    return 0;
+}
+
+int cc_layer_balance(const cc_state *st, double *worst, double *scale)
+{
+    *worst = *scale = 0;
+    cc_layer_work work = {0}, *w = &work;
+    if (collect_points(st, w) != 0) {
+        cc_layer_work_free(w);
+        return -1;
+    }
+    size_t m = w->m_now, A = st->A;
+    if (m == 0) {
+        cc_layer_work_free(w);
+        return 0;
+    }
+    /* u at each point from its first adhesion; every adhesion of a point
+     * must carry the same. */
+    for (size_t t = w->n_adh; t-- > 0;)
+        w->u_now[w->adh_point[t]] = st->u[w->adh[t]];
+    call(&st->layer, STIFFNESS);
+    st->layer.ops->layer_stiffness(st->layer.instance, m, w->a_now, w->K_diag, w->K_off);
+    cc_plugin_leave();
+    double *net = w->guess, *big = w->shift; /* scratch */
+    for (size_t v = 0; v < m; v++) {
+        double terms[3] = {w->K_diag[v] * w->u_now[v], v ? w->K_off[v - 1] * w->u_now[v - 1] : 0,
+                           v + 1 < m ? w->K_off[v] * w->u_now[v + 1] : 0};
+        net[v] = terms[0] + terms[1] + terms[2];
+        big[v] = fmax(fabs(terms[0]), fmax(fabs(terms[1]), fabs(terms[2])));
+    }
+    for (size_t t = 0; t < w->n_adh; t++) {
+        size_t a = w->adh[t], j = a / A, v = w->adh_point[t];
+        double f = st->k[j] * (st->s[a] - (st->x[j] + st->p[j] * st->L[j] * st->r[a]));
+        net[v] += f;
+        big[v] = fmax(big[v], fabs(f));
+        double mismatch = fabs(st->u[a] - w->u_now[v]) + fabs(st->s[a] - st->anchor[a] - st->u[a]);
+        if (mismatch * st->k[j] > *worst) *worst = mismatch * st->k[j];
+    }
+    for (size_t v = 0; v < m; v++) {
+        if (fabs(net[v]) > *worst) *worst = fabs(net[v]);
+        if (big[v] > *scale) *scale = big[v];
+    }
+    cc_layer_work_free(w);
+    return 0;
+}

@@ -1,0 +1,84 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The elastic substrate's part of the equilibrium (models/MODEL.md §8.1).
+ *
+ * Unknowns: the midpoints x_j and the substrate's displacement u_v at the
+ * points v where attached adhesions are anchored (anchors closer than
+ * CC_SUBSTRATE_MERGE_DISTANCE are one point). Adhesion i of cell j, at
+ * point v, pulls the cell with f_i = k_j (a_i + u_v - x_j - p_j r_i L_j)
+ * and the substrate with -f_i; the plugin's layer_stiffness gives the
+ * substrate's own stiffness K between neighbouring points. Cell rows are
+ * the rigid system's (equilibrium.c) with each anchor a_i in place of s_i;
+ * point rows are (K u)_v = -sum of f_i at v. The whole is symmetric
+ * positive definite, and ordered along x (each cell after its last point)
+ * every row reaches back only over its own cell's points: an envelope
+ * LDLᵀ (envelope.h) solves it exactly in O(number of adhesions).
+ *
+ * Pending anchors. An adhesion that attaches (or is placed at the start of
+ * a cycle, or in a daughter) gets its anchor at the next equilibrium, on
+ * the substrate as the last equilibrium left it, with no force: a + u(a) =
+ * s, where s is the place on the cell it was given. The last equilibrium's
+ * field is what the state says at the end of every step (no point leaves
+ * between the last equilibrium of a step and its end), so a resumed run
+ * rebuilds it from the state and goes on bit for bit. */
+#ifndef CC_LAYER_H
+#define CC_LAYER_H
+
+#include <stddef.h>
+
+#include "cellclutch/error.h"
+#include "envelope.h"
+#include "state.h"
+
+typedef struct cc_layer_work {
+    size_t cap_adh, cap_rows; /* arrays per adhesion, per row (cells + points) */
+    /* The substrate points of the last accepted solve (the field), sorted. */
+    size_t m;
+    double *point, *point_u;
+    int field_valid; /* 0: rebuild the field from the state before use */
+    /* This solve's points: place, displacement, stiffness */
+    size_t m_now;
+    double *a_now, *u_now, *K_diag, *K_off;
+    /* the attached adhesions, sorted by anchor, and each one's point */
+    size_t n_adh;
+    size_t *adh, *adh_point;
+    /* pending anchors: slot, place on the cell, anchor, displacement */
+    size_t *pending;
+    double *target, *guess, *shift;
+    /* the system's order: row of each point and each cell */
+    size_t *row_of_point, *row_of_cell, *first, *has_point;
+    double *rhs;
+    cc_envelope env;
+} cc_layer_work;
+
+void cc_layer_work_free(cc_layer_work *w);
+
+/* Solve the cells' rigid rows (diag, off, rhs of n cells, open chain:
+ * off[j] couples j and j+1, before the boundary's corner) together with
+ * the substrate, writing the midpoints to x. The points' displacements are
+ * kept in the work until cc_layer_accept. Returns 0 or -1 with a message. */
+int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
+                   const double *rhs, double *x, cc_error *err);
+
+/* The solution was accepted (x already stored in the state): set u and s
+ * of every attached adhesion and rebuild the cells' sums. */
+void cc_layer_accept(cc_state *st, cc_layer_work *w);
+
+/* The state was replaced (a restored checkpoint): the field is rebuilt
+ * from it before its next use. */
+void cc_layer_forget_field(cc_layer_work *w);
+/* Rebuild a forgotten field from the state (at the start of a step).
+ * Returns 0 or -1 when out of memory. */
+int cc_layer_field(cc_state *st, cc_layer_work *w);
+
+/* The field after the last equilibrium: per cell, the substrate's
+ * displacement at its midpoint and its share -1/2 sum u_i f_i of the
+ * layer's elastic energy. Returns 0 or -1 when out of memory. */
+int cc_layer_cell_columns(cc_state *st, cc_layer_work *w, double *substrate_u,
+                          double *strain_energy);
+
+/* Force balance of the substrate points at the current state: the largest
+ * |(K u)_v + sum f_i| over the points, and the largest single term it
+ * sums (its scale). Returns 0 or -1 when out of memory. */
+int cc_layer_balance(const cc_state *st, double *worst, double *scale);
+
+#endif
