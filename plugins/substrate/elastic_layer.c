@@ -1,0 +1,279 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* elastic_layer: a thin elastic layer on a rigid base (models/MODEL.md §8.1).
+ * The layer has membrane stiffness E_h (Young's modulus times thickness, nN)
+ * and is anchored to its base with stiffness kappa (nN/µm^2); its
+ * displacement u(x) under point forces F_i at the anchors a_i minimises
+ *   ∫ [ (E_h/2) u'^2 + (kappa/2) u^2 ] dx - Σ F_i u(a_i),
+ * whose point-force response decays as e^{-|x - a|/λ}, λ = sqrt(E_h/kappa).
+ * layer_stiffness gives the continuum's exact stiffness at the anchors
+ * (every other point relaxed), layer_displacement the relaxed field between
+ * and beyond them. An optional gradient E_h(x) = max(E_h_min, E_h + slope x)
+ * acts through the layer only: every cell keeps the model's k and F_d. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "cellclutch/cellclutch.h"
+
+/* The largest E_h and kappa (nN, nN/µm^2): with them s = sqrt(kappa E_h) <=
+ * 1e100, and with spacings of at least LAYER_T_MIN λ every entry of K stays
+ * below about 1e250, far from overflow. */
+#define LAYER_E_H_MAX 1e100
+/* The smallest spacing t = (a_{i+1} - a_i)/λ the stiffness uses; only
+ * points far closer than the host's merge distance come near it. */
+#define LAYER_T_MIN 1e-150
+
+typedef struct elastic_layer_config {
+    double E_h;     /* nN */
+    double kappa;   /* nN/um^2 */
+    double slope;   /* nN/um */
+    double E_h_min; /* nN; NAN: 1e-3 E_h */
+} elastic_layer_config;
+
+static const cc_param_spec elastic_layer_params[] = {
+    {
+        .name = "E_h",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(elastic_layer_config, E_h),
+        .default_value = 100,
+        .min = 0,
+        .max = LAYER_E_H_MAX,
+        .flags = CC_PARAM_MIN_EXCLUSIVE,
+        .unit = "nN",
+        .help = "Membrane stiffness of the layer (Young's modulus times thickness) at x = 0; "
+                "with kappa = 1 the default 100 gives a decay length sqrt(E_h/kappa) = 10 um "
+                "and a point stiffness 2 sqrt(kappa E_h) = 20 nN/um, 20 times the adhesion "
+                "stiffness k = 1 nN/um [choice].",
+    },
+    {
+        .name = "kappa",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(elastic_layer_config, kappa),
+        .default_value = 1,
+        .min = 0,
+        .max = LAYER_E_H_MAX,
+        .flags = CC_PARAM_MIN_EXCLUSIVE,
+        .unit = "nN/um^2",
+        .help = "Stiffness per length of the layer's anchoring to its rigid base [choice]; "
+                "E_h and kappa large together approach a rigid substrate.",
+    },
+    {
+        .name = "slope",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(elastic_layer_config, slope),
+        .default_value = 0,
+        .min = -HUGE_VAL,
+        .max = HUGE_VAL,
+        .flags = CC_PARAM_MIN_EXCLUSIVE | CC_PARAM_MAX_EXCLUSIVE,
+        .unit = "nN/um",
+        .help = "Gradient of the membrane stiffness, E_h(x) = max(E_h_min, E_h + slope x); "
+                "0 (default): a uniform layer.",
+    },
+    {
+        .name = "E_h_min",
+        .type = CC_PARAM_REAL,
+        .offset = offsetof(elastic_layer_config, E_h_min),
+        .min = 0,
+        .max = LAYER_E_H_MAX,
+        .flags = CC_PARAM_OPTIONAL | CC_PARAM_MIN_EXCLUSIVE,
+        .unit = "nN",
+        .help = "Floor of the membrane stiffness far down a gradient; default 1e-3 E_h, a "
+                "decay length sqrt(1e-3) of the one at x = 0 [choice].",
+    },
+};
+
+typedef struct elastic_layer_instance {
+    double E_h, slope, E_h_min;
+    double sqrt_kappa; /* sqrt(nN)/um */
+    double k, F_d;     /* the model's adhesion stiffness (nN/um) and detachment force (nN) */
+} elastic_layer_instance;
+
+static int positive_finite(double v)
+{
+    return isfinite(v) && v > 0;
+}
+
+static int elastic_layer_create(const void *config, const cc_params *model, const cc_host *host,
+                                void **instance, cc_error *err)
+{
+    const elastic_layer_config *cfg = config;
+    (void)host;
+    if (!model) return cc_error_set(err, "no model parameters given");
+    if (!positive_finite(model->k))
+        return cc_error_set(err, "params.k must be finite and > 0 (got %g)", model->k);
+    if (!positive_finite(model->F_d))
+        return cc_error_set(err, "params.F_d must be finite and > 0 (got %g)", model->F_d);
+    if (!(positive_finite(cfg->E_h) && cfg->E_h <= LAYER_E_H_MAX))
+        return cc_error_set(err, "`E_h` must be finite, > 0 and at most %g (got %g)", LAYER_E_H_MAX,
+                            cfg->E_h);
+    if (!(positive_finite(cfg->kappa) && cfg->kappa <= LAYER_E_H_MAX))
+        return cc_error_set(err, "`kappa` must be finite, > 0 and at most %g (got %g)",
+                            LAYER_E_H_MAX, cfg->kappa);
+    if (!isfinite(cfg->slope))
+        return cc_error_set(err, "`slope` must be finite (got %g)", cfg->slope);
+    double E_h_min = isnan(cfg->E_h_min) ? 1e-3 * cfg->E_h : cfg->E_h_min;
+    if (!(positive_finite(E_h_min) && E_h_min <= LAYER_E_H_MAX))
+        return cc_error_set(err, "`E_h_min` must be finite, > 0 and at most %g (got %g)",
+                            LAYER_E_H_MAX, E_h_min);
+    elastic_layer_instance *self = malloc(sizeof *self);
+    if (!self) return cc_error_set(err, "out of memory");
+    self->E_h = cfg->E_h;
+    self->slope = cfg->slope;
+    self->E_h_min = E_h_min;
+    self->sqrt_kappa = sqrt(cfg->kappa);
+    self->k = model->k;
+    self->F_d = model->F_d;
+    *instance = self;
+    return 0;
+}
+
+static void elastic_layer_destroy(void *instance)
+{
+    free(instance);
+}
+
+/* k and F_d are the model's everywhere: a gradient of E_h acts through the
+ * layer's displacement, never through the adhesions. */
+static void elastic_layer_evaluate(void *instance, size_t n, const double *x, double *k,
+                                   double *F_d)
+{
+    const elastic_layer_instance *self = instance;
+    (void)x;
+    for (size_t j = 0; j < n; ++j) {
+        k[j] = self->k;
+        F_d[j] = self->F_d;
+    }
+}
+
+/* E_h(x) = max(E_h_min, E_h + slope x), at most LAYER_E_H_MAX, for any x. */
+static double layer_E_h(const elastic_layer_instance *self, double x)
+{
+    double v = self->slope == 0 ? self->E_h : self->E_h + self->slope * x;
+    return v > self->E_h_min ? fmin(v, LAYER_E_H_MAX) : self->E_h_min;
+}
+
+/* The decay length λ = sqrt(E_h/kappa) (µm) of a stretch of membrane
+ * stiffness E_h, and its stiffness scale s = sqrt(kappa E_h) = E_h/λ
+ * (nN/µm), each through square roots so that neither under- nor overflows. */
+static double layer_lambda(const elastic_layer_instance *self, double E_h)
+{
+    return sqrt(E_h) / self->sqrt_kappa;
+}
+
+static double layer_scale(const elastic_layer_instance *self, double E_h)
+{
+    return sqrt(E_h) * self->sqrt_kappa;
+}
+
+/* The midpoint of [lo, hi], without overflow. */
+static double layer_midpoint(double lo, double hi)
+{
+    return 0.5 * lo + 0.5 * hi;
+}
+
+/* K at the points: each interval [a_i, a_{i+1}] of its own λ_i, s_i (E_h at
+ * its midpoint) adds s_i coth(t_i) to both its points and -s_i / sinh(t_i)
+ * between them, t_i = (a_{i+1} - a_i)/λ_i; each outer half-line adds s at
+ * its end point (E_h there). coth and 1/sinh through e^{-t} and
+ * expm1(-2t): accurate for small t, no overflow for large t. */
+static void elastic_layer_stiffness(void *instance, size_t m, const double *a, double *diag,
+                                    double *off)
+{
+    const elastic_layer_instance *self = instance;
+    diag[0] = layer_scale(self, layer_E_h(self, a[0]));
+    for (size_t i = 1; i < m; ++i)
+        diag[i] = 0;
+    diag[m - 1] += layer_scale(self, layer_E_h(self, a[m - 1]));
+    for (size_t i = 0; i + 1 < m; ++i) {
+        double E_h = layer_E_h(self, layer_midpoint(a[i], a[i + 1]));
+        double s = layer_scale(self, E_h);
+        double t = (a[i + 1] - a[i]) / layer_lambda(self, E_h);
+        if (!(t > LAYER_T_MIN)) t = LAYER_T_MIN;
+        double em2 = expm1(-2 * t); /* in [-1, 0) */
+        double coth = -(2 + em2) / em2;
+        double csch = -2 * exp(-t) / em2;
+        diag[i] += s * coth;
+        diag[i + 1] += s * coth;
+        off[i] = -(s * csch);
+    }
+}
+
+/* The first index i with a[i] > x (m when none): a[i-1] <= x < a[i]. */
+static size_t layer_upper_bound(size_t m, const double *a, double x)
+{
+    size_t lo = 0, hi = m;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (a[mid] > x)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
+/* u at x in (a_i, a_{i+1}) on a stretch of decay length λ:
+ * [u_i sinh(q) + u_{i+1} sinh(p)] / sinh(p + q), p = (x - a_i)/λ,
+ * q = (a_{i+1} - x)/λ, with sinh(q)/sinh(p + q) = e^{-p} expm1(-2q) /
+ * expm1(-2(p + q)): no overflow for any p, q. */
+static double layer_between(double lo, double hi, double u_lo, double u_hi, double lambda, double x)
+{
+    double p = (x - lo) / lambda, q = (hi - x) / lambda;
+    double em2 = expm1(-2 * (p + q));
+    if (!(em2 < 0)) { /* p + q underflowed: the stretch is straight */
+        double w = (x - lo) / (hi - lo);
+        return (1 - w) * u_lo + w * u_hi;
+    }
+    double w_lo = exp(-p) * expm1(-2 * q) / em2;
+    double w_hi = exp(-q) * expm1(-2 * p) / em2;
+    return w_lo * u_lo + w_hi * u_hi;
+}
+
+static void elastic_layer_displacement(void *instance, size_t m, const double *a, const double *u,
+                                       size_t n, const double *x, double *out)
+{
+    const elastic_layer_instance *self = instance;
+    for (size_t q = 0; q < n; ++q) {
+        double xq = x[q];
+        if (isnan(xq)) {
+            out[q] = 0;
+            continue;
+        }
+        size_t i = layer_upper_bound(m, a, xq);
+        if (i == 0) { /* left of a_0: decays with a_0's λ */
+            double lambda = layer_lambda(self, layer_E_h(self, a[0]));
+            out[q] = u[0] * exp(-(a[0] - xq) / lambda);
+        } else if (a[i - 1] == xq) {
+            out[q] = u[i - 1];
+        } else if (i == m) { /* right of a_{m-1}: decays with its λ */
+            double lambda = layer_lambda(self, layer_E_h(self, a[m - 1]));
+            out[q] = u[m - 1] * exp(-(xq - a[m - 1]) / lambda);
+        } else {
+            double E_h = layer_E_h(self, layer_midpoint(a[i - 1], a[i]));
+            out[q] = layer_between(a[i - 1], a[i], u[i - 1], u[i], layer_lambda(self, E_h), xq);
+        }
+    }
+}
+
+static const cc_substrate_ops elastic_layer_ops = {
+    .size = sizeof(cc_substrate_ops),
+    .flags = CC_SUBSTRATE_UNIFORM, /* k and F_d never depend on x, even with a gradient */
+    .evaluate = elastic_layer_evaluate,
+    .layer_stiffness = elastic_layer_stiffness,
+    .layer_displacement = elastic_layer_displacement,
+};
+
+static const cc_plugin_descriptor elastic_layer_descriptor = {
+    .abi_major = CC_ABI_MAJOR,
+    .size = sizeof(cc_plugin_descriptor),
+    .kind = CC_KIND_SUBSTRATE,
+    .name = "elastic_layer",
+    .summary = "Thin elastic layer on a rigid base, displaced by the adhesions; k and F_d uniform",
+    .params = elastic_layer_params,
+    .n_params = sizeof elastic_layer_params / sizeof elastic_layer_params[0],
+    .config_size = sizeof(elastic_layer_config),
+    .create = elastic_layer_create,
+    .destroy = elastic_layer_destroy,
+    .ops = &elastic_layer_ops,
+};
+
+CC_PLUGIN_EXPORT(&elastic_layer_descriptor)
