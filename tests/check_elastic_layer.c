@@ -397,6 +397,45 @@ START_TEST(test_stiffness_structure)
 }
 END_TEST
 
+/* Every corner of the parameter ranges, with spacings from the smallest
+ * double to 1e300 µm and a steep gradient: K stays finite with its signs
+ * (diagonal > 0, off-diagonal <= 0), the displacement finite and within the
+ * largest |u| at the points. */
+START_TEST(test_extremes_stay_finite)
+{
+    static const double ends[] = {5e-324, 1e-3, 1, 1e100};
+    static const double slopes[] = {0, 1e300, -1e-300};
+    enum { M = 10, NX = 40 };
+    const double a[M] = {-1e300, -1, -1 + 1e-15, 0, 5e-324, 1e-300, 1e-6, 1, 1e6, 1e300};
+    const double u[M] = {1, -1, 0.5, 2, -2, 1, 0, -0.5, 3, 1e-3};
+    double diag[M], off[M], x[NX], out[NX];
+    for (int q = 0; q < NX; ++q)
+        x[q] = q < M       ? a[q]
+               : q < 2 * M ? (q == M ? -2e300 : 0.5 * a[q - M - 1] + 0.5 * a[q - M])
+                           : (q - 30) * 0.37;
+    char what[96];
+    for (size_t i = 0; i < COUNT(ends); ++i)
+        for (size_t j = 0; j < COUNT(ends); ++j)
+            for (size_t g = 0; g < COUNT(slopes); ++g) {
+                void *inst = layer_new(ends[i], ends[j], slopes[g], NAN);
+                snprintf(what, sizeof what, "E_h %g kappa %g slope %g", ends[i], ends[j],
+                         slopes[g]);
+                layer_ops()->layer_stiffness(inst, M, a, diag, off);
+                for (size_t k = 0; k + 1 < M; ++k)
+                    ck_assert_msg(isfinite(off[k]) && off[k] <= 0, "%s: off[%zu] = %g", what, k,
+                                  off[k]);
+                for (size_t k = 0; k < M; ++k)
+                    ck_assert_msg(isfinite(diag[k]) && diag[k] > 0, "%s: diag[%zu] = %g", what, k,
+                                  diag[k]);
+                layer_ops()->layer_displacement(inst, M, a, u, NX, x, out);
+                for (int q = 0; q < NX; ++q)
+                    ck_assert_msg(isfinite(out[q]) && fabs(out[q]) <= 3, "%s: u(%g) = %g", what,
+                                  x[q], out[q]);
+                layer_free(inst);
+            }
+}
+END_TEST
+
 /* ---- 5: the E_h gradient ------------------------------------------------- */
 
 static int same_bits(size_t n, const double *p, const double *q)
@@ -484,6 +523,34 @@ START_TEST(test_gradient_direction)
     ck_assert(u[2] < u[1] && u[1] < u[0]); /* smaller where the layer is stiffer */
     layer_free(inst);
 
+    /* between and beyond several points: each interval its midpoint's λ,
+     * each tail its end point's */
+    inst = layer_new(E_h, kappa, slope, NAN);
+    const double a[] = {-60, -20, 5, 45};
+    const double ua[] = {0.3, -0.2, 0.05, 0.4};
+    const double x[] = {-75, -61, -59, -40, -21, -19.5, 0, 4.9, 5, 30, 44, 46, 70};
+    double out[COUNT(x)];
+    layer_ops()->layer_displacement(inst, COUNT(a), a, ua, COUNT(x), x, out);
+    for (size_t q = 0; q < COUNT(x); ++q) {
+        double expect;
+        if (x[q] < a[0]) {
+            expect = ua[0] * exp(-(a[0] - x[q]) / sqrt((E_h + slope * a[0]) / kappa));
+        } else if (x[q] > a[3]) {
+            expect = ua[3] * exp(-(x[q] - a[3]) / sqrt((E_h + slope * a[3]) / kappa));
+        } else {
+            size_t i = 0;
+            while (x[q] > a[i + 1])
+                ++i;
+            double lambda = sqrt((E_h + slope * (a[i] + a[i + 1]) / 2) / kappa);
+            expect = (ua[i] * sinh((a[i + 1] - x[q]) / lambda) +
+                      ua[i + 1] * sinh((x[q] - a[i]) / lambda)) /
+                     sinh((a[i + 1] - a[i]) / lambda);
+        }
+        ck_assert_msg(fabs(out[q] - expect) <= 1e-13, "x %g: u %.17g, expected %.17g", x[q], out[q],
+                      expect);
+    }
+    layer_free(inst);
+
     /* far down a gradient the floor holds: E_h_min's own response */
     inst = layer_new(E_h, kappa, slope, 7);
     const double deep = -1e3;
@@ -569,6 +636,9 @@ START_TEST(test_create_checks)
     }
     expect_refused(100, 1, NAN, NAN, "`slope`");
     expect_refused(100, 1, HUGE_VAL, NAN, "`slope`");
+
+    /* the smallest E_h: its default floor is still > 0 */
+    layer_free(layer_new(5e-324, 1, 0, NAN));
 
     /* E_h_min left out: 1e-3 E_h (here the floor of a steep gradient) */
     void *inst = layer_new(100, 1, -1, NAN);
@@ -667,6 +737,7 @@ static Suite *elastic_layer_suite(void)
     tcase_add_test(tc, test_two_forces);
     tcase_add_test(tc, test_many_points);
     tcase_add_test(tc, test_stiffness_structure);
+    tcase_add_test(tc, test_extremes_stay_finite);
     tcase_add_test(tc, test_gradient_uniform_limit);
     tcase_add_test(tc, test_gradient_direction);
     tcase_add_test(tc, test_gradient_converges);

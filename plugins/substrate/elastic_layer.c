@@ -9,6 +9,7 @@
  * (every other point relaxed), layer_displacement the relaxed field between
  * and beyond them. An optional gradient E_h(x) = max(E_h_min, E_h + slope x)
  * acts through the layer only: every cell keeps the model's k and F_d. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -110,7 +111,8 @@ static int elastic_layer_create(const void *config, const cc_params *model, cons
                             LAYER_E_H_MAX, cfg->kappa);
     if (!isfinite(cfg->slope))
         return cc_error_set(err, "`slope` must be finite (got %g)", cfg->slope);
-    double E_h_min = isnan(cfg->E_h_min) ? 1e-3 * cfg->E_h : cfg->E_h_min;
+    /* the default, 1e-3 E_h, kept > 0 for the tiniest E_h */
+    double E_h_min = isnan(cfg->E_h_min) ? fmax(1e-3 * cfg->E_h, DBL_TRUE_MIN) : cfg->E_h_min;
     if (!(positive_finite(E_h_min) && E_h_min <= LAYER_E_H_MAX))
         return cc_error_set(err, "`E_h_min` must be finite, > 0 and at most %g (got %g)",
                             LAYER_E_H_MAX, E_h_min);
@@ -179,6 +181,7 @@ static void elastic_layer_stiffness(void *instance, size_t m, const double *a, d
                                     double *off)
 {
     const elastic_layer_instance *self = instance;
+    if (m == 0) return; /* nothing to write (the host always gives m >= 1) */
     diag[0] = layer_scale(self, layer_E_h(self, a[0]));
     for (size_t i = 1; i < m; ++i)
         diag[i] = 0;
@@ -234,7 +237,7 @@ static void elastic_layer_displacement(void *instance, size_t m, const double *a
     const elastic_layer_instance *self = instance;
     for (size_t q = 0; q < n; ++q) {
         double xq = x[q];
-        if (isnan(xq)) {
+        if (m == 0 || isnan(xq)) { /* no force anywhere, or nowhere */
             out[q] = 0;
             continue;
         }
