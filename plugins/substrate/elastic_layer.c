@@ -15,10 +15,10 @@
 
 #include "cellclutch/cellclutch.h"
 
-/* The largest E_h and kappa (nN, nN/µm^2): with them s = sqrt(kappa E_h) <=
+/* The largest E_h, kappa and E_h_min (nN, nN/µm^2, nN): s = sqrt(kappa E_h) <=
  * 1e100, and with spacings of at least LAYER_T_MIN λ every entry of K stays
  * below about 1e250, far from overflow. */
-#define LAYER_E_H_MAX 1e100
+#define LAYER_PARAM_MAX 1e100
 /* The smallest spacing t = (a_{i+1} - a_i)/λ the stiffness uses; only
  * points far closer than the host's merge distance come near it. */
 #define LAYER_T_MIN 1e-150
@@ -37,7 +37,7 @@ static const cc_param_spec elastic_layer_params[] = {
         .offset = offsetof(elastic_layer_config, E_h),
         .default_value = 100,
         .min = 0,
-        .max = LAYER_E_H_MAX,
+        .max = LAYER_PARAM_MAX,
         .flags = CC_PARAM_MIN_EXCLUSIVE,
         .unit = "nN",
         .help = "Membrane stiffness of the layer (Young's modulus times thickness) at x = 0; "
@@ -51,7 +51,7 @@ static const cc_param_spec elastic_layer_params[] = {
         .offset = offsetof(elastic_layer_config, kappa),
         .default_value = 1,
         .min = 0,
-        .max = LAYER_E_H_MAX,
+        .max = LAYER_PARAM_MAX,
         .flags = CC_PARAM_MIN_EXCLUSIVE,
         .unit = "nN/um^2",
         .help = "Stiffness per length of the layer's anchoring to its rigid base [choice]; "
@@ -74,7 +74,7 @@ static const cc_param_spec elastic_layer_params[] = {
         .type = CC_PARAM_REAL,
         .offset = offsetof(elastic_layer_config, E_h_min),
         .min = 0,
-        .max = LAYER_E_H_MAX,
+        .max = LAYER_PARAM_MAX,
         .flags = CC_PARAM_OPTIONAL | CC_PARAM_MIN_EXCLUSIVE,
         .unit = "nN",
         .help = "Floor of the membrane stiffness far down a gradient; default 1e-3 E_h, a "
@@ -103,19 +103,19 @@ static int elastic_layer_create(const void *config, const cc_params *model, cons
         return cc_error_set(err, "params.k must be finite and > 0 (got %g)", model->k);
     if (!positive_finite(model->F_d))
         return cc_error_set(err, "params.F_d must be finite and > 0 (got %g)", model->F_d);
-    if (!(positive_finite(cfg->E_h) && cfg->E_h <= LAYER_E_H_MAX))
-        return cc_error_set(err, "`E_h` must be finite, > 0 and at most %g (got %g)", LAYER_E_H_MAX,
-                            cfg->E_h);
-    if (!(positive_finite(cfg->kappa) && cfg->kappa <= LAYER_E_H_MAX))
+    if (!(positive_finite(cfg->E_h) && cfg->E_h <= LAYER_PARAM_MAX))
+        return cc_error_set(err, "`E_h` must be finite, > 0 and at most %g (got %g)",
+                            LAYER_PARAM_MAX, cfg->E_h);
+    if (!(positive_finite(cfg->kappa) && cfg->kappa <= LAYER_PARAM_MAX))
         return cc_error_set(err, "`kappa` must be finite, > 0 and at most %g (got %g)",
-                            LAYER_E_H_MAX, cfg->kappa);
+                            LAYER_PARAM_MAX, cfg->kappa);
     if (!isfinite(cfg->slope))
         return cc_error_set(err, "`slope` must be finite (got %g)", cfg->slope);
     /* the default, 1e-3 E_h, kept > 0 for the tiniest E_h */
     double E_h_min = isnan(cfg->E_h_min) ? fmax(1e-3 * cfg->E_h, DBL_TRUE_MIN) : cfg->E_h_min;
-    if (!(positive_finite(E_h_min) && E_h_min <= LAYER_E_H_MAX))
+    if (!(positive_finite(E_h_min) && E_h_min <= LAYER_PARAM_MAX))
         return cc_error_set(err, "`E_h_min` must be finite, > 0 and at most %g (got %g)",
-                            LAYER_E_H_MAX, E_h_min);
+                            LAYER_PARAM_MAX, E_h_min);
     elastic_layer_instance *self = malloc(sizeof *self);
     if (!self) return cc_error_set(err, "out of memory");
     self->E_h = cfg->E_h;
@@ -146,11 +146,11 @@ static void elastic_layer_evaluate(void *instance, size_t n, const double *x, do
     }
 }
 
-/* E_h(x) = max(E_h_min, E_h + slope x), at most LAYER_E_H_MAX, for any x. */
+/* E_h(x) = max(E_h_min, E_h + slope x), at most LAYER_PARAM_MAX, for any x. */
 static double layer_E_h(const elastic_layer_instance *self, double x)
 {
     double v = self->slope == 0 ? self->E_h : self->E_h + self->slope * x;
-    return v > self->E_h_min ? fmin(v, LAYER_E_H_MAX) : self->E_h_min;
+    return v > self->E_h_min ? fmin(v, LAYER_PARAM_MAX) : self->E_h_min;
 }
 
 /* The decay length λ = sqrt(E_h/kappa) (µm) of a stretch of membrane
