@@ -30,10 +30,13 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->K_off);
     free(w->adh);
     free(w->adh_point);
+    free(w->adh_cell);
     free(w->pending);
     free(w->target);
     free(w->guess);
     free(w->shift);
+    free(w->prev_a);
+    free(w->prev_g);
     free(w->row_of_point);
     free(w->row_of_cell);
     free(w->first);
@@ -50,13 +53,13 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
     if (need > w->cap_adh) {
         size_t c = need * 2;
         double **d[] = {&w->a_now, &w->u_now, &w->K_diag, &w->K_off,  &w->target,
-                        &w->guess, &w->shift, &w->point,  &w->point_u};
+                        &w->guess, &w->shift, &w->point,  &w->point_u, &w->prev_a, &w->prev_g};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
             *d[i] = q;
         }
-        size_t **z[] = {&w->adh, &w->adh_point, &w->pending, &w->row_of_point};
+        size_t **z[] = {&w->adh, &w->adh_point, &w->adh_cell, &w->pending, &w->row_of_point};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;
@@ -141,16 +144,34 @@ static int collect_points(const cc_state *st, cc_layer_work *w)
     size_t n = st->n, A = st->A;
     if (reserve(w, n, attached_total(st)) != 0) return -1;
     size_t count = 0;
+    /* A cell's slots were placed in the order of their ratios, so in slot
+     * order (or its reverse) its anchors come nearly sorted. */
     for (size_t j = 0; j < n; j++) {
-        const unsigned *order = st->order + j * A;
-        for (int k = 0; k < st->attached[j]; k++) {
-            size_t a = j * A + order[k];
-            if (st->anchor[a] == st->anchor[a]) w->adh[count++] = a;
-        }
+        const unsigned char *att = st->att + j * A;
+        const double *anchor = st->anchor + j * A;
+        size_t begin = count;
+        for (size_t i = 0; i < A; i++)
+            if (att[i] && anchor[i] == anchor[i]) w->adh[count++] = j * A + i;
+        if (count - begin > 1 && st->anchor[w->adh[begin]] > st->anchor[w->adh[count - 1]])
+            for (size_t lo = begin, hi = count - 1; lo < hi; lo++, hi--) {
+                size_t t = w->adh[lo];
+                w->adh[lo] = w->adh[hi];
+                w->adh[hi] = t;
+            }
         w->first[j] = count;
     }
     w->n_adh = count;
     sort_slots(st->anchor, w->adh, count, w->first, n);
+    /* Each adhesion's cell, slot / A, without a division per adhesion. */
+    double inv_A = 1.0 / (double)A;
+    for (size_t t = 0; t < count; t++) {
+        size_t slot = w->adh[t], c = (size_t)((double)slot * inv_A);
+        if (c * A > slot)
+            c--;
+        else if ((c + 1) * A <= slot)
+            c++;
+        w->adh_cell[t] = c;
+    }
     size_t m = 0;
     for (size_t t = 0; t < count; t++) {
         double a = st->anchor[w->adh[t]];
@@ -203,6 +224,9 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
         }
     }
     if (count == 0) return 0;
+    /* Solve g(a) = a + u(a) - s = 0 for each: a_0 = s, a_1 = s - u(s), then
+     * secant steps, which settle in about three evaluations of the field
+     * (fixed-point steps alone shrink the error only by |u'| each). */
     for (size_t q = 0; q < count; q++)
         w->target[q] = w->guess[q] = st->s[w->pending[q]];
     int settled = w->m == 0;
@@ -210,12 +234,20 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
         field_at(&st->layer, w, count, w->guess, w->shift);
         settled = 1;
         for (size_t q = 0; q < count; q++) {
-            double next = w->target[q] - w->shift[q];
-            if (!isfinite(next))
+            double a = w->guess[q], g = a + w->shift[q] - w->target[q];
+            if (!isfinite(g))
                 return cc_error_set(err, "equilibrium: the substrate plugin gave a non-finite "
                                          "displacement");
-            if (fabs(next - w->guess[q]) > 1e-12 * fmax(1.0, fabs(w->target[q]))) settled = 0;
-            w->guess[q] = next;
+            double tolerance = 1e-12 * fmax(1.0, fabs(w->target[q]));
+            double next = a - g; /* the fixed-point step */
+            if (it > 0 && g != w->prev_g[q]) {
+                double slope = (g - w->prev_g[q]) / (a - w->prev_a[q]);
+                if (slope > 0.5 && slope < 2) next = a - g / slope; /* the secant step */
+            }
+            if (fabs(g) > tolerance) settled = 0;
+            w->prev_a[q] = a;
+            w->prev_g[q] = g;
+            w->guess[q] = fabs(g) > tolerance ? next : a;
         }
     }
     if (!settled)
@@ -235,7 +267,7 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
 int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
                    const double *rhs, double *x, cc_error *err)
 {
-    size_t n = st->n, A = st->A;
+    size_t n = st->n;
     if (!w->field_valid && rebuild_field(st, w) != 0)
         return cc_error_set(err, "equilibrium: out of memory");
     if (place_pending(st, w, err) != 0) return -1;
@@ -261,7 +293,7 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
     for (size_t j = 0; j < n; j++)
         key[j] = has[j] = 0;
     for (size_t t = 0; t < count; t++) {
-        size_t j = w->adh[t] / A, v = w->adh_point[t];
+        size_t j = w->adh_cell[t], v = w->adh_point[t];
         if (!has[j] || v > key[j]) key[j] = v;
         has[j] = 1;
     }
@@ -290,7 +322,7 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
     for (size_t c = 0; c < n; c++)
         first[row_of_cell[c]] = c ? row_of_cell[c - 1] : row_of_cell[c];
     for (size_t t = 0; t < count; t++) {
-        size_t c = w->adh[t] / A, rc = row_of_cell[c], rp = w->row_of_point[w->adh_point[t]];
+        size_t c = w->adh_cell[t], rc = row_of_cell[c], rp = w->row_of_point[w->adh_point[t]];
         if (rp < first[rc]) first[rc] = rp;
     }
     if (cc_envelope_shape(&w->env, rows, first) != 0)
@@ -314,7 +346,7 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
     /* Each adhesion: k_j between its cell and its point, and its rest
      * offset a_i - p r_i L_j on both right-hand sides. */
     for (size_t t = 0; t < count; t++) {
-        size_t a = w->adh[t], c = a / A, rc = row_of_cell[c];
+        size_t a = w->adh[t], c = w->adh_cell[t], rc = row_of_cell[c];
         size_t rp = w->row_of_point[w->adh_point[t]];
         double k = st->k[c];
         double rest = st->anchor[a] - st->p[c] * st->L[c] * st->r[a];
@@ -392,7 +424,7 @@ int cc_layer_balance(const cc_state *st, double *worst, double *scale)
         cc_layer_work_free(w);
         return -1;
     }
-    size_t m = w->m_now, A = st->A;
+    size_t m = w->m_now;
     if (m == 0) {
         cc_layer_work_free(w);
         return 0;
@@ -412,7 +444,7 @@ int cc_layer_balance(const cc_state *st, double *worst, double *scale)
         big[v] = fmax(fabs(terms[0]), fmax(fabs(terms[1]), fabs(terms[2])));
     }
     for (size_t t = 0; t < w->n_adh; t++) {
-        size_t a = w->adh[t], j = a / A, v = w->adh_point[t];
+        size_t a = w->adh[t], j = w->adh_cell[t], v = w->adh_point[t];
         double f = st->k[j] * (st->s[a] - (st->x[j] + st->p[j] * st->L[j] * st->r[a]));
         net[v] += f;
         big[v] = fmax(big[v], fabs(f));

@@ -40,10 +40,10 @@ typedef struct cc_layer_work {
     double *a_now, *u_now, *K_diag, *K_off;
     /* the attached adhesions, sorted by anchor, and each one's point */
     size_t n_adh;
-    size_t *adh, *adh_point;
+    size_t *adh, *adh_point, *adh_cell;
     /* pending anchors: slot, place on the cell, anchor, displacement */
     size_t *pending;
-    double *target, *guess, *shift;
+    double *target, *guess, *shift, *prev_a, *prev_g;
     /* the system's order: row of each point and each cell */
     size_t *row_of_point, *row_of_cell, *first, *has_point;
     double *rhs;
