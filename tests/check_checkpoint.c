@@ -37,8 +37,17 @@ static int sh(const char *fmt, const char *arg)
     CC_EXE, "run", CC_SOURCE_DIR "/models/cluster50_random.yaml", "--set", "run.steps=60000",      \
         "--set", "output.every=40", "--set", "run.integrator=midstep", "--samples", "2", "-q"
 
-/* Start `cellclutch run` with the common arguments and these, in dir. */
-static pid_t start(const char *out, const char *summary, const char *every)
+/* The same on an elastic substrate (models/MODEL.md §8.1): a resumed run
+ * must rebuild the substrate's field from the saved state bit for bit. */
+#define ELASTIC_ARGS                                                                               \
+    CC_EXE, "run", CC_SOURCE_DIR "/models/cluster50_random.yaml", "--set", "run.steps=8000",       \
+        "--set", "output.every=40", "--set", "mechanisms.substrate.plugin=elastic_layer", "--set", \
+        "mechanisms.substrate.E_h=20", "--set", "mechanisms.substrate.kappa=0.05", "--samples",   \
+        "2", "-q"
+
+/* Start `cellclutch run` with the common arguments (or the elastic ones)
+ * and these, in dir. */
+static pid_t start_run(int elastic, const char *out, const char *summary, const char *every)
 {
     pid_t pid = fork();
     ck_assert(pid >= 0);
@@ -49,11 +58,20 @@ static pid_t start(const char *out, const char *summary, const char *every)
             dup2(fd, 1);
             dup2(fd, 2);
         }
-        execl(CC_EXE, RUN_ARGS, "-o", out, "--summary", summary, "--checkpoint-every", every,
-              (char *)NULL);
+        if (elastic)
+            execl(CC_EXE, ELASTIC_ARGS, "-o", out, "--summary", summary, "--checkpoint-every",
+                  every, (char *)NULL);
+        else
+            execl(CC_EXE, RUN_ARGS, "-o", out, "--summary", summary, "--checkpoint-every", every,
+                  (char *)NULL);
         _exit(98);
     }
     return pid;
+}
+
+static pid_t start(const char *out, const char *summary, const char *every)
+{
+    return start_run(0, out, summary, every);
 }
 
 /* Wait until path exists (the run's first checkpoint), at most a minute. */
@@ -171,6 +189,30 @@ START_TEST(test_kill_interrupt_resume)
 }
 END_TEST
 
+/* Interrupted and resumed on an elastic substrate: the same file as one
+ * uninterrupted run, though the new adhesions of the resumed steps are
+ * anchored on a field rebuilt from the checkpoint. */
+START_TEST(test_elastic_interrupt_resume)
+{
+    make_dir("cc_checkpoint_elastic");
+    const char *ref = CC_EXE " run " CC_SOURCE_DIR
+                             "/models/cluster50_random.yaml --set run.steps=8000 --set "
+                             "output.every=40 --set mechanisms.substrate.plugin=elastic_layer "
+                             "--set mechanisms.substrate.E_h=20 --set "
+                             "mechanisms.substrate.kappa=0.05 --samples 2 -q";
+    ck_assert_int_eq(sh("%s -o ref.h5 --summary ref.json", ref), 0);
+    pid_t pid = start_run(1, "e.h5", "e.json", "700");
+    wait_for(at("e.h5.ckpt"), pid);
+    kill(pid, SIGINT);
+    ck_assert_int_eq(finish(pid), 130);
+    ck_assert_msg(exists(at("e.h5.ckpt")), "the run finished before it was interrupted");
+    ck_assert_int_eq(sh(CC_EXE " resume %s --summary e.json -q", "e.h5.ckpt"), 0);
+    ck_assert_msg(same_h5(at("ref.h5"), at("e.h5")), "interrupted and resumed: %s", difference);
+    assert_same_summary(at("ref.json"), at("e.json"));
+    remove_dir();
+}
+END_TEST
+
 START_TEST(test_refused_options)
 {
     make_dir("cc_checkpoint");
@@ -202,6 +244,7 @@ static Suite *checkpoint_suite(void)
     TCase *tc = tcase_create("resume");
     tcase_set_timeout(tc, 600);
     tcase_add_test(tc, test_kill_interrupt_resume);
+    tcase_add_test(tc, test_elastic_interrupt_resume);
     tcase_add_test(tc, test_refused_options);
     suite_add_tcase(s, tc);
     return s;
