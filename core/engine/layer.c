@@ -52,8 +52,8 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
         size_t c = need * 2;
-        double **d[] = {&w->a_now, &w->u_now, &w->K_diag, &w->K_off,  &w->target,
-                        &w->guess, &w->shift, &w->point,  &w->point_u, &w->prev_a, &w->prev_g};
+        double **d[] = {&w->a_now, &w->u_now, &w->K_diag,  &w->K_off,  &w->target, &w->guess,
+                        &w->shift, &w->point, &w->point_u, &w->prev_a, &w->prev_g};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
