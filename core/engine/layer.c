@@ -92,53 +92,31 @@ static size_t attached_total(const cc_state *st)
     return total;
 }
 
-/* Sort adhesion slots by anchor, ties by slot: deterministic, so that the
+/* Sort adhesion slots by anchor, ties by slot: a total order, so that the
  * field rebuilt from a restored state is the one the run had. */
-static _Thread_local const double *thread_anchor;
-static int by_anchor(const void *pa, const void *pb)
-{
-    size_t a = *(const size_t *)pa, b = *(const size_t *)pb;
-    double x = thread_anchor[a], y = thread_anchor[b];
-    if (x < y) return -1;
-    if (x > y) return 1;
-    return (a > b) - (a < b);
-}
-
 static int before(const double *anchor, size_t a, size_t b)
 {
     return anchor[a] < anchor[b] || (anchor[a] == anchor[b] && a < b);
 }
 
-/* Insertion sort of each cell's run (a cell's anchors are nearly sorted and
- * few), then one pass; a run that overlaps the next falls back to qsort. */
-static void sort_slots(const double *anchor, size_t *slot, size_t n, const size_t *run_end,
-                       size_t runs)
+/* Insertion sort: the cells come left to right with their anchors nearly
+ * sorted, and neighbours' anchors overlap only a little, so the cost is
+ * the count plus the few inversions, O(n) in practice. */
+static void sort_slots(const double *anchor, size_t *slot, size_t n)
 {
-    size_t begin = 0;
-    for (size_t q = 0; q < runs; q++) {
-        size_t end = run_end[q];
-        for (size_t i = begin + 1; i < end; i++) {
-            size_t v = slot[i], k = i;
-            while (k > begin && before(anchor, v, slot[k - 1])) {
-                slot[k] = slot[k - 1];
-                k--;
-            }
-            slot[k] = v;
+    for (size_t i = 1; i < n; i++) {
+        size_t v = slot[i], k = i;
+        while (k > 0 && before(anchor, v, slot[k - 1])) {
+            slot[k] = slot[k - 1];
+            k--;
         }
-        begin = end;
+        slot[k] = v;
     }
-    for (size_t i = 1; i < n; i++)
-        if (before(anchor, slot[i], slot[i - 1])) {
-            thread_anchor = anchor;
-            qsort(slot, n, sizeof *slot, by_anchor);
-            return;
-        }
 }
 
 /* The attached adhesions with an anchor, sorted, and their points (merged
  * within CC_SUBSTRATE_MERGE_DISTANCE): w->adh, w->adh_point, w->a_now,
- * w->m_now. Each cell's run ends at w->first[j] (scratch until the solve
- * uses it for the envelopes). */
+ * w->m_now. */
 static int collect_points(const cc_state *st, cc_layer_work *w)
 {
     size_t n = st->n, A = st->A;
@@ -158,10 +136,9 @@ static int collect_points(const cc_state *st, cc_layer_work *w)
                 w->adh[lo] = w->adh[hi];
                 w->adh[hi] = t;
             }
-        w->first[j] = count;
     }
     w->n_adh = count;
-    sort_slots(st->anchor, w->adh, count, w->first, n);
+    sort_slots(st->anchor, w->adh, count);
     /* Each adhesion's cell, slot / A, without a division per adhesion. */
     double inv_A = 1.0 / (double)A;
     for (size_t t = 0; t < count; t++) {
