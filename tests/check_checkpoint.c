@@ -40,10 +40,10 @@ static int sh(const char *fmt, const char *arg)
 /* The same on an elastic substrate (models/MODEL.md §8.1): a resumed run
  * must rebuild the substrate's field from the saved state bit for bit. */
 #define ELASTIC_ARGS                                                                               \
-    CC_EXE, "run", CC_SOURCE_DIR "/models/cluster50_random.yaml", "--set", "run.steps=8000",       \
-        "--set", "output.every=40", "--set", "mechanisms.substrate.plugin=elastic_layer", "--set", \
-        "mechanisms.substrate.E_h=20", "--set", "mechanisms.substrate.kappa=0.05", "--samples",    \
-        "2", "-q"
+    CC_EXE, "run", CC_SOURCE_DIR "/models/cluster50_random.yaml", "--set", "cells.count=20",       \
+        "--set", "run.steps=8000", "--set", "output.every=40", "--set",                            \
+        "mechanisms.substrate.plugin=elastic_layer", "--set", "mechanisms.substrate.E_h=20",       \
+        "--set", "mechanisms.substrate.kappa=0.05", "--samples", "2", "-q"
 
 /* Start `cellclutch run` with the common arguments (or the elastic ones)
  * and these, in dir. */
@@ -195,11 +195,11 @@ END_TEST
 START_TEST(test_elastic_interrupt_resume)
 {
     make_dir("cc_checkpoint_elastic");
-    const char *ref =
-        CC_EXE " run " CC_SOURCE_DIR "/models/cluster50_random.yaml --set run.steps=8000 --set "
-               "output.every=40 --set mechanisms.substrate.plugin=elastic_layer "
-               "--set mechanisms.substrate.E_h=20 --set "
-               "mechanisms.substrate.kappa=0.05 --samples 2 -q";
+    const char *ref = CC_EXE
+        " run " CC_SOURCE_DIR "/models/cluster50_random.yaml --set cells.count=20 --set "
+        "run.steps=8000 --set output.every=40 --set mechanisms.substrate.plugin=elastic_layer "
+        "--set mechanisms.substrate.E_h=20 --set "
+        "mechanisms.substrate.kappa=0.05 --samples 2 -q";
     ck_assert_int_eq(sh("%s -o ref.h5 --summary ref.json", ref), 0);
     pid_t pid = start_run(1, "e.h5", "e.json", "700");
     wait_for(at("e.h5.ckpt"), pid);
