@@ -98,6 +98,8 @@ static const struct {
     {"abi_mismatch", "descriptor", "ABI 99"},
     {"bad_schema", "descriptor", "outside its range"},
     {"small_descriptor", "descriptor", "smaller than"},
+    {"layer_half", "operations", "an elastic layer needs both"},
+    {"layer_indefinite", "operations", "non-positive off-diagonal"},
 };
 
 static void *open_test_plugin(const char *file, cc_plugin_entry_fn *entry)

@@ -403,7 +403,7 @@ END_TEST
  * largest |u| at the points. */
 START_TEST(test_extremes_stay_finite)
 {
-    static const double ends[] = {5e-324, 1e-3, 1, 1e100};
+    static const double E_h_ends[] = {1e-6, 1e-3, 1, 1e9}, kappa_ends[] = {1e-9, 1e-3, 1, 1e9};
     static const double slopes[] = {0, 1e300, -1e-300};
     enum { M = 10, NX = 40 };
     const double a[M] = {-1e300, -1, -1 + 1e-15, 0, 5e-324, 1e-300, 1e-6, 1, 1e6, 1e300};
@@ -414,11 +414,12 @@ START_TEST(test_extremes_stay_finite)
                : q < 2 * M ? (q == M ? -2e300 : 0.5 * a[q - M - 1] + 0.5 * a[q - M])
                            : (q - 30) * 0.37;
     char what[96];
-    for (size_t i = 0; i < COUNT(ends); ++i)
-        for (size_t j = 0; j < COUNT(ends); ++j)
+    for (size_t i = 0; i < COUNT(E_h_ends); ++i)
+        for (size_t j = 0; j < COUNT(kappa_ends); ++j)
             for (size_t g = 0; g < COUNT(slopes); ++g) {
-                void *inst = layer_new(ends[i], ends[j], slopes[g], NAN);
-                snprintf(what, sizeof what, "E_h %g kappa %g slope %g", ends[i], ends[j],
+                if (sqrt(E_h_ends[i] / kappa_ends[j]) > 1e6) continue; /* refused: unanchored */
+                void *inst = layer_new(E_h_ends[i], kappa_ends[j], slopes[g], NAN);
+                snprintf(what, sizeof what, "E_h %g kappa %g slope %g", E_h_ends[i], kappa_ends[j],
                          slopes[g]);
                 layer_ops()->layer_stiffness(inst, M, a, diag, off);
                 for (size_t k = 0; k + 1 < M; ++k)
@@ -628,7 +629,7 @@ static void expect_refused(double E_h, double kappa, double slope, double E_h_mi
 
 START_TEST(test_create_checks)
 {
-    static const double bad[] = {0, -1, -HUGE_VAL, HUGE_VAL, NAN, 1e101};
+    static const double bad[] = {0, -1, -HUGE_VAL, HUGE_VAL, NAN, 1e-10, 2e9};
     for (size_t c = 0; c < COUNT(bad); ++c) {
         expect_refused(bad[c], 1, 0, 1, "`E_h`");
         expect_refused(100, bad[c], 0, 1, "`kappa`");
@@ -637,8 +638,11 @@ START_TEST(test_create_checks)
     expect_refused(100, 1, NAN, NAN, "`slope`");
     expect_refused(100, 1, HUGE_VAL, NAN, "`slope`");
 
-    /* the smallest E_h: its default floor is still > 0 */
-    layer_free(layer_new(5e-324, 1, 0, NAN));
+    /* the smallest E_h: its default floor is still in range */
+    layer_free(layer_new(1e-6, 1, 0, NAN));
+    /* unanchored: a decay length past 1e6 um */
+    expect_refused(1e9, 1e-9, 0, NAN, "`kappa`");
+    expect_refused(100, 1e-9, 0, 1e9, "`kappa`");
 
     /* E_h_min left out: 1e-3 E_h (here the floor of a steep gradient) */
     void *inst = layer_new(100, 1, -1, NAN);
@@ -723,7 +727,10 @@ START_TEST(test_docs_quote_the_defaults)
     assert_quotes(begin, where, "$k$ = ", k, " nN/µm of Table 1");
     assert_quotes(begin, where, "`CC_SUBSTRATE_MERGE_DISTANCE` (", CC_SUBSTRATE_MERGE_DISTANCE,
                   " µm)");
-    assert_quotes(begin, where, "at most $10^{", log10(spec_of("E_h")->max), "}$");
+    assert_quotes(begin, where, "$E_{h,\\min}$ lie in $[10^{", log10(spec_of("E_h")->min), "}, ");
+    assert_quotes(begin, where, ", 10^{", log10(spec_of("E_h")->max), "}]$ nN");
+    assert_quotes(begin, where, "$\\kappa$ in $[10^{", log10(spec_of("kappa")->min), "}, ");
+    assert_quotes(begin, where, "may not pass $10^{", 6, "}$ µm");
     free(model);
 }
 END_TEST

@@ -400,6 +400,87 @@ static int probe_boundary(const cc_plugin_descriptor *d, void *inst, const cc_pa
     return 0;
 }
 
+/* An elastic layer (kinds.h): both operations or neither; on sorted
+ * points from a millionth of a micrometre to a millimetre apart, a finite,
+ * positive definite tridiagonal stiffness with non-positive off-diagonals,
+ * and a displacement that is the given one at the points, finite between
+ * and beyond them, and the same in one call over many places as in one
+ * call per place. */
+static const double layer_points[] = {-1000, -20, -5, -5 + 2e-6, -4.5, 0, 0.3, 7, 50, 1050};
+
+static int probe_layer(const cc_substrate_ops *ops, void *inst, probe *pr, cc_error *err)
+{
+    if (!ops->layer_stiffness != !ops->layer_displacement)
+        return cc_error_set(err, "gives %s but not %s (an elastic layer needs both)",
+                            ops->layer_stiffness ? "layer_stiffness" : "layer_displacement",
+                            ops->layer_stiffness ? "layer_displacement" : "layer_stiffness");
+    if (!ops->layer_stiffness) return 0;
+    enum { M = COUNT(layer_points) };
+    double diag[M + GUARD], off[M + GUARD], u[M], at[2 * M + 1], out[2 * M + 1 + GUARD];
+    for (size_t m = 1; m <= M; m++) { /* the first m points */
+        guard_fill(diag, m);
+        guard_fill(off, m - 1);
+        ops->layer_stiffness(inst, m, layer_points, diag, off);
+        if (guard_check(diag, m, "layer_stiffness (diag)", err) ||
+            guard_check(off, m - 1, "layer_stiffness (off)", err) ||
+            written_check(diag, m, "layer_stiffness (diag)", err) ||
+            (m > 1 && written_check(off, m - 1, "layer_stiffness (off)", err)))
+            return -1;
+        double pivot = 0;
+        for (size_t v = 0; v < m; v++) {
+            if (!(isfinite(diag[v]) && diag[v] > 0) ||
+                (v + 1 < m && !(isfinite(off[v]) && off[v] <= 0)))
+                return cc_error_set(err,
+                                    "layer_stiffness on %zu points: diag[%zu] = %g, off[%zu] = "
+                                    "%g: expected a finite positive diagonal and finite "
+                                    "non-positive off-diagonal",
+                                    m, v, diag[v], v, v + 1 < m ? off[v] : 0.0);
+            pivot = v ? diag[v] - off[v - 1] * off[v - 1] / pivot : diag[v];
+            if (!(pivot > 0))
+                return cc_error_set(err,
+                                    "layer_stiffness on %zu points is not positive definite "
+                                    "(pivot %zu is %g)",
+                                    m, v, pivot);
+            probe_put(pr, diag[v]);
+        }
+    }
+    /* The displacement of points moved by u: at them, between, beyond. */
+    size_t n = 0;
+    for (size_t v = 0; v < M; v++) {
+        u[v] = 0.01 * (double)((v * 7) % 5) - 0.02;
+        at[n++] = layer_points[v];
+        at[n++] = v + 1 < M ? 0.5 * (layer_points[v] + layer_points[v + 1]) : layer_points[v] + 1e6;
+    }
+    at[n++] = layer_points[0] - 1e6;
+    guard_fill(out, n);
+    ops->layer_displacement(inst, M, layer_points, u, n, at, out);
+    if (guard_check(out, n, "layer_displacement", err) ||
+        written_check(out, n, "layer_displacement", err))
+        return -1;
+    for (size_t q = 0; q < n; q++) {
+        if (!isfinite(out[q]))
+            return cc_error_set(err, "layer_displacement at x = %g um is %g, not finite", at[q],
+                                out[q]);
+        probe_put(pr, out[q]);
+    }
+    for (size_t v = 0; v < M; v++)
+        if (fabs(out[2 * v] - u[v]) > 1e-9 * (fabs(u[v]) + 1e-12))
+            return cc_error_set(err,
+                                "layer_displacement at the point x = %g um is %g, not the "
+                                "point's own %g",
+                                layer_points[v], out[2 * v], u[v]);
+    for (size_t q = n; q-- > 0;) {
+        double one;
+        ops->layer_displacement(inst, M, layer_points, u, 1, at + q, &one);
+        if (memcmp(&one, &out[q], sizeof one) != 0)
+            return cc_error_set(err,
+                                "layer_displacement at x = %g um is %g in one call over %zu "
+                                "places but %g when called alone",
+                                at[q], out[q], n, one);
+    }
+    return 0;
+}
+
 /* Run every operation of the instance on the standard inputs; check each
  * output is finite and in its documented range and that nothing past n is
  * written; record the outputs in pr. Returns 0, or -1 with the first
@@ -483,6 +564,7 @@ static int run_probe(const cc_plugin_descriptor *d, void *inst, const cc_params 
     }
     case CC_KIND_SUBSTRATE: {
         const cc_substrate_ops *ops = d->ops;
+        if (probe_layer(ops, inst, pr, err) != 0) return -1;
         size_t n = COUNT(probe_x);
         guard_fill(out, n);
         guard_fill(out2, n);

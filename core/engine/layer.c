@@ -19,6 +19,13 @@ static void call(const cc_layer_slot *layer, int op)
     if (layer->calls) cc_plugin_enter(&layer->calls[op]);
 }
 
+/* "the substrate plugin 'NAME' (PATH)", for messages. */
+static const char *plugin_who(const cc_layer_slot *layer)
+{
+    return layer->calls && layer->calls[STIFFNESS].who ? layer->calls[STIFFNESS].who
+                                                       : "the substrate plugin";
+}
+
 void cc_layer_work_free(cc_layer_work *w)
 {
     if (!w) return;
@@ -213,8 +220,10 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
         for (size_t q = 0; q < count; q++) {
             double a = w->guess[q], g = a + w->shift[q] - w->target[q];
             if (!isfinite(g))
-                return cc_error_set(err, "equilibrium: the substrate plugin gave a non-finite "
-                                         "displacement");
+                return cc_error_set(err,
+                                    "equilibrium: %s gave a non-finite displacement at x = %g "
+                                    "um (plugin search path: %s)",
+                                    plugin_who(&st->layer), a, cc_plugin_guard_search_path());
             double tolerance = 1e-12 * fmax(1.0, fabs(w->target[q]));
             double next = a - g; /* the fixed-point step */
             if (it > 0 && g != w->prev_g[q]) {
@@ -258,10 +267,11 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
         if (!(isfinite(w->K_diag[v]) && w->K_diag[v] > 0) ||
             (v + 1 < m && !(isfinite(w->K_off[v]) && w->K_off[v] <= 0)))
             return cc_error_set(err,
-                                "equilibrium: the substrate plugin's layer_stiffness gave "
-                                "diag[%zu] = %g, off[%zu] = %g: expected a finite positive "
-                                "diagonal and finite non-positive off-diagonal",
-                                v, w->K_diag[v], v, v + 1 < m ? w->K_off[v] : 0.0);
+                                "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
+                                "off[%zu] = %g: expected a finite positive diagonal and finite "
+                                "non-positive off-diagonal (plugin search path: %s)",
+                                plugin_who(&st->layer), v, w->K_diag[v], v,
+                                v + 1 < m ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
 
     /* The order along x: cell j right after the last point of its
      * adhesions, never before the cell on its left. */

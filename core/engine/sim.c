@@ -59,9 +59,14 @@ static int create_instances(cc_sim *sim, cc_error *err)
                             sim->mech[CC_KIND_SUBSTRATE].descriptor->name);
     if ((sim->substrate->layer_stiffness == NULL) != (sim->substrate->layer_displacement == NULL))
         return cc_error_set(err,
-                            "substrate plugin '%s' gives one of layer_stiffness and "
-                            "layer_displacement but not the other (kinds.h: both or neither)",
-                            sim->mech[CC_KIND_SUBSTRATE].descriptor->name);
+                            "substrate plugin '%s' (%s) gives one of layer_stiffness and "
+                            "layer_displacement but not the other (kinds.h: both or neither; "
+                            "plugin search path: %s)",
+                            sim->mech[CC_KIND_SUBSTRATE].descriptor->name,
+                            sim->model->mechanism[CC_KIND_SUBSTRATE].path
+                                ? sim->model->mechanism[CC_KIND_SUBSTRATE].path
+                                : "built in",
+                            cc_plugin_guard_search_path());
     if (sim->substrate->layer_stiffness)
         sim->st.layer = (cc_layer_slot){.ops = sim->substrate,
                                         .instance = sim->mech[CC_KIND_SUBSTRATE].instance,

@@ -15,10 +15,16 @@
 
 #include "cellclutch/cellclutch.h"
 
-/* The largest E_h, kappa and E_h_min (nN, nN/µm^2, nN): s = sqrt(kappa E_h) <=
- * 1e100, and with spacings of at least LAYER_T_MIN λ every entry of K stays
- * below about 1e250, far from overflow. */
-#define LAYER_PARAM_MAX 1e100
+/* The ranges of E_h and E_h_min (nN) and of kappa (nN/µm^2), and the
+ * longest decay length sqrt(E_h/kappa) (µm): a layer that long is as good
+ * as unanchored, and its stiffness on points a merge distance apart
+ * (1e-6 µm) would be singular to rounding. Within them K stays finite and
+ * positive definite to rounding for any spacing the host hands over. */
+#define LAYER_E_H_MIN    1e-6
+#define LAYER_E_H_MAX    1e9
+#define LAYER_KAPPA_MIN  1e-9
+#define LAYER_KAPPA_MAX  1e9
+#define LAYER_LAMBDA_MAX 1e6
 /* The smallest spacing t = (a_{i+1} - a_i)/λ the stiffness uses; only
  * points far closer than the host's merge distance come near it. */
 #define LAYER_T_MIN 1e-150
@@ -36,9 +42,9 @@ static const cc_param_spec elastic_layer_params[] = {
         .type = CC_PARAM_REAL,
         .offset = offsetof(elastic_layer_config, E_h),
         .default_value = 100,
-        .min = 0,
-        .max = LAYER_PARAM_MAX,
-        .flags = CC_PARAM_MIN_EXCLUSIVE,
+        .min = LAYER_E_H_MIN,
+        .max = LAYER_E_H_MAX,
+        .flags = 0,
         .unit = "nN",
         .help = "Membrane stiffness of the layer (Young's modulus times thickness) at x = 0; "
                 "with kappa = 1 the default 100 gives a decay length sqrt(E_h/kappa) = 10 um "
@@ -50,9 +56,9 @@ static const cc_param_spec elastic_layer_params[] = {
         .type = CC_PARAM_REAL,
         .offset = offsetof(elastic_layer_config, kappa),
         .default_value = 1,
-        .min = 0,
-        .max = LAYER_PARAM_MAX,
-        .flags = CC_PARAM_MIN_EXCLUSIVE,
+        .min = LAYER_KAPPA_MIN,
+        .max = LAYER_KAPPA_MAX,
+        .flags = 0,
         .unit = "nN/um^2",
         .help = "Stiffness per length of the layer's anchoring to its rigid base [choice]; "
                 "E_h and kappa large together approach a rigid substrate.",
@@ -73,9 +79,9 @@ static const cc_param_spec elastic_layer_params[] = {
         .name = "E_h_min",
         .type = CC_PARAM_REAL,
         .offset = offsetof(elastic_layer_config, E_h_min),
-        .min = 0,
-        .max = LAYER_PARAM_MAX,
-        .flags = CC_PARAM_OPTIONAL | CC_PARAM_MIN_EXCLUSIVE,
+        .min = LAYER_E_H_MIN,
+        .max = LAYER_E_H_MAX,
+        .flags = CC_PARAM_OPTIONAL,
         .unit = "nN",
         .help = "Floor of the membrane stiffness far down a gradient; default 1e-3 E_h, a "
                 "decay length sqrt(1e-3) of the one at x = 0 [choice].",
@@ -84,6 +90,7 @@ static const cc_param_spec elastic_layer_params[] = {
 
 typedef struct elastic_layer_instance {
     double E_h, slope, E_h_min;
+    double E_h_cap;    /* the largest E_h(x), nN: decay length LAYER_LAMBDA_MAX at most */
     double sqrt_kappa; /* sqrt(nN)/um */
     double k, F_d;     /* the model's adhesion stiffness (nN/um) and detachment force (nN) */
 } elastic_layer_instance;
@@ -103,24 +110,35 @@ static int elastic_layer_create(const void *config, const cc_params *model, cons
         return cc_error_set(err, "params.k must be finite and > 0 (got %g)", model->k);
     if (!positive_finite(model->F_d))
         return cc_error_set(err, "params.F_d must be finite and > 0 (got %g)", model->F_d);
-    if (!(positive_finite(cfg->E_h) && cfg->E_h <= LAYER_PARAM_MAX))
-        return cc_error_set(err, "`E_h` must be finite, > 0 and at most %g (got %g)",
-                            LAYER_PARAM_MAX, cfg->E_h);
-    if (!(positive_finite(cfg->kappa) && cfg->kappa <= LAYER_PARAM_MAX))
-        return cc_error_set(err, "`kappa` must be finite, > 0 and at most %g (got %g)",
-                            LAYER_PARAM_MAX, cfg->kappa);
+    if (!(cfg->E_h >= LAYER_E_H_MIN && cfg->E_h <= LAYER_E_H_MAX))
+        return cc_error_set(err, "`E_h` must be in [%g, %g] nN (got %g)", LAYER_E_H_MIN,
+                            LAYER_E_H_MAX, cfg->E_h);
+    if (!(cfg->kappa >= LAYER_KAPPA_MIN && cfg->kappa <= LAYER_KAPPA_MAX))
+        return cc_error_set(err, "`kappa` must be in [%g, %g] nN/um^2 (got %g)", LAYER_KAPPA_MIN,
+                            LAYER_KAPPA_MAX, cfg->kappa);
     if (!isfinite(cfg->slope))
         return cc_error_set(err, "`slope` must be finite (got %g)", cfg->slope);
-    /* the default, 1e-3 E_h, kept > 0 for the tiniest E_h */
-    double E_h_min = isnan(cfg->E_h_min) ? fmax(1e-3 * cfg->E_h, DBL_TRUE_MIN) : cfg->E_h_min;
-    if (!(positive_finite(E_h_min) && E_h_min <= LAYER_PARAM_MAX))
-        return cc_error_set(err, "`E_h_min` must be finite, > 0 and at most %g (got %g)",
-                            LAYER_PARAM_MAX, E_h_min);
+    /* the default, 1e-3 E_h, kept in range for the smallest E_h */
+    double E_h_min = isnan(cfg->E_h_min) ? fmax(1e-3 * cfg->E_h, LAYER_E_H_MIN) : cfg->E_h_min;
+    if (!(E_h_min >= LAYER_E_H_MIN && E_h_min <= LAYER_E_H_MAX))
+        return cc_error_set(err, "`E_h_min` must be in [%g, %g] nN (got %g)", LAYER_E_H_MIN,
+                            LAYER_E_H_MAX, E_h_min);
+    /* The stiffest the layer gets: E_h(x) saturates where its decay length
+     * would pass LAYER_LAMBDA_MAX [choice]; E_h and E_h_min must be below. */
+    double E_h_cap = fmin(LAYER_E_H_MAX, cfg->kappa * LAYER_LAMBDA_MAX * LAYER_LAMBDA_MAX);
+    if (!(fmax(cfg->E_h, E_h_min) <= E_h_cap))
+        return cc_error_set(err,
+                            "`kappa` = %g nN/um^2 leaves the layer unanchored: its decay length "
+                            "sqrt(E_h/kappa) is %g um, more than %g um; raise `kappa` (or lower "
+                            "`E_h`, `E_h_min`)",
+                            cfg->kappa, sqrt(fmax(cfg->E_h, E_h_min) / cfg->kappa),
+                            LAYER_LAMBDA_MAX);
     elastic_layer_instance *self = malloc(sizeof *self);
     if (!self) return cc_error_set(err, "out of memory");
     self->E_h = cfg->E_h;
     self->slope = cfg->slope;
     self->E_h_min = E_h_min;
+    self->E_h_cap = E_h_cap;
     self->sqrt_kappa = sqrt(cfg->kappa);
     self->k = model->k;
     self->F_d = model->F_d;
@@ -146,11 +164,11 @@ static void elastic_layer_evaluate(void *instance, size_t n, const double *x, do
     }
 }
 
-/* E_h(x) = max(E_h_min, E_h + slope x), at most LAYER_PARAM_MAX, for any x. */
+/* E_h(x) = max(E_h_min, E_h + slope x), at most E_h_cap, for any x. */
 static double layer_E_h(const elastic_layer_instance *self, double x)
 {
     double v = self->slope == 0 ? self->E_h : self->E_h + self->slope * x;
-    return v > self->E_h_min ? fmin(v, LAYER_PARAM_MAX) : self->E_h_min;
+    return v > self->E_h_min ? fmin(v, self->E_h_cap) : self->E_h_min;
 }
 
 /* The decay length λ = sqrt(E_h/kappa) (µm) of a stretch of membrane

@@ -32,6 +32,16 @@ broken_run cil nan_relocation two_cells_head_on \
 broken_run substrate zero_stiffness single_cell \
     "k = 0 for cell 0 (id 0) at step"
 
+# An elastic layer that breaks its contract, found when the model is
+# loaded (its first equilibrium): bad input, named, with the search path.
+run_cc 2 run "$SRC/models/single_cell.yaml" \
+    --set "mechanisms.substrate.plugin=$PLUGINS/layer_indefinite.so" -o out.h5
+expect_in "$TMP/err" "the substrate plugin 'layer_indefinite' ($PLUGINS/layer_indefinite.so): layer_stiffness gave diag[0] = 3, off[0] = 1: expected a finite positive diagonal and finite non-positive off-diagonal (plugin search path: $(dirname "$EXE")/plugins"
+[ ! -e out.h5 ] || fail "layer_indefinite left out.h5"
+run_cc 2 run "$SRC/models/single_cell.yaml" \
+    --set "mechanisms.substrate.plugin=$PLUGINS/layer_half.so" --no-output
+expect_in "$TMP/err" "substrate plugin 'layer_half' ($PLUGINS/layer_half.so) gives one of layer_stiffness and layer_displacement but not the other"
+
 # A create that refuses its configuration: bad input, with the search path.
 run_cc 2 run "$SRC/models/single_cell.yaml" --set "mechanisms.speed_load.plugin=$PLUGINS/create_fails.so" \
     --no-output

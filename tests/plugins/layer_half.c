@@ -1,0 +1,45 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Broken on purpose (plugin-check must catch it): an elastic layer whose
+ * stiffness comes without its displacement operation. */
+#include <stddef.h>
+
+#include "cellclutch/cellclutch.h"
+
+static void layer_half_evaluate(void *instance, size_t n, const double *x, double *k, double *F_d)
+{
+    (void)instance;
+    (void)x;
+    for (size_t j = 0; j < n; ++j) {
+        k[j] = 1.0;
+        F_d[j] = 0.75;
+    }
+}
+
+/* A chain of unit springs between points and to the base. */
+static void layer_half_stiffness(void *instance, size_t m, const double *a, double *diag,
+                                 double *off)
+{
+    (void)instance;
+    (void)a;
+    for (size_t v = 0; v < m; ++v)
+        diag[v] = 3.0;
+    for (size_t v = 0; v + 1 < m; ++v)
+        off[v] = -1.0;
+}
+
+static const cc_substrate_ops layer_half_ops = {.size = sizeof(cc_substrate_ops),
+                                                .flags = CC_SUBSTRATE_UNIFORM,
+                                                .evaluate = layer_half_evaluate,
+                                                .layer_stiffness = layer_half_stiffness,
+                                                .layer_displacement = NULL};
+
+static const cc_plugin_descriptor layer_half_descriptor = {
+    .abi_major = CC_ABI_MAJOR,
+    .size = sizeof(cc_plugin_descriptor),
+    .kind = CC_KIND_SUBSTRATE,
+    .name = "layer_half",
+    .summary = "An elastic layer that breaks the layer contract",
+    .ops = &layer_half_ops,
+};
+
+CC_PLUGIN_EXPORT(&layer_half_descriptor)
