@@ -142,7 +142,7 @@ for key, params in from_md.items():
         elif abs(float(default) - s.get("default", float("nan"))) > 1e-5 * max(1, abs(float(default))):
             problems.append(f"{key}.{p}: default {default} vs {s.get('default')}")
         lo = s.get("minimum", s.get("exclusiveMinimum"))
-        m = re.search(r"(?:&ge;|&gt;|\[|\() ?(-?[\d.e+]+)", rng)
+        m = re.search(r"(?:&ge;|&gt;|\[|\() ?(-?[\d.]+(?:e[+-]?\d+)?)", rng)
         if m and (lo is None or abs(float(m.group(1)) - lo) > 1e-5 * max(1, abs(lo))):
             problems.append(f"{key}.{p}: range {rng} vs minimum {lo}")
         if ("&gt;" in rng or rng.startswith("(")) != ("exclusiveMinimum" in s):
