@@ -12,6 +12,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <hdf5.h>
+
 #include "model_load.h"
 #include "output_h5.h"
 #include "plugin_registry.h"
@@ -27,6 +29,8 @@ typedef struct synth_frame {
     double x[SYNTH_MAX_CELLS], half_length[SYNTH_MAX_CELLS];
     int polarity[SYNTH_MAX_CELLS];
     double tension[SYNTH_MAX_CELLS], traction[SYNTH_MAX_CELLS], head_force[SYNTH_MAX_CELLS];
+    /* the elastic substrate's; 0 (synth_row): a rigid substrate */
+    double substrate_u[SYNTH_MAX_CELLS], strain_energy[SYNTH_MAX_CELLS];
 } synth_frame;
 
 typedef struct synth_file {
@@ -70,11 +74,10 @@ static inline void synth_frame_write(synth_file *s, const synth_frame *f)
 {
     long parent[SYNTH_MAX_CELLS];
     int attached[SYNTH_MAX_CELLS];
-    double spring[SYNTH_MAX_CELLS], zero[SYNTH_MAX_CELLS];
+    double spring[SYNTH_MAX_CELLS];
     for (size_t i = 0; i < f->n; i++) {
         parent[i] = -1;
         attached[i] = 18;
-        zero[i] = 0; /* a rigid substrate */
         if (i + 1 < f->n)
             spring[i] = s->k_cc * ((f->x[i + 1] - f->half_length[i + 1]) -
                                    (f->x[i] + f->half_length[i]) - s->l0);
@@ -91,8 +94,8 @@ static inline void synth_frame_write(synth_file *s, const synth_frame *f)
                    .traction = f->traction,
                    .head_force = f->head_force,
                    .attached = attached,
-                   .substrate_u = zero,
-                   .strain_energy = zero,
+                   .substrate_u = f->substrate_u,
+                   .strain_energy = f->strain_energy,
                    .n_springs = f->n ? f->n - 1 : 0,
                    .spring_tension = spring};
     cc_error err = {{0}};
@@ -119,6 +122,22 @@ static inline void synth_close(synth_file *s)
     ck_assert_msg(cc_h5_commit(s->h, &err) == 0, "%s", err.message);
     cc_model_free(&s->model);
     cc_registry_free(s->reg);
+}
+
+/* Remove cells/NAME from every sample of the file at path, as in a file
+ * written before that column was recorded. */
+static inline void synth_drop_column(const char *path, const char *name)
+{
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    ck_assert_msg(f >= 0, "cannot open %s", path);
+    for (long k = 0;; k++) {
+        char link[96];
+        snprintf(link, sizeof link, "/samples/%06ld", k);
+        if (H5Lexists(f, link, H5P_DEFAULT) <= 0) break;
+        snprintf(link, sizeof link, "/samples/%06ld/cells/%s", k, name);
+        ck_assert_msg(H5Ldelete(f, link, H5P_DEFAULT) >= 0, "cannot remove %s", link);
+    }
+    ck_assert_int_ge(H5Fclose(f), 0);
 }
 
 /* n cells of half-length 4 at midpoints x0 + spacing * i, all of polarity p. */

@@ -94,6 +94,17 @@ static const char *with_unit(char *buf, size_t size, const cc_headline *h)
     return buf;
 }
 
+/* err's message placed at point p of path ("FILE:/points/NNNNNN: ..."),
+ * unless it starts there already. */
+static void at_point(cc_error *err, const char *path, long p)
+{
+    char where[1200], why[sizeof err->message];
+    snprintf(where, sizeof where, "%s:/points/%06ld", path, p);
+    if (!strncmp(err->message, where, strlen(where))) return;
+    snprintf(why, sizeof why, "%s", err->message);
+    cc_error_set(err, "%s: %s", where, why);
+}
+
 /* ---- one run -------------------------------------------------------------------- */
 
 static int one_run(const char *path, long point, const cc_observable *ob,
@@ -135,9 +146,8 @@ static int point_rows(const char *path, long points, const cc_observable *ob,
         rows[p].n = in->samples > 0 ? ob->headline(r, o, rows[p].h, err) : 0;
         cc_h5r_close(r);
         if (rows[p].n < 0) {
-            char why[sizeof err->message];
-            snprintf(why, sizeof why, "%s", err->message);
-            return cc_error_set(err, "%s:/points/%06ld: %s", path, p, why);
+            at_point(err, path, p);
+            return -1;
         }
     }
     return 0;
@@ -221,11 +231,7 @@ static int points_json(const char *path, const char *model, long points, const c
         int rc = in->samples > 0 ? ob->write(r, o, &j, out, err) : 0;
         cc_h5r_close(r);
         if (rc != 0) {
-            if (rc == CC_ANALYZE_BAD_INPUT) {
-                char why[sizeof err->message];
-                snprintf(why, sizeof why, "%s", err->message);
-                cc_error_set(err, "%s:/points/%06ld: %s", path, p, why);
-            }
+            if (rc == CC_ANALYZE_BAD_INPUT) at_point(err, path, p);
             return rc;
         }
         cc_json_end_object(&j);

@@ -9,6 +9,7 @@
 
 #include "analyze.h"
 #include "overview.h"
+#include "substrate.h"
 
 void cc_analyze_options_init(cc_analyze_options *o)
 {
@@ -435,6 +436,66 @@ static int overview(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *ou
     return 0;
 }
 
+static int substrate(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *out, cc_error *err)
+{
+    (void)o;
+    cc_substrate_result res;
+    if (cc_analyze_substrate(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    const cc_h5r_info *in = cc_h5r_get_info(r);
+    size_t ns = (size_t)res.n_samples;
+    static const char rigid_note[] = "rigid substrate: the substrate is not displaced";
+    if (j) {
+        cc_json_key(j, "window");
+        cc_json_string(j, "the second half of each sample's recorded frames");
+        json_array(j, "window_start_per_sample", res.window_start, ns);
+        cc_json_key(j, "rigid");
+        cc_json_bool(j, res.rigid);
+        cc_json_key(j, "note");
+        if (res.rigid)
+            cc_json_string(j, rigid_note);
+        else
+            cc_json_null(j);
+        for (int q = 0; q < CC_SUB_COUNT; q++)
+            json_stat(j, cc_substrate_names[q], res.stat[q]);
+        for (int q = 0; q < CC_SUB_COUNT; q++) {
+            char key[64];
+            snprintf(key, sizeof key, "%s_per_sample", cc_substrate_names[q]);
+            json_array(j, key, res.value[q], ns);
+        }
+    } else if (res.rigid) {
+        fprintf(out,
+                "%s: %s (cells/substrate_u and cells/strain_energy are 0 in every frame of the "
+                "%ld sample(s))\n",
+                shown_name(in), rigid_note, res.n_samples);
+    } else {
+        fprintf(out,
+                "%s: the substrate under the cells over the second half of the recorded frames "
+                "(from t = %g min in sample 0), %ld sample(s);\n  u = substrate_u at a cell's "
+                "midpoint (+ towards +x), energy = sum of strain_energy over the cells\n",
+                shown_name(in), ns ? res.window_start[0] : NAN, res.n_samples);
+        fprintf(out, "  %-32s %12s %6s\n", "", "mean \xc2\xb1 SE", "n");
+        for (int q = 0; q < CC_SUB_COUNT; q++) {
+            char label[96];
+            snprintf(label, sizeof label, "%s (%s)", cc_substrate_labels[q], cc_substrate_units[q]);
+            fprintf(out, "  %-32s", label);
+            print_pm(out, res.stat[q].mean, res.stat[q].se);
+            fprintf(out, " %6ld\n", res.stat[q].n);
+        }
+        if (ns <= 10) {
+            fprintf(out, "  %6s %11s %11s %11s %11s %11s %11s\n", "sample", "mean |u|", "max |u|",
+                    "energy", "u left", "u right", "u middle");
+            for (size_t k = 0; k < ns; k++) {
+                fprintf(out, "  %6zu", k);
+                for (int q = 0; q < CC_SUB_COUNT; q++)
+                    fprintf(out, " %11.4g", res.value[q][k]);
+                fprintf(out, "\n");
+            }
+        }
+    }
+    cc_substrate_result_free(&res);
+    return 0;
+}
+
 /* ---- headlines ------------------------------------------------------------------- */
 
 static void headline(cc_headline *h, const char *name, const char *unit, cc_stat s)
@@ -563,6 +624,19 @@ static int overview_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc
     return CC_OV_COUNT;
 }
 
+_Static_assert(CC_SUB_COUNT <= CC_MAX_HEADLINES, "a headline for each substrate number");
+
+static int substrate_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, cc_error *err)
+{
+    (void)o;
+    cc_substrate_result res;
+    if (cc_analyze_substrate(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
+    for (int q = 0; q < CC_SUB_COUNT; q++)
+        headline(&h[q], cc_substrate_labels[q], cc_substrate_units[q], res.stat[q]);
+    cc_substrate_result_free(&res);
+    return CC_SUB_COUNT;
+}
+
 const cc_observable cc_observables[] = {
     {"speed", speed, speed_h, "v1 and T_cycle, per sample and mean \xc2\xb1 SE (--transient)"},
     {"com", com, com_h, "centre-of-mass shift against time, mean and SD; width, cells (--times)"},
@@ -577,6 +651,8 @@ const cc_observable cc_observables[] = {
     {"ring", ring, ring_h, "order, rotation and tension after a ring closes"},
     {"overview", overview, overview_h,
      "v1, T_cycle, outcome, cells gained, first flip, com shift (the sweep summary's)"},
+    {"substrate", substrate, substrate_h,
+     "substrate displacement under the cells and its elastic energy, second half"},
 };
 const size_t cc_n_observables = sizeof cc_observables / sizeof cc_observables[0];
 

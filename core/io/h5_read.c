@@ -441,6 +441,11 @@ void cc_h5r_close(cc_h5r *r)
     free(r);
 }
 
+const char *cc_h5r_where(const cc_h5r *r)
+{
+    return r->at;
+}
+
 const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r)
 {
     return &r->info;
@@ -605,8 +610,15 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
     return 0;
 }
 
-/* A group is recorded whole or not at all; every column of it has its rows
- * (frames: the offsets one more). */
+/* The columns a file written before they were recorded lacks: the elastic
+ * substrate's (cells/substrate_u, cells/strain_energy). */
+static int column_optional(int c)
+{
+    return c == C_CELL_substrate_u || c == C_CELL_strain_energy;
+}
+
+/* A group is recorded whole or not at all (but for its optional columns);
+ * every column of it has its rows (frames: the offsets one more). */
 static int check_shapes(sample_sets *q, cc_error *err)
 {
     int first[G_COUNT] = {C_STEP, C_FIRST_CELL, C_FIRST_SPRING, C_EV_STEP};
@@ -618,6 +630,7 @@ static int check_shapes(sample_sets *q, cc_error *err)
     for (int c = 0; c < C_COUNT; c++) {
         int gi = col[c].group;
         const char *gn = group_name[gi];
+        if (q->d[c] < 0 && q->present[gi] && column_optional(c)) continue; /* an older file */
         if ((q->d[c] >= 0) != q->present[gi])
             return cc_error_set(err, "%s/%s/%s: %s", q->where, gn, col[c].name,
                                 q->present[gi] ? "missing, but the group holds the other columns"
@@ -737,6 +750,7 @@ static int check_frames(const char *where, const cc_h5r_sample *s, int cells, in
  * any run, small enough that sums, spans and plot axes stay finite. */
 #define MAX_LENGTH 1e12
 #define MAX_FORCE  1e100
+#define MAX_ENERGY 1e100 /* nN um */
 
 static int finite_column(const char *where, const char *name, const double *v, size_t n, double lo,
                          double hi, const char *what, cc_error *err)
@@ -781,6 +795,12 @@ static int check_cells(const char *where, const cc_h5r_sample *s, cc_error *err)
                       "a finite traction within 1e100 nN", err) ||
         finite_column(where, "head_force", s->head_force, n, -MAX_FORCE, MAX_FORCE,
                       "a finite force within 1e100 nN", err))
+        return -1;
+    if (s->substrate_u && finite_column(where, "substrate_u", s->substrate_u, n, -MAX_LENGTH,
+                                        MAX_LENGTH, "a finite displacement within 1e12 um", err))
+        return -1;
+    if (s->strain_energy && finite_column(where, "strain_energy", s->strain_energy, n, -MAX_ENERGY,
+                                          MAX_ENERGY, "a finite energy within 1e100 nN um", err))
         return -1;
     return 0;
 }

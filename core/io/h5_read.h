@@ -71,10 +71,13 @@ typedef struct cc_h5r_info {
  *   (spring_tension != NULL) spring_offset[n_frames] = n_spring_rows;
  * - the cells group is wholly present (every column, n_rows rows each) or
  *   wholly absent (all NULL, n_rows = 0), likewise springs and events;
+ *   but substrate_u and strain_energy are NULL in a file written before
+ *   they were recorded (each of them on its own);
  * - 0 <= id < cc_h5r_id_bound(s), -1 <= parent < that bound; |x| and
- *   half_length (>= 0) at most 1e12 um, tension, traction, head_force and
- *   spring tensions at most 1e100 nN in size (so sums and spans are
- *   finite); polarity -1 or +1, attached >= 0;
+ *   half_length (>= 0) and substrate_u at most 1e12 um, tension, traction,
+ *   head_force and spring tensions at most 1e100 nN, strain_energy at most
+ *   1e100 nN um in size (so sums and spans are finite); polarity -1 or +1,
+ *   attached >= 0;
  * - ev_kind in 0..4, ev_step >= 0, ev_time finite; the cell of a
  *   protrusion, flip or division in [0, id bound), of a wall release or
  *   ring closure -1; a flip's other -1 or +1, a division's other (the
@@ -134,6 +137,9 @@ cc_h5r *cc_h5r_open_image_point(const void *image, size_t size, const char *name
                                 int allow_incomplete, cc_error *err);
 void cc_h5r_close(cc_h5r *r);
 const cc_h5r_info *cc_h5r_get_info(const cc_h5r *r);
+/* Where r's objects are in messages: "FILE:" for a run's file,
+ * "FILE:/points/NNNNNN" for a sweep's point (an object's path follows). */
+const char *cc_h5r_where(const cc_h5r *r);
 
 /* A numeric attribute of /parameters (e.g. "L0", "T_s"); returns 0, or -1
  * when it is absent. The parameters the analyses and plots use (L0,
