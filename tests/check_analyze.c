@@ -11,7 +11,10 @@
 #include <unistd.h>
 
 #include "analyze.h"
+#include "analyze_files.h"
 #include "h5_read.h"
+#include "observables.h"
+#include "substrate.h"
 #include "synth_h5.h"
 #include "test_util.h"
 
@@ -457,6 +460,315 @@ START_TEST(test_ring)
 }
 END_TEST
 
+/* ---- substrate --------------------------------------------------------------- */
+
+/* Two substrate profiles of 5 cells (u in um, strain energy in nN um) that
+ * alternate over the frames t = 5, 6, ... 10 of the second half (3 frames
+ * each), scaled by the sample's factor; every value of the first half is
+ * 1000 (which must not count). */
+static const double sub_u[2][5] = {{0.3, 0.1, -0.05, -0.2, -0.4}, {0.5, 0.2, 0.1, -0.1, -0.6}};
+static const double sub_e[2][5] = {{0.02, 0.01, 0.005, 0.01, 0.03}, {0.04, 0.02, 0.01, 0.02, 0.05}};
+/* Their time means at factor 1, by hand: mean |u| (1.05/5 + 1.5/5)/2, the
+ * largest |u| (0.4 + 0.6)/2, the energy (0.075 + 0.14)/2, the left edge
+ * cell (0.3 + 0.5)/2, the right (-0.4 - 0.6)/2, the middle (-0.05 + 0.1)/2. */
+static const double sub_base[CC_SUB_COUNT] = {0.255, 0.5, 0.1075, 0.4, -0.5, 0.025};
+
+static void substrate_file(const char *path, const double *factor, int n_samples)
+{
+    synth_file s;
+    synth_open(&s, path, small_model);
+    for (int k = 0; k < n_samples; k++) {
+        synth_begin(&s);
+        for (long n = 0; n <= 10; n++) {
+            synth_frame f;
+            synth_row(&f, n, (double)n, 5, 0, 15, 1);
+            for (int i = 0; i < 5; i++) {
+                f.substrate_u[i] = n < 5 ? 1000 : factor[k] * sub_u[n % 2][i];
+                f.strain_energy[i] = n < 5 ? 1000 : factor[k] * sub_e[n % 2][i];
+            }
+            synth_frame_write(&s, &f);
+        }
+        synth_end(&s);
+    }
+    synth_close(&s);
+}
+
+/* The document of `what` for the file at path (a run's file), as text or JSON. */
+static char *analyze_text(const char *path, const char *what, int json, int *rc)
+{
+    char *text = NULL;
+    size_t size = 0;
+    FILE *out = open_memstream(&text, &size);
+    ck_assert_ptr_nonnull(out);
+    cc_analyze_options o;
+    cc_analyze_options_init(&o);
+    cc_error err = {{0}};
+    *rc = cc_analyze_path(path, CC_ANALYZE_EVERY_POINT, cc_observable_find(what), &o, json, out,
+                          NULL, &err);
+    fclose(out);
+    if (*rc != 0) {
+        free(text);
+        return strdup(err.message);
+    }
+    return text;
+}
+
+/* The number after `key` in the row of a comparison named `name`. */
+static double row_number(const char *json, const char *name, const char *key)
+{
+    char want[96];
+    snprintf(want, sizeof want, "\"name\": \"%s\"", name);
+    const char *row = strstr(json, want);
+    ck_assert_msg(row != NULL, "no row %s in %s", name, json);
+    snprintf(want, sizeof want, "\"%s\": ", key);
+    const char *at = strstr(row, want);
+    ck_assert_msg(at != NULL, "no %s in the row %s", key, name);
+    return strtod(at + strlen(want), NULL);
+}
+
+/* substrate: 3 samples with factors 1, 2, 4: each number is the factor
+ * times its time mean, so its mean over samples is 7/3 of it and its SE
+ * (SD sqrt(7/3) over sqrt 3) sqrt(7)/3 of it. */
+START_TEST(test_substrate)
+{
+    char path[64];
+    synth_path(path, sizeof path, "substrate");
+    const double factor[3] = {1, 2, 4};
+    substrate_file(path, factor, 3);
+    cc_h5r *r = reopen(path);
+    cc_substrate_result res;
+    cc_error err = {{0}};
+    ck_assert_msg(cc_analyze_substrate(r, &res, &err) == 0, "%s", err.message);
+    ck_assert_int_eq(res.n_samples, 3);
+    ck_assert_int_eq(res.rigid, 0);
+    for (int k = 0; k < 3; k++) {
+        CLOSE(res.window_start[k], 5, 0);
+        ck_assert_int_eq(res.window_frames[k], 6);
+        for (int q = 0; q < CC_SUB_COUNT; q++)
+            CLOSE(res.value[q][k], factor[k] * sub_base[q], 1e-12);
+    }
+    for (int q = 0; q < CC_SUB_COUNT; q++) {
+        ck_assert_int_eq(res.stat[q].n, 3);
+        CLOSE(res.stat[q].mean, 7.0 / 3 * sub_base[q], 1e-12);
+        CLOSE(res.stat[q].sd, sqrt(7.0 / 3) * fabs(sub_base[q]), 1e-12);
+        CLOSE(res.stat[q].se, sqrt(7.0) / 3 * fabs(sub_base[q]), 1e-12);
+    }
+    cc_substrate_result_free(&res);
+    cc_h5r_close(r);
+    /* the table: the window, the rows, no rigid note; the JSON: the same numbers */
+    int rc;
+    char *text = analyze_text(path, "substrate", 0, &rc);
+    ck_assert_msg(rc == 0, "%s", text);
+    ck_assert_msg(strstr(text, "second half of the recorded frames (from t = 5 min") != NULL, "%s",
+                  text);
+    ck_assert_msg(strstr(text, "elastic energy (nN um)") != NULL, "%s", text);
+    ck_assert_msg(strstr(text, "u, left edge cell (um)") != NULL, "%s", text);
+    ck_assert_msg(strstr(text, "rigid") == NULL, "%s", text);
+    free(text);
+    text = analyze_text(path, "substrate", 1, &rc);
+    ck_assert_msg(rc == 0, "%s", text);
+    ck_assert_msg(strstr(text, "\"rigid\": false") != NULL, "%s", text);
+    ck_assert_msg(strstr(text, "\"note\": null") != NULL, "%s", text);
+    const char *e = strstr(text, "\"energy\": {");
+    ck_assert_msg(e != NULL, "%s", text);
+    CLOSE(strtod(strstr(e, "\"mean\": ") + 8, NULL), 7.0 / 3 * 0.1075, 1e-12);
+    const char *m = strstr(text, "\"middle_u_per_sample\": [");
+    ck_assert_msg(m != NULL, "%s", text);
+    CLOSE(strtod(m + strlen("\"middle_u_per_sample\": ["), NULL), 0.025, 1e-12);
+    free(text);
+    unlink(path);
+}
+END_TEST
+
+/* substrate, an even count of cells: the middle cell is the mean of the two
+ * middle ones; 1 frame's cells u = 1, 2, 4, 8 throughout, energies 1 each. */
+START_TEST(test_substrate_even)
+{
+    char path[64];
+    synth_path(path, sizeof path, "substrate-even");
+    synth_file s;
+    synth_open(&s, path, small_model);
+    synth_begin(&s);
+    for (long n = 0; n <= 4; n++) {
+        synth_frame f;
+        synth_row(&f, n, 0.5 * (double)n, 4, 0, 15, 1);
+        for (int i = 0; i < 4; i++) {
+            f.substrate_u[i] = -(double)(1 << i); /* signed: -1, -2, -4, -8 */
+            f.strain_energy[i] = 1;
+        }
+        synth_frame_write(&s, &f);
+    }
+    synth_end(&s);
+    synth_close(&s);
+    cc_h5r *r = reopen(path);
+    cc_substrate_result res;
+    cc_error err = {{0}};
+    ck_assert_msg(cc_analyze_substrate(r, &res, &err) == 0, "%s", err.message);
+    CLOSE(res.value[CC_SUB_MIDDLE_U][0], -3, 1e-12);
+    CLOSE(res.value[CC_SUB_MEAN_ABS_U][0], 3.75, 1e-12);
+    CLOSE(res.value[CC_SUB_MAX_ABS_U][0], 8, 0);
+    CLOSE(res.value[CC_SUB_ENERGY][0], 4, 0);
+    CLOSE(res.value[CC_SUB_LEFT_EDGE_U][0], -1, 0);
+    CLOSE(res.value[CC_SUB_RIGHT_EDGE_U][0], -8, 0);
+    CLOSE(res.window_start[0], 1, 0); /* frames 1, 1.5, 2 of 0 ... 2 min */
+    ck_assert_int_eq(res.window_frames[0], 3);
+    ck_assert(isnan(res.stat[CC_SUB_ENERGY].se)); /* one sample: no SE */
+    cc_substrate_result_free(&res);
+    cc_h5r_close(r);
+    unlink(path);
+}
+END_TEST
+
+/* A rigid substrate (both columns 0 everywhere) gives the note, in the
+ * table instead of the numbers and in the JSON; one value that is not 0,
+ * even of the energy and outside the window, makes it elastic. */
+START_TEST(test_substrate_rigid)
+{
+    char path[64];
+    synth_path(path, sizeof path, "substrate-rigid");
+    for (int elastic = 0; elastic < 2; elastic++) {
+        synth_file s;
+        synth_open(&s, path, small_model);
+        for (int k = 0; k < 2; k++) {
+            synth_begin(&s);
+            for (long n = 0; n <= 10; n++) {
+                synth_frame f;
+                synth_row(&f, n, (double)n, 3, 0, 15, 1);
+                if (elastic && k == 1 && n == 1) f.strain_energy[2] = 1e-300;
+                synth_frame_write(&s, &f);
+            }
+            synth_end(&s);
+        }
+        synth_close(&s);
+        cc_h5r *r = reopen(path);
+        cc_substrate_result res;
+        cc_error err = {{0}};
+        ck_assert_msg(cc_analyze_substrate(r, &res, &err) == 0, "%s", err.message);
+        ck_assert_int_eq(res.rigid, !elastic);
+        for (int q = 0; q < CC_SUB_COUNT; q++)
+            CLOSE(res.stat[q].mean, 0, 0);
+        cc_substrate_result_free(&res);
+        cc_h5r_close(r);
+        int rc;
+        char *text = analyze_text(path, "substrate", 0, &rc);
+        ck_assert_msg(rc == 0, "%s", text);
+        int noted = strstr(text, "rigid substrate: the substrate is not displaced") != NULL;
+        ck_assert_msg(noted == !elastic, "%s", text);
+        ck_assert_msg((strstr(text, "mean |u| over the cells") == NULL) == !elastic, "%s", text);
+        free(text);
+        text = analyze_text(path, "substrate", 1, &rc);
+        ck_assert_msg(rc == 0, "%s", text);
+        ck_assert_msg(strstr(text, elastic ? "\"rigid\": false" : "\"rigid\": true") != NULL, "%s",
+                      text);
+        noted =
+            strstr(text, "\"note\": \"rigid substrate: the substrate is not displaced\"") != NULL;
+        ck_assert_msg(noted == !elastic, "%s", text);
+        free(text);
+        unlink(path);
+    }
+}
+END_TEST
+
+/* A file written before the substrate was recorded: the substrate analysis
+ * names the file and the missing dataset, and leaves nothing on its output;
+ * the other analyses still read it. Values that are not finite are refused. */
+START_TEST(test_substrate_missing)
+{
+    char path[64];
+    synth_path(path, sizeof path, "substrate-old");
+    const double factor[2] = {1, 2};
+    const char *const column[2] = {"substrate_u", "strain_energy"};
+    for (int c = 0; c < 2; c++) {
+        substrate_file(path, factor, 2);
+        synth_drop_column(path, column[c]);
+        cc_h5r *r = reopen(path);
+        cc_substrate_result res;
+        cc_error err = {{0}};
+        ck_assert_int_ne(cc_analyze_substrate(r, &res, &err), 0);
+        char want[128];
+        snprintf(want, sizeof want, "%s:/samples/000000/cells/%s: no such dataset", path,
+                 column[c]);
+        ck_assert_msg(strstr(err.message, want) != NULL, "%s", err.message);
+        cc_speed_result sp;
+        ck_assert_msg(cc_analyze_speed(r, 0, &sp, &err) == 0, "%s", err.message);
+        cc_speed_result_free(&sp);
+        cc_h5r_sample smp;
+        ck_assert_msg(cc_h5r_read_sample(r, 1, &smp, &err) == 0, "%s", err.message);
+        ck_assert(c == 0 ? !smp.substrate_u && smp.strain_energy
+                         : smp.substrate_u && !smp.strain_energy);
+        cc_h5r_sample_free(&smp);
+        cc_h5r_close(r);
+        int rc;
+        char *text = analyze_text(path, "substrate", 0, &rc);
+        ck_assert_int_eq(rc, CC_ANALYZE_BAD_INPUT);
+        ck_assert_msg(strstr(text, want) != NULL, "%s", text);
+        free(text);
+        unlink(path);
+    }
+    /* a displacement or an energy that is not finite */
+    for (int c = 0; c < 2; c++) {
+        synth_file s;
+        synth_open(&s, path, small_model);
+        synth_begin(&s);
+        synth_frame f;
+        synth_row(&f, 0, 0, 3, 0, 15, 1);
+        (c ? f.strain_energy : f.substrate_u)[1] = c ? INFINITY : NAN;
+        synth_frame_write(&s, &f);
+        synth_end(&s);
+        synth_close(&s);
+        cc_h5r *r = reopen(path);
+        cc_h5r_sample smp;
+        cc_error err = {{0}};
+        ck_assert_int_ne(cc_h5r_read_sample(r, 0, &smp, &err), 0);
+        char want[64];
+        snprintf(want, sizeof want, "cells/%s: row 1 is", column[c]);
+        ck_assert_msg(strstr(err.message, want) != NULL, "%s", err.message);
+        cc_h5r_close(r);
+        unlink(path);
+    }
+}
+END_TEST
+
+/* Two files side by side: A with factors 1, 2, 4 (mean 7/3, SE sqrt(7)/3
+ * of each time mean), B with 3, 3, 6 (mean 4, SE 1 of it): B - A is 5/3 of
+ * it, its SE sqrt(1 + 7/9) = 4/3 of its size. */
+START_TEST(test_substrate_compare)
+{
+    char a[64], b[64];
+    synth_path(a, sizeof a, "substrate-a");
+    synth_path(b, sizeof b, "substrate-b");
+    const double fa[3] = {1, 2, 4}, fb[3] = {3, 3, 6};
+    substrate_file(a, fa, 3);
+    substrate_file(b, fb, 3);
+    char *text = NULL;
+    size_t size = 0;
+    FILE *out = open_memstream(&text, &size);
+    ck_assert_ptr_nonnull(out);
+    cc_analyze_options o;
+    cc_analyze_options_init(&o);
+    cc_error err = {{0}};
+    int rc =
+        cc_analyze_compare(a, -1, b, -1, cc_observable_find("substrate"), &o, 1, out, NULL, &err);
+    fclose(out);
+    ck_assert_msg(rc == 0, "%s", err.message);
+    for (int q = 0; q < CC_SUB_COUNT; q++) {
+        const char *name = cc_substrate_labels[q];
+        double base = sub_base[q];
+        CLOSE(row_number(text, name, "mean"), 7.0 / 3 * base, 1e-12); /* A's, first */
+        CLOSE(row_number(text, name, "se"), sqrt(7.0) / 3 * fabs(base), 1e-12);
+        CLOSE(row_number(text, name, "difference"), 5.0 / 3 * base, 1e-12);
+        CLOSE(row_number(text, name, "difference_se"), 4.0 / 3 * fabs(base), 1e-12);
+    }
+    const char *brow = strstr(strstr(text, "\"name\": \"elastic energy\""), "\"b\": {");
+    ck_assert_ptr_nonnull(brow);
+    CLOSE(strtod(strstr(brow, "\"mean\": ") + 8, NULL), 4 * 0.1075, 1e-12);
+    CLOSE(strtod(strstr(brow, "\"se\": ") + 6, NULL), 0.1075, 1e-12);
+    free(text);
+    unlink(a);
+    unlink(b);
+}
+END_TEST
+
 static Suite *analyze_suite(void)
 {
     Suite *s = suite_create("analyze");
@@ -471,6 +783,11 @@ static Suite *analyze_suite(void)
     tcase_add_test(tc, test_division_wave);
     tcase_add_test(tc, test_ring);
     tcase_add_test(tc, test_reader_refuses);
+    tcase_add_test(tc, test_substrate);
+    tcase_add_test(tc, test_substrate_even);
+    tcase_add_test(tc, test_substrate_rigid);
+    tcase_add_test(tc, test_substrate_missing);
+    tcase_add_test(tc, test_substrate_compare);
     suite_add_tcase(s, tc);
     return s;
 }
