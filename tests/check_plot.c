@@ -45,6 +45,8 @@ static void make_file(void)
                 f.tension[i] = 9 * (1 - (i - 2.5) * (i - 2.5) / 6.25) - 1;
                 f.traction[i] = i < 3 ? -2 + 0.5 * i : 0.5 * i - 0.5;
                 f.head_force[i] = t < 2 ? -3 : 0;
+                f.substrate_u[i] = 0.02 * (2.5 - i) * (1 + 0.1 * t); /* the edges pulled in */
+                f.strain_energy[i] = 0.001 * (2.5 - i) * (2.5 - i);
             }
             synth_frame_write(&s, &f);
         }
@@ -68,8 +70,11 @@ static uint32_t be32(const unsigned char *p)
     return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3];
 }
 
-static const char *const kinds[] = {"polarity",       "half-length", "tension", "traction",
-                                    "spring-tension", "com",         "speed"};
+static const char *const kinds[] = {"polarity",       "half-length",
+                                    "tension",        "traction",
+                                    "spring-tension", "substrate-displacement",
+                                    "strain-energy",  "com",
+                                    "speed"};
 
 /* a PNG of 960 x 640: signature and IHDR size */
 static void check_png(const char *path)
@@ -315,6 +320,7 @@ typedef struct test_sample {
     cc_h5r_sample s;
     int64_t cell_off[9], spring_off[9];
     double time[8], x[64], half_length[64], tension[64], traction[64], springs[64], ev_time[1];
+    double substrate_u[64], strain_energy[64];
     int polarity[64], ev_kind[1];
 } test_sample;
 
@@ -334,6 +340,7 @@ static void make_sample(test_sample *t, double x_lo, double x_hi, double value)
         t->x[i] = x_lo * (1 - f) + x_hi * f;
         t->half_length[i] = 0.25 * (x_hi / 7 - x_lo / 7);
         t->tension[i] = t->traction[i] = t->springs[i] = value * (i % 3 - 1);
+        t->substrate_u[i] = t->strain_energy[i] = value * (i % 3 - 1);
         t->polarity[i] = i % 2 ? 1 : -1;
     }
     t->ev_kind[0] = 3;
@@ -349,19 +356,23 @@ static void make_sample(test_sample *t, double x_lo, double x_hi, double value)
     s->traction = t->traction;
     s->polarity = t->polarity;
     s->spring_tension = t->springs;
+    s->substrate_u = t->substrate_u;
+    s->strain_energy = t->strain_energy;
     s->n_events = 1;
     s->ev_kind = t->ev_kind;
     s->ev_time = t->ev_time;
 }
 
 static const cc_plot_kymo_info kymo_info = {"mem.h5", "extreme", 0.5, 5, 0.2};
-static const char *const kymo_kinds[] = {"polarity", "half-length", "tension", "traction",
-                                         "spring-tension"};
+static const char *const kymo_kinds[] = {"polarity",     "half-length",    "tension",
+                                         "traction",     "spring-tension", "substrate-displacement",
+                                         "strain-energy"};
+#define N_KYMO_KINDS (sizeof kymo_kinds / sizeof kymo_kinds[0])
 
 /* draw every kymograph of t: all 0 (with cairo without error), or all `want` */
 static void draw_all(const test_sample *t, int want, const char *says)
 {
-    for (size_t k = 0; k < 5; k++) {
+    for (size_t k = 0; k < N_KYMO_KINDS; k++) {
         cc_plot p;
         cc_error err = {{0}};
         ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 0.25, &err), 0);
@@ -430,8 +441,10 @@ START_TEST(test_non_finite_refused)
         size_t offset;
     } q[] = {{"tension", "cells/tension[9]", offsetof(test_sample, tension)},
              {"traction", "cells/traction[9]", offsetof(test_sample, traction)},
-             {"spring-tension", "springs/tension[9]", offsetof(test_sample, springs)}};
-    for (size_t k = 0; k < 3; k++) {
+             {"spring-tension", "springs/tension[9]", offsetof(test_sample, springs)},
+             {"substrate-displacement", "cells/substrate_u[9]", offsetof(test_sample, substrate_u)},
+             {"strain-energy", "cells/strain_energy[9]", offsetof(test_sample, strain_energy)}};
+    for (size_t k = 0; k < sizeof q / sizeof q[0]; k++) {
         make_sample(&t, 0, 70, 2);
         ((double *)((char *)&t + q[k].offset))[9] = -INFINITY;
         cc_plot p;
@@ -732,6 +745,93 @@ START_TEST(test_svg_text)
 }
 END_TEST
 
+/* The substrate's kymographs: the colour bar's label in the SVG text, no
+ * rigid warning for an elastic file; a rigid one (every value 0) is drawn
+ * with the warning line; a file without the dataset is refused naming it,
+ * and no picture is left. */
+START_TEST(test_substrate_kymographs)
+{
+    make_file();
+    cc_error err = {{0}};
+    cc_h5r *r = cc_h5r_open(h5_path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    cc_plot_source src = {r, h5_path, NULL, NULL};
+    ck_assert(cc_plot_is_kymograph("substrate-displacement"));
+    ck_assert(cc_plot_is_substrate("strain-energy"));
+    ck_assert(!cc_plot_is_substrate("traction"));
+    char out[64];
+    snprintf(out, sizeof out, "substrate-%ld.svg", (long)getpid());
+    static const struct {
+        const char *what, *label;
+    } kind[2] = {{"substrate-displacement", ">substrate displacement (\xc2\xb5m)</text>"},
+                 {"strain-energy", ">strain energy (nN\xc2\xb7\xc2\xb5m)</text>"}};
+    for (int k = 0; k < 2; k++) {
+        ck_assert_msg(cc_plot_figure_style(&src, kind[k].what, 1, out, NULL, &err) == 0, "%s: %s",
+                      kind[k].what, err.message);
+        char *svg = cc_test_slurp(out);
+        ck_assert_ptr_nonnull(svg);
+        ck_assert_msg(strstr(svg, kind[k].label) != NULL, "%s: no colour bar label", kind[k].what);
+        ck_assert(strstr(svg, "rigid") == NULL);
+        free(svg);
+    }
+    ck_assert_int_eq(cc_plot_substrate_rigid(&src, 0, &err), 0);
+    cc_h5r_close(r);
+    unlink(h5_path);
+
+    /* a rigid substrate */
+    synth_file s;
+    synth_open(&s, h5_path, model);
+    synth_begin(&s);
+    for (long n = 0; n <= 10; n++) {
+        synth_frame f;
+        synth_row(&f, n, 0.1 * (double)n, 6, -37.5, 15, 1);
+        synth_frame_write(&s, &f);
+    }
+    synth_end(&s);
+    synth_close(&s);
+    r = cc_h5r_open(h5_path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    src.r = r;
+    for (int k = 0; k < 2; k++) {
+        ck_assert_msg(cc_plot_figure_style(&src, kind[k].what, 0, out, NULL, &err) == 0, "%s: %s",
+                      kind[k].what, err.message);
+        char *svg = cc_test_slurp(out);
+        ck_assert_ptr_nonnull(svg);
+        ck_assert_msg(strstr(svg, ">warning: rigid substrate: the substrate is not displaced<") !=
+                          NULL,
+                      "%s: no rigid warning", kind[k].what);
+        ck_assert(strstr(svg, kind[k].label) != NULL);
+        free(svg);
+    }
+    ck_assert_int_eq(cc_plot_substrate_rigid(&src, 0, &err), 1);
+    cc_h5r_close(r);
+    unlink(out);
+
+    /* a file written before the substrate was recorded */
+    synth_drop_column(h5_path, "substrate_u");
+    r = cc_h5r_open(h5_path, &err);
+    ck_assert_msg(r != NULL, "%s", err.message);
+    src.r = r;
+    snprintf(out, sizeof out, "substrate-%ld.png", (long)getpid());
+    ck_assert_int_eq(cc_plot_figure_style(&src, "substrate-displacement", 0, out, NULL, &err),
+                     CC_PLOT_BAD_DATA);
+    ck_assert_msg(strstr(err.message, h5_path) && strstr(err.message, "cells/substrate_u"), "%s",
+                  err.message);
+    ck_assert_int_ne(access(out, F_OK), 0);
+    ck_assert_int_eq(cc_plot_substrate_rigid(&src, 0, &err), 0); /* nothing to say rigid */
+    /* the other kymographs of it still draw, strain-energy among them */
+    ck_assert_msg(cc_plot_figure_style(&src, "strain-energy", 0, out, NULL, &err) == 0, "%s",
+                  err.message);
+    check_png(out);
+    ck_assert_msg(cc_plot_figure_style(&src, "tension", 0, out, NULL, &err) == 0, "%s",
+                  err.message);
+    unlink(out);
+    cc_h5r_close(r);
+    unlink(h5_path);
+    cc_plot_release_caches();
+}
+END_TEST
+
 static void fact(cc_plot_facts *f, const char *key, const char *value)
 {
     snprintf(f->key[f->n], sizeof f->key[0], "%s", key);
@@ -823,6 +923,7 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_sizes_parsed);
     tcase_add_test(tc, test_png_size_and_dpi);
     tcase_add_test(tc, test_svg_text);
+    tcase_add_test(tc, test_substrate_kymographs);
     tcase_add_test(tc, test_labels);
     suite_add_tcase(s, tc);
     return s;

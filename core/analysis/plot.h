@@ -322,9 +322,9 @@ void cc_plot_labels(const cc_plot_facts *all, int n, const char *const *files,
 void cc_plot_title_name(const cc_plot_facts *all, int n, char *buf, size_t size);
 
 /* The figures (plot_kymo.c). `what` is one of polarity, half-length,
- * tension, traction, spring-tension (a kymograph of sample `sample`) or com
- * (every sample). `file` names the HDF5 file in messages. 0, -1, or
- * CC_PLOT_BAD_DATA for data that cannot be drawn (a value not finite). */
+ * tension, traction, spring-tension, substrate-displacement, strain-energy
+ * (a kymograph of sample `sample`) or com, speed (every sample). `file` names the HDF5 file in
+ * messages. 0, -1, or CC_PLOT_BAD_DATA for data that cannot be drawn (a value not finite). */
 int cc_plot_figure(cc_h5r *r, const char *file, const char *what, long sample, const char *path,
                    cc_error *err);
 /* The same of src on a page of the given style (NULL: the defaults). */
@@ -338,10 +338,22 @@ typedef struct cc_plot_kymo_info {
     const char *file, *model_name;
     double row_dt, L0, r_contr;
 } cc_plot_kymo_info;
-/* Whether `what` names a kymograph (polarity ... spring-tension); a curve
+/* Whether `what` names a kymograph (polarity ... strain-energy); a curve
  * against time (com, speed). */
 int cc_plot_is_curve(const char *what);
 int cc_plot_is_kymograph(const char *what);
+/* The kymographs of the elastic substrate (substrate-displacement: cells
+ * coloured by cells/substrate_u, um, diverging about 0; strain-energy: by
+ * cells/strain_energy, nN um, sequential). A file without the dataset is
+ * refused; a rigid substrate (every value 0) is drawn with a warning line
+ * saying CC_PLOT_RIGID_NOTE. */
+int cc_plot_is_substrate(const char *what);
+#define CC_PLOT_RIGID_NOTE "rigid substrate: the substrate is not displaced"
+/* Whether s records both substrate columns and every value of them is 0. */
+int cc_plot_sample_rigid(const cc_h5r_sample *s);
+/* The same of sample `sample` of src: 1 or 0, or -1 with err set when it
+ * cannot be read. */
+int cc_plot_substrate_rigid(const cc_plot_source *src, long sample, cc_error *err);
 /* Draw the kymograph `what` of sample s on page p (960 x 640 units),
  * after checking every value it uses (offsets, times, positions, the
  * quantity). 0, -1, or CC_PLOT_BAD_DATA. */

@@ -20,6 +20,8 @@ typedef enum {
     Q_TENSION,
     Q_TRACTION,
     Q_SPRING,
+    Q_SUBSTRATE_U,
+    Q_STRAIN_ENERGY,
     Q_COM,
     Q_SPEED
 } quantity;
@@ -33,6 +35,10 @@ static const struct {
     [Q_TRACTION] = {"traction", "traction on the substrate",
                     "traction \xcf\x84 (nN, + towards +x)"},
     [Q_SPRING] = {"spring-tension", "inter-cellular spring tension", "spring tension t (nN)"},
+    [Q_SUBSTRATE_U] = {"substrate-displacement", "substrate displacement under the cells",
+                       "substrate displacement (\xc2\xb5m)"},
+    [Q_STRAIN_ENERGY] = {"strain-energy", "the cells' shares of the substrate's elastic energy",
+                         "strain energy (nN\xc2\xb7\xc2\xb5m)"},
     [Q_COM] = {"com", "centre-of-mass shift", NULL},
     [Q_SPEED] = {"speed", "centre-of-mass speed", NULL},
 };
@@ -179,6 +185,18 @@ static int quantity_ok(const cc_h5r_sample *s, quantity q, const char *file, cc_
                                quantities[q].name);
         return all_finite(err, file, s, name, v, s->n_rows, "forces must be finite");
     }
+    if (q == Q_SUBSTRATE_U || q == Q_STRAIN_ENERGY) {
+        const double *v = q == Q_SUBSTRATE_U ? s->substrate_u : s->strain_energy;
+        const char *name = q == Q_SUBSTRATE_U ? "cells/substrate_u" : "cells/strain_energy";
+        if (!v)
+            return cc_plot_bad(err,
+                               "%s: sample %ld has no %s (the file was written before the "
+                               "elastic substrate was recorded)",
+                               file, s->index, name);
+        return all_finite(err, file, s, name, v, s->n_rows,
+                          q == Q_SUBSTRATE_U ? "displacements must be finite"
+                                             : "energies must be finite");
+    }
     if (q == Q_SPRING) {
         if (!s->spring_tension && s->n_spring_rows > 0)
             return cc_plot_bad(err, "%s: sample %ld: no springs/tension", file, s->index);
@@ -297,10 +315,20 @@ static void colour_scale(const cc_h5r_sample *s, quantity q, const cc_plot_kymo_
         }
         *vmin = lo;
         *vmax = hi;
-    } else if (q == Q_TENSION || q == Q_TRACTION || q == Q_SPRING) {
-        const double *v = q == Q_SPRING    ? s->spring_tension
-                          : q == Q_TENSION ? s->tension
-                                           : s->traction;
+    } else if (q == Q_STRAIN_ENERGY) { /* from 0 (or a negative share) to the largest */
+        *map = CC_CMAP_SEQUENTIAL;
+        double lo = 0, hi = 0;
+        for (size_t i = 0; i < s->n_rows; i++) {
+            lo = fmin(lo, s->strain_energy[i]);
+            hi = fmax(hi, s->strain_energy[i]);
+        }
+        *vmin = lo;
+        *vmax = nice_ceil(hi);
+    } else if (q == Q_TENSION || q == Q_TRACTION || q == Q_SPRING || q == Q_SUBSTRATE_U) {
+        const double *v = q == Q_SPRING        ? s->spring_tension
+                          : q == Q_TENSION     ? s->tension
+                          : q == Q_SUBSTRATE_U ? s->substrate_u
+                                               : s->traction;
         size_t n = q == Q_SPRING ? s->n_spring_rows : s->n_rows;
         *vmax = nice_ceil(abs_quantile(v, n, q == Q_TRACTION ? 0.995 : 1.0));
         *vmin = -*vmax;
@@ -353,9 +381,11 @@ static void cell_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *s,
         if (q == Q_POLARITY)
             cc_plot_cmap(CC_CMAP_DIVERGING, s->polarity[row] > 0 ? 0.85 : 0.15, rgb);
         else {
-            double v = q == Q_HALF_LENGTH ? s->half_length[row]
-                       : q == Q_TENSION   ? s->tension[row]
-                                          : s->traction[row];
+            double v = q == Q_HALF_LENGTH     ? s->half_length[row]
+                       : q == Q_TENSION       ? s->tension[row]
+                       : q == Q_SUBSTRATE_U   ? s->substrate_u[row]
+                       : q == Q_STRAIN_ENERGY ? s->strain_energy[row]
+                                              : s->traction[row];
             cc_plot_cmap(map, cc_plot_fraction(v, vmin, vmax), rgb);
         }
         double xl = cc_plot_px(a, clamped_sum(s->x[row], -s->half_length[row]));
@@ -499,6 +529,8 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
     cc_plot_axes(p, &a, "position x (\xc2\xb5m)", "time t (min)", title);
     kymograph_legend(p, &a, q, map, vmin, vmax, below, above,
                      q == Q_SPRING ? s->n_spring_rows : s->n_rows);
+    if ((q == Q_SUBSTRATE_U || q == Q_STRAIN_ENERGY) && cc_plot_sample_rigid(s))
+        cc_plot_caption(p, 1, "warning: %s", CC_PLOT_RIGID_NOTE);
     return 0;
 }
 
@@ -532,7 +564,8 @@ int cc_plot_figure_style(const cc_plot_source *src, const char *what, long sampl
     if (q < 0)
         return cc_error_set(err,
                             "unknown --what '%s'; expected one of polarity, half-length, "
-                            "tension, traction, spring-tension, com, speed",
+                            "tension, traction, spring-tension, substrate-displacement, "
+                            "strain-energy, com, speed",
                             what);
     if (sample < 0 || sample >= cc_h5r_get_info(src->r)->samples)
         return cc_error_set(err, "--sample %ld: the file holds samples 0 ... %ld", sample,
@@ -554,4 +587,27 @@ int cc_plot_is_curve(const char *what)
 {
     int q = quantity_of(what);
     return q == Q_COM || q == Q_SPEED;
+}
+
+int cc_plot_is_substrate(const char *what)
+{
+    int q = quantity_of(what);
+    return q == Q_SUBSTRATE_U || q == Q_STRAIN_ENERGY;
+}
+
+int cc_plot_sample_rigid(const cc_h5r_sample *s)
+{
+    if (!s->substrate_u || !s->strain_energy) return 0;
+    for (size_t i = 0; i < s->n_rows; i++)
+        if (s->substrate_u[i] != 0 || s->strain_energy[i] != 0) return 0;
+    return 1;
+}
+
+int cc_plot_substrate_rigid(const cc_plot_source *src, long sample, cc_error *err)
+{
+    cc_h5r_sample s;
+    if (cc_h5r_read_sample(src->r, sample, &s, err) != 0) return -1;
+    int rigid = cc_plot_sample_rigid(&s);
+    cc_h5r_sample_free(&s);
+    return rigid;
 }

@@ -36,8 +36,8 @@ enum {
 
 static void plot_kinds(FILE *out)
 {
-    fputs("polarity half-length tension traction spring-tension com speed traction-profile "
-          "tension-profile scatter errorbar histogram",
+    fputs("polarity half-length tension traction spring-tension substrate-displacement "
+          "strain-energy com speed traction-profile tension-profile scatter errorbar histogram",
           out);
 }
 
@@ -64,10 +64,12 @@ const cc_cli_spec cc_cli_plot_spec = {
     "       cellclutch plot CHART.csv --what CHART [-o FILE.png|.svg|.pdf] [figure options]",
     "draw a kymograph, the centre of mass or a per-cell profile of runs, or a chart",
     plot_options,
-    "  KIND: polarity | half-length | tension | traction | spring-tension (kymographs of\n"
-    "        one sample, default 0) | com (centre of mass, mean \xc2\xb1 1 SD over samples) |\n"
-    "        speed (centre-of-mass speed) | traction-profile | tension-profile (per cell\n"
-    "        from the edges, mean \xc2\xb1 SE over samples, second half of the run)\n"
+    "  KIND: polarity | half-length | tension | traction | spring-tension |\n"
+    "        substrate-displacement | strain-energy (kymographs of one sample, default 0;\n"
+    "        the last two of an elastic substrate) | com (centre of mass, mean \xc2\xb1 1 SD\n"
+    "        over samples) | speed (centre-of-mass speed) | traction-profile |\n"
+    "        tension-profile (per cell from the edges, mean \xc2\xb1 SE over samples, second\n"
+    "        half of the run)\n"
     "  FILE: the output of run, or of sweep or merge: a sweep draws its point --point N,\n"
     "        or for com, speed and the profiles one curve per point; several files\n"
     "        overlay their curves, labelled by what differs between them\n"
@@ -78,8 +80,8 @@ const cc_cli_spec cc_cli_plot_spec = {
     "files",
     NULL};
 
-static const char kinds_text[] = "polarity, half-length, tension, traction, spring-tension, com, "
-                                 "speed, "
+static const char kinds_text[] = "polarity, half-length, tension, traction, spring-tension, "
+                                 "substrate-displacement, strain-energy, com, speed, "
                                  "traction-profile, tension-profile (of an HDF5 output), "
                                  "scatter, errorbar, histogram (of a chart CSV)";
 
@@ -414,6 +416,10 @@ int cc_cli_plot(int argc, char **argv)
         rc = cc_plot_profiles(in.src, in.n, in.name, what, a.out, &a.style, &err);
     else
         rc = cc_plot_figure_style(&in.src[0], what, a.sample, a.out, &a.style, &err);
+    if (rc == 0 && cc_plot_is_substrate(what) &&
+        cc_plot_substrate_rigid(&in.src[0], a.sample, &err) == 1)
+        fprintf(stderr, "cellclutch plot: warning: %s: %s (every value drawn is 0)\n", path,
+                CC_PLOT_RIGID_NOTE);
     inputs_free(&in);
     cc_plot_release_caches();
     return finish(rc, a.out, &err);
