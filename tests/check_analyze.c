@@ -465,7 +465,7 @@ END_TEST
 /* Two substrate profiles of 5 cells (u in um, strain energy in nN um) that
  * alternate over the frames t = 5, 6, ... 10 of the second half (3 frames
  * each), scaled by the sample's factor; every value of the first half is
- * 1000 (which must not count). */
+ * 1000 times it (which must not count; a factor 0 is a rigid substrate). */
 static const double sub_u[2][5] = {{0.3, 0.1, -0.05, -0.2, -0.4}, {0.5, 0.2, 0.1, -0.1, -0.6}};
 static const double sub_e[2][5] = {{0.02, 0.01, 0.005, 0.01, 0.03}, {0.04, 0.02, 0.01, 0.02, 0.05}};
 /* Their time means at factor 1, by hand: mean |u| (1.05/5 + 1.5/5)/2, the
@@ -483,8 +483,8 @@ static void substrate_file(const char *path, const double *factor, int n_samples
             synth_frame f;
             synth_row(&f, n, (double)n, 5, 0, 15, 1);
             for (int i = 0; i < 5; i++) {
-                f.substrate_u[i] = n < 5 ? 1000 : factor[k] * sub_u[n % 2][i];
-                f.strain_energy[i] = n < 5 ? 1000 : factor[k] * sub_e[n % 2][i];
+                f.substrate_u[i] = factor[k] * (n < 5 ? 1000 : sub_u[n % 2][i]);
+                f.strain_energy[i] = factor[k] * (n < 5 ? 1000 : sub_e[n % 2][i]);
             }
             synth_frame_write(&s, &f);
         }
@@ -752,7 +752,7 @@ START_TEST(test_substrate_compare)
     fclose(out);
     ck_assert_msg(rc == 0, "%s", err.message);
     for (int q = 0; q < CC_SUB_COUNT; q++) {
-        const char *name = cc_substrate_labels[q];
+        const char *name = cc_substrate_headlines[q];
         double base = sub_base[q];
         CLOSE(row_number(text, name, "mean"), 7.0 / 3 * base, 1e-12); /* A's, first */
         CLOSE(row_number(text, name, "se"), sqrt(7.0) / 3 * fabs(base), 1e-12);
@@ -763,7 +763,30 @@ START_TEST(test_substrate_compare)
     ck_assert_ptr_nonnull(brow);
     CLOSE(strtod(strstr(brow, "\"mean\": ") + 8, NULL), 4 * 0.1075, 1e-12);
     CLOSE(strtod(strstr(brow, "\"se\": ") + 6, NULL), 0.1075, 1e-12);
+    ck_assert_msg(strstr(text, "\"note\"") == NULL, "%s", text); /* neither is rigid */
     free(text);
+    /* a rigid A: said beside the table and in A's JSON, the rows still there */
+    const double zero[3] = {0, 0, 0};
+    substrate_file(a, zero, 3);
+    for (int json = 0; json < 2; json++) {
+        out = open_memstream(&text, &size);
+        ck_assert_ptr_nonnull(out);
+        rc = cc_analyze_compare(a, -1, b, -1, cc_observable_find("substrate"), &o, json, out, NULL,
+                                &err);
+        fclose(out);
+        ck_assert_msg(rc == 0, "%s", err.message);
+        const char *note = json ? "\"note\": \"rigid substrate: the substrate is not displaced\""
+                                : "  A: rigid substrate: the substrate is not displaced\n";
+        const char *first = strstr(text, note);
+        ck_assert_msg(first && !strstr(first + 1, note), "%s", text);
+        if (json) {
+            ck_assert_msg(first < strstr(text, "\"b\": {"), "the note is A's: %s", text);
+            CLOSE(row_number(text, "elastic energy", "difference"), 4 * 0.1075, 1e-12);
+        } else {
+            ck_assert_msg(strstr(text, "B: rigid") == NULL, "%s", text);
+        }
+        free(text);
+    }
     unlink(a);
     unlink(b);
 }

@@ -180,6 +180,7 @@ static void print_table(const char *path, const char *model, long points, const 
         if (rows[p].n_samples == 0) fprintf(out, "  (not reached before the sweep was stopped)");
         for (int q = 0; q < rows[p].n; q++)
             print_pm_cell(out, rows[p].h[q].stat);
+        if (rows[p].n > 0 && rows[p].h[0].note) fprintf(out, "  (%s)", rows[p].h[0].note);
         fprintf(out, "%s\n", warned ? "  (!)" : "");
     }
     if (!flagged) return;
@@ -380,6 +381,10 @@ static void json_side(cc_json *j, const char *key, const side *s)
     cc_json_key(j, "n_samples");
     cc_json_long(j, s->n_samples);
     json_lines(j, "warnings", &s->warnings);
+    if (s->n > 0 && s->h[0].note) {
+        cc_json_key(j, "note");
+        cc_json_string(j, s->h[0].note);
+    }
     cc_json_end_object(j);
 }
 
@@ -467,6 +472,9 @@ static int compare_out(const side *a, const side *b, const cc_observable *ob, in
         fprintf(out, "\n");
     }
     const side *both[2] = {a, b};
+    for (int k = 0; k < 2; k++)
+        if (both[k]->n > 0 && both[k]->h[0].note)
+            fprintf(out, "  %s: %s\n", k ? "B" : "A", both[k]->h[0].note);
     for (int k = 0; k < 2; k++)
         if (both[k]->warnings.warnings > 0) {
             fprintf(out, "  %s has settings that are valid but numerically unsound:\n",

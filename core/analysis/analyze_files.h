@@ -23,8 +23,8 @@
  * - a sweep file with CC_ANALYZE_EVERY_POINT: JSON {file, model, what,
  *   n_points, interrupted, points: [{point, sweep, n_samples, warnings,
  *   and the observable's members}, ...]}; as text one row per point with
- *   the observable's headline numbers (mean ± SE, n) and the points'
- *   warnings under the table.
+ *   the observable's headline numbers (mean ± SE, n), its note when it
+ *   has one, and the points' warnings under the table.
  * 0, CC_ANALYZE_BAD_INPUT (err names the file and point) or
  * CC_ANALYZE_OUTPUT_FAILED. */
 int cc_analyze_path(const char *path, long point, const cc_observable *ob,
@@ -34,8 +34,9 @@ int cc_analyze_path(const char *path, long point, const cc_observable *ob,
  * a sweep) and B's, each headline number of `ob` with mean ± SE and n,
  * and B - A with the standard error of a difference of independent means,
  * sqrt(SE_A^2 + SE_B^2). JSON: {what, a: {file, point, sweep, model,
- * n_samples, warnings}, b: {...}, rows: [{name, unit, a: {n, mean, se},
- * b: {...}, difference, difference_se}]}. point -1: a run's file. */
+ * n_samples, warnings, and note when the observable has one (a rigid
+ * substrate)}, b: {...}, rows: [{name, unit, a: {n, mean, se}, b: {...},
+ * difference, difference_se}]}. point -1: a run's file. */
 int cc_analyze_compare(const char *path_a, long point_a, const char *path_b, long point_b,
                        const cc_observable *ob, const cc_analyze_options *o, int json, FILE *out,
                        FILE *warn, cc_error *err);

@@ -443,7 +443,6 @@ static int substrate(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *o
     if (cc_analyze_substrate(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
     const cc_h5r_info *in = cc_h5r_get_info(r);
     size_t ns = (size_t)res.n_samples;
-    static const char rigid_note[] = "rigid substrate: the substrate is not displaced";
     if (j) {
         cc_json_key(j, "window");
         cc_json_string(j, "the second half of each sample's recorded frames");
@@ -452,7 +451,7 @@ static int substrate(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *o
         cc_json_bool(j, res.rigid);
         cc_json_key(j, "note");
         if (res.rigid)
-            cc_json_string(j, rigid_note);
+            cc_json_string(j, CC_SUBSTRATE_RIGID_NOTE);
         else
             cc_json_null(j);
         for (int q = 0; q < CC_SUB_COUNT; q++)
@@ -466,7 +465,7 @@ static int substrate(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *o
         fprintf(out,
                 "%s: %s (cells/substrate_u and cells/strain_energy are 0 in every frame of the "
                 "%ld sample(s))\n",
-                shown_name(in), rigid_note, res.n_samples);
+                shown_name(in), CC_SUBSTRATE_RIGID_NOTE, res.n_samples);
     } else {
         fprintf(out,
                 "%s: the substrate under the cells over the second half of the recorded frames "
@@ -503,6 +502,7 @@ static void headline(cc_headline *h, const char *name, const char *unit, cc_stat
     snprintf(h->name, sizeof h->name, "%s", name);
     h->unit = unit;
     h->stat = s;
+    h->note = NULL;
 }
 
 /* The statistics of a mean that has an SD over n samples. */
@@ -632,7 +632,8 @@ static int substrate_h(cc_h5r *r, const cc_analyze_options *o, cc_headline *h, c
     cc_substrate_result res;
     if (cc_analyze_substrate(r, &res, err) != 0) return CC_ANALYZE_BAD_INPUT;
     for (int q = 0; q < CC_SUB_COUNT; q++)
-        headline(&h[q], cc_substrate_labels[q], cc_substrate_units[q], res.stat[q]);
+        headline(&h[q], cc_substrate_headlines[q], cc_substrate_units[q], res.stat[q]);
+    if (res.rigid) h[0].note = CC_SUBSTRATE_RIGID_NOTE;
     cc_substrate_result_free(&res);
     return CC_SUB_COUNT;
 }

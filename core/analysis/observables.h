@@ -41,6 +41,10 @@ typedef struct cc_headline {
     char name[48];    /* "v1", "left edge traction", ... */
     const char *unit; /* "um/min"; "" when none */
     cc_stat stat;
+    /* on the first headline: what the numbers need said with them (e.g. that
+     * the substrate is rigid), shown beside a sweep's row and a comparison's
+     * side; NULL when nothing */
+    const char *note;
 } cc_headline;
 #define CC_MAX_HEADLINES 8
 

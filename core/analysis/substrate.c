@@ -24,6 +24,11 @@ const char *const cc_substrate_labels[CC_SUB_COUNT] = {
     [CC_SUB_RIGHT_EDGE_U] = "u, right edge cell",
     [CC_SUB_MIDDLE_U] = "u, middle cell",
 };
+const char *const cc_substrate_headlines[CC_SUB_COUNT] = {
+    [CC_SUB_MEAN_ABS_U] = "mean |u|",        [CC_SUB_MAX_ABS_U] = "largest |u|",
+    [CC_SUB_ENERGY] = "elastic energy",      [CC_SUB_LEFT_EDGE_U] = "u, left edge",
+    [CC_SUB_RIGHT_EDGE_U] = "u, right edge", [CC_SUB_MIDDLE_U] = "u, middle cell",
+};
 const char *const cc_substrate_units[CC_SUB_COUNT] = {
     [CC_SUB_MEAN_ABS_U] = "um",  [CC_SUB_MAX_ABS_U] = "um",    [CC_SUB_ENERGY] = "nN um",
     [CC_SUB_LEFT_EDGE_U] = "um", [CC_SUB_RIGHT_EDGE_U] = "um", [CC_SUB_MIDDLE_U] = "um",

@@ -32,11 +32,16 @@ enum {
     CC_SUB_COUNT
 };
 
-/* "mean_abs_u", ... (the keys of the JSON), the rows' labels of the table
- * and of the headline numbers, and their units. */
+/* "mean_abs_u", ... (the keys of the JSON), the rows' labels of the
+ * table, the names of the headline numbers (short: a sweep's columns) and
+ * their units. */
 extern const char *const cc_substrate_names[CC_SUB_COUNT];
 extern const char *const cc_substrate_labels[CC_SUB_COUNT];
+extern const char *const cc_substrate_headlines[CC_SUB_COUNT];
 extern const char *const cc_substrate_units[CC_SUB_COUNT];
+
+/* What `analyze` says of a rigid substrate instead of its zeros. */
+#define CC_SUBSTRATE_RIGID_NOTE "rigid substrate: the substrate is not displaced"
 
 typedef struct cc_substrate_result {
     long n_samples;
