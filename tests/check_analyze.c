@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "analyze.h"
@@ -669,6 +670,16 @@ START_TEST(test_substrate_rigid)
 }
 END_TEST
 
+/* `cellclutch analyze ARGS` (this build's executable), its standard output
+ * and error into the file log: its exit status. */
+static int analyze_command(const char *args, const char *log)
+{
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "'%s' analyze %s >'%s' 2>&1", CC_EXE, args, log);
+    int rc = system(cmd);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
 /* A file written before the substrate was recorded: the substrate analysis
  * names the file and the missing dataset, and leaves nothing on its output;
  * the other analyses still read it. Values that are not finite are refused. */
@@ -703,6 +714,15 @@ START_TEST(test_substrate_missing)
         ck_assert_int_eq(rc, CC_ANALYZE_BAD_INPUT);
         ck_assert_msg(strstr(text, want) != NULL, "%s", text);
         free(text);
+        /* the command: bad input, exit 2, the same words */
+        char args[160], log[80];
+        snprintf(args, sizeof args, "%s --what substrate", path);
+        snprintf(log, sizeof log, "%s.log", path);
+        ck_assert_int_eq(analyze_command(args, log), 2);
+        text = cc_test_slurp(log);
+        ck_assert_msg(text && strstr(text, want), "%s", text ? text : "(no log)");
+        free(text);
+        unlink(log);
         unlink(path);
     }
     /* a displacement or an energy that is not finite */

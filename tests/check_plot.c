@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "h5_read.h"
@@ -745,6 +746,16 @@ START_TEST(test_svg_text)
 }
 END_TEST
 
+/* `cellclutch plot ARGS` (this build's executable), its standard error into
+ * the file err: its exit status. */
+static int plot_command(const char *args, const char *err)
+{
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "'%s' plot %s >/dev/null 2>'%s'", CC_EXE, args, err);
+    int rc = system(cmd);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
 /* The substrate's kymographs: the colour bar's label in the SVG text, no
  * rigid warning for an elastic file; a rigid one (every value 0) is drawn
  * with the warning line; a file without the dataset is refused naming it,
@@ -805,6 +816,19 @@ START_TEST(test_substrate_kymographs)
     }
     ck_assert_int_eq(cc_plot_substrate_rigid(&src, 0, &err), 1);
     cc_h5r_close(r);
+    /* the command says so on standard error, and draws */
+    char args[256], log[64], want[256];
+    snprintf(log, sizeof log, "substrate-%ld.err", (long)getpid());
+    snprintf(args, sizeof args, "%s --what substrate-displacement -o %s", h5_path, out);
+    unlink(out);
+    ck_assert_int_eq(plot_command(args, log), 0);
+    char *text = cc_test_slurp(log);
+    snprintf(want, sizeof want,
+             "cellclutch plot: warning: %s: rigid substrate: the substrate is not displaced",
+             h5_path);
+    ck_assert_msg(text && strstr(text, want), "%s", text ? text : "(no log)");
+    free(text);
+    ck_assert_int_eq(access(out, F_OK), 0);
     unlink(out);
 
     /* a file written before the substrate was recorded */
@@ -819,6 +843,14 @@ START_TEST(test_substrate_kymographs)
                   err.message);
     ck_assert_int_ne(access(out, F_OK), 0);
     ck_assert_int_eq(cc_plot_substrate_rigid(&src, 0, &err), 0); /* nothing to say rigid */
+    snprintf(args, sizeof args, "%s --what substrate-displacement -o %s", h5_path, out);
+    ck_assert_int_eq(plot_command(args, log), 2);
+    text = cc_test_slurp(log);
+    snprintf(want, sizeof want, "cellclutch plot: %s: sample 0 has no cells/substrate_u", h5_path);
+    ck_assert_msg(text && strstr(text, want), "%s", text ? text : "(no log)");
+    free(text);
+    unlink(log);
+    ck_assert_int_ne(access(out, F_OK), 0);
     /* the other kymographs of it still draw, strain-energy among them */
     ck_assert_msg(cc_plot_figure_style(&src, "strain-energy", 0, out, NULL, &err) == 0, "%s",
                   err.message);
