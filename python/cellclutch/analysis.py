@@ -42,7 +42,8 @@ def _nan(v: Any) -> Any:
 def analyze(source: Source, what: str, **options: Any) -> dict:
     """``cellclutch analyze FILE --what WHAT --json`` as a dict. ``what``:
     speed, com, traction-profile, release-wave, domains, tension-profile,
-    division-wave, ring, overview (``_`` for ``-`` is accepted). ``options``:
+    division-wave, ring, overview, substrate (``_`` for ``-`` is accepted).
+    ``options``:
     transient, v1, t_cycle, stalled, static_speed, cells, times (com: rows,
     0 every frame), incomplete (True: a file of an interrupted run), point
     (of a sweep file: that point; without it a sweep file gives
