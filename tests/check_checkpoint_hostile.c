@@ -119,7 +119,7 @@ static void save(const char *name, const bytes *b, int seal)
     fclose(f);
 }
 
-/* Where the fields are (format 6, io/checkpoint_file.c). */
+/* Where the fields are (format 7, io/checkpoint_file.c). */
 typedef struct layout {
     size_t version, made_by, provenance, folder, samples, output, summary, plugin_sha, n_done;
     size_t cur_frames, cur_n_cells, step, rng, n, A, boundary, x, L, p, sum_r;
