@@ -10,8 +10,9 @@
 
 enum { STIFFNESS, DISPLACEMENT };
 
-/* Most fixed-point iterations for a pending anchor: each shrinks the error
- * by the substrate's strain |u'|, far below 1 in a linear layer. */
+/* Most iterations for a pending anchor (place_pending): they settle in
+ * about four while the layer's strain |u'| stays well below 1, and not at
+ * all when it reaches 1, beyond a linear layer. */
 #define PENDING_ITERATIONS 100
 
 static void call(const cc_layer_slot *layer, int op)
