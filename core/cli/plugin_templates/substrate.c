@@ -7,7 +7,10 @@
  * As written: the model's k and F_d scaled by `factor` everywhere (a
  * uniform substrate). For a substrate that varies along x, compute k and F_d
  * from x[j] and drop CC_SUBSTRATE_UNIFORM from the flags. Edit
- * template_name_evaluate below.
+ * template_name_evaluate below. For a substrate that the adhesions deform,
+ * give also the two layer operations of kinds.h (layer_stiffness,
+ * layer_displacement; plugins/substrate/elastic_layer.c is one): the host
+ * then solves for its displacement in every equilibrium.
  *
  *   build: cc -shared -fPIC $(pkg-config --cflags cellclutch) template_name.c -o template_name.so
  *   check: cellclutch plugin-check ./template_name.so
