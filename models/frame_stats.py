@@ -5,7 +5,7 @@ the rows of models/README.md that no `cellclutch analyze` kind measures.
 
 usage: frame_stats.py OUT.h5 KIND [--t-from MIN]
 
-KIND: release | division | ring | com | edge. Prints one JSON object: per
+KIND: release | division | ring | com | edge | substrate. Prints one JSON object: per
 sample the numbers named in models/claims.json, which
 models/reproduce_report.py turns into mean ± SE. Reads the HDF5 file with
 `h5dump -b` (hdf5-tools) into raw little-endian arrays; python3 standard
@@ -40,6 +40,13 @@ class H5py:
         a = array.array(code)
         a.frombytes(d[...].astype(d.dtype.newbyteorder("=")).tobytes())
         return a
+
+    def attr(self, group, name):
+        """An attribute of a group as a float (None when absent)."""
+        g = self.f.get(group)
+        if g is None or name not in g.attrs:
+            return None
+        return float(g.attrs[name])
 
     def close(self):
         self.f.close()
@@ -83,6 +90,17 @@ class H5:
         if sys.byteorder != "little":
             a.byteswap()
         return a
+
+    def attr(self, group, name):
+        """An attribute of a group as a float (None when absent)."""
+        r = subprocess.run(["h5dump", "-a", f"{group}/{name}", self.path], capture_output=True, text=True)
+        m = re.search(r"DATA \{\s*\(0\): ([^\s}]+)", r.stdout) if r.returncode == 0 else None
+        if m is None:
+            return None
+        try:
+            return float(m.group(1))
+        except ValueError:
+            return None
 
     def close(self):
         os.rmdir(self.tmp)
@@ -357,10 +375,55 @@ def edge(h, a):
     return dict(kind="edge", cells=a.cells, samples=out)
 
 
+SUBSTRATE_KEYS = ["E_h", "kappa", "slope", "E_h_min"]
+
+
+def fail(path, what):
+    sys.stderr.write(f"frame_stats.py: {path}: {what}\n")
+    sys.exit(2)
+
+
+def substrate(h, a):
+    """The elastic layer under the cluster over the second half of each
+    sample: the mean over frames of the mean |substrate_u| over the cells
+    (um), and of the layer's energy, the sum of the cells' strain_energy
+    (nN um); the layer's parameters as the file records them."""
+    group = "/parameters/mechanisms/substrate"
+    par = {k: h.attr(group, k) for k in SUBSTRATE_KEYS}
+    if par["E_h"] is None or par["kappa"] is None:
+        fail(a.h5, f"{group} has no E_h or kappa: not a run on an elastic layer")
+    out = []
+    for s in range(h.samples):
+        try:
+            S = Sample(h, s, ["substrate_u", "strain_energy"])
+        except (KeyError, subprocess.CalledProcessError):
+            fail(a.h5, f"sample {s} has no cells/substrate_u or cells/strain_energy")
+        nf = len(S.time)
+        if nf == 0 or len(S.off) != nf + 1 or S.off[0] != 0 or any(
+                S.off[f + 1] < S.off[f] for f in range(nf)) or S.off[-1] > min(
+                len(S.c["substrate_u"]), len(S.c["strain_energy"])):
+            fail(a.h5, f"sample {s}: frames/cell_offset does not match its {nf} frames and cells")
+        half = S.time[-1] / 2
+        us, es = [], []
+        for f in S.frames():
+            if S.time[f] < half or S.off[f + 1] == S.off[f]:
+                continue
+            u = S.cells(f, "substrate_u")
+            e = S.cells(f, "strain_energy")
+            if not all(math.isfinite(x) for x in u) or not all(math.isfinite(x) for x in e):
+                fail(a.h5, f"sample {s}, frame {f}: substrate_u or strain_energy is not finite")
+            us.append(sum(abs(x) for x in u) / len(u))
+            es.append(sum(e))
+        out.append(dict(mean_abs_u=sum(us) / len(us) if us else math.nan,
+                        energy=sum(es) / len(es) if es else math.nan, frames=len(us),
+                        t_final=S.time[-1]))
+    return dict(kind="substrate", window="second half of each sample", parameters=par, samples=out)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("h5")
-    ap.add_argument("kind", choices=["release", "division", "ring", "com", "edge"])
+    ap.add_argument("kind", choices=["release", "division", "ring", "com", "edge", "substrate"])
     ap.add_argument("--F-hs", type=float, default=1.5, dest="F_hs")
     ap.add_argument("--min-stop", type=float, default=3.0, dest="min_stop")
     ap.add_argument("--before", type=float, default=20.0)
