@@ -3,6 +3,7 @@
 # Regenerate every figure and the reproduction table of models/README.md.
 #
 #   bash models/reproduce.sh [BUILD_DIR] [--quick]
+#   REPRO_GROUPS=PART[,PART...] [REPRO_PASSES=held|midstep] bash models/reproduce.sh [BUILD_DIR] [--quick]
 #
 # Runs every model of the paper's claims (and the ablations), the analyses
 # (`cellclutch analyze --json`) and the plots (`cellclutch plot`) into
@@ -19,6 +20,19 @@
 # samples run in parallel. BUILD_DIR defaults to build/. Needs bash,
 # python3 (standard library only) and h5dump (hdf5-tools, for
 # models/frame_stats.py; a python3 with h5py reads far faster).
+#
+# A full run (no REPRO_GROUPS) first empties $REPRO_OUT's h5/, json/, fig/
+# and chart/. REPRO_GROUPS runs only the named parts (si5 headon sizes fig2
+# waves division ring duro elastic_split durotaxis_elastic) into an existing
+# $REPRO_OUT: it deletes nothing, writes only the files of those parts'
+# runs (their h5/, json/ and fig/ files, its timings in
+# json/timings.PART.tsv), leaves chart/ as it is, and rebuilds the page from
+# all the JSON there. REPRO_PASSES (default held,midstep) runs only those
+# passes. Every run of this script records itself (date, parts, passes,
+# sizes, wall and CPU time) in json/part.ID.json (ID: "all" for a full run,
+# else the parts joined by "+", then ".PASS" when one pass only); the page
+# says which rows come from which record. The page alone:
+#   python3 models/reproduce_report.py $REPRO_OUT models/README.md [--no-charts]
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -28,7 +42,7 @@ for a in "$@"; do
     case $a in
     --quick) quick=1 ;;
     -h | --help)
-        sed -n '3,21p' "$0"
+        sed -n '3,35p' "$0"
         exit 0
         ;;
     *) build=$a ;;
@@ -46,12 +60,66 @@ command -v h5dump >/dev/null || {
     echo "reproduce.sh: h5dump not found (Debian package hdf5-tools)" >&2
     exit 2
 }
-rm -rf "$out/h5" "$out/json" "$out/fig" "$out/chart"
+all_parts=(si5 headon sizes fig2 waves division ring duro elastic_split durotaxis_elastic)
+groups=${REPRO_GROUPS:-}
+passes=${REPRO_PASSES:-held,midstep}
+parts=()
+for p in ${groups//,/ }; do
+    case " ${all_parts[*]} " in
+    *" $p "*) parts+=("$p") ;;
+    *)
+        echo "reproduce.sh: REPRO_GROUPS: no part '$p' (parts: ${all_parts[*]})" >&2
+        exit 2
+        ;;
+    esac
+done
+[ -z "$groups" ] || [ ${#parts[@]} -gt 0 ] || {
+    echo "reproduce.sh: REPRO_GROUPS names no part" >&2
+    exit 2
+}
+for p in ${passes//,/ }; do
+    case $p in
+    held | midstep) ;;
+    *)
+        echo "reproduce.sh: REPRO_PASSES: no pass '$p' (held, midstep)" >&2
+        exit 2
+        ;;
+    esac
+done
+pass_list=()
+for p in held midstep; do case ",$passes," in *",$p,"*) pass_list+=("$p") ;; esac done
+[ ${#pass_list[@]} -gt 0 ] || {
+    echo "reproduce.sh: REPRO_PASSES names no pass" >&2
+    exit 2
+}
+# want PART: is this part run?
+want() {
+    [ -z "$groups" ] && return 0
+    case " ${parts[*]} " in
+    *" $1 "*) return 0 ;;
+    *) return 1 ;;
+    esac
+}
+if [ -z "$groups" ]; then
+    part_id=all
+    rm -rf "$out/h5" "$out/json" "$out/fig" "$out/chart"
+    timings=$out/json/timings.tsv
+else
+    part_id=$(
+        IFS=+
+        echo "${parts[*]}"
+    )
+fi
+[ "${#pass_list[@]}" = 2 ] || part_id=$part_id.${pass_list[0]}
+[ -z "$groups" ] || timings=$out/json/timings.$part_id.tsv
 mkdir -p "$out/h5" "$out/json" "$out/fig"
 start=$(date +%s)
+date_start=$(date -u +%Y-%m-%dT%H:%M:%SZ)
 claims=$here/claims.json
-timings=$out/json/timings.tsv
 : >"$timings"
+# scratch files (stderr of a run, `times`) outside $REPRO_OUT
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/reproduce.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
 
 # jget FILE EXPR: a value from a JSON file (python expression on d)
 jget() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
@@ -79,8 +147,8 @@ steps() { echo $(($(size "$1" minutes) * 100)); }
 # this script has waited for (`times` in this shell, not in a subshell)
 cpu_ms() {
     local l
-    times >"$out/json/.times"
-    l=$(tail -1 "$out/json/.times")
+    times >"$scratch/times"
+    l=$(tail -1 "$scratch/times")
     CPU_MS=0
     [[ $l =~ ^([0-9]+)m([0-9]+)\.([0-9]{3})s\ ([0-9]+)m([0-9]+)\.([0-9]{3})s ]] || return 0
     local r=("${BASH_REMATCH[@]}")
@@ -93,7 +161,7 @@ SFX=""
 main_pass() { [ -z "$SFX" ]; }
 
 # run GROUP TAG MODEL [cellclutch run options]: one model into h5/TAG.h5 and
-# json/TAG.summary.json; its wall time goes to json/timings.tsv
+# json/TAG.summary.json; its wall time goes to $timings (json/timings*.tsv)
 run() {
     local group=$1 tag=$2$SFX model=$3 t0 c0
     shift 3
@@ -101,11 +169,11 @@ run() {
     cpu_ms
     c0=$CPU_MS
     "$exe" run "$here/$model.yaml" -o "$out/h5/$tag.h5" --summary "$out/json/$tag.summary.json" \
-        --threads "$threads" --quiet --set run.integrator=$INTEG "$@" 2>"$out/json/.stderr" || {
-        cat "$out/json/.stderr" >&2
+        --threads "$threads" --quiet --set run.integrator=$INTEG "$@" 2>"$scratch/stderr" || {
+        cat "$scratch/stderr" >&2
         exit 1
     }
-    grep -v "sweep: block" "$out/json/.stderr" >&2 || true
+    grep -v "sweep: block" "$scratch/stderr" >&2 || true
     # group, tag, wall seconds, CPU seconds
     cpu_ms
     printf '%s\t%s\t%s\t%s\n' "$group" "$tag" "$((($(date +%s%N) - t0) / 1000000))e-3" \
@@ -116,7 +184,8 @@ run() {
 an() {
     local tag=$1$SFX what=$2
     shift 2
-    "$exe" analyze "$out/h5/$tag.h5" --what "$what" --json "$@" >"$out/json/$tag.$what.json"
+    "$exe" analyze "$out/h5/$tag.h5" --what "$what" --json "$@" >"$scratch/an.json"
+    mv "$scratch/an.json" "$out/json/$tag.$what.json"
 }
 # The python for models/frame_stats.py: the first of python3 and Debian's
 # /usr/bin/python3 that has h5py (about 90 times faster than reading through
@@ -132,7 +201,8 @@ done
 fst() {
     local tag=$1$SFX kind=$2
     shift 2
-    "$fs_python" "$here/frame_stats.py" "$out/h5/$tag.h5" "$kind" "$@" >"$out/json/$tag.frames-$kind.json"
+    "$fs_python" "$here/frame_stats.py" "$out/h5/$tag.h5" "$kind" "$@" >"$scratch/fst.json"
+    mv "$scratch/fst.json" "$out/json/$tag.frames-$kind.json"
 }
 # fig TAG WHAT: fig/TAG-WHAT.png
 fig() { main_pass || return 0; "$exe" plot "$out/h5/$1.h5" --what "$2" -o "$out/fig/$1-$2.png" >/dev/null; }
@@ -414,35 +484,123 @@ duro_section() {
     fig duro_k_s1.5e-3 polarity
 }
 
-for pass in held midstep; do
+# elastic_points: the E_h of each point of elastic_split_cluster.yaml's sweep
+# (from `cellclutch check`, so the values are the model file's)
+elastic_points() {
+    local m=$here/elastic_split_cluster.yaml
+    "$exe" check "$m" >"$scratch/check" 2>&1 || {
+        cat "$scratch/check" >&2
+        exit 1
+    }
+    sed -n 's/^ *point [0-9]*: mechanisms\.substrate\.E_h=\([0-9.eE+-]*\) (.*$/\1/p' "$scratch/check" >"$scratch/points"
+    [ -s "$scratch/points" ] || {
+        echo "reproduce.sh: $m: no sweep point over mechanisms.substrate.E_h alone" >&2
+        exit 2
+    }
+    cat "$scratch/points"
+}
+
+elastic_split_section() {
+    echo "== New (not in the paper): the Fig 2 split cluster on elastic layers ($INTEG)" >&2
+    local n st E tag w
+    n=$(size elastic_split samples)
+    st=$(steps elastic_split)
+    for E in $(elastic_points); do
+        tag=elastic_split_E$E
+        run elastic_split "$tag" elastic_split_cluster --samples "$n" --set run.steps="$st" --set output.every=50 \
+            --set mechanisms.substrate.E_h="$E"
+        an "$tag" traction-profile --cells 25
+        an "$tag" tension-profile --cells 25
+        an "$tag" com --times 21
+        fst "$tag" substrate
+        for w in traction-profile tension-profile; do fig "$tag" $w; done
+    done
+}
+
+durotaxis_elastic_section() {
+    echo "== New (not in the paper): durotaxis on a gradient of the layer's E_h ($INTEG)" >&2
+    local n st
+    n=$(size durotaxis_elastic samples)
+    st=$(steps durotaxis_elastic)
+    duro_el() { # TAG [sets]
+        local tag=$1
+        shift
+        run durotaxis_elastic "$tag" durotaxis_elastic --samples "$n" --set run.steps="$st" --set output.every=100 "$@"
+        an "$tag" com --times 11
+        fst "$tag" substrate
+        fig "$tag" com
+    }
+    duro_el duro_elastic
+    duro_el duro_elastic_div-none --set mechanisms.division.plugin=none
+}
+
+# si5_consts: v1 and T_cycle of this pass from the si5 part's JSON when this
+# run does not make them (the release and division waves need them)
+si5_consts() {
+    local f=$out/json/si5_k1$SFX.speed.json
+    [ -f "$f" ] || {
+        echo "reproduce.sh: $f is missing: run the si5 part too (REPRO_GROUPS=si5,...)" >&2
+        exit 2
+    }
+    v1=$(jget "$f" 'd["v1"]["mean"]')
+    tc=$(jget "$f" 'd["t_cycle"]["mean"]')
+}
+
+for pass in "${pass_list[@]}"; do
     INTEG=$pass
     SFX=$([ "$pass" = held ] && echo "" || echo "__mid")
-    si5
-    headon
-    sizes
-    fig2
-    waves
-    division
-    ring_section
-    duro_section
+    if want si5; then si5; elif want waves || want division; then si5_consts; fi
+    if want headon; then headon; fi
+    if want sizes; then sizes; fi
+    if want fig2; then fig2; fi
+    if want waves; then waves; fi
+    if want division; then division; fi
+    if want ring; then ring_section; fi
+    if want duro; then duro_section; fi
+    if want elastic_split; then elastic_split_section; fi
+    if want durotaxis_elastic; then durotaxis_elastic_section; fi
 done
 
-echo "== per-cell profiles and cross-run charts" >&2
-for t in fig2_split div_none div_reduced div_more; do fig $t tension-profile; done
-fig fig2_split traction-profile
-python3 "$here/reproduce_report.py" "$out" /dev/null --charts-only
-chart() { "$exe" plot "$out/chart/$1.csv" --what "$2" -o "$out/fig/$1.png" >/dev/null; }
-chart fig4f-release-wave scatter
-chart fig4g-division-wave scatter
-chart fig4h-tension-profile errorbar
-chart si3-left-portion histogram
-chart si5-speed-vs-k errorbar
+report_opts=()
+SFX=""
+if [ -z "$groups" ]; then
+    echo "== per-cell profiles and cross-run charts" >&2
+    for t in fig2_split div_none div_reduced div_more; do fig $t tension-profile; done
+    fig fig2_split traction-profile
+    python3 "$here/reproduce_report.py" "$out" /dev/null --charts-only
+    chart() { "$exe" plot "$out/chart/$1.csv" --what "$2" -o "$out/fig/$1.png" >/dev/null; }
+    chart fig4f-release-wave scatter
+    chart fig4g-division-wave scatter
+    chart fig4h-tension-profile errorbar
+    chart si3-left-portion histogram
+    chart si5-speed-vs-k errorbar
+else
+    # chart/ and its figures belong to the full run's parts
+    report_opts=(--no-charts)
+fi
 
 end=$(date +%s)
 # the CPU time of every command this script ran (user + system)
 cpu_ms
-cpu=$((CPU_MS / 1000))
+# this run's record (json/part.ID.json), read by the report
+python3 -c "
+import json, sys
+a = sys.argv
+claims = json.load(open(a[1]))
+q = int(a[3])
+sizes = {g: {k: r[k][q] for k in ['samples', 'minutes'] if k in r} for g, r in claims['runs'].items()}
+rec = dict(id=a[2], parts=a[4].split(), passes=a[5].split(), mode='quick' if q else 'full',
+           date_start=a[6], date_end=a[7], seconds=int(a[8]), cpu_seconds=int(a[9]) / 1000,
+           threads=int(a[10]), timings=a[11], sizes=sizes)
+tmp = a[12] + '.tmp'
+with open(tmp, 'w') as f:
+    json.dump(rec, f, indent=1)
+    f.write('\\n')
+import os
+os.replace(tmp, a[12])
+" "$claims" "$part_id" "$quick" "$([ -z "$groups" ] && echo "${all_parts[*]}" || echo "${parts[*]}")" \
+    "${pass_list[*]}" "$date_start" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" $((end - start)) "$CPU_MS" "$threads" \
+    "$(basename "$timings")" "$out/json/part.$part_id.json"
 echo "== report" >&2
-python3 "$here/reproduce_report.py" "$out" "${REPRO_README:-$here/README.md}" --seconds $((end - start)) \
-    --mode "$([ "$quick" = 1 ] && echo quick || echo full)" --threads "$threads" --cpu-seconds "$cpu"
+python3 "$here/reproduce_report.py" "$out" "${REPRO_README:-$here/README.md}" "${report_opts[@]}"
 echo "done in $((end - start)) s: $out/, ${REPRO_README:-models/README.md}" >&2

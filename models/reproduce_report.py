@@ -938,9 +938,12 @@ def main():
     ap.add_argument("--cpu-seconds", type=float, default=math.nan)
     ap.add_argument("--charts-only", action="store_true",
                     help="write OUT/chart/*.csv (for cellclutch plot) and stop")
+    ap.add_argument("--no-charts", action="store_true",
+                    help="leave OUT/chart/ as it is (a run of some parts only)")
     a = ap.parse_args()
     D = Data(a.out)
-    write_charts(D, a.out)
+    if not a.no_charts:
+        write_charts(D, a.out)
     if a.charts_only:
         return
     here = os.path.dirname(os.path.abspath(__file__))
