@@ -4,8 +4,10 @@
 models/reproduce.sh left in OUT/json (the summaries of `cellclutch run` and
 the outputs of `cellclutch analyze --json`).
 
-usage: reproduce_report.py OUT README.md [--seconds S] [--mode full|quick]
-                           [--threads T] [--charts-only]
+usage: reproduce_report.py OUT README.md [--charts-only | --no-charts]
+
+The runs behind the page (date, parts, passes, sizes, wall and CPU time) are
+the records that models/reproduce.sh leaves in OUT/json/part.*.json.
 
 Every verdict ("agree?") is the rule of models/claims.json (its text and its
 numbers, "params"), fixed before the run and applied to the measured
@@ -903,39 +905,278 @@ def verdict(ok):
     return "untested" if ok is None else yes(ok)
 
 
-def estimate(out, claims, mode):
-    """The full run's time from this run's per-run timings, each scaled by the
-    full/quick ratio of its group's samples and minutes: (wall seconds, CPU
-    seconds) of this run's runs, and the same scaled to the full sizes."""
-    path = os.path.join(out, "json", "timings.tsv")
-    if not os.path.exists(path):
-        return math.nan, math.nan, math.nan, math.nan
+def estimate(out, claims, recs):
+    """The full size's time from these (quick) runs' per-run timings, each
+    scaled by the full/quick ratio of its group's samples and minutes: (wall
+    seconds, CPU seconds) of their runs, and the same scaled to the full
+    sizes."""
     wall = cpu = ewall = ecpu = 0.0
-    for line in open(path):
-        f_ = line.rstrip("\n").split("\t")
-        g, ws = f_[0], float(f_[2])
-        cs = float(f_[3]) if len(f_) > 3 else math.nan
-        r = claims["runs"].get(g, {})
-        f = 1.0
-        if mode == "quick":
+    for rec in recs:
+        path = os.path.join(out, "json", rec["timings"])
+        if not os.path.exists(path):
+            continue
+        for line in open(path):
+            f_ = line.rstrip("\n").split("\t")
+            if len(f_) < 3:
+                continue
+            g, ws = f_[0], float(f_[2])
+            cs = float(f_[3]) if len(f_) > 3 else math.nan
+            r = claims["runs"].get(g, {})
+            f = 1.0
             for k in ["samples", "minutes"]:
                 if k in r and r[k][1] > 0:
                     f *= r[k][0] / r[k][1]
-        wall += ws
-        cpu += cs
-        ewall += ws * f
-        ecpu += cs * f
+            wall += ws
+            cpu += cs
+            ewall += ws * f
+            ecpu += cs * f
     return wall, cpu, ewall, ecpu
+
+
+# ---- the runs behind the page: json/part.ID.json, one per run of
+# reproduce.sh (date, parts, passes, mode, sizes, wall and CPU time)
+
+# run group (claims.json "runs") -> the part of reproduce.sh that makes it
+PART_OF_GROUP = {"si5": "si5", "headon": "headon", "size": "sizes", "si3": "sizes", "fig2": "fig2",
+                 "fig3": "fig2", "release": "waves", "f4f": "waves", "single_vf": "waves", "f4g": "waves",
+                 "division": "division", "ring": "ring", "duro": "duro", "elastic_split": "elastic_split",
+                 "durotaxis_elastic": "durotaxis_elastic"}
+PAPER_PARTS = ["si5", "headon", "sizes", "fig2", "waves", "division", "ring", "duro"]
+
+
+def utc(t):
+    import datetime
+    return datetime.datetime.fromtimestamp(t, datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def load_records(out, claims):
+    """The run records in OUT/json, oldest first. A folder written by a full
+    run of an earlier reproduce.sh has none: its runs are described from
+    json/timings.tsv (the sum of its simulations' wall and CPU times, the
+    file's time as the end), the mode from the si5 run's sample count."""
+    d = os.path.join(out, "json")
+    recs = []
+    for name in sorted(os.listdir(d)):
+        if name.startswith("part.") and name.endswith(".json"):
+            try:
+                with open(os.path.join(d, name)) as f:
+                    r = json.load(f)
+                for k in ["id", "parts", "passes", "mode", "date_start", "date_end", "seconds",
+                          "cpu_seconds", "threads", "timings", "sizes"]:
+                    r[k]
+            except (OSError, ValueError, KeyError, TypeError) as e:
+                raise SystemExit(f"reproduce_report.py: {os.path.join(d, name)}: not a run record ({e})")
+            r["legacy"] = False
+            recs.append(r)
+    tpath = os.path.join(d, "timings.tsv")
+    if not any(r["id"].split(".")[0] == "all" for r in recs) and os.path.exists(tpath):
+        wall = cpu = 0.0
+        mid = False
+        for line in open(tpath):
+            f_ = line.rstrip("\n").split("\t")
+            if len(f_) < 3:
+                continue
+            wall += float(f_[2])
+            cpu += float(f_[3]) if len(f_) > 3 else 0.0
+            mid = mid or f_[1].endswith("__mid")
+        mode = "unknown"
+        try:
+            n = json.load(open(os.path.join(d, "si5_k1.summary.json")))["n_samples"]
+            mode = {claims["runs"]["si5"]["samples"][0]: "full", claims["runs"]["si5"]["samples"][1]: "quick"}.get(
+                n, "unknown")
+        except (OSError, ValueError, KeyError):
+            pass
+        q = 1 if mode == "quick" else 0
+        recs.append(dict(id="all (no record; from json/timings.tsv)", parts=PAPER_PARTS,
+                         passes=["held", "midstep"] if mid else ["held"], mode=mode, date_start=None,
+                         date_end=utc(os.path.getmtime(tpath)), seconds=wall, cpu_seconds=cpu, threads=None,
+                         timings="timings.tsv", legacy=True,
+                         sizes={g: {k: r[k][q] for k in ["samples", "minutes"] if k in r}
+                                for g, r in claims["runs"].items() if PART_OF_GROUP.get(g, "") in PAPER_PARTS}))
+    recs.sort(key=lambda r: r["date_end"] or "")
+    return recs
+
+
+def record_of(recs, groups, sfx=""):
+    """The newest record that ran every part of these groups in this pass."""
+    need = {PART_OF_GROUP[g] for g in groups if g in PART_OF_GROUP}
+    ps = "midstep" if sfx else "held"
+    best = None
+    for r in recs:
+        if need <= set(r["parts"]) and ps in r["passes"]:
+            best = r
+    return best
+
+
+def recs_label(recs, groups, sfx=""):
+    """The records of a row's run groups (one per group when they differ)."""
+    labs = []
+    for g in groups:
+        lab = rec_label(record_of(recs, [g], sfx))
+        if lab not in [x[1] for x in labs]:
+            labs.append((g, lab))
+    return labs[0][1] if len(labs) == 1 else "; ".join(f"{g}: {lab}" for g, lab in labs)
+
+
+def rec_label(r):
+    return "–" if r is None else f"`{r['id']}` ({r['mode']}, {(r['date_end'] or '?')[:16].replace('T', ' ')} UTC)"
+
+
+def rec_sizes(r):
+    groups = [g for g in r["sizes"] if PART_OF_GROUP.get(g) in r["parts"] or
+              (g == "ablation" and set(PAPER_PARTS) & set(r["parts"]))]
+    return "; ".join(f"{g} {r['sizes'][g]['samples']}" + (f" × {r['sizes'][g]['minutes']} min"
+                                                          if "minutes" in r["sizes"][g] else "") for g in groups)
+
+
+def runs_table(recs):
+    out = ["| run record | parts | passes | mode | sizes (samples × minutes per run group) | started (UTC) | "
+           "ended (UTC) | wall time | CPU time | threads |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in recs:
+        wall = (f"{r['seconds']:.0f} s ({r['seconds'] / 60:.0f} min)" +
+                (", its simulations only" if r["legacy"] else ""))
+        cpu = f"{r['cpu_seconds']:.0f} s" if finite(r["cpu_seconds"]) else "–"
+        cells = [f"`{r['id']}`", ", ".join(r["parts"]), ", ".join(r["passes"]), r["mode"], rec_sizes(r),
+                 r["date_start"] or "not recorded", r["date_end"] or "–", wall, cpu,
+                 str(r["threads"]) if r["threads"] else "not recorded"]
+        out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+# ---- the new results (claims.json "new_results"): no paper claim; one
+# classification rule each, written before the production run. Each kind:
+# (V, params) -> dict(m=measured text, short=short text, verdict=one of the
+# row's outcomes or None)
+
+def layer_tags(D):
+    """The elastic_split runs in OUT/json (E_h as the tag spells it), softest first."""
+    es = []
+    for name in os.listdir(D.dir):
+        if name.startswith("elastic_split_E") and name.endswith(".summary.json") and "__" not in name:
+            es.append(name[len("elastic_split_E"):-len(".summary.json")])
+    return sorted(es, key=float)
+
+
+def lam(v, tag):
+    """E_h, kappa and the decay length sqrt(E_h/kappa) as the file records them."""
+    par = v.get(tag, "frames-substrate")["parameters"]
+    E, k = par["E_h"], par["kappa"]
+    if not (finite(E) and finite(k) and E > 0 and k > 0):
+        raise ValueError(f"{tag}: no E_h or kappa")
+    return E, k, math.sqrt(E / k)
+
+
+def both_edges(d, i):
+    """|value| of cell i from each edge, their mean and the SE bound ½(SE_l + SE_r)."""
+    l, r = d["left"][i], d["right"][i]
+    le, re = d["left_se"][i], d["right_se"][i]
+    if not all(finite(x) for x in [l, r]):
+        return (math.nan, math.nan, d.get("n_samples", 0))
+    se = 0.5 * (le + re) if finite(le) and finite(re) else math.nan
+    return (0.5 * (abs(l) + abs(r)), se, d.get("n_samples", 0))
+
+
+def quantity(v, tag, q):
+    if q == "edge_traction":
+        return both_edges(v.get(tag, "traction-profile"), 0)
+    if q == "interior_tension":
+        d = v.get(tag, "tension-profile")
+        return both_edges(d, min(len(d["left"]), len(d["right"])) - 1)
+    if q == "shift":
+        d = v.get(tag, "com")
+        last = d["rows"][-1]
+        n = d["n_samples"]
+        return (last["mean"], last["sd"] / math.sqrt(n) if n > 1 and finite(last["sd"]) else math.nan, n)
+    if q in ("mean_abs_u", "energy"):
+        return stat([s[q] for s in v.get(tag, "frames-substrate")["samples"]])
+    raise KeyError(q)
+
+
+UNITS = {"edge_traction": "nN", "interior_tension": "nN", "shift": "µm", "mean_abs_u": "µm", "energy": "nN·µm"}
+
+
+def three_way(d, se, k, up, down, none):
+    if not (finite(d) and finite(se) and se > 0):
+        return None
+    return up if d > k * se else down if d < -k * se else none
+
+
+def pmu(s, q):
+    return pm(s, 4) + f" {UNITS[q]}" if finite(s[0]) else "–"
+
+
+def nr_elastic_vs_rigid(v, p, c):
+    tag, q = f"elastic_split_E{p['E_h']}", p["quantity"]
+    E, k, L = lam(v, tag)
+    e, r = quantity(v, tag, q), quantity(v, "fig2_split", q)
+    d, se = e[0] - r[0], hyp(e[1], r[1]) if finite(e[1]) and finite(r[1]) else math.nan
+    ok = None if not (finite(d) and finite(se) and se > 0) else abs(d) > p["se"] * se
+    cell = "" if q == "edge_traction" else \
+        f" (cell {len(v.get(tag, 'tension-profile')['left']) - 1} from each edge)"
+    return dict(m=f"E_h = {E:g} nN, kappa = {k:g} nN/µm², λ = {L:.0f} µm: elastic {pmu(e, q)}{cell}; rigid "
+                f"{pmu(r, q)}; elastic − rigid = {d:.3g} ± {se:.2g} {UNITS[q]}",
+                short=f"{d:.3g} ± {se:.2g}", verdict=None if ok is None else c["outcomes"][0 if ok else 1])
+
+
+def nr_elastic_trend(v, p, c):
+    q = p["quantity"]
+    rows = []
+    for E in layer_tags(v.D):
+        tag = f"elastic_split_E{E}"
+        rows.append((lam(v, tag)[2], quantity(v, tag, q)))
+    if len(rows) < 2:
+        raise FileNotFoundError("fewer than two elastic_split runs")
+    rows.sort(key=lambda x: x[0])
+    a, b = rows[0][1], rows[-1][1]
+    d, se = b[0] - a[0], hyp(a[1], b[1]) if finite(a[1]) and finite(b[1]) else math.nan
+    return dict(m="; ".join(f"λ = {L:.0f} µm: {pmu(x, q)}" for L, x in rows)
+                + f"; stiffest − softest = {d:.3g} ± {se:.2g} {UNITS[q]}",
+                short=f"{d:.3g} ± {se:.2g}", verdict=three_way(d, se, p["se"], *c["outcomes"]))
+
+
+def nr_duro_drift(v, p, c):
+    tag = p["tag"]
+    s = quantity(v, tag, "shift")
+    t = v.get(tag, "com")["rows"][-1]["time"]
+    E, k, L = lam(v, tag)
+    par = v.get(tag, "frames-substrate")["parameters"]
+    sp = (s[0] / t, s[1] / t, s[2]) if finite(t) and t > 0 else (math.nan, math.nan, 0)
+    return dict(m=f"E_h(x) = max(E_h_min, {E:g} nN + {par['slope']:g} nN/µm · x), λ(0) = {L:.0f} µm: shift at "
+                f"{t:g} min {pmu(s, 'shift')}; mean speed {pm(sp, 3)} µm/min",
+                short=f"{s[0]:.3g} ± {s[1]:.2g} µm", verdict=three_way(s[0], s[1], p["se"], *c["outcomes"]))
+
+
+def nr_duro_division(v, p, c):
+    q = p["quantity"]
+    a, b = quantity(v, "duro_elastic", q), quantity(v, "duro_elastic_div-none", q)
+    d, se = a[0] - b[0], hyp(a[1], b[1]) if finite(a[1]) and finite(b[1]) else math.nan
+    m = f"with division {pmu(a, q)}, without {pmu(b, q)}; with − without = {d:.3g} ± {se:.2g} {UNITS[q]}"
+    if q == "energy":
+        ua, ub = quantity(v, "duro_elastic", "mean_abs_u"), quantity(v, "duro_elastic_div-none", "mean_abs_u")
+        m = (f"mean |substrate_u|: with division {pmu(ua, 'mean_abs_u')}, without {pmu(ub, 'mean_abs_u')}; "
+             "layer's energy: " + m)
+    return dict(m=m, short=f"{d:.3g} ± {se:.2g}", verdict=three_way(d, se, p["se"], *c["outcomes"]))
+
+
+NEW_KINDS = {"elastic_vs_rigid": nr_elastic_vs_rigid, "elastic_trend": nr_elastic_trend,
+             "duro_drift": nr_duro_drift, "duro_division": nr_duro_division}
+
+
+def new_result(D, c, sfx, recs):
+    """A new row in one pass, or None when its runs are not in OUT/json or no
+    run record covers them (a run stopped before its end)."""
+    if any(record_of(recs, [g], sfx) is None for g in c["runs"]):
+        return None
+    try:
+        return NEW_KINDS[c["kind"]](V(D, sfx), c["params"], c)
+    except FileNotFoundError:
+        return None
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
     ap.add_argument("readme")
-    ap.add_argument("--seconds", type=float, default=math.nan)
-    ap.add_argument("--mode", default="full")
-    ap.add_argument("--threads", default="2")
-    ap.add_argument("--cpu-seconds", type=float, default=math.nan)
     ap.add_argument("--charts-only", action="store_true",
                     help="write OUT/chart/*.csv (for cellclutch plot) and stop")
     ap.add_argument("--no-charts", action="store_true",
@@ -948,15 +1189,19 @@ def main():
         return
     here = os.path.dirname(os.path.abspath(__file__))
     claims = json.load(open(os.path.join(here, "claims.json")))
-    q = 1 if a.mode == "quick" else 0
+    recs = load_records(a.out, claims)
+    quick = [r for r in recs if r["mode"] != "full"]
     rows = []
     for c in claims["claims"]:
         fn = ROWS[c["id"]]
         r = fn(V(D, ""), c["params"], True)
         rm = fn(V(D, "__mid"), c["params"], False) if c["quantitative"] else None
         rows.append((c, r, rm))
-    rwall, rcpu, est, ecpu = estimate(a.out, claims, a.mode)
-    th = float(a.threads)
+    rwall, rcpu, est, ecpu = estimate(a.out, claims, quick)
+    th = float(quick[0]["threads"] or 2) if quick else 2.0
+    table_recs = {rec_label(record_of(recs, c["runs"])) for c in claims["claims"]}
+    table_recs |= {rec_label(record_of(recs, c["runs"], "__mid")) for c in claims["claims"]}
+    news = [(c, new_result(D, c, "", recs), new_result(D, c, "__mid", recs)) for c in claims.get("new_results", [])]
     agree = sum(1 for _, r, _ in rows if r["ok"] is True)
     fail = sum(1 for _, r, _ in rows if r["ok"] is False)
     untested = sum(1 for _, r, _ in rows if r["ok"] is None)
@@ -964,26 +1209,29 @@ def main():
     changed = [(c, r) for c, r, _ in rows if c["previous"] is not None and verdict(r["ok"]).strip("*") != c["previous"]]
     v1 = D.get("si5_k1", "speed")["v1"]["mean"]
     tcyc = D.get("si5_k1", "speed")["t_cycle"]["mean"]
-    with open(a.readme, "w") as f:
+    tmp = a.readme + ".tmp"
+    with open(tmp, "w") as f:
         w = f.write
         w("# Reproducing the paper\n\n")
         w("Every claim of Deng, Levine, Mao & Sander (2021) that the models in this folder address, measured "
           "with this code. Regenerate everything (runs, analyses, plots into `repro-out/`, and this page) with\n\n"
           "    bash models/reproduce.sh [BUILD_DIR] [--quick]\n\n"
-          "(it needs `h5dump`, Debian package hdf5-tools, for `models/frame_stats.py`).\n\n")
-        if a.mode == "quick":
-            w(f"**This page was written by a quick run** ({a.seconds:.0f} s of wall time on {a.threads} threads): "
-              "it uses the quick sizes of `models/claims.json` (far fewer samples, a shorter SI Fig 3), so its "
-              "verdicts are not the reference ones. ")
-            w(f"Scaled by the sizes of each run group, the full run needs about {ecpu / 60:.0f} min of CPU time, "
-              f"so at least {ecpu / th / 60:.0f} min of wall time on {a.threads} threads; at this run's per-run "
+          "(it needs `h5dump`, Debian package hdf5-tools, for `models/frame_stats.py`), or some parts of it "
+          "into an existing output folder, keeping the other parts' outputs, e.g.\n\n"
+          "    REPRO_GROUPS=elastic_split,durotaxis_elastic bash models/reproduce.sh [BUILD_DIR]\n\n"
+          "(the parts and `REPRO_PASSES` are in the header of `models/reproduce.sh`).\n\n")
+        w(f"This page is built from the JSON of {len(recs)} run(s) of `models/reproduce.sh` in one output "
+          "folder (each run records itself in `json/part.ID.json`; `REPRO_GROUPS` reruns some parts into a "
+          "folder and keeps the others' outputs):\n\n" + runs_table(recs) + "\n")
+        w("The reproduction table's rows come from " + ", ".join(sorted(table_recs)) + "; the new results' "
+          "rows name their run.\n\n")
+        if quick:
+            w("**Rows from a quick run** (" + ", ".join(f"`{r['id']}`" for r in quick) + ") use the quick sizes "
+              "of `models/claims.json` (far fewer samples, a shorter SI Fig 3), so their verdicts are not the "
+              "reference ones. ")
+            w(f"Scaled by the sizes of each run group, their runs need about {ecpu / 60:.0f} min of CPU time at "
+              f"full size, so at least {ecpu / th / 60:.0f} min of wall time on {th:.0f} threads; at these runs' "
               f"wall times (a shared machine) about {est / 60:.0f} min, plus the analyses.\n\n")
-        else:
-            w(f"This page was written by a **full** run that took {a.seconds:.0f} s ({a.seconds / 60:.0f} min) "
-              f"of wall time on {a.threads} threads.\n\n")
-        w("Sizes of this run (samples, minutes per run group, from `models/claims.json`): "
-          + "; ".join(f"{g} {r['samples'][q]}" + (f" × {r['minutes'][q]} min" if "minutes" in r else "")
-                      for g, r in claims["runs"].items()) + ".\n\n")
         w("Every row's rule (claim, the paper's words and where they are, model and command, statistic, rule, "
           "sizes) is in `models/claims.json`, written before the run; `reproduce_report.py` applies it to the "
           "numbers. A rule changed after a run is recorded there with the date and the reason, and is shown in "
@@ -1009,6 +1257,34 @@ def main():
         for i, (c, r, rm) in enumerate(rows, 1):
             if r["ok"] is not True:
                 w(f"* Row {i}, {c['claim']}: {verdict(r['ok'])}. Measured: {r['m']}. Rule: {c['rule']}.\n")
+        w("\n## New results (not in the paper)\n\n")
+        nw = claims["new_results_written"]
+        w("No claim of the paper is about these rows: the model on an elastic substrate (models/MODEL.md §8.1, "
+          "plugin `elastic_layer`), the Fig 2 split cluster on each layer of `elastic_split_cluster.yaml`'s "
+          "sweep beside the rigid Fig 2 run, and durotaxis from a gradient of the layer's E_h alone "
+          "(`durotaxis_elastic.yaml`, with and without division). Each row reports its numbers (mean ± SE over "
+          "samples, n) and one classification rule of `models/claims.json` (\"new_results\"), written on "
+          f"{nw['date']} at {nw['time']}: {nw['note']}. The verdict is the rule's outcome, not an agreement; "
+          "λ = √(E_h/kappa) is computed from the parameters each HDF5 file records. The midstep column "
+          "repeats the row with `run.integrator=midstep` (against the rigid run's midstep pass where it "
+          "compares).\n\n")
+        w("| # | what | model, command | statistic | measured | midstep | rule | verdict | run | rule changes |\n")
+        w("|---|---|---|---|---|---|---|---|---|---|\n")
+        for i, (c, r, rm) in enumerate(news, 1):
+            if r is None:
+                meas, ver, run = "not run", "–", "–"
+            else:
+                meas, ver = r["m"], r["verdict"] or "untested"
+                run = recs_label(recs, c["runs"])
+            if rm is None:
+                mid = "not run (held only)" if r is not None else "not run"
+            else:
+                mid = f"{rm['short']}: {rm['verdict'] or 'untested'}" + (
+                    " (**verdict changes**)" if r is not None and rm["verdict"] != r["verdict"] else "")
+                mid += f" ({recs_label(recs, c['runs'], '__mid')})"
+            ch = "; ".join(f"{x['date']}: {x['reason']}" for x in c["changes"]) or "–"
+            cells = [f"N{i}", c["what"], c["model"], c["statistic"], meas, mid, c["rule"], ver, run, ch]
+            w("| " + " | ".join(x.replace("|", "\\|").replace("\n", " ") for x in cells) + " |\n")
         w("\n## Ablations\n\n"
           "Each claim rerun with CIL `head_stop_only` (head stop, no repolarisation) and `none` (neither), and "
           "division `none` where division is involved, for every row whose runs have such a twin (the same "
@@ -1038,19 +1314,36 @@ def main():
 
         w("\n## Closing note\n\n")
         w(f"{len(rows)} rows: {agree} agree, {fail} do not, {untested} untested (too few samples for the rule). "
-          f"Wall time of this run: {a.seconds:.0f} s on {a.threads} threads ({a.cpu_seconds:.0f} s of CPU time: "
-          "the machine is shared, so the wall time is an upper bound)"
-          + (f"; the simulations themselves {rwall:.0f} s of wall and {rcpu:.0f} s of CPU time. Estimated full "
-             f"run: about {ecpu / 60:.0f} min of CPU time, at least {ecpu / th / 60:.0f} min of wall time on "
-             f"{a.threads} threads (about {est / 60:.0f} min at this run's wall times)" if a.mode == "quick"
-             else "") + ".\n\n")
+          "Wall time of the runs behind this page: " + "; ".join(
+              f"`{r['id']}` {r['seconds']:.0f} s" + (f" on {r['threads']} threads" if r["threads"] else "")
+              + (f" ({r['cpu_seconds']:.0f} s of CPU time)" if finite(r["cpu_seconds"]) else "")
+              + (" (its simulations only)" if r["legacy"] else "") for r in recs)
+          + " (the machine is shared, so a wall time is an upper bound)"
+          + (f"; the quick runs' simulations themselves {rwall:.0f} s of wall and {rcpu:.0f} s of CPU time. "
+             f"Estimated at full size: about {ecpu / 60:.0f} min of CPU time, at least {ecpu / th / 60:.0f} min "
+             f"of wall time on {th:.0f} threads (about {est / 60:.0f} min at these runs' wall times)"
+             if quick else "") + ".\n\n")
+        done = [(i, c, r, rm) for i, (c, r, rm) in enumerate(news, 1) if r is not None]
+        if news:
+            w(f"New results (not in the paper, no claim to agree with; section \"New results\" above): "
+              f"{len(done)} of {len(news)} rows measured"
+              + ("" if all(rm is not None for _, _, _, rm in done) else
+                 ", some in the held pass only (no midstep run: their midstep column says so)") + ":\n\n")
+            for i, c, r, rm in done:
+                w(f"* N{i}, {c['what']}: {r['verdict'] or 'untested'} ({r['short']})"
+                  + (f"; midstep: {rm['verdict'] or 'untested'} ({rm['short']})" if rm is not None else "")
+                  + ".\n")
+            for i, (c, r, rm) in enumerate(news, 1):
+                if r is None:
+                    w(f"* N{i}, {c['what']}: not run.\n")
+            w("\n")
         if changed:
             w("Verdicts that differ from the page before these rules (and why; the reason is the rule change "
               "recorded in `models/claims.json`, or none when the rule is the old one):\n\n")
             for c, r in changed:
                 why = "; ".join(x["reason"] for x in c["changes"] if x["date"] == claims["written"])
                 why = why or ("the same rule, this run's data" + (" (a quick run: far fewer samples)"
-                                                                   if a.mode == "quick" else ""))
+                                                                   if quick else ""))
                 w(f"* {c['claim']}: was {c['previous']}, now {verdict(r['ok'])}: {why}.\n")
             w("\n")
         else:
@@ -1058,12 +1351,14 @@ def main():
         if dtchg:
             w("Rows whose verdict changes with the time-step scheme (held → midstep)"
               + (" — in a quick run, with its few samples, a change can be sampling noise as much as a time-step "
-                 "effect" if a.mode == "quick" else "") + ":\n\n")
+                 "effect" if quick else "") + ":\n\n")
             for c, r, rm in dtchg:
                 w(f"* {c['claim']}: {verdict(r['ok'])} → {verdict(rm['ok'])} ({r['short']} → {rm['short']}).\n")
             w("\n")
         else:
             w("No verdict changes between the held and the midstep scheme.\n\n")
+    os.replace(tmp, a.readme)
+
 
 if __name__ == "__main__":
     main()
