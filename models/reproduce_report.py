@@ -1101,8 +1101,18 @@ def three_way(d, se, k, up, down, none):
     return up if d > k * se else down if d < -k * se else none
 
 
+def mse(m, se):
+    """m ± se with m to the last decimal of se's two significant digits."""
+    if not finite(m):
+        return "–"
+    if not (finite(se) and se > 0):
+        return f"{m:.4g}"
+    dec = max(0, 1 - math.floor(math.log10(se)))
+    return f"{m:.{dec}f} ± {se:.2g}"
+
+
 def pmu(s, q):
-    return pm(s, 4) + f" {UNITS[q]}" if finite(s[0]) else "–"
+    return f"{mse(s[0], s[1])} {UNITS[q]} (n = {s[2]})" if finite(s[0]) else "–"
 
 
 def nr_elastic_vs_rigid(v, p, c):
@@ -1114,8 +1124,8 @@ def nr_elastic_vs_rigid(v, p, c):
     cell = "" if q == "edge_traction" else \
         f" (cell {len(v.get(tag, 'tension-profile')['left']) - 1} from each edge)"
     return dict(m=f"E_h = {E:g} nN, kappa = {k:g} nN/µm², λ = {L:.0f} µm: elastic {pmu(e, q)}{cell}; rigid "
-                f"{pmu(r, q)}; elastic − rigid = {d:.3g} ± {se:.2g} {UNITS[q]}",
-                short=f"{d:.3g} ± {se:.2g}", verdict=None if ok is None else c["outcomes"][0 if ok else 1])
+                f"{pmu(r, q)}; elastic − rigid = {mse(d, se)} {UNITS[q]}",
+                short=mse(d, se), verdict=None if ok is None else c["outcomes"][0 if ok else 1])
 
 
 def nr_elastic_trend(v, p, c):
@@ -1130,8 +1140,8 @@ def nr_elastic_trend(v, p, c):
     a, b = rows[0][1], rows[-1][1]
     d, se = b[0] - a[0], hyp(a[1], b[1]) if finite(a[1]) and finite(b[1]) else math.nan
     return dict(m="; ".join(f"λ = {L:.0f} µm: {pmu(x, q)}" for L, x in rows)
-                + f"; stiffest − softest = {d:.3g} ± {se:.2g} {UNITS[q]}",
-                short=f"{d:.3g} ± {se:.2g}", verdict=three_way(d, se, p["se"], *c["outcomes"]))
+                + f"; stiffest − softest = {mse(d, se)} {UNITS[q]}",
+                short=mse(d, se), verdict=three_way(d, se, p["se"], *c["outcomes"]))
 
 
 def nr_duro_drift(v, p, c):
@@ -1142,20 +1152,20 @@ def nr_duro_drift(v, p, c):
     par = v.get(tag, "frames-substrate")["parameters"]
     sp = (s[0] / t, s[1] / t, s[2]) if finite(t) and t > 0 else (math.nan, math.nan, 0)
     return dict(m=f"E_h(x) = max(E_h_min, {E:g} nN + {par['slope']:g} nN/µm · x), λ(0) = {L:.0f} µm: shift at "
-                f"{t:g} min {pmu(s, 'shift')}; mean speed {pm(sp, 3)} µm/min",
-                short=f"{s[0]:.3g} ± {s[1]:.2g} µm", verdict=three_way(s[0], s[1], p["se"], *c["outcomes"]))
+                f"{t:g} min {pmu(s, 'shift')}; mean speed {mse(sp[0], sp[1])} µm/min",
+                short=f"{mse(s[0], s[1])} µm", verdict=three_way(s[0], s[1], p["se"], *c["outcomes"]))
 
 
 def nr_duro_division(v, p, c):
     q = p["quantity"]
     a, b = quantity(v, "duro_elastic", q), quantity(v, "duro_elastic_div-none", q)
     d, se = a[0] - b[0], hyp(a[1], b[1]) if finite(a[1]) and finite(b[1]) else math.nan
-    m = f"with division {pmu(a, q)}, without {pmu(b, q)}; with − without = {d:.3g} ± {se:.2g} {UNITS[q]}"
+    m = f"with division {pmu(a, q)}, without {pmu(b, q)}; with − without = {mse(d, se)} {UNITS[q]}"
     if q == "energy":
         ua, ub = quantity(v, "duro_elastic", "mean_abs_u"), quantity(v, "duro_elastic_div-none", "mean_abs_u")
         m = (f"mean |substrate_u|: with division {pmu(ua, 'mean_abs_u')}, without {pmu(ub, 'mean_abs_u')}; "
              "layer's energy: " + m)
-    return dict(m=m, short=f"{d:.3g} ± {se:.2g}", verdict=three_way(d, se, p["se"], *c["outcomes"]))
+    return dict(m=m, short=mse(d, se), verdict=three_way(d, se, p["se"], *c["outcomes"]))
 
 
 NEW_KINDS = {"elastic_vs_rigid": nr_elastic_vs_rigid, "elastic_trend": nr_elastic_trend,
