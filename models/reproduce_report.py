@@ -992,7 +992,8 @@ def load_records(out, claims):
                          date_end=utc(os.path.getmtime(tpath)), seconds=wall, cpu_seconds=cpu, threads=None,
                          timings="timings.tsv", legacy=True,
                          sizes={g: {k: r[k][q] for k in ["samples", "minutes"] if k in r}
-                                for g, r in claims["runs"].items() if PART_OF_GROUP.get(g, "") in PAPER_PARTS}))
+                                for g, r in claims["runs"].items()
+                                if PART_OF_GROUP.get(g, "") in PAPER_PARTS or g == "ablation"}))
     recs.sort(key=lambda r: r["date_end"] or "")
     return recs
 
@@ -1125,7 +1126,7 @@ def nr_elastic_vs_rigid(v, p, c):
         f" (cell {len(v.get(tag, 'tension-profile')['left']) - 1} from each edge)"
     return dict(m=f"E_h = {E:g} nN, kappa = {k:g} nN/µm², λ = {L:.0f} µm: elastic {pmu(e, q)}{cell}; rigid "
                 f"{pmu(r, q)}; elastic − rigid = {mse(d, se)} {UNITS[q]}",
-                short=mse(d, se), verdict=None if ok is None else c["outcomes"][0 if ok else 1])
+                short=f"{mse(d, se)} {UNITS[q]}", verdict=None if ok is None else c["outcomes"][0 if ok else 1])
 
 
 def nr_elastic_trend(v, p, c):
@@ -1141,7 +1142,7 @@ def nr_elastic_trend(v, p, c):
     d, se = b[0] - a[0], hyp(a[1], b[1]) if finite(a[1]) and finite(b[1]) else math.nan
     return dict(m="; ".join(f"λ = {L:.0f} µm: {pmu(x, q)}" for L, x in rows)
                 + f"; stiffest − softest = {mse(d, se)} {UNITS[q]}",
-                short=mse(d, se), verdict=three_way(d, se, p["se"], *c["outcomes"]))
+                short=f"{mse(d, se)} {UNITS[q]}", verdict=three_way(d, se, p["se"], *c["outcomes"]))
 
 
 def nr_duro_drift(v, p, c):
@@ -1165,7 +1166,7 @@ def nr_duro_division(v, p, c):
         ua, ub = quantity(v, "duro_elastic", "mean_abs_u"), quantity(v, "duro_elastic_div-none", "mean_abs_u")
         m = (f"mean |substrate_u|: with division {pmu(ua, 'mean_abs_u')}, without {pmu(ub, 'mean_abs_u')}; "
              "layer's energy: " + m)
-    return dict(m=m, short=mse(d, se), verdict=three_way(d, se, p["se"], *c["outcomes"]))
+    return dict(m=m, short=f"{mse(d, se)} {UNITS[q]}", verdict=three_way(d, se, p["se"], *c["outcomes"]))
 
 
 NEW_KINDS = {"elastic_vs_rigid": nr_elastic_vs_rigid, "elastic_trend": nr_elastic_trend,
@@ -1342,7 +1343,8 @@ def main():
             for i, c, r, rm in done:
                 w(f"* N{i}, {c['what']}: {r['verdict'] or 'untested'} ({r['short']})"
                   + (f"; midstep: {rm['verdict'] or 'untested'} ({rm['short']})" if rm is not None else "")
-                  + ".\n")
+                  + (" — **the verdict changes with the time-step scheme**"
+                     if rm is not None and rm["verdict"] != r["verdict"] else "") + ".\n")
             for i, (c, r, rm) in enumerate(news, 1):
                 if r is None:
                     w(f"* N{i}, {c['what']}: not run.\n")
