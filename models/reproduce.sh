@@ -26,7 +26,7 @@
 # waves division ring duro elastic_split durotaxis_elastic) into an existing
 # $REPRO_OUT: it deletes nothing, writes only the files of those parts'
 # runs (their h5/, json/ and fig/ files, its timings in
-# json/timings.PART.tsv), leaves chart/ as it is, and rebuilds the page from
+# json/timings.ID.tsv), leaves chart/ as it is, and rebuilds the page from
 # all the JSON there. REPRO_PASSES (default held,midstep) runs only those
 # passes. Every run of this script records itself (date, parts, passes,
 # sizes, wall and CPU time) in json/part.ID.json (ID: "all" for a full run,
