@@ -49,8 +49,30 @@ for a, b, e in zip(s["samples"], c["samples"], d["samples"]):
 print("division ok")
 EOF
 
+# An elastic layer: frame_stats substrate is analyze --what substrate's mean
+# |u| and energy, sample by sample; a rigid run is refused.
+run_cc 0 run "$SRC/models/cluster50_random.yaml" --samples 2 --set cells.count=10 --set run.steps=400 \
+    --set mechanisms.substrate.plugin=elastic_layer --set mechanisms.substrate.E_h=200 \
+    --set mechanisms.substrate.kappa=0.005 -o "$TMP/el.h5" --quiet
+run_cc 0 analyze "$TMP/el.h5" --what substrate --json
+cp "$TMP/out" "$TMP/el.an.json"
+python3 "$FS" "$TMP/el.h5" substrate >"$TMP/el.fs.json" || fail "frame_stats.py substrate failed"
+python3 - "$TMP/el.an.json" "$TMP/el.fs.json" <<'EOF' || fail "substrate statistics disagree"
+import json, sys
+a, f = (json.load(open(p)) for p in sys.argv[1:])
+assert f["parameters"]["E_h"] == 200 and f["parameters"]["kappa"] == 0.005, f["parameters"]
+for key in ("mean_abs_u", "energy"):
+    mine = [s[key] for s in f["samples"]]
+    assert len(mine) == 2 and all(v > 0 for v in mine), (key, mine)
+    for m, t in zip(mine, a[key + "_per_sample"]):
+        assert abs(m - t) <= 1e-12 * abs(t), (key, m, t)
+print("substrate ok")
+EOF
+python3 "$FS" "$TMP/div.h5" substrate >/dev/null 2>"$TMP/fs.err" && fail "frame_stats.py substrate read a rigid run"
+grep -q "not a run on an elastic layer" "$TMP/fs.err" || fail "frame_stats.py substrate: $(cat "$TMP/fs.err")"
+
 # Both readers, h5py's and h5dump's, give the same numbers, byte for byte.
-for k in "rel.h5 release" "div.h5 com" "div.h5 division" "div.h5 edge"; do
+for k in "rel.h5 release" "div.h5 com" "div.h5 division" "div.h5 edge" "el.h5 substrate"; do
     set -- $k
     /usr/bin/python3 -c 'import h5py' 2>/dev/null || fail "Debian's python3-h5py is missing"
     /usr/bin/python3 "$FS" "$TMP/$1" "$2" >"$TMP/fs.h5py.json" || fail "frame_stats.py $2 (h5py) failed"
@@ -79,6 +101,18 @@ for c in cl["claims"]:
         assert g in cl["runs"], (c["id"], g)
 for g, v in cl["runs"].items():
     assert len(v["samples"]) == 2 and v["samples"][0] >= v["samples"][1] > 0, g
+# the new results (no paper claim): each a known kind, its runs, a rule
+# with at least two outcomes, and the date its rules were written
+new = cl["new_results"]
+assert new and cl["new_results_written"]["date"], "no new results or no date"
+assert len({c["id"] for c in new}) == len(new), "duplicate new-result ids"
+for c in new:
+    for k in ["what", "model", "statistic", "rule", "outcomes", "params", "runs", "changes"]:
+        assert k in c, (c["id"], k)
+    assert c["kind"] in r.NEW_KINDS, (c["id"], c["kind"])
+    assert len(c["outcomes"]) >= 2, c["id"]
+    for g in c["runs"]:
+        assert g in cl["runs"], (c["id"], g)
 # 0.9 and 1.0 in different bins, 0 and 1 at the ends
 assert r.hist11([0, 0.9, 1.0, 1.0, 0.5]) == [1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 2]
 # the threshold that separates static (at or above) from translating
