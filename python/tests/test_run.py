@@ -98,6 +98,21 @@ def test_frames_table(small):
     assert (one["sample"] == 1).all() and len(one) == 3 * frames_per_sample
 
 
+def test_elastic_substrate_columns(small):
+    # On a rigid substrate the substrate columns are 0; on an elastic layer
+    # the layer is displaced and stores a positive energy in every frame but
+    # the first, with the same columns as the command line's file.
+    rigid = cellclutch.run(small).frames()
+    assert (rigid["substrate_u"] == 0).all() and (rigid["strain_energy"] == 0).all()
+    small["mechanisms"] = {"substrate": {"plugin": "elastic_layer", "E_h": 200, "kappa": 0.005}}
+    f = cellclutch.run(small).frames()
+    assert f.attrs["units"]["substrate_u"] == "um"
+    assert f.attrs["units"]["strain_energy"] == "nN um"
+    later = f[f["step"] > 0]
+    assert (later.groupby("step")["strain_energy"].sum() > 0).all()
+    assert later["substrate_u"].abs().max() > 1e-3
+
+
 def test_cell_over_time(small):
     r = cellclutch.run(small)
     t = r.cell(1)["tension"]
