@@ -190,9 +190,8 @@ static int accept(cc_state *st, cc_eq_work *w)
         st->x[j] = w->sol[j];
     if (w->layer_solved) {
         cc_layer_accept(st, &w->layer);
-    } else if (st->layer.ops) { /* nothing attached: the substrate is at rest */
-        w->layer.m = 0;
-        w->layer.field_valid = 1;
+    } else if (st->layer.ops) { /* nothing attached */
+        cc_layer_at_rest(&w->layer);
     }
     return 0;
 }
@@ -315,10 +314,9 @@ double cc_net_force(const cc_state *st, const cc_params *P, size_t j, double *sc
         if (j == 0) ADD(boundary_left);
         if (j == n - 1) ADD(boundary_right);
     }
-    const double *r = st->r + j * A, *s = st->s + j * A;
     const unsigned char *att = st->att + j * A;
     for (size_t i = 0; i < A; i++)
-        if (att[i]) ADD(st->k[j] * (s[i] - (st->x[j] + st->p[j] * st->L[j] * r[i])));
+        if (att[i]) ADD(cc_adhesion_force(st, j, j * A + i));
 #undef ADD
     if (scale) *scale = biggest;
     return net;

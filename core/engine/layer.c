@@ -48,7 +48,6 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->row_of_point);
     free(w->row_of_cell);
     free(w->first);
-    free(w->has_point);
     free(w->rhs);
     cc_envelope_free(&w->env);
     memset(w, 0, sizeof *w);
@@ -78,7 +77,7 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
     need = n + adhesions + 1;
     if (need > w->cap_rows) {
         size_t c = need * 2;
-        size_t **z[] = {&w->row_of_cell, &w->first, &w->has_point};
+        size_t **z[] = {&w->row_of_cell, &w->first};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;
@@ -167,18 +166,44 @@ static int collect_points(const cc_state *st, cc_layer_work *w)
     return 0;
 }
 
+/* u_now at each collected point from the state: its first adhesion's u. */
+static void u_from_state(const cc_state *st, cc_layer_work *w)
+{
+    for (size_t t = w->n_adh; t-- > 0;)
+        w->u_now[w->adh_point[t]] = st->u[w->adh[t]];
+}
+
+/* The collected points and u_now become the field new adhesions are placed on. */
+static void keep_field(cc_layer_work *w)
+{
+    for (size_t v = 0; v < w->m_now; v++) {
+        w->point[v] = w->a_now[v];
+        w->point_u[v] = w->u_now[v];
+    }
+    w->m = w->m_now;
+    w->field_valid = 1;
+}
+
 /* The field of the state: its points and the displacement there. */
 static int rebuild_field(cc_state *st, cc_layer_work *w)
 {
     if (collect_points(st, w) != 0) return -1;
-    size_t m = w->m_now;
-    for (size_t v = 0; v < m; v++)
-        w->point[v] = w->a_now[v];
-    for (size_t t = w->n_adh; t-- > 0;) /* the first adhesion of each point gives its u */
-        w->point_u[w->adh_point[t]] = st->u[w->adh[t]];
-    w->m = m;
-    w->field_valid = 1;
+    u_from_state(st, w);
+    keep_field(w);
     return 0;
+}
+
+int cc_layer_field(cc_state *st, cc_layer_work *w)
+{
+    return w->field_valid ? 0 : rebuild_field(st, w);
+}
+
+/* The plugin's stiffness at the collected points: K_diag, K_off. */
+static void stiffness(const cc_state *st, cc_layer_work *w)
+{
+    call(&st->layer, STIFFNESS);
+    st->layer.ops->layer_stiffness(st->layer.instance, w->m_now, w->a_now, w->K_diag, w->K_off);
+    cc_plugin_leave();
 }
 
 /* Displacement of the last field at the n places x (0 with no point). */
@@ -255,15 +280,11 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
                    const double *rhs, double *x, cc_error *err)
 {
     size_t n = st->n;
-    if (!w->field_valid && rebuild_field(st, w) != 0)
-        return cc_error_set(err, "equilibrium: out of memory");
+    if (cc_layer_field(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
     if (place_pending(st, w, err) != 0) return -1;
     if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
     size_t m = w->m_now, count = w->n_adh;
-    /* The substrate's stiffness at the points. */
-    call(&st->layer, STIFFNESS);
-    st->layer.ops->layer_stiffness(st->layer.instance, m, w->a_now, w->K_diag, w->K_off);
-    cc_plugin_leave();
+    stiffness(st, w);
     for (size_t v = 0; v < m; v++)
         if (!(isfinite(w->K_diag[v]) && w->K_diag[v] > 0) ||
             (v + 1 < m && !(isfinite(w->K_off[v]) && w->K_off[v] <= 0)))
@@ -277,19 +298,19 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
     /* The order along x: cell j right after the last point of its
      * adhesions, never before the cell on its left. */
     size_t rows = m + n;
-    size_t *key = w->row_of_cell, *has = w->has_point; /* key of each cell, then its row */
+    enum { NO_POINT = -1 };
+    size_t *key = w->row_of_cell; /* key of each cell, then its row */
     for (size_t j = 0; j < n; j++)
-        key[j] = has[j] = 0;
+        key[j] = (size_t)NO_POINT;
     for (size_t t = 0; t < count; t++) {
         size_t j = w->adh_cell[t], v = w->adh_point[t];
-        if (!has[j] || v > key[j]) key[j] = v;
-        has[j] = 1;
+        if (key[j] == (size_t)NO_POINT || v > key[j]) key[j] = v;
     }
     /* Monotone keys; a cell with no point goes right after the one on its
      * left (key = that cell's key), the first ones before every point. */
     long last = -1;
     for (size_t j = 0; j < n; j++) {
-        long k = has[j] ? (long)key[j] : last;
+        long k = key[j] != (size_t)NO_POINT ? (long)key[j] : last;
         if (k < last) k = last;
         key[j] = (size_t)(k + 1); /* cells go after point k: before point k + 1 */
         last = k;
@@ -364,14 +385,15 @@ void cc_layer_accept(cc_state *st, cc_layer_work *w)
         st->u[a] = u;
         st->s[a] = st->anchor[a] + u;
     }
-    for (size_t v = 0; v < w->m_now; v++) {
-        w->point[v] = w->a_now[v];
-        w->point_u[v] = w->u_now[v];
-    }
-    w->m = w->m_now;
-    w->field_valid = 1;
+    keep_field(w);
     for (size_t j = 0; j < st->n; j++)
         cc_sums_recount(st, j);
+}
+
+void cc_layer_at_rest(cc_layer_work *w)
+{
+    w->m = 0;
+    w->field_valid = 1;
 }
 
 void cc_layer_forget_field(cc_layer_work *w)
@@ -379,25 +401,19 @@ void cc_layer_forget_field(cc_layer_work *w)
     w->field_valid = 0;
 }
 
-int cc_layer_field(cc_state *st, cc_layer_work *w)
-{
-    return w->field_valid ? 0 : rebuild_field(st, w);
-}
-
 int cc_layer_cell_columns(cc_state *st, cc_layer_work *w, double *substrate_u,
                           double *strain_energy)
 {
     size_t n = st->n, A = st->A;
-    if (!w->field_valid && rebuild_field(st, w) != 0) return -1;
+    if (cc_layer_field(st, w) != 0) return -1;
     field_at(&st->layer, w, n, st->x, substrate_u);
     for (size_t j = 0; j < n; j++) {
         const unsigned *order = st->order + j * A;
-        double pL = st->p[j] * st->L[j], energy = 0;
+        double energy = 0;
         for (int k = 0; k < st->attached[j]; k++) {
             size_t a = j * A + order[k];
             if (st->anchor[a] != st->anchor[a]) continue; /* pending: no force */
-            double f = st->k[j] * (st->s[a] - (st->x[j] + pL * st->r[a]));
-            energy -= 0.5 * st->u[a] * f;
+            energy -= 0.5 * st->u[a] * cc_adhesion_force(st, j, a);
         }
         strain_energy[j] = energy;
     }
@@ -417,13 +433,8 @@ int cc_layer_balance(const cc_state *st, double *worst, double *scale)
         cc_layer_work_free(w);
         return 0;
     }
-    /* u at each point from its first adhesion; every adhesion of a point
-     * must carry the same. */
-    for (size_t t = w->n_adh; t-- > 0;)
-        w->u_now[w->adh_point[t]] = st->u[w->adh[t]];
-    call(&st->layer, STIFFNESS);
-    st->layer.ops->layer_stiffness(st->layer.instance, m, w->a_now, w->K_diag, w->K_off);
-    cc_plugin_leave();
+    u_from_state(st, w); /* every adhesion of a point must carry the same u */
+    stiffness(st, w);
     double *net = w->guess, *big = w->shift; /* scratch */
     for (size_t v = 0; v < m; v++) {
         double terms[3] = {w->K_diag[v] * w->u_now[v], v ? w->K_off[v - 1] * w->u_now[v - 1] : 0,
@@ -433,7 +444,7 @@ int cc_layer_balance(const cc_state *st, double *worst, double *scale)
     }
     for (size_t t = 0; t < w->n_adh; t++) {
         size_t a = w->adh[t], j = w->adh_cell[t], v = w->adh_point[t];
-        double f = st->k[j] * (st->s[a] - (st->x[j] + st->p[j] * st->L[j] * st->r[a]));
+        double f = cc_adhesion_force(st, j, a);
         net[v] += f;
         big[v] = fmax(big[v], fabs(f));
         double mismatch = fabs(st->u[a] - w->u_now[v]) + fabs(st->s[a] - st->anchor[a] - st->u[a]);

@@ -45,7 +45,7 @@ typedef struct cc_layer_work {
     size_t *pending;
     double *target, *guess, *shift, *prev_a, *prev_g;
     /* the system's order: row of each point and each cell */
-    size_t *row_of_point, *row_of_cell, *first, *has_point;
+    size_t *row_of_point, *row_of_cell, *first;
     double *rhs;
     cc_envelope env;
 } cc_layer_work;
@@ -62,6 +62,9 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
 /* The solution was accepted (x already stored in the state): set u and s
  * of every attached adhesion and rebuild the cells' sums. */
 void cc_layer_accept(cc_state *st, cc_layer_work *w);
+
+/* Nothing is attached: the substrate is at rest (the field has no point). */
+void cc_layer_at_rest(cc_layer_work *w);
 
 /* The state was replaced (a restored checkpoint): the field is rebuilt
  * from it before its next use. */

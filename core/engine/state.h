@@ -187,6 +187,13 @@ static inline void cc_sums_change(cc_state *st, size_t j, size_t a, int sign)
     }
 }
 
+/* The force k_j (s_a - z_a) of attached adhesion a (flat index) on its
+ * cell j, z_a = x_j + p_j L_j r_a its place on the cell (models/MODEL.md §2). */
+static inline double cc_adhesion_force(const cc_state *st, size_t j, size_t a)
+{
+    return st->k[j] * (st->s[a] - (st->x[j] + st->p[j] * st->L[j] * st->r[a]));
+}
+
 /* The shape of free ends: no seam, nothing at the ends. */
 void cc_boundary_shape_free(cc_boundary_shape *shape);
 
