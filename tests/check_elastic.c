@@ -16,16 +16,16 @@ static const char *const stiff_sets[] = {"mechanisms.substrate.plugin=elastic_la
                                          "mechanisms.substrate.E_h=1e6",
                                          "mechanisms.substrate.kappa=1e4"};
 
-/* Mean and standard error of v[0..n). */
+/* Mean and standard error (test_util.h) of v[0..n). */
 static void mean_se(const double *v, int n, double *mean, double *se)
 {
     double s = 0, ss = 0;
-    for (int i = 0; i < n; i++)
+    for (int i = 0; i < n; i++) {
         s += v[i];
+        ss += v[i] * v[i];
+    }
     *mean = s / n;
-    for (int i = 0; i < n; i++)
-        ss += (v[i] - *mean) * (v[i] - *mean);
-    *se = sqrt(ss / (n - 1) / n);
+    *se = cc_test_sem(s, ss, n);
 }
 
 /* v1 of one sample: the midpoint's speed from 10 min to the end (the first

@@ -15,6 +15,7 @@
 
 #include "cellclutch/cellclutch.h"
 #include "model_schema.h"
+#include "paper_params.h"
 #include "plugin_registry.h"
 #include "test_util.h"
 
@@ -68,26 +69,12 @@ static layer_config layer_config_of(double E_h, double kappa, double slope, doub
     return cfg;
 }
 
-/* The paper's Table 1 (models/MODEL.md §9). */
-static const cc_params table1 = {.size = sizeof(cc_params),
-                                 .L0 = 5,
-                                 .v_f = 5,
-                                 .r_contr = 0.2,
-                                 .T_s = 10,
-                                 .F_hs = 1.5,
-                                 .l0 = 5,
-                                 .k_cc = 1,
-                                 .k = 1,
-                                 .K = 10,
-                                 .F_d = 0.75,
-                                 .N_back = 8,
-                                 .N_front = 10};
-
 static const cc_host test_host = {.size = sizeof(cc_host)};
 
 static int layer_try(const layer_config *cfg, void **inst, cc_error *err)
 {
     err->message[0] = '\0';
+    cc_params table1 = cc_test_paper_params();
     return layer_descriptor()->create(cfg, &table1, &test_host, inst, err);
 }
 
@@ -156,7 +143,7 @@ START_TEST(test_descriptor)
     ck_assert_ptr_nonnull(d->destroy);
 
     /* evaluate: the model's k and F_d everywhere, with or without a gradient */
-    cc_params p = table1;
+    cc_params p = cc_test_paper_params();
     p.k = 2.5;
     p.F_d = 0.6;
     layer_config cfg = layer_config_of(100, 1, 3, NAN);

@@ -12,31 +12,11 @@
 #include <string.h>
 
 #include "cellclutch/cellclutch.h"
+#include "paper_params.h"
 #include "plugin_registry.h"
 #include "test_util.h"
 
 /* ---- fixtures ------------------------------------------------------------ */
-
-/* The paper's Table 1 (models/MODEL.md §9), with T_div = 0.99 T_s. */
-static cc_params paper_params(void)
-{
-    cc_params p = {
-        .size = sizeof(cc_params),
-        .L0 = 5,
-        .v_f = 5,
-        .r_contr = 0.2,
-        .T_s = 10,
-        .F_hs = 1.5,
-        .l0 = 5,
-        .k_cc = 1,
-        .k = 1,
-        .K = 10,
-        .F_d = 0.75,
-        .N_back = 8,
-        .N_front = 10,
-    };
-    return p;
-}
 
 /* Another valid parameter set, every value different from the paper's. */
 static cc_params other_params(void)
@@ -209,7 +189,7 @@ static void unmake(const cc_plugin_descriptor *d, void *inst)
 static void expect_create_error(const cc_plugin_descriptor *d, config_buffer *cfg, const char *key1,
                                 const char *key2)
 {
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     void *sentinel = &p;
     void *inst = sentinel;
     cc_error err;
@@ -554,7 +534,7 @@ START_TEST(test_contract)
     if (!d->create) ck_assert_msg(d->destroy == NULL, "%s: destroy without create", d->name);
 
     /* Create with defaults and probe the operations. */
-    cc_params pa = paper_params(), pb = other_params();
+    cc_params pa = cc_test_paper_params(), pb = other_params();
     config_buffer ca, cb;
     fill_defaults(d, &ca);
     apply_contract_overrides(d, &ca);
@@ -645,7 +625,7 @@ static void speeds(const char *name, const cc_params *p, size_t n, const double 
 
 START_TEST(test_linear_clutch_breakpoints)
 {
-    cc_params p = paper_params(); /* v_f = 5, T_s = 10 */
+    cc_params p = cc_test_paper_params(); /* v_f = 5, T_s = 10 */
     const double T[] = {-1, 0, 5, 10, 20, 2.5, 10 - 1e-9};
     double f[COUNT(T)];
     speeds("linear_clutch", &p, COUNT(T), T, f);
@@ -671,7 +651,7 @@ END_TEST
 
 START_TEST(test_constant_speed)
 {
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     p.v_f = 3;
     const double T[] = {-100, 0, 5, 10, 1e6};
     double f[COUNT(T)];
@@ -687,7 +667,7 @@ START_TEST(test_hill_breakpoints)
 {
     const cc_plugin_descriptor *d = find("speed_load", "hill");
     ck_assert_double_eq(spec_named(d, "c")->default_value, 4);
-    cc_params p = paper_params(); /* v_f = 5, T_s = 10 */
+    cc_params p = cc_test_paper_params(); /* v_f = 5, T_s = 10 */
     const double T[] = {-1, 0, 5, 2.5, 10, 20, 10 - 1e-9};
     double f[COUNT(T)];
     speeds("hill", &p, COUNT(T), T, f);
@@ -737,7 +717,7 @@ static void head_factors(const char *name, const cc_params *p, size_t n, const d
 
 static void check_eq6(const char *name)
 {
-    cc_params p = paper_params(); /* F_hs = 1.5 */
+    cc_params p = cc_test_paper_params(); /* F_hs = 1.5 */
     const double F[] = {1, 0, -0.75, -1.5, -3, -1.5 + 1e-9, -1e-300};
     double g[COUNT(F)];
     head_factors(name, &p, COUNT(F), F, g);
@@ -798,7 +778,7 @@ static void relocation_rates(const cc_params *p, double K_prime, double F_CIL, s
 
 START_TEST(test_relocate_eq7)
 {
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     const double c[] = {0, 1.5, 3, 0.75};
     double r[COUNT(c)];
     relocation_rates(&p, 2, 1.5, COUNT(c), c, r);
@@ -812,7 +792,7 @@ END_TEST
 
 START_TEST(test_relocate_overflow_guard)
 {
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     const double c[] = {1e4, 1e300, DBL_MAX};
     double r[COUNT(c)];
     relocation_rates(&p, 1, 1.5, COUNT(c), c, r);
@@ -848,7 +828,7 @@ static void division_rates(const char *name, const cc_params *p, double k_div, s
 
 START_TEST(test_tension_threshold)
 {
-    cc_params p = paper_params(); /* T_div defaults to 0.99 T_s = 9.9 */
+    cc_params p = cc_test_paper_params(); /* T_div defaults to 0.99 T_s = 9.9 */
     const double T[] = {9.9 - 1e-12, 9.9, 9.9 + 1e-12, -5, 1e3};
     double r[COUNT(T)];
     division_rates("tension_threshold", &p, 0.7, COUNT(T), T, r);
@@ -862,7 +842,7 @@ END_TEST
 
 START_TEST(test_constant_rate_and_none)
 {
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     const double T[] = {-5, 0, 9.9, 100};
     double r[COUNT(T)];
     division_rates("constant_rate", &p, 0.3, COUNT(T), T, r);
@@ -887,7 +867,7 @@ START_TEST(test_uniform_substrate)
 {
     const cc_plugin_descriptor *d = find("substrate", "uniform");
     ck_assert(((const cc_substrate_ops *)d->ops)->flags & CC_SUBSTRATE_UNIFORM);
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     p.k = 2.5;
     p.F_d = 0.6;
     config_buffer cfg;
@@ -909,7 +889,7 @@ START_TEST(test_gradient_k)
     ck_assert_double_eq(spec_named(d, "slope")->default_value, 1.5e-3);
     ck_assert_double_eq(spec_named(d, "k_min")->default_value, 0.2);
     ck_assert_double_eq(spec_named(d, "k_0")->default_value, 0.4);
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     p.F_d = 0.6;
     config_buffer cfg;
     fill_defaults(d, &cfg);
@@ -941,7 +921,7 @@ START_TEST(test_stiffness_step)
 {
     const cc_plugin_descriptor *d = find("substrate", "stiffness_step");
     ck_assert(!(((const cc_substrate_ops *)d->ops)->flags & CC_SUBSTRATE_UNIFORM));
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     p.F_d = 0.6;
     config_buffer cfg;
     fill_defaults(d, &cfg); /* x_step 0, k_left 0.5, k_right 2 */
@@ -972,7 +952,7 @@ START_TEST(test_gradient_fd)
 {
     const cc_plugin_descriptor *d = find("substrate", "gradient_fd");
     ck_assert(!(((const cc_substrate_ops *)d->ops)->flags & CC_SUBSTRATE_UNIFORM));
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     p.k = 3;
     config_buffer cfg;
     fill_defaults(d, &cfg);
@@ -1015,7 +995,7 @@ START_TEST(test_walls_default_positions)
 {
     const cc_plugin_descriptor *d = find("boundary", "walls");
     const cc_boundary_ops *ops = d->ops;
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     config_buffer cfg;
     fill_defaults(d, &cfg);
     set_key(d, &cfg, "k_w", 7);
@@ -1049,7 +1029,7 @@ START_TEST(test_walls_given_positions_and_release)
 {
     const cc_plugin_descriptor *d = find("boundary", "walls");
     const cc_boundary_ops *ops = d->ops;
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     config_buffer cfg;
     fill_defaults(d, &cfg);
     set_key(d, &cfg, "left", -20); /* inside the cluster: compresses it */
@@ -1100,7 +1080,7 @@ START_TEST(test_walls_errors)
     /* a given left wall right of the default right wall: refused at init */
     fill_defaults(d, &cfg);
     set_key(d, &cfg, "left", 100);
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     void *inst = make_ok(d, &cfg, &p);
     cluster c;
     cluster_init(&c);
@@ -1119,7 +1099,7 @@ START_TEST(test_ring_close_step)
 {
     const cc_plugin_descriptor *d = find("boundary", "ring");
     const cc_boundary_ops *ops = d->ops;
-    cc_params p = paper_params();
+    cc_params p = cc_test_paper_params();
     p.l0 = 4;
     config_buffer cfg;
     fill_defaults(d, &cfg);
@@ -1167,7 +1147,7 @@ START_TEST(test_ring_circumference)
 {
     const cc_plugin_descriptor *d = find("boundary", "ring");
     const cc_boundary_ops *ops = d->ops;
-    cc_params p = paper_params(); /* l0 = 5 */
+    cc_params p = cc_test_paper_params(); /* l0 = 5 */
     cluster c;
     cluster_init(&c); /* a_0 = -35, b_{N-1} = 35 */
     config_buffer cfg;
