@@ -401,12 +401,18 @@ void cc_layer_forget_field(cc_layer_work *w)
     w->field_valid = 0;
 }
 
+int cc_layer_displacement_at(cc_state *st, cc_layer_work *w, size_t n, const double *x, double *out)
+{
+    if (cc_layer_field(st, w) != 0) return -1;
+    field_at(&st->layer, w, n, x, out);
+    return 0;
+}
+
 int cc_layer_cell_columns(cc_state *st, cc_layer_work *w, double *substrate_u,
                           double *strain_energy)
 {
     size_t n = st->n, A = st->A;
-    if (cc_layer_field(st, w) != 0) return -1;
-    field_at(&st->layer, w, n, st->x, substrate_u);
+    if (cc_layer_displacement_at(st, w, n, st->x, substrate_u) != 0) return -1;
     for (size_t j = 0; j < n; j++) {
         const unsigned *order = st->order + j * A;
         double energy = 0;

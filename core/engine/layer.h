@@ -73,6 +73,12 @@ void cc_layer_forget_field(cc_layer_work *w);
  * Returns 0 or -1 when out of memory. */
 int cc_layer_field(cc_state *st, cc_layer_work *w);
 
+/* The substrate's displacement after the last equilibrium at the n places
+ * x (0 everywhere while nothing is attached). Returns 0 or -1 when out of
+ * memory. */
+int cc_layer_displacement_at(cc_state *st, cc_layer_work *w, size_t n, const double *x,
+                             double *out);
+
 /* The field after the last equilibrium: per cell, the substrate's
  * displacement at its midpoint and its share -1/2 sum u_i f_i of the
  * layer's elastic energy. Returns 0 or -1 when out of memory. */
