@@ -16,8 +16,10 @@
 # quick sizes, for a run of a few minutes (its page says so). Every run that
 # feeds a row is made twice: with the paper's scheme (run.integrator=held,
 # dt = 0.01) and with run.integrator=midstep (tags ending in __mid), so the
-# page shows which verdicts depend on the time step. THREADS (default 2)
-# samples run in parallel. BUILD_DIR defaults to build/. Needs bash,
+# page shows which verdicts depend on the time step. Each part of each
+# pass is a job: JOBS of them (default THREADS) run at once, each run with
+# THREADS (default 2) samples in parallel, so that the analyses and plots
+# of one part overlap the runs of another. BUILD_DIR defaults to build/. Needs bash,
 # python3 (standard library only) and h5dump (hdf5-tools, for
 # models/frame_stats.py; a python3 with h5py reads far faster).
 #
@@ -42,7 +44,7 @@ for a in "$@"; do
     case $a in
     --quick) quick=1 ;;
     -h | --help)
-        sed -n '3,35p' "$0"
+        sed -n '3,/^set -euo/{/^#/p}' "$0"
         exit 0
         ;;
     *) build=$a ;;
@@ -56,6 +58,11 @@ exe=$build/cellclutch
 }
 out=${REPRO_OUT:-repro-out}
 threads=${THREADS:-2}
+jobs_max=${JOBS:-$threads}
+[[ $threads =~ ^[1-9][0-9]*$ && $jobs_max =~ ^[1-9][0-9]*$ ]] || {
+    echo "reproduce.sh: THREADS and JOBS must be positive integers (got '$threads', '$jobs_max')" >&2
+    exit 2
+}
 command -v h5dump >/dev/null || {
     echo "reproduce.sh: h5dump not found (Debian package hdf5-tools)" >&2
     exit 2
@@ -546,20 +553,70 @@ si5_consts() {
     tc=$(jget "$f" 'd["t_cycle"]["mean"]')
 }
 
-for pass in "${pass_list[@]}"; do
+# part_job PASS PART: one part of one pass, as a background job with its
+# own scratch folder and timings (json/timings*.tsv gets them in queue
+# order at the end); its folder gets `done` when it finished, `failed` if not.
+scratch_root=$scratch
+part_job() {
+    local pass=$1 part=$2
     INTEG=$pass
     SFX=$([ "$pass" = held ] && echo "" || echo "__mid")
-    if want si5; then si5; elif want waves || want division; then si5_consts; fi
-    if want headon; then headon; fi
-    if want sizes; then sizes; fi
-    if want fig2; then fig2; fi
-    if want waves; then waves; fi
-    if want division; then division; fi
-    if want ring; then ring_section; fi
-    if want duro; then duro_section; fi
-    if want elastic_split; then elastic_split_section; fi
-    if want durotaxis_elastic; then durotaxis_elastic_section; fi
+    scratch=$scratch_root/$pass.$part
+    timings=$scratch/timings.tsv
+    mkdir -p "$scratch"
+    : >"$timings"
+    trap '[ -e "$scratch/done" ] || : >"$scratch/failed"' EXIT
+    case $part in
+    si5) si5 ;;
+    waves | division)
+        # the release and division waves need this pass's v1 and T_cycle
+        if want si5; then
+            while [ ! -e "$scratch_root/$pass.si5/done" ]; do
+                [ ! -e "$scratch_root/$pass.si5/failed" ] || exit 1
+                sleep 0.2
+            done
+        fi
+        si5_consts
+        "$part"
+        ;;
+    ring) ring_section ;;
+    duro) duro_section ;;
+    elastic_split) elastic_split_section ;;
+    durotaxis_elastic) durotaxis_elastic_section ;;
+    *) "$part" ;;
+    esac
+    : >"$scratch/done"
+}
+# The queue: si5 first (waves and division wait for it), then the parts
+# that take longest, so that the last jobs to finish are short ones.
+queue=()
+for part in si5 sizes elastic_split duro durotaxis_elastic division waves fig2 ring headon; do
+    want "$part" || continue
+    for pass in "${pass_list[@]}"; do queue+=("$pass.$part"); done
 done
+running=0
+failed=0
+for job in "${queue[@]}"; do
+    if [ "$running" -ge "$jobs_max" ]; then
+        wait -n || failed=1
+        running=$((running - 1))
+    fi
+    [ "$failed" = 0 ] || break
+    part_job "${job%%.*}" "${job#*.}" &
+    running=$((running + 1))
+done
+while [ "$running" -gt 0 ]; do
+    wait -n || failed=1
+    running=$((running - 1))
+done
+scratch=$scratch_root
+if [ "$failed" != 0 ]; then
+    for j in $(jobs -p); do pkill -TERM -P "$j" 2>/dev/null || true; done
+    wait || true
+    echo "reproduce.sh: a part failed (its error is above)" >&2
+    exit 1
+fi
+for job in "${queue[@]}"; do cat "$scratch/$job/timings.tsv" >>"$timings"; done
 
 report_opts=()
 SFX=""
@@ -591,7 +648,7 @@ q = int(a[3])
 sizes = {g: {k: r[k][q] for k in ['samples', 'minutes'] if k in r} for g, r in claims['runs'].items()}
 rec = dict(id=a[2], parts=a[4].split(), passes=a[5].split(), mode='quick' if q else 'full',
            date_start=a[6], date_end=a[7], seconds=int(a[8]), cpu_seconds=int(a[9]) / 1000,
-           threads=int(a[10]), timings=a[11], sizes=sizes)
+           threads=int(a[10]), timings=a[11], sizes=sizes, jobs=int(a[13]))
 tmp = a[12] + '.tmp'
 with open(tmp, 'w') as f:
     json.dump(rec, f, indent=1)
@@ -600,7 +657,7 @@ import os
 os.replace(tmp, a[12])
 " "$claims" "$part_id" "$quick" "$([ -z "$groups" ] && echo "${all_parts[*]}" || echo "${parts[*]}")" \
     "${pass_list[*]}" "$date_start" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" $((end - start)) "$CPU_MS" "$threads" \
-    "$(basename "$timings")" "$out/json/part.$part_id.json"
+    "$(basename "$timings")" "$out/json/part.$part_id.json" "$jobs_max"
 echo "== report" >&2
 python3 "$here/reproduce_report.py" "$out" "${REPRO_README:-$here/README.md}" "${report_opts[@]}"
 echo "done in $((end - start)) s: $out/, ${REPRO_README:-models/README.md}" >&2

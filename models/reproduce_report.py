@@ -909,7 +909,8 @@ def estimate(out, claims, recs):
     """The full size's time from these (quick) runs' per-run timings, each
     scaled by the full/quick ratio of its group's samples and minutes: (wall
     seconds, CPU seconds) of their runs, and the same scaled to the full
-    sizes."""
+    sizes. A record whose parts ran side by side (jobs > 1) has run wall
+    times that overlap, so they add up to no wall time: NaN then."""
     wall = cpu = ewall = ecpu = 0.0
     for rec in recs:
         path = os.path.join(out, "json", rec["timings"])
@@ -930,6 +931,8 @@ def estimate(out, claims, recs):
             cpu += cs
             ewall += ws * f
             ecpu += cs * f
+    if any((r.get("jobs") or 1) > 1 for r in recs):
+        wall = ewall = math.nan
     return wall, cpu, ewall, ecpu
 
 
@@ -1039,7 +1042,8 @@ def runs_table(recs):
         cpu = f"{r['cpu_seconds']:.0f} s" if finite(r["cpu_seconds"]) else "–"
         cells = [f"`{r['id']}`", ", ".join(r["parts"]), ", ".join(r["passes"]), r["mode"], rec_sizes(r),
                  r["date_start"] or "not recorded", r["date_end"] or "–", wall, cpu,
-                 str(r["threads"]) if r["threads"] else "not recorded"]
+                 (str(r["threads"]) + (f", {r['jobs']} parts at a time" if r.get("jobs") else ""))
+                 if r["threads"] else "not recorded"]
         out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return "\n".join(out) + "\n"
 
@@ -1241,8 +1245,9 @@ def main():
               "of `models/claims.json` (far fewer samples, a shorter SI Fig 3), so their verdicts are not the "
               "reference ones. ")
             w(f"Scaled by the sizes of each run group, their runs need about {ecpu / 60:.0f} min of CPU time at "
-              f"full size, so at least {ecpu / th / 60:.0f} min of wall time on {th:.0f} threads; at these runs' "
-              f"wall times (a shared machine) about {est / 60:.0f} min, plus the analyses.\n\n")
+              f"full size, so at least {ecpu / th / 60:.0f} min of wall time on {th:.0f} threads"
+              + (f"; at these runs' wall times (a shared machine) about {est / 60:.0f} min, plus the analyses"
+                 if finite(est) else "") + ".\n\n")
         w("Every row's rule (claim, the paper's words and where they are, model and command, statistic, rule, "
           "sizes) is in `models/claims.json`, written before the run; `reproduce_report.py` applies it to the "
           "numbers. A rule changed after a run is recorded there with the date and the reason, and is shown in "
@@ -1327,12 +1332,15 @@ def main():
         w(f"{len(rows)} rows: {agree} agree, {fail} do not, {untested} untested (too few samples for the rule). "
           "Wall time of the runs behind this page: " + "; ".join(
               f"`{r['id']}` {r['seconds']:.0f} s" + (f" on {r['threads']} threads" if r["threads"] else "")
+              + (f" ({r['jobs']} parts at a time)" if r.get("jobs") else "")
               + (f" ({r['cpu_seconds']:.0f} s of CPU time)" if finite(r["cpu_seconds"]) else "")
               + (" (its simulations only)" if r["legacy"] else "") for r in recs)
           + " (the machine is shared, so a wall time is an upper bound)"
-          + (f"; the quick runs' simulations themselves {rwall:.0f} s of wall and {rcpu:.0f} s of CPU time. "
-             f"Estimated at full size: about {ecpu / 60:.0f} min of CPU time, at least {ecpu / th / 60:.0f} min "
-             f"of wall time on {th:.0f} threads (about {est / 60:.0f} min at these runs' wall times)"
+          + ((f"; the quick runs' simulations themselves " + (f"{rwall:.0f} s of wall and " if finite(rwall) else "")
+              + f"{rcpu:.0f} s of CPU time. "
+              f"Estimated at full size: about {ecpu / 60:.0f} min of CPU time, at least {ecpu / th / 60:.0f} min "
+              f"of wall time on {th:.0f} threads"
+              + (f" (about {est / 60:.0f} min at these runs' wall times)" if finite(est) else ""))
              if quick else "") + ".\n\n")
         done = [(i, c, r, rm) for i, (c, r, rm) in enumerate(news, 1) if r is not None]
         if news:
