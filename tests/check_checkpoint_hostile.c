@@ -119,7 +119,7 @@ static void save(const char *name, const bytes *b, int seal)
     fclose(f);
 }
 
-/* Where the fields are (format 7, io/checkpoint_file.c). */
+/* Where the fields are (format 8, io/checkpoint_file.c). */
 typedef struct layout {
     size_t version, made_by, provenance, folder, samples, output, summary, plugin_sha, n_done;
     size_t cur_frames, cur_n_cells, step, rng, n, A, boundary, x, L, p, sum_r;
@@ -141,8 +141,12 @@ static size_t skip_str(const bytes *b, size_t o)
 
 static size_t skip_buffer(const bytes *b, size_t o)
 {
-    uint64_t f = u64_at(b, o), r = u64_at(b, o + 8), sr = u64_at(b, o + 16), e = u64_at(b, o + 24);
-    return o + 32 + f * 40 + r * 80 + sr * 8 + e * 40; /* a cell row: record.h's columns */
+    /* frames, the rows of cells, springs, anchors and grid, events; per
+     * frame step, time, events before and the four groups' rows */
+    uint64_t f = u64_at(b, o), r = u64_at(b, o + 8), sr = u64_at(b, o + 16);
+    uint64_t ar = u64_at(b, o + 24), gr = u64_at(b, o + 32), e = u64_at(b, o + 40);
+    /* a row of each group: record.h's columns */
+    return o + 48 + f * 56 + r * 80 + sr * 8 + ar * 32 + gr * 16 + e * 40;
 }
 
 static layout find_fields(const bytes *b)
@@ -173,7 +177,7 @@ static layout find_fields(const bytes *b)
     ck_assert_msg(u64_at(b, o) == 0 && u64_at(b, o + 8) == 1,
                   "the fixture should stop inside its first sample");
     l.cur_frames = o + 24;
-    l.cur_n_cells = l.cur_frames + 32 + u64_at(b, l.cur_frames) * 16;
+    l.cur_n_cells = l.cur_frames + 48 + u64_at(b, l.cur_frames) * 24;
     l.step = skip_buffer(b, l.cur_frames);
     l.rng = l.step + 16 + 96 + 16;
     l.n = l.rng + 32;

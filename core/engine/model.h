@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "cellclutch/kinds.h"
 #include "cellclutch/plugin.h"
 
 typedef enum {
@@ -36,7 +37,16 @@ typedef enum {
 #define CC_OBS_CELLS   0x1u /* per-cell arrays */
 #define CC_OBS_SPRINGS 0x2u /* per-spring tension */
 #define CC_OBS_EVENTS  0x4u /* protrusions, flips, divisions, boundary events */
-#define CC_OBS_ALL     (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
+/* an elastic substrate's anchors and grid, with the frames of the cells or
+ * springs (record.h; nothing on a rigid substrate) */
+#define CC_OBS_SUBSTRATE 0x8u
+#define CC_OBS_ALL       (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS | CC_OBS_SUBSTRATE)
+
+/* output.substrate_grid_spacing and _margin when a model leaves them 0
+ * (one not made by the loader), um: 3 decay lengths of elastic_layer's
+ * defaults (models/MODEL.md §8.1). */
+#define CC_GRID_SPACING_DEFAULT 1.0
+#define CC_GRID_MARGIN_DEFAULT  30.0
 
 /* output.compression: default (0, so that a zeroed model has it), fast,
  * none, or a deflate level 1..CC_COMPRESSION_LEVEL_MAX. */
@@ -85,11 +95,22 @@ typedef struct cc_model {
     long record_every; /* record after every this many steps (>= 1) */
     unsigned observables;
     int compression; /* CC_COMPRESSION_*, or a deflate level */
+    /* the substrate's grid (record.h): spacing h > 0 and margin >= 0, um */
+    double grid_spacing, grid_margin;
 
     /* The unit of a params: key ("um"; "" when dimensionless) from the
      * loader's key table, for the outputs; NULL in a model the loader did
      * not make. */
     const char *(*param_unit)(const char *key);
 } cc_model;
+
+/* The observables a run of m records: output.observables, without the
+ * substrate's on a substrate with no layer operations (kinds.h). */
+static inline unsigned cc_model_recorded(const cc_model *m)
+{
+    const cc_plugin_descriptor *d = m->mechanism[CC_KIND_SUBSTRATE].descriptor;
+    const cc_substrate_ops *ops = d ? (const cc_substrate_ops *)d->ops : NULL;
+    return ops && ops->layer_stiffness ? m->observables : m->observables & ~CC_OBS_SUBSTRATE;
+}
 
 #endif

@@ -87,6 +87,14 @@ typedef struct cc_sim {
     size_t scratch_cap;
     double *speed, *g, *rate, *old_L, *new_L, *new_x, *sub_k, *sub_F_d;
     double *substrate_u, *strain_energy; /* the recorded substrate columns */
+    /* the last frame's anchors and grid (sim_frame.c), with room for
+     * cap_anchors and cap_grid rows, and the anchors' sort keys */
+    size_t cap_anchors, cap_grid;
+#define CC_SIM_COLUMN(field, name, type, store, unit) type *field;
+    CC_RECORD_ANCHOR_COLUMNS(CC_SIM_COLUMN)
+    CC_RECORD_GRID_COLUMNS(CC_SIM_COLUMN)
+#undef CC_SIM_COLUMN
+    struct cc_anchor_key *anchor_keys;
     unsigned char *at_floor;
     size_t *pair_cell; /* left cell of each head-to-head pair */
     double *pair_compression, *pair_rate;
@@ -116,6 +124,8 @@ static inline double cc_probability(cc_probability_form form, double rate, doubl
     return -__builtin_expm1(-q);
 }
 
+/* Free the frame's anchor and grid rows (sim_frame.c). */
+void cc_sim_free_frame_rows(cc_sim *sim);
 /* Grow the per-cell scratch arrays to the state's capacity. */
 int cc_sim_reserve(cc_sim *sim);
 /* Append an event of the current step. */

@@ -240,6 +240,7 @@ void cc_sim_free(cc_sim *sim)
     free(sim->sub_F_d);
     free(sim->substrate_u);
     free(sim->strain_energy);
+    cc_sim_free_frame_rows(sim);
     free(sim->pair_compression);
     free(sim->pair_rate);
     free(sim->at_floor);
@@ -368,38 +369,6 @@ int cc_sim_step(cc_sim *sim, cc_error *err)
     sim->step++;
     sim->time = (double)sim->step * sim->dt;
     return 0;
-}
-
-/* The recorded columns (record.h) of the state: one line for each. */
-int cc_sim_frame(cc_sim *sim, cc_frame *frame)
-{
-    cc_state *st = &sim->st;
-    int rc = 0;
-    if (st->layer.ops) {
-        rc = cc_layer_cell_columns(st, &sim->eq.layer, sim->substrate_u, sim->strain_energy);
-    } else {
-        for (size_t j = 0; j < st->n; j++)
-            sim->substrate_u[j] = sim->strain_energy[j] = 0;
-    }
-    *frame = (cc_frame){
-        .step = sim->step,
-        .time = sim->time,
-        .n = st->n,
-        .id = st->id,
-        .parent = st->parent,
-        .x = st->x,
-        .half_length = st->L,
-        .polarity = st->p,
-        .tension = st->tension,
-        .traction = st->traction,
-        .head_force = st->head_force,
-        .attached = st->attached,
-        .substrate_u = sim->substrate_u,
-        .strain_energy = sim->strain_energy,
-        .n_springs = cc_spring_count(st),
-        .spring_tension = st->spring,
-    };
-    return rc;
 }
 
 void cc_sim_state_replaced(cc_sim *sim)

@@ -64,7 +64,8 @@ static int check_buffer(const cc_sample_buffer *b, long sample, long last_step, 
                           .dt = m->dt,
                           .max_cells = CC_CKPT_MAX_CELLS,
                           .max_place = CC_CKPT_MAX_PLACE,
-                          .max_attached = m->params.N_back + m->params.N_front};
+                          .max_attached = m->params.N_back + m->params.N_front,
+                          .max_grid = CC_RECORD_MAX_GRID};
     char inner[400];
     if (cc_sbuf_check(b, &lim, inner, sizeof inner) == 0) return 0;
     return REFUSE("sample %ld, recorded %s", sample, inner);

@@ -35,8 +35,9 @@
 
 #define MAGIC "CCCKPT01"
 #define FORMAT_VERSION                                                                             \
-    7 /* 4: the boundary plugin's state block; 5: the provenance; 6: libdeflate's version in it;   \
-         7: the adhesions' anchors and displacements on an elastic substrate */
+    8 /* 4: the boundary plugin's state block; 5: the provenance; 6: libdeflate's version in it;   \
+         7: the adhesions' anchors and displacements on an elastic substrate; 8: the records'      \
+         anchors and grid of an elastic substrate (record.h's groups) */
 #define DIGEST_SIZE CC_CHECKPOINT_DIGEST_SIZE
 _Static_assert(DIGEST_SIZE == SHA256_DIGEST_SIZE, "the checkpoint ends with a SHA-256");
 /* Every array of cc_state comes from its lists (state.h); the assertions

@@ -478,8 +478,20 @@ int cc_h5r_mechanism_param(const cc_h5r *r, const char *kind, const char *name, 
 
 /* ---- the columns of a sample ----------------------------------------------------- */
 
-enum { G_FRAMES, G_CELLS, G_SPRINGS, G_EVENTS, G_COUNT };
-static const char *const group_name[G_COUNT] = {"frames", "cells", "springs", "events"};
+/* The groups of a sample: the frames, the ragged groups of record.h
+ * (G_ROWS + CC_GROUP_...), the events. */
+enum { G_FRAMES, G_ROWS, G_EVENTS = G_ROWS + CC_GROUP_COUNT, G_COUNT };
+static const char *const group_name[G_COUNT] = {"frames",
+#define GROUP_NAME(group, count, COLUMNS, offset) #group,
+                                                CC_RECORD_GROUPS(GROUP_NAME)
+#undef GROUP_NAME
+                                                    "events"};
+enum {
+    G_CELLS = G_ROWS + CC_GROUP_cells,
+    G_SPRINGS = G_ROWS + CC_GROUP_springs,
+    G_ANCHORS = G_ROWS + CC_GROUP_anchors,
+    G_GRID = G_ROWS + CC_GROUP_grid
+};
 
 typedef enum { T_I64, T_INT, T_F64 } col_type;
 /* How the columns of record.h are read: by their stored type. */
@@ -489,45 +501,85 @@ typedef enum { T_I64, T_INT, T_F64 } col_type;
 enum {
     C_STEP,
     C_TIME,
-    C_CELL_OFFSET,
-    C_SPRING_OFFSET,
-#define C_CELL(field, name, type, store, unit)   C_CELL_##field,
-#define C_SPRING(field, name, type, store, unit) C_SPRING_##field,
-    CC_RECORD_CELL_COLUMNS(C_CELL) /* the columns of record.h */
-    CC_RECORD_SPRING_COLUMNS(C_SPRING)
-#undef C_CELL
-#undef C_SPRING
-        C_EV_STEP,
+#define C_OFFSET(group, count, COLUMNS, offset) C_OFFSET_##group,
+    CC_RECORD_GROUPS(C_OFFSET)
+#undef C_OFFSET
+#define C_ROW(field, name, type, store, unit)  C_ROW_##field,
+#define C_GROUP(group, count, COLUMNS, offset) COLUMNS(C_ROW)
+        CC_RECORD_GROUPS(C_GROUP) /* the columns of record.h */
+#undef C_GROUP
+#undef C_ROW
+    C_EV_STEP,
     C_EV_TIME,
     C_EV_KIND,
     C_EV_CELL,
     C_EV_OTHER,
     C_COUNT
 };
+enum { C_FIRST_ROW = C_TIME + 1 + CC_GROUP_COUNT };
 
-/* The first column of the cells and of the springs. */
-enum { C_FIRST_CELL = C_SPRING_OFFSET + 1, C_FIRST_SPRING = C_FIRST_CELL + CC_CELL_COLUMN_COUNT };
+/* The columns of each group of record.h. */
+static const int group_columns[CC_GROUP_COUNT] = {
+#define ONE(field, name, type, store, unit)          +1
+#define GROUP_COLUMNS(group, count, COLUMNS, offset) (0 COLUMNS(ONE)),
+    CC_RECORD_GROUPS(GROUP_COLUMNS)
+#undef GROUP_COLUMNS
+#undef ONE
+};
 
 static const struct {
-    int group;
     const char *name;
     col_type type;
 } col[C_COUNT] = {
-    [C_STEP] = {G_FRAMES, "step", T_I64},
-    [C_TIME] = {G_FRAMES, "time", T_F64},
-    [C_CELL_OFFSET] = {G_FRAMES, "cell_offset", T_I64},
-    [C_SPRING_OFFSET] = {G_FRAMES, "spring_offset", T_I64},
-#define C_CELL(field, name, type, store, unit)   [C_CELL_##field] = {G_CELLS, name, T_##store},
-#define C_SPRING(field, name, type, store, unit) [C_SPRING_##field] = {G_SPRINGS, name, T_##store},
-    CC_RECORD_CELL_COLUMNS(C_CELL) CC_RECORD_SPRING_COLUMNS(C_SPRING)
-#undef C_CELL
-#undef C_SPRING
-        [C_EV_STEP] = {G_EVENTS, "step", T_I64},
-    [C_EV_TIME] = {G_EVENTS, "time", T_F64},
-    [C_EV_KIND] = {G_EVENTS, "kind", T_INT},
-    [C_EV_CELL] = {G_EVENTS, "cell", T_I64},
-    [C_EV_OTHER] = {G_EVENTS, "other", T_I64},
+    [C_STEP] = {"step", T_I64},
+    [C_TIME] = {"time", T_F64},
+#define C_OFFSET(group, count, COLUMNS, offset) [C_OFFSET_##group] = {offset, T_I64},
+    CC_RECORD_GROUPS(C_OFFSET)
+#undef C_OFFSET
+#define C_ROW(field, name, type, store, unit)  [C_ROW_##field] = {name, T_##store},
+#define C_GROUP(group, count, COLUMNS, offset) COLUMNS(C_ROW)
+        CC_RECORD_GROUPS(C_GROUP)
+#undef C_GROUP
+#undef C_ROW
+            [C_EV_STEP] = {"step", T_I64},
+    [C_EV_TIME] = {"time", T_F64},
+    [C_EV_KIND] = {"kind", T_INT},
+    [C_EV_CELL] = {"cell", T_I64},
+    [C_EV_OTHER] = {"other", T_I64},
 };
+
+/* The group column c belongs to. */
+static int column_group(int c)
+{
+    if (c < C_FIRST_ROW) return G_FRAMES;
+    if (c >= C_EV_STEP) return G_EVENTS;
+    int at = C_FIRST_ROW, g = 0;
+    while (c >= at + group_columns[g])
+        at += group_columns[g++];
+    return G_ROWS + g;
+}
+
+/* The first column of group g. */
+static int group_first(int g)
+{
+    if (g == G_FRAMES) return C_STEP;
+    if (g == G_EVENTS) return C_EV_STEP;
+    int c = C_FIRST_ROW;
+    for (int i = G_ROWS; i < g; i++)
+        c += group_columns[i - G_ROWS];
+    return c;
+}
+
+/* The group that column c is there with: its own, but for the offsets of
+ * the anchors and the grid, which the frames hold when their group is
+ * there (those of the cells and springs always). */
+static int column_needs(int c)
+{
+    int g = c - C_OFFSET_cells;
+    if (c >= C_OFFSET_cells && c < C_FIRST_ROW)
+        return g <= CC_GROUP_springs ? G_FRAMES : G_ROWS + g;
+    return column_group(c);
+}
 
 static size_t elem_size(col_type t)
 {
@@ -563,7 +615,7 @@ static void sets_close(sample_sets *q)
  * and rank and that its bytes fit what the file can hold. */
 static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
 {
-    const char *gn = group_name[col[c].group];
+    const char *gn = group_name[column_group(c)];
     char path[64];
     snprintf(path, sizeof path, "%s/%s", gn, col[c].name);
     int e = cc_h5c_hard_path(g, path, q->where, err);
@@ -614,30 +666,31 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
  * substrate's (cells/substrate_u, cells/strain_energy). */
 static int column_optional(int c)
 {
-    return c == C_CELL_substrate_u || c == C_CELL_strain_energy;
+    return c == C_ROW_substrate_u || c == C_ROW_strain_energy;
 }
 
 /* A group is recorded whole or not at all (but for its optional columns);
- * every column of it has its rows (frames: the offsets one more). */
+ * every column of it has its rows (an offset: the frames' one more). */
 static int check_shapes(sample_sets *q, cc_error *err)
 {
-    int first[G_COUNT] = {C_STEP, C_FIRST_CELL, C_FIRST_SPRING, C_EV_STEP};
     for (int gi = 0; gi < G_COUNT; gi++)
-        q->present[gi] = q->d[first[gi]] >= 0;
+        q->present[gi] = q->d[group_first(gi)] >= 0;
     if (!q->present[G_FRAMES])
         return cc_error_set(err, "%s/frames/step: no such dataset (expected the recorded frames)",
                             q->where);
     for (int c = 0; c < C_COUNT; c++) {
-        int gi = col[c].group;
+        int gi = column_group(c), with = column_needs(c);
         const char *gn = group_name[gi];
-        if (q->d[c] < 0 && q->present[gi] && column_optional(c)) continue; /* an older file */
-        if ((q->d[c] >= 0) != q->present[gi])
+        int there = q->present[gi] && q->present[with];
+        if (q->d[c] < 0 && there && column_optional(c)) continue; /* an older file */
+        if ((q->d[c] >= 0) != there)
             return cc_error_set(err, "%s/%s/%s: %s", q->where, gn, col[c].name,
-                                q->present[gi] ? "missing, but the group holds the other columns"
-                                               : "present without the group's first column");
-        if (!q->present[gi]) continue;
-        size_t want = q->rows[first[gi]];
-        if (c == C_CELL_OFFSET || c == C_SPRING_OFFSET) want++;
+                                there        ? "missing, but the group holds the other columns"
+                                : with != gi ? "present without its group"
+                                             : "present without the group's first column");
+        if (!there) continue;
+        size_t want = q->rows[group_first(gi)];
+        if (c >= C_OFFSET_cells && c < C_FIRST_ROW) want++;
         if (q->rows[c] != want)
             return cc_error_set(err, "%s/%s/%s: %zu rows where %zu were expected", q->where, gn,
                                 col[c].name, q->rows[c], want);
@@ -654,10 +707,10 @@ static int read_columns(sample_sets *q, cc_error *err)
         q->buf[c] = malloc((n ? n : 1) * elem_size(col[c].type));
         if (!q->buf[c])
             return cc_error_set(err, "%s/%s/%s: out of memory for %zu rows", q->where,
-                                group_name[col[c].group], col[c].name, n);
+                                group_name[column_group(c)], col[c].name, n);
         if (n &&
             H5Dread(q->d[c], mem_type(col[c].type), H5S_ALL, H5S_ALL, H5P_DEFAULT, q->buf[c]) < 0)
-            return cc_h5u_fail(err, "%s/%s/%s: cannot read", q->where, group_name[col[c].group],
+            return cc_h5u_fail(err, "%s/%s/%s: cannot read", q->where, group_name[column_group(c)],
                                col[c].name);
     }
     return 0;
@@ -668,22 +721,25 @@ static void hand_over(sample_sets *q, cc_h5r_sample *s)
     void **b = q->buf;
     s->step = b[C_STEP];
     s->time = b[C_TIME];
-    s->cell_offset = b[C_CELL_OFFSET];
-    s->spring_offset = b[C_SPRING_OFFSET];
-#define TAKE_CELL(field, name, type, store, unit)   s->field = b[C_CELL_##field];
-#define TAKE_SPRING(field, name, type, store, unit) s->field = b[C_SPRING_##field];
-    CC_RECORD_CELL_COLUMNS(TAKE_CELL)
-    CC_RECORD_SPRING_COLUMNS(TAKE_SPRING)
-#undef TAKE_CELL
-#undef TAKE_SPRING
+    s->cell_offset = b[C_OFFSET_cells];
+    s->spring_offset = b[C_OFFSET_springs];
+    s->anchor_offset = b[C_OFFSET_anchors];
+    s->grid_offset = b[C_OFFSET_grid];
+#define TAKE(field, name, type, store, unit)      s->field = b[C_ROW_##field];
+#define TAKE_GROUP(group, count, COLUMNS, offset) COLUMNS(TAKE)
+    CC_RECORD_GROUPS(TAKE_GROUP)
+#undef TAKE_GROUP
+#undef TAKE
     s->ev_step = b[C_EV_STEP];
     s->ev_time = b[C_EV_TIME];
     s->ev_kind = b[C_EV_KIND];
     s->ev_cell = b[C_EV_CELL];
     s->ev_other = b[C_EV_OTHER];
     s->n_frames = q->rows[C_STEP];
-    s->n_rows = q->present[G_CELLS] ? q->rows[C_FIRST_CELL] : 0;
-    s->n_spring_rows = q->present[G_SPRINGS] ? q->rows[C_FIRST_SPRING] : 0;
+    size_t *rows[CC_GROUP_COUNT] = {&s->n_rows, &s->n_spring_rows, &s->n_anchor_rows,
+                                    &s->n_grid_rows};
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        *rows[g] = q->present[G_ROWS + g] ? q->rows[group_first(G_ROWS + g)] : 0;
     s->n_events = q->present[G_EVENTS] ? q->rows[C_EV_STEP] : 0;
     memset(q->buf, 0, sizeof q->buf);
 }
@@ -710,7 +766,7 @@ static int check_offsets(const char *where, const char *name, const int64_t *off
     return 0;
 }
 
-static int check_frames(const char *where, const cc_h5r_sample *s, int cells, int springs,
+static int check_frames(const char *where, const cc_h5r_sample *s, const int *present,
                         cc_error *err)
 {
     if (s->step[0] != 0 || s->time[0] != 0)
@@ -730,9 +786,16 @@ static int check_frames(const char *where, const cc_h5r_sample *s, int cells, in
                                 "previous frame's was expected",
                                 where, f, s->time[f]);
     }
-    if (check_offsets(where, "cell_offset", s->cell_offset, s->n_frames, cells, s->n_rows, err) ||
-        check_offsets(where, "spring_offset", s->spring_offset, s->n_frames, springs,
+    if (check_offsets(where, "cell_offset", s->cell_offset, s->n_frames, present[G_CELLS],
+                      s->n_rows, err) ||
+        check_offsets(where, "spring_offset", s->spring_offset, s->n_frames, present[G_SPRINGS],
                       s->n_spring_rows, err))
+        return -1;
+    if (s->anchor_offset && check_offsets(where, "anchor_offset", s->anchor_offset, s->n_frames, 1,
+                                          s->n_anchor_rows, err))
+        return -1;
+    if (s->grid_offset &&
+        check_offsets(where, "grid_offset", s->grid_offset, s->n_frames, 1, s->n_grid_rows, err))
         return -1;
     for (size_t f = 0; f < s->n_frames; f++) {
         int64_t nc = s->cell_offset[f + 1] - s->cell_offset[f];
@@ -752,14 +815,21 @@ static int check_frames(const char *where, const cc_h5r_sample *s, int cells, in
 #define MAX_FORCE  1e100
 #define MAX_ENERGY 1e100 /* nN um */
 
-static int finite_column(const char *where, const char *name, const double *v, size_t n, double lo,
-                         double hi, const char *what, cc_error *err)
+/* Every v[i] (dataset GROUP/NAME) finite in [lo, hi]. */
+static int finite_in(const char *where, const char *group, const char *name, const double *v,
+                     size_t n, double lo, double hi, const char *what, cc_error *err)
 {
     for (size_t i = 0; i < n; i++)
         if (!(v[i] >= lo && v[i] <= hi))
-            return cc_error_set(err, "%s/cells/%s: row %zu is %g where %s was expected", where,
+            return cc_error_set(err, "%s/%s/%s: row %zu is %g where %s was expected", where, group,
                                 name, i, v[i], what);
     return 0;
+}
+
+static int finite_column(const char *where, const char *name, const double *v, size_t n, double lo,
+                         double hi, const char *what, cc_error *err)
+{
+    return finite_in(where, "cells", name, v, n, lo, hi, what, err);
 }
 
 static int check_cells(const char *where, const cc_h5r_sample *s, cc_error *err)
@@ -816,6 +886,53 @@ static int check_springs(const char *where, const cc_h5r_sample *s, cc_error *er
     return 0;
 }
 
+/* Within each frame, x[] (dataset GROUP/x, rows off[f] .. off[f+1]-1)
+ * increasing (strictly: strict). */
+static int ordered_in_frames(const char *where, const char *group, const double *x,
+                             const int64_t *off, size_t n_frames, int strict, cc_error *err)
+{
+    for (size_t f = 0; f < n_frames; f++)
+        for (int64_t i = off[f] + 1; i < off[f + 1]; i++)
+            if (strict ? !(x[i] > x[i - 1]) : !(x[i] >= x[i - 1]))
+                return cc_error_set(err,
+                                    "%s/%s/x: row %lld is %g, below row %lld (%g) of the same "
+                                    "frame %zu where places in %s order were expected",
+                                    where, group, (long long)i, x[i], (long long)i - 1, x[i - 1], f,
+                                    strict ? "increasing" : "non-decreasing");
+    return 0;
+}
+
+/* The anchors (sorted within each frame, of cells below the id bound) and
+ * the grid (increasing within each frame). */
+static int check_substrate(const char *where, const cc_h5r_sample *s, cc_error *err)
+{
+    size_t na = s->n_anchor_rows, ng = s->n_grid_rows;
+    if (s->anchor_offset) {
+        for (size_t i = 0; i < na; i++)
+            if (s->anchor_cell[i] < 0 || (uint64_t)s->anchor_cell[i] >= s->id_bound)
+                return cc_error_set(err,
+                                    "%s/anchors/cell: row %zu is %lld where the id of a cell "
+                                    "(0 to %zu) was expected",
+                                    where, i, (long long)s->anchor_cell[i], s->id_bound - 1);
+        if (finite_in(where, "anchors", "x", s->anchor_x, na, -MAX_LENGTH, MAX_LENGTH,
+                      "a finite place within 1e12 um", err) ||
+            finite_in(where, "anchors", "u", s->anchor_u, na, -MAX_LENGTH, MAX_LENGTH,
+                      "a finite displacement within 1e12 um", err) ||
+            finite_in(where, "anchors", "force", s->anchor_force, na, -MAX_FORCE, MAX_FORCE,
+                      "a finite force within 1e100 nN", err) ||
+            ordered_in_frames(where, "anchors", s->anchor_x, s->anchor_offset, s->n_frames, 0, err))
+            return -1;
+    }
+    if (s->grid_offset &&
+        (finite_in(where, "grid", "x", s->grid_x, ng, -MAX_LENGTH, MAX_LENGTH,
+                   "a finite place within 1e12 um", err) ||
+         finite_in(where, "grid", "u", s->grid_u, ng, -MAX_LENGTH, MAX_LENGTH,
+                   "a finite displacement within 1e12 um", err) ||
+         ordered_in_frames(where, "grid", s->grid_x, s->grid_offset, s->n_frames, 1, err)))
+        return -1;
+    return 0;
+}
+
 static int check_events(const char *where, const cc_h5r_sample *s, cc_error *err)
 {
     long long bound = (long long)s->id_bound;
@@ -868,24 +985,29 @@ static int check_values(const cc_h5r *r, const char *where, const sample_sets *q
                         cc_error *err)
 {
     s->id_bound = id_bound(r, s);
-    if (check_frames(where, s, q->present[G_CELLS], q->present[G_SPRINGS], err) ||
-        check_cells(where, s, err) || check_springs(where, s, err) || check_events(where, s, err))
+    if (check_frames(where, s, q->present, err) || check_cells(where, s, err) ||
+        check_springs(where, s, err) || check_substrate(where, s, err) ||
+        check_events(where, s, err))
         return -1;
     return 0;
 }
 
 void cc_h5r_sample_free(cc_h5r_sample *s)
 {
-#define COLUMN(field, name, type, store, unit) s->field,
+#define COLUMN(field, name, type, store, unit)       s->field,
+#define GROUP_COLUMNS(group, count, COLUMNS, offset) COLUMNS(COLUMN)
     void *all[] = {s->step,
                    s->time,
                    s->cell_offset,
                    s->spring_offset,
-                   CC_RECORD_CELL_COLUMNS(COLUMN) CC_RECORD_SPRING_COLUMNS(COLUMN) s->ev_step,
+                   s->anchor_offset,
+                   s->grid_offset,
+                   CC_RECORD_GROUPS(GROUP_COLUMNS) s->ev_step,
                    s->ev_cell,
                    s->ev_other,
                    s->ev_time,
                    s->ev_kind};
+#undef GROUP_COLUMNS
 #undef COLUMN
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         free(all[i]);

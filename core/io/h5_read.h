@@ -78,6 +78,12 @@ typedef struct cc_h5r_info {
  *   head_force and spring tensions at most 1e100 nN, strain_energy at most
  *   1e100 nN um in size (so sums and spans are finite); polarity -1 or +1,
  *   attached >= 0;
+ * - anchors and grid (an elastic substrate's, record.h) each wholly
+ *   present, with their offsets (anchor_offset, grid_offset: 0 first,
+ *   non-decreasing, ending at their rows), or wholly absent (NULL, 0
+ *   rows); anchors/x non-decreasing and grid/x increasing within each
+ *   frame, x and u at most 1e12 um and force at most 1e100 nN in size,
+ *   anchors/cell in [0, id bound);
  * - ev_kind in 0..4, ev_step >= 0, ev_time finite; the cell of a
  *   protrusion, flip or division in [0, id bound), of a wall release or
  *   ring closure -1; a flip's other -1 or +1, a division's other (the
@@ -89,6 +95,8 @@ typedef struct cc_h5r_sample {
     double *time;
     int64_t *cell_offset;   /* n_frames + 1 */
     int64_t *spring_offset; /* n_frames + 1 */
+    /* n_frames + 1 each; NULL when the file has no anchors, no grid */
+    int64_t *anchor_offset, *grid_offset;
     size_t n_rows;
     /* the columns of record.h, as read: a long as int64_t */
 #define CC_H5R_TYPE_I64                               int64_t
@@ -99,6 +107,10 @@ typedef struct cc_h5r_sample {
     CC_RECORD_CELL_COLUMNS(CC_H5R_COLUMN)
     size_t n_spring_rows;
     CC_RECORD_SPRING_COLUMNS(CC_H5R_COLUMN)
+    size_t n_anchor_rows;
+    CC_RECORD_ANCHOR_COLUMNS(CC_H5R_COLUMN)
+    size_t n_grid_rows;
+    CC_RECORD_GRID_COLUMNS(CC_H5R_COLUMN)
 #undef CC_H5R_COLUMN
     size_t n_events;
     int64_t *ev_step, *ev_cell, *ev_other;
@@ -160,6 +172,12 @@ void cc_h5r_sample_free(cc_h5r_sample *s);
  * under /points. */
 int cc_h5r_check_sample_group(int64_t file, const char *name, const char *gpath, long n_cells,
                               cc_error *err);
+
+/* Rows of frame f at offsets off (cell_offset, anchor_offset, ...). */
+static inline size_t cc_h5r_frame_rows(const int64_t *off, size_t f)
+{
+    return (size_t)(off[f + 1] - off[f]);
+}
 
 /* Number of cells in frame f. */
 static inline size_t cc_h5r_frame_cells(const cc_h5r_sample *s, size_t f)

@@ -33,19 +33,20 @@
         const double *: cc_h5u_column_f64,                                                         \
         const int *: cc_h5u_column_int)(c, v, n, err)
 
-/* Columns of one sample, by group. */
+/* Columns of one sample, by group: the frames (with the offset of each
+ * ragged group of record.h), the ragged groups' columns, the events. */
 enum {
     COL_FRAME_STEP,
     COL_FRAME_TIME,
-    COL_CELL_OFFSET,
-    COL_SPRING_OFFSET,
-#define COL_CELL(field, name, type, store, unit)   COL_CELL_##field,
-#define COL_SPRING(field, name, type, store, unit) COL_SPRING_##field,
-    CC_RECORD_CELL_COLUMNS(COL_CELL) /* the columns of record.h */
-    CC_RECORD_SPRING_COLUMNS(COL_SPRING)
-#undef COL_CELL
-#undef COL_SPRING
-        COL_EVENT_STEP,
+#define COL_OFFSET(group, count, COLUMNS, offset) COL_OFFSET_##group,
+    CC_RECORD_GROUPS(COL_OFFSET)
+#undef COL_OFFSET
+#define COL_ROW(field, name, type, store, unit)  COL_ROW_##field,
+#define COL_GROUP(group, count, COLUMNS, offset) COLUMNS(COL_ROW)
+        CC_RECORD_GROUPS(COL_GROUP) /* the columns of record.h */
+#undef COL_GROUP
+#undef COL_ROW
+    COL_EVENT_STEP,
     COL_EVENT_TIME,
     COL_EVENT_KIND,
     COL_EVENT_CELL,
@@ -53,39 +54,70 @@ enum {
     COL_COUNT
 };
 
-/* The first column of the cells and of the springs: there when its group is. */
-enum {
-    COL_FIRST_CELL = COL_SPRING_OFFSET + 1,
-    COL_FIRST_SPRING = COL_FIRST_CELL + CC_CELL_COLUMN_COUNT
+/* The groups: the frames, those of record.h (GROUP_ROWS + CC_GROUP_...),
+ * the events. */
+enum { GROUP_FRAMES, GROUP_ROWS, GROUP_EVENTS = GROUP_ROWS + CC_GROUP_COUNT, GROUP_COUNT };
+
+static const char *const group_names[GROUP_COUNT] = {"frames",
+#define GROUP_NAME(group, count, COLUMNS, offset) #group,
+                                                     CC_RECORD_GROUPS(GROUP_NAME)
+#undef GROUP_NAME
+                                                         "events"};
+
+enum { COL_FIRST_ROW = COL_FRAME_TIME + 1 + CC_GROUP_COUNT };
+
+/* The columns of each group of record.h. */
+static const int group_columns[CC_GROUP_COUNT] = {
+#define ONE(field, name, type, store, unit)          +1
+#define GROUP_COLUMNS(group, count, COLUMNS, offset) (0 COLUMNS(ONE)),
+    CC_RECORD_GROUPS(GROUP_COLUMNS)
+#undef GROUP_COLUMNS
+#undef ONE
 };
 
-enum { GROUP_FRAMES, GROUP_CELLS, GROUP_SPRINGS, GROUP_EVENTS, GROUP_COUNT };
-
-static const char *const group_names[GROUP_COUNT] = {"frames", "cells", "springs", "events"};
-
 static const struct {
-    int group;
     const char *name;
     cc_h5u_type type;
     const char *unit;
 } columns[COL_COUNT] = {
-    [COL_FRAME_STEP] = {GROUP_FRAMES, "step", CC_H5U_I64, NULL},
-    [COL_FRAME_TIME] = {GROUP_FRAMES, "time", CC_H5U_F64, "min"},
-    [COL_CELL_OFFSET] = {GROUP_FRAMES, "cell_offset", CC_H5U_I64, NULL},
-    [COL_SPRING_OFFSET] = {GROUP_FRAMES, "spring_offset", CC_H5U_I64, NULL},
-#define COL_CELL(field, name, type, store, unit)                                                   \
-    [COL_CELL_##field] = {GROUP_CELLS, name, CC_H5U_##store, unit},
-#define COL_SPRING(field, name, type, store, unit)                                                 \
-    [COL_SPRING_##field] = {GROUP_SPRINGS, name, CC_H5U_##store, unit},
-    CC_RECORD_CELL_COLUMNS(COL_CELL) CC_RECORD_SPRING_COLUMNS(COL_SPRING)
-#undef COL_CELL
-#undef COL_SPRING
-        [COL_EVENT_STEP] = {GROUP_EVENTS, "step", CC_H5U_I64, NULL},
-    [COL_EVENT_TIME] = {GROUP_EVENTS, "time", CC_H5U_F64, "min"},
-    [COL_EVENT_KIND] = {GROUP_EVENTS, "kind", CC_H5U_I32, NULL},
-    [COL_EVENT_CELL] = {GROUP_EVENTS, "cell", CC_H5U_I64, NULL},
-    [COL_EVENT_OTHER] = {GROUP_EVENTS, "other", CC_H5U_I64, NULL},
+    [COL_FRAME_STEP] = {"step", CC_H5U_I64, NULL},
+    [COL_FRAME_TIME] = {"time", CC_H5U_F64, "min"},
+#define COL_OFFSET(group, count, COLUMNS, offset) [COL_OFFSET_##group] = {offset, CC_H5U_I64, NULL},
+    CC_RECORD_GROUPS(COL_OFFSET)
+#undef COL_OFFSET
+#define COL_ROW(field, name, type, store, unit)  [COL_ROW_##field] = {name, CC_H5U_##store, unit},
+#define COL_GROUP(group, count, COLUMNS, offset) COLUMNS(COL_ROW)
+        CC_RECORD_GROUPS(COL_GROUP)
+#undef COL_GROUP
+#undef COL_ROW
+            [COL_EVENT_STEP] = {"step", CC_H5U_I64, NULL},
+    [COL_EVENT_TIME] = {"time", CC_H5U_F64, "min"},
+    [COL_EVENT_KIND] = {"kind", CC_H5U_I32, NULL},
+    [COL_EVENT_CELL] = {"cell", CC_H5U_I64, NULL},
+    [COL_EVENT_OTHER] = {"other", CC_H5U_I64, NULL},
 };
+
+/* The group column c belongs to. */
+static int column_group(int c)
+{
+    if (c < COL_FIRST_ROW) return GROUP_FRAMES;
+    if (c >= COL_EVENT_STEP) return GROUP_EVENTS;
+    int at = COL_FIRST_ROW, g = 0;
+    while (c >= at + group_columns[g])
+        at += group_columns[g++];
+    return GROUP_ROWS + g;
+}
+
+/* The group without which column c is not written: its own, but for the
+ * frames' offsets of the anchors and the grid, which go with their group
+ * (the cells' and springs' are always there, as they have always been). */
+static int column_needs(int c)
+{
+    int g = c - COL_OFFSET_cells;
+    if (c >= COL_OFFSET_cells && c < COL_FIRST_ROW)
+        return g <= CC_GROUP_springs ? GROUP_FRAMES : GROUP_ROWS + g;
+    return column_group(c);
+}
 
 #define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
 
@@ -106,7 +138,7 @@ struct cc_h5 {
     hid_t sample_group;
     int have[COL_COUNT];
     cc_h5u_column col[COL_COUNT];
-    int64_t cell_rows, spring_rows; /* rows so far in this sample */
+    int64_t rows[CC_GROUP_COUNT]; /* rows of each group of record.h so far in this sample */
 };
 
 /* ---- the file-level attributes ------------------------------------------ */
@@ -391,7 +423,7 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     }
     h->file = H5I_INVALID_HID;
     h->sample_group = H5I_INVALID_HID;
-    h->observables = model->observables;
+    h->observables = cc_model_recorded(model);
     int level, by_planes;
     double noise;
     compression_of(model->compression, &level, &by_planes, &noise);
@@ -479,7 +511,7 @@ int cc_h5_add_point(cc_h5 *h, long point, const cc_model *model, unsigned long l
     unsigned *obs = realloc(h->point_obs, (size_t)(point + 1) * sizeof *obs);
     if (!obs) return cc_error_set(err, "output '%s': out of memory", h->path);
     h->point_obs = obs;
-    obs[point] = model->observables;
+    obs[point] = cc_model_recorded(model);
     char path[48];
     snprintf(path, sizeof path, "/points/%06ld", point);
     hid_t g = cc_h5u_group_create(h->file, path);
@@ -553,9 +585,14 @@ static int fail(cc_h5 *h)
 
 static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
 {
-    int want[GROUP_COUNT] = {1, (h->observables & CC_OBS_CELLS) != 0,
-                             (h->observables & CC_OBS_SPRINGS) != 0,
-                             (h->observables & CC_OBS_EVENTS) != 0};
+    int substrate = (h->observables & CC_OBS_SUBSTRATE) != 0;
+    int want[GROUP_COUNT] = {[GROUP_FRAMES] = 1,
+                             [GROUP_ROWS + CC_GROUP_cells] = (h->observables & CC_OBS_CELLS) != 0,
+                             [GROUP_ROWS + CC_GROUP_springs] =
+                                 (h->observables & CC_OBS_SPRINGS) != 0,
+                             [GROUP_ROWS + CC_GROUP_anchors] = substrate,
+                             [GROUP_ROWS + CC_GROUP_grid] = substrate,
+                             [GROUP_EVENTS] = (h->observables & CC_OBS_EVENTS) != 0};
     for (int g = 0; g < GROUP_COUNT; g++) {
         groups[g] = H5I_INVALID_HID;
         if (!want[g]) continue;
@@ -564,10 +601,11 @@ static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
             return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path, group_names[g]);
     }
     for (int c = 0; c < COL_COUNT; c++) {
-        hid_t g = groups[columns[c].group];
-        if (g < 0) continue;
+        int group = column_group(c);
+        hid_t g = groups[group];
+        if (g < 0 || groups[column_needs(c)] < 0) continue;
         char full[96];
-        snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, group_names[columns[c].group],
+        snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, group_names[group],
                  columns[c].name);
         if (cc_h5u_column_create(&h->col[c], g, columns[c].name, full, columns[c].type,
                                  columns[c].unit, &h->packer, err) != 0)
@@ -578,9 +616,10 @@ static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
         cc_h5u_attr_string(h->col[COL_EVENT_KIND].dset, "names", CC_EVENT_KIND_NAMES, err) != 0)
         return -1;
     /* Offsets start with the row of frame 0. */
-    if (cc_h5u_column_one_i64(&h->col[COL_CELL_OFFSET], 0, err) != 0 ||
-        cc_h5u_column_one_i64(&h->col[COL_SPRING_OFFSET], 0, err) != 0)
-        return -1;
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        if (h->have[COL_OFFSET_cells + g] &&
+            cc_h5u_column_one_i64(&h->col[COL_OFFSET_cells + g], 0, err) != 0)
+            return -1;
     return 0;
 }
 
@@ -618,7 +657,7 @@ static int begin(cc_h5 *h, long point, long sample, cc_error *err)
     }
     h->sample = sample;
     h->sample_open = 1;
-    h->cell_rows = h->spring_rows = 0;
+    memset(h->rows, 0, sizeof h->rows);
     hid_t groups[GROUP_COUNT] = {H5I_INVALID_HID, H5I_INVALID_HID, H5I_INVALID_HID,
                                  H5I_INVALID_HID};
     int rc = cc_h5u_attr_int64(h->sample_group, "sample", sample, err);
@@ -638,52 +677,55 @@ int cc_h5_begin_point_sample(cc_h5 *h, long point, long sample, cc_error *err)
     return begin(h, point, sample, err);
 }
 
+/* Whether the rows of group g are written (the first of its columns is). */
+static int group_written(const cc_h5 *h, int g)
+{
+    int c = COL_FIRST_ROW;
+    for (int i = 0; i < g; i++)
+        c += group_columns[i];
+    return h->have[c];
+}
+
 int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
 {
     if (usable(h, 1, "frame", err) != 0) return -1;
     if (!f) return cc_error_set(err, "output '%s': frame is NULL", h->path);
-    int cells = h->have[COL_FIRST_CELL], springs = h->have[COL_FIRST_SPRING];
 #define MISSING(field, name, type, store, unit) || !f->field
-    if (cells && f->n > 0 && (0 CC_RECORD_CELL_COLUMNS(MISSING)))
-        return cc_error_set(err, "output '%s': frame at step %ld lacks a per-cell array", h->path,
-                            f->step);
-    if (springs && f->n_springs > 0 && (0 CC_RECORD_SPRING_COLUMNS(MISSING)))
-        return cc_error_set(err, "output '%s': frame at step %ld lacks spring tensions", h->path,
-                            f->step);
+#define CHECK_GROUP(group, count, COLUMNS, offset)                                                 \
+    if (group_written(h, CC_GROUP_##group) && f->count > 0 && (0 COLUMNS(MISSING)))                \
+        return cc_error_set(err, "output '%s': frame at step %ld lacks a column of its %s",        \
+                            h->path, f->step, #group);
+    CC_RECORD_GROUPS(CHECK_GROUP)
+#undef CHECK_GROUP
+#undef MISSING
     if (f->n_springs > f->n)
         return cc_error_set(err, "output '%s': frame at step %ld has %zu springs for %zu cells",
                             h->path, f->step, f->n_springs, f->n);
 
     cc_h5u_column *c = h->col;
     long step = f->step;
-    h->cell_rows += (int64_t)f->n;
-    h->spring_rows += (int64_t)f->n_springs;
     int rc = cc_h5u_column_long(&c[COL_FRAME_STEP], &step, 1, err);
     if (rc == 0) rc = cc_h5u_column_f64(&c[COL_FRAME_TIME], &f->time, 1, err);
-    if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_CELL_OFFSET], h->cell_rows, err);
-    if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_SPRING_OFFSET], h->spring_rows, err);
-#define WRITE_CELLS(field, name, type, store, unit)                                                \
-    if (rc == 0) rc = COLUMN_WRITE(&c[COL_CELL_##field], f->field, f->n, err);
-#define WRITE_SPRINGS(field, name, type, store, unit)                                              \
-    if (rc == 0) rc = COLUMN_WRITE(&c[COL_SPRING_##field], f->field, f->n_springs, err);
-#define PERIOD_CELLS(field, name, type, store, unit)   c[COL_CELL_##field].period = f->n;
-#define PERIOD_SPRINGS(field, name, type, store, unit) c[COL_SPRING_##field].period = f->n_springs;
-    if (cells) {
-        CC_RECORD_CELL_COLUMNS(PERIOD_CELLS)
+#define WRITE_OFFSET(group, count, COLUMNS, offset)                                                \
+    h->rows[CC_GROUP_##group] += (int64_t)f->count;                                                \
+    if (rc == 0 && h->have[COL_OFFSET_##group])                                                    \
+        rc = cc_h5u_column_one_i64(&c[COL_OFFSET_##group], h->rows[CC_GROUP_##group], err);
+    CC_RECORD_GROUPS(WRITE_OFFSET)
+#undef WRITE_OFFSET
+    /* Each group's columns: their period (the rows of a frame) and rows. */
+#define PERIOD(field, name, type, store, unit) c[COL_ROW_##field].period = n;
+#define WRITE(field, name, type, store, unit)                                                      \
+    if (rc == 0 && n > 0) rc = COLUMN_WRITE(&c[COL_ROW_##field], f->field, n, err);
+#define WRITE_GROUP(group, count, COLUMNS, offset)                                                 \
+    if (group_written(h, CC_GROUP_##group)) {                                                      \
+        size_t n = f->count;                                                                       \
+        COLUMNS(PERIOD)                                                                            \
+        COLUMNS(WRITE)                                                                             \
     }
-    if (springs) {
-        CC_RECORD_SPRING_COLUMNS(PERIOD_SPRINGS)
-    }
-#undef PERIOD_CELLS
-#undef PERIOD_SPRINGS
-    if (cells && f->n > 0) {
-        CC_RECORD_CELL_COLUMNS(WRITE_CELLS)
-    }
-    if (springs && f->n_springs > 0) {
-        CC_RECORD_SPRING_COLUMNS(WRITE_SPRINGS)
-    }
-#undef WRITE_CELLS
-#undef WRITE_SPRINGS
+    CC_RECORD_GROUPS(WRITE_GROUP)
+#undef WRITE_GROUP
+#undef WRITE
+#undef PERIOD
     return rc == 0 ? 0 : fail(h);
 }
 

@@ -18,15 +18,15 @@ typedef struct cc_sample_buffer {
     size_t n_frames, cap_frames;
     long *step;
     double *time;
-    size_t *n_cells, *n_springs;
-    size_t *events_before; /* events recorded before this frame */
-    /* per cell row, all frames concatenated: the columns of record.h */
-    size_t n_rows, cap_rows;
+    size_t *events_before;             /* events recorded before this frame */
+    size_t *per_frame[CC_GROUP_COUNT]; /* its rows of each group (record.h's CC_RECORD_GROUPS) */
+    /* per group, the rows of all frames concatenated: their number, the
+     * room for them, and the group's columns of record.h */
+    size_t rows[CC_GROUP_COUNT], cap_rows[CC_GROUP_COUNT];
 #define CC_SBUF_COLUMN(field, name, type, store, unit) type *field;
-    CC_RECORD_CELL_COLUMNS(CC_SBUF_COLUMN)
-    /* per spring row */
-    size_t n_spring_rows, cap_spring_rows;
-    CC_RECORD_SPRING_COLUMNS(CC_SBUF_COLUMN)
+#define CC_SBUF_GROUP(group, count, COLUMNS, offset)   COLUMNS(CC_SBUF_COLUMN)
+    CC_RECORD_GROUPS(CC_SBUF_GROUP)
+#undef CC_SBUF_GROUP
 #undef CC_SBUF_COLUMN
     /* events in the order they happened */
     size_t n_events, cap_events;
@@ -42,17 +42,18 @@ int cc_sbuf_replay(const cc_sample_buffer *b, cc_h5 *h, cc_error *err);
 /* What a buffer read from a file may hold: frames and events at steps
  * 0..last_step (frame times step * dt), 1..max_cells cells a frame, places
  * within max_place of the origin, 0..max_attached attached adhesions a
- * cell. */
+ * cell (and as many anchors), at most max_grid grid points a frame. */
 typedef struct cc_sbuf_limits {
     long last_step;
     double dt;
     size_t max_cells;
     double max_place;
     int max_attached;
+    size_t max_grid;
 } cc_sbuf_limits;
 
 /* Whether b can be replayed: its frame, row and event counts agree with
- * each other (every frame's cells and springs add up to the rows, events
+ * each other (every frame's rows of each group add up to its rows, events
  * before a frame never decrease nor exceed the events), steps increase
  * within the limits, and every value is finite and in range. 0, or -1 with
  * what is wrong (naming the field and frame, row or event) in why. */

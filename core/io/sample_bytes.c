@@ -1,9 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The serializer of a sample (core/io/sample_bytes.h): fields in native
  * byte order, a summary field by field (the struct has no padding to
- * carry), a buffer as its four counts then its arrays, events field by
- * field. Reading checks every count against the bytes left before
- * anything is allocated. */
+ * carry), a buffer as its counts (frames, the rows of each group, events) then its arrays, events
+ * field by field. Reading checks every count against the bytes left before anything is allocated.
+ */
 #include "sample_bytes.h"
 
 #include <stdarg.h>
@@ -31,8 +31,9 @@ _Static_assert(CC_SAMPLE_SUMMARY_BYTES == 8 * (0 SUMMARY_FIELDS(COUNT_SUMMARY)),
                "CC_SAMPLE_SUMMARY_BYTES counts the summary's fields");
 #undef COUNT_SUMMARY
 
-/* The per-frame arrays of a buffer, in the order written. */
-#define FRAME_ARRAYS(X) X(step) X(time) X(n_cells) X(n_springs) X(events_before)
+/* The per-frame arrays of a buffer, in the order written (then its rows
+ * of each group). */
+#define FRAME_ARRAYS(X) X(step) X(time) X(events_before)
 
 enum { EVENT_BYTES = 5 * 8 };
 
@@ -68,19 +69,23 @@ void cc_sample_bytes_put_summary(const cc_byte_sink *k, const cc_sample_summary 
 void cc_sample_bytes_put_buffer(const cc_byte_sink *k, const cc_sample_buffer *b)
 {
     put_u64(k, b->n_frames);
-    put_u64(k, b->n_rows);
-    put_u64(k, b->n_spring_rows);
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        put_u64(k, b->rows[g]);
     put_u64(k, b->n_events);
 #define PUT_FRAME(f) put(k, b->f, b->n_frames * sizeof *b->f);
     FRAME_ARRAYS(PUT_FRAME)
 #undef PUT_FRAME
-#define PUT_CELLS(field, name, type, store, unit) put(k, b->field, b->n_rows * sizeof(type));
-#define PUT_SPRINGS(field, name, type, store, unit)                                                \
-    put(k, b->field, b->n_spring_rows * sizeof(type));
-    CC_RECORD_CELL_COLUMNS(PUT_CELLS)
-    CC_RECORD_SPRING_COLUMNS(PUT_SPRINGS)
-#undef PUT_CELLS
-#undef PUT_SPRINGS
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        put(k, b->per_frame[g], b->n_frames * sizeof *b->per_frame[g]);
+#define PUT_COLUMN(field, name, type, store, unit) put(k, b->field, rows * sizeof(type));
+#define PUT_GROUP(group, count, COLUMNS, offset)                                                   \
+    {                                                                                              \
+        size_t rows = b->rows[CC_GROUP_##group];                                                   \
+        COLUMNS(PUT_COLUMN)                                                                        \
+    }
+    CC_RECORD_GROUPS(PUT_GROUP)
+#undef PUT_GROUP
+#undef PUT_COLUMN
     for (size_t e = 0; e < b->n_events; e++) { /* by field: the struct has padding */
         const cc_event *ev = &b->events[e];
         put_i64(k, ev->step);
@@ -211,22 +216,36 @@ static void get_events(cc_byte_reader *r, cc_sample_buffer *b)
 
 void cc_sample_bytes_get_buffer(cc_byte_reader *r, cc_sample_buffer *b)
 {
+    static const char *const rows_field[CC_GROUP_COUNT] = {
+#define ROWS_FIELD(group, count, COLUMNS, offset) #group " rows",
+        CC_RECORD_GROUPS(ROWS_FIELD)
+#undef ROWS_FIELD
+    };
+    static const char *const count_field[CC_GROUP_COUNT] = {
+#define COUNT_FIELD(group, count, COLUMNS, offset) "frame " #group,
+        CC_RECORD_GROUPS(COUNT_FIELD)
+#undef COUNT_FIELD
+    };
     memset(b, 0, sizeof *b);
     b->n_frames = b->cap_frames = cc_bytes_size(r, "frames", 0, SIZE_MAX);
-    b->n_rows = b->cap_rows = cc_bytes_size(r, "cell rows", 0, SIZE_MAX);
-    b->n_spring_rows = b->cap_spring_rows = cc_bytes_size(r, "spring rows", 0, SIZE_MAX);
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        b->rows[g] = b->cap_rows[g] = cc_bytes_size(r, rows_field[g], 0, SIZE_MAX);
     b->n_events = b->cap_events = cc_bytes_size(r, "events", 0, SIZE_MAX);
 #define GET_FRAME(f) b->f = cc_bytes_array(r, "frame " #f, b->n_frames, sizeof *b->f);
     FRAME_ARRAYS(GET_FRAME)
 #undef GET_FRAME
-#define GET_CELLS(field, name, type, store, unit)                                                  \
-    b->field = cc_bytes_array(r, "cell rows " name, b->n_rows, sizeof(type));
-#define GET_SPRINGS(field, name, type, store, unit)                                                \
-    b->field = cc_bytes_array(r, "spring rows " name, b->n_spring_rows, sizeof(type));
-    CC_RECORD_CELL_COLUMNS(GET_CELLS)
-    CC_RECORD_SPRING_COLUMNS(GET_SPRINGS)
-#undef GET_CELLS
-#undef GET_SPRINGS
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        b->per_frame[g] = cc_bytes_array(r, count_field[g], b->n_frames, sizeof *b->per_frame[g]);
+#define GET_COLUMN(field, name, type, store, unit)                                                 \
+    b->field = cc_bytes_array(r, "rows of " #field, rows, sizeof(type));
+#define GET_GROUP(group, count, COLUMNS, offset)                                                   \
+    {                                                                                              \
+        size_t rows = b->rows[CC_GROUP_##group];                                                   \
+        COLUMNS(GET_COLUMN)                                                                        \
+    }
+    CC_RECORD_GROUPS(GET_GROUP)
+#undef GET_GROUP
+#undef GET_COLUMN
     get_events(r, b);
     if (r->bad) cc_sbuf_free(b); /* its counts would not match its arrays */
 }

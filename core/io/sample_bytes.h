@@ -33,7 +33,7 @@ void cc_sample_bytes_put_buffer(const cc_byte_sink *k, const cc_sample_buffer *b
 
 /* Bytes of a summary, and the least a sample (summary and counts) takes. */
 #define CC_SAMPLE_SUMMARY_BYTES (12 * 8)
-#define CC_SAMPLE_BYTES_LEAST   (CC_SAMPLE_SUMMARY_BYTES + 4 * 8)
+#define CC_SAMPLE_BYTES_LEAST   (CC_SAMPLE_SUMMARY_BYTES + (2 + CC_GROUP_COUNT) * 8)
 
 /* Reading n bytes from p, from `at` on. */
 typedef struct cc_byte_reader {

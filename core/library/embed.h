@@ -29,7 +29,8 @@ struct cellclutch_model {
 /* One sample's record as kept: a copy of its buffer, with offsets. */
 typedef struct cc_kept_sample {
     cc_sample_buffer b;
-    size_t *cell_offsets, *spring_offsets; /* n_frames + 1 each */
+    size_t
+        *offsets[CC_GROUP_COUNT]; /* n_frames + 1 each: where each frame's rows of a group begin */
     int present;
 } cc_kept_sample;
 

@@ -31,32 +31,31 @@ int cc_kept_copy(cc_kept_sample *k, const cc_sample_buffer *b)
 {
     cc_kept_free(k);
     int ok = 1;
-    size_t nf = b->n_frames, nr = b->n_rows;
+    size_t nf = b->n_frames;
     cc_sample_buffer *c = &k->b;
     c->n_frames = c->cap_frames = nf;
     c->step = dup_array(b->step, nf, sizeof *b->step, &ok);
     c->time = dup_array(b->time, nf, sizeof *b->time, &ok);
-    c->n_cells = dup_array(b->n_cells, nf, sizeof *b->n_cells, &ok);
-    c->n_springs = dup_array(b->n_springs, nf, sizeof *b->n_springs, &ok);
     c->events_before = dup_array(b->events_before, nf, sizeof *b->events_before, &ok);
-    c->n_rows = c->cap_rows = nr;
-    c->n_spring_rows = c->cap_spring_rows = b->n_spring_rows;
-#define DUP_CELLS(field, name, type, store, unit)                                                  \
-    c->field = dup_array(b->field, nr, sizeof *b->field, &ok);
-#define DUP_SPRINGS(field, name, type, store, unit)                                                \
-    c->field = dup_array(b->field, b->n_spring_rows, sizeof *b->field, &ok);
-    CC_RECORD_CELL_COLUMNS(DUP_CELLS)
-    CC_RECORD_SPRING_COLUMNS(DUP_SPRINGS)
-#undef DUP_CELLS
-#undef DUP_SPRINGS
+#define DUP_COLUMN(field, name, type, store, unit)                                                 \
+    c->field = dup_array(b->field, rows, sizeof *b->field, &ok);
+#define DUP_GROUP(group, count, COLUMNS, offset)                                                   \
+    {                                                                                              \
+        size_t rows = c->rows[CC_GROUP_##group] = c->cap_rows[CC_GROUP_##group] =                  \
+            b->rows[CC_GROUP_##group];                                                             \
+        COLUMNS(DUP_COLUMN)                                                                        \
+    }
+    CC_RECORD_GROUPS(DUP_GROUP)
+#undef DUP_GROUP
+#undef DUP_COLUMN
     c->n_events = c->cap_events = b->n_events;
     c->events = dup_array(b->events, b->n_events, sizeof *b->events, &ok);
-    k->cell_offsets = calloc(nf + 1, sizeof *k->cell_offsets);
-    k->spring_offsets = calloc(nf + 1, sizeof *k->spring_offsets);
-    if (!k->cell_offsets || !k->spring_offsets) ok = 0;
-    for (size_t f = 0; ok && f < nf; f++) {
-        k->cell_offsets[f + 1] = k->cell_offsets[f] + b->n_cells[f];
-        k->spring_offsets[f + 1] = k->spring_offsets[f] + b->n_springs[f];
+    for (int g = 0; g < CC_GROUP_COUNT; g++) {
+        c->per_frame[g] = dup_array(b->per_frame[g], nf, sizeof *b->per_frame[g], &ok);
+        k->offsets[g] = calloc(nf + 1, sizeof *k->offsets[g]);
+        if (!k->offsets[g]) ok = 0;
+        for (size_t f = 0; ok && f < nf; f++)
+            k->offsets[g][f + 1] = k->offsets[g][f] + b->per_frame[g][f];
     }
     if (!ok) {
         cc_kept_free(k);
@@ -69,8 +68,8 @@ int cc_kept_copy(cc_kept_sample *k, const cc_sample_buffer *b)
 void cc_kept_free(cc_kept_sample *k)
 {
     cc_sbuf_free(&k->b);
-    free(k->cell_offsets);
-    free(k->spring_offsets);
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        free(k->offsets[g]);
     *k = (cc_kept_sample){0};
 }
 
@@ -164,13 +163,13 @@ const double *cellclutch_frame_times(const cellclutch_result *r, long i, size_t 
 const size_t *cellclutch_frame_cell_offsets(const cellclutch_result *r, long i, size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    return k && k->b.n_frames ? give(k->cell_offsets, k->b.n_frames + 1, n) : NULL;
+    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_cells], k->b.n_frames + 1, n) : NULL;
 }
 
 const size_t *cellclutch_frame_spring_offsets(const cellclutch_result *r, long i, size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    return k && k->b.n_frames ? give(k->spring_offsets, k->b.n_frames + 1, n) : NULL;
+    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_springs], k->b.n_frames + 1, n) : NULL;
 }
 
 /* The per-cell columns of engine.h are the columns of record.h, in order. */
@@ -211,27 +210,27 @@ const long *cellclutch_cell_longs(const cellclutch_result *r, long i, cellclutch
                                   size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    return k ? give(cell_column(k, c, HOLDS_LONG), k->b.n_rows, n) : NULL;
+    return k ? give(cell_column(k, c, HOLDS_LONG), k->b.rows[CC_GROUP_cells], n) : NULL;
 }
 
 const double *cellclutch_cell_doubles(const cellclutch_result *r, long i, cellclutch_cell_column c,
                                       size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    return k ? give(cell_column(k, c, HOLDS_DOUBLE), k->b.n_rows, n) : NULL;
+    return k ? give(cell_column(k, c, HOLDS_DOUBLE), k->b.rows[CC_GROUP_cells], n) : NULL;
 }
 
 const int *cellclutch_cell_ints(const cellclutch_result *r, long i, cellclutch_cell_column c,
                                 size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    return k ? give(cell_column(k, c, HOLDS_INT), k->b.n_rows, n) : NULL;
+    return k ? give(cell_column(k, c, HOLDS_INT), k->b.rows[CC_GROUP_cells], n) : NULL;
 }
 
 const double *cellclutch_spring_tensions(const cellclutch_result *r, long i, size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    return k ? give(k->b.spring_tension, k->b.n_spring_rows, n) : NULL;
+    return k ? give(k->b.spring_tension, k->b.rows[CC_GROUP_springs], n) : NULL;
 }
 
 const cellclutch_event *cellclutch_events(const cellclutch_result *r, long i, size_t *n)
