@@ -470,19 +470,21 @@ static int substrate(cc_h5r *r, const cc_analyze_options *o, cc_json *j, FILE *o
         fprintf(out,
                 "%s: the substrate under the cells over the second half of the recorded frames "
                 "(from t = %g min in sample 0), %ld sample(s);\n  u = substrate_u at a cell's "
-                "midpoint (+ towards +x), energy = sum of strain_energy over the cells\n",
+                "midpoint (+ towards +x), energy = sum of strain_energy over the cells; at an "
+                "anchor: anchors/u, F = anchors/force\n",
                 shown_name(in), ns ? res.window_start[0] : NAN, res.n_samples);
-        fprintf(out, "  %-32s %12s %6s\n", "", "mean \xc2\xb1 SE", "n");
+        fprintf(out, "  %-38s %12s %6s\n", "", "mean \xc2\xb1 SE", "n");
         for (int q = 0; q < CC_SUB_COUNT; q++) {
             char label[96];
+            if (res.stat[q].n == 0) continue; /* the anchors' of a file without them */
             snprintf(label, sizeof label, "%s (%s)", cc_substrate_labels[q], cc_substrate_units[q]);
-            fprintf(out, "  %-32s", label);
+            fprintf(out, "  %-38s", label);
             print_pm(out, res.stat[q].mean, res.stat[q].se);
             fprintf(out, " %6ld\n", res.stat[q].n);
         }
         if (ns <= 10) {
-            fprintf(out, "  %6s %11s %11s %11s %11s %11s %11s\n", "sample", "mean |u|", "max |u|",
-                    "energy", "u left", "u right", "u middle");
+            fprintf(out, "  %6s %11s %11s %11s %11s %11s %11s %11s %11s\n", "sample", "mean |u|",
+                    "max |u|", "energy", "u left", "u right", "u middle", "anchor |u|", "anchor E");
             for (size_t k = 0; k < ns; k++) {
                 fprintf(out, "  %6zu", k);
                 for (int q = 0; q < CC_SUB_COUNT; q++)

@@ -172,6 +172,13 @@ static int events_ok(const cc_h5r_sample *s, const char *file, cc_error *err)
     return 0;
 }
 
+/* Whether the sample holds the substrate's displacement on its grid (an
+ * elastic substrate's, record.h; a file written before it lacks it). */
+static int has_field(const cc_h5r_sample *s)
+{
+    return s->grid_offset && s->grid_x && s->grid_u && s->n_grid_rows > 0;
+}
+
 /* What kymograph q needs beyond the frames: the quantity recorded and finite. */
 static int quantity_ok(const cc_h5r_sample *s, quantity q, const char *file, cc_error *err)
 {
@@ -184,6 +191,16 @@ static int quantity_ok(const cc_h5r_sample *s, quantity q, const char *file, cc_
             return cc_plot_bad(err, "%s: sample %ld has no %s recorded", file, s->index,
                                quantities[q].name);
         return all_finite(err, file, s, name, v, s->n_rows, "forces must be finite");
+    }
+    if (q == Q_SUBSTRATE_U && has_field(s)) {
+        int rc = offsets_ok(err, file, s, "frames/grid_offset", s->grid_offset, s->n_grid_rows);
+        if (rc == 0)
+            rc = all_finite(err, file, s, "grid/x", s->grid_x, s->n_grid_rows,
+                            "positions must be finite");
+        if (rc == 0)
+            rc = all_finite(err, file, s, "grid/u", s->grid_u, s->n_grid_rows,
+                            "displacements must be finite");
+        return rc;
     }
     if (q == Q_SUBSTRATE_U || q == Q_STRAIN_ENERGY) {
         const double *v = q == Q_SUBSTRATE_U ? s->substrate_u : s->strain_energy;
@@ -325,11 +342,13 @@ static void colour_scale(const cc_h5r_sample *s, quantity q, const cc_plot_kymo_
         *vmin = lo;
         *vmax = nice_ceil(hi);
     } else if (q == Q_TENSION || q == Q_TRACTION || q == Q_SPRING || q == Q_SUBSTRATE_U) {
+        int field = q == Q_SUBSTRATE_U && has_field(s);
         const double *v = q == Q_SPRING        ? s->spring_tension
                           : q == Q_TENSION     ? s->tension
+                          : field              ? s->grid_u
                           : q == Q_SUBSTRATE_U ? s->substrate_u
                                                : s->traction;
-        size_t n = q == Q_SPRING ? s->n_spring_rows : s->n_rows;
+        size_t n = q == Q_SPRING ? s->n_spring_rows : field ? s->n_grid_rows : s->n_rows;
         *vmax = nice_ceil(abs_quantile(v, n, q == Q_TRACTION ? 0.995 : 1.0));
         *vmin = -*vmax;
         cc_plot_range(vmin, vmax, 0, 0);
@@ -366,6 +385,24 @@ static void spring_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *
         double right = clamped_sum(s->x[c0 + j + 1], -s->half_length[c0 + j + 1]);
         double rgb[3];
         cc_plot_cmap(map, cc_plot_fraction(s->spring_tension[s0 + j], vmin, vmax), rgb);
+        bar(cr, cc_plot_px(a, left), cc_plot_px(a, right), y_top, y_bot, 1.0, rgb);
+    }
+}
+
+/* the substrate's displacement on the grid of frame f: each point a bar
+ * halfway to its neighbours (its spacing at the ends) */
+static void field_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *s, size_t f,
+                      double y_top, double y_bot, double vmin, double vmax)
+{
+    size_t g0 = (size_t)s->grid_offset[f], n = cc_h5r_frame_rows(s->grid_offset, f);
+    const double *x = s->grid_x + g0, *u = s->grid_u + g0;
+    for (size_t i = 0; i < n; i++) {
+        double left = i ? 0.5 * x[i - 1] + 0.5 * x[i] : n > 1 ? 1.5 * x[0] - 0.5 * x[1] : x[0];
+        double right = i + 1 < n ? 0.5 * x[i] + 0.5 * x[i + 1]
+                       : n > 1   ? 1.5 * x[n - 1] - 0.5 * x[n - 2]
+                                 : x[0];
+        double rgb[3];
+        cc_plot_cmap(CC_CMAP_DIVERGING, cc_plot_fraction(u[i], vmin, vmax), rgb);
         bar(cr, cc_plot_px(a, left), cc_plot_px(a, right), y_top, y_bot, 1.0, rgb);
     }
 }
@@ -453,10 +490,15 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
     if (rc == 0) rc = events_ok(s, file, err);
     if (rc != 0) return rc;
 
+    int field = q == Q_SUBSTRATE_U && has_field(s);
     double xmin = INFINITY, xmax = -INFINITY;
     for (size_t i = 0; i < s->n_rows; i++) {
         xmin = fmin(xmin, clamped_sum(s->x[i], -fabs(s->half_length[i])));
         xmax = fmax(xmax, clamped_sum(s->x[i], fabs(s->half_length[i])));
+    }
+    for (size_t i = 0; field && i < s->n_grid_rows; i++) {
+        xmin = fmin(xmin, s->grid_x[i]);
+        xmax = fmax(xmax, s->grid_x[i]);
     }
     cc_plot_range(&xmin, &xmax, 0.02, 0);
     double row_dt = row_interval(s, info);
@@ -470,7 +512,8 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
 
     char title[256];
     snprintf(title, sizeof title, "%s \xe2\x80\x94 %s (sample %ld)",
-             info->model_name ? info->model_name : "", quantities[q].title, s->index);
+             info->model_name ? info->model_name : "",
+             field ? "substrate displacement u(x, t)" : quantities[q].title, s->index);
 
     cairo_t *cr = p->cr;
     cairo_save(cr);
@@ -501,6 +544,8 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
         double y_top = cc_plot_py(&a, t_top), y_bot = cc_plot_py(&a, s->time[f]);
         if (q == Q_SPRING)
             spring_row(bars, &a, s, f, y_top, y_bot, map, vmin, vmax);
+        else if (field)
+            field_row(bars, &a, s, f, y_top, y_bot, vmin, vmax);
         else
             cell_row(bars, &a, s, f, y_top, y_bot, q, map, vmin, vmax);
     }
@@ -528,7 +573,10 @@ int cc_plot_kymograph(cc_plot *p, const cc_h5r_sample *s, const char *what,
     cairo_set_source_rgb(cr, 0, 0, 0);
     cc_plot_axes(p, &a, "position x (\xc2\xb5m)", "time t (min)", title);
     kymograph_legend(p, &a, q, map, vmin, vmax, below, above,
-                     q == Q_SPRING ? s->n_spring_rows : s->n_rows);
+                     q == Q_SPRING ? s->n_spring_rows
+                     : field       ? s->n_grid_rows
+                                   : s->n_rows);
+
     if ((q == Q_SUBSTRATE_U || q == Q_STRAIN_ENERGY) && cc_plot_sample_rigid(s))
         cc_plot_caption(p, 1, "warning: %s", CC_PLOT_RIGID_NOTE);
     return 0;

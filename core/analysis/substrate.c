@@ -15,6 +15,8 @@ const char *const cc_substrate_names[CC_SUB_COUNT] = {
     [CC_SUB_LEFT_EDGE_U] = "left_edge_u",
     [CC_SUB_RIGHT_EDGE_U] = "right_edge_u",
     [CC_SUB_MIDDLE_U] = "middle_u",
+    [CC_SUB_MAX_ANCHOR_U] = "max_anchor_u",
+    [CC_SUB_ANCHOR_ENERGY] = "anchor_energy",
 };
 const char *const cc_substrate_labels[CC_SUB_COUNT] = {
     [CC_SUB_MEAN_ABS_U] = "mean |u| over the cells",
@@ -23,15 +25,19 @@ const char *const cc_substrate_labels[CC_SUB_COUNT] = {
     [CC_SUB_LEFT_EDGE_U] = "u, left edge cell",
     [CC_SUB_RIGHT_EDGE_U] = "u, right edge cell",
     [CC_SUB_MIDDLE_U] = "u, middle cell",
+    [CC_SUB_MAX_ANCHOR_U] = "largest |u| at an anchor",
+    [CC_SUB_ANCHOR_ENERGY] = "energy, 1/2 sum u F (anchors)",
 };
 const char *const cc_substrate_headlines[CC_SUB_COUNT] = {
     [CC_SUB_MEAN_ABS_U] = "mean |u|",        [CC_SUB_MAX_ABS_U] = "largest |u|",
     [CC_SUB_ENERGY] = "elastic energy",      [CC_SUB_LEFT_EDGE_U] = "u, left edge",
     [CC_SUB_RIGHT_EDGE_U] = "u, right edge", [CC_SUB_MIDDLE_U] = "u, middle cell",
+    [CC_SUB_MAX_ANCHOR_U] = "anchor |u|",    [CC_SUB_ANCHOR_ENERGY] = "anchor energy",
 };
 const char *const cc_substrate_units[CC_SUB_COUNT] = {
-    [CC_SUB_MEAN_ABS_U] = "um",  [CC_SUB_MAX_ABS_U] = "um",    [CC_SUB_ENERGY] = "nN um",
-    [CC_SUB_LEFT_EDGE_U] = "um", [CC_SUB_RIGHT_EDGE_U] = "um", [CC_SUB_MIDDLE_U] = "um",
+    [CC_SUB_MEAN_ABS_U] = "um",   [CC_SUB_MAX_ABS_U] = "um",        [CC_SUB_ENERGY] = "nN um",
+    [CC_SUB_LEFT_EDGE_U] = "um",  [CC_SUB_RIGHT_EDGE_U] = "um",     [CC_SUB_MIDDLE_U] = "um",
+    [CC_SUB_MAX_ANCHOR_U] = "um", [CC_SUB_ANCHOR_ENERGY] = "nN um",
 };
 
 /* The sample's substrate columns, or an error naming the file and the first
@@ -72,6 +78,15 @@ static void frame_values(const cc_h5r_sample *s, size_t f, double *v)
     v[CC_SUB_LEFT_EDGE_U] = u[0];
     v[CC_SUB_RIGHT_EDGE_U] = u[n - 1];
     v[CC_SUB_MIDDLE_U] = n % 2 ? u[n / 2] : 0.5 * u[n / 2 - 1] + 0.5 * u[n / 2];
+    v[CC_SUB_MAX_ANCHOR_U] = v[CC_SUB_ANCHOR_ENERGY] = NAN;
+    if (!s->anchor_offset) return;
+    double max_u = 0, work = 0;
+    for (int64_t i = s->anchor_offset[f]; i < s->anchor_offset[f + 1]; i++) {
+        max_u = fmax(max_u, fabs(s->anchor_u[i]));
+        work += s->anchor_u[i] * s->anchor_force[i];
+    }
+    v[CC_SUB_MAX_ANCHOR_U] = max_u;
+    v[CC_SUB_ANCHOR_ENERGY] = 0.5 * work;
 }
 
 /* Whether every row of both columns is exactly 0. */

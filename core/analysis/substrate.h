@@ -12,7 +12,13 @@
  * - left_edge_u, right_edge_u: substrate_u of the first and of the last
  *   cell, signed (+ towards +x), um;
  * - middle_u: substrate_u of the middle cell (the mean of the two middle
- *   cells of an even count), signed, um.
+ *   cells of an even count), signed, um;
+ * and from the anchors (anchors/u and anchors/force, what traction force
+ * microscopy would see under the adhesions; NaN in a file without them):
+ * - max_anchor_u: the largest |u| at an anchor of the frame, um;
+ * - anchor_energy: the layer's elastic energy from its loads, 1/2 sum of
+ *   u F over the anchors, nN um (equal to energy: the layer's energy is
+ *   half the work of the forces on it).
  * Per sample, then mean, SD and SE over samples (cc_stat_of). A rigid
  * substrate records both columns as exactly 0; `rigid` says every value
  * of every sample is. A file written before the columns were recorded
@@ -29,6 +35,8 @@ enum {
     CC_SUB_LEFT_EDGE_U,
     CC_SUB_RIGHT_EDGE_U,
     CC_SUB_MIDDLE_U,
+    CC_SUB_MAX_ANCHOR_U,
+    CC_SUB_ANCHOR_ENERGY,
     CC_SUB_COUNT
 };
 

@@ -238,3 +238,43 @@ const cellclutch_event *cellclutch_events(const cellclutch_result *r, long i, si
     const cc_kept_sample *k = kept(r, i, n);
     return k ? give(k->b.events, k->b.n_events, n) : NULL;
 }
+
+const size_t *cellclutch_frame_anchor_offsets(const cellclutch_result *r, long i, size_t *n)
+{
+    const cc_kept_sample *k = kept(r, i, n);
+    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_anchors], k->b.n_frames + 1, n) : NULL;
+}
+
+const size_t *cellclutch_frame_grid_offsets(const cellclutch_result *r, long i, size_t *n)
+{
+    const cc_kept_sample *k = kept(r, i, n);
+    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_grid], k->b.n_frames + 1, n) : NULL;
+}
+
+const double *cellclutch_substrate_doubles(const cellclutch_result *r, long i,
+                                           cellclutch_substrate_column c, size_t *n)
+{
+    const cc_kept_sample *k = kept(r, i, n);
+    if (!k) return NULL;
+    const cc_sample_buffer *b = &k->b;
+    size_t anchors = b->rows[CC_GROUP_anchors], grid = b->rows[CC_GROUP_grid];
+    switch (c) {
+    case CELLCLUTCH_ANCHOR_X:
+        return give(b->anchor_x, anchors, n);
+    case CELLCLUTCH_ANCHOR_U:
+        return give(b->anchor_u, anchors, n);
+    case CELLCLUTCH_ANCHOR_FORCE:
+        return give(b->anchor_force, anchors, n);
+    case CELLCLUTCH_GRID_X:
+        return give(b->grid_x, grid, n);
+    case CELLCLUTCH_GRID_U:
+        return give(b->grid_u, grid, n);
+    }
+    return NULL;
+}
+
+const long *cellclutch_anchor_cells(const cellclutch_result *r, long i, size_t *n)
+{
+    const cc_kept_sample *k = kept(r, i, n);
+    return k ? give(k->b.anchor_cell, k->b.rows[CC_GROUP_anchors], n) : NULL;
+}

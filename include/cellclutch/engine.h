@@ -314,6 +314,34 @@ CELLCLUTCH_API int cellclutch_analyze_json(const char *path, const char *what,
                                            const char *const *options, size_t n_options,
                                            char **json, cellclutch_messages **messages);
 
+/* ---- a result: an elastic substrate's record (with keep_frames) ------------ */
+
+/* On a substrate with layer operations (models/MODEL.md §8.1) and
+ * output.observables with substrate, each frame also records the anchors of
+ * its attached adhesions (placed ones, sorted by anchor) and the
+ * substrate's displacement on the grid x = k h around the cluster (README
+ * "Output": anchors/ and grid/). Frame f's anchors are rows
+ * anchor_offsets[f] .. anchor_offsets[f+1]-1 of the anchor columns, its
+ * grid points rows grid_offsets[f] .. grid_offsets[f+1]-1 of the grid's;
+ * both have frames + 1 entries, all 0 when nothing was recorded. */
+CELLCLUTCH_API const size_t *cellclutch_frame_anchor_offsets(const cellclutch_result *result,
+                                                             long i, size_t *n);
+CELLCLUTCH_API const size_t *cellclutch_frame_grid_offsets(const cellclutch_result *result, long i,
+                                                           size_t *n);
+typedef enum cellclutch_substrate_column {
+    CELLCLUTCH_ANCHOR_X = 0, /* the anchor on the undeformed substrate, um */
+    CELLCLUTCH_ANCHOR_U,     /* the substrate's displacement there, um */
+    CELLCLUTCH_ANCHOR_FORCE, /* the adhesion's pull on the substrate, nN (+ towards +x) */
+    CELLCLUTCH_GRID_X,       /* a grid point, um */
+    CELLCLUTCH_GRID_U        /* the substrate's displacement there, um */
+} cellclutch_substrate_column;
+CELLCLUTCH_API const double *cellclutch_substrate_doubles(const cellclutch_result *result, long i,
+                                                          cellclutch_substrate_column column,
+                                                          size_t *n);
+/* The id of each anchor's cell. */
+CELLCLUTCH_API const long *cellclutch_anchor_cells(const cellclutch_result *result, long i,
+                                                   size_t *n);
+
 /* ---- the command line ------------------------------------------------------ */
 
 /* Run the `cellclutch` command line with argv (argv[0] the program); returns

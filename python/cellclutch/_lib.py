@@ -72,6 +72,8 @@ class Event(ctypes.Structure):
 # cellclutch_cell_column
 CELL_ID, CELL_PARENT, CELL_X, CELL_HALF_LENGTH, CELL_TENSION, CELL_TRACTION, \
     CELL_HEAD_FORCE, CELL_POLARITY, CELL_ATTACHED, CELL_SUBSTRATE_U, CELL_STRAIN_ENERGY = range(11)
+# cellclutch_substrate_column (engine.h)
+ANCHOR_X, ANCHOR_U, ANCHOR_FORCE, GRID_X, GRID_U = range(5)
 
 
 def _candidates():
@@ -156,6 +158,14 @@ _decl("cellclutch_cell_doubles", c_double_p, P, ctypes.c_long, ctypes.c_int, c_s
 _decl("cellclutch_cell_ints", c_int_p, P, ctypes.c_long, ctypes.c_int, c_size_p)
 _decl("cellclutch_spring_tensions", c_double_p, P, ctypes.c_long, c_size_p)
 _decl("cellclutch_events", ctypes.POINTER(Event), P, ctypes.c_long, c_size_p)
+try:
+    _decl("cellclutch_frame_anchor_offsets", c_size_p, P, ctypes.c_long, c_size_p)
+    _decl("cellclutch_frame_grid_offsets", c_size_p, P, ctypes.c_long, c_size_p)
+    _decl("cellclutch_substrate_doubles", c_double_p, P, ctypes.c_long, ctypes.c_int, c_size_p)
+    _decl("cellclutch_anchor_cells", c_long_p, P, ctypes.c_long, c_size_p)
+    has_substrate_record = True
+except AttributeError:  # an older library
+    has_substrate_record = False
 _decl("cellclutch_main", ctypes.c_int, ctypes.c_int, ctypes.POINTER(cp))
 _decl("cellclutch_text_free", None, P)
 _decl("cellclutch_plugins_json", ctypes.c_int, cp, cp, ctypes.POINTER(P), ctypes.POINTER(P))

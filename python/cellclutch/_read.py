@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from ._model import CellclutchError
-from ._result import SUMMARY_KEYS, Result, Sample, _OneSample
+from ._result import ANCHOR_COLUMNS, GRID_COLUMNS, SUMMARY_KEYS, Result, Sample, _OneSample
 
 _CELL_NAMES = ("id", "parent", "x", "half_length", "polarity", "tension", "traction",
                "head_force", "attached", "substrate_u", "strain_energy")
@@ -52,6 +52,12 @@ def _load(path: str, group: str) -> dict:
         for n in _CELL_NAMES:
             out[n] = get("cells/" + n)
         out["spring_tension"] = get("springs/tension")
+        for group, columns in (("anchors", ANCHOR_COLUMNS), ("grid", GRID_COLUMNS)):
+            off = get("frames/" + group.rstrip("s") + "_offset")
+            if off is not None:
+                out[group.rstrip("s") + "_offset"] = off
+                for _, name, key in columns:
+                    out[key] = get(group + "/" + name)
         for n in _EVENT_NAMES:
             out["event_" + n] = get("events/" + n)
     empty = {"step": np.int64, "time": np.float64, "cell_offset": np.uint64,
@@ -64,7 +70,8 @@ def _load(path: str, group: str) -> dict:
     return out
 
 
-_SIZE_OF = {"cells": "cells/x", "springs": "springs/tension", "events": "events/kind"}
+_SIZE_OF = {"cells": "cells/x", "springs": "springs/tension", "events": "events/kind",
+            "anchors": "anchors/x", "grid": "grid/x"}
 
 
 def _rows(path: str, group: str, kind: str) -> int:

@@ -28,6 +28,11 @@ CELL_COLUMNS = (
     ("substrate_u", "substrate_u", _lib.CELL_SUBSTRATE_U),
     ("strain_energy", "strain_energy", _lib.CELL_STRAIN_ENERGY))
 
+#: anchors() and grid() columns: (column, name in the HDF5 file's group, its arrays() key).
+ANCHOR_COLUMNS = (("x", "x", "anchor_x"), ("u", "u", "anchor_u"),
+                  ("force", "force", "anchor_force"), ("cell", "cell", "anchor_cell"))
+GRID_COLUMNS = (("x", "x", "grid_x"), ("u", "u", "grid_u"))
+
 UNITS = {"time": "min", "x": "um", "L": "um", "tension": "nN", "traction": "nN",
          "head_force": "nN", "polarity": "+1 right, -1 left", "attached": "adhesions",
          "substrate_u": "um", "strain_energy": "nN um",
@@ -114,11 +119,12 @@ class Sample:
         return self._own
 
     def rows(self, kind: str) -> int:
-        """Rows of "cells", "springs" or "events"."""
+        """Rows of "cells", "springs", "events", "anchors" or "grid"."""
         if self._sizer is not None:
             return self._sizer(kind)
         a = self.arrays()
-        col = {"cells": "x", "springs": "spring_tension", "events": "event_kind"}[kind]
+        col = {"cells": "x", "springs": "spring_tension", "events": "event_kind",
+               "anchors": "anchor_x", "grid": "grid_x"}[kind]
         return 0 if a.get(col) is None else len(a[col])
 
 
@@ -161,6 +167,18 @@ def engine_arrays(handle: _Handle, i: int) -> dict[str, np.ndarray]:
             out[name] = _view(p, n.value, np.float64, handle)
     p = lib.cellclutch_spring_tensions(h, i, ctypes.byref(n))
     out["spring_tension"] = _view(p, n.value, np.float64, handle)
+    if _lib.has_substrate_record:
+        p = lib.cellclutch_frame_anchor_offsets(h, i, ctypes.byref(n))
+        out["anchor_offset"] = _view(p, n.value, np.uintp, handle)
+        p = lib.cellclutch_frame_grid_offsets(h, i, ctypes.byref(n))
+        out["grid_offset"] = _view(p, n.value, np.uintp, handle)
+        for key, col in (("anchor_x", _lib.ANCHOR_X), ("anchor_u", _lib.ANCHOR_U),
+                         ("anchor_force", _lib.ANCHOR_FORCE), ("grid_x", _lib.GRID_X),
+                         ("grid_u", _lib.GRID_U)):
+            p = lib.cellclutch_substrate_doubles(h, i, col, ctypes.byref(n))
+            out[key] = _view(p, n.value, np.float64, handle)
+        p = lib.cellclutch_anchor_cells(h, i, ctypes.byref(n))
+        out["anchor_cell"] = _view(p, n.value, long_t, handle)
     p = lib.cellclutch_events(h, i, ctypes.byref(n))
     ev = _view(p, n.value, _EVENT_DTYPE, handle)
     for k in _EVENT_DTYPE.names:
@@ -234,7 +252,10 @@ class Result:
         columns ``id``, ``parent``, ``x``, ``half_length``, ``polarity``,
         ``tension``, ``traction``, ``head_force``, ``attached``, ``substrate_u``,
         ``strain_energy``,
-        ``spring_tension`` and ``event_step``, ``event_time``, ``event_kind``,
+        ``spring_tension``, an elastic substrate's ``anchor_offset``,
+        ``anchor_x``, ``anchor_u``, ``anchor_force``, ``anchor_cell``,
+        ``grid_offset``, ``grid_x``, ``grid_u`` (empty or absent on a rigid
+        one) and ``event_step``, ``event_time``, ``event_kind``,
         ``event_cell``, ``event_other``. For a run they are read-only views of
         the library's memory (no copy); they stay valid while any of them lives."""
         rows = self._pick(sample, point)
@@ -320,6 +341,38 @@ class Result:
         df = self._long(sample, point, build, "springs")
         df.attrs["units"] = {"time": "min", "tension": "nN"}
         return df
+
+    def _substrate(self, sample, point, kind, columns, units) -> pd.DataFrame:
+        """A long table of an elastic substrate's record, group ``kind``."""
+        def build(a):
+            off = a.get(kind.rstrip("s") + "_offset")
+            if off is None or len(off) == 0 or a.get(columns[0][2]) is None:
+                return None
+            counts = np.diff(np.asarray(off, dtype=np.int64))
+            cols = {"step": np.repeat(a["step"], counts), "time": np.repeat(a["time"], counts)}
+            for col, _, key in columns:
+                cols[col] = a[key]
+            return cols
+        df = self._long(sample, point, build, kind)
+        df.attrs["units"] = units
+        return df
+
+    def anchors(self, sample: int | None = None, point: int | None = None) -> pd.DataFrame:
+        """An elastic substrate's anchors in every frame (empty on a rigid
+        substrate): one row per attached adhesion with a placed anchor,
+        sorted by anchor within a frame: ``sample, step, time, x`` (the
+        anchor on the undeformed substrate, um), ``u`` (the substrate's
+        displacement there, um), ``force`` (the adhesion's pull on the
+        substrate, nN, + towards +x) and ``cell`` (its cell's id)."""
+        return self._substrate(sample, point, "anchors", ANCHOR_COLUMNS,
+                               {"time": "min", "x": "um", "u": "um", "force": "nN"})
+
+    def grid(self, sample: int | None = None, point: int | None = None) -> pd.DataFrame:
+        """An elastic substrate's displacement ``u`` (um) at the grid points
+        ``x`` = k h (um) around the cluster in every frame (empty on a rigid
+        substrate): ``sample, step, time, x, u``."""
+        return self._substrate(sample, point, "grid", GRID_COLUMNS,
+                               {"time": "min", "x": "um", "u": "um"})
 
     def events(self, sample: int | None = None, point: int | None = None) -> pd.DataFrame:
         """Every event: ``sample, step, time, kind`` (protrusion, flip,
