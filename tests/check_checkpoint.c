@@ -190,8 +190,9 @@ START_TEST(test_kill_interrupt_resume)
 END_TEST
 
 /* Interrupted and resumed on an elastic substrate: the same file as one
- * uninterrupted run, though the new adhesions of the resumed steps are
- * anchored on a field rebuilt from the checkpoint. */
+ * uninterrupted run (its anchors and grid too), though the new adhesions
+ * of the resumed steps are anchored on a field rebuilt from the
+ * checkpoint. */
 START_TEST(test_elastic_interrupt_resume)
 {
     make_dir("cc_checkpoint_elastic");
@@ -201,6 +202,9 @@ START_TEST(test_elastic_interrupt_resume)
         "--set mechanisms.substrate.E_h=20 --set "
         "mechanisms.substrate.kappa=0.05 --samples 2 -q";
     ck_assert_int_eq(sh("%s -o ref.h5 --summary ref.json", ref), 0);
+    /* the comparison below covers the layer's anchors and grid too */
+    ck_assert_int_eq(sh("h5ls ref.h5/samples/000001/grid/u%s", ""), 0);
+    ck_assert_int_eq(sh("h5ls ref.h5/samples/000001/anchors/force%s", ""), 0);
     pid_t pid = start_run(1, "e.h5", "e.json", "700");
     wait_for(at("e.h5.ckpt"), pid);
     kill(pid, SIGINT);

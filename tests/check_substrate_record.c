@@ -8,7 +8,7 @@
  * forces (a linear layer's exact field, computed here independently of
  * the solver); the grid covers the cluster with the margin at x = k h; the
  * anchors' energy 1/2 sum u F is the cells' strain_energy summed; and a
- * rigid substrate, or output.observables without substrate, records
+ * rigid substrate, or output.observables without the cells, records
  * neither. */
 #include <math.h>
 
@@ -155,8 +155,7 @@ static void assert_not_recorded(const char *model, const char *const *sets, size
 START_TEST(test_rigid_or_unasked_records_none)
 {
     assert_not_recorded("cluster50_random", NULL, 0);
-    const char *sets[] = {elastic_sets[0], elastic_sets[1],
-                          "output.observables=[cells, springs, events]"};
+    const char *sets[] = {elastic_sets[0], elastic_sets[1], "output.observables=[springs, events]"};
     assert_not_recorded("elastic_split_cluster", sets, 3);
 }
 END_TEST

@@ -37,10 +37,11 @@ typedef enum {
 #define CC_OBS_CELLS   0x1u /* per-cell arrays */
 #define CC_OBS_SPRINGS 0x2u /* per-spring tension */
 #define CC_OBS_EVENTS  0x4u /* protrusions, flips, divisions, boundary events */
-/* an elastic substrate's anchors and grid, with the frames of the cells or
- * springs (record.h; nothing on a rigid substrate) */
+#define CC_OBS_ALL     (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
+/* Not a word of output.observables: an elastic substrate's anchors and
+ * grid (record.h), recorded with the cells on a substrate with layer
+ * operations (cc_model_recorded). */
 #define CC_OBS_SUBSTRATE 0x8u
-#define CC_OBS_ALL       (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS | CC_OBS_SUBSTRATE)
 
 /* output.substrate_grid_spacing and _margin when a model leaves them 0
  * (one not made by the loader), um: 3 decay lengths of elastic_layer's
@@ -104,13 +105,15 @@ typedef struct cc_model {
     const char *(*param_unit)(const char *key);
 } cc_model;
 
-/* The observables a run of m records: output.observables, without the
- * substrate's on a substrate with no layer operations (kinds.h). */
+/* What a run of m records: output.observables, and with the cells an
+ * elastic substrate's anchors and grid (CC_OBS_SUBSTRATE) when the
+ * substrate plugin has layer operations (kinds.h). */
 static inline unsigned cc_model_recorded(const cc_model *m)
 {
     const cc_plugin_descriptor *d = m->mechanism[CC_KIND_SUBSTRATE].descriptor;
     const cc_substrate_ops *ops = d ? (const cc_substrate_ops *)d->ops : NULL;
-    return ops && ops->layer_stiffness ? m->observables : m->observables & ~CC_OBS_SUBSTRATE;
+    int layer = ops && ops->layer_stiffness && (m->observables & CC_OBS_CELLS);
+    return m->observables | (layer ? CC_OBS_SUBSTRATE : 0u);
 }
 
 #endif

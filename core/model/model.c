@@ -263,7 +263,7 @@ static void read_observables(loader *ld, const cc_ynode *v)
 {
     size_t n_names;
     const char *const *names = cc_field_choices("output", "observables", &n_names);
-    static const unsigned bits[] = {CC_OBS_CELLS, CC_OBS_SPRINGS, CC_OBS_EVENTS, CC_OBS_SUBSTRATE};
+    static const unsigned bits[] = {CC_OBS_CELLS, CC_OBS_SPRINGS, CC_OBS_EVENTS};
     if (v->type == CC_YNODE_SCALAR && !cc_ynode_is_null(v)) {
         if (strcmp(v->value, "all") == 0) {
             ld->m->observables = CC_OBS_ALL;
@@ -276,8 +276,7 @@ static void read_observables(loader *ld, const cc_ynode *v)
     }
     if (v->type != CC_YNODE_SEQ) {
         error_at(ld, v,
-                 "'observables' must be a list of cells, springs, events, substrate (or all | "
-                 "none), "
+                 "'observables' must be a list of cells, springs, events (or all | none), "
                  "got %s",
                  cc_ynode_describe(v));
         return;

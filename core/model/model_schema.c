@@ -74,14 +74,14 @@ static const cc_field output_fields[] = {
     {"every", CC_FIELD_LONG, M(record_every), 10, 1, 1e15, 0, "",
      "Record after every this many steps."},
     {"observables", CC_FIELD_SPECIAL, M(observables), 0, 0, 0, 0, "",
-     "List of cells, springs, events, substrate (default all)."},
+     "List of cells, springs, events (default all)."},
     {"compression", CC_FIELD_SPECIAL, M(compression), 0, 0, 0, 0, "",
      "How the recorded datasets are compressed: default | fast (larger files, less time) | none "
      "| a deflate level 1 to 12."},
     {"substrate_grid_spacing", CC_FIELD_REAL, M(grid_spacing), CC_GRID_SPACING_DEFAULT, 1e-3, 1e6,
      0, "um",
-     "An elastic substrate's recorded grid (grid/x, grid/u): the spacing h of its points x = k "
-     "h."},
+     "An elastic substrate's recorded grid (grid/x, grid/u, with the cells): the spacing h of its "
+     "points x = k h."},
     {"substrate_grid_margin", CC_FIELD_REAL, M(grid_margin), CC_GRID_MARGIN_DEFAULT, 0, 1e6, 0,
      "um", "How far the grid reaches beyond the cluster's outer edges."},
 };
@@ -91,7 +91,7 @@ static const cc_field output_fields[] = {
 static const char *const polarity_rules[] = {"random", "split", "all_left", "all_right"};
 static const char *const probability_forms[] = {"linear", "exact"};
 static const char *const integrators[] = {"held", "midstep"};
-static const char *const observables[] = {"cells", "springs", "events", "substrate"};
+static const char *const observables[] = {"cells", "springs", "events"};
 static const char *const compressions[] = {"default", "fast", "none"};
 
 static const struct {
