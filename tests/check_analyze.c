@@ -472,7 +472,7 @@ static const double sub_e[2][5] = {{0.02, 0.01, 0.005, 0.01, 0.03}, {0.04, 0.02,
 /* Their time means at factor 1, by hand: mean |u| (1.05/5 + 1.5/5)/2, the
  * largest |u| (0.4 + 0.6)/2, the energy (0.075 + 0.14)/2, the left edge
  * cell (0.3 + 0.5)/2, the right (-0.4 - 0.6)/2, the middle (-0.05 + 0.1)/2. */
-static const double sub_base[CC_SUB_COUNT] = {0.255, 0.5, 0.1075, 0.4, -0.5, 0.025};
+static const double sub_base[CC_SUB_CELL_COUNT] = {0.255, 0.5, 0.1075, 0.4, -0.5, 0.025};
 
 static void substrate_file(const char *path, const double *factor, int n_samples)
 {
@@ -545,10 +545,12 @@ START_TEST(test_substrate)
     for (int k = 0; k < 3; k++) {
         CLOSE(res.window_start[k], 5, 0);
         ck_assert_int_eq(res.window_frames[k], 6);
-        for (int q = 0; q < CC_SUB_COUNT; q++)
+        for (int q = 0; q < CC_SUB_CELL_COUNT; q++)
             CLOSE(res.value[q][k], factor[k] * sub_base[q], 1e-12);
     }
-    for (int q = 0; q < CC_SUB_COUNT; q++) {
+    for (int q = CC_SUB_CELL_COUNT; q < CC_SUB_COUNT; q++) /* a file without anchors */
+        ck_assert_int_eq(res.stat[q].n, 0);
+    for (int q = 0; q < CC_SUB_CELL_COUNT; q++) {
         ck_assert_int_eq(res.stat[q].n, 3);
         CLOSE(res.stat[q].mean, 7.0 / 3 * sub_base[q], 1e-12);
         CLOSE(res.stat[q].sd, sqrt(7.0 / 3) * fabs(sub_base[q]), 1e-12);
@@ -646,7 +648,7 @@ START_TEST(test_substrate_rigid)
         cc_error err = {{0}};
         ck_assert_msg(cc_analyze_substrate(r, &res, &err) == 0, "%s", err.message);
         ck_assert_int_eq(res.rigid, !elastic);
-        for (int q = 0; q < CC_SUB_COUNT; q++)
+        for (int q = 0; q < CC_SUB_CELL_COUNT; q++)
             CLOSE(res.stat[q].mean, 0, 0);
         cc_substrate_result_free(&res);
         cc_h5r_close(r);

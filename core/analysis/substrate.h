@@ -35,7 +35,8 @@ enum {
     CC_SUB_LEFT_EDGE_U,
     CC_SUB_RIGHT_EDGE_U,
     CC_SUB_MIDDLE_U,
-    CC_SUB_MAX_ANCHOR_U,
+    CC_SUB_CELL_COUNT, /* the values above are the cells', those below the anchors' */
+    CC_SUB_MAX_ANCHOR_U = CC_SUB_CELL_COUNT,
     CC_SUB_ANCHOR_ENERGY,
     CC_SUB_COUNT
 };
