@@ -19,7 +19,7 @@
  * The result is opened with cc_h5r_open_image_point (incomplete files
  * allowed) as the file of one run and at its first three points; of each
  * that opens, every sample is read and checked against the reader's guarantees
- * (h5_read.h), every analysis runs, two kymographs are drawn, and the
+ * (h5_read.h), every analysis runs, three kymographs are drawn, and the
  * image is merged as a one-shard sweep (cellclutch merge) when it is one. */
 #include <dirent.h>
 #include <math.h>
@@ -35,6 +35,7 @@
 #include "cli.h"
 #include "h5_read.h"
 #include "plot.h"
+#include "substrate.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -447,6 +448,22 @@ static void check_guarantees(const cc_h5r_sample *s)
         REQUIRE(s->polarity[i] == 1 || s->polarity[i] == -1);
         REQUIRE(isfinite(s->x[i]) && isfinite(s->half_length[i]) && s->half_length[i] >= 0);
     }
+    /* an elastic substrate's anchors and grid: whole or absent, ordered, finite */
+    REQUIRE(!s->anchor_offset == !s->anchor_x && !s->grid_offset == !s->grid_u);
+    if (s->anchor_offset) REQUIRE((size_t)s->anchor_offset[s->n_frames] == s->n_anchor_rows);
+    if (s->grid_offset) REQUIRE((size_t)s->grid_offset[s->n_frames] == s->n_grid_rows);
+    for (size_t f = 0; s->anchor_offset && f < s->n_frames; f++)
+        for (int64_t i = s->anchor_offset[f]; i < s->anchor_offset[f + 1]; i++) {
+            REQUIRE(isfinite(s->anchor_x[i]) && isfinite(s->anchor_u[i]) &&
+                    isfinite(s->anchor_force[i]));
+            REQUIRE(s->anchor_cell[i] >= 0 && (size_t)s->anchor_cell[i] < s->id_bound);
+            REQUIRE(i == s->anchor_offset[f] || s->anchor_x[i] >= s->anchor_x[i - 1]);
+        }
+    for (size_t f = 0; s->grid_offset && f < s->n_frames; f++)
+        for (int64_t i = s->grid_offset[f]; i < s->grid_offset[f + 1]; i++) {
+            REQUIRE(isfinite(s->grid_x[i]) && isfinite(s->grid_u[i]));
+            REQUIRE(i == s->grid_offset[f] || s->grid_x[i] > s->grid_x[i - 1]);
+        }
     for (size_t e = 0; e < s->n_events; e++) {
         REQUIRE(s->ev_kind[e] >= 0 && s->ev_kind[e] <= 4 && isfinite(s->ev_time[e]));
         REQUIRE(s->ev_cell[e] >= -1 && s->ev_cell[e] < (int64_t)s->id_bound);
@@ -498,9 +515,12 @@ static void read_run(const unsigned char *img, size_t size, long point, int draw
             cc_division_wave_result_free(&dw);
         cc_ring_result ring;
         if (cc_analyze_ring(r, &ring, &err) == 0) cc_ring_result_free(&ring);
+        cc_substrate_result sub;
+        if (cc_analyze_substrate(r, &sub, &err) == 0) cc_substrate_result_free(&sub);
         if (draw) { /* drawing is slow: for a quarter of the inputs */
             cc_plot_figure(r, "fuzz.h5", "polarity", 0, scratch[0], &err);
             cc_plot_figure(r, "fuzz.h5", "spring-tension", 0, scratch[0], &err);
+            cc_plot_figure(r, "fuzz.h5", "substrate-displacement", 0, scratch[0], &err);
         }
     }
     cc_h5r_close(r);

@@ -27,7 +27,6 @@ seed() {
         tries=$((tries + 1))
         [ "$tries" -lt 600 ] || { kill -INT "$pid"; echo "no checkpoint of $name" >&2; exit 1; }
     done
-    sleep 0.2
     kill -INT "$pid" 2>/dev/null || true
     wait "$pid" || true
     [ -s "$name.h5.ckpt" ] || { echo "$name: the run finished before it was stopped" >&2; exit 1; }
@@ -37,7 +36,7 @@ seed() {
 
 seed cluster50_current "$models/cluster50_random.yaml" 200 --set run.steps=100000
 seed two_cells_current "$models/two_cells_head_on.yaml" 500 --set run.steps=100000
-seed elastic_current "$models/cluster50_random.yaml" 200 --set cells.count=10 \
-    --set run.steps=100000 --set mechanisms.substrate.plugin=elastic_layer \
-    --set mechanisms.substrate.kappa=0.005
+seed elastic_current "$models/cluster50_random.yaml" 100 --set cells.count=10 \
+    --set run.steps=100000 --set output.every=50 --set mechanisms.substrate.plugin=elastic_layer \
+    --set mechanisms.substrate.kappa=0.005 --set output.substrate_grid_spacing=5
 seed two_cells_finished "$models/two_cells_head_on.yaml" 300 --set run.steps=1000 --samples 100000
