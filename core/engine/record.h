@@ -14,7 +14,7 @@
  * kept frames (library/embed_result.c) all come from these lists, in
  * this order (which is the order of the datasets in the file). A new
  * recorded column is one line here plus its computation in cc_sim_frame
- * (engine/sim.c). */
+ * (engine/sim_frame.c). */
 #ifndef CC_RECORD_H
 #define CC_RECORD_H
 
