@@ -773,7 +773,7 @@ START_TEST(test_substrate_compare)
         cc_analyze_compare(a, -1, b, -1, cc_observable_find("substrate"), &o, 1, out, NULL, &err);
     fclose(out);
     ck_assert_msg(rc == 0, "%s", err.message);
-    for (int q = 0; q < CC_SUB_COUNT; q++) {
+    for (int q = 0; q < CC_SUB_CELL_COUNT; q++) { /* the files have no anchors */
         const char *name = cc_substrate_headlines[q];
         double base = sub_base[q];
         CLOSE(row_number(text, name, "mean"), 7.0 / 3 * base, 1e-12); /* A's, first */

@@ -18,6 +18,7 @@
 #include "h5_check.h"
 #include "h5_util.h"
 #include "plugin_kinds.h"
+#include "sample_layout.h"
 
 /* Most bytes a dataset may expand to per byte of the file (deflate's
  * ratio is below 1032), plus a little for tiny files. */
@@ -478,108 +479,22 @@ int cc_h5r_mechanism_param(const cc_h5r *r, const char *kind, const char *name, 
 
 /* ---- the columns of a sample ----------------------------------------------------- */
 
-/* The groups of a sample: the frames, the ragged groups of record.h
- * (G_ROWS + CC_GROUP_...), the events. */
-enum { G_FRAMES, G_ROWS, G_EVENTS = G_ROWS + CC_GROUP_COUNT, G_COUNT };
-static const char *const group_name[G_COUNT] = {"frames",
-#define GROUP_NAME(group, count, COLUMNS, offset) #group,
-                                                CC_RECORD_GROUPS(GROUP_NAME)
-#undef GROUP_NAME
-                                                    "events"};
-enum {
-    G_CELLS = G_ROWS + CC_GROUP_cells,
-    G_SPRINGS = G_ROWS + CC_GROUP_springs,
-    G_ANCHORS = G_ROWS + CC_GROUP_anchors,
-    G_GRID = G_ROWS + CC_GROUP_grid
-};
-
 typedef enum { T_I64, T_INT, T_F64 } col_type;
-/* How the columns of record.h are read: by their stored type. */
-#define T_I32 T_INT
-#define T_I8  T_INT
+
+/* How a dataset of sample_layout.h is read: by its stored type. */
+static col_type type_of(int c)
+{
+    cc_h5u_type t = cc_sample_columns[c].type;
+    return t == CC_H5U_I64 ? T_I64 : t == CC_H5U_F64 ? T_F64 : T_INT;
+}
 
 enum {
-    C_STEP,
-    C_TIME,
-#define C_OFFSET(group, count, COLUMNS, offset) C_OFFSET_##group,
-    CC_RECORD_GROUPS(C_OFFSET)
-#undef C_OFFSET
-#define C_ROW(field, name, type, store, unit)  C_ROW_##field,
-#define C_GROUP(group, count, COLUMNS, offset) COLUMNS(C_ROW)
-        CC_RECORD_GROUPS(C_GROUP) /* the columns of record.h */
-#undef C_GROUP
-#undef C_ROW
-    C_EV_STEP,
-    C_EV_TIME,
-    C_EV_KIND,
-    C_EV_CELL,
-    C_EV_OTHER,
-    C_COUNT
+    G_FRAMES = CC_SG_FRAMES,
+    G_EVENTS = CC_SG_EVENTS,
+    G_COUNT = CC_SG_COUNT,
+    G_CELLS = CC_SG_ROWS + CC_GROUP_cells,
+    G_SPRINGS = CC_SG_ROWS + CC_GROUP_springs
 };
-enum { C_FIRST_ROW = C_TIME + 1 + CC_GROUP_COUNT };
-
-/* The columns of each group of record.h. */
-static const int group_columns[CC_GROUP_COUNT] = {
-#define ONE(field, name, type, store, unit)          +1
-#define GROUP_COLUMNS(group, count, COLUMNS, offset) (0 COLUMNS(ONE)),
-    CC_RECORD_GROUPS(GROUP_COLUMNS)
-#undef GROUP_COLUMNS
-#undef ONE
-};
-
-static const struct {
-    const char *name;
-    col_type type;
-} col[C_COUNT] = {
-    [C_STEP] = {"step", T_I64},
-    [C_TIME] = {"time", T_F64},
-#define C_OFFSET(group, count, COLUMNS, offset) [C_OFFSET_##group] = {offset, T_I64},
-    CC_RECORD_GROUPS(C_OFFSET)
-#undef C_OFFSET
-#define C_ROW(field, name, type, store, unit)  [C_ROW_##field] = {name, T_##store},
-#define C_GROUP(group, count, COLUMNS, offset) COLUMNS(C_ROW)
-        CC_RECORD_GROUPS(C_GROUP)
-#undef C_GROUP
-#undef C_ROW
-            [C_EV_STEP] = {"step", T_I64},
-    [C_EV_TIME] = {"time", T_F64},
-    [C_EV_KIND] = {"kind", T_INT},
-    [C_EV_CELL] = {"cell", T_I64},
-    [C_EV_OTHER] = {"other", T_I64},
-};
-
-/* The group column c belongs to. */
-static int column_group(int c)
-{
-    if (c < C_FIRST_ROW) return G_FRAMES;
-    if (c >= C_EV_STEP) return G_EVENTS;
-    int at = C_FIRST_ROW, g = 0;
-    while (c >= at + group_columns[g])
-        at += group_columns[g++];
-    return G_ROWS + g;
-}
-
-/* The first column of group g. */
-static int group_first(int g)
-{
-    if (g == G_FRAMES) return C_STEP;
-    if (g == G_EVENTS) return C_EV_STEP;
-    int c = C_FIRST_ROW;
-    for (int i = G_ROWS; i < g; i++)
-        c += group_columns[i - G_ROWS];
-    return c;
-}
-
-/* The group that column c is there with: its own, but for the offsets of
- * the anchors and the grid, which the frames hold when their group is
- * there (those of the cells and springs always). */
-static int column_needs(int c)
-{
-    int g = c - C_OFFSET_cells;
-    if (c >= C_OFFSET_cells && c < C_FIRST_ROW)
-        return g <= CC_GROUP_springs ? G_FRAMES : G_ROWS + g;
-    return column_group(c);
-}
 
 static size_t elem_size(col_type t)
 {
@@ -594,16 +509,16 @@ static hid_t mem_type(col_type t)
 /* The datasets of one sample, opened and measured before anything is read. */
 typedef struct sample_sets {
     const cc_h5r *r;
-    const char *where; /* "FILE:/samples/NNNNNN" */
-    hid_t d[C_COUNT];  /* H5I_INVALID_HID: absent */
-    size_t rows[C_COUNT];
+    const char *where;     /* "FILE:/samples/NNNNNN" */
+    hid_t d[CC_COL_COUNT]; /* H5I_INVALID_HID: absent */
+    size_t rows[CC_COL_COUNT];
     int present[G_COUNT];
-    void *buf[C_COUNT];
+    void *buf[CC_COL_COUNT];
 } sample_sets;
 
 static void sets_close(sample_sets *q)
 {
-    for (int c = 0; c < C_COUNT; c++) {
+    for (int c = 0; c < CC_COL_COUNT; c++) {
         if (q->d[c] >= 0) H5Dclose(q->d[c]);
         q->d[c] = H5I_INVALID_HID;
         free(q->buf[c]);
@@ -615,9 +530,9 @@ static void sets_close(sample_sets *q)
  * and rank and that its bytes fit what the file can hold. */
 static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
 {
-    const char *gn = group_name[column_group(c)];
+    const char *gn = cc_sample_group_names[cc_sample_column_group(c)];
     char path[64];
-    snprintf(path, sizeof path, "%s/%s", gn, col[c].name);
+    snprintf(path, sizeof path, "%s/%s", gn, cc_sample_columns[c].name);
     int e = cc_h5c_hard_path(g, path, q->where, err);
     if (e <= 0) return e;
     hid_t d = H5Dopen2(g, path, H5P_DEFAULT);
@@ -637,7 +552,7 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
     H5T_class_t cls = t >= 0 ? H5Tget_class(t) : H5T_NO_CLASS;
     size_t file_elem = t >= 0 ? H5Tget_size(t) : 0;
     if (t >= 0) H5Tclose(t);
-    H5T_class_t want = col[c].type == T_F64 ? H5T_FLOAT : H5T_INTEGER;
+    H5T_class_t want = type_of(c) == T_F64 ? H5T_FLOAT : H5T_INTEGER;
     if (cls != want)
         return cc_error_set(err, "%s/%s: holds %s where %s were expected", q->where, path,
                             cc_h5c_class_name(cls),
@@ -653,7 +568,7 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
     hsize_t most =
         (q->r->file_size > (hsize_t)-1 / EXPANSION ? (hsize_t)-1 : q->r->file_size * EXPANSION) +
         EXPANSION_SLACK;
-    size_t elem = elem_size(col[c].type), big = file_elem > elem ? file_elem : elem;
+    size_t elem = elem_size(type_of(c)), big = file_elem > elem ? file_elem : elem;
     if (dims[0] > (hsize_t)(SIZE_MAX / big) || dims[0] * big > most)
         return cc_error_set(err, "%s/%s: claims %llu rows, more than a file of %llu bytes can hold",
                             q->where, path, (unsigned long long)dims[0],
@@ -666,7 +581,7 @@ static int open_column(sample_sets *q, hid_t g, int c, cc_error *err)
  * substrate's (cells/substrate_u, cells/strain_energy). */
 static int column_optional(int c)
 {
-    return c == C_ROW_substrate_u || c == C_ROW_strain_energy;
+    return c == CC_COL_ROW_substrate_u || c == CC_COL_ROW_strain_energy;
 }
 
 /* A group is recorded whole or not at all (but for its optional columns);
@@ -674,44 +589,47 @@ static int column_optional(int c)
 static int check_shapes(sample_sets *q, cc_error *err)
 {
     for (int gi = 0; gi < G_COUNT; gi++)
-        q->present[gi] = q->d[group_first(gi)] >= 0;
+        q->present[gi] = q->d[cc_sample_group_first(gi)] >= 0;
     if (!q->present[G_FRAMES])
         return cc_error_set(err, "%s/frames/step: no such dataset (expected the recorded frames)",
                             q->where);
-    for (int c = 0; c < C_COUNT; c++) {
-        int gi = column_group(c), with = column_needs(c);
-        const char *gn = group_name[gi];
+    for (int c = 0; c < CC_COL_COUNT; c++) {
+        int gi = cc_sample_column_group(c), with = cc_sample_column_needs(c);
+        const char *gn = cc_sample_group_names[gi];
         int there = q->present[gi] && q->present[with];
         if (q->d[c] < 0 && there && column_optional(c)) continue; /* an older file */
         if ((q->d[c] >= 0) != there)
-            return cc_error_set(err, "%s/%s/%s: %s", q->where, gn, col[c].name,
+            return cc_error_set(err, "%s/%s/%s: %s", q->where, gn, cc_sample_columns[c].name,
                                 there        ? "missing, but the group holds the other columns"
                                 : with != gi ? "present without its group"
                                              : "present without the group's first column");
         if (!there) continue;
-        size_t want = q->rows[group_first(gi)];
-        if (c >= C_OFFSET_cells && c < C_FIRST_ROW) want++;
+        size_t want = q->rows[cc_sample_group_first(gi)];
+        if (cc_sample_column_is_offset(c)) want++;
         if (q->rows[c] != want)
             return cc_error_set(err, "%s/%s/%s: %zu rows where %zu were expected", q->where, gn,
-                                col[c].name, q->rows[c], want);
+                                cc_sample_columns[c].name, q->rows[c], want);
     }
-    if (q->rows[C_STEP] == 0) return cc_error_set(err, "%s: holds no recorded frames", q->where);
+    if (q->rows[CC_COL_STEP] == 0)
+        return cc_error_set(err, "%s: holds no recorded frames", q->where);
     return 0;
 }
 
 static int read_columns(sample_sets *q, cc_error *err)
 {
-    for (int c = 0; c < C_COUNT; c++) {
+    for (int c = 0; c < CC_COL_COUNT; c++) {
         if (q->d[c] < 0) continue;
         size_t n = q->rows[c];
-        q->buf[c] = malloc((n ? n : 1) * elem_size(col[c].type));
+        q->buf[c] = malloc((n ? n : 1) * elem_size(type_of(c)));
         if (!q->buf[c])
             return cc_error_set(err, "%s/%s/%s: out of memory for %zu rows", q->where,
-                                group_name[column_group(c)], col[c].name, n);
+                                cc_sample_group_names[cc_sample_column_group(c)],
+                                cc_sample_columns[c].name, n);
         if (n &&
-            H5Dread(q->d[c], mem_type(col[c].type), H5S_ALL, H5S_ALL, H5P_DEFAULT, q->buf[c]) < 0)
-            return cc_h5u_fail(err, "%s/%s/%s: cannot read", q->where, group_name[column_group(c)],
-                               col[c].name);
+            H5Dread(q->d[c], mem_type(type_of(c)), H5S_ALL, H5S_ALL, H5P_DEFAULT, q->buf[c]) < 0)
+            return cc_h5u_fail(err, "%s/%s/%s: cannot read", q->where,
+                               cc_sample_group_names[cc_sample_column_group(c)],
+                               cc_sample_columns[c].name);
     }
     return 0;
 }
@@ -719,28 +637,28 @@ static int read_columns(sample_sets *q, cc_error *err)
 static void hand_over(sample_sets *q, cc_h5r_sample *s)
 {
     void **b = q->buf;
-    s->step = b[C_STEP];
-    s->time = b[C_TIME];
-    s->cell_offset = b[C_OFFSET_cells];
-    s->spring_offset = b[C_OFFSET_springs];
-    s->anchor_offset = b[C_OFFSET_anchors];
-    s->grid_offset = b[C_OFFSET_grid];
-#define TAKE(field, name, type, store, unit)      s->field = b[C_ROW_##field];
+    s->step = b[CC_COL_STEP];
+    s->time = b[CC_COL_TIME];
+    s->cell_offset = b[CC_COL_OFFSET_cells];
+    s->spring_offset = b[CC_COL_OFFSET_springs];
+    s->anchor_offset = b[CC_COL_OFFSET_anchors];
+    s->grid_offset = b[CC_COL_OFFSET_grid];
+#define TAKE(field, name, type, store, unit)      s->field = b[CC_COL_ROW_##field];
 #define TAKE_GROUP(group, count, COLUMNS, offset) COLUMNS(TAKE)
     CC_RECORD_GROUPS(TAKE_GROUP)
 #undef TAKE_GROUP
 #undef TAKE
-    s->ev_step = b[C_EV_STEP];
-    s->ev_time = b[C_EV_TIME];
-    s->ev_kind = b[C_EV_KIND];
-    s->ev_cell = b[C_EV_CELL];
-    s->ev_other = b[C_EV_OTHER];
-    s->n_frames = q->rows[C_STEP];
+    s->ev_step = b[CC_COL_EV_STEP];
+    s->ev_time = b[CC_COL_EV_TIME];
+    s->ev_kind = b[CC_COL_EV_KIND];
+    s->ev_cell = b[CC_COL_EV_CELL];
+    s->ev_other = b[CC_COL_EV_OTHER];
+    s->n_frames = q->rows[CC_COL_STEP];
     size_t *rows[CC_GROUP_COUNT] = {&s->n_rows, &s->n_spring_rows, &s->n_anchor_rows,
                                     &s->n_grid_rows};
     for (int g = 0; g < CC_GROUP_COUNT; g++)
-        *rows[g] = q->present[G_ROWS + g] ? q->rows[group_first(G_ROWS + g)] : 0;
-    s->n_events = q->present[G_EVENTS] ? q->rows[C_EV_STEP] : 0;
+        *rows[g] = q->present[CC_SG_ROWS + g] ? q->rows[cc_sample_group_first(CC_SG_ROWS + g)] : 0;
+    s->n_events = q->present[G_EVENTS] ? q->rows[CC_COL_EV_STEP] : 0;
     memset(q->buf, 0, sizeof q->buf);
 }
 
@@ -1055,10 +973,10 @@ static int read_sample_at(cc_h5r *r, const char *gpath, long index, cc_h5r_sampl
     if (g < 0) return cc_h5u_fail(err, "%s: not a group", where);
     s->index = index;
     sample_sets q = {.r = r, .where = where};
-    for (int c = 0; c < C_COUNT; c++)
+    for (int c = 0; c < CC_COL_COUNT; c++)
         q.d[c] = H5I_INVALID_HID;
     int rc = 0;
-    for (int c = 0; c < C_COUNT && rc == 0; c++)
+    for (int c = 0; c < CC_COL_COUNT && rc == 0; c++)
         rc = open_column(&q, g, c, err);
     if (rc == 0) rc = check_shapes(&q, err);
     if (rc == 0) rc = read_columns(&q, err);

@@ -24,6 +24,7 @@
 #include "h5_util.h"
 #include "plugin_kinds.h"
 #include "provenance.h"
+#include "sample_layout.h"
 #include "temp_file.h"
 
 /* A recorded column's values, written by the function of their C type. */
@@ -32,92 +33,6 @@
         const long *: cc_h5u_column_long,                                                          \
         const double *: cc_h5u_column_f64,                                                         \
         const int *: cc_h5u_column_int)(c, v, n, err)
-
-/* Columns of one sample, by group: the frames (with the offset of each
- * ragged group of record.h), the ragged groups' columns, the events. */
-enum {
-    COL_FRAME_STEP,
-    COL_FRAME_TIME,
-#define COL_OFFSET(group, count, COLUMNS, offset) COL_OFFSET_##group,
-    CC_RECORD_GROUPS(COL_OFFSET)
-#undef COL_OFFSET
-#define COL_ROW(field, name, type, store, unit)  COL_ROW_##field,
-#define COL_GROUP(group, count, COLUMNS, offset) COLUMNS(COL_ROW)
-        CC_RECORD_GROUPS(COL_GROUP) /* the columns of record.h */
-#undef COL_GROUP
-#undef COL_ROW
-    COL_EVENT_STEP,
-    COL_EVENT_TIME,
-    COL_EVENT_KIND,
-    COL_EVENT_CELL,
-    COL_EVENT_OTHER,
-    COL_COUNT
-};
-
-/* The groups: the frames, those of record.h (GROUP_ROWS + CC_GROUP_...),
- * the events. */
-enum { GROUP_FRAMES, GROUP_ROWS, GROUP_EVENTS = GROUP_ROWS + CC_GROUP_COUNT, GROUP_COUNT };
-
-static const char *const group_names[GROUP_COUNT] = {"frames",
-#define GROUP_NAME(group, count, COLUMNS, offset) #group,
-                                                     CC_RECORD_GROUPS(GROUP_NAME)
-#undef GROUP_NAME
-                                                         "events"};
-
-enum { COL_FIRST_ROW = COL_FRAME_TIME + 1 + CC_GROUP_COUNT };
-
-/* The columns of each group of record.h. */
-static const int group_columns[CC_GROUP_COUNT] = {
-#define ONE(field, name, type, store, unit)          +1
-#define GROUP_COLUMNS(group, count, COLUMNS, offset) (0 COLUMNS(ONE)),
-    CC_RECORD_GROUPS(GROUP_COLUMNS)
-#undef GROUP_COLUMNS
-#undef ONE
-};
-
-static const struct {
-    const char *name;
-    cc_h5u_type type;
-    const char *unit;
-} columns[COL_COUNT] = {
-    [COL_FRAME_STEP] = {"step", CC_H5U_I64, NULL},
-    [COL_FRAME_TIME] = {"time", CC_H5U_F64, "min"},
-#define COL_OFFSET(group, count, COLUMNS, offset) [COL_OFFSET_##group] = {offset, CC_H5U_I64, NULL},
-    CC_RECORD_GROUPS(COL_OFFSET)
-#undef COL_OFFSET
-#define COL_ROW(field, name, type, store, unit)  [COL_ROW_##field] = {name, CC_H5U_##store, unit},
-#define COL_GROUP(group, count, COLUMNS, offset) COLUMNS(COL_ROW)
-        CC_RECORD_GROUPS(COL_GROUP)
-#undef COL_GROUP
-#undef COL_ROW
-            [COL_EVENT_STEP] = {"step", CC_H5U_I64, NULL},
-    [COL_EVENT_TIME] = {"time", CC_H5U_F64, "min"},
-    [COL_EVENT_KIND] = {"kind", CC_H5U_I32, NULL},
-    [COL_EVENT_CELL] = {"cell", CC_H5U_I64, NULL},
-    [COL_EVENT_OTHER] = {"other", CC_H5U_I64, NULL},
-};
-
-/* The group column c belongs to. */
-static int column_group(int c)
-{
-    if (c < COL_FIRST_ROW) return GROUP_FRAMES;
-    if (c >= COL_EVENT_STEP) return GROUP_EVENTS;
-    int at = COL_FIRST_ROW, g = 0;
-    while (c >= at + group_columns[g])
-        at += group_columns[g++];
-    return GROUP_ROWS + g;
-}
-
-/* The group without which column c is not written: its own, but for the
- * frames' offsets of the anchors and the grid, which go with their group
- * (the cells' and springs' are always there, as they have always been). */
-static int column_needs(int c)
-{
-    int g = c - COL_OFFSET_cells;
-    if (c >= COL_OFFSET_cells && c < COL_FIRST_ROW)
-        return g <= CC_GROUP_springs ? GROUP_FRAMES : GROUP_ROWS + g;
-    return column_group(c);
-}
 
 #define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
 
@@ -136,8 +51,8 @@ struct cc_h5 {
     unsigned *point_obs; /* observables of each point */
     int sweep;
     hid_t sample_group;
-    int have[COL_COUNT];
-    cc_h5u_column col[COL_COUNT];
+    int have[CC_COL_COUNT];
+    cc_h5u_column col[CC_COL_COUNT];
     int64_t rows[CC_GROUP_COUNT]; /* rows of each group of record.h so far in this sample */
 };
 
@@ -359,7 +274,7 @@ static int write_units_and_digests(hid_t where, const cc_model *model, cc_error 
 
 static void free_handle(cc_h5 *h)
 {
-    for (int c = 0; c < COL_COUNT; c++)
+    for (int c = 0; c < CC_COL_COUNT; c++)
         cc_h5u_column_free(&h->col[c]);
     cc_h5u_packer_free(&h->packer);
     free(h->point_obs);
@@ -371,7 +286,7 @@ static void free_handle(cc_h5 *h)
 /* Close every open object without writing more. */
 static void close_quietly(cc_h5 *h)
 {
-    for (int c = 0; c < COL_COUNT; c++)
+    for (int c = 0; c < CC_COL_COUNT; c++)
         if (h->have[c]) {
             cc_h5u_column_discard(&h->col[c]);
             h->have[c] = 0;
@@ -583,42 +498,44 @@ static int fail(cc_h5 *h)
     return -1;
 }
 
-static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
+static int open_groups(cc_h5 *h, hid_t groups[CC_SG_COUNT], cc_error *err)
 {
     int substrate = (h->observables & CC_OBS_SUBSTRATE) != 0;
-    int want[GROUP_COUNT] = {[GROUP_FRAMES] = 1,
-                             [GROUP_ROWS + CC_GROUP_cells] = (h->observables & CC_OBS_CELLS) != 0,
-                             [GROUP_ROWS + CC_GROUP_springs] =
+    int want[CC_SG_COUNT] = {[CC_SG_FRAMES] = 1,
+                             [CC_SG_ROWS + CC_GROUP_cells] = (h->observables & CC_OBS_CELLS) != 0,
+                             [CC_SG_ROWS + CC_GROUP_springs] =
                                  (h->observables & CC_OBS_SPRINGS) != 0,
-                             [GROUP_ROWS + CC_GROUP_anchors] = substrate,
-                             [GROUP_ROWS + CC_GROUP_grid] = substrate,
-                             [GROUP_EVENTS] = (h->observables & CC_OBS_EVENTS) != 0};
-    for (int g = 0; g < GROUP_COUNT; g++) {
+                             [CC_SG_ROWS + CC_GROUP_anchors] = substrate,
+                             [CC_SG_ROWS + CC_GROUP_grid] = substrate,
+                             [CC_SG_EVENTS] = (h->observables & CC_OBS_EVENTS) != 0};
+    for (int g = 0; g < CC_SG_COUNT; g++) {
         groups[g] = H5I_INVALID_HID;
         if (!want[g]) continue;
-        groups[g] = cc_h5u_group_create(h->sample_group, group_names[g]);
+        groups[g] = cc_h5u_group_create(h->sample_group, cc_sample_group_names[g]);
         if (groups[g] < 0)
-            return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path, group_names[g]);
+            return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path,
+                               cc_sample_group_names[g]);
     }
-    for (int c = 0; c < COL_COUNT; c++) {
-        int group = column_group(c);
+    for (int c = 0; c < CC_COL_COUNT; c++) {
+        int group = cc_sample_column_group(c);
         hid_t g = groups[group];
-        if (g < 0 || groups[column_needs(c)] < 0) continue;
+        if (g < 0 || groups[cc_sample_column_needs(c)] < 0) continue;
         char full[96];
-        snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, group_names[group],
-                 columns[c].name);
-        if (cc_h5u_column_create(&h->col[c], g, columns[c].name, full, columns[c].type,
-                                 columns[c].unit, &h->packer, err) != 0)
+        snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, cc_sample_group_names[group],
+                 cc_sample_columns[c].name);
+        if (cc_h5u_column_create(&h->col[c], g, cc_sample_columns[c].name, full,
+                                 cc_sample_columns[c].type, cc_sample_columns[c].unit, &h->packer,
+                                 err) != 0)
             return -1;
         h->have[c] = 1;
     }
-    if (h->have[COL_EVENT_KIND] &&
-        cc_h5u_attr_string(h->col[COL_EVENT_KIND].dset, "names", CC_EVENT_KIND_NAMES, err) != 0)
+    if (h->have[CC_COL_EV_KIND] &&
+        cc_h5u_attr_string(h->col[CC_COL_EV_KIND].dset, "names", CC_EVENT_KIND_NAMES, err) != 0)
         return -1;
     /* Offsets start with the row of frame 0. */
     for (int g = 0; g < CC_GROUP_COUNT; g++)
-        if (h->have[COL_OFFSET_cells + g] &&
-            cc_h5u_column_one_i64(&h->col[COL_OFFSET_cells + g], 0, err) != 0)
+        if (h->have[CC_COL_OFFSET_cells + g] &&
+            cc_h5u_column_one_i64(&h->col[CC_COL_OFFSET_cells + g], 0, err) != 0)
             return -1;
     return 0;
 }
@@ -658,11 +575,12 @@ static int begin(cc_h5 *h, long point, long sample, cc_error *err)
     h->sample = sample;
     h->sample_open = 1;
     memset(h->rows, 0, sizeof h->rows);
-    hid_t groups[GROUP_COUNT] = {H5I_INVALID_HID, H5I_INVALID_HID, H5I_INVALID_HID,
-                                 H5I_INVALID_HID};
+    hid_t groups[CC_SG_COUNT];
+    for (int g = 0; g < CC_SG_COUNT; g++)
+        groups[g] = H5I_INVALID_HID;
     int rc = cc_h5u_attr_int64(h->sample_group, "sample", sample, err);
     if (rc == 0) rc = open_groups(h, groups, err);
-    for (int g = 0; g < GROUP_COUNT; g++)
+    for (int g = 0; g < CC_SG_COUNT; g++)
         if (groups[g] >= 0) H5Gclose(groups[g]);
     return rc == 0 ? 0 : fail(h);
 }
@@ -680,10 +598,7 @@ int cc_h5_begin_point_sample(cc_h5 *h, long point, long sample, cc_error *err)
 /* Whether the rows of group g are written (the first of its columns is). */
 static int group_written(const cc_h5 *h, int g)
 {
-    int c = COL_FIRST_ROW;
-    for (int i = 0; i < g; i++)
-        c += group_columns[i];
-    return h->have[c];
+    return h->have[cc_sample_group_first(CC_SG_ROWS + g)];
 }
 
 int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
@@ -704,18 +619,18 @@ int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
 
     cc_h5u_column *c = h->col;
     long step = f->step;
-    int rc = cc_h5u_column_long(&c[COL_FRAME_STEP], &step, 1, err);
-    if (rc == 0) rc = cc_h5u_column_f64(&c[COL_FRAME_TIME], &f->time, 1, err);
+    int rc = cc_h5u_column_long(&c[CC_COL_STEP], &step, 1, err);
+    if (rc == 0) rc = cc_h5u_column_f64(&c[CC_COL_TIME], &f->time, 1, err);
 #define WRITE_OFFSET(group, count, COLUMNS, offset)                                                \
     h->rows[CC_GROUP_##group] += (int64_t)f->count;                                                \
-    if (rc == 0 && h->have[COL_OFFSET_##group])                                                    \
-        rc = cc_h5u_column_one_i64(&c[COL_OFFSET_##group], h->rows[CC_GROUP_##group], err);
+    if (rc == 0 && h->have[CC_COL_OFFSET_##group])                                                 \
+        rc = cc_h5u_column_one_i64(&c[CC_COL_OFFSET_##group], h->rows[CC_GROUP_##group], err);
     CC_RECORD_GROUPS(WRITE_OFFSET)
 #undef WRITE_OFFSET
     /* Each group's columns: their period (the rows of a frame) and rows. */
-#define PERIOD(field, name, type, store, unit) c[COL_ROW_##field].period = n;
+#define PERIOD(field, name, type, store, unit) c[CC_COL_ROW_##field].period = n;
 #define WRITE(field, name, type, store, unit)                                                      \
-    if (rc == 0 && n > 0) rc = COLUMN_WRITE(&c[COL_ROW_##field], f->field, n, err);
+    if (rc == 0 && n > 0) rc = COLUMN_WRITE(&c[CC_COL_ROW_##field], f->field, n, err);
 #define WRITE_GROUP(group, count, COLUMNS, offset)                                                 \
     if (group_written(h, CC_GROUP_##group)) {                                                      \
         size_t n = f->count;                                                                       \
@@ -733,14 +648,14 @@ int cc_h5_event(cc_h5 *h, const cc_event *e, cc_error *err)
 {
     if (usable(h, 1, "event", err) != 0) return -1;
     if (!e) return cc_error_set(err, "output '%s': event is NULL", h->path);
-    if (!h->have[COL_EVENT_KIND]) return 0; /* events are not recorded */
+    if (!h->have[CC_COL_EV_KIND]) return 0; /* events are not recorded */
     cc_h5u_column *c = h->col;
     int kind = e->kind;
-    int rc = cc_h5u_column_long(&c[COL_EVENT_STEP], &e->step, 1, err);
-    if (rc == 0) rc = cc_h5u_column_f64(&c[COL_EVENT_TIME], &e->time, 1, err);
-    if (rc == 0) rc = cc_h5u_column_int(&c[COL_EVENT_KIND], &kind, 1, err);
-    if (rc == 0) rc = cc_h5u_column_long(&c[COL_EVENT_CELL], &e->cell, 1, err);
-    if (rc == 0) rc = cc_h5u_column_long(&c[COL_EVENT_OTHER], &e->other, 1, err);
+    int rc = cc_h5u_column_long(&c[CC_COL_EV_STEP], &e->step, 1, err);
+    if (rc == 0) rc = cc_h5u_column_f64(&c[CC_COL_EV_TIME], &e->time, 1, err);
+    if (rc == 0) rc = cc_h5u_column_int(&c[CC_COL_EV_KIND], &kind, 1, err);
+    if (rc == 0) rc = cc_h5u_column_long(&c[CC_COL_EV_CELL], &e->cell, 1, err);
+    if (rc == 0) rc = cc_h5u_column_long(&c[CC_COL_EV_OTHER], &e->other, 1, err);
     return rc == 0 ? 0 : fail(h);
 }
 
@@ -769,7 +684,7 @@ int cc_h5_end_sample(cc_h5 *h, const cc_sample_summary *s, cc_error *err)
                             "output '%s': end_sample with the summary of sample %ld in sample %ld",
                             h->path, s->sample, h->sample);
     int rc = 0;
-    for (int c = 0; c < COL_COUNT; c++)
+    for (int c = 0; c < CC_COL_COUNT; c++)
         if (h->have[c]) {
             if (rc == 0)
                 rc = cc_h5u_column_close(&h->col[c], err);
