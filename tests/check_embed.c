@@ -319,6 +319,70 @@ START_TEST(frames_in_memory_are_the_files)
 }
 END_TEST
 
+/* An elastic substrate's anchors and grid in memory are the file's; a
+ * rigid run's offsets are all 0, with no rows. */
+START_TEST(substrate_records_in_memory_are_the_files)
+{
+    char h5[] = "/tmp/cc_embed_XXXXXX";
+    int fd = mkstemp(h5);
+    ck_assert_int_ge(fd, 0);
+    close(fd);
+    const char *sets[] = {"run.steps=600", "mechanisms.substrate.plugin=elastic_layer",
+                          "mechanisms.substrate.E_h=200", "mechanisms.substrate.kappa=0.005"};
+    for (int elastic = 0; elastic < 2; elastic++) {
+        cellclutch_model *m = load(sets, elastic ? 4 : 1);
+        cellclutch_run_request rq;
+        cellclutch_run_request_init(&rq);
+        rq.samples = 2;
+        rq.keep_frames = 1;
+        rq.output_path = h5;
+        cellclutch_result *r = NULL;
+        cellclutch_messages *msg = NULL;
+        ck_assert_int_eq(cellclutch_run(m, &rq, &r, &msg), CELLCLUTCH_OK);
+        hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
+        ck_assert(f >= 0);
+        for (long s = 0; s < 2; s++) {
+            size_t nf, n, na, ng;
+            ck_assert_ptr_nonnull(cellclutch_frame_steps(r, s, &nf));
+            const size_t *ao = cellclutch_frame_anchor_offsets(r, s, &n);
+            ck_assert_uint_eq(n, nf + 1);
+            const size_t *go = cellclutch_frame_grid_offsets(r, s, &n);
+            ck_assert_uint_eq(n, nf + 1);
+            const double *ax = cellclutch_substrate_doubles(r, s, CELLCLUTCH_ANCHOR_X, &na);
+            const double *gu = cellclutch_substrate_doubles(r, s, CELLCLUTCH_GRID_U, &ng);
+            if (!elastic) {
+                ck_assert_msg(ao[nf] == 0 && go[nf] == 0 && !ax && !gu && na == 0 && ng == 0,
+                              "a rigid substrate records no anchors or grid");
+                continue;
+            }
+            ck_assert_msg(ao[nf] == na && go[nf] == ng && na > 0 && ng > 0, "sample %ld", s);
+            assert_same_offsets(f, s, "frames/anchor_offset", ao, nf + 1);
+            assert_same_offsets(f, s, "frames/grid_offset", go, nf + 1);
+            static const struct {
+                cellclutch_substrate_column c;
+                const char *name;
+            } doubles[] = {{CELLCLUTCH_ANCHOR_X, "anchors/x"},
+                           {CELLCLUTCH_ANCHOR_U, "anchors/u"},
+                           {CELLCLUTCH_ANCHOR_FORCE, "anchors/force"},
+                           {CELLCLUTCH_GRID_X, "grid/x"},
+                           {CELLCLUTCH_GRID_U, "grid/u"}};
+            for (size_t k = 0; k < sizeof doubles / sizeof doubles[0]; k++) {
+                const double *col = cellclutch_substrate_doubles(r, s, doubles[k].c, &n);
+                assert_same_doubles(f, s, doubles[k].name, col, n);
+            }
+            const long *cells = cellclutch_anchor_cells(r, s, &n);
+            ck_assert_uint_eq(n, na);
+            assert_same_longs(f, s, "anchors/cell", cells, n);
+        }
+        H5Fclose(f);
+        cellclutch_result_free(r);
+        cellclutch_messages_free(msg);
+        cellclutch_model_free(m);
+    }
+    unlink(h5);
+}
+END_TEST
+
 typedef struct stopper {
     long calls, stop_after_steps, last_samples_done, last_steps;
 } stopper;
@@ -418,6 +482,7 @@ static Suite *embed_suite(void)
     tcase_add_test(tc, errors_are_messages_with_places);
     tcase_add_test(tc, summary_is_the_command_lines);
     tcase_add_test(tc, frames_in_memory_are_the_files);
+    tcase_add_test(tc, substrate_records_in_memory_are_the_files);
     tcase_add_test(tc, stopping_keeps_the_samples_so_far);
     tcase_add_test(tc, versions_and_model_facts);
     suite_add_tcase(s, tc);
