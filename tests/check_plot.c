@@ -415,6 +415,90 @@ START_TEST(test_extreme_kymographs)
 }
 END_TEST
 
+/* Along the middle row of p's image: its red and blue pixels, the last
+ * red one's column and the first blue one's. */
+typedef struct colours {
+    int red, blue, last_red, first_blue;
+} colours;
+
+static colours count_colours(cc_plot *p)
+{
+    cairo_surface_t *img = p->surface;
+    cairo_surface_flush(img);
+    const unsigned char *data = cairo_image_surface_get_data(img);
+    int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
+    const unsigned char *row = data + (size_t)(h / 2) * (size_t)cairo_image_surface_get_stride(img);
+    colours c = {0, 0, -1, w};
+    for (int x = 0; x < w; x++) {
+        uint32_t px;
+        memcpy(&px, row + 4 * x, sizeof px);
+        int r = (px >> 16) & 0xff, b = px & 0xff;
+        if (r > b + 60) {
+            c.red++;
+            c.last_red = x;
+        }
+        if (b > r + 60) {
+            c.blue++;
+            if (x < c.first_blue) c.first_blue = x;
+        }
+    }
+    return c;
+}
+
+/* substrate-displacement draws grid/u where the file has it: a field
+ * pulled towards +x left of 0 and towards -x right of it is red on the
+ * left and blue on the right, across the whole grid, where the cells
+ * (tiny, near 0, with u = 0 under them) cover almost nothing; without the
+ * grid it is the cells' column, white. */
+START_TEST(test_substrate_grid_kymograph)
+{
+    test_sample t;
+    make_sample(&t, -0.7, 0.7, 0);
+    int64_t grid_off[9];
+    double gx[8 * 41], gu[8 * 41];
+    for (int f = 0; f <= 8; f++)
+        grid_off[f] = 41 * f;
+    for (int i = 0; i < 8 * 41; i++) {
+        gx[i] = -20 + (i % 41);
+        gu[i] = gx[i] < 0 ? 1 : gx[i] > 0 ? -1 : 0;
+    }
+    for (int with_grid = 1; with_grid >= 0; with_grid--) {
+        t.s.grid_offset = with_grid ? grid_off : NULL;
+        t.s.grid_x = with_grid ? gx : NULL;
+        t.s.grid_u = with_grid ? gu : NULL;
+        t.s.n_grid_rows = with_grid ? 8 * 41 : 0;
+        cc_plot p;
+        cc_error err = {{0}};
+        ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 1, &err), 0);
+        ck_assert_msg(cc_plot_kymograph(&p, &t.s, "substrate-displacement", &kymo_info, &err) == 0,
+                      "%s", err.message);
+        colours c = count_colours(&p);
+        if (with_grid)
+            ck_assert_msg(c.red > 250 && c.blue > 250 && c.last_red < c.first_blue,
+                          "the field: %d red pixels up to column %d, %d blue from %d", c.red,
+                          c.last_red, c.blue, c.first_blue);
+        else
+            ck_assert_msg(c.red + c.blue < 5, "the cells' column (0): %d coloured pixels",
+                          c.red + c.blue);
+        ck_assert_int_eq(cc_plot_end(&p, 0, &err), 0);
+    }
+    /* a grid with a non-finite u is refused, naming the dataset */
+    gu[5] = NAN;
+    t.s.grid_offset = grid_off;
+    t.s.grid_x = gx;
+    t.s.grid_u = gu;
+    t.s.n_grid_rows = 8 * 41;
+    cc_plot p;
+    cc_error err = {{0}};
+    ck_assert_int_eq(cc_plot_open_image(&p, 960, 640, 1, &err), 0);
+    int rc = cc_plot_kymograph(&p, &t.s, "substrate-displacement", &kymo_info, &err);
+    ck_assert_int_ne(rc, 0);
+    ck_assert_msg(strstr(err.message, "grid/u[5]") != NULL, "%s", err.message);
+    cc_plot_end(&p, rc, &err);
+    cc_plot_release_caches();
+}
+END_TEST
+
 START_TEST(test_non_finite_refused)
 {
     test_sample t;
@@ -956,6 +1040,7 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_png_size_and_dpi);
     tcase_add_test(tc, test_svg_text);
     tcase_add_test(tc, test_substrate_kymographs);
+    tcase_add_test(tc, test_substrate_grid_kymograph);
     tcase_add_test(tc, test_labels);
     suite_add_tcase(s, tc);
     return s;
