@@ -9,10 +9,34 @@ import numpy as np
 
 from ._result import UNITS, _frame_index
 
-_SIGNED = {"tension": False, "traction": True, "head_force": True, "polarity": True}
+_SIGNED = {"tension": False, "traction": True, "head_force": True, "polarity": True,
+           "substrate_u": True}
 _COLUMN = {"tension": "tension", "traction": "traction", "head_force": "head_force",
            "polarity": "polarity", "L": "half_length", "half_length": "half_length",
-           "attached": "attached"}
+           "attached": "attached", "substrate_u": "substrate_u",
+           "strain_energy": "strain_energy"}
+
+
+def _grid_bars(a: dict):
+    """An elastic substrate's grid/u as bars: each point from halfway to
+    its left neighbour to halfway to its right one (half a spacing at the
+    ends), at its frame's time; None when the sample has no grid."""
+    off = a.get("grid_offset")
+    if off is None or len(off) == 0 or a.get("grid_x") is None or len(a["grid_x"]) == 0:
+        return None
+    off = np.asarray(off, dtype=np.int64)
+    x = np.asarray(a["grid_x"], dtype=float)
+    lefts, rights = [], []
+    for f in range(len(off) - 1):
+        g = x[off[f]:off[f + 1]]
+        if g.size == 0:
+            continue
+        half = 0.5 * (g[1] - g[0]) if g.size > 1 else 0.5
+        edges = 0.5 * (g[1:] + g[:-1])
+        lefts.append(np.r_[g[0] - half, edges])
+        rights.append(np.r_[edges, g[-1] + half])
+    t = np.repeat(np.asarray(a["time"], dtype=float), np.diff(off))
+    return np.concatenate(lefts), np.concatenate(rights), t, np.asarray(a["grid_u"], dtype=float)
 
 
 class Plotter:
@@ -26,8 +50,11 @@ class Plotter:
         """A kymograph as ``cellclutch plot --what QUANTITY`` draws it: each
         cell a bar from x − L to x + L at its frame's time (time upwards),
         coloured by ``quantity`` (polarity, tension, traction, head_force, L,
-        attached). Signed quantities use a blue–white–red map centred on zero.
-        Returns the matplotlib Axes."""
+        attached, substrate_u, strain_energy); ``substrate_u`` of an elastic
+        substrate recorded on its grid is the field u(x, t) on the grid
+        (grid/u), as ``--what substrate-displacement`` draws it. Signed
+        quantities use a blue–white–red map centred on zero. Returns the
+        matplotlib Axes."""
         import matplotlib.pyplot as plt
         from matplotlib.collections import PolyCollection
         if quantity not in _COLUMN:
@@ -35,12 +62,16 @@ class Plotter:
         a = self.result.arrays(sample, point)
         if a.get("x") is None or len(a["x"]) == 0:
             raise ValueError("this sample has no cell records to draw")
-        _, t = _frame_index(a)
-        x, L = np.asarray(a["x"]), np.asarray(a["half_length"])
-        v = np.asarray(a[_COLUMN[quantity]], dtype=float)
+        field = _grid_bars(a) if quantity == "substrate_u" else None
+        if field is not None:
+            left, right, t, v = field
+        else:
+            _, t = _frame_index(a)
+            x, L = np.asarray(a["x"]), np.asarray(a["half_length"])
+            v = np.asarray(a[_COLUMN[quantity]], dtype=float)
+            left, right = x - L, x + L
         times = np.asarray(a["time"])
         dt = float(np.median(np.diff(times))) if len(times) > 1 else 1.0
-        left, right = x - L, x + L
         verts = np.stack([np.stack([left, t], 1), np.stack([right, t], 1),
                           np.stack([right, t + dt], 1), np.stack([left, t + dt], 1)], 1)
         if ax is None:

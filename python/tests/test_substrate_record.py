@@ -46,3 +46,21 @@ def test_run_and_file_agree_and_match_the_cells(small, tmp_path):
     assert set(disk.anchors()["cell"]) <= ids
     arr = disk.arrays()
     assert arr["anchor_offset"][-1] == len(arr["anchor_x"]) == len(disk.anchors())
+
+
+def test_kymograph_draws_the_grid(small):
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.collections import PolyCollection
+    small["mechanisms"] = ELASTIC
+    small["run"]["steps"] = 200
+    r = cellclutch.run(small)
+    ax = r.plot.kymograph("substrate_u")
+    bars = [c for c in ax.collections if isinstance(c, PolyCollection)][0]
+    grid = r.grid()
+    assert len(bars.get_paths()) == len(grid)
+    np.testing.assert_array_equal(bars.get_array(), grid["u"].to_numpy())
+    assert ax.get_xlim()[0] <= grid["x"].min() and ax.get_xlim()[1] >= grid["x"].max()
+    rigid = cellclutch.run({**small, "mechanisms": {}}).plot.kymograph("substrate_u")
+    cells = [c for c in rigid.collections if isinstance(c, PolyCollection)][0]
+    assert len(cells.get_paths()) == 3 * (200 // 20 + 1)
