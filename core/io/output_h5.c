@@ -24,6 +24,7 @@
 #include "h5_util.h"
 #include "plugin_kinds.h"
 #include "provenance.h"
+#include "sample_layout.h"
 #include "temp_file.h"
 
 /* A recorded column's values, written by the function of their C type. */
@@ -32,60 +33,6 @@
         const long *: cc_h5u_column_long,                                                          \
         const double *: cc_h5u_column_f64,                                                         \
         const int *: cc_h5u_column_int)(c, v, n, err)
-
-/* Columns of one sample, by group. */
-enum {
-    COL_FRAME_STEP,
-    COL_FRAME_TIME,
-    COL_CELL_OFFSET,
-    COL_SPRING_OFFSET,
-#define COL_CELL(field, name, type, store, unit)   COL_CELL_##field,
-#define COL_SPRING(field, name, type, store, unit) COL_SPRING_##field,
-    CC_RECORD_CELL_COLUMNS(COL_CELL) /* the columns of record.h */
-    CC_RECORD_SPRING_COLUMNS(COL_SPRING)
-#undef COL_CELL
-#undef COL_SPRING
-        COL_EVENT_STEP,
-    COL_EVENT_TIME,
-    COL_EVENT_KIND,
-    COL_EVENT_CELL,
-    COL_EVENT_OTHER,
-    COL_COUNT
-};
-
-/* The first column of the cells and of the springs: there when its group is. */
-enum {
-    COL_FIRST_CELL = COL_SPRING_OFFSET + 1,
-    COL_FIRST_SPRING = COL_FIRST_CELL + CC_CELL_COLUMN_COUNT
-};
-
-enum { GROUP_FRAMES, GROUP_CELLS, GROUP_SPRINGS, GROUP_EVENTS, GROUP_COUNT };
-
-static const char *const group_names[GROUP_COUNT] = {"frames", "cells", "springs", "events"};
-
-static const struct {
-    int group;
-    const char *name;
-    cc_h5u_type type;
-    const char *unit;
-} columns[COL_COUNT] = {
-    [COL_FRAME_STEP] = {GROUP_FRAMES, "step", CC_H5U_I64, NULL},
-    [COL_FRAME_TIME] = {GROUP_FRAMES, "time", CC_H5U_F64, "min"},
-    [COL_CELL_OFFSET] = {GROUP_FRAMES, "cell_offset", CC_H5U_I64, NULL},
-    [COL_SPRING_OFFSET] = {GROUP_FRAMES, "spring_offset", CC_H5U_I64, NULL},
-#define COL_CELL(field, name, type, store, unit)                                                   \
-    [COL_CELL_##field] = {GROUP_CELLS, name, CC_H5U_##store, unit},
-#define COL_SPRING(field, name, type, store, unit)                                                 \
-    [COL_SPRING_##field] = {GROUP_SPRINGS, name, CC_H5U_##store, unit},
-    CC_RECORD_CELL_COLUMNS(COL_CELL) CC_RECORD_SPRING_COLUMNS(COL_SPRING)
-#undef COL_CELL
-#undef COL_SPRING
-        [COL_EVENT_STEP] = {GROUP_EVENTS, "step", CC_H5U_I64, NULL},
-    [COL_EVENT_TIME] = {GROUP_EVENTS, "time", CC_H5U_F64, "min"},
-    [COL_EVENT_KIND] = {GROUP_EVENTS, "kind", CC_H5U_I32, NULL},
-    [COL_EVENT_CELL] = {GROUP_EVENTS, "cell", CC_H5U_I64, NULL},
-    [COL_EVENT_OTHER] = {GROUP_EVENTS, "other", CC_H5U_I64, NULL},
-};
 
 #define CC_EVENT_KIND_NAMES "protrusion,flip,division,wall_release,ring_closure"
 
@@ -104,9 +51,9 @@ struct cc_h5 {
     unsigned *point_obs; /* observables of each point */
     int sweep;
     hid_t sample_group;
-    int have[COL_COUNT];
-    cc_h5u_column col[COL_COUNT];
-    int64_t cell_rows, spring_rows; /* rows so far in this sample */
+    int have[CC_COL_COUNT];
+    cc_h5u_column col[CC_COL_COUNT];
+    int64_t rows[CC_GROUP_COUNT]; /* rows of each group of record.h so far in this sample */
 };
 
 /* ---- the file-level attributes ------------------------------------------ */
@@ -327,7 +274,7 @@ static int write_units_and_digests(hid_t where, const cc_model *model, cc_error 
 
 static void free_handle(cc_h5 *h)
 {
-    for (int c = 0; c < COL_COUNT; c++)
+    for (int c = 0; c < CC_COL_COUNT; c++)
         cc_h5u_column_free(&h->col[c]);
     cc_h5u_packer_free(&h->packer);
     free(h->point_obs);
@@ -339,7 +286,7 @@ static void free_handle(cc_h5 *h)
 /* Close every open object without writing more. */
 static void close_quietly(cc_h5 *h)
 {
-    for (int c = 0; c < COL_COUNT; c++)
+    for (int c = 0; c < CC_COL_COUNT; c++)
         if (h->have[c]) {
             cc_h5u_column_discard(&h->col[c]);
             h->have[c] = 0;
@@ -391,7 +338,7 @@ static cc_h5 *create(const char *path, const cc_model *model, unsigned long long
     }
     h->file = H5I_INVALID_HID;
     h->sample_group = H5I_INVALID_HID;
-    h->observables = model->observables;
+    h->observables = cc_model_recorded(model);
     int level, by_planes;
     double noise;
     compression_of(model->compression, &level, &by_planes, &noise);
@@ -479,7 +426,7 @@ int cc_h5_add_point(cc_h5 *h, long point, const cc_model *model, unsigned long l
     unsigned *obs = realloc(h->point_obs, (size_t)(point + 1) * sizeof *obs);
     if (!obs) return cc_error_set(err, "output '%s': out of memory", h->path);
     h->point_obs = obs;
-    obs[point] = model->observables;
+    obs[point] = cc_model_recorded(model);
     char path[48];
     snprintf(path, sizeof path, "/points/%06ld", point);
     hid_t g = cc_h5u_group_create(h->file, path);
@@ -551,36 +498,45 @@ static int fail(cc_h5 *h)
     return -1;
 }
 
-static int open_groups(cc_h5 *h, hid_t groups[GROUP_COUNT], cc_error *err)
+static int open_groups(cc_h5 *h, hid_t groups[CC_SG_COUNT], cc_error *err)
 {
-    int want[GROUP_COUNT] = {1, (h->observables & CC_OBS_CELLS) != 0,
-                             (h->observables & CC_OBS_SPRINGS) != 0,
-                             (h->observables & CC_OBS_EVENTS) != 0};
-    for (int g = 0; g < GROUP_COUNT; g++) {
+    int substrate = (h->observables & CC_OBS_SUBSTRATE) != 0;
+    int want[CC_SG_COUNT] = {[CC_SG_FRAMES] = 1,
+                             [CC_SG_ROWS + CC_GROUP_cells] = (h->observables & CC_OBS_CELLS) != 0,
+                             [CC_SG_ROWS + CC_GROUP_springs] =
+                                 (h->observables & CC_OBS_SPRINGS) != 0,
+                             [CC_SG_ROWS + CC_GROUP_anchors] = substrate,
+                             [CC_SG_ROWS + CC_GROUP_grid] = substrate,
+                             [CC_SG_EVENTS] = (h->observables & CC_OBS_EVENTS) != 0};
+    for (int g = 0; g < CC_SG_COUNT; g++) {
         groups[g] = H5I_INVALID_HID;
         if (!want[g]) continue;
-        groups[g] = cc_h5u_group_create(h->sample_group, group_names[g]);
+        groups[g] = cc_h5u_group_create(h->sample_group, cc_sample_group_names[g]);
         if (groups[g] < 0)
-            return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path, group_names[g]);
+            return cc_h5u_fail(err, "cannot create group '%s/%s'", h->sample_path,
+                               cc_sample_group_names[g]);
     }
-    for (int c = 0; c < COL_COUNT; c++) {
-        hid_t g = groups[columns[c].group];
-        if (g < 0) continue;
+    for (int c = 0; c < CC_COL_COUNT; c++) {
+        int group = cc_sample_column_group(c);
+        hid_t g = groups[group];
+        if (g < 0 || groups[cc_sample_column_needs(c)] < 0) continue;
         char full[96];
-        snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, group_names[columns[c].group],
-                 columns[c].name);
-        if (cc_h5u_column_create(&h->col[c], g, columns[c].name, full, columns[c].type,
-                                 columns[c].unit, &h->packer, err) != 0)
+        snprintf(full, sizeof full, "%s/%s/%s", h->sample_path, cc_sample_group_names[group],
+                 cc_sample_columns[c].name);
+        if (cc_h5u_column_create(&h->col[c], g, cc_sample_columns[c].name, full,
+                                 cc_sample_columns[c].type, cc_sample_columns[c].unit, &h->packer,
+                                 err) != 0)
             return -1;
         h->have[c] = 1;
     }
-    if (h->have[COL_EVENT_KIND] &&
-        cc_h5u_attr_string(h->col[COL_EVENT_KIND].dset, "names", CC_EVENT_KIND_NAMES, err) != 0)
+    if (h->have[CC_COL_EV_KIND] &&
+        cc_h5u_attr_string(h->col[CC_COL_EV_KIND].dset, "names", CC_EVENT_KIND_NAMES, err) != 0)
         return -1;
     /* Offsets start with the row of frame 0. */
-    if (cc_h5u_column_one_i64(&h->col[COL_CELL_OFFSET], 0, err) != 0 ||
-        cc_h5u_column_one_i64(&h->col[COL_SPRING_OFFSET], 0, err) != 0)
-        return -1;
+    for (int g = 0; g < CC_GROUP_COUNT; g++)
+        if (h->have[CC_COL_OFFSET_cells + g] &&
+            cc_h5u_column_one_i64(&h->col[CC_COL_OFFSET_cells + g], 0, err) != 0)
+            return -1;
     return 0;
 }
 
@@ -618,12 +574,13 @@ static int begin(cc_h5 *h, long point, long sample, cc_error *err)
     }
     h->sample = sample;
     h->sample_open = 1;
-    h->cell_rows = h->spring_rows = 0;
-    hid_t groups[GROUP_COUNT] = {H5I_INVALID_HID, H5I_INVALID_HID, H5I_INVALID_HID,
-                                 H5I_INVALID_HID};
+    memset(h->rows, 0, sizeof h->rows);
+    hid_t groups[CC_SG_COUNT];
+    for (int g = 0; g < CC_SG_COUNT; g++)
+        groups[g] = H5I_INVALID_HID;
     int rc = cc_h5u_attr_int64(h->sample_group, "sample", sample, err);
     if (rc == 0) rc = open_groups(h, groups, err);
-    for (int g = 0; g < GROUP_COUNT; g++)
+    for (int g = 0; g < CC_SG_COUNT; g++)
         if (groups[g] >= 0) H5Gclose(groups[g]);
     return rc == 0 ? 0 : fail(h);
 }
@@ -638,52 +595,52 @@ int cc_h5_begin_point_sample(cc_h5 *h, long point, long sample, cc_error *err)
     return begin(h, point, sample, err);
 }
 
+/* Whether the rows of group g are written (the first of its columns is). */
+static int group_written(const cc_h5 *h, int g)
+{
+    return h->have[cc_sample_group_first(CC_SG_ROWS + g)];
+}
+
 int cc_h5_frame(cc_h5 *h, const cc_frame *f, cc_error *err)
 {
     if (usable(h, 1, "frame", err) != 0) return -1;
     if (!f) return cc_error_set(err, "output '%s': frame is NULL", h->path);
-    int cells = h->have[COL_FIRST_CELL], springs = h->have[COL_FIRST_SPRING];
 #define MISSING(field, name, type, store, unit) || !f->field
-    if (cells && f->n > 0 && (0 CC_RECORD_CELL_COLUMNS(MISSING)))
-        return cc_error_set(err, "output '%s': frame at step %ld lacks a per-cell array", h->path,
-                            f->step);
-    if (springs && f->n_springs > 0 && (0 CC_RECORD_SPRING_COLUMNS(MISSING)))
-        return cc_error_set(err, "output '%s': frame at step %ld lacks spring tensions", h->path,
-                            f->step);
+#define CHECK_GROUP(group, count, COLUMNS, offset)                                                 \
+    if (group_written(h, CC_GROUP_##group) && f->count > 0 && (0 COLUMNS(MISSING)))                \
+        return cc_error_set(err, "output '%s': frame at step %ld lacks a column of its %s",        \
+                            h->path, f->step, #group);
+    CC_RECORD_GROUPS(CHECK_GROUP)
+#undef CHECK_GROUP
+#undef MISSING
     if (f->n_springs > f->n)
         return cc_error_set(err, "output '%s': frame at step %ld has %zu springs for %zu cells",
                             h->path, f->step, f->n_springs, f->n);
 
     cc_h5u_column *c = h->col;
     long step = f->step;
-    h->cell_rows += (int64_t)f->n;
-    h->spring_rows += (int64_t)f->n_springs;
-    int rc = cc_h5u_column_long(&c[COL_FRAME_STEP], &step, 1, err);
-    if (rc == 0) rc = cc_h5u_column_f64(&c[COL_FRAME_TIME], &f->time, 1, err);
-    if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_CELL_OFFSET], h->cell_rows, err);
-    if (rc == 0) rc = cc_h5u_column_one_i64(&c[COL_SPRING_OFFSET], h->spring_rows, err);
-#define WRITE_CELLS(field, name, type, store, unit)                                                \
-    if (rc == 0) rc = COLUMN_WRITE(&c[COL_CELL_##field], f->field, f->n, err);
-#define WRITE_SPRINGS(field, name, type, store, unit)                                              \
-    if (rc == 0) rc = COLUMN_WRITE(&c[COL_SPRING_##field], f->field, f->n_springs, err);
-#define PERIOD_CELLS(field, name, type, store, unit)   c[COL_CELL_##field].period = f->n;
-#define PERIOD_SPRINGS(field, name, type, store, unit) c[COL_SPRING_##field].period = f->n_springs;
-    if (cells) {
-        CC_RECORD_CELL_COLUMNS(PERIOD_CELLS)
+    int rc = cc_h5u_column_long(&c[CC_COL_STEP], &step, 1, err);
+    if (rc == 0) rc = cc_h5u_column_f64(&c[CC_COL_TIME], &f->time, 1, err);
+#define WRITE_OFFSET(group, count, COLUMNS, offset)                                                \
+    h->rows[CC_GROUP_##group] += (int64_t)f->count;                                                \
+    if (rc == 0 && h->have[CC_COL_OFFSET_##group])                                                 \
+        rc = cc_h5u_column_one_i64(&c[CC_COL_OFFSET_##group], h->rows[CC_GROUP_##group], err);
+    CC_RECORD_GROUPS(WRITE_OFFSET)
+#undef WRITE_OFFSET
+    /* Each group's columns: their period (the rows of a frame) and rows. */
+#define PERIOD(field, name, type, store, unit) c[CC_COL_ROW_##field].period = n;
+#define WRITE(field, name, type, store, unit)                                                      \
+    if (rc == 0 && n > 0) rc = COLUMN_WRITE(&c[CC_COL_ROW_##field], f->field, n, err);
+#define WRITE_GROUP(group, count, COLUMNS, offset)                                                 \
+    if (group_written(h, CC_GROUP_##group)) {                                                      \
+        size_t n = f->count;                                                                       \
+        COLUMNS(PERIOD)                                                                            \
+        COLUMNS(WRITE)                                                                             \
     }
-    if (springs) {
-        CC_RECORD_SPRING_COLUMNS(PERIOD_SPRINGS)
-    }
-#undef PERIOD_CELLS
-#undef PERIOD_SPRINGS
-    if (cells && f->n > 0) {
-        CC_RECORD_CELL_COLUMNS(WRITE_CELLS)
-    }
-    if (springs && f->n_springs > 0) {
-        CC_RECORD_SPRING_COLUMNS(WRITE_SPRINGS)
-    }
-#undef WRITE_CELLS
-#undef WRITE_SPRINGS
+    CC_RECORD_GROUPS(WRITE_GROUP)
+#undef WRITE_GROUP
+#undef WRITE
+#undef PERIOD
     return rc == 0 ? 0 : fail(h);
 }
 
@@ -691,14 +648,14 @@ int cc_h5_event(cc_h5 *h, const cc_event *e, cc_error *err)
 {
     if (usable(h, 1, "event", err) != 0) return -1;
     if (!e) return cc_error_set(err, "output '%s': event is NULL", h->path);
-    if (!h->have[COL_EVENT_KIND]) return 0; /* events are not recorded */
+    if (!h->have[CC_COL_EV_KIND]) return 0; /* events are not recorded */
     cc_h5u_column *c = h->col;
     int kind = e->kind;
-    int rc = cc_h5u_column_long(&c[COL_EVENT_STEP], &e->step, 1, err);
-    if (rc == 0) rc = cc_h5u_column_f64(&c[COL_EVENT_TIME], &e->time, 1, err);
-    if (rc == 0) rc = cc_h5u_column_int(&c[COL_EVENT_KIND], &kind, 1, err);
-    if (rc == 0) rc = cc_h5u_column_long(&c[COL_EVENT_CELL], &e->cell, 1, err);
-    if (rc == 0) rc = cc_h5u_column_long(&c[COL_EVENT_OTHER], &e->other, 1, err);
+    int rc = cc_h5u_column_long(&c[CC_COL_EV_STEP], &e->step, 1, err);
+    if (rc == 0) rc = cc_h5u_column_f64(&c[CC_COL_EV_TIME], &e->time, 1, err);
+    if (rc == 0) rc = cc_h5u_column_int(&c[CC_COL_EV_KIND], &kind, 1, err);
+    if (rc == 0) rc = cc_h5u_column_long(&c[CC_COL_EV_CELL], &e->cell, 1, err);
+    if (rc == 0) rc = cc_h5u_column_long(&c[CC_COL_EV_OTHER], &e->other, 1, err);
     return rc == 0 ? 0 : fail(h);
 }
 
@@ -727,7 +684,7 @@ int cc_h5_end_sample(cc_h5 *h, const cc_sample_summary *s, cc_error *err)
                             "output '%s': end_sample with the summary of sample %ld in sample %ld",
                             h->path, s->sample, h->sample);
     int rc = 0;
-    for (int c = 0; c < COL_COUNT; c++)
+    for (int c = 0; c < CC_COL_COUNT; c++)
         if (h->have[c]) {
             if (rc == 0)
                 rc = cc_h5u_column_close(&h->col[c], err);

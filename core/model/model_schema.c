@@ -78,6 +78,12 @@ static const cc_field output_fields[] = {
     {"compression", CC_FIELD_SPECIAL, M(compression), 0, 0, 0, 0, "",
      "How the recorded datasets are compressed: default | fast (larger files, less time) | none "
      "| a deflate level 1 to 12."},
+    {"substrate_grid_spacing", CC_FIELD_REAL, M(grid_spacing), CC_GRID_SPACING_DEFAULT, 1e-3, 1e6,
+     0, "um",
+     "An elastic substrate's recorded grid (grid/x, grid/u, with the cells): the spacing h of its "
+     "points x = k h."},
+    {"substrate_grid_margin", CC_FIELD_REAL, M(grid_margin), CC_GRID_MARGIN_DEFAULT, 0, 1e6, 0,
+     "um", "How far the grid reaches beyond the cluster's outer edges."},
 };
 
 #define N(a) (sizeof a / sizeof a[0])
