@@ -527,7 +527,7 @@ static void assert_paper_defaults(const cc_model *m)
     ck_assert_int_eq(m->probability, CC_PROBABILITY_LINEAR);
     ck_assert_ptr_null(m->output_path);
     ck_assert_int_eq(m->record_every, 10);
-    ck_assert_uint_eq(m->observables, CC_OBS_ALL);
+    ck_assert_uint_eq(m->observables, CC_OBS_ALL | CC_OBS_ANCHORS | CC_OBS_GRID);
     ck_assert_str_eq(plugin_name(m, CC_KIND_SPEED_LOAD), "linear_clutch");
     ck_assert_str_eq(plugin_name(m, CC_KIND_CIL), "relocate");
     ck_assert_str_eq(plugin_name(m, CC_KIND_DIVISION), "none");
@@ -773,6 +773,7 @@ START_TEST(test_set_overrides)
                                 "run.integrator=midstep",
                                 "run.seed=42",
                                 "output.every=1",
+                                "output.substrate=[grid]",
                                 "output.observables=[events]",
                                 "mechanisms.boundary.release_step=7",
                                 "mechanisms.boundary.right=80",
@@ -790,7 +791,8 @@ START_TEST(test_set_overrides)
     ck_assert_int_eq(m.integrator, CC_INTEGRATOR_MIDSTEP);
     ck_assert_uint_eq(m.seed, 42);
     ck_assert_int_eq(m.record_every, 1);
-    ck_assert_uint_eq(m.observables, CC_OBS_EVENTS);
+    /* each list sets its own bits and leaves the other's */
+    ck_assert_uint_eq(m.observables, CC_OBS_EVENTS | CC_OBS_GRID);
     ck_assert_str_eq(plugin_name(&m, CC_KIND_BOUNDARY), "walls");
     ck_assert_int_eq(int_param(&m.mechanism[CC_KIND_BOUNDARY], "release_step"), 7);
     ck_assert_double_eq(real_param(&m.mechanism[CC_KIND_BOUNDARY], "right"), 80);

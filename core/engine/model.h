@@ -38,10 +38,12 @@ typedef enum {
 #define CC_OBS_SPRINGS 0x2u /* per-spring tension */
 #define CC_OBS_EVENTS  0x4u /* protrusions, flips, divisions, boundary events */
 #define CC_OBS_ALL     (CC_OBS_CELLS | CC_OBS_SPRINGS | CC_OBS_EVENTS)
-/* Not a word of output.observables: an elastic substrate's anchors and
- * grid (record.h), recorded with the cells on a substrate with layer
- * operations (cc_model_recorded). */
-#define CC_OBS_SUBSTRATE 0x8u
+/* output.substrate: an elastic substrate's anchors and grid (record.h),
+ * recorded with the cells on a substrate with layer operations
+ * (cc_model_recorded); the loader sets both unless the model says less. */
+#define CC_OBS_ANCHORS   0x8u
+#define CC_OBS_GRID      0x10u
+#define CC_OBS_SUBSTRATE (CC_OBS_ANCHORS | CC_OBS_GRID)
 
 /* output.substrate_grid_spacing and _margin when a model leaves them 0
  * (one not made by the loader), um: 3 decay lengths of elastic_layer's
@@ -105,15 +107,16 @@ typedef struct cc_model {
     const char *(*param_unit)(const char *key);
 } cc_model;
 
-/* What a run of m records: output.observables, and with the cells an
- * elastic substrate's anchors and grid (CC_OBS_SUBSTRATE) when the
- * substrate plugin has layer operations (kinds.h). */
+/* What a run of m records: output.observables, and with the cells the
+ * elastic substrate's anchors and grid that output.substrate names
+ * (CC_OBS_ANCHORS, CC_OBS_GRID) when the substrate plugin has layer
+ * operations (kinds.h). */
 static inline unsigned cc_model_recorded(const cc_model *m)
 {
     const cc_plugin_descriptor *d = m->mechanism[CC_KIND_SUBSTRATE].descriptor;
     const cc_substrate_ops *ops = d ? (const cc_substrate_ops *)d->ops : NULL;
     int layer = ops && ops->layer_stiffness && (m->observables & CC_OBS_CELLS);
-    return m->observables | (layer ? CC_OBS_SUBSTRATE : 0u);
+    return (m->observables & ~CC_OBS_SUBSTRATE) | (layer ? m->observables & CC_OBS_SUBSTRATE : 0u);
 }
 
 #endif

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The recorded frame of a sample's state (sim.h): the columns of record.h,
- * and on an elastic substrate (when output.observables has substrate) its
- * anchors and its displacement on the grid (models/MODEL.md §8.1). */
+ * and on an elastic substrate its anchors and its displacement on the
+ * grid, those of them that output.substrate names (models/MODEL.md §8.1). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -149,8 +149,10 @@ int cc_sim_frame(cc_sim *sim, cc_frame *frame)
         .n_springs = cc_spring_count(st),
         .spring_tension = st->spring,
     };
-    if (rc != 0 || !st->layer.ops || !(cc_model_recorded(sim->model) & CC_OBS_SUBSTRATE)) return rc;
-    long anchors = anchor_rows(sim), grid = anchors < 0 ? -1 : grid_rows(sim);
+    unsigned recorded = st->layer.ops ? cc_model_recorded(sim->model) : 0u;
+    if (rc != 0 || !(recorded & CC_OBS_SUBSTRATE)) return rc;
+    long anchors = recorded & CC_OBS_ANCHORS ? anchor_rows(sim) : 0;
+    long grid = anchors < 0 ? -1 : recorded & CC_OBS_GRID ? grid_rows(sim) : 0;
     if (grid < 0) return -1;
     frame->n_anchors = (size_t)anchors;
 #define SET_COLUMN(field, name, type, store, unit) frame->field = sim->field;

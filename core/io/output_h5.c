@@ -500,14 +500,13 @@ static int fail(cc_h5 *h)
 
 static int open_groups(cc_h5 *h, hid_t groups[CC_SG_COUNT], cc_error *err)
 {
-    int substrate = (h->observables & CC_OBS_SUBSTRATE) != 0;
-    int want[CC_SG_COUNT] = {[CC_SG_FRAMES] = 1,
-                             [CC_SG_ROWS + CC_GROUP_cells] = (h->observables & CC_OBS_CELLS) != 0,
-                             [CC_SG_ROWS + CC_GROUP_springs] =
-                                 (h->observables & CC_OBS_SPRINGS) != 0,
-                             [CC_SG_ROWS + CC_GROUP_anchors] = substrate,
-                             [CC_SG_ROWS + CC_GROUP_grid] = substrate,
-                             [CC_SG_EVENTS] = (h->observables & CC_OBS_EVENTS) != 0};
+    int want[CC_SG_COUNT] = {
+        [CC_SG_FRAMES] = 1,
+        [CC_SG_ROWS + CC_GROUP_cells] = (h->observables & CC_OBS_CELLS) != 0,
+        [CC_SG_ROWS + CC_GROUP_springs] = (h->observables & CC_OBS_SPRINGS) != 0,
+        [CC_SG_ROWS + CC_GROUP_anchors] = (h->observables & CC_OBS_ANCHORS) != 0,
+        [CC_SG_ROWS + CC_GROUP_grid] = (h->observables & CC_OBS_GRID) != 0,
+        [CC_SG_EVENTS] = (h->observables & CC_OBS_EVENTS) != 0};
     for (int g = 0; g < CC_SG_COUNT; g++) {
         groups[g] = H5I_INVALID_HID;
         if (!want[g]) continue;

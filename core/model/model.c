@@ -259,36 +259,42 @@ static void read_polarity(loader *ld, const cc_ynode *v)
     if (r >= 0) ld->m->polarity = (cc_polarity_rule)r;
 }
 
-static void read_observables(loader *ld, const cc_ynode *v)
+/* A list of the words of output.KEY (or all | none), each one of bits
+ * (the bits of the words in order; mask: all of them), into the model's
+ * observables, whose other bits stay. */
+static void read_word_list(loader *ld, const cc_ynode *v, const char *key, const unsigned *bits,
+                           unsigned mask)
 {
     size_t n_names;
-    const char *const *names = cc_field_choices("output", "observables", &n_names);
-    static const unsigned bits[] = {CC_OBS_CELLS, CC_OBS_SPRINGS, CC_OBS_EVENTS};
+    const char *const *names = cc_field_choices("output", key, &n_names);
+    unsigned *obs = &ld->m->observables;
     if (v->type == CC_YNODE_SCALAR && !cc_ynode_is_null(v)) {
         if (strcmp(v->value, "all") == 0) {
-            ld->m->observables = CC_OBS_ALL;
+            *obs |= mask;
             return;
         }
         if (strcmp(v->value, "none") == 0) {
-            ld->m->observables = 0;
+            *obs &= ~mask;
             return;
         }
     }
     if (v->type != CC_YNODE_SEQ) {
-        error_at(ld, v,
-                 "'observables' must be a list of cells, springs, events (or all | none), "
-                 "got %s",
+        char words[128] = "";
+        for (size_t i = 0; i < n_names; i++)
+            snprintf(words + strlen(words), sizeof words - strlen(words), "%s%s", i ? ", " : "",
+                     names[i]);
+        error_at(ld, v, "'%s' must be a list of %s (or all | none), got %s", key, words,
                  cc_ynode_describe(v));
         return;
     }
-    unsigned obs = 0;
+    unsigned listed = 0;
     for (size_t i = 0; i < v->n; i++) {
-        int c = read_choice(ld, v->items[i], "observables", names, n_names);
+        int c = read_choice(ld, v->items[i], key, names, n_names);
         if (c < 0) continue;
-        if (obs & bits[c]) warning_at(ld, v->items[i], "'%s' is listed twice", names[c]);
-        obs |= bits[c];
+        if (listed & bits[c]) warning_at(ld, v->items[i], "'%s' is listed twice", names[c]);
+        listed |= bits[c];
     }
-    ld->m->observables = obs;
+    *obs = (*obs & ~mask) | listed;
 }
 
 /* output.compression: a word, or a deflate level. */
@@ -336,7 +342,11 @@ static void read_special(loader *ld, const char *block, const cc_field *f, const
             m->output_path = dup_text(s);
         }
     } else if (strcmp(block, "output") == 0 && strcmp(f->name, "observables") == 0) {
-        read_observables(ld, v);
+        static const unsigned bits[] = {CC_OBS_CELLS, CC_OBS_SPRINGS, CC_OBS_EVENTS};
+        read_word_list(ld, v, "observables", bits, CC_OBS_ALL);
+    } else if (strcmp(block, "output") == 0 && strcmp(f->name, "substrate") == 0) {
+        static const unsigned bits[] = {CC_OBS_ANCHORS, CC_OBS_GRID};
+        read_word_list(ld, v, "substrate", bits, CC_OBS_SUBSTRATE);
     } else if (strcmp(block, "output") == 0 && strcmp(f->name, "compression") == 0) {
         read_compression(ld, v);
     }
@@ -640,7 +650,7 @@ static int load(cc_model *m, const char *source, const char *text, size_t len,
     }
     memcpy(m->text, text, len);
     m->text[len] = '\0';
-    m->observables = CC_OBS_ALL;
+    m->observables = CC_OBS_ALL | CC_OBS_SUBSTRATE;
     m->probability = CC_PROBABILITY_LINEAR;
     m->integrator = CC_INTEGRATOR_HELD;
     m->param_unit = cc_param_unit;

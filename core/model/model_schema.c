@@ -78,6 +78,10 @@ static const cc_field output_fields[] = {
     {"compression", CC_FIELD_SPECIAL, M(compression), 0, 0, 0, 0, "",
      "How the recorded datasets are compressed: default | fast (larger files, less time) | none "
      "| a deflate level 1 to 12."},
+    {"substrate", CC_FIELD_SPECIAL, M(observables), 0, 0, 0, 0, "",
+     "An elastic substrate's records beside the cells: a list of anchors (anchors/: each attached "
+     "adhesion's anchor, displacement, force and cell), grid (grid/: the displacement on the grid "
+     "below) (default all; none: only the cells' substrate_u and strain_energy)."},
     {"substrate_grid_spacing", CC_FIELD_REAL, M(grid_spacing), CC_GRID_SPACING_DEFAULT, 1e-3, 1e6,
      0, "um",
      "An elastic substrate's recorded grid (grid/x, grid/u, with the cells): the spacing h of its "
@@ -93,6 +97,7 @@ static const char *const probability_forms[] = {"linear", "exact"};
 static const char *const integrators[] = {"held", "midstep"};
 static const char *const observables[] = {"cells", "springs", "events"};
 static const char *const compressions[] = {"default", "fast", "none"};
+static const char *const substrate_records[] = {"anchors", "grid"};
 
 static const struct {
     const char *block, *field;
@@ -103,6 +108,7 @@ static const struct {
     {"run", "detach_probability", probability_forms, N(probability_forms)},
     {"run", "integrator", integrators, N(integrators)},
     {"output", "observables", observables, N(observables)},
+    {"output", "substrate", substrate_records, N(substrate_records)},
     {"output", "compression", compressions, N(compressions)},
 };
 

@@ -306,7 +306,8 @@ static int special_schema(jw *j, const char *block, const cc_field *f)
         END(j);
         END(j);
         ENDA(j);
-    } else if (!strcmp(block, "output") && !strcmp(f->name, "observables") && words) {
+    } else if (!strcmp(block, "output") &&
+               (!strcmp(f->name, "observables") || !strcmp(f->name, "substrate")) && words) {
         key(j, "anyOf");
         ARR(j);
         OBJ(j);

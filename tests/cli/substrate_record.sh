@@ -27,6 +27,10 @@ run_cc 0 run "$model" "${elastic[@]}" --set output.substrate_grid_spacing=0.5 \
     --set output.substrate_grid_margin=4 --samples 2 -o e.h5 -q
 run_cc 0 run "$model" --set cells.count=6 --set run.steps=400 -o r.h5 -q
 run_cc 0 run "$model" "${elastic[@]}" --set 'output.observables=[springs, events]' -o n.h5 -q
+# output.substrate names which of the two are recorded (default both)
+run_cc 0 run "$model" "${elastic[@]}" --set 'output.substrate=[grid]' -o only_grid.h5 -q
+run_cc 0 run "$model" "${elastic[@]}" --set 'output.substrate=[anchors]' -o only_anchors.h5 -q
+run_cc 0 run "$model" "${elastic[@]}" --set output.substrate=none -o neither.h5 -q
 
 "$PY" - <<'EOF' || fail "the substrate's datasets"
 import h5py, numpy as np
@@ -54,11 +58,20 @@ with h5py.File("e.h5") as f:
             want = se[co[k]:co[k + 1]].sum()
             assert abs(e[ao[k]:ao[k + 1]].sum() - want) <= 1e-12 * abs(want), k
         assert set(a["cell"][()]) <= set(g["cells/id"][()])
-for name in ("r.h5", "n.h5"):
+for name in ("r.h5", "n.h5", "neither.h5"):
     with h5py.File(name) as f:
         g = f["samples/000000"]
         assert "anchors" not in g and "grid" not in g, name
         assert "anchor_offset" not in g["frames"] and "grid_offset" not in g["frames"], name
+        assert name != "neither.h5" or "cells" in g
+with h5py.File("only_grid.h5") as f, h5py.File("only_anchors.h5") as h, h5py.File("e.h5") as e:
+    g, a, full = f["samples/000000"], h["samples/000000"], e["samples/000000"]
+    assert "grid" in g and "anchors" not in g and "anchor_offset" not in g["frames"]
+    assert "anchors" in a and "grid" not in a and "grid_offset" not in a["frames"]
+    # the same run otherwise: the anchors' record is the full file's
+    for k in ("x", "u", "force", "cell"):
+        assert np.array_equal(a["anchors/" + k][()], full["anchors/" + k][()]), k
+    assert np.array_equal(g["cells/x"][()], full["cells/x"][()])
 EOF
 
 # ---- the grid settings, checked like every other key
@@ -77,6 +90,15 @@ expect_in "$TMP/err" "bad.yaml:6:26"
 expect_in "$TMP/err" "substrate_grid_margin"
 run_cc 2 check "$model" --set output.substrate_grid_spacing=none
 expect_in "$TMP/err" "substrate_grid_spacing"
+cat >bad_words.yaml <<'EOF'
+output:
+  substrate: [anchors, grids]
+EOF
+run_cc 2 check bad_words.yaml
+expect_in "$TMP/err" "bad_words.yaml:2:24"
+expect_in "$TMP/err" "did you mean 'grid'"
+run_cc 2 check "$model" --set output.substrate=7
+expect_in "$TMP/err" "'substrate' must be a list of anchors, grid (or all | none)"
 
 # ---- analyze and plot
 run_cc 0 analyze e.h5 --what substrate --json
