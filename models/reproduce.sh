@@ -514,13 +514,14 @@ elastic_split_section() {
     st=$(steps elastic_split)
     for E in $(elastic_points); do
         tag=elastic_split_E$E
+        # the rows read the cells' columns; the grid (every 5 um) is for the kymograph
         run elastic_split "$tag" elastic_split_cluster --samples "$n" --set run.steps="$st" --set output.every=50 \
-            --set mechanisms.substrate.E_h="$E"
+            --set mechanisms.substrate.E_h="$E" --set 'output.substrate=[grid]' --set output.substrate_grid_spacing=5
         an "$tag" traction-profile --cells 25
         an "$tag" tension-profile --cells 25
         an "$tag" com --times 21
         fst "$tag" substrate
-        for w in traction-profile tension-profile; do fig "$tag" $w; done
+        for w in traction-profile tension-profile substrate-displacement; do fig "$tag" $w; done
     done
 }
 
@@ -532,7 +533,8 @@ durotaxis_elastic_section() {
     duro_el() { # TAG [sets]
         local tag=$1
         shift
-        run durotaxis_elastic "$tag" durotaxis_elastic --samples "$n" --set run.steps="$st" --set output.every=100 "$@"
+        run durotaxis_elastic "$tag" durotaxis_elastic --samples "$n" --set run.steps="$st" --set output.every=100 \
+            --set output.substrate=none "$@"
         an "$tag" com --times 11
         fst "$tag" substrate
         fig "$tag" com

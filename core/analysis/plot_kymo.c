@@ -390,7 +390,8 @@ static void spring_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *
 }
 
 /* the substrate's displacement on the grid of frame f: each point a bar
- * halfway to its neighbours (its spacing at the ends) */
+ * halfway to its neighbours (its spacing at the ends), its edges on whole
+ * pixels, so that neighbours meet with no antialiased seam between them */
 static void field_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *s, size_t f,
                       double y_top, double y_bot, double vmin, double vmax)
 {
@@ -403,7 +404,7 @@ static void field_row(cairo_t *cr, const cc_plot_area *a, const cc_h5r_sample *s
                                  : x[0];
         double rgb[3];
         cc_plot_cmap(CC_CMAP_DIVERGING, cc_plot_fraction(u[i], vmin, vmax), rgb);
-        bar(cr, cc_plot_px(a, left), cc_plot_px(a, right), y_top, y_bot, 1.0, rgb);
+        bar(cr, round(cc_plot_px(a, left)), round(cc_plot_px(a, right)), y_top, y_bot, 1.0, rgb);
     }
 }
 
