@@ -3,7 +3,9 @@
 # The figures of the README's gallery (docs/gallery/*.png), drawn by
 # `cellclutch plot` from runs made here: the 50-cell cluster of Fig 2 with
 # contact inhibition of locomotion (CIL) relocate, head_stop_only and none,
-# as three runs and as one sweep (cil_ablation.yaml).
+# as three runs and as one sweep (cil_ablation.yaml); and the split cluster
+# on the soft elastic layer of models/elastic_split_cluster.yaml, its
+# substrate's displacement u(x, t) as traction force microscopy sees it.
 # usage: bash docs/gallery/make_gallery.sh [BUILD_DIR [OUT_DIR]] [--quick]
 #   BUILD_DIR  where the cellclutch executable is (default: build)
 #   OUT_DIR    where the pictures go (default: docs/gallery)
@@ -42,3 +44,8 @@ cd "$work"
     -o "$work/cil.h5" --quiet 2>/dev/null
 "$exe" plot cil.h5 --what speed --size 3.5x2.5in --dpi 200 --font-size 7 \
     --title "CIL ablation: centre-of-mass speed" -o "$out/cil-speed-small.png"
+# the split cluster pulling on a soft layer (E_h = 20 nN, lambda = 63 um): u on a 5 um grid
+"$exe" run "$here/../../models/elastic_split_cluster.yaml" --set mechanisms.substrate.E_h=20 \
+    --samples 1 --set run.steps=$((steps / 2)) --set output.every=50 --set 'output.substrate=[grid]' \
+    --set output.substrate_grid_spacing=5 -o "$work/layer.h5" --quiet 2>/dev/null
+"$exe" plot layer.h5 --what substrate-displacement -o "$out/substrate.png"
