@@ -1468,12 +1468,12 @@ START_TEST(test_packed_chunks_read_back)
                          0);
         hid_t file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
         ck_assert(file >= 0);
-        cc_h5u_column c[6];
+        cc_h5u_column c[8];
         memset(c, 0, sizeof c);
-        const char *names[6] = {"noise", "steps", "ids", "i8", "i32", "short"};
-        const cc_h5u_type types[6] = {CC_H5U_F64, CC_H5U_F64, CC_H5U_I64,
-                                      CC_H5U_I8,  CC_H5U_I32, CC_H5U_F64};
-        for (int i = 0; i < 6; i++)
+        const char *names[8] = {"noise", "steps", "ids", "i8", "i32", "short", "zeros", "late"};
+        const cc_h5u_type types[8] = {CC_H5U_F64, CC_H5U_F64, CC_H5U_I64, CC_H5U_I8,
+                                      CC_H5U_I32, CC_H5U_F64, CC_H5U_F64, CC_H5U_F64};
+        for (int i = 0; i < 8; i++)
             ck_assert_msg(cc_h5u_column_create(&c[i], file, names[i], names[i], types[i], NULL,
                                                &packer, &err) == 0,
                           "%s", err.message);
@@ -1492,7 +1492,18 @@ START_TEST(test_packed_chunks_read_back)
         ck_assert_int_eq(cc_h5u_column_f64(&c[5], noise, 5, &err), 0);
         ck_assert_int_eq(cc_h5u_column_flush(&c[5], &err), 0); /* partial, then rewritten */
         ck_assert_int_eq(cc_h5u_column_f64(&c[5], noise + 5, 2, &err), 0);
-        for (int i = 0; i < 6; i++) {
+        /* zeros: never written (HDF5 reads the fill value 0); late: a whole
+         * chunk of zeros, a partial one flushed while still zero, then the
+         * values in that same chunk, then zeros again to the end */
+        enum { CHUNK_ROWS = CC_H5U_BLOCK_BYTES / 8, SPLIT = CHUNK_ROWS + 600 };
+        double *late = calloc(ROWS, sizeof *late), *nothing = calloc(ROWS, sizeof *nothing);
+        for (size_t i = CHUNK_ROWS + 700; i < 2 * CHUNK_ROWS + 9; i++)
+            late[i] = steps[i] + 1;
+        ck_assert_int_eq(cc_h5u_column_f64(&c[6], nothing, ROWS, &err), 0);
+        ck_assert_int_eq(cc_h5u_column_f64(&c[7], late, SPLIT, &err), 0);
+        ck_assert_int_eq(cc_h5u_column_flush(&c[7], &err), 0);
+        ck_assert_int_eq(cc_h5u_column_f64(&c[7], late + SPLIT, ROWS - SPLIT, &err), 0);
+        for (int i = 0; i < 8; i++) {
             ck_assert_int_eq(cc_h5u_column_close(&c[i], &err), 0);
             cc_h5u_column_free(&c[i]);
         }
@@ -1510,6 +1521,32 @@ START_TEST(test_packed_chunks_read_back)
         ck_assert_uint_eq(n, ROWS);
         ck_assert(memcmp(x, steps, ROWS * sizeof *x) == 0);
         free(x);
+        x = read_f64(file, "/zeros", &n);
+        ck_assert_uint_eq(n, ROWS);
+        ck_assert(memcmp(x, nothing, ROWS * sizeof *x) == 0);
+        free(x);
+        x = read_f64(file, "/late", &n);
+        ck_assert_uint_eq(n, ROWS);
+        ck_assert(memcmp(x, late, ROWS * sizeof *x) == 0);
+        free(x);
+        /* no chunk of zeros takes a byte: late stores only the chunks its
+         * values reach into */
+        hid_t zd = H5Dopen2(file, "/zeros", H5P_DEFAULT), ld = H5Dopen2(file, "/late", H5P_DEFAULT);
+        ck_assert_uint_eq(H5Dget_storage_size(zd), 0);
+        hsize_t n_chunks = 0;
+        hid_t lspace = H5Dget_space(ld);
+        ck_assert(H5Dget_num_chunks(ld, lspace, &n_chunks) >= 0);
+        H5Sclose(lspace);
+        hid_t lcpl = H5Dget_create_plist(ld);
+        hsize_t rows_per_chunk = 0;
+        ck_assert_int_eq(H5Pget_chunk(lcpl, 1, &rows_per_chunk), 1);
+        H5Pclose(lcpl);
+        ck_assert_uint_eq(n_chunks, (2 * CHUNK_ROWS + 8) / rows_per_chunk -
+                                        (CHUNK_ROWS + 700) / rows_per_chunk + 1);
+        H5Dclose(zd);
+        H5Dclose(ld);
+        free(late);
+        free(nothing);
         x = read_f64(file, "/short", &n);
         ck_assert_uint_eq(n, 7);
         ck_assert(memcmp(x, noise, 7 * sizeof *x) == 0);

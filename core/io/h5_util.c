@@ -465,6 +465,13 @@ static int pack(cc_h5u_column *c, const void **out, size_t *size, cc_error *err)
     return 0;
 }
 
+/* Whether the n bytes at b are all zero: the first, and each equal to the
+ * one before (memcmp stops at the first that differs, and is vectorised). */
+static int all_zero(const unsigned char *b, size_t n)
+{
+    return n == 0 || (b[0] == 0 && memcmp(b, b + 1, n - 1) == 0);
+}
+
 int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
 {
     if (c->n_buf == 0) return 0;
@@ -473,6 +480,19 @@ int cc_h5u_column_flush(cc_h5u_column *c, cc_error *err)
         return cc_h5u_fail(err, "cannot extend dataset '%s' to %llu rows", c->path,
                            (unsigned long long)size);
     c->extent = size;
+    /* A chunk of zeros (the substrate's columns on a rigid substrate) is
+     * not written: HDF5 reads a chunk never written as the dataset's fill
+     * value, which is 0 (none is set), so every reader sees the same
+     * values, and the chunk costs neither coding nor bytes. A partial chunk
+     * only gains rows, so one skipped here is written once it holds any
+     * other value. */
+    if (all_zero(c->buf, c->n_buf * c->elem_size)) {
+        if (c->n_buf == c->cap) {
+            c->n_file = size;
+            c->n_buf = 0;
+        }
+        return 0;
+    }
     const void *bytes;
     size_t n_bytes;
     int rc = pack(c, &bytes, &n_bytes, err);
