@@ -41,3 +41,17 @@ run_cc() {
 expect_in() {
     grep -qF -- "$2" "$1" || { cat "$1" >&2; fail "$(basename "$1") lacks: $2"; }
 }
+
+# PY: a python3 with h5py and numpy, the system's when another python3
+# (a virtualenv's, a pyenv's) comes first on PATH and lacks them; fails
+# the test without one.
+PY=
+for candidate in python3 /usr/bin/python3; do
+    if "$candidate" -c 'import h5py, numpy' 2>/dev/null; then
+        PY=$candidate
+        break
+    fi
+done
+need_h5py() {
+    [ -n "$PY" ] || fail "python3 with h5py and numpy is needed (python3-h5py, python3-numpy)"
+}

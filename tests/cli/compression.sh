@@ -29,14 +29,7 @@ if command -v h5repack >/dev/null 2>&1; then
     h5repack -f SHUF -f GZIP=1 long.h5 zlib.h5 || fail "h5repack failed"
 fi
 
-PY=
-for p in python3 /usr/bin/python3; do
-    if "$p" -c 'import h5py, numpy' 2>/dev/null; then
-        PY=$p
-        break
-    fi
-done
-[ -n "$PY" ] || fail "python3 with h5py and numpy is needed"
+need_h5py
 "$PY" - <<'PY' || fail "the settings' files differ or are read wrongly"
 import os, sys
 import h5py, numpy as np

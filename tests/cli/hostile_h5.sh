@@ -8,15 +8,7 @@
 # usage: bash hostile_h5.sh PATH_TO_cellclutch SOURCE_DIR
 source "$(dirname "$0")/common.bash"
 cd "$TMP" || exit 1
-# A python3 with h5py (a pyenv or virtualenv python3 may lack the system's).
-PY=
-for p in python3 /usr/bin/python3; do
-    if "$p" -c 'import h5py, numpy' 2>/dev/null; then
-        PY=$p
-        break
-    fi
-done
-[ -n "$PY" ] || fail "python3 with h5py and numpy is needed"
+need_h5py
 
 "$EXE" run "$SRC/models/two_cells_head_on.yaml" --set run.steps=60 -o base.h5 --quiet ||
     fail "base run"

@@ -13,14 +13,7 @@
 source "$(dirname "$0")/common.bash"
 cd "$TMP" || exit 1
 set -o pipefail
-PY=
-for p in python3 /usr/bin/python3; do
-    if "$p" -c 'import h5py' 2>/dev/null; then
-        PY=$p
-        break
-    fi
-done
-[ -n "$PY" ] || fail "python3 with h5py is needed"
+need_h5py
 
 # The texts of an SVG's <text> elements, one a line; fails on a glyph
 # outline (cairo's way of drawing text as paths) or a document that does

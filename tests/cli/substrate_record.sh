@@ -10,14 +10,7 @@
 # usage: bash substrate_record.sh PATH_TO_cellclutch SOURCE_DIR
 source "$(dirname "$0")/common.bash"
 cd "$TMP" || exit 1
-PY=
-for p in python3 /usr/bin/python3; do
-    if "$p" -c 'import h5py, numpy' 2>/dev/null; then
-        PY=$p
-        break
-    fi
-done
-[ -n "$PY" ] || fail "python3 with h5py and numpy is needed"
+need_h5py
 
 elastic=(--set cells.count=6 --set mechanisms.substrate.plugin=elastic_layer
     --set mechanisms.substrate.E_h=200 --set mechanisms.substrate.kappa=0.005
