@@ -160,16 +160,21 @@ const double *cellclutch_frame_times(const cellclutch_result *r, long i, size_t 
     return k ? give(k->b.time, k->b.n_frames, n) : NULL;
 }
 
-const size_t *cellclutch_frame_cell_offsets(const cellclutch_result *r, long i, size_t *n)
+/* The n_frames + 1 offsets of group g's rows in sample i's frames. */
+static const size_t *group_offsets(const cellclutch_result *r, long i, int g, size_t *n)
 {
     const cc_kept_sample *k = kept(r, i, n);
-    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_cells], k->b.n_frames + 1, n) : NULL;
+    return k && k->b.n_frames ? give(k->offsets[g], k->b.n_frames + 1, n) : NULL;
+}
+
+const size_t *cellclutch_frame_cell_offsets(const cellclutch_result *r, long i, size_t *n)
+{
+    return group_offsets(r, i, CC_GROUP_cells, n);
 }
 
 const size_t *cellclutch_frame_spring_offsets(const cellclutch_result *r, long i, size_t *n)
 {
-    const cc_kept_sample *k = kept(r, i, n);
-    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_springs], k->b.n_frames + 1, n) : NULL;
+    return group_offsets(r, i, CC_GROUP_springs, n);
 }
 
 /* The per-cell columns of engine.h are the columns of record.h, in order. */
@@ -241,14 +246,12 @@ const cellclutch_event *cellclutch_events(const cellclutch_result *r, long i, si
 
 const size_t *cellclutch_frame_anchor_offsets(const cellclutch_result *r, long i, size_t *n)
 {
-    const cc_kept_sample *k = kept(r, i, n);
-    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_anchors], k->b.n_frames + 1, n) : NULL;
+    return group_offsets(r, i, CC_GROUP_anchors, n);
 }
 
 const size_t *cellclutch_frame_grid_offsets(const cellclutch_result *r, long i, size_t *n)
 {
-    const cc_kept_sample *k = kept(r, i, n);
-    return k && k->b.n_frames ? give(k->offsets[CC_GROUP_grid], k->b.n_frames + 1, n) : NULL;
+    return group_offsets(r, i, CC_GROUP_grid, n);
 }
 
 const double *cellclutch_substrate_doubles(const cellclutch_result *r, long i,
