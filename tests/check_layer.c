@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The host's side of an elastic substrate (core/engine/layer.h): the
- * envelope LDLᵀ against a dense Cholesky solve of random sparse systems;
+ * solver of the cells' and points' system (layer_system.h) against a dense
+ * Cholesky solve of random systems of its shape;
  * the coupled equilibrium of cells and substrate points against a dense
  * solve of the same energy written here from models/MODEL.md §8.1 on its own;
  * a new adhesion placed where the substrate is, with no force; the force
@@ -15,7 +16,7 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_rng.h>
 
-#include "envelope.h"
+#include "layer_system.h"
 #include "equilibrium.h"
 #include "layer.h"
 #include "state.h"
@@ -72,72 +73,112 @@ static cc_substrate_ops stand_in_ops = {.size = sizeof(cc_substrate_ops),
                                         .layer_stiffness = stand_in_stiffness,
                                         .layer_displacement = stand_in_displacement};
 
-/* ---- the envelope solver ----------------------------------------------------- */
+/* ---- the system's solver ----------------------------------------------------- */
 
-/* Random SPD systems with random envelopes, against GSL's dense Cholesky. */
-START_TEST(test_envelope_matches_dense)
+/* Random SPD systems of the layer's shape (layer_system.h): n cells in a
+ * chain, m points in a chain, random couplings sorted by point with
+ * repeated pairs, each cell's points scattered over `reach` points around
+ * its place (a wide reach: many cells open at once, the front's ring grows),
+ * some cells with no point; against GSL's dense Cholesky. */
+START_TEST(test_system_matches_dense)
 {
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 11 + (unsigned long)_i);
-    size_t n = 5 + 40 * (size_t)_i;
-    size_t *first = malloc(n * sizeof *first);
-    for (size_t r = 0; r < n; r++) {
-        size_t reach = gsl_rng_uniform_int(rng, 6);
-        first[r] = r > reach ? r - reach : 0;
-    }
-    cc_envelope e = {0};
-    ck_assert_int_eq(cc_envelope_shape(&e, n, first), 0);
-    gsl_matrix *M = gsl_matrix_calloc(n, n);
-    /* A diagonally dominant matrix with entries only inside the envelope. */
-    for (size_t r = 0; r < n; r++)
-        for (size_t c = first[r]; c < r; c++) {
-            if (gsl_rng_uniform(rng) < 0.3) continue; /* holes inside the envelope */
-            double v = gsl_rng_uniform(rng) - 0.7;
-            *cc_envelope_entry(&e, r, c) = v;
-            gsl_matrix_set(M, r, c, v);
-            gsl_matrix_set(M, c, r, v);
+    size_t n = 1 + 9 * (size_t)_i, m = 1 + 30 * (size_t)_i, N = n + m;
+    size_t reach = _i % 2 ? 4 : 1 + m / 2;
+    size_t cap = 8 * n + 1, count = 0;
+    size_t *cp = malloc(cap * sizeof *cp), *cc = malloc(cap * sizeof *cc);
+    double *cv = malloc(cap * sizeof *cv);
+    gsl_matrix *M = gsl_matrix_calloc(N, N); /* points 0..m-1, then cells */
+    for (size_t c = 0; c < n; c++) {
+        if (c + 1 < n) {
+            double v = -0.2 - gsl_rng_uniform(rng);
+            gsl_matrix_set(M, m + c, m + c + 1, v);
+            gsl_matrix_set(M, m + c + 1, m + c, v);
         }
-    for (size_t r = 0; r < n; r++) {
+        if (gsl_rng_uniform(rng) < 0.15) continue; /* a cell with no point */
+        size_t centre = m * c / n, k = 1 + gsl_rng_uniform_int(rng, 7);
+        for (size_t q = 0; q < k; q++) {
+            long v = (long)centre + (long)gsl_rng_uniform_int(rng, 2 * reach + 1) - (long)reach;
+            v = v < 0 ? 0 : v >= (long)m ? (long)m - 1 : v;
+            double val = -0.1 - gsl_rng_uniform(rng);
+            cp[count] = (size_t)v;
+            cc[count] = c;
+            cv[count++] = val;
+            if (q == 0 && gsl_rng_uniform(rng) < 0.3) { /* the same pair twice */
+                cp[count] = (size_t)v;
+                cc[count] = c;
+                cv[count++] = val;
+                val *= 2;
+            }
+            double old = gsl_matrix_get(M, (size_t)v, m + c);
+            gsl_matrix_set(M, (size_t)v, m + c, old + val);
+            gsl_matrix_set(M, m + c, (size_t)v, old + val);
+        }
+    }
+    /* sorted by point (insertion sort keeps pairs' order within a point) */
+    for (size_t i = 1; i < count; i++)
+        for (size_t k = i; k > 0 && cp[k - 1] > cp[k]; k--) {
+            size_t tp = cp[k], tc = cc[k];
+            double tv = cv[k];
+            cp[k] = cp[k - 1], cc[k] = cc[k - 1], cv[k] = cv[k - 1];
+            cp[k - 1] = tp, cc[k - 1] = tc, cv[k - 1] = tv;
+        }
+    double *point_off = malloc(m * sizeof *point_off), *off = malloc(n * sizeof *off);
+    for (size_t v = 0; v + 1 < m; v++) {
+        point_off[v] = -0.5 * gsl_rng_uniform(rng);
+        gsl_matrix_set(M, v, v + 1, point_off[v]);
+        gsl_matrix_set(M, v + 1, v, point_off[v]);
+    }
+    for (size_t c = 0; c + 1 < n; c++)
+        off[c] = gsl_matrix_get(M, m + c, m + c + 1);
+    /* diagonally dominant */
+    double *d = malloc(N * sizeof *d), *b = malloc(N * sizeof *b), *y = malloc(N * sizeof *y);
+    gsl_vector *rhs = gsl_vector_alloc(N);
+    for (size_t r = 0; r < N; r++) {
         double row = 0;
-        for (size_t c = 0; c < n; c++)
+        for (size_t c = 0; c < N; c++)
             row += fabs(gsl_matrix_get(M, r, c));
-        double d = row + 0.01 + gsl_rng_uniform(rng);
-        e.diag[r] = d;
-        gsl_matrix_set(M, r, r, d);
+        d[r] = row + 0.01 + gsl_rng_uniform(rng);
+        gsl_matrix_set(M, r, r, d[r]);
+        b[r] = gsl_rng_uniform(rng) * 10 - 5;
+        gsl_vector_set(rhs, r, b[r]);
     }
-    gsl_vector *b = gsl_vector_alloc(n);
-    double *x = malloc(n * sizeof *x);
-    for (size_t r = 0; r < n; r++) {
-        x[r] = gsl_rng_uniform(rng) * 10 - 5;
-        gsl_vector_set(b, r, x[r]);
-    }
-    ck_assert_int_eq(cc_envelope_factor(&e), 0);
-    cc_envelope_solve(&e, x);
+    cc_layer_system sys = {0};
+    ck_assert_int_eq(cc_layer_system_solve(&sys, n, d + m, off, b + m, m, d, point_off, b, count,
+                                           cp, cc, cv, y + m, y),
+                     CC_LAYER_SYSTEM_OK);
     gsl_linalg_cholesky_decomp1(M);
-    gsl_linalg_cholesky_svx(M, b);
-    for (size_t r = 0; r < n; r++)
-        ck_assert_msg(fabs(x[r] - gsl_vector_get(b, r)) < 1e-12 * (1 + fabs(x[r])),
-                      "row %zu: %.17g against %.17g", r, x[r], gsl_vector_get(b, r));
-    cc_envelope_free(&e);
+    gsl_linalg_cholesky_svx(M, rhs);
+    for (size_t r = 0; r < N; r++)
+        ck_assert_msg(fabs(y[r] - gsl_vector_get(rhs, r)) < 1e-12 * (1 + fabs(y[r])),
+                      "unknown %zu: %.17g against %.17g", r, y[r], gsl_vector_get(rhs, r));
+    cc_layer_system_free(&sys);
     gsl_matrix_free(M);
-    gsl_vector_free(b);
-    free(x);
-    free(first);
+    gsl_vector_free(rhs);
+    free(cp);
+    free(cc);
+    free(cv);
+    free(point_off);
+    free(off);
+    free(d);
+    free(b);
+    free(y);
     gsl_rng_free(rng);
 }
 END_TEST
 
-/* An indefinite matrix is refused at its pivot. */
-START_TEST(test_envelope_refuses_indefinite)
+/* An indefinite system is refused at its pivot: one point, one cell,
+ * [[1, 2], [2, 1]]. */
+START_TEST(test_system_refuses_indefinite)
 {
-    size_t first[2] = {0, 0};
-    cc_envelope e = {0};
-    ck_assert_int_eq(cc_envelope_shape(&e, 2, first), 0);
-    e.diag[0] = 1;
-    e.diag[1] = 1;
-    *cc_envelope_entry(&e, 1, 0) = 2; /* [[1, 2], [2, 1]] */
-    ck_assert_int_eq(cc_envelope_factor(&e), -1);
-    cc_envelope_free(&e);
+    size_t point = 0, cell = 0;
+    double one = 1, two = 2, zero = 0, x, u;
+    cc_layer_system sys = {0};
+    ck_assert_int_eq(cc_layer_system_solve(&sys, 1, &one, &zero, &zero, 1, &one, &zero, &zero, 1,
+                                           &point, &cell, &two, &x, &u),
+                     CC_LAYER_SYSTEM_INDEFINITE);
+    cc_layer_system_free(&sys);
 }
 END_TEST
 
@@ -438,8 +479,8 @@ static Suite *layer_suite(void)
 {
     Suite *s = suite_create("layer");
     TCase *tc = tcase_create("solve");
-    tcase_add_loop_test(tc, test_envelope_matches_dense, 0, 5);
-    tcase_add_test(tc, test_envelope_refuses_indefinite);
+    tcase_add_loop_test(tc, test_system_matches_dense, 0, 8);
+    tcase_add_test(tc, test_system_refuses_indefinite);
     tcase_add_loop_test(tc, test_coupled_matches_dense, 0, 5);
     tcase_add_test(tc, test_pending_anchor_placed_with_no_force);
     tcase_add_test(tc, test_stiff_substrate_is_rigid);

@@ -45,11 +45,11 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->shift);
     free(w->prev_a);
     free(w->prev_g);
-    free(w->row_of_point);
-    free(w->row_of_cell);
-    free(w->first);
-    free(w->rhs);
-    cc_envelope_free(&w->env);
+    free(w->point_diag);
+    free(w->point_rhs);
+    free(w->couple);
+    free(w->cell_rhs);
+    cc_layer_system_free(&w->sys);
     memset(w, 0, sizeof *w);
 }
 
@@ -59,14 +59,15 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
         size_t c = need * 2;
-        double **d[] = {&w->a_now, &w->u_now, &w->K_diag,  &w->K_off,  &w->target, &w->guess,
-                        &w->shift, &w->point, &w->point_u, &w->prev_a, &w->prev_g};
+        double **d[] = {&w->a_now,  &w->u_now,  &w->K_diag,     &w->K_off,    &w->target,
+                        &w->guess,  &w->shift,  &w->point,      &w->point_u,  &w->prev_a,
+                        &w->prev_g, &w->couple, &w->point_diag, &w->point_rhs};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
             *d[i] = q;
         }
-        size_t **z[] = {&w->adh, &w->adh_point, &w->adh_cell, &w->pending, &w->row_of_point};
+        size_t **z[] = {&w->adh, &w->adh_point, &w->adh_cell, &w->pending};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;
@@ -74,19 +75,12 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
         }
         w->cap_adh = c;
     }
-    need = n + adhesions + 1;
-    if (need > w->cap_rows) {
-        size_t c = need * 2;
-        size_t **z[] = {&w->row_of_cell, &w->first};
-        for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
-            size_t *q = realloc(*z[i], c * sizeof(size_t));
-            if (!q) return -1;
-            *z[i] = q;
-        }
-        double *q = realloc(w->rhs, c * sizeof(double));
+    if (n + 1 > w->cap_cells) {
+        size_t c = (n + 1) * 2;
+        double *q = realloc(w->cell_rhs, c * sizeof(double));
         if (!q) return -1;
-        w->rhs = q;
-        w->cap_rows = c;
+        w->cell_rhs = q;
+        w->cap_cells = c;
     }
     return 0;
 }
@@ -295,85 +289,33 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
                                 plugin_who(&st->layer), v, w->K_diag[v], v,
                                 v + 1 < m ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
 
-    /* The order along x: cell j right after the last point of its
-     * adhesions, never before the cell on its left. */
-    size_t rows = m + n;
-    enum { NO_POINT = -1 };
-    size_t *key = w->row_of_cell; /* key of each cell, then its row */
-    for (size_t j = 0; j < n; j++)
-        key[j] = (size_t)NO_POINT;
-    for (size_t t = 0; t < count; t++) {
-        size_t j = w->adh_cell[t], v = w->adh_point[t];
-        if (key[j] == (size_t)NO_POINT || v > key[j]) key[j] = v;
-    }
-    /* Monotone keys; a cell with no point goes right after the one on its
-     * left (key = that cell's key), the first ones before every point. */
-    long last = -1;
-    for (size_t j = 0; j < n; j++) {
-        long k = key[j] != (size_t)NO_POINT ? (long)key[j] : last;
-        if (k < last) k = last;
-        key[j] = (size_t)(k + 1); /* cells go after point k: before point k + 1 */
-        last = k;
-    }
-    /* Rows: walk points and cells together. */
-    size_t r = 0, j = 0;
-    for (size_t v = 0; v <= m; v++) {
-        while (j < n && key[j] == v)
-            key[j++] = r++; /* key becomes the cell's row */
-        if (v < m) w->row_of_point[v] = r++;
-    }
-    size_t *row_of_cell = key;
-    /* Envelopes: a point reaches back to the point before it; a cell to the
-     * cell on its left and to its first point. */
-    size_t *first = w->first;
-    for (size_t v = 0; v < m; v++)
-        first[w->row_of_point[v]] = v ? w->row_of_point[v - 1] : w->row_of_point[v];
+    /* The system: the cells' rigid rows with each anchor for its place s,
+     * the points' stiffness, and each adhesion's k between its cell and its
+     * point with its rest offset a_i - p r_i L_j on both right-hand sides. */
     for (size_t c = 0; c < n; c++)
-        first[row_of_cell[c]] = c ? row_of_cell[c - 1] : row_of_cell[c];
-    for (size_t t = 0; t < count; t++) {
-        size_t c = w->adh_cell[t], rc = row_of_cell[c], rp = w->row_of_point[w->adh_point[t]];
-        if (rp < first[rc]) first[rc] = rp;
-    }
-    if (cc_envelope_shape(&w->env, rows, first) != 0)
-        return cc_error_set(err, "equilibrium: out of memory");
-    cc_envelope *e = &w->env;
-    double *b = w->rhs;
-    /* Cell rows: the rigid ones, with anchors for the places s. */
-    for (size_t c = 0; c < n; c++) {
-        size_t rc = row_of_cell[c];
-        e->diag[rc] = diag[c];
-        b[rc] = rhs[c];
-        if (c > 0) *cc_envelope_entry(e, rc, row_of_cell[c - 1]) = off[c - 1];
-    }
-    /* Point rows: the substrate's stiffness. */
+        w->cell_rhs[c] = rhs[c];
     for (size_t v = 0; v < m; v++) {
-        size_t rp = w->row_of_point[v];
-        e->diag[rp] = w->K_diag[v];
-        b[rp] = 0;
-        if (v > 0) *cc_envelope_entry(e, rp, w->row_of_point[v - 1]) = w->K_off[v - 1];
+        w->point_diag[v] = w->K_diag[v];
+        w->point_rhs[v] = 0;
     }
-    /* Each adhesion: k_j between its cell and its point, and its rest
-     * offset a_i - p r_i L_j on both right-hand sides. */
     for (size_t t = 0; t < count; t++) {
-        size_t a = w->adh[t], c = w->adh_cell[t], rc = row_of_cell[c];
-        size_t rp = w->row_of_point[w->adh_point[t]];
+        size_t a = w->adh[t], c = w->adh_cell[t], v = w->adh_point[t];
         double k = st->k[c];
         double rest = st->anchor[a] - st->p[c] * st->L[c] * st->r[a];
-        e->diag[rp] += k;
-        b[rp] -= k * rest;
-        b[rc] -= k * (st->s[a] - st->anchor[a]); /* the rigid row used s */
-        *cc_envelope_entry(e, rc, rp) -= k;      /* a cell's row comes after its points' */
+        w->point_diag[v] += k;
+        w->point_rhs[v] -= k * rest;
+        w->cell_rhs[c] -= k * (st->s[a] - st->anchor[a]); /* the rigid row used s */
+        w->couple[t] = -k;
     }
-    if (cc_envelope_factor(e) != 0)
+    int rc = cc_layer_system_solve(&w->sys, n, diag, off, w->cell_rhs, m, w->point_diag, w->K_off,
+                                   w->point_rhs, count, w->adh_point, w->adh_cell, w->couple, x,
+                                   w->u_now);
+    if (rc == CC_LAYER_SYSTEM_NO_MEMORY) return cc_error_set(err, "equilibrium: out of memory");
+    if (rc != CC_LAYER_SYSTEM_OK)
         return cc_error_set(err,
                             "equilibrium: the system of %zu cells and %zu substrate points "
                             "is not positive definite",
                             n, m);
-    cc_envelope_solve(e, b);
-    for (size_t c = 0; c < n; c++)
-        x[c] = b[row_of_cell[c]];
-    for (size_t v = 0; v < m; v++)
-        w->u_now[v] = b[w->row_of_point[v]];
     return 0;
 }
 

@@ -10,8 +10,9 @@
  * the rigid system's (equilibrium.c) with each anchor a_i in place of s_i;
  * point rows are (K u)_v = -sum of f_i at v. The whole is symmetric
  * positive definite, and ordered along x (each cell after its last point)
- * every row reaches back only over its own cell's points: an envelope
- * LDLᵀ (envelope.h) solves it exactly in O(number of adhesions).
+ * every row reaches back only over its own cell's points: eliminated in
+ * that order (layer_system.h), it is solved exactly in O(number of
+ * adhesions).
  *
  * Pending anchors. An adhesion that attaches (or is placed at the start of
  * a cycle, or in a daughter) gets its anchor at the next equilibrium, on
@@ -26,11 +27,11 @@
 #include <stddef.h>
 
 #include "cellclutch/error.h"
-#include "envelope.h"
+#include "layer_system.h"
 #include "state.h"
 
 typedef struct cc_layer_work {
-    size_t cap_adh, cap_rows; /* arrays per adhesion, per row (cells + points) */
+    size_t cap_adh, cap_cells; /* arrays per adhesion, per cell */
     /* The substrate points of the last accepted solve (the field), sorted. */
     size_t m;
     double *point, *point_u;
@@ -44,10 +45,10 @@ typedef struct cc_layer_work {
     /* pending anchors: slot, place on the cell, anchor, displacement */
     size_t *pending;
     double *target, *guess, *shift, *prev_a, *prev_g;
-    /* the system's order: row of each point and each cell */
-    size_t *row_of_point, *row_of_cell, *first;
-    double *rhs;
-    cc_envelope env;
+    /* the system (layer_system.h): the points' diagonal and right-hand
+     * side, each adhesion's coupling, the cells' right-hand side */
+    double *point_diag, *point_rhs, *couple, *cell_rhs;
+    cc_layer_system sys;
 } cc_layer_work;
 
 void cc_layer_work_free(cc_layer_work *w);

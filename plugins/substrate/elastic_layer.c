@@ -93,12 +93,17 @@ typedef struct elastic_layer_instance {
     double E_h_cap;    /* the largest E_h(x), nN: decay length LAYER_LAMBDA_MAX at most */
     double sqrt_kappa; /* sqrt(nN)/um */
     double k, F_d;     /* the model's adhesion stiffness (nN/um) and detachment force (nN) */
+    double scale0, inv_lambda0; /* a uniform layer's stiffness scale and 1/λ */
 } elastic_layer_instance;
 
 static int positive_finite(double v)
 {
     return isfinite(v) && v > 0;
 }
+
+static double layer_E_h(const elastic_layer_instance *self, double x);
+static double layer_lambda(const elastic_layer_instance *self, double E_h);
+static double layer_scale(const elastic_layer_instance *self, double E_h);
 
 static int elastic_layer_create(const void *config, const cc_params *model, const cc_host *host,
                                 void **instance, cc_error *err)
@@ -142,6 +147,8 @@ static int elastic_layer_create(const void *config, const cc_params *model, cons
     self->sqrt_kappa = sqrt(cfg->kappa);
     self->k = model->k;
     self->F_d = model->F_d;
+    self->scale0 = layer_scale(self, layer_E_h(self, 0));
+    self->inv_lambda0 = 1 / layer_lambda(self, layer_E_h(self, 0));
     *instance = self;
     return 0;
 }
@@ -190,11 +197,44 @@ static double layer_midpoint(double lo, double hi)
     return 0.5 * lo + 0.5 * hi;
 }
 
+/* e^{-t} and expm1(-2t) for t >= 0 from one call of the library: through
+ * expm1(-t) for small t (no cancellation in expm1(-2t) = g (2 + g)), else
+ * through e^{-t} (1 - e^{-2t} >= 1 - e^{-1}: no cancellation either). */
+static void layer_decay(double t, double *e, double *em2)
+{
+    if (t < 0.5) {
+        double g = expm1(-t);
+        *e = 1 + g;
+        *em2 = g * (2 + g);
+    } else {
+        double x = exp(-t);
+        *e = x;
+        *em2 = (x - 1) * (x + 1);
+    }
+}
+
+/* The stiffness scale s and 1/λ of the stretch [lo, hi] (E_h at its
+ * midpoint); a uniform layer's from the instance. */
+static void layer_stretch(const elastic_layer_instance *self, double lo, double hi, double *s,
+                          double *inv_lambda)
+{
+    if (self->slope == 0) {
+        *s = self->scale0;
+        *inv_lambda = self->inv_lambda0;
+        return;
+    }
+    double E_h = layer_E_h(self, layer_midpoint(lo, hi));
+    *s = layer_scale(self, E_h);
+    *inv_lambda = 1 / layer_lambda(self, E_h);
+}
+
 /* K at the points: each interval [a_i, a_{i+1}] of its own λ_i, s_i (E_h at
  * its midpoint) adds s_i coth(t_i) to both its points and -s_i / sinh(t_i)
  * between them, t_i = (a_{i+1} - a_i)/λ_i; each outer half-line adds s at
  * its end point (E_h there). coth and 1/sinh through e^{-t} and
- * expm1(-2t): accurate for small t, no overflow for large t. */
+ * expm1(-2t): accurate for small t, no overflow for large t. diag[i]
+ * depends only on a[i-1], a[i], a[i+1] and off[i] only on a[i], a[i+1]
+ * (the locality kinds.h asks for). */
 static void elastic_layer_stiffness(void *instance, size_t m, const double *a, double *diag,
                                     double *off)
 {
@@ -205,16 +245,16 @@ static void elastic_layer_stiffness(void *instance, size_t m, const double *a, d
         diag[i] = 0;
     diag[m - 1] += layer_scale(self, layer_E_h(self, a[m - 1]));
     for (size_t i = 0; i + 1 < m; ++i) {
-        double E_h = layer_E_h(self, layer_midpoint(a[i], a[i + 1]));
-        double s = layer_scale(self, E_h);
-        double t = (a[i + 1] - a[i]) / layer_lambda(self, E_h);
+        double s, inv_lambda, e, em2;
+        layer_stretch(self, a[i], a[i + 1], &s, &inv_lambda);
+        double t = (a[i + 1] - a[i]) * inv_lambda;
         if (!(t > LAYER_T_MIN)) t = LAYER_T_MIN;
-        double em2 = expm1(-2 * t); /* in [-1, 0) */
-        double coth = -(2 + em2) / em2;
-        double csch = -2 * exp(-t) / em2;
-        diag[i] += s * coth;
-        diag[i + 1] += s * coth;
-        off[i] = -(s * csch);
+        layer_decay(t, &e, &em2); /* em2 in [-1, 0) */
+        double per = -s / em2;
+        double coth = (2 + em2) * per; /* s coth(t) */
+        diag[i] += coth;
+        diag[i + 1] += coth;
+        off[i] = -(2 * e * per); /* -s / sinh(t) */
     }
 }
 
@@ -235,18 +275,21 @@ static size_t layer_upper_bound(size_t m, const double *a, double x)
 /* u at x in (a_i, a_{i+1}) on a stretch of decay length λ:
  * [u_i sinh(q) + u_{i+1} sinh(p)] / sinh(p + q), p = (x - a_i)/λ,
  * q = (a_{i+1} - x)/λ, with sinh(q)/sinh(p + q) = e^{-p} expm1(-2q) /
- * expm1(-2(p + q)): no overflow for any p, q. */
-static double layer_between(double lo, double hi, double u_lo, double u_hi, double lambda, double x)
+ * expm1(-2(p + q)): no overflow for any p, q; and expm1(-2(p + q)) =
+ * E_p + E_q + E_p E_q of E = expm1(-2p), expm1(-2q), each in [-1, 0]. */
+static double layer_between(double lo, double hi, double u_lo, double u_hi, double inv_lambda,
+                            double x)
 {
-    double p = (x - lo) / lambda, q = (hi - x) / lambda;
-    double em2 = expm1(-2 * (p + q));
+    double p = (x - lo) * inv_lambda, q = (hi - x) * inv_lambda;
+    double ep, e2p, eq, e2q;
+    layer_decay(p, &ep, &e2p);
+    layer_decay(q, &eq, &e2q);
+    double em2 = e2p + e2q + e2p * e2q;
     if (!(em2 < 0)) { /* p + q underflowed: the stretch is straight */
         double w = (x - lo) / (hi - lo);
         return (1 - w) * u_lo + w * u_hi;
     }
-    double w_lo = exp(-p) * expm1(-2 * q) / em2;
-    double w_hi = exp(-q) * expm1(-2 * p) / em2;
-    return w_lo * u_lo + w_hi * u_hi;
+    return (ep * e2q * u_lo + eq * e2p * u_hi) / em2;
 }
 
 static void elastic_layer_displacement(void *instance, size_t m, const double *a, const double *u,
@@ -269,8 +312,9 @@ static void elastic_layer_displacement(void *instance, size_t m, const double *a
             double lambda = layer_lambda(self, layer_E_h(self, a[m - 1]));
             out[q] = u[m - 1] * exp(-(xq - a[m - 1]) / lambda);
         } else {
-            double E_h = layer_E_h(self, layer_midpoint(a[i - 1], a[i]));
-            out[q] = layer_between(a[i - 1], a[i], u[i - 1], u[i], layer_lambda(self, E_h), xq);
+            double s, inv_lambda;
+            layer_stretch(self, a[i - 1], a[i], &s, &inv_lambda);
+            out[q] = layer_between(a[i - 1], a[i], u[i - 1], u[i], inv_lambda, xq);
         }
     }
 }

@@ -1,0 +1,49 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The elastic substrate's linear system (layer.h), solved exactly.
+ *
+ * Unknowns: n cells and m substrate points. The cells' rows couple each
+ * cell to the next (diag, off: the rigid system of equilibrium.c), the
+ * points' rows each point to the next (point_diag, point_off), and a list
+ * of couplings, sorted by point, joins a cell and a point (entries of one
+ * pair add up: a cell with several adhesions on one point).
+ *
+ * Order: the points along x, each cell right after the last point it is
+ * coupled to and never before the cell on its left. Eliminated in that
+ * order (LDLᵀ, no pivoting: the system is symmetric positive definite),
+ * the rows still open at any moment are the next point and the cells that
+ * reach over it: a small dense front, updated in O(f²) for f open cells. Along a cluster whose
+ * cells' anchors overlap their neighbours' only a little, f stays a few rows, and a solve costs
+ * O(couplings). */
+#ifndef CC_LAYER_SYSTEM_H
+#define CC_LAYER_SYSTEM_H
+
+#include <stddef.h>
+
+typedef struct cc_layer_system {
+    size_t cap_unknowns, cap_window, cap_fill;
+    size_t *key;     /* per cell: the point it goes before (m: after all) */
+    double *window;  /* the open cells' block, cap_window x cap_window (a ring) */
+    double *bc, *g;  /* the open cells' right-hand sides and entries towards the next point */
+    size_t *nonzero; /* scratch: the open cells a pivot's row reaches */
+    double *sol;     /* per unknown (points, then cells): the solution */
+    /* Each eliminated unknown in order: which, y/D, and the entries of L
+     * below its pivot (fill_begin[e] .. fill_begin[e + 1]). */
+    size_t *order, *fill_begin, *fill_unknown;
+    double *z, *fill_l;
+} cc_layer_system;
+
+enum { CC_LAYER_SYSTEM_OK = 0, CC_LAYER_SYSTEM_NO_MEMORY = -1, CC_LAYER_SYSTEM_INDEFINITE = -2 };
+
+/* Solve for the cells' x[0..n-1] and the points' u[0..m-1]. The
+ * couplings: `count` entries, couple_point non-decreasing, each < m, each
+ * couple_cell < n. Returns CC_LAYER_SYSTEM_OK, _NO_MEMORY, or _INDEFINITE
+ * when a pivot is not positive and finite. */
+int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, const double *off,
+                          const double *rhs, size_t m, const double *point_diag,
+                          const double *point_off, const double *point_rhs, size_t count,
+                          const size_t *couple_point, const size_t *couple_cell,
+                          const double *couple_value, double *x, double *u);
+
+void cc_layer_system_free(cc_layer_system *w);
+
+#endif
