@@ -100,6 +100,7 @@ static const struct {
     {"small_descriptor", "descriptor", "smaller than"},
     {"layer_half", "operations", "an elastic layer needs both"},
     {"layer_indefinite", "operations", "non-positive off-diagonal"},
+    {"layer_nonlocal", "operations", "is not local"},
 };
 
 static void *open_test_plugin(const char *file, cc_plugin_entry_fn *entry)

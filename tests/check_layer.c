@@ -4,7 +4,8 @@
  * Cholesky solve of random systems of its shape;
  * the coupled equilibrium of cells and substrate points against a dense
  * solve of the same energy written here from models/MODEL.md §8.1 on its own;
- * a new adhesion placed where the substrate is, with no force; the force
+ * a new adhesion placed where the substrate is, with no force; the points
+ * and stiffness kept between solves against a rebuild; the force
  * balance of the substrate points; and the rigid limit. The substrate here
  * is a stand-in written for the test (a chain of springs between
  * neighbouring points and to a base), not a shipped plugin: only the host
@@ -421,6 +422,71 @@ END_TEST
 
 /* A stiff substrate is the rigid one: the midpoints converge to the rigid
  * solve's, at the rate the substrate's compliance sets. */
+/* The points and stiffness kept from one solve to the next (updated where
+ * adhesions let go and where new ones joined) give, bit for bit, what a
+ * rebuild from the state gives: two copies of a cluster see the same
+ * detachments and attachments, one keeping its work, the other forgetting
+ * it after every solve and rebuilding the field from the state, as a run
+ * resumed from a checkpoint does. */
+START_TEST(test_kept_points_match_rebuild)
+{
+    gsl_rng *rng[2] = {gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_alloc(gsl_rng_mt19937)};
+    cc_state st[2];
+    stand_in sub[2];
+    cc_eq_work w[2] = {{0}, {0}};
+    cc_error err = {{0}};
+    for (int c = 0; c < 2; c++) {
+        gsl_rng_set(rng[c], 41 + (unsigned long)_i);
+        random_state(&st[c], rng[c], 3 + 4 * (size_t)_i, _i % 2 ? 8 : 1, &sub[c]);
+        sub[c].chain *= 100; /* a stiff, smooth layer: every new anchor settles */
+        sub[c].base *= 100;
+        ck_assert_msg(cc_equilibrate(&st[c], &params, &w[c], &err) == 0, "%s", err.message);
+    }
+    size_t slots = st[0].n * st[0].A, changed = 0;
+    for (int round = 0; round < 30; round++) {
+        for (int c = 0; c < 2; c++) {
+            for (size_t a = 0; a < slots; a++) {
+                double coin = gsl_rng_uniform(rng[c]), place = gsl_rng_uniform(rng[c]);
+                size_t j = a / st[c].A;
+                if (st[c].att[a] && coin < 0.15) { /* lets go */
+                    st[c].att[a] = 0;
+                    st[c].anchor[a] = NAN;
+                    st[c].u[a] = 0;
+                    changed += c == 0;
+                } else if (!st[c].att[a] && coin < 0.25) { /* attaches: pending */
+                    st[c].att[a] = 1;
+                    st[c].anchor[a] = NAN;
+                    st[c].u[a] = 0;
+                    st[c].s[a] = st[c].x[j] + (2 * place - 1) * st[c].L[j];
+                    changed += c == 0;
+                }
+            }
+            cc_sums_refresh_all(&st[c]);
+            ck_assert_msg(cc_equilibrate(&st[c], &params, &w[c], &err) == 0, "%s", err.message);
+            if (c == 1) { /* as a resumed run: the field rebuilt from the state */
+                cc_layer_forget_field(&w[c].layer);
+                ck_assert_int_eq(cc_layer_field(&st[c], &w[c].layer), 0);
+            }
+        }
+        for (size_t j = 0; j < st[0].n; j++)
+            ck_assert_msg(st[0].x[j] == st[1].x[j], "round %d, cell %zu: %.17g against %.17g",
+                          round, j, st[0].x[j], st[1].x[j]);
+        for (size_t a = 0; a < slots; a++) {
+            if (!st[0].att[a]) continue;
+            ck_assert(st[0].anchor[a] == st[1].anchor[a]);
+            ck_assert_msg(st[0].u[a] == st[1].u[a], "round %d, adhesion %zu: %.17g against %.17g",
+                          round, a, st[0].u[a], st[1].u[a]);
+        }
+    }
+    ck_assert(changed > 30);
+    for (int c = 0; c < 2; c++) {
+        cc_eq_work_free(&w[c]);
+        cc_state_free(&st[c]);
+        gsl_rng_free(rng[c]);
+    }
+}
+END_TEST
+
 START_TEST(test_stiff_substrate_is_rigid)
 {
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
@@ -484,6 +550,7 @@ static Suite *layer_suite(void)
     tcase_add_loop_test(tc, test_coupled_matches_dense, 0, 5);
     tcase_add_test(tc, test_pending_anchor_placed_with_no_force);
     tcase_add_test(tc, test_stiff_substrate_is_rigid);
+    tcase_add_loop_test(tc, test_kept_points_match_rebuild, 0, 4);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -403,7 +403,8 @@ static int probe_boundary(const cc_plugin_descriptor *d, void *inst, const cc_pa
 /* An elastic layer (kinds.h): both operations or neither; on sorted
  * points from a millionth of a micrometre to a millimetre apart, a finite,
  * positive definite tridiagonal stiffness with non-positive off-diagonals,
- * and a displacement that is the given one at the points, finite between
+ * local (each entry the same on a window of its neighbours as on the whole
+ * list), and a displacement that is the given one at the points, finite between
  * and beyond them, and the same in one call over many places as in one
  * call per place. */
 static const double layer_points[] = {-1000, -20, -5, -5 + 2e-6, -4.5, 0, 0.3, 7, 50, 1050};
@@ -443,6 +444,31 @@ static int probe_layer(const cc_substrate_ops *ops, void *inst, probe *pr, cc_er
                                     m, v, pivot);
             probe_put(pr, diag[v]);
         }
+    }
+    /* Locality (kinds.h): diag[v] from a[v-1], a[v], a[v+1] alone, off[v]
+     * from a[v], a[v+1]: on the three points around each one, the entries
+     * away from the window's cut ends are the whole list's, to the bit
+     * (the host asks again only where points changed). diag and off hold
+     * the whole list's, from the last pass above. */
+    for (size_t v = 0; v < M; v++) {
+        size_t lo = v ? v - 1 : 0, hi = v + 1 < M ? v + 1 : v, width = hi - lo + 1;
+        double wd[3 + GUARD], wo[2 + GUARD];
+        guard_fill(wd, width);
+        guard_fill(wo, width - 1);
+        ops->layer_stiffness(inst, width, layer_points + lo, wd, wo);
+        if (guard_check(wd, width, "layer_stiffness (diag)", err) ||
+            guard_check(wo, width - 1, "layer_stiffness (off)", err))
+            return -1;
+        int diag_same = wd[v - lo] == diag[v], off_same = v + 1 == M || wo[v - lo] == off[v];
+        if (!diag_same || !off_same)
+            return cc_error_set(err,
+                                "layer_stiffness is not local: on points %zu..%zu alone it gives "
+                                "%s[%zu] = %.17g, on all %d points %.17g (kinds.h: diag[v] may "
+                                "depend only on a[v-1], a[v], a[v+1], off[v] only on a[v], "
+                                "a[v+1])",
+                                lo, hi, diag_same ? "off" : "diag", v,
+                                diag_same ? wo[v - lo] : wd[v - lo], (int)M,
+                                diag_same ? off[v] : diag[v]);
     }
     /* The displacement of points moved by u: at them, between, beyond. */
     size_t n = 0;

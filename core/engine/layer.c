@@ -45,6 +45,17 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->shift);
     free(w->prev_a);
     free(w->prev_g);
+    free(w->adh_anchor);
+    free(w->a_old);
+    free(w->K_diag_old);
+    free(w->K_off_old);
+    free(w->win_diag);
+    free(w->win_off);
+    free(w->new_adh);
+    free(w->new_cell);
+    free(w->old_of);
+    free(w->is_pending);
+    free(w->list_id);
     free(w->point_diag);
     free(w->point_rhs);
     free(w->couple);
@@ -59,15 +70,17 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
         size_t c = need * 2;
-        double **d[] = {&w->a_now,  &w->u_now,  &w->K_diag,     &w->K_off,    &w->target,
-                        &w->guess,  &w->shift,  &w->point,      &w->point_u,  &w->prev_a,
-                        &w->prev_g, &w->couple, &w->point_diag, &w->point_rhs};
+        double **d[] = {&w->a_now,  &w->u_now,      &w->K_diag,     &w->K_off,     &w->target,
+                        &w->guess,  &w->shift,      &w->point,      &w->point_u,   &w->prev_a,
+                        &w->prev_g, &w->couple,     &w->point_diag, &w->point_rhs, &w->adh_anchor,
+                        &w->a_old,  &w->K_diag_old, &w->K_off_old,  &w->win_diag,  &w->win_off};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
             *d[i] = q;
         }
-        size_t **z[] = {&w->adh, &w->adh_point, &w->adh_cell, &w->pending};
+        size_t **z[] = {&w->adh,     &w->adh_point, &w->adh_cell, &w->pending,
+                        &w->new_adh, &w->new_cell,  &w->old_of};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;
@@ -80,8 +93,23 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
         double *q = realloc(w->cell_rhs, c * sizeof(double));
         if (!q) return -1;
         w->cell_rhs = q;
+        long *id = realloc(w->list_id, c * sizeof(long));
+        if (!id) return -1;
+        w->list_id = id;
         w->cap_cells = c;
     }
+    return 0;
+}
+
+/* A flag per adhesion slot, all clear. */
+static int reserve_slots(cc_layer_work *w, size_t slots)
+{
+    if (slots <= w->cap_slots) return 0;
+    unsigned char *f = calloc(slots * 2, 1);
+    if (!f) return -1;
+    free(w->is_pending);
+    w->is_pending = f;
+    w->cap_slots = slots * 2;
     return 0;
 }
 
@@ -181,6 +209,7 @@ static void keep_field(cc_layer_work *w)
 /* The field of the state: its points and the displacement there. */
 static int rebuild_field(cc_state *st, cc_layer_work *w)
 {
+    w->list_valid = 0; /* collect_points writes over the kept list */
     if (collect_points(st, w) != 0) return -1;
     u_from_state(st, w);
     keep_field(w);
@@ -227,6 +256,7 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
             if (st->anchor[a] != st->anchor[a]) w->pending[count++] = a;
         }
     }
+    w->n_pending = count;
     if (count == 0) return 0;
     /* Solve g(a) = a + u(a) - s = 0 for each: a_0 = s, a_1 = s - u(s), then
      * secant steps, which settle in about three evaluations of the field
@@ -270,16 +300,13 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
     return 0;
 }
 
-int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
-                   const double *rhs, double *x, cc_error *err)
+/* The stiffness entries diag[lo..hi] and off[lo..hi] (those with
+ * v + 1 < m) as kinds.h asks for them. */
+static int check_stiffness(const cc_state *st, const cc_layer_work *w, size_t lo, size_t hi,
+                           cc_error *err)
 {
-    size_t n = st->n;
-    if (cc_layer_field(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
-    if (place_pending(st, w, err) != 0) return -1;
-    if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
-    size_t m = w->m_now, count = w->n_adh;
-    stiffness(st, w);
-    for (size_t v = 0; v < m; v++)
+    size_t m = w->m_now;
+    for (size_t v = lo; v <= hi; v++)
         if (!(isfinite(w->K_diag[v]) && w->K_diag[v] > 0) ||
             (v + 1 < m && !(isfinite(w->K_off[v]) && w->K_off[v] <= 0)))
             return cc_error_set(err,
@@ -288,6 +315,158 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
                                 "non-positive off-diagonal (plugin search path: %s)",
                                 plugin_who(&st->layer), v, w->K_diag[v], v,
                                 v + 1 < m ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
+    return 0;
+}
+
+/* Remember what the kept list was made from: the cells' ids (a division
+ * renumbers the slots) and each adhesion's anchor. */
+static void note_list(const cc_state *st, cc_layer_work *w)
+{
+    for (size_t j = 0; j < st->n; j++)
+        w->list_id[j] = st->id[j];
+    w->list_n = st->n;
+    for (size_t t = 0; t < w->n_adh; t++)
+        w->adh_anchor[t] = st->anchor[w->adh[t]];
+    w->list_valid = 1;
+}
+
+/* Every point from the state, and the plugin's stiffness at all of them. */
+static int all_points(cc_state *st, cc_layer_work *w, cc_error *err)
+{
+    if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
+    stiffness(st, w);
+    if (check_stiffness(st, w, 0, w->m_now - 1, err) != 0) return -1;
+    note_list(st, w);
+    return 0;
+}
+
+/* The points of the last solve, updated where adhesions let go and where
+ * the pending ones (now placed) joined: the same sorted list, points and
+ * stiffness collect_points and the plugin would give, the plugin asked
+ * only about the points whose diag or off changed, on windows one point
+ * wider (kinds.h: diag[v] depends only on a[v-1], a[v], a[v+1], off[v]
+ * only on a[v], a[v+1]). Returns 1, 0 when the list must be rebuilt (none
+ * kept, the cells renumbered, an anchor moved), or -1 with a message. */
+static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
+{
+    size_t n = st->n, A = st->A;
+    if (!w->list_valid || w->list_n != n || w->n_adh == 0) return 0;
+    for (size_t j = 0; j < n; j++)
+        if (w->list_id[j] != st->id[j]) return 0;
+    size_t total = attached_total(st);
+    if (reserve(w, n, total) != 0 || reserve_slots(w, n * A) != 0)
+        return cc_error_set(err, "equilibrium: out of memory");
+    /* the pending ones (placed now), sorted; the kept ones stay in order */
+    size_t np = w->n_pending, *fresh = w->pending;
+    for (size_t q = 0; q < np; q++)
+        w->is_pending[fresh[q]] = 1;
+    sort_slots(st->anchor, fresh, np);
+    size_t kept = 0;
+    for (size_t t = 0; t < w->n_adh; t++) {
+        size_t a = w->adh[t];
+        if (st->att[a] && !w->is_pending[a] && st->anchor[a] == w->adh_anchor[t]) {
+            w->adh[kept] = a;
+            w->adh_cell[kept++] = w->adh_cell[t];
+        }
+    }
+    for (size_t q = 0; q < np; q++)
+        w->is_pending[fresh[q]] = 0;
+    if (kept + np != total) return 0;
+    /* merge */
+    size_t t = 0, q = 0, r = 0;
+    while (t < kept || q < np) {
+        if (q == np || (t < kept && before(st->anchor, w->adh[t], fresh[q]))) {
+            w->new_adh[r] = w->adh[t];
+            w->new_cell[r++] = w->adh_cell[t++];
+        } else {
+            size_t a = fresh[q++];
+            w->new_adh[r] = a;
+            w->new_cell[r++] = a / A;
+        }
+    }
+    size_t *swap = w->adh;
+    w->adh = w->new_adh;
+    w->new_adh = swap;
+    swap = w->adh_cell;
+    w->adh_cell = w->new_cell;
+    w->new_cell = swap;
+    w->n_adh = r;
+    /* the points, as collect_points makes them; the last ones kept aside */
+    double *d = w->a_old;
+    w->a_old = w->a_now;
+    w->a_now = d;
+    d = w->K_diag_old;
+    w->K_diag_old = w->K_diag;
+    w->K_diag = d;
+    d = w->K_off_old;
+    w->K_off_old = w->K_off;
+    w->K_off = d;
+    size_t m_old = w->m_now, m = 0;
+    for (size_t k = 0; k < r; k++) {
+        double a = st->anchor[w->adh[k]];
+        if (m == 0 || a - w->a_now[m - 1] > CC_SUBSTRATE_MERGE_DISTANCE) w->a_now[m++] = a;
+        w->adh_point[k] = m - 1;
+    }
+    w->m_now = m;
+    /* each point's old index, or NONE */
+    const size_t NONE = (size_t)-1;
+    size_t *old_of = w->old_of;
+    for (size_t v = 0, i = 0; v < m; v++) {
+        while (i < m_old && w->a_old[i] < w->a_now[v])
+            i++;
+        old_of[v] = i < m_old && w->a_old[i] == w->a_now[v] ? i : NONE;
+    }
+    /* kept entries from the old stiffness; the changed ones from windows */
+    for (size_t v = 0; v < m; v++) {
+        size_t o = old_of[v];
+        if (v + 1 < m && o != NONE && old_of[v + 1] == o + 1) w->K_off[v] = w->K_off_old[o];
+    }
+    size_t v = 0;
+    while (v < m) {
+        size_t o = old_of[v];
+        int same = o != NONE && (v == 0 ? o == 0 : o > 0 && old_of[v - 1] == o - 1) &&
+                   (v + 1 == m ? o + 1 == m_old : o + 1 < m_old && old_of[v + 1] == o + 1);
+        if (same) {
+            w->K_diag[v] = w->K_diag_old[o];
+            v++;
+            continue;
+        }
+        size_t lo = v;
+        for (;;) { /* the run of changed diagonals lo..v-1 */
+            v++;
+            if (v == m) break;
+            o = old_of[v];
+            same = o != NONE && o > 0 && old_of[v - 1] == o - 1 &&
+                   (v + 1 == m ? o + 1 == m_old : o + 1 < m_old && old_of[v + 1] == o + 1);
+            if (same) break;
+        }
+        size_t hi = v - 1, wl = lo ? lo - 1 : 0, wh = hi + 1 < m ? hi + 1 : hi;
+        size_t width = wh - wl + 1;
+        call(&st->layer, STIFFNESS);
+        st->layer.ops->layer_stiffness(st->layer.instance, width, w->a_now + wl, w->win_diag,
+                                       w->win_off);
+        cc_plugin_leave();
+        for (size_t k = lo; k <= hi; k++)
+            w->K_diag[k] = w->win_diag[k - wl];
+        for (size_t k = wl; k < wh; k++)
+            w->K_off[k] = w->win_off[k - wl];
+        if (check_stiffness(st, w, lo, hi, err) != 0) return -1;
+        if (wl < lo && check_stiffness(st, w, wl, wl, err) != 0) return -1; /* its off */
+    }
+    note_list(st, w);
+    return 1;
+}
+
+int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
+                   const double *rhs, double *x, cc_error *err)
+{
+    size_t n = st->n;
+    if (cc_layer_field(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
+    if (place_pending(st, w, err) != 0) return -1;
+    int kept = keep_points(st, w, err);
+    if (kept < 0) return -1;
+    if (!kept && all_points(st, w, err) != 0) return -1;
+    size_t m = w->m_now, count = w->n_adh;
 
     /* The system: the cells' rigid rows with each anchor for its place s,
      * the points' stiffness, and each adhesion's k between its cell and its
@@ -335,12 +514,14 @@ void cc_layer_accept(cc_state *st, cc_layer_work *w)
 void cc_layer_at_rest(cc_layer_work *w)
 {
     w->m = 0;
+    w->list_valid = 0;
     w->field_valid = 1;
 }
 
 void cc_layer_forget_field(cc_layer_work *w)
 {
     w->field_valid = 0;
+    w->list_valid = 0;
 }
 
 int cc_layer_displacement_at(cc_state *st, cc_layer_work *w, size_t n, const double *x, double *out)

@@ -24,11 +24,10 @@ void cc_layer_system_free(cc_layer_system *w)
     free(w->window);
     free(w->bc);
     free(w->g);
-    free(w->nonzero);
-    free(w->sol);
     free(w->order);
+    free(w->first_cell);
+    free(w->partner);
     free(w->fill_begin);
-    free(w->fill_unknown);
     free(w->z);
     free(w->fill_l);
     memset(w, 0, sizeof *w);
@@ -46,8 +45,9 @@ static int reserve_unknowns(cc_layer_system *w, size_t unknowns)
 {
     if (unknowns + 1 <= w->cap_unknowns) return 0;
     size_t c = 2 * (unknowns + 1);
-    if (grow((void **)&w->key, c, sizeof(size_t)) || grow((void **)&w->sol, c, sizeof(double)) ||
-        grow((void **)&w->order, c, sizeof(size_t)) ||
+    if (grow((void **)&w->key, c, sizeof(size_t)) || grow((void **)&w->order, c, sizeof(size_t)) ||
+        grow((void **)&w->first_cell, c, sizeof(size_t)) ||
+        grow((void **)&w->partner, c, sizeof(size_t)) ||
         grow((void **)&w->fill_begin, c, sizeof(size_t)) || grow((void **)&w->z, c, sizeof(double)))
         return -1;
     w->cap_unknowns = c;
@@ -58,22 +58,20 @@ static int reserve_fill(cc_layer_system *w, size_t entries)
 {
     if (entries <= w->cap_fill) return 0;
     size_t c = 2 * entries;
-    if (grow((void **)&w->fill_unknown, c, sizeof(size_t)) ||
-        grow((void **)&w->fill_l, c, sizeof(double)))
-        return -1;
+    if (grow((void **)&w->fill_l, c, sizeof(double))) return -1;
     w->cap_fill = c;
     return 0;
 }
 
+/* The sweep's state: the open cells c0 .. end-1 and the next point's
+ * pivot P and right-hand side bp, with the counts of eliminated rows and
+ * entries of L. */
 typedef struct sweep {
     cc_layer_system *w;
     const double *diag, *rhs; /* the cells' original rows */
-    size_t m;                 /* points */
-    size_t c0, end;           /* the open cells */
-    double P, bp;             /* the next point's pivot and right-hand side */
-    size_t next_point;        /* the next point's index */
-    size_t eliminated;        /* unknowns eliminated so far */
-    size_t fill;              /* entries of L so far */
+    size_t c0, end;
+    double P, bp;
+    size_t eliminated, fill;
 } sweep;
 
 /* Room for a window of `cells` cells: a power of two, the open ones moved
@@ -87,12 +85,10 @@ static int reserve_window(sweep *sw, size_t cells)
         c *= 2;
     double *window = malloc(c * c * sizeof *window);
     double *bc = malloc(c * sizeof *bc), *g = malloc(c * sizeof *g);
-    size_t *nz = malloc(c * sizeof *nz);
-    if (!window || !bc || !g || !nz) {
+    if (!window || !bc || !g) {
         free(window);
         free(bc);
         free(g);
-        free(nz);
         return -1;
     }
     size_t old_mask = w->cap_window - 1, mask = c - 1;
@@ -106,11 +102,9 @@ static int reserve_window(sweep *sw, size_t cells)
     free(w->window);
     free(w->bc);
     free(w->g);
-    free(w->nonzero);
     w->window = window;
     w->bc = bc;
     w->g = g;
-    w->nonzero = nz;
     w->cap_window = c;
     return 0;
 }
@@ -134,32 +128,17 @@ static int open_cells(sweep *sw, size_t end)
     return 0;
 }
 
-/* Note unknown q eliminated with y/D = z; its entries of L follow. */
-static int begin_column(sweep *sw, size_t q, double z)
-{
-    cc_layer_system *w = sw->w;
-    if (reserve_fill(w, sw->fill + (sw->end - sw->c0) + 1) != 0) return -1;
-    size_t e = sw->eliminated++;
-    w->order[e] = q;
-    w->z[e] = z;
-    w->fill_begin[e] = sw->fill;
-    return 0;
-}
-
-static void add_fill(sweep *sw, size_t q, double l)
-{
-    sw->w->fill_unknown[sw->fill] = q;
-    sw->w->fill_l[sw->fill++] = l;
-}
-
-/* Eliminate cell c0 (the next point is sw->P when have_point). */
-static int eliminate_cell(sweep *sw, const double *off, size_t n, int have_point)
+/* Eliminate cell c0, with the next point v (P, g) when v < m: its
+ * column of L is its entry towards that point, then towards the open
+ * cells after it. */
+static int eliminate_cell(sweep *sw, const double *off, size_t n, size_t m, size_t v)
 {
     cc_layer_system *w = sw->w;
     size_t j = sw->c0;
     if (open_cells(sw, j + 2 <= n ? j + 2 : n) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-    size_t cap = w->cap_window, mask = cap - 1, m = sw->m;
-    double *C = w->window, *g = w->g, *bc = w->bc;
+    if (reserve_fill(w, sw->fill + (sw->end - j) + 1) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
+    size_t cap = w->cap_window, mask = cap - 1, end = sw->end;
+    double *C = w->window, *g = w->g, *bc = w->bc, *fill_l = w->fill_l;
     size_t i = j & mask;
     double *prow = C + i * cap;
     if (j + 1 < n) {
@@ -170,25 +149,26 @@ static int eliminate_cell(sweep *sw, const double *off, size_t n, int have_point
     double d = prow[i];
     if (!(d > 0 && isfinite(d))) return CC_LAYER_SYSTEM_INDEFINITE;
     double z = bc[i] / d;
-    if (begin_column(sw, m + j, z) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-    double gp = have_point ? g[i] : 0, lp = gp / d;
-    if (gp != 0) {
-        add_fill(sw, sw->next_point, lp);
-        sw->P -= lp * gp;
-        sw->bp -= gp * z;
-    }
-    size_t *nz = w->nonzero, reach = 0;
-    for (size_t c = j + 1; c < sw->end; c++)
-        if (prow[c & mask] != 0) nz[reach++] = c;
-    for (size_t a = 0; a < reach; a++) {
-        size_t ci = nz[a] & mask;
+    size_t e = sw->eliminated++, fill = sw->fill;
+    w->order[e] = m + j;
+    w->z[e] = z;
+    w->first_cell[e] = j + 1;
+    w->partner[e] = v;
+    w->fill_begin[e] = fill;
+    double gp = v < m ? g[i] : 0, lp = gp / d;
+    fill_l[fill++] = lp;
+    sw->P -= lp * gp;
+    sw->bp -= gp * z;
+    for (size_t c = j + 1; c < end; c++) {
+        size_t ci = c & mask;
         double ac = prow[ci], l = ac / d;
-        add_fill(sw, m + nz[a], l);
+        fill_l[fill++] = l;
+        if (ac == 0) continue;
         bc[ci] -= ac * z;
         g[ci] -= l * gp;
         double *row = C + ci * cap;
-        for (size_t b = 0; b < a; b++) {
-            size_t cj = nz[b] & mask;
+        for (size_t c2 = j + 1; c2 < c; c2++) { /* the lower half, mirrored */
+            size_t cj = c2 & mask;
             double t = l * prow[cj];
             row[cj] -= t;
             C[cj * cap + ci] -= t;
@@ -196,6 +176,7 @@ static int eliminate_cell(sweep *sw, const double *off, size_t n, int have_point
         row[ci] -= l * ac;
     }
     g[i] = 0;
+    sw->fill = fill;
     sw->c0++;
     return CC_LAYER_SYSTEM_OK;
 }
@@ -217,72 +198,111 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
         if (couple_point[t] + 1 > key[couple_cell[t]]) key[couple_cell[t]] = couple_point[t] + 1;
     for (size_t j = 1; j < n; j++)
         if (key[j] < key[j - 1]) key[j] = key[j - 1];
-    sweep sw = {.w = w, .diag = diag, .rhs = rhs, .m = m};
+    key[n] = m + 1; /* a sentinel: no cell goes after point m */
+    sweep sw = {.w = w, .diag = diag, .rhs = rhs};
     if (reserve_window(&sw, 4) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
     if (m > 0) {
         sw.P = point_diag[0];
         sw.bp = point_rhs[0];
     }
-    size_t t = 0;
+    /* The sweep's hot state in locals, written back to sw around the rare
+     * steps that open or eliminate cells. */
+    size_t t = 0, c0 = 0, end = 0, fill = 0, e = 0;
+    size_t cap = w->cap_window, mask = cap - 1;
+    double *C = w->window, *g = w->g, *bc = w->bc, *fill_l = w->fill_l;
+    double P = sw.P, bp = sw.bp;
+#define SYNC_OUT()                                                                                 \
+    (sw.c0 = c0, sw.end = end, sw.fill = fill, sw.eliminated = e, sw.P = P, sw.bp = bp)
+#define SYNC_IN()                                                                                  \
+    (c0 = sw.c0, end = sw.end, fill = sw.fill, e = sw.eliminated, P = sw.P, bp = sw.bp,            \
+     cap = w->cap_window, mask = cap - 1, C = w->window, g = w->g, bc = w->bc, fill_l = w->fill_l)
     for (size_t v = 0; v <= m; v++) {
-        sw.next_point = v;
-        while (sw.c0 < n && key[sw.c0] == v) {
-            int rc = eliminate_cell(&sw, off, n, v < m);
-            if (rc != CC_LAYER_SYSTEM_OK) return rc;
+        if (key[c0] == v) {
+            SYNC_OUT();
+            while (key[sw.c0] == v) {
+                int rc = eliminate_cell(&sw, off, n, m, v);
+                if (rc != CC_LAYER_SYSTEM_OK) return rc;
+            }
+            SYNC_IN();
         }
         if (v == m) break;
         for (; t < count && couple_point[t] == v; t++) { /* point v's cells */
             size_t c = couple_cell[t];
-            if (c >= sw.end && open_cells(&sw, c + 1) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-            w->g[c & (w->cap_window - 1)] += couple_value[t];
+            if (c >= end) {
+                SYNC_OUT();
+                if (open_cells(&sw, c + 1) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
+                SYNC_IN();
+            }
+            g[c & mask] += couple_value[t];
         }
-        /* Eliminate point v: the open cells it reaches are updated, and
-         * point v + 1 (if any) becomes the next point. */
-        double d = sw.P;
+        /* Eliminate point v: its column of L is its entry towards point
+         * v + 1, then towards the open cells; the cells it reaches are
+         * updated, and point v + 1 (if any) becomes the next point. */
+        if (fill + (end - c0) + 1 > w->cap_fill) {
+            if (reserve_fill(w, fill + (end - c0) + 1) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
+            fill_l = w->fill_l;
+        }
+        double d = P;
         if (!(d > 0 && isfinite(d))) return CC_LAYER_SYSTEM_INDEFINITE;
-        if (begin_column(&sw, v, sw.bp / d) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-        size_t cap = w->cap_window, mask = cap - 1, c0 = sw.c0, end = sw.end, fill = sw.fill;
-        double *C = w->window, *g = w->g, *bc = w->bc, *fill_l = w->fill_l;
-        size_t *fill_unknown = w->fill_unknown;
-        double z = sw.bp / d, koff = v + 1 < m ? point_off[v] : 0, lp = koff / d;
-        if (v + 1 < m) {
-            fill_unknown[fill] = v + 1;
-            fill_l[fill++] = lp;
-        }
-        for (size_t c = c0; c < end; c++) {
-            size_t i = c & mask;
-            double gi = g[i];
-            if (gi == 0) continue;
-            double l = gi / d, *row = C + i * cap;
-            fill_unknown[fill] = m + c;
+        double z = bp / d;
+        int next = v + 1 < m;
+        double koff = next ? point_off[v] : 0, lp = koff / d;
+        w->order[e] = v;
+        w->z[e] = z;
+        w->first_cell[e] = c0;
+        w->fill_begin[e++] = fill;
+        fill_l[fill++] = lp;
+        if (end - c0 == 1) { /* one open cell: the common case */
+            size_t i = c0 & mask;
+            double gi = g[i], l = gi / d;
             fill_l[fill++] = l;
             bc[i] -= gi * z;
-            for (size_t c2 = c0; c2 < c; c2++) { /* the lower half, mirrored */
-                size_t j = c2 & mask;
-                double tj = l * g[j];
-                row[j] -= tj;
-                C[j * cap + i] -= tj;
+            C[i * cap + i] -= l * gi;
+            g[i] = -lp * gi;
+        } else {
+            for (size_t c = c0; c < end; c++) {
+                size_t i = c & mask;
+                double gi = g[i], l = gi / d;
+                fill_l[fill++] = l;
+                if (gi == 0) continue;
+                double *row = C + i * cap;
+                bc[i] -= gi * z;
+                for (size_t c2 = c0; c2 < c; c2++) { /* the lower half, mirrored */
+                    size_t j = c2 & mask;
+                    double tj = l * g[j];
+                    row[j] -= tj;
+                    C[j * cap + i] -= tj;
+                }
+                row[i] -= l * gi;
             }
-            row[i] -= l * gi;
+            for (size_t c = c0; c < end; c++) /* point v + 1's entries: the fill */
+                g[c & mask] *= -lp;
         }
-        for (size_t c = c0; c < end; c++) /* point v + 1's entries: the fill */
-            g[c & mask] *= -lp;
-        sw.fill = fill;
-        sw.P = v + 1 < m ? point_diag[v + 1] - lp * koff : 0;
-        sw.bp = v + 1 < m ? point_rhs[v + 1] - koff * z : 0;
+        P = next ? point_diag[v + 1] - lp * koff : 0;
+        bp = next ? point_rhs[v + 1] - koff * z : 0;
     }
-    /* Lᵀ x = z, from the last eliminated back. */
+    SYNC_OUT();
+#undef SYNC_OUT
+#undef SYNC_IN
+    /* Lᵀ x = z, from the last eliminated back: each column's entries are
+     * its point partner's (the next point of a point, the point after a
+     * cell; none past the last) and then the open cells' from first_cell. */
     w->fill_begin[sw.eliminated] = sw.fill;
-    double *sol = w->sol;
-    for (size_t e = sw.eliminated; e-- > 0;) {
-        double v = w->z[e];
-        for (size_t k = w->fill_begin[e]; k < w->fill_begin[e + 1]; k++)
-            v -= w->fill_l[k] * sol[w->fill_unknown[k]];
-        sol[w->order[e]] = v;
+    const size_t *order = w->order, *first_cell = w->first_cell, *partner = w->partner,
+                 *fill_begin = w->fill_begin;
+    const double *zs = w->z;
+    while (e-- > 0) {
+        size_t q = order[e], f = fill_begin[e], f_end = fill_begin[e + 1];
+        double val = zs[e];
+        size_t with = q < m ? q + 1 : partner[e];
+        if (with < m) val -= fill_l[f] * u[with];
+        const double *xs = x + first_cell[e], *ls = fill_l + f + 1;
+        for (size_t k = 0; k + f + 1 < f_end; k++)
+            val -= ls[k] * xs[k];
+        if (q < m)
+            u[q] = val;
+        else
+            x[q - m] = val;
     }
-    for (size_t v = 0; v < m; v++)
-        u[v] = sol[v];
-    for (size_t c = 0; c < n; c++)
-        x[c] = sol[m + c];
     return CC_LAYER_SYSTEM_OK;
 }

@@ -21,14 +21,15 @@
 
 typedef struct cc_layer_system {
     size_t cap_unknowns, cap_window, cap_fill;
-    size_t *key;     /* per cell: the point it goes before (m: after all) */
-    double *window;  /* the open cells' block, cap_window x cap_window (a ring) */
-    double *bc, *g;  /* the open cells' right-hand sides and entries towards the next point */
-    size_t *nonzero; /* scratch: the open cells a pivot's row reaches */
-    double *sol;     /* per unknown (points, then cells): the solution */
-    /* Each eliminated unknown in order: which, y/D, and the entries of L
-     * below its pivot (fill_begin[e] .. fill_begin[e + 1]). */
-    size_t *order, *fill_begin, *fill_unknown;
+    size_t *key;    /* per cell: the point it goes before (m: after all) */
+    double *window; /* the open cells' block, cap_window x cap_window (a ring) */
+    double *bc, *g; /* the open cells' right-hand sides and entries towards the next point */
+    /* Each eliminated unknown in order (points 0..m-1, then cells): which,
+     * y/D, and its column of L below the pivot, fill_l[fill_begin[e] ..
+     * fill_begin[e + 1]): the entry towards its point partner (a point's
+     * next point, a cell's next point partner[e]; m: none), then those
+     * towards the cells from first_cell[e] on. */
+    size_t *order, *first_cell, *partner, *fill_begin;
     double *z, *fill_l;
 } cc_layer_system;
 

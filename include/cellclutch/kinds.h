@@ -88,7 +88,12 @@ typedef struct cc_substrate_ops {
      * tridiagonal (the substrate couples only neighbouring points) and
      * positive definite, with non-positive off-diagonal entries:
      * diag[0..m-1], off[0..m-2] (off[i] couples points i and i+1). Called
-     * once per equilibrium solve. */
+     * once per equilibrium solve, on all the points or on windows of
+     * them: K must be local, diag[i] depending only on a[i-1], a[i],
+     * a[i+1] (those of them there are) and off[i] only on a[i], a[i+1],
+     * to the bit, so that a window's entries away from its cut ends are
+     * the whole list's (the host asks again only around the points that
+     * changed since the last solve; plugin-check verifies it). */
     void (*layer_stiffness)(void *instance, size_t m, const double *a, double *diag, double *off);
     /* layer_displacement: the displacement out[q] at the n points x[q] (any
      * order, anywhere) of the relaxed substrate whose displacement at the
