@@ -46,6 +46,8 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->prev_a);
     free(w->prev_g);
     free(w->adh_anchor);
+    free(w->new_anchor);
+    free(w->new_point_old);
     free(w->a_old);
     free(w->K_diag_old);
     free(w->K_off_old);
@@ -70,17 +72,19 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
         size_t c = need * 2;
-        double **d[] = {&w->a_now,  &w->u_now,      &w->K_diag,     &w->K_off,     &w->target,
-                        &w->guess,  &w->shift,      &w->point,      &w->point_u,   &w->prev_a,
-                        &w->prev_g, &w->couple,     &w->point_diag, &w->point_rhs, &w->adh_anchor,
-                        &w->a_old,  &w->K_diag_old, &w->K_off_old,  &w->win_diag,  &w->win_off};
+        double **d[] = {&w->a_now,      &w->u_now,     &w->K_diag,     &w->K_off,
+                        &w->target,     &w->guess,     &w->shift,      &w->point,
+                        &w->point_u,    &w->prev_a,    &w->prev_g,     &w->couple,
+                        &w->point_diag, &w->point_rhs, &w->adh_anchor, &w->a_old,
+                        &w->K_diag_old, &w->K_off_old, &w->win_diag,   &w->win_off,
+                        &w->new_anchor};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
             *d[i] = q;
         }
         size_t **z[] = {&w->adh,     &w->adh_point, &w->adh_cell, &w->pending,
-                        &w->new_adh, &w->new_cell,  &w->old_of};
+                        &w->new_adh, &w->new_cell,  &w->old_of,   &w->new_point_old};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;
@@ -319,14 +323,12 @@ static int check_stiffness(const cc_state *st, const cc_layer_work *w, size_t lo
 }
 
 /* Remember what the kept list was made from: the cells' ids (a division
- * renumbers the slots) and each adhesion's anchor. */
+ * renumbers the slots; each adhesion's anchor is in adh_anchor). */
 static void note_list(const cc_state *st, cc_layer_work *w)
 {
     for (size_t j = 0; j < st->n; j++)
         w->list_id[j] = st->id[j];
     w->list_n = st->n;
-    for (size_t t = 0; t < w->n_adh; t++)
-        w->adh_anchor[t] = st->anchor[w->adh[t]];
     w->list_valid = 1;
 }
 
@@ -336,6 +338,8 @@ static int all_points(cc_state *st, cc_layer_work *w, cc_error *err)
     if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
     stiffness(st, w);
     if (check_stiffness(st, w, 0, w->m_now - 1, err) != 0) return -1;
+    for (size_t t = 0; t < w->n_adh; t++)
+        w->adh_anchor[t] = st->anchor[w->adh[t]];
     note_list(st, w);
     return 0;
 }
@@ -356,42 +360,32 @@ static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
     size_t total = attached_total(st);
     if (reserve(w, n, total) != 0 || reserve_slots(w, n * A) != 0)
         return cc_error_set(err, "equilibrium: out of memory");
-    /* the pending ones (placed now), sorted; the kept ones stay in order */
+    /* the pending ones (placed now), sorted; the kept ones stay in order,
+     * each with its anchor and its old point */
     size_t np = w->n_pending, *fresh = w->pending;
     for (size_t q = 0; q < np; q++)
         w->is_pending[fresh[q]] = 1;
     sort_slots(st->anchor, fresh, np);
     size_t kept = 0;
+    const unsigned char *att = st->att, *is_pending = w->is_pending;
+    const double *anchor = st->anchor;
     for (size_t t = 0; t < w->n_adh; t++) {
         size_t a = w->adh[t];
-        if (st->att[a] && !w->is_pending[a] && st->anchor[a] == w->adh_anchor[t]) {
+        double at = w->adh_anchor[t];
+        if (att[a] && !is_pending[a] && anchor[a] == at) {
             w->adh[kept] = a;
-            w->adh_cell[kept++] = w->adh_cell[t];
+            w->adh_cell[kept] = w->adh_cell[t];
+            w->adh_anchor[kept] = at;
+            w->old_of[kept++] = w->adh_point[t]; /* scratch: the kept one's old point */
         }
     }
     for (size_t q = 0; q < np; q++)
         w->is_pending[fresh[q]] = 0;
     if (kept + np != total) return 0;
-    /* merge */
-    size_t t = 0, q = 0, r = 0;
-    while (t < kept || q < np) {
-        if (q == np || (t < kept && before(st->anchor, w->adh[t], fresh[q]))) {
-            w->new_adh[r] = w->adh[t];
-            w->new_cell[r++] = w->adh_cell[t++];
-        } else {
-            size_t a = fresh[q++];
-            w->new_adh[r] = a;
-            w->new_cell[r++] = a / A;
-        }
-    }
-    size_t *swap = w->adh;
-    w->adh = w->new_adh;
-    w->new_adh = swap;
-    swap = w->adh_cell;
-    w->adh_cell = w->new_cell;
-    w->new_cell = swap;
-    w->n_adh = r;
-    /* the points, as collect_points makes them; the last ones kept aside */
+    /* The points before, aside; merge the kept and the pending ones into
+     * the new list, making the points as collect_points does, each with
+     * its old index when it starts with a kept adhesion at an old point's
+     * place (NONE: a new point). */
     double *d = w->a_old;
     w->a_old = w->a_now;
     w->a_now = d;
@@ -401,21 +395,50 @@ static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
     d = w->K_off_old;
     w->K_off_old = w->K_off;
     w->K_off = d;
-    size_t m_old = w->m_now, m = 0;
-    for (size_t k = 0; k < r; k++) {
-        double a = st->anchor[w->adh[k]];
-        if (m == 0 || a - w->a_now[m - 1] > CC_SUBSTRATE_MERGE_DISTANCE) w->a_now[m++] = a;
-        w->adh_point[k] = m - 1;
-    }
-    w->m_now = m;
-    /* each point's old index, or NONE */
     const size_t NONE = (size_t)-1;
-    size_t *old_of = w->old_of;
-    for (size_t v = 0, i = 0; v < m; v++) {
-        while (i < m_old && w->a_old[i] < w->a_now[v])
-            i++;
-        old_of[v] = i < m_old && w->a_old[i] == w->a_now[v] ? i : NONE;
+    size_t m_old = w->m_now, m = 0, t = 0, q = 0, r = 0;
+    const size_t *old_point_of_kept = w->old_of;
+    double *a_now = w->a_now;
+    size_t *old_of = w->new_point_old;
+    while (t < kept || q < np) {
+        size_t a, c, o;
+        double at;
+        /* the order of before(): by anchor, ties by slot */
+        int kept_first =
+            q == np ||
+            (t < kept && (w->adh_anchor[t] < anchor[fresh[q]] ||
+                          (w->adh_anchor[t] == anchor[fresh[q]] && w->adh[t] < fresh[q])));
+        if (kept_first) {
+            a = w->adh[t];
+            c = w->adh_cell[t];
+            at = w->adh_anchor[t];
+            o = old_point_of_kept[t++];
+        } else {
+            a = fresh[q++];
+            c = a / A;
+            at = anchor[a];
+            o = NONE;
+        }
+        if (m == 0 || at - a_now[m - 1] > CC_SUBSTRATE_MERGE_DISTANCE) {
+            a_now[m] = at;
+            old_of[m++] = o != NONE && w->a_old[o] == at ? o : NONE;
+        }
+        w->new_adh[r] = a;
+        w->new_cell[r] = c;
+        w->new_anchor[r] = at;
+        w->adh_point[r++] = m - 1;
     }
+    size_t *swap = w->adh;
+    w->adh = w->new_adh;
+    w->new_adh = swap;
+    swap = w->adh_cell;
+    w->adh_cell = w->new_cell;
+    w->new_cell = swap;
+    d = w->adh_anchor;
+    w->adh_anchor = w->new_anchor;
+    w->new_anchor = d;
+    w->n_adh = r;
+    w->m_now = m;
     /* kept entries from the old stiffness; the changed ones from windows */
     for (size_t v = 0; v < m; v++) {
         size_t o = old_of[v];

@@ -44,14 +44,15 @@ typedef struct cc_layer_work {
     size_t *adh, *adh_point, *adh_cell;
     /* The list kept from the last solve (valid: list_valid): each
      * adhesion's anchor then, the cells' ids then (list_n of them), the
-     * points and stiffness before this solve's update, each point's index
-     * among those, the plugin's stiffness on a window, the merged list,
-     * and a flag per slot (cap_slots) for the pending ones. */
+     * points and stiffness before this solve's update, each new point's
+     * index among those (new_point_old) and each kept adhesion's old point
+     * (old_of), the plugin's stiffness on a window, the merged list, and a
+     * flag per slot (cap_slots) for the pending ones. */
     int list_valid;
     size_t list_n, cap_slots;
     long *list_id;
-    double *adh_anchor, *a_old, *K_diag_old, *K_off_old, *win_diag, *win_off;
-    size_t *old_of, *new_adh, *new_cell;
+    double *adh_anchor, *new_anchor, *a_old, *K_diag_old, *K_off_old, *win_diag, *win_off;
+    size_t *old_of, *new_point_old, *new_adh, *new_cell;
     unsigned char *is_pending;
     /* pending anchors: slot, place on the cell, anchor, displacement */
     size_t n_pending;

@@ -12,11 +12,10 @@
  * chain's as the next point takes over. */
 #include "layer_system.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define NO_SLOT ((size_t)-1)
 
 void cc_layer_system_free(cc_layer_system *w)
 {
@@ -24,12 +23,16 @@ void cc_layer_system_free(cc_layer_system *w)
     free(w->window);
     free(w->bc);
     free(w->g);
-    free(w->order);
-    free(w->first_cell);
-    free(w->partner);
-    free(w->fill_begin);
-    free(w->z);
+    free(w->point_z);
+    free(w->point_lp);
+    free(w->cell_z);
+    free(w->cell_lp);
     free(w->fill_l);
+    free(w->point_first);
+    free(w->point_count);
+    free(w->point_fill);
+    free(w->cell_count);
+    free(w->cell_fill);
     memset(w, 0, sizeof *w);
 }
 
@@ -41,16 +44,28 @@ static int grow(void **p, size_t count, size_t size)
     return 0;
 }
 
-static int reserve_unknowns(cc_layer_system *w, size_t unknowns)
+static int reserve(cc_layer_system *w, size_t n, size_t m)
 {
-    if (unknowns + 1 <= w->cap_unknowns) return 0;
-    size_t c = 2 * (unknowns + 1);
-    if (grow((void **)&w->key, c, sizeof(size_t)) || grow((void **)&w->order, c, sizeof(size_t)) ||
-        grow((void **)&w->first_cell, c, sizeof(size_t)) ||
-        grow((void **)&w->partner, c, sizeof(size_t)) ||
-        grow((void **)&w->fill_begin, c, sizeof(size_t)) || grow((void **)&w->z, c, sizeof(double)))
-        return -1;
-    w->cap_unknowns = c;
+    if (m > w->cap_points) {
+        size_t c = 2 * m;
+        if (grow((void **)&w->point_z, c, sizeof(double)) ||
+            grow((void **)&w->point_lp, c, sizeof(double)) ||
+            grow((void **)&w->point_first, c, sizeof(size_t)) ||
+            grow((void **)&w->point_count, c, sizeof(size_t)) ||
+            grow((void **)&w->point_fill, c, sizeof(size_t)))
+            return -1;
+        w->cap_points = c;
+    }
+    if (n + 1 > w->cap_cells) {
+        size_t c = 2 * (n + 1);
+        if (grow((void **)&w->key, c, sizeof(size_t)) ||
+            grow((void **)&w->cell_z, c, sizeof(double)) ||
+            grow((void **)&w->cell_lp, c, sizeof(double)) ||
+            grow((void **)&w->cell_count, c, sizeof(size_t)) ||
+            grow((void **)&w->cell_fill, c, sizeof(size_t)))
+            return -1;
+        w->cap_cells = c;
+    }
     return 0;
 }
 
@@ -63,16 +78,21 @@ static int reserve_fill(cc_layer_system *w, size_t entries)
     return 0;
 }
 
-/* The sweep's state: the open cells c0 .. end-1 and the next point's
- * pivot P and right-hand side bp, with the counts of eliminated rows and
- * entries of L. */
+/* The sweep's state: the open cells c0 .. end-1, the next point's pivot P
+ * and right-hand side bp, and the entries of L so far. */
 typedef struct sweep {
     cc_layer_system *w;
     const double *diag, *rhs; /* the cells' original rows */
     size_t c0, end;
     double P, bp;
-    size_t eliminated, fill;
+    size_t fill;
 } sweep;
+
+/* A pivot D > 0 and finite. */
+static int good_pivot(double d)
+{
+    return d > 0 && d <= DBL_MAX;
+}
 
 /* Room for a window of `cells` cells: a power of two, the open ones moved
  * to their places in the new ring. */
@@ -128,16 +148,14 @@ static int open_cells(sweep *sw, size_t end)
     return 0;
 }
 
-/* Eliminate cell c0, with the next point v (P, g) when v < m: its
- * column of L is its entry towards that point, then towards the open
- * cells after it. */
+/* Eliminate cell c0, with the next point v (P, g) when v < m. */
 static int eliminate_cell(sweep *sw, const double *off, size_t n, size_t m, size_t v)
 {
     cc_layer_system *w = sw->w;
     size_t j = sw->c0;
     if (open_cells(sw, j + 2 <= n ? j + 2 : n) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-    if (reserve_fill(w, sw->fill + (sw->end - j) + 1) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-    size_t cap = w->cap_window, mask = cap - 1, end = sw->end;
+    if (reserve_fill(w, sw->fill + (sw->end - j)) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
+    size_t cap = w->cap_window, mask = cap - 1, end = sw->end, fill = sw->fill;
     double *C = w->window, *g = w->g, *bc = w->bc, *fill_l = w->fill_l;
     size_t i = j & mask;
     double *prow = C + i * cap;
@@ -147,16 +165,12 @@ static int eliminate_cell(sweep *sw, const double *off, size_t n, size_t m, size
         C[k * cap + i] += off[j];
     }
     double d = prow[i];
-    if (!(d > 0 && isfinite(d))) return CC_LAYER_SYSTEM_INDEFINITE;
-    double z = bc[i] / d;
-    size_t e = sw->eliminated++, fill = sw->fill;
-    w->order[e] = m + j;
-    w->z[e] = z;
-    w->first_cell[e] = j + 1;
-    w->partner[e] = v;
-    w->fill_begin[e] = fill;
-    double gp = v < m ? g[i] : 0, lp = gp / d;
-    fill_l[fill++] = lp;
+    if (!good_pivot(d)) return CC_LAYER_SYSTEM_INDEFINITE;
+    double z = bc[i] / d, gp = v < m ? g[i] : 0, lp = gp / d;
+    w->cell_z[j] = z;
+    w->cell_lp[j] = lp;
+    w->cell_fill[j] = fill;
+    w->cell_count[j] = end - j - 1;
     sw->P -= lp * gp;
     sw->bp -= gp * z;
     for (size_t c = j + 1; c < end; c++) {
@@ -187,8 +201,7 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
                           const size_t *couple_point, const size_t *couple_cell,
                           const double *couple_value, double *x, double *u)
 {
-    size_t unknowns = m + n;
-    if (reserve_unknowns(w, unknowns) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
+    if (reserve(w, n, m) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
     /* Each cell goes before point key[j]: right after its last point, never
      * before the cell on its left (a cell with no point: right after it). */
     size_t *key = w->key;
@@ -201,21 +214,16 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
     key[n] = m + 1; /* a sentinel: no cell goes after point m */
     sweep sw = {.w = w, .diag = diag, .rhs = rhs};
     if (reserve_window(&sw, 4) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-    if (m > 0) {
-        sw.P = point_diag[0];
-        sw.bp = point_rhs[0];
-    }
     /* The sweep's hot state in locals, written back to sw around the rare
      * steps that open or eliminate cells. */
-    size_t t = 0, c0 = 0, end = 0, fill = 0, e = 0;
+    size_t t = 0, c0 = 0, end = 0, fill = 0;
     size_t cap = w->cap_window, mask = cap - 1;
     double *C = w->window, *g = w->g, *bc = w->bc, *fill_l = w->fill_l;
-    double P = sw.P, bp = sw.bp;
-#define SYNC_OUT()                                                                                 \
-    (sw.c0 = c0, sw.end = end, sw.fill = fill, sw.eliminated = e, sw.P = P, sw.bp = bp)
+    double P = m ? point_diag[0] : 0, bp = m ? point_rhs[0] : 0;
+#define SYNC_OUT() (sw.c0 = c0, sw.end = end, sw.fill = fill, sw.P = P, sw.bp = bp)
 #define SYNC_IN()                                                                                  \
-    (c0 = sw.c0, end = sw.end, fill = sw.fill, e = sw.eliminated, P = sw.P, bp = sw.bp,            \
-     cap = w->cap_window, mask = cap - 1, C = w->window, g = w->g, bc = w->bc, fill_l = w->fill_l)
+    (c0 = sw.c0, end = sw.end, fill = sw.fill, P = sw.P, bp = sw.bp, cap = w->cap_window,          \
+     mask = cap - 1, C = w->window, g = w->g, bc = w->bc, fill_l = w->fill_l)
     for (size_t v = 0; v <= m; v++) {
         if (key[c0] == v) {
             SYNC_OUT();
@@ -235,23 +243,21 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
             }
             g[c & mask] += couple_value[t];
         }
-        /* Eliminate point v: its column of L is its entry towards point
-         * v + 1, then towards the open cells; the cells it reaches are
-         * updated, and point v + 1 (if any) becomes the next point. */
-        if (fill + (end - c0) + 1 > w->cap_fill) {
-            if (reserve_fill(w, fill + (end - c0) + 1) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
+        /* Eliminate point v: the open cells it reaches are updated, and
+         * point v + 1 (if any) becomes the next point. */
+        if (fill + (end - c0) > w->cap_fill) {
+            if (reserve_fill(w, fill + (end - c0)) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
             fill_l = w->fill_l;
         }
         double d = P;
-        if (!(d > 0 && isfinite(d))) return CC_LAYER_SYSTEM_INDEFINITE;
-        double z = bp / d;
+        if (!good_pivot(d)) return CC_LAYER_SYSTEM_INDEFINITE;
         int next = v + 1 < m;
-        double koff = next ? point_off[v] : 0, lp = koff / d;
-        w->order[e] = v;
-        w->z[e] = z;
-        w->first_cell[e] = c0;
-        w->fill_begin[e++] = fill;
-        fill_l[fill++] = lp;
+        double z = bp / d, koff = next ? point_off[v] : 0, lp = koff / d;
+        w->point_z[v] = z;
+        w->point_lp[v] = lp;
+        w->point_first[v] = c0;
+        w->point_count[v] = end - c0;
+        w->point_fill[v] = fill;
         if (end - c0 == 1) { /* one open cell: the common case */
             size_t i = c0 & mask;
             double gi = g[i], l = gi / d;
@@ -281,28 +287,29 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
         P = next ? point_diag[v + 1] - lp * koff : 0;
         bp = next ? point_rhs[v + 1] - koff * z : 0;
     }
-    SYNC_OUT();
 #undef SYNC_OUT
 #undef SYNC_IN
-    /* Lᵀ x = z, from the last eliminated back: each column's entries are
-     * its point partner's (the next point of a point, the point after a
-     * cell; none past the last) and then the open cells' from first_cell. */
-    w->fill_begin[sw.eliminated] = sw.fill;
-    const size_t *order = w->order, *first_cell = w->first_cell, *partner = w->partner,
-                 *fill_begin = w->fill_begin;
-    const double *zs = w->z;
-    while (e-- > 0) {
-        size_t q = order[e], f = fill_begin[e], f_end = fill_begin[e + 1];
-        double val = zs[e];
-        size_t with = q < m ? q + 1 : partner[e];
-        if (with < m) val -= fill_l[f] * u[with];
-        const double *xs = x + first_cell[e], *ls = fill_l + f + 1;
-        for (size_t k = 0; k + f + 1 < f_end; k++)
-            val -= ls[k] * xs[k];
-        if (q < m)
-            u[q] = val;
-        else
-            x[q - m] = val;
+    /* Lᵀ x = z in the reverse order: point v, then the cells before it
+     * (key v), right to left. */
+    size_t j = n;
+    for (size_t v = m + 1; v-- > 0;) {
+        if (v < m) {
+            double val = w->point_z[v];
+            if (v + 1 < m) val -= w->point_lp[v] * u[v + 1];
+            const double *l = fill_l + w->point_fill[v], *xs = x + w->point_first[v];
+            for (size_t k = 0, kn = w->point_count[v]; k < kn; k++)
+                val -= l[k] * xs[k];
+            u[v] = val;
+        }
+        for (; j > 0 && key[j - 1] == v; j--) {
+            size_t c = j - 1;
+            double val = w->cell_z[c];
+            if (v < m) val -= w->cell_lp[c] * u[v];
+            const double *l = fill_l + w->cell_fill[c], *xs = x + c + 1;
+            for (size_t k = 0, kn = w->cell_count[c]; k < kn; k++)
+                val -= l[k] * xs[k];
+            x[c] = val;
+        }
     }
     return CC_LAYER_SYSTEM_OK;
 }

@@ -20,17 +20,17 @@
 #include <stddef.h>
 
 typedef struct cc_layer_system {
-    size_t cap_unknowns, cap_window, cap_fill;
+    size_t cap_points, cap_cells, cap_window, cap_fill;
     size_t *key;    /* per cell: the point it goes before (m: after all) */
     double *window; /* the open cells' block, cap_window x cap_window (a ring) */
     double *bc, *g; /* the open cells' right-hand sides and entries towards the next point */
-    /* Each eliminated unknown in order (points 0..m-1, then cells): which,
-     * y/D, and its column of L below the pivot, fill_l[fill_begin[e] ..
-     * fill_begin[e + 1]): the entry towards its point partner (a point's
-     * next point, a cell's next point partner[e]; m: none), then those
-     * towards the cells from first_cell[e] on. */
-    size_t *order, *first_cell, *partner, *fill_begin;
-    double *z, *fill_l;
+    /* The columns of L and y/D of the eliminated rows. Point v: z, its
+     * entry towards point v + 1 (lp), and those towards the cells
+     * first .. first + count - 1 at fill_l[fill ..]. Cell j: z, its entry
+     * towards point key[j] (lp; none when key[j] = m), and those towards
+     * the cells j + 1 .. j + count at fill_l[fill ..]. */
+    double *point_z, *point_lp, *cell_z, *cell_lp, *fill_l;
+    size_t *point_first, *point_count, *point_fill, *cell_count, *cell_fill;
 } cc_layer_system;
 
 enum { CC_LAYER_SYSTEM_OK = 0, CC_LAYER_SYSTEM_NO_MEMORY = -1, CC_LAYER_SYSTEM_INDEFINITE = -2 };
