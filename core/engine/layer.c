@@ -47,6 +47,7 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->prev_g);
     free(w->adh_anchor);
     free(w->new_anchor);
+    free(w->chord);
     free(w->new_point_old);
     free(w->a_old);
     free(w->K_diag_old);
@@ -77,7 +78,7 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
                         &w->point_u,    &w->prev_a,    &w->prev_g,     &w->couple,
                         &w->point_diag, &w->point_rhs, &w->adh_anchor, &w->a_old,
                         &w->K_diag_old, &w->K_off_old, &w->win_diag,   &w->win_off,
-                        &w->new_anchor};
+                        &w->new_anchor, &w->chord};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
@@ -262,12 +263,37 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
     }
     w->n_pending = count;
     if (count == 0) return 0;
-    /* Solve g(a) = a + u(a) - s = 0 for each: a_0 = s, a_1 = s - u(s), then
-     * secant steps, which settle in about three evaluations of the field
-     * (fixed-point steps alone shrink the error only by |u'| each). */
-    for (size_t q = 0; q < count; q++)
-        w->target[q] = w->guess[q] = st->s[w->pending[q]];
-    int settled = w->m == 0;
+    /* Solve g(a) = a + u(a) - s = 0 for each. The first guess takes the
+     * field as straight between the two points of the last field around s
+     * (chord slope c): a_0 solves a + u(a) = s on that chord; the first
+     * step is Newton's with slope 1 + c, then secant steps. Beyond the outer
+     * points, a_0 = s and fixed-point first step. They settle in about
+     * three evaluations of the field (fixed-point steps alone shrink the
+     * error only by |u'| each). */
+    const double *pa = w->point, *pu = w->point_u;
+    size_t m = w->m;
+    for (size_t q = 0; q < count; q++) {
+        double place = st->s[w->pending[q]], guess = place, slope = 1;
+        size_t lo = 0, hi = m; /* the first point right of place */
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (pa[mid] > place)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        if (lo > 0 && lo < m) {
+            double c = (pu[lo] - pu[lo - 1]) / (pa[lo] - pa[lo - 1]);
+            if (c > -0.5 && c < 1) {
+                guess = (place - pu[lo - 1] + c * pa[lo - 1]) / (1 + c);
+                slope = 1 + c;
+            }
+        }
+        w->target[q] = place;
+        w->guess[q] = guess;
+        w->chord[q] = slope;
+    }
+    int settled = m == 0;
     for (int it = 0; it < PENDING_ITERATIONS && !settled; it++) {
         field_at(&st->layer, w, count, w->guess, w->shift);
         settled = 1;
@@ -279,7 +305,7 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
                                     "um (plugin search path: %s)",
                                     plugin_who(&st->layer), a, cc_plugin_guard_search_path());
             double tolerance = 1e-12 * fmax(1.0, fabs(w->target[q]));
-            double next = a - g; /* the fixed-point step */
+            double next = a - g / w->chord[q]; /* Newton's step on the chord */
             if (it > 0 && g != w->prev_g[q]) {
                 double slope = (g - w->prev_g[q]) / (a - w->prev_a[q]);
                 if (slope > 0.5 && slope < 2) next = a - g / slope; /* the secant step */

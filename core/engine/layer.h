@@ -54,10 +54,11 @@ typedef struct cc_layer_work {
     double *adh_anchor, *new_anchor, *a_old, *K_diag_old, *K_off_old, *win_diag, *win_off;
     size_t *old_of, *new_point_old, *new_adh, *new_cell;
     unsigned char *is_pending;
-    /* pending anchors: slot, place on the cell, anchor, displacement */
+    /* pending anchors: slot, place on the cell, anchor, displacement,
+     * the first step's slope */
     size_t n_pending;
     size_t *pending;
-    double *target, *guess, *shift, *prev_a, *prev_g;
+    double *target, *guess, *shift, *prev_a, *prev_g, *chord;
     /* the system (layer_system.h): the points' diagonal and right-hand
      * side, each adhesion's coupling, the cells' right-hand side */
     double *point_diag, *point_rhs, *couple, *cell_rhs;

@@ -249,10 +249,9 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
             if (reserve_fill(w, fill + (end - c0)) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
             fill_l = w->fill_l;
         }
-        double d = P;
-        if (!good_pivot(d)) return CC_LAYER_SYSTEM_INDEFINITE;
+        if (!good_pivot(P)) return CC_LAYER_SYSTEM_INDEFINITE;
         int next = v + 1 < m;
-        double z = bp / d, koff = next ? point_off[v] : 0, lp = koff / d;
+        double inv = 1 / P, z = bp * inv, koff = next ? point_off[v] : 0, lp = koff * inv;
         w->point_z[v] = z;
         w->point_lp[v] = lp;
         w->point_first[v] = c0;
@@ -260,7 +259,7 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
         w->point_fill[v] = fill;
         if (end - c0 == 1) { /* one open cell: the common case */
             size_t i = c0 & mask;
-            double gi = g[i], l = gi / d;
+            double gi = g[i], l = gi * inv;
             fill_l[fill++] = l;
             bc[i] -= gi * z;
             C[i * cap + i] -= l * gi;
@@ -268,7 +267,7 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
         } else {
             for (size_t c = c0; c < end; c++) {
                 size_t i = c & mask;
-                double gi = g[i], l = gi / d;
+                double gi = g[i], l = gi * inv;
                 fill_l[fill++] = l;
                 if (gi == 0) continue;
                 double *row = C + i * cap;
