@@ -465,11 +465,9 @@ static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
     w->new_anchor = d;
     w->n_adh = r;
     w->m_now = m;
-    /* kept entries from the old stiffness; the changed ones from windows */
-    for (size_t v = 0; v < m; v++) {
-        size_t o = old_of[v];
-        if (v + 1 < m && o != NONE && old_of[v + 1] == o + 1) w->K_off[v] = w->K_off_old[o];
-    }
+    /* kept entries from the old stiffness (a point whose neighbours are
+     * its old ones keeps its diag and the off towards its right); the
+     * changed ones from windows, which cover every changed off too */
     size_t v = 0;
     while (v < m) {
         size_t o = old_of[v];
@@ -477,6 +475,7 @@ static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
                    (v + 1 == m ? o + 1 == m_old : o + 1 < m_old && old_of[v + 1] == o + 1);
         if (same) {
             w->K_diag[v] = w->K_diag_old[o];
+            if (v + 1 < m) w->K_off[v] = w->K_off_old[o];
             v++;
             continue;
         }

@@ -234,6 +234,51 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
             SYNC_IN();
         }
         if (v == m) break;
+        if (end - c0 == 1) {
+            /* One open cell: the points up to the one before which it is
+             * eliminated, while they couple to it alone, with its entries
+             * in registers. */
+            size_t i = c0 & mask, stop = key[c0];
+            if (fill + (stop - v) > w->cap_fill) {
+                if (reserve_fill(w, fill + (stop - v)) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
+                fill_l = w->fill_l;
+            }
+            double Cd = C[i * cap + i], bcv = bc[i], gv = g[i];
+            double *pz = w->point_z, *plp = w->point_lp;
+            size_t *pfirst = w->point_first, *pcount = w->point_count, *pfill = w->point_fill;
+            int bad = 0;
+            for (; v < stop; v++) {
+                for (; t < count && couple_point[t] == v && couple_cell[t] == c0; t++)
+                    gv += couple_value[t];
+                if (t < count && couple_point[t] == v) break; /* another cell: the general step */
+                if (!good_pivot(P)) {
+                    bad = 1;
+                    break;
+                }
+                int next = v + 1 < m;
+                double inv = 1 / P, z = bp * inv, koff = next ? point_off[v] : 0, lp = koff * inv;
+                double l = gv * inv;
+                pz[v] = z;
+                plp[v] = lp;
+                pfirst[v] = c0;
+                pcount[v] = 1;
+                pfill[v] = fill;
+                fill_l[fill++] = l;
+                bcv -= gv * z;
+                Cd -= l * gv;
+                gv = -lp * gv;
+                P = next ? point_diag[v + 1] - lp * koff : 0;
+                bp = next ? point_rhs[v + 1] - koff * z : 0;
+            }
+            C[i * cap + i] = Cd;
+            bc[i] = bcv;
+            g[i] = gv;
+            if (bad) return CC_LAYER_SYSTEM_INDEFINITE;
+            if (v == stop) { /* the cell is next (or every point is done) */
+                v--;
+                continue;
+            }
+        }
         for (; t < count && couple_point[t] == v; t++) { /* point v's cells */
             size_t c = couple_cell[t];
             if (c >= end) {
