@@ -2,6 +2,7 @@
 /* The elastic substrate in the equilibrium (layer.h). */
 #include "layer.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -336,9 +337,10 @@ static int check_stiffness(const cc_state *st, const cc_layer_work *w, size_t lo
                            cc_error *err)
 {
     size_t m = w->m_now;
+    const double *K_diag = w->K_diag, *K_off = w->K_off;
     for (size_t v = lo; v <= hi; v++)
-        if (!(isfinite(w->K_diag[v]) && w->K_diag[v] > 0) ||
-            (v + 1 < m && !(isfinite(w->K_off[v]) && w->K_off[v] <= 0)))
+        if (!(K_diag[v] > 0 && K_diag[v] <= DBL_MAX) ||
+            (v + 1 < m && !(K_off[v] <= 0 && K_off[v] >= -DBL_MAX)))
             return cc_error_set(err,
                                 "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
                                 "off[%zu] = %g: expected a finite positive diagonal and finite "

@@ -228,6 +228,12 @@ static void layer_stretch(const elastic_layer_instance *self, double lo, double 
     *inv_lambda = 1 / layer_lambda(self, E_h);
 }
 
+/* The stiffness scale s at an end point x (E_h there). */
+static double layer_end_scale(const elastic_layer_instance *self, double x)
+{
+    return self->slope == 0 ? self->scale0 : layer_scale(self, layer_E_h(self, x));
+}
+
 /* K at the points: each interval [a_i, a_{i+1}] of its own λ_i, s_i (E_h at
  * its midpoint) adds s_i coth(t_i) to both its points and -s_i / sinh(t_i)
  * between them, t_i = (a_{i+1} - a_i)/λ_i; each outer half-line adds s at
@@ -240,10 +246,10 @@ static void elastic_layer_stiffness(void *instance, size_t m, const double *a, d
 {
     const elastic_layer_instance *self = instance;
     if (m == 0) return; /* nothing to write (the host always gives m >= 1) */
-    diag[0] = layer_scale(self, layer_E_h(self, a[0]));
+    diag[0] = layer_end_scale(self, a[0]);
     for (size_t i = 1; i < m; ++i)
         diag[i] = 0;
-    diag[m - 1] += layer_scale(self, layer_E_h(self, a[m - 1]));
+    diag[m - 1] += layer_end_scale(self, a[m - 1]);
     for (size_t i = 0; i + 1 < m; ++i) {
         double s, inv_lambda, e, em2;
         layer_stretch(self, a[i], a[i + 1], &s, &inv_lambda);
