@@ -425,36 +425,39 @@ static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
     w->K_off = d;
     const size_t NONE = (size_t)-1;
     size_t m_old = w->m_now, m = 0, t = 0, q = 0, r = 0;
-    const size_t *old_point_of_kept = w->old_of;
-    double *a_now = w->a_now;
-    size_t *old_of = w->new_point_old;
-    while (t < kept || q < np) {
-        size_t a, c, o;
-        double at;
-        /* the order of before(): by anchor, ties by slot */
-        int kept_first =
-            q == np ||
-            (t < kept && (w->adh_anchor[t] < anchor[fresh[q]] ||
-                          (w->adh_anchor[t] == anchor[fresh[q]] && w->adh[t] < fresh[q])));
-        if (kept_first) {
-            a = w->adh[t];
-            c = w->adh_cell[t];
-            at = w->adh_anchor[t];
-            o = old_point_of_kept[t++];
-        } else {
-            a = fresh[q++];
-            c = a / A;
-            at = anchor[a];
-            o = NONE;
+    const size_t *old_point_of_kept = w->old_of, *kept_adh = w->adh, *kept_cell = w->adh_cell;
+    const double *kept_anchor = w->adh_anchor, *a_old = w->a_old;
+    double *a_now = w->a_now, *new_anchor = w->new_anchor, last = -HUGE_VAL;
+    size_t *old_of = w->new_point_old, *new_adh = w->new_adh, *new_cell = w->new_cell;
+    size_t *adh_point = w->adh_point;
+    for (;; q++) {
+        /* the next pending one (none: past every kept one), and the kept
+         * ones before it in the order of before(): by anchor, ties by slot */
+        double fa = q < np ? anchor[fresh[q]] : HUGE_VAL;
+        size_t fs = q < np ? fresh[q] : (size_t)-1;
+        for (; t < kept; t++) {
+            double at = kept_anchor[t];
+            size_t a = kept_adh[t];
+            if (!(at < fa || (at == fa && a < fs))) break;
+            if (at - last > CC_SUBSTRATE_MERGE_DISTANCE) { /* a new point */
+                size_t o = old_point_of_kept[t];
+                last = a_now[m] = at;
+                old_of[m++] = a_old[o] == at ? o : NONE;
+            }
+            new_adh[r] = a;
+            new_cell[r] = kept_cell[t];
+            new_anchor[r] = at;
+            adh_point[r++] = m - 1;
         }
-        if (m == 0 || at - a_now[m - 1] > CC_SUBSTRATE_MERGE_DISTANCE) {
-            a_now[m] = at;
-            old_of[m++] = o != NONE && w->a_old[o] == at ? o : NONE;
+        if (q == np) break;
+        if (fa - last > CC_SUBSTRATE_MERGE_DISTANCE) {
+            last = a_now[m] = fa;
+            old_of[m++] = NONE;
         }
-        w->new_adh[r] = a;
-        w->new_cell[r] = c;
-        w->new_anchor[r] = at;
-        w->adh_point[r++] = m - 1;
+        new_adh[r] = fs;
+        new_cell[r] = fs / A;
+        new_anchor[r] = fa;
+        adh_point[r++] = m - 1;
     }
     size_t *swap = w->adh;
     w->adh = w->new_adh;
