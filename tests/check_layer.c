@@ -98,6 +98,8 @@ START_TEST(test_system_matches_dense)
             gsl_matrix_set(M, m + c + 1, m + c, v);
         }
         if (gsl_rng_uniform(rng) < 0.15) continue; /* a cell with no point */
+        if ((c == 0 && _i % 2 == 0) || (c + 1 == n && n > 1 && _i % 3 == 1))
+            continue; /* the first or the last cell with no point */
         size_t centre = m * c / n, k = 1 + gsl_rng_uniform_int(rng, 7);
         for (size_t q = 0; q < k; q++) {
             long v = (long)centre + (long)gsl_rng_uniform_int(rng, 2 * reach + 1) - (long)reach;
@@ -145,15 +147,18 @@ START_TEST(test_system_matches_dense)
         b[r] = gsl_rng_uniform(rng) * 10 - 5;
         gsl_vector_set(rhs, r, b[r]);
     }
-    cc_layer_system sys = {0};
-    ck_assert_int_eq(cc_layer_system_solve(&sys, n, d + m, off, b + m, m, d, point_off, b, count,
-                                           cp, cc, cv, y + m, y),
-                     CC_LAYER_SYSTEM_OK);
     gsl_linalg_cholesky_decomp1(M);
     gsl_linalg_cholesky_svx(M, rhs);
-    for (size_t r = 0; r < N; r++)
-        ck_assert_msg(fabs(y[r] - gsl_vector_get(rhs, r)) < 1e-12 * (1 + fabs(y[r])),
-                      "unknown %zu: %.17g against %.17g", r, y[r], gsl_vector_get(rhs, r));
+    cc_layer_system sys = {0};
+    for (int again = 0; again < 2; again++) { /* a fresh work, then the same one reused */
+        ck_assert_int_eq(cc_layer_system_solve(&sys, n, d + m, off, b + m, m, d, point_off, b,
+                                               count, cp, cc, cv, y + m, y),
+                         CC_LAYER_SYSTEM_OK);
+        for (size_t r = 0; r < N; r++)
+            ck_assert_msg(fabs(y[r] - gsl_vector_get(rhs, r)) < 1e-12 * (1 + fabs(y[r])),
+                          "solve %d, unknown %zu: %.17g against %.17g", again, r, y[r],
+                          gsl_vector_get(rhs, r));
+    }
     cc_layer_system_free(&sys);
     gsl_matrix_free(M);
     gsl_vector_free(rhs);

@@ -225,13 +225,46 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
     (c0 = sw.c0, end = sw.end, fill = sw.fill, P = sw.P, bp = sw.bp, cap = w->cap_window,          \
      mask = cap - 1, C = w->window, g = w->g, bc = w->bc, fill_l = w->fill_l)
     for (size_t v = 0; v <= m; v++) {
-        if (key[c0] == v) {
-            SYNC_OUT();
-            while (key[sw.c0] == v) {
+        while (key[c0] == v) {
+            size_t j = c0;
+            if (end == j || end > j + 2 || j + 1 >= n ||
+                fill + 1 > w->cap_fill) { /* the general step */
+                SYNC_OUT();
                 int rc = eliminate_cell(&sw, off, n, m, v);
                 if (rc != CC_LAYER_SYSTEM_OK) return rc;
+                SYNC_IN();
+                continue;
             }
-            SYNC_IN();
+            /* Cell j with at most cell j + 1 open after it (opened here
+             * when it is not): eliminate_cell's arithmetic, written out. */
+            size_t i = j & mask, k = (j + 1) & mask;
+            if (end == j + 1) {
+                C[k * cap + i] = C[i * cap + k] = 0;
+                C[k * cap + k] = diag[j + 1];
+                bc[k] = rhs[j + 1];
+                g[k] = 0;
+                end = j + 2;
+            }
+            C[i * cap + k] += off[j];
+            C[k * cap + i] += off[j];
+            double d = C[i * cap + i];
+            if (!good_pivot(d)) return CC_LAYER_SYSTEM_INDEFINITE;
+            double z = bc[i] / d, gp = v < m ? g[i] : 0, lp = gp / d;
+            w->cell_z[j] = z;
+            w->cell_lp[j] = lp;
+            w->cell_fill[j] = fill;
+            w->cell_count[j] = 1;
+            P -= lp * gp;
+            bp -= gp * z;
+            double ac = C[i * cap + k], l = ac / d;
+            fill_l[fill++] = l;
+            if (ac != 0) {
+                bc[k] -= ac * z;
+                g[k] -= l * gp;
+                C[k * cap + k] -= l * ac;
+            }
+            g[i] = 0;
+            c0++;
         }
         if (v == m) break;
         if (end - c0 == 1) {
