@@ -473,25 +473,30 @@ static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
     /* kept entries from the old stiffness (a point whose neighbours are
      * its old ones keeps its diag and the off towards its right); the
      * changed ones from windows, which cover every changed off too */
+    /* Point v keeps its old entries when it is an old point o with its
+     * old neighbours on both sides: left (point v - 1 is o - 1, or v and o
+     * are both first) and right (point v + 1 is o + 1, or both are last);
+     * point v's right is point v + 1's left. */
+    const double *K_diag_old = w->K_diag_old, *K_off_old = w->K_off_old;
+    double *K_diag = w->K_diag, *K_off = w->K_off;
     size_t v = 0;
+    int left = old_of[0] == 0;
     while (v < m) {
         size_t o = old_of[v];
-        int same = o != NONE && (v == 0 ? o == 0 : o > 0 && old_of[v - 1] == o - 1) &&
-                   (v + 1 == m ? o + 1 == m_old : o + 1 < m_old && old_of[v + 1] == o + 1);
-        if (same) {
-            w->K_diag[v] = w->K_diag_old[o];
-            if (v + 1 < m) w->K_off[v] = w->K_off_old[o];
+        int right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
+        if (left && right) {
+            K_diag[v] = K_diag_old[o];
+            if (v + 1 < m) K_off[v] = K_off_old[o];
             v++;
             continue;
         }
         size_t lo = v;
         for (;;) { /* the run of changed diagonals lo..v-1 */
-            v++;
-            if (v == m) break;
+            left = right;
+            if (++v == m) break;
             o = old_of[v];
-            same = o != NONE && o > 0 && old_of[v - 1] == o - 1 &&
-                   (v + 1 == m ? o + 1 == m_old : o + 1 < m_old && old_of[v + 1] == o + 1);
-            if (same) break;
+            right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
+            if (left && right) break;
         }
         size_t hi = v - 1, wl = lo ? lo - 1 : 0, wh = hi + 1 < m ? hi + 1 : hi;
         size_t width = wh - wl + 1;
