@@ -12,7 +12,10 @@
  * positive definite, and ordered along x (each cell after its last point)
  * every row reaches back only over its own cell's points: eliminated in
  * that order (layer_system.h), it is solved exactly in O(number of
- * adhesions).
+ * adhesions). Between solves the sorted points and their stiffness are
+ * kept and updated where adhesions let go or joined, the plugin asked only
+ * on windows around the changes (the locality kinds.h asks for): the same
+ * to the bit as rebuilding them, which a resumed run does.
  *
  * Pending anchors. An adhesion that attaches (or is placed at the start of
  * a cycle, or in a daughter) gets its anchor at the next equilibrium, on

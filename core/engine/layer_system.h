@@ -11,9 +11,10 @@
  * coupled to and never before the cell on its left. Eliminated in that
  * order (LDLᵀ, no pivoting: the system is symmetric positive definite),
  * the rows still open at any moment are the next point and the cells that
- * reach over it: a small dense front, updated in O(f²) for f open cells. Along a cluster whose
- * cells' anchors overlap their neighbours' only a little, f stays a few rows, and a solve costs
- * O(couplings). */
+ * reach over it: a small dense front, updated in O(f²) for f open cells.
+ * Along a cluster whose cells' anchors overlap their neighbours' only a
+ * little, f is almost always 1 (the points of one cell go through a tight
+ * loop) and a solve costs O(couplings). */
 #ifndef CC_LAYER_SYSTEM_H
 #define CC_LAYER_SYSTEM_H
 
