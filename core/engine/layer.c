@@ -305,7 +305,7 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
                                     "equilibrium: %s gave a non-finite displacement at x = %g "
                                     "um (plugin search path: %s)",
                                     plugin_who(&st->layer), a, cc_plugin_guard_search_path());
-            double tolerance = 1e-12 * fmax(1.0, fabs(w->target[q]));
+            double size = fabs(w->target[q]), tolerance = 1e-12 * (size > 1 ? size : 1);
             double next = a - g / w->chord[q]; /* Newton's step on the chord */
             if (it > 0 && g != w->prev_g[q]) {
                 double slope = (g - w->prev_g[q]) / (a - w->prev_a[q]);
@@ -535,14 +535,19 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
         w->point_diag[v] = w->K_diag[v];
         w->point_rhs[v] = 0;
     }
+    const size_t *adh = w->adh, *adh_cell = w->adh_cell, *adh_point = w->adh_point;
+    const double *adh_anchor = w->adh_anchor, *k_of = st->k, *L = st->L, *r = st->r, *s = st->s;
+    const int *p = st->p;
+    double *point_diag = w->point_diag, *point_rhs = w->point_rhs, *cell_rhs = w->cell_rhs,
+           *couple = w->couple;
     for (size_t t = 0; t < count; t++) {
-        size_t a = w->adh[t], c = w->adh_cell[t], v = w->adh_point[t];
-        double k = st->k[c];
-        double rest = st->anchor[a] - st->p[c] * st->L[c] * st->r[a];
-        w->point_diag[v] += k;
-        w->point_rhs[v] -= k * rest;
-        w->cell_rhs[c] -= k * (st->s[a] - st->anchor[a]); /* the rigid row used s */
-        w->couple[t] = -k;
+        size_t a = adh[t], c = adh_cell[t], v = adh_point[t];
+        double k = k_of[c], anchor = adh_anchor[t]; /* st->anchor[a] */
+        double rest = anchor - p[c] * L[c] * r[a];
+        point_diag[v] += k;
+        point_rhs[v] -= k * rest;
+        cell_rhs[c] -= k * (s[a] - anchor); /* the rigid row used s */
+        couple[t] = -k;
     }
     int rc = cc_layer_system_solve(&w->sys, n, diag, off, w->cell_rhs, m, w->point_diag, w->K_off,
                                    w->point_rhs, count, w->adh_point, w->adh_cell, w->couple, x,
