@@ -2,6 +2,7 @@
 /* The elastic substrate in the equilibrium (layer.h). */
 #include "layer.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,11 +46,25 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->shift);
     free(w->prev_a);
     free(w->prev_g);
-    free(w->row_of_point);
-    free(w->row_of_cell);
-    free(w->first);
-    free(w->rhs);
-    cc_envelope_free(&w->env);
+    free(w->adh_anchor);
+    free(w->new_anchor);
+    free(w->chord);
+    free(w->new_point_old);
+    free(w->a_old);
+    free(w->K_diag_old);
+    free(w->K_off_old);
+    free(w->win_diag);
+    free(w->win_off);
+    free(w->new_adh);
+    free(w->new_cell);
+    free(w->old_of);
+    free(w->is_pending);
+    free(w->list_id);
+    free(w->point_diag);
+    free(w->point_rhs);
+    free(w->couple);
+    free(w->cell_rhs);
+    cc_layer_system_free(&w->sys);
     memset(w, 0, sizeof *w);
 }
 
@@ -59,14 +74,19 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
         size_t c = need * 2;
-        double **d[] = {&w->a_now, &w->u_now, &w->K_diag,  &w->K_off,  &w->target, &w->guess,
-                        &w->shift, &w->point, &w->point_u, &w->prev_a, &w->prev_g};
+        double **d[] = {&w->a_now,      &w->u_now,     &w->K_diag,     &w->K_off,
+                        &w->target,     &w->guess,     &w->shift,      &w->point,
+                        &w->point_u,    &w->prev_a,    &w->prev_g,     &w->couple,
+                        &w->point_diag, &w->point_rhs, &w->adh_anchor, &w->a_old,
+                        &w->K_diag_old, &w->K_off_old, &w->win_diag,   &w->win_off,
+                        &w->new_anchor, &w->chord};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
             *d[i] = q;
         }
-        size_t **z[] = {&w->adh, &w->adh_point, &w->adh_cell, &w->pending, &w->row_of_point};
+        size_t **z[] = {&w->adh,     &w->adh_point, &w->adh_cell, &w->pending,
+                        &w->new_adh, &w->new_cell,  &w->old_of,   &w->new_point_old};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;
@@ -74,20 +94,28 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
         }
         w->cap_adh = c;
     }
-    need = n + adhesions + 1;
-    if (need > w->cap_rows) {
-        size_t c = need * 2;
-        size_t **z[] = {&w->row_of_cell, &w->first};
-        for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
-            size_t *q = realloc(*z[i], c * sizeof(size_t));
-            if (!q) return -1;
-            *z[i] = q;
-        }
-        double *q = realloc(w->rhs, c * sizeof(double));
+    if (n + 1 > w->cap_cells) {
+        size_t c = (n + 1) * 2;
+        double *q = realloc(w->cell_rhs, c * sizeof(double));
         if (!q) return -1;
-        w->rhs = q;
-        w->cap_rows = c;
+        w->cell_rhs = q;
+        long *id = realloc(w->list_id, c * sizeof(long));
+        if (!id) return -1;
+        w->list_id = id;
+        w->cap_cells = c;
     }
+    return 0;
+}
+
+/* A flag per adhesion slot, all clear. */
+static int reserve_slots(cc_layer_work *w, size_t slots)
+{
+    if (slots <= w->cap_slots) return 0;
+    unsigned char *f = calloc(slots * 2, 1);
+    if (!f) return -1;
+    free(w->is_pending);
+    w->is_pending = f;
+    w->cap_slots = slots * 2;
     return 0;
 }
 
@@ -187,6 +215,7 @@ static void keep_field(cc_layer_work *w)
 /* The field of the state: its points and the displacement there. */
 static int rebuild_field(cc_state *st, cc_layer_work *w)
 {
+    w->list_valid = 0; /* collect_points writes over the kept list */
     if (collect_points(st, w) != 0) return -1;
     u_from_state(st, w);
     keep_field(w);
@@ -233,13 +262,39 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
             if (st->anchor[a] != st->anchor[a]) w->pending[count++] = a;
         }
     }
+    w->n_pending = count;
     if (count == 0) return 0;
-    /* Solve g(a) = a + u(a) - s = 0 for each: a_0 = s, a_1 = s - u(s), then
-     * secant steps, which settle in about three evaluations of the field
-     * (fixed-point steps alone shrink the error only by |u'| each). */
-    for (size_t q = 0; q < count; q++)
-        w->target[q] = w->guess[q] = st->s[w->pending[q]];
-    int settled = w->m == 0;
+    /* Solve g(a) = a + u(a) - s = 0 for each. The first guess takes the
+     * field as straight between the two points of the last field around s
+     * (chord slope c): a_0 solves a + u(a) = s on that chord; the first
+     * step is Newton's with slope 1 + c, then secant steps. Beyond the outer
+     * points, a_0 = s and fixed-point first step. They settle in about
+     * three evaluations of the field (fixed-point steps alone shrink the
+     * error only by |u'| each). */
+    const double *pa = w->point, *pu = w->point_u;
+    size_t m = w->m;
+    for (size_t q = 0; q < count; q++) {
+        double place = st->s[w->pending[q]], guess = place, slope = 1;
+        size_t lo = 0, hi = m; /* the first point right of place */
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (pa[mid] > place)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        if (lo > 0 && lo < m) {
+            double c = (pu[lo] - pu[lo - 1]) / (pa[lo] - pa[lo - 1]);
+            if (c > -0.5 && c < 1) {
+                guess = (place - pu[lo - 1] + c * pa[lo - 1]) / (1 + c);
+                slope = 1 + c;
+            }
+        }
+        w->target[q] = place;
+        w->guess[q] = guess;
+        w->chord[q] = slope;
+    }
+    int settled = m == 0;
     for (int it = 0; it < PENDING_ITERATIONS && !settled; it++) {
         field_at(&st->layer, w, count, w->guess, w->shift);
         settled = 1;
@@ -250,8 +305,8 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
                                     "equilibrium: %s gave a non-finite displacement at x = %g "
                                     "um (plugin search path: %s)",
                                     plugin_who(&st->layer), a, cc_plugin_guard_search_path());
-            double tolerance = 1e-12 * fmax(1.0, fabs(w->target[q]));
-            double next = a - g; /* the fixed-point step */
+            double size = fabs(w->target[q]), tolerance = 1e-12 * (size > 1 ? size : 1);
+            double next = a - g / w->chord[q]; /* Newton's step on the chord */
             if (it > 0 && g != w->prev_g[q]) {
                 double slope = (g - w->prev_g[q]) / (a - w->prev_a[q]);
                 if (slope > 0.5 && slope < 2) next = a - g / slope; /* the secant step */
@@ -276,104 +331,233 @@ static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
     return 0;
 }
 
-int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
-                   const double *rhs, double *x, cc_error *err)
+/* The stiffness entries diag[lo..hi] and off[lo..hi] (those with
+ * v + 1 < m) as kinds.h asks for them. */
+static int check_stiffness(const cc_state *st, const cc_layer_work *w, size_t lo, size_t hi,
+                           cc_error *err)
 {
-    size_t n = st->n;
-    if (cc_layer_field(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
-    if (place_pending(st, w, err) != 0) return -1;
-    if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
-    size_t m = w->m_now, count = w->n_adh;
-    stiffness(st, w);
-    for (size_t v = 0; v < m; v++)
-        if (!(isfinite(w->K_diag[v]) && w->K_diag[v] > 0) ||
-            (v + 1 < m && !(isfinite(w->K_off[v]) && w->K_off[v] <= 0)))
+    size_t m = w->m_now;
+    const double *K_diag = w->K_diag, *K_off = w->K_off;
+    for (size_t v = lo; v <= hi; v++)
+        if (!(K_diag[v] > 0 && K_diag[v] <= DBL_MAX) ||
+            (v + 1 < m && !(K_off[v] <= 0 && K_off[v] >= -DBL_MAX)))
             return cc_error_set(err,
                                 "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
                                 "off[%zu] = %g: expected a finite positive diagonal and finite "
                                 "non-positive off-diagonal (plugin search path: %s)",
                                 plugin_who(&st->layer), v, w->K_diag[v], v,
                                 v + 1 < m ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
+    return 0;
+}
 
-    /* The order along x: cell j right after the last point of its
-     * adhesions, never before the cell on its left. */
-    size_t rows = m + n;
-    enum { NO_POINT = -1 };
-    size_t *key = w->row_of_cell; /* key of each cell, then its row */
+/* Remember what the kept list was made from: the cells' ids (a division
+ * renumbers the slots; each adhesion's anchor is in adh_anchor). */
+static void note_list(const cc_state *st, cc_layer_work *w)
+{
+    for (size_t j = 0; j < st->n; j++)
+        w->list_id[j] = st->id[j];
+    w->list_n = st->n;
+    w->list_valid = 1;
+}
+
+/* Every point from the state, and the plugin's stiffness at all of them. */
+static int all_points(cc_state *st, cc_layer_work *w, cc_error *err)
+{
+    if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
+    stiffness(st, w);
+    if (check_stiffness(st, w, 0, w->m_now - 1, err) != 0) return -1;
+    for (size_t t = 0; t < w->n_adh; t++)
+        w->adh_anchor[t] = st->anchor[w->adh[t]];
+    note_list(st, w);
+    return 0;
+}
+
+/* The points of the last solve, updated where adhesions let go and where
+ * the pending ones (now placed) joined: the same sorted list, points and
+ * stiffness collect_points and the plugin would give, the plugin asked
+ * only about the points whose diag or off changed, on windows one point
+ * wider (kinds.h: diag[v] depends only on a[v-1], a[v], a[v+1], off[v]
+ * only on a[v], a[v+1]). Returns 1, 0 when the list must be rebuilt (none
+ * kept, the cells renumbered, an anchor moved), or -1 with a message. */
+static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
+{
+    size_t n = st->n, A = st->A;
+    if (!w->list_valid || w->list_n != n || w->n_adh == 0) return 0;
     for (size_t j = 0; j < n; j++)
-        key[j] = (size_t)NO_POINT;
-    for (size_t t = 0; t < count; t++) {
-        size_t j = w->adh_cell[t], v = w->adh_point[t];
-        if (key[j] == (size_t)NO_POINT || v > key[j]) key[j] = v;
-    }
-    /* Monotone keys; a cell with no point goes right after the one on its
-     * left (key = that cell's key), the first ones before every point. */
-    long last = -1;
-    for (size_t j = 0; j < n; j++) {
-        long k = key[j] != (size_t)NO_POINT ? (long)key[j] : last;
-        if (k < last) k = last;
-        key[j] = (size_t)(k + 1); /* cells go after point k: before point k + 1 */
-        last = k;
-    }
-    /* Rows: walk points and cells together. */
-    size_t r = 0, j = 0;
-    for (size_t v = 0; v <= m; v++) {
-        while (j < n && key[j] == v)
-            key[j++] = r++; /* key becomes the cell's row */
-        if (v < m) w->row_of_point[v] = r++;
-    }
-    size_t *row_of_cell = key;
-    /* Envelopes: a point reaches back to the point before it; a cell to the
-     * cell on its left and to its first point. */
-    size_t *first = w->first;
-    for (size_t v = 0; v < m; v++)
-        first[w->row_of_point[v]] = v ? w->row_of_point[v - 1] : w->row_of_point[v];
-    for (size_t c = 0; c < n; c++)
-        first[row_of_cell[c]] = c ? row_of_cell[c - 1] : row_of_cell[c];
-    for (size_t t = 0; t < count; t++) {
-        size_t c = w->adh_cell[t], rc = row_of_cell[c], rp = w->row_of_point[w->adh_point[t]];
-        if (rp < first[rc]) first[rc] = rp;
-    }
-    if (cc_envelope_shape(&w->env, rows, first) != 0)
+        if (w->list_id[j] != st->id[j]) return 0;
+    size_t total = attached_total(st);
+    if (reserve(w, n, total) != 0 || reserve_slots(w, n * A) != 0)
         return cc_error_set(err, "equilibrium: out of memory");
-    cc_envelope *e = &w->env;
-    double *b = w->rhs;
-    /* Cell rows: the rigid ones, with anchors for the places s. */
-    for (size_t c = 0; c < n; c++) {
-        size_t rc = row_of_cell[c];
-        e->diag[rc] = diag[c];
-        b[rc] = rhs[c];
-        if (c > 0) *cc_envelope_entry(e, rc, row_of_cell[c - 1]) = off[c - 1];
+    /* the pending ones (placed now), sorted; the kept ones stay in order,
+     * each with its anchor and its old point */
+    size_t np = w->n_pending, *fresh = w->pending;
+    for (size_t q = 0; q < np; q++)
+        w->is_pending[fresh[q]] = 1;
+    sort_slots(st->anchor, fresh, np);
+    size_t kept = 0;
+    const unsigned char *att = st->att, *is_pending = w->is_pending;
+    const double *anchor = st->anchor;
+    for (size_t t = 0; t < w->n_adh; t++) {
+        size_t a = w->adh[t];
+        double at = w->adh_anchor[t];
+        if (att[a] && !is_pending[a] && anchor[a] == at) {
+            w->adh[kept] = a;
+            w->adh_cell[kept] = w->adh_cell[t];
+            w->adh_anchor[kept] = at;
+            w->old_of[kept++] = w->adh_point[t]; /* scratch: the kept one's old point */
+        }
     }
-    /* Point rows: the substrate's stiffness. */
+    for (size_t q = 0; q < np; q++)
+        w->is_pending[fresh[q]] = 0;
+    if (kept + np != total) return 0;
+    /* The points before, aside; merge the kept and the pending ones into
+     * the new list, making the points as collect_points does, each with
+     * its old index when it starts with a kept adhesion at an old point's
+     * place (NONE: a new point). */
+    double *d = w->a_old;
+    w->a_old = w->a_now;
+    w->a_now = d;
+    d = w->K_diag_old;
+    w->K_diag_old = w->K_diag;
+    w->K_diag = d;
+    d = w->K_off_old;
+    w->K_off_old = w->K_off;
+    w->K_off = d;
+    const size_t NONE = (size_t)-1;
+    size_t m_old = w->m_now, m = 0, t = 0, q = 0, r = 0;
+    const size_t *old_point_of_kept = w->old_of, *kept_adh = w->adh, *kept_cell = w->adh_cell;
+    const double *kept_anchor = w->adh_anchor, *a_old = w->a_old;
+    double *a_now = w->a_now, *new_anchor = w->new_anchor, last = -HUGE_VAL;
+    size_t *old_of = w->new_point_old, *new_adh = w->new_adh, *new_cell = w->new_cell;
+    size_t *adh_point = w->adh_point;
+    for (;; q++) {
+        /* the next pending one (none: past every kept one), and the kept
+         * ones before it in the order of before(): by anchor, ties by slot */
+        double fa = q < np ? anchor[fresh[q]] : HUGE_VAL;
+        size_t fs = q < np ? fresh[q] : (size_t)-1;
+        for (; t < kept; t++) {
+            double at = kept_anchor[t];
+            size_t a = kept_adh[t];
+            if (!(at < fa || (at == fa && a < fs))) break;
+            if (at - last > CC_SUBSTRATE_MERGE_DISTANCE) { /* a new point */
+                size_t o = old_point_of_kept[t];
+                last = a_now[m] = at;
+                old_of[m++] = a_old[o] == at ? o : NONE;
+            }
+            new_adh[r] = a;
+            new_cell[r] = kept_cell[t];
+            new_anchor[r] = at;
+            adh_point[r++] = m - 1;
+        }
+        if (q == np) break;
+        if (fa - last > CC_SUBSTRATE_MERGE_DISTANCE) {
+            last = a_now[m] = fa;
+            old_of[m++] = NONE;
+        }
+        new_adh[r] = fs;
+        new_cell[r] = fs / A;
+        new_anchor[r] = fa;
+        adh_point[r++] = m - 1;
+    }
+    size_t *swap = w->adh;
+    w->adh = w->new_adh;
+    w->new_adh = swap;
+    swap = w->adh_cell;
+    w->adh_cell = w->new_cell;
+    w->new_cell = swap;
+    d = w->adh_anchor;
+    w->adh_anchor = w->new_anchor;
+    w->new_anchor = d;
+    w->n_adh = r;
+    w->m_now = m;
+    /* kept entries from the old stiffness (a point whose neighbours are
+     * its old ones keeps its diag and the off towards its right); the
+     * changed ones from windows, which cover every changed off too */
+    /* Point v keeps its old entries when it is an old point o with its
+     * old neighbours on both sides: left (point v - 1 is o - 1, or v and o
+     * are both first) and right (point v + 1 is o + 1, or both are last);
+     * point v's right is point v + 1's left. */
+    const double *K_diag_old = w->K_diag_old, *K_off_old = w->K_off_old;
+    double *K_diag = w->K_diag, *K_off = w->K_off;
+    size_t v = 0;
+    int left = old_of[0] == 0;
+    while (v < m) {
+        size_t o = old_of[v];
+        int right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
+        if (left && right) {
+            K_diag[v] = K_diag_old[o];
+            if (v + 1 < m) K_off[v] = K_off_old[o];
+            v++;
+            continue;
+        }
+        size_t lo = v;
+        for (;;) { /* the run of changed diagonals lo..v-1 */
+            left = right;
+            if (++v == m) break;
+            o = old_of[v];
+            right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
+            if (left && right) break;
+        }
+        size_t hi = v - 1, wl = lo ? lo - 1 : 0, wh = hi + 1 < m ? hi + 1 : hi;
+        size_t width = wh - wl + 1;
+        call(&st->layer, STIFFNESS);
+        st->layer.ops->layer_stiffness(st->layer.instance, width, w->a_now + wl, w->win_diag,
+                                       w->win_off);
+        cc_plugin_leave();
+        for (size_t k = lo; k <= hi; k++)
+            w->K_diag[k] = w->win_diag[k - wl];
+        for (size_t k = wl; k < wh; k++)
+            w->K_off[k] = w->win_off[k - wl];
+        if (check_stiffness(st, w, lo, hi, err) != 0) return -1;
+        if (wl < lo && check_stiffness(st, w, wl, wl, err) != 0) return -1; /* its off */
+    }
+    note_list(st, w);
+    return 1;
+}
+
+int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
+                   const double *rhs, double *x, cc_error *err)
+{
+    size_t n = st->n;
+    if (cc_layer_field(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
+    if (place_pending(st, w, err) != 0) return -1;
+    int kept = keep_points(st, w, err);
+    if (kept < 0) return -1;
+    if (!kept && all_points(st, w, err) != 0) return -1;
+    size_t m = w->m_now, count = w->n_adh;
+
+    /* The system: the cells' rigid rows with each anchor for its place s,
+     * the points' stiffness, and each adhesion's k between its cell and its
+     * point with its rest offset a_i - p r_i L_j on both right-hand sides. */
+    for (size_t c = 0; c < n; c++)
+        w->cell_rhs[c] = rhs[c];
     for (size_t v = 0; v < m; v++) {
-        size_t rp = w->row_of_point[v];
-        e->diag[rp] = w->K_diag[v];
-        b[rp] = 0;
-        if (v > 0) *cc_envelope_entry(e, rp, w->row_of_point[v - 1]) = w->K_off[v - 1];
+        w->point_diag[v] = w->K_diag[v];
+        w->point_rhs[v] = 0;
     }
-    /* Each adhesion: k_j between its cell and its point, and its rest
-     * offset a_i - p r_i L_j on both right-hand sides. */
+    const size_t *adh = w->adh, *adh_cell = w->adh_cell, *adh_point = w->adh_point;
+    const double *adh_anchor = w->adh_anchor, *k_of = st->k, *L = st->L, *r = st->r, *s = st->s;
+    const int *p = st->p;
+    double *point_diag = w->point_diag, *point_rhs = w->point_rhs, *cell_rhs = w->cell_rhs,
+           *couple = w->couple;
     for (size_t t = 0; t < count; t++) {
-        size_t a = w->adh[t], c = w->adh_cell[t], rc = row_of_cell[c];
-        size_t rp = w->row_of_point[w->adh_point[t]];
-        double k = st->k[c];
-        double rest = st->anchor[a] - st->p[c] * st->L[c] * st->r[a];
-        e->diag[rp] += k;
-        b[rp] -= k * rest;
-        b[rc] -= k * (st->s[a] - st->anchor[a]); /* the rigid row used s */
-        *cc_envelope_entry(e, rc, rp) -= k;      /* a cell's row comes after its points' */
+        size_t a = adh[t], c = adh_cell[t], v = adh_point[t];
+        double k = k_of[c], anchor = adh_anchor[t]; /* st->anchor[a] */
+        double rest = anchor - p[c] * L[c] * r[a];
+        point_diag[v] += k;
+        point_rhs[v] -= k * rest;
+        cell_rhs[c] -= k * (s[a] - anchor); /* the rigid row used s */
+        couple[t] = -k;
     }
-    if (cc_envelope_factor(e) != 0)
+    int rc = cc_layer_system_solve(&w->sys, n, diag, off, w->cell_rhs, m, w->point_diag, w->K_off,
+                                   w->point_rhs, count, w->adh_point, w->adh_cell, w->couple, x,
+                                   w->u_now);
+    if (rc == CC_LAYER_SYSTEM_NO_MEMORY) return cc_error_set(err, "equilibrium: out of memory");
+    if (rc != CC_LAYER_SYSTEM_OK)
         return cc_error_set(err,
                             "equilibrium: the system of %zu cells and %zu substrate points "
                             "is not positive definite",
                             n, m);
-    cc_envelope_solve(e, b);
-    for (size_t c = 0; c < n; c++)
-        x[c] = b[row_of_cell[c]];
-    for (size_t v = 0; v < m; v++)
-        w->u_now[v] = b[w->row_of_point[v]];
     return 0;
 }
 
@@ -393,12 +577,14 @@ void cc_layer_accept(cc_state *st, cc_layer_work *w)
 void cc_layer_at_rest(cc_layer_work *w)
 {
     w->m = 0;
+    w->list_valid = 0;
     w->field_valid = 1;
 }
 
 void cc_layer_forget_field(cc_layer_work *w)
 {
     w->field_valid = 0;
+    w->list_valid = 0;
 }
 
 int cc_layer_displacement_at(cc_state *st, cc_layer_work *w, size_t n, const double *x, double *out)

@@ -10,8 +10,12 @@
  * the rigid system's (equilibrium.c) with each anchor a_i in place of s_i;
  * point rows are (K u)_v = -sum of f_i at v. The whole is symmetric
  * positive definite, and ordered along x (each cell after its last point)
- * every row reaches back only over its own cell's points: an envelope
- * LDLᵀ (envelope.h) solves it exactly in O(number of adhesions).
+ * every row reaches back only over its own cell's points: eliminated in
+ * that order (layer_system.h), it is solved exactly in O(number of
+ * adhesions). Between solves the sorted points and their stiffness are
+ * kept and updated where adhesions let go or joined, the plugin asked only
+ * on windows around the changes (the locality kinds.h asks for): the same
+ * to the bit as rebuilding them, which a resumed run does.
  *
  * Pending anchors. An adhesion that attaches (or is placed at the start of
  * a cycle, or in a daughter) gets its anchor at the next equilibrium, on
@@ -26,11 +30,11 @@
 #include <stddef.h>
 
 #include "cellclutch/error.h"
-#include "envelope.h"
+#include "layer_system.h"
 #include "state.h"
 
 typedef struct cc_layer_work {
-    size_t cap_adh, cap_rows; /* arrays per adhesion, per row (cells + points) */
+    size_t cap_adh, cap_cells; /* arrays per adhesion, per cell */
     /* The substrate points of the last accepted solve (the field), sorted. */
     size_t m;
     double *point, *point_u;
@@ -41,13 +45,27 @@ typedef struct cc_layer_work {
     /* the attached adhesions, sorted by anchor, and each one's point */
     size_t n_adh;
     size_t *adh, *adh_point, *adh_cell;
-    /* pending anchors: slot, place on the cell, anchor, displacement */
+    /* The list kept from the last solve (valid: list_valid): each
+     * adhesion's anchor then, the cells' ids then (list_n of them), the
+     * points and stiffness before this solve's update, each new point's
+     * index among those (new_point_old) and each kept adhesion's old point
+     * (old_of), the plugin's stiffness on a window, the merged list, and a
+     * flag per slot (cap_slots) for the pending ones. */
+    int list_valid;
+    size_t list_n, cap_slots;
+    long *list_id;
+    double *adh_anchor, *new_anchor, *a_old, *K_diag_old, *K_off_old, *win_diag, *win_off;
+    size_t *old_of, *new_point_old, *new_adh, *new_cell;
+    unsigned char *is_pending;
+    /* pending anchors: slot, place on the cell, anchor, displacement,
+     * the first step's slope */
+    size_t n_pending;
     size_t *pending;
-    double *target, *guess, *shift, *prev_a, *prev_g;
-    /* the system's order: row of each point and each cell */
-    size_t *row_of_point, *row_of_cell, *first;
-    double *rhs;
-    cc_envelope env;
+    double *target, *guess, *shift, *prev_a, *prev_g, *chord;
+    /* the system (layer_system.h): the points' diagonal and right-hand
+     * side, each adhesion's coupling, the cells' right-hand side */
+    double *point_diag, *point_rhs, *couple, *cell_rhs;
+    cc_layer_system sys;
 } cc_layer_work;
 
 void cc_layer_work_free(cc_layer_work *w);
