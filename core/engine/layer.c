@@ -7,25 +7,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "layer_parts.h"
 #include "plugin_guard.h"
 
-enum { STIFFNESS, DISPLACEMENT };
-
-/* Most iterations for a pending anchor (place_pending): they settle in
- * about four while the layer's strain |u'| stays well below 1, and not at
- * all when it reaches 1, beyond a linear layer. */
-#define PENDING_ITERATIONS 100
-
-static void call(const cc_layer_slot *layer, int op)
+void cc_layer_call(const cc_layer_slot *layer, int op)
 {
     if (layer->calls) cc_plugin_enter(&layer->calls[op]);
 }
 
 /* "the substrate plugin 'NAME' (PATH)", for messages. */
-static const char *plugin_who(const cc_layer_slot *layer)
+const char *cc_layer_who(const cc_layer_slot *layer)
 {
-    return layer->calls && layer->calls[STIFFNESS].who ? layer->calls[STIFFNESS].who
-                                                       : "the substrate plugin";
+    return layer->calls && layer->calls[CC_LAYER_STIFFNESS].who
+               ? layer->calls[CC_LAYER_STIFFNESS].who
+               : "the substrate plugin";
 }
 
 void cc_layer_work_free(cc_layer_work *w)
@@ -69,7 +64,7 @@ void cc_layer_work_free(cc_layer_work *w)
 }
 
 /* Room for n cells and `adhesions` attached adhesions in every array. */
-static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
+int cc_layer_reserve(cc_layer_work *w, size_t n, size_t adhesions)
 {
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
@@ -108,7 +103,7 @@ static int reserve(cc_layer_work *w, size_t n, size_t adhesions)
 }
 
 /* A flag per adhesion slot, all clear. */
-static int reserve_slots(cc_layer_work *w, size_t slots)
+int cc_layer_reserve_slots(cc_layer_work *w, size_t slots)
 {
     if (slots <= w->cap_slots) return 0;
     unsigned char *f = calloc(slots * 2, 1);
@@ -119,7 +114,7 @@ static int reserve_slots(cc_layer_work *w, size_t slots)
     return 0;
 }
 
-static size_t attached_total(const cc_state *st)
+size_t cc_layer_attached_total(const cc_state *st)
 {
     size_t total = 0;
     for (size_t j = 0; j < st->n; j++)
@@ -137,7 +132,7 @@ static int before(const double *anchor, size_t a, size_t b)
 /* Insertion sort: the cells come left to right with their anchors nearly
  * sorted, and neighbours' anchors overlap only a little, so the cost is
  * the count plus the few inversions, O(n) in practice. */
-static void sort_slots(const double *anchor, size_t *slot, size_t n)
+void cc_layer_sort_slots(const double *anchor, size_t *slot, size_t n)
 {
     for (size_t i = 1; i < n; i++) {
         size_t v = slot[i], k = i;
@@ -152,10 +147,10 @@ static void sort_slots(const double *anchor, size_t *slot, size_t n)
 /* The attached adhesions with an anchor, sorted, and their points (merged
  * within CC_SUBSTRATE_MERGE_DISTANCE): w->adh, w->adh_point, w->a_now,
  * w->m_now. */
-static int collect_points(const cc_state *st, cc_layer_work *w)
+int cc_layer_collect_points(const cc_state *st, cc_layer_work *w)
 {
     size_t n = st->n, A = st->A;
-    if (reserve(w, n, attached_total(st)) != 0) return -1;
+    if (cc_layer_reserve(w, n, cc_layer_attached_total(st)) != 0) return -1;
     size_t count = 0;
     /* A cell's slots were placed in the order of their ratios, so in slot
      * order (or its reverse) its anchors come nearly sorted. */
@@ -173,7 +168,7 @@ static int collect_points(const cc_state *st, cc_layer_work *w)
             }
     }
     w->n_adh = count;
-    sort_slots(st->anchor, w->adh, count);
+    cc_layer_sort_slots(st->anchor, w->adh, count);
     /* Each adhesion's cell, slot / A, without a division per adhesion. */
     double inv_A = 1.0 / (double)A;
     for (size_t t = 0; t < count; t++) {
@@ -216,7 +211,7 @@ static void keep_field(cc_layer_work *w)
 static int rebuild_field(cc_state *st, cc_layer_work *w)
 {
     w->list_valid = 0; /* collect_points writes over the kept list */
-    if (collect_points(st, w) != 0) return -1;
+    if (cc_layer_collect_points(st, w) != 0) return -1;
     u_from_state(st, w);
     keep_field(w);
     return 0;
@@ -228,291 +223,25 @@ int cc_layer_field(cc_state *st, cc_layer_work *w)
 }
 
 /* The plugin's stiffness at the collected points: K_diag, K_off. */
-static void stiffness(const cc_state *st, cc_layer_work *w)
+void cc_layer_stiffness_all(const cc_state *st, cc_layer_work *w)
 {
-    call(&st->layer, STIFFNESS);
+    cc_layer_call(&st->layer, CC_LAYER_STIFFNESS);
     st->layer.ops->layer_stiffness(st->layer.instance, w->m_now, w->a_now, w->K_diag, w->K_off);
     cc_plugin_leave();
 }
 
 /* Displacement of the last field at the n places x (0 with no point). */
-static void field_at(const cc_layer_slot *layer, const cc_layer_work *w, size_t n, const double *x,
-                     double *out)
+void cc_layer_field_at(const cc_layer_slot *layer, const cc_layer_work *w, size_t n,
+                       const double *x, double *out)
 {
     if (w->m == 0) {
         for (size_t q = 0; q < n; q++)
             out[q] = 0;
         return;
     }
-    call(layer, DISPLACEMENT);
+    cc_layer_call(layer, CC_LAYER_DISPLACEMENT);
     layer->ops->layer_displacement(layer->instance, w->m, w->point, w->point_u, n, x, out);
     cc_plugin_leave();
-}
-
-/* Give every pending anchor its place: a + u(a) = s on the last field. */
-static int place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
-{
-    size_t n = st->n, A = st->A, count = 0;
-    if (reserve(w, n, attached_total(st)) != 0)
-        return cc_error_set(err, "equilibrium: out of memory");
-    for (size_t j = 0; j < n; j++) {
-        const unsigned *order = st->order + j * A;
-        for (int k = 0; k < st->attached[j]; k++) {
-            size_t a = j * A + order[k];
-            if (st->anchor[a] != st->anchor[a]) w->pending[count++] = a;
-        }
-    }
-    w->n_pending = count;
-    if (count == 0) return 0;
-    /* Solve g(a) = a + u(a) - s = 0 for each. The first guess takes the
-     * field as straight between the two points of the last field around s
-     * (chord slope c): a_0 solves a + u(a) = s on that chord; the first
-     * step is Newton's with slope 1 + c, then secant steps. Beyond the outer
-     * points, a_0 = s and fixed-point first step. They settle in about
-     * three evaluations of the field (fixed-point steps alone shrink the
-     * error only by |u'| each). */
-    const double *pa = w->point, *pu = w->point_u;
-    size_t m = w->m;
-    for (size_t q = 0; q < count; q++) {
-        double place = st->s[w->pending[q]], guess = place, slope = 1;
-        size_t lo = 0, hi = m; /* the first point right of place */
-        while (lo < hi) {
-            size_t mid = lo + (hi - lo) / 2;
-            if (pa[mid] > place)
-                hi = mid;
-            else
-                lo = mid + 1;
-        }
-        if (lo > 0 && lo < m) {
-            double c = (pu[lo] - pu[lo - 1]) / (pa[lo] - pa[lo - 1]);
-            if (c > -0.5 && c < 1) {
-                guess = (place - pu[lo - 1] + c * pa[lo - 1]) / (1 + c);
-                slope = 1 + c;
-            }
-        }
-        w->target[q] = place;
-        w->guess[q] = guess;
-        w->chord[q] = slope;
-    }
-    int settled = m == 0;
-    for (int it = 0; it < PENDING_ITERATIONS && !settled; it++) {
-        field_at(&st->layer, w, count, w->guess, w->shift);
-        settled = 1;
-        for (size_t q = 0; q < count; q++) {
-            double a = w->guess[q], g = a + w->shift[q] - w->target[q];
-            if (!isfinite(g))
-                return cc_error_set(err,
-                                    "equilibrium: %s gave a non-finite displacement at x = %g "
-                                    "um (plugin search path: %s)",
-                                    plugin_who(&st->layer), a, cc_plugin_guard_search_path());
-            double size = fabs(w->target[q]), tolerance = 1e-12 * (size > 1 ? size : 1);
-            double next = a - g / w->chord[q]; /* Newton's step on the chord */
-            if (it > 0 && g != w->prev_g[q]) {
-                double slope = (g - w->prev_g[q]) / (a - w->prev_a[q]);
-                if (slope > 0.5 && slope < 2) next = a - g / slope; /* the secant step */
-            }
-            if (fabs(g) > tolerance) settled = 0;
-            w->prev_a[q] = a;
-            w->prev_g[q] = g;
-            w->guess[q] = fabs(g) > tolerance ? next : a;
-        }
-    }
-    if (!settled)
-        return cc_error_set(err,
-                            "equilibrium: a new adhesion's anchor did not settle in %d "
-                            "iterations: the substrate strains by 1 or more there, beyond a "
-                            "linear layer",
-                            PENDING_ITERATIONS);
-    for (size_t q = 0; q < count; q++) {
-        size_t a = w->pending[q];
-        st->anchor[a] = w->guess[q];
-        st->u[a] = w->target[q] - w->guess[q]; /* s = anchor + u stays the place it was given */
-    }
-    return 0;
-}
-
-/* The stiffness entries diag[lo..hi] and off[lo..hi] (those with
- * v + 1 < m) as kinds.h asks for them. */
-static int check_stiffness(const cc_state *st, const cc_layer_work *w, size_t lo, size_t hi,
-                           cc_error *err)
-{
-    size_t m = w->m_now;
-    const double *K_diag = w->K_diag, *K_off = w->K_off;
-    for (size_t v = lo; v <= hi; v++)
-        if (!(K_diag[v] > 0 && K_diag[v] <= DBL_MAX) ||
-            (v + 1 < m && !(K_off[v] <= 0 && K_off[v] >= -DBL_MAX)))
-            return cc_error_set(err,
-                                "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
-                                "off[%zu] = %g: expected a finite positive diagonal and finite "
-                                "non-positive off-diagonal (plugin search path: %s)",
-                                plugin_who(&st->layer), v, w->K_diag[v], v,
-                                v + 1 < m ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
-    return 0;
-}
-
-/* Remember what the kept list was made from: the cells' ids (a division
- * renumbers the slots; each adhesion's anchor is in adh_anchor). */
-static void note_list(const cc_state *st, cc_layer_work *w)
-{
-    for (size_t j = 0; j < st->n; j++)
-        w->list_id[j] = st->id[j];
-    w->list_n = st->n;
-    w->list_valid = 1;
-}
-
-/* Every point from the state, and the plugin's stiffness at all of them. */
-static int all_points(cc_state *st, cc_layer_work *w, cc_error *err)
-{
-    if (collect_points(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
-    stiffness(st, w);
-    if (check_stiffness(st, w, 0, w->m_now - 1, err) != 0) return -1;
-    for (size_t t = 0; t < w->n_adh; t++)
-        w->adh_anchor[t] = st->anchor[w->adh[t]];
-    note_list(st, w);
-    return 0;
-}
-
-/* The points of the last solve, updated where adhesions let go and where
- * the pending ones (now placed) joined: the same sorted list, points and
- * stiffness collect_points and the plugin would give, the plugin asked
- * only about the points whose diag or off changed, on windows one point
- * wider (kinds.h: diag[v] depends only on a[v-1], a[v], a[v+1], off[v]
- * only on a[v], a[v+1]). Returns 1, 0 when the list must be rebuilt (none
- * kept, the cells renumbered, an anchor moved), or -1 with a message. */
-static int keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
-{
-    size_t n = st->n, A = st->A;
-    if (!w->list_valid || w->list_n != n || w->n_adh == 0) return 0;
-    for (size_t j = 0; j < n; j++)
-        if (w->list_id[j] != st->id[j]) return 0;
-    size_t total = attached_total(st);
-    if (reserve(w, n, total) != 0 || reserve_slots(w, n * A) != 0)
-        return cc_error_set(err, "equilibrium: out of memory");
-    /* the pending ones (placed now), sorted; the kept ones stay in order,
-     * each with its anchor and its old point */
-    size_t np = w->n_pending, *fresh = w->pending;
-    for (size_t q = 0; q < np; q++)
-        w->is_pending[fresh[q]] = 1;
-    sort_slots(st->anchor, fresh, np);
-    size_t kept = 0;
-    const unsigned char *att = st->att, *is_pending = w->is_pending;
-    const double *anchor = st->anchor;
-    for (size_t t = 0; t < w->n_adh; t++) {
-        size_t a = w->adh[t];
-        double at = w->adh_anchor[t];
-        if (att[a] && !is_pending[a] && anchor[a] == at) {
-            w->adh[kept] = a;
-            w->adh_cell[kept] = w->adh_cell[t];
-            w->adh_anchor[kept] = at;
-            w->old_of[kept++] = w->adh_point[t]; /* scratch: the kept one's old point */
-        }
-    }
-    for (size_t q = 0; q < np; q++)
-        w->is_pending[fresh[q]] = 0;
-    if (kept + np != total) return 0;
-    /* The points before, aside; merge the kept and the pending ones into
-     * the new list, making the points as collect_points does, each with
-     * its old index when it starts with a kept adhesion at an old point's
-     * place (NONE: a new point). */
-    double *d = w->a_old;
-    w->a_old = w->a_now;
-    w->a_now = d;
-    d = w->K_diag_old;
-    w->K_diag_old = w->K_diag;
-    w->K_diag = d;
-    d = w->K_off_old;
-    w->K_off_old = w->K_off;
-    w->K_off = d;
-    const size_t NONE = (size_t)-1;
-    size_t m_old = w->m_now, m = 0, t = 0, q = 0, r = 0;
-    const size_t *old_point_of_kept = w->old_of, *kept_adh = w->adh, *kept_cell = w->adh_cell;
-    const double *kept_anchor = w->adh_anchor, *a_old = w->a_old;
-    double *a_now = w->a_now, *new_anchor = w->new_anchor, last = -HUGE_VAL;
-    size_t *old_of = w->new_point_old, *new_adh = w->new_adh, *new_cell = w->new_cell;
-    size_t *adh_point = w->adh_point;
-    for (;; q++) {
-        /* the next pending one (none: past every kept one), and the kept
-         * ones before it in the order of before(): by anchor, ties by slot */
-        double fa = q < np ? anchor[fresh[q]] : HUGE_VAL;
-        size_t fs = q < np ? fresh[q] : (size_t)-1;
-        for (; t < kept; t++) {
-            double at = kept_anchor[t];
-            size_t a = kept_adh[t];
-            if (!(at < fa || (at == fa && a < fs))) break;
-            if (at - last > CC_SUBSTRATE_MERGE_DISTANCE) { /* a new point */
-                size_t o = old_point_of_kept[t];
-                last = a_now[m] = at;
-                old_of[m++] = a_old[o] == at ? o : NONE;
-            }
-            new_adh[r] = a;
-            new_cell[r] = kept_cell[t];
-            new_anchor[r] = at;
-            adh_point[r++] = m - 1;
-        }
-        if (q == np) break;
-        if (fa - last > CC_SUBSTRATE_MERGE_DISTANCE) {
-            last = a_now[m] = fa;
-            old_of[m++] = NONE;
-        }
-        new_adh[r] = fs;
-        new_cell[r] = fs / A;
-        new_anchor[r] = fa;
-        adh_point[r++] = m - 1;
-    }
-    size_t *swap = w->adh;
-    w->adh = w->new_adh;
-    w->new_adh = swap;
-    swap = w->adh_cell;
-    w->adh_cell = w->new_cell;
-    w->new_cell = swap;
-    d = w->adh_anchor;
-    w->adh_anchor = w->new_anchor;
-    w->new_anchor = d;
-    w->n_adh = r;
-    w->m_now = m;
-    /* kept entries from the old stiffness (a point whose neighbours are
-     * its old ones keeps its diag and the off towards its right); the
-     * changed ones from windows, which cover every changed off too */
-    /* Point v keeps its old entries when it is an old point o with its
-     * old neighbours on both sides: left (point v - 1 is o - 1, or v and o
-     * are both first) and right (point v + 1 is o + 1, or both are last);
-     * point v's right is point v + 1's left. */
-    const double *K_diag_old = w->K_diag_old, *K_off_old = w->K_off_old;
-    double *K_diag = w->K_diag, *K_off = w->K_off;
-    size_t v = 0;
-    int left = old_of[0] == 0;
-    while (v < m) {
-        size_t o = old_of[v];
-        int right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
-        if (left && right) {
-            K_diag[v] = K_diag_old[o];
-            if (v + 1 < m) K_off[v] = K_off_old[o];
-            v++;
-            continue;
-        }
-        size_t lo = v;
-        for (;;) { /* the run of changed diagonals lo..v-1 */
-            left = right;
-            if (++v == m) break;
-            o = old_of[v];
-            right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
-            if (left && right) break;
-        }
-        size_t hi = v - 1, wl = lo ? lo - 1 : 0, wh = hi + 1 < m ? hi + 1 : hi;
-        size_t width = wh - wl + 1;
-        call(&st->layer, STIFFNESS);
-        st->layer.ops->layer_stiffness(st->layer.instance, width, w->a_now + wl, w->win_diag,
-                                       w->win_off);
-        cc_plugin_leave();
-        for (size_t k = lo; k <= hi; k++)
-            w->K_diag[k] = w->win_diag[k - wl];
-        for (size_t k = wl; k < wh; k++)
-            w->K_off[k] = w->win_off[k - wl];
-        if (check_stiffness(st, w, lo, hi, err) != 0) return -1;
-        if (wl < lo && check_stiffness(st, w, wl, wl, err) != 0) return -1; /* its off */
-    }
-    note_list(st, w);
-    return 1;
 }
 
 int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const double *off,
@@ -520,10 +249,10 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
 {
     size_t n = st->n;
     if (cc_layer_field(st, w) != 0) return cc_error_set(err, "equilibrium: out of memory");
-    if (place_pending(st, w, err) != 0) return -1;
-    int kept = keep_points(st, w, err);
+    if (cc_layer_place_pending(st, w, err) != 0) return -1;
+    int kept = cc_layer_keep_points(st, w, err);
     if (kept < 0) return -1;
-    if (!kept && all_points(st, w, err) != 0) return -1;
+    if (!kept && cc_layer_all_points(st, w, err) != 0) return -1;
     size_t m = w->m_now, count = w->n_adh;
 
     /* The system: the cells' rigid rows with each anchor for its place s,
@@ -590,7 +319,7 @@ void cc_layer_forget_field(cc_layer_work *w)
 int cc_layer_displacement_at(cc_state *st, cc_layer_work *w, size_t n, const double *x, double *out)
 {
     if (cc_layer_field(st, w) != 0) return -1;
-    field_at(&st->layer, w, n, x, out);
+    cc_layer_field_at(&st->layer, w, n, x, out);
     return 0;
 }
 
@@ -616,7 +345,7 @@ int cc_layer_balance(const cc_state *st, double *worst, double *scale)
 {
     *worst = *scale = 0;
     cc_layer_work work = {0}, *w = &work;
-    if (collect_points(st, w) != 0) {
+    if (cc_layer_collect_points(st, w) != 0) {
         cc_layer_work_free(w);
         return -1;
     }
@@ -626,7 +355,7 @@ int cc_layer_balance(const cc_state *st, double *worst, double *scale)
         return 0;
     }
     u_from_state(st, w); /* every adhesion of a point must carry the same u */
-    stiffness(st, w);
+    cc_layer_stiffness_all(st, w);
     double *net = w->guess, *big = w->shift; /* scratch */
     for (size_t v = 0; v < m; v++) {
         double terms[3] = {w->K_diag[v] * w->u_now[v], v ? w->K_off[v - 1] * w->u_now[v - 1] : 0,
