@@ -3,17 +3,8 @@
  * stiffness comes without its displacement operation. */
 #include <stddef.h>
 
+#include "broken_layer.h"
 #include "cellclutch/cellclutch.h"
-
-static void layer_half_evaluate(void *instance, size_t n, const double *x, double *k, double *F_d)
-{
-    (void)instance;
-    (void)x;
-    for (size_t j = 0; j < n; ++j) {
-        k[j] = 1.0;
-        F_d[j] = 0.75;
-    }
-}
 
 /* A chain of unit springs between points and to the base. */
 static void layer_half_stiffness(void *instance, size_t m, const double *a, double *diag,
@@ -29,7 +20,7 @@ static void layer_half_stiffness(void *instance, size_t m, const double *a, doub
 
 static const cc_substrate_ops layer_half_ops = {.size = sizeof(cc_substrate_ops),
                                                 .flags = CC_SUBSTRATE_UNIFORM,
-                                                .evaluate = layer_half_evaluate,
+                                                .evaluate = broken_layer_evaluate,
                                                 .layer_stiffness = layer_half_stiffness,
                                                 .layer_displacement = NULL};
 

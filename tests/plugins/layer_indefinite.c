@@ -3,18 +3,8 @@
  * neighbouring points pull apart: a positive off-diagonal. */
 #include <stddef.h>
 
+#include "broken_layer.h"
 #include "cellclutch/cellclutch.h"
-
-static void layer_indefinite_evaluate(void *instance, size_t n, const double *x, double *k,
-                                      double *F_d)
-{
-    (void)instance;
-    (void)x;
-    for (size_t j = 0; j < n; ++j) {
-        k[j] = 1.0;
-        F_d[j] = 0.75;
-    }
-}
 
 /* A chain of unit springs to the base and, wrongly signed, between points. */
 static void layer_indefinite_stiffness(void *instance, size_t m, const double *a, double *diag,
@@ -28,23 +18,12 @@ static void layer_indefinite_stiffness(void *instance, size_t m, const double *a
         off[v] = 1.0; /* should be <= 0 */
 }
 
-static void layer_indefinite_displacement(void *instance, size_t m, const double *a,
-                                          const double *u, size_t n, const double *x, double *out)
-{
-    (void)instance;
-    for (size_t q = 0; q < n; ++q) {
-        out[q] = 0;
-        for (size_t v = 0; v < m; ++v)
-            if (x[q] == a[v]) out[q] = u[v];
-    }
-}
-
 static const cc_substrate_ops layer_indefinite_ops = {.size = sizeof(cc_substrate_ops),
                                                       .flags = CC_SUBSTRATE_UNIFORM,
-                                                      .evaluate = layer_indefinite_evaluate,
+                                                      .evaluate = broken_layer_evaluate,
                                                       .layer_stiffness = layer_indefinite_stiffness,
                                                       .layer_displacement =
-                                                          layer_indefinite_displacement};
+                                                          broken_layer_displacement};
 
 static const cc_plugin_descriptor layer_indefinite_descriptor = {
     .abi_major = CC_ABI_MAJOR,
