@@ -27,6 +27,21 @@ static int check_stiffness(const cc_state *st, const cc_layer_work *w, size_t lo
     return 0;
 }
 
+/* Exchange two arrays of the work (the list before and the list after). */
+static void swap_doubles(double **a, double **b)
+{
+    double *t = *a;
+    *a = *b;
+    *b = t;
+}
+
+static void swap_sizes(size_t **a, size_t **b)
+{
+    size_t *t = *a;
+    *a = *b;
+    *b = t;
+}
+
 /* Remember what the kept list was made from: the cells' ids (a division
  * renumbers the slots; each adhesion's anchor is in adh_anchor). */
 static void note_list(const cc_state *st, cc_layer_work *w)
@@ -91,15 +106,9 @@ int cc_layer_keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
      * the new list, making the points as collect_points does, each with
      * its old index when it starts with a kept adhesion at an old point's
      * place (NONE: a new point). */
-    double *d = w->a_old;
-    w->a_old = w->a_now;
-    w->a_now = d;
-    d = w->K_diag_old;
-    w->K_diag_old = w->K_diag;
-    w->K_diag = d;
-    d = w->K_off_old;
-    w->K_off_old = w->K_off;
-    w->K_off = d;
+    swap_doubles(&w->a_old, &w->a_now);
+    swap_doubles(&w->K_diag_old, &w->K_diag);
+    swap_doubles(&w->K_off_old, &w->K_off);
     const size_t NONE = (size_t)-1;
     size_t m_old = w->m_now, m = 0, t = 0, q = 0, r = 0;
     const size_t *old_point_of_kept = w->old_of, *kept_adh = w->adh, *kept_cell = w->adh_cell;
@@ -136,15 +145,9 @@ int cc_layer_keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
         new_anchor[r] = fa;
         adh_point[r++] = m - 1;
     }
-    size_t *swap = w->adh;
-    w->adh = w->new_adh;
-    w->new_adh = swap;
-    swap = w->adh_cell;
-    w->adh_cell = w->new_cell;
-    w->new_cell = swap;
-    d = w->adh_anchor;
-    w->adh_anchor = w->new_anchor;
-    w->new_anchor = d;
+    swap_sizes(&w->adh, &w->new_adh);
+    swap_sizes(&w->adh_cell, &w->new_cell);
+    swap_doubles(&w->adh_anchor, &w->new_anchor);
     w->n_adh = r;
     w->m_now = m;
     /* kept entries from the old stiffness (a point whose neighbours are
