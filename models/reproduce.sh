@@ -17,9 +17,10 @@
 # feeds a row is made twice: with the paper's scheme (run.integrator=held,
 # dt = 0.01) and with run.integrator=midstep (tags ending in __mid), so the
 # page shows which verdicts depend on the time step. Each part of each
-# pass is a job: JOBS of them (default THREADS) run at once, each run with
-# THREADS (default 2) samples in parallel, so that the analyses and plots
-# of one part overlap the runs of another. BUILD_DIR defaults to build/. Needs bash,
+# pass is a job: JOBS of them (default THREADS, 2) run at once, each run
+# with THREADS / JOBS samples in parallel (at least 1), so that the
+# analyses and plots of one part overlap the runs of another and no more
+# threads run than THREADS. BUILD_DIR defaults to build/. Needs bash,
 # python3 (standard library only) and h5dump (hdf5-tools, for
 # models/frame_stats.py; a python3 with h5py reads far faster).
 #
@@ -63,6 +64,10 @@ jobs_max=${JOBS:-$threads}
     echo "reproduce.sh: THREADS and JOBS must be positive integers (got '$threads', '$jobs_max')" >&2
     exit 2
 }
+# each job's runs share the threads: more threads than cores make the
+# waiting ones spin on the cores the others compute on
+run_threads=$((threads / jobs_max))
+[ "$run_threads" -ge 1 ] || run_threads=1
 command -v h5dump >/dev/null || {
     echo "reproduce.sh: h5dump not found (Debian package hdf5-tools)" >&2
     exit 2
@@ -176,7 +181,7 @@ run() {
     cpu_ms
     c0=$CPU_MS
     "$exe" run "$here/$model.yaml" -o "$out/h5/$tag.h5" --summary "$out/json/$tag.summary.json" \
-        --threads "$threads" --quiet --set run.integrator=$INTEG "$@" 2>"$scratch/stderr" || {
+        --threads "$run_threads" --quiet --set run.integrator=$INTEG "$@" 2>"$scratch/stderr" || {
         cat "$scratch/stderr" >&2
         exit 1
     }
