@@ -8,7 +8,9 @@
 # Runs every model of the paper's claims (and the ablations), the analyses
 # (`cellclutch analyze --json`) and the plots (`cellclutch plot`) into
 # $REPRO_OUT (default repro-out/: h5/, json/, chart/ (CSV), fig/), then writes
-# models/README.md (or $REPRO_README) from the JSON with
+# the page from the JSON: models/README.md for a full run, $REPRO_OUT/README.md
+# for --quick (so that a quick run never replaces the reference page), or
+# $REPRO_README when set, with
 # models/reproduce_report.py (per-sample statistics from the frames:
 # models/frame_stats.py).
 # The sample counts and run lengths come from models/claims.json ("runs":
@@ -666,5 +668,6 @@ os.replace(tmp, a[12])
     "${pass_list[*]}" "$date_start" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" $((end - start)) "$CPU_MS" "$threads" \
     "$(basename "$timings")" "$out/json/part.$part_id.json" "$jobs_max"
 echo "== report" >&2
-python3 "$here/reproduce_report.py" "$out" "${REPRO_README:-$here/README.md}" "${report_opts[@]}"
-echo "done in $((end - start)) s: $out/, ${REPRO_README:-models/README.md}" >&2
+if [ "$quick" = 1 ]; then page=${REPRO_README:-$out/README.md}; else page=${REPRO_README:-$here/README.md}; fi
+python3 "$here/reproduce_report.py" "$out" "$page" "${report_opts[@]}"
+echo "done in $((end - start)) s: $out/, $page" >&2

@@ -15,6 +15,7 @@
 
 #include "cellclutch/cellclutch.h"
 #include "model_load.h"
+#include "model_schema.h"
 #include "model_warnings.h"
 #include "plugin_registry.h"
 #include "sim.h"
@@ -548,6 +549,12 @@ START_TEST(test_empty_file_defaults)
         cc_plugin_registry *reg;
         load_ok(texts[i], NULL, 0, &m, &reg, &d);
         assert_paper_defaults(&m);
+        /* What the plugin checks and tests are given as Table 1 is what a
+         * model runs with. */
+        cc_params P = cc_model_default_params();
+        cc_model defaults = m;
+        defaults.params = P;
+        assert_paper_defaults(&defaults);
         ck_assert_str_eq(m.name, "m"); /* the base name of m.yaml */
         ck_assert_str_eq(m.source, SRC);
         ck_assert_str_eq(m.text, texts[i]);

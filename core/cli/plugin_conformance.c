@@ -14,26 +14,15 @@
 
 #include "cellclutch/kinds.h"
 #include "plugin_kinds.h"
+#include "model_schema.h"
 #include "plugin_registry.h"
 
 /* ---- fixtures ------------------------------------------------------------ */
 
-/* The paper's Table 1 (models/MODEL.md §9), with T_div = 0.99 T_s. */
+/* The paper's Table 1 (models/MODEL.md §9): the params: defaults. */
 static cc_params paper_params(void)
 {
-    return (cc_params){.size = sizeof(cc_params),
-                       .L0 = 5,
-                       .v_f = 5,
-                       .r_contr = 0.2,
-                       .T_s = 10,
-                       .F_hs = 1.5,
-                       .l0 = 5,
-                       .k_cc = 1,
-                       .k = 1,
-                       .K = 10,
-                       .F_d = 0.75,
-                       .N_back = 8,
-                       .N_front = 10};
+    return cc_model_default_params();
 }
 
 /* Another valid parameter set, every value different from the paper's. */

@@ -139,6 +139,14 @@ const cc_block *cc_model_block(const char *name)
     return NULL;
 }
 
+cc_params cc_model_default_params(void)
+{
+    cc_params P = {.size = sizeof P};
+    for (size_t i = 0; i < N(param_fields); i++)
+        cc_field_store(&param_fields[i], &P, param_fields[i].default_value);
+    return P;
+}
+
 void cc_field_store(const cc_field *f, void *base, double v)
 {
     void *at = (char *)base + f->offset;

@@ -46,6 +46,10 @@ extern const size_t cc_model_n_blocks;
 const cc_block *cc_model_block(const char *name);
 const cc_field *cc_block_field(const cc_block *b, const char *key);
 
+/* The params: block's defaults, the paper's Table 1 (models/MODEL.md §9):
+ * what a model file that sets no parameter runs with. */
+cc_params cc_model_default_params(void);
+
 /* Store v in the field f of the struct at base, as f's type (CC_FIELD_SPECIAL
  * fields are left as they are). */
 void cc_field_store(const cc_field *f, void *base, double v);
