@@ -209,13 +209,15 @@ START_TEST(test_detach_fraction)
 END_TEST
 
 /* Attachment: each detached adhesion attaches with P(K, dt), anchored where
- * it is (no force), and the cell's attached count follows. */
+ * it is (no force), and the cell's attached count follows; both forms, at
+ * K dt = 0.1 and at K dt = 2 (linear: P = 1, every one). */
 START_TEST(test_attach_fraction)
 {
     const char *sets[] = {"cells.count=100", "cells.polarity=all_left",
-                          _i ? "run.detach_probability=exact" : "run.detach_probability=linear"};
+                          _i % 2 ? "run.detach_probability=exact" : "run.detach_probability=linear",
+                          "params.K=200"};
     cc_test_model tm;
-    cc_test_model_load(&tm, "single_cell", sets, 3);
+    cc_test_model_load(&tm, "single_cell", sets, _i < 2 ? 3 : 4);
     cc_sim *sim = cc_test_sim(&tm, 19, 0, 0);
     cc_state *st = &sim->st;
     size_t A = st->A;
@@ -247,10 +249,41 @@ START_TEST(test_attach_fraction)
     double q = sim->P->K * sim->dt;
     double pe = expected_p(sim->form, q), frac = (double)attached / (double)trials;
     double se = sqrt(pe * (1 - pe) / (double)trials);
-    ck_assert_msg(fabs(frac - pe) <= 4 * se, "attached %.5f, expected %.5f (SE %.2g)", frac, pe,
-                  se);
+    if (pe == 1)
+        ck_assert_int_eq(attached, trials);
+    else
+        ck_assert_msg(fabs(frac - pe) <= 4 * se, "attached %.5f, expected %.5f (SE %.2g)", frac, pe,
+                      se);
     cc_sim_free(sim);
     cc_test_model_free(&tm);
+}
+END_TEST
+
+/* cc_rng_threshold: the integer bound T decides u < P as the uniform does,
+ * at the edge itself: T's uniform is below P and T + 1's is not, over P
+ * from the smallest double to just below 1, exact multiples of 2^-53
+ * among them. */
+static double uniform_of(uint64_t bits)
+{
+    return (double)(bits >> 11) * 0x1.0p-53;
+}
+
+START_TEST(test_rng_threshold)
+{
+    gsl_rng *g = cc_rng_alloc(5, 0);
+    double edges[] = {0x1.0p-1074, 1e-300, 0x1.0p-53,     0x1.8p-53,
+                      0.1,         0.5,    1 - 0x1.0p-53, nextafter(1, 0)};
+    for (int t = 0; t < 20000; t++) {
+        double P = t < 8   ? edges[t]
+                   : t % 2 ? gsl_rng_uniform_pos(g)
+                           : ldexp((double)(1 + gsl_rng_get(g) % 4096), -12);
+        uint64_t T = cc_rng_threshold(P);
+        ck_assert_msg(uniform_of(T) < P, "P = %a: T = %llx is not below", P, (unsigned long long)T);
+        ck_assert_msg(uniform_of(T + 1) >= P, "P = %a: T + 1 is below", P);
+    }
+    ck_assert_uint_eq(cc_rng_threshold(1), UINT64_MAX);
+    ck_assert_uint_eq(cc_rng_threshold(3), UINT64_MAX);
+    gsl_rng_free(g);
 }
 END_TEST
 
@@ -262,7 +295,8 @@ static Suite *adhesions_suite(void)
     tcase_add_test(tc, test_truncnorm_moments_closed_form);
     tcase_add_loop_test(tc, test_placement_eq3, 0, 2);
     tcase_add_loop_test(tc, test_detach_fraction, 0, 2);
-    tcase_add_loop_test(tc, test_attach_fraction, 0, 2);
+    tcase_add_loop_test(tc, test_attach_fraction, 0, 4);
+    tcase_add_test(tc, test_rng_threshold);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -171,20 +171,21 @@ void cc_stage_attach(cc_sim *sim)
     size_t A = st->A, n_changes = 0;
     unsigned *changes = sim->adhesion_changes;
     int midstep = sim->integrator == CC_INTEGRATOR_MIDSTEP;
-    double P = cc_probability(sim->form, sim->P->K, sim->dt);
-    double P_half = cc_probability(sim->form, sim->P->K, 0.5 * sim->dt);
+    /* u < P as one integer compare per variate (uniform_below). */
+    uint64_t T = cc_rng_threshold(cc_probability(sim->form, sim->P->K, sim->dt));
+    uint64_t T_half = cc_rng_threshold(cc_probability(sim->form, sim->P->K, 0.5 * sim->dt));
     for (size_t j = 0; j < st->n; j++) {
         size_t k = (size_t)st->attached[j];
         if (midstep) /* those that detached in this step: half of it left */
             for (size_t end = k + (size_t)sim->detached_now[j]; k < end; k++) {
                 changes[n_changes] = (unsigned)(j * A + k);
-                n_changes += cc_rng_uniform(rng) < P_half;
+                n_changes += cc_rng_next(rng) <= T_half;
             }
         /* Upwards, so a swap with the start of the detached part brings in
          * one already tested. */
         for (; k < A; k++) {
             changes[n_changes] = (unsigned)(j * A + k);
-            n_changes += cc_rng_uniform(rng) < P;
+            n_changes += cc_rng_next(rng) <= T;
         }
     }
     *cc_rng_of(sim->rng) = stream;

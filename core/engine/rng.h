@@ -7,6 +7,7 @@
 #ifndef CC_RNG_H
 #define CC_RNG_H
 
+#include <math.h>
 #include <stdint.h>
 
 #include <gsl/gsl_rng.h>
@@ -49,6 +50,18 @@ static inline uint64_t cc_rng_next(cc_rng *r)
 static inline double cc_rng_uniform(cc_rng *r)
 {
     return (double)(cc_rng_next(r) >> 11) * 0x1.0p-53;
+}
+
+/* The largest 64-bit variate whose uniform is below P: bits <= T exactly
+ * when cc_rng_uniform's (bits >> 11) 2^-53 < P, that is when bits >> 11 <
+ * ceil(P 2^53), so a test u < P is one integer compare. P >= 1 takes every
+ * variate; P <= 0 is taken as the smallest nonzero P (one variate in 2^64),
+ * since a test of it never runs: its rates are positive. */
+static inline uint64_t cc_rng_threshold(double P)
+{
+    if (!(P > 0)) return 0;
+    if (P >= 1) return UINT64_MAX;
+    return ((uint64_t)ceil(ldexp(P, 53)) << 11) - 1;
 }
 
 #endif
