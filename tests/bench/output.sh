@@ -4,8 +4,10 @@
 # one sample, one thread) run with its HDF5 output and with --no-output,
 # alternated in pairs so that both see the same machine, REPEAT times
 # (default 5). Reports the CPU time (user + sys: a thread would not hide
-# any) of each, the median of the per-pair ratios with/without, and the
-# file's size beside the size HDF5's own shuffle + zlib level 1 gives the
+# any; perf's task-clock when perf counts it, else /usr/bin/time) of each,
+# the median of the per-pair ratios with/without and the ratio of the
+# fastest run with to the fastest without (the least disturbed of each, as
+# bench_step takes), and the file's size beside the size HDF5's own shuffle + zlib level 1 gives the
 # same datasets (h5repack, when there). EVERY="1 10 100" measures each
 # recording interval in turn (default: the model's, 10); COMPRESSION sets
 # output.compression (default: the model's). CALLGRIND=1 also counts the
@@ -20,11 +22,21 @@ repeat=${REPEAT:-5}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# cpu ARGS...: user + sys seconds of one run
-cpu() {
-    /usr/bin/time -f '%U %S' -o "$work/t" "$exe" run "${sets[@]}" "$@" >/dev/null
-    awk '{ printf "%.3f", $1 + $2 }' "$work/t"
-}
+# cpu ARGS...: user + sys seconds of one run: perf's task-clock (to the
+# microsecond) where perf can count it, else /usr/bin/time (to 10 ms)
+if perf stat -x, -e task-clock true >/dev/null 2>&1; then
+    cpu() {
+        perf stat -x, -e task-clock -o "$work/t" "$exe" run "${sets[@]}" "$@" >/dev/null
+        awk -F, '/task-clock/ { printf "%.4f", $1 / 1000 }' "$work/t"
+    }
+    clock="perf task-clock"
+else
+    cpu() {
+        /usr/bin/time -f '%U %S' -o "$work/t" "$exe" run "${sets[@]}" "$@" >/dev/null
+        awk '{ printf "%.3f", $1 + $2 }' "$work/t"
+    }
+    clock="/usr/bin/time"
+fi
 
 # instructions ARGS...: instructions of one run under callgrind
 instructions() {
@@ -45,7 +57,7 @@ for every in ${EVERY:-model}; do
     [ "$every" != model ] && sets+=(--set "output.every=$every")
     [ -n "${COMPRESSION:-}" ] && sets+=(--set "output.compression=$COMPRESSION")
     label=${every/model/10 (the model\'s)}
-    ratios=()
+    ratios=() withs=() withouts=()
     printf "%-6s %12s %12s %8s\n" pair with_s without_s ratio
     for i in $(seq 1 "$repeat"); do
         if [ $((i % 2)) = 1 ]; then
@@ -56,17 +68,20 @@ for every in ${EVERY:-model}; do
             w=$(cpu -o "$work/out.h5")
         fi
         r=$(awk -v w="$w" -v n="$n" 'BEGIN { printf "%.3f", w / n }')
-        ratios+=("$r")
+        ratios+=("$r") withs+=("$w") withouts+=("$n")
         printf "%-6s %12s %12s %8s\n" "$i" "$w" "$n" "$r"
     done
     median=$(printf '%s\n' "${ratios[@]}" | median)
+    fastest_w=$(printf '%s\n' "${withs[@]}" | sort -g | head -1)
+    fastest_n=$(printf '%s\n' "${withouts[@]}" | sort -g | head -1)
+    fastest=$(awk -v w="$fastest_w" -v n="$fastest_n" 'BEGIN { printf "%.3f", w / n }')
     size=$(stat -c %s "$work/out.h5")
     zlib=""
     if command -v h5repack >/dev/null && command -v h5ls >/dev/null; then
         h5repack -f SHUF -f GZIP=1 "$work/out.h5" "$work/zlib.h5"
         zlib=", datasets $(datasets "$work/out.h5") bytes (HDF5's shuffle + zlib level 1: $(datasets "$work/zlib.h5"))"
     fi
-    echo "output: default model, $steps steps, record every $label: median CPU ratio with/without recording $median, file $size bytes$zlib"
+    echo "output: default model, $steps steps, record every $label: CPU time ($clock) with/without recording: median of the pairs' ratios $median, fastest with / fastest without $fastest ($fastest_w s / $fastest_n s), file $size bytes$zlib"
     if [ "${CALLGRIND:-0}" = 1 ]; then
         command -v valgrind >/dev/null || { echo "output.sh: CALLGRIND=1 needs valgrind" >&2; exit 2; }
         iw=$(instructions -o "$work/out.h5")
