@@ -71,7 +71,9 @@ static inline __attribute__((always_inline)) int
 detaches(uint64_t bits, double w, double y0, double y, double K_dt, int linear, int midstep)
 {
     double mean_y = midstep ? 0.5 * (y0 + y) : y;
-    double mean_y2 = midstep ? (y0 * y0 + y0 * y + y * y) / 3 : y * y;
+    /* times 1/3, not over 3: no division in the loop, and a rounding
+     * difference far inside the margins, so the same answers */
+    double mean_y2 = midstep ? (y0 * y0 + y0 * y + y * y) * (1.0 / 3) : y * y;
     double t = 1 + mean_y;
     double lo = linear ? t : t * (1 - 0.5 * K_dt * t);
     int stays = (!midstep | (y0 <= 1.7)) & (y <= 1.7) & (w >= t + mean_y2 + 1e-11);
