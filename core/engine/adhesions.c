@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdint.h>
 
+#include "detach_law.h"
 #include "rng.h"
 #include "stages.h"
 #include "truncnorm.h"
@@ -36,52 +37,6 @@ void cc_place_adhesions(cc_sim *sim, size_t j)
     cc_sums_refresh(st, j);
 }
 
-/* Eq 4: an attached adhesion with y = |f| / F_d detaches this step when its
- * uniform variate u < P(k_off dt), k_off dt = K dt e^y; P = min(1, k_off dt)
- * (linear) or 1 - e^-k_off dt (exact). With run.integrator: midstep, K dt
- * e^y is replaced by K dt times the mean of e^y along the step, y taken
- * linear in time from y0 (the force at the start of the step) to y (after
- * contraction): e^y0 (e^d - 1) / d with d = y - y0 [choice]. This is that
- * test done exactly, for the few variates the bounds below leave open;
- * K_dt is K times the adhesion's exposure (dt, or 3 dt / 2 for midstep's
- * recent attachments). */
-static __attribute__((noinline)) int detaches_exactly(uint64_t bits, double y0, double y,
-                                                      double K_dt, int linear)
-{
-    double u = (double)(bits >> 11) * 0x1.0p-53; /* as cc_rng_uniform */
-    double d = y - y0;
-    double q = K_dt * exp(y0) * (d == 0 ? 1 : expm1(d) / d);
-    double P = linear ? (q < 1 ? q : 1) : -expm1(-q);
-    return u < P;
-}
-
-/* The same test, settled without exp for nearly every variate. In units of
- * K dt (w = u / (K dt)): e^y <= 1 + y + y^2 for 0 <= y <= 1.7 and P <=
- * k_off dt, so w >= 1 + y + y^2 means it stays; e^y >= 1 + y, and 1 - e^-q
- * >= q - q^2 / 2, so w below (1 + y) (or its exact-form bound) means it
- * detaches. Averaged over a step along which y runs linearly from y0 to y,
- * the same bounds hold with the means of y and y^2: (y0 + y) / 2 and (y0^2
- * + y0 y + y^2) / 3. Each bound is narrowed by a margin far above rounding
- * (1e-11 absolute on a bound >= 1, 1e-12 relative), so the answer is always
- * the one detaches_exactly gives. Both bounds are compared without a branch
- * (the answer is a coin toss the predictor cannot learn); only the rare
- * open case branches. `linear` and `midstep` are constants where this is
- * inlined; without midstep y0 is y. */
-static inline __attribute__((always_inline)) int
-detaches(uint64_t bits, double w, double y0, double y, double K_dt, int linear, int midstep)
-{
-    double mean_y = midstep ? 0.5 * (y0 + y) : y;
-    /* times 1/3, not over 3: no division in the loop, and a rounding
-     * difference far inside the margins, so the same answers */
-    double mean_y2 = midstep ? (y0 * y0 + y0 * y + y * y) * (1.0 / 3) : y * y;
-    double t = 1 + mean_y;
-    double lo = linear ? t : t * (1 - 0.5 * K_dt * t);
-    int stays = (!midstep | (y0 <= 1.7)) & (y <= 1.7) & (w >= t + mean_y2 + 1e-11);
-    int goes = w < lo * (1 - 1e-12);
-    if (__builtin_expect(stays + goes == 0, 0)) return detaches_exactly(bits, y0, y, K_dt, linear);
-    return goes;
-}
-
 /* Both stages visit a cell's adhesions through its order (state.h), the
  * attached ones first, and test exactly the adhesions they may change: one
  * pass draws the variates and lists the adhesions that change (a store per
@@ -97,7 +52,7 @@ detaches(uint64_t bits, double w, double y0, double y, double K_dt, int linear, 
  * half of that step besides this one, so its first detachment test is over
  * 3 dt / 2; one that detached in this step may attach again in its second
  * half, with P(K, dt / 2); and the detachment rate is integrated along the
- * step (detaches_exactly). A cell that protruded in this step has new
+ * step (cc_detaches_exactly). A cell that protruded in this step has new
  * adhesions that have felt only their present force. */
 
 static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int linear, int midstep)
@@ -138,7 +93,7 @@ static inline __attribute__((always_inline)) int detach_cells(cc_sim *sim, int l
             uint64_t bits = cc_rng_next(rng);
             double w = (double)(bits >> 11) * scale;
             changes[n_changes] = (unsigned)(j * A + k);
-            n_changes += (size_t)detaches(bits, w, y0, y, exposure, linear, midstep);
+            n_changes += (size_t)cc_detaches(bits, w, y0, y, exposure, linear, midstep);
         }
     }
     *cc_rng_of(sim->rng) = stream;

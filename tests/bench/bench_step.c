@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "detach_law.h"
 #include "model_load.h"
 #include "plugin_registry.h"
 #include "rng.h"
@@ -27,34 +28,40 @@ static double now(void)
 }
 
 /* The unavoidable work of `steps` steps over n_adh adhesions of which a
- * fraction `attached` is attached: per step, one exp and one uniform
- * variate per attached adhesion (Eq 4, detach) and one variate per detached
- * one (attach), in straight loops over contiguous arrays. Returns ns per
- * adhesion-step. */
+ * fraction `attached` is attached: per step, one uniform variate per
+ * attached adhesion and its detachment decided from its force (Eq 4) as
+ * the engine decides it (detach_law.h: bounds on e^y, exp for the rare
+ * open case), and one variate per detached one compared with the
+ * attachment probability as one integer compare (cc_rng_threshold), in
+ * straight loops over contiguous arrays. The forces are spread over the
+ * range of a contraction. Returns ns per adhesion-step. */
 static volatile long floor_events;
 
 static double floor_ns(size_t n_adh, double attached, long steps)
 {
     size_t n_att = (size_t)(attached * (double)n_adh + 0.5), n_det = n_adh - n_att;
-    double *f = malloc((n_att ? n_att : 1) * sizeof *f);
+    double *y = malloc((n_att ? n_att : 1) * sizeof *y);
     cc_rng rng;
     cc_rng_seed(&rng, 7, 0);
+    const double K_dt = 0.1, inv_Fd = 1.0 / 0.75, w_per_bit = 0x1.0p-53 / K_dt;
     for (size_t i = 0; i < n_att; i++)
-        f[i] = 0.5 * cc_rng_uniform(&rng);
-    const double K_dt = 0.1, inv_Fd = 1.0 / 0.75;
+        y[i] = 0.5 * cc_rng_uniform(&rng) * inv_Fd; /* |f| / F_d for |f| up to 0.5 nN */
+    uint64_t T = cc_rng_threshold(K_dt);
     long events = 0;
     double t0 = now();
     for (long s = 0; s < steps; s++) {
-        for (size_t i = 0; i < n_att; i++)
-            events += cc_rng_uniform(&rng) < K_dt * exp(f[i] * inv_Fd);
+        for (size_t i = 0; i < n_att; i++) {
+            uint64_t bits = cc_rng_next(&rng);
+            double w = (double)(bits >> 11) * w_per_bit;
+            events += cc_detaches(bits, w, y[i], y[i], K_dt, 1, 0);
+        }
         for (size_t i = 0; i < n_det; i++)
-            events += cc_rng_uniform(&rng) < K_dt;
+            events += cc_rng_next(&rng) <= T;
     }
     double t = now() - t0;
-    free(f);
-    /* The count must be used: otherwise the compiler drops the comparisons
-     * and the exp calls (exp has no side effect on this range) and times
-     * only the generator's state updates. */
+    free(y);
+    /* The count must be used: otherwise the compiler drops the decisions
+     * and times only the generator's state updates. */
     floor_events = events;
     return 1e9 * t / ((double)steps * (double)n_adh);
 }
