@@ -33,6 +33,11 @@ void cc_layer_system_free(cc_layer_system *w)
     free(w->point_fill);
     free(w->cell_count);
     free(w->cell_fill);
+    free(w->point_cell);
+    free(w->point_t);
+    free(w->general);
+    free(w->point_g);
+    free(w->point_l);
     memset(w, 0, sizeof *w);
 }
 
@@ -52,7 +57,12 @@ static int reserve(cc_layer_system *w, size_t n, size_t m)
             grow((void **)&w->point_lp, c, sizeof(double)) ||
             grow((void **)&w->point_first, c, sizeof(size_t)) ||
             grow((void **)&w->point_count, c, sizeof(size_t)) ||
-            grow((void **)&w->point_fill, c, sizeof(size_t)))
+            grow((void **)&w->point_fill, c, sizeof(size_t)) ||
+            grow((void **)&w->point_cell, c, sizeof(size_t)) ||
+            grow((void **)&w->point_t, c, sizeof(size_t)) ||
+            grow((void **)&w->general, c, sizeof(size_t)) ||
+            grow((void **)&w->point_g, c, sizeof(double)) ||
+            grow((void **)&w->point_l, c, sizeof(double)))
             return -1;
         w->cap_points = c;
     }
@@ -195,6 +205,10 @@ static int eliminate_cell(sweep *sw, const double *off, size_t n, size_t m, size
     return CC_LAYER_SYSTEM_OK;
 }
 
+/* A point's cell when it couples to none, or to several. */
+#define NO_CELL     ((size_t)-1)
+#define MIXED_CELLS ((size_t)-2)
+
 int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, const double *off,
                           const double *rhs, size_t m, const double *point_diag,
                           const double *point_off, const double *point_rhs, size_t count,
@@ -203,12 +217,32 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
 {
     if (reserve(w, n, m) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
     /* Each cell goes before point key[j]: right after its last point, never
-     * before the cell on its left (a cell with no point: right after it). */
-    size_t *key = w->key;
+     * before the cell on its left (a cell with no point: right after it).
+     * Per point: its one cell (or none, or several), the sum of its
+     * couplings, and its first coupling. */
+    size_t *key = w->key, *point_cell = w->point_cell, *point_t = w->point_t;
+    double *point_g = w->point_g;
     for (size_t j = 0; j < n; j++)
         key[j] = 0;
-    for (size_t t = 0; t < count; t++)
-        if (couple_point[t] + 1 > key[couple_cell[t]]) key[couple_cell[t]] = couple_point[t] + 1;
+    size_t last = (size_t)-1; /* the point of the coupling before */
+    for (size_t t = 0; t < count; t++) {
+        size_t v = couple_point[t], c = couple_cell[t];
+        if (v != last) { /* point v's first coupling */
+            for (size_t e = last + 1; e < v; e++)
+                point_cell[e] = NO_CELL; /* the points in between couple to none */
+            point_t[v] = t;
+            point_cell[v] = c;
+            point_g[v] = couple_value[t];
+            last = v;
+        } else {
+            if (point_cell[v] != c) point_cell[v] = MIXED_CELLS;
+            point_g[v] += couple_value[t];
+        }
+        key[c] = v + 1;
+    }
+    for (size_t e = last + 1; e < m; e++)
+        point_cell[e] = NO_CELL;
+    if (m > 0) point_cell[m - 1] = MIXED_CELLS; /* the last point: always the general step */
     for (size_t j = 1; j < n; j++)
         if (key[j] < key[j - 1]) key[j] = key[j - 1];
     key[n] = m + 1; /* a sentinel: no cell goes after point m */
@@ -216,9 +250,10 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
     if (reserve_window(&sw, 4) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
     /* The sweep's hot state in locals, written back to sw around the rare
      * steps that open or eliminate cells. */
-    size_t t = 0, c0 = 0, end = 0, fill = 0;
+    size_t c0 = 0, end = 0, fill = 0, n_general = 0;
     size_t cap = w->cap_window, mask = cap - 1;
     double *C = w->window, *g = w->g, *bc = w->bc, *fill_l = w->fill_l;
+    double *pz = w->point_z, *plp = w->point_lp, *pl = w->point_l;
     double P = m ? point_diag[0] : 0, bp = m ? point_rhs[0] : 0;
 #define SYNC_OUT() (sw.c0 = c0, sw.end = end, sw.fill = fill, sw.P = P, sw.bp = bp)
 #define SYNC_IN()                                                                                  \
@@ -267,52 +302,40 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
             c0++;
         }
         if (v == m) break;
-        if (end - c0 == 1) {
-            /* One open cell: the points up to the one before which it is
-             * eliminated, while they couple to it alone, with its entries
-             * in registers. */
-            size_t i = c0 & mask, stop = key[c0];
-            if (fill + (stop - v) > w->cap_fill) {
-                if (reserve_fill(w, fill + (stop - v)) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-                fill_l = w->fill_l;
-            }
+        if (end - c0 == 1 && point_cell[v] == c0) {
+            /* The common path: one open cell, and the points (not the
+             * last: its point_cell says so) that couple to it alone, straight through with
+             * its entries in registers; each point keeps z, its entry
+             * towards the next point and towards the cell (point_l). */
+            size_t i = c0 & mask;
             double Cd = C[i * cap + i], bcv = bc[i], gv = g[i];
-            double *pz = w->point_z, *plp = w->point_lp;
-            size_t *pfirst = w->point_first, *pcount = w->point_count, *pfill = w->point_fill;
             int bad = 0;
-            for (; v < stop; v++) {
-                for (; t < count && couple_point[t] == v && couple_cell[t] == c0; t++)
-                    gv += couple_value[t];
-                if (t < count && couple_point[t] == v) break; /* another cell: the general step */
+            do {
+                gv += point_g[v];
                 if (!good_pivot(P)) {
                     bad = 1;
                     break;
                 }
-                int next = v + 1 < m;
-                double inv = 1 / P, z = bp * inv, koff = next ? point_off[v] : 0, lp = koff * inv;
+                double inv = 1 / P, z = bp * inv, koff = point_off[v], lp = koff * inv;
                 double l = gv * inv;
                 pz[v] = z;
                 plp[v] = lp;
-                pfirst[v] = c0;
-                pcount[v] = 1;
-                pfill[v] = fill;
-                fill_l[fill++] = l;
+                pl[v] = l;
                 bcv -= gv * z;
                 Cd -= l * gv;
                 gv = -lp * gv;
-                P = next ? point_diag[v + 1] - lp * koff : 0;
-                bp = next ? point_rhs[v + 1] - koff * z : 0;
-            }
+                P = point_diag[v + 1] - lp * koff;
+                bp = point_rhs[v + 1] - koff * z;
+                v++;
+            } while (point_cell[v] == c0); /* never the last point */
             C[i * cap + i] = Cd;
             bc[i] = bcv;
             g[i] = gv;
             if (bad) return CC_LAYER_SYSTEM_INDEFINITE;
-            if (v == stop) { /* the cell is next (or every point is done) */
-                v--;
-                continue;
-            }
+            v--;
+            continue;
         }
-        for (; t < count && couple_point[t] == v; t++) { /* point v's cells */
+        for (size_t t = point_t[v]; t < count && couple_point[t] == v; t++) { /* point v's cells */
             size_t c = couple_cell[t];
             if (c >= end) {
                 SYNC_OUT();
@@ -330,63 +353,68 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
         if (!good_pivot(P)) return CC_LAYER_SYSTEM_INDEFINITE;
         int next = v + 1 < m;
         double inv = 1 / P, z = bp * inv, koff = next ? point_off[v] : 0, lp = koff * inv;
-        w->point_z[v] = z;
-        w->point_lp[v] = lp;
+        pz[v] = z;
+        plp[v] = lp;
         w->point_first[v] = c0;
         w->point_count[v] = end - c0;
         w->point_fill[v] = fill;
-        if (end - c0 == 1) { /* one open cell: the common case */
-            size_t i = c0 & mask;
+        w->general[n_general++] = v;
+        for (size_t c = c0; c < end; c++) {
+            size_t i = c & mask;
             double gi = g[i], l = gi * inv;
             fill_l[fill++] = l;
+            if (gi == 0) continue;
+            double *row = C + i * cap;
             bc[i] -= gi * z;
-            C[i * cap + i] -= l * gi;
-            g[i] = -lp * gi;
-        } else {
-            for (size_t c = c0; c < end; c++) {
-                size_t i = c & mask;
-                double gi = g[i], l = gi * inv;
-                fill_l[fill++] = l;
-                if (gi == 0) continue;
-                double *row = C + i * cap;
-                bc[i] -= gi * z;
-                for (size_t c2 = c0; c2 < c; c2++) { /* the lower half, mirrored */
-                    size_t j = c2 & mask;
-                    double tj = l * g[j];
-                    row[j] -= tj;
-                    C[j * cap + i] -= tj;
-                }
-                row[i] -= l * gi;
+            for (size_t c2 = c0; c2 < c; c2++) { /* the lower half, mirrored */
+                size_t j = c2 & mask;
+                double tj = l * g[j];
+                row[j] -= tj;
+                C[j * cap + i] -= tj;
             }
-            for (size_t c = c0; c < end; c++) /* point v + 1's entries: the fill */
-                g[c & mask] *= -lp;
+            row[i] -= l * gi;
         }
+        for (size_t c = c0; c < end; c++) /* point v + 1's entries: the fill */
+            g[c & mask] *= -lp;
         P = next ? point_diag[v + 1] - lp * koff : 0;
         bp = next ? point_rhs[v + 1] - koff * z : 0;
     }
 #undef SYNC_OUT
 #undef SYNC_IN
-    /* Lᵀ x = z in the reverse order: point v, then the cells before it
-     * (key v), right to left. */
-    size_t j = n;
-    for (size_t v = m + 1; v-- > 0;) {
-        if (v < m) {
-            double val = w->point_z[v];
-            if (v + 1 < m) val -= w->point_lp[v] * u[v + 1];
-            const double *l = fill_l + w->point_fill[v], *xs = x + w->point_first[v];
-            for (size_t k = 0, kn = w->point_count[v]; k < kn; k++)
-                val -= l[k] * xs[k];
-            u[v] = val;
+    w->n_general = n_general;
+    /* Lᵀ x = z in the reverse order: cell j - 1 after the points before
+     * which it was eliminated, key[j - 1] .. on. Each point of the common
+     * path reaches only the lowest cell not yet eliminated at it, j. */
+    const size_t *general = w->general;
+    size_t q = n_general, hi = m; /* the points hi .. m - 1 are done */
+    size_t next_general = q ? general[q - 1] : (size_t)-1;
+    double un = 0; /* u[hi]; the last point's entry towards it is 0 */
+    for (size_t j = n + 1; j-- > 0;) {
+        size_t lo = j ? key[j - 1] : 0;
+        if (lo > hi) lo = hi;
+        double xj = j < n ? x[j] : 0;
+        for (size_t v = hi; v-- > lo;) {
+            double val = pz[v] - plp[v] * un;
+            if (v == next_general) {
+                q--;
+                next_general = q ? general[q - 1] : (size_t)-1;
+                const double *l = fill_l + w->point_fill[v], *xs = x + w->point_first[v];
+                for (size_t k = 0, kn = w->point_count[v]; k < kn; k++)
+                    val -= l[k] * xs[k];
+            } else {
+                val -= pl[v] * xj;
+            }
+            u[v] = un = val;
         }
-        for (; j > 0 && key[j - 1] == v; j--) {
-            size_t c = j - 1;
-            double val = w->cell_z[c];
-            if (v < m) val -= w->cell_lp[c] * u[v];
-            const double *l = fill_l + w->cell_fill[c], *xs = x + c + 1;
-            for (size_t k = 0, kn = w->cell_count[c]; k < kn; k++)
-                val -= l[k] * xs[k];
-            x[c] = val;
-        }
+        hi = lo;
+        if (j == 0) break;
+        size_t c = j - 1;
+        double val = w->cell_z[c];
+        if (lo < m) val -= w->cell_lp[c] * u[lo];
+        const double *l = fill_l + w->cell_fill[c], *xs = x + c + 1;
+        for (size_t k = 0, kn = w->cell_count[c]; k < kn; k++)
+            val -= l[k] * xs[k];
+        x[c] = val;
     }
     return CC_LAYER_SYSTEM_OK;
 }

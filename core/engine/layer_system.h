@@ -32,6 +32,14 @@ typedef struct cc_layer_system {
      * the cells j + 1 .. j + count at fill_l[fill ..]. */
     double *point_z, *point_lp, *cell_z, *cell_lp, *fill_l;
     size_t *point_first, *point_count, *point_fill, *cell_count, *cell_fill;
+    /* Per point: the one cell it couples to (or none, or several: the
+     * general step), the sum of its couplings, its first coupling; the
+     * entry towards the one open cell of a point eliminated beside it
+     * alone (point_l), and the points eliminated in the general step,
+     * in order (general, n_general of them). */
+    size_t *point_cell, *point_t, *general;
+    double *point_g, *point_l;
+    size_t n_general;
 } cc_layer_system;
 
 enum { CC_LAYER_SYSTEM_OK = 0, CC_LAYER_SYSTEM_NO_MEMORY = -1, CC_LAYER_SYSTEM_INDEFINITE = -2 };
