@@ -48,6 +48,7 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->a_old);
     free(w->K_diag_old);
     free(w->K_off_old);
+    free(w->win_a);
     free(w->win_diag);
     free(w->win_off);
     free(w->new_adh);
@@ -69,12 +70,11 @@ int cc_layer_reserve(cc_layer_work *w, size_t n, size_t adhesions)
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
         size_t c = need * 2;
-        double **d[] = {&w->a_now,      &w->u_now,     &w->K_diag,     &w->K_off,
-                        &w->target,     &w->guess,     &w->shift,      &w->point,
-                        &w->point_u,    &w->prev_a,    &w->prev_g,     &w->couple,
-                        &w->point_diag, &w->point_rhs, &w->adh_anchor, &w->a_old,
-                        &w->K_diag_old, &w->K_off_old, &w->win_diag,   &w->win_off,
-                        &w->new_anchor, &w->chord};
+        double **d[] = {&w->a_now,   &w->u_now,      &w->K_diag,     &w->K_off,     &w->target,
+                        &w->guess,   &w->shift,      &w->point,      &w->point_u,   &w->prev_a,
+                        &w->prev_g,  &w->couple,     &w->point_diag, &w->point_rhs, &w->adh_anchor,
+                        &w->a_old,   &w->K_diag_old, &w->K_off_old,  &w->win_a,     &w->win_diag,
+                        &w->win_off, &w->new_anchor, &w->chord};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
@@ -339,6 +339,29 @@ int cc_layer_cell_columns(cc_state *st, cc_layer_work *w, double *substrate_u,
         strain_energy[j] = energy;
     }
     return 0;
+}
+
+const size_t *cc_layer_sorted_slots(const cc_state *st, const cc_layer_work *w, size_t *count)
+{
+    size_t placed = 0, A = st->A, n = w->n_adh;
+    for (size_t j = 0; j < st->n; j++) {
+        const unsigned *order = st->order + j * A;
+        for (int k = 0; k < st->attached[j]; k++) {
+            size_t a = j * A + order[k];
+            placed += st->anchor[a] == st->anchor[a];
+        }
+    }
+    if (!w->adh || n != placed) return NULL;
+    /* each listed slot attached and placed, strictly in before()'s order
+     * (so all distinct): the placed ones, sorted */
+    const size_t *adh = w->adh;
+    for (size_t t = 0; t < n; t++) {
+        size_t a = adh[t];
+        if (a >= st->n * A || !st->att[a] || st->anchor[a] != st->anchor[a]) return NULL;
+        if (t > 0 && !before(st->anchor, adh[t - 1], a)) return NULL;
+    }
+    *count = n;
+    return adh;
 }
 
 int cc_layer_balance(const cc_state *st, double *worst, double *scale)

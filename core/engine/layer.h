@@ -49,12 +49,13 @@ typedef struct cc_layer_work {
      * adhesion's anchor then, the cells' ids then (list_n of them), the
      * points and stiffness before this solve's update, each new point's
      * index among those (new_point_old) and each kept adhesion's old point
-     * (old_of), the plugin's stiffness on a window, the merged list, and a
+     * (old_of), the windows' points and the plugin's stiffness there, the
+     * merged list, and a
      * flag per slot (cap_slots) for the pending ones. */
     int list_valid;
     size_t list_n, cap_slots;
     long *list_id;
-    double *adh_anchor, *new_anchor, *a_old, *K_diag_old, *K_off_old, *win_diag, *win_off;
+    double *adh_anchor, *new_anchor, *a_old, *K_diag_old, *K_off_old, *win_a, *win_diag, *win_off;
     size_t *old_of, *new_point_old, *new_adh, *new_cell;
     unsigned char *is_pending;
     /* pending anchors: slot, place on the cell, anchor, displacement,
@@ -102,6 +103,13 @@ int cc_layer_displacement_at(cc_state *st, cc_layer_work *w, size_t n, const dou
  * layer's elastic energy. Returns 0 or -1 when out of memory. */
 int cc_layer_cell_columns(cc_state *st, cc_layer_work *w, double *substrate_u,
                           double *strain_energy);
+
+/* The placed anchors of the state's attached adhesions (not the pending
+ * ones), as slots sorted by anchor, ties by slot, when the last solve's
+ * (or rebuilt field's) list is still exactly that: *count of them. NULL
+ * when it is not (the state changed since, or was restored): the caller
+ * sorts them itself. */
+const size_t *cc_layer_sorted_slots(const cc_state *st, const cc_layer_work *w, size_t *count);
 
 /* Force balance of the substrate points at the current state: the largest
  * |(K u)_v + sum f_i| over the points, and the largest single term it

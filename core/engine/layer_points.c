@@ -64,13 +64,25 @@ int cc_layer_all_points(cc_state *st, cc_layer_work *w, cc_error *err)
     return 0;
 }
 
+/* The error for the stiffness entries at point v (kinds.h's ranges). */
+static int bad_stiffness(const cc_state *st, const cc_layer_work *w, size_t v, cc_error *err)
+{
+    return cc_error_set(err,
+                        "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
+                        "off[%zu] = %g: expected a finite positive diagonal and finite "
+                        "non-positive off-diagonal (plugin search path: %s)",
+                        cc_layer_who(&st->layer), v, w->K_diag[v], v,
+                        v + 1 < w->m_now ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
+}
+
 /* The points of the last solve, updated where adhesions let go and where
  * the pending ones (now placed) joined: the same sorted list, points and
  * stiffness collect_points and the plugin would give, the plugin asked
  * only about the points whose diag or off changed, on windows one point
  * wider (kinds.h: diag[v] depends only on a[v-1], a[v], a[v+1], off[v]
- * only on a[v], a[v+1]). Returns 1, 0 when the list must be rebuilt (none
- * kept, the cells renumbered, an anchor moved), or -1 with a message. */
+ * only on a[v], a[v+1]), all the windows in one call, one after the
+ * other. Returns 1, 0 when the list must be rebuilt (none kept, the cells
+ * renumbered, an anchor moved), or -1 with a message. */
 int cc_layer_keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
 {
     size_t n = st->n, A = st->A;
@@ -80,116 +92,128 @@ int cc_layer_keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
     size_t total = cc_layer_attached_total(st);
     if (cc_layer_reserve(w, n, total) != 0 || cc_layer_reserve_slots(w, n * A) != 0)
         return cc_error_set(err, "equilibrium: out of memory");
-    /* the pending ones (placed now), sorted; the kept ones stay in order,
-     * each with its anchor and its old point */
     size_t np = w->n_pending, *fresh = w->pending;
     for (size_t q = 0; q < np; q++)
         w->is_pending[fresh[q]] = 1;
     cc_layer_sort_slots(st->anchor, fresh, np);
-    size_t kept = 0;
-    const unsigned char *att = st->att, *is_pending = w->is_pending;
-    const double *anchor = st->anchor;
-    for (size_t t = 0; t < w->n_adh; t++) {
-        size_t a = w->adh[t];
-        double at = w->adh_anchor[t];
-        if (att[a] && !is_pending[a] && anchor[a] == at) {
-            w->adh[kept] = a;
-            w->adh_cell[kept] = w->adh_cell[t];
-            w->adh_anchor[kept] = at;
-            w->old_of[kept++] = w->adh_point[t]; /* scratch: the kept one's old point */
-        }
-    }
-    for (size_t q = 0; q < np; q++)
-        w->is_pending[fresh[q]] = 0;
-    if (kept + np != total) return 0;
-    /* The points before, aside; merge the kept and the pending ones into
-     * the new list, making the points as collect_points does, each with
-     * its old index when it starts with a kept adhesion at an old point's
-     * place (NONE: a new point). */
+    /* The points before, aside. One pass over the last list: each adhesion
+     * still attached at its anchor (not pending again) is kept, the
+     * pending ones (sorted) merged in before it in the order of before():
+     * by anchor, ties by slot; the points made as collect_points does,
+     * each with its old index when it starts with a kept adhesion at an
+     * old point's place (NONE: a new point). */
     swap_doubles(&w->a_old, &w->a_now);
     swap_doubles(&w->K_diag_old, &w->K_diag);
     swap_doubles(&w->K_off_old, &w->K_off);
     const size_t NONE = (size_t)-1;
-    size_t m_old = w->m_now, m = 0, t = 0, q = 0, r = 0;
-    const size_t *old_point_of_kept = w->old_of, *kept_adh = w->adh, *kept_cell = w->adh_cell;
-    const double *kept_anchor = w->adh_anchor, *a_old = w->a_old;
+    const unsigned char *att = st->att, *is_pending = w->is_pending;
+    const double *anchor = st->anchor, *a_old = w->a_old, *old_anchor = w->adh_anchor;
+    const size_t *old_adh = w->adh, *old_cell = w->adh_cell, *old_point = w->adh_point;
     double *a_now = w->a_now, *new_anchor = w->new_anchor, last = -HUGE_VAL;
-    size_t *old_of = w->new_point_old, *new_adh = w->new_adh, *new_cell = w->new_cell;
-    size_t *adh_point = w->adh_point;
-    for (;; q++) {
-        /* the next pending one (none: past every kept one), and the kept
-         * ones before it in the order of before(): by anchor, ties by slot */
-        double fa = q < np ? anchor[fresh[q]] : HUGE_VAL;
-        size_t fs = q < np ? fresh[q] : (size_t)-1;
-        for (; t < kept; t++) {
-            double at = kept_anchor[t];
-            size_t a = kept_adh[t];
-            if (!(at < fa || (at == fa && a < fs))) break;
-            if (at - last > CC_SUBSTRATE_MERGE_DISTANCE) { /* a new point */
-                size_t o = old_point_of_kept[t];
-                last = a_now[m] = at;
-                old_of[m++] = a_old[o] == at ? o : NONE;
-            }
-            new_adh[r] = a;
-            new_cell[r] = kept_cell[t];
-            new_anchor[r] = at;
-            adh_point[r++] = m - 1;
+    size_t *old_of = w->new_point_old, *new_adh = w->new_adh, *new_cell = w->new_cell,
+           *new_point = w->old_of;
+    size_t m_old = w->m_now, n_old = w->n_adh, m = 0, q = 0, r = 0;
+    double fa = np ? anchor[fresh[0]] : HUGE_VAL; /* the next pending one */
+    size_t fs = np ? fresh[0] : NONE;
+#define EMIT_PENDING()                                                                             \
+    do {                                                                                           \
+        if (fa - last > CC_SUBSTRATE_MERGE_DISTANCE) {                                             \
+            last = a_now[m] = fa;                                                                  \
+            old_of[m++] = NONE;                                                                    \
+        }                                                                                          \
+        new_adh[r] = fs;                                                                           \
+        new_cell[r] = fs / A;                                                                      \
+        new_anchor[r] = fa;                                                                        \
+        new_point[r++] = m - 1;                                                                    \
+        q++;                                                                                       \
+        fa = q < np ? anchor[fresh[q]] : HUGE_VAL;                                                 \
+        fs = q < np ? fresh[q] : NONE;                                                             \
+    } while (0)
+    for (size_t t = 0; t < n_old; t++) {
+        size_t a = old_adh[t];
+        double at = old_anchor[t];
+        if (!att[a] || is_pending[a] || anchor[a] != at) continue; /* let go, or moved */
+        while (fa < at || (fa == at && fs < a))
+            EMIT_PENDING();
+        if (at - last > CC_SUBSTRATE_MERGE_DISTANCE) { /* a new point */
+            size_t o = old_point[t];
+            last = a_now[m] = at;
+            old_of[m++] = a_old[o] == at ? o : NONE;
         }
-        if (q == np) break;
-        if (fa - last > CC_SUBSTRATE_MERGE_DISTANCE) {
-            last = a_now[m] = fa;
-            old_of[m++] = NONE;
-        }
-        new_adh[r] = fs;
-        new_cell[r] = fs / A;
-        new_anchor[r] = fa;
-        adh_point[r++] = m - 1;
+        new_adh[r] = a;
+        new_cell[r] = old_cell[t];
+        new_anchor[r] = at;
+        new_point[r++] = m - 1;
     }
+    while (q < np)
+        EMIT_PENDING();
+#undef EMIT_PENDING
+    for (size_t k = 0; k < np; k++)
+        w->is_pending[fresh[k]] = 0;
+    if (r != total || m == 0) return 0;
     swap_sizes(&w->adh, &w->new_adh);
     swap_sizes(&w->adh_cell, &w->new_cell);
+    swap_sizes(&w->adh_point, &w->old_of);
     swap_doubles(&w->adh_anchor, &w->new_anchor);
     w->n_adh = r;
     w->m_now = m;
-    /* kept entries from the old stiffness (a point whose neighbours are
-     * its old ones keeps its diag and the off towards its right); the
-     * changed ones from windows, which cover every changed off too */
-    /* Point v keeps its old entries when it is an old point o with its
-     * old neighbours on both sides: left (point v - 1 is o - 1, or v and o
-     * are both first) and right (point v + 1 is o + 1, or both are last);
-     * point v's right is point v + 1's left. */
+    /* Point v keeps its old entries (its diag and the off towards its
+     * right) when it is an old point o with its old neighbours on both
+     * sides: left (point v - 1 is o - 1, or v and o are both first) and
+     * right (point v + 1 is o + 1, or both are last); point v's right is
+     * point v + 1's left. The others' entries come from windows one point
+     * wider than each run of them, touching windows joined (their entries
+     * away from the cut ends are the whole list's), listed as win_lo ..
+     * win_hi and asked for in one call, one after the other in win_a. */
     const double *K_diag_old = w->K_diag_old, *K_off_old = w->K_off_old;
-    double *K_diag = w->K_diag, *K_off = w->K_off;
-    size_t v = 0;
+    double *K_diag = w->K_diag, *K_off = w->K_off, *win_a = w->win_a;
+    size_t *win_lo = w->new_adh, *win_hi = w->new_cell; /* scratch now */
+    size_t n_win = 0, len = 0;
     int left = old_of[0] == 0;
-    while (v < m) {
+    for (size_t v = 0; v < m; v++) {
         size_t o = old_of[v];
         int right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
         if (left && right) {
             K_diag[v] = K_diag_old[o];
             if (v + 1 < m) K_off[v] = K_off_old[o];
-            v++;
-            continue;
+        } else { /* point v changed: window v - 1 .. v + 1 */
+            size_t wl = v ? v - 1 : 0, wh = v + 1 < m ? v + 1 : v;
+            if (n_win > 0 && wl <= win_hi[n_win - 1] + 1) {
+                win_hi[n_win - 1] = wh;
+            } else {
+                win_lo[n_win] = wl;
+                win_hi[n_win++] = wh;
+            }
         }
-        size_t lo = v;
-        for (;;) { /* the run of changed diagonals lo..v-1 */
-            left = right;
-            if (++v == m) break;
-            o = old_of[v];
-            right = o != NONE && (v + 1 < m ? old_of[v + 1] == o + 1 : o + 1 == m_old);
-            if (left && right) break;
+        left = right;
+    }
+    for (size_t k = 0; k < n_win; k++)
+        for (size_t v = win_lo[k]; v <= win_hi[k]; v++)
+            win_a[len++] = a_now[v];
+    if (len == 0) {
+        note_list(st, w);
+        return 1;
+    }
+    cc_layer_call(&st->layer, CC_LAYER_STIFFNESS);
+    st->layer.ops->layer_stiffness(st->layer.instance, len, win_a, w->win_diag, w->win_off);
+    cc_plugin_leave();
+    const double *win_diag = w->win_diag, *win_off = w->win_off;
+    for (size_t k = 0, at = 0; k < n_win; k++) {
+        size_t wl = win_lo[k], wh = win_hi[k];
+        /* diag inside the window and at the list's own ends; off up to wh */
+        size_t dl = wl > 0 ? wl + 1 : wl, dh = wh + 1 < m ? wh - 1 : wh;
+        for (size_t v = wl; v <= wh; v++, at++) {
+            if (v >= dl && v <= dh) {
+                double d = win_diag[at];
+                K_diag[v] = d;
+                if (!(d > 0 && d <= DBL_MAX)) return bad_stiffness(st, w, v, err);
+            }
+            if (v < wh) {
+                double o = win_off[at];
+                K_off[v] = o;
+                if (!(o <= 0 && o >= -DBL_MAX)) return bad_stiffness(st, w, v, err);
+            }
         }
-        size_t hi = v - 1, wl = lo ? lo - 1 : 0, wh = hi + 1 < m ? hi + 1 : hi;
-        size_t width = wh - wl + 1;
-        cc_layer_call(&st->layer, CC_LAYER_STIFFNESS);
-        st->layer.ops->layer_stiffness(st->layer.instance, width, w->a_now + wl, w->win_diag,
-                                       w->win_off);
-        cc_plugin_leave();
-        for (size_t k = lo; k <= hi; k++)
-            w->K_diag[k] = w->win_diag[k - wl];
-        for (size_t k = wl; k < wh; k++)
-            w->K_off[k] = w->win_off[k - wl];
-        if (check_stiffness(st, w, lo, hi, err) != 0) return -1;
-        if (wl < lo && check_stiffness(st, w, wl, wl, err) != 0) return -1; /* its off */
     }
     note_list(st, w);
     return 1;

@@ -73,16 +73,26 @@ static long anchor_rows(cc_sim *sim)
     for (size_t j = 0; j < st->n; j++)
         n += (size_t)st->attached[j];
     if (reserve(sim, n, 0) != 0) return -1;
-    n = 0;
-    for (size_t j = 0; j < st->n; j++) {
-        const unsigned *order = st->order + j * A;
-        for (int k = 0; k < st->attached[j]; k++) {
-            size_t a = j * A + order[k];
-            if (st->anchor[a] == st->anchor[a])
-                sim->anchor_keys[n++] = (struct cc_anchor_key){st->anchor[a], a};
+    /* the layer's list when it is the state's (layer.h), else sorted here */
+    size_t listed = 0;
+    const size_t *sorted =
+        st->layer.ops ? cc_layer_sorted_slots(st, &sim->eq.layer, &listed) : NULL;
+    if (sorted) {
+        for (size_t q = 0; q < listed; q++)
+            sim->anchor_keys[q] = (struct cc_anchor_key){st->anchor[sorted[q]], sorted[q]};
+        n = listed;
+    } else {
+        n = 0;
+        for (size_t j = 0; j < st->n; j++) {
+            const unsigned *order = st->order + j * A;
+            for (int k = 0; k < st->attached[j]; k++) {
+                size_t a = j * A + order[k];
+                if (st->anchor[a] == st->anchor[a])
+                    sim->anchor_keys[n++] = (struct cc_anchor_key){st->anchor[a], a};
+            }
         }
+        qsort(sim->anchor_keys, n, sizeof *sim->anchor_keys, by_anchor);
     }
-    qsort(sim->anchor_keys, n, sizeof *sim->anchor_keys, by_anchor);
     for (size_t q = 0; q < n; q++) {
         size_t a = sim->anchor_keys[q].slot, j = a / A;
         sim->anchor_x[q] = st->anchor[a];
