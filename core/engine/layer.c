@@ -44,6 +44,8 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->adh_anchor);
     free(w->new_anchor);
     free(w->chord);
+    free(w->placed);
+    free(w->open_q);
     free(w->new_point_old);
     free(w->a_old);
     free(w->K_diag_old);
@@ -74,14 +76,14 @@ int cc_layer_reserve(cc_layer_work *w, size_t n, size_t adhesions)
                         &w->guess,   &w->shift,      &w->point,      &w->point_u,   &w->prev_a,
                         &w->prev_g,  &w->couple,     &w->point_diag, &w->point_rhs, &w->adh_anchor,
                         &w->a_old,   &w->K_diag_old, &w->K_off_old,  &w->win_a,     &w->win_diag,
-                        &w->win_off, &w->new_anchor, &w->chord};
+                        &w->win_off, &w->new_anchor, &w->chord,      &w->placed};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
             *d[i] = q;
         }
-        size_t **z[] = {&w->adh,     &w->adh_point, &w->adh_cell, &w->pending,
-                        &w->new_adh, &w->new_cell,  &w->old_of,   &w->new_point_old};
+        size_t **z[] = {&w->adh,      &w->adh_point, &w->adh_cell,      &w->pending, &w->new_adh,
+                        &w->new_cell, &w->old_of,    &w->new_point_old, &w->open_q};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;

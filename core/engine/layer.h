@@ -59,10 +59,11 @@ typedef struct cc_layer_work {
     size_t *old_of, *new_point_old, *new_adh, *new_cell;
     unsigned char *is_pending;
     /* pending anchors: slot, place on the cell, anchor, displacement,
-     * the first step's slope */
+     * the first step's slope; the open ones' indices and the settled
+     * anchors */
     size_t n_pending;
-    size_t *pending;
-    double *target, *guess, *shift, *prev_a, *prev_g, *chord;
+    size_t *pending, *open_q;
+    double *target, *guess, *shift, *prev_a, *prev_g, *chord, *placed;
     /* the system (layer_system.h): the points' diagonal and right-hand
      * side, each adhesion's coupling, the cells' right-hand side */
     double *point_diag, *point_rhs, *couple, *cell_rhs;

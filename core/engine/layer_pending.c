@@ -56,30 +56,45 @@ int cc_layer_place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
         w->guess[q] = guess;
         w->chord[q] = slope;
     }
-    int settled = m == 0;
-    for (int it = 0; it < PENDING_ITERATIONS && !settled; it++) {
-        cc_layer_field_at(&st->layer, w, count, w->guess, w->shift);
-        settled = 1;
-        for (size_t q = 0; q < count; q++) {
-            double a = w->guess[q], g = a + w->shift[q] - w->target[q];
+    /* Only the ones still open are evaluated again: the open ones are
+     * kept first in guess, target, chord, prev_a, prev_g, each with its
+     * index in open_q; a settled one's anchor goes to placed. */
+    size_t open = count;
+    for (size_t q = 0; q < count; q++) {
+        w->open_q[q] = q;
+        w->placed[q] = w->guess[q]; /* no field: a = s */
+    }
+    if (m == 0) open = 0;
+    for (int it = 0; it < PENDING_ITERATIONS && open > 0; it++) {
+        cc_layer_field_at(&st->layer, w, open, w->guess, w->shift);
+        size_t still = 0;
+        for (size_t p = 0; p < open; p++) {
+            double a = w->guess[p], target = w->target[p], g = a + w->shift[p] - target;
             if (!isfinite(g))
                 return cc_error_set(err,
                                     "equilibrium: %s gave a non-finite displacement at x = %g "
                                     "um (plugin search path: %s)",
                                     cc_layer_who(&st->layer), a, cc_plugin_guard_search_path());
-            double size = fabs(w->target[q]), tolerance = 1e-12 * (size > 1 ? size : 1);
-            double next = a - g / w->chord[q]; /* Newton's step on the chord */
-            if (it > 0 && g != w->prev_g[q]) {
-                double slope = (g - w->prev_g[q]) / (a - w->prev_a[q]);
+            double size = fabs(target), tolerance = 1e-12 * (size > 1 ? size : 1);
+            if (!(fabs(g) > tolerance)) { /* settled */
+                w->placed[w->open_q[p]] = a;
+                continue;
+            }
+            double next = a - g / w->chord[p]; /* Newton's step on the chord */
+            if (it > 0 && g != w->prev_g[p]) {
+                double slope = (g - w->prev_g[p]) / (a - w->prev_a[p]);
                 if (slope > 0.5 && slope < 2) next = a - g / slope; /* the secant step */
             }
-            if (fabs(g) > tolerance) settled = 0;
-            w->prev_a[q] = a;
-            w->prev_g[q] = g;
-            w->guess[q] = fabs(g) > tolerance ? next : a;
+            w->open_q[still] = w->open_q[p];
+            w->target[still] = target;
+            w->chord[still] = w->chord[p];
+            w->prev_a[still] = a;
+            w->prev_g[still] = g;
+            w->guess[still++] = next;
         }
+        open = still;
     }
-    if (!settled)
+    if (open > 0)
         return cc_error_set(err,
                             "equilibrium: a new adhesion's anchor did not settle in %d "
                             "iterations: the substrate strains by 1 or more there, beyond a "
@@ -87,8 +102,8 @@ int cc_layer_place_pending(cc_state *st, cc_layer_work *w, cc_error *err)
                             PENDING_ITERATIONS);
     for (size_t q = 0; q < count; q++) {
         size_t a = w->pending[q];
-        st->anchor[a] = w->guess[q];
-        st->u[a] = w->target[q] - w->guess[q]; /* s = anchor + u stays the place it was given */
+        st->anchor[a] = w->placed[q];
+        st->u[a] = st->s[a] - w->placed[q]; /* s = anchor + u stays the place it was given */
     }
     return 0;
 }

@@ -205,6 +205,46 @@ static int eliminate_cell(sweep *sw, const double *off, size_t n, size_t m, size
     return CC_LAYER_SYSTEM_OK;
 }
 
+/* The common path's state: the next point's pivot and right-hand side,
+ * the open cell's pivot, right-hand side and entry towards the next point,
+ * and where it stopped. */
+typedef struct common_step {
+    double P, bp, Cd, bc, g;
+    size_t v;
+} common_step;
+
+/* One open cell c0, and the points from v on (never the last: its
+ * point_cell says so) that couple to it alone, straight through with the
+ * entries in registers; each point keeps z, its entry towards the next
+ * point (lp) and towards the cell (l). Stops at the first other point;
+ * 1 when a pivot is not positive and finite, else 0. */
+static int common_path(common_step *run, size_t v, size_t c0, const size_t *point_cell,
+                       const double *point_g, const double *point_diag, const double *point_off,
+                       const double *point_rhs, double *pz, double *plp, double *pl)
+{
+    double P = run->P, bp = run->bp, Cd = run->Cd, bc = run->bc, g = run->g;
+    int bad = 0;
+    do {
+        g += point_g[v];
+        if (!good_pivot(P)) {
+            bad = 1;
+            break;
+        }
+        double inv = 1 / P, z = bp * inv, koff = point_off[v], lp = koff * inv, l = g * inv;
+        pz[v] = z;
+        plp[v] = lp;
+        pl[v] = l;
+        bc -= g * z;
+        Cd -= l * g;
+        g = -lp * g;
+        P = point_diag[v + 1] - lp * koff;
+        bp = point_rhs[v + 1] - koff * z;
+        v++;
+    } while (point_cell[v] == c0);
+    *run = (common_step){.P = P, .bp = bp, .Cd = Cd, .bc = bc, .g = g, .v = v};
+    return bad;
+}
+
 /* A point's cell when it couples to none, or to several. */
 #define NO_CELL     ((size_t)-1)
 #define MIXED_CELLS ((size_t)-2)
@@ -303,34 +343,17 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
         }
         if (v == m) break;
         if (end - c0 == 1 && point_cell[v] == c0) {
-            /* The common path: one open cell, and the points (not the
-             * last: its point_cell says so) that couple to it alone, straight through with
-             * its entries in registers; each point keeps z, its entry
-             * towards the next point and towards the cell (point_l). */
+            /* the common path: one open cell, points of it alone */
             size_t i = c0 & mask;
-            double Cd = C[i * cap + i], bcv = bc[i], gv = g[i];
-            int bad = 0;
-            do {
-                gv += point_g[v];
-                if (!good_pivot(P)) {
-                    bad = 1;
-                    break;
-                }
-                double inv = 1 / P, z = bp * inv, koff = point_off[v], lp = koff * inv;
-                double l = gv * inv;
-                pz[v] = z;
-                plp[v] = lp;
-                pl[v] = l;
-                bcv -= gv * z;
-                Cd -= l * gv;
-                gv = -lp * gv;
-                P = point_diag[v + 1] - lp * koff;
-                bp = point_rhs[v + 1] - koff * z;
-                v++;
-            } while (point_cell[v] == c0); /* never the last point */
-            C[i * cap + i] = Cd;
-            bc[i] = bcv;
-            g[i] = gv;
+            common_step run = {.P = P, .bp = bp, .Cd = C[i * cap + i], .bc = bc[i], .g = g[i]};
+            int bad = common_path(&run, v, c0, point_cell, point_g, point_diag, point_off,
+                                  point_rhs, pz, plp, pl);
+            v = run.v;
+            P = run.P;
+            bp = run.bp;
+            C[i * cap + i] = run.Cd;
+            bc[i] = run.bc;
+            g[i] = run.g;
             if (bad) return CC_LAYER_SYSTEM_INDEFINITE;
             v--;
             continue;
