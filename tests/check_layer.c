@@ -427,6 +427,49 @@ END_TEST
 
 /* A stiff substrate is the rigid one: the midpoints converge to the rigid
  * solve's, at the rate the substrate's compliance sets. */
+/* cc_layer_sorted_slots gives the placed anchors' slots sorted by anchor,
+ * ties by slot, as a qsort of them does; and NULL once the state is no
+ * longer the list's (one adhesion let go, or pending). */
+typedef struct slot_key {
+    double anchor;
+    size_t slot;
+} slot_key;
+
+static int by_anchor_then_slot(const void *p, const void *q)
+{
+    const slot_key *x = p, *y = q;
+    if (x->anchor != y->anchor) return x->anchor < y->anchor ? -1 : 1;
+    return (x->slot > y->slot) - (x->slot < y->slot);
+}
+
+static void check_sorted_slots(cc_state *st, const cc_layer_work *w)
+{
+    size_t slots = st->n * st->A, placed = 0, count = 0, some = slots;
+    slot_key *key = malloc((slots + 1) * sizeof *key);
+    for (size_t a = 0; a < slots; a++)
+        if (st->att[a] && st->anchor[a] == st->anchor[a]) {
+            key[placed++] = (slot_key){st->anchor[a], a};
+            some = a;
+        }
+    qsort(key, placed, sizeof *key, by_anchor_then_slot);
+    const size_t *sorted = cc_layer_sorted_slots(st, w, &count);
+    ck_assert_msg(sorted != NULL, "the list after a solve is the state's");
+    ck_assert_uint_eq(count, placed);
+    for (size_t t = 0; t < placed; t++)
+        ck_assert_uint_eq(sorted[t], key[t].slot);
+    if (some < slots) {
+        st->att[some] = 0; /* lets go: the list is not the state's */
+        ck_assert(cc_layer_sorted_slots(st, w, &count) == NULL);
+        st->att[some] = 1;
+        double anchor = st->anchor[some];
+        st->anchor[some] = NAN; /* pending again */
+        ck_assert(cc_layer_sorted_slots(st, w, &count) == NULL);
+        st->anchor[some] = anchor;
+        ck_assert(cc_layer_sorted_slots(st, w, &count) == sorted);
+    }
+    free(key);
+}
+
 /* The points and stiffness kept from one solve to the next (updated where
  * adhesions let go and where new ones joined) give, bit for bit, what a
  * rebuild from the state gives: two copies of a cluster see the same
@@ -482,6 +525,8 @@ START_TEST(test_kept_points_match_rebuild)
             ck_assert_msg(st[0].u[a] == st[1].u[a], "round %d, adhesion %zu: %.17g against %.17g",
                           round, a, st[0].u[a], st[1].u[a]);
         }
+        for (int c = 0; c < 2; c++) /* kept, and rebuilt from the state */
+            check_sorted_slots(&st[c], &w[c].layer);
     }
     ck_assert(changed > 30);
     for (int c = 0; c < 2; c++) {
