@@ -133,8 +133,9 @@ int cc_layer_keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
         size_t a = old_adh[t];
         double at = old_anchor[t];
         if (!att[a] || is_pending[a] || anchor[a] != at) continue; /* let go, or moved */
-        while (fa < at || (fa == at && fs < a))
-            EMIT_PENDING();
+        if (!(at < fa)) /* (NaN-free: fa is an anchor or HUGE_VAL) */
+            while (fa < at || (fa == at && fs < a))
+                EMIT_PENDING();
         if (at - last > CC_SUBSTRATE_MERGE_DISTANCE) { /* a new point */
             size_t o = old_point[t];
             last = a_now[m] = at;
