@@ -62,6 +62,7 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->point_rhs);
     free(w->couple);
     free(w->cell_rhs);
+    free(w->cell_pL);
     cc_layer_system_free(&w->sys);
     memset(w, 0, sizeof *w);
 }
@@ -96,6 +97,9 @@ int cc_layer_reserve(cc_layer_work *w, size_t n, size_t adhesions)
         double *q = realloc(w->cell_rhs, c * sizeof(double));
         if (!q) return -1;
         w->cell_rhs = q;
+        q = realloc(w->cell_pL, c * sizeof(double));
+        if (!q) return -1;
+        w->cell_pL = q;
         long *id = realloc(w->list_id, c * sizeof(long));
         if (!id) return -1;
         w->list_id = id;
@@ -260,29 +264,48 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
     /* The system: the cells' rigid rows with each anchor for its place s,
      * the points' stiffness, and each adhesion's k between its cell and its
      * point with its rest offset a_i - p r_i L_j on both right-hand sides. */
-    for (size_t c = 0; c < n; c++)
+    cc_layer_system *sys = &w->sys;
+    if (cc_layer_system_reserve(sys, n, m) != CC_LAYER_SYSTEM_OK)
+        return cc_error_set(err, "equilibrium: out of memory");
+    /* Per point (the adhesions come sorted by point, each point has one):
+     * its diagonal and right-hand side, its first adhesion, its one cell
+     * (or several), the sum of its couplings; per cell 1 + its last point
+     * (layer_system.h). */
+    for (size_t c = 0; c < n; c++) {
         w->cell_rhs[c] = rhs[c];
-    for (size_t v = 0; v < m; v++) {
-        w->point_diag[v] = w->K_diag[v];
-        w->point_rhs[v] = 0;
+        w->cell_pL[c] = st->p[c] * st->L[c];
+        sys->key[c] = 0;
     }
     const size_t *adh = w->adh, *adh_cell = w->adh_cell, *adh_point = w->adh_point;
-    const double *adh_anchor = w->adh_anchor, *k_of = st->k, *L = st->L, *r = st->r, *s = st->s;
-    const int *p = st->p;
+    const double *adh_anchor = w->adh_anchor, *k_of = st->k, *r = st->r, *s = st->s;
+    const double *K_diag = w->K_diag, *pL = w->cell_pL;
     double *point_diag = w->point_diag, *point_rhs = w->point_rhs, *cell_rhs = w->cell_rhs,
-           *couple = w->couple;
-    for (size_t t = 0; t < count; t++) {
+           *couple = w->couple, *point_g = sys->point_g;
+    size_t *point_t = sys->point_t, *point_cell = sys->point_cell, *key = sys->key;
+    for (size_t t = 0, last = (size_t)-1; t < count; t++) {
         size_t a = adh[t], c = adh_cell[t], v = adh_point[t];
         double k = k_of[c], anchor = adh_anchor[t]; /* st->anchor[a] */
-        double rest = anchor - p[c] * L[c] * r[a];
-        point_diag[v] += k;
-        point_rhs[v] -= k * rest;
+        double rest = anchor - pL[c] * r[a];
+        if (v != last) {
+            point_diag[v] = K_diag[v] + k;
+            point_rhs[v] = 0 - k * rest;
+            point_t[v] = t;
+            point_cell[v] = c;
+            point_g[v] = -k;
+            last = v;
+        } else {
+            point_diag[v] += k;
+            point_rhs[v] -= k * rest;
+            if (point_cell[v] != c) point_cell[v] = CC_LAYER_MIXED_CELLS;
+            point_g[v] -= k;
+        }
+        key[c] = v + 1;
         cell_rhs[c] -= k * (s[a] - anchor); /* the rigid row used s */
         couple[t] = -k;
     }
-    int rc = cc_layer_system_solve(&w->sys, n, diag, off, w->cell_rhs, m, w->point_diag, w->K_off,
-                                   w->point_rhs, count, w->adh_point, w->adh_cell, w->couple, x,
-                                   w->u_now);
+    int rc = cc_layer_system_solve_points(sys, n, diag, off, w->cell_rhs, m, w->point_diag,
+                                          w->K_off, w->point_rhs, count, w->adh_point, w->adh_cell,
+                                          w->couple, x, w->u_now);
     if (rc == CC_LAYER_SYSTEM_NO_MEMORY) return cc_error_set(err, "equilibrium: out of memory");
     if (rc != CC_LAYER_SYSTEM_OK)
         return cc_error_set(err,

@@ -65,8 +65,9 @@ typedef struct cc_layer_work {
     size_t *pending, *open_q;
     double *target, *guess, *shift, *prev_a, *prev_g, *chord, *placed;
     /* the system (layer_system.h): the points' diagonal and right-hand
-     * side, each adhesion's coupling, the cells' right-hand side */
-    double *point_diag, *point_rhs, *couple, *cell_rhs;
+     * side, each adhesion's coupling, the cells' right-hand side and
+     * p_j L_j */
+    double *point_diag, *point_rhs, *couple, *cell_rhs, *cell_pL;
     cc_layer_system sys;
 } cc_layer_work;
 

@@ -245,9 +245,10 @@ static int common_path(common_step *run, size_t v, size_t c0, const size_t *poin
     return bad;
 }
 
-/* A point's cell when it couples to none, or to several. */
-#define NO_CELL     ((size_t)-1)
-#define MIXED_CELLS ((size_t)-2)
+int cc_layer_system_reserve(cc_layer_system *w, size_t n, size_t m)
+{
+    return reserve(w, n, m) == 0 ? CC_LAYER_SYSTEM_OK : CC_LAYER_SYSTEM_NO_MEMORY;
+}
 
 int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, const double *off,
                           const double *rhs, size_t m, const double *point_diag,
@@ -256,10 +257,6 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
                           const double *couple_value, double *x, double *u)
 {
     if (reserve(w, n, m) != 0) return CC_LAYER_SYSTEM_NO_MEMORY;
-    /* Each cell goes before point key[j]: right after its last point, never
-     * before the cell on its left (a cell with no point: right after it).
-     * Per point: its one cell (or none, or several), the sum of its
-     * couplings, and its first coupling. */
     size_t *key = w->key, *point_cell = w->point_cell, *point_t = w->point_t;
     double *point_g = w->point_g;
     for (size_t j = 0; j < n; j++)
@@ -269,20 +266,35 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
         size_t v = couple_point[t], c = couple_cell[t];
         if (v != last) { /* point v's first coupling */
             for (size_t e = last + 1; e < v; e++)
-                point_cell[e] = NO_CELL; /* the points in between couple to none */
+                point_cell[e] = CC_LAYER_NO_CELL; /* the points in between couple to none */
             point_t[v] = t;
             point_cell[v] = c;
             point_g[v] = couple_value[t];
             last = v;
         } else {
-            if (point_cell[v] != c) point_cell[v] = MIXED_CELLS;
+            if (point_cell[v] != c) point_cell[v] = CC_LAYER_MIXED_CELLS;
             point_g[v] += couple_value[t];
         }
         key[c] = v + 1;
     }
     for (size_t e = last + 1; e < m; e++)
-        point_cell[e] = NO_CELL;
-    if (m > 0) point_cell[m - 1] = MIXED_CELLS; /* the last point: always the general step */
+        point_cell[e] = CC_LAYER_NO_CELL;
+    return cc_layer_system_solve_points(w, n, diag, off, rhs, m, point_diag, point_off, point_rhs,
+                                        count, couple_point, couple_cell, couple_value, x, u);
+}
+
+int cc_layer_system_solve_points(cc_layer_system *w, size_t n, const double *diag,
+                                 const double *off, const double *rhs, size_t m,
+                                 const double *point_diag, const double *point_off,
+                                 const double *point_rhs, size_t count, const size_t *couple_point,
+                                 const size_t *couple_cell, const double *couple_value, double *x,
+                                 double *u)
+{
+    /* Each cell goes before point key[j]: right after its last point, never
+     * before the cell on its left (a cell with no point: right after it). */
+    size_t *key = w->key, *point_cell = w->point_cell, *point_t = w->point_t;
+    const double *point_g = w->point_g;
+    if (m > 0) point_cell[m - 1] = CC_LAYER_MIXED_CELLS; /* the last point: the general step */
     for (size_t j = 1; j < n; j++)
         if (key[j] < key[j - 1]) key[j] = key[j - 1];
     key[n] = m + 1; /* a sentinel: no cell goes after point m */

@@ -54,6 +54,22 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
                           const size_t *couple_point, const size_t *couple_cell,
                           const double *couple_value, double *x, double *u);
 
+/* The same, with the couplings also given per point: after
+ * cc_layer_system_reserve(w, n, m), the caller has set, for every point v,
+ * point_t[v] (its first coupling), point_cell[v] (the one cell it couples
+ * to, CC_LAYER_NO_CELL or CC_LAYER_MIXED_CELLS), point_g[v] (the sum of its
+ * couplings, in their order), and for every cell j key[j] (1 + its last
+ * point, 0 with none). */
+#define CC_LAYER_NO_CELL     ((size_t)-1)
+#define CC_LAYER_MIXED_CELLS ((size_t)-2)
+int cc_layer_system_reserve(cc_layer_system *w, size_t n, size_t m);
+int cc_layer_system_solve_points(cc_layer_system *w, size_t n, const double *diag,
+                                 const double *off, const double *rhs, size_t m,
+                                 const double *point_diag, const double *point_off,
+                                 const double *point_rhs, size_t count, const size_t *couple_point,
+                                 const size_t *couple_cell, const double *couple_value, double *x,
+                                 double *u);
+
 void cc_layer_system_free(cc_layer_system *w);
 
 #endif
