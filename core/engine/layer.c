@@ -205,9 +205,9 @@ static void u_from_state(const cc_state *st, cc_layer_work *w)
 /* The collected points and u_now become the field new adhesions are placed on. */
 static void keep_field(cc_layer_work *w)
 {
-    for (size_t v = 0; v < w->m_now; v++) {
-        w->point[v] = w->a_now[v];
-        w->point_u[v] = w->u_now[v];
+    if (w->m_now > 0) {
+        memcpy(w->point, w->a_now, w->m_now * sizeof *w->point);
+        memcpy(w->point_u, w->u_now, w->m_now * sizeof *w->point_u);
     }
     w->m = w->m_now;
     w->field_valid = 1;
@@ -317,11 +317,14 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
 
 void cc_layer_accept(cc_state *st, cc_layer_work *w)
 {
-    for (size_t t = 0; t < w->n_adh; t++) {
-        size_t a = w->adh[t];
-        double u = w->u_now[w->adh_point[t]];
-        st->u[a] = u;
-        st->s[a] = st->anchor[a] + u;
+    const size_t *adh = w->adh, *adh_point = w->adh_point;
+    const double *u_now = w->u_now, *anchor = st->anchor;
+    double *u_of = st->u, *s = st->s;
+    for (size_t t = 0, n = w->n_adh; t < n; t++) {
+        size_t a = adh[t];
+        double u = u_now[adh_point[t]];
+        u_of[a] = u;
+        s[a] = anchor[a] + u;
     }
     keep_field(w);
     for (size_t j = 0; j < st->n; j++)
