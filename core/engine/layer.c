@@ -282,10 +282,26 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
     double *point_diag = w->point_diag, *point_rhs = w->point_rhs, *cell_rhs = w->cell_rhs,
            *couple = w->couple, *point_g = sys->point_g;
     size_t *point_t = sys->point_t, *point_cell = sys->point_cell, *key = sys->key;
-    for (size_t t = 0, last = (size_t)-1; t < count; t++) {
+    /* A cell's adhesions come mostly one after the other: its k, p L and
+     * right-hand side stay in registers while they do (the same sums in
+     * the same order). */
+    const size_t NONE = (size_t)-1;
+    size_t cur = NONE, last = NONE;
+    double k = 0, pLc = 0, acc = 0;
+    for (size_t t = 0; t < count; t++) {
         size_t a = adh[t], c = adh_cell[t], v = adh_point[t];
-        double k = k_of[c], anchor = adh_anchor[t]; /* st->anchor[a] */
-        double rest = anchor - pL[c] * r[a];
+        if (c != cur) {
+            if (cur != NONE) {
+                cell_rhs[cur] = acc;
+                key[cur] = last + 1;
+            }
+            cur = c;
+            acc = cell_rhs[c];
+            k = k_of[c];
+            pLc = pL[c];
+        }
+        double anchor = adh_anchor[t]; /* st->anchor[a] */
+        double rest = anchor - pLc * r[a];
         if (v != last) {
             point_diag[v] = K_diag[v] + k;
             point_rhs[v] = 0 - k * rest;
@@ -299,9 +315,12 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
             if (point_cell[v] != c) point_cell[v] = CC_LAYER_MIXED_CELLS;
             point_g[v] -= k;
         }
-        key[c] = v + 1;
-        cell_rhs[c] -= k * (s[a] - anchor); /* the rigid row used s */
+        acc -= k * (s[a] - anchor); /* the rigid row used s */
         couple[t] = -k;
+    }
+    if (cur != NONE) {
+        cell_rhs[cur] = acc;
+        key[cur] = last + 1;
     }
     int rc = cc_layer_system_solve_points(sys, n, diag, off, w->cell_rhs, m, w->point_diag,
                                           w->K_off, w->point_rhs, count, w->adh_point, w->adh_cell,
