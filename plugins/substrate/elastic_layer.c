@@ -264,18 +264,19 @@ static void elastic_layer_stiffness(void *instance, size_t m, const double *a, d
     }
 }
 
-/* The first index i with a[i] > x (m when none): a[i-1] <= x < a[i]. */
+/* The first index i with a[i] > x (m when none): a[i-1] <= x < a[i].
+ * Halving a window [base, base + len) that holds it, without branches. */
 static size_t layer_upper_bound(size_t m, const double *a, double x)
 {
-    size_t lo = 0, hi = m;
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (a[mid] > x)
-            hi = mid;
-        else
-            lo = mid + 1;
+    if (m == 0) return 0;
+    const double *base = a;
+    size_t len = m;
+    while (len > 1) {
+        size_t half = len / 2;
+        base = base[half - 1] <= x ? base + half : base;
+        len -= half;
     }
-    return lo;
+    return (size_t)(base - a) + (base[0] <= x);
 }
 
 /* u at x in (a_i, a_{i+1}) on a stretch of decay length λ:
