@@ -93,7 +93,9 @@ typedef struct cc_substrate_ops {
      * a[i+1] (those of them there are) and off[i] only on a[i], a[i+1],
      * to the bit, so that a window's entries away from its cut ends are
      * the whole list's (the host asks again only around the points that
-     * changed since the last solve; plugin-check verifies it). */
+     * changed since the last solve; plugin-check verifies it). Several
+     * windows may come in one call, one after the other: still sorted and
+     * distinct, the entries where two meet unused. */
     void (*layer_stiffness)(void *instance, size_t m, const double *a, double *diag, double *off);
     /* layer_displacement: the displacement out[q] at the n points x[q] (any
      * order, anywhere) of the relaxed substrate whose displacement at the
