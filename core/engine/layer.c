@@ -44,10 +44,13 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->adh_anchor);
     free(w->new_anchor);
     free(w->chord);
+    free(w->placed);
+    free(w->open_q);
     free(w->new_point_old);
     free(w->a_old);
     free(w->K_diag_old);
     free(w->K_off_old);
+    free(w->win_a);
     free(w->win_diag);
     free(w->win_off);
     free(w->new_adh);
@@ -59,6 +62,7 @@ void cc_layer_work_free(cc_layer_work *w)
     free(w->point_rhs);
     free(w->couple);
     free(w->cell_rhs);
+    free(w->cell_pL);
     cc_layer_system_free(&w->sys);
     memset(w, 0, sizeof *w);
 }
@@ -69,19 +73,18 @@ int cc_layer_reserve(cc_layer_work *w, size_t n, size_t adhesions)
     size_t need = adhesions + 1;
     if (need > w->cap_adh) {
         size_t c = need * 2;
-        double **d[] = {&w->a_now,      &w->u_now,     &w->K_diag,     &w->K_off,
-                        &w->target,     &w->guess,     &w->shift,      &w->point,
-                        &w->point_u,    &w->prev_a,    &w->prev_g,     &w->couple,
-                        &w->point_diag, &w->point_rhs, &w->adh_anchor, &w->a_old,
-                        &w->K_diag_old, &w->K_off_old, &w->win_diag,   &w->win_off,
-                        &w->new_anchor, &w->chord};
+        double **d[] = {&w->a_now,   &w->u_now,      &w->K_diag,     &w->K_off,     &w->target,
+                        &w->guess,   &w->shift,      &w->point,      &w->point_u,   &w->prev_a,
+                        &w->prev_g,  &w->couple,     &w->point_diag, &w->point_rhs, &w->adh_anchor,
+                        &w->a_old,   &w->K_diag_old, &w->K_off_old,  &w->win_a,     &w->win_diag,
+                        &w->win_off, &w->new_anchor, &w->chord,      &w->placed};
         for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
             double *q = realloc(*d[i], c * sizeof(double));
             if (!q) return -1;
             *d[i] = q;
         }
-        size_t **z[] = {&w->adh,     &w->adh_point, &w->adh_cell, &w->pending,
-                        &w->new_adh, &w->new_cell,  &w->old_of,   &w->new_point_old};
+        size_t **z[] = {&w->adh,      &w->adh_point, &w->adh_cell,      &w->pending, &w->new_adh,
+                        &w->new_cell, &w->old_of,    &w->new_point_old, &w->open_q};
         for (size_t i = 0; i < sizeof z / sizeof z[0]; i++) {
             size_t *q = realloc(*z[i], c * sizeof(size_t));
             if (!q) return -1;
@@ -94,6 +97,9 @@ int cc_layer_reserve(cc_layer_work *w, size_t n, size_t adhesions)
         double *q = realloc(w->cell_rhs, c * sizeof(double));
         if (!q) return -1;
         w->cell_rhs = q;
+        q = realloc(w->cell_pL, c * sizeof(double));
+        if (!q) return -1;
+        w->cell_pL = q;
         long *id = realloc(w->list_id, c * sizeof(long));
         if (!id) return -1;
         w->list_id = id;
@@ -199,9 +205,9 @@ static void u_from_state(const cc_state *st, cc_layer_work *w)
 /* The collected points and u_now become the field new adhesions are placed on. */
 static void keep_field(cc_layer_work *w)
 {
-    for (size_t v = 0; v < w->m_now; v++) {
-        w->point[v] = w->a_now[v];
-        w->point_u[v] = w->u_now[v];
+    if (w->m_now > 0) {
+        memcpy(w->point, w->a_now, w->m_now * sizeof *w->point);
+        memcpy(w->point_u, w->u_now, w->m_now * sizeof *w->point_u);
     }
     w->m = w->m_now;
     w->field_valid = 1;
@@ -258,29 +264,67 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
     /* The system: the cells' rigid rows with each anchor for its place s,
      * the points' stiffness, and each adhesion's k between its cell and its
      * point with its rest offset a_i - p r_i L_j on both right-hand sides. */
-    for (size_t c = 0; c < n; c++)
+    cc_layer_system *sys = &w->sys;
+    if (cc_layer_system_reserve(sys, n, m) != CC_LAYER_SYSTEM_OK)
+        return cc_error_set(err, "equilibrium: out of memory");
+    /* Per point (the adhesions come sorted by point, each point has one):
+     * its diagonal and right-hand side, its first adhesion, its one cell
+     * (or several), the sum of its couplings; per cell 1 + its last point
+     * (layer_system.h). */
+    for (size_t c = 0; c < n; c++) {
         w->cell_rhs[c] = rhs[c];
-    for (size_t v = 0; v < m; v++) {
-        w->point_diag[v] = w->K_diag[v];
-        w->point_rhs[v] = 0;
+        w->cell_pL[c] = st->p[c] * st->L[c];
+        sys->key[c] = 0;
     }
     const size_t *adh = w->adh, *adh_cell = w->adh_cell, *adh_point = w->adh_point;
-    const double *adh_anchor = w->adh_anchor, *k_of = st->k, *L = st->L, *r = st->r, *s = st->s;
-    const int *p = st->p;
+    const double *adh_anchor = w->adh_anchor, *k_of = st->k, *r = st->r, *s = st->s;
+    const double *K_diag = w->K_diag, *pL = w->cell_pL;
     double *point_diag = w->point_diag, *point_rhs = w->point_rhs, *cell_rhs = w->cell_rhs,
-           *couple = w->couple;
+           *couple = w->couple, *point_g = sys->point_g;
+    size_t *point_t = sys->point_t, *point_cell = sys->point_cell, *key = sys->key;
+    /* A cell's adhesions come mostly one after the other: its k, p L and
+     * right-hand side stay in registers while they do (the same sums in
+     * the same order). */
+    const size_t NONE = (size_t)-1;
+    size_t cur = NONE, last = NONE;
+    double k = 0, pLc = 0, acc = 0;
     for (size_t t = 0; t < count; t++) {
         size_t a = adh[t], c = adh_cell[t], v = adh_point[t];
-        double k = k_of[c], anchor = adh_anchor[t]; /* st->anchor[a] */
-        double rest = anchor - p[c] * L[c] * r[a];
-        point_diag[v] += k;
-        point_rhs[v] -= k * rest;
-        cell_rhs[c] -= k * (s[a] - anchor); /* the rigid row used s */
+        if (c != cur) {
+            if (cur != NONE) {
+                cell_rhs[cur] = acc;
+                key[cur] = last + 1;
+            }
+            cur = c;
+            acc = cell_rhs[c];
+            k = k_of[c];
+            pLc = pL[c];
+        }
+        double anchor = adh_anchor[t]; /* st->anchor[a] */
+        double rest = anchor - pLc * r[a];
+        if (v != last) {
+            point_diag[v] = K_diag[v] + k;
+            point_rhs[v] = 0 - k * rest;
+            point_t[v] = t;
+            point_cell[v] = c;
+            point_g[v] = -k;
+            last = v;
+        } else {
+            point_diag[v] += k;
+            point_rhs[v] -= k * rest;
+            if (point_cell[v] != c) point_cell[v] = CC_LAYER_MIXED_CELLS;
+            point_g[v] -= k;
+        }
+        acc -= k * (s[a] - anchor); /* the rigid row used s */
         couple[t] = -k;
     }
-    int rc = cc_layer_system_solve(&w->sys, n, diag, off, w->cell_rhs, m, w->point_diag, w->K_off,
-                                   w->point_rhs, count, w->adh_point, w->adh_cell, w->couple, x,
-                                   w->u_now);
+    if (cur != NONE) {
+        cell_rhs[cur] = acc;
+        key[cur] = last + 1;
+    }
+    int rc = cc_layer_system_solve_points(sys, n, diag, off, w->cell_rhs, m, w->point_diag,
+                                          w->K_off, w->point_rhs, count, w->adh_point, w->adh_cell,
+                                          w->couple, x, w->u_now);
     if (rc == CC_LAYER_SYSTEM_NO_MEMORY) return cc_error_set(err, "equilibrium: out of memory");
     if (rc != CC_LAYER_SYSTEM_OK)
         return cc_error_set(err,
@@ -292,11 +336,14 @@ int cc_layer_solve(cc_state *st, cc_layer_work *w, const double *diag, const dou
 
 void cc_layer_accept(cc_state *st, cc_layer_work *w)
 {
-    for (size_t t = 0; t < w->n_adh; t++) {
-        size_t a = w->adh[t];
-        double u = w->u_now[w->adh_point[t]];
-        st->u[a] = u;
-        st->s[a] = st->anchor[a] + u;
+    const size_t *adh = w->adh, *adh_point = w->adh_point;
+    const double *u_now = w->u_now, *anchor = st->anchor;
+    double *u_of = st->u, *s = st->s;
+    for (size_t t = 0, n = w->n_adh; t < n; t++) {
+        size_t a = adh[t];
+        double u = u_now[adh_point[t]];
+        u_of[a] = u;
+        s[a] = anchor[a] + u;
     }
     keep_field(w);
     for (size_t j = 0; j < st->n; j++)
@@ -339,6 +386,29 @@ int cc_layer_cell_columns(cc_state *st, cc_layer_work *w, double *substrate_u,
         strain_energy[j] = energy;
     }
     return 0;
+}
+
+const size_t *cc_layer_sorted_slots(const cc_state *st, const cc_layer_work *w, size_t *count)
+{
+    size_t placed = 0, A = st->A, n = w->n_adh;
+    for (size_t j = 0; j < st->n; j++) {
+        const unsigned *order = st->order + j * A;
+        for (int k = 0; k < st->attached[j]; k++) {
+            size_t a = j * A + order[k];
+            placed += st->anchor[a] == st->anchor[a];
+        }
+    }
+    if (!w->adh || n != placed) return NULL;
+    /* each listed slot attached and placed, strictly in before()'s order
+     * (so all distinct): the placed ones, sorted */
+    const size_t *adh = w->adh;
+    for (size_t t = 0; t < n; t++) {
+        size_t a = adh[t];
+        if (a >= st->n * A || !st->att[a] || st->anchor[a] != st->anchor[a]) return NULL;
+        if (t > 0 && !before(st->anchor, adh[t - 1], a)) return NULL;
+    }
+    *count = n;
+    return adh;
 }
 
 int cc_layer_balance(const cc_state *st, double *worst, double *scale)

@@ -32,6 +32,14 @@ typedef struct cc_layer_system {
      * the cells j + 1 .. j + count at fill_l[fill ..]. */
     double *point_z, *point_lp, *cell_z, *cell_lp, *fill_l;
     size_t *point_first, *point_count, *point_fill, *cell_count, *cell_fill;
+    /* Per point: the one cell it couples to (or none, or several: the
+     * general step), the sum of its couplings, its first coupling; the
+     * entry towards the one open cell of a point eliminated beside it
+     * alone (point_l), and the points eliminated in the general step,
+     * in order (general, n_general of them). */
+    size_t *point_cell, *point_t, *general;
+    double *point_g, *point_l;
+    size_t n_general;
 } cc_layer_system;
 
 enum { CC_LAYER_SYSTEM_OK = 0, CC_LAYER_SYSTEM_NO_MEMORY = -1, CC_LAYER_SYSTEM_INDEFINITE = -2 };
@@ -45,6 +53,22 @@ int cc_layer_system_solve(cc_layer_system *w, size_t n, const double *diag, cons
                           const double *point_off, const double *point_rhs, size_t count,
                           const size_t *couple_point, const size_t *couple_cell,
                           const double *couple_value, double *x, double *u);
+
+/* The same, with the couplings also given per point: after
+ * cc_layer_system_reserve(w, n, m), the caller has set, for every point v,
+ * point_t[v] (its first coupling), point_cell[v] (the one cell it couples
+ * to, CC_LAYER_NO_CELL or CC_LAYER_MIXED_CELLS), point_g[v] (the sum of its
+ * couplings, in their order), and for every cell j key[j] (1 + its last
+ * point, 0 with none). */
+#define CC_LAYER_NO_CELL     ((size_t)-1)
+#define CC_LAYER_MIXED_CELLS ((size_t)-2)
+int cc_layer_system_reserve(cc_layer_system *w, size_t n, size_t m);
+int cc_layer_system_solve_points(cc_layer_system *w, size_t n, const double *diag,
+                                 const double *off, const double *rhs, size_t m,
+                                 const double *point_diag, const double *point_off,
+                                 const double *point_rhs, size_t count, const size_t *couple_point,
+                                 const size_t *couple_cell, const double *couple_value, double *x,
+                                 double *u);
 
 void cc_layer_system_free(cc_layer_system *w);
 
