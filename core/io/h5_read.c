@@ -820,8 +820,53 @@ static int ordered_in_frames(const char *where, const char *group, const double 
     return 0;
 }
 
-/* The anchors (sorted within each frame, of cells below the id bound) and
- * the grid (increasing within each frame). */
+/* The grid's points x = k h: within each frame, every spacing that of the
+ * sample's first pair of points (to the rounding of k h). */
+static int evenly_spaced(const char *where, const cc_h5r_sample *s, cc_error *err)
+{
+    double h = 0;
+    for (size_t f = 0; f < s->n_frames; f++)
+        for (int64_t i = s->grid_offset[f] + 1; i < s->grid_offset[f + 1]; i++) {
+            double d = s->grid_x[i] - s->grid_x[i - 1];
+            if (h == 0) h = d;
+            double slack = 1e-9 * h + 1e-14 * fmax(fabs(s->grid_x[i]), fabs(s->grid_x[i - 1]));
+            if (!(fabs(d - h) <= slack))
+                return cc_error_set(err,
+                                    "%s/grid/x: row %lld is %g, %g from row %lld (%g) of frame "
+                                    "%zu where the grid's spacing %g was expected (points x = "
+                                    "k h)",
+                                    where, (long long)i, s->grid_x[i], d, (long long)i - 1,
+                                    s->grid_x[i - 1], f, h);
+        }
+    return 0;
+}
+
+/* Every anchor's cell one of its frame's cells (when they are recorded):
+ * mark[] (id bound entries) holds for each id the last frame it is in + 1. */
+static int anchors_on_cells(const char *where, const cc_h5r_sample *s, cc_error *err)
+{
+    if (!s->id || s->id_bound == 0) return 0;
+    size_t *mark = calloc(s->id_bound, sizeof *mark);
+    if (!mark)
+        return cc_error_set(err, "%s/anchors/cell: out of memory for %zu ids", where, s->id_bound);
+    int rc = 0;
+    for (size_t f = 0; f < s->n_frames && rc == 0; f++) {
+        for (int64_t i = s->cell_offset[f]; i < s->cell_offset[f + 1]; i++)
+            mark[s->id[i]] = f + 1;
+        for (int64_t i = s->anchor_offset[f]; i < s->anchor_offset[f + 1] && rc == 0; i++)
+            if (mark[s->anchor_cell[i]] != f + 1)
+                rc = cc_error_set(err,
+                                  "%s/anchors/cell: row %lld is %lld, not a cell of its frame "
+                                  "%zu, where one of the frame's cells was expected",
+                                  where, (long long)i, (long long)s->anchor_cell[i], f);
+    }
+    free(mark);
+    return rc;
+}
+
+/* The anchors (sorted within each frame, of cells below the id bound and
+ * in their frame) and the grid (evenly spaced, increasing within each
+ * frame). */
 static int check_substrate(const char *where, const cc_h5r_sample *s, cc_error *err)
 {
     size_t na = s->n_anchor_rows, ng = s->n_grid_rows;
@@ -838,7 +883,9 @@ static int check_substrate(const char *where, const cc_h5r_sample *s, cc_error *
                       "a finite displacement within 1e12 um", err) ||
             finite_in(where, "anchors", "force", s->anchor_force, na, -MAX_FORCE, MAX_FORCE,
                       "a finite force within 1e100 nN", err) ||
-            ordered_in_frames(where, "anchors", s->anchor_x, s->anchor_offset, s->n_frames, 0, err))
+            ordered_in_frames(where, "anchors", s->anchor_x, s->anchor_offset, s->n_frames, 0,
+                              err) ||
+            anchors_on_cells(where, s, err))
             return -1;
     }
     if (s->grid_offset &&
@@ -846,7 +893,8 @@ static int check_substrate(const char *where, const cc_h5r_sample *s, cc_error *
                    "a finite place within 1e12 um", err) ||
          finite_in(where, "grid", "u", s->grid_u, ng, -MAX_LENGTH, MAX_LENGTH,
                    "a finite displacement within 1e12 um", err) ||
-         ordered_in_frames(where, "grid", s->grid_x, s->grid_offset, s->n_frames, 1, err)))
+         ordered_in_frames(where, "grid", s->grid_x, s->grid_offset, s->n_frames, 1, err) ||
+         evenly_spaced(where, s, err)))
         return -1;
     return 0;
 }

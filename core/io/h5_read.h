@@ -82,8 +82,10 @@ typedef struct cc_h5r_info {
  *   present, with their offsets (anchor_offset, grid_offset: 0 first,
  *   non-decreasing, ending at their rows), or wholly absent (NULL, 0
  *   rows); anchors/x non-decreasing and grid/x increasing within each
- *   frame, x and u at most 1e12 um and force at most 1e100 nN in size,
- *   anchors/cell in [0, id bound);
+ *   frame, grid/x evenly spaced (one spacing, the sample's first, in every
+ *   frame, to rounding), x and u at most 1e12 um and force at most 1e100 nN
+ *   in size, anchors/cell in [0, id bound) and, when cells are recorded,
+ *   the id of one of its frame's cells;
  * - ev_kind in 0..4, ev_step >= 0, ev_time finite; the cell of a
  *   protrusion, flip or division in [0, id bound), of a wall release or
  *   ring closure -1; a flip's other -1 or +1, a division's other (the

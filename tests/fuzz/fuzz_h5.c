@@ -96,6 +96,16 @@ static const char *const columns[] = {"frames/step",
                                       "cells/polarity",
                                       "cells/attached",
                                       "springs/tension",
+                                      "cells/substrate_u",
+                                      "cells/strain_energy",
+                                      "frames/anchor_offset",
+                                      "frames/grid_offset",
+                                      "anchors/x",
+                                      "anchors/u",
+                                      "anchors/force",
+                                      "anchors/cell",
+                                      "grid/x",
+                                      "grid/u",
                                       "events/step",
                                       "events/time",
                                       "events/kind",
@@ -381,8 +391,9 @@ static void apply_edit(hid_t f, const uint8_t *e)
         break;
     }
     default: { /* offsets: decreasing, negative or past the end */
-        snprintf(path, sizeof path, "%s/frames/%s", sample,
-                 e[2] & 1 ? "spring_offset" : "cell_offset");
+        static const char *const offsets[] = {"cell_offset", "spring_offset", "anchor_offset",
+                                              "grid_offset"};
+        snprintf(path, sizeof path, "%s/frames/%s", sample, offsets[e[2] % COUNT(offsets)]);
         put_value(f, path, e[3], e[4], e[5]);
         break;
     }
@@ -459,10 +470,22 @@ static void check_guarantees(const cc_h5r_sample *s)
             REQUIRE(s->anchor_cell[i] >= 0 && (size_t)s->anchor_cell[i] < s->id_bound);
             REQUIRE(i == s->anchor_offset[f] || s->anchor_x[i] >= s->anchor_x[i - 1]);
         }
+    for (size_t f = 0; s->anchor_offset && s->id && f < s->n_frames; f++)
+        for (int64_t i = s->anchor_offset[f]; i < s->anchor_offset[f + 1]; i++) {
+            int64_t c = s->cell_offset[f];
+            while (c < s->cell_offset[f + 1] && s->id[c] != s->anchor_cell[i])
+                c++;
+            REQUIRE(c < s->cell_offset[f + 1]); /* the anchor's cell is in its frame */
+        }
+    double h = 0;
     for (size_t f = 0; s->grid_offset && f < s->n_frames; f++)
         for (int64_t i = s->grid_offset[f]; i < s->grid_offset[f + 1]; i++) {
             REQUIRE(isfinite(s->grid_x[i]) && isfinite(s->grid_u[i]));
-            REQUIRE(i == s->grid_offset[f] || s->grid_x[i] > s->grid_x[i - 1]);
+            if (i == s->grid_offset[f]) continue;
+            REQUIRE(s->grid_x[i] > s->grid_x[i - 1]);
+            double d = s->grid_x[i] - s->grid_x[i - 1];
+            if (h == 0) h = d;
+            REQUIRE(fabs(d - h) <= 1e-6 * h + 1e-12 * fabs(s->grid_x[i])); /* evenly spaced */
         }
     for (size_t e = 0; e < s->n_events; e++) {
         REQUIRE(s->ev_kind[e] >= 0 && s->ev_kind[e] <= 4 && isfinite(s->ev_time[e]));
