@@ -9,29 +9,49 @@
 # merge reads through). The seeds old_*.h5 are files of an
 # earlier layout (before cells/substrate_u and cells/strain_energy), kept
 # as they are: the reader still reads them. Run it after a change of the
-# output's layout. Needs h5repack (hdf5-tools).
+# output's layout. Needs h5repack (hdf5-tools) and python3 with h5py; the
+# seeds' paths (model source, plugin files) are made relative.
 # Usage: bash tests/fuzz/make_h5_seeds.sh PATH_TO_cellclutch
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 exe=$(cd "$(dirname "${1:?path to cellclutch}")" && pwd)/$(basename "$1")
-models=$here/../../models
+models=$(cd "$here/../../models" && pwd)
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
 out=$here/corpus_h5
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
-# keep NAME: the file NAME.h5 of the folder into the corpus as written;
-# small NAME: laid out contiguously (the chunks' fill dominates a small
-# file), so that it stays below -max_len for the raw-image inputs.
+# keep NAME [OPTION]: the file NAME.h5 of the folder into the corpus, its
+# paths made relative and repacked by h5repack (which drops the space of the
+# old strings) with OPTION; small NAME: laid out contiguously (the chunks'
+# fill dominates a small file), so that it stays below -max_len for the
+# raw-image inputs.
 keep() {
-    cp "$1.h5" "$out/$1.h5"
+    "$py" - "$1.h5" "$here/../.." <<'PY'
+import os, sys, h5py
+top = os.path.realpath(sys.argv[2])
+def rel(v):
+    s = v.decode() if isinstance(v, bytes) else str(v)
+    if s.startswith(top + "/"):
+        return s[len(top) + 1:]
+    if s.startswith("/"):
+        return s.rsplit("/", 1)[-1]
+    return s
+with h5py.File(sys.argv[1], "r+") as f:
+    def visit(name, o):
+        for k in ("path", "model_source"):
+            if k in o.attrs:
+                o.attrs[k] = rel(o.attrs[k])
+    visit("/", f)
+    f.visititems(visit)
+PY
+    rm -f "$out/$1.h5"
+    h5repack ${2:+"$2"} "$1.h5" "$out/$1.h5"
     echo "wrote corpus_h5/$1.h5 ($(stat -c %s "$out/$1.h5") bytes)"
 }
-small() {
-    mv "$1.h5" "$1.chunked.h5"
-    h5repack -l CONTI "$1.chunked.h5" "$1.h5"
-    keep "$1"
-}
+small() { keep "$1" "-lCONTI"; }
 
 run() { "$exe" run "$@" -q 2>/dev/null; }
 
@@ -101,7 +121,7 @@ name: elastic_sweep
 cells: {count: 2, polarity: [-1, 1]}
 mechanisms:
   substrate: {plugin: elastic_layer, E_h: 200, kappa: 0.005}
-run: {steps: 20, samples: 1}
+run: {steps: 10, samples: 1}
 output: {every: 10, substrate_grid_spacing: 5}
 sweep:
   product:
