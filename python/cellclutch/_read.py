@@ -13,7 +13,8 @@ import numpy as np
 import pandas as pd
 
 from ._model import CellclutchError
-from ._result import ANCHOR_COLUMNS, GRID_COLUMNS, SUMMARY_KEYS, Result, Sample, _OneSample
+from ._result import SUMMARY_KEYS, Result, Sample, _OneSample
+from ._substrate_check import GROUPS, check_anchor_cells, read_group
 
 _CELL_NAMES = ("id", "parent", "x", "half_length", "polarity", "tension", "traction",
                "head_force", "attached", "substrate_u", "strain_energy")
@@ -52,14 +53,16 @@ def _load(path: str, group: str) -> dict:
         for n in _CELL_NAMES:
             out[n] = get("cells/" + n)
         out["spring_tension"] = get("springs/tension")
-        for group, columns in (("anchors", ANCHOR_COLUMNS), ("grid", GRID_COLUMNS)):
-            off = get("frames/" + group.rstrip("s") + "_offset")
-            if off is not None:
-                out[group.rstrip("s") + "_offset"] = off
-                for _, name, key in columns:
-                    out[key] = get(group + "/" + name)
+        # an elastic substrate's record, checked as the command line checks it
+        where = f"{path}:{g.name}"
+        n_frames = len(out["step"]) if out["step"] is not None else 0
+        for group in ("anchors", "grid"):
+            part = read_group(where, g, group, n_frames)
+            if part is not None:
+                out.update(part)
         for n in _EVENT_NAMES:
             out["event_" + n] = get("events/" + n)
+        check_anchor_cells(where, out)
     empty = {"step": np.int64, "time": np.float64, "cell_offset": np.uint64,
              "spring_offset": np.uint64}
     for k, dt in empty.items():
@@ -77,8 +80,11 @@ _SIZE_OF = {"cells": "cells/x", "springs": "springs/tension", "events": "events/
 def _rows(path: str, group: str, kind: str) -> int:
     import h5py
     with h5py.File(path, "r") as f:
-        d = f[group].get(_SIZE_OF[kind])
-        return 0 if d is None else int(d.shape[0])
+        g = f[group]
+        if kind in GROUPS and ("frames/" + GROUPS[kind][0] in g) != (kind in g):
+            read_group(f"{path}:{g.name}", g, kind, 0)  # refuses the half of a group
+        d = g.get(_SIZE_OF[kind])
+        return 0 if d is None or not hasattr(d, "shape") or d.ndim < 1 else int(d.shape[0])
 
 
 def _summary_row(a: dict) -> dict:

@@ -1,0 +1,180 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Hostile elastic-substrate records (anchors/, grid/ and their offsets in
+# frames/), crafted with h5py from a real elastic run with divisions and
+# from a one-shard elastic sweep: offsets decreasing, past the rows, not
+# starting at 0, of the wrong length; anchors/cell out of range, negative or
+# not a cell of its frame; x out of order; NaN and inf; a grid not evenly
+# spaced; a group without its offsets and offsets without their group; a
+# column missing, short or long; wrong types; a 2-D or scalar dataset. Each
+# is refused with one line naming the file and the dataset, never a crash,
+# by analyze --what substrate and plot --what substrate-displacement (exit
+# 2), by merge (exit 2, nothing written), by the Python package's
+# Result.anchors() and grid() (CellclutchError) and by the C API's
+# cellclutch_analyze_json (through the package, CELLCLUTCH_BAD_INPUT).
+# usage: bash hostile_substrate.sh PATH_TO_cellclutch SOURCE_DIR
+source "$(dirname "$0")/common.bash"
+cd "$TMP" || exit 1
+need_h5py
+
+"$EXE" run "$SRC/models/elastic_split_cluster.yaml" --set cells.count=3 --set run.steps=30 \
+    --samples 1 --set output.substrate_grid_spacing=5 \
+    --set mechanisms.division.plugin=tension_threshold --set mechanisms.division.T_div=0.01 \
+    --set mechanisms.division.k_div=2 -o base.h5 --quiet 2>/dev/null || fail "base run"
+cat >es.yaml <<'EOF'
+name: elastic_sweep
+cells: {count: 3, polarity: [-1, 1, 1]}
+mechanisms:
+  substrate: {plugin: elastic_layer, E_h: 200, kappa: 0.005}
+run: {steps: 30, samples: 1}
+output: {every: 10, substrate_grid_spacing: 5}
+sweep:
+  product:
+    mechanisms.substrate.E_h: [100, 200]
+EOF
+"$EXE" sweep es.yaml --shard 0/1 -o shard.h5 --quiet || fail "the elastic shard"
+for f in base shard; do
+    "$PY" - "$f.h5" <<'EOF' || fail "$f.h5 lacks the substrate's records it is to be crafted from"
+import sys, h5py
+f = h5py.File(sys.argv[1], "r")
+S = "samples/000000" if "samples" in f else "points/000000/samples/000000"
+for d in ("frames/anchor_offset", "frames/grid_offset", "anchors/x", "anchors/cell", "grid/x"):
+    assert len(f[S + "/" + d]) > 3, d
+EOF
+done
+"$EXE" analyze base.h5 --what substrate >/dev/null || fail "the base file must analyze"
+"$EXE" plot base.h5 --what substrate-displacement -o base.png >/dev/null || fail "the base file must plot"
+"$EXE" merge merged.h5 shard.h5 >/dev/null || fail "the shard must merge"
+
+# The cases: NAME DATASET CODE, one a line; CODE edits f (a copy opened r+)
+# at its sample group S, with np and replace(PATH, DATA) at hand; DATASET
+# is the object the refusal names (under the sample's group).
+cat >cases.txt <<'EOF'
+aoff_decreasing frames/anchor_offset v = f[S + "/frames/anchor_offset"]; a = v[()]; a[2] = a[1] - 1; v[...] = a
+aoff_past_rows frames/anchor_offset v = f[S + "/frames/anchor_offset"]; a = v[()]; a[-1] += 5; v[...] = a
+aoff_not_zero frames/anchor_offset v = f[S + "/frames/anchor_offset"]; a = v[()]; a[0] = 1; v[...] = a
+aoff_short frames/anchor_offset replace(S + "/frames/anchor_offset", f[S + "/frames/anchor_offset"][:-1])
+aoff_float frames/anchor_offset replace(S + "/frames/anchor_offset", f[S + "/frames/anchor_offset"][()].astype("f8"))
+aoff_2d frames/anchor_offset replace(S + "/frames/anchor_offset", np.stack([f[S + "/frames/anchor_offset"][()]] * 2, axis=1))
+goff_decreasing frames/grid_offset v = f[S + "/frames/grid_offset"]; a = v[()]; a[2] = a[1] - 1; v[...] = a
+goff_past_rows frames/grid_offset v = f[S + "/frames/grid_offset"]; a = v[()]; a[-1] += 5; v[...] = a
+goff_not_zero frames/grid_offset v = f[S + "/frames/grid_offset"]; a = v[()]; a[0] = 1; v[...] = a
+goff_long frames/grid_offset replace(S + "/frames/grid_offset", np.append(f[S + "/frames/grid_offset"][()], 0))
+acell_huge anchors/cell v = f[S + "/anchors/cell"]; a = v[()]; a[3] = 10**6; v[...] = a
+acell_negative anchors/cell v = f[S + "/anchors/cell"]; a = v[()]; a[3] = -2; v[...] = a
+acell_not_in_frame anchors/cell v = f[S + "/anchors/cell"]; a = v[()]; a[0] = f[S + "/cells/id"][()].max() + 1; v[...] = a
+acell_float anchors/cell replace(S + "/anchors/cell", f[S + "/anchors/cell"][()].astype("f8"))
+ax_unsorted anchors/x v = f[S + "/anchors/x"]; a = v[()]; a[1], a[2] = a[2] + 1, a[1]; v[...] = a
+ax_inf anchors/x v = f[S + "/anchors/x"]; a = v[()]; a[-1] = np.inf; v[...] = a
+ax_huge anchors/x v = f[S + "/anchors/x"]; a = v[()]; a[-1] = 1e300; v[...] = a
+ax_int anchors/x replace(S + "/anchors/x", f[S + "/anchors/x"][()].astype("i4"))
+au_nan anchors/u v = f[S + "/anchors/u"]; a = v[()]; a[4] = np.nan; v[...] = a
+af_nan anchors/force v = f[S + "/anchors/force"]; a = v[()]; a[0] = np.nan; v[...] = a
+au_short anchors/u replace(S + "/anchors/u", f[S + "/anchors/u"][:-1])
+au_missing anchors/u del f[S + "/anchors/u"]
+gx_unsorted grid/x v = f[S + "/grid/x"]; a = v[()]; a[1], a[2] = a[2], a[1]; v[...] = a
+gx_nan grid/x v = f[S + "/grid/x"]; a = v[()]; a[0] = np.nan; v[...] = a
+gx_uneven grid/x v = f[S + "/grid/x"]; a = v[()]; a[3] += 1.5; v[...] = a
+gu_inf grid/u v = f[S + "/grid/u"]; a = v[()]; a[5] = -np.inf; v[...] = a
+gu_long grid/u replace(S + "/grid/u", np.append(f[S + "/grid/u"][()], 0.))
+gu_strings grid/u replace(S + "/grid/u", np.array([b"x"] * len(f[S + "/grid/u"]), dtype="S8"))
+gu_2d grid/u replace(S + "/grid/u", np.stack([f[S + "/grid/u"][()]] * 2, axis=1))
+gu_scalar grid/u replace(S + "/grid/u", 1.0)
+anchors_no_offsets frames/anchor_offset del f[S + "/frames/anchor_offset"]
+aoff_no_anchors frames/anchor_offset del f[S + "/anchors"]
+grid_no_offsets frames/grid_offset del f[S + "/frames/grid_offset"]
+goff_no_grid frames/grid_offset del f[S + "/grid"]
+EOF
+n_cases=$(wc -l <cases.txt)
+
+# Every case, from the run (NAME.h5) and from the shard (NAME.shard.h5).
+"$PY" - cases.txt <<'EOF' || fail "crafting the cases"
+import shutil, sys, h5py, numpy as np
+for line in open(sys.argv[1]):
+    name, dataset, code = line.rstrip("\n").split(" ", 2)
+    for base, out, S in (("base.h5", name + ".h5", "samples/000000"),
+                         ("shard.h5", name + ".shard.h5", "points/000000/samples/000000")):
+        shutil.copy(base, out)
+        with h5py.File(out, "r+") as f:
+            def replace(path, data):
+                del f[path]
+                f.create_dataset(path, data=data)
+            exec(code)
+EOF
+
+# refused CASE TEXT ARGS...: cellclutch ARGS exits 2 (never a signal or a
+# sanitizer's report) with one line on stderr that holds TEXT.
+refused() {
+    local name=$1 text=$2
+    shift 2
+    "$EXE" "$@" >"$TMP/out" 2>"$TMP/err"
+    local got=$?
+    [ "$got" -lt 128 ] || { cat "$TMP/err" >&2; fail "$name: killed by a signal ($got)"; }
+    [ "$got" -eq 2 ] || { cat "$TMP/err" >&2; fail "$name: $1 exit $got, expected 2"; }
+    grep -F -- "$text" "$TMP/err" >/dev/null || { cat "$TMP/err" >&2; fail "$name: $1: stderr lacks: $text"; }
+    [ "$(wc -l <"$TMP/err")" -eq 1 ] || { cat "$TMP/err" >&2; fail "$name: $1: more than one line"; }
+}
+
+while read -r name dataset _; do
+    refused "$name" "cellclutch analyze: $name.h5:/samples/000000/$dataset: " \
+        analyze "$name.h5" --what substrate
+    refused "$name" "cellclutch plot: $name.h5:/samples/000000/$dataset: " \
+        plot "$name.h5" --what substrate-displacement -o "$name.png"
+    [ ! -e "$name.png" ] || fail "$name: plot wrote $name.png from a refused file"
+    refused "$name" "cellclutch: merge: $name.shard.h5:/points/000000/samples/000000/$dataset: " \
+        merge "$name.merged.h5" "$name.shard.h5"
+    [ ! -e "$name.merged.h5" ] || fail "$name: merge wrote a file from a refused shard"
+done <cases.txt
+
+# Two messages in full: what was expected, and where.
+refused gx_uneven "gx_uneven.h5:/samples/000000/grid/x: row 3 is " analyze gx_uneven.h5 --what substrate
+expect_in "$TMP/err" ", 6.5 from row 2 ("
+expect_in "$TMP/err" ") of frame 0 where the grid's spacing 5 was expected (points x = k h)"
+refused acell_not_in_frame "acell_not_in_frame.h5:/samples/000000/anchors/cell: row 0 is " \
+    analyze acell_not_in_frame.h5 --what substrate
+expect_in "$TMP/err" ", not a cell of its frame 0, where one of the frame's cells was expected"
+
+# A file recording only one of the groups is a valid file (output.substrate).
+"$EXE" run "$SRC/models/elastic_split_cluster.yaml" --set cells.count=3 --set run.steps=30 \
+    --samples 1 --set 'output.substrate=[grid]' -o grid_only.h5 --quiet 2>/dev/null || fail "grid only run"
+run_cc 0 analyze grid_only.h5 --what substrate
+run_cc 0 plot grid_only.h5 --what substrate-displacement -o grid_only.png
+
+# The Python package (h5py reader) and the C API (cellclutch_analyze_json)
+# on the same files: an error naming the file and the dataset, nothing else.
+lib=$(dirname "$EXE")/libcellclutch.so.1
+if [ ! -e "$lib" ]; then
+    echo "note: no $lib; the Python package's checks are not run" >&2
+elif ldd "$lib" | grep -E 'libasan|libubsan' >/dev/null; then
+    echo "note: $lib is a sanitizer build; the Python package's checks are not run" >&2
+else
+    PYTHONPATH="$SRC/python" CELLCLUTCH_LIBRARY="$lib" "$PY" - cases.txt "$n_cases" <<'EOF' || fail "Python reader"
+import sys, warnings
+import cellclutch
+checked = 0
+for line in open(sys.argv[1]):
+    name, dataset, _ = line.rstrip("\n").split(" ", 2)
+    path = name + ".h5"
+    want = f"{path}:/samples/000000/{dataset}: "
+    for what in ("anchors", "grid"):
+        try:
+            getattr(cellclutch.read(path), what)()
+        except cellclutch.CellclutchError as e:
+            assert str(e).startswith(want) and "\n" not in str(e), (name, what, str(e))
+        else:
+            raise AssertionError(f"{name}: Result.{what}() accepted the file")
+    try:
+        cellclutch.analyze(path, "substrate")
+    except ValueError as e:
+        assert str(e).startswith(want) and "\n" not in str(e), (name, "C API", str(e))
+    else:
+        raise AssertionError(f"{name}: cellclutch_analyze_json accepted the file")
+    checked += 1
+assert checked == int(sys.argv[2]), checked
+r = cellclutch.read("shard.h5")
+a, g = r.anchors(point=0), r.grid(point=0)
+assert len(a) > 0 and len(g) > 0
+r = cellclutch.read("grid_only.h5")
+assert len(r.anchors()) == 0 and len(r.grid()) > 0
+EOF
+fi
+echo "hostile_substrate: $n_cases cases refused by analyze, plot, merge, Python and the C API"
