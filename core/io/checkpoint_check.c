@@ -179,6 +179,33 @@ static int check_cell(const cc_saved_sim *v, size_t j, long sample, const cc_mod
     return 0;
 }
 
+/* How far an attached adhesion's place s may be from its anchor + u (an
+ * elastic substrate's, state.h: s = anchor + u after every equilibrium),
+ * relative to the place: rounding is some 1e-16. */
+#define PLACE_TOLERANCE 1e-9
+
+/* An elastic substrate's anchor (NAN: not placed, or a rigid substrate's)
+ * and displacement of adhesion a: either sane, and a placed anchor of an
+ * attached one at s - u. A detached adhesion keeps the last ones it had. */
+static int check_anchor(const cc_saved_sim *v, size_t j, size_t i, long sample, char *why,
+                        size_t size)
+{
+    size_t a = j * v->A + i;
+    double anchor = v->anchor[a], u = v->u[a];
+    if ((!isnan(anchor) && !finite_place(anchor)) || !finite_place(u))
+        return REFUSE("sample %ld, cell %zu, adhesion %zu (%s), field 'anchor' or 'u': %g, %g, "
+                      "expected NaN or a place within %g um, and a displacement within it",
+                      sample, j, i, v->att[a] ? "attached" : "detached", anchor, u,
+                      CC_CKPT_MAX_PLACE);
+    if (v->att[a] && !isnan(anchor) &&
+        !(fabs(v->s[a] - (anchor + u)) <= PLACE_TOLERANCE * fmax(1, fabs(v->s[a]))))
+        return REFUSE("sample %ld, cell %zu, adhesion %zu, field 'anchor' or 'u': anchor %.17g + "
+                      "u %.17g is not the adhesion's place s = %.17g (an elastic substrate "
+                      "keeps s = anchor + u)",
+                      sample, j, i, anchor, u, v->s[a]);
+    return 0;
+}
+
 /* Cell j's adhesions: flags 0 or 1, ratios in [-1, 1], attached anchors
  * finite, the order a permutation with the attached ones first. */
 static int check_adhesions(const cc_saved_sim *v, size_t j, long sample, char *why, size_t size)
@@ -196,10 +223,7 @@ static int check_adhesions(const cc_saved_sim *v, size_t j, long sample, char *w
             return REFUSE("sample %ld, cell %zu, adhesion %zu, field 's': %g", sample, j, i,
                           v->s[a]);
         /* an elastic substrate's anchor (NAN: placed at the next equilibrium) and displacement */
-        if (v->att[a] && ((v->anchor[a] == v->anchor[a] && !finite_place(v->anchor[a])) ||
-                          !finite_place(v->u[a])))
-            return REFUSE("sample %ld, cell %zu, adhesion %zu, field 'anchor' or 'u': %g, %g",
-                          sample, j, i, v->anchor[a], v->u[a]);
+        if (check_anchor(v, j, i, sample, why, size) != 0) return -1;
         attached += v->att[a];
     }
     if (v->attached[j] < 0 || (size_t)v->attached[j] != attached)
@@ -326,6 +350,17 @@ cc_sim *cc_ckpt_restore_sim(const cc_model *m, unsigned long long seed, long sam
 
 /* ---- checking against the model ---------------------------------------------- */
 
+/* A rigid substrate (no layer operations) leaves every anchor NAN and u 0. */
+static int rigid_anchors(const cc_saved_sim *v, long sample, char *why, size_t size)
+{
+    for (size_t a = 0; a < v->n * v->A; a++)
+        if (!isnan(v->anchor[a]) || v->u[a] != 0)
+            return REFUSE("sample %ld, cell %zu, adhesion %zu, field 'anchor' or 'u': %g, %g on "
+                          "a rigid substrate, which leaves them NaN and 0",
+                          sample, a / v->A, a % v->A, v->anchor[a], v->u[a]);
+    return 0;
+}
+
 int cc_checkpoint_check(cc_checkpoint *c, const cc_model *m, cc_error *err)
 {
     char why[512];
@@ -334,6 +369,10 @@ int cc_checkpoint_check(cc_checkpoint *c, const cc_model *m, cc_error *err)
     if (c->has_current) {
         cc_error inner = {{0}};
         cc_sim *sim = cc_ckpt_restore_sim(m, c->seed, c->current, 0, &c->sim, &inner);
+        if (sim && !sim->st.layer.ops && rigid_anchors(&c->sim, c->current, why, sizeof why)) {
+            cc_sim_free(sim);
+            return cc_error_set(err, "checkpoint '%s' is refused: %s", c->path, why);
+        }
         int rc = sim ? cc_check_invariants(sim, "the checkpoint", &inner) : -1;
         cc_sim_free(sim);
         if (rc != 0)

@@ -10,7 +10,10 @@
 # by analyze --what substrate and plot --what substrate-displacement (exit
 # 2), by merge (exit 2, nothing written), by the Python package's
 # Result.anchors() and grid() (CellclutchError) and by the C API's
-# cellclutch_analyze_json (through the package, CELLCLUTCH_BAD_INPUT).
+# cellclutch_analyze_json (through the package, CELLCLUTCH_BAD_INPUT). And
+# checkpoints of an elastic run with their anchors and displacements
+# altered (NaN, inf, beyond the places a file may hold, off the adhesion's
+# place, on a detached adhesion, an array short), refused by resume.
 # usage: bash hostile_substrate.sh PATH_TO_cellclutch SOURCE_DIR
 source "$(dirname "$0")/common.bash"
 cd "$TMP" || exit 1
@@ -177,4 +180,121 @@ r = cellclutch.read("grid_only.h5")
 assert len(r.anchors()) == 0 and len(r.grid()) > 0
 EOF
 fi
-echo "hostile_substrate: $n_cases cases refused by analyze, plot, merge, Python and the C API"
+
+# ---- checkpoints (format 8): an elastic run's anchors and displacements
+# altered, the file sealed again with its SHA-256 (anyone can compute it):
+# resume refuses each (exit 2) naming the checkpoint, the cell, the
+# adhesion and the field, and writes nothing.
+
+# stopped NAME ARGS...: `cellclutch run ARGS --checkpoint-every 2000 -o
+# NAME.h5` stopped by SIGINT once its first checkpoint is there.
+stopped() {
+    local name=$1 tries=0
+    shift
+    "$EXE" run "$@" --checkpoint-every 2000 -o "$name.h5" -q 2>/dev/null &
+    local pid=$!
+    until [ -s "$name.h5.ckpt" ]; do
+        sleep 0.02
+        tries=$((tries + 1))
+        [ "$tries" -lt 3000 ] || { kill -INT "$pid"; fail "$name: no checkpoint"; }
+    done
+    kill -INT "$pid" 2>/dev/null
+    wait "$pid"
+    [ -s "$name.h5.ckpt" ] || fail "$name: the run finished before it was stopped"
+}
+# three cells and no division (so three cells' adhesions end the file), 18 adhesions each
+stopped elastic "$SRC/models/cluster50_random.yaml" --set cells.count=3 --set run.steps=200000 \
+    --set output.every=5000 --set mechanisms.substrate.plugin=elastic_layer \
+    --set mechanisms.substrate.kappa=0.005 --set output.substrate_grid_spacing=5
+stopped rigid "$SRC/models/two_cells_head_on.yaml" --set run.steps=200000 --set output.every=5000
+
+# The adhesions' arrays end a checkpoint of a sample in progress, before
+# its digest (io/checkpoint_file.c): r, s (doubles), att, recent (bytes),
+# anchor, u (doubles), order (4-byte), n cells x A adhesions each.
+"$PY" - <<'EOF' || fail "crafting the checkpoints"
+import hashlib, numpy as np
+SPANS = {"s": (8, "f8"), "att": (16, "u1"), "anchor": (18, "f8"), "u": (26, "f8"), "order": (34, "u4")}
+def crafted(src, n, A, cases):
+    whole = open(src, "rb").read()
+    body = len(whole) - 32
+    assert hashlib.sha256(whole[:body]).digest() == whole[body:], src + ": not sealed"
+    nA = n * A
+    o = body - nA * 38
+    def span(name):
+        k, dt = SPANS[name]
+        return o + k * nA, o + k * nA + nA * np.dtype(dt).itemsize, dt
+    def get(b, name):
+        lo, hi, dt = span(name)
+        return np.frombuffer(bytes(b[lo:hi]), dt).copy()
+    def put(b, name, v):
+        lo, hi, dt = span(name)
+        b[lo:hi] = np.asarray(v, dt).tobytes()
+    att, anchor = get(whole, "att"), get(whole, "anchor")
+    order = get(whole, "order").reshape(n, A)
+    assert set(att.tolist()) <= {0, 1} and all(sorted(r) == list(range(A)) for r in order), src
+    placed = np.flatnonzero((att == 1) & ~np.isnan(anchor))
+    stale = np.flatnonzero((att == 0) & ~np.isnan(anchor))
+    for name, what, pick, edit in cases:
+        b = bytearray(whole[:body])
+        i = int({"placed": placed, "stale": stale, "any": np.arange(nA)}[pick][0])
+        if what == "cut":  # the u array 8 bytes short
+            del b[span("u")[0]:span("u")[0] + 8]
+        elif what == "anchor at s":  # s = anchor + u holds
+            v = get(b, "anchor")
+            v[i] = get(b, "s")[i]
+            put(b, "anchor", v)
+        else:
+            v = get(b, what)
+            v[i] = edit(v[i])
+            put(b, what, v)
+        b += hashlib.sha256(bytes(b)).digest()
+        open(name + ".h5.ckpt", "wb").write(bytes(b))
+        open(name + ".where", "w").write(f"cell {i // A}, adhesion {i % A}")
+crafted("elastic.h5.ckpt", 3, 18, [
+    ("ck_u_nan", "u", "placed", lambda x: np.nan),
+    ("ck_anchor_inf", "anchor", "placed", lambda x: np.inf),
+    ("ck_anchor_far", "anchor", "placed", lambda x: 1e13),
+    ("ck_anchor_moved", "anchor", "placed", lambda x: x + 30),
+    ("ck_u_moved", "u", "placed", lambda x: x + 0.5),
+    ("ck_detached_anchor_inf", "anchor", "stale", lambda x: np.inf),
+    ("ck_detached_u_nan", "u", "stale", lambda x: np.nan),
+    ("ck_anchor_detached", "att", "placed", lambda x: 0),
+    ("ck_u_short", "cut", "placed", None)])
+crafted("rigid.h5.ckpt", 2, 18, [("ck_rigid_anchor", "anchor at s", "any", None),
+                                 ("ck_rigid_u", "u", "any", lambda x: 0.25)])
+EOF
+
+# ck_refused NAME TEXT: resume refuses NAME.h5.ckpt naming it, with TEXT, and writes nothing.
+ck_refused() {
+    local name=$1 text=$2
+    "$EXE" resume "$name.h5.ckpt" -o "$name.out.h5" --no-summary -q >"$TMP/out" 2>"$TMP/err"
+    local got=$?
+    [ "$got" -eq 2 ] || { cat "$TMP/err" >&2; fail "$name: resume exit $got, expected 2"; }
+    expect_in "$TMP/err" "checkpoint '$name.h5.ckpt' is refused: sample 0, $text"
+    [ "$(wc -l <"$TMP/err")" -eq 1 ] || { cat "$TMP/err" >&2; fail "$name: more than one line"; }
+    [ ! -e "$name.out.h5" ] || fail "$name: refused, but an output was written"
+    [ -e "$name.h5.ckpt" ] || fail "$name: refused, but the checkpoint was removed"
+}
+expected="expected NaN or a place within 1e+12 um, and a displacement within it"
+ck_refused ck_u_nan "$(cat ck_u_nan.where) (attached), field 'anchor' or 'u': "
+expect_in "$TMP/err" ", nan, $expected"
+ck_refused ck_anchor_inf "$(cat ck_anchor_inf.where) (attached), field 'anchor' or 'u': inf, "
+ck_refused ck_anchor_far "$(cat ck_anchor_far.where) (attached), field 'anchor' or 'u': 1e+13, "
+ck_refused ck_anchor_moved "$(cat ck_anchor_moved.where), field 'anchor' or 'u': anchor "
+expect_in "$TMP/err" "is not the adhesion's place s = "
+ck_refused ck_u_moved "$(cat ck_u_moved.where), field 'anchor' or 'u': anchor "
+ck_refused ck_detached_anchor_inf \
+    "$(cat ck_detached_anchor_inf.where) (detached), field 'anchor' or 'u': inf, "
+ck_refused ck_detached_u_nan "$(cat ck_detached_u_nan.where) (detached), field 'anchor' or 'u': "
+expect_in "$TMP/err" ", nan, $expected"
+ck_refused ck_anchor_detached "$(cut -d, -f1 ck_anchor_detached.where), field 'attached': "
+ck_refused ck_u_short "field 'adhesion order': "
+ck_refused ck_rigid_anchor "$(cat ck_rigid_anchor.where), field 'anchor' or 'u': "
+expect_in "$TMP/err" ", 0 on a rigid substrate, which leaves them NaN and 0"
+ck_refused ck_rigid_u "$(cat ck_rigid_u.where), field 'anchor' or 'u': nan, 0.25 on a rigid substrate"
+# the untouched ones resume
+run_cc 0 resume elastic.h5.ckpt -o elastic_resumed.h5 --no-summary -q
+run_cc 0 analyze elastic_resumed.h5 --what substrate
+run_cc 0 resume rigid.h5.ckpt -o rigid_resumed.h5 --no-summary -q
+
+echo "hostile_substrate: $n_cases hostile files refused by analyze, plot, merge, Python and the C API; 11 checkpoints by resume"
