@@ -81,8 +81,10 @@ def _rows(path: str, group: str, kind: str) -> int:
     import h5py
     with h5py.File(path, "r") as f:
         g = f[group]
-        if kind in GROUPS and ("frames/" + GROUPS[kind][0] in g) != (kind in g):
-            read_group(f"{path}:{g.name}", g, kind, 0)  # refuses the half of a group
+        if kind in GROUPS:  # checked as arrays() will read it
+            n_frames = len(g["frames/step"]) if "frames/step" in g else 0
+            part = read_group(f"{path}:{g.name}", g, kind, n_frames)
+            return 0 if part is None else len(part[kind.rstrip("s") + "_x"])
         d = g.get(_SIZE_OF[kind])
         return 0 if d is None or not hasattr(d, "shape") or d.ndim < 1 else int(d.shape[0])
 

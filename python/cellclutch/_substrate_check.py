@@ -30,10 +30,30 @@ def _fail(where: str, name: str, what: str):
     raise CellclutchError(f"{where}/{name}: {what}")
 
 
+def _hard(where: str, g, path: str) -> bool:
+    """Whether `path` (under group g) is there, every step of it a hard link:
+    a soft or external link is refused, so that a file cannot make the
+    reader open another (as the command line's reader refuses them)."""
+    import h5py
+    at = g
+    parts = path.split("/")
+    for k, part in enumerate(parts):
+        link = at.get(part, getlink=True) if isinstance(at, h5py.Group) else None
+        if link is None:
+            return False
+        if not isinstance(link, h5py.HardLink):
+            kind = "an external" if isinstance(link, h5py.ExternalLink) else "a soft"
+            _fail(where, "/".join(parts[:k + 1]),
+                  f"{kind} link where an object of this file was expected")
+        at = at[part]
+    return True
+
+
 def _column(where: str, g, name: str, kind: str) -> np.ndarray:
     """Dataset `name` of group g: one-dimensional, of the number class `kind`."""
+    import h5py
     d = g[name]
-    if not hasattr(d, "shape") or not hasattr(d, "dtype"):
+    if not isinstance(d, h5py.Dataset):
         _fail(where, name, "not a dataset")
     if d.ndim != 1:
         _fail(where, name, f"has rank {d.ndim} where a one-dimensional dataset was expected")
@@ -51,10 +71,13 @@ def read_group(where: str, g, group: str, n_frames: int) -> dict | None:
     sample has neither the group nor its offsets; CellclutchError when only
     one is there or anything is out of shape, order or range."""
     off_name, columns = GROUPS[group]
+    import h5py
     off_path = "frames/" + off_name
-    have_off, have_group = off_path in g, group in g
+    have_off, have_group = _hard(where, g, off_path), _hard(where, g, group)
     if not have_off and not have_group:
         return None
+    if have_group and not isinstance(g[group], h5py.Group):
+        _fail(where, group, "not a group")
     if not have_group:
         _fail(where, off_path, f"present without its group {group}/")
     if not have_off:
@@ -65,7 +88,7 @@ def read_group(where: str, g, group: str, n_frames: int) -> dict | None:
     prefix = group.rstrip("s") + "_"
     for name, kind, bound in columns:
         path = f"{group}/{name}"
-        if path not in g:
+        if not _hard(where, g, path):
             _fail(where, path, "missing, but the group holds the other columns")
         v = _column(where, g, path, kind)
         if rows is None:

@@ -5,12 +5,13 @@
 # starting at 0, of the wrong length; anchors/cell out of range, negative or
 # not a cell of its frame; x out of order; NaN and inf; a grid not evenly
 # spaced; a group without its offsets and offsets without their group; a
-# column missing, short or long; wrong types; a 2-D or scalar dataset. Each
-# is refused with one line naming the file and the dataset, never a crash,
-# by analyze --what substrate and plot --what substrate-displacement (exit
-# 2), by merge (exit 2, nothing written), by the Python package's
-# Result.anchors() and grid() (CellclutchError) and by the C API's
-# cellclutch_analyze_json (through the package, CELLCLUTCH_BAD_INPUT). And
+# column missing, short or long, a group or a link; wrong types; a 2-D or
+# scalar dataset. Each is refused with one line naming the file and the
+# dataset, never a crash, by analyze --what substrate and plot --what
+# substrate-displacement (exit 2), by merge (exit 2, nothing written), by
+# the Python package's Result.anchors() and grid() (CellclutchError) and by
+# the C API's cellclutch_analyze_json (through the package,
+# CELLCLUTCH_BAD_INPUT). And
 # checkpoints of an elastic run with their anchors and displacements
 # altered (NaN, inf, beyond the places a file may hold, off the adhesion's
 # place, on a detached adhesion, an array short), refused by resume.
@@ -86,6 +87,9 @@ anchors_no_offsets frames/anchor_offset del f[S + "/frames/anchor_offset"]
 aoff_no_anchors frames/anchor_offset del f[S + "/anchors"]
 grid_no_offsets frames/grid_offset del f[S + "/frames/grid_offset"]
 goff_no_grid frames/grid_offset del f[S + "/grid"]
+ax_group anchors/x del f[S + "/anchors/x"]; f.create_group(S + "/anchors/x")
+au_external anchors/u del f[S + "/anchors/u"]; f[S + "/anchors/u"] = h5py.ExternalLink("base.h5", "/" + S + "/anchors/u")
+gu_soft grid/u del f[S + "/grid/u"]; f[S + "/grid/u"] = h5py.SoftLink("/" + S + "/grid/x")
 EOF
 n_cases=$(wc -l <cases.txt)
 
