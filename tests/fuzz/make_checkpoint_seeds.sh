@@ -3,9 +3,10 @@
 # Rewrites the checkpoint fuzzer's seeds (corpus_checkpoint/) from real
 # checkpoints of this build: a run stopped by SIGINT inside its first
 # sample (the default model, two cells, ten cells on an elastic layer: its
-# anchors, displacements, anchors/ and grid/ records) and one stopped after
-# finished samples (two cells), each without its last 32 bytes (the digest
-# the harness appends). Run it after a change of the checkpoint's format.
+# anchors, displacements, anchors/ and grid/ records; four dividing on it)
+# and one stopped after finished samples (two cells), each without its
+# last 32 bytes (the digest the harness appends). Run it after a change
+# of the checkpoint's format.
 # Usage: bash tests/fuzz/make_checkpoint_seeds.sh PATH_TO_cellclutch
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -39,4 +40,9 @@ seed two_cells_current "$models/two_cells_head_on.yaml" 500 --set run.steps=1000
 seed elastic_current "$models/cluster50_random.yaml" 100 --set cells.count=10 \
     --set run.steps=100000 --set output.every=50 --set mechanisms.substrate.plugin=elastic_layer \
     --set mechanisms.substrate.kappa=0.005 --set output.substrate_grid_spacing=5
+seed elastic_division_current "$models/cluster50_random.yaml" 100 --set cells.count=4 \
+    --set run.steps=100000 --set output.every=50 --set mechanisms.substrate.plugin=elastic_layer \
+    --set mechanisms.substrate.kappa=0.005 --set output.substrate_grid_spacing=5 \
+    --set mechanisms.division.plugin=tension_threshold --set mechanisms.division.T_div=0.01 \
+    --set mechanisms.division.k_div=2
 seed two_cells_finished "$models/two_cells_head_on.yaml" 300 --set run.steps=1000 --samples 100000
