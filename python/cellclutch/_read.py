@@ -81,12 +81,13 @@ def _rows(path: str, group: str, kind: str) -> int:
     import h5py
     with h5py.File(path, "r") as f:
         g = f[group]
-        if kind in GROUPS:  # checked as arrays() will read it
-            n_frames = len(g["frames/step"]) if "frames/step" in g else 0
-            part = read_group(f"{path}:{g.name}", g, kind, n_frames)
-            return 0 if part is None else len(part[kind.rstrip("s") + "_x"])
         d = g.get(_SIZE_OF[kind])
-        return 0 if d is None or not hasattr(d, "shape") or d.ndim < 1 else int(d.shape[0])
+        rows = int(d.shape[0]) if isinstance(d, h5py.Dataset) and d.ndim == 1 else 0
+        if kind in GROUPS and rows == 0:
+            # no rows to read: checked here, since arrays() will not be asked
+            n_frames = len(g["frames/step"]) if "frames/step" in g else 0
+            read_group(f"{path}:{g.name}", g, kind, n_frames)
+        return rows
 
 
 def _summary_row(a: dict) -> dict:
