@@ -57,6 +57,53 @@ static int check_summary(const cc_sample_summary *s, long sample, const cc_model
     return 0;
 }
 
+/* What the output's reader (h5_read.h) requires of the frames that resume
+ * replays into the file, beyond cc_sbuf_check: ids below the initial cells
+ * plus the rows plus the events; within each frame the anchors in order,
+ * each on one of the frame's cells, and the grid increasing and evenly
+ * spaced (one spacing for the sample, to rounding). */
+static int check_record_order(const cc_sample_buffer *b, size_t n_cells, char *why, size_t size)
+{
+    size_t bound = n_cells + b->rows[CC_GROUP_cells] + b->n_events;
+    for (size_t r = 0; r < b->rows[CC_GROUP_cells]; r++)
+        if ((size_t)b->id[r] >= bound || b->parent[r] >= (long)bound)
+            return REFUSE("cell row %zu: 'id' %ld or 'parent' %ld, expected below %zu", r, b->id[r],
+                          b->parent[r], bound);
+    size_t *mark = calloc(bound ? bound : 1, sizeof *mark);
+    if (!mark) return REFUSE("out of memory for %zu ids", bound);
+    size_t c0 = 0, a0 = 0, g0 = 0;
+    double h = 0;
+    int bad = 0;
+    for (size_t f = 0; f < b->n_frames && !bad; f++) {
+        size_t nc = b->per_frame[CC_GROUP_cells][f], na = b->per_frame[CC_GROUP_anchors][f];
+        size_t ng = b->per_frame[CC_GROUP_grid][f];
+        for (size_t r = c0; r < c0 + nc; r++)
+            mark[b->id[r]] = f + 1;
+        for (size_t r = a0; r < a0 + na && !bad; r++) {
+            long cell = b->anchor_cell[r];
+            if ((size_t)cell >= bound || mark[cell] != f + 1)
+                bad = REFUSE("anchor row %zu: 'cell' %ld is not a cell of frame %zu", r, cell, f);
+            else if (r > a0 && !(b->anchor_x[r] >= b->anchor_x[r - 1]))
+                bad = REFUSE("anchor row %zu: 'x' %g is below the row before's %g in frame %zu", r,
+                             b->anchor_x[r], b->anchor_x[r - 1], f);
+        }
+        for (size_t r = g0 + 1; r < g0 + ng && !bad; r++) {
+            double d = b->grid_x[r] - b->grid_x[r - 1];
+            if (h == 0 && d > 0) h = d;
+            double slack = 1e-9 * h + 1e-14 * fmax(fabs(b->grid_x[r]), fabs(b->grid_x[r - 1]));
+            if (!(d > 0 && fabs(d - h) <= slack))
+                bad = REFUSE("grid row %zu: 'x' %g is %g from the row before in frame %zu, "
+                             "expected the grid's spacing %g",
+                             r, b->grid_x[r], d, f, h);
+        }
+        c0 += nc;
+        a0 += na;
+        g0 += ng;
+    }
+    free(mark);
+    return bad;
+}
+
 static int check_buffer(const cc_sample_buffer *b, long sample, long last_step, const cc_model *m,
                         char *why, size_t size)
 {
@@ -67,8 +114,11 @@ static int check_buffer(const cc_sample_buffer *b, long sample, long last_step, 
                           .max_attached = m->params.N_back + m->params.N_front,
                           .max_grid = CC_RECORD_MAX_GRID};
     char inner[400];
-    if (cc_sbuf_check(b, &lim, inner, sizeof inner) == 0) return 0;
-    return REFUSE("sample %ld, recorded %s", sample, inner);
+    if (cc_sbuf_check(b, &lim, inner, sizeof inner) != 0)
+        return REFUSE("sample %ld, recorded %s", sample, inner);
+    if (check_record_order(b, (size_t)m->n_cells, inner, sizeof inner) != 0)
+        return REFUSE("sample %ld, recorded %s", sample, inner);
+    return 0;
 }
 
 /* ---- the current sample ------------------------------------------------------ */

@@ -14,7 +14,8 @@
 # CELLCLUTCH_BAD_INPUT). And
 # checkpoints of an elastic run with their anchors and displacements
 # altered (NaN, inf, beyond the places a file may hold, off the adhesion's
-# place, on a detached adhesion, an array short), refused by resume.
+# place, on a detached adhesion, an array short) or the frames recorded
+# so far out of order, refused by resume.
 # usage: bash hostile_substrate.sh PATH_TO_cellclutch SOURCE_DIR
 source "$(dirname "$0")/common.bash"
 cd "$TMP" || exit 1
@@ -264,6 +265,30 @@ crafted("elastic.h5.ckpt", 3, 18, [
     ("ck_detached_u_nan", "u", "stale", lambda x: np.nan),
     ("ck_anchor_detached", "att", "placed", lambda x: 0),
     ("ck_u_short", "cut", "placed", None)])
+# the frames recorded so far (the checkpoint's record of its sample, as
+# resume writes them into its output): found by frame 0's anchors and grid
+# of the output the stopped run wrote, then put out of order
+import h5py
+with h5py.File("elastic.h5", "r") as f:
+    g = f["samples/000000"]
+    ao, go = g["frames/anchor_offset"][()], g["frames/grid_offset"][()]
+    ax, au = g["anchors/x"][:ao[1]], g["anchors/u"][:ao[1]]
+    gx, ids = g["grid/x"][:go[1]], g["cells/id"][()]
+whole = open("elastic.h5.ckpt", "rb").read()
+def at(v):
+    k = whole.find(v.tobytes())
+    assert k > 0 and whole.find(v.tobytes(), k + 1) < 0, "not found once"
+    return k
+px, pu, pg = at(ax), at(au), at(gx)
+rows = (pu - px) // 8  # the anchors' rows: x, u, force, cell columns of that many
+def record(name, offset, value):
+    b = bytearray(whole[:len(whole) - 32])
+    b[offset:offset + 8] = value
+    b += hashlib.sha256(bytes(b)).digest()
+    open(name + ".h5.ckpt", "wb").write(bytes(b))
+record("ck_record_anchor_cell", px + 3 * rows * 8, np.int64(ids.max() + 1).tobytes())
+record("ck_record_anchor_x", px + 8 * 2, np.float64(ax[1] - 1).tobytes())
+record("ck_record_grid_x", pg + 8 * 3, np.float64(gx[3] + 1.5).tobytes())
 crafted("rigid.h5.ckpt", 2, 18, [("ck_rigid_anchor", "anchor at s", "any", None),
                                  ("ck_rigid_u", "u", "any", lambda x: 0.25)])
 EOF
@@ -296,9 +321,15 @@ ck_refused ck_u_short "field 'adhesion order': "
 ck_refused ck_rigid_anchor "$(cat ck_rigid_anchor.where), field 'anchor' or 'u': "
 expect_in "$TMP/err" ", 0 on a rigid substrate, which leaves them NaN and 0"
 ck_refused ck_rigid_u "$(cat ck_rigid_u.where), field 'anchor' or 'u': nan, 0.25 on a rigid substrate"
+ck_refused ck_record_anchor_cell "recorded anchor row 0: 'cell' "
+expect_in "$TMP/err" " is not a cell of frame 0"
+ck_refused ck_record_anchor_x "recorded anchor row 2: 'x' "
+expect_in "$TMP/err" " is below the row before's "
+ck_refused ck_record_grid_x "recorded grid row 3: 'x' "
+expect_in "$TMP/err" "is 6.5 from the row before in frame 0, expected the grid's spacing 5"
 # the untouched ones resume
 run_cc 0 resume elastic.h5.ckpt -o elastic_resumed.h5 --no-summary -q
 run_cc 0 analyze elastic_resumed.h5 --what substrate
 run_cc 0 resume rigid.h5.ckpt -o rigid_resumed.h5 --no-summary -q
 
-echo "hostile_substrate: $n_cases hostile files refused by analyze, plot, merge, Python and the C API; 11 checkpoints by resume"
+echo "hostile_substrate: $n_cases hostile files refused by analyze, plot, merge, Python and the C API; 14 checkpoints by resume"
