@@ -48,14 +48,22 @@ static struct {
 } seeds[MAX_SEEDS];
 static size_t n_seeds;
 
+static int by_name(const struct dirent **a, const struct dirent **b)
+{
+    return strcmp((*a)->d_name, (*b)->d_name);
+}
+
+/* The seeds in the order of their names, so that byte 0 of an input picks
+ * the same seed on every machine (corpus_h5/edit_*.bin). */
 static void load_seeds(void)
 {
-    DIR *d = opendir(CC_H5_SEED_DIR);
-    if (!d) return;
-    struct dirent *e;
-    while ((e = readdir(d)) && n_seeds < MAX_SEEDS) {
+    struct dirent **names;
+    int n_names = scandir(CC_H5_SEED_DIR, &names, NULL, by_name);
+    if (n_names < 0) return;
+    for (int k = 0; k < n_names; k++) {
+        const struct dirent *e = names[k];
         size_t len = strlen(e->d_name);
-        if (len < 4 || strcmp(e->d_name + len - 3, ".h5") != 0) continue;
+        if (n_seeds >= MAX_SEEDS || len < 4 || strcmp(e->d_name + len - 3, ".h5") != 0) continue;
         char path[4096];
         snprintf(path, sizeof path, "%s/%s", CC_H5_SEED_DIR, e->d_name);
         FILE *f = fopen(path, "rb");
@@ -73,7 +81,9 @@ static void load_seeds(void)
         }
         fclose(f);
     }
-    closedir(d);
+    for (int k = 0; k < n_names; k++)
+        free(names[k]);
+    free(names);
 }
 
 /* ---- edits --------------------------------------------------------------------- */
