@@ -57,6 +57,53 @@ static int check_summary(const cc_sample_summary *s, long sample, const cc_model
     return 0;
 }
 
+/* What the output's reader (h5_read.h) requires of the frames that resume
+ * replays into the file, beyond cc_sbuf_check: ids below the initial cells
+ * plus the rows plus the events; within each frame the anchors in order,
+ * each on one of the frame's cells, and the grid increasing and evenly
+ * spaced (one spacing for the sample, to rounding). */
+static int check_record_order(const cc_sample_buffer *b, size_t n_cells, char *why, size_t size)
+{
+    size_t bound = n_cells + b->rows[CC_GROUP_cells] + b->n_events;
+    for (size_t r = 0; r < b->rows[CC_GROUP_cells]; r++)
+        if ((size_t)b->id[r] >= bound || b->parent[r] >= (long)bound)
+            return REFUSE("cell row %zu: 'id' %ld or 'parent' %ld, expected below %zu", r, b->id[r],
+                          b->parent[r], bound);
+    size_t *mark = calloc(bound ? bound : 1, sizeof *mark);
+    if (!mark) return REFUSE("out of memory for %zu ids", bound);
+    size_t c0 = 0, a0 = 0, g0 = 0;
+    double h = 0;
+    int bad = 0;
+    for (size_t f = 0; f < b->n_frames && !bad; f++) {
+        size_t nc = b->per_frame[CC_GROUP_cells][f], na = b->per_frame[CC_GROUP_anchors][f];
+        size_t ng = b->per_frame[CC_GROUP_grid][f];
+        for (size_t r = c0; r < c0 + nc; r++)
+            mark[b->id[r]] = f + 1;
+        for (size_t r = a0; r < a0 + na && !bad; r++) {
+            long cell = b->anchor_cell[r];
+            if ((size_t)cell >= bound || mark[cell] != f + 1)
+                bad = REFUSE("anchor row %zu: 'cell' %ld is not a cell of frame %zu", r, cell, f);
+            else if (r > a0 && !(b->anchor_x[r] >= b->anchor_x[r - 1]))
+                bad = REFUSE("anchor row %zu: 'x' %g is below the row before's %g in frame %zu", r,
+                             b->anchor_x[r], b->anchor_x[r - 1], f);
+        }
+        for (size_t r = g0 + 1; r < g0 + ng && !bad; r++) {
+            double d = b->grid_x[r] - b->grid_x[r - 1];
+            if (h == 0 && d > 0) h = d;
+            double slack = 1e-9 * h + 1e-14 * fmax(fabs(b->grid_x[r]), fabs(b->grid_x[r - 1]));
+            if (!(d > 0 && fabs(d - h) <= slack))
+                bad = REFUSE("grid row %zu: 'x' %g is %g from the row before in frame %zu, "
+                             "expected the grid's spacing %g",
+                             r, b->grid_x[r], d, f, h);
+        }
+        c0 += nc;
+        a0 += na;
+        g0 += ng;
+    }
+    free(mark);
+    return bad;
+}
+
 static int check_buffer(const cc_sample_buffer *b, long sample, long last_step, const cc_model *m,
                         char *why, size_t size)
 {
@@ -67,8 +114,11 @@ static int check_buffer(const cc_sample_buffer *b, long sample, long last_step, 
                           .max_attached = m->params.N_back + m->params.N_front,
                           .max_grid = CC_RECORD_MAX_GRID};
     char inner[400];
-    if (cc_sbuf_check(b, &lim, inner, sizeof inner) == 0) return 0;
-    return REFUSE("sample %ld, recorded %s", sample, inner);
+    if (cc_sbuf_check(b, &lim, inner, sizeof inner) != 0)
+        return REFUSE("sample %ld, recorded %s", sample, inner);
+    if (check_record_order(b, (size_t)m->n_cells, inner, sizeof inner) != 0)
+        return REFUSE("sample %ld, recorded %s", sample, inner);
+    return 0;
 }
 
 /* ---- the current sample ------------------------------------------------------ */
@@ -179,6 +229,33 @@ static int check_cell(const cc_saved_sim *v, size_t j, long sample, const cc_mod
     return 0;
 }
 
+/* How far an attached adhesion's place s may be from its anchor + u (an
+ * elastic substrate's, state.h: s = anchor + u after every equilibrium),
+ * relative to the place: rounding is some 1e-16. */
+#define PLACE_TOLERANCE 1e-9
+
+/* An elastic substrate's anchor (NAN: not placed, or a rigid substrate's)
+ * and displacement of adhesion a: either sane, and a placed anchor of an
+ * attached one at s - u. A detached adhesion keeps the last ones it had. */
+static int check_anchor(const cc_saved_sim *v, size_t j, size_t i, long sample, char *why,
+                        size_t size)
+{
+    size_t a = j * v->A + i;
+    double anchor = v->anchor[a], u = v->u[a];
+    if ((!isnan(anchor) && !finite_place(anchor)) || !finite_place(u))
+        return REFUSE("sample %ld, cell %zu, adhesion %zu (%s), field 'anchor' or 'u': %g, %g, "
+                      "expected NaN or a place within %g um, and a displacement within it",
+                      sample, j, i, v->att[a] ? "attached" : "detached", anchor, u,
+                      CC_CKPT_MAX_PLACE);
+    if (v->att[a] && !isnan(anchor) &&
+        !(fabs(v->s[a] - (anchor + u)) <= PLACE_TOLERANCE * fmax(1, fabs(v->s[a]))))
+        return REFUSE("sample %ld, cell %zu, adhesion %zu, field 'anchor' or 'u': anchor %.17g + "
+                      "u %.17g is not the adhesion's place s = %.17g (an elastic substrate "
+                      "keeps s = anchor + u)",
+                      sample, j, i, anchor, u, v->s[a]);
+    return 0;
+}
+
 /* Cell j's adhesions: flags 0 or 1, ratios in [-1, 1], attached anchors
  * finite, the order a permutation with the attached ones first. */
 static int check_adhesions(const cc_saved_sim *v, size_t j, long sample, char *why, size_t size)
@@ -196,10 +273,7 @@ static int check_adhesions(const cc_saved_sim *v, size_t j, long sample, char *w
             return REFUSE("sample %ld, cell %zu, adhesion %zu, field 's': %g", sample, j, i,
                           v->s[a]);
         /* an elastic substrate's anchor (NAN: placed at the next equilibrium) and displacement */
-        if (v->att[a] && ((v->anchor[a] == v->anchor[a] && !finite_place(v->anchor[a])) ||
-                          !finite_place(v->u[a])))
-            return REFUSE("sample %ld, cell %zu, adhesion %zu, field 'anchor' or 'u': %g, %g",
-                          sample, j, i, v->anchor[a], v->u[a]);
+        if (check_anchor(v, j, i, sample, why, size) != 0) return -1;
         attached += v->att[a];
     }
     if (v->attached[j] < 0 || (size_t)v->attached[j] != attached)
@@ -326,6 +400,17 @@ cc_sim *cc_ckpt_restore_sim(const cc_model *m, unsigned long long seed, long sam
 
 /* ---- checking against the model ---------------------------------------------- */
 
+/* A rigid substrate (no layer operations) leaves every anchor NAN and u 0. */
+static int rigid_anchors(const cc_saved_sim *v, long sample, char *why, size_t size)
+{
+    for (size_t a = 0; a < v->n * v->A; a++)
+        if (!isnan(v->anchor[a]) || v->u[a] != 0)
+            return REFUSE("sample %ld, cell %zu, adhesion %zu, field 'anchor' or 'u': %g, %g on "
+                          "a rigid substrate, which leaves them NaN and 0",
+                          sample, a / v->A, a % v->A, v->anchor[a], v->u[a]);
+    return 0;
+}
+
 int cc_checkpoint_check(cc_checkpoint *c, const cc_model *m, cc_error *err)
 {
     char why[512];
@@ -334,6 +419,10 @@ int cc_checkpoint_check(cc_checkpoint *c, const cc_model *m, cc_error *err)
     if (c->has_current) {
         cc_error inner = {{0}};
         cc_sim *sim = cc_ckpt_restore_sim(m, c->seed, c->current, 0, &c->sim, &inner);
+        if (sim && !sim->st.layer.ops && rigid_anchors(&c->sim, c->current, why, sizeof why)) {
+            cc_sim_free(sim);
+            return cc_error_set(err, "checkpoint '%s' is refused: %s", c->path, why);
+        }
         int rc = sim ? cc_check_invariants(sim, "the checkpoint", &inner) : -1;
         cc_sim_free(sim);
         if (rc != 0)
