@@ -6,12 +6,14 @@
 # anchors, displacements, anchors/ and grid/ records; four dividing on it)
 # and one stopped after finished samples (two cells), each without its
 # last 32 bytes (the digest the harness appends). Run it after a change
-# of the checkpoint's format.
+# of the checkpoint's format. The folder of the source tree is written over
+# in the seeds (at its own length, so the checkpoint's lengths stay true).
 # Usage: bash tests/fuzz/make_checkpoint_seeds.sh PATH_TO_cellclutch
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 exe=$(cd "$(dirname "${1:?path to cellclutch}")" && pwd)/$(basename "$1")
 models=$here/../../models
+top=$(cd "$here/../.." && pwd -P)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -31,7 +33,15 @@ seed() {
     kill -INT "$pid" 2>/dev/null || true
     wait "$pid" || true
     [ -s "$name.h5.ckpt" ] || { echo "$name: the run finished before it was stopped" >&2; exit 1; }
-    head -c "$(($(stat -c %s "$name.h5.ckpt") - 32))" "$name.h5.ckpt" >"$here/corpus_checkpoint/$name"
+    head -c "$(($(stat -c %s "$name.h5.ckpt") - 32))" "$name.h5.ckpt" >"$name.seed"
+    # The source tree's folder (in the model's and the plugins' paths)
+    # written over by as many x's, so that no folder of the machine that
+    # made the seeds stays inside and every length field stays right.
+    python3 - "$name.seed" "$top" "$here/corpus_checkpoint/$name" <<'PY'
+import sys
+data, top = open(sys.argv[1], "rb").read(), sys.argv[2].encode()
+open(sys.argv[3], "wb").write(data.replace(top, b"/" + b"x" * (len(top) - 1)))
+PY
     echo "wrote corpus_checkpoint/$name ($(stat -c %s "$here/corpus_checkpoint/$name") bytes)"
 }
 
