@@ -8,22 +8,37 @@
 #include "layer_parts.h"
 #include "plugin_guard.h"
 
+/* The error for the stiffness entries at point v (kinds.h's ranges). */
+static int bad_stiffness(const cc_state *st, const cc_layer_work *w, size_t v, cc_error *err)
+{
+    return cc_error_set(err,
+                        "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
+                        "off[%zu] = %g: expected a finite positive diagonal and finite "
+                        "non-positive off-diagonal (plugin search path: %s)",
+                        cc_layer_who(&st->layer), v, w->K_diag[v], v,
+                        v + 1 < w->m_now ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
+}
+
+/* kinds.h's ranges: a finite positive diagonal, a finite non-positive
+ * off-diagonal. */
+static int good_diag(double d)
+{
+    return d > 0 && d <= DBL_MAX;
+}
+static int good_off(double o)
+{
+    return o <= 0 && o >= -DBL_MAX;
+}
+
 /* The stiffness entries diag[lo..hi] and off[lo..hi] (those with
  * v + 1 < m) as kinds.h asks for them. */
 static int check_stiffness(const cc_state *st, const cc_layer_work *w, size_t lo, size_t hi,
                            cc_error *err)
 {
     size_t m = w->m_now;
-    const double *K_diag = w->K_diag, *K_off = w->K_off;
     for (size_t v = lo; v <= hi; v++)
-        if (!(K_diag[v] > 0 && K_diag[v] <= DBL_MAX) ||
-            (v + 1 < m && !(K_off[v] <= 0 && K_off[v] >= -DBL_MAX)))
-            return cc_error_set(err,
-                                "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
-                                "off[%zu] = %g: expected a finite positive diagonal and finite "
-                                "non-positive off-diagonal (plugin search path: %s)",
-                                cc_layer_who(&st->layer), v, w->K_diag[v], v,
-                                v + 1 < m ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
+        if (!good_diag(w->K_diag[v]) || (v + 1 < m && !good_off(w->K_off[v])))
+            return bad_stiffness(st, w, v, err);
     return 0;
 }
 
@@ -62,17 +77,6 @@ int cc_layer_all_points(cc_state *st, cc_layer_work *w, cc_error *err)
         w->adh_anchor[t] = st->anchor[w->adh[t]];
     note_list(st, w);
     return 0;
-}
-
-/* The error for the stiffness entries at point v (kinds.h's ranges). */
-static int bad_stiffness(const cc_state *st, const cc_layer_work *w, size_t v, cc_error *err)
-{
-    return cc_error_set(err,
-                        "equilibrium: %s: layer_stiffness gave diag[%zu] = %g, "
-                        "off[%zu] = %g: expected a finite positive diagonal and finite "
-                        "non-positive off-diagonal (plugin search path: %s)",
-                        cc_layer_who(&st->layer), v, w->K_diag[v], v,
-                        v + 1 < w->m_now ? w->K_off[v] : 0.0, cc_plugin_guard_search_path());
 }
 
 /* The points of the last solve, updated where adhesions let go and where
@@ -207,12 +211,12 @@ int cc_layer_keep_points(cc_state *st, cc_layer_work *w, cc_error *err)
             if (v >= dl && v <= dh) {
                 double d = win_diag[at];
                 K_diag[v] = d;
-                if (!(d > 0 && d <= DBL_MAX)) return bad_stiffness(st, w, v, err);
+                if (!good_diag(d)) return bad_stiffness(st, w, v, err);
             }
             if (v < wh) {
                 double o = win_off[at];
                 K_off[v] = o;
-                if (!(o <= 0 && o >= -DBL_MAX)) return bad_stiffness(st, w, v, err);
+                if (!good_off(o)) return bad_stiffness(st, w, v, err);
             }
         }
     }
