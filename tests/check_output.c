@@ -300,6 +300,16 @@ static double *read_f64(hid_t f, const char *p, hsize_t *n)
 }
 
 /* The stored file type of a dataset: class, size and signedness. */
+/* The float64 dataset at path holds exactly want[0..rows). */
+static void assert_f64_dataset(hid_t file, const char *path, const double *want, size_t rows)
+{
+    hsize_t n;
+    double *x = read_f64(file, path, &n);
+    ck_assert_uint_eq(n, rows);
+    ck_assert_msg(memcmp(x, want, rows * sizeof *x) == 0, "%s differs", path);
+    free(x);
+}
+
 static void assert_dataset_type(hid_t file, const char *path, H5T_class_t cls, size_t size)
 {
     hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
@@ -1512,23 +1522,10 @@ START_TEST(test_packed_chunks_read_back)
 
         file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
         ck_assert(file >= 0);
-        hsize_t n;
-        double *x = read_f64(file, "/noise", &n);
-        ck_assert_uint_eq(n, ROWS);
-        ck_assert(memcmp(x, noise, ROWS * sizeof *x) == 0);
-        free(x);
-        x = read_f64(file, "/steps", &n);
-        ck_assert_uint_eq(n, ROWS);
-        ck_assert(memcmp(x, steps, ROWS * sizeof *x) == 0);
-        free(x);
-        x = read_f64(file, "/zeros", &n);
-        ck_assert_uint_eq(n, ROWS);
-        ck_assert(memcmp(x, nothing, ROWS * sizeof *x) == 0);
-        free(x);
-        x = read_f64(file, "/late", &n);
-        ck_assert_uint_eq(n, ROWS);
-        ck_assert(memcmp(x, late, ROWS * sizeof *x) == 0);
-        free(x);
+        assert_f64_dataset(file, "/noise", noise, ROWS);
+        assert_f64_dataset(file, "/steps", steps, ROWS);
+        assert_f64_dataset(file, "/zeros", nothing, ROWS);
+        assert_f64_dataset(file, "/late", late, ROWS);
         /* no chunk of zeros takes a byte: late stores only the chunks its
          * values reach into */
         hid_t zd = H5Dopen2(file, "/zeros", H5P_DEFAULT), ld = H5Dopen2(file, "/late", H5P_DEFAULT);
@@ -1547,10 +1544,8 @@ START_TEST(test_packed_chunks_read_back)
         H5Dclose(ld);
         free(late);
         free(nothing);
-        x = read_f64(file, "/short", &n);
-        ck_assert_uint_eq(n, 7);
-        ck_assert(memcmp(x, noise, 7 * sizeof *x) == 0);
-        free(x);
+        assert_f64_dataset(file, "/short", noise, 7);
+        hsize_t n;
         int64_t *id = read_i64(file, "/ids", &n);
         ck_assert_uint_eq(n, ROWS);
         for (size_t i = 0; i < ROWS; i++)
