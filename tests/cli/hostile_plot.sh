@@ -7,14 +7,10 @@
 # temporary beside it.
 # usage: bash hostile_plot.sh PATH_TO_cellclutch SOURCE_DIR
 set -eu
-exe=$1
-src=$2
-dir=$(mktemp -d "${TMPDIR:-/tmp}/cc-hostile-plot-XXXXXX")
-trap 'rm -rf "$dir"' EXIT
-fail() {
-    echo "FAIL: $*"
-    exit 1
-}
+. "$(dirname "$0")/common.bash"
+exe=$EXE
+src=$SRC
+dir=$TMP
 
 # run WANT_STATUS WHAT_THE_MESSAGE_SAYS COMMAND...: the status (never a
 # timeout or a signal) and, when WHAT_THE_MESSAGE_SAYS is not empty, stderr
@@ -35,15 +31,8 @@ no_temporaries() {
     ! ls "$dir" | grep -q '\.tmp$' || fail "a temporary was left: $(ls "$dir")"
 }
 
-# a Python with h5py (the system one when another comes first on PATH)
-py=
-for c in python3 /usr/bin/python3; do
-    if "$c" -c 'import h5py' 2>/dev/null; then
-        py=$c
-        break
-    fi
-done
-[ -n "$py" ] || fail "no python3 with h5py (python3-h5py)"
+need_h5py
+py=$PY
 
 "$exe" run "$src/models/fig4bc_release.yaml" --set run.steps=300 --set cells.count=6 \
     --samples 2 -o "$dir/wave.h5" --quiet
